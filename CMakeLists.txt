@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled as well: PCL's VTK config needs MPI's C target on Debian 12.
+project(slam_bench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d flann)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Harness revision, recorded in every run folder.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE BENCH_GIT_REVISION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BENCH_GIT_REVISION)
+  set(BENCH_GIT_REVISION "unknown")
+endif()
+configure_file(src/util/build_info.h.in ${CMAKE_BINARY_DIR}/generated/build_info.h @ONLY)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# --- core: numerics only (trajectory, sync, geometry, metrics); no I/O ------------------------
+add_library(bench_core STATIC
+  src/core/geometry.cc
+  src/core/trajectory.cc
+  src/core/sync.cc
+  src/core/stats.cc
+  src/core/metrics.cc
+  src/core/evaluate.cc
+)
+target_include_directories(bench_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
+
+# --- io: files (trajectories, clouds, json, atomic writes) -------------------------------------
+add_library(bench_io STATIC
+  src/util/error.cc
+  src/util/text.cc
+  src/util/params.cc
+  src/util/subprocess.cc
+  src/io/atomic_file.cc
+  src/io/trajectory_io.cc
+  src/io/ply.cc
+  src/io/metrics_json.cc
+)
+target_link_libraries(bench_io PUBLIC bench_core nlohmann_json::nlohmann_json)
+
+# --- datasets: loaders of the public layouts and the synthetic generator ----------------------
+add_library(bench_datasets STATIC
+  datasets/dataset.cc
+  datasets/dataset_spec.cc
+  datasets/loaders/tum.cc
+  datasets/loaders/strecha.cc
+  datasets/loaders/seven_scenes.cc
+  datasets/loaders/eth3d.cc
+  datasets/loaders/castle.cc
+  datasets/loaders/registry.cc
+  datasets/loaders/loader_util.cc
+  datasets/synthetic/corridor_scene.cc
+  datasets/synthetic/renderer.cc
+  datasets/synthetic/generator.cc
+)
+target_link_libraries(bench_datasets PUBLIC bench_io ${OpenCV_LIBS} Threads::Threads)
+
+# --- pipelines: one folder per pipeline behind one interface ----------------------------------
+add_library(bench_pipelines STATIC
+  pipelines/pipeline.cc
+  pipelines/registry.cc
+  pipelines/colmap/colmap_pipeline.cc
+  pipelines/colmap/colmap_model.cc
+  pipelines/external/external_pipeline.cc
+)
+target_link_libraries(bench_pipelines PUBLIC bench_datasets)
+
+# --- harness: config, runner, reports --------------------------------------------------------
+add_library(bench_harness STATIC
+  src/config/yaml_reader.cc
+  src/config/config.cc
+  src/runner/process.cc
+  src/runner/run_matrix.cc
+  src/runner/run_cell.cc
+  src/runner/versions.cc
+  src/report/summary.cc
+)
+target_link_libraries(bench_harness PUBLIC bench_pipelines yaml-cpp)
+
+# --- the CLI: thin ----------------------------------------------------------------------------
+add_executable(bench
+  src/cli/main.cc
+  src/cli/cmd_run.cc
+  src/cli/cmd_eval.cc
+  src/cli/cmd_synth.cc
+  src/cli/cmd_summary.cc
+)
+target_link_libraries(bench PRIVATE bench_harness)
+
+# --- tests ----------------------------------------------------------------------------------
+option(BENCH_BUILD_TESTS "Build the test suite" ON)
+if(BENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,22 @@
+# Quick start: the synthetic corridor (generated on first use, no download), COLMAP on it.
+#   bench run configs/quickstart.yaml      ->  results/quickstart/summary.md
+name: quickstart
+output: results
+repeats: 1
+timeout: 900          # seconds per run
+
+datasets:
+  - name: corridor
+    type: synthetic
+    synthetic: {frames: 120, width: 640, height: 480, seed: 1}
+
+pipelines:
+  - name: colmap
+    type: colmap
+    params: {matching: sequential, overlap: 5, quadratic_overlap: false, max_features: 2048}
+
+evaluation:
+  alignment: sim3
+  association: evo
+  max_diff: 0.01
+  rpe: {delta: 1, unit: frames}

@@ -1,0 +1,92 @@
+#include "datasets/dataset.h"
+
+#include <cstdint>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "src/util/error.h"
+
+namespace bench {
+
+Intrinsics Intrinsics::scaled(double f) const {
+  if (f == 1.0) return *this;
+  Intrinsics k;
+  k.fx = fx * f;
+  k.fy = fy * f;
+  k.cx = (cx + 0.5) * f - 0.5;
+  k.cy = (cy + 0.5) * f - 0.5;
+  k.width = static_cast<int>(std::lround(width * f));
+  k.height = static_cast<int>(std::lround(height * f));
+  return k;
+}
+
+Trajectory Dataset::groundTruth() const {
+  if (!ground_truth.empty()) return ground_truth;
+  Trajectory t;
+  for (const Frame& f : frames)
+    if (f.gt) t.push(f.stamp, *f.gt);
+  return t;
+}
+
+std::size_t Dataset::framesWithGroundTruth() const {
+  if (!ground_truth.empty()) return frames.size();
+  std::size_t n = 0;
+  for (const Frame& f : frames) n += f.gt.has_value();
+  return n;
+}
+
+namespace {
+cv::Mat resized(const cv::Mat& m, const Dataset& d, int interp) {
+  if (d.resize == 1.0) return m;
+  cv::Mat out;
+  cv::resize(m, out, cv::Size(d.K.width, d.K.height), 0, 0, interp);
+  return out;
+}
+
+cv::Mat readVispBin(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fileError(path, 0, "cannot open depth file");
+  std::uint32_t h = 0, w = 0;
+  in.read(reinterpret_cast<char*>(&h), 4);
+  in.read(reinterpret_cast<char*>(&w), 4);
+  if (!in || h == 0 || w == 0 || h > 20000 || w > 20000) throw fileError(path, 0, "malformed ViSP depth header");
+  cv::Mat raw(static_cast<int>(h), static_cast<int>(w), CV_16U);
+  in.read(reinterpret_cast<char*>(raw.data), static_cast<std::streamsize>(raw.total() * 2));
+  if (!in) throw fileError(path, 0, "truncated ViSP depth file");
+  return raw;
+}
+}  // namespace
+
+cv::Mat loadImage(const Dataset& d, std::size_t i) {
+  const std::string& p = d.frames.at(i).image;
+  cv::Mat m = cv::imread(p, cv::IMREAD_COLOR);
+  if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
+  return resized(m, d, cv::INTER_AREA);
+}
+
+cv::Mat loadGray(const Dataset& d, std::size_t i) {
+  const std::string& p = d.frames.at(i).image;
+  cv::Mat m = cv::imread(p, cv::IMREAD_GRAYSCALE);
+  if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
+  return resized(m, d, cv::INTER_AREA);
+}
+
+cv::Mat loadDepth(const Dataset& d, std::size_t i) {
+  const Frame& f = d.frames.at(i);
+  if (d.depth_format == DepthFormat::None || f.depth.empty()) return cv::Mat();
+  cv::Mat raw;
+  if (d.depth_format == DepthFormat::VispBin) {
+    raw = readVispBin(f.depth);
+  } else {
+    raw = cv::imread(f.depth, cv::IMREAD_ANYDEPTH);
+    if (raw.empty()) throw fileError(f.depth, 0, "missing or unreadable depth image");
+    if (raw.depth() != CV_16U) throw fileError(f.depth, 0, "depth image is not 16-bit");
+  }
+  cv::Mat m;
+  raw.convertTo(m, CV_32F, d.depth_scale);
+  m.setTo(0.0f, raw == 65535);  // saturated readings (7-Scenes marks invalid depth so) are no reading
+  return resized(m, d, cv::INTER_NEAREST);
+}
+
+}  // namespace bench

@@ -1,0 +1,60 @@
+#pragma once
+// One interface for every dataset: frames with timestamp, colour image, optional depth,
+// intrinsics, optional ground-truth pose; optional reference mesh and 3D model.
+// Images and depth are read on demand; a Dataset itself is small and cheap to copy.
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/core/trajectory.h"
+
+namespace bench {
+
+struct Intrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  int width = 0, height = 0;
+  // Intrinsics of the image resized by factor f (pixel centres preserved).
+  Intrinsics scaled(double f) const;
+  bool valid() const { return fx > 0 && fy > 0 && width > 0 && height > 0; }
+};
+
+enum class DepthFormat { None, Png16, VispBin };
+
+struct Frame {
+  std::size_t id = 0;   // the frame number in the original dataset
+  double stamp = 0;     // seconds
+  std::string image;    // path
+  std::string depth;    // path, empty when the frame has no depth
+  std::optional<Pose> gt;  // camera-to-world
+};
+
+struct Dataset {
+  std::string name, type, root;
+  Intrinsics K;            // after resize
+  double resize = 1.0;     // applied to images and depth on load
+  DepthFormat depth_format = DepthFormat::None;
+  double depth_scale = 0;  // metres per depth unit
+  std::vector<Frame> frames;  // after frame range and stride
+  // Full ground-truth trajectory at its own rate (e.g. TUM motion capture at 100 Hz); when empty,
+  // the per-frame poses are the ground truth.
+  Trajectory ground_truth;
+  std::string reference_mesh;  // optional: PLY/OBJ mesh of the scene, for C2M
+  std::string model;           // optional: CAO/WRL model, for model-based tracking
+
+  bool hasDepth() const { return depth_format != DepthFormat::None; }
+  // Ground truth used for evaluation: the full trajectory, or the per-frame poses.
+  Trajectory groundTruth() const;
+  // Number of selected frames that have a ground-truth pose.
+  std::size_t framesWithGroundTruth() const;
+};
+
+// Colour image (BGR 8-bit, grey images converted), resized. Throws bench::Error naming the file
+// when the image is missing or unreadable.
+cv::Mat loadImage(const Dataset& d, std::size_t i);
+// Grey 8-bit image, resized.
+cv::Mat loadGray(const Dataset& d, std::size_t i);
+// Depth in metres (CV_32F, 0 = no reading), resized with nearest neighbour.
+cv::Mat loadDepth(const Dataset& d, std::size_t i);
+
+}  // namespace bench

@@ -1,0 +1,49 @@
+#include "datasets/dataset_spec.h"
+
+#include "datasets/loaders/registry.h"
+#include "src/util/error.h"
+
+namespace bench {
+
+void DatasetSpec::validate() const {
+  const std::string where = "dataset '" + name + "': ";
+  if (name.empty()) throw Error("dataset: 'name' is required");
+  if (!isKnownDatasetType(type)) throw Error(where + "unknown type '" + type + "' (" + knownDatasetTypes() + ")");
+  if (path.empty() && type != "castle" && type != "synthetic") throw Error(where + "'path' is required");
+  if (first < 0) throw Error(where + "'frames' must start at 0 or later");
+  if (last >= 0 && last < first) throw Error(where + "'frames' range is empty (last < first)");
+  if (stride < 1) throw Error(where + "'stride' must be at least 1");
+  if (!(resize > 0 && resize <= 4)) throw Error(where + "'resize' must be in (0, 4]");
+  if (intrinsics)
+    for (double v : *intrinsics)
+      if (!(v > 0)) throw Error(where + "'intrinsics' must be four positive numbers fx fy cx cy");
+  if (!(max_diff > 0)) throw Error(where + "'max_diff' must be positive");
+  if (type == "synthetic") synthetic.validate(where);
+}
+
+nlohmann::json DatasetSpec::toJson() const {
+  nlohmann::json j = {{"name", name}, {"type", type}, {"path", path}, {"first", first}, {"last", last}, {"stride", stride},
+                      {"resize", resize}, {"max_diff", max_diff}, {"reference_mesh", reference_mesh}, {"model", model}};
+  if (intrinsics) j["intrinsics"] = *intrinsics;
+  if (type == "synthetic") j["synthetic"] = synthetic.toJson();
+  return j;
+}
+
+DatasetSpec DatasetSpec::fromJson(const nlohmann::json& j) {
+  DatasetSpec s;
+  s.name = j.at("name");
+  s.type = j.at("type");
+  s.path = j.at("path");
+  s.first = j.at("first");
+  s.last = j.at("last");
+  s.stride = j.at("stride");
+  s.resize = j.at("resize");
+  s.max_diff = j.at("max_diff");
+  s.reference_mesh = j.value("reference_mesh", "");
+  s.model = j.value("model", "");
+  if (j.contains("intrinsics")) s.intrinsics = j["intrinsics"].get<std::array<double, 4>>();
+  if (j.contains("synthetic")) s.synthetic = SyntheticOptions::fromJson(j["synthetic"]);
+  return s;
+}
+
+}  // namespace bench

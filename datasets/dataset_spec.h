@@ -1,0 +1,30 @@
+#pragma once
+// What a config says about one dataset. Validates itself; travels to pipeline processes as JSON.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "datasets/synthetic/generator.h"
+
+namespace bench {
+
+struct DatasetSpec {
+  std::string name;
+  std::string type;  // tum | strecha | 7scenes | eth3d | castle | synthetic
+  std::string path;  // dataset root (for synthetic: where it is generated)
+  long first = 0;    // first frame (position in the dataset's own order)
+  long last = -1;    // last frame, inclusive; -1 = to the end
+  long stride = 1;
+  double resize = 1.0;
+  std::optional<std::array<double, 4>> intrinsics;  // fx fy cx cy, overrides the dataset's
+  double max_diff = 0.02;  // TUM: association of rgb/depth/ground truth, seconds
+  std::string reference_mesh, model;  // optional overrides
+  SyntheticOptions synthetic;  // type synthetic only
+
+  // Throws bench::Error naming the offending key.
+  void validate() const;
+  nlohmann::json toJson() const;
+  static DatasetSpec fromJson(const nlohmann::json& j);
+};
+
+}  // namespace bench

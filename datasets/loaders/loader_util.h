@@ -1,0 +1,19 @@
+#pragma once
+// Helpers shared by the dataset loaders.
+#include <string>
+#include <vector>
+
+#include "datasets/dataset.h"
+
+namespace bench {
+
+// Width and height of an image file (reads the header through OpenCV); throws naming the file.
+void imageSize(const std::string& path, int& width, int& height);
+// Fills K.width/K.height from the first frame's image when unknown.
+void fillImageSize(Dataset& d);
+// Files in `dir` whose names end with `suffix`, sorted by name.
+std::vector<std::string> listFiles(const std::string& dir, const std::string& suffix);
+// Reads `count` whitespace-separated numbers from a text file (comments after '#' ignored).
+std::vector<double> readNumbers(const std::string& path, std::size_t count);
+
+}  // namespace bench

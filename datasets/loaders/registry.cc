@@ -1,0 +1,66 @@
+#include "datasets/loaders/registry.h"
+
+#include <filesystem>
+
+#include "src/util/error.h"
+
+namespace bench {
+
+namespace fs = std::filesystem;
+
+bool isKnownDatasetType(const std::string& t) {
+  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "castle" || t == "synthetic";
+}
+std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, castle, synthetic"; }
+
+std::string prepareDataset(const DatasetSpec& spec) {
+  if (spec.type != "synthetic") return spec.path;
+  generateSyntheticIfNeeded(spec.path, spec.synthetic);
+  return spec.path;
+}
+
+Dataset loadDataset(const DatasetSpec& spec) {
+  spec.validate();
+  if (spec.type != "castle" && spec.type != "synthetic" && !fs::exists(spec.path))
+    throw Error("dataset '" + spec.name + "': path '" + spec.path + "' does not exist");
+  Dataset d;
+  if (spec.type == "tum" || spec.type == "synthetic") d = loadTum(spec);
+  else if (spec.type == "strecha") d = loadStrecha(spec);
+  else if (spec.type == "7scenes") d = loadSevenScenes(spec);
+  else if (spec.type == "eth3d") d = loadEth3d(spec);
+  else if (spec.type == "castle") d = loadCastle(spec);
+  d.name = spec.name;
+  d.type = spec.type;
+  if (d.frames.empty()) throw Error("dataset '" + spec.name + "': no frames found under '" + d.root + "'");
+  // Frame range and stride, by position in the dataset's own order.
+  const long n = static_cast<long>(d.frames.size());
+  if (spec.first >= n)
+    throw Error("dataset '" + spec.name + "': 'frames' starts at " + std::to_string(spec.first) + " but the dataset has " +
+                std::to_string(n) + " frames");
+  const long last = spec.last < 0 ? n - 1 : std::min(spec.last, n - 1);
+  std::vector<Frame> sel;
+  for (long i = spec.first; i <= last; i += spec.stride) sel.push_back(d.frames[static_cast<std::size_t>(i)]);
+  d.frames = std::move(sel);
+  if (!d.ground_truth.empty()) {  // keep the ground truth of the selected time span only
+    const double t0 = d.frames.front().stamp - spec.max_diff, t1 = d.frames.back().stamp + spec.max_diff;
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < d.ground_truth.size(); ++i)
+      if (d.ground_truth.stamps[i] >= t0 && d.ground_truth.stamps[i] <= t1) keep.push_back(i);
+    d.ground_truth = d.ground_truth.subset(keep);
+  }
+  if (spec.intrinsics) {
+    d.K.fx = (*spec.intrinsics)[0];
+    d.K.fy = (*spec.intrinsics)[1];
+    d.K.cx = (*spec.intrinsics)[2];
+    d.K.cy = (*spec.intrinsics)[3];
+  }
+  if (!d.K.valid())
+    throw Error("dataset '" + spec.name + "': no camera intrinsics known; give 'intrinsics: [fx, fy, cx, cy]' in the config");
+  d.resize = spec.resize;
+  d.K = d.K.scaled(spec.resize);
+  if (!spec.reference_mesh.empty()) d.reference_mesh = spec.reference_mesh;
+  if (!spec.model.empty()) d.model = spec.model;
+  return d;
+}
+
+}  // namespace bench

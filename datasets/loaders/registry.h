@@ -1,0 +1,29 @@
+#pragma once
+// Dataset types and their loaders.
+#include <string>
+
+#include "datasets/dataset.h"
+#include "datasets/dataset_spec.h"
+
+namespace bench {
+
+bool isKnownDatasetType(const std::string& type);
+std::string knownDatasetTypes();
+// Reads the dataset's frame list and ground truth (not the images). For `synthetic`, the
+// dataset must have been generated first (prepareDataset).
+Dataset loadDataset(const DatasetSpec& spec);
+// Generates a synthetic dataset when it is missing or was made with other options; no-op for
+// the other types. Returns the path the dataset lives at.
+std::string prepareDataset(const DatasetSpec& spec);
+
+// The individual loaders, on an unselected frame list; loadDataset applies range, stride, resize.
+Dataset loadTum(const DatasetSpec& spec);
+Dataset loadStrecha(const DatasetSpec& spec);
+Dataset loadSevenScenes(const DatasetSpec& spec);
+Dataset loadEth3d(const DatasetSpec& spec);
+Dataset loadCastle(const DatasetSpec& spec);
+
+// Default location of ViSP's Castle-simu data (Debian package visp-images-data).
+std::string defaultCastlePath();
+
+}  // namespace bench

@@ -1,0 +1,155 @@
+#include "datasets/synthetic/corridor_scene.h"
+
+#include <cmath>
+#include <random>
+
+namespace bench {
+namespace {
+
+std::uint32_t hash3(std::int64_t x, std::int64_t y, std::uint32_t seed) {
+  std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(y) + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull;
+  h ^= seed * 0x94D049BB133111EBull;
+  h ^= h >> 31;
+  h *= 0xD6E8FEB86659FD93ull;
+  h ^= h >> 32;
+  return static_cast<std::uint32_t>(h);
+}
+
+double lattice(std::int64_t x, std::int64_t y, std::uint32_t seed) { return (hash3(x, y, seed) & 0xFFFFFF) / double(0xFFFFFF); }
+
+// Smooth value noise in [0, 1].
+double valueNoise(double x, double y, std::uint32_t seed) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy);
+  double tx = x - fx, ty = y - fy;
+  tx = tx * tx * (3 - 2 * tx);
+  ty = ty * ty * (3 - 2 * ty);
+  const double a = lattice(ix, iy, seed), b = lattice(ix + 1, iy, seed);
+  const double c = lattice(ix, iy + 1, seed), d = lattice(ix + 1, iy + 1, seed);
+  return (a * (1 - tx) + b * tx) * (1 - ty) + (c * (1 - tx) + d * tx) * ty;
+}
+
+Quad quad(const Vec3& o, const Vec3& u, const Vec3& v, int mat, bool door = false) { return {o, u, v, mat, door}; }
+
+}  // namespace
+
+CorridorScene makeCorridor(std::uint32_t seed) {
+  CorridorScene s;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  auto addMaterial = [&](Vec3 c, double contrast) {
+    s.materials.push_back({c, contrast, static_cast<std::uint32_t>(rng())});
+    return static_cast<int>(s.materials.size() - 1);
+  };
+  const int floor_m = addMaterial({0.45, 0.40, 0.35}, 0.9);
+  const int ceil_m = addMaterial({0.85, 0.85, 0.82}, 0.6);
+  const int wall_l = addMaterial({0.75, 0.70, 0.60}, 0.9);
+  const int wall_r = addMaterial({0.60, 0.70, 0.75}, 0.9);
+  const int end_m = addMaterial({0.70, 0.60, 0.70}, 0.9);
+  const int door_m = addMaterial({0.40, 0.22, 0.10}, 0.7);
+  const int jamb_m = addMaterial({0.95, 0.95, 0.95}, 0.25);
+
+  const double L = s.length, W = s.width, H = s.height, hw = W / 2;
+  // Floor and ceiling, normals up and down, into the corridor.
+  // The floor reaches into the door recesses (depth 0.12 m below) so no gap shows there.
+  s.quads.push_back(quad({0, -hw - 0.12, 0}, {L, 0, 0}, {0, W + 0.24, 0}, floor_m));  // normal +z
+  s.quads.push_back(quad({0, hw, H}, {L, 0, 0}, {0, -W, 0}, ceil_m));   // normal -z
+  // End walls.
+  s.quads.push_back(quad({0, -hw, 0}, {0, W, 0}, {0, 0, H}, end_m));   // x = 0, normal +x
+  s.quads.push_back(quad({L, hw, 0}, {0, -W, 0}, {0, 0, H}, end_m));   // x = L, normal -x
+
+  // Doors: openings in the side walls, the leaf recessed by `depth`, with three jambs.
+  const double door_w = 0.9, door_h = 2.05, depth = 0.12;
+  struct Door {
+    double x0;
+    bool left;
+  };
+  std::vector<Door> doors;
+  for (double x = 1.6; x + door_w < L - 0.8; x += 2.3) {
+    const double jitter = (U(rng) - 0.5) * 0.4;
+    doors.push_back({x + jitter, true});
+    doors.push_back({x + 1.1 + jitter * 0.5, false});
+  }
+  for (int side = 0; side < 2; ++side) {
+    const bool left = side == 0;
+    const double y = left ? hw : -hw;
+    const int wm = left ? wall_l : wall_r;
+    // Left wall (y = +hw) has normal -y; right wall (y = -hw) normal +y.
+    auto wallRect = [&](double x0, double x1, double z0, double z1) {
+      if (x1 - x0 <= 1e-9 || z1 - z0 <= 1e-9) return;
+      if (left) s.quads.push_back(quad({x0, y, z0}, {x1 - x0, 0, 0}, {0, 0, z1 - z0}, wm));
+      else s.quads.push_back(quad({x0, y, z0}, {0, 0, z1 - z0}, {x1 - x0, 0, 0}, wm));
+    };
+    double x = 0;
+    for (const Door& d : doors) {
+      if (d.left != left) continue;
+      wallRect(x, d.x0, 0, H);
+      wallRect(d.x0, d.x0 + door_w, door_h, H);
+      x = d.x0 + door_w;
+      const double yl = left ? hw + depth : -hw - depth;  // the recessed leaf plane
+      const double sgn = left ? 1.0 : -1.0;
+      // Leaf, facing into the corridor.
+      if (left) s.quads.push_back(quad({d.x0, yl, 0}, {door_w, 0, 0}, {0, 0, door_h}, door_m, true));
+      else s.quads.push_back(quad({d.x0, yl, 0}, {0, 0, door_h}, {door_w, 0, 0}, door_m, true));
+      // Jambs: at x = x0 (normal +x), at x = x0 + w (normal -x), and the head (normal -z).
+      const Vec3 into(0, sgn * depth, 0);
+      s.quads.push_back(quad({d.x0, y, 0}, left ? into : Vec3(0, 0, door_h), left ? Vec3(0, 0, door_h) : into, jamb_m, true));
+      s.quads.push_back(quad({d.x0 + door_w, y, 0}, left ? Vec3(0, 0, door_h) : into, left ? into : Vec3(0, 0, door_h), jamb_m, true));
+      s.quads.push_back(quad({d.x0, y, door_h}, left ? into : Vec3(door_w, 0, 0), left ? Vec3(door_w, 0, 0) : into, jamb_m, true));
+    }
+    wallRect(x, L, 0, H);
+  }
+  return s;
+}
+
+Vec3 shade(const Material& m, double u, double v, double footprint) {
+  // Fades a feature of size lambda out as it nears the pixel footprint (no aliasing far away).
+  auto weight = [&](double lambda) {
+    const double ratio = lambda / (2.5 * footprint);
+    return ratio >= 1.0 ? 1.0 : (ratio <= 0.5 ? 0.0 : (ratio - 0.5) * 2.0);
+  };
+  // Octaves of value noise from 0.6 m down to 5 mm, with slowly falling amplitude: texture at
+  // every scale the camera sees, so that blob and corner detectors find features near and far.
+  double sum = 0, norm = 0, amp = 1.0, lambda = 0.6;
+  for (int k = 0; k < 7; ++k, amp *= 0.85, lambda *= 0.45) {
+    const double w = weight(lambda);
+    const double n = valueNoise(u / lambda + 17.3 * k, v / lambda - 5.1 * k, m.seed + static_cast<std::uint32_t>(k));
+    sum += amp * (w * n + (1 - w) * 0.5);
+    norm += amp;
+  }
+  double t = 0.5 + (sum / norm - 0.5) * 2.6;
+  // Sharp-edged blobs at three scales: light or dark spots with crisp outlines.
+  const double blob_sizes[3] = {0.30, 0.11, 0.045};
+  for (int k = 0; k < 3; ++k) {
+    const double w = weight(blob_sizes[k]);
+    if (w <= 0) continue;
+    const double b = valueNoise(u / blob_sizes[k] + 3.7 * k, v / blob_sizes[k] + 9.1 * k, m.seed ^ (0xA5A5u + 977u * k));
+    if (b > 0.72) t = t + w * ((k % 2 ? 0.15 : 0.9) - t) * 0.85;
+  }
+  const double g = std::max(0.0, std::min(1.0, 0.5 + (t - 0.5) * m.contrast));
+  const double h = valueNoise(u / 0.7, v / 0.7, m.seed ^ 0x5A5Au);  // slow hue drift
+  Vec3 c = m.color * (0.3 + 1.0 * g);
+  c[0] *= 0.9 + 0.2 * h;
+  c[2] *= 1.1 - 0.2 * h;
+  return c.cwiseMax(0.0).cwiseMin(1.0);
+}
+
+Pose corridorCameraPose(const CorridorScene& scene, double s) {
+  const double x = 1.0 + s * (scene.length * 0.55);
+  const double y = 0.25 * std::sin(2 * M_PI * 0.8 * s);
+  const double z = 1.45 + 0.05 * std::sin(2 * M_PI * 2.0 * s);
+  const double yaw = 0.75 * std::sin(2 * M_PI * 1.25 * s);     // about +-43 degrees
+  const double pitch = 0.08 * std::sin(2 * M_PI * 1.7 * s + 0.5);
+  const double roll = 0.03 * std::sin(2 * M_PI * 1.1 * s);
+  // Camera axes at zero angles: z forward = +x, x right = -y, y down = -z.
+  Mat3 R0;
+  R0.col(0) = Vec3(0, -1, 0);
+  R0.col(1) = Vec3(0, 0, -1);
+  R0.col(2) = Vec3(1, 0, 0);
+  const Mat3 Rz = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  const Mat3 Ry = Eigen::AngleAxisd(-pitch, Vec3::UnitY()).toRotationMatrix();
+  const Mat3 Rx = Eigen::AngleAxisd(roll, Vec3::UnitX()).toRotationMatrix();
+  return makePose(Rz * Ry * Rx * R0, Vec3(x, y, z));
+}
+
+}  // namespace bench

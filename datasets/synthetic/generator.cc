@@ -1,0 +1,182 @@
+#include "datasets/synthetic/generator.h"
+
+#include <atomic>
+#include <mutex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "datasets/synthetic/corridor_scene.h"
+#include "datasets/synthetic/renderer.h"
+#include "src/core/trajectory.h"
+#include "src/io/atomic_file.h"
+#include "src/io/ply.h"
+#include "src/io/trajectory_io.h"
+#include "src/util/error.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace {
+namespace fs = std::filesystem;
+constexpr int kGeneratorVersion = 2;
+
+Intrinsics intrinsicsFor(const SyntheticOptions& o) {
+  const double f = o.focal * o.width / 640.0;
+  return {f, f, (o.width - 1) / 2.0, (o.height - 1) / 2.0, o.width, o.height};
+}
+
+std::string stampName(double t) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6f", t);
+  return b;
+}
+
+void writeMesh(const std::string& path, const CorridorScene& s) {
+  TriangleMesh m;
+  for (const Quad& q : s.quads) {
+    const int b = static_cast<int>(m.vertices.size());
+    m.vertices.push_back(q.origin);
+    m.vertices.push_back(q.origin + q.axis_u);
+    m.vertices.push_back(q.origin + q.axis_u + q.axis_v);
+    m.vertices.push_back(q.origin + q.axis_v);
+    m.triangles.push_back({b, b + 1, b + 2});  // counter-clockwise about the normal
+    m.triangles.push_back({b, b + 2, b + 3});
+  }
+  writePly(path, m);
+}
+
+void writeDoorModel(const std::string& path, const CorridorScene& s) {
+  std::ostringstream pts, faces;
+  int np = 0, nf = 0;
+  for (const Quad& q : s.quads) {
+    if (!q.door) continue;
+    const Vec3 c[4] = {q.origin, q.origin + q.axis_u, q.origin + q.axis_u + q.axis_v, q.origin + q.axis_v};
+    for (const Vec3& p : c) pts << p.x() << " " << p.y() << " " << p.z() << "\n";
+    faces << "4 " << np << " " << np + 1 << " " << np + 2 << " " << np + 3 << "\n";
+    np += 4;
+    ++nf;
+  }
+  std::ostringstream o;
+  o << "V1\n# Door frames of the synthetic corridor (leaf and jambs of each door), world frame, metres.\n"
+    << "# 3D Points\n" << np << "\n" << pts.str() << "# 3D Lines\n0\n# Faces from 3D lines\n0\n# Faces from 3D points\n"
+    << nf << "\n" << faces.str() << "# 3D cylinders\n0\n# 3D circles\n0\n";
+  writeFileAtomic(path, o.str());
+}
+}  // namespace
+
+void SyntheticOptions::validate(const std::string& where) const {
+  if (frames < 2 || frames > 100000) throw Error(where + "'synthetic.frames' must be between 2 and 100000");
+  if (width < 32 || height < 32 || width > 8192 || height > 8192) throw Error(where + "'synthetic.width/height' must be 32..8192");
+  if (!(fps > 0)) throw Error(where + "'synthetic.fps' must be positive");
+  if (!(focal > 0)) throw Error(where + "'synthetic.focal' must be positive");
+  if (!(image_noise >= 0)) throw Error(where + "'synthetic.image_noise' must be >= 0");
+  if (!(depth_noise >= 0)) throw Error(where + "'synthetic.depth_noise' must be >= 0");
+}
+
+nlohmann::json SyntheticOptions::toJson() const {
+  return {{"frames", frames}, {"width", width}, {"height", height}, {"fps", fps}, {"focal", focal},
+          {"seed", seed}, {"image_noise", image_noise}, {"depth_noise", depth_noise}, {"generator_version", kGeneratorVersion}};
+}
+
+SyntheticOptions SyntheticOptions::fromJson(const nlohmann::json& j) {
+  SyntheticOptions o;
+  o.frames = j.value("frames", o.frames);
+  o.width = j.value("width", o.width);
+  o.height = j.value("height", o.height);
+  o.fps = j.value("fps", o.fps);
+  o.focal = j.value("focal", o.focal);
+  o.seed = j.value("seed", o.seed);
+  o.image_noise = j.value("image_noise", o.image_noise);
+  o.depth_noise = j.value("depth_noise", o.depth_noise);
+  return o;
+}
+
+void generateSynthetic(const std::string& dir, const SyntheticOptions& o) {
+  o.validate("synthetic: ");
+  fs::create_directories(fs::path(dir) / "rgb");
+  fs::create_directories(fs::path(dir) / "depth");
+  fs::remove(fs::path(dir) / "synthetic.json");  // incomplete until the manifest is back
+  const CorridorScene scene = makeCorridor(o.seed);
+  const Intrinsics K = intrinsicsFor(o);
+  Trajectory gt;
+  for (int i = 0; i < o.frames; ++i)
+    gt.push(1000.0 + i / o.fps, corridorCameraPose(scene, static_cast<double>(i) / (o.frames - 1)));
+
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&]() {
+    for (int i = next++; i < o.frames; i = next++) {
+      try {
+        RenderedView v = renderView(scene, K, gt.poses[static_cast<std::size_t>(i)]);
+        std::mt19937 rng(o.seed * 7919u + static_cast<unsigned>(i));
+        if (o.image_noise > 0) {
+          cv::Mat noise(v.color.size(), CV_32FC3);
+          cv::theRNG().state = static_cast<std::uint64_t>(rng()) | 1u;  // per-thread RNG, seeded per frame
+          cv::randn(noise, 0, o.image_noise);
+          cv::Mat f;
+          v.color.convertTo(f, CV_32FC3);
+          f += noise;
+          f.convertTo(v.color, CV_8UC3);
+        }
+        cv::Mat depth16(v.depth.size(), CV_16U);
+        std::normal_distribution<double> N(0.0, 1.0);
+        for (int y = 0; y < v.depth.rows; ++y)
+          for (int x = 0; x < v.depth.cols; ++x) {
+            double z = v.depth.at<float>(y, x);
+            if (z > 0 && o.depth_noise > 0) z += N(rng) * o.depth_noise * z * z;
+            const double units = std::round(z * 5000.0);
+            depth16.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(units <= 0 || units > 65535 ? 0 : units);
+          }
+        const std::string name = stampName(gt.stamps[static_cast<std::size_t>(i)]) + ".png";
+        if (!cv::imwrite((fs::path(dir) / "rgb" / name).string(), v.color) ||
+            !cv::imwrite((fs::path(dir) / "depth" / name).string(), depth16))
+          throw Error("cannot write images into " + dir);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  const unsigned n = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < n; ++k) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  std::ostringstream rgb, depth;
+  rgb << "# color images\n# synthetic corridor\n# timestamp filename\n";
+  depth << "# depth maps\n# synthetic corridor\n# timestamp filename\n";
+  for (double t : gt.stamps) {
+    rgb << stampName(t) << " rgb/" << stampName(t) << ".png\n";
+    depth << stampName(t) << " depth/" << stampName(t) << ".png\n";
+  }
+  writeFileAtomic((fs::path(dir) / "rgb.txt").string(), rgb.str());
+  writeFileAtomic((fs::path(dir) / "depth.txt").string(), depth.str());
+  writeTum((fs::path(dir) / "groundtruth.txt").string(), gt);
+  char intr[256];
+  std::snprintf(intr, sizeof intr, "# fx fy cx cy (pixels), image %dx%d, depth factor 5000\n%.6f %.6f %.6f %.6f\n", K.width, K.height,
+                K.fx, K.fy, K.cx, K.cy);
+  writeFileAtomic((fs::path(dir) / "intrinsics.txt").string(), intr);
+  writeMesh((fs::path(dir) / "mesh.ply").string(), scene);
+  writeDoorModel((fs::path(dir) / "doors.cao").string(), scene);
+  writeFileAtomic((fs::path(dir) / "synthetic.json").string(), o.toJson().dump(2) + "\n");
+}
+
+void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o) {
+  const fs::path manifest = fs::path(dir) / "synthetic.json";
+  if (fs::exists(manifest)) {
+    try {
+      if (nlohmann::json::parse(readFile(manifest.string())) == o.toJson()) return;
+    } catch (const std::exception&) {
+      // unreadable manifest: regenerate
+    }
+  }
+  generateSynthetic(dir, o);
+}
+
+}  // namespace bench

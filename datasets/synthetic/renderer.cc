@@ -1,0 +1,72 @@
+#include "datasets/synthetic/renderer.h"
+
+#include <cmath>
+#include <limits>
+
+namespace bench {
+
+RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const Pose& T) {
+  RenderedView v;
+  v.color.create(K.height, K.width, CV_8UC3);
+  v.depth.create(K.height, K.width, CV_32F);
+  const Mat3 R = T.block<3, 3>(0, 0);
+  const Vec3 c = T.block<3, 1>(0, 3);
+  struct Prepared {
+    Vec3 o, n, eu, ev;
+    double lu, lv;
+  };
+  std::vector<Prepared> qs;
+  for (const Quad& q : scene.quads)
+    qs.push_back({q.origin, q.axis_u.cross(q.axis_v).normalized(), q.axis_u.normalized(), q.axis_v.normalized(), q.axis_u.norm(),
+                  q.axis_v.norm()});
+  const double fmean = 0.5 * (K.fx + K.fy);
+  for (int y = 0; y < K.height; ++y) {
+    cv::Vec3b* crow = v.color.ptr<cv::Vec3b>(y);
+    float* drow = v.depth.ptr<float>(y);
+    for (int x = 0; x < K.width; ++x) {
+      // Camera ray with unit z, so the ray parameter is the z-depth.
+      const Vec3 dc((x - K.cx) / K.fx, (y - K.cy) / K.fy, 1.0);
+      const Vec3 d = R * dc;
+      double best = std::numeric_limits<double>::infinity();
+      int hit = -1;
+      double hu = 0, hv = 0;
+      for (std::size_t k = 0; k < qs.size(); ++k) {
+        const Prepared& q = qs[k];
+        const double den = q.n.dot(d);
+        if (std::abs(den) < 1e-12) continue;
+        const double t = q.n.dot(q.o - c) / den;
+        if (t <= 1e-6 || t >= best) continue;
+        const Vec3 p = c + t * d - q.o;
+        const double u = p.dot(q.eu), w = p.dot(q.ev);
+        if (u < 0 || u > q.lu || w < 0 || w > q.lv) continue;
+        best = t;
+        hit = static_cast<int>(k);
+        hu = u;
+        hv = w;
+      }
+      if (hit < 0) {
+        crow[x] = cv::Vec3b(0, 0, 0);
+        drow[x] = 0.0f;
+        continue;
+      }
+      // Pixel footprint on the surface: distance / focal, stretched by the grazing angle.
+      const double cosang = std::max(0.15, std::abs(qs[static_cast<std::size_t>(hit)].n.dot(d.normalized())));
+      const double footprint = best * dc.norm() / fmean / cosang;
+      const Quad& q = scene.quads[static_cast<std::size_t>(hit)];
+      // Texture coordinates anchored in the world so adjacent quads of a wall continue.
+      const Vec3 pw = q.origin + hu * qs[static_cast<std::size_t>(hit)].eu + hv * qs[static_cast<std::size_t>(hit)].ev;
+      const Vec3& n = qs[static_cast<std::size_t>(hit)].n;
+      double tu, tv;
+      if (std::abs(n.z()) > 0.5) { tu = pw.x(); tv = pw.y(); }
+      else if (std::abs(n.y()) > 0.5) { tu = pw.x(); tv = pw.z(); }
+      else { tu = pw.y(); tv = pw.z(); }
+      const Vec3 col = shade(scene.materials[static_cast<std::size_t>(q.material)], tu, tv, footprint);
+      crow[x] = cv::Vec3b(static_cast<uchar>(std::lround(col[2] * 255)), static_cast<uchar>(std::lround(col[1] * 255)),
+                          static_cast<uchar>(std::lround(col[0] * 255)));
+      drow[x] = static_cast<float>(best);
+    }
+  }
+  return v;
+}
+
+}  // namespace bench

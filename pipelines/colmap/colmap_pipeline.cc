@@ -1,0 +1,161 @@
+#include "pipelines/colmap/colmap_pipeline.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+
+#include "pipelines/colmap/colmap_model.h"
+#include "src/util/error.h"
+#include "src/util/subprocess.h"
+
+namespace bench {
+namespace {
+namespace fs = std::filesystem;
+
+std::string frameName(std::size_t i, const std::string& ext) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%06zu", i);
+  return b + ext;
+}
+
+}  // namespace
+
+ColmapOptions ColmapOptions::parse(Params& p) {
+  ColmapOptions o;
+  o.binary = p.text("binary", o.binary);
+  o.matching = p.choice("matching", o.matching, {"exhaustive", "sequential"});
+  o.overlap = p.integer("overlap", o.overlap);
+  if (o.overlap < 1) p.fail("overlap", "must be at least 1");
+  o.quadratic_overlap = p.boolean("quadratic_overlap", o.quadratic_overlap);
+  o.max_image_size = p.integer("max_image_size", o.max_image_size);
+  if (o.max_image_size < 100) p.fail("max_image_size", "must be at least 100 pixels");
+  o.max_features = p.integer("max_features", o.max_features);
+  if (o.max_features < 100) p.fail("max_features", "must be at least 100");
+  o.refine_intrinsics = p.boolean("refine_intrinsics", o.refine_intrinsics);
+  o.min_model_size = p.integer("min_model_size", o.min_model_size);
+  if (o.min_model_size < 2) p.fail("min_model_size", "must be at least 2");
+  return o;
+}
+
+std::string colmapVersion(const std::string& binary) {
+  const std::string out = captureCommand({binary, "-h"}, 4096);
+  std::smatch m;
+  if (std::regex_search(out, m, std::regex("COLMAP ([0-9][0-9.]*)"))) return m[1];
+  return "";
+}
+
+nlohmann::json ColmapPipeline::toolVersions() const { return {{"colmap", colmapVersion(o_.binary)}}; }
+
+void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  if (!programAvailable(o_.binary))
+    throw Error("COLMAP is not installed: '" + o_.binary + "' is not on PATH (Debian package 'colmap'; scripts/install-deps.sh installs it)");
+  ::setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  const fs::path work = fs::path(ctx.work_dir) / "work" / "colmap";
+  fs::remove_all(work);
+  const fs::path images = work / "images";
+  fs::create_directories(images);
+  const std::string log = (work / "colmap.log").string();
+
+  // Frames as images COLMAP can read, named by position; resized copies when asked to resize.
+  double t0 = monotonicSeconds();
+  std::map<std::string, std::size_t> frame_of;
+  for (std::size_t i = 0; i < data.frames.size(); ++i) {
+    const fs::path src(data.frames[i].image);
+    std::string ext = src.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    const bool readable = ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".pgm" || ext == ".ppm";
+    std::string name;
+    if (data.resize == 1.0 && readable) {
+      name = frameName(i, ext);
+      fs::create_symlink(fs::absolute(src), images / name);
+    } else {
+      name = frameName(i, ".png");
+      if (!cv::imwrite((images / name).string(), loadImage(data, i))) throw Error("cannot write " + (images / name).string());
+    }
+    frame_of[name] = i;
+  }
+  out.addStage("prepare", monotonicSeconds() - t0);
+
+  const std::string db = (work / "database.db").string();
+  const std::string threads = std::to_string(std::max(1, ctx.threads));
+  const std::string seed = std::to_string(ctx.seed);
+  char params[256];
+  std::snprintf(params, sizeof params, "%.10g,%.10g,%.10g,%.10g", data.K.fx, data.K.fy, data.K.cx, data.K.cy);
+  auto step = [&](const std::string& stage, std::vector<std::string> argv) {
+    const double s = monotonicSeconds();
+    const int rc = runCommand(argv, log);
+    out.addStage(stage, monotonicSeconds() - s);
+    if (rc != 0)
+      throw Error("colmap " + argv[1] + " failed with exit code " + std::to_string(rc) + "; its log ends:\n" + tailOfFile(log, 15));
+  };
+  step("extraction", {o_.binary, "feature_extractor", "--database_path", db, "--image_path", images.string(),
+                      "--ImageReader.camera_model", "PINHOLE", "--ImageReader.single_camera", "1",
+                      "--ImageReader.camera_params", params, "--SiftExtraction.use_gpu", "0",
+                      "--SiftExtraction.num_threads", threads, "--SiftExtraction.max_image_size",
+                      std::to_string(o_.max_image_size), "--SiftExtraction.max_num_features", std::to_string(o_.max_features),
+                      "--random_seed", seed});
+  ctx.progress(data.frames.size() / 3, data.frames.size());
+  if (o_.matching == "exhaustive") {
+    step("matching", {o_.binary, "exhaustive_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0",
+                      "--SiftMatching.num_threads", threads, "--random_seed", seed});
+  } else {
+    step("matching", {o_.binary, "sequential_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0",
+                      "--SiftMatching.num_threads", threads, "--SequentialMatching.overlap", std::to_string(o_.overlap),
+                      "--SequentialMatching.quadratic_overlap", o_.quadratic_overlap ? "1" : "0",
+                      "--SequentialMatching.loop_detection", "0", "--random_seed", seed});
+  }
+  ctx.progress(2 * data.frames.size() / 3, data.frames.size());
+  const fs::path sparse = work / "sparse";
+  fs::create_directories(sparse);
+  const std::string refine = o_.refine_intrinsics ? "1" : "0";
+  step("mapping", {o_.binary, "mapper", "--database_path", db, "--image_path", images.string(), "--output_path", sparse.string(),
+                   "--Mapper.num_threads", threads, "--Mapper.ba_refine_focal_length", refine,
+                   "--Mapper.ba_refine_principal_point", refine, "--Mapper.ba_refine_extra_params", refine,
+                   "--Mapper.min_model_size", std::to_string(o_.min_model_size), "--random_seed", seed});
+
+  // The largest model wins; COLMAP numbers them 0, 1, ...
+  t0 = monotonicSeconds();
+  ColmapModel best;
+  int models = 0;
+  for (const auto& e : fs::directory_iterator(sparse)) {
+    if (!e.is_directory()) continue;
+    const fs::path txt = work / ("model_txt_" + e.path().filename().string());
+    fs::create_directories(txt);
+    const int rc = runCommand({o_.binary, "model_converter", "--input_path", e.path().string(), "--output_path", txt.string(),
+                               "--output_type", "TXT"}, log);
+    if (rc != 0) throw Error("colmap model_converter failed; its log ends:\n" + tailOfFile(log, 10));
+    ColmapModel m = readColmapModel(txt.string());
+    ++models;
+    if (m.images.size() > best.images.size()) best = std::move(m);
+  }
+  if (best.images.empty()) throw Error("COLMAP registered no images (no model was reconstructed); its log ends:\n" + tailOfFile(log, 15));
+  std::vector<std::pair<std::size_t, Pose>> reg;
+  std::vector<char> registered(data.frames.size(), 0);
+  for (const ColmapImage& im : best.images) {
+    const auto it = frame_of.find(im.name);
+    if (it == frame_of.end()) continue;
+    reg.emplace_back(it->second, inverseRigid(im.world_to_camera));
+    registered[it->second] = 1;
+  }
+  std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [i, p] : reg) out.trajectory.push(data.frames[i].stamp, p);
+  for (std::size_t i = 0; i < data.frames.size(); ++i)
+    if (!registered[i]) out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": not registered by COLMAP");
+  PointCloud cloud;
+  for (const ColmapPoint& p : best.points) {
+    cloud.points.emplace_back(p.xyz.cast<float>());
+    cloud.colors.push_back(p.rgb);
+  }
+  out.cloud = std::move(cloud);
+  out.extra["models"] = models;
+  out.extra["registered_images"] = best.images.size();
+  out.extra["points3d"] = best.points.size();
+  out.addStage("convert", monotonicSeconds() - t0);
+  ctx.progress(data.frames.size(), data.frames.size());
+  if (!std::getenv("BENCH_KEEP_WORK")) fs::remove_all(work / "images");
+}
+
+}  // namespace bench

@@ -1,0 +1,37 @@
+#pragma once
+// COLMAP driven through its command line (Debian package `colmap`, CPU, headless): feature
+// extraction with the dataset's known intrinsics, exhaustive or sequential matching, mapper,
+// model conversion; registered images are mapped back to frames.
+#include <string>
+
+#include "pipelines/pipeline.h"
+
+namespace bench {
+
+struct ColmapOptions {
+  std::string binary = "colmap";
+  std::string matching = "exhaustive";  // exhaustive | sequential
+  long overlap = 10;                    // sequential matching: neighbours per image
+  bool quadratic_overlap = true;        // sequential matching: also neighbours at 2^k
+  long max_image_size = 3200;
+  long max_features = 8192;
+  bool refine_intrinsics = false;
+  long min_model_size = 3;
+
+  static ColmapOptions parse(Params& p);
+};
+
+class ColmapPipeline : public Pipeline {
+ public:
+  explicit ColmapPipeline(ColmapOptions o) : o_(std::move(o)) {}
+  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  nlohmann::json toolVersions() const override;
+
+ private:
+  ColmapOptions o_;
+};
+
+// "3.8" from `colmap -h`, or "" when COLMAP is not installed.
+std::string colmapVersion(const std::string& binary = "colmap");
+
+}  // namespace bench

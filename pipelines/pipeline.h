@@ -1,0 +1,49 @@
+#pragma once
+// The one interface every pipeline implements. A pipeline runs in its own process (see
+// src/runner): it reads the dataset, estimates camera poses, and hands back a trajectory, an
+// optional map cloud and its per-stage times. The runner writes them to files and evaluates.
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "datasets/dataset.h"
+#include "src/io/ply.h"
+#include "src/util/params.h"
+
+namespace bench {
+
+struct RunContext {
+  std::string work_dir;  // the run folder; scratch files may go below work_dir/work
+  unsigned seed = 1;     // for RANSAC and the like: every run reproducible from its seed
+  int threads = 1;
+  std::function<void(std::size_t done, std::size_t total)> progress = [](std::size_t, std::size_t) {};
+};
+
+struct PipelineOutput {
+  Trajectory trajectory;  // camera-to-world, stamped with the frames' stamps; only estimated frames
+  std::optional<PointCloud> cloud;
+  std::vector<std::pair<std::string, double>> stages;  // name, seconds
+  std::vector<std::string> notes;  // e.g. which frames failed and why
+  nlohmann::json extra = nlohmann::json::object();  // pipeline-specific counters
+  void addStage(const std::string& name, double seconds) { stages.emplace_back(name, seconds); }
+};
+
+class Pipeline {
+ public:
+  virtual ~Pipeline() = default;
+  // Throws on failure (the runner records the run as failed with the message).
+  virtual void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) = 0;
+  // Versions of external tools it drives, for the run record (e.g. {"colmap": "3.8"}).
+  virtual nlohmann::json toolVersions() const { return nlohmann::json::object(); }
+  // Replaces the run with a process of its own (external commands); default: runs in-process.
+  virtual bool execsCommand() const { return false; }
+};
+
+// Seconds since an arbitrary start, monotonic.
+double monotonicSeconds();
+
+}  // namespace bench

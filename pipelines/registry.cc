@@ -1,0 +1,21 @@
+#include "pipelines/registry.h"
+
+#include "pipelines/colmap/colmap_pipeline.h"
+#include "pipelines/external/external_pipeline.h"
+#include "src/util/error.h"
+
+namespace bench {
+
+bool isKnownPipelineType(const std::string& t) { return t == "colmap" || t == "external"; }
+std::string knownPipelineTypes() { return "colmap, external"; }
+
+std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params) {
+  std::unique_ptr<Pipeline> p;
+  if (type == "colmap") p = std::make_unique<ColmapPipeline>(ColmapOptions::parse(params));
+  else if (type == "external") p = std::make_unique<ExternalPipeline>(ExternalOptions::parse(params));
+  else throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
+  params.finish();
+  return p;
+}
+
+}  // namespace bench

@@ -1,0 +1,15 @@
+#pragma once
+// Pipeline types by name. Creating a pipeline validates its parameters (unknown options and
+// wrong types are errors), so a config is checked before anything runs.
+#include <memory>
+#include <string>
+
+#include "pipelines/pipeline.h"
+
+namespace bench {
+
+std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params);
+bool isKnownPipelineType(const std::string& type);
+std::string knownPipelineTypes();
+
+}  // namespace bench

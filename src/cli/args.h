@@ -1,0 +1,55 @@
+#pragma once
+// Minimal command-line parsing for the subcommands: --key value, --flag, positionals.
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "src/util/error.h"
+#include "src/util/text.h"
+
+namespace bench {
+
+class Args {
+ public:
+  // `flags`: options without a value; `options`: options taking a value.
+  Args(int argc, char** argv, int first, const std::set<std::string>& flags, const std::set<std::string>& options) {
+    for (int i = first; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (startsWith(a, "--")) {
+        const std::string k = a.substr(2);
+        if (flags.count(k)) {
+          flags_.insert(k);
+        } else if (options.count(k)) {
+          if (i + 1 >= argc) throw Error("option --" + k + " needs a value");
+          values_[k] = argv[++i];
+        } else {
+          throw Error("unknown option " + a);
+        }
+      } else {
+        positional_.push_back(a);
+      }
+    }
+  }
+  bool flag(const std::string& k) const { return flags_.count(k) > 0; }
+  bool has(const std::string& k) const { return values_.count(k) > 0; }
+  std::string text(const std::string& k, const std::string& fallback) const {
+    auto it = values_.find(k);
+    return it == values_.end() ? fallback : it->second;
+  }
+  double number(const std::string& k, double fallback) const {
+    auto it = values_.find(k);
+    if (it == values_.end()) return fallback;
+    double v;
+    if (!parseDouble(it->second, v)) throw Error("--" + k + " takes a number, not '" + it->second + "'");
+    return v;
+  }
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::set<std::string> flags_;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+}  // namespace bench

@@ -1,0 +1,67 @@
+#include <cstdio>
+#include <cstring>
+
+#include "src/cli/args.h"
+#include "src/cli/commands.h"
+#include "src/core/evaluate.h"
+#include "src/io/metrics_json.h"
+#include "src/io/trajectory_io.h"
+
+namespace bench {
+
+int cmdEval(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help")) {
+      std::printf(
+          "bench eval --gt FILE --est FILE [options]\n\n"
+          "  --gt-format, --est-format auto|tum|kitti|euroc|colmap   (default auto)\n"
+          "  --gt-times FILE, --est-times FILE   stamps for KITTI files (one per line)\n"
+          "  --align sim3|se3|none               (default sim3)\n"
+          "  --n-to-align N                      align on the first N matched poses\n"
+          "  --association evo|tum|index         (default evo; index when a file has no stamps)\n"
+          "  --max-diff S                        association tolerance in seconds (default 0.01)\n"
+          "  --delta D --delta-unit frames|m     RPE step (default 1 frames)\n"
+          "  --all-pairs                         RPE over all pairs instead of consecutive ones\n"
+          "  --kitti-segments                    also the KITTI devkit segment metric (100..800 m)\n"
+          "  --expected-frames N                 frames the pipeline was asked for (registered fraction)\n"
+          "  --json                              print every figure as JSON (the keys of metrics.json)\n");
+      return 0;
+    }
+  const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments"},
+               {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
+                "delta", "delta-unit", "expected-frames"});
+  if (!a.has("gt") || !a.has("est")) throw Error("--gt FILE and --est FILE are required (bench eval --help)");
+  const Trajectory gt = readTrajectory(a.text("gt", ""), parseTrajectoryFormat(a.text("gt-format", "auto")), a.text("gt-times", ""));
+  const Trajectory est = readTrajectory(a.text("est", ""), parseTrajectoryFormat(a.text("est-format", "auto")), a.text("est-times", ""));
+  for (const auto* t : {&gt, &est}) {
+    const std::size_t dup = countDuplicateStamps(*t);
+    if (dup) std::fprintf(stderr, "warning: %s has %zu repeated timestamps (kept, as the reference evaluator does)\n",
+                          (t == &gt ? a.text("gt", "") : a.text("est", "")).c_str(), dup);
+  }
+  EvalOptions o;
+  try {
+    o.alignment = parseAlignment(a.text("align", "sim3"));
+    const std::string assoc = a.text("association", gt.hasStamps() && est.hasStamps() ? "evo" : "index");
+    o.association = parseAssociation(assoc);
+    o.rpe.unit = parseDeltaUnit(a.text("delta-unit", "frames"));
+  } catch (const std::invalid_argument& e) {
+    throw Error(e.what());
+  }
+  o.n_to_align = static_cast<long>(a.number("n-to-align", -1));
+  o.max_diff = a.number("max-diff", 0.01);
+  o.rpe.delta = a.number("delta", 1.0);
+  o.rpe.all_pairs = a.flag("all-pairs");
+  o.kitti_segments = a.flag("kitti-segments");
+  o.expected_frames = static_cast<std::size_t>(a.number("expected-frames", 0));
+  EvalResult r;
+  try {
+    r = evaluate(gt, est, o);
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string(e.what()) + " (ground truth " + a.text("gt", "") + ", estimate " + a.text("est", "") + ")");
+  }
+  if (a.flag("json")) std::printf("%s\n", evalToJson(r, o).dump(2).c_str());
+  else std::fputs(evalToText(r, o).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace bench

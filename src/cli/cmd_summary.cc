@@ -1,0 +1,20 @@
+#include <cstdio>
+#include <filesystem>
+
+#include "src/cli/args.h"
+#include "src/cli/commands.h"
+#include "src/report/summary.h"
+
+namespace bench {
+
+int cmdSummary(int argc, char** argv) {
+  const Args a(argc, argv, 2, {}, {});
+  if (a.positional().size() != 1) throw Error("usage: bench summary RESULTS_DIR");
+  const std::string dir = a.positional()[0];
+  if (!std::filesystem::is_directory(std::filesystem::path(dir) / "runs")) throw Error(dir + ": not a results folder (no runs/)");
+  const nlohmann::json s = writeSummary(dir);
+  std::fputs(summaryMarkdown(s).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace bench

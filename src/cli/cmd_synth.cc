@@ -1,0 +1,35 @@
+#include <cstdio>
+#include <cstring>
+
+#include "datasets/synthetic/generator.h"
+#include "src/cli/args.h"
+#include "src/cli/commands.h"
+
+namespace bench {
+
+int cmdSynth(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help")) {
+      std::printf("bench synth OUT_DIR [--frames 120] [--width 640] [--height 480] [--fps 30] [--focal 525]\n"
+                  "                    [--seed 1] [--image-noise SIGMA] [--depth-noise SIGMA_AT_1M]\n\n"
+                  "Renders the synthetic corridor (TUM RGB-D layout, mesh.ply, doors.cao) into OUT_DIR.\n");
+      return 0;
+    }
+  const Args a(argc, argv, 2, {}, {"frames", "width", "height", "fps", "focal", "seed", "image-noise", "depth-noise"});
+  if (a.positional().size() != 1) throw Error("usage: bench synth OUT_DIR [options] (bench synth --help)");
+  SyntheticOptions o;
+  o.frames = static_cast<int>(a.number("frames", o.frames));
+  o.width = static_cast<int>(a.number("width", o.width));
+  o.height = static_cast<int>(a.number("height", o.height));
+  o.fps = a.number("fps", o.fps);
+  o.focal = a.number("focal", o.focal);
+  o.seed = static_cast<unsigned>(a.number("seed", o.seed));
+  o.image_noise = a.number("image-noise", o.image_noise);
+  o.depth_noise = a.number("depth-noise", o.depth_noise);
+  o.validate("");
+  generateSynthetic(a.positional()[0], o);
+  std::fprintf(stderr, "wrote %d frames to %s\n", o.frames, a.positional()[0].c_str());
+  return 0;
+}
+
+}  // namespace bench

@@ -1,0 +1,9 @@
+#pragma once
+// The bench subcommands; each returns the process exit code.
+namespace bench {
+int cmdRun(int argc, char** argv);
+int cmdEval(int argc, char** argv);
+int cmdSynth(int argc, char** argv);
+int cmdCell(int argc, char** argv);
+int cmdSummary(int argc, char** argv);
+}  // namespace bench

@@ -1,0 +1,48 @@
+// bench: the benchmark harness command line. Thin: each subcommand parses its arguments and
+// calls the library.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "build_info.h"
+#include "src/cli/commands.h"
+
+namespace {
+void usage() {
+  std::fprintf(stderr,
+               "bench %s (%s) - offline SfM/SLAM benchmark harness\n\n"
+               "usage: bench COMMAND [options]\n\n"
+               "  run CONFIG.yaml [--resume] [--quiet]   run every pipeline on every dataset, evaluate, write tables\n"
+               "  eval --gt FILE --est FILE [options]    evaluate one trajectory against ground truth\n"
+               "  synth OUT_DIR [options]                generate the synthetic corridor dataset\n"
+               "  summary RESULTS_DIR                    rebuild the summary tables of a results folder\n\n"
+               "'bench COMMAND --help' describes a command's options.\n",
+               BENCH_VERSION, BENCH_GIT_REVISION);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if (cmd == "run") return bench::cmdRun(argc, argv);
+    if (cmd == "eval") return bench::cmdEval(argc, argv);
+    if (cmd == "synth") return bench::cmdSynth(argc, argv);
+    if (cmd == "summary") return bench::cmdSummary(argc, argv);
+    if (cmd == "_cell") return bench::cmdCell(argc, argv);
+    if (cmd == "--version") {
+      std::printf("bench %s (%s)\n", BENCH_VERSION, BENCH_GIT_REVISION);
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench %s: error: %s\n", cmd.c_str(), e.what());
+    return 2;
+  }
+  std::fprintf(stderr, "bench: unknown command '%s'\n\n", cmd.c_str());
+  usage();
+  return 2;
+}

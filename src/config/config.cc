@@ -1,0 +1,218 @@
+#include "src/config/config.h"
+
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "datasets/loaders/registry.h"
+#include "pipelines/registry.h"
+#include "src/config/yaml_reader.h"
+#include "src/util/error.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace {
+namespace fs = std::filesystem;
+
+bool safeName(const std::string& s) { return std::regex_match(s, std::regex("[A-Za-z0-9_.+-]+")) && s != "." && s != ".."; }
+
+DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
+  r.allowKeys({"name", "type", "path", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "synthetic"});
+  DatasetSpec d;
+  d.name = r.requiredText("name");
+  if (!safeName(d.name)) r.fail("name", "may hold only letters, digits and _ . + -");
+  d.type = r.requiredText("type");
+  if (!isKnownDatasetType(d.type)) r.fail("type", "unknown dataset type '" + d.type + "' (" + knownDatasetTypes() + ")");
+  d.path = r.text("path", "");
+  if (d.type == "synthetic" && d.path.empty()) d.path = (fs::path(cfg.output) / "_data" / d.name).string();
+  if (d.type == "castle" && d.path.empty()) d.path = defaultCastlePath();
+  if (d.path.empty()) r.fail("path", "is required for a dataset of type " + d.type);
+  if (d.type != "synthetic" && !fs::exists(d.path)) r.fail("path", "'" + d.path + "' does not exist");
+  if (r.has("frames")) {
+    const std::vector<double> f = r.numbers("frames");
+    if (f.size() != 2) r.fail("frames", "must be [first, last] (last -1 for the end)");
+    d.first = static_cast<long>(f[0]);
+    d.last = static_cast<long>(f[1]);
+  }
+  d.stride = r.integer("stride", 1);
+  d.resize = r.number("resize", 1.0);
+  if (r.has("intrinsics")) {
+    const std::vector<double> k = r.numbers("intrinsics");
+    if (k.size() != 4) r.fail("intrinsics", "must be [fx, fy, cx, cy]");
+    d.intrinsics = std::array<double, 4>{k[0], k[1], k[2], k[3]};
+  }
+  d.max_diff = r.number("max_diff", 0.02);
+  d.reference_mesh = r.text("reference_mesh", "");
+  d.model = r.text("model", "");
+  for (const char* key : {"reference_mesh", "model"}) {
+    const std::string p = r.text(key, "");
+    if (!p.empty() && !fs::exists(p)) r.fail(key, "'" + p + "' does not exist");
+  }
+  if (r.has("synthetic")) {
+    if (d.type != "synthetic") r.fail("synthetic", "only a dataset of type synthetic takes these options");
+    const YamlReader s = r.child("synthetic");
+    s.allowKeys({"frames", "width", "height", "fps", "focal", "seed", "image_noise", "depth_noise"});
+    d.synthetic.frames = static_cast<int>(s.integer("frames", d.synthetic.frames));
+    d.synthetic.width = static_cast<int>(s.integer("width", d.synthetic.width));
+    d.synthetic.height = static_cast<int>(s.integer("height", d.synthetic.height));
+    d.synthetic.fps = s.number("fps", d.synthetic.fps);
+    d.synthetic.focal = s.number("focal", d.synthetic.focal);
+    d.synthetic.seed = static_cast<unsigned>(s.integer("seed", d.synthetic.seed));
+    d.synthetic.image_noise = s.number("image_noise", d.synthetic.image_noise);
+    d.synthetic.depth_noise = s.number("depth_noise", d.synthetic.depth_noise);
+  }
+  try {
+    d.validate();
+  } catch (const Error& e) {
+    throw Error(r.where("") + ": " + e.what());
+  }
+  return d;
+}
+
+PipelineSpec parsePipeline(const YamlReader& r) {
+  r.allowKeys({"name", "type", "params", "threads", "timeout"});
+  PipelineSpec p;
+  p.name = r.requiredText("name");
+  if (!safeName(p.name)) r.fail("name", "may hold only letters, digits and _ . + -");
+  p.type = r.requiredText("type");
+  if (!isKnownPipelineType(p.type)) r.fail("type", "unknown pipeline type '" + p.type + "' (" + knownPipelineTypes() + ")");
+  p.threads = static_cast<int>(r.integer("threads", 0));
+  if (p.threads < 0) r.fail("threads", "must be 0 (default) or more");
+  p.timeout = r.number("timeout", 0);
+  if (p.timeout < 0) r.fail("timeout", "must be positive seconds");
+  if (r.has("params")) {
+    const YamlReader pr = r.child("params");
+    if (!pr.isMap()) r.fail("params", "must be a mapping of option: value");
+    p.params = pr.toJson();
+    // Validation by construction: unknown options and wrong types fail here, with lines.
+    createPipeline(p.type, Params(p.params, r.keyPath("params"), pr.keyLines()));
+  } else {
+    createPipeline(p.type, Params(nlohmann::json::object(), r.keyPath("params")));
+  }
+  return p;
+}
+
+EvalOptions parseEvaluation(const YamlReader& r) {
+  r.allowKeys({"alignment", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  EvalOptions o;
+  try {
+    o.alignment = parseAlignment(r.text("alignment", "sim3"));
+  } catch (const std::exception& e) {
+    r.fail("alignment", e.what());
+  }
+  o.n_to_align = r.integer("n_to_align", -1);
+  try {
+    o.association = parseAssociation(r.text("association", "evo"));
+  } catch (const std::exception& e) {
+    r.fail("association", e.what());
+  }
+  o.max_diff = r.number("max_diff", 0.01);
+  o.kitti_segments = r.boolean("kitti_segments", false);
+  if (r.has("rpe")) {
+    const YamlReader p = r.child("rpe");
+    p.allowKeys({"delta", "unit", "all_pairs", "rel_tol"});
+    o.rpe.delta = p.number("delta", 1.0);
+    try {
+      o.rpe.unit = parseDeltaUnit(p.text("unit", "frames"));
+    } catch (const std::exception& e) {
+      p.fail("unit", e.what());
+    }
+    o.rpe.all_pairs = p.boolean("all_pairs", false);
+    o.rpe.rel_tol = p.number("rel_tol", 0.1);
+  }
+  try {
+    o.validate();
+  } catch (const std::exception& e) {
+    throw Error(r.where("") + ": evaluation: " + e.what());
+  }
+  return o;
+}
+
+}  // namespace
+
+std::string RunConfig::runDir() const { return (fs::path(output) / name).string(); }
+
+RunConfig parseConfig(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  const YamlReader r(root, file, "");
+  if (!root.IsMap()) throw Error(file + ": the config must be a YAML mapping (name, datasets, pipelines, ...)");
+  r.allowKeys({"name", "output", "repeats", "seed", "timeout", "threads", "datasets", "pipelines", "evaluation"});
+  RunConfig c;
+  c.file = file;
+  c.text = text;
+  c.name = r.text("name", fs::path(file).stem().string());
+  if (!safeName(c.name)) r.fail("name", "may hold only letters, digits and _ . + -");
+  c.output = r.text("output", "results");
+  c.repeats = static_cast<int>(r.integer("repeats", 1));
+  if (c.repeats < 1) r.fail("repeats", "must be at least 1");
+  c.seed = static_cast<unsigned>(r.integer("seed", 1));
+  c.timeout = r.number("timeout", 3600);
+  if (!(c.timeout > 0)) r.fail("timeout", "must be positive seconds");
+  c.threads = static_cast<int>(r.integer("threads", 0));
+  if (c.threads < 0) r.fail("threads", "must be 0 (all cores) or more");
+  if (!r.has("datasets") || !r.child("datasets").isSequence() || r.child("datasets").size() == 0)
+    r.fail("datasets", "must be a non-empty list");
+  if (!r.has("pipelines") || !r.child("pipelines").isSequence() || r.child("pipelines").size() == 0)
+    r.fail("pipelines", "must be a non-empty list");
+  std::set<std::string> names;
+  const YamlReader ds = r.child("datasets");
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    c.datasets.push_back(parseDataset(ds.item(i), c));
+    if (!names.insert(c.datasets.back().name).second) ds.item(i).fail("name", "dataset '" + c.datasets.back().name + "' is listed twice");
+  }
+  names.clear();
+  const YamlReader ps = r.child("pipelines");
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    c.pipelines.push_back(parsePipeline(ps.item(i)));
+    if (!names.insert(c.pipelines.back().name).second) ps.item(i).fail("name", "pipeline '" + c.pipelines.back().name + "' is listed twice");
+  }
+  if (r.has("evaluation")) c.eval = parseEvaluation(r.child("evaluation"));
+  return c;
+}
+
+RunConfig loadConfig(const std::string& path) {
+  if (!fs::exists(path)) throw Error(path + ": config file not found");
+  return parseConfig(readFile(path), path);
+}
+
+nlohmann::json PipelineSpec::toJson() const {
+  return {{"name", name}, {"type", type}, {"params", params}, {"threads", threads}, {"timeout", timeout}};
+}
+
+PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
+  PipelineSpec p;
+  p.name = j.at("name");
+  p.type = j.at("type");
+  p.params = j.at("params");
+  p.threads = j.at("threads");
+  p.timeout = j.at("timeout");
+  return p;
+}
+
+nlohmann::json evalOptionsToJson(const EvalOptions& o) {
+  return {{"alignment", toString(o.alignment)}, {"n_to_align", o.n_to_align}, {"association", toString(o.association)},
+          {"max_diff", o.max_diff}, {"kitti_segments", o.kitti_segments},
+          {"rpe", {{"delta", o.rpe.delta}, {"unit", toString(o.rpe.unit)}, {"all_pairs", o.rpe.all_pairs}, {"rel_tol", o.rpe.rel_tol}}}};
+}
+
+EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
+  EvalOptions o;
+  o.alignment = parseAlignment(j.at("alignment"));
+  o.n_to_align = j.at("n_to_align");
+  o.association = parseAssociation(j.at("association"));
+  o.max_diff = j.at("max_diff");
+  o.kitti_segments = j.value("kitti_segments", false);
+  o.rpe.delta = j.at("rpe").at("delta");
+  o.rpe.unit = parseDeltaUnit(j.at("rpe").at("unit"));
+  o.rpe.all_pairs = j.at("rpe").at("all_pairs");
+  o.rpe.rel_tol = j.at("rpe").value("rel_tol", 0.1);
+  return o;
+}
+
+}  // namespace bench

@@ -1,0 +1,46 @@
+#pragma once
+// The benchmark config (YAML): run name and output root, datasets, pipelines, evaluation
+// options, repeats, timeouts. Every key is checked: unknown keys, wrong types and missing paths
+// are errors naming the key and the line.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "datasets/dataset_spec.h"
+#include "src/core/evaluate.h"
+
+namespace bench {
+
+struct PipelineSpec {
+  std::string name, type;
+  nlohmann::json params = nlohmann::json::object();
+  int threads = 0;      // 0: the run's default
+  double timeout = 0;   // seconds; 0: the run's default
+  nlohmann::json toJson() const;
+  static PipelineSpec fromJson(const nlohmann::json& j);
+};
+
+struct RunConfig {
+  std::string file;       // the config's path
+  std::string text;       // the config as written (copied into every run folder)
+  std::string name;
+  std::string output = "results";
+  int repeats = 1;
+  unsigned seed = 1;
+  double timeout = 3600;  // seconds per run
+  int threads = 0;        // 0: all cores
+  std::vector<DatasetSpec> datasets;
+  std::vector<PipelineSpec> pipelines;
+  EvalOptions eval;
+
+  std::string runDir() const;  // output/name
+};
+
+// Parses and validates; pipeline parameters are validated by creating each pipeline once.
+RunConfig loadConfig(const std::string& path);
+RunConfig parseConfig(const std::string& yaml_text, const std::string& file_name);
+
+nlohmann::json evalOptionsToJson(const EvalOptions& o);
+EvalOptions evalOptionsFromJson(const nlohmann::json& j);
+
+}  // namespace bench

@@ -1,0 +1,131 @@
+#include "src/core/evaluate.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace bench {
+namespace {
+constexpr double kDeg = 180.0 / M_PI;
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+Stats scaled(Stats s, double f) {
+  s.rmse *= f;
+  s.mean *= f;
+  s.median *= f;
+  s.std *= f;
+  s.min *= f;
+  s.max *= f;
+  s.sse *= f * f;
+  return s;
+}
+}  // namespace
+
+void EvalOptions::validate() const {
+  if (n_to_align == 0 || n_to_align < -1) throw std::invalid_argument("n_to_align must be -1 (all) or a positive count");
+  if (association != AssociationMode::Index && !(max_diff > 0))
+    throw std::invalid_argument("max_diff must be a positive number of seconds");
+  if (!(rpe.delta > 0)) throw std::invalid_argument("rpe delta must be positive");
+  if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta)
+    throw std::invalid_argument("rpe delta in frames must be a whole number");
+  if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
+}
+
+const char* toString(Alignment a) {
+  switch (a) {
+    case Alignment::Sim3: return "sim3";
+    case Alignment::Se3: return "se3";
+    case Alignment::None: return "none";
+  }
+  return "?";
+}
+const char* toString(AssociationMode m) {
+  switch (m) {
+    case AssociationMode::Evo: return "evo";
+    case AssociationMode::Tum: return "tum";
+    case AssociationMode::Index: return "index";
+  }
+  return "?";
+}
+const char* toString(DeltaUnit u) { return u == DeltaUnit::Frames ? "frames" : "m"; }
+
+Alignment parseAlignment(const std::string& s) {
+  if (s == "sim3") return Alignment::Sim3;
+  if (s == "se3") return Alignment::Se3;
+  if (s == "none") return Alignment::None;
+  throw std::invalid_argument("alignment must be sim3, se3 or none, not '" + s + "'");
+}
+AssociationMode parseAssociation(const std::string& s) {
+  if (s == "evo") return AssociationMode::Evo;
+  if (s == "tum") return AssociationMode::Tum;
+  if (s == "index") return AssociationMode::Index;
+  throw std::invalid_argument("association must be evo, tum or index, not '" + s + "'");
+}
+DeltaUnit parseDeltaUnit(const std::string& s) {
+  if (s == "frames" || s == "f") return DeltaUnit::Frames;
+  if (s == "m" || s == "meters" || s == "metres") return DeltaUnit::Meters;
+  throw std::invalid_argument("rpe unit must be frames or m, not '" + s + "'");
+}
+
+EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptions& opts) {
+  opts.validate();
+  if (gt.empty()) throw std::invalid_argument("the ground truth is empty");
+  if (est.empty()) throw std::invalid_argument("the estimated trajectory is empty");
+  EvalResult r;
+  r.gt_poses = gt.size();
+  r.est_poses = est.size();
+  const Association a = associate(gt, est, opts.association, opts.max_diff);
+  r.matched = a.size();
+  r.expected_frames = opts.expected_frames ? opts.expected_frames : gt.size();
+  if (a.size() == 0) {
+    if (opts.association == AssociationMode::Index) throw std::invalid_argument("nothing to associate");
+    throw std::invalid_argument("no pose of the estimate is within max_diff of a ground-truth stamp (no overlap in time?)");
+  }
+  if (opts.alignment != Alignment::None && a.size() < 3)
+    throw std::invalid_argument("only " + std::to_string(a.size()) + " matched poses: at least 3 are needed to align");
+  // Registered frames: distinct estimated poses that found a ground-truth partner.
+  r.registered_fraction = std::min(1.0, static_cast<double>(a.size()) / static_cast<double>(r.expected_frames));
+
+  r.gt_matched = gt.subset(a.ref);
+  Trajectory est_m = est.subset(a.est);
+
+  if (opts.alignment != Alignment::None) {
+    const long n = opts.n_to_align < 0 ? static_cast<long>(a.size()) : std::min<long>(opts.n_to_align, static_cast<long>(a.size()));
+    if (n < 3) throw std::invalid_argument("n_to_align leaves fewer than 3 poses to align");
+    const Eigen::Matrix3Xd x = est_m.positions().leftCols(n);
+    const Eigen::Matrix3Xd y = r.gt_matched.positions().leftCols(n);
+    r.alignment = umeyamaAlignment(x, y, opts.alignment == Alignment::Sim3);
+    for (Pose& p : est_m.poses) p = r.alignment.apply(p);
+  }
+  r.est_aligned = est_m;
+
+  r.per_pose = absolutePoseErrors(r.gt_matched, est_m);
+  const PoseErrors& e = r.per_pose;
+  r.ape_translation = computeStats(e.translation);
+  r.ape_rotation_deg = scaled(computeStats(e.rotation), kDeg);
+  const std::size_t last = e.translation.size() - 1;
+  r.last_translation = e.translation[last];
+  r.last_rotation_deg = e.rotation[last] * kDeg;
+  r.last_yaw_deg = e.yaw[last] * kDeg;
+  r.last_pitch_deg = e.pitch[last] * kDeg;
+  r.last_roll_deg = e.roll[last] * kDeg;
+  r.pairwise_translation = r.ape_translation.mean;
+  r.pairwise_rotation_deg = r.ape_rotation_deg.mean;
+  r.pairwise_yaw_deg = mean(e.yaw) * kDeg;
+  r.pairwise_pitch_deg = mean(e.pitch) * kDeg;
+  r.pairwise_roll_deg = mean(e.roll) * kDeg;
+
+  const RelativeErrors rel = relativePoseErrors(r.gt_matched, est_m, opts.rpe);
+  r.rpe_pairs = rel.pairs.size();
+  if (!rel.pairs.empty()) {
+    r.rpe_translation = computeStats(rel.translation);
+    r.rpe_rotation_deg = scaled(computeStats(rel.rotation), kDeg);
+  }
+  if (opts.kitti_segments) r.kitti = kittiSegmentErrors(r.gt_matched, est.subset(a.est));
+  return r;
+}
+
+}  // namespace bench

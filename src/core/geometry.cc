@@ -1,0 +1,119 @@
+#include "src/core/geometry.h"
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <stdexcept>
+
+namespace bench {
+
+Pose poseFromQuaternion(const Vec3& t, double qx, double qy, double qz, double qw) {
+  // Same arithmetic as the classic transformations.quaternion_matrix (q scaled by sqrt(2/n)).
+  double q[4] = {qw, qx, qy, qz};
+  const double n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  Pose p = Pose::Identity();
+  if (n > 1e-300) {
+    const double f = std::sqrt(2.0 / n);
+    for (double& v : q) v *= f;
+    double o[4][4];
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) o[i][j] = q[i] * q[j];
+    p(0, 0) = 1.0 - o[2][2] - o[3][3];
+    p(0, 1) = o[1][2] - o[3][0];
+    p(0, 2) = o[1][3] + o[2][0];
+    p(1, 0) = o[1][2] + o[3][0];
+    p(1, 1) = 1.0 - o[1][1] - o[3][3];
+    p(1, 2) = o[2][3] - o[1][0];
+    p(2, 0) = o[1][3] - o[2][0];
+    p(2, 1) = o[2][3] + o[1][0];
+    p(2, 2) = 1.0 - o[1][1] - o[2][2];
+  }
+  p.block<3, 1>(0, 3) = t;
+  return p;
+}
+
+Pose makePose(const Mat3& R, const Vec3& t) {
+  Pose p = Pose::Identity();
+  p.block<3, 3>(0, 0) = R;
+  p.block<3, 1>(0, 3) = t;
+  return p;
+}
+
+Pose inverseRigid(const Pose& p) {
+  const Mat3 rt = p.block<3, 3>(0, 0).transpose();
+  return makePose(rt, -(rt * p.block<3, 1>(0, 3)));
+}
+
+Pose relativePose(const Pose& a, const Pose& b) { return inverseRigid(a) * b; }
+
+Eigen::Vector4d quaternionFromRotation(const Mat3& m) {
+  // Shepperd's choice of the largest of the diagonal and the trace, then normalised.
+  const double tr = m.trace();
+  double q[4];  // x y z w
+  int choice = 3;
+  double best = tr;
+  for (int i = 0; i < 3; ++i)
+    if (m(i, i) > best) {
+      best = m(i, i);
+      choice = i;
+    }
+  if (choice != 3) {
+    const int i = choice, j = (i + 1) % 3, k = (j + 1) % 3;
+    q[i] = 1.0 - tr + 2.0 * m(i, i);
+    q[j] = m(j, i) + m(i, j);
+    q[k] = m(k, i) + m(i, k);
+    q[3] = m(k, j) - m(j, k);
+  } else {
+    q[0] = m(2, 1) - m(1, 2);
+    q[1] = m(0, 2) - m(2, 0);
+    q[2] = m(1, 0) - m(0, 1);
+    q[3] = 1.0 + tr;
+  }
+  Eigen::Vector4d v(q[0], q[1], q[2], q[3]);
+  v /= v.norm();
+  if (v[3] < 0) v = -v;
+  return v;
+}
+
+double rotationAngle(const Mat3& R) {
+  const Eigen::Vector4d q = quaternionFromRotation(R);
+  return 2.0 * std::atan2(q.head<3>().norm(), q[3]);
+}
+
+Vec3 yawPitchRoll(const Mat3& R) {
+  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  const double roll = std::atan2(R(2, 1), R(2, 2));
+  return Vec3(yaw, pitch, roll);
+}
+
+Pose Sim3::apply(const Pose& p) const {
+  Pose out = Pose::Identity();
+  out.block<3, 3>(0, 0) = R * p.block<3, 3>(0, 0);
+  out.block<3, 1>(0, 3) = R * (s * p.block<3, 1>(0, 3)) + t;
+  return out;
+}
+
+Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale) {
+  if (x.cols() != y.cols()) throw std::invalid_argument("umeyama: point sets differ in size");
+  const Eigen::Index n = x.cols();
+  if (n < 2) throw std::invalid_argument("umeyama: need at least 2 point pairs to align");
+  const Vec3 mx = x.rowwise().mean();
+  const Vec3 my = y.rowwise().mean();
+  const Eigen::Matrix3Xd xc = x.colwise() - mx;
+  const Eigen::Matrix3Xd yc = y.colwise() - my;
+  const double sigma_x = xc.squaredNorm() / static_cast<double>(n);
+  const Mat3 cov = (yc * xc.transpose()) / static_cast<double>(n);
+  Eigen::JacobiSVD<Mat3> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Mat3 S = Mat3::Identity();
+  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) S(2, 2) = -1.0;
+  Sim3 out;
+  out.R = svd.matrixU() * S * svd.matrixV().transpose();
+  if (with_scale) {
+    if (sigma_x <= 0.0) throw std::invalid_argument("umeyama: estimate positions are all equal; scale undefined");
+    out.s = (svd.singularValues().asDiagonal() * S).trace() / sigma_x;
+  }
+  out.t = my - out.s * (out.R * mx);
+  return out;
+}
+
+}  // namespace bench

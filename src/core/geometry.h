@@ -1,0 +1,44 @@
+#pragma once
+// Rigid and similarity transforms on 4x4 homogeneous matrices, as the evaluator uses them.
+// Poses are kept as plain 4x4 matrices (not forced orthonormal), so that trajectories read
+// from files are used exactly as written, like the reference evaluator does.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace bench {
+
+using Pose = Eigen::Matrix4d;
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// Pose from translation and unit-or-not quaternion (x, y, z, w); the quaternion is normalised.
+Pose poseFromQuaternion(const Vec3& t, double qx, double qy, double qz, double qw);
+// Pose from rotation and translation.
+Pose makePose(const Mat3& R, const Vec3& t);
+// Inverse of a rigid transform, using the transpose of the rotation block.
+Pose inverseRigid(const Pose& p);
+// a^-1 * b.
+Pose relativePose(const Pose& a, const Pose& b);
+// Unit quaternion (x, y, z, w) of a rotation matrix, w >= 0.
+Eigen::Vector4d quaternionFromRotation(const Mat3& R);
+// Rotation angle (radians) of the rotation matrix, through its quaternion (robust near 0 and pi).
+double rotationAngle(const Mat3& R);
+// Z-Y-X Euler angles (yaw about z, pitch about y, roll about x), radians: R = Rz(yaw) Ry(pitch) Rx(roll).
+Vec3 yawPitchRoll(const Mat3& R);
+
+// A similarity transform: y = s * R * x + t.
+struct Sim3 {
+  Mat3 R = Mat3::Identity();
+  Vec3 t = Vec3::Zero();
+  double s = 1.0;
+  Vec3 apply(const Vec3& x) const { return s * (R * x) + t; }
+  // Applies to a pose: position scaled then moved, orientation rotated.
+  Pose apply(const Pose& p) const;
+};
+
+// Least-squares similarity (or rigid, with_scale=false) transform mapping the columns of x onto
+// the columns of y (Umeyama 1991). Requires at least 2 columns (3 for a unique rotation).
+Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale);
+
+}  // namespace bench

@@ -1,0 +1,80 @@
+#include "src/io/metrics_json.h"
+
+#include <cstdio>
+
+namespace bench {
+
+nlohmann::json statsToJson(const Stats& s) {
+  return {{"n", s.n}, {"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median}, {"std", s.std},
+          {"min", s.min}, {"max", s.max}, {"sse", s.sse}};
+}
+
+nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
+  nlohmann::json j;
+  j["association"] = {{"mode", toString(o.association)}, {"max_diff", o.max_diff}, {"gt_poses", r.gt_poses},
+                      {"est_poses", r.est_poses}, {"matched", r.matched}};
+  j["registered"] = {{"expected_frames", r.expected_frames}, {"matched_frames", r.matched}, {"fraction", r.registered_fraction}};
+  nlohmann::json R = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) R.push_back({r.alignment.R(i, 0), r.alignment.R(i, 1), r.alignment.R(i, 2)});
+  j["alignment"] = {{"type", toString(o.alignment)}, {"n_to_align", o.n_to_align}, {"scale", r.alignment.s},
+                    {"rotation", R}, {"translation", {r.alignment.t[0], r.alignment.t[1], r.alignment.t[2]}}};
+  j["ape"] = {{"translation_m", statsToJson(r.ape_translation)}, {"rotation_deg", statsToJson(r.ape_rotation_deg)}};
+  j["last_pose"] = {{"translation_m", r.last_translation}, {"rotation_deg", r.last_rotation_deg}, {"yaw_deg", r.last_yaw_deg},
+                    {"pitch_deg", r.last_pitch_deg}, {"roll_deg", r.last_roll_deg}};
+  j["pairwise"] = {{"translation_m", r.pairwise_translation}, {"rotation_deg", r.pairwise_rotation_deg},
+                   {"yaw_deg", r.pairwise_yaw_deg}, {"pitch_deg", r.pairwise_pitch_deg}, {"roll_deg", r.pairwise_roll_deg}};
+  nlohmann::json rpe = {{"delta", o.rpe.delta}, {"unit", toString(o.rpe.unit)}, {"all_pairs", o.rpe.all_pairs}, {"pairs", r.rpe_pairs}};
+  if (r.rpe_translation) rpe["translation_m"] = statsToJson(*r.rpe_translation);
+  if (r.rpe_rotation_deg) rpe["rotation_deg"] = statsToJson(*r.rpe_rotation_deg);
+  j["rpe"] = rpe;
+  if (r.kitti)
+    j["kitti_segments"] = {{"segments", r.kitti->segments}, {"translation_percent", r.kitti->translation * 100.0},
+                           {"rotation_deg_per_m", r.kitti->rotation * 180.0 / M_PI}};
+  return j;
+}
+
+namespace {
+void row(std::string& out, const char* name, const Stats& s) {
+  char b[256];
+  std::snprintf(b, sizeof b, "  %-22s %12.9f %12.9f %12.9f %12.9f %12.9f %12.9f\n", name, s.rmse, s.mean, s.median, s.std, s.min, s.max);
+  out += b;
+}
+}  // namespace
+
+std::string evalToText(const EvalResult& r, const EvalOptions& o) {
+  std::string out;
+  char b[512];
+  std::snprintf(b, sizeof b, "association  %s, max_diff %g s: %zu matched of %zu estimated / %zu ground-truth poses\n",
+                toString(o.association), o.max_diff, r.matched, r.est_poses, r.gt_poses);
+  out += b;
+  std::snprintf(b, sizeof b, "registered   %.4f (%zu of %zu expected frames)\n", r.registered_fraction, r.matched, r.expected_frames);
+  out += b;
+  std::snprintf(b, sizeof b, "alignment    %s%s, scale %.10f\n", toString(o.alignment),
+                o.n_to_align > 0 ? (" on the first " + std::to_string(o.n_to_align)).c_str() : "", r.alignment.s);
+  out += b;
+  out += "\n  statistic                      rmse         mean       median          std          min          max\n";
+  row(out, "APE translation (m)", r.ape_translation);
+  row(out, "APE rotation (deg)", r.ape_rotation_deg);
+  if (r.rpe_translation) {
+    std::snprintf(b, sizeof b, "RPE delta %g %s%s (%zu pairs)", o.rpe.delta, toString(o.rpe.unit), o.rpe.all_pairs ? ", all pairs" : "", r.rpe_pairs);
+    out += std::string("  ") + b + "\n";
+    row(out, "RPE translation (m)", *r.rpe_translation);
+    row(out, "RPE rotation (deg)", *r.rpe_rotation_deg);
+  } else {
+    out += "  RPE: no pairs at this delta\n";
+  }
+  std::snprintf(b, sizeof b, "\nlast pose    translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n", r.last_translation,
+                r.last_rotation_deg, r.last_yaw_deg, r.last_pitch_deg, r.last_roll_deg);
+  out += b;
+  std::snprintf(b, sizeof b, "pairwise     translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n",
+                r.pairwise_translation, r.pairwise_rotation_deg, r.pairwise_yaw_deg, r.pairwise_pitch_deg, r.pairwise_roll_deg);
+  out += b;
+  if (r.kitti) {
+    std::snprintf(b, sizeof b, "KITTI segments  %zu: translation %.4f %%, rotation %.6f deg/m\n", r.kitti->segments,
+                  r.kitti->translation * 100.0, r.kitti->rotation * 180.0 / M_PI);
+    out += b;
+  }
+  return out;
+}
+
+}  // namespace bench

@@ -1,0 +1,235 @@
+#include "src/io/ply.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "src/io/atomic_file.h"
+#include "src/util/error.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace {
+
+template <typename T>
+void put(std::ostream& o, T v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+struct Property {
+  std::string name, type, list_count_type;
+  bool list = false;
+};
+struct Element {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<Property> props;
+};
+struct Header {
+  bool ascii = false;
+  std::vector<Element> elements;
+};
+
+std::size_t typeSize(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+double readBinary(std::istream& in, const std::string& t) {
+  unsigned char b[8];
+  const std::size_t n = typeSize(t);
+  in.read(reinterpret_cast<char*>(b), static_cast<std::streamsize>(n));
+  if (t == "char" || t == "int8") return static_cast<double>(static_cast<std::int8_t>(b[0]));
+  if (t == "uchar" || t == "uint8") return b[0];
+  if (t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+  if (t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+  if (t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+  if (t == "uint" || t == "uint32") { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+  if (t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return v; }
+  double v;
+  std::memcpy(&v, b, 8);
+  return v;
+}
+
+Header readHeader(std::istream& in, const std::string& path) {
+  std::string line;
+  if (!std::getline(in, line) || trim(line) != "ply") throw fileError(path, 1, "not a PLY file (no 'ply' magic)");
+  Header h;
+  long no = 1;
+  bool format_seen = false;
+  while (std::getline(in, line)) {
+    ++no;
+    const std::vector<std::string> f = splitFields(line);
+    if (f.empty()) continue;
+    if (f[0] == "end_header") {
+      if (!format_seen) throw fileError(path, no, "PLY header has no format line");
+      return h;
+    }
+    if (f[0] == "format") {
+      format_seen = true;
+      if (f.size() < 2) throw fileError(path, no, "malformed format line");
+      if (f[1] == "ascii") h.ascii = true;
+      else if (f[1] != "binary_little_endian") throw fileError(path, no, "unsupported PLY format '" + f[1] + "'");
+    } else if (f[0] == "element") {
+      long long c = 0;
+      if (f.size() < 3 || !parseLong(f[2], c) || c < 0) throw fileError(path, no, "malformed element line");
+      h.elements.push_back({f[1], static_cast<std::size_t>(c), {}});
+    } else if (f[0] == "property") {
+      if (h.elements.empty()) throw fileError(path, no, "property before any element");
+      Property p;
+      if (f.size() >= 5 && f[1] == "list") {
+        p.list = true;
+        p.list_count_type = f[2];
+        p.type = f[3];
+        p.name = f[4];
+      } else if (f.size() >= 3) {
+        p.type = f[1];
+        p.name = f[2];
+      } else {
+        throw fileError(path, no, "malformed property line");
+      }
+      if (typeSize(p.type) == 0 || (p.list && typeSize(p.list_count_type) == 0))
+        throw fileError(path, no, "unknown PLY property type '" + p.type + "'");
+      h.elements.back().props.push_back(p);
+    }
+  }
+  throw fileError(path, 0, "PLY header has no end_header (truncated file?)");
+}
+
+// Visits every element's rows: cb(element, row values for scalar props, list values).
+template <typename F>
+void readBody(std::istream& in, const Header& h, const std::string& path, F cb) {
+  for (const Element& e : h.elements) {
+    std::vector<double> vals(e.props.size());
+    std::vector<std::vector<double>> lists(e.props.size());
+    for (std::size_t r = 0; r < e.count; ++r) {
+      for (std::size_t k = 0; k < e.props.size(); ++k) {
+        const Property& p = e.props[k];
+        if (h.ascii) {
+          if (p.list) {
+            double n;
+            if (!(in >> n)) throw fileError(path, 0, "truncated PLY data in element '" + e.name + "'");
+            lists[k].resize(static_cast<std::size_t>(n));
+            for (double& v : lists[k]) in >> v;
+          } else {
+            in >> vals[k];
+          }
+        } else {
+          if (p.list) {
+            const double n = readBinary(in, p.list_count_type);
+            lists[k].resize(static_cast<std::size_t>(n));
+            for (double& v : lists[k]) v = readBinary(in, p.type);
+          } else {
+            vals[k] = readBinary(in, p.type);
+          }
+        }
+        if (!in) throw fileError(path, 0, "truncated PLY data in element '" + e.name + "' row " + std::to_string(r));
+      }
+      cb(e, vals, lists);
+    }
+  }
+}
+
+}  // namespace
+
+void writePly(const std::string& path, const PointCloud& c) {
+  writeFileAtomic(path, [&](std::ostream& o) {
+    o << "ply\nformat binary_little_endian 1.0\ncomment written by slam-bench\nelement vertex " << c.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\n";
+    if (!c.colors.empty()) o << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    for (const auto& s : c.scalars) o << "property float " << s.first << "\n";
+    o << "end_header\n";
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      put(o, c.points[i].x());
+      put(o, c.points[i].y());
+      put(o, c.points[i].z());
+      if (!c.colors.empty())
+        for (int k = 0; k < 3; ++k) put(o, c.colors[i][static_cast<std::size_t>(k)]);
+      for (const auto& s : c.scalars) put(o, s.second[i]);
+    }
+  });
+}
+
+void writePly(const std::string& path, const TriangleMesh& m) {
+  writeFileAtomic(path, [&](std::ostream& o) {
+    o << "ply\nformat binary_little_endian 1.0\ncomment written by slam-bench\nelement vertex " << m.vertices.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\n";
+    const bool col = m.vertex_colors.size() == m.vertices.size() && !m.vertices.empty();
+    if (col) o << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    o << "element face " << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+      for (int k = 0; k < 3; ++k) put(o, static_cast<float>(m.vertices[i][k]));
+      if (col)
+        for (int k = 0; k < 3; ++k) put(o, m.vertex_colors[i][static_cast<std::size_t>(k)]);
+    }
+    for (const auto& t : m.triangles) {
+      put(o, static_cast<std::uint8_t>(3));
+      for (int k = 0; k < 3; ++k) put(o, static_cast<std::int32_t>(t[static_cast<std::size_t>(k)]));
+    }
+  });
+}
+
+PointCloud readPlyCloud(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fileError(path, 0, "cannot open PLY file");
+  const Header h = readHeader(in, path);
+  PointCloud c;
+  readBody(in, h, path, [&](const Element& e, const std::vector<double>& v, const std::vector<std::vector<double>>&) {
+    if (e.name != "vertex") return;
+    int ix = -1, iy = -1, iz = -1, ir = -1, ig = -1, ib = -1;
+    for (std::size_t k = 0; k < e.props.size(); ++k) {
+      const std::string& n = e.props[k].name;
+      const int ki = static_cast<int>(k);
+      if (n == "x") ix = ki; else if (n == "y") iy = ki; else if (n == "z") iz = ki;
+      else if (n == "red") ir = ki; else if (n == "green") ig = ki; else if (n == "blue") ib = ki;
+    }
+    if (ix < 0 || iy < 0 || iz < 0) throw fileError(path, 0, "PLY vertices have no x, y, z properties");
+    c.points.emplace_back(static_cast<float>(v[static_cast<std::size_t>(ix)]), static_cast<float>(v[static_cast<std::size_t>(iy)]),
+                          static_cast<float>(v[static_cast<std::size_t>(iz)]));
+    if (ir >= 0 && ig >= 0 && ib >= 0)
+      c.colors.push_back({static_cast<std::uint8_t>(v[static_cast<std::size_t>(ir)]), static_cast<std::uint8_t>(v[static_cast<std::size_t>(ig)]),
+                          static_cast<std::uint8_t>(v[static_cast<std::size_t>(ib)])});
+  });
+  return c;
+}
+
+TriangleMesh readPlyMesh(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fileError(path, 0, "cannot open PLY file");
+  const Header h = readHeader(in, path);
+  TriangleMesh m;
+  readBody(in, h, path, [&](const Element& e, const std::vector<double>& v, const std::vector<std::vector<double>>& lists) {
+    if (e.name == "vertex") {
+      Eigen::Vector3d p;
+      int found = 0;
+      for (std::size_t k = 0; k < e.props.size(); ++k) {
+        const std::string& n = e.props[k].name;
+        if (n == "x" || n == "y" || n == "z") {
+          p[n[0] - 'x'] = v[k];
+          ++found;
+        }
+      }
+      if (found != 3) throw fileError(path, 0, "PLY vertices have no x, y, z properties");
+      m.vertices.push_back(p);
+    } else if (e.name == "face") {
+      for (std::size_t k = 0; k < e.props.size(); ++k) {
+        if (!e.props[k].list) continue;
+        const auto& idx = lists[k];
+        if (idx.size() < 3) throw fileError(path, 0, "a PLY face has fewer than 3 vertices");
+        for (std::size_t j = 1; j + 1 < idx.size(); ++j)
+          m.triangles.push_back({static_cast<int>(idx[0]), static_cast<int>(idx[j]), static_cast<int>(idx[j + 1])});
+        break;
+      }
+    }
+  });
+  for (const auto& t : m.triangles)
+    for (int i : t)
+      if (i < 0 || static_cast<std::size_t>(i) >= m.vertices.size())
+        throw fileError(path, 0, "a face refers to vertex " + std::to_string(i) + " of " + std::to_string(m.vertices.size()));
+  return m;
+}
+
+}  // namespace bench

@@ -1,0 +1,240 @@
+#include "src/report/summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "src/io/atomic_file.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace fs = std::filesystem;
+
+const std::vector<MetricDef>& summaryMetrics() {
+  static const std::vector<MetricDef> m = {
+      {"registered", "Registered fraction", "", "/eval/registered/fraction", 3},
+      {"last_translation", "Last-pose translation error", "m", "/eval/last_pose/translation_m", 4},
+      {"last_rotation", "Last-pose rotation error", "deg", "/eval/last_pose/rotation_deg", 3},
+      {"last_yaw", "Last-pose yaw error", "deg", "/eval/last_pose/yaw_deg", 3},
+      {"last_pitch", "Last-pose pitch error", "deg", "/eval/last_pose/pitch_deg", 3},
+      {"last_roll", "Last-pose roll error", "deg", "/eval/last_pose/roll_deg", 3},
+      {"pairwise_translation", "Pairwise translation error", "m", "/eval/pairwise/translation_m", 4},
+      {"pairwise_rotation", "Pairwise rotation error", "deg", "/eval/pairwise/rotation_deg", 3},
+      {"pairwise_yaw", "Pairwise yaw error", "deg", "/eval/pairwise/yaw_deg", 3},
+      {"pairwise_pitch", "Pairwise pitch error", "deg", "/eval/pairwise/pitch_deg", 3},
+      {"pairwise_roll", "Pairwise roll error", "deg", "/eval/pairwise/roll_deg", 3},
+      {"ate_rmse", "ATE rmse", "m", "/eval/ape/translation_m/rmse", 4},
+      {"rpe_translation", "RPE translation rmse", "m", "/eval/rpe/translation_m/rmse", 4},
+      {"rpe_rotation", "RPE rotation rmse", "deg", "/eval/rpe/rotation_deg/rmse", 3},
+      {"wall_time", "Wall time", "s", "/timing/wall_s", 1},
+      {"peak_rss", "Peak memory", "MB", "/timing/peak_rss_mb", 0},
+  };
+  return m;
+}
+
+namespace {
+
+std::vector<std::string> orderFrom(const nlohmann::json& manifest, const char* key, std::vector<std::string> found) {
+  std::vector<std::string> out;
+  if (manifest.contains(key))
+    for (const auto& n : manifest[key])
+      if (std::find(found.begin(), found.end(), n.get<std::string>()) != found.end()) out.push_back(n);
+  std::sort(found.begin(), found.end());
+  for (const auto& n : found)
+    if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+  return out;
+}
+
+std::string fmt(double v, int precision) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", precision, v);
+  return b;
+}
+
+// "mean" or "mean ± std" for a metric of a row, or the failure mark.
+std::string cellText(const nlohmann::json& row, const MetricDef& m) {
+  if (row.value("ok", 0) == 0) return "FAILED";
+  if (!row["metrics"].contains(m.key)) return "–";
+  const auto& s = row["metrics"][m.key];
+  std::string t = fmt(s["mean"], m.precision);
+  if (s["n"].get<int>() > 1) t += " ± " + fmt(s["std"], m.precision);
+  return t;
+}
+
+}  // namespace
+
+nlohmann::json collectSummary(const std::string& run_dir) {
+  nlohmann::json manifest = nlohmann::json::object();
+  const fs::path mf = fs::path(run_dir) / "manifest.json";
+  if (fs::exists(mf)) {
+    try {
+      manifest = nlohmann::json::parse(readFile(mf.string()));
+    } catch (const std::exception&) {
+    }
+  }
+  struct Cell {
+    std::vector<nlohmann::json> runs;
+  };
+  std::map<std::pair<std::string, std::string>, Cell> cells;
+  std::vector<std::string> datasets, pipelines;
+  std::vector<std::string> problems;
+  const fs::path runs = fs::path(run_dir) / "runs";
+  if (fs::is_directory(runs))
+    for (const auto& d : fs::directory_iterator(runs)) {
+      if (!d.is_directory()) continue;
+      for (const auto& p : fs::directory_iterator(d.path())) {
+        if (!p.is_directory()) continue;
+        for (const auto& r : fs::directory_iterator(p.path())) {
+          const std::string name = r.path().filename().string();
+          if (!r.is_directory() || !startsWith(name, "rep-") || endsWith(name, ".partial")) continue;
+          const fs::path m = r.path() / "metrics.json";
+          nlohmann::json j;
+          try {
+            j = nlohmann::json::parse(readFile(m.string()));
+          } catch (const std::exception& e) {
+            problems.push_back(m.string() + ": unreadable (" + e.what() + ")");
+            continue;
+          }
+          const std::string ds = d.path().filename().string(), pl = p.path().filename().string();
+          if (std::find(datasets.begin(), datasets.end(), ds) == datasets.end()) datasets.push_back(ds);
+          if (std::find(pipelines.begin(), pipelines.end(), pl) == pipelines.end()) pipelines.push_back(pl);
+          cells[{ds, pl}].runs.push_back(std::move(j));
+        }
+      }
+    }
+  nlohmann::json out;
+  out["run_dir"] = run_dir;
+  out["datasets"] = orderFrom(manifest, "datasets", datasets);
+  out["pipelines"] = orderFrom(manifest, "pipelines", pipelines);
+  out["problems"] = problems;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const std::string& ds : out["datasets"])
+    for (const std::string& pl : out["pipelines"]) {
+      const auto it = cells.find({ds, pl});
+      if (it == cells.end()) continue;
+      nlohmann::json row = {{"dataset", ds}, {"pipeline", pl}, {"runs", it->second.runs.size()}};
+      int ok = 0;
+      nlohmann::json failures = nlohmann::json::array();
+      std::map<std::string, std::vector<double>> values;
+      for (const auto& r : it->second.runs) {
+        if (r.value("status", "") != "ok") {
+          failures.push_back({{"repeat", r.value("repeat", -1)}, {"error", r.value("error", "unknown")}});
+          continue;
+        }
+        ++ok;
+        for (const MetricDef& m : summaryMetrics()) {
+          const nlohmann::json::json_pointer ptr(m.pointer);
+          if (r.contains(ptr) && r[ptr].is_number()) values[m.key].push_back(r[ptr].get<double>());
+        }
+      }
+      row["ok"] = ok;
+      row["failures"] = failures;
+      nlohmann::json metrics = nlohmann::json::object();
+      for (const auto& [key, v] : values) {
+        double mean = 0;
+        for (double x : v) mean += x;
+        mean /= static_cast<double>(v.size());
+        double var = 0;
+        for (double x : v) var += (x - mean) * (x - mean);
+        const double std = v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0;  // sample std
+        metrics[key] = {{"mean", mean}, {"std", std}, {"n", v.size()}, {"values", v}};
+      }
+      row["metrics"] = metrics;
+      rows.push_back(row);
+    }
+  out["rows"] = rows;
+  return out;
+}
+
+std::string summaryMarkdown(const nlohmann::json& s) {
+  static const std::vector<std::string> cols = {"registered", "last_translation", "last_rotation", "pairwise_translation",
+                                                "pairwise_rotation", "ate_rmse", "rpe_translation", "rpe_rotation", "wall_time", "peak_rss"};
+  std::ostringstream o;
+  o << "# Summary: " << s["run_dir"].get<std::string>() << "\n\nMean over successful repeats (± sample std when more than one).\n\n";
+  o << "| dataset | pipeline | ok/runs |";
+  for (const std::string& c : cols)
+    for (const MetricDef& m : summaryMetrics())
+      if (m.key == c) o << " " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << " |";
+  o << "\n|---|---|---|";
+  for (std::size_t i = 0; i < cols.size(); ++i) o << "---:|";
+  o << "\n";
+  for (const auto& row : s["rows"]) {
+    o << "| " << row["dataset"].get<std::string>() << " | " << row["pipeline"].get<std::string>() << " | " << row["ok"].get<int>() << "/"
+      << row["runs"].get<int>() << " |";
+    for (const std::string& c : cols)
+      for (const MetricDef& m : summaryMetrics())
+        if (m.key == c) o << " " << cellText(row, m) << " |";
+    o << "\n";
+  }
+  bool any = false;
+  for (const auto& row : s["rows"])
+    for (const auto& f : row["failures"]) {
+      if (!any) o << "\n## Failed runs\n\n";
+      any = true;
+      std::string err = f["error"];
+      std::replace(err.begin(), err.end(), '\n', ' ');
+      o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << f["repeat"].get<int>()
+        << ": " << err << "\n";
+    }
+  for (const auto& p : s["problems"]) o << "\n- problem: " << p.get<std::string>() << "\n";
+  return o.str();
+}
+
+std::string summaryCsv(const nlohmann::json& s) {
+  std::ostringstream o;
+  o << "dataset,pipeline,runs,ok";
+  for (const MetricDef& m : summaryMetrics()) o << "," << m.key << "," << m.key << "_std";
+  o << "\n";
+  for (const auto& row : s["rows"]) {
+    o << row["dataset"].get<std::string>() << "," << row["pipeline"].get<std::string>() << "," << row["runs"].get<int>() << ","
+      << row["ok"].get<int>();
+    for (const MetricDef& m : summaryMetrics()) {
+      if (row["metrics"].contains(m.key)) {
+        char b[64];
+        std::snprintf(b, sizeof b, ",%.10g,%.10g", row["metrics"][m.key]["mean"].get<double>(), row["metrics"][m.key]["std"].get<double>());
+        o << b;
+      } else {
+        o << ",,";  // failed or not measured: empty, never zero
+      }
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string paperTablesMarkdown(const nlohmann::json& s) {
+  std::ostringstream o;
+  o << "# Tables: datasets x pipelines\n";
+  for (const MetricDef& m : summaryMetrics()) {
+    o << "\n## " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << "\n\n| dataset |";
+    for (const auto& p : s["pipelines"]) o << " " << p.get<std::string>() << " |";
+    o << "\n|---|";
+    for (std::size_t i = 0; i < s["pipelines"].size(); ++i) o << "---:|";
+    o << "\n";
+    for (const auto& d : s["datasets"]) {
+      o << "| " << d.get<std::string>() << " |";
+      for (const auto& p : s["pipelines"]) {
+        std::string t = "–";
+        for (const auto& row : s["rows"])
+          if (row["dataset"] == d && row["pipeline"] == p) t = cellText(row, m);
+        o << " " << t << " |";
+      }
+      o << "\n";
+    }
+  }
+  return o.str();
+}
+
+nlohmann::json writeSummary(const std::string& run_dir) {
+  const nlohmann::json s = collectSummary(run_dir);
+  writeFileAtomic((fs::path(run_dir) / "summary.json").string(), s.dump(2) + "\n");
+  writeFileAtomic((fs::path(run_dir) / "summary.csv").string(), summaryCsv(s));
+  writeFileAtomic((fs::path(run_dir) / "summary.md").string(), summaryMarkdown(s));
+  writeFileAtomic((fs::path(run_dir) / "tables.md").string(), paperTablesMarkdown(s));
+  return s;
+}
+
+}  // namespace bench

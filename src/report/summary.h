@@ -1,0 +1,27 @@
+#pragma once
+// Summary tables of a results folder: one row per (dataset, pipeline) with registered frames,
+// last-pose error, pairwise error, ATE, RPE, wall time and peak memory (mean over repeats, with
+// the spread when there are several); and the paper-style tables (datasets as rows, pipelines as
+// columns, one table per metric). Failed cells are marked, never shown as zero error.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace bench {
+
+struct MetricDef {
+  std::string key, title, unit, pointer;  // pointer: JSON pointer into metrics.json
+  int precision;
+};
+const std::vector<MetricDef>& summaryMetrics();
+
+// Reads every RUN_DIR/runs/*/*/rep-*/metrics.json; returns the aggregated summary.
+nlohmann::json collectSummary(const std::string& run_dir);
+// Writes summary.json, summary.csv, summary.md and tables.md into run_dir; returns the summary.
+nlohmann::json writeSummary(const std::string& run_dir);
+
+std::string summaryMarkdown(const nlohmann::json& summary);
+std::string summaryCsv(const nlohmann::json& summary);
+std::string paperTablesMarkdown(const nlohmann::json& summary);
+
+}  // namespace bench

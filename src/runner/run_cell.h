@@ -1,0 +1,48 @@
+#pragma once
+// One cell of the matrix: (dataset, pipeline, repeat). The parent side runs it as a child
+// process and records the outcome; the child side (`bench _cell SPEC`) runs the pipeline.
+#include <atomic>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "datasets/dataset_spec.h"
+#include "src/config/config.h"
+
+namespace bench {
+
+struct CellSpec {
+  DatasetSpec dataset;
+  PipelineSpec pipeline;
+  int repeat = 0;
+  unsigned seed = 1;
+  int threads = 1;
+  double timeout = 3600;
+  EvalOptions eval;
+  nlohmann::json toJson() const;
+  static CellSpec fromJson(const nlohmann::json& j);
+  std::string label() const;  // "dataset / pipeline #repeat"
+};
+
+// The child side: loads the dataset, runs the pipeline, writes trajectory.txt, cloud.ply and
+// pipeline.json into `dir`. Returns the process exit code.
+int cellMain(const std::string& spec_path);
+
+struct CellOutcome {
+  bool ok = false;
+  std::string error;
+  nlohmann::json metrics;
+};
+
+// The parent side: runs the cell in `final_dir` (built in final_dir.partial, renamed when
+// complete). `exe` is the bench binary. Returns the outcome; metrics.json holds it too. When
+// interrupted, the partial folder is removed and nothing is recorded.
+CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const std::string& exe, const std::string& config_text,
+                    const nlohmann::json& versions, const std::atomic<bool>* interrupt,
+                    const std::function<void(std::size_t, std::size_t)>& progress);
+
+// Evaluates a finished run folder's trajectory against the dataset (used by runCell; public for
+// re-evaluation). Returns the "eval" block of metrics.json; throws on failure.
+nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& dataset, const EvalOptions& eval);
+
+}  // namespace bench

@@ -1,0 +1,39 @@
+#pragma once
+// Typed access to a parameter block (a pipeline's `params:` in the config) that rejects unknown
+// keys and wrong types with a message naming the key and, when known, the config file and line.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace bench {
+
+class Params {
+ public:
+  Params() = default;
+  // `where`: e.g. "pipelines[1].params"; `lines`: key -> "file:line" of each key, when known.
+  Params(nlohmann::json values, std::string where, std::map<std::string, std::string> lines = {});
+
+  bool has(const std::string& key) const { return values_.contains(key); }
+  double number(const std::string& key, double fallback);
+  long integer(const std::string& key, long fallback);
+  bool boolean(const std::string& key, bool fallback);
+  std::string text(const std::string& key, const std::string& fallback);
+  // One of `choices`.
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
+  // Throws when a key was never asked for (a typo, or an option this pipeline does not have).
+  void finish() const;
+  // An error naming the key: "file:line: where.key: message".
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  const nlohmann::json& values() const { return values_; }
+
+ private:
+  const nlohmann::json* find(const std::string& key);
+  nlohmann::json values_ = nlohmann::json::object();
+  std::string where_;
+  std::map<std::string, std::string> lines_;
+  std::set<std::string> used_;
+};
+
+}  // namespace bench

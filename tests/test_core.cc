@@ -1,0 +1,205 @@
+// Numerics: alignment, association, pair selection, statistics, trajectory checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "src/core/evaluate.h"
+#include "src/core/geometry.h"
+
+namespace bench {
+namespace {
+
+Trajectory randomWalk(std::size_t n, unsigned seed, double dt = 0.1) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> N(0, 1);
+  Trajectory t;
+  Vec3 p = Vec3::Zero();
+  Mat3 R = Mat3::Identity();
+  for (std::size_t i = 0; i < n; ++i) {
+    p += Vec3(N(rng), N(rng), 0.3 * N(rng)) * 0.1;
+    R = R * Eigen::AngleAxisd(0.05 * N(rng), Vec3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix();
+    t.push(static_cast<double>(i) * dt, makePose(R, p));
+  }
+  return t;
+}
+
+TEST(Geometry, UmeyamaRecoversSimilarity) {
+  const Trajectory gt = randomWalk(50, 1);
+  Sim3 S;
+  S.R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  S.t = Vec3(4, -2, 1);
+  S.s = 2.5;
+  Eigen::Matrix3Xd x = gt.positions();
+  Eigen::Matrix3Xd y(3, x.cols());
+  for (int i = 0; i < x.cols(); ++i) y.col(i) = S.apply(Vec3(x.col(i)));
+  const Sim3 f = umeyamaAlignment(x, y, true);
+  EXPECT_NEAR(f.s, 2.5, 1e-12);
+  EXPECT_LT((f.R - S.R).norm(), 1e-12);
+  EXPECT_LT((f.t - S.t).norm(), 1e-11);
+  const Sim3 r = umeyamaAlignment(x, y, false);
+  EXPECT_DOUBLE_EQ(r.s, 1.0);
+}
+
+TEST(Geometry, UmeyamaRejectsDegenerateInput) {
+  Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, 5);
+  EXPECT_THROW(umeyamaAlignment(x, x, true), std::invalid_argument);
+  EXPECT_THROW(umeyamaAlignment(Eigen::Matrix3Xd::Zero(3, 1), Eigen::Matrix3Xd::Zero(3, 1), false), std::invalid_argument);
+}
+
+TEST(Geometry, RotationAngleAndEuler) {
+  const Mat3 R = Eigen::AngleAxisd(0.25, Vec3::UnitZ()).toRotationMatrix();
+  EXPECT_NEAR(rotationAngle(R), 0.25, 1e-15);
+  EXPECT_NEAR(rotationAngle(Eigen::AngleAxisd(M_PI - 1e-9, Vec3::UnitX()).toRotationMatrix()), M_PI - 1e-9, 1e-7);
+  EXPECT_NEAR(rotationAngle(Eigen::AngleAxisd(1e-9, Vec3::UnitY()).toRotationMatrix()), 1e-9, 1e-20);
+  const Mat3 Q = Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix() * Eigen::AngleAxisd(-0.2, Vec3::UnitY()).toRotationMatrix() *
+                 Eigen::AngleAxisd(0.1, Vec3::UnitX()).toRotationMatrix();
+  const Vec3 ypr = yawPitchRoll(Q);
+  EXPECT_NEAR(ypr[0], 0.3, 1e-12);
+  EXPECT_NEAR(ypr[1], -0.2, 1e-12);
+  EXPECT_NEAR(ypr[2], 0.1, 1e-12);
+}
+
+TEST(Sync, EvoNearestWithinMaxDiffNotOneToOne) {
+  Trajectory a, b;
+  for (double t : {0.0, 1.0, 2.0, 3.0}) a.push(t, Pose::Identity());
+  for (double t : {0.004, 0.006, 2.02, 2.995, 5.0}) b.push(t, Pose::Identity());
+  // a is shorter: for each stamp of a, nearest of b within 0.01.
+  const Association m = associate(a, b, AssociationMode::Evo, 0.01);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m.ref[0], 0u);
+  EXPECT_EQ(m.est[0], 0u);
+  EXPECT_EQ(m.ref[1], 3u);
+  EXPECT_EQ(m.est[1], 3u);
+  // An exact tie goes to the first stamp, as numpy's argmin does.
+  Trajectory c, d;
+  c.push(1.0, Pose::Identity());
+  d.push(0.75, Pose::Identity());
+  d.push(1.25, Pose::Identity());
+  d.push(7.0, Pose::Identity());
+  const Association tie = associate(c, d, AssociationMode::Evo, 0.5);
+  ASSERT_EQ(tie.size(), 1u);
+  EXPECT_EQ(tie.est[0], 0u);
+}
+
+TEST(Sync, TumGreedyOneToOneStrictlyBelowMaxDiff) {
+  Trajectory a, b;
+  for (double t : {0.0, 0.01, 1.0}) a.push(t, Pose::Identity());
+  for (double t : {0.004, 1.02}) b.push(t, Pose::Identity());
+  const Association m = associate(a, b, AssociationMode::Tum, 0.02);
+  ASSERT_EQ(m.size(), 1u);  // 0.004 goes to 0.0 (closer than 0.01); 1.02 is exactly 0.02 away: excluded
+  EXPECT_EQ(m.ref[0], 0u);
+  EXPECT_EQ(m.est[0], 0u);
+}
+
+TEST(Metrics, RpePairsByFramesAndMetres) {
+  Trajectory t;
+  for (int i = 0; i < 11; ++i) t.push(i, makePose(Mat3::Identity(), Vec3(0.5 * i, 0, 0)));
+  RpeOptions o;
+  o.delta = 2;
+  EXPECT_EQ(rpePairs(t, o).size(), 5u);  // (0,2) (2,4) ... (8,10)
+  o.all_pairs = true;
+  EXPECT_EQ(rpePairs(t, o).size(), 9u);
+  o.unit = DeltaUnit::Meters;
+  o.delta = 1.0;
+  o.all_pairs = false;
+  const auto c = rpePairs(t, o);  // marks at 1 m: indices 2, 4, 6, 8, 10
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0].first, 2u);
+  EXPECT_EQ(c[0].second, 4u);
+  o.all_pairs = true;
+  const auto ap = rpePairs(t, o);  // every i with j = i + 2 while in range
+  ASSERT_EQ(ap.size(), 9u);
+  EXPECT_EQ(ap[0].second, 2u);
+}
+
+TEST(Metrics, PerfectEstimateHasZeroErrorAfterSim3) {
+  const Trajectory gt = randomWalk(200, 3);
+  Sim3 S;
+  S.R = Eigen::AngleAxisd(-1.1, Vec3(0, 1, 1).normalized()).toRotationMatrix();
+  S.t = Vec3(1, 2, 3);
+  S.s = 0.3;
+  Trajectory est = gt;
+  for (Pose& p : est.poses) p = S.apply(p);
+  EvalOptions o;
+  const EvalResult r = evaluate(gt, est, o);
+  EXPECT_EQ(r.matched, 200u);
+  EXPECT_NEAR(r.alignment.s, 1 / 0.3, 1e-9);
+  EXPECT_LT(r.ape_translation.rmse, 1e-9);
+  EXPECT_LT(r.ape_rotation_deg.rmse, 1e-6);
+  EXPECT_LT(r.rpe_translation->rmse, 1e-9);
+  EXPECT_NEAR(r.registered_fraction, 1.0, 0);
+}
+
+TEST(Metrics, KnownOffsetGivesKnownErrors) {
+  const Trajectory gt = randomWalk(100, 4);
+  Trajectory est = gt;
+  const Mat3 dR = Eigen::AngleAxisd(0.1, Vec3::UnitZ()).toRotationMatrix();  // 0.1 rad yaw on every pose, body frame
+  for (Pose& p : est.poses) p.block<3, 3>(0, 0) = p.block<3, 3>(0, 0) * dR;
+  est.poses.back().block<3, 1>(0, 3) += Vec3(0.3, 0, 0.4);  // 0.5 m on the last pose
+  EvalOptions o;
+  o.alignment = Alignment::None;
+  const EvalResult r = evaluate(gt, est, o);
+  EXPECT_NEAR(r.last_translation, 0.5, 1e-12);
+  EXPECT_NEAR(r.last_yaw_deg, 0.1 * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(r.last_pitch_deg, 0, 1e-9);
+  EXPECT_NEAR(r.pairwise_translation, 0.5 / 100, 1e-12);
+  EXPECT_NEAR(r.pairwise_yaw_deg, 0.1 * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(r.ape_rotation_deg.mean, 0.1 * 180 / M_PI, 1e-9);
+}
+
+TEST(Metrics, RegisteredFractionCountsMissingFrames) {
+  const Trajectory gt = randomWalk(100, 5);
+  std::vector<std::size_t> half;
+  for (std::size_t i = 0; i < 100; i += 2) half.push_back(i);
+  EvalOptions o;
+  const EvalResult r = evaluate(gt, gt.subset(half), o);
+  EXPECT_EQ(r.matched, 50u);
+  EXPECT_DOUBLE_EQ(r.registered_fraction, 0.5);
+}
+
+TEST(Metrics, BadInputIsRejectedClearly) {
+  const Trajectory gt = randomWalk(10, 6);
+  Trajectory far = gt;
+  for (double& s : far.stamps) s += 1000;
+  EvalOptions o;
+  try {
+    evaluate(gt, far, o);
+    FAIL() << "no overlap must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no overlap"), std::string::npos);
+  }
+  EXPECT_THROW(evaluate(gt, Trajectory(), o), std::invalid_argument);
+  o.n_to_align = 0;
+  EXPECT_THROW(evaluate(gt, gt, o), std::invalid_argument);
+}
+
+TEST(Stats, PopulationStdAndNumpyMedian) {
+  const Stats s = computeStats({1, 2, 3, 4});
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_DOUBLE_EQ(s.median, 2.5);
+  EXPECT_DOUBLE_EQ(s.std, std::sqrt(1.25));
+  EXPECT_DOUBLE_EQ(s.rmse, std::sqrt(7.5));
+  EXPECT_DOUBLE_EQ(s.sse, 30);
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4, 5}, 90), 4.6);
+  EXPECT_THROW(computeStats({}), std::invalid_argument);
+}
+
+TEST(Trajectory, ChecksFiniteAndSorted) {
+  Trajectory t;
+  t.push(0, Pose::Identity());
+  t.push(1, Pose::Identity());
+  EXPECT_TRUE(checkTrajectory(t).ok());
+  t.push(1, Pose::Identity());
+  EXPECT_TRUE(checkTrajectory(t).ok());  // a repeated stamp is kept (real ground truth has them)
+  EXPECT_EQ(countDuplicateStamps(t), 1u);
+  t.push(0.5, Pose::Identity());
+  EXPECT_EQ(checkTrajectory(t).index, 3);
+  Trajectory n;
+  n.push(0, Pose::Identity());
+  n.poses[0](0, 3) = std::nan("");
+  EXPECT_EQ(checkTrajectory(n).index, 0);
+}
+
+}  // namespace
+}  // namespace bench

@@ -1,0 +1,174 @@
+// bench run end to end: isolated runs, failures recorded, the matrix goes on, resume after an
+// interrupt, COLMAP on a tiny synthetic dataset.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "datasets/synthetic/generator.h"
+#include "src/util/subprocess.h"
+#include "src/util/text.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+namespace {
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+CliRun bench(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> argv = {BENCH_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  fs::remove(log);
+  const int code = runCommand(argv, log);
+  return {code, readFile(log)};
+}
+
+nlohmann::json metrics(const std::string& dir) { return nlohmann::json::parse(readFile(dir + "/metrics.json")); }
+
+// A small synthetic dataset, made once for the whole test program.
+const std::string& tinyDataset() {
+  static const std::string dir = [] {
+    const std::string d = scratchDir("runner-data");
+    SyntheticOptions o;
+    o.frames = 20;
+    o.width = 320;
+    o.height = 240;
+    generateSynthetic(d, o);
+    return d;
+  }();
+  return dir;
+}
+
+std::string config(const std::string& out, const std::string& pipelines, const std::string& extra = "") {
+  return "name: t\noutput: " + out + "\ntimeout: 600\n" + extra + "datasets:\n  - name: tiny\n    type: tum\n    path: " + tinyDataset() +
+         "\npipelines:\n" + pipelines;
+}
+
+std::string writeConfig(const std::string& dir, const std::string& text) {
+  const std::string p = dir + "/config.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(Runner, CrashAndHangAreFailedRunsAndTheMatrixGoesOn) {
+  const std::string d = scratchDir("runner-fail");
+  const std::string gt = tinyDataset() + "/groundtruth.txt";
+  const std::string pipes =
+      "  - name: crash\n    type: external\n    params: {command: 'kill -SEGV $$'}\n"
+      "  - name: hang\n    type: external\n    timeout: 2\n    params: {command: 'sleep 60'}\n"
+      "  - name: garbage\n    type: external\n    params: {command: 'echo not a pose > $BENCH_TRAJECTORY'}\n"
+      "  - name: perfect\n    type: external\n    params: {command: 'cp " + gt + " $BENCH_TRAJECTORY'}\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const CliRun r = bench({"run", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0) << "the hang must be cut by its timeout";
+  EXPECT_EQ(r.code, 1) << r.output;  // some runs failed
+  const std::string runs = d + "/results/t/runs/tiny/";
+  const auto crash = metrics(runs + "crash/rep-0");
+  EXPECT_EQ(crash["status"], "failed");
+  EXPECT_NE(crash["error"].get<std::string>().find("signal 11"), std::string::npos) << crash.dump();
+  const auto hang = metrics(runs + "hang/rep-0");
+  EXPECT_EQ(hang["status"], "failed");
+  EXPECT_NE(hang["error"].get<std::string>().find("timed out"), std::string::npos) << hang.dump();
+  const auto garbage = metrics(runs + "garbage/rep-0");
+  EXPECT_EQ(garbage["status"], "failed");
+  EXPECT_NE(garbage["error"].get<std::string>().find("trajectory.txt:1:"), std::string::npos) << garbage.dump();
+  const auto perfect = metrics(runs + "perfect/rep-0");
+  ASSERT_EQ(perfect["status"], "ok") << perfect.dump();
+  EXPECT_LT(perfect["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 1e-6);
+  EXPECT_EQ(perfect["eval"]["registered"]["fraction"], 1.0);
+  EXPECT_GT(perfect["timing"]["wall_s"].get<double>(), 0.0);
+  for (const char* f : {"trajectory.txt", "log.txt", "config.yaml", "versions.json", "timing.json", "spec.json"})
+    EXPECT_TRUE(fs::exists(runs + "perfect/rep-0/" + f)) << f;
+  const std::string md = readFile(d + "/results/t/summary.md");
+  EXPECT_NE(md.find("| tiny | crash | 0/1 | FAILED"), std::string::npos) << md;
+  EXPECT_NE(md.find("| tiny | perfect | 1/1 | 1.000 | 0.0000"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(d + "/results/t/tables.md"));
+  EXPECT_TRUE(fs::exists(d + "/results/t/summary.csv"));
+  const auto manifest = nlohmann::json::parse(readFile(d + "/results/t/manifest.json"));
+  EXPECT_EQ(manifest["seeds"].size(), 4u);
+  EXPECT_FALSE(manifest["versions"]["git_revision"].get<std::string>().empty());
+}
+
+TEST(Runner, InterruptKeepsFinishedRunsAndResumeSkipsThem) {
+  const std::string d = scratchDir("runner-resume");
+  const std::string gt = tinyDataset() + "/groundtruth.txt";
+  std::string pipes;
+  for (int i = 0; i < 4; ++i)
+    pipes += "  - name: slow" + std::to_string(i) + "\n    type: external\n    params: {command: 'sleep 1.5; cp " + gt + " $BENCH_TRAJECTORY'}\n";
+  const std::string cfg = writeConfig(d, config(d + "/results", pipes));
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open((d + "/first.log").c_str(), O_WRONLY | O_CREAT, 0644);
+    dup2(fd, 2);
+    execl(BENCH_EXE, BENCH_EXE, "run", cfg.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const std::string first = d + "/results/t/runs/tiny/slow0/rep-0/metrics.json";
+  for (int i = 0; i < 200 && !fs::exists(first); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(first));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // inside the second run
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(metrics(d + "/results/t/runs/tiny/slow0/rep-0")["status"], "ok");
+  EXPECT_FALSE(fs::exists(d + "/results/t/runs/tiny/slow1/rep-0.partial"));
+  EXPECT_FALSE(fs::exists(d + "/results/t/runs/tiny/slow3/rep-0"));
+  EXPECT_TRUE(fs::exists(d + "/results/t/summary.md"));
+  const CliRun again = bench({"run", "--resume", cfg}, d + "/second.log");
+  EXPECT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("slow0 #0: done before, skipped"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("4 runs, 3 ran, 1 skipped, 0 failed"), std::string::npos) << again.output;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(metrics(d + "/results/t/runs/tiny/slow" + std::to_string(i) + "/rep-0")["status"], "ok");
+}
+
+TEST(Runner, ColmapOnTinySyntheticDataset) {
+  if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed (scripts/install-deps.sh installs it)";
+  const std::string d = scratchDir("runner-colmap");
+  const std::string pipes = "  - name: colmap\n    type: colmap\n    params: {matching: exhaustive, max_features: 1500}\n";
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto m = metrics(d + "/results/t/runs/tiny/colmap/rep-0");
+  ASSERT_EQ(m["status"], "ok") << m.dump(2);
+  EXPECT_GE(m["eval"]["registered"]["fraction"].get<double>(), 0.9);
+  // The tiny walk is about 1 m long; COLMAP recovers it to within a few centimetres.
+  EXPECT_LT(m["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 0.03) << m["eval"].dump(2);
+  EXPECT_LT(m["eval"]["ape"]["rotation_deg"]["rmse"].get<double>(), 2.0);
+  for (const char* s : {"extraction", "matching", "mapping"}) EXPECT_TRUE(m["timing"]["stages_s"].contains(s)) << s;
+  EXPECT_TRUE(fs::exists(d + "/results/t/runs/tiny/colmap/rep-0/cloud.ply"));
+  const auto versions = nlohmann::json::parse(readFile(d + "/results/t/runs/tiny/colmap/rep-0/versions.json"));
+  EXPECT_EQ(versions["colmap"], "3.8");
+}
+
+TEST(Runner, BenchEvalCommandLine) {
+  const std::string d = scratchDir("runner-eval");
+  const std::string gt = tinyDataset() + "/groundtruth.txt";
+  const CliRun ok = bench({"eval", "--gt", gt, "--est", gt, "--json"}, d + "/ok.log");
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  const auto j = nlohmann::json::parse(ok.output.substr(ok.output.find('{')));
+  EXPECT_EQ(j["association"]["matched"], 20);
+  EXPECT_LT(j["ape"]["translation_m"]["rmse"].get<double>(), 1e-9);
+  std::ofstream(d + "/bad.txt") << "1 2 3\n";
+  const CliRun bad = bench({"eval", "--gt", gt, "--est", d + "/bad.txt"}, d + "/bad.log");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("bad.txt"), std::string::npos) << bad.output;
+  std::ofstream(d + "/late.txt") << "5000 0 0 0 0 0 0 1\n5001 0 0 0 0 0 0 1\n5002 1 0 0 0 0 0 1\n";
+  const CliRun late = bench({"eval", "--gt", gt, "--est", d + "/late.txt"}, d + "/late.log");
+  EXPECT_EQ(late.code, 2);
+  EXPECT_NE(late.output.find("no overlap"), std::string::npos) << late.output;
+}
+
+}  // namespace
+}  // namespace bench
