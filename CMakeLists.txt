@@ -46,6 +46,13 @@ add_library(bench_core STATIC
 target_include_directories(bench_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
 
+# --- features: in-house SURF and matching (numerics on images; no I/O) ----------------------
+add_library(bench_features STATIC
+  src/features/surf.cc
+)
+target_include_directories(bench_features PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(bench_features PUBLIC ${OpenCV_LIBS} Threads::Threads)
+
 # --- io: files (trajectories, clouds, json, atomic writes) -------------------------------------
 add_library(bench_io STATIC
   src/util/error.cc
@@ -84,7 +91,7 @@ add_library(bench_pipelines STATIC
   pipelines/colmap/colmap_model.cc
   pipelines/external/external_pipeline.cc
 )
-target_link_libraries(bench_pipelines PUBLIC bench_datasets)
+target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features)
 
 # --- harness: config, runner, reports --------------------------------------------------------
 add_library(bench_harness STATIC

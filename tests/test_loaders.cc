@@ -135,6 +135,7 @@ TEST(Loaders, Eth3dColmapGroundTruth) {
   EXPECT_DOUBLE_EQ((*ds.frames[0].gt)(0, 3), -1);
   EXPECT_DOUBLE_EQ((*ds.frames[1].gt)(2, 3), -1);
   EXPECT_DOUBLE_EQ(ds.K.fx, 3400);
+  EXPECT_DOUBLE_EQ(ds.K.cx, 2999.5);  // COLMAP's pixel-centre convention converted
 }
 
 TEST(Loaders, CastleSimuFromDebianPackage) {

@@ -41,8 +41,8 @@ TEST(Synthetic, QuadNormalsFaceTheCorridor) {
   for (const Quad& q : s.quads) {
     if (q.door) continue;
     const Vec3 centre = q.origin + 0.5 * (q.axis_u + q.axis_v);
-    const Vec3 axis(centre.x(), 0, s.height / 2);  // the corridor's centre line at that x
-    EXPECT_GT(q.normal().dot((axis - centre).normalized() + Vec3(1e-9, 0, 0)), 0.0) << "quad at " << centre.transpose();
+    const Vec3 middle(s.length / 2, 0, s.height / 2);  // the middle of the corridor
+    EXPECT_GT(q.normal().dot(middle - centre), 0.0) << "quad at " << centre.transpose();
   }
 }
 
@@ -77,8 +77,8 @@ TEST(Synthetic, DepthPosesAndMeshAgree) {
   const cv::Mat depth0 = loadDepth(d, 0), depth5 = loadDepth(d, 5);
   const Pose T0 = *d.frames[0].gt, T5 = *d.frames[5].gt;
   int checked = 0, consistent = 0;
-  for (int y = 5; y < depth0.rows; y += 17)
-    for (int x = 5; x < depth0.cols; x += 17) {
+  for (int y = 5; y < depth0.rows; y += 11)
+    for (int x = 5; x < depth0.cols; x += 11) {
       const double z = depth0.at<float>(y, x);
       ASSERT_GT(z, 0.0);
       const Vec3 pc((x - d.K.cx) / d.K.fx * z, (y - d.K.cy) / d.K.fy * z, z);

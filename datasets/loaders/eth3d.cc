@@ -53,6 +53,9 @@ std::map<long long, Intrinsics> readCameras(const std::string& path) {
     } else {
       throw fileError(path, no, "camera model '" + model + "' has too few parameters");
     }
+    // COLMAP puts the centre of the first pixel at (0.5, 0.5); the harness at (0, 0).
+    K.cx -= 0.5;
+    K.cy -= 0.5;
     cams[id] = K;
   }
   return cams;

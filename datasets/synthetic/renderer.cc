@@ -60,6 +60,11 @@ RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const P
       if (std::abs(n.z()) > 0.5) { tu = pw.x(); tv = pw.y(); }
       else if (std::abs(n.y()) > 0.5) { tu = pw.x(); tv = pw.z(); }
       else { tu = pw.y(); tv = pw.z(); }
+      // Parallel planes of one material (the jambs of different doors) must not look alike:
+      // shift the texture by the plane's offset along its normal.
+      const double plane = n.dot(q.origin);
+      tu += 7.31 * plane;
+      tv += 3.17 * plane;
       const Vec3 col = shade(scene.materials[static_cast<std::size_t>(q.material)], tu, tv, footprint);
       crow[x] = cv::Vec3b(static_cast<uchar>(std::lround(col[2] * 255)), static_cast<uchar>(std::lround(col[1] * 255)),
                           static_cast<uchar>(std::lround(col[0] * 255)));

@@ -83,7 +83,8 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
   const std::string threads = std::to_string(std::max(1, ctx.threads));
   const std::string seed = std::to_string(ctx.seed);
   char params[256];
-  std::snprintf(params, sizeof params, "%.10g,%.10g,%.10g,%.10g", data.K.fx, data.K.fy, data.K.cx, data.K.cy);
+  // COLMAP puts the centre of the first pixel at (0.5, 0.5); the harness (like OpenCV) at (0, 0).
+  std::snprintf(params, sizeof params, "%.10g,%.10g,%.10g,%.10g", data.K.fx, data.K.fy, data.K.cx + 0.5, data.K.cy + 0.5);
   auto step = [&](const std::string& stage, std::vector<std::string> argv) {
     const double s = monotonicSeconds();
     const int rc = runCommand(argv, log);

@@ -1,0 +1,27 @@
+# The three Strecha multi-view sets in ../shared/datasets (LiDAR ground-truth cameras), COLMAP
+# with exhaustive matching at full resolution, as the reference figures in the datasets' README.
+# Set BENCH_SHARED_DIR when ../shared is elsewhere.
+name: strecha
+output: results
+timeout: 3600
+
+datasets:
+  - name: fountain-P11
+    type: strecha
+    path: ${BENCH_SHARED_DIR:-../shared}/datasets/strecha/fountain-P11
+  - name: Herz-Jesus-P8
+    type: strecha
+    path: ${BENCH_SHARED_DIR:-../shared}/datasets/strecha/Herz-Jesus-P8
+  - name: entry-P10
+    type: strecha
+    path: ${BENCH_SHARED_DIR:-../shared}/datasets/strecha/entry-P10
+
+pipelines:
+  - name: colmap
+    type: colmap
+    params: {matching: exhaustive}
+
+evaluation:
+  alignment: sim3
+  association: evo     # frame i carries stamp i: estimates match their frames exactly
+  rpe: {delta: 1, unit: frames}

@@ -1,0 +1,42 @@
+#pragma once
+// parallelFor: splits [0, n) into contiguous chunks over `threads` threads (0 = all cores).
+#include <algorithm>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace bench {
+
+inline int resolveThreads(int threads) {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+template <typename F>
+void parallelFor(std::size_t n, int threads, F fn) {
+  const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(resolveThreads(threads)), std::max<std::size_t>(n, 1));
+  if (t <= 1 || n < 2) {
+    if (n) fn(std::size_t{0}, n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  std::exception_ptr failure;
+  std::mutex m;
+  const std::size_t chunk = (n + t - 1) / t;
+  for (std::size_t k = 0; k < t; ++k) {
+    const std::size_t b = k * chunk, e = std::min(n, b + chunk);
+    if (b >= e) break;
+    pool.emplace_back([&, b, e] {
+      try {
+        fn(b, e);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!failure) failure = std::current_exception();
+      }
+    });
+  }
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace bench

@@ -1,0 +1,183 @@
+// In-house SURF: keypoints found again under known rotation, scale and brightness changes, and
+// descriptors that match them, on a real photo (a Strecha image when ../shared is present, else a
+// frame of the synthetic corridor).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "datasets/synthetic/generator.h"
+#include "src/features/surf.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+namespace {
+
+cv::Mat testImage(std::string& source) {
+  const std::string strecha = sharedDir() + "/datasets/strecha/fountain-P11/images/0005.jpg";
+  cv::Mat img;
+  if (std::filesystem::exists(strecha)) {
+    img = cv::imread(strecha, cv::IMREAD_GRAYSCALE);
+    cv::resize(img, img, cv::Size(768, 512), 0, 0, cv::INTER_AREA);
+    source = "Strecha fountain-P11/0005.jpg at 768x512";
+  } else {
+    const std::string d = scratchDir("surf-img");
+    SyntheticOptions o;
+    o.frames = 2;
+    generateSynthetic(d, o);
+    img = cv::imread(d + "/rgb/1000.000000.png", cv::IMREAD_GRAYSCALE);
+    source = "synthetic corridor frame (../shared absent)";
+  }
+  return img;
+}
+
+struct Score {
+  double repeatability = 0, matching = 0;
+  int n = 0;
+};
+
+// Keypoints of `a` that land inside `b` under the affine map A; repeated when a keypoint of `b`
+// lies within 2.5 px (of the scaled size) with a consistent scale; matched when the descriptor's
+// nearest neighbour (ratio 0.8) is such a keypoint.
+Score score(const SurfFeatures& fa, const SurfFeatures& fb, const cv::Matx23d& A, double scale, cv::Size size_b) {
+  Score s;
+  int inside = 0, repeated = 0, correct = 0;
+  cv::BFMatcher bf(cv::NORM_L2);
+  std::vector<std::vector<cv::DMatch>> knn;
+  bf.knnMatch(fa.descriptors, fb.descriptors, knn, 2);
+  for (std::size_t i = 0; i < fa.keypoints.size(); ++i) {
+    const SurfKeypoint& k = fa.keypoints[i];
+    const cv::Vec3d p(k.x, k.y, 1.0);
+    const cv::Vec2d q = A * p;
+    if (q[0] < 20 || q[1] < 20 || q[0] > size_b.width - 20 || q[1] > size_b.height - 20) continue;
+    ++inside;
+    auto same = [&](const SurfKeypoint& m) {
+      const double tol = std::max(2.5, 0.5 * k.scale * scale);
+      const double ratio = m.scale / (k.scale * scale);
+      return std::hypot(m.x - q[0], m.y - q[1]) < tol && ratio > 0.7 && ratio < 1.4;
+    };
+    for (const SurfKeypoint& m : fb.keypoints)
+      if (same(m)) {
+        ++repeated;
+        break;
+      }
+    if (knn[i].size() == 2 && knn[i][0].distance < 0.8 * knn[i][1].distance && same(fb.keypoints[static_cast<std::size_t>(knn[i][0].trainIdx)]))
+      ++correct;
+  }
+  s.n = inside;
+  s.repeatability = inside ? static_cast<double>(repeated) / inside : 0;
+  s.matching = inside ? static_cast<double>(correct) / inside : 0;
+  return s;
+}
+
+class SurfWarp : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    img = testImage(source);
+    opts.max_keypoints = 1500;
+    opts.hessian_threshold = 10;
+    base = detectSurf(img, opts);
+  }
+  cv::Mat img;
+  std::string source;
+  SurfOptions opts;
+  SurfFeatures base;
+};
+
+TEST_F(SurfWarp, RotationThirtyDegrees) {
+  const cv::Point2f c(img.cols / 2.0f, img.rows / 2.0f);
+  const cv::Mat R = cv::getRotationMatrix2D(c, 30.0, 1.0);
+  cv::Mat warped;
+  cv::warpAffine(img, warped, R, img.size(), cv::INTER_LINEAR);
+  const Score s = score(base, detectSurf(warped, opts), cv::Matx23d(R), 1.0, img.size());
+  RecordProperty("source", source);
+  std::printf("rotation 30 deg on %s: %d keypoints, repeatability %.3f, matching %.3f\n", source.c_str(), s.n, s.repeatability, s.matching);
+  EXPECT_GT(s.n, 300);
+  EXPECT_GT(s.repeatability, 0.55);  // measured 0.62 on the Strecha photo
+  EXPECT_GT(s.matching, 0.28);       // measured 0.33
+}
+
+TEST_F(SurfWarp, ScaleSeventyPercent) {
+  const cv::Matx23d S(0.7, 0, 0, 0, 0.7, 0);
+  cv::Mat warped;
+  cv::resize(img, warped, cv::Size(), 0.7, 0.7, cv::INTER_AREA);
+  const Score s = score(base, detectSurf(warped, opts), S, 0.7, warped.size());
+  std::printf("scale 0.7 on %s: %d keypoints, repeatability %.3f, matching %.3f\n", source.c_str(), s.n, s.repeatability, s.matching);
+  EXPECT_GT(s.repeatability, 0.45);  // measured 0.51
+  EXPECT_GT(s.matching, 0.30);       // measured 0.36
+}
+
+TEST_F(SurfWarp, BrightnessAndContrast) {
+  cv::Mat changed;
+  img.convertTo(changed, -1, 0.7, 40);  // contrast 0.7, brightness +40
+  // det(H) scales with the square of the contrast: compare at the same relative threshold.
+  SurfOptions o = opts;
+  o.hessian_threshold = opts.hessian_threshold * 0.7 * 0.7;
+  const Score s = score(base, detectSurf(changed, o), cv::Matx23d(1, 0, 0, 0, 1, 0), 1.0, img.size());
+  std::printf("brightness on %s: %d keypoints, repeatability %.3f, matching %.3f\n", source.c_str(), s.n, s.repeatability, s.matching);
+  EXPECT_GT(s.repeatability, 0.9);  // measured 0.98
+  EXPECT_GT(s.matching, 0.85);      // measured 0.95
+}
+
+TEST_F(SurfWarp, DescriptorsAreUnitLengthWithLaplacianSign) {
+  ASSERT_GT(base.keypoints.size(), 500u);
+  EXPECT_LE(base.keypoints.size(), 1500u);
+  EXPECT_EQ(base.descriptors.cols, 64);
+  for (int i = 0; i < base.descriptors.rows; i += 37) EXPECT_NEAR(cv::norm(base.descriptors.row(i)), 1.0, 1e-5);
+  int pos = 0, neg = 0;
+  for (const auto& k : base.keypoints) (k.laplacian > 0 ? pos : neg)++;
+  EXPECT_EQ(pos + neg, static_cast<int>(base.keypoints.size()));
+  EXPECT_GT(pos, 0);
+  EXPECT_GT(neg, 0);
+  SurfOptions e = opts;
+  e.extended = true;
+  e.upright = true;
+  const SurfFeatures x = detectSurf(img, e);
+  EXPECT_EQ(x.descriptors.cols, 128);
+  for (const auto& k : x.keypoints) EXPECT_EQ(k.angle, 0.0f);
+}
+
+TEST_F(SurfWarp, CapSpreadsKeypointsOverTheImage) {
+  SurfOptions o = opts;
+  o.max_keypoints = 200;
+  const SurfFeatures f = detectSurf(img, o);
+  EXPECT_EQ(f.keypoints.size(), 200u);
+  int cells[4] = {0, 0, 0, 0};
+  for (const auto& k : f.keypoints) ++cells[(k.x > img.cols / 2) + 2 * (k.y > img.rows / 2)];
+  for (int c : cells) EXPECT_GT(c, 20);
+}
+
+TEST(Surf, BlobIsFoundAtItsScaleAndCentre) {
+  // A dark Gaussian blob on a bright background: one keypoint at its centre, laplacian +1
+  // (trace of the Hessian positive at a dark blob), scale near the blob's sigma.
+  cv::Mat img(200, 200, CV_8UC1, cv::Scalar(200));
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) {
+      const double r2 = (x - 100.3) * (x - 100.3) + (y - 90.6) * (y - 90.6);
+      img.at<uchar>(y, x) = static_cast<uchar>(200 - 150 * std::exp(-r2 / (2 * 6.0 * 6.0)));
+    }
+  SurfOptions o;
+  o.hessian_threshold = 50;
+  const SurfFeatures f = detectSurf(img, o);
+  ASSERT_FALSE(f.keypoints.empty());
+  const auto best = *std::max_element(f.keypoints.begin(), f.keypoints.end(),
+                                      [](const SurfKeypoint& a, const SurfKeypoint& b) { return a.response < b.response; });
+  EXPECT_NEAR(best.x, 100.3, 0.6);
+  EXPECT_NEAR(best.y, 90.6, 0.6);
+  EXPECT_EQ(best.laplacian, 1);
+  EXPECT_GT(best.scale, 6.0 / 1.6);
+  EXPECT_LT(best.scale, 6.0 * 1.6);
+}
+
+TEST(Surf, RejectsBadInput) {
+  SurfOptions o;
+  EXPECT_THROW(detectSurf(cv::Mat(), o), std::invalid_argument);
+  EXPECT_THROW(detectSurf(cv::Mat(10, 10, CV_32F), o), std::invalid_argument);
+  o.octaves = 0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bench
