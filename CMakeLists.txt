@@ -22,6 +22,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d cali
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres REQUIRED)
 
 # Harness revision, recorded in every run folder.
 execute_process(COMMAND git describe --always --dirty --tags
@@ -49,9 +50,19 @@ target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
 # --- features: in-house SURF and matching (numerics on images; no I/O) ----------------------
 add_library(bench_features STATIC
   src/features/surf.cc
+  src/features/matching.cc
 )
 target_include_directories(bench_features PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(bench_features PUBLIC ${OpenCV_LIBS} Threads::Threads)
+
+# --- sfm: two-view geometry, bundle adjustment, incremental reconstruction (numerics) --------
+add_library(bench_sfm STATIC
+  src/sfm/two_view.cc
+  src/sfm/bundle_adjustment.cc
+  src/sfm/incremental.cc
+)
+target_include_directories(bench_sfm PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)
 
 # --- io: files (trajectories, clouds, json, atomic writes) -------------------------------------
 add_library(bench_io STATIC
@@ -90,8 +101,9 @@ add_library(bench_pipelines STATIC
   pipelines/colmap/colmap_pipeline.cc
   pipelines/colmap/colmap_model.cc
   pipelines/external/external_pipeline.cc
+  pipelines/sfm/sfm_pipeline.cc
 )
-target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features)
+target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_sfm)
 
 # --- harness: config, runner, reports --------------------------------------------------------
 add_library(bench_harness STATIC

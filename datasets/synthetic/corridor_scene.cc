@@ -65,7 +65,7 @@ CorridorScene makeCorridor(std::uint32_t seed) {
     bool left;
   };
   std::vector<Door> doors;
-  for (double x = 1.6; x + door_w < L - 0.8; x += 2.3) {
+  for (double x = 1.6; x + 1.1 + door_w + 0.2 < L - 0.5; x += 2.3) {
     const double jitter = (U(rng) - 0.5) * 0.4;
     doors.push_back({x + jitter, true});
     doors.push_back({x + 1.1 + jitter * 0.5, false});
@@ -136,9 +136,11 @@ Vec3 shade(const Material& m, double u, double v, double footprint) {
 
 Pose corridorCameraPose(const CorridorScene& scene, double s) {
   const double x = 1.0 + s * (scene.length * 0.55);
-  const double y = 0.25 * std::sin(2 * M_PI * 0.8 * s);
+  const double y = 0.2 * std::sin(2 * M_PI * 0.8 * s);
   const double z = 1.45 + 0.05 * std::sin(2 * M_PI * 2.0 * s);
-  const double yaw = 0.75 * std::sin(2 * M_PI * 1.25 * s);     // about +-43 degrees
+  // About +-26 degrees: the side walls and their doors swing in and out of view, while the view
+  // always keeps some depth down the corridor (a wall filling the view is degenerate for SfM).
+  const double yaw = 0.45 * std::sin(2 * M_PI * 1.0 * s);
   const double pitch = 0.08 * std::sin(2 * M_PI * 1.7 * s + 0.5);
   const double roll = 0.03 * std::sin(2 * M_PI * 1.1 * s);
   // Camera axes at zero angles: z forward = +x, x right = -y, y down = -z.

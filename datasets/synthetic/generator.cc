@@ -22,7 +22,7 @@
 namespace bench {
 namespace {
 namespace fs = std::filesystem;
-constexpr int kGeneratorVersion = 3;
+constexpr int kGeneratorVersion = 4;
 
 Intrinsics intrinsicsFor(const SyntheticOptions& o) {
   const double f = o.focal * o.width / 640.0;

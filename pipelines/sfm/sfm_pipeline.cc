@@ -1,0 +1,191 @@
+#include "pipelines/sfm/sfm_pipeline.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <opencv2/imgproc.hpp>
+
+#include "pipelines/colmap/colmap_model.h"
+#include "src/util/error.h"
+#include "src/util/parallel.h"
+
+namespace bench {
+
+SfmOptions SfmOptions::parse(Params& p) {
+  SfmOptions o;
+  o.surf.hessian_threshold = p.number("hessian_threshold", 10.0);
+  o.surf.max_keypoints = static_cast<int>(p.integer("max_keypoints", 4000));
+  o.surf.octaves = static_cast<int>(p.integer("octaves", 4));
+  o.surf.extended = p.boolean("extended", false);
+  o.surf.upright = p.boolean("upright", false);
+  o.match.ratio = p.number("ratio", 0.8);
+  o.match.mutual = p.boolean("mutual", true);
+  o.match.laplacian_gating = p.boolean("laplacian_gating", true);
+  o.match.trees = static_cast<int>(p.integer("trees", 4));
+  o.match.checks = static_cast<int>(p.integer("checks", 64));
+  o.pairs = p.choice("pairs", o.pairs, {"auto", "exhaustive", "sequential"});
+  o.window = static_cast<int>(p.integer("window", o.window));
+  o.retrieval = static_cast<int>(p.integer("retrieval", o.retrieval));
+  o.exhaustive_max = static_cast<int>(p.integer("exhaustive_max", o.exhaustive_max));
+  o.verify_px = p.number("verify_px", o.verify_px);
+  o.min_inliers = static_cast<int>(p.integer("min_inliers", o.min_inliers));
+  o.mapping.reproj_px = p.number("reproj_px", o.mapping.reproj_px);
+  o.mapping.min_angle_deg = p.number("min_angle_deg", o.mapping.min_angle_deg);
+  o.mapping.min_pnp_inliers = static_cast<int>(p.integer("min_pnp_inliers", o.mapping.min_pnp_inliers));
+  o.mapping.global_ba_every = static_cast<int>(p.integer("global_ba_every", o.mapping.global_ba_every));
+  o.mapping.local_ba_neighbours = static_cast<int>(p.integer("local_ba_neighbours", o.mapping.local_ba_neighbours));
+  o.mapping.refine_intrinsics = p.boolean("refine_intrinsics", false);
+  try {
+    o.surf.validate();
+    o.match.validate();
+    o.mapping.validate();
+  } catch (const std::invalid_argument& e) {
+    p.fail("", e.what());
+  }
+  if (o.window < 1) p.fail("window", "must be at least 1");
+  if (!(o.verify_px > 0)) p.fail("verify_px", "must be positive");
+  if (o.min_inliers < 8) p.fail("min_inliers", "must be at least 8");
+  return o;
+}
+
+void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const std::size_t n = data.frames.size();
+  if (n < 2) throw Error("the SfM baseline needs at least two images");
+  SurfOptions so = o_.surf;
+  so.threads = ctx.threads;
+  // Features (SURF is parallel inside) and each keypoint's colour.
+  double t0 = monotonicSeconds();
+  std::vector<SurfFeatures> feats(n);
+  std::vector<std::vector<cv::Vec3b>> colors(n);
+  std::vector<std::vector<Eigen::Vector2d>> kps(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Mat color = loadImage(data, i);
+    cv::Mat gray;
+    cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
+    feats[i] = detectSurf(gray, so);
+    for (const SurfKeypoint& k : feats[i].keypoints) {
+      kps[i].emplace_back(k.x, k.y);
+      colors[i].push_back(color.at<cv::Vec3b>(std::clamp(static_cast<int>(std::lround(k.y)), 0, color.rows - 1),
+                                              std::clamp(static_cast<int>(std::lround(k.x)), 0, color.cols - 1)));
+    }
+    ctx.progress((i + 1) / 3, n);
+  }
+  out.addStage("features", monotonicSeconds() - t0);
+
+  // Pairs and FLANN matching.
+  t0 = monotonicSeconds();
+  const bool exhaustive = o_.pairs == "exhaustive" || (o_.pairs == "auto" && static_cast<int>(n) <= o_.exhaustive_max);
+  const auto pairs = selectPairs(feats, exhaustive ? PairMode::Exhaustive : PairMode::Sequential, o_.window, o_.retrieval);
+  std::vector<std::unique_ptr<FeatureIndex>> index(n);
+  parallelFor(n, ctx.threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) index[i] = std::make_unique<FeatureIndex>(feats[i], o_.match);
+  });
+  std::vector<std::vector<FeatureMatch>> raw(pairs.size());
+  parallelFor(pairs.size(), ctx.threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      const auto [i, j] = pairs[k];
+      raw[k] = matchFeatures(feats[static_cast<std::size_t>(i)], *index[static_cast<std::size_t>(i)], feats[static_cast<std::size_t>(j)],
+                             *index[static_cast<std::size_t>(j)], o_.match);
+    }
+  });
+  out.addStage("matching", monotonicSeconds() - t0);
+  ctx.progress(n / 2, n);
+
+  // Geometric verification.
+  t0 = monotonicSeconds();
+  const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
+  std::vector<VerifiedPair> verified;
+  std::mutex mu;
+  parallelFor(pairs.size(), ctx.threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      if (static_cast<int>(raw[k].size()) < o_.min_inliers) continue;
+      const auto [i, j] = pairs[k];
+      std::vector<cv::Point2f> a, c;
+      for (const FeatureMatch& m : raw[k]) {
+        const auto& p = feats[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(m.a)];
+        const auto& q = feats[static_cast<std::size_t>(j)].keypoints[static_cast<std::size_t>(m.b)];
+        a.emplace_back(p.x, p.y);
+        c.emplace_back(q.x, q.y);
+      }
+      const TwoViewResult tv = verifyTwoView(a, c, K, o_.verify_px, ctx.seed + static_cast<unsigned>(k), false);
+      if (!tv.ok || static_cast<int>(tv.inliers.size()) < o_.min_inliers) continue;
+      VerifiedPair vp{i, j, {}};
+      for (int idx : tv.inliers) vp.matches.emplace_back(raw[k][static_cast<std::size_t>(idx)].a, raw[k][static_cast<std::size_t>(idx)].b);
+      std::lock_guard<std::mutex> lock(mu);
+      verified.push_back(std::move(vp));
+    }
+  });
+  std::sort(verified.begin(), verified.end(), [](const VerifiedPair& x, const VerifiedPair& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  out.addStage("verification", monotonicSeconds() - t0);
+  ctx.progress(2 * n / 3, n);
+
+  // Incremental mapping with bundle adjustment.
+  IncrementalOptions mo = o_.mapping;
+  mo.threads = ctx.threads;
+  mo.seed = ctx.seed;
+  std::size_t best_pair = 0;
+  for (const auto& v : verified) best_pair = std::max(best_pair, v.matches.size());
+  std::fprintf(stderr, "sfm: %zu images, %zu pairs matched, %zu verified (largest %zu inliers)\n", n, pairs.size(), verified.size(), best_pair);
+  const Reconstruction rec = reconstructIncremental(kps, verified, K, mo);
+  if (std::none_of(rec.registered.begin(), rec.registered.end(), [](char r) { return r != 0; }))
+    throw Error("no image registered: " + (rec.failure.empty() ? std::string("no images") : rec.failure.front()));
+  out.addStage("mapping", rec.mapping_s);
+  out.addStage("ba", rec.ba_s);
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (rec.registered[i]) {
+      out.trajectory.push(data.frames[i].stamp, inverseRigid(makePose(rec.poses[i].R, rec.poses[i].t)));
+    } else {
+      out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": " + rec.failure[i]);
+    }
+  }
+  PointCloud cloud;
+  ColmapModel model;
+  model.cameras.push_back({1, "PINHOLE", data.K.width, data.K.height, {rec.K.fx, rec.K.fy, rec.K.cx + 0.5, rec.K.cy + 0.5}});
+  std::vector<long> image_id(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!rec.registered[i]) continue;
+    ColmapImage im;
+    im.id = static_cast<long>(model.images.size()) + 1;
+    im.name = std::filesystem::path(data.frames[i].image).filename().string();
+    im.world_to_camera = makePose(rec.poses[i].R, rec.poses[i].t);
+    for (const auto& k : kps[i]) im.points2d.push_back({k.x() + 0.5, k.y() + 0.5});
+    im.point3d_ids.assign(kps[i].size(), -1);
+    image_id[i] = im.id;
+    model.images.push_back(std::move(im));
+  }
+  std::vector<long> image_slot(n, -1);
+  for (std::size_t s = 0; s < model.images.size(); ++s)
+    for (std::size_t i = 0; i < n; ++i)
+      if (image_id[i] == model.images[s].id) image_slot[i] = static_cast<long>(s);
+  for (std::size_t p = 0; p < rec.points.size(); ++p) {
+    const auto& first = rec.point_obs[p].front();
+    const cv::Vec3b bgr = colors[static_cast<std::size_t>(first.first)][static_cast<std::size_t>(first.second)];
+    cloud.points.emplace_back(rec.points[p].cast<float>());
+    cloud.colors.push_back({bgr[2], bgr[1], bgr[0]});
+    ColmapPoint cp;
+    cp.id = static_cast<long>(p) + 1;
+    cp.xyz = rec.points[p];
+    cp.rgb = {bgr[2], bgr[1], bgr[0]};
+    for (const auto& [img, kp] : rec.point_obs[p]) {
+      cp.track.emplace_back(image_id[static_cast<std::size_t>(img)], kp);
+      model.images[static_cast<std::size_t>(image_slot[static_cast<std::size_t>(img)])].point3d_ids[static_cast<std::size_t>(kp)] = cp.id;
+    }
+    model.points.push_back(std::move(cp));
+  }
+  if (!out.trajectory.empty()) writeColmapModel((std::filesystem::path(ctx.work_dir) / "model").string(), model);
+  out.cloud = std::move(cloud);
+  std::size_t total_kp = 0;
+  for (const auto& f : feats) total_kp += f.keypoints.size();
+  out.extra["keypoints_mean"] = static_cast<double>(total_kp) / static_cast<double>(n);
+  out.extra["pairs_matched"] = pairs.size();
+  out.extra["pairs_verified"] = verified.size();
+  out.extra["registered_images"] = out.trajectory.size();
+  out.extra["points3d"] = rec.points.size();
+  out.extra["global_bundle_adjustments"] = rec.global_bas;
+  out.extra["retriangulated_tracks"] = rec.retriangulated;
+  ctx.progress(n, n);
+}
+
+}  // namespace bench

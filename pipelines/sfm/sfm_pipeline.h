@@ -1,0 +1,36 @@
+#pragma once
+// The in-house monocular baseline of the comparison paper, in C++: in-house SURF, FLANN
+// matching, five-point + MSAC verification, incremental reconstruction with Ceres bundle
+// adjustment. Outputs the trajectory, a sparse coloured cloud and the model in COLMAP text
+// format (work/model/) so it opens in COLMAP's GUI.
+#include "pipelines/pipeline.h"
+#include "src/features/matching.h"
+#include "src/features/surf.h"
+#include "src/sfm/incremental.h"
+
+namespace bench {
+
+struct SfmOptions {
+  SurfOptions surf;
+  MatchOptions match;
+  std::string pairs = "auto";  // auto | exhaustive | sequential
+  int window = 10;             // sequential: neighbours matched
+  int retrieval = 0;           // sequential: extra pairs by descriptor statistics
+  int exhaustive_max = 40;     // auto: exhaustive up to this many images
+  double verify_px = 1.0;      // MSAC inlier threshold of the essential matrix (pixels)
+  int min_inliers = 30;        // a pair with fewer verified matches is dropped
+  IncrementalOptions mapping;
+
+  static SfmOptions parse(Params& p);
+};
+
+class SfmPipeline : public Pipeline {
+ public:
+  explicit SfmPipeline(SfmOptions o) : o_(std::move(o)) {}
+  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+
+ private:
+  SfmOptions o_;
+};
+
+}  // namespace bench

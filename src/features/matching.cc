@@ -1,0 +1,106 @@
+#include "src/features/matching.h"
+
+#include <algorithm>
+#include <opencv2/flann.hpp>
+#include <set>
+#include <stdexcept>
+
+namespace bench {
+
+void MatchOptions::validate() const {
+  if (!(ratio > 0 && ratio <= 1)) throw std::invalid_argument("matching: ratio must be in (0, 1]");
+  if (trees < 1 || trees > 32) throw std::invalid_argument("matching: trees must be 1..32");
+  if (checks < 1) throw std::invalid_argument("matching: checks must be positive");
+}
+
+struct FeatureIndex::Impl {
+  // Per Laplacian sign (index 0: -1, 1: +1), or a single index in slot 0 without gating.
+  cv::Mat desc[2];
+  std::vector<int> ids[2];
+  cv::flann::Index index[2];
+  bool built[2] = {false, false};
+  bool gating = true;
+  int checks = 64;
+};
+
+FeatureIndex::FeatureIndex(const SurfFeatures& f, const MatchOptions& o) : impl_(new Impl) {
+  impl_->gating = o.laplacian_gating;
+  impl_->checks = o.checks;
+  for (int i = 0; i < static_cast<int>(f.keypoints.size()); ++i) {
+    const int slot = o.laplacian_gating ? (f.keypoints[static_cast<std::size_t>(i)].laplacian > 0 ? 1 : 0) : 0;
+    impl_->ids[slot].push_back(i);
+  }
+  for (int s = 0; s < 2; ++s) {
+    if (impl_->ids[s].size() < 2) continue;
+    impl_->desc[s].create(static_cast<int>(impl_->ids[s].size()), f.descriptors.cols, CV_32F);
+    for (std::size_t k = 0; k < impl_->ids[s].size(); ++k) f.descriptors.row(impl_->ids[s][k]).copyTo(impl_->desc[s].row(static_cast<int>(k)));
+    impl_->index[s].build(impl_->desc[s], cv::flann::KDTreeIndexParams(o.trees), cvflann::FLANN_DIST_L2);
+    impl_->built[s] = true;
+  }
+}
+
+FeatureIndex::~FeatureIndex() { delete impl_; }
+
+void FeatureIndex::knn2(const float* desc, int laplacian, int out_idx[2], float out_dist[2]) const {
+  out_idx[0] = out_idx[1] = -1;
+  out_dist[0] = out_dist[1] = 0;
+  const int slot = impl_->gating ? (laplacian > 0 ? 1 : 0) : 0;
+  if (!impl_->built[slot]) return;
+  cv::Mat q(1, impl_->desc[slot].cols, CV_32F, const_cast<float*>(desc));
+  cv::Mat idx(1, 2, CV_32S), dist(1, 2, CV_32F);
+  impl_->index[slot].knnSearch(q, idx, dist, 2, cv::flann::SearchParams(impl_->checks));
+  for (int k = 0; k < 2; ++k) {
+    const int j = idx.at<int>(0, k);
+    if (j < 0 || j >= static_cast<int>(impl_->ids[slot].size())) continue;
+    out_idx[k] = impl_->ids[slot][static_cast<std::size_t>(j)];
+    out_dist[k] = std::sqrt(std::max(0.0f, dist.at<float>(0, k)));  // FLANN returns squared L2
+  }
+}
+
+std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureIndex& ia, const SurfFeatures& fb, const FeatureIndex& ib,
+                                        const MatchOptions& o) {
+  std::vector<FeatureMatch> out;
+  for (int i = 0; i < static_cast<int>(fa.keypoints.size()); ++i) {
+    int idx[2];
+    float d[2];
+    ib.knn2(fa.descriptors.ptr<float>(i), fa.keypoints[static_cast<std::size_t>(i)].laplacian, idx, d);
+    if (idx[0] < 0 || idx[1] < 0 || d[0] >= o.ratio * d[1]) continue;
+    if (o.mutual) {
+      int back[2];
+      float bd[2];
+      ia.knn2(fb.descriptors.ptr<float>(idx[0]), fb.keypoints[static_cast<std::size_t>(idx[0])].laplacian, back, bd);
+      if (back[0] != i) continue;
+    }
+    out.push_back({i, idx[0], d[0]});
+  }
+  return out;
+}
+
+std::vector<std::pair<int, int>> selectPairs(const std::vector<SurfFeatures>& f, PairMode mode, int window, int retrieval) {
+  const int n = static_cast<int>(f.size());
+  std::set<std::pair<int, int>> pairs;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (mode == PairMode::Exhaustive || j - i <= window) pairs.insert({i, j});
+  if (retrieval > 0 && mode == PairMode::Sequential) {
+    std::vector<cv::Mat> g(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      cv::Mat a = cv::abs(f[static_cast<std::size_t>(i)].descriptors);
+      cv::reduce(a, g[static_cast<std::size_t>(i)], 0, cv::REDUCE_AVG);
+      cv::Scalar m = cv::mean(g[static_cast<std::size_t>(i)]);
+      g[static_cast<std::size_t>(i)] -= m;
+      cv::normalize(g[static_cast<std::size_t>(i)], g[static_cast<std::size_t>(i)]);
+    }
+    for (int i = 0; i < n; ++i) {
+      std::vector<std::pair<double, int>> sim;
+      for (int j = 0; j < n; ++j)
+        if (std::abs(j - i) > window && !g[static_cast<std::size_t>(i)].empty() && !g[static_cast<std::size_t>(j)].empty())
+          sim.emplace_back(g[static_cast<std::size_t>(i)].dot(g[static_cast<std::size_t>(j)]), j);
+      std::sort(sim.rbegin(), sim.rend());
+      for (int k = 0; k < retrieval && k < static_cast<int>(sim.size()); ++k) pairs.insert({std::min(i, sim[static_cast<std::size_t>(k)].second), std::max(i, sim[static_cast<std::size_t>(k)].second)});
+    }
+  }
+  return {pairs.begin(), pairs.end()};
+}
+
+}  // namespace bench

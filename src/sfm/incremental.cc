@@ -1,0 +1,384 @@
+#include "src/sfm/incremental.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <numeric>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <set>
+#include <stdexcept>
+
+namespace bench {
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+struct UnionFind {
+  std::vector<int> p;
+  explicit UnionFind(int n) : p(static_cast<std::size_t>(n)) { std::iota(p.begin(), p.end(), 0); }
+  int find(int x) {
+    while (p[static_cast<std::size_t>(x)] != x) x = p[static_cast<std::size_t>(x)] = p[static_cast<std::size_t>(p[static_cast<std::size_t>(x)])];
+    return x;
+  }
+  void unite(int a, int b) { p[static_cast<std::size_t>(find(a))] = find(b); }
+};
+
+class Mapper {
+ public:
+  Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const PinholeK& K,
+         const IncrementalOptions& o)
+      : kps_(kps), pairs_(pairs), o_(o) {
+    rec_.K = K;
+    const std::size_t n = kps.size();
+    rec_.registered.assign(n, 0);
+    rec_.poses.resize(n);
+    rec_.failure.assign(n, "");
+    buildTracks();
+  }
+
+  Reconstruction run() {
+    const double t0 = now();
+    if (!initialise()) {
+      for (auto& f : rec_.failure)
+        if (f.empty()) f = "no initial pair: no image pair with enough verified matches and baseline";
+      rec_.mapping_s = now() - t0 - rec_.ba_s;
+      return rec_;
+    }
+    int since_global = 0;
+    std::set<int> rejected;  // images that failed since the last model change
+    while (true) {
+      const int next = nextImage(rejected);
+      if (next < 0) break;
+      if (!registerImage(next)) {
+        rejected.insert(next);
+        continue;
+      }
+      rejected.clear();
+      triangulateNew(next);
+      localAdjust(next);
+      if (++since_global >= o_.global_ba_every) {
+        globalAdjust();
+        since_global = 0;
+      }
+    }
+    globalAdjust();
+    for (std::size_t i = 0; i < rec_.registered.size(); ++i)
+      if (!rec_.registered[i] && rec_.failure[i].empty()) rec_.failure[i] = "not registered: no 2D-3D correspondences through tracks";
+      else if (rec_.registered[i]) rec_.failure[i].clear();
+    compact();
+    rec_.mapping_s = now() - t0 - rec_.ba_s;
+    return rec_;
+  }
+
+ private:
+  int id(int img, int kp) const { return offset_[static_cast<std::size_t>(img)] + kp; }
+
+  void buildTracks() {
+    offset_.assign(kps_.size() + 1, 0);
+    for (std::size_t i = 0; i < kps_.size(); ++i) offset_[i + 1] = offset_[i] + static_cast<int>(kps_[i].size());
+    UnionFind uf(offset_.back());
+    for (const auto& p : pairs_)
+      for (const auto& m : p.matches) uf.unite(id(p.a, m.first), id(p.b, m.second));
+    std::map<int, int> track_of_root;
+    track_of_.assign(static_cast<std::size_t>(offset_.back()), -1);
+    for (std::size_t img = 0; img < kps_.size(); ++img)
+      for (int k = 0; k < static_cast<int>(kps_[img].size()); ++k) {
+        const int r = uf.find(id(static_cast<int>(img), k));
+        if (r == id(static_cast<int>(img), k) && uf.p[static_cast<std::size_t>(r)] == r) {
+          // singletons are skipped below unless matched
+        }
+        auto it = track_of_root.find(r);
+        int t;
+        if (it == track_of_root.end()) {
+          t = static_cast<int>(tracks_.size());
+          track_of_root[r] = t;
+          tracks_.emplace_back();
+        } else {
+          t = it->second;
+        }
+        tracks_[static_cast<std::size_t>(t)].push_back({static_cast<int>(img), k});
+      }
+    // Keep tracks seen in at least two images, with one feature per image (drop ambiguous ones).
+    std::vector<std::vector<std::pair<int, int>>> kept;
+    for (auto& t : tracks_) {
+      if (t.size() < 2) continue;
+      std::set<int> imgs;
+      bool ok = true;
+      for (const auto& ob : t) ok = ok && imgs.insert(ob.first).second;
+      if (!ok) continue;
+      kept.push_back(t);
+    }
+    tracks_ = std::move(kept);
+    for (std::size_t t = 0; t < tracks_.size(); ++t)
+      for (const auto& ob : tracks_[t]) track_of_[static_cast<std::size_t>(id(ob.first, ob.second))] = static_cast<int>(t);
+    track_point_.assign(tracks_.size(), -1);
+  }
+
+  bool initialise() {
+    // Candidates by inliers; the first whose two views have baseline (the homography explains
+    // clearly fewer matches than the essential matrix, and points triangulate at an angle).
+    std::vector<std::size_t> order(pairs_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return pairs_[x].matches.size() > pairs_[y].matches.size(); });
+    for (std::size_t k = 0; k < order.size() && k < 300; ++k) {
+      const VerifiedPair& p = pairs_[order[k]];
+      if (p.matches.size() < 60) break;
+      std::vector<cv::Point2f> a, b;
+      for (const auto& m : p.matches) {
+        const auto& x = kps_[static_cast<std::size_t>(p.a)][static_cast<std::size_t>(m.first)];
+        const auto& y = kps_[static_cast<std::size_t>(p.b)][static_cast<std::size_t>(m.second)];
+        a.emplace_back(static_cast<float>(x.x()), static_cast<float>(x.y()));
+        b.emplace_back(static_cast<float>(y.x()), static_cast<float>(y.y()));
+      }
+      const TwoViewResult tv = verifyTwoView(a, b, rec_.K, o_.reproj_px / 4.0, o_.seed, true);
+      if (!tv.ok || tv.inliers.size() < 50) continue;
+      if (tv.homography_inliers > 0.7 * static_cast<double>(tv.inliers.size())) continue;  // too planar or too little baseline
+      rec_.poses[static_cast<std::size_t>(p.a)] = CameraPose();
+      rec_.poses[static_cast<std::size_t>(p.b)] = tv.pose;
+      rec_.registered[static_cast<std::size_t>(p.a)] = rec_.registered[static_cast<std::size_t>(p.b)] = 1;
+      gauge_ = p.b;
+      first_ = p.a;
+      const int made = triangulateNew(p.b);
+      if (made < 30) {
+        resetModel();
+        continue;
+      }
+      globalAdjust();
+      return true;
+    }
+    return false;
+  }
+
+  void resetModel() {
+    std::fill(rec_.registered.begin(), rec_.registered.end(), 0);
+    std::fill(track_point_.begin(), track_point_.end(), -1);
+    rec_.points.clear();
+    rec_.point_obs.clear();
+    point_track_.clear();
+  }
+
+  int nextImage(const std::set<int>& rejected) const {
+    int best = -1, best_n = 0;
+    for (std::size_t i = 0; i < kps_.size(); ++i) {
+      if (rec_.registered[i] || rejected.count(static_cast<int>(i))) continue;
+      int n = 0;
+      for (int k = 0; k < static_cast<int>(kps_[i].size()); ++k) {
+        const int t = track_of_[static_cast<std::size_t>(id(static_cast<int>(i), k))];
+        if (t >= 0 && track_point_[static_cast<std::size_t>(t)] >= 0) ++n;
+      }
+      if (n > best_n) {
+        best_n = n;
+        best = static_cast<int>(i);
+      }
+    }
+    return best_n >= 6 ? best : -1;
+  }
+
+  bool registerImage(int img) {
+    std::vector<cv::Point3d> obj;
+    std::vector<cv::Point2d> pix;
+    std::vector<int> kp_of;
+    for (int k = 0; k < static_cast<int>(kps_[static_cast<std::size_t>(img)].size()); ++k) {
+      const int t = track_of_[static_cast<std::size_t>(id(img, k))];
+      if (t < 0 || track_point_[static_cast<std::size_t>(t)] < 0) continue;
+      const Vec3& X = rec_.points[static_cast<std::size_t>(track_point_[static_cast<std::size_t>(t)])];
+      obj.emplace_back(X.x(), X.y(), X.z());
+      const auto& p = kps_[static_cast<std::size_t>(img)][static_cast<std::size_t>(k)];
+      pix.emplace_back(p.x(), p.y());
+      kp_of.push_back(k);
+    }
+    if (static_cast<int>(obj.size()) < o_.min_pnp_inliers) {
+      rec_.failure[static_cast<std::size_t>(img)] = "too few 2D-3D matches (" + std::to_string(obj.size()) + ")";
+      return false;
+    }
+    const cv::Matx33d Km(rec_.K.fx, 0, rec_.K.cx, 0, rec_.K.fy, rec_.K.cy, 0, 0, 1);
+    cv::Mat rvec, tvec, inl;
+    cv::theRNG().state = o_.seed + static_cast<unsigned>(img) * 7919u;
+    const bool ok = cv::solvePnPRansac(obj, pix, Km, cv::noArray(), rvec, tvec, false, 1000, static_cast<float>(o_.reproj_px), 0.999, inl,
+                                       cv::SOLVEPNP_AP3P);
+    if (!ok || inl.rows < o_.min_pnp_inliers) {
+      rec_.failure[static_cast<std::size_t>(img)] =
+          "PnP RANSAC found " + std::to_string(inl.rows) + " inliers of " + std::to_string(obj.size()) + " 2D-3D matches";
+      return false;
+    }
+    std::vector<cv::Point3d> o2;
+    std::vector<cv::Point2d> p2;
+    for (int r = 0; r < inl.rows; ++r) {
+      o2.push_back(obj[static_cast<std::size_t>(inl.at<int>(r))]);
+      p2.push_back(pix[static_cast<std::size_t>(inl.at<int>(r))]);
+    }
+    cv::solvePnPRefineLM(o2, p2, Km, cv::noArray(), rvec, tvec);
+    cv::Mat R;
+    cv::Rodrigues(rvec, R);
+    Eigen::Matrix3d Re;
+    cv::cv2eigen(R, Re);
+    CameraPose pose;
+    pose.R = Re;
+    pose.t = Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+    rec_.poses[static_cast<std::size_t>(img)] = pose;
+    rec_.registered[static_cast<std::size_t>(img)] = 1;
+    // Attach the image's inlier observations to their points.
+    for (int r = 0; r < inl.rows; ++r) {
+      const int k = kp_of[static_cast<std::size_t>(inl.at<int>(r))];
+      const int t = track_of_[static_cast<std::size_t>(id(img, k))];
+      rec_.point_obs[static_cast<std::size_t>(track_point_[static_cast<std::size_t>(t)])].push_back({img, k});
+    }
+    return true;
+  }
+
+  // Tries to triangulate one track from its registered observations; returns the point index.
+  int triangulateTrack(int t, double min_angle_rad) {
+    std::vector<CameraPose> poses;
+    std::vector<Eigen::Vector2d> px;
+    std::vector<std::pair<int, int>> obs;
+    std::vector<Vec3> centres;
+    for (const auto& ob : tracks_[static_cast<std::size_t>(t)]) {
+      if (!rec_.registered[static_cast<std::size_t>(ob.first)]) continue;
+      poses.push_back(rec_.poses[static_cast<std::size_t>(ob.first)]);
+      px.push_back(kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]);
+      obs.push_back(ob);
+      centres.push_back(poses.back().centre());
+    }
+    if (poses.size() < 2) return -1;
+    Vec3 X;
+    if (!triangulateDlt(poses, px, rec_.K, X)) return -1;
+    if (triangulationAngle(centres, X) < min_angle_rad) return -1;
+    std::vector<std::pair<int, int>> good;
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      if (poses[i].toCamera(X).z() > 0 && reprojectionError(poses[i], rec_.K, X, px[i]) < o_.reproj_px) good.push_back(obs[i]);
+    if (good.size() < 2) return -1;
+    const int p = static_cast<int>(rec_.points.size());
+    rec_.points.push_back(X);
+    rec_.point_obs.push_back(good);
+    point_track_.push_back(t);
+    track_point_[static_cast<std::size_t>(t)] = p;
+    return p;
+  }
+
+  int triangulateNew(int img) {
+    int made = 0;
+    const double angle = o_.min_angle_deg * M_PI / 180.0;
+    for (int k = 0; k < static_cast<int>(kps_[static_cast<std::size_t>(img)].size()); ++k) {
+      const int t = track_of_[static_cast<std::size_t>(id(img, k))];
+      if (t < 0 || track_point_[static_cast<std::size_t>(t)] >= 0) continue;
+      if (triangulateTrack(t, angle) >= 0) ++made;
+    }
+    return made;
+  }
+
+  void adjust(const std::vector<char>& free_cams) {
+    const double t0 = now();
+    std::vector<BaObservation> obs;
+    std::vector<char> cam_used(rec_.poses.size(), 0);
+    for (std::size_t p = 0; p < rec_.points.size(); ++p) {
+      if (rec_.point_obs[p].empty()) continue;
+      bool touches = false;
+      for (const auto& ob : rec_.point_obs[p]) touches = touches || free_cams[static_cast<std::size_t>(ob.first)];
+      if (!touches) continue;
+      for (const auto& ob : rec_.point_obs[p]) {
+        obs.push_back({ob.first, static_cast<int>(p), kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]});
+        cam_used[static_cast<std::size_t>(ob.first)] = 1;
+      }
+    }
+    BaOptions bo;
+    bo.fixed_cameras.assign(rec_.poses.size(), 1);
+    for (std::size_t i = 0; i < rec_.poses.size(); ++i) bo.fixed_cameras[i] = !(free_cams[i] && rec_.registered[i]);
+    bo.fixed_cameras[static_cast<std::size_t>(first_)] = 1;
+    bo.gauge_camera = gauge_;
+    bo.refine_intrinsics = o_.refine_intrinsics && std::count(free_cams.begin(), free_cams.end(), 1) > 3;
+    bo.threads = o_.threads;
+    bo.huber_px = 1.0;
+    bundleAdjust(rec_.poses, rec_.points, obs, rec_.K, bo);
+    filterOutliers();
+    rec_.ba_s += now() - t0;
+  }
+
+  void localAdjust(int img) {
+    // The new image and the registered images that share the most points with it.
+    std::map<int, int> shared;
+    for (std::size_t p = 0; p < rec_.points.size(); ++p) {
+      bool has = false;
+      for (const auto& ob : rec_.point_obs[p]) has = has || ob.first == img;
+      if (!has) continue;
+      for (const auto& ob : rec_.point_obs[p])
+        if (ob.first != img) ++shared[ob.first];
+    }
+    std::vector<std::pair<int, int>> order;
+    for (const auto& [i, n] : shared) order.emplace_back(n, i);
+    std::sort(order.rbegin(), order.rend());
+    std::vector<char> free_cams(rec_.poses.size(), 0);
+    free_cams[static_cast<std::size_t>(img)] = 1;
+    for (int k = 0; k < o_.local_ba_neighbours && k < static_cast<int>(order.size()); ++k) free_cams[static_cast<std::size_t>(order[static_cast<std::size_t>(k)].second)] = 1;
+    adjust(free_cams);
+  }
+
+  void globalAdjust() {
+    std::vector<char> free_cams(rec_.registered.begin(), rec_.registered.end());
+    adjust(free_cams);
+    ++rec_.global_bas;
+    // Re-triangulation of the tracks that failed before the cameras were adjusted.
+    const double angle = o_.min_angle_deg * M_PI / 180.0;
+    for (std::size_t t = 0; t < tracks_.size(); ++t)
+      if (track_point_[t] < 0 && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
+  }
+
+  void filterOutliers() {
+    for (std::size_t p = 0; p < rec_.points.size(); ++p) {
+      auto& obs = rec_.point_obs[p];
+      if (obs.empty()) continue;
+      std::vector<std::pair<int, int>> keep;
+      std::vector<Vec3> centres;
+      for (const auto& ob : obs) {
+        const CameraPose& c = rec_.poses[static_cast<std::size_t>(ob.first)];
+        if (reprojectionError(c, rec_.K, rec_.points[p], kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]) < o_.reproj_px) {
+          keep.push_back(ob);
+          centres.push_back(c.centre());
+        }
+      }
+      if (keep.size() < 2 || triangulationAngle(centres, rec_.points[p]) < 0.5 * o_.min_angle_deg * M_PI / 180.0) {
+        keep.clear();  // the point is dropped; its track may be triangulated again later
+        track_point_[static_cast<std::size_t>(point_track_[p])] = -1;
+      }
+      obs = std::move(keep);
+    }
+  }
+
+  void compact() {
+    std::vector<Vec3> pts;
+    std::vector<std::vector<std::pair<int, int>>> obs;
+    for (std::size_t p = 0; p < rec_.points.size(); ++p)
+      if (rec_.point_obs[p].size() >= 2) {
+        pts.push_back(rec_.points[p]);
+        obs.push_back(rec_.point_obs[p]);
+      }
+    rec_.points = std::move(pts);
+    rec_.point_obs = std::move(obs);
+  }
+
+  const std::vector<std::vector<Eigen::Vector2d>>& kps_;
+  const std::vector<VerifiedPair>& pairs_;
+  IncrementalOptions o_;
+  Reconstruction rec_;
+  std::vector<int> offset_, track_of_, track_point_, point_track_;
+  std::vector<std::vector<std::pair<int, int>>> tracks_;
+  int gauge_ = -1, first_ = 0;
+};
+
+}  // namespace
+
+void IncrementalOptions::validate() const {
+  if (!(reproj_px > 0)) throw std::invalid_argument("sfm: reproj_px must be positive");
+  if (!(min_angle_deg >= 0)) throw std::invalid_argument("sfm: min_angle_deg must be >= 0");
+  if (min_pnp_inliers < 6) throw std::invalid_argument("sfm: min_pnp_inliers must be at least 6");
+  if (global_ba_every < 1) throw std::invalid_argument("sfm: global_ba_every must be at least 1");
+}
+
+Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
+                                      const PinholeK& K, const IncrementalOptions& o) {
+  o.validate();
+  Mapper m(keypoints, pairs, K, o);
+  return m.run();
+}
+
+}  // namespace bench

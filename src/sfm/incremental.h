@@ -1,0 +1,48 @@
+#pragma once
+// Incremental reconstruction: feature tracks from verified matches, an initial pair chosen by
+// inliers and baseline, triangulation with reprojection and angle checks, registration of each
+// next image by PnP RANSAC on 2D-3D matches through the tracks, local and periodic global bundle
+// adjustment, re-triangulation of failed tracks after adjustment, and outlier filtering.
+// Numerics only: keypoints and verified matches in, cameras and points out.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "src/sfm/bundle_adjustment.h"
+#include "src/sfm/two_view.h"
+
+namespace bench {
+
+struct VerifiedPair {
+  int a, b;                                  // image indices
+  std::vector<std::pair<int, int>> matches;  // keypoint indices (in a, in b), geometric inliers
+};
+
+struct IncrementalOptions {
+  double reproj_px = 4.0;        // triangulation, PnP and filtering threshold
+  double min_angle_deg = 1.5;    // triangulation angle of a new point
+  int min_pnp_inliers = 20;
+  int local_ba_neighbours = 8;
+  int global_ba_every = 5;       // images registered between global adjustments
+  bool refine_intrinsics = false;
+  int threads = 1;
+  unsigned seed = 1;
+  void validate() const;
+};
+
+struct Reconstruction {
+  std::vector<char> registered;
+  std::vector<CameraPose> poses;           // world-to-camera, per image
+  std::vector<std::string> failure;        // per image: why it was not registered ("" when it was)
+  std::vector<Vec3> points;
+  std::vector<std::vector<std::pair<int, int>>> point_obs;  // (image, keypoint) per point
+  PinholeK K{};
+  double mapping_s = 0, ba_s = 0;
+  int global_bas = 0, retriangulated = 0;
+};
+
+// `keypoints[i]`: pixel positions of image i's features.
+Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
+                                      const PinholeK& K, const IncrementalOptions& o);
+
+}  // namespace bench

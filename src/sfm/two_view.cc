@@ -1,0 +1,87 @@
+#include "src/sfm/two_view.h"
+
+#include <Eigen/SVD>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+namespace bench {
+
+TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const PinholeK& K, double threshold_px,
+                            unsigned seed, bool with_pose) {
+  TwoViewResult r;
+  if (a.size() < 8) return r;
+  cv::theRNG().state = seed ? seed : 1;
+  const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+  cv::Mat mask;
+  // Five-point minimal solver inside MSAC (truncated quadratic score), OpenCV's USAC framework.
+  cv::UsacParams up;
+  up.confidence = 0.999;
+  up.isParallel = false;
+  up.maxIterations = 2000;
+  up.score = cv::SCORE_METHOD_MSAC;
+  up.sampler = cv::SAMPLING_UNIFORM;
+  up.loMethod = cv::LOCAL_OPTIM_INNER_LO;
+  up.loIterations = 10;
+  up.loSampleSize = 14;
+  up.neighborsSearch = cv::NEIGH_GRID;
+  up.randomGeneratorState = static_cast<int>(seed & 0x7fffffff);
+  up.threshold = threshold_px;
+  cv::Mat E = cv::findEssentialMat(a, b, Km, Km, cv::noArray(), cv::noArray(), mask, up);
+  if (E.empty() || E.rows != 3) return r;
+  if (with_pose) {
+    cv::Mat R, t, pose_mask = mask.clone();
+    const int good = cv::recoverPose(E, a, b, Km, R, t, pose_mask);
+    if (good < 5) return r;
+    mask = pose_mask;
+    Eigen::Matrix3d Re;
+    Eigen::Vector3d te;
+    cv::cv2eigen(R, Re);
+    cv::cv2eigen(t, te);
+    r.pose.R = Re;
+    r.pose.t = te;
+    cv::Mat hmask;
+    const cv::Mat H = cv::findHomography(a, b, cv::RANSAC, threshold_px, hmask, 1000, 0.999);
+    r.homography_inliers = H.empty() ? 0 : cv::countNonZero(hmask);
+  }
+  for (int i = 0; i < mask.rows; ++i)
+    if (mask.at<uchar>(i)) r.inliers.push_back(i);
+  r.ok = true;
+  return r;
+}
+
+bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, Vec3& X) {
+  const std::size_t n = poses.size();
+  if (n < 2 || pixels.size() != n) return false;
+  Eigen::MatrixXd A(2 * n, 4);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Matrix<double, 3, 4> P;
+    P.block<3, 3>(0, 0) = poses[i].R;
+    P.block<3, 1>(0, 3) = poses[i].t;
+    const Vec3 x = K.ray(pixels[i].x(), pixels[i].y());  // normalised coordinates
+    A.row(static_cast<Eigen::Index>(2 * i)) = x.x() * P.row(2) - P.row(0);
+    A.row(static_cast<Eigen::Index>(2 * i + 1)) = x.y() * P.row(2) - P.row(1);
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+  const Eigen::Vector4d h = svd.matrixV().col(3);
+  if (std::abs(h[3]) < 1e-12) return false;
+  X = h.head<3>() / h[3];
+  return X.allFinite();
+}
+
+double reprojectionError(const CameraPose& p, const PinholeK& K, const Vec3& X, const Eigen::Vector2d& px) {
+  const Vec3 c = p.toCamera(X);
+  if (c.z() <= 1e-9) return 1e9;
+  return (K.project(c) - px).norm();
+}
+
+double triangulationAngle(const std::vector<Vec3>& centres, const Vec3& X) {
+  double best = 0;
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    for (std::size_t j = i + 1; j < centres.size(); ++j) {
+      const Vec3 a = (centres[i] - X).normalized(), b = (centres[j] - X).normalized();
+      best = std::max(best, std::acos(std::clamp(a.dot(b), -1.0, 1.0)));
+    }
+  return best;
+}
+
+}  // namespace bench

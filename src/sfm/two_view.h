@@ -1,0 +1,46 @@
+#pragma once
+// Two-view and multi-view geometry for the incremental SfM baseline: geometric verification
+// (five-point essential matrix inside MSAC), relative pose (SVD decomposition with the
+// cheirality check), triangulation (linear DLT over any number of views) and reprojection.
+// Numerics only. Cameras are world-to-camera (R, t); pixels use the centre-of-first-pixel-at-0
+// convention.
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "src/core/geometry.h"
+
+namespace bench {
+
+struct PinholeK {
+  double fx, fy, cx, cy;
+  Eigen::Vector2d project(const Vec3& pc) const { return {fx * pc.x() / pc.z() + cx, fy * pc.y() / pc.z() + cy}; }
+  Vec3 ray(double u, double v) const { return Vec3((u - cx) / fx, (v - cy) / fy, 1.0); }
+};
+
+struct CameraPose {
+  Mat3 R = Mat3::Identity();
+  Vec3 t = Vec3::Zero();
+  Vec3 centre() const { return -R.transpose() * t; }
+  Vec3 toCamera(const Vec3& X) const { return R * X + t; }
+};
+
+struct TwoViewResult {
+  bool ok = false;
+  std::vector<int> inliers;  // indices into the input correspondences
+  CameraPose pose;           // of the second view, the first at identity; |t| = 1
+  int homography_inliers = 0;
+};
+
+// Essential matrix by the five-point algorithm inside MSAC (OpenCV's USAC_MSAC), threshold in
+// pixels; then the pose with the most points in front of both cameras.
+TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const PinholeK& K, double threshold_px,
+                            unsigned seed, bool with_pose);
+
+// Linear (DLT) triangulation from two or more views; false when degenerate.
+bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, Vec3& X);
+
+double reprojectionError(const CameraPose& p, const PinholeK& K, const Vec3& X, const Eigen::Vector2d& px);
+// Largest angle (radians) between the rays from the camera centres to X.
+double triangulationAngle(const std::vector<Vec3>& centres, const Vec3& X);
+
+}  // namespace bench
