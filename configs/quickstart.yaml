@@ -1,4 +1,5 @@
-# Quick start: the synthetic corridor (generated on first use, no download), COLMAP on it.
+# Quick start: the synthetic corridor (generated on first use, no download), the in-house SURF
+# SfM baseline and COLMAP side by side on it.
 #   bench run configs/quickstart.yaml      ->  results/quickstart/summary.md
 name: quickstart
 output: results
@@ -11,6 +12,9 @@ datasets:
     synthetic: {frames: 120, width: 640, height: 480, seed: 1}
 
 pipelines:
+  - name: sfm
+    type: sfm
+    params: {pairs: sequential, window: 8, max_keypoints: 2000}
   - name: colmap
     type: colmap
     params: {matching: sequential, overlap: 5, quadratic_overlap: false, max_features: 2048}

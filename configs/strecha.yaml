@@ -1,5 +1,6 @@
-# The three Strecha multi-view sets in ../shared/datasets (LiDAR ground-truth cameras), COLMAP
-# with exhaustive matching at full resolution, as the reference figures in the datasets' README.
+# The three Strecha multi-view sets in ../shared/datasets (LiDAR ground-truth cameras): the
+# in-house SURF SfM baseline beside COLMAP (exhaustive matching), both at full resolution, as the
+# reference figures in the datasets' README.
 # Set BENCH_SHARED_DIR when ../shared is elsewhere.
 name: strecha
 output: results
@@ -17,6 +18,9 @@ datasets:
     path: ${BENCH_SHARED_DIR:-../shared}/datasets/strecha/entry-P10
 
 pipelines:
+  - name: sfm
+    type: sfm
+    params: {pairs: exhaustive, max_keypoints: 6000}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}

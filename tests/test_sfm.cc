@@ -1,0 +1,181 @@
+// The SfM baseline's geometry (five-point + MSAC, triangulation, PnP, bundle adjustment) on
+// synthetic scenes with known answers, and the whole pipeline on the synthetic corridor and on
+// Strecha at reduced resolution.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/calib3d.hpp>
+#include <random>
+
+#include "datasets/loaders/registry.h"
+#include "datasets/synthetic/generator.h"
+#include "pipelines/registry.h"
+#include "src/core/evaluate.h"
+#include "src/sfm/bundle_adjustment.h"
+#include "src/sfm/two_view.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+namespace {
+
+const PinholeK kK{500, 500, 320, 240};
+
+struct Scene {
+  std::vector<Vec3> points;
+  std::vector<CameraPose> cams;
+};
+
+Scene makeScene(int n_points, int n_cams, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Scene s;
+  for (int i = 0; i < n_points; ++i) s.points.emplace_back(U(rng) * 2, U(rng) * 1.5, 5 + U(rng) * 2);
+  for (int c = 0; c < n_cams; ++c) {
+    CameraPose p;
+    p.R = Eigen::AngleAxisd(0.05 * c, Vec3(0.1, 1, 0.05).normalized()).toRotationMatrix();
+    const Vec3 centre(0.4 * c, 0.05 * c, 0.02 * c);
+    p.t = -p.R * centre;
+    s.cams.push_back(p);
+  }
+  return s;
+}
+
+Eigen::Vector2d pix(const CameraPose& c, const Vec3& X) { return kK.project(c.toCamera(X)); }
+
+TEST(SfmGeometry, FivePointMsacRecoversPoseWithOutliers) {
+  const Scene s = makeScene(300, 2, 1);
+  std::mt19937 rng(2);
+  std::normal_distribution<double> N(0, 0.3);
+  std::uniform_real_distribution<double> U(0, 640);
+  std::vector<cv::Point2f> a, b;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    Eigen::Vector2d p = pix(s.cams[0], s.points[i]), q = pix(s.cams[1], s.points[i]);
+    if (i % 4 == 0) q = Eigen::Vector2d(U(rng), U(rng) * 0.75);  // 25 % outliers
+    a.emplace_back(static_cast<float>(p.x() + N(rng)), static_cast<float>(p.y() + N(rng)));
+    b.emplace_back(static_cast<float>(q.x() + N(rng)), static_cast<float>(q.y() + N(rng)));
+  }
+  const TwoViewResult r = verifyTwoView(a, b, kK, 1.0, 7, true);
+  ASSERT_TRUE(r.ok);
+  EXPECT_GT(r.inliers.size(), 170u);  // of 225 true inliers (noise 0.3 px, threshold 1 px)
+  EXPECT_LE(r.inliers.size(), 225u);
+  for (int i : r.inliers) EXPECT_NE(i % 4, 0) << "an outlier was kept";
+  const CameraPose& truth = s.cams[1];  // relative to cams[0], which is the identity
+  // The MSAC model before any refinement (bundle adjustment refines it in the pipeline).
+  EXPECT_LT(rotationAngle(r.pose.R.transpose() * truth.R), 1.0 * M_PI / 180);
+  EXPECT_LT(std::acos(std::clamp(r.pose.t.normalized().dot(truth.t.normalized()), -1.0, 1.0)), 3.0 * M_PI / 180);
+}
+
+TEST(SfmGeometry, TriangulationAndPnp) {
+  const Scene s = makeScene(100, 4, 3);
+  for (const Vec3& X : s.points) {
+    std::vector<Eigen::Vector2d> px;
+    for (const auto& c : s.cams) px.push_back(pix(c, X));
+    Vec3 Y;
+    ASSERT_TRUE(triangulateDlt(s.cams, px, kK, Y));
+    EXPECT_LT((Y - X).norm(), 1e-8);
+  }
+  std::vector<Vec3> centres;
+  for (const auto& c : s.cams) centres.push_back(c.centre());
+  EXPECT_GT(triangulationAngle(centres, s.points[0]), 0.1);
+  // PnP of the last camera from the 3D points.
+  std::vector<cv::Point3d> obj;
+  std::vector<cv::Point2d> img;
+  for (const Vec3& X : s.points) {
+    obj.emplace_back(X.x(), X.y(), X.z());
+    const auto p = pix(s.cams[3], X);
+    img.emplace_back(p.x(), p.y());
+  }
+  cv::Mat rvec, tvec, inl;
+  ASSERT_TRUE(cv::solvePnPRansac(obj, img, cv::Matx33d(kK.fx, 0, kK.cx, 0, kK.fy, kK.cy, 0, 0, 1), cv::noArray(), rvec, tvec, false, 200,
+                                 2.0f, 0.999, inl, cv::SOLVEPNP_AP3P));
+  EXPECT_NEAR(tvec.at<double>(0), s.cams[3].t.x(), 1e-6);
+  EXPECT_NEAR(tvec.at<double>(2), s.cams[3].t.z(), 1e-6);
+}
+
+TEST(SfmGeometry, BundleAdjustmentRecoversPerturbedScene) {
+  Scene s = makeScene(200, 5, 4);
+  std::vector<BaObservation> obs;
+  for (int c = 0; c < 5; ++c)
+    for (int p = 0; p < 200; ++p) obs.push_back({c, p, pix(s.cams[static_cast<std::size_t>(c)], s.points[static_cast<std::size_t>(p)])});
+  std::mt19937 rng(5);
+  std::normal_distribution<double> N(0, 1);
+  std::vector<CameraPose> cams = s.cams;
+  std::vector<Vec3> pts = s.points;
+  for (std::size_t c = 2; c < cams.size(); ++c) {
+    cams[c].R = Eigen::AngleAxisd(0.01, Vec3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix() * cams[c].R;
+    cams[c].t += Vec3(N(rng), N(rng), N(rng)) * 0.02;
+  }
+  for (Vec3& X : pts) X += Vec3(N(rng), N(rng), N(rng)) * 0.05;
+  PinholeK K = kK;
+  BaOptions o;
+  o.fixed_cameras = {1, 1, 0, 0, 0};  // two fixed cameras fix the gauge, scale included
+  const BaReport r = bundleAdjust(cams, pts, obs, K, o);
+  EXPECT_GT(r.initial_rmse, 5.0);
+  EXPECT_LT(r.final_rmse, 1e-3);
+  for (std::size_t c = 0; c < cams.size(); ++c) EXPECT_LT((cams[c].centre() - s.cams[c].centre()).norm(), 1e-4);
+  for (std::size_t p = 0; p < pts.size(); p += 17) EXPECT_LT((pts[p] - s.points[p]).norm(), 1e-3);
+}
+
+TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
+  const std::string d = scratchDir("sfm-corridor");
+  SyntheticOptions so;
+  so.frames = 40;
+  generateSynthetic(d, so);
+  DatasetSpec spec;
+  spec.name = "corridor";
+  spec.type = "tum";
+  spec.path = d;
+  const Dataset data = loadDataset(spec);
+  auto p = createPipeline("sfm", Params(nlohmann::json{{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}}, "params"));
+  RunContext ctx;
+  ctx.work_dir = d;
+  ctx.threads = 2;
+  PipelineOutput out;
+  p->run(data, ctx, out);
+  EXPECT_EQ(out.trajectory.size(), 40u);
+  EvalOptions eo;
+  const EvalResult r = evaluate(data.groundTruth(), out.trajectory, eo);
+  // The 40-frame walk is about 1.8 m long: the baseline recovers it to within 1 cm.
+  EXPECT_LT(r.ape_translation.rmse, 0.01) << "ATE rmse " << r.ape_translation.rmse;
+  EXPECT_LT(r.ape_rotation_deg.rmse, 1.0);
+  ASSERT_TRUE(out.cloud.has_value());
+  EXPECT_GT(out.cloud->size(), 1000u);
+  EXPECT_TRUE(std::filesystem::exists(d + "/model/images.txt"));
+  EXPECT_TRUE(std::filesystem::exists(d + "/model/points3D.txt"));
+  std::vector<std::string> stages;
+  for (const auto& s : out.stages) stages.push_back(s.first);
+  for (const char* s : {"features", "matching", "verification", "mapping", "ba"})
+    EXPECT_NE(std::find(stages.begin(), stages.end(), s), stages.end()) << s;
+}
+
+TEST(SfmPipeline, StrechaFountainAtQuarterResolution) {
+  const std::string root = sharedDir() + "/datasets/strecha/fountain-P11";
+  if (!std::filesystem::exists(root)) GTEST_SKIP() << "../shared/datasets is absent: Strecha check skipped";
+  DatasetSpec spec;
+  spec.name = "fountain";
+  spec.type = "strecha";
+  spec.path = root;
+  spec.resize = 0.25;
+  const Dataset data = loadDataset(spec);
+  auto p = createPipeline("sfm", Params(nlohmann::json{{"max_keypoints", 3000}}, "params"));
+  RunContext ctx;
+  ctx.work_dir = scratchDir("sfm-strecha");
+  ctx.threads = 2;
+  PipelineOutput out;
+  p->run(data, ctx, out);
+  EXPECT_EQ(out.trajectory.size(), 11u);
+  const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
+  EXPECT_LT(r.ape_translation.rmse, 0.03) << "ATE rmse " << r.ape_translation.rmse;  // at 768x512
+}
+
+TEST(SfmPipeline, BadParametersAreNamed) {
+  try {
+    createPipeline("sfm", Params(nlohmann::json{{"windoww", 3}}, "pipelines[0].params"));
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.windoww: unknown option"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace bench
