@@ -74,6 +74,7 @@ add_library(bench_io STATIC
   src/io/trajectory_io.cc
   src/io/ply.cc
   src/io/metrics_json.cc
+  src/io/colmap_model.cc
 )
 target_link_libraries(bench_io PUBLIC bench_core nlohmann_json::nlohmann_json)
 
@@ -99,7 +100,6 @@ add_library(bench_pipelines STATIC
   pipelines/pipeline.cc
   pipelines/registry.cc
   pipelines/colmap/colmap_pipeline.cc
-  pipelines/colmap/colmap_model.cc
   pipelines/external/external_pipeline.cc
   pipelines/sfm/sfm_pipeline.cc
 )

@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
 
-#include "pipelines/colmap/colmap_model.h"
+#include "src/io/colmap_model.h"
 #include "src/util/error.h"
 #include "src/util/subprocess.h"
 

@@ -6,7 +6,7 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
-#include "pipelines/colmap/colmap_model.h"
+#include "src/io/colmap_model.h"
 #include "src/util/error.h"
 #include "src/util/parallel.h"
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "src/io/atomic_file.h"
+#include "src/io/colmap_model.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
@@ -139,50 +140,28 @@ Trajectory readEuroc(const std::string& path) {
 }
 
 Trajectory readColmapImages(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw fileError(path, 0, "cannot open COLMAP images file");
   struct Entry {
-    std::string name;
-    Pose pose;
-    long line;
+    const ColmapImage* image;
     double stamp;
     bool has_stamp;
   };
+  const std::vector<ColmapImage> images = readColmapImagesFile(path);
   std::vector<Entry> entries;
-  std::string line;
-  long no = 0;
-  bool expect_points = false;
-  while (std::getline(in, line)) {
-    ++no;
-    const std::string tr = trim(line);
-    if (!tr.empty() && tr[0] == '#') continue;
-    if (expect_points) {  // the POINTS2D line follows every image line (it may be empty)
-      expect_points = false;
-      continue;
-    }
-    if (tr.empty()) continue;
-    const std::vector<std::string> f = splitFields(tr);
-    if (f.size() < 10) throw fileError(path, no, "an image line has IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME");
-    std::vector<std::string> nums(f.begin() + 1, f.begin() + 8);
-    const std::vector<double> v = numbers(nums, path, no, 7, "QW QX QY QZ TX TY TZ");
-    // World-to-camera (R, t) -> camera-to-world (R^T, -R^T t).
-    const Pose w2c = poseFromQuaternion(Vec3(v[4], v[5], v[6]), v[1], v[2], v[3], v[0]);
-    Entry e{f[9], inverseRigid(w2c), no, 0.0, false};
-    const std::string stem = std::filesystem::path(e.name).stem().string();
-    e.has_stamp = parseDouble(stem, e.stamp);
+  for (const ColmapImage& im : images) {
+    Entry e{&im, 0.0, false};
+    e.has_stamp = parseDouble(std::filesystem::path(im.name).stem().string(), e.stamp);
     entries.push_back(e);
-    expect_points = true;
   }
   const bool stamps = !entries.empty() && std::all_of(entries.begin(), entries.end(), [](const Entry& e) { return e.has_stamp; });
   std::sort(entries.begin(), entries.end(), [&](const Entry& a, const Entry& b) {
-    return stamps ? a.stamp < b.stamp : a.name < b.name;
+    return stamps ? a.stamp < b.stamp : a.image->name < b.image->name;
   });
   Trajectory t;
   std::vector<long> lines;
   for (const Entry& e : entries) {
     if (stamps) t.stamps.push_back(e.stamp);
-    t.poses.push_back(e.pose);
-    lines.push_back(e.line);
+    t.poses.push_back(inverseRigid(e.image->world_to_camera));  // world-to-camera -> camera-to-world
+    lines.push_back(e.image->line);
   }
   check(t, lines, path);
   return t;

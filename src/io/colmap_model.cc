@@ -1,4 +1,4 @@
-#include "pipelines/colmap/colmap_model.h"
+#include "src/io/colmap_model.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -36,23 +36,8 @@ double num(const std::string& s, const std::string& path, long line) {
 }
 }  // namespace
 
-ColmapModel readColmapModel(const std::string& dir) {
-  ColmapModel m;
-  const std::string cams = (fs::path(dir) / "cameras.txt").string();
-  if (fs::exists(cams))
-    for (const auto& [no, l] : dataLines(cams)) {
-      if (l.empty()) continue;
-      const auto f = splitFields(l);
-      if (f.size() < 5) throw fileError(cams, no, "expected CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]");
-      ColmapCamera c;
-      c.id = static_cast<long>(num(f[0], cams, no));
-      c.model = f[1];
-      c.width = static_cast<int>(num(f[2], cams, no));
-      c.height = static_cast<int>(num(f[3], cams, no));
-      for (std::size_t i = 4; i < f.size(); ++i) c.params.push_back(num(f[i], cams, no));
-      m.cameras.push_back(c);
-    }
-  const std::string imgs = (fs::path(dir) / "images.txt").string();
+std::vector<ColmapImage> readColmapImagesFile(const std::string& imgs) {
+  std::vector<ColmapImage> out;
   const auto il = dataLines(imgs);
   for (std::size_t k = 0; k < il.size(); ++k) {
     const auto& [no, l] = il[k];
@@ -60,6 +45,7 @@ ColmapModel readColmapModel(const std::string& dir) {
     const auto f = splitFields(l);
     if (f.size() < 10) throw fileError(imgs, no, "expected IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME");
     ColmapImage im;
+    im.line = no;
     im.id = static_cast<long>(num(f[0], imgs, no));
     double v[7];
     for (int i = 0; i < 7; ++i) v[i] = num(f[static_cast<std::size_t>(i + 1)], imgs, no);
@@ -76,8 +62,28 @@ ColmapModel readColmapModel(const std::string& dir) {
       }
       ++k;
     }
-    m.images.push_back(std::move(im));
+    out.push_back(std::move(im));
   }
+  return out;
+}
+
+ColmapModel readColmapModel(const std::string& dir) {
+  ColmapModel m;
+  const std::string cams = (fs::path(dir) / "cameras.txt").string();
+  if (fs::exists(cams))
+    for (const auto& [no, l] : dataLines(cams)) {
+      if (l.empty()) continue;
+      const auto f = splitFields(l);
+      if (f.size() < 5) throw fileError(cams, no, "expected CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]");
+      ColmapCamera c;
+      c.id = static_cast<long>(num(f[0], cams, no));
+      c.model = f[1];
+      c.width = static_cast<int>(num(f[2], cams, no));
+      c.height = static_cast<int>(num(f[3], cams, no));
+      for (std::size_t i = 4; i < f.size(); ++i) c.params.push_back(num(f[i], cams, no));
+      m.cameras.push_back(c);
+    }
+  m.images = readColmapImagesFile((fs::path(dir) / "images.txt").string());
   const std::string pts = (fs::path(dir) / "points3D.txt").string();
   if (fs::exists(pts))
     for (const auto& [no, l] : dataLines(pts)) {

@@ -16,6 +16,7 @@ struct ColmapImage {
   Pose world_to_camera = Pose::Identity();
   std::vector<std::array<double, 2>> points2d;
   std::vector<long> point3d_ids;  // -1 where the keypoint has no 3D point
+  long line = 0;                  // where it was read from
 };
 
 struct ColmapPoint {
@@ -39,6 +40,8 @@ struct ColmapModel {
   std::vector<ColmapPoint> points;
 };
 
+// Reads one images.txt (errors name the file and line).
+std::vector<ColmapImage> readColmapImagesFile(const std::string& path);
 // Reads dir/images.txt and dir/points3D.txt (and cameras.txt when present).
 ColmapModel readColmapModel(const std::string& dir);
 // Writes cameras.txt, images.txt, points3D.txt into dir (atomically, each).
