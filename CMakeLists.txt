@@ -124,6 +124,7 @@ add_executable(bench
   src/cli/cmd_eval.cc
   src/cli/cmd_synth.cc
   src/cli/cmd_summary.cc
+  src/cli/cmd_features.cc
 )
 target_link_libraries(bench PRIVATE bench_harness)
 

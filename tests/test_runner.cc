@@ -152,6 +152,16 @@ TEST(Runner, ColmapOnTinySyntheticDataset) {
   EXPECT_EQ(versions["colmap"], "3.8");
 }
 
+TEST(Runner, MissingColmapIsAClearFailure) {
+  const std::string d = scratchDir("runner-nocolmap");
+  const std::string pipes = "  - name: colmap\n    type: colmap\n    params: {binary: /no/such/colmap}\n";
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  EXPECT_EQ(r.code, 1);
+  const auto m = metrics(d + "/results/t/runs/tiny/colmap/rep-0");
+  EXPECT_EQ(m["status"], "failed");
+  EXPECT_NE(m["error"].get<std::string>().find("Debian package 'colmap'"), std::string::npos) << m.dump(2);
+}
+
 TEST(Runner, BenchEvalCommandLine) {
   const std::string d = scratchDir("runner-eval");
   const std::string gt = tinyDataset() + "/groundtruth.txt";

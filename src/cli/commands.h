@@ -6,4 +6,5 @@ int cmdEval(int argc, char** argv);
 int cmdSynth(int argc, char** argv);
 int cmdCell(int argc, char** argv);
 int cmdSummary(int argc, char** argv);
+int cmdFeatures(int argc, char** argv);
 }  // namespace bench
