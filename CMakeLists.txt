@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Ceres REQUIRED)
+find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
 
 # Harness revision, recorded in every run folder.
 execute_process(COMMAND git describe --always --dirty --tags
@@ -60,8 +61,13 @@ add_library(bench_sfm STATIC
   src/sfm/two_view.cc
   src/sfm/bundle_adjustment.cc
   src/sfm/incremental.cc
+  src/rgbd/rgbd_frame.cc
+  src/rgbd/motion.cc
+  src/rgbd/pose_graph.cc
+  src/rgbd/rgbd_odometry.cc
 )
 target_include_directories(bench_sfm PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(bench_sfm PUBLIC bench_features)
 target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)
 
 # --- io: files (trajectories, clouds, json, atomic writes) -------------------------------------
@@ -102,8 +108,13 @@ add_library(bench_pipelines STATIC
   pipelines/colmap/colmap_pipeline.cc
   pipelines/external/external_pipeline.cc
   pipelines/sfm/sfm_pipeline.cc
+  pipelines/rgbd/rgbd_pipeline.cc
+  pipelines/rgbd/map_fusion.cc
 )
 target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_sfm)
+# PCL only where the map is fused (one translation unit).
+target_include_directories(bench_pipelines PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})
 
 # --- harness: config, runner, reports --------------------------------------------------------
 add_library(bench_harness STATIC

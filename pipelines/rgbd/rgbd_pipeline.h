@@ -1,0 +1,26 @@
+#pragma once
+// The colour-depth pipeline of the comparison paper / the RGB-D SLAM of the model-aided tracking
+// paper: SURF features with depth, frame-to-frame motion, small loop closures, pose graph, fused
+// coloured point cloud.
+#include "pipelines/pipeline.h"
+#include "pipelines/rgbd/map_fusion.h"
+#include "src/rgbd/rgbd_odometry.h"
+
+namespace bench {
+
+struct RgbdOptions {
+  RgbdOdometryOptions odometry;
+  FusionOptions fusion;
+  static RgbdOptions parse(Params& p);
+};
+
+class RgbdPipeline : public Pipeline {
+ public:
+  explicit RgbdPipeline(RgbdOptions o) : o_(std::move(o)) {}
+  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+
+ private:
+  RgbdOptions o_;
+};
+
+}  // namespace bench

@@ -1,0 +1,27 @@
+#pragma once
+// Relative motion between two RGB-D frames: SURF matches (FLANN), 3D points of the reference
+// frame against 2D keypoints of the current one by PnP RANSAC, refined on the inliers.
+#include "src/features/matching.h"
+#include "src/rgbd/rgbd_frame.h"
+
+namespace bench {
+
+struct MotionOptions {
+  MatchOptions match;
+  double pnp_px = 3.0;
+  int min_inliers = 20;
+  int iterations = 200;
+  void validate() const;
+};
+
+struct MotionResult {
+  bool ok = false;
+  Pose T_cur_ref = Pose::Identity();  // maps reference-camera points into the current camera
+  int matches = 0, inliers = 0;
+  std::string failure;
+};
+
+MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index, const RgbdFrame& cur, const FeatureIndex& cur_index,
+                            const PinholeK& K, const MotionOptions& o, unsigned seed);
+
+}  // namespace bench

@@ -1,0 +1,166 @@
+#include "src/rgbd/rgbd_odometry.h"
+
+#include <chrono>
+#include <random>
+#include <stdexcept>
+
+namespace bench {
+namespace {
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+struct RgbdOdometry::Keyframe {
+  std::size_t frame;
+  std::unique_ptr<RgbdFrame> data;
+  std::unique_ptr<FeatureIndex> index;
+};
+
+RgbdOdometryOptions::RgbdOdometryOptions() {
+  surf.hessian_threshold = 10;
+  surf.octaves = 3;
+  surf.init_step = 2;
+  surf.upright = true;  // video from a hand-held or robot camera: little roll between frames
+  surf.max_keypoints = 600;
+}
+
+void RgbdOdometryOptions::validate() const {
+  surf.validate();
+  lift.validate();
+  motion.validate();
+  if (loop_k < 0) throw std::invalid_argument("rgbd: loop_k must be >= 0");
+  if (random_loops < 0) throw std::invalid_argument("rgbd: random_loops must be >= 0");
+  if (keyframe_max_gap < 1) throw std::invalid_argument("rgbd: keyframe_max_gap must be at least 1");
+  if (optimise_every < 0) throw std::invalid_argument("rgbd: optimise_every must be >= 0");
+}
+
+RgbdOdometry::RgbdOdometry(const PinholeK& K, RgbdOdometryOptions o, unsigned seed) : K_(K), o_(std::move(o)), seed_(seed) { o_.validate(); }
+RgbdOdometry::~RgbdOdometry() = default;
+
+const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const cv::Mat& depth) {
+  const std::size_t idx = frames_.size();
+  frames_.emplace_back();
+  FrameRecord& rec = frames_.back();
+  rec.stamp = stamp;
+  ++stats_.frames;
+  double t0 = now();
+  auto cur = std::make_unique<RgbdFrame>(makeRgbdFrame(gray, depth, K_, o_.surf, o_.lift));
+  auto cur_index = std::make_unique<FeatureIndex>(cur->features, o_.motion.match);
+  stats_.features_s += now() - t0;
+
+  if (last_ < 0) {  // the first frame with depth anchors the world
+    if (cur->valid < o_.motion.min_inliers) {
+      rec.failure = "too few keypoints with valid depth (" + std::to_string(cur->valid) + ")";
+      ++stats_.lost;
+      return rec;
+    }
+    rec.status = FrameStatus::Tracked;
+    rec.pose = Pose::Identity();
+    last_ = static_cast<int>(idx);
+    anchors_.push_back(last_);
+    prev_ = std::make_unique<RgbdFrame>(*cur);
+    prev_index_ = std::make_unique<FeatureIndex>(prev_->features, o_.motion.match);
+    addKeyframe(idx, std::move(cur), std::move(cur_index));
+    return frames_[idx];
+  }
+
+  t0 = now();
+  const MotionResult m = estimateMotion(*prev_, *prev_index_, *cur, *cur_index, K_, o_.motion, seed_ + static_cast<unsigned>(idx));
+  stats_.motion_s += now() - t0;
+  if (m.ok) {
+    const Pose T_prev_cur = inverseRigid(m.T_cur_ref);
+    rec.pose = frames_[static_cast<std::size_t>(last_)].pose * T_prev_cur;
+    rec.status = FrameStatus::Tracked;
+    rec.inliers = m.inliers;
+    edges_.push_back({last_, static_cast<int>(idx), T_prev_cur, static_cast<double>(m.inliers)});
+  } else if (!relocalise(idx, *cur, *cur_index, rec)) {
+    rec.failure = "lost: " + m.failure;
+    ++stats_.lost;
+    return rec;  // the next frame is matched against the last tracked one again
+  }
+  last_ = static_cast<int>(idx);
+
+  // A new keyframe when the camera moved enough since the last one.
+  const Pose rel = relativePose(frames_[keyframes_.back()->frame].pose, rec.pose);
+  const bool moved = rel.block<3, 1>(0, 3).norm() > o_.keyframe_translation ||
+                     rotationAngle(rel.block<3, 3>(0, 0)) * 180.0 / M_PI > o_.keyframe_rotation_deg ||
+                     static_cast<int>(idx - keyframes_.back()->frame) >= o_.keyframe_max_gap;
+  prev_ = std::make_unique<RgbdFrame>(*cur);
+  prev_index_ = std::make_unique<FeatureIndex>(prev_->features, o_.motion.match);
+  if (moved) addKeyframe(idx, std::move(cur), std::move(cur_index));
+  return frames_[idx];
+}
+
+bool RgbdOdometry::relocalise(std::size_t idx, const RgbdFrame& cur, const FeatureIndex& cur_index, FrameRecord& rec) {
+  const double t0 = now();
+  for (auto it = keyframes_.rbegin(); it != keyframes_.rend() && it - keyframes_.rbegin() < std::max(1, o_.loop_k); ++it) {
+    const MotionResult m = estimateMotion(*(*it)->data, *(*it)->index, cur, cur_index, K_, o_.motion, seed_ + static_cast<unsigned>(idx) * 31u);
+    if (!m.ok) continue;
+    const Pose T_kf_cur = inverseRigid(m.T_cur_ref);
+    rec.pose = frames_[(*it)->frame].pose * T_kf_cur;
+    rec.status = FrameStatus::Tracked;
+    rec.inliers = m.inliers;
+    edges_.push_back({static_cast<int>((*it)->frame), static_cast<int>(idx), T_kf_cur, static_cast<double>(m.inliers)});
+    ++stats_.relocalised;
+    stats_.loops_s += now() - t0;
+    return true;
+  }
+  stats_.loops_s += now() - t0;
+  return false;
+}
+
+void RgbdOdometry::addKeyframe(std::size_t idx, std::unique_ptr<RgbdFrame> f, std::unique_ptr<FeatureIndex> index) {
+  frames_[idx].keyframe = true;
+  ++stats_.keyframes;
+  const double t0 = now();
+  // Small loop closures: the previous K keyframes (the newest is usually the odometry's
+  // reference already, so skipped when it is the previous frame) and a few random earlier ones.
+  std::vector<std::size_t> candidates;
+  const std::size_t nk = keyframes_.size();
+  for (std::size_t k = 0; k < nk && static_cast<int>(k) < o_.loop_k; ++k) {
+    const std::size_t j = nk - 1 - k;
+    if (keyframes_[j]->frame + 1 == idx) continue;
+    candidates.push_back(j);
+  }
+  if (o_.random_loops > 0 && nk > static_cast<std::size_t>(o_.loop_k)) {
+    std::mt19937 rng(seed_ + static_cast<unsigned>(idx));
+    std::uniform_int_distribution<std::size_t> U(0, nk - 1 - static_cast<std::size_t>(o_.loop_k));
+    for (int r = 0; r < o_.random_loops; ++r) candidates.push_back(U(rng));
+  }
+  for (std::size_t j : candidates) {
+    ++stats_.loop_attempts;
+    const Keyframe& kf = *keyframes_[j];
+    const MotionResult m = estimateMotion(*kf.data, *kf.index, *f, *index, K_, o_.motion, seed_ + static_cast<unsigned>(idx * 131 + j));
+    if (!m.ok) continue;
+    edges_.push_back({static_cast<int>(kf.frame), static_cast<int>(idx), inverseRigid(m.T_cur_ref), static_cast<double>(m.inliers)});
+    ++stats_.loop_edges;
+  }
+  stats_.loops_s += now() - t0;
+  keyframes_.push_back(std::make_unique<Keyframe>(Keyframe{idx, std::move(f), std::move(index)}));
+  if (o_.optimise_every > 0 && ++since_opt_ >= o_.optimise_every) {
+    optimise();
+    since_opt_ = 0;
+  }
+}
+
+void RgbdOdometry::resetPose(const Pose& camera_to_world) {
+  if (last_ < 0) throw std::logic_error("resetPose before any frame was tracked");
+  FrameRecord& rec = frames_[static_cast<std::size_t>(last_)];
+  rec.pose = camera_to_world;
+  rec.status = FrameStatus::Anchored;
+  anchors_.push_back(last_);
+  ++stats_.resets;
+}
+
+void RgbdOdometry::optimise() {
+  if (edges_.empty()) return;
+  const double t0 = now();
+  std::vector<Pose> poses(frames_.size());
+  for (std::size_t i = 0; i < frames_.size(); ++i) poses[i] = frames_[i].pose;
+  optimisePoseGraph(poses, edges_, anchors_, o_.graph);
+  for (std::size_t i = 0; i < frames_.size(); ++i)
+    if (frames_[i].status != FrameStatus::Lost) frames_[i].pose = poses[i];
+  ++stats_.optimisations;
+  stats_.optimisation_s += now() - t0;
+}
+
+}  // namespace bench
