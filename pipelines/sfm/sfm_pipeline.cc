@@ -31,6 +31,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   o.verify_px = p.number("verify_px", o.verify_px);
   o.min_inliers = static_cast<int>(p.integer("min_inliers", o.min_inliers));
   o.mapping.reproj_px = p.number("reproj_px", o.mapping.reproj_px);
+  o.mapping.final_reproj_px = p.number("final_reproj_px", o.mapping.final_reproj_px);
   o.mapping.min_angle_deg = p.number("min_angle_deg", o.mapping.min_angle_deg);
   o.mapping.min_pnp_inliers = static_cast<int>(p.integer("min_pnp_inliers", o.mapping.min_pnp_inliers));
   o.mapping.global_ba_every = static_cast<int>(p.integer("global_ba_every", o.mapping.global_ba_every));

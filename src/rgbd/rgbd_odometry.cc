@@ -9,12 +9,6 @@ namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
-struct RgbdOdometry::Keyframe {
-  std::size_t frame;
-  std::unique_ptr<RgbdFrame> data;
-  std::unique_ptr<FeatureIndex> index;
-};
-
 RgbdOdometryOptions::RgbdOdometryOptions() {
   surf.hessian_threshold = 10;
   surf.octaves = 3;
@@ -43,13 +37,14 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
   rec.stamp = stamp;
   ++stats_.frames;
   double t0 = now();
-  auto cur = std::make_unique<RgbdFrame>(makeRgbdFrame(gray, depth, K_, o_.surf, o_.lift));
-  auto cur_index = std::make_unique<FeatureIndex>(cur->features, o_.motion.match);
+  auto cur = std::make_shared<Indexed>();
+  cur->data = makeRgbdFrame(gray, depth, K_, o_.surf, o_.lift);
+  cur->index = std::make_unique<FeatureIndex>(cur->data.features, o_.motion.match);
   stats_.features_s += now() - t0;
 
   if (last_ < 0) {  // the first frame with depth anchors the world
-    if (cur->valid < o_.motion.min_inliers) {
-      rec.failure = "too few keypoints with valid depth (" + std::to_string(cur->valid) + ")";
+    if (cur->data.valid < o_.motion.min_inliers) {
+      rec.failure = "too few keypoints with valid depth (" + std::to_string(cur->data.valid) + ")";
       ++stats_.lost;
       return rec;
     }
@@ -57,14 +52,13 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
     rec.pose = Pose::Identity();
     last_ = static_cast<int>(idx);
     anchors_.push_back(last_);
-    prev_ = std::make_unique<RgbdFrame>(*cur);
-    prev_index_ = std::make_unique<FeatureIndex>(prev_->features, o_.motion.match);
-    addKeyframe(idx, std::move(cur), std::move(cur_index));
+    prev_ = cur;
+    addKeyframe(idx, cur);
     return frames_[idx];
   }
 
   t0 = now();
-  const MotionResult m = estimateMotion(*prev_, *prev_index_, *cur, *cur_index, K_, o_.motion, seed_ + static_cast<unsigned>(idx));
+  const MotionResult m = estimateMotion(prev_->data, *prev_->index, cur->data, *cur->index, K_, o_.motion, seed_ + static_cast<unsigned>(idx));
   stats_.motion_s += now() - t0;
   if (m.ok) {
     const Pose T_prev_cur = inverseRigid(m.T_cur_ref);
@@ -72,7 +66,7 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
     rec.status = FrameStatus::Tracked;
     rec.inliers = m.inliers;
     edges_.push_back({last_, static_cast<int>(idx), T_prev_cur, static_cast<double>(m.inliers)});
-  } else if (!relocalise(idx, *cur, *cur_index, rec)) {
+  } else if (!relocalise(idx, *cur, rec)) {
     rec.failure = "lost: " + m.failure;
     ++stats_.lost;
     return rec;  // the next frame is matched against the last tracked one again
@@ -80,26 +74,25 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
   last_ = static_cast<int>(idx);
 
   // A new keyframe when the camera moved enough since the last one.
-  const Pose rel = relativePose(frames_[keyframes_.back()->frame].pose, rec.pose);
+  const Pose rel = relativePose(frames_[keyframes_.back().frame].pose, rec.pose);
   const bool moved = rel.block<3, 1>(0, 3).norm() > o_.keyframe_translation ||
                      rotationAngle(rel.block<3, 3>(0, 0)) * 180.0 / M_PI > o_.keyframe_rotation_deg ||
-                     static_cast<int>(idx - keyframes_.back()->frame) >= o_.keyframe_max_gap;
-  prev_ = std::make_unique<RgbdFrame>(*cur);
-  prev_index_ = std::make_unique<FeatureIndex>(prev_->features, o_.motion.match);
-  if (moved) addKeyframe(idx, std::move(cur), std::move(cur_index));
+                     static_cast<int>(idx - keyframes_.back().frame) >= o_.keyframe_max_gap;
+  prev_ = cur;
+  if (moved) addKeyframe(idx, cur);
   return frames_[idx];
 }
 
-bool RgbdOdometry::relocalise(std::size_t idx, const RgbdFrame& cur, const FeatureIndex& cur_index, FrameRecord& rec) {
+bool RgbdOdometry::relocalise(std::size_t idx, const Indexed& cur, FrameRecord& rec) {
   const double t0 = now();
   for (auto it = keyframes_.rbegin(); it != keyframes_.rend() && it - keyframes_.rbegin() < std::max(1, o_.loop_k); ++it) {
-    const MotionResult m = estimateMotion(*(*it)->data, *(*it)->index, cur, cur_index, K_, o_.motion, seed_ + static_cast<unsigned>(idx) * 31u);
+    const MotionResult m = estimateMotion(it->f->data, *it->f->index, cur.data, *cur.index, K_, o_.motion, seed_ + static_cast<unsigned>(idx) * 31u);
     if (!m.ok) continue;
     const Pose T_kf_cur = inverseRigid(m.T_cur_ref);
-    rec.pose = frames_[(*it)->frame].pose * T_kf_cur;
+    rec.pose = frames_[it->frame].pose * T_kf_cur;
     rec.status = FrameStatus::Tracked;
     rec.inliers = m.inliers;
-    edges_.push_back({static_cast<int>((*it)->frame), static_cast<int>(idx), T_kf_cur, static_cast<double>(m.inliers)});
+    edges_.push_back({static_cast<int>(it->frame), static_cast<int>(idx), T_kf_cur, static_cast<double>(m.inliers)});
     ++stats_.relocalised;
     stats_.loops_s += now() - t0;
     return true;
@@ -108,7 +101,7 @@ bool RgbdOdometry::relocalise(std::size_t idx, const RgbdFrame& cur, const Featu
   return false;
 }
 
-void RgbdOdometry::addKeyframe(std::size_t idx, std::unique_ptr<RgbdFrame> f, std::unique_ptr<FeatureIndex> index) {
+void RgbdOdometry::addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f) {
   frames_[idx].keyframe = true;
   ++stats_.keyframes;
   const double t0 = now();
@@ -118,7 +111,7 @@ void RgbdOdometry::addKeyframe(std::size_t idx, std::unique_ptr<RgbdFrame> f, st
   const std::size_t nk = keyframes_.size();
   for (std::size_t k = 0; k < nk && static_cast<int>(k) < o_.loop_k; ++k) {
     const std::size_t j = nk - 1 - k;
-    if (keyframes_[j]->frame + 1 == idx) continue;
+    if (keyframes_[j].frame + 1 == idx) continue;
     candidates.push_back(j);
   }
   if (o_.random_loops > 0 && nk > static_cast<std::size_t>(o_.loop_k)) {
@@ -128,14 +121,14 @@ void RgbdOdometry::addKeyframe(std::size_t idx, std::unique_ptr<RgbdFrame> f, st
   }
   for (std::size_t j : candidates) {
     ++stats_.loop_attempts;
-    const Keyframe& kf = *keyframes_[j];
-    const MotionResult m = estimateMotion(*kf.data, *kf.index, *f, *index, K_, o_.motion, seed_ + static_cast<unsigned>(idx * 131 + j));
+    const Keyframe& kf = keyframes_[j];
+    const MotionResult m = estimateMotion(kf.f->data, *kf.f->index, f->data, *f->index, K_, o_.motion, seed_ + static_cast<unsigned>(idx * 131 + j));
     if (!m.ok) continue;
     edges_.push_back({static_cast<int>(kf.frame), static_cast<int>(idx), inverseRigid(m.T_cur_ref), static_cast<double>(m.inliers)});
     ++stats_.loop_edges;
   }
   stats_.loops_s += now() - t0;
-  keyframes_.push_back(std::make_unique<Keyframe>(Keyframe{idx, std::move(f), std::move(index)}));
+  keyframes_.push_back({idx, std::move(f)});
   if (o_.optimise_every > 0 && ++since_opt_ >= o_.optimise_every) {
     optimise();
     since_opt_ = 0;

@@ -62,9 +62,17 @@ class RgbdOdometry {
   int lastTracked() const { return last_; }
 
  private:
-  struct Keyframe;
-  bool relocalise(std::size_t idx, const RgbdFrame& cur, const FeatureIndex& cur_index, FrameRecord& rec);
-  void addKeyframe(std::size_t idx, std::unique_ptr<RgbdFrame> f, std::unique_ptr<FeatureIndex> index);
+  // A frame's features with their kd-tree, shared by the odometry's reference and the keyframes.
+  struct Indexed {
+    RgbdFrame data;
+    std::unique_ptr<FeatureIndex> index;
+  };
+  struct Keyframe {
+    std::size_t frame;
+    std::shared_ptr<const Indexed> f;
+  };
+  bool relocalise(std::size_t idx, const Indexed& cur, FrameRecord& rec);
+  void addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f);
 
   PinholeK K_;
   RgbdOdometryOptions o_;
@@ -72,9 +80,8 @@ class RgbdOdometry {
   std::vector<FrameRecord> frames_;
   std::vector<PoseEdge> edges_;
   std::vector<int> anchors_;
-  std::vector<std::unique_ptr<Keyframe>> keyframes_;
-  std::unique_ptr<RgbdFrame> prev_;
-  std::unique_ptr<FeatureIndex> prev_index_;
+  std::vector<Keyframe> keyframes_;
+  std::shared_ptr<const Indexed> prev_;
   int last_ = -1;
   int since_opt_ = 0;
   OdometryStats stats_;

@@ -34,6 +34,7 @@ class Mapper {
     rec_.registered.assign(n, 0);
     rec_.poses.resize(n);
     rec_.failure.assign(n, "");
+    filter_px_ = o.reproj_px;
     buildTracks();
   }
 
@@ -62,6 +63,11 @@ class Mapper {
         since_global = 0;
       }
     }
+    globalAdjust();
+    // Final refinement: a tighter outlier threshold, then adjust, re-triangulate, adjust.
+    filter_px_ = o_.final_reproj_px;
+    filterOutliers();
+    globalAdjust();
     globalAdjust();
     for (std::size_t i = 0; i < rec_.registered.size(); ++i)
       if (!rec_.registered[i] && rec_.failure[i].empty()) rec_.failure[i] = "not registered: no 2D-3D correspondences through tracks";
@@ -331,7 +337,7 @@ class Mapper {
       std::vector<Vec3> centres;
       for (const auto& ob : obs) {
         const CameraPose& c = rec_.poses[static_cast<std::size_t>(ob.first)];
-        if (reprojectionError(c, rec_.K, rec_.points[p], kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]) < o_.reproj_px) {
+        if (reprojectionError(c, rec_.K, rec_.points[p], kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]) < filter_px_) {
           keep.push_back(ob);
           centres.push_back(c.centre());
         }
@@ -363,12 +369,14 @@ class Mapper {
   std::vector<int> offset_, track_of_, track_point_, point_track_;
   std::vector<std::vector<std::pair<int, int>>> tracks_;
   int gauge_ = -1, first_ = 0;
+  double filter_px_ = 0;
 };
 
 }  // namespace
 
 void IncrementalOptions::validate() const {
   if (!(reproj_px > 0)) throw std::invalid_argument("sfm: reproj_px must be positive");
+  if (!(final_reproj_px > 0)) throw std::invalid_argument("sfm: final_reproj_px must be positive");
   if (!(min_angle_deg >= 0)) throw std::invalid_argument("sfm: min_angle_deg must be >= 0");
   if (min_pnp_inliers < 6) throw std::invalid_argument("sfm: min_pnp_inliers must be at least 6");
   if (global_ba_every < 1) throw std::invalid_argument("sfm: global_ba_every must be at least 1");

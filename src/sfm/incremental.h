@@ -20,6 +20,7 @@ struct VerifiedPair {
 
 struct IncrementalOptions {
   double reproj_px = 4.0;        // triangulation, PnP and filtering threshold
+  double final_reproj_px = 2.0;  // the last adjustments filter observations at this threshold
   double min_angle_deg = 1.5;    // triangulation angle of a new point
   int min_pnp_inliers = 20;
   int local_ba_neighbours = 8;
