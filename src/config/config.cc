@@ -1,5 +1,6 @@
 #include "src/config/config.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <set>
@@ -71,7 +72,7 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
 }
 
 PipelineSpec parsePipeline(const YamlReader& r) {
-  r.allowKeys({"name", "type", "params", "threads", "timeout"});
+  r.allowKeys({"name", "type", "params", "threads", "timeout", "only"});
   PipelineSpec p;
   p.name = r.requiredText("name");
   if (!safeName(p.name)) r.fail("name", "may hold only letters, digits and _ . + -");
@@ -81,6 +82,11 @@ PipelineSpec parsePipeline(const YamlReader& r) {
   if (p.threads < 0) r.fail("threads", "must be 0 (default) or more");
   p.timeout = r.number("timeout", 0);
   if (p.timeout < 0) r.fail("timeout", "must be positive seconds");
+  if (r.has("only")) {
+    const YamlReader o = r.child("only");
+    if (!o.isSequence()) r.fail("only", "must be a list of dataset names");
+    for (std::size_t i = 0; i < o.size(); ++i) p.only.push_back(o.item(i).toJson().get<std::string>());
+  }
   if (r.has("params")) {
     const YamlReader pr = r.child("params");
     if (!pr.isMap()) r.fail("params", "must be a mapping of option: value");
@@ -172,6 +178,10 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
     c.pipelines.push_back(parsePipeline(ps.item(i)));
     if (!names.insert(c.pipelines.back().name).second) ps.item(i).fail("name", "pipeline '" + c.pipelines.back().name + "' is listed twice");
   }
+  for (std::size_t i = 0; i < c.pipelines.size(); ++i)
+    for (const std::string& d : c.pipelines[i].only)
+      if (std::none_of(c.datasets.begin(), c.datasets.end(), [&](const DatasetSpec& x) { return x.name == d; }))
+        ps.item(i).fail("only", "'" + d + "' is not one of the datasets");
   if (r.has("evaluation")) c.eval = parseEvaluation(r.child("evaluation"));
   return c;
 }
@@ -181,8 +191,12 @@ RunConfig loadConfig(const std::string& path) {
   return parseConfig(readFile(path), path);
 }
 
+bool PipelineSpec::runsOn(const std::string& dataset) const {
+  return only.empty() || std::find(only.begin(), only.end(), dataset) != only.end();
+}
+
 nlohmann::json PipelineSpec::toJson() const {
-  return {{"name", name}, {"type", type}, {"params", params}, {"threads", threads}, {"timeout", timeout}};
+  return {{"name", name}, {"type", type}, {"params", params}, {"threads", threads}, {"timeout", timeout}, {"only", only}};
 }
 
 PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
@@ -192,6 +206,7 @@ PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
   p.params = j.at("params");
   p.threads = j.at("threads");
   p.timeout = j.at("timeout");
+  p.only = j.value("only", std::vector<std::string>{});
   return p;
 }
 

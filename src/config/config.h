@@ -16,6 +16,8 @@ struct PipelineSpec {
   nlohmann::json params = nlohmann::json::object();
   int threads = 0;      // 0: the run's default
   double timeout = 0;   // seconds; 0: the run's default
+  std::vector<std::string> only;  // datasets this pipeline runs on; empty: all
+  bool runsOn(const std::string& dataset) const;
   nlohmann::json toJson() const;
   static PipelineSpec fromJson(const nlohmann::json& j);
 };

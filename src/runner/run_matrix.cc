@@ -83,13 +83,16 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
     prepareDataset(d);
   }
 
-  res.total = static_cast<int>(cfg.datasets.size() * cfg.pipelines.size()) * cfg.repeats;
+  res.total = 0;
+  for (const auto& d : cfg.datasets)
+    for (const auto& p : cfg.pipelines) res.total += p.runsOn(d.name) ? cfg.repeats : 0;
   int index = 0;
   const bool tty = ::isatty(2);
   for (int rep = 0; rep < cfg.repeats && !g_interrupt; ++rep) {
     for (const auto& d : cfg.datasets) {
       for (const auto& p : cfg.pipelines) {
         if (g_interrupt) break;
+        if (!p.runsOn(d.name)) continue;
         ++index;
         CellSpec spec;
         spec.dataset = d;

@@ -1,0 +1,173 @@
+// The RGB-D variant: depth lifting, motion on synthetic RGB-D pairs with known motion, the pose
+// graph on a perturbed loop, the pipeline on the synthetic corridor (ATE, fused cloud on the
+// mesh), the external reset, and frames without depth.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "datasets/loaders/registry.h"
+#include "datasets/synthetic/generator.h"
+#include "pipelines/registry.h"
+#include "src/core/evaluate.h"
+#include "src/io/ply.h"
+#include "src/rgbd/rgbd_odometry.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+namespace {
+
+const Dataset& corridor() {
+  static const Dataset d = [] {
+    const std::string dir = scratchDir("rgbd-corridor");
+    SyntheticOptions o;
+    o.frames = 40;
+    generateSynthetic(dir, o);
+    DatasetSpec s;
+    s.name = "corridor";
+    s.type = "tum";
+    s.path = dir;
+    return loadDataset(s);
+  }();
+  return d;
+}
+
+PinholeK kOf(const Dataset& d) { return {d.K.fx, d.K.fy, d.K.cx, d.K.cy}; }
+
+TEST(DepthLift, NearestValidBilinearAndRange) {
+  cv::Mat d(4, 4, CV_32F, cv::Scalar(0));
+  d.at<float>(1, 1) = 2.0f;
+  d.at<float>(1, 2) = 2.0f;
+  d.at<float>(2, 1) = 2.0f;
+  d.at<float>(2, 2) = 2.2f;
+  DepthLiftOptions o;
+  EXPECT_DOUBLE_EQ(depthAt(d, 1.2, 1.1, o), 2.0);        // nearest reading
+  EXPECT_DOUBLE_EQ(depthAt(d, 0.0, 0.0, o), 2.0);        // a valid neighbour within 3x3
+  EXPECT_NEAR(depthAt(d, 3.0, 3.0, o), 2.2, 1e-6);  // float depth
+  d.at<float>(2, 2) = 2.05f;
+  o.bilinear = true;
+  EXPECT_NEAR(depthAt(d, 1.5, 1.5, o), (2.0 * 3 + 2.05) / 4, 1e-6);
+  o.max_depth = 1.5;
+  EXPECT_DOUBLE_EQ(depthAt(d, 1.5, 1.5, o), 0.0);  // out of range: no reading
+  const PinholeK K{500, 500, 320, 240};
+  const Vec3 p = backProject(K, 420, 240, 2.0);
+  EXPECT_NEAR(p.x(), 0.4, 1e-12);
+  EXPECT_NEAR(p.z(), 2.0, 1e-12);
+}
+
+TEST(DepthLift, DatasetDepthScaleOnSynthetic) {
+  const Dataset& d = corridor();
+  const cv::Mat depth = loadDepth(d, 0);
+  double mn, mx;
+  cv::minMaxLoc(depth, &mn, &mx);
+  EXPECT_GT(mx, 3.0);   // down the corridor
+  EXPECT_LT(mx, 10.0);
+}
+
+TEST(RgbdMotion, RecoversKnownMotionOnSyntheticPair) {
+  const Dataset& d = corridor();
+  const PinholeK K = kOf(d);
+  RgbdOdometryOptions o;
+  auto frame = [&](std::size_t i) {
+    cv::Mat g = loadGray(d, i);
+    return makeRgbdFrame(g, loadDepth(d, i), K, o.surf, o.lift);
+  };
+  const RgbdFrame a = frame(0), b = frame(4);
+  FeatureIndex ia(a.features, o.motion.match), ib(b.features, o.motion.match);
+  const MotionResult m = estimateMotion(a, ia, b, ib, K, o.motion, 1);
+  ASSERT_TRUE(m.ok) << m.failure;
+  const Pose truth = relativePose(*d.frames[4].gt, *d.frames[0].gt);  // camera 0 points into camera 4
+  EXPECT_LT((m.T_cur_ref.block<3, 1>(0, 3) - truth.block<3, 1>(0, 3)).norm(), 0.005);
+  EXPECT_LT(rotationAngle(m.T_cur_ref.block<3, 3>(0, 0).transpose() * truth.block<3, 3>(0, 0)) * 180 / M_PI, 0.2);
+  EXPECT_GT(m.inliers, 100);
+}
+
+TEST(PoseGraph, RecoversAPerturbedLoop) {
+  // A square loop of 40 poses; odometry edges with a small bias, and a loop closure edge.
+  std::vector<Pose> truth;
+  for (int i = 0; i < 40; ++i) {
+    const double a = 2 * M_PI * i / 40;
+    truth.push_back(makePose(Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(), Vec3(3 * std::cos(a), 3 * std::sin(a), 0)));
+  }
+  std::vector<PoseEdge> edges;
+  const Pose bias = makePose(Eigen::AngleAxisd(0.01, Vec3::UnitZ()).toRotationMatrix(), Vec3(0.02, 0, 0));
+  for (int i = 0; i + 1 < 40; ++i) edges.push_back({i, i + 1, relativePose(truth[static_cast<std::size_t>(i)], truth[static_cast<std::size_t>(i + 1)]) * bias, 100});
+  edges.push_back({0, 39, relativePose(truth[0], truth[39]), 100});
+  std::vector<Pose> poses(40);
+  poses[0] = truth[0];
+  for (int i = 1; i < 40; ++i) poses[static_cast<std::size_t>(i)] = poses[static_cast<std::size_t>(i - 1)] * edges[static_cast<std::size_t>(i - 1)].T_from_to;
+  const double drift = (poses[39].block<3, 1>(0, 3) - truth[39].block<3, 1>(0, 3)).norm();
+  optimisePoseGraph(poses, edges, {0}, PoseGraphOptions());
+  const double after = (poses[39].block<3, 1>(0, 3) - truth[39].block<3, 1>(0, 3)).norm();
+  EXPECT_GT(drift, 0.5);
+  EXPECT_LT(after, 0.1 * drift);
+  double worst = 0;
+  for (int i = 0; i < 40; ++i) worst = std::max(worst, (poses[static_cast<std::size_t>(i)].block<3, 1>(0, 3) - truth[static_cast<std::size_t>(i)].block<3, 1>(0, 3)).norm());
+  EXPECT_LT(worst, 0.4);
+}
+
+TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
+  const Dataset& d = corridor();
+  auto p = createPipeline("rgbd", Params(nlohmann::json::object(), "params"));
+  RunContext ctx;
+  ctx.work_dir = scratchDir("rgbd-run");
+  PipelineOutput out;
+  p->run(d, ctx, out);
+  ASSERT_EQ(out.trajectory.size(), 40u);
+  const EvalResult r = evaluate(d.groundTruth(), out.trajectory, EvalOptions());
+  EXPECT_LT(r.ape_translation.rmse, 0.01) << r.ape_translation.rmse;  // 1.8 m walk
+  EXPECT_NEAR(r.alignment.s, 1.0, 0.01);  // depth gives metric scale
+  ASSERT_TRUE(out.cloud.has_value());
+  ASSERT_GT(out.cloud->size(), 5000u);
+  // The map is in the first camera's frame: bring it to the world with the first ground-truth pose.
+  const TriangleMesh mesh = readPlyMesh(d.reference_mesh);
+  std::vector<std::pair<Vec3, double>> planes;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).normalized();
+    planes.emplace_back(n, n.dot(mesh.vertices[t[0]]));
+  }
+  const Pose T0 = *d.frames[0].gt;
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < out.cloud->size(); i += 50) {
+    const Vec3 pw = T0.block<3, 3>(0, 0) * out.cloud->points[i].cast<double>() + T0.block<3, 1>(0, 3);
+    double best = 1e9;
+    for (const auto& [nn, off] : planes) best = std::min(best, std::abs(nn.dot(pw) - off));
+    sum += best;
+    ++n;
+  }
+  EXPECT_LT(sum / n, 0.01) << "mean distance of the fused cloud to the mesh planes";
+  EXPECT_GE(out.extra["keyframes"].get<int>(), 3);
+}
+
+TEST(RgbdOdometry, ExternalResetReanchorsTheMap) {
+  const Dataset& d = corridor();
+  const PinholeK K = kOf(d);
+  RgbdOdometry odo(K, RgbdOdometryOptions(), 1);
+  for (std::size_t i = 0; i < 10; ++i) odo.track(d.frames[i].stamp, loadGray(d, i), loadDepth(d, i));
+  odo.resetPose(*d.frames[9].gt);  // from now on, poses are in the dataset's world frame
+  for (std::size_t i = 10; i < 14; ++i) odo.track(d.frames[i].stamp, loadGray(d, i), loadDepth(d, i));
+  EXPECT_EQ(odo.stats().resets, 1);
+  EXPECT_EQ(odo.frames()[9].status, FrameStatus::Anchored);
+  EXPECT_LT((odo.frames()[13].pose.block<3, 1>(0, 3) - d.frames[13].gt->block<3, 1>(0, 3)).norm(), 0.01);
+  odo.optimise();  // the anchor stays where it was put
+  EXPECT_LT((odo.frames()[9].pose - *d.frames[9].gt).norm(), 1e-9);
+}
+
+TEST(RgbdOdometry, FramesWithoutDepthAreLostNotInvented) {
+  const Dataset& d = corridor();
+  RgbdOdometry odo(kOf(d), RgbdOdometryOptions(), 1);
+  const cv::Mat zero(d.K.height, d.K.width, CV_32F, cv::Scalar(0));
+  odo.track(d.frames[0].stamp, loadGray(d, 0), zero);  // no depth: cannot anchor
+  EXPECT_EQ(odo.frames()[0].status, FrameStatus::Lost);
+  odo.track(d.frames[1].stamp, loadGray(d, 1), loadDepth(d, 1));
+  EXPECT_EQ(odo.frames()[1].status, FrameStatus::Tracked);
+  // A frame with depth but a blank image: no features, lost and counted.
+  odo.track(d.frames[2].stamp, cv::Mat(d.K.height, d.K.width, CV_8U, cv::Scalar(128)), loadDepth(d, 2));
+  EXPECT_EQ(odo.frames()[2].status, FrameStatus::Lost);
+  odo.track(d.frames[3].stamp, loadGray(d, 3), loadDepth(d, 3));
+  EXPECT_EQ(odo.frames()[3].status, FrameStatus::Tracked);  // matched against frame 1 again
+  EXPECT_EQ(odo.stats().lost, 2);
+}
+
+}  // namespace
+}  // namespace bench
