@@ -18,15 +18,14 @@ datasets:
     stride: 4
 
 pipelines:
-  - name: rgbd
+  - name: rgbd            # the default: K = 10 previous keyframes and 3 random earlier ones
     type: rgbd
-    params: {loop_k: 10}
-  - name: rgbd-k0
+  - name: rgbd-k0         # no loop closures: frame-to-frame odometry only
     type: rgbd
-    params: {loop_k: 0}
-  - name: rgbd-k10-random
+    params: {loop_k: 0, random_loops: 0}
+  - name: rgbd-k10        # the paper's experiment: the previous 10 (key)frames only
     type: rgbd
-    params: {loop_k: 10, random_loops: 3}
+    params: {loop_k: 10, random_loops: 0}
   - name: colmap
     type: colmap
     only: [corridor, 7scenes-stride4]

@@ -25,18 +25,9 @@ for r in s["rows"]:
     m = json.load(open(f"{rep}/metrics.json"))
     if m["status"] != "ok":
         print(f"{d:20} {p:16} FAILED: {m.get('error', '')[:60]}"); continue
-    spec = json.load(open(f"{rep}/spec.json"))
     n = m["frames"]["total"]
-    se3 = float("nan")
-    gt = None
-    if spec["dataset"]["type"] in ("synthetic", "tum"):
-        gt = os.path.join(spec["dataset"]["path"], "groundtruth.txt")
-    if gt and os.path.exists(gt):
-        out = subprocess.run(["build/bench", "eval", "--gt", gt, "--est", f"{rep}/trajectory.txt", "--align", "se3", "--json"],
-                             capture_output=True, text=True)
-        if out.returncode == 0: se3 = json.loads(out.stdout)["ape"]["translation_m"]["rmse"]
-    else:
-        se3 = m["eval"]["ape"]["translation_m"]["rmse"] if m["eval"]["alignment"]["type"] == "se3" else float("nan")
+    out = subprocess.run(["build/bench", "eval", "--run", rep, "--align", "se3"], capture_output=True, text=True)
+    se3 = json.loads(out.stdout)["ape"]["translation_m"]["rmse"] if out.returncode == 0 else float("nan")
     stages = m["timing"].get("stages_s", {})
     split = " ".join(f"{k} {1000*v/n:.1f}" for k, v in stages.items())
     fps = n / m["timing"]["wall_s"]

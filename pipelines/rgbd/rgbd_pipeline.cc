@@ -1,5 +1,6 @@
 #include "pipelines/rgbd/rgbd_pipeline.h"
 
+#include <future>
 #include <opencv2/imgproc.hpp>
 
 #include "src/util/error.h"
@@ -15,6 +16,7 @@ RgbdOptions RgbdOptions::parse(Params& p) {
   d.surf.init_step = static_cast<int>(p.integer("init_step", d.surf.init_step));
   d.surf.upright = p.boolean("upright", d.surf.upright);
   d.motion.match.ratio = p.number("ratio", d.motion.match.ratio);
+  d.motion.match.brute_force = p.choice("matcher", d.motion.match.brute_force ? "brute" : "flann", {"brute", "flann"}) == "brute";
   d.motion.pnp_px = p.number("pnp_px", d.motion.pnp_px);
   d.motion.min_inliers = static_cast<int>(p.integer("min_inliers", d.motion.min_inliers));
   d.lift.min_depth = p.number("min_depth", d.lift.min_depth);
@@ -51,13 +53,29 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   std::vector<std::size_t> sample_frame;
   double load_s = 0, sample_s = 0;
   const double t_start = monotonicSeconds();
+  // Frames are decoded one ahead, on a second thread, while the current one is tracked.
+  struct Loaded {
+    cv::Mat color, depth, gray;
+    double seconds = 0;
+  };
+  auto load = [&data](std::size_t i) {
+    Loaded l;
+    const double t = monotonicSeconds();
+    l.color = loadImage(data, i);
+    l.depth = loadDepth(data, i);
+    cv::cvtColor(l.color, l.gray, cv::COLOR_BGR2GRAY);
+    l.seconds = monotonicSeconds() - t;
+    return l;
+  };
+  std::future<Loaded> next = std::async(std::launch::async, load, 0);
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     double t0 = monotonicSeconds();
-    const cv::Mat color = loadImage(data, i);
-    const cv::Mat depth = loadDepth(data, i);
-    cv::Mat gray;
-    cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
-    load_s += monotonicSeconds() - t0;
+    Loaded cur = next.get();
+    if (i + 1 < data.frames.size()) next = std::async(std::launch::async, load, i + 1);
+    load_s += monotonicSeconds() - t0;  // time spent waiting for the frame
+    const cv::Mat& color = cur.color;
+    const cv::Mat& depth = cur.depth;
+    const cv::Mat& gray = cur.gray;
     const FrameRecord& r = odo.track(data.frames[i].stamp, gray, depth.empty() ? cv::Mat(gray.size(), CV_32F, cv::Scalar(0)) : depth);
     if (r.keyframe) {
       t0 = monotonicSeconds();

@@ -6,6 +6,8 @@
 #include "src/core/evaluate.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
+#include "src/runner/run_cell.h"
+#include "src/util/text.h"
 
 namespace bench {
 
@@ -24,12 +26,32 @@ int cmdEval(int argc, char** argv) {
           "  --all-pairs                         RPE over all pairs instead of consecutive ones\n"
           "  --kitti-segments                    also the KITTI devkit segment metric (100..800 m)\n"
           "  --expected-frames N                 frames the pipeline was asked for (registered fraction)\n"
-          "  --json                              print every figure as JSON (the keys of metrics.json)\n");
+          "  --json                              print every figure as JSON (the keys of metrics.json)\n\n"
+          "bench eval --run RUN_DIR [--align ...] re-evaluates a finished run folder against its dataset's\n"
+          "ground truth with other options (prints the eval block of metrics.json).\n");
       return 0;
     }
   const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments"},
                {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
-                "delta", "delta-unit", "expected-frames"});
+                "delta", "delta-unit", "expected-frames", "run"});
+  if (a.has("run")) {
+    const std::string dir = a.text("run", "");
+    const CellSpec spec = CellSpec::fromJson(nlohmann::json::parse(readFile(dir + "/spec.json")));
+    EvalOptions o = spec.eval;
+    try {
+      if (a.has("align")) o.alignment = parseAlignment(a.text("align", ""));
+      if (a.has("association")) o.association = parseAssociation(a.text("association", ""));
+      if (a.has("delta-unit")) o.rpe.unit = parseDeltaUnit(a.text("delta-unit", ""));
+    } catch (const std::invalid_argument& e) {
+      throw Error(e.what());
+    }
+    o.n_to_align = static_cast<long>(a.number("n-to-align", static_cast<double>(o.n_to_align)));
+    o.max_diff = a.number("max-diff", o.max_diff);
+    o.rpe.delta = a.number("delta", o.rpe.delta);
+    if (a.flag("all-pairs")) o.rpe.all_pairs = true;
+    std::printf("%s\n", evaluateRun(dir, spec.dataset, o).dump(2).c_str());
+    return 0;
+  }
   if (!a.has("gt") || !a.has("est")) throw Error("--gt FILE and --est FILE are required (bench eval --help)");
   const Trajectory gt = readTrajectory(a.text("gt", ""), parseTrajectoryFormat(a.text("gt-format", "auto")), a.text("gt-times", ""));
   const Trajectory est = readTrajectory(a.text("est", ""), parseTrajectoryFormat(a.text("est-format", "auto")), a.text("est-times", ""));

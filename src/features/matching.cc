@@ -1,6 +1,8 @@
 #include "src/features/matching.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <opencv2/flann.hpp>
 #include <set>
 #include <stdexcept>
@@ -20,11 +22,13 @@ struct FeatureIndex::Impl {
   cv::flann::Index index[2];
   bool built[2] = {false, false};
   bool gating = true;
+  bool brute = false;
   int checks = 64;
 };
 
 FeatureIndex::FeatureIndex(const SurfFeatures& f, const MatchOptions& o) : impl_(new Impl) {
   impl_->gating = o.laplacian_gating;
+  impl_->brute = o.brute_force;
   impl_->checks = o.checks;
   for (int i = 0; i < static_cast<int>(f.keypoints.size()); ++i) {
     const int slot = o.laplacian_gating ? (f.keypoints[static_cast<std::size_t>(i)].laplacian > 0 ? 1 : 0) : 0;
@@ -34,7 +38,7 @@ FeatureIndex::FeatureIndex(const SurfFeatures& f, const MatchOptions& o) : impl_
     if (impl_->ids[s].size() < 2) continue;
     impl_->desc[s].create(static_cast<int>(impl_->ids[s].size()), f.descriptors.cols, CV_32F);
     for (std::size_t k = 0; k < impl_->ids[s].size(); ++k) f.descriptors.row(impl_->ids[s][k]).copyTo(impl_->desc[s].row(static_cast<int>(k)));
-    impl_->index[s].build(impl_->desc[s], cv::flann::KDTreeIndexParams(o.trees), cvflann::FLANN_DIST_L2);
+    if (!o.brute_force) impl_->index[s].build(impl_->desc[s], cv::flann::KDTreeIndexParams(o.trees), cvflann::FLANN_DIST_L2);
     impl_->built[s] = true;
   }
 }
@@ -47,6 +51,29 @@ void FeatureIndex::knn2(const float* desc, int laplacian, int out_idx[2], float 
   const int slot = impl_->gating ? (laplacian > 0 ? 1 : 0) : 0;
   if (!impl_->built[slot]) return;
   cv::Mat q(1, impl_->desc[slot].cols, CV_32F, const_cast<float*>(desc));
+  if (impl_->brute) {
+    const cv::Mat& D = impl_->desc[slot];
+    float best[2] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
+    int bi[2] = {-1, -1};
+    for (int r = 0; r < D.rows; ++r) {
+      const float d2 = static_cast<float>(cv::normL2Sqr(desc, D.ptr<float>(r), D.cols));
+      if (d2 < best[0]) {
+        best[1] = best[0];
+        bi[1] = bi[0];
+        best[0] = d2;
+        bi[0] = r;
+      } else if (d2 < best[1]) {
+        best[1] = d2;
+        bi[1] = r;
+      }
+    }
+    for (int k = 0; k < 2; ++k)
+      if (bi[k] >= 0) {
+        out_idx[k] = impl_->ids[slot][static_cast<std::size_t>(bi[k])];
+        out_dist[k] = std::sqrt(best[k]);
+      }
+    return;
+  }
   cv::Mat idx(1, 2, CV_32S), dist(1, 2, CV_32F);
   impl_->index[slot].knnSearch(q, idx, dist, 2, cv::flann::SearchParams(impl_->checks));
   for (int k = 0; k < 2; ++k) {

@@ -12,6 +12,7 @@
 namespace bench {
 
 struct MatchOptions {
+  bool brute_force = false;  // exact nearest neighbours instead of the kd-tree (faster for a few hundred features)
   double ratio = 0.8;
   bool mutual = true;
   bool laplacian_gating = true;
@@ -25,7 +26,8 @@ struct FeatureMatch {
   float distance;
 };
 
-// A kd-tree index over one image's descriptors (one forest per Laplacian sign when gating).
+// A kd-tree index over one image's descriptors (one forest per Laplacian sign when gating), or,
+// with brute_force, the descriptors themselves searched exhaustively.
 class FeatureIndex {
  public:
   FeatureIndex(const SurfFeatures& f, const MatchOptions& o);

@@ -15,6 +15,7 @@ RgbdOdometryOptions::RgbdOdometryOptions() {
   surf.init_step = 2;
   surf.upright = true;  // video from a hand-held or robot camera: little roll between frames
   surf.max_keypoints = 600;
+  motion.match.brute_force = true;  // a few hundred features per frame: exact search is faster
 }
 
 void RgbdOdometryOptions::validate() const {

@@ -19,7 +19,7 @@ struct RgbdOdometryOptions {
   DepthLiftOptions lift;
   MotionOptions motion;
   int loop_k = 10;                    // previous keyframes each new keyframe is matched against
-  int random_loops = 0;               // extra random earlier keyframes per new keyframe
+  int random_loops = 3;               // extra random earlier keyframes per new keyframe
   double keyframe_translation = 0.08; // metres since the last keyframe
   double keyframe_rotation_deg = 8;   // degrees since the last keyframe
   int keyframe_max_gap = 10;          // frames
