@@ -70,6 +70,15 @@ target_include_directories(bench_sfm PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(bench_sfm PUBLIC bench_features)
 target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)
 
+# --- c2m: cloud-to-mesh distances (AABB tree, exact point-triangle distance; numerics) --------
+add_library(bench_c2m STATIC
+  src/c2m/point_triangle.cc
+  src/c2m/aabb_tree.cc
+  src/c2m/c2m.cc
+)
+target_include_directories(bench_c2m PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(bench_c2m PUBLIC bench_core)
+
 # --- io: files (trajectories, clouds, json, atomic writes) -------------------------------------
 add_library(bench_io STATIC
   src/util/error.cc
@@ -81,8 +90,10 @@ add_library(bench_io STATIC
   src/io/ply.cc
   src/io/metrics_json.cc
   src/io/colmap_model.cc
+  src/io/mesh_io.cc
+  src/io/c2m_output.cc
 )
-target_link_libraries(bench_io PUBLIC bench_core nlohmann_json::nlohmann_json)
+target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohmann_json)
 
 # --- datasets: loaders of the public layouts and the synthetic generator ----------------------
 add_library(bench_datasets STATIC
@@ -111,7 +122,7 @@ add_library(bench_pipelines STATIC
   pipelines/rgbd/rgbd_pipeline.cc
   pipelines/rgbd/map_fusion.cc
 )
-target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_sfm)
+target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_sfm bench_c2m)
 # PCL only where the map is fused (one translation unit).
 target_include_directories(bench_pipelines PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})
@@ -136,6 +147,7 @@ add_executable(bench
   src/cli/cmd_synth.cc
   src/cli/cmd_summary.cc
   src/cli/cmd_features.cc
+  src/cli/cmd_c2m.cc
 )
 target_link_libraries(bench PRIVATE bench_harness)
 

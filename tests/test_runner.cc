@@ -153,6 +153,28 @@ TEST(Runner, ColmapOnTinySyntheticDataset) {
   EXPECT_EQ(versions["colmap"], "3.8");
 }
 
+TEST(Runner, CloudsAreMeasuredAgainstTheReferenceMesh) {
+  // The RGB-D map (metric, in the first camera's frame) and the SfM map (arbitrary scale) are
+  // both brought into the ground-truth frame by the trajectory's Sim(3) and measured by C2M.
+  const std::string d = scratchDir("runner-c2m");
+  const std::string pipes = "  - name: rgbd\n    type: rgbd\n  - name: sfm\n    type: sfm\n    params: {max_keypoints: 1500}\n";
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  // Dense RGB-D map: 90 % within 10 cm. Sparse monocular map of this tiny, fast walk at 320x240
+  // (it has far, poorly triangulated points): 90 % within 50 cm.
+  for (const auto& [p, slot] : {std::pair<const char*, int>{"rgbd", 0}, {"sfm", 2}}) {
+    const std::string run = d + "/results/t/runs/tiny/" + p + "/rep-0";
+    const auto m = metrics(run);
+    ASSERT_TRUE(m.contains("c2m")) << p << ": " << m.dump(2);
+    EXPECT_GT(m["c2m"]["within"][slot]["share"].get<double>(), 0.9) << p;
+    EXPECT_LT(m["c2m"]["median_abs_m"].get<double>(), 0.05) << p;
+    EXPECT_TRUE(fs::exists(run + "/cloud_c2m.ply"));
+    EXPECT_TRUE(fs::exists(run + "/cloud_c2m_colored.ply"));
+  }
+  const std::string md = readFile(d + "/results/t/summary.md");
+  EXPECT_NE(md.find("C2M"), std::string::npos);
+}
+
 TEST(Runner, MissingColmapIsAClearFailure) {
   const std::string d = scratchDir("runner-nocolmap");
   const std::string pipes = "  - name: colmap\n    type: colmap\n    params: {binary: /no/such/colmap}\n";

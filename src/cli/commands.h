@@ -7,4 +7,5 @@ int cmdSynth(int argc, char** argv);
 int cmdCell(int argc, char** argv);
 int cmdSummary(int argc, char** argv);
 int cmdFeatures(int argc, char** argv);
+int cmdC2M(int argc, char** argv);
 }  // namespace bench

@@ -17,6 +17,7 @@ void usage() {
                "  eval --gt FILE --est FILE [options]    evaluate one trajectory against ground truth\n"
                "  synth OUT_DIR [options]                generate the synthetic corridor dataset\n"
                "  summary RESULTS_DIR                    rebuild the summary tables of a results folder\n"
+               "  c2m --cloud C --mesh M [options]       cloud-to-mesh distances (CloudCompare's C2M)\n"
                "  features-compare --type T --path P     in-house SURF against OpenCV SIFT on image pairs\n\n"
                "'bench COMMAND --help' describes a command's options.\n",
                BENCH_VERSION, BENCH_GIT_REVISION);
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     if (cmd == "eval") return bench::cmdEval(argc, argv);
     if (cmd == "synth") return bench::cmdSynth(argc, argv);
     if (cmd == "summary") return bench::cmdSummary(argc, argv);
+    if (cmd == "c2m") return bench::cmdC2M(argc, argv);
     if (cmd == "features-compare") return bench::cmdFeatures(argc, argv);
     if (cmd == "_cell") return bench::cmdCell(argc, argv);
     if (cmd == "--version") {

@@ -29,6 +29,9 @@ const std::vector<MetricDef>& summaryMetrics() {
       {"ate_rmse", "ATE rmse", "m", "/eval/ape/translation_m/rmse", 4},
       {"rpe_translation", "RPE translation rmse", "m", "/eval/rpe/translation_m/rmse", 4},
       {"rpe_rotation", "RPE rotation rmse", "deg", "/eval/rpe/rotation_deg/rmse", 3},
+      {"c2m_within_0.1", "C2M share within 0.1 m", "", "/c2m/within/0/share", 3},
+      {"c2m_within_0.5", "C2M share within 0.5 m", "", "/c2m/within/2/share", 3},
+      {"c2m_mean", "C2M mean distance", "m", "/c2m/mean_abs_m", 4},
       {"wall_time", "Wall time", "s", "/timing/wall_s", 1},
       {"peak_rss", "Peak memory", "MB", "/timing/peak_rss_mb", 0},
   };
@@ -151,7 +154,8 @@ nlohmann::json collectSummary(const std::string& run_dir) {
 
 std::string summaryMarkdown(const nlohmann::json& s) {
   static const std::vector<std::string> cols = {"registered", "last_translation", "last_rotation", "pairwise_translation",
-                                                "pairwise_rotation", "ate_rmse", "rpe_translation", "rpe_rotation", "wall_time", "peak_rss"};
+                                                "pairwise_rotation", "ate_rmse", "rpe_translation", "rpe_rotation", "c2m_within_0.1", "c2m_mean",
+                                                "wall_time", "peak_rss"};
   std::ostringstream o;
   o << "# Summary: " << s["run_dir"].get<std::string>() << "\n\nMean over successful repeats (± sample std when more than one).\n\n";
   o << "| dataset | pipeline | ok/runs |";

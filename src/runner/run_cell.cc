@@ -6,7 +6,10 @@
 
 #include "datasets/loaders/registry.h"
 #include "pipelines/registry.h"
+#include "src/c2m/c2m.h"
 #include "src/io/atomic_file.h"
+#include "src/io/c2m_output.h"
+#include "src/io/mesh_io.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
 #include "src/runner/process.h"
@@ -85,6 +88,33 @@ nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const 
   return evalToJson(r, o);
 }
 
+nlohmann::json measureCloud(const std::string& dir, const DatasetSpec& ds, const nlohmann::json& eval, int threads) {
+  const fs::path cloud_path = fs::path(dir) / "cloud.ply";
+  if (!fs::exists(cloud_path) || eval.is_null()) return nullptr;
+  const Dataset data = loadDataset(ds);
+  if (data.reference_mesh.empty()) return nullptr;
+  const TriangleMesh mesh = readMesh(data.reference_mesh);
+  PointCloud cloud = readPlyCloud(cloud_path.string());
+  // The trajectory's alignment (estimate -> ground truth) applies to the map as well.
+  Sim3 S;
+  const auto& al = eval.at("alignment");
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) S.R(r, c) = al.at("rotation")[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+  for (int k = 0; k < 3; ++k) S.t[k] = al.at("translation")[static_cast<std::size_t>(k)];
+  S.s = al.at("scale");
+  for (auto& p : cloud.points) p = S.apply(Vec3(p.cast<double>())).cast<float>();
+  const AabbTree tree(mesh.vertices, mesh.triangles);
+  C2MOptions o;
+  o.threads = threads;
+  const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o);
+  const C2MStats st = c2mStatistics(d);
+  writeC2MClouds((fs::path(dir) / "cloud_c2m.ply").string(), (fs::path(dir) / "cloud_c2m_colored.ply").string(), cloud.points, d, 1.0);
+  nlohmann::json j = c2mToJson(st, true);
+  j["mesh"] = data.reference_mesh;
+  j["mesh_triangles"] = mesh.triangles.size();
+  return j;
+}
+
 CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const std::string& exe, const std::string& config_text,
                     const nlohmann::json& versions, const std::atomic<bool>* interrupt,
                     const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -142,6 +172,14 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
       m["eval"] = evaluateRun(partial.string(), spec.dataset, spec.eval);
     } catch (const std::exception& e) {
       error = std::string("evaluation: ") + e.what();
+    }
+    if (error.empty()) {
+      try {
+        const nlohmann::json c2m = measureCloud(partial.string(), spec.dataset, m["eval"], spec.threads);
+        if (!c2m.is_null()) m["c2m"] = c2m;
+      } catch (const std::exception& e) {
+        m["c2m_error"] = e.what();  // the trajectory's figures stand; the cloud could not be measured
+      }
     }
   }
   m["status"] = error.empty() ? "ok" : "failed";

@@ -45,4 +45,10 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
 // re-evaluation). Returns the "eval" block of metrics.json; throws on failure.
 nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& dataset, const EvalOptions& eval);
 
+// C2M of a finished run's cloud.ply against the dataset's reference mesh, after the cloud is
+// brought into the ground-truth frame with the trajectory's alignment (`eval`: the eval block).
+// Writes cloud_c2m.ply (distances as a scalar field) and cloud_c2m_colored.ply; returns the
+// "c2m" block, or null when the run has no cloud or the dataset no mesh.
+nlohmann::json measureCloud(const std::string& dir, const DatasetSpec& dataset, const nlohmann::json& eval, int threads);
+
 }  // namespace bench

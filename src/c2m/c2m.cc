@@ -1,0 +1,84 @@
+#include "src/c2m/c2m.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "src/core/stats.h"
+#include "src/util/parallel.h"
+
+namespace bench {
+
+void C2MOptions::validate() const {
+  if (!(max_distance > 0)) throw std::invalid_argument("c2m: max_distance must be positive");
+}
+
+std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o) {
+  o.validate();
+  if (tree.triangles() == 0) throw std::invalid_argument("c2m: the mesh has no (non-degenerate) triangles");
+  std::vector<float> d(points.size(), std::numeric_limits<float>::quiet_NaN());
+  parallelFor(points.size(), o.threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      const Eigen::Vector3d p = points[i].cast<double>();
+      if (!p.allFinite()) continue;
+      const NearestTriangle n = tree.nearest(p, o.max_distance);
+      if (n.triangle < 0) continue;
+      double v = n.distance;
+      if (o.signed_distance && tree.normal(n.triangle).dot(p - n.point) < 0) v = -v;
+      d[i] = static_cast<float>(v);
+    }
+  });
+  return d;
+}
+
+C2MStats c2mStatistics(const std::vector<float>& distances, const std::vector<double>& thresholds, int bins) {
+  C2MStats s;
+  s.points = distances.size();
+  std::vector<double> a;
+  a.reserve(distances.size());
+  double sum_signed = 0;
+  for (float v : distances) {
+    if (!std::isfinite(v)) {
+      ++s.invalid;
+      continue;
+    }
+    a.push_back(std::abs(static_cast<double>(v)));
+    sum_signed += v;
+  }
+  s.measured = a.size();
+  for (double t : thresholds) {
+    C2MThresholdStats w;
+    w.threshold = t;
+    double sum = 0, sum2 = 0;
+    for (double v : a)
+      if (v <= t) {
+        ++w.count;
+        sum += v;
+        sum2 += v * v;
+      }
+    w.share = s.points ? static_cast<double>(w.count) / static_cast<double>(s.points) : 0;
+    if (w.count) {
+      w.mean = sum / static_cast<double>(w.count);
+      w.std = std::sqrt(std::max(0.0, sum2 / static_cast<double>(w.count) - w.mean * w.mean));
+    }
+    s.within.push_back(w);
+  }
+  if (a.empty()) return s;
+  const Stats st = computeStats(a);
+  s.mean_abs = st.mean;
+  s.std_abs = st.std;
+  s.rmse = st.rmse;
+  s.median_abs = st.median;
+  s.max_abs = st.max;
+  s.mean_signed = sum_signed / static_cast<double>(a.size());
+  s.p90 = percentile(a, 90);
+  s.p95 = percentile(a, 95);
+  s.p99 = percentile(a, 99);
+  const double top = std::max(s.max_abs, 1e-12);
+  s.histogram.assign(static_cast<std::size_t>(bins), 0);
+  for (int k = 0; k <= bins; ++k) s.histogram_edges.push_back(top * k / bins);
+  for (double v : a) ++s.histogram[std::min(static_cast<std::size_t>(bins - 1), static_cast<std::size_t>(v / top * bins))];
+  return s;
+}
+
+}  // namespace bench

@@ -1,0 +1,39 @@
+#pragma once
+// Cloud-to-mesh (C2M) distances, as CloudCompare's C2M tool defines them: for every point of a
+// cloud, the exact distance to the nearest triangle of the reference mesh, signed by the side of
+// that triangle's normal (positive in front); and the statistics of the model-aided tracking
+// paper's Table 1 (share of points within each maximum distance, mean and std of their
+// distances), plus rmse, median, percentiles and a histogram. Numerics only.
+#include <limits>
+#include <vector>
+
+#include "src/c2m/aabb_tree.h"
+
+namespace bench {
+
+struct C2MOptions {
+  bool signed_distance = true;
+  double max_distance = std::numeric_limits<double>::infinity();  // search cap: farther points get NaN
+  int threads = 0;
+  void validate() const;
+};
+
+// One value per point: signed (or unsigned) distance, NaN for NaN points and points beyond the cap.
+std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o);
+
+struct C2MThresholdStats {
+  double threshold = 0, share = 0, mean = 0, std = 0;  // of |d| among the points within
+  std::size_t count = 0;
+};
+
+struct C2MStats {
+  std::size_t points = 0, measured = 0, invalid = 0;  // invalid: NaN points or beyond the cap
+  std::vector<C2MThresholdStats> within;
+  double mean_abs = 0, mean_signed = 0, std_abs = 0, rmse = 0, median_abs = 0, p90 = 0, p95 = 0, p99 = 0, max_abs = 0;
+  std::vector<double> histogram_edges;  // of |d|, bins + 1 edges
+  std::vector<std::size_t> histogram;
+};
+
+C2MStats c2mStatistics(const std::vector<float>& distances, const std::vector<double>& thresholds = {0.1, 0.2, 0.5, 1.0}, int bins = 50);
+
+}  // namespace bench

@@ -1,0 +1,63 @@
+// bench c2m --cloud C --mesh M: cloud-to-mesh distances on their own.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sys/resource.h>
+
+#include "src/c2m/c2m.h"
+#include "src/cli/args.h"
+#include "src/cli/commands.h"
+#include "src/io/c2m_output.h"
+#include "src/io/mesh_io.h"
+
+namespace bench {
+
+int cmdC2M(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help")) {
+      std::printf("bench c2m --cloud CLOUD.ply --mesh MESH.{ply,obj,cao,wrl} [--unsigned] [--max-dist D]\n"
+                  "          [--thresholds 0.1,0.2,0.5,1.0] [--out OUT.ply] [--colored OUT_COLOR.ply] [--json] [--threads N]\n\n"
+                  "Distance of every cloud point to the nearest mesh triangle (signed by the triangle's normal unless\n"
+                  "--unsigned), the share of points within each threshold with the mean and std of their distances.\n");
+      return 0;
+    }
+  const Args a(argc, argv, 2, {"unsigned", "json"}, {"cloud", "mesh", "max-dist", "thresholds", "out", "colored", "threads"});
+  if (!a.has("cloud") || !a.has("mesh")) throw Error("--cloud and --mesh are required (bench c2m --help)");
+  const auto t0 = std::chrono::steady_clock::now();
+  const TriangleMesh mesh = readMesh(a.text("mesh", ""));
+  const PointCloud cloud = readPlyCloud(a.text("cloud", ""));
+  if (cloud.points.empty()) throw Error(a.text("cloud", "") + ": the cloud has no points");
+  const auto t1 = std::chrono::steady_clock::now();
+  const AabbTree tree(mesh.vertices, mesh.triangles);
+  C2MOptions o;
+  o.signed_distance = !a.flag("unsigned");
+  o.max_distance = a.number("max-dist", o.max_distance);
+  o.threads = static_cast<int>(a.number("threads", 0));
+  const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o);
+  const auto t2 = std::chrono::steady_clock::now();
+  std::vector<double> th;
+  for (const std::string& s : splitFields(a.text("thresholds", "0.1,0.2,0.5,1.0"), true)) {
+    double v;
+    if (!parseDouble(s, v) || !(v > 0)) throw Error("--thresholds takes positive numbers separated by commas");
+    th.push_back(v);
+  }
+  const C2MStats st = c2mStatistics(d, th);
+  if (a.has("out") || a.has("colored"))
+    writeC2MClouds(a.text("out", a.text("colored", "") + ".distances.ply"), a.text("colored", ""), cloud.points, d, th.empty() ? 1.0 : th.back());
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  const double load_s = std::chrono::duration<double>(t1 - t0).count(), dist_s = std::chrono::duration<double>(t2 - t1).count();
+  if (a.flag("json")) {
+    nlohmann::json j = c2mToJson(st, o.signed_distance);
+    j["mesh_triangles"] = mesh.triangles.size();
+    j["degenerate_triangles"] = tree.degenerate();
+    j["timing"] = {{"load_s", load_s}, {"distances_s", dist_s}, {"peak_rss_mb", ru.ru_maxrss / 1024.0}};
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("mesh %zu triangles (%zu degenerate left out)\n%s", mesh.triangles.size(), tree.degenerate(), c2mToText(st).c_str());
+    std::printf("time: load %.2f s, distances %.2f s; peak memory %.0f MB\n", load_s, dist_s, ru.ru_maxrss / 1024.0);
+  }
+  return 0;
+}
+
+}  // namespace bench

@@ -1,0 +1,182 @@
+// C2M: exact distances to triangles and a cube (closed-form answers), signs, the Table-1 block on
+// a cloud with known noise, ViSP model loading, and bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "src/c2m/c2m.h"
+#include "src/io/mesh_io.h"
+#include "src/util/error.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+namespace {
+
+using V = Eigen::Vector3d;
+
+TEST(PointTriangle, FaceEdgeAndVertexRegions) {
+  const V a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  auto q = [&](double x, double y, double z) { return closestPointOnTriangle(V(x, y, z), a, b, c); };
+  EXPECT_EQ(q(0.2, 0.2, 0.5).region, TriangleRegion::Face);
+  EXPECT_NEAR(std::sqrt(q(0.2, 0.2, 0.5).distance2), 0.5, 1e-15);
+  EXPECT_EQ(q(0.5, -1, 0).region, TriangleRegion::EdgeAB);
+  EXPECT_NEAR(std::sqrt(q(0.5, -1, 0).distance2), 1.0, 1e-15);
+  EXPECT_EQ(q(1, 1, 0).region, TriangleRegion::EdgeBC);
+  EXPECT_NEAR(std::sqrt(q(1, 1, 0).distance2), std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(q(-1, 0.5, 0).region, TriangleRegion::EdgeCA);
+  EXPECT_EQ(q(-1, -1, 1).region, TriangleRegion::VertexA);
+  EXPECT_NEAR(std::sqrt(q(-1, -1, 1).distance2), std::sqrt(3.0), 1e-15);
+  EXPECT_EQ(q(2, -0.5, 0).region, TriangleRegion::VertexB);
+  EXPECT_EQ(q(-0.5, 2, 0).region, TriangleRegion::VertexC);
+  EXPECT_NEAR(std::sqrt(q(-0.5, 2, 0).distance2), std::sqrt(0.25 + 1.0), 1e-15);
+}
+
+TriangleMesh unitCube() {
+  // Outward normals (counter-clockwise seen from outside).
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  const int f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : f) {
+    m.triangles.push_back({q[0], q[1], q[2]});
+    m.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return m;
+}
+
+TEST(C2M, CubeDistancesAndSigns) {
+  const TriangleMesh m = unitCube();
+  const AabbTree tree(m.vertices, m.triangles);
+  std::vector<Eigen::Vector3f> pts = {{0.5f, 0.5f, 1.5f}, {0.5f, 0.5f, 0.9f}, {2.f, 2.f, 2.f}, {0.5f, -0.25f, 0.5f}, {1.5f, 0.5f, -1.f}};
+  C2MOptions o;
+  const std::vector<float> d = cloudToMeshDistances(pts, tree, o);
+  EXPECT_NEAR(d[0], 0.5, 1e-6);              // above the top face: outside, positive
+  EXPECT_NEAR(d[1], -0.1, 1e-6);             // inside, below the top face: negative
+  EXPECT_NEAR(d[2], std::sqrt(3.0), 1e-6);   // nearest is the corner (1, 1, 1)
+  EXPECT_NEAR(d[3], 0.25, 1e-6);
+  EXPECT_NEAR(d[4], std::sqrt(0.25 + 1.0), 1e-6);  // nearest is the edge x = 1, z = 0
+  o.signed_distance = false;
+  EXPECT_NEAR(cloudToMeshDistances(pts, tree, o)[1], 0.1, 1e-6);
+  o.max_distance = 1.0;
+  const auto capped = cloudToMeshDistances(pts, tree, o);
+  EXPECT_TRUE(std::isnan(capped[2]));  // beyond the cap: no distance, never a silent zero
+  EXPECT_NEAR(capped[0], 0.5, 1e-6);
+}
+
+TEST(C2M, MatchesBruteForceOnARandomMesh) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1, 1);
+  TriangleMesh m;
+  for (int i = 0; i < 3000; ++i) {
+    const V c(U(rng) * 5, U(rng) * 5, U(rng) * 5);
+    const int b = static_cast<int>(m.vertices.size());
+    for (int k = 0; k < 3; ++k) m.vertices.push_back(c + V(U(rng), U(rng), U(rng)) * 0.3);
+    m.triangles.push_back({b, b + 1, b + 2});
+  }
+  const AabbTree tree(m.vertices, m.triangles);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 300; ++i) pts.emplace_back(static_cast<float>(U(rng) * 6), static_cast<float>(U(rng) * 6), static_cast<float>(U(rng) * 6));
+  C2MOptions o;
+  o.signed_distance = false;
+  const auto d = cloudToMeshDistances(pts, tree, o);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    double best = 1e9;
+    for (const auto& t : m.triangles)
+      best = std::min(best, closestPointOnTriangle(pts[i].cast<double>(), m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]).distance2);
+    EXPECT_NEAR(d[i], std::sqrt(best), 1e-6);
+  }
+}
+
+TEST(C2M, TableOneBlockOnKnownNoise) {
+  // Points on the plane z = 0 with Gaussian noise sigma = 0.1 along z.
+  TriangleMesh m;
+  m.vertices = {V(-100, -100, 0), V(100, -100, 0), V(100, 100, 0), V(-100, 100, 0)};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const AabbTree tree(m.vertices, m.triangles);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> N(0, 0.1);
+  std::uniform_real_distribution<double> U(-50, 50);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 200000; ++i) pts.emplace_back(static_cast<float>(U(rng)), static_cast<float>(U(rng)), static_cast<float>(N(rng)));
+  pts.emplace_back(std::nanf(""), 0.f, 0.f);  // a NaN point is counted as invalid, not as zero
+  const C2MStats s = c2mStatistics(cloudToMeshDistances(pts, tree, C2MOptions()), {0.1, 0.2, 0.5});
+  EXPECT_EQ(s.invalid, 1u);
+  EXPECT_NEAR(s.within[0].share, 0.6827, 0.004);  // within one sigma
+  EXPECT_NEAR(s.within[1].share, 0.9545, 0.003);
+  EXPECT_NEAR(s.within[2].share, 1.0, 0.001);
+  // Mean |d| of a normal variable truncated to one sigma: sigma (phi(0) - phi(1)) / (Phi(1) - 1/2).
+  EXPECT_NEAR(s.within[0].mean, 0.1 * (0.398942 - 0.241971) / 0.341345, 0.0005);
+  EXPECT_NEAR(s.mean_abs, 0.1 * std::sqrt(2 / M_PI), 0.0005);
+  EXPECT_NEAR(s.rmse, 0.1, 0.0005);
+  EXPECT_NEAR(s.mean_signed, 0.0, 0.001);
+  std::size_t total = 0;
+  for (auto c : s.histogram) total += c;
+  EXPECT_EQ(total, s.measured);
+}
+
+TEST(MeshIo, VispCastleModelsLoad) {
+  const std::string dir = "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu/Models";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
+  const PolygonModel cao = readCao(dir + "/chateau.cao");  // with its load("chateau_parts/...") includes
+  EXPECT_GE(cao.faces.size(), 5u);
+  EXPECT_GE(cao.vertices.size(), 12u);
+  bool tower = false;
+  for (const auto& f : cao.faces) tower = tower || f.name == "tower_front";
+  EXPECT_TRUE(tower);
+  const TriangleMesh m = readMesh(dir + "/chateau.cao");
+  EXPECT_GE(m.triangles.size(), 2 * cao.faces.size() - 2);
+  const TriangleMesh w = readMesh(dir + "/chateau.wrl");
+  EXPECT_GT(w.triangles.size(), 10u);
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string p = scratchDir("meshio") + "/" + name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshIo, BadModelsNameFileAndLine) {
+  const std::string head = "V1\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0\n0\n";
+  EXPECT_NE(errorOf([&] { readCao(write("a.cao", head + "1\n2 0 1\n0\n0\n")); }).find("a.cao:10: a face has at least three points"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readCao(write("b.cao", head + "1\n4 0 1 2 3 colour=red blah\n0\n0\n")); }).find("b.cao:10: unknown keyword 'blah'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { readCao(write("c.cao", head + "1\n3 0 1 7\n0\n0\n")); }).find("index 7 is out of range"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readCao(write("d.cao", "V2\n")); }).find("starts with 'V1'"), std::string::npos);
+  // A non-planar quad is refused by the triangulation.
+  const std::string bent = "V1\n4\n0 0 0\n1 0 0\n1 1 0.8\n0 1 0\n0\n0\n1\n4 0 1 2 3 name=bent\n0\n0\n";
+  EXPECT_NE(errorOf([&] { readMesh(write("e.cao", bent)); }).find("(bent) is not planar"), std::string::npos);
+  // Truncated PLY and an empty mesh.
+  EXPECT_NE(errorOf([&] { readPlyMesh(write("t.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0\n")); })
+                .find("truncated"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { readMesh(write("empty.obj", "v 0 0 0\n")); }).find("no faces"), std::string::npos);
+  // A degenerate triangle is left out of the tree (and counted), not a source of zero distances.
+  const TriangleMesh deg = readMesh(write("deg.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n"));
+  const AabbTree tree(deg.vertices, deg.triangles);
+  EXPECT_EQ(tree.degenerate(), 1u);
+  EXPECT_EQ(tree.triangles(), 1u);
+}
+
+TEST(MeshIo, ObjAndWrlPolygonsTriangulated) {
+  // An L-shaped hexagon (non-convex) becomes four triangles covering its area (3 unit squares).
+  const TriangleMesh l = readMesh(write("l.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n"));
+  ASSERT_EQ(l.triangles.size(), 4u);
+  double area = 0;
+  for (const auto& t : l.triangles) area += 0.5 * (l.vertices[t[1]] - l.vertices[t[0]]).cross(l.vertices[t[2]] - l.vertices[t[0]]).norm();
+  EXPECT_NEAR(area, 3.0, 1e-12);
+  const TriangleMesh w = readMesh(write("q.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0, 1 1 0, 0 1 0] }\n coordIndex [0, 1, 2, 3, -1] } }\n"));
+  EXPECT_EQ(w.triangles.size(), 2u);
+}
+
+}  // namespace
+}  // namespace bench
