@@ -9,7 +9,7 @@ PACKAGES=(
   libflann-dev libpcl-dev libvisp-dev visp-images-data
   libyaml-cpp-dev nlohmann-json3-dev libgeographiclib-dev
   libgtest-dev libgmock-dev
-  colmap
+  colmap cloudcompare
   python3 python3-matplotlib python3-numpy
 )
 

@@ -8,6 +8,8 @@
 
 #include "src/c2m/c2m.h"
 #include "src/io/mesh_io.h"
+#include "src/util/subprocess.h"
+#include "src/util/text.h"
 #include "src/util/error.h"
 #include "tests/test_paths.h"
 
@@ -176,6 +178,37 @@ TEST(MeshIo, ObjAndWrlPolygonsTriangulated) {
   EXPECT_NEAR(area, 3.0, 1e-12);
   const TriangleMesh w = readMesh(write("q.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0, 1 1 0, 0 1 0] }\n coordIndex [0, 1, 2, 3, -1] } }\n"));
   EXPECT_EQ(w.triangles.size(), 2u);
+}
+
+}  // namespace
+}  // namespace bench
+
+namespace bench {
+namespace {
+
+TEST(C2M, AgreesWithCloudCompare) {
+  if (!programAvailable("CloudCompare")) GTEST_SKIP() << "CloudCompare is not installed (Debian package cloudcompare)";
+  const std::string d = scratchDir("c2m-cc");
+  const TriangleMesh cube = unitCube();
+  writePly(d + "/mesh.ply", cube);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-0.5, 1.5);
+  PointCloud cloud;
+  for (int i = 0; i < 2000; ++i) cloud.points.emplace_back(static_cast<float>(U(rng)), static_cast<float>(U(rng)), static_cast<float>(U(rng)));
+  writePly(d + "/cloud.ply", cloud);
+  setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  const int rc = runCommand({"CloudCompare", "-SILENT", "-AUTO_SAVE", "OFF", "-C_EXPORT_FMT", "PLY", "-PLY_EXPORT_FMT", "BINARY_LE", "-O",
+                             d + "/cloud.ply", "-O", d + "/mesh.ply", "-C2M_DIST", "-SAVE_CLOUDS", "FILE", d + "/cc.ply"},
+                            d + "/cc.log");
+  ASSERT_EQ(rc, 0) << readFile(d + "/cc.log");
+  const PointCloud cc = readPlyCloud(d + "/cc.ply");
+  ASSERT_EQ(cc.size(), cloud.size());
+  ASSERT_FALSE(cc.scalars.empty());
+  const AabbTree tree(cube.vertices, cube.triangles);
+  const std::vector<float> ours = cloudToMeshDistances(cloud.points, tree, C2MOptions());
+  double worst = 0;
+  for (std::size_t i = 0; i < ours.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(ours[i] - cc.scalars[0].second[i])));
+  EXPECT_LT(worst, 1e-5) << "largest per-point difference to CloudCompare's signed C2M";
 }
 
 }  // namespace

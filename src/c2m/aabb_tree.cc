@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 namespace bench {
 namespace {
@@ -30,6 +31,8 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     normal_[i] = n.normalized();
     tris_.push_back(tri);
   }
+  slot_.assign(t.size(), -1);
+  for (std::size_t k = 0; k < tris_.size(); ++k) slot_[static_cast<std::size_t>(tris_[k].id)] = static_cast<int>(k);
   order_.resize(tris_.size());
   std::iota(order_.begin(), order_.end(), 0);
   if (tris_.empty()) return;
@@ -79,17 +82,27 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   }
 }
 
-NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance) const {
+NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance, int hint) const {
   NearestTriangle best;
   if (tris_.empty()) return best;
   double best2 = std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity();
+  if (hint >= 0 && static_cast<std::size_t>(hint) < slot_.size() && slot_[static_cast<std::size_t>(hint)] >= 0) {
+    const Tri& t = tris_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(hint)])];
+    const ClosestPoint c = closestPointOnTriangle(p, t.a, t.b, t.c);
+    if (c.distance2 <= best2) {
+      best2 = c.distance2;
+      best.triangle = t.id;
+      best.point = c.point;
+      best.region = c.region;
+    }
+  }
   // Depth-first, nearer child first; a node is skipped when its box is farther than the best.
-  std::vector<std::pair<double, int>> stack;
-  stack.reserve(64);
-  stack.emplace_back(boxDistance2(p, nodes_[0].lo, nodes_[0].hi), 0);
-  while (!stack.empty()) {
-    const auto [d2, ni] = stack.back();
-    stack.pop_back();
+  // The tree is balanced (median splits), so its depth is about log2(n / 4): 128 entries suffice.
+  std::pair<double, int> stack[128];
+  int top = 0;
+  stack[top++] = {boxDistance2(p, nodes_[0].lo, nodes_[0].hi), 0};
+  while (top > 0) {
+    const auto [d2, ni] = stack[--top];
     if (d2 > best2) continue;
     const Node& n = nodes_[static_cast<std::size_t>(ni)];
     if (n.left < 0) {
@@ -107,12 +120,13 @@ NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance)
     }
     const double dl = boxDistance2(p, nodes_[static_cast<std::size_t>(n.left)].lo, nodes_[static_cast<std::size_t>(n.left)].hi);
     const double dr = boxDistance2(p, nodes_[static_cast<std::size_t>(n.right)].lo, nodes_[static_cast<std::size_t>(n.right)].hi);
+    if (top + 2 > 128) throw std::length_error("AabbTree: traversal stack exhausted");
     if (dl < dr) {
-      stack.emplace_back(dr, n.right);
-      stack.emplace_back(dl, n.left);
+      stack[top++] = {dr, n.right};
+      stack[top++] = {dl, n.left};
     } else {
-      stack.emplace_back(dl, n.left);
-      stack.emplace_back(dr, n.right);
+      stack[top++] = {dl, n.left};
+      stack[top++] = {dr, n.right};
     }
   }
   if (best.triangle >= 0) best.distance = std::sqrt(best2);

@@ -21,7 +21,8 @@ class AabbTree {
  public:
   AabbTree(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles);
   // Nearest triangle to p, considering only triangles closer than max_distance (infinite: all).
-  NearestTriangle nearest(const Eigen::Vector3d& p, double max_distance) const;
+  // `hint`: a triangle likely to be near (e.g. the previous point's), tried first to bound the search.
+  NearestTriangle nearest(const Eigen::Vector3d& p, double max_distance, int hint = -1) const;
   std::size_t triangles() const { return tris_.size(); }
   std::size_t degenerate() const { return degenerate_; }
   // Unit normal of a triangle (from its vertex order).
@@ -38,6 +39,7 @@ class AabbTree {
     int id;
   };
   std::vector<Tri> tris_;
+  std::vector<int> slot_;                // input triangle -> index in tris_ (-1: degenerate)
   std::vector<Eigen::Vector3d> normal_;  // per input triangle (zero for degenerate ones)
   std::vector<int> order_;
   std::vector<Node> nodes_;

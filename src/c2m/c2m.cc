@@ -1,6 +1,7 @@
 #include "src/c2m/c2m.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,12 +18,43 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
   o.validate();
   if (tree.triangles() == 0) throw std::invalid_argument("c2m: the mesh has no (non-degenerate) triangles");
   std::vector<float> d(points.size(), std::numeric_limits<float>::quiet_NaN());
+  // Points are visited in Morton (Z-curve) order, so that consecutive queries are near each other
+  // and the previous point's triangle bounds the next search.
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
+  for (const auto& p : points)
+    if (p.allFinite()) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  const Eigen::Vector3f ext = (hi - lo).cwiseMax(1e-12f);
+  auto spread = [](std::uint64_t x) {  // 21 bits -> every third bit
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffull;
+    x = (x | x << 16) & 0x1f0000ff0000ffull;
+    x = (x | x << 8) & 0x100f00f00f00f00full;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::uint64_t key = ~0ull;
+    if (points[i].allFinite()) {
+      const Eigen::Vector3f q = ((points[i] - lo).cwiseQuotient(ext) * 2097151.0f).cwiseMax(0.0f).cwiseMin(2097151.0f);
+      key = spread(static_cast<std::uint64_t>(q.x())) | spread(static_cast<std::uint64_t>(q.y())) << 1 | spread(static_cast<std::uint64_t>(q.z())) << 2;
+    }
+    order[i] = {key, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(order.begin(), order.end());
   parallelFor(points.size(), o.threads, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
+    int hint = -1;
+    for (std::size_t k = b; k < e; ++k) {
+      const std::size_t i = order[k].second;
       const Eigen::Vector3d p = points[i].cast<double>();
       if (!p.allFinite()) continue;
-      const NearestTriangle n = tree.nearest(p, o.max_distance);
+      const NearestTriangle n = tree.nearest(p, o.max_distance, hint);
       if (n.triangle < 0) continue;
+      hint = n.triangle;
       double v = n.distance;
       if (o.signed_distance && tree.normal(n.triangle).dot(p - n.point) < 0) v = -v;
       d[i] = static_cast<float>(v);

@@ -100,11 +100,51 @@ Header readHeader(std::istream& in, const std::string& path) {
 }
 
 // Visits every element's rows: cb(element, row values for scalar props, list values).
+double decode(const unsigned char* b, const std::string& t) {
+  if (t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return v; }
+  if (t == "double" || t == "float64") { double v; std::memcpy(&v, b, 8); return v; }
+  if (t == "uchar" || t == "uint8") return b[0];
+  if (t == "char" || t == "int8") return static_cast<double>(static_cast<std::int8_t>(b[0]));
+  if (t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+  if (t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+  if (t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+  std::uint32_t v;
+  std::memcpy(&v, b, 4);
+  return v;
+}
+
 template <typename F>
 void readBody(std::istream& in, const Header& h, const std::string& path, F cb) {
   for (const Element& e : h.elements) {
     std::vector<double> vals(e.props.size());
     std::vector<std::vector<double>> lists(e.props.size());
+    bool fixed = !h.ascii;
+    std::size_t stride = 0;
+    for (const Property& p : e.props) {
+      fixed = fixed && !p.list;
+      stride += typeSize(p.type);
+    }
+    if (fixed && stride > 0) {
+      // Binary rows of fixed size: read in blocks (large clouds stream through a bounded buffer).
+      const std::size_t rows_per_block = std::max<std::size_t>(1, (1 << 22) / stride);
+      std::vector<unsigned char> buf(rows_per_block * stride);
+      for (std::size_t r = 0; r < e.count;) {
+        const std::size_t n = std::min(rows_per_block, e.count - r);
+        in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(n * stride));
+        if (!in) throw fileError(path, 0, "truncated PLY data in element '" + e.name + "' near row " + std::to_string(r));
+        for (std::size_t k = 0; k < n; ++k) {
+          const unsigned char* row = buf.data() + k * stride;
+          std::size_t off = 0;
+          for (std::size_t q = 0; q < e.props.size(); ++q) {
+            vals[q] = decode(row + off, e.props[q].type);
+            off += typeSize(e.props[q].type);
+          }
+          cb(e, vals, lists);
+        }
+        r += n;
+      }
+      continue;
+    }
     for (std::size_t r = 0; r < e.count; ++r) {
       for (std::size_t k = 0; k < e.props.size(); ++k) {
         const Property& p = e.props[k];
@@ -177,21 +217,34 @@ PointCloud readPlyCloud(const std::string& path) {
   if (!in) throw fileError(path, 0, "cannot open PLY file");
   const Header h = readHeader(in, path);
   PointCloud c;
-  readBody(in, h, path, [&](const Element& e, const std::vector<double>& v, const std::vector<std::vector<double>>&) {
-    if (e.name != "vertex") return;
-    int ix = -1, iy = -1, iz = -1, ir = -1, ig = -1, ib = -1;
+  // Property roles, found once from the vertex element.
+  int ix = -1, iy = -1, iz = -1, ir = -1, ig = -1, ib = -1;
+  std::vector<std::size_t> extra;  // other scalar properties, kept as named fields
+  for (const Element& e : h.elements) {
+    if (e.name != "vertex") continue;
     for (std::size_t k = 0; k < e.props.size(); ++k) {
       const std::string& n = e.props[k].name;
       const int ki = static_cast<int>(k);
       if (n == "x") ix = ki; else if (n == "y") iy = ki; else if (n == "z") iz = ki;
       else if (n == "red") ir = ki; else if (n == "green") ig = ki; else if (n == "blue") ib = ki;
+      else if (!e.props[k].list) extra.push_back(k);
     }
     if (ix < 0 || iy < 0 || iz < 0) throw fileError(path, 0, "PLY vertices have no x, y, z properties");
+    c.points.reserve(e.count);
+    for (std::size_t k : extra) {
+      c.scalars.emplace_back(e.props[k].name, std::vector<float>{});
+      c.scalars.back().second.reserve(e.count);
+    }
+  }
+  const bool color = ir >= 0 && ig >= 0 && ib >= 0;
+  readBody(in, h, path, [&](const Element& e, const std::vector<double>& v, const std::vector<std::vector<double>>&) {
+    if (e.name != "vertex") return;
     c.points.emplace_back(static_cast<float>(v[static_cast<std::size_t>(ix)]), static_cast<float>(v[static_cast<std::size_t>(iy)]),
                           static_cast<float>(v[static_cast<std::size_t>(iz)]));
-    if (ir >= 0 && ig >= 0 && ib >= 0)
+    if (color)
       c.colors.push_back({static_cast<std::uint8_t>(v[static_cast<std::size_t>(ir)]), static_cast<std::uint8_t>(v[static_cast<std::size_t>(ig)]),
                           static_cast<std::uint8_t>(v[static_cast<std::size_t>(ib)])});
+    for (std::size_t q = 0; q < extra.size(); ++q) c.scalars[q].second.push_back(static_cast<float>(v[extra[q]]));
   });
   return c;
 }
