@@ -41,6 +41,7 @@ struct Dataset {
   Trajectory ground_truth;
   std::string reference_mesh;  // optional: PLY/OBJ mesh of the scene, for C2M
   std::string model;           // optional: CAO/WRL model, for model-based tracking
+  Pose model_to_world = Pose::Identity();  // frame of reference_mesh and model in the world
 
   bool hasDepth() const { return depth_format != DepthFormat::None; }
   // Ground truth used for evaluation: the full trajectory, or the per-frame poses.

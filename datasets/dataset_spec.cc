@@ -25,6 +25,7 @@ nlohmann::json DatasetSpec::toJson() const {
   nlohmann::json j = {{"name", name}, {"type", type}, {"path", path}, {"first", first}, {"last", last}, {"stride", stride},
                       {"resize", resize}, {"max_diff", max_diff}, {"reference_mesh", reference_mesh}, {"model", model}};
   if (intrinsics) j["intrinsics"] = *intrinsics;
+  if (model_transform) j["model_transform"] = *model_transform;
   if (type == "synthetic") j["synthetic"] = synthetic.toJson();
   return j;
 }
@@ -42,6 +43,7 @@ DatasetSpec DatasetSpec::fromJson(const nlohmann::json& j) {
   s.reference_mesh = j.value("reference_mesh", "");
   s.model = j.value("model", "");
   if (j.contains("intrinsics")) s.intrinsics = j["intrinsics"].get<std::array<double, 4>>();
+  if (j.contains("model_transform")) s.model_transform = j["model_transform"].get<std::array<double, 7>>();
   if (j.contains("synthetic")) s.synthetic = SyntheticOptions::fromJson(j["synthetic"]);
   return s;
 }

@@ -19,6 +19,9 @@ struct DatasetSpec {
   std::optional<std::array<double, 4>> intrinsics;  // fx fy cx cy, overrides the dataset's
   double max_diff = 0.02;  // TUM: association of rgb/depth/ground truth, seconds
   std::string reference_mesh, model;  // optional overrides
+  // The model's frame to the dataset's world frame, for reference_mesh and model:
+  // tx ty tz qx qy qz qw (as a TUM pose).
+  std::optional<std::array<double, 7>> model_transform;
   SyntheticOptions synthetic;  // type synthetic only
 
   // Throws bench::Error naming the offending key.

@@ -82,6 +82,17 @@ TEST(Config, MissingPathsAndRequiredKeys) {
   EXPECT_NE(errorOf(dup).find("listed twice"), std::string::npos) << errorOf(dup);
 }
 
+TEST(Config, ModelTransform) {
+  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\n    model_transform: [1, 2, 3, 0, 0, 0, 1]\n"
+                        "pipelines:\n  - name: c\n    type: colmap\n";
+  const RunConfig c = parseConfig(y, "c.yaml");
+  ASSERT_TRUE(c.datasets[0].model_transform.has_value());
+  EXPECT_DOUBLE_EQ((*c.datasets[0].model_transform)[2], 3);
+  std::string bad = y;
+  bad.replace(bad.find("[1, 2, 3, 0, 0, 0, 1]"), 21, "[1, 2, 3]");
+  EXPECT_NE(errorOf(bad).find("c.yaml:6: datasets[0].model_transform: must be [tx, ty, tz, qx, qy, qz, qw]"), std::string::npos) << errorOf(bad);
+}
+
 TEST(Config, EnvironmentExpansionInPaths) {
   setenv("BENCH_TEST_ROOT", "/tmp", 1);
   const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_TEST_ROOT}\npipelines:\n  - name: c\n    type: colmap\n";

@@ -60,6 +60,10 @@ Dataset loadDataset(const DatasetSpec& spec) {
   d.K = d.K.scaled(spec.resize);
   if (!spec.reference_mesh.empty()) d.reference_mesh = spec.reference_mesh;
   if (!spec.model.empty()) d.model = spec.model;
+  if (spec.model_transform) {
+    const auto& m = *spec.model_transform;
+    d.model_to_world = poseFromQuaternion(Vec3(m[0], m[1], m[2]), m[3], m[4], m[5], m[6]);
+  }
   return d;
 }
 

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 bool safeName(const std::string& s) { return std::regex_match(s, std::regex("[A-Za-z0-9_.+-]+")) && s != "." && s != ".."; }
 
 DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
-  r.allowKeys({"name", "type", "path", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "synthetic"});
+  r.allowKeys({"name", "type", "path", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "model_transform",
+               "synthetic"});
   DatasetSpec d;
   d.name = r.requiredText("name");
   if (!safeName(d.name)) r.fail("name", "may hold only letters, digits and _ . + -");
@@ -44,6 +45,11 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
     d.intrinsics = std::array<double, 4>{k[0], k[1], k[2], k[3]};
   }
   d.max_diff = r.number("max_diff", 0.02);
+  if (r.has("model_transform")) {
+    const std::vector<double> t = r.numbers("model_transform");
+    if (t.size() != 7) r.fail("model_transform", "must be [tx, ty, tz, qx, qy, qz, qw]");
+    d.model_transform = std::array<double, 7>{t[0], t[1], t[2], t[3], t[4], t[5], t[6]};
+  }
   d.reference_mesh = r.text("reference_mesh", "");
   d.model = r.text("model", "");
   for (const char* key : {"reference_mesh", "model"}) {

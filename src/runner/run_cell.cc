@@ -93,7 +93,7 @@ nlohmann::json measureCloud(const std::string& dir, const DatasetSpec& ds, const
   if (!fs::exists(cloud_path) || eval.is_null()) return nullptr;
   const Dataset data = loadDataset(ds);
   if (data.reference_mesh.empty()) return nullptr;
-  const TriangleMesh mesh = readMesh(data.reference_mesh);
+  const TriangleMesh mesh = readMesh(data.reference_mesh, data.model_to_world);
   PointCloud cloud = readPlyCloud(cloud_path.string());
   // The trajectory's alignment (estimate -> ground truth) applies to the map as well.
   Sim3 S;
