@@ -37,6 +37,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   o.mapping.global_ba_every = static_cast<int>(p.integer("global_ba_every", o.mapping.global_ba_every));
   o.mapping.local_ba_neighbours = static_cast<int>(p.integer("local_ba_neighbours", o.mapping.local_ba_neighbours));
   o.mapping.refine_intrinsics = p.boolean("refine_intrinsics", false);
+  o.mapping.scale_weighting = p.boolean("scale_weighting", o.mapping.scale_weighting);
   try {
     o.surf.validate();
     o.match.validate();
@@ -60,6 +61,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   std::vector<SurfFeatures> feats(n);
   std::vector<std::vector<cv::Vec3b>> colors(n);
   std::vector<std::vector<Eigen::Vector2d>> kps(n);
+  std::vector<std::vector<float>> scales(n);
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
@@ -67,6 +69,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
     feats[i] = detectSurf(gray, so);
     for (const SurfKeypoint& k : feats[i].keypoints) {
       kps[i].emplace_back(k.x, k.y);
+      scales[i].push_back(k.scale);
       colors[i].push_back(color.at<cv::Vec3b>(std::clamp(static_cast<int>(std::lround(k.y)), 0, color.rows - 1),
                                               std::clamp(static_cast<int>(std::lround(k.x)), 0, color.cols - 1)));
     }
@@ -128,7 +131,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   std::size_t best_pair = 0;
   for (const auto& v : verified) best_pair = std::max(best_pair, v.matches.size());
   std::fprintf(stderr, "sfm: %zu images, %zu pairs matched, %zu verified (largest %zu inliers)\n", n, pairs.size(), verified.size(), best_pair);
-  const Reconstruction rec = reconstructIncremental(kps, verified, K, mo);
+  const Reconstruction rec = reconstructIncremental(kps, verified, K, mo, scales);
   if (std::none_of(rec.registered.begin(), rec.registered.end(), [](char r) { return r != 0; }))
     throw Error("no image registered: " + (rec.failure.empty() ? std::string("no images") : rec.failure.front()));
   out.addStage("mapping", rec.mapping_s);

@@ -9,7 +9,7 @@ namespace bench {
 namespace {
 
 struct Reprojection {
-  Reprojection(double u, double v) : u(u), v(v) {}
+  Reprojection(double u, double v, double w) : u(u), v(v), w(w) {}
   template <typename T>
   bool operator()(const T* cam, const T* point, const T* k, T* res) const {
     T p[3];
@@ -18,11 +18,11 @@ struct Reprojection {
     p[1] += cam[4];
     p[2] += cam[5];
     if (p[2] <= T(1e-9)) p[2] = T(1e-9);
-    res[0] = k[0] * p[0] / p[2] + k[2] - T(u);
-    res[1] = k[1] * p[1] / p[2] + k[3] - T(v);
+    res[0] = (k[0] * p[0] / p[2] + k[2] - T(u)) * T(w);
+    res[1] = (k[1] * p[1] / p[2] + k[3] - T(v)) * T(w);
     return true;
   }
-  double u, v;
+  double u, v, w;
 };
 
 double rmse(const std::vector<CameraPose>& poses, const std::vector<Vec3>& points, const std::vector<BaObservation>& obs, const PinholeK& K) {
@@ -51,7 +51,7 @@ BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points,
   ceres::Problem problem;
   std::vector<char> used_cam(poses.size(), 0), used_pt(points.size(), 0);
   for (const auto& ob : obs) {
-    auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 6, 3, 4>(new Reprojection(ob.pixel.x(), ob.pixel.y()));
+    auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 6, 3, 4>(new Reprojection(ob.pixel.x(), ob.pixel.y(), 1.0 / ob.sigma));
     problem.AddResidualBlock(cost, new ceres::HuberLoss(o.huber_px), cams[static_cast<std::size_t>(ob.camera)].data(),
                              points[static_cast<std::size_t>(ob.point)].data(), k);
     used_cam[static_cast<std::size_t>(ob.camera)] = used_pt[static_cast<std::size_t>(ob.point)] = 1;

@@ -11,6 +11,7 @@ struct BaObservation {
   int camera;  // index into poses
   int point;   // index into points
   Eigen::Vector2d pixel;
+  double sigma = 1.0;  // expected localisation error (pixels): residuals are divided by it
 };
 
 struct BaOptions {

@@ -27,8 +27,8 @@ struct UnionFind {
 class Mapper {
  public:
   Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const PinholeK& K,
-         const IncrementalOptions& o)
-      : kps_(kps), pairs_(pairs), o_(o) {
+         const IncrementalOptions& o, const std::vector<std::vector<float>>& scales)
+      : kps_(kps), pairs_(pairs), o_(o), scales_(scales) {
     rec_.K = K;
     const std::size_t n = kps.size();
     rec_.registered.assign(n, 0);
@@ -283,7 +283,10 @@ class Mapper {
       for (const auto& ob : rec_.point_obs[p]) touches = touches || free_cams[static_cast<std::size_t>(ob.first)];
       if (!touches) continue;
       for (const auto& ob : rec_.point_obs[p]) {
-        obs.push_back({ob.first, static_cast<int>(p), kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]});
+        const double sigma = (o_.scale_weighting && !scales_.empty())
+                                 ? std::max(1.0, scales_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)] / 1.2)
+                                 : 1.0;
+        obs.push_back({ob.first, static_cast<int>(p), kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)], sigma});
         cam_used[static_cast<std::size_t>(ob.first)] = 1;
       }
     }
@@ -365,6 +368,7 @@ class Mapper {
   const std::vector<std::vector<Eigen::Vector2d>>& kps_;
   const std::vector<VerifiedPair>& pairs_;
   IncrementalOptions o_;
+  const std::vector<std::vector<float>>& scales_;
   Reconstruction rec_;
   std::vector<int> offset_, track_of_, track_point_, point_track_;
   std::vector<std::vector<std::pair<int, int>>> tracks_;
@@ -383,9 +387,9 @@ void IncrementalOptions::validate() const {
 }
 
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
-                                      const PinholeK& K, const IncrementalOptions& o) {
+                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales) {
   o.validate();
-  Mapper m(keypoints, pairs, K, o);
+  Mapper m(keypoints, pairs, K, o, scales);
   return m.run();
 }
 

@@ -26,6 +26,7 @@ struct IncrementalOptions {
   int local_ba_neighbours = 8;
   int global_ba_every = 5;       // images registered between global adjustments
   bool refine_intrinsics = false;
+  bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
   int threads = 1;
   unsigned seed = 1;
   void validate() const;
@@ -42,8 +43,10 @@ struct Reconstruction {
   int global_bas = 0, retriangulated = 0;
 };
 
-// `keypoints[i]`: pixel positions of image i's features.
+// `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):
+// their detection scales, for scale_weighting.
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
-                                      const PinholeK& K, const IncrementalOptions& o);
+                                      const PinholeK& K, const IncrementalOptions& o,
+                                      const std::vector<std::vector<float>>& scales = {});
 
 }  // namespace bench
