@@ -26,6 +26,12 @@ struct Integral {
     const int* b = I.ptr<int>(r1);
     return static_cast<double>(b[c1] - b[c0] - a[c1] + a[c0]);
   }
+  // The same without clipping, for boxes known to lie inside the image.
+  inline double boxIn(int r0, int c0, int r1, int c1) const {
+    const int* a = I.ptr<int>(r0);
+    const int* b = I.ptr<int>(r1);
+    return static_cast<double>(b[c1] - b[c0] - a[c1] + a[c0]);
+  }
   // Haar wavelet responses of side 2*half centred at (y, x): right minus left, bottom minus top.
   inline double haarX(int y, int x, int half) const { return box(y - half, x, y + half, x + half) - box(y - half, x - half, y + half, x); }
   inline double haarY(int y, int x, int half) const { return box(y, x - half, y + half, x + half) - box(y - half, x - half, y, x + half); }
@@ -57,10 +63,11 @@ void computeLayer(const Integral& I, Layer& L, int threads) {
         const int x = c * L.step;
         if (x - half < 0 || x + half >= I.w) continue;
         // Dyy: a (2l-1)-wide, L-tall box with the middle third weighted -2 (so -3 on top of +1).
-        const double dyy = I.box(y - half, x - l + 1, y + half + 1, x + l) - 3.0 * I.box(y - l / 2, x - l + 1, y + l / 2 + 1, x + l);
-        const double dxx = I.box(y - l + 1, x - half, y + l, x + half + 1) - 3.0 * I.box(y - l + 1, x - l / 2, y + l, x + l / 2 + 1);
-        const double dxy = I.box(y - l, x - l, y, x) + I.box(y + 1, x + 1, y + l + 1, x + l + 1) - I.box(y - l, x + 1, y, x + l + 1) -
-                           I.box(y + 1, x - l, y + l + 1, x);
+        // The filter lies inside the image here (checked above): no clipping needed.
+        const double dyy = I.boxIn(y - half, x - l + 1, y + half + 1, x + l) - 3.0 * I.boxIn(y - l / 2, x - l + 1, y + l / 2 + 1, x + l);
+        const double dxx = I.boxIn(y - l + 1, x - half, y + l, x + half + 1) - 3.0 * I.boxIn(y - l + 1, x - l / 2, y + l, x + l / 2 + 1);
+        const double dxy = I.boxIn(y - l, x - l, y, x) + I.boxIn(y + 1, x + 1, y + l + 1, x + l + 1) - I.boxIn(y - l, x + 1, y, x + l + 1) -
+                           I.boxIn(y + 1, x - l, y + l + 1, x);
         const double Dxx = dxx * inv_area, Dyy = dyy * inv_area, Dxy = dxy * inv_area;
         const std::size_t k = static_cast<std::size_t>(r) * L.cols + c;
         L.det[k] = static_cast<float>(Dxx * Dyy - 0.81 * Dxy * Dxy);
@@ -101,41 +108,58 @@ bool interpolate(const Layer& b, const Layer& m, const Layer& t, int r, int c, d
   return true;
 }
 
+// Gaussian weights of the orientation samples (sigma = 2.5 s at offsets (i s, j s)) and of the
+// descriptor samples (sigma = 3.3 s at ((a - 9.5) s, (b - 9.5) s)): independent of the scale s.
+struct Weights {
+  double ori[13][13];
+  double desc[20][20];
+  Weights() {
+    for (int i = -6; i <= 6; ++i)
+      for (int j = -6; j <= 6; ++j) ori[i + 6][j + 6] = std::exp(-(i * i + j * j) / (2 * 2.5 * 2.5));
+    for (int a = 0; a < 20; ++a)
+      for (int b = 0; b < 20; ++b) desc[a][b] = std::exp(-((a - 9.5) * (a - 9.5) + (b - 9.5) * (b - 9.5)) / (2 * 3.3 * 3.3));
+  }
+};
+const Weights& weights() {
+  static const Weights w;
+  return w;
+}
+
 float orientation(const Integral& I, const SurfKeypoint& k) {
   const float s = k.scale;
   const int half = std::max(1, static_cast<int>(std::lround(2.0f * s)));  // wavelet side 4s
-  struct Sample {
-    float ang, dx, dy;
-  };
-  std::vector<Sample> samples;
-  samples.reserve(113);
-  const double sigma = 2.5 * s;
+  // Haar responses in a circle of radius 6s, summed into 72 sectors of 5 degrees; the dominant
+  // orientation is the longest sum over a sliding window of pi/3 (12 sectors).
+  constexpr int kBins = 72, kWindow = 12;
+  double bx[kBins] = {0}, by[kBins] = {0};
+  const Weights& W = weights();
   for (int i = -6; i <= 6; ++i)
     for (int j = -6; j <= 6; ++j) {
       if (i * i + j * j >= 36) continue;
       const int x = static_cast<int>(std::lround(k.x + i * s)), y = static_cast<int>(std::lround(k.y + j * s));
-      const double g = std::exp(-((i * s) * (i * s) + (j * s) * (j * s)) / (2 * sigma * sigma));
+      const double g = W.ori[i + 6][j + 6];
       const double dx = g * I.haarX(y, x, half), dy = g * I.haarY(y, x, half);
       if (dx == 0 && dy == 0) continue;
-      samples.push_back({static_cast<float>(std::atan2(dy, dx)), static_cast<float>(dx), static_cast<float>(dy)});
+      double a = std::atan2(dy, dx);
+      if (a < 0) a += 2 * M_PI;
+      const int bin = std::min(kBins - 1, static_cast<int>(a / (2 * M_PI) * kBins));
+      bx[bin] += dx;
+      by[bin] += dy;
     }
+  double sx = 0, sy = 0;
+  for (int b = 0; b < kWindow; ++b) {
+    sx += bx[b];
+    sy += by[b];
+  }
   double best = -1, best_angle = 0;
-  constexpr double kWindow = M_PI / 3.0, kStep = M_PI / 36.0;
-  for (double a = 0; a < 2 * M_PI; a += kStep) {
-    double sx = 0, sy = 0;
-    for (const Sample& p : samples) {
-      double d = p.ang - a;
-      d = std::remainder(d, 2 * M_PI);
-      if (std::abs(d) <= kWindow / 2) {
-        sx += p.dx;
-        sy += p.dy;
-      }
-    }
+  for (int start = 0; start < kBins; ++start) {
     const double n = sx * sx + sy * sy;
     if (n > best) {
       best = n;
       best_angle = std::atan2(sy, sx);
     }
+    sx += bx[(start + kWindow) % kBins] - bx[start];
+    sy += by[(start + kWindow) % kBins] - by[start];
   }
   return static_cast<float>(best_angle);
 }
@@ -144,7 +168,7 @@ void describe(const Integral& I, const SurfKeypoint& k, bool extended, float* ou
   const float s = k.scale;
   const double co = std::cos(k.angle), si = std::sin(k.angle);
   const int half = std::max(1, static_cast<int>(std::lround(s)));  // wavelet side 2s
-  const double sigma = 3.3 * s;
+  const Weights& W = weights();
   const int dims = extended ? 8 : 4;
   std::fill(out, out + 16 * dims, 0.0f);
   for (int a = 0; a < 20; ++a)
@@ -152,7 +176,7 @@ void describe(const Integral& I, const SurfKeypoint& k, bool extended, float* ou
       const double u = (a - 9.5) * s, v = (b - 9.5) * s;  // keypoint frame: u along the orientation
       const int x = static_cast<int>(std::lround(k.x + co * u - si * v));
       const int y = static_cast<int>(std::lround(k.y + si * u + co * v));
-      const double g = std::exp(-(u * u + v * v) / (2 * sigma * sigma));
+      const double g = W.desc[a][b];
       const double hx = I.haarX(y, x, half), hy = I.haarY(y, x, half);
       const double dx = g * (co * hx + si * hy);   // along the orientation
       const double dy = g * (-si * hx + co * hy);  // across it
