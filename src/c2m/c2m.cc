@@ -5,7 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "src/core/stats.h"
 #include "src/util/parallel.h"
 
 namespace bench {
@@ -45,7 +44,18 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
     }
     order[i] = {key, static_cast<std::uint32_t>(i)};
   }
-  std::sort(order.begin(), order.end());
+  // LSD radix sort on the 63-bit keys, 16 bits a pass (faster than a comparison sort here).
+  {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> tmp(order.size());
+    std::vector<std::size_t> count(65537);
+    for (int shift = 0; shift < 64; shift += 16) {
+      std::fill(count.begin(), count.end(), 0);
+      for (const auto& e : order) ++count[((e.first >> shift) & 0xffff) + 1];
+      for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+      for (const auto& e : order) tmp[count[(e.first >> shift) & 0xffff]++] = e;
+      order.swap(tmp);
+    }
+  }
   parallelFor(points.size(), o.threads, [&](std::size_t b, std::size_t e) {
     int hint = -1;
     for (std::size_t k = b; k < e; ++k) {
@@ -96,16 +106,27 @@ C2MStats c2mStatistics(const std::vector<float>& distances, const std::vector<do
     s.within.push_back(w);
   }
   if (a.empty()) return s;
-  const Stats st = computeStats(a);
-  s.mean_abs = st.mean;
-  s.std_abs = st.std;
-  s.rmse = st.rmse;
-  s.median_abs = st.median;
-  s.max_abs = st.max;
-  s.mean_signed = sum_signed / static_cast<double>(a.size());
-  s.p90 = percentile(a, 90);
-  s.p95 = percentile(a, 95);
-  s.p99 = percentile(a, 99);
+  std::sort(a.begin(), a.end());  // once, for the median and the percentiles
+  auto pct = [&](double p) {
+    const double pos = p / 100.0 * static_cast<double>(a.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(pos), hi = std::min(lo + 1, a.size() - 1);
+    return a[lo] + (a[hi] - a[lo]) * (pos - static_cast<double>(lo));
+  };
+  double sum = 0, sum2 = 0;
+  for (double v : a) {
+    sum += v;
+    sum2 += v * v;
+  }
+  const double n = static_cast<double>(a.size());
+  s.mean_abs = sum / n;
+  s.std_abs = std::sqrt(std::max(0.0, sum2 / n - s.mean_abs * s.mean_abs));
+  s.rmse = std::sqrt(sum2 / n);
+  s.median_abs = pct(50);
+  s.max_abs = a.back();
+  s.mean_signed = sum_signed / n;
+  s.p90 = pct(90);
+  s.p95 = pct(95);
+  s.p99 = pct(99);
   const double top = std::max(s.max_abs, 1e-12);
   s.histogram.assign(static_cast<std::size_t>(bins), 0);
   for (int k = 0; k <= bins; ++k) s.histogram_edges.push_back(top * k / bins);

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <future>
 #include <sys/resource.h>
 
 #include "src/c2m/c2m.h"
@@ -24,8 +25,10 @@ int cmdC2M(int argc, char** argv) {
   const Args a(argc, argv, 2, {"unsigned", "json"}, {"cloud", "mesh", "max-dist", "thresholds", "out", "colored", "threads"});
   if (!a.has("cloud") || !a.has("mesh")) throw Error("--cloud and --mesh are required (bench c2m --help)");
   const auto t0 = std::chrono::steady_clock::now();
-  const TriangleMesh mesh = readMesh(a.text("mesh", ""));
+  // Mesh and cloud are read concurrently.
+  auto mesh_future = std::async(std::launch::async, [&] { return readMesh(a.text("mesh", "")); });
   const PointCloud cloud = readPlyCloud(a.text("cloud", ""));
+  const TriangleMesh mesh = mesh_future.get();
   if (cloud.points.empty()) throw Error(a.text("cloud", "") + ": the cloud has no points");
   const auto t1 = std::chrono::steady_clock::now();
   const AabbTree tree(mesh.vertices, mesh.triangles);

@@ -16,9 +16,48 @@ void put(std::ostream& o, T v) {
   o.write(reinterpret_cast<const char*>(&v), sizeof(T));
 }
 
+enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64, Unknown };
+
+PlyType plyType(const std::string& t) {
+  if (t == "char" || t == "int8") return PlyType::Int8;
+  if (t == "uchar" || t == "uint8") return PlyType::UInt8;
+  if (t == "short" || t == "int16") return PlyType::Int16;
+  if (t == "ushort" || t == "uint16") return PlyType::UInt16;
+  if (t == "int" || t == "int32") return PlyType::Int32;
+  if (t == "uint" || t == "uint32") return PlyType::UInt32;
+  if (t == "float" || t == "float32") return PlyType::Float32;
+  if (t == "double" || t == "float64") return PlyType::Float64;
+  return PlyType::Unknown;
+}
+
+std::size_t sizeOf(PlyType t) {
+  switch (t) {
+    case PlyType::Int8: case PlyType::UInt8: return 1;
+    case PlyType::Int16: case PlyType::UInt16: return 2;
+    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
+    case PlyType::Float64: return 8;
+    default: return 0;
+  }
+}
+
+inline double decodeAs(const unsigned char* b, PlyType t) {
+  switch (t) {
+    case PlyType::Float32: { float v; std::memcpy(&v, b, 4); return v; }
+    case PlyType::Float64: { double v; std::memcpy(&v, b, 8); return v; }
+    case PlyType::UInt8: return b[0];
+    case PlyType::Int8: return static_cast<double>(static_cast<std::int8_t>(b[0]));
+    case PlyType::Int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+    case PlyType::UInt16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+    case PlyType::Int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+    case PlyType::UInt32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+    default: return 0;
+  }
+}
+
 struct Property {
   std::string name, type, list_count_type;
   bool list = false;
+  PlyType code = PlyType::Unknown, count_code = PlyType::Unknown;
 };
 struct Element {
   std::string name;
@@ -38,20 +77,10 @@ std::size_t typeSize(const std::string& t) {
   return 0;
 }
 
-double readBinary(std::istream& in, const std::string& t) {
+double readBinary(std::istream& in, PlyType t) {
   unsigned char b[8];
-  const std::size_t n = typeSize(t);
-  in.read(reinterpret_cast<char*>(b), static_cast<std::streamsize>(n));
-  if (t == "char" || t == "int8") return static_cast<double>(static_cast<std::int8_t>(b[0]));
-  if (t == "uchar" || t == "uint8") return b[0];
-  if (t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-  if (t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-  if (t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-  if (t == "uint" || t == "uint32") { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-  if (t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return v; }
-  double v;
-  std::memcpy(&v, b, 8);
-  return v;
+  in.read(reinterpret_cast<char*>(b), static_cast<std::streamsize>(sizeOf(t)));
+  return decodeAs(b, t);
 }
 
 Header readHeader(std::istream& in, const std::string& path) {
@@ -93,6 +122,8 @@ Header readHeader(std::istream& in, const std::string& path) {
       }
       if (typeSize(p.type) == 0 || (p.list && typeSize(p.list_count_type) == 0))
         throw fileError(path, no, "unknown PLY property type '" + p.type + "'");
+      p.code = plyType(p.type);
+      if (p.list) p.count_code = plyType(p.list_count_type);
       h.elements.back().props.push_back(p);
     }
   }
@@ -100,19 +131,6 @@ Header readHeader(std::istream& in, const std::string& path) {
 }
 
 // Visits every element's rows: cb(element, row values for scalar props, list values).
-double decode(const unsigned char* b, const std::string& t) {
-  if (t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return v; }
-  if (t == "double" || t == "float64") { double v; std::memcpy(&v, b, 8); return v; }
-  if (t == "uchar" || t == "uint8") return b[0];
-  if (t == "char" || t == "int8") return static_cast<double>(static_cast<std::int8_t>(b[0]));
-  if (t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-  if (t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-  if (t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-  std::uint32_t v;
-  std::memcpy(&v, b, 4);
-  return v;
-}
-
 template <typename F>
 void readBody(std::istream& in, const Header& h, const std::string& path, F cb) {
   for (const Element& e : h.elements) {
@@ -122,7 +140,7 @@ void readBody(std::istream& in, const Header& h, const std::string& path, F cb) 
     std::size_t stride = 0;
     for (const Property& p : e.props) {
       fixed = fixed && !p.list;
-      stride += typeSize(p.type);
+      stride += sizeOf(p.code);
     }
     if (fixed && stride > 0) {
       // Binary rows of fixed size: read in blocks (large clouds stream through a bounded buffer).
@@ -136,8 +154,8 @@ void readBody(std::istream& in, const Header& h, const std::string& path, F cb) 
           const unsigned char* row = buf.data() + k * stride;
           std::size_t off = 0;
           for (std::size_t q = 0; q < e.props.size(); ++q) {
-            vals[q] = decode(row + off, e.props[q].type);
-            off += typeSize(e.props[q].type);
+            vals[q] = decodeAs(row + off, e.props[q].code);
+            off += sizeOf(e.props[q].code);
           }
           cb(e, vals, lists);
         }
@@ -159,11 +177,11 @@ void readBody(std::istream& in, const Header& h, const std::string& path, F cb) 
           }
         } else {
           if (p.list) {
-            const double n = readBinary(in, p.list_count_type);
+            const double n = readBinary(in, p.count_code);
             lists[k].resize(static_cast<std::size_t>(n));
-            for (double& v : lists[k]) v = readBinary(in, p.type);
+            for (double& v : lists[k]) v = readBinary(in, p.code);
           } else {
-            vals[k] = readBinary(in, p.type);
+            vals[k] = readBinary(in, p.code);
           }
         }
         if (!in) throw fileError(path, 0, "truncated PLY data in element '" + e.name + "' row " + std::to_string(r));
@@ -182,13 +200,19 @@ void writePly(const std::string& path, const PointCloud& c) {
     if (!c.colors.empty()) o << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
     for (const auto& s : c.scalars) o << "property float " << s.first << "\n";
     o << "end_header\n";
+    // Rows are packed into a buffer and written in blocks.
+    const std::size_t row = 12 + (c.colors.empty() ? 0 : 3) + 4 * c.scalars.size();
+    std::vector<char> buf;
+    buf.reserve(std::min<std::size_t>(c.size(), 1 << 16) * row);
     for (std::size_t i = 0; i < c.size(); ++i) {
-      put(o, c.points[i].x());
-      put(o, c.points[i].y());
-      put(o, c.points[i].z());
-      if (!c.colors.empty())
-        for (int k = 0; k < 3; ++k) put(o, c.colors[i][static_cast<std::size_t>(k)]);
-      for (const auto& s : c.scalars) put(o, s.second[i]);
+      auto add = [&](const void* p, std::size_t n) { buf.insert(buf.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n); };
+      add(c.points[i].data(), 12);
+      if (!c.colors.empty()) add(c.colors[i].data(), 3);
+      for (const auto& s : c.scalars) add(&s.second[i], 4);
+      if (buf.size() >= (1u << 16) * row || i + 1 == c.size()) {
+        o.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+        buf.clear();
+      }
     }
   });
 }
