@@ -132,20 +132,7 @@ TEST(MeshIo, VispCastleModelsLoad) {
   EXPECT_GT(w.triangles.size(), 10u);
 }
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string p = scratchDir("meshio") + "/" + name;
-  std::ofstream(p) << text;
-  return p;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string write(const std::string& name, const std::string& text) { return writeText(scratchDir("meshio"), name, text); }
 
 TEST(MeshIo, BadModelsNameFileAndLine) {
   const std::string head = "V1\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0\n0\n";

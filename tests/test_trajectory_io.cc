@@ -10,20 +10,7 @@
 namespace bench {
 namespace {
 
-std::string write(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string p = dir + "/" + name;
-  std::ofstream(p) << text;
-  return p;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string write(const std::string& dir, const std::string& name, const std::string& text) { return writeText(dir, name, text); }
 
 TEST(TrajectoryIo, ReadsEveryFormat) {
   const std::string d = scratchDir("trajio");

@@ -1,7 +1,7 @@
 #include "src/rgbd/motion.h"
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
+#include "src/sfm/two_view.h"
+
 #include <stdexcept>
 
 namespace bench {
@@ -31,30 +31,14 @@ MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index,
     r.failure = "too few matches with depth (" + std::to_string(r.matches) + ")";
     return r;
   }
-  const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
-  cv::Mat rvec, tvec, inl;
-  cv::theRNG().state = seed ? seed : 1;
-  if (!cv::solvePnPRansac(obj, img, Km, cv::noArray(), rvec, tvec, false, o.iterations, static_cast<float>(o.pnp_px), 0.99, inl,
-                          cv::SOLVEPNP_AP3P) ||
-      inl.rows < o.min_inliers) {
-    r.failure = "PnP RANSAC: " + std::to_string(inl.rows) + " inliers of " + std::to_string(r.matches);
+  const PnpResult pnp = solvePnpRobust(obj, img, K, o.pnp_px, o.iterations, 0.99, o.min_inliers, seed);
+  if (!pnp.ok) {
+    r.failure = "PnP RANSAC: " + std::to_string(pnp.inliers.size()) + " inliers of " + std::to_string(r.matches);
     return r;
   }
-  std::vector<cv::Point3d> o2;
-  std::vector<cv::Point2d> i2;
-  for (int k = 0; k < inl.rows; ++k) {
-    o2.push_back(obj[static_cast<std::size_t>(inl.at<int>(k))]);
-    i2.push_back(img[static_cast<std::size_t>(inl.at<int>(k))]);
-  }
-  cv::solvePnPRefineLM(o2, i2, Km, cv::noArray(), rvec, tvec);
-  cv::Mat R;
-  cv::Rodrigues(rvec, R);
-  Eigen::Matrix3d Re;
-  cv::cv2eigen(R, Re);
-  r.T_cur_ref = makePose(Re, Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)));
-  r.inliers = inl.rows;
-  r.ok = r.T_cur_ref.allFinite();
-  if (!r.ok) r.failure = "non-finite pose";
+  r.T_cur_ref = makePose(pnp.pose.R, pnp.pose.t);
+  r.inliers = static_cast<int>(pnp.inliers.size());
+  r.ok = true;
   return r;
 }
 

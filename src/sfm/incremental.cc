@@ -198,35 +198,17 @@ class Mapper {
       rec_.failure[static_cast<std::size_t>(img)] = "too few 2D-3D matches (" + std::to_string(obj.size()) + ")";
       return false;
     }
-    const cv::Matx33d Km(rec_.K.fx, 0, rec_.K.cx, 0, rec_.K.fy, rec_.K.cy, 0, 0, 1);
-    cv::Mat rvec, tvec, inl;
-    cv::theRNG().state = o_.seed + static_cast<unsigned>(img) * 7919u;
-    const bool ok = cv::solvePnPRansac(obj, pix, Km, cv::noArray(), rvec, tvec, false, 1000, static_cast<float>(o_.reproj_px), 0.999, inl,
-                                       cv::SOLVEPNP_AP3P);
-    if (!ok || inl.rows < o_.min_pnp_inliers) {
+    const PnpResult pnp = solvePnpRobust(obj, pix, rec_.K, o_.reproj_px, 1000, 0.999, o_.min_pnp_inliers, o_.seed + static_cast<unsigned>(img) * 7919u);
+    if (!pnp.ok) {
       rec_.failure[static_cast<std::size_t>(img)] =
-          "PnP RANSAC found " + std::to_string(inl.rows) + " inliers of " + std::to_string(obj.size()) + " 2D-3D matches";
+          "PnP RANSAC found " + std::to_string(pnp.inliers.size()) + " inliers of " + std::to_string(obj.size()) + " 2D-3D matches";
       return false;
     }
-    std::vector<cv::Point3d> o2;
-    std::vector<cv::Point2d> p2;
-    for (int r = 0; r < inl.rows; ++r) {
-      o2.push_back(obj[static_cast<std::size_t>(inl.at<int>(r))]);
-      p2.push_back(pix[static_cast<std::size_t>(inl.at<int>(r))]);
-    }
-    cv::solvePnPRefineLM(o2, p2, Km, cv::noArray(), rvec, tvec);
-    cv::Mat R;
-    cv::Rodrigues(rvec, R);
-    Eigen::Matrix3d Re;
-    cv::cv2eigen(R, Re);
-    CameraPose pose;
-    pose.R = Re;
-    pose.t = Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
-    rec_.poses[static_cast<std::size_t>(img)] = pose;
+    rec_.poses[static_cast<std::size_t>(img)] = pnp.pose;
     rec_.registered[static_cast<std::size_t>(img)] = 1;
     // Attach the image's inlier observations to their points.
-    for (int r = 0; r < inl.rows; ++r) {
-      const int k = kp_of[static_cast<std::size_t>(inl.at<int>(r))];
+    for (int r : pnp.inliers) {
+      const int k = kp_of[static_cast<std::size_t>(r)];
       const int t = track_of_[static_cast<std::size_t>(id(img, k))];
       rec_.point_obs[static_cast<std::size_t>(track_point_[static_cast<std::size_t>(t)])].push_back({img, k});
     }

@@ -49,6 +49,35 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
   return r;
 }
 
+PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K,
+                         double threshold_px, int iterations, double confidence, int min_inliers, unsigned seed) {
+  PnpResult r;
+  if (static_cast<int>(object.size()) < std::max(4, min_inliers)) return r;
+  const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+  cv::Mat rvec, tvec, inl;
+  cv::theRNG().state = seed ? seed : 1;
+  if (!cv::solvePnPRansac(object, image, Km, cv::noArray(), rvec, tvec, false, iterations, static_cast<float>(threshold_px), confidence, inl,
+                          cv::SOLVEPNP_AP3P))
+    return r;
+  for (int k = 0; k < inl.rows; ++k) r.inliers.push_back(inl.at<int>(k));
+  if (static_cast<int>(r.inliers.size()) < min_inliers) return r;
+  std::vector<cv::Point3d> o2;
+  std::vector<cv::Point2d> i2;
+  for (int k : r.inliers) {
+    o2.push_back(object[static_cast<std::size_t>(k)]);
+    i2.push_back(image[static_cast<std::size_t>(k)]);
+  }
+  cv::solvePnPRefineLM(o2, i2, Km, cv::noArray(), rvec, tvec);
+  cv::Mat R;
+  cv::Rodrigues(rvec, R);
+  Eigen::Matrix3d Re;
+  cv::cv2eigen(R, Re);
+  r.pose.R = Re;
+  r.pose.t = Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+  r.ok = r.pose.R.allFinite() && r.pose.t.allFinite();
+  return r;
+}
+
 bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, Vec3& X) {
   const std::size_t n = poses.size();
   if (n < 2 || pixels.size() != n) return false;

@@ -36,6 +36,17 @@ struct TwoViewResult {
 TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const PinholeK& K, double threshold_px,
                             unsigned seed, bool with_pose);
 
+struct PnpResult {
+  bool ok = false;
+  CameraPose pose;           // world-to-camera (object-to-camera)
+  std::vector<int> inliers;  // indices into the correspondences
+};
+
+// PnP RANSAC (P3P minimal solver, threshold in pixels), then Levenberg-Marquardt refinement on
+// the inliers. `ok` when at least min_inliers agree.
+PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K,
+                         double threshold_px, int iterations, double confidence, int min_inliers, unsigned seed);
+
 // Linear (DLT) triangulation from two or more views; false when degenerate.
 bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, Vec3& X);
 
