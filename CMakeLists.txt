@@ -136,6 +136,7 @@ add_library(bench_harness STATIC
   src/runner/run_cell.cc
   src/runner/versions.cc
   src/report/summary.cc
+  src/report/compare.cc
 )
 target_link_libraries(bench_harness PUBLIC bench_pipelines yaml-cpp)
 
@@ -148,6 +149,7 @@ add_executable(bench
   src/cli/cmd_summary.cc
   src/cli/cmd_features.cc
   src/cli/cmd_c2m.cc
+  src/cli/cmd_compare.cc
 )
 target_link_libraries(bench PRIVATE bench_harness)
 

@@ -175,6 +175,34 @@ TEST(Runner, CloudsAreMeasuredAgainstTheReferenceMesh) {
   EXPECT_NE(md.find("C2M"), std::string::npos);
 }
 
+TEST(Runner, JobsRunIndependentRunsAtOnce) {
+  const std::string d = scratchDir("runner-jobs");
+  const std::string gt = tinyDataset() + "/groundtruth.txt";
+  std::string pipes;
+  for (int i = 0; i < 4; ++i)
+    pipes += "  - name: p" + std::to_string(i) + "\n    type: external\n    threads: 1\n    params: {command: 'date +%s.%N > $BENCH_OUT/start; sleep 1; "
+             "cp " + gt + " $BENCH_TRAJECTORY; date +%s.%N > $BENCH_OUT/end'}\n";
+  const CliRun r = bench({"run", "--jobs", "2", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<std::pair<double, double>> spans;
+  for (int i = 0; i < 4; ++i) {
+    const std::string run = d + "/results/t/runs/tiny/p" + std::to_string(i) + "/rep-0";
+    EXPECT_EQ(metrics(run)["status"], "ok");
+    spans.emplace_back(std::stod(readFile(run + "/start")), std::stod(readFile(run + "/end")));
+  }
+  // Two single-threaded runs overlapped in time; never more than two at once.
+  int overlaps = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) overlaps += spans[i].first < spans[j].second && spans[j].first < spans[i].second;
+  EXPECT_GE(overlaps, 2);
+  for (const auto& a : spans) {
+    int at_once = 0;
+    for (const auto& b : spans) at_once += b.first <= a.first && a.first < b.second;
+    EXPECT_LE(at_once, 2);
+  }
+  EXPECT_NE(readFile(d + "/results/t/summary.md").find("| tiny | p3 | 1/1 |"), std::string::npos);
+}
+
 TEST(Runner, MissingColmapIsAClearFailure) {
   const std::string d = scratchDir("runner-nocolmap");
   const std::string pipes = "  - name: colmap\n    type: colmap\n    params: {binary: /no/such/colmap}\n";

@@ -15,17 +15,21 @@ namespace bench {
 int cmdRun(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--help")) {
-      std::printf("bench run CONFIG.yaml [--resume] [--quiet]\n\n"
+      std::printf("bench run CONFIG.yaml [--resume] [--quiet] [--jobs N]\n\n"
                   "  --resume   skip runs that already succeeded (rerun failed and missing ones)\n"
-                  "  --quiet    no progress on stderr\n");
+                  "  --quiet    no progress on stderr\n"
+                  "  --jobs N   up to N isolated runs at once (default 1); a run without a declared thread\n"
+                  "             count gets cores / N threads, and runs start only while their threads fit the cores\n");
       return 0;
     }
-  const Args a(argc, argv, 2, {"resume", "quiet"}, {});
+  const Args a(argc, argv, 2, {"resume", "quiet"}, {"jobs"});
   if (a.positional().size() != 1) throw Error("bench run takes one config file (bench run --help)");
   const RunConfig cfg = loadConfig(a.positional()[0]);
   RunOptions opt;
   opt.resume = a.flag("resume");
   opt.progress = !a.flag("quiet");
+  opt.jobs = static_cast<int>(a.number("jobs", 1));
+  if (opt.jobs < 1) throw Error("--jobs must be at least 1");
   char exe[PATH_MAX] = {0};
   const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
   if (n <= 0) throw Error("cannot find the bench executable (/proc/self/exe)");

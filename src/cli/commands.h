@@ -8,4 +8,5 @@ int cmdCell(int argc, char** argv);
 int cmdSummary(int argc, char** argv);
 int cmdFeatures(int argc, char** argv);
 int cmdC2M(int argc, char** argv);
+int cmdCompare(int argc, char** argv);
 }  // namespace bench

@@ -10,6 +10,7 @@ struct RunOptions {
   bool resume = false;  // skip runs that already succeeded; rerun failed and missing ones
   std::string exe;      // the bench binary (runs are `exe _cell SPEC`)
   bool progress = true;
+  int jobs = 1;         // runs at once (local executor); each run's declared threads are respected
 };
 
 struct MatrixResult {

@@ -1,0 +1,37 @@
+// bench compare BASELINE NEW: the regression gate (exit 1 on a regression).
+#include <cstdio>
+#include <cstring>
+
+#include "src/cli/args.h"
+#include "src/cli/commands.h"
+#include "src/report/compare.h"
+
+namespace bench {
+
+int cmdCompare(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help")) {
+      std::printf("bench compare BASELINE NEW [--tol-accuracy 10%%] [--tol-time 25%%]\n\n"
+                  "BASELINE and NEW: summary.json files or results folders. Prints a Markdown table and exits 1 when an\n"
+                  "accuracy figure or the wall time of a cell got worse beyond tolerance, or a run that succeeded fails.\n");
+      return 0;
+    }
+  const Args a(argc, argv, 2, {}, {"tol-accuracy", "tol-time"});
+  if (a.positional().size() != 2) throw Error("usage: bench compare BASELINE NEW (bench compare --help)");
+  auto percent = [&](const char* key, double fallback) {
+    std::string v = a.text(key, "");
+    if (v.empty()) return fallback;
+    if (v.back() == '%') v.pop_back();
+    double x;
+    if (!parseDouble(v, x) || x < 0) throw Error(std::string("--") + key + " takes a percentage, not '" + a.text(key, "") + "'");
+    return x / 100.0;
+  };
+  CompareOptions o;
+  o.tol_accuracy = percent("tol-accuracy", o.tol_accuracy);
+  o.tol_time = percent("tol-time", o.tol_time);
+  const CompareResult r = compareSummaries(loadSummary(a.positional()[0]), loadSummary(a.positional()[1]), o);
+  std::fputs(compareMarkdown(r, o).c_str(), stdout);
+  return r.regressions > 0 ? 1 : 0;
+}
+
+}  // namespace bench

@@ -1,0 +1,101 @@
+#include "src/report/compare.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "src/util/error.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace {
+
+struct Gated {
+  const char* key;
+  bool higher_is_better;
+  bool time;
+};
+const Gated kGated[] = {{"registered", true, false},       {"ate_rmse", false, false},        {"last_translation", false, false},
+                        {"pairwise_translation", false, false}, {"rpe_translation", false, false}, {"rpe_rotation", false, false},
+                        {"c2m_mean", false, false},        {"wall_time", false, true}};
+
+const nlohmann::json* findRow(const nlohmann::json& s, const std::string& d, const std::string& p) {
+  for (const auto& r : s.at("rows"))
+    if (r.at("dataset") == d && r.at("pipeline") == p) return &r;
+  return nullptr;
+}
+
+bool ok(const nlohmann::json& r) { return r.value("ok", 0) > 0 && r.value("ok", 0) == r.value("runs", 0); }
+
+}  // namespace
+
+nlohmann::json loadSummary(const std::string& path) {
+  std::string file = path;
+  if (std::filesystem::is_directory(path)) file = (std::filesystem::path(path) / "summary.json").string();
+  if (!std::filesystem::exists(file)) throw Error(file + ": no summary (run bench run or bench summary first)");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(readFile(file));
+    if (!j.contains("rows")) throw Error(file + ": not a summary (no rows)");
+    return j;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file + ": unreadable summary: " + e.what());
+  }
+}
+
+CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json& cur, const CompareOptions& o) {
+  CompareResult res;
+  for (const auto& b : base.at("rows")) {
+    const std::string d = b.at("dataset"), p = b.at("pipeline");
+    const nlohmann::json* c = findRow(cur, d, p);
+    if (!c) {
+      res.rows.push_back({d, p, "-", 0, 0, ok(b), ok(b) ? "missing from the new run" : "missing (failed before)"});
+      if (ok(b)) ++res.regressions;
+      continue;
+    }
+    if (ok(b) && !ok(*c)) {
+      std::string err;
+      for (const auto& f : c->at("failures")) err = f.value("error", "");
+      res.rows.push_back({d, p, "-", 0, 0, true, "now failing: " + err});
+      ++res.regressions;
+      continue;
+    }
+    if (!ok(b) && ok(*c)) res.rows.push_back({d, p, "-", 0, 0, false, "fixed: succeeds now"});
+    if (!ok(*c)) continue;
+    for (const Gated& g : kGated) {
+      if (!b.at("metrics").contains(g.key) || !c->at("metrics").contains(g.key)) continue;
+      const double vb = b["metrics"][g.key]["mean"], vc = (*c)["metrics"][g.key]["mean"];
+      const double worse = g.higher_is_better ? vb - vc : vc - vb;
+      const double tol = g.time ? o.tol_time : o.tol_accuracy;
+      const double floor = g.time ? o.abs_time : o.abs_accuracy;
+      const bool regressed = worse > floor && worse > tol * std::abs(vb);
+      res.rows.push_back({d, p, g.key, vb, vc, regressed, ""});
+      if (regressed) ++res.regressions;
+    }
+  }
+  for (const auto& c : cur.at("rows"))
+    if (!findRow(base, c.at("dataset"), c.at("pipeline")))
+      res.rows.push_back({c.at("dataset"), c.at("pipeline"), "-", 0, 0, false, "new cell (not in the baseline)"});
+  return res;
+}
+
+std::string compareMarkdown(const CompareResult& r, const CompareOptions& o) {
+  std::ostringstream s;
+  char b[512];
+  std::snprintf(b, sizeof b, "# Regression gate\n\nTolerances: accuracy %.0f %%, time %.0f %%. %d regression(s).\n\n", o.tol_accuracy * 100,
+                o.tol_time * 100, r.regressions);
+  s << b << "| dataset | pipeline | metric | baseline | new | change | status |\n|---|---|---|---:|---:|---:|---|\n";
+  for (const auto& row : r.rows) {
+    if (row.metric == "-") {
+      s << "| " << row.dataset << " | " << row.pipeline << " | | | | | " << (row.regressed ? "**REGRESSION**: " : "") << row.note << " |\n";
+      continue;
+    }
+    const double change = row.baseline != 0 ? (row.current - row.baseline) / std::abs(row.baseline) * 100 : 0;
+    std::snprintf(b, sizeof b, "| %s | %s | %s | %.6g | %.6g | %+.1f %% | %s |\n", row.dataset.c_str(), row.pipeline.c_str(), row.metric.c_str(),
+                  row.baseline, row.current, change, row.regressed ? "**REGRESSION**" : "ok");
+    s << b;
+  }
+  return s.str();
+}
+
+}  // namespace bench
