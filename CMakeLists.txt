@@ -137,6 +137,8 @@ add_library(bench_harness STATIC
   src/runner/versions.cc
   src/report/summary.cc
   src/report/compare.cc
+  src/report/report.cc
+  src/report/statistics.cc
 )
 target_link_libraries(bench_harness PUBLIC bench_pipelines yaml-cpp)
 
@@ -150,6 +152,7 @@ add_executable(bench
   src/cli/cmd_features.cc
   src/cli/cmd_c2m.cc
   src/cli/cmd_compare.cc
+  src/cli/cmd_report.cc
 )
 target_link_libraries(bench PRIVATE bench_harness)
 

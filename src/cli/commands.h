@@ -9,4 +9,5 @@ int cmdSummary(int argc, char** argv);
 int cmdFeatures(int argc, char** argv);
 int cmdC2M(int argc, char** argv);
 int cmdCompare(int argc, char** argv);
+int cmdReport(int argc, char** argv);
 }  // namespace bench

@@ -19,6 +19,7 @@ void usage() {
                "  summary RESULTS_DIR                    rebuild the summary tables of a results folder\n"
                "  c2m --cloud C --mesh M [options]       cloud-to-mesh distances (CloudCompare's C2M)\n"
                "  compare BASELINE NEW [--tol-...]       regression gate between two results (exit 1 on regression)\n"
+               "  report RESULTS_DIR [--format ...]      the paper's tables (md, csv, latex, json), relative table, Wilcoxon\n"
                "  features-compare --type T --path P     in-house SURF against OpenCV SIFT on image pairs\n\n"
                "'bench COMMAND --help' describes a command's options.\n",
                BENCH_VERSION, BENCH_GIT_REVISION);
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (cmd == "summary") return bench::cmdSummary(argc, argv);
     if (cmd == "c2m") return bench::cmdC2M(argc, argv);
     if (cmd == "compare") return bench::cmdCompare(argc, argv);
+    if (cmd == "report") return bench::cmdReport(argc, argv);
     if (cmd == "features-compare") return bench::cmdFeatures(argc, argv);
     if (cmd == "_cell") return bench::cmdCell(argc, argv);
     if (cmd == "--version") {

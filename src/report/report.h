@@ -1,0 +1,22 @@
+#pragma once
+// `bench report`: the comparison paper's tables from a results folder — one table per metric
+// (datasets as rows, pipelines as columns, mean ± std over repeats with a bootstrap 95 % CI when
+// there are several, the best value per row marked, failed cells marked), the relative table
+// against a reference pipeline (its Table X), and paired Wilcoxon tests between pipelines.
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace bench {
+
+enum class ReportFormat { Markdown, Csv, Latex, Json };
+ReportFormat parseReportFormat(const std::string& s);  // md | csv | latex | json
+
+struct ReportOptions {
+  ReportFormat format = ReportFormat::Markdown;
+  std::string reference;  // pipeline for the relative table (empty: the first one)
+  std::uint64_t seed = 1; // bootstrap
+};
+
+std::string renderReport(const nlohmann::json& summary, const ReportOptions& o);
+
+}  // namespace bench

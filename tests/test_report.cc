@@ -1,0 +1,104 @@
+// bench report: tables on a results fixture (numbers, layout, LaTeX), statistics against known
+// values (bootstrap reproducible from its seed, Wilcoxon on a textbook example).
+#include <gtest/gtest.h>
+
+#include "src/report/report.h"
+#include "src/report/statistics.h"
+
+namespace bench {
+namespace {
+
+TEST(Statistics, BootstrapIsReproducibleAndBracketsTheMean) {
+  const std::vector<double> v = {1.0, 2.0, 3.0, 4.0, 10.0, 2.5, 3.7, 1.2, 6.1, 0.4, 5.5, 2.2};
+  const Interval a = bootstrapMeanCI(v, 42), b = bootstrapMeanCI(v, 42), c = bootstrapMeanCI(v, 43);
+  EXPECT_EQ(a.lo, b.lo);
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_NE(a.lo, c.lo);
+  const double mean = 41.8 / 12;
+  EXPECT_LT(a.lo, mean);
+  EXPECT_GT(a.hi, mean);
+  EXPECT_GE(a.lo, 0.4);
+  EXPECT_LE(a.hi, 10.0);
+}
+
+TEST(Statistics, WilcoxonTextbookExample) {
+  // The classic 10-pair example (one zero difference dropped, one tie): W+ = 27, W- = 18,
+  // two-sided p = 0.635 with the normal approximation and continuity correction.
+  const std::vector<double> x = {125, 115, 130, 140, 140, 115, 140, 125, 140, 135};
+  const std::vector<double> y = {110, 122, 125, 120, 140, 124, 123, 137, 135, 145};
+  const WilcoxonResult w = wilcoxonSignedRank(x, y);
+  EXPECT_EQ(w.n, 9u);
+  EXPECT_DOUBLE_EQ(w.w_plus, 27);
+  EXPECT_DOUBLE_EQ(w.w_minus, 18);
+  EXPECT_FALSE(w.exact);
+  EXPECT_NEAR(w.p_value, 0.635, 0.001);
+  EXPECT_NEAR(w.effect, 9.0 / 45.0, 1e-12);
+}
+
+TEST(Statistics, WilcoxonExactSmallSample) {
+  // Five positive differences without ties: the exact two-sided p is 2 / 2^5.
+  const WilcoxonResult w = wilcoxonSignedRank({1.1, 2.2, 3.3, 4.4, 5.5}, {1, 2, 3, 4, 5});
+  EXPECT_TRUE(w.exact);
+  EXPECT_DOUBLE_EQ(w.p_value, 0.0625);
+  EXPECT_DOUBLE_EQ(w.effect, 1.0);
+}
+
+nlohmann::json metric(std::vector<double> v) {
+  double m = 0;
+  for (double x : v) m += x;
+  m /= static_cast<double>(v.size());
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  s = v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0;
+  return {{"mean", m}, {"std", s}, {"n", v.size()}, {"values", v}};
+}
+
+nlohmann::json fixture() {
+  nlohmann::json s = {{"run_dir", "fixture"}, {"datasets", {"A", "B"}}, {"pipelines", {"sfm", "colmap"}}, {"rows", nlohmann::json::array()}};
+  auto row = [&](const char* d, const char* p, double ate, double last, double pw, double t, bool ok = true) {
+    nlohmann::json r = {{"dataset", d}, {"pipeline", p}, {"runs", 2}, {"ok", ok ? 2 : 0}, {"failures", nlohmann::json::array()}};
+    r["metrics"] = nlohmann::json::object();
+    if (ok) {
+      r["metrics"]["ate_rmse"] = metric({ate, ate * 1.1});
+      r["metrics"]["last_translation"] = metric({last, last});
+      r["metrics"]["pairwise_translation"] = metric({pw, pw});
+      r["metrics"]["wall_time"] = metric({t, t});
+    }
+    s["rows"].push_back(r);
+  };
+  row("A", "sfm", 0.010, 0.02, 0.01, 10);
+  row("A", "colmap", 0.020, 0.04, 0.02, 100);
+  row("B", "sfm", 0.030, 0.06, 0.03, 20);
+  row("B", "colmap", 0, 0, 0, 0, false);
+  return s;
+}
+
+TEST(Report, MarkdownTablesRelativeTableAndFailures) {
+  ReportOptions o;
+  o.reference = "colmap";
+  const std::string md = renderReport(fixture(), o);
+  EXPECT_NE(md.find("## ATE rmse (m)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| A | **0.0105 ± 0.0007** | 0.0210 ± 0.0014 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| B | **0.0315 ± 0.0021** | FAILED |"), std::string::npos) << md;  // a failed cell is never a number
+  EXPECT_NE(md.find("## Relative to colmap: sfm"), std::string::npos);
+  EXPECT_NE(md.find("| A | -0.9000 | -0.5000 | -0.5000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| B | FAILED | FAILED | FAILED |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **mean** | -0.9000 | -0.5000 | -0.5000 |"), std::string::npos) << md;
+}
+
+TEST(Report, LatexUsesBooktabsAndMarksTheBest) {
+  ReportOptions o;
+  o.format = ReportFormat::Latex;
+  const std::string tex = renderReport(fixture(), o);
+  EXPECT_NE(tex.find("\\toprule"), std::string::npos);
+  EXPECT_NE(tex.find("\\midrule"), std::string::npos);
+  EXPECT_NE(tex.find("\\bottomrule"), std::string::npos);
+  EXPECT_NE(tex.find("A & \\textbf{0.0105 $\\pm$ 0.0007} & 0.0210 $\\pm$ 0.0014 \\\\"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("\\textit{failed}"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(renderReport(fixture(), ReportOptions{ReportFormat::Json, "", 1}));
+  EXPECT_EQ(j["tables"][0]["rows"][1]["cells"]["colmap"], "failed");
+  EXPECT_TRUE(j["tables"][0]["rows"][0]["cells"]["sfm"].contains("ci95"));
+}
+
+}  // namespace
+}  // namespace bench
