@@ -92,6 +92,7 @@ add_library(bench_io STATIC
   src/io/colmap_model.cc
   src/io/mesh_io.cc
   src/io/c2m_output.cc
+  src/model/tin2poly.cc
 )
 target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohmann_json)
 
@@ -153,6 +154,7 @@ add_executable(bench
   src/cli/cmd_c2m.cc
   src/cli/cmd_compare.cc
   src/cli/cmd_report.cc
+  src/cli/cmd_model.cc
 )
 target_link_libraries(bench PRIVATE bench_harness)
 

@@ -10,4 +10,5 @@ int cmdFeatures(int argc, char** argv);
 int cmdC2M(int argc, char** argv);
 int cmdCompare(int argc, char** argv);
 int cmdReport(int argc, char** argv);
+int cmdModel(int argc, char** argv);
 }  // namespace bench

@@ -20,6 +20,7 @@ void usage() {
                "  c2m --cloud C --mesh M [options]       cloud-to-mesh distances (CloudCompare's C2M)\n"
                "  compare BASELINE NEW [--tol-...]       regression gate between two results (exit 1 on regression)\n"
                "  report RESULTS_DIR [--format ...]      the paper's tables (md, csv, latex, json), relative table, Wilcoxon\n"
+               "  model tin2poly IN OUT.cao              triangulated model to polygon faces (ViSP CAO / WRL)\n"
                "  features-compare --type T --path P     in-house SURF against OpenCV SIFT on image pairs\n\n"
                "'bench COMMAND --help' describes a command's options.\n",
                BENCH_VERSION, BENCH_GIT_REVISION);
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     if (cmd == "c2m") return bench::cmdC2M(argc, argv);
     if (cmd == "compare") return bench::cmdCompare(argc, argv);
     if (cmd == "report") return bench::cmdReport(argc, argv);
+    if (cmd == "model") return bench::cmdModel(argc, argv);
     if (cmd == "features-compare") return bench::cmdFeatures(argc, argv);
     if (cmd == "_cell") return bench::cmdCell(argc, argv);
     if (cmd == "--version") {
