@@ -173,6 +173,21 @@ TEST(Runner, CloudsAreMeasuredAgainstTheReferenceMesh) {
   }
   const std::string md = readFile(d + "/results/t/summary.md");
   EXPECT_NE(md.find("C2M"), std::string::npos);
+  // Figures of this results folder: bar charts, trajectory overlays, C2M histograms, PDF and PNG.
+  const CliRun f = bench({"report", d + "/results/t", "--figures", d + "/figures"}, d + "/report.log");
+  ASSERT_EQ(f.code, 0) << f.output;
+  for (const char* name : {"bars_ate_rmse", "trajectory_tiny", "c2m_tiny_rgbd"})
+    for (const char* ext : {".pdf", ".png"}) {
+      const std::string file = d + "/figures/" + name + ext;
+      ASSERT_TRUE(fs::exists(file)) << file;
+      EXPECT_GT(fs::file_size(file), 1000u) << file;
+    }
+  const std::string pdf = readFile(d + "/figures/bars_ate_rmse.pdf");
+  std::size_t pages = 0;
+  for (std::size_t at = pdf.find("/Type /Page"); at != std::string::npos; at = pdf.find("/Type /Page", at + 1))
+    pages += pdf.compare(at, 12, "/Type /Pages") != 0;
+  EXPECT_EQ(pages, 1u);
+  EXPECT_TRUE(fs::exists(d + "/results/t/runs/tiny/rgbd/rep-0/trajectory_aligned.txt"));
 }
 
 TEST(Runner, JobsRunIndependentRunsAtOnce) {

@@ -8,18 +8,20 @@
 #include "src/report/compare.h"
 #include "src/report/report.h"
 #include "src/report/summary.h"
+#include "src/util/subprocess.h"
+#include "build_info.h"
 
 namespace bench {
 
 int cmdReport(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--help")) {
-      std::printf("bench report RESULTS_DIR [--format md|csv|latex|json] [--reference PIPELINE] [--seed N]\n\n"
+      std::printf("bench report RESULTS_DIR [--format md|csv|latex|json] [--reference PIPELINE] [--seed N] [--figures OUT_DIR]\n\n"
                   "The comparison paper's tables (one per metric, datasets x pipelines, best per row marked), the relative\n"
                   "table against the reference pipeline with a mean row, and paired Wilcoxon tests on ATE.\n");
       return 0;
     }
-  const Args a(argc, argv, 2, {}, {"format", "reference", "seed"});
+  const Args a(argc, argv, 2, {}, {"format", "reference", "seed", "figures"});
   if (a.positional().size() != 1) throw Error("usage: bench report RESULTS_DIR (bench report --help)");
   ReportOptions o;
   o.format = parseReportFormat(a.text("format", "md"));
@@ -28,6 +30,13 @@ int cmdReport(int argc, char** argv) {
   const std::string dir = a.positional()[0];
   const nlohmann::json s = std::filesystem::is_directory(std::filesystem::path(dir) / "runs") ? collectSummary(dir) : loadSummary(dir);
   std::fputs(renderReport(s, o).c_str(), stdout);
+  if (a.has("figures")) {
+    // The figures come from scripts/figures.py (Debian's python3-matplotlib).
+    const std::string script = std::string(BENCH_SOURCE_DIR) + "/scripts/figures.py";
+    const int rc = runCommand({"/usr/bin/python3", script, dir, a.text("figures", "")}, a.text("figures", "") + ".log");
+    std::fputs(tailOfFile(a.text("figures", "") + ".log", 5).c_str(), stderr);
+    if (rc != 0) throw Error("figures failed (" + script + "), see " + a.text("figures", "") + ".log");
+  }
   return 0;
 }
 

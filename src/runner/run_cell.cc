@@ -85,6 +85,9 @@ nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const 
   EvalOptions o = eval;
   o.expected_frames = data.framesWithGroundTruth();
   const EvalResult r = evaluate(gt, est, o);
+  // The matched, aligned pair, for plots (scripts/figures.py) and for users' own analyses.
+  writeTum((fs::path(dir) / "trajectory_aligned.txt").string(), r.est_aligned);
+  writeTum((fs::path(dir) / "groundtruth_matched.txt").string(), r.gt_matched);
   return evalToJson(r, o);
 }
 

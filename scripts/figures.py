@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Figures of a results folder (Debian's python3-matplotlib): grouped bar charts per metric
+(datasets x pipelines, error bars from repeats), top-view trajectory overlays after alignment,
+translation error over time, and the C2M histogram with the cumulative share and the Table-1
+thresholds. PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
+
+usage: scripts/figures.py RESULTS_DIR [OUT_DIR]      (default OUT_DIR: RESULTS_DIR/figures)
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+plt.rcParams.update({"font.size": 7, "axes.titlesize": 7, "legend.fontsize": 6, "figure.dpi": 200,
+                     "svg.hashsalt": "bench", "pdf.compression": 6, "lines.linewidth": 0.8})
+METRICS = [("ate_rmse", "ATE rmse (m)"), ("last_translation", "Last-pose translation error (m)"),
+           ("pairwise_translation", "Pairwise translation error (m)"), ("pairwise_yaw", "Pairwise yaw error (deg)"),
+           ("pairwise_pitch", "Pairwise pitch error (deg)"), ("pairwise_roll", "Pairwise roll error (deg)"),
+           ("wall_time", "Computation time (s)")]
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    for ext in ("pdf", "png"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), metadata={"CreationDate": None} if ext == "pdf" else None)
+    plt.close(fig)
+
+
+def load_tum(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                rows.append([float(x) for x in line.split()])
+    return rows
+
+
+def bars(summary, out):
+    ds, ps = summary["datasets"], summary["pipelines"]
+    rows = {(r["dataset"], r["pipeline"]): r for r in summary["rows"]}
+    made = []
+    for key, title in METRICS:
+        if not any(key in r["metrics"] for r in summary["rows"]):
+            continue
+        fig, ax = plt.subplots(figsize=(3.4, 2.0))
+        width = 0.8 / max(1, len(ps))
+        for k, p in enumerate(ps):
+            xs, ys, es, failed = [], [], [], []
+            for i, d in enumerate(ds):
+                r = rows.get((d, p))
+                if r and r["ok"] and key in r["metrics"]:
+                    xs.append(i + k * width)
+                    ys.append(r["metrics"][key]["mean"])
+                    es.append(r["metrics"][key]["std"])
+                elif r:
+                    failed.append(i + k * width)
+            ax.bar(xs, ys, width, yerr=es, capsize=1.5, label=p)
+            for x in failed:  # a failed cell is marked, never drawn as zero
+                ax.text(x, 0, "×", ha="center", va="bottom", color="red")
+        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(ds))])
+        ax.set_xticklabels(ds, rotation=20, ha="right")
+        ax.set_ylabel(title)
+        ax.legend(frameon=False)
+        save(fig, out, f"bars_{key}")
+        made.append(f"bars_{key}")
+    return made
+
+
+def trajectories(run_dir, summary, out):
+    made = []
+    for d in summary["datasets"]:
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(6.8, 2.4))
+        drawn = False
+        for p in summary["pipelines"]:
+            rep = os.path.join(run_dir, "runs", d, p, "rep-0")
+            est, gt = os.path.join(rep, "trajectory_aligned.txt"), os.path.join(rep, "groundtruth_matched.txt")
+            if not (os.path.exists(est) and os.path.exists(gt)):
+                continue
+            e, g = load_tum(est), load_tum(gt)
+            if not drawn:
+                a1.plot([r[1] for r in g], [r[2] for r in g], "k--", label="ground truth")
+            a1.plot([r[1] for r in e], [r[2] for r in e], label=p)
+            err = [((a[1] - b[1]) ** 2 + (a[2] - b[2]) ** 2 + (a[3] - b[3]) ** 2) ** 0.5 for a, b in zip(e, g)]
+            a2.plot([r[0] - e[0][0] for r in e], err, label=p)
+            drawn = True
+        if drawn:
+            a1.set_aspect("equal", adjustable="datalim")
+            a1.set_xlabel("x (m)")
+            a1.set_ylabel("y (m)")
+            a1.set_title(f"{d}: top view after alignment")
+            a1.legend(frameon=False)
+            a2.set_xlabel("time (s)")
+            a2.set_ylabel("translation error (m)")
+            a2.set_title("error over time")
+            save(fig, out, f"trajectory_{d}")
+            made.append(f"trajectory_{d}")
+        else:
+            plt.close(fig)
+    return made
+
+
+def c2m(run_dir, summary, out):
+    made = []
+    for d in summary["datasets"]:
+        for p in summary["pipelines"]:
+            mpath = os.path.join(run_dir, "runs", d, p, "rep-0", "metrics.json")
+            if not os.path.exists(mpath):
+                continue
+            m = json.load(open(mpath))
+            if "c2m" not in m:
+                continue
+            h = m["c2m"]["histogram"]
+            edges, counts = h["edges_m"], h["counts"]
+            total = max(1, m["c2m"]["points"])
+            fig, ax = plt.subplots(figsize=(3.4, 2.0))
+            ax.bar(edges[:-1], counts, width=[b - a for a, b in zip(edges[:-1], edges[1:])], align="edge")
+            ax.set_xlabel("cloud-to-mesh distance (m)")
+            ax.set_ylabel("points")
+            ax2 = ax.twinx()
+            cum, acc = [], 0
+            for c in counts:
+                acc += c
+                cum.append(100.0 * acc / total)
+            ax2.plot(edges[1:], cum, "r-")
+            ax2.set_ylabel("share within (%)")
+            for w in m["c2m"]["within"]:
+                if w["max_distance_m"] <= edges[-1]:
+                    ax2.axvline(w["max_distance_m"], color="gray", linestyle=":")
+            ax.set_title(f"C2M {d} / {p}")
+            save(fig, out, f"c2m_{d}_{p}")
+            made.append(f"c2m_{d}_{p}")
+    return made
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    run_dir = sys.argv[1]
+    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(run_dir, "figures")
+    path = os.path.join(run_dir, "summary.json")
+    if not os.path.exists(path):
+        sys.exit(f"{path}: no summary (run bench run or bench summary first)")
+    summary = json.load(open(path))
+    os.makedirs(out, exist_ok=True)
+    made = bars(summary, out) + trajectories(run_dir, summary, out) + c2m(run_dir, summary, out)
+    print(f"{len(made)} figures (PDF and PNG) in {out}")
+
+
+if __name__ == "__main__":
+    main()
