@@ -24,6 +24,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
+find_package(GeographicLib REQUIRED)
 
 # Harness revision, recorded in every run folder.
 execute_process(COMMAND git describe --always --dirty --tags
@@ -78,6 +79,11 @@ add_library(bench_c2m STATIC
 )
 target_include_directories(bench_c2m PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(bench_c2m PUBLIC bench_core)
+
+# --- geo: georeferencing exports (GeographicLib in this library only) -------------------------
+add_library(bench_geo STATIC src/geo/georef.cc)
+target_include_directories(bench_geo PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(bench_geo PUBLIC bench_core PRIVATE ${GeographicLib_LIBRARIES})
 
 # --- io: files (trajectories, clouds, json, atomic writes) -------------------------------------
 add_library(bench_io STATIC
@@ -141,7 +147,7 @@ add_library(bench_harness STATIC
   src/report/report.cc
   src/report/statistics.cc
 )
-target_link_libraries(bench_harness PUBLIC bench_pipelines yaml-cpp)
+target_link_libraries(bench_harness PUBLIC bench_pipelines bench_geo yaml-cpp)
 
 # --- the CLI: thin ----------------------------------------------------------------------------
 add_executable(bench

@@ -26,6 +26,7 @@ nlohmann::json DatasetSpec::toJson() const {
                       {"resize", resize}, {"max_diff", max_diff}, {"reference_mesh", reference_mesh}, {"model", model}};
   if (intrinsics) j["intrinsics"] = *intrinsics;
   if (model_transform) j["model_transform"] = *model_transform;
+  if (georef) j["georef"] = *georef;
   if (type == "synthetic") j["synthetic"] = synthetic.toJson();
   return j;
 }
@@ -44,6 +45,7 @@ DatasetSpec DatasetSpec::fromJson(const nlohmann::json& j) {
   s.model = j.value("model", "");
   if (j.contains("intrinsics")) s.intrinsics = j["intrinsics"].get<std::array<double, 4>>();
   if (j.contains("model_transform")) s.model_transform = j["model_transform"].get<std::array<double, 7>>();
+  if (j.contains("georef")) s.georef = j["georef"].get<std::array<double, 4>>();
   if (j.contains("synthetic")) s.synthetic = SyntheticOptions::fromJson(j["synthetic"]);
   return s;
 }

@@ -22,6 +22,8 @@ struct DatasetSpec {
   // The model's frame to the dataset's world frame, for reference_mesh and model:
   // tx ty tz qx qy qz qw (as a TUM pose).
   std::optional<std::array<double, 7>> model_transform;
+  // Geodetic origin and heading of the dataset's local frame: lat, lon (deg), height (m), yaw (deg).
+  std::optional<std::array<double, 4>> georef;
   SyntheticOptions synthetic;  // type synthetic only
 
   // Throws bench::Error naming the offending key.

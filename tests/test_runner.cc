@@ -218,6 +218,23 @@ TEST(Runner, JobsRunIndependentRunsAtOnce) {
   EXPECT_NE(readFile(d + "/results/t/summary.md").find("| tiny | p3 | 1/1 |"), std::string::npos);
 }
 
+TEST(Runner, GeoreferencedDatasetsExportWgs84AndEcef) {
+  const std::string d = scratchDir("runner-geo");
+  const std::string gt = tinyDataset() + "/groundtruth.txt";
+  const std::string cfg = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: tiny\n    type: tum\n    path: " + tinyDataset() +
+                          "\n    georef: {lat: 46.52, lon: 6.57, height: 400, yaw: 15}\npipelines:\n  - name: perfect\n    type: external\n"
+                          "    params: {command: 'cp " + gt + " $BENCH_TRAJECTORY'}\n";
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string run = d + "/results/t/runs/tiny/perfect/rep-0";
+  const auto g = nlohmann::json::parse(readFile(run + "/trajectory_wgs84.geojson"));
+  EXPECT_EQ(g["features"].size(), 2u);
+  EXPECT_NEAR(g["features"][1]["geometry"]["coordinates"][0][1].get<double>(), 46.52, 0.001);
+  EXPECT_TRUE(fs::exists(run + "/trajectory.kml"));
+  EXPECT_TRUE(fs::exists(run + "/trajectory_ecef.txt"));
+  EXPECT_LT(metrics(run)["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 1e-6);  // errors stay local
+}
+
 TEST(Runner, MissingColmapIsAClearFailure) {
   const std::string d = scratchDir("runner-nocolmap");
   const std::string pipes = "  - name: colmap\n    type: colmap\n    params: {binary: /no/such/colmap}\n";

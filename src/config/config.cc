@@ -8,6 +8,7 @@
 
 #include "datasets/loaders/registry.h"
 #include "pipelines/registry.h"
+#include "src/geo/georef.h"
 #include "src/config/yaml_reader.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -20,7 +21,7 @@ bool safeName(const std::string& s) { return std::regex_match(s, std::regex("[A-
 
 DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   r.allowKeys({"name", "type", "path", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "model_transform",
-               "synthetic"});
+               "georef", "synthetic"});
   DatasetSpec d;
   d.name = r.requiredText("name");
   if (!safeName(d.name)) r.fail("name", "may hold only letters, digits and _ . + -");
@@ -45,6 +46,19 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
     d.intrinsics = std::array<double, 4>{k[0], k[1], k[2], k[3]};
   }
   d.max_diff = r.number("max_diff", 0.02);
+  if (r.has("georef")) {
+    const YamlReader g = r.child("georef");
+    g.allowKeys({"lat", "lon", "height", "yaw"});
+    for (const char* k : {"lat", "lon"})
+      if (!g.has(k)) g.fail(k, "is required (degrees)");
+    GeoOrigin o{g.number("lat", 0), g.number("lon", 0), g.number("height", 0), g.number("yaw", 0)};
+    try {
+      o.validate();
+    } catch (const std::invalid_argument& e) {
+      g.fail("", e.what());
+    }
+    d.georef = std::array<double, 4>{o.lat, o.lon, o.height, o.yaw_deg};
+  }
   if (r.has("model_transform")) {
     const std::vector<double> t = r.numbers("model_transform");
     if (t.size() != 7) r.fail("model_transform", "must be [tx, ty, tz, qx, qy, qz, qw]");

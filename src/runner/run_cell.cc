@@ -7,6 +7,7 @@
 #include "datasets/loaders/registry.h"
 #include "pipelines/registry.h"
 #include "src/c2m/c2m.h"
+#include "src/geo/georef.h"
 #include "src/io/atomic_file.h"
 #include "src/io/c2m_output.h"
 #include "src/io/mesh_io.h"
@@ -88,6 +89,14 @@ nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const 
   // The matched, aligned pair, for plots (scripts/figures.py) and for users' own analyses.
   writeTum((fs::path(dir) / "trajectory_aligned.txt").string(), r.est_aligned);
   writeTum((fs::path(dir) / "groundtruth_matched.txt").string(), r.gt_matched);
+  if (ds.georef) {  // WGS84 and ECEF exports; the errors above stay in local metres
+    const auto& g = *ds.georef;
+    const GeoOrigin origin{g[0], g[1], g[2], g[3]};
+    const std::vector<std::pair<std::string, Trajectory>> both = {{"estimate", r.est_aligned}, {"ground truth", r.gt_matched}};
+    writeFileAtomic((fs::path(dir) / "trajectory_wgs84.geojson").string(), trajectoriesToGeoJson(origin, both));
+    writeFileAtomic((fs::path(dir) / "trajectory.kml").string(), trajectoriesToKml(origin, both));
+    writeFileAtomic((fs::path(dir) / "trajectory_ecef.txt").string(), trajectoryToEcef(origin, r.est_aligned));
+  }
   return evalToJson(r, o);
 }
 
