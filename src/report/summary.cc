@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "src/io/atomic_file.h"
@@ -84,6 +85,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
   std::map<std::pair<std::string, std::string>, Cell> cells;
   std::vector<std::string> datasets, pipelines;
   std::vector<std::string> problems;
+  std::set<std::string> revisions, configs;
   const fs::path runs = fs::path(run_dir) / "runs";
   if (fs::is_directory(runs))
     for (const auto& d : fs::directory_iterator(runs)) {
@@ -101,6 +103,13 @@ nlohmann::json collectSummary(const std::string& run_dir) {
             problems.push_back(m.string() + ": unreadable (" + e.what() + ")");
             continue;
           }
+          // Which harness revision and which config produced this run: mixed folders are flagged.
+          try {
+            const auto v = nlohmann::json::parse(readFile((r.path() / "versions.json").string()));
+            revisions.insert(v.value("git_revision", "?"));
+          } catch (const std::exception&) {
+          }
+          if (fs::exists(r.path() / "config.yaml")) configs.insert(readFile((r.path() / "config.yaml").string()));
           const std::string ds = d.path().filename().string(), pl = p.path().filename().string();
           if (std::find(datasets.begin(), datasets.end(), ds) == datasets.end()) datasets.push_back(ds);
           if (std::find(pipelines.begin(), pipelines.end(), pl) == pipelines.end()) pipelines.push_back(pl);
@@ -108,6 +117,12 @@ nlohmann::json collectSummary(const std::string& run_dir) {
         }
       }
     }
+  if (revisions.size() > 1) {
+    std::string list;
+    for (const auto& v : revisions) list += (list.empty() ? "" : ", ") + v;
+    problems.push_back("runs from different harness revisions in one folder: " + list);
+  }
+  if (configs.size() > 1) problems.push_back("runs made with " + std::to_string(configs.size()) + " different configs in one folder");
   nlohmann::json out;
   out["run_dir"] = run_dir;
   out["datasets"] = orderFrom(manifest, "datasets", datasets);

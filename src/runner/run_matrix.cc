@@ -72,7 +72,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
 
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   nlohmann::json manifest = {{"name", cfg.name}, {"config_file", cfg.file}, {"config_hash", hashText(cfg.text)},
-                             {"versions", versions}, {"machine", machineInfo()}, {"repeats", cfg.repeats},
+                             {"versions", versions}, {"packages", packageVersions()}, {"machine", machineInfo()}, {"repeats", cfg.repeats},
                              {"evaluation", evalOptionsToJson(cfg.eval)}};
   for (const auto& d : cfg.datasets) manifest["datasets"].push_back(d.name);
   for (const auto& p : cfg.pipelines) manifest["pipelines"].push_back(p.name);

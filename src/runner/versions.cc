@@ -9,8 +9,27 @@
 #include <thread>
 
 #include "build_info.h"
+#include "src/util/subprocess.h"
 
 namespace bench {
+
+namespace {
+// The installed Debian package's version ("" when not installed).
+std::string packageVersion(const std::string& pkg) {
+  std::string v = captureCommand({"dpkg-query", "-W", "-f", "${Version}", pkg}, 256);
+  if (v.find("no packages found") != std::string::npos || v.find("dpkg-query") != std::string::npos) return "";
+  while (!v.empty() && (v.back() == '\n' || v.back() == ' ')) v.pop_back();
+  return v;
+}
+}  // namespace
+
+nlohmann::json packageVersions() {
+  nlohmann::json j = nlohmann::json::object();
+  for (const char* p : {"libopencv-dev", "libceres-dev", "libeigen3-dev", "libpcl-dev", "libvisp-dev", "colmap", "cloudcompare",
+                        "libgeographiclib-dev", "libyaml-cpp-dev"})
+    j[p] = packageVersion(p);
+  return j;
+}
 
 nlohmann::json harnessVersions() {
   return {{"harness", BENCH_VERSION},

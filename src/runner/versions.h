@@ -6,5 +6,6 @@ namespace bench {
 
 nlohmann::json harnessVersions();  // harness, git revision, OpenCV, Eigen, compiler
 nlohmann::json machineInfo();      // CPU model, cores, memory
+nlohmann::json packageVersions();  // Debian package versions of the libraries and tools
 
 }  // namespace bench

@@ -1,0 +1,27 @@
+name: nightly
+on:
+  schedule:
+    - cron: "0 2 * * *"
+  workflow_dispatch: {}
+jobs:
+  matrix:
+    runs-on: ubuntu-latest
+    container: debian:12
+    timeout-minutes: 180
+    steps:
+      - run: apt-get update && apt-get install -y git
+      - uses: actions/checkout@v4
+      - name: Full matrix and regression gate
+        run: scripts/nightly.sh
+      - name: Tables and figures
+        if: always()
+        uses: actions/upload-artifact@v4
+        with:
+          name: nightly-results
+          path: |
+            results/nightly/summary.*
+            results/nightly/tables.md
+            results/nightly/report.*
+            results/nightly/gate.md
+            results/nightly/figures/
+            results/nightly/manifest.json
