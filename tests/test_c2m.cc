@@ -11,6 +11,7 @@
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "src/util/error.h"
+#include "tests/test_meshes.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -35,17 +36,7 @@ TEST(PointTriangle, FaceEdgeAndVertexRegions) {
   EXPECT_NEAR(std::sqrt(q(-0.5, 2, 0).distance2), std::sqrt(0.25 + 1.0), 1e-15);
 }
 
-TriangleMesh unitCube() {
-  // Outward normals (counter-clockwise seen from outside).
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  const int f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : f) {
-    m.triangles.push_back({q[0], q[1], q[2]});
-    m.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return m;
-}
+TriangleMesh unitCube() { return unitCubeMesh(); }
 
 TEST(C2M, CubeDistancesAndSigns) {
   const TriangleMesh m = unitCube();

@@ -3,21 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "src/model/tin2poly.h"
+#include "tests/test_meshes.h"
 #include "tests/test_paths.h"
 
 namespace bench {
 namespace {
 
-TriangleMesh cube() {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  const int f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : f) {
-    m.triangles.push_back({q[0], q[1], q[2]});
-    m.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return m;
-}
+TriangleMesh cube() { return unitCubeMesh(); }
 
 // Unit squares at the given cells of the z = 0 plane, two triangles each, shared vertices.
 TriangleMesh squares(const std::vector<std::pair<int, int>>& cells, int n) {

@@ -10,6 +10,13 @@
 
 namespace bench {
 
+// True when any argument after the subcommand is --help.
+inline bool wantsHelp(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--help") return true;
+  return false;
+}
+
 class Args {
  public:
   // `flags`: options without a value; `options`: options taking a value.

@@ -14,8 +14,7 @@
 namespace bench {
 
 int cmdC2M(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help")) {
+  if (wantsHelp(argc, argv)) {
       std::printf("bench c2m --cloud CLOUD.ply --mesh MESH.{ply,obj,cao,wrl} [--unsigned] [--max-dist D]\n"
                   "          [--thresholds 0.1,0.2,0.5,1.0] [--out OUT.ply] [--colored OUT_COLOR.ply] [--json] [--threads N]\n\n"
                   "Distance of every cloud point to the nearest mesh triangle (signed by the triangle's normal unless\n"

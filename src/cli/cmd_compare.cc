@@ -9,8 +9,7 @@
 namespace bench {
 
 int cmdCompare(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help")) {
+  if (wantsHelp(argc, argv)) {
       std::printf("bench compare BASELINE NEW [--tol-accuracy 10%%] [--tol-time 25%%]\n\n"
                   "BASELINE and NEW: summary.json files or results folders. Prints a Markdown table and exits 1 when an\n"
                   "accuracy figure or the wall time of a cell got worse beyond tolerance, or a run that succeeded fails.\n");

@@ -12,8 +12,7 @@
 namespace bench {
 
 int cmdEval(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help")) {
+  if (wantsHelp(argc, argv)) {
       std::printf(
           "bench eval --gt FILE --est FILE [options]\n\n"
           "  --gt-format, --est-format auto|tum|kitti|euroc|colmap   (default auto)\n"

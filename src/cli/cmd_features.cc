@@ -30,8 +30,7 @@ int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point
 }  // namespace
 
 int cmdFeatures(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help")) {
+  if (wantsHelp(argc, argv)) {
       std::printf("bench features-compare --type TYPE --path DATASET [--resize F] [--pairs N] [--max-keypoints N]\n\n"
                   "Consecutive image pairs of the dataset; prints per-image time, keypoints, ratio-test matches and\n"
                   "verified (five-point MSAC, 1 px) matches of the in-house SURF (FLANN) and OpenCV's SIFT (FLANN).\n");

@@ -14,8 +14,7 @@
 namespace bench {
 
 int cmdReport(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help")) {
+  if (wantsHelp(argc, argv)) {
       std::printf("bench report RESULTS_DIR [--format md|csv|latex|json] [--reference PIPELINE] [--seed N] [--figures OUT_DIR]\n\n"
                   "The comparison paper's tables (one per metric, datasets x pipelines, best per row marked), the relative\n"
                   "table against the reference pipeline with a mean row, and paired Wilcoxon tests on ATE.\n");

@@ -13,8 +13,7 @@
 namespace bench {
 
 int cmdRun(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help")) {
+  if (wantsHelp(argc, argv)) {
       std::printf("bench run CONFIG.yaml [--resume] [--quiet] [--jobs N]\n\n"
                   "  --resume   skip runs that already succeeded (rerun failed and missing ones)\n"
                   "  --quiet    no progress on stderr\n"

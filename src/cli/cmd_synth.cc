@@ -8,8 +8,7 @@
 namespace bench {
 
 int cmdSynth(int argc, char** argv) {
-  for (int i = 2; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help")) {
+  if (wantsHelp(argc, argv)) {
       std::printf("bench synth OUT_DIR [--frames 120] [--width 640] [--height 480] [--fps 30] [--focal 525]\n"
                   "                    [--seed 1] [--image-noise SIGMA] [--depth-noise SIGMA_AT_1M]\n\n"
                   "Renders the synthetic corridor (TUM RGB-D layout, mesh.ply, doors.cao) into OUT_DIR.\n");
