@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figures of a results folder (Debian's python3-matplotlib): grouped bar charts per metric
 (datasets x pipelines, error bars from repeats), top-view trajectory overlays after alignment,
-translation error over time, and the C2M histogram with the cumulative share and the Table-1
+translation error over time, cumulative time per registered camera, and the C2M histogram with the cumulative share and the Table-1
 thresholds. PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
 
 usage: scripts/figures.py RESULTS_DIR [OUT_DIR]      (default OUT_DIR: RESULTS_DIR/figures)
@@ -103,6 +103,33 @@ def trajectories(run_dir, summary, out):
     return made
 
 
+def registration_time(run_dir, summary, out):
+    """Cumulative computation time per registered camera (the comparison paper's Figure 17)."""
+    made = []
+    for d in summary["datasets"]:
+        fig, ax = plt.subplots(figsize=(3.4, 2.0))
+        drawn = False
+        for p in summary["pipelines"]:
+            mpath = os.path.join(run_dir, "runs", d, p, "rep-0", "metrics.json")
+            if not os.path.exists(mpath):
+                continue
+            reg = json.load(open(mpath)).get("extra", {}).get("registration_s")
+            if not reg:
+                continue
+            ax.plot(range(1, len(reg) + 1), reg, label=p)
+            drawn = True
+        if drawn:
+            ax.set_xlabel("registered cameras")
+            ax.set_ylabel("cumulative time (s)")
+            ax.set_title(d)
+            ax.legend(frameon=False)
+            save(fig, out, f"registration_{d}")
+            made.append(f"registration_{d}")
+        else:
+            plt.close(fig)
+    return made
+
+
 def c2m(run_dir, summary, out):
     made = []
     for d in summary["datasets"]:
@@ -146,7 +173,7 @@ def main():
         sys.exit(f"{path}: no summary (run bench run or bench summary first)")
     summary = json.load(open(path))
     os.makedirs(out, exist_ok=True)
-    made = bars(summary, out) + trajectories(run_dir, summary, out) + c2m(run_dir, summary, out)
+    made = bars(summary, out) + trajectories(run_dir, summary, out) + registration_time(run_dir, summary, out) + c2m(run_dir, summary, out)
     print(f"{len(made)} figures (PDF and PNG) in {out}")
 
 

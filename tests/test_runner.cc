@@ -176,7 +176,7 @@ TEST(Runner, CloudsAreMeasuredAgainstTheReferenceMesh) {
   // Figures of this results folder: bar charts, trajectory overlays, C2M histograms, PDF and PNG.
   const CliRun f = bench({"report", d + "/results/t", "--figures", d + "/figures"}, d + "/report.log");
   ASSERT_EQ(f.code, 0) << f.output;
-  for (const char* name : {"bars_ate_rmse", "trajectory_tiny", "c2m_tiny_rgbd"})
+  for (const char* name : {"bars_ate_rmse", "trajectory_tiny", "registration_tiny", "c2m_tiny_rgbd"})
     for (const char* ext : {".pdf", ".png"}) {
       const std::string file = d + "/figures/" + name + ext;
       ASSERT_TRUE(fs::exists(file)) << file;

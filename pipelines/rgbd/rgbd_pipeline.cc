@@ -68,6 +68,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
     return l;
   };
   std::future<Loaded> next = std::async(std::launch::async, load, 0);
+  std::vector<double> registration;  // seconds since the start, as each frame got its pose
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     double t0 = monotonicSeconds();
     Loaded cur = next.get();
@@ -83,6 +84,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
       sample_frame.push_back(i);
       sample_s += monotonicSeconds() - t0;
     }
+    if (r.status != FrameStatus::Lost) registration.push_back(monotonicSeconds() - t_start);
     if (i % 10 == 0) ctx.progress(i + 1, data.frames.size());
   }
   odo.optimise();
@@ -107,7 +109,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   out.extra = {{"frames", s.frames},          {"lost", s.lost},           {"keyframes", s.keyframes},
                {"loop_edges", s.loop_edges},  {"loop_attempts", s.loop_attempts}, {"relocalised", s.relocalised},
                {"optimisations", s.optimisations}, {"tracking_fps", tracking_s > 0 ? static_cast<double>(data.frames.size()) / tracking_s : 0.0},
-               {"map_points", out.cloud->size()}};
+               {"map_points", out.cloud->size()}, {"registration_s", registration}};
   ctx.progress(data.frames.size(), data.frames.size());
 }
 

@@ -189,6 +189,16 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   out.extra["points3d"] = rec.points.size();
   out.extra["global_bundle_adjustments"] = rec.global_bas;
   out.extra["retriangulated_tracks"] = rec.retriangulated;
+  // Cumulative time per registered camera (the comparison paper's Figure 17), from the run's start.
+  const double before_mapping = [&] {
+    double s = 0;
+    for (const auto& [name, secs] : out.stages)
+      if (name == "features" || name == "matching" || name == "verification") s += secs;
+    return s;
+  }();
+  nlohmann::json reg = nlohmann::json::array();
+  for (double t : rec.registration_s) reg.push_back(before_mapping + t);
+  out.extra["registration_s"] = reg;
   ctx.progress(n, n);
 }
 

@@ -40,6 +40,7 @@ class Mapper {
 
   Reconstruction run() {
     const double t0 = now();
+    t_init_ = t0;
     if (!initialise()) {
       for (auto& f : rec_.failure)
         if (f.empty()) f = "no initial pair: no image pair with enough verified matches and baseline";
@@ -56,6 +57,7 @@ class Mapper {
         continue;
       }
       rejected.clear();
+      rec_.registration_s.push_back(now() - t0);
       triangulateNew(next);
       localAdjust(next);
       if (++since_global >= o_.global_ba_every) {
@@ -151,6 +153,7 @@ class Mapper {
         continue;
       }
       globalAdjust();
+      rec_.registration_s = {now() - t_init_, now() - t_init_};  // the initial pair
       return true;
     }
     return false;
@@ -356,6 +359,7 @@ class Mapper {
   std::vector<std::vector<std::pair<int, int>>> tracks_;
   int gauge_ = -1, first_ = 0;
   double filter_px_ = 0;
+  double t_init_ = 0;
 };
 
 }  // namespace

@@ -40,6 +40,7 @@ struct Reconstruction {
   std::vector<std::vector<std::pair<int, int>>> point_obs;  // (image, keypoint) per point
   PinholeK K{};
   double mapping_s = 0, ba_s = 0;
+  std::vector<double> registration_s;  // seconds since mapping began, as each image was registered
   int global_bas = 0, retriangulated = 0;
 };
 
