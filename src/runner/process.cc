@@ -32,6 +32,11 @@ ProcessResult runIsolated(const std::vector<std::string>& argv, const std::strin
   if (!log) throw Error(log_path + ": cannot write the run log");
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw Error("cannot create a pipe for the run");
+  // Everything the child needs is prepared before fork: after fork in a multi-threaded parent
+  // (bench run --jobs) the child may only call async-signal-safe functions, so no allocation.
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   const double start = now();
   const pid_t pid = ::fork();
   if (pid < 0) throw Error("cannot fork the run process");
@@ -43,10 +48,7 @@ ProcessResult runIsolated(const std::vector<std::string>& argv, const std::strin
     ::dup2(fds[1], 2);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, 0);
-    std::vector<char*> a;
-    for (const std::string& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    ::execv(a[0], a.data());
+    ::execv(args[0], args.data());
     const char msg[] = "cannot execute the run process\n";
     (void)!::write(2, msg, sizeof msg - 1);
     _exit(127);

@@ -50,6 +50,7 @@ int runCommand(const std::vector<std::string>& argv, const std::string& log_path
     for (const std::string& a : argv) log << " " << a;
     log << "\n";
   }
+  auto a = cargs(argv);  // before fork: the child of a multi-threaded process must not allocate
   const pid_t pid = ::fork();
   if (pid < 0) throw Error("cannot fork to run " + argv[0]);
   if (pid == 0) {
@@ -61,7 +62,6 @@ int runCommand(const std::vector<std::string>& argv, const std::string& log_path
     }
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, 0);
-    auto a = cargs(argv);
     ::execvp(a[0], a.data());
     _exit(127);
   }
@@ -76,6 +76,7 @@ std::string captureCommand(const std::vector<std::string>& argv, std::size_t max
   if (argv.empty() || !programAvailable(argv[0])) return "";
   int fds[2];
   if (::pipe(fds) != 0) return "";
+  auto a = cargs(argv);
   const pid_t pid = ::fork();
   if (pid < 0) return "";
   if (pid == 0) {
@@ -85,7 +86,6 @@ std::string captureCommand(const std::vector<std::string>& argv, std::size_t max
     ::close(fds[1]);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, 0);
-    auto a = cargs(argv);
     ::execvp(a[0], a.data());
     _exit(127);
   }
