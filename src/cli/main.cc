@@ -13,7 +13,7 @@ void usage() {
   std::fprintf(stderr,
                "bench %s (%s) - offline SfM/SLAM benchmark harness\n\n"
                "usage: bench COMMAND [options]\n\n"
-               "  run CONFIG.yaml [--resume] [--quiet]   run every pipeline on every dataset, evaluate, write tables\n"
+               "  run CONFIG.yaml [--resume] [--jobs N]  run every pipeline on every dataset, evaluate, write tables\n"
                "  eval --gt FILE --est FILE [options]    evaluate one trajectory against ground truth\n"
                "  synth OUT_DIR [options]                generate the synthetic corridor dataset\n"
                "  summary RESULTS_DIR                    rebuild the summary tables of a results folder\n"
