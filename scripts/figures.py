@@ -18,6 +18,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 plt.rcParams.update({"font.size": 7, "axes.titlesize": 7, "legend.fontsize": 6, "figure.dpi": 200,
                      "svg.hashsalt": "bench", "pdf.compression": 6, "lines.linewidth": 0.8})
 METRICS = [("ate_rmse", "ATE rmse (m)"), ("last_translation", "Last-pose translation error (m)"),
+           ("last_yaw", "Last-pose yaw error (deg)"), ("last_pitch", "Last-pose pitch error (deg)"),
+           ("last_roll", "Last-pose roll error (deg)"),
            ("pairwise_translation", "Pairwise translation error (m)"), ("pairwise_yaw", "Pairwise yaw error (deg)"),
            ("pairwise_pitch", "Pairwise pitch error (deg)"), ("pairwise_roll", "Pairwise roll error (deg)"),
            ("wall_time", "Computation time (s)")]

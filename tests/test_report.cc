@@ -78,8 +78,8 @@ TEST(Report, MarkdownTablesRelativeTableAndFailures) {
   o.reference = "colmap";
   const std::string md = renderReport(fixture(), o);
   EXPECT_NE(md.find("## ATE rmse (m)"), std::string::npos) << md;
-  EXPECT_NE(md.find("| A | **0.0105 ± 0.0007** | 0.0210 ± 0.0014 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| B | **0.0315 ± 0.0021** | FAILED |"), std::string::npos) << md;  // a failed cell is never a number
+  EXPECT_NE(md.find("| A | **0.0105 ± 0.0007 [0.0100, 0.0110]** | 0.0210 ± 0.0014 [0.0200, 0.0220] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| B | **0.0315 ± 0.0021 [0.0300, 0.0330]** | FAILED |"), std::string::npos) << md;  // a failed cell is never a number
   EXPECT_NE(md.find("## Relative to colmap: sfm"), std::string::npos);
   EXPECT_NE(md.find("| A | -0.9000 | -0.5000 | -0.5000 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| B | FAILED | FAILED | FAILED |"), std::string::npos) << md;

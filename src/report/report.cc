@@ -135,7 +135,10 @@ std::string renderReport(const nlohmann::json& s, const ReportOptions& o) {
         else if (v.failed) text = "FAILED";
         else {
           text = fmt(v.mean, m->precision);
-          if (v.n > 1) text += (o.format == ReportFormat::Latex ? " $\\pm$ " : " ± ") + fmt(v.std, m->precision);
+          if (v.n > 1) {
+            text += (o.format == ReportFormat::Latex ? " $\\pm$ " : " ± ") + fmt(v.std, m->precision);
+            if (o.format == ReportFormat::Markdown) text += " [" + fmt(v.ci.lo, m->precision) + ", " + fmt(v.ci.hi, m->precision) + "]";
+          }
         }
         const bool is_best = static_cast<int>(k) == best && pipelines.size() > 1;
         if (o.format == ReportFormat::Markdown) out << " " << (is_best ? "**" + text + "**" : text) << " |";

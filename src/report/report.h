@@ -1,6 +1,7 @@
 #pragma once
 // `bench report`: the comparison paper's tables from a results folder — one table per metric
-// (datasets as rows, pipelines as columns, mean ± std over repeats with a bootstrap 95 % CI when
+// (datasets as rows, pipelines as columns, mean ± std over repeats and, in Markdown and JSON, a
+// bootstrap 95 % CI [lo, hi] when
 // there are several, the best value per row marked, failed cells marked), the relative table
 // against a reference pipeline (its Table X), and paired Wilcoxon tests between pipelines.
 #include <nlohmann/json.hpp>
