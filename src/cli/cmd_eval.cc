@@ -6,6 +6,7 @@
 #include "src/core/evaluate.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
+#include "datasets/loaders/registry.h"
 #include "src/runner/run_cell.h"
 #include "src/util/text.h"
 
@@ -48,7 +49,7 @@ int cmdEval(int argc, char** argv) {
     o.max_diff = a.number("max-diff", o.max_diff);
     o.rpe.delta = a.number("delta", o.rpe.delta);
     if (a.flag("all-pairs")) o.rpe.all_pairs = true;
-    std::printf("%s\n", evaluateRun(dir, spec.dataset, o).dump(2).c_str());
+    std::printf("%s\n", evaluateRun(dir, spec.dataset, loadDataset(spec.dataset), o).dump(2).c_str());
     return 0;
   }
   if (!a.has("gt") || !a.has("est")) throw Error("--gt FILE and --est FILE are required (bench eval --help)");

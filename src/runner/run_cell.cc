@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <deque>
+#include <optional>
 #include <filesystem>
 
 #include "datasets/loaders/registry.h"
@@ -78,14 +79,15 @@ int cellMain(const std::string& spec_path) {
   }
 }
 
-nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const EvalOptions& eval) {
-  const Dataset data = loadDataset(ds);
+nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const Dataset& data, const EvalOptions& eval,
+                           Sim3* alignment) {
   const Trajectory gt = data.groundTruth();
   if (gt.empty()) return nullptr;
   const Trajectory est = readTum((fs::path(dir) / "trajectory.txt").string());
   EvalOptions o = eval;
   o.expected_frames = data.framesWithGroundTruth();
   const EvalResult r = evaluate(gt, est, o);
+  if (alignment) *alignment = r.alignment;
   // The matched, aligned pair, for plots (scripts/figures.py) and for users' own analyses.
   writeTum((fs::path(dir) / "trajectory_aligned.txt").string(), r.est_aligned);
   writeTum((fs::path(dir) / "groundtruth_matched.txt").string(), r.gt_matched);
@@ -100,20 +102,12 @@ nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const 
   return evalToJson(r, o);
 }
 
-nlohmann::json measureCloud(const std::string& dir, const DatasetSpec& ds, const nlohmann::json& eval, int threads) {
+nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const Sim3& S, int threads) {
   const fs::path cloud_path = fs::path(dir) / "cloud.ply";
-  if (!fs::exists(cloud_path) || eval.is_null()) return nullptr;
-  const Dataset data = loadDataset(ds);
-  if (data.reference_mesh.empty()) return nullptr;
+  if (!fs::exists(cloud_path) || data.reference_mesh.empty()) return nullptr;
   const TriangleMesh mesh = readMesh(data.reference_mesh, data.model_to_world);
   PointCloud cloud = readPlyCloud(cloud_path.string());
   // The trajectory's alignment (estimate -> ground truth) applies to the map as well.
-  Sim3 S;
-  const auto& al = eval.at("alignment");
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) S.R(r, c) = al.at("rotation")[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
-  for (int k = 0; k < 3; ++k) S.t[k] = al.at("translation")[static_cast<std::size_t>(k)];
-  S.s = al.at("scale");
   for (auto& p : cloud.points) p = S.apply(Vec3(p.cast<double>())).cast<float>();
   const AabbTree tree(mesh.vertices, mesh.triangles);
   C2MOptions o;
@@ -180,14 +174,17 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
   if (!pr.ok()) {
     error = pr.describe() + (child_error.empty() ? "" : ": " + child_error);
   } else {
+    std::optional<Dataset> data;  // loaded once, for the trajectory and for the cloud
+    Sim3 alignment;
     try {
-      m["eval"] = evaluateRun(partial.string(), spec.dataset, spec.eval);
+      data = loadDataset(spec.dataset);
+      m["eval"] = evaluateRun(partial.string(), spec.dataset, *data, spec.eval, &alignment);
     } catch (const std::exception& e) {
       error = std::string("evaluation: ") + e.what();
     }
-    if (error.empty()) {
+    if (error.empty() && !m["eval"].is_null()) {
       try {
-        const nlohmann::json c2m = measureCloud(partial.string(), spec.dataset, m["eval"], spec.threads);
+        const nlohmann::json c2m = measureCloud(partial.string(), *data, alignment, spec.threads);
         if (!c2m.is_null()) m["c2m"] = c2m;
       } catch (const std::exception& e) {
         m["c2m_error"] = e.what();  // the trajectory's figures stand; the cloud could not be measured

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "datasets/dataset.h"
 #include "datasets/dataset_spec.h"
 #include "src/config/config.h"
 
@@ -41,14 +42,16 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
                     const nlohmann::json& versions, const std::atomic<bool>* interrupt,
                     const std::function<void(std::size_t, std::size_t)>& progress);
 
-// Evaluates a finished run folder's trajectory against the dataset (used by runCell; public for
-// re-evaluation). Returns the "eval" block of metrics.json; throws on failure.
-nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& dataset, const EvalOptions& eval);
+// Evaluates a finished run folder's trajectory against the dataset `data` (loaded from `spec`;
+// used by runCell, public for re-evaluation). Returns the "eval" block of metrics.json (null when
+// the dataset has no ground truth) and, when asked, the alignment it found; throws on failure.
+nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& spec, const Dataset& data, const EvalOptions& eval,
+                           Sim3* alignment = nullptr);
 
 // C2M of a finished run's cloud.ply against the dataset's reference mesh, after the cloud is
-// brought into the ground-truth frame with the trajectory's alignment (`eval`: the eval block).
-// Writes cloud_c2m.ply (distances as a scalar field) and cloud_c2m_colored.ply; returns the
-// "c2m" block, or null when the run has no cloud or the dataset no mesh.
-nlohmann::json measureCloud(const std::string& dir, const DatasetSpec& dataset, const nlohmann::json& eval, int threads);
+// brought into the ground-truth frame with the trajectory's alignment. Writes cloud_c2m.ply
+// (distances as a scalar field) and cloud_c2m_colored.ply; returns the "c2m" block, or null when
+// the run has no cloud or the dataset no mesh.
+nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const Sim3& alignment, int threads);
 
 }  // namespace bench
