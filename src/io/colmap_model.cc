@@ -16,17 +16,7 @@ namespace fs = std::filesystem;
 // Data lines of a COLMAP text file with their line numbers (comments skipped, empty lines kept
 // because an image's POINTS2D line may be empty).
 std::vector<std::pair<long, std::string>> dataLines(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw fileError(path, 0, "cannot open COLMAP model file");
-  std::vector<std::pair<long, std::string>> out;
-  std::string line;
-  long no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    if (!line.empty() && line[0] == '#') continue;
-    out.emplace_back(no, trim(line));
-  }
-  return out;
+  return readLines(path, "COLMAP model file", false, true);
 }
 
 double num(const std::string& s, const std::string& path, long line) {

@@ -13,21 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Lines of a file with comments ('#' to the end of the line) removed; empty lines dropped.
-std::vector<std::pair<long, std::string>> records(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw fileError(path, 0, "cannot open model file");
-  std::vector<std::pair<long, std::string>> out;
-  std::string line;
-  long no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    const auto h = line.find('#');
-    if (h != std::string::npos) line.resize(h);
-    line = trim(line);
-    if (!line.empty()) out.emplace_back(no, line);
-  }
-  return out;
-}
+std::vector<std::pair<long, std::string>> records(const std::string& path) { return readLines(path, "model file", true, false); }
 
 long integerOf(const std::string& s, const std::string& path, long line) {
   long long v;

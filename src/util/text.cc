@@ -52,6 +52,26 @@ bool endsWith(const std::string& s, const std::string& p) {
   return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0;
 }
 
+std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments,
+                                                    bool keep_empty) {
+  std::ifstream in(path);
+  if (!in) throw fileError(path, 0, "cannot open " + what);
+  std::vector<std::pair<long, std::string>> out;
+  std::string line;
+  long no = 0;
+  while (std::getline(in, line)) {
+    ++no;
+    if (!line.empty() && line[0] == '#') continue;
+    if (inline_comments) {
+      const auto h = line.find('#');
+      if (h != std::string::npos) line.resize(h);
+    }
+    line = trim(line);
+    if (!line.empty() || keep_empty) out.emplace_back(no, line);
+  }
+  return out;
+}
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(path, 0, "cannot open file");

@@ -1,6 +1,7 @@
 #pragma once
 // Small text helpers for the line-oriented file formats.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bench {
@@ -13,6 +14,12 @@ bool parseLong(const std::string& s, long long& out);
 std::string trim(const std::string& s);
 bool startsWith(const std::string& s, const std::string& prefix);
 bool endsWith(const std::string& s, const std::string& suffix);
+// The lines of a text file with their 1-based numbers, trimmed. Comments: lines starting with
+// '#' are skipped; with `inline_comments`, everything after a '#' is dropped too. Empty lines are
+// kept only with `keep_empty` (a COLMAP image's empty POINTS2D line matters). Throws naming the
+// file ("cannot open <what>") when it cannot be read.
+std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments,
+                                                    bool keep_empty);
 // Reads a whole file; throws bench::Error naming the file when it cannot.
 std::string readFile(const std::string& path);
 
