@@ -139,6 +139,12 @@ add_library(bench_harness STATIC
   src/config/yaml_reader.cc
   src/config/config.cc
   src/runner/process.cc
+  src/runner/plan.cc
+  src/runner/local_executor.cc
+  src/runner/slurm_options.cc
+  src/runner/slurm_script.cc
+  src/runner/slurm_accounting.cc
+  src/runner/slurm_executor.cc
   src/runner/run_matrix.cc
   src/runner/run_cell.cc
   src/runner/versions.cc

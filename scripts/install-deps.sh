@@ -10,6 +10,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libgeographiclib-dev
   libgtest-dev libgmock-dev
   colmap cloudcompare
+  slurmctld slurmd slurm-client munge
   python3 python3-matplotlib python3-numpy
 )
 

@@ -25,3 +25,10 @@ bench_test(test_compare)
 bench_test(test_report)
 bench_test(test_tin2poly)
 bench_test(test_georef)
+bench_test(test_slurm)
+
+# The SLURM executor on a real single-node cluster started by the test (skipped without
+# slurmctld/slurmd/munge or root; scripts/install-deps.sh installs them).
+add_test(NAME slurm_cluster COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm_cluster.sh $<TARGET_FILE:bench>)
+# COST: started first, so its minute of waiting for the time limit overlaps the other tests.
+set_tests_properties(slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 10000)

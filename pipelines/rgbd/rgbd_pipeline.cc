@@ -53,7 +53,8 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   std::vector<std::size_t> sample_frame;
   double load_s = 0, sample_s = 0;
   const double t_start = monotonicSeconds();
-  // Frames are decoded one ahead, on a second thread, while the current one is tracked.
+  // Frames are decoded one ahead, on a second thread, while the current one is tracked (only when
+  // the run may use more than one thread; with one, each frame is decoded when it is needed).
   struct Loaded {
     cv::Mat color, depth, gray;
     double seconds = 0;
@@ -67,12 +68,13 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
     l.seconds = monotonicSeconds() - t;
     return l;
   };
-  std::future<Loaded> next = std::async(std::launch::async, load, 0);
+  const auto policy = ctx.threads > 1 ? std::launch::async : std::launch::deferred;
+  std::future<Loaded> next = std::async(policy, load, 0);
   std::vector<double> registration;  // seconds since the start, as each frame got its pose
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     double t0 = monotonicSeconds();
     Loaded cur = next.get();
-    if (i + 1 < data.frames.size()) next = std::async(std::launch::async, load, i + 1);
+    if (i + 1 < data.frames.size()) next = std::async(policy, load, i + 1);
     load_s += monotonicSeconds() - t0;  // time spent waiting for the frame
     const cv::Mat& color = cur.color;
     const cv::Mat& depth = cur.depth;

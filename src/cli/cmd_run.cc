@@ -2,48 +2,93 @@
 
 #include <climits>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/config/config.h"
 #include "src/runner/run_cell.h"
 #include "src/runner/run_matrix.h"
+#include "src/runner/slurm_executor.h"
 
 namespace bench {
+namespace {
+std::string selfExe() {
+  char exe[PATH_MAX] = {0};
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n <= 0) throw Error("cannot find the bench executable (/proc/self/exe)");
+  return exe;
+}
+
+int finish(const std::string& name, const std::string& dir, const MatrixResult& r) {
+  std::fprintf(stderr, "%s: %d runs, %d ran, %d skipped, %d failed%s", name.c_str(), r.total, r.ran, r.skipped, r.failed,
+               r.interrupted ? ", INTERRUPTED (finished runs kept; --resume continues)" : "");
+  if (r.complete) std::fprintf(stderr, "; tables in %s/summary.md\n", dir.c_str());
+  else std::fprintf(stderr, "; NOT COMPLETE: %s\n", r.message.c_str());
+  if (r.interrupted) return 130;
+  if (!r.complete) return 3;
+  return r.failed > 0 ? 1 : 0;
+}
+}  // namespace
 
 int cmdRun(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-      std::printf("bench run CONFIG.yaml [--resume] [--quiet] [--jobs N]\n\n"
-                  "  --resume   skip runs that already succeeded (rerun failed and missing ones)\n"
-                  "  --quiet    no progress on stderr\n"
-                  "  --jobs N   up to N isolated runs at once (default 1); a run without a declared thread\n"
-                  "             count gets cores / N threads, and runs start only while their threads fit the cores\n");
-      return 0;
-    }
-  const Args a(argc, argv, 2, {"resume", "quiet"}, {"jobs"});
+    std::printf("bench run CONFIG.yaml [--resume] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
+                "  --resume          skip runs that already succeeded (rerun, or resubmit, failed and missing ones)\n"
+                "  --quiet           no progress on stderr\n"
+                "  --executor E      local (default; or the config's executor.type) or slurm: one sbatch array job,\n"
+                "                    one task per run, followed with squeue; results merged into the same tables\n"
+                "  --jobs N          local: up to N isolated runs at once (default 1); a run without a declared thread\n"
+                "                    count gets cores / N threads, and runs start only while their threads fit the cores\n"
+                "  --dry-run         print what would run (for slurm: the job script) and write nothing\n\n"
+                "SLURM assumes a shared filesystem: the results folder, the datasets and this binary at the same\n"
+                "paths on every node. Options in the config's executor.slurm block (partition, time, cpus_per_task,\n"
+                "mem, max_parallel, sbatch: [extra options], job_name, poll_seconds). See docs/slurm.md.\n");
+    return 0;
+  }
+  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run"}, {"jobs", "executor"});
   if (a.positional().size() != 1) throw Error("bench run takes one config file (bench run --help)");
   const RunConfig cfg = loadConfig(a.positional()[0]);
   RunOptions opt;
   opt.resume = a.flag("resume");
   opt.progress = !a.flag("quiet");
-  opt.jobs = static_cast<int>(a.number("jobs", 1));
-  if (opt.jobs < 1) throw Error("--jobs must be at least 1");
-  char exe[PATH_MAX] = {0};
-  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n <= 0) throw Error("cannot find the bench executable (/proc/self/exe)");
-  opt.exe = exe;
+  opt.dry_run = a.flag("dry-run");
+  opt.executor = cfg.executor;
+  opt.executor.type = a.text("executor", cfg.executor.type);
+  if (opt.executor.type != "local" && opt.executor.type != "slurm")
+    throw Error("--executor: unknown executor '" + opt.executor.type + "' (local, slurm)");
+  opt.executor.jobs = static_cast<int>(a.number("jobs", cfg.executor.jobs));
+  if (opt.executor.jobs < 1) throw Error("--jobs must be at least 1");
+  opt.exe = selfExe();
   const MatrixResult r = runMatrix(cfg, opt);
-  std::fprintf(stderr, "%s: %d runs, %d ran, %d skipped, %d failed%s; tables in %s/summary.md\n", cfg.name.c_str(), r.total, r.ran,
-               r.skipped, r.failed, r.interrupted ? ", INTERRUPTED (finished runs kept; --resume continues)" : "",
-               cfg.runDir().c_str());
-  if (r.interrupted) return 130;
-  return r.failed > 0 ? 1 : 0;
+  if (opt.dry_run) {
+    std::fputs(r.dry_run.c_str(), stdout);
+    return 0;
+  }
+  return finish(cfg.name, cfg.runDir(), r);
+}
+
+int cmdCollect(int argc, char** argv) {
+  if (wantsHelp(argc, argv) || argc != 3) {
+    std::printf("bench collect RUN_DIR\n\n"
+                "Merges a run folder whose runs went to SLURM: asks sacct (or scontrol) about every task, records\n"
+                "the tasks SLURM killed (time limit, memory, node failure) as failed runs with the reason, and\n"
+                "writes the summary tables once no task is pending or running. Exit 3 while tasks are active.\n");
+    return wantsHelp(argc, argv) ? 0 : 2;
+  }
+  const std::string dir = argv[2];
+  const MatrixResult r = collectRun(dir, true);
+  return finish(dir, dir, r);
 }
 
 int cmdCell(int argc, char** argv) {
   if (argc != 3) throw Error("usage: bench _cell SPEC.json (internal: one isolated run)");
   return cellMain(argv[2]);
+}
+
+int cmdTask(int argc, char** argv) {
+  if (argc != 4) throw Error("usage: bench _task TASKS.json INDEX (internal: one SLURM array task)");
+  return slurmTaskMain(argv[2], std::atoi(argv[3]));
 }
 
 }  // namespace bench

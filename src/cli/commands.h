@@ -5,6 +5,8 @@ int cmdRun(int argc, char** argv);
 int cmdEval(int argc, char** argv);
 int cmdSynth(int argc, char** argv);
 int cmdCell(int argc, char** argv);
+int cmdTask(int argc, char** argv);
+int cmdCollect(int argc, char** argv);
 int cmdSummary(int argc, char** argv);
 int cmdFeatures(int argc, char** argv);
 int cmdC2M(int argc, char** argv);

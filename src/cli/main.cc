@@ -14,6 +14,8 @@ void usage() {
                "bench %s (%s) - offline SfM/SLAM benchmark harness\n\n"
                "usage: bench COMMAND [options]\n\n"
                "  run CONFIG.yaml [--resume] [--jobs N]  run every pipeline on every dataset, evaluate, write tables\n"
+               "      [--executor local|slurm] [--dry-run]  ... here, or as one SLURM array job (dry run: print the script)\n"
+               "  collect RUN_DIR                        merge a SLURM run's tasks (failures with SLURM's reason), write tables\n"
                "  eval --gt FILE --est FILE [options]    evaluate one trajectory against ground truth\n"
                "  synth OUT_DIR [options]                generate the synthetic corridor dataset\n"
                "  summary RESULTS_DIR                    rebuild the summary tables of a results folder\n"
@@ -43,7 +45,9 @@ int main(int argc, char** argv) {
     if (cmd == "report") return bench::cmdReport(argc, argv);
     if (cmd == "model") return bench::cmdModel(argc, argv);
     if (cmd == "features-compare") return bench::cmdFeatures(argc, argv);
+    if (cmd == "collect") return bench::cmdCollect(argc, argv);
     if (cmd == "_cell") return bench::cmdCell(argc, argv);
+    if (cmd == "_task") return bench::cmdTask(argc, argv);
     if (cmd == "--version") {
       std::printf("bench %s (%s)\n", BENCH_VERSION, BENCH_GIT_REVISION);
       return 0;

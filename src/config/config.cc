@@ -119,6 +119,39 @@ PipelineSpec parsePipeline(const YamlReader& r) {
   return p;
 }
 
+ExecutorSpec parseExecutor(const YamlReader& r) {
+  r.allowKeys({"type", "jobs", "slurm"});
+  ExecutorSpec e;
+  e.type = r.text("type", "local");
+  if (e.type != "local" && e.type != "slurm") r.fail("type", "unknown executor '" + e.type + "' (local, slurm)");
+  e.jobs = static_cast<int>(r.integer("jobs", 1));
+  if (e.jobs < 1) r.fail("jobs", "must be at least 1");
+  if (r.has("slurm")) {
+    const YamlReader s = r.child("slurm");
+    if (!s.isMap()) r.fail("slurm", "must be a mapping (partition, time, cpus_per_task, mem, ...)");
+    s.allowKeys({"partition", "time", "cpus_per_task", "mem", "max_parallel", "sbatch", "job_name", "poll_seconds"});
+    SlurmOptions& o = e.slurm;
+    o.partition = s.text("partition", "");
+    o.time = s.text("time", "");
+    o.cpus_per_task = static_cast<int>(s.integer("cpus_per_task", 0));
+    o.mem = s.text("mem", "");
+    o.max_parallel = static_cast<int>(s.integer("max_parallel", 0));
+    o.job_name = s.text("job_name", "");
+    o.poll_s = s.number("poll_seconds", 5);
+    if (s.has("sbatch")) {
+      const YamlReader l = s.child("sbatch");
+      if (!l.isSequence()) s.fail("sbatch", "must be a list of sbatch options, e.g. [--account=lab]");
+      for (std::size_t i = 0; i < l.size(); ++i) o.sbatch.push_back(l.item(i).toJson().get<std::string>());
+    }
+    const std::string problem = o.problem();
+    if (!problem.empty()) {
+      const std::string key = problem.substr(0, problem.find(':'));
+      s.fail(key, problem.substr(problem.find(':') + 2));
+    }
+  }
+  return e;
+}
+
 EvalOptions parseEvaluation(const YamlReader& r) {
   r.allowKeys({"alignment", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
@@ -168,7 +201,7 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
   }
   const YamlReader r(root, file, "");
   if (!root.IsMap()) throw Error(file + ": the config must be a YAML mapping (name, datasets, pipelines, ...)");
-  r.allowKeys({"name", "output", "repeats", "seed", "timeout", "threads", "datasets", "pipelines", "evaluation"});
+  r.allowKeys({"name", "output", "repeats", "seed", "timeout", "threads", "datasets", "pipelines", "evaluation", "executor"});
   RunConfig c;
   c.file = file;
   c.text = text;
@@ -203,6 +236,10 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
       if (std::none_of(c.datasets.begin(), c.datasets.end(), [&](const DatasetSpec& x) { return x.name == d; }))
         ps.item(i).fail("only", "'" + d + "' is not one of the datasets");
   if (r.has("evaluation")) c.eval = parseEvaluation(r.child("evaluation"));
+  if (r.has("executor")) {
+    if (!r.child("executor").isMap()) r.fail("executor", "must be a mapping (type, jobs, slurm)");
+    c.executor = parseExecutor(r.child("executor"));
+  }
   return c;
 }
 

@@ -8,6 +8,7 @@
 
 #include "datasets/dataset_spec.h"
 #include "src/core/evaluate.h"
+#include "src/runner/slurm_options.h"
 
 namespace bench {
 
@@ -22,6 +23,13 @@ struct PipelineSpec {
   static PipelineSpec fromJson(const nlohmann::json& j);
 };
 
+// Where the runs execute (`executor:`; `bench run --executor/--jobs` override it).
+struct ExecutorSpec {
+  std::string type = "local";  // local | slurm
+  int jobs = 1;                // local: runs at once
+  SlurmOptions slurm;
+};
+
 struct RunConfig {
   std::string file;       // the config's path
   std::string text;       // the config as written (copied into every run folder)
@@ -34,6 +42,7 @@ struct RunConfig {
   std::vector<DatasetSpec> datasets;
   std::vector<PipelineSpec> pipelines;
   EvalOptions eval;
+  ExecutorSpec executor;
 
   std::string runDir() const;  // output/name
 };

@@ -1,5 +1,7 @@
 #include "src/runner/run_cell.h"
 
+#include <opencv2/core.hpp>
+
 #include <cstdio>
 #include <deque>
 #include <optional>
@@ -44,6 +46,7 @@ int cellMain(const std::string& spec_path) {
   try {
     const CellSpec spec = CellSpec::fromJson(nlohmann::json::parse(readFile(spec_path)));
     const fs::path dir = fs::path(spec_path).parent_path();
+    cv::setNumThreads(spec.threads);  // OpenCV's own thread pool keeps to the run's share as well
     const Dataset data = loadDataset(spec.dataset);
     std::unique_ptr<Pipeline> p = createPipeline(spec.pipeline.type, Params(spec.pipeline.params, "pipeline.params"));
     RunContext ctx;
@@ -121,6 +124,29 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
   return j;
 }
 
+namespace {
+nlohmann::json runIdentity(const CellSpec& spec) {
+  return {{"dataset", spec.dataset.name}, {"dataset_type", spec.dataset.type}, {"pipeline", spec.pipeline.name},
+          {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}};
+}
+}  // namespace
+
+void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const std::string& error, const std::string& log_tail,
+                    const nlohmann::json& extra) {
+  const fs::path partial = final_dir + ".partial";
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  nlohmann::json m = runIdentity(spec);
+  for (auto it = extra.begin(); it != extra.end(); ++it) m[it.key()] = it.value();
+  m["status"] = "failed";
+  m["error"] = error;
+  m["stderr_tail"] = log_tail;
+  writeFileAtomic((partial / "spec.json").string(), spec.toJson().dump(2) + "\n");
+  writeFileAtomic((partial / "metrics.json").string(), m.dump(2) + "\n");
+  fs::remove_all(final_dir);
+  fs::rename(partial, final_dir);
+}
+
 CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const std::string& exe, const std::string& config_text,
                     const nlohmann::json& versions, const std::atomic<bool>* interrupt,
                     const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -150,8 +176,7 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
     out.error = "interrupted";
     return out;
   }
-  nlohmann::json m = {{"dataset", spec.dataset.name}, {"dataset_type", spec.dataset.type}, {"pipeline", spec.pipeline.name},
-                      {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}};
+  nlohmann::json m = runIdentity(spec);
   nlohmann::json timing = {{"wall_s", pr.wall_s}, {"cpu_s", pr.cpu_s}, {"peak_rss_mb", pr.peak_rss_mb}};
   nlohmann::json vers = versions;
   const fs::path info_path = partial / "pipeline.json";

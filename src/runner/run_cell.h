@@ -42,6 +42,11 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
                     const nlohmann::json& versions, const std::atomic<bool>* interrupt,
                     const std::function<void(std::size_t, std::size_t)>& progress);
 
+// Records a run that could not run to its end (e.g. SLURM killed its task): a run folder with a
+// failed metrics.json naming the error, the log's tail and `extra` fields. Replaces the folder.
+void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const std::string& error, const std::string& log_tail,
+                    const nlohmann::json& extra);
+
 // Evaluates a finished run folder's trajectory against the dataset `data` (loaded from `spec`;
 // used by runCell, public for re-evaluation). Returns the "eval" block of metrics.json (null when
 // the dataset has no ground truth) and, when asked, the alignment it found; throws on failure.

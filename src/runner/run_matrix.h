@@ -1,5 +1,6 @@
 #pragma once
-// The benchmark matrix: every pipeline on every dataset, every repeat, each as an isolated run.
+// The benchmark matrix: every pipeline on every dataset, every repeat, each as an isolated run,
+// executed locally or on SLURM (src/runner/executor.h), then the summary tables.
 #include <string>
 
 #include "src/config/config.h"
@@ -10,19 +11,24 @@ struct RunOptions {
   bool resume = false;  // skip runs that already succeeded; rerun failed and missing ones
   std::string exe;      // the bench binary (runs are `exe _cell SPEC`)
   bool progress = true;
-  int jobs = 1;         // runs at once (local executor); each run's declared threads are respected
+  bool dry_run = false;  // print what would run (the SLURM job script), write nothing
+  ExecutorSpec executor;  // from the config, with the command line's overrides
 };
 
 struct MatrixResult {
   int total = 0, ran = 0, skipped = 0, failed = 0;
   bool interrupted = false;
+  bool complete = true;  // false: runs are still under way elsewhere (SLURM); `bench collect` later
+  std::string message;
+  std::string dry_run;   // the dry run's text
 };
-
-// Folder of one run: OUTPUT/NAME/runs/DATASET/PIPELINE/rep-K.
-std::string cellDir(const RunConfig& c, const std::string& dataset, const std::string& pipeline, int repeat);
 
 // Runs the matrix, then writes the summary tables. Ctrl-C (SIGINT) or SIGTERM stops the current
 // run, keeps every finished one and still writes the tables.
 MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt);
+
+// `bench collect RUN_DIR`: asks SLURM about every submission of a run folder, records tasks it
+// killed as failed runs, and writes the manifest and summary once no task is active.
+MatrixResult collectRun(const std::string& run_dir, bool progress);
 
 }  // namespace bench

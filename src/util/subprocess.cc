@@ -1,9 +1,11 @@
 #include "src/util/subprocess.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
@@ -74,31 +76,71 @@ int runCommand(const std::vector<std::string>& argv, const std::string& log_path
 
 std::string captureCommand(const std::vector<std::string>& argv, std::size_t max_bytes) {
   if (argv.empty() || !programAvailable(argv[0])) return "";
-  int fds[2];
-  if (::pipe(fds) != 0) return "";
-  auto a = cargs(argv);
+  const CommandOutput o = execCapture(argv, max_bytes);
+  return (o.out + o.err).substr(0, max_bytes);
+}
+
+CommandOutput execCapture(const std::vector<std::string>& argv, std::size_t max_bytes) {
+  CommandOutput r;
+  if (argv.empty() || !programAvailable(argv[0])) {
+    r.exit_code = 127;
+    r.err = (argv.empty() ? std::string("(empty command)") : argv[0]) + ": not found on PATH";
+    return r;
+  }
+  int out_fd[2], err_fd[2];
+  if (::pipe(out_fd) != 0) throw Error("cannot create a pipe to run " + argv[0]);
+  if (::pipe(err_fd) != 0) {
+    ::close(out_fd[0]);
+    ::close(out_fd[1]);
+    throw Error("cannot create a pipe to run " + argv[0]);
+  }
+  auto a = cargs(argv);  // before fork
   const pid_t pid = ::fork();
-  if (pid < 0) return "";
+  if (pid < 0) throw Error("cannot fork to run " + argv[0]);
   if (pid == 0) {
-    ::dup2(fds[1], 1);
-    ::dup2(fds[1], 2);
-    ::close(fds[0]);
-    ::close(fds[1]);
+    ::dup2(out_fd[1], 1);
+    ::dup2(err_fd[1], 2);
+    ::close(out_fd[0]);
+    ::close(out_fd[1]);
+    ::close(err_fd[0]);
+    ::close(err_fd[1]);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, 0);
     ::execvp(a[0], a.data());
     _exit(127);
   }
-  ::close(fds[1]);
-  std::string out;
+  ::close(out_fd[1]);
+  ::close(err_fd[1]);
+  // Both pipes are drained together, so a child filling one of them cannot block.
+  struct pollfd fds[2] = {{out_fd[0], POLLIN, 0}, {err_fd[0], POLLIN, 0}};
+  std::string* sinks[2] = {&r.out, &r.err};
+  int open_fds = 2;
   char buf[4096];
-  ssize_t n;
-  while ((n = ::read(fds[0], buf, sizeof buf)) > 0)
-    if (out.size() < max_bytes) out.append(buf, static_cast<std::size_t>(n));
-  ::close(fds[0]);
-  int status;
-  ::waitpid(pid, &status, 0);
-  return out;
+  while (open_fds > 0) {
+    if (::poll(fds, 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (int k = 0; k < 2; ++k) {
+      if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const ssize_t n = ::read(fds[k].fd, buf, sizeof buf);
+      if (n > 0) {
+        if (sinks[k]->size() < max_bytes) sinks[k]->append(buf, static_cast<std::size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        ::close(fds[k].fd);
+        fds[k].fd = -1;
+        --open_fds;
+      }
+    }
+  }
+  for (auto& f : fds)
+    if (f.fd >= 0) ::close(f.fd);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) break;
+  }
+  r.exit_code = decode(status);
+  return r;
 }
 
 std::string tailOfFile(const std::string& path, int lines) {

@@ -1,0 +1,49 @@
+#pragma once
+// Where the runs of a matrix execute: on this machine (local, up to N at once) or as one SLURM
+// array job. Either way every run writes its folder exactly as runCell does; the matrix runner
+// builds the tables from the folders afterwards.
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "src/config/config.h"
+#include "src/runner/plan.h"
+
+namespace bench {
+
+struct ExecContext {
+  const RunConfig* cfg = nullptr;
+  std::string exe;  // the bench binary
+  nlohmann::json versions;
+  bool progress = true;
+  int total = 0;  // runs in the matrix (for "[k/total]")
+  const std::atomic<bool>* interrupt = nullptr;
+};
+
+struct ExecOutcome {
+  int ran = 0, failed = 0;
+  bool interrupted = false;
+  bool complete = true;             // every run ended: the tables can be built now
+  nlohmann::json info = nlohmann::json::object();  // executor facts for the manifest
+  std::string message;              // for the user, when not complete
+};
+
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  virtual std::string name() const = 0;
+  // Thread count of a run that declares none.
+  virtual int defaultThreads(const RunConfig& cfg) const = 0;
+  // Checks what the executor needs (tools, controller) before anything is written; throws.
+  virtual void preflight() const {}
+  // What execute would do, as text (the SLURM job script; the local run list), writing nothing.
+  virtual std::string dryRun(const std::vector<PlannedRun>& todo, const ExecContext& ctx) const = 0;
+  virtual ExecOutcome execute(const std::vector<PlannedRun>& todo, const ExecContext& ctx) = 0;
+};
+
+std::unique_ptr<Executor> makeExecutor(const ExecutorSpec& spec);
+
+}  // namespace bench

@@ -1,0 +1,79 @@
+#include "src/runner/plan.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "pipelines/colmap/colmap_pipeline.h"
+#include "src/runner/versions.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace fs = std::filesystem;
+
+namespace {
+std::string hashText(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  char b[32];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+}  // namespace
+
+std::string cellDir(const RunConfig& c, const std::string& dataset, const std::string& pipeline, int repeat) {
+  return (fs::path(c.runDir()) / "runs" / dataset / pipeline / ("rep-" + std::to_string(repeat))).string();
+}
+
+std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads) {
+  std::vector<PlannedRun> runs;
+  for (int rep = 0; rep < cfg.repeats; ++rep)
+    for (const auto& d : cfg.datasets)
+      for (const auto& p : cfg.pipelines) {
+        if (!p.runsOn(d.name)) continue;
+        PlannedRun r;
+        r.spec.dataset = d;
+        r.spec.pipeline = p;
+        r.spec.repeat = rep;
+        r.spec.seed = cfg.seed + static_cast<unsigned>(rep);
+        r.spec.threads = p.threads > 0 ? p.threads : (cfg.threads > 0 ? cfg.threads : std::max(1, default_threads));
+        r.spec.timeout = p.timeout > 0 ? p.timeout : cfg.timeout;
+        r.spec.eval = cfg.eval;
+        r.dir = cellDir(cfg, d.name, p.name, rep);
+        r.index = static_cast<int>(runs.size()) + 1;
+        runs.push_back(std::move(r));
+      }
+  return runs;
+}
+
+bool runSucceeded(const std::string& dir) {
+  const fs::path m = fs::path(dir) / "metrics.json";
+  if (!fs::exists(m)) return false;
+  try {
+    return nlohmann::json::parse(readFile(m.string())).value("status", "") == "ok";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+nlohmann::json matrixVersions(const RunConfig& cfg) {
+  nlohmann::json versions = harnessVersions();
+  bool uses_colmap = false;
+  for (const auto& p : cfg.pipelines) uses_colmap = uses_colmap || p.type == "colmap";
+  if (uses_colmap) versions["colmap"] = colmapVersion();
+  return versions;
+}
+
+nlohmann::json matrixManifest(const RunConfig& cfg, const nlohmann::json& versions, const std::vector<PlannedRun>& runs) {
+  nlohmann::json m = {{"name", cfg.name}, {"config_file", cfg.file}, {"config_hash", hashText(cfg.text)},
+                      {"versions", versions}, {"packages", packageVersions()}, {"machine", machineInfo()}, {"repeats", cfg.repeats},
+                      {"evaluation", evalOptionsToJson(cfg.eval)}};
+  for (const auto& d : cfg.datasets) m["datasets"].push_back(d.name);
+  for (const auto& p : cfg.pipelines) m["pipelines"].push_back(p.name);
+  nlohmann::json seeds = nlohmann::json::array();
+  for (const PlannedRun& r : runs)
+    seeds.push_back({{"dataset", r.spec.dataset.name}, {"pipeline", r.spec.pipeline.name}, {"repeat", r.spec.repeat}, {"seed", r.spec.seed}});
+  m["seeds"] = seeds;
+  return m;
+}
+
+}  // namespace bench

@@ -1,0 +1,34 @@
+#pragma once
+// The benchmark matrix as a list of runs: every pipeline on every dataset it runs on, every
+// repeat, in config order (repeat, dataset, pipeline), each with its own folder and seed.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "src/config/config.h"
+#include "src/runner/run_cell.h"
+
+namespace bench {
+
+struct PlannedRun {
+  CellSpec spec;
+  std::string dir;  // OUTPUT/NAME/runs/DATASET/PIPELINE/rep-K
+  int index = 0;    // 1-based position in the matrix
+};
+
+// Folder of one run: OUTPUT/NAME/runs/DATASET/PIPELINE/rep-K.
+std::string cellDir(const RunConfig& c, const std::string& dataset, const std::string& pipeline, int repeat);
+
+// `default_threads`: the thread count of a run whose pipeline and config declare none.
+std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads);
+
+// True when the run folder holds a metrics.json with status "ok".
+bool runSucceeded(const std::string& dir);
+
+// Versions of the harness and of the tools the matrix uses (COLMAP when a pipeline is COLMAP).
+nlohmann::json matrixVersions(const RunConfig& cfg);
+
+// manifest.json: config hash, seeds, versions, packages, machine, order of datasets/pipelines.
+nlohmann::json matrixManifest(const RunConfig& cfg, const nlohmann::json& versions, const std::vector<PlannedRun>& runs);
+
+}  // namespace bench

@@ -1,0 +1,23 @@
+#pragma once
+// How runs are sent to a SLURM cluster: the `executor.slurm` block of a config. Small and
+// self-validating; the job script itself is made in slurm_script.
+#include <string>
+#include <vector>
+
+namespace bench {
+
+struct SlurmOptions {
+  std::string partition;            // empty: the cluster's default partition
+  std::string time;                 // sbatch --time per task; empty: the runs' longest timeout + 10 min
+  int cpus_per_task = 0;            // 0: the largest thread count a run declares, else 1
+  std::string mem;                  // sbatch --mem per task ("8G"); empty: the cluster's default
+  int max_parallel = 0;             // array throttle (--array=0-N%max_parallel); 0: none
+  std::vector<std::string> sbatch;  // extra #SBATCH options, e.g. "--account=lab", "--qos=short"
+  std::string job_name;             // empty: bench-NAME
+  double poll_s = 5;                // seconds between squeue polls while following the job
+
+  // The first problem found, as "key: message" (empty when the options are valid).
+  std::string problem() const;
+};
+
+}  // namespace bench
