@@ -25,6 +25,8 @@ find_package(Threads REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
 find_package(GeographicLib REQUIRED)
+# ViSP: only the modules the model tracker uses.
+find_package(VISP REQUIRED COMPONENTS visp_core visp_mbt)
 
 # Harness revision, recorded in every run folder.
 execute_process(COMMAND git describe --always --dirty --tags
@@ -111,6 +113,7 @@ add_library(bench_datasets STATIC
   datasets/loaders/seven_scenes.cc
   datasets/loaders/eth3d.cc
   datasets/loaders/castle.cc
+  datasets/loaders/visp_mbt.cc
   datasets/loaders/registry.cc
   datasets/loaders/loader_util.cc
   datasets/synthetic/corridor_scene.cc
@@ -118,6 +121,16 @@ add_library(bench_datasets STATIC
   datasets/synthetic/generator.cc
 )
 target_link_libraries(bench_datasets PUBLIC bench_io ${OpenCV_LIBS} Threads::Threads)
+
+# --- tracker: ViSP model-based tracking (ViSP headers in visp_model_tracker.cc only) ----------
+add_library(bench_tracker STATIC
+  src/tracker/visp_model_tracker.cc
+  src/tracker/model_aided.cc
+  src/tracker/initial_pose.cc
+)
+target_link_libraries(bench_tracker PUBLIC bench_core bench_sfm bench_io ${OpenCV_LIBS})
+target_include_directories(bench_tracker PRIVATE ${VISP_INCLUDE_DIRS})
+target_link_libraries(bench_tracker PRIVATE ${VISP_LIBRARIES})
 
 # --- pipelines: one folder per pipeline behind one interface ----------------------------------
 add_library(bench_pipelines STATIC
@@ -128,8 +141,9 @@ add_library(bench_pipelines STATIC
   pipelines/sfm/sfm_pipeline.cc
   pipelines/rgbd/rgbd_pipeline.cc
   pipelines/rgbd/map_fusion.cc
+  pipelines/tracker/tracker_pipeline.cc
 )
-target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_sfm bench_c2m)
+target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_sfm bench_c2m bench_tracker)
 # PCL only where the map is fused (one translation unit).
 target_include_directories(bench_pipelines PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})

@@ -4,18 +4,20 @@
 #include "pipelines/external/external_pipeline.h"
 #include "pipelines/rgbd/rgbd_pipeline.h"
 #include "pipelines/sfm/sfm_pipeline.h"
+#include "pipelines/tracker/tracker_pipeline.h"
 #include "src/util/error.h"
 
 namespace bench {
 
-bool isKnownPipelineType(const std::string& t) { return t == "colmap" || t == "external" || t == "sfm" || t == "rgbd"; }
-std::string knownPipelineTypes() { return "sfm, rgbd, colmap, external"; }
+bool isKnownPipelineType(const std::string& t) { return t == "colmap" || t == "external" || t == "sfm" || t == "rgbd" || t == "tracker"; }
+std::string knownPipelineTypes() { return "sfm, rgbd, tracker, colmap, external"; }
 
 std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params) {
   std::unique_ptr<Pipeline> p;
   if (type == "colmap") p = std::make_unique<ColmapPipeline>(ColmapOptions::parse(params));
   else if (type == "sfm") p = std::make_unique<SfmPipeline>(SfmOptions::parse(params));
   else if (type == "rgbd") p = std::make_unique<RgbdPipeline>(RgbdOptions::parse(params));
+  else if (type == "tracker") p = std::make_unique<TrackerPipeline>(TrackerOptions::parse(params));
   else if (type == "external") p = std::make_unique<ExternalPipeline>(ExternalOptions::parse(params));
   else throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
   params.finish();

@@ -3,7 +3,6 @@
 // (4x4 cMo: model-to-camera; inverted to camera-to-model), Models/chateau.cao, Config/chateau.xml.
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "datasets/loaders/loader_util.h"
 #include "datasets/loaders/registry.h"
@@ -11,16 +10,7 @@
 #include "src/util/text.h"
 
 namespace bench {
-namespace {
 namespace fs = std::filesystem;
-
-double xmlValue(const std::string& xml, const std::string& tag, double fallback) {
-  const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
-  std::smatch m;
-  if (std::regex_search(xml, m, re)) return std::stod(m[1]);
-  return fallback;
-}
-}  // namespace
 
 std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
 
@@ -58,7 +48,7 @@ Dataset loadCastle(const DatasetSpec& spec) {
   std::string xml;
   const fs::path cfg = fs::path(d.root) / "Config" / "chateau.xml";
   if (fs::exists(cfg)) xml = readFile(cfg.string());
-  d.K = {xmlValue(xml, "px", 700), xmlValue(xml, "py", 700), xmlValue(xml, "u0", 320), xmlValue(xml, "v0", 240), 0, 0};
+  d.K = {xmlNumber(xml, "px", 700), xmlNumber(xml, "py", 700), xmlNumber(xml, "u0", 320), xmlNumber(xml, "v0", 240), 0, 0};
   fillImageSize(d);
   const fs::path model = fs::path(d.root) / "Models" / "chateau.cao";
   if (fs::exists(model)) d.model = model.string();

@@ -1,3 +1,4 @@
+#include <regex>
 #include "datasets/loaders/loader_util.h"
 
 #include <algorithm>
@@ -9,6 +10,13 @@
 #include "src/util/text.h"
 
 namespace bench {
+
+double xmlNumber(const std::string& xml, const std::string& tag, double fallback) {
+  const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
+  std::smatch m;
+  if (std::regex_search(xml, m, re)) return std::stod(m[1]);
+  return fallback;
+}
 
 void imageSize(const std::string& path, int& width, int& height) {
   const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);

@@ -14,6 +14,9 @@ void fillImageSize(Dataset& d);
 // Files in `dir` whose names end with `suffix`, sorted by name.
 std::vector<std::string> listFiles(const std::string& dir, const std::string& suffix);
 // Reads `count` whitespace-separated numbers from a text file (comments after '#' ignored).
+// The number inside <tag>...</tag> of an XML text (ViSP settings files), or `fallback`.
+double xmlNumber(const std::string& xml, const std::string& tag, double fallback);
+
 std::vector<double> readNumbers(const std::string& path, std::size_t count);
 
 }  // namespace bench

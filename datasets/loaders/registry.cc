@@ -9,9 +9,9 @@ namespace bench {
 namespace fs = std::filesystem;
 
 bool isKnownDatasetType(const std::string& t) {
-  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "castle" || t == "synthetic";
+  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "castle" || t == "visp-mbt" || t == "synthetic";
 }
-std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, castle, synthetic"; }
+std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, castle, visp-mbt, synthetic"; }
 
 std::string prepareDataset(const DatasetSpec& spec) {
   if (spec.type != "synthetic") return spec.path;
@@ -29,6 +29,7 @@ Dataset loadDataset(const DatasetSpec& spec) {
   else if (spec.type == "7scenes") d = loadSevenScenes(spec);
   else if (spec.type == "eth3d") d = loadEth3d(spec);
   else if (spec.type == "castle") d = loadCastle(spec);
+  else if (spec.type == "visp-mbt") d = loadVispMbt(spec);
   d.name = spec.name;
   d.type = spec.type;
   if (d.frames.empty()) throw Error("dataset '" + spec.name + "': no frames found under '" + d.root + "'");

@@ -22,6 +22,7 @@ Dataset loadStrecha(const DatasetSpec& spec);
 Dataset loadSevenScenes(const DatasetSpec& spec);
 Dataset loadEth3d(const DatasetSpec& spec);
 Dataset loadCastle(const DatasetSpec& spec);
+Dataset loadVispMbt(const DatasetSpec& spec);
 
 // Default location of ViSP's Castle-simu data (Debian package visp-images-data).
 std::string defaultCastlePath();

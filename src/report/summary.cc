@@ -129,8 +129,8 @@ nlohmann::json collectSummary(const std::string& run_dir) {
   out["pipelines"] = orderFrom(manifest, "pipelines", pipelines);
   out["problems"] = problems;
   nlohmann::json rows = nlohmann::json::array();
-  for (const std::string& ds : out["datasets"])
-    for (const std::string& pl : out["pipelines"]) {
+  for (const std::string ds : out["datasets"])
+    for (const std::string pl : out["pipelines"]) {
       const auto it = cells.find({ds, pl});
       if (it == cells.end()) continue;
       nlohmann::json row = {{"dataset", ds}, {"pipeline", pl}, {"runs", it->second.runs.size()}};

@@ -1,0 +1,198 @@
+#include "pipelines/tracker/tracker_pipeline.h"
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "pipelines/rgbd/map_fusion.h"
+#include "src/io/atomic_file.h"
+#include "src/tracker/initial_pose.h"
+#include "src/util/error.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace fs = std::filesystem;
+
+TrackerOptions TrackerOptions::parse(Params& p) {
+  TrackerOptions o;
+  o.vo = RgbdOptions::parse(p);  // the odometry's own keys (max_keypoints, loop_k, voxel, ...)
+  try {
+    o.mode = parseTrackMode(p.choice("mode", "model+vo", {"model-only", "vo-only", "model+vo"}));
+  } catch (const Error& e) {
+    p.fail("mode", e.what());
+  }
+  o.model = p.text("model", "");
+  ModelTrackerOptions& t = o.tracker;
+  const std::string features = p.choice("features", "edge", {"edge", "edge+klt", "edge+depth", "edge+klt+depth", "klt", "depth"});
+  t.edges = features.find("edge") != std::string::npos;
+  t.klt = features.find("klt") != std::string::npos;
+  t.depth = features.find("depth") != std::string::npos;
+  t.xml = p.text("xml", "");
+  t.me_mask_size = static_cast<int>(p.integer("me_mask_size", t.me_mask_size));
+  t.me_mask_number = static_cast<int>(p.integer("me_mask_number", t.me_mask_number));
+  t.me_range = static_cast<int>(p.integer("me_range", t.me_range));
+  t.me_sample_step = static_cast<int>(p.integer("me_sample_step", t.me_sample_step));
+  t.me_threshold = p.number("me_threshold", t.me_threshold);
+  t.klt_max_features = static_cast<int>(p.integer("klt_max_features", t.klt_max_features));
+  t.depth_step = static_cast<int>(p.integer("depth_step", t.depth_step));
+  t.near = p.number("near", t.near);
+  t.far = p.number("far", t.far);
+  t.fov_clipping = p.boolean("fov_clipping", t.fov_clipping);
+  t.scanline = p.boolean("scanline", t.scanline);
+  t.angle_appear_deg = p.number("angle_appear", t.angle_appear_deg);
+  t.angle_disappear_deg = p.number("angle_disappear", t.angle_disappear_deg);
+  LossThresholds& l = o.loss;
+  l.max_projection_error_deg = p.number("max_projection_error", l.max_projection_error_deg);
+  l.min_features = static_cast<int>(p.integer("min_features", l.min_features));
+  l.max_residual = p.number("max_residual", l.max_residual);
+  l.max_jump_m = p.number("max_jump", l.max_jump_m);
+  o.init = p.choice("init", "groundtruth", {"groundtruth", "pose", "pose_file", "points"});
+  o.init_pose = p.text("init_pose", "");
+  o.init_pose_file = p.text("init_pose_file", "");
+  o.init_points = p.text("init_points", "");
+  o.init_pixels = p.text("init_pixels", "");
+  o.map_every = static_cast<int>(p.integer("map_every", o.map_every));
+  try {
+    t.validate();
+    l.validate();
+  } catch (const std::exception& e) {
+    p.fail("", e.what());
+  }
+  if (o.init == "pose" && o.init_pose.empty()) p.fail("init_pose", "is required with init: pose (\"tx ty tz qx qy qz qw\")");
+  if (o.init == "pose_file" && o.init_pose_file.empty()) p.fail("init_pose_file", "is required with init: pose_file (ViSP MODEL.0.pos)");
+  if (o.init == "points" && (o.init_points.empty() || o.init_pixels.empty()))
+    p.fail("init_points", "init: points needs init_points (ViSP MODEL.init) and init_pixels (u v per point)");
+  if (o.map_every < 1) p.fail("map_every", "must be at least 1");
+  return o;
+}
+
+nlohmann::json TrackerPipeline::toolVersions() const { return {{"visp", vispVersion()}}; }
+
+namespace {
+
+// A file named in the params: as given, else relative to the dataset's folder.
+std::string resolve(const std::string& path, const Dataset& data) {
+  if (path.empty() || fs::exists(path) || fs::path(path).is_absolute()) return path;
+  const fs::path in_data = fs::path(data.root) / path;
+  return fs::exists(in_data) ? in_data.string() : path;
+}
+
+Pose initialPose(const TrackerOptions& o, const Dataset& data, const PinholeK& K) {
+  if (o.init == "groundtruth") {
+    if (!data.frames[0].gt) throw Error("init: groundtruth, but the first frame of '" + data.name + "' has no ground-truth pose");
+    return *data.frames[0].gt;
+  }
+  if (o.init == "pose") {
+    std::istringstream ss(o.init_pose);
+    double v[7];
+    for (double& x : v)
+      if (!(ss >> x)) throw Error("init_pose: expected 7 numbers \"tx ty tz qx qy qz qw\", got '" + o.init_pose + "'");
+    return poseFromQuaternion(Vec3(v[0], v[1], v[2]), v[3], v[4], v[5], v[6]);
+  }
+  if (o.init == "pose_file") return data.model_to_world * readVispPosePose(resolve(o.init_pose_file, data));
+  const std::string pts = resolve(o.init_points, data), px = resolve(o.init_pixels, data);
+  std::vector<Vec3> world = readVispInitPoints(pts);
+  for (Vec3& p : world) p = data.model_to_world.block<3, 3>(0, 0) * p + data.model_to_world.block<3, 1>(0, 3);
+  return solveInitialPose(world, readPixelPoints(px), K, pts + " / " + px).camera_to_world;
+}
+
+}  // namespace
+
+void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  if (data.frames.empty()) throw Error("dataset '" + data.name + "' has no frames");
+  const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
+  if (use_vo && !data.hasDepth())
+    throw Error("the " + toString(o_.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)");
+  const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
+  const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
+  if (use_model && model_file.empty())
+    throw Error("dataset '" + data.name + "' has no 3D model for the tracker: set the dataset's `model` or the pipeline's `model`");
+  if (use_model && !fs::exists(model_file)) throw Error(model_file + ": model file not found");
+  const Pose init = initialPose(o_, data, K);
+
+  std::unique_ptr<VispModelTracker> model;
+  if (use_model) {
+    ModelTrackerOptions mo = o_.tracker;
+    mo.xml = resolve(mo.xml, data);
+    model = std::make_unique<VispModelTracker>(model_file, data.model_to_world, K, data.K.width, data.K.height, mo);
+  }
+  std::unique_ptr<RgbdOdometry> vo;
+  if (use_vo) {
+    RgbdOdometryOptions oo = o_.vo.odometry;
+    oo.surf.threads = ctx.threads;
+    oo.graph.threads = ctx.threads;
+    vo = std::make_unique<RgbdOdometry>(K, oo, ctx.seed);
+  }
+  ModelAidedTracker tracker(o_.mode, model.get(), vo.get(), o_.loss);
+
+  std::vector<KeyframeSamples> samples;
+  std::vector<std::size_t> sample_frame;
+  double load_s = 0, fusion_s = 0;
+  const double t_start = monotonicSeconds();
+  std::vector<double> registration;
+  for (std::size_t i = 0; i < data.frames.size(); ++i) {
+    double t0 = monotonicSeconds();
+    const cv::Mat color = loadImage(data, i);
+    cv::Mat gray;
+    cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
+    const cv::Mat depth = data.hasDepth() ? loadDepth(data, i) : cv::Mat();
+    load_s += monotonicSeconds() - t0;
+    const TrackedFrame& f = i == 0 ? tracker.start(data.frames[i].stamp, gray, depth, init) : tracker.step(data.frames[i].stamp, gray, depth);
+    if (f.status != TrackStatus::Lost) registration.push_back(monotonicSeconds() - t_start);
+    // The map: the odometry's keyframes (model+vo, vo-only), or every n-th frame (model-only).
+    const bool sample = !depth.empty() && f.status != TrackStatus::Lost &&
+                        (vo ? (!vo->frames().empty() && vo->frames().back().keyframe) : i % static_cast<std::size_t>(o_.map_every) == 0);
+    if (sample) {
+      t0 = monotonicSeconds();
+      samples.push_back(sampleKeyframe(color, depth, K, o_.vo.fusion));
+      sample_frame.push_back(i);
+      fusion_s += monotonicSeconds() - t0;
+    }
+    if (i % 10 == 0) ctx.progress(i + 1, data.frames.size());
+  }
+  tracker.finish();
+  const std::vector<TrackedFrame>& frames = tracker.frames();
+  double t0 = monotonicSeconds();
+  if (!samples.empty()) {
+    std::vector<Pose> poses;
+    for (std::size_t f : sample_frame) poses.push_back(frames[f].pose);
+    out.cloud = fuseMap(samples, poses, o_.vo.fusion);
+  }
+  fusion_s += monotonicSeconds() - t0;
+
+  std::ostringstream status;
+  status << "# stamp status projection_error_deg features residual corrected why\n";
+  status.precision(17);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const TrackedFrame& f = frames[i];
+    status << f.stamp << " " << toString(f.status) << " " << f.projection_error_deg << " " << f.features << " " << f.residual << " "
+           << (f.corrected ? 1 : 0) << " " << (f.why.empty() ? "-" : f.why) << "\n";
+    if (f.status == TrackStatus::Lost) {
+      if (out.notes.size() < 50) out.notes.push_back("frame " + std::to_string(data.frames[i].id) + " lost: " + f.why);
+    } else {
+      out.trajectory.push(f.stamp, f.pose);
+    }
+  }
+  writeFileAtomic((fs::path(ctx.work_dir) / "tracking.txt").string(), status.str());
+  const TrackStats& s = tracker.stats();
+  out.addStage("load", load_s);
+  out.addStage("model_tracking", s.model_s);
+  out.addStage("odometry", s.vo_s);
+  out.addStage("fusion", fusion_s);
+  const double n = static_cast<double>(s.frames);
+  out.extra = {{"mode", toString(o_.mode)},
+               {"frames", s.frames},
+               {"model_tracked", s.model},
+               {"aided", s.aided},
+               {"lost", s.lost},
+               {"tracked_fraction", n > 0 ? s.model / n : 0.0},
+               {"losses", s.losses},
+               {"corrections", s.corrections},
+               {"resets", s.resets},
+               {"model_ms_per_frame", n > 0 ? 1000 * s.model_s / n : 0.0},
+               {"vo_ms_per_frame", n > 0 ? 1000 * s.vo_s / n : 0.0},
+               {"registration_s", registration}};
+}
+
+}  // namespace bench

@@ -1,0 +1,71 @@
+#pragma once
+// Model-based tracking of a 3D polygon model (ViSP CAO or WRL) in grey images: ViSP's
+// vpMbGenericTracker with moving edges, optionally KLT points and dense depth, pose by virtual
+// visual servoing with IRLS. This header keeps ViSP out of its users (one translation unit,
+// visp_model_tracker.cc, includes ViSP).
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "src/core/geometry.h"
+#include "src/sfm/two_view.h"
+
+namespace bench {
+
+struct ModelTrackerOptions {
+  bool edges = true, klt = false, depth = false;  // feature types
+  std::string xml;  // a ViSP XML settings file, loaded first (the options below then override it)
+  // Moving edges.
+  int me_mask_size = 5, me_mask_number = 180, me_range = 8, me_sample_step = 4;
+  double me_threshold = 10000, me_mu1 = 0.5, me_mu2 = 0.5;
+  // KLT points.
+  int klt_max_features = 300, klt_window = 5, klt_block = 3, klt_pyramid = 3, klt_mask_border = 5;
+  double klt_quality = 0.01, klt_min_distance = 5, klt_harris = 0.01;
+  // Dense depth.
+  int depth_step = 4;
+  // Visibility: faces are clipped by the near/far planes and the field of view, so model parts
+  // behind the camera are never projected; a face appears/disappears at these angles to the view.
+  double near = 0.05, far = 100;
+  bool fov_clipping = true, scanline = false;
+  double angle_appear_deg = 70, angle_disappear_deg = 80;
+  void validate() const;
+};
+
+struct ModelTrackResult {
+  bool ok = false;                 // the tracker ran without an exception
+  Pose camera_to_world = Pose::Identity();
+  double projection_error_deg = 90;  // ViSP's mean angle between projected model edges and image gradients
+  int features = 0;                  // valid features used by the last pose estimate
+  double residual = 0;               // rms of the last virtual visual servoing residual
+  std::string failure;               // the exception's message when !ok
+};
+
+// What the model-aided tracker needs from a model tracker (tests use stand-ins).
+class FrameModelTracker {
+ public:
+  virtual ~FrameModelTracker() = default;
+  // Sets the pose the next track() starts from (a prediction or a re-initialisation).
+  virtual void setPose(const cv::Mat& gray, const Pose& camera_to_world) = 0;
+  // Tracks one frame; `depth` (CV_32F metres) may be empty. Never throws: a ViSP exception is a
+  // result with ok == false.
+  virtual ModelTrackResult track(const cv::Mat& gray, const cv::Mat& depth) = 0;
+};
+
+class VispModelTracker : public FrameModelTracker {
+ public:
+  // `model_to_world` places the model in the dataset's world frame.
+  VispModelTracker(const std::string& model_file, const Pose& model_to_world, const PinholeK& K, int width, int height,
+                   const ModelTrackerOptions& o);
+  ~VispModelTracker() override;
+  void setPose(const cv::Mat& gray, const Pose& camera_to_world) override;
+  ModelTrackResult track(const cv::Mat& gray, const cv::Mat& depth) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// ViSP's version, for versions.json.
+std::string vispVersion();
+
+}  // namespace bench
