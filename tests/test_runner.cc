@@ -15,26 +15,12 @@
 #include "datasets/synthetic/generator.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
+#include "tests/test_cli.h"
 #include "tests/test_paths.h"
 
 namespace bench {
 namespace {
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int code;
-  std::string output;
-};
-
-CliRun bench(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv = {BENCH_EXE};
-  argv.insert(argv.end(), args.begin(), args.end());
-  fs::remove(log);
-  const int code = runCommand(argv, log);
-  return {code, readFile(log)};
-}
-
-nlohmann::json metrics(const std::string& dir) { return nlohmann::json::parse(readFile(dir + "/metrics.json")); }
 
 // A small synthetic dataset, made once for the whole test program.
 const std::string& tinyDataset() {

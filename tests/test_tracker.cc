@@ -14,6 +14,7 @@
 #include "src/tracker/model_aided.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
+#include "tests/test_cli.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -181,20 +182,6 @@ TEST(ModelAided, ModesSideBySide) {
             std::string::npos);
 }
 
-struct CliRun {
-  int code;
-  std::string output;
-};
-
-CliRun bench(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv = {BENCH_EXE};
-  argv.insert(argv.end(), args.begin(), args.end());
-  fs::remove(log);
-  const int code = runCommand(argv, log);
-  return {code, readFile(log)};
-}
-
-nlohmann::json metrics(const std::string& dir) { return nlohmann::json::parse(readFile(dir + "/metrics.json")); }
 double ate(const nlohmann::json& m) { return m["eval"]["ape"]["translation_m"]["rmse"].get<double>(); }
 
 TEST(TrackerPipeline, ThreeModesOnAShortCorridor) {

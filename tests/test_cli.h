@@ -1,0 +1,29 @@
+#pragma once
+// Running the bench binary from a test: its exit code and everything it printed.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "src/util/subprocess.h"
+#include "src/util/text.h"
+
+namespace bench {
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+inline CliRun bench(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> argv = {BENCH_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::filesystem::remove(log);
+  const int code = runCommand(argv, log);
+  return {code, readFile(log)};
+}
+
+// A run folder's metrics.json.
+inline nlohmann::json metrics(const std::string& dir) { return nlohmann::json::parse(readFile(dir + "/metrics.json")); }
+
+}  // namespace bench
