@@ -208,6 +208,12 @@ TEST(TrackerPipeline, ThreeModesOnAShortCorridor) {
   EXPECT_TRUE(mv.contains("c2m")) << "the map is measured against the corridor mesh";
   EXPECT_TRUE(fs::exists(runs + "model+vo/rep-0/tracking.txt"));
   EXPECT_EQ(nlohmann::json::parse(readFile(runs + "model+vo/rep-0/versions.json"))["visp"], "3.5.0");
+  // The tables show what the aiding buys.
+  const std::string summary = readFile(d + "/results/t/summary.md");
+  const std::size_t at = summary.find("## Model-aided tracking");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_NE(summary.find("| corridor | model+vo | 1.000 | 0.0 ", at), std::string::npos) << summary.substr(at);
+  EXPECT_NE(summary.find("Corrections by the model", at), std::string::npos);
 }
 
 TEST(TrackerPipeline, CastleSimuAndCube) {
@@ -220,6 +226,8 @@ TEST(TrackerPipeline, CastleSimuAndCube) {
                                     "  - {name: model+vo, type: tracker, only: [castle], params: {mode: model+vo}}\n"
                                     "  - {name: cube, type: tracker, only: [cube], params: {mode: model-only, features: edge+klt, init: points, "
                                     "init_points: cube.init, init_pixels: " + std::string(BENCH_SOURCE_DIR) + "/configs/tracker/cube.0.px, xml: cube.xml}}\n"
+                                    "  - {name: cube-wrl, type: tracker, only: [cube], params: {mode: model-only, model: cube.wrl, init: pose_file, "
+                                    "init_pose_file: cube.0.pos, xml: cube.xml}}\n"
                                     "evaluation: {alignment: none}\n");
   const CliRun r = bench({"run", "--quiet", "--jobs", "2", cfg}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -231,6 +239,7 @@ TEST(TrackerPipeline, CastleSimuAndCube) {
   const auto cube = metrics(d + "/results/t/runs/cube/cube/rep-0");
   EXPECT_EQ(cube["extra"]["model_tracked"], 218);
   EXPECT_TRUE(cube["eval"].is_null());  // no ground truth in mbt/cube
+  EXPECT_EQ(metrics(d + "/results/t/runs/cube/cube-wrl/rep-0")["extra"]["model_tracked"], 218);  // the VRML model works too
 }
 
 TEST(TrackerPipeline, BadInputIsAClearError) {

@@ -152,6 +152,7 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
     if (i % 10 == 0) ctx.progress(i + 1, data.frames.size());
   }
   tracker.finish();
+  const double tracking_s = monotonicSeconds() - t_start;
   const std::vector<TrackedFrame>& frames = tracker.frames();
   double t0 = monotonicSeconds();
   if (!samples.empty()) {
@@ -190,6 +191,7 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
                {"losses", s.losses},
                {"corrections", s.corrections},
                {"resets", s.resets},
+               {"ms_per_frame", n > 0 ? 1000 * tracking_s / n : 0.0},
                {"model_ms_per_frame", n > 0 ? 1000 * s.model_s / n : 0.0},
                {"vo_ms_per_frame", n > 0 ? 1000 * s.vo_s / n : 0.0},
                {"registration_s", registration}};

@@ -18,7 +18,7 @@ struct Gated {
 };
 const Gated kGated[] = {{"registered", true, false},       {"ate_rmse", false, false},        {"last_translation", false, false},
                         {"pairwise_translation", false, false}, {"rpe_translation", false, false}, {"rpe_rotation", false, false},
-                        {"c2m_mean", false, false},        {"wall_time", false, true}};
+                        {"c2m_mean", false, false},        {"model_tracked", true, false},    {"wall_time", false, true}};
 
 const nlohmann::json* findRow(const nlohmann::json& s, const std::string& d, const std::string& p) {
   for (const auto& r : s.at("rows"))

@@ -15,7 +15,8 @@ namespace {
 // The tables of the comparison paper, in its order, then the harness's own blocks.
 const char* const kTables[] = {"last_translation", "last_yaw", "last_pitch", "last_roll", "pairwise_translation", "pairwise_yaw",
                                "pairwise_pitch", "pairwise_roll", "wall_time", "ate_rmse", "rpe_translation", "rpe_rotation",
-                               "registered", "c2m_within_0.1", "c2m_mean"};
+                               "registered", "c2m_within_0.1", "c2m_mean", "model_tracked", "losses",
+                               "corrections", "ms_per_frame"};
 
 const MetricDef* def(const std::string& key) {
   for (const MetricDef& m : summaryMetrics())
@@ -29,7 +30,9 @@ const nlohmann::json* cell(const nlohmann::json& s, const std::string& d, const 
   return nullptr;
 }
 
-bool higherIsBetter(const std::string& key) { return key == "registered" || key.rfind("c2m_within", 0) == 0; }
+bool higherIsBetter(const std::string& key) {
+  return key == "registered" || key == "model_tracked" || key == "corrections" || key.rfind("c2m_within", 0) == 0;
+}
 
 struct Value {
   bool present = false, failed = false;

@@ -35,6 +35,13 @@ const std::vector<MetricDef>& summaryMetrics() {
       {"c2m_mean", "C2M mean distance", "m", "/c2m/mean_abs_m", 4},
       {"wall_time", "Wall time", "s", "/timing/wall_s", 1},
       {"peak_rss", "Peak memory", "MB", "/timing/peak_rss_mb", 0},
+      // The model-aided tracker's own figures (runs of other pipelines do not have them).
+      {"model_tracked", "Model-tracked fraction", "", "/extra/tracked_fraction", 3},
+      {"losses", "Model losses", "", "/extra/losses", 1},
+      {"corrections", "Corrections by the model", "", "/extra/corrections", 1},
+      {"ms_per_frame", "Time per frame", "ms", "/extra/ms_per_frame", 1},
+      {"model_ms_per_frame", "Model tracking per frame", "ms", "/extra/model_ms_per_frame", 1},
+      {"vo_ms_per_frame", "Odometry per frame", "ms", "/extra/vo_ms_per_frame", 1},
   };
   return m;
 }
@@ -188,6 +195,28 @@ std::string summaryMarkdown(const nlohmann::json& s) {
         if (m.key == c) o << " " << cellText(row, m) << " |";
     o << "\n";
   }
+  // The model-aided tracker's rows: what the aiding buys.
+  static const std::vector<std::string> tracker_cols = {"model_tracked", "losses", "corrections", "ms_per_frame", "model_ms_per_frame",
+                                                        "vo_ms_per_frame"};
+  bool tracker_header = false;
+  for (const auto& row : s["rows"]) {
+    if (!row["metrics"].contains("model_tracked")) continue;
+    if (!tracker_header) {
+      o << "\n## Model-aided tracking\n\n| dataset | pipeline |";
+      for (const std::string& c : tracker_cols)
+        for (const MetricDef& m : summaryMetrics())
+          if (m.key == c) o << " " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << " |";
+      o << "\n|---|---|";
+      for (std::size_t i = 0; i < tracker_cols.size(); ++i) o << "---:|";
+      o << "\n";
+      tracker_header = true;
+    }
+    o << "| " << row["dataset"].get<std::string>() << " | " << row["pipeline"].get<std::string>() << " |";
+    for (const std::string& c : tracker_cols)
+      for (const MetricDef& m : summaryMetrics())
+        if (m.key == c) o << " " << cellText(row, m) << " |";
+    o << "\n";
+  }
   bool any = false;
   for (const auto& row : s["rows"])
     for (const auto& f : row["failures"]) {
@@ -228,6 +257,9 @@ std::string paperTablesMarkdown(const nlohmann::json& s) {
   std::ostringstream o;
   o << "# Tables: datasets x pipelines\n";
   for (const MetricDef& m : summaryMetrics()) {
+    bool measured = false;
+    for (const auto& row : s["rows"]) measured = measured || row["metrics"].contains(m.key);
+    if (!measured) continue;
     o << "\n## " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << "\n\n| dataset |";
     for (const auto& p : s["pipelines"]) o << " " << p.get<std::string>() << " |";
     o << "\n|---|";
