@@ -15,7 +15,8 @@ datasets:
     synthetic: {frames: 120, width: 640, height: 480, seed: 1}
   - name: castle-simu
     type: castle
-    reference_mesh: ${VISP_IMAGES:-/usr/share/visp-images-data/ViSP-images}/mbt-depth/Castle-simu/Models/chateau.cao
+    # The castle and the cube beside it (chateau.cao alone leaves the cube's points 10-20 cm off).
+    reference_mesh: configs/tracker/castle-scene.cao
   - name: cube
     type: visp-mbt
     path: ${VISP_IMAGES:-/usr/share/visp-images-data/ViSP-images}/mbt/cube

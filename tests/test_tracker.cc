@@ -220,7 +220,8 @@ TEST(TrackerPipeline, CastleSimuAndCube) {
   if (!fs::exists(kVisp + "/mbt-depth/Castle-simu/Images")) GTEST_SKIP() << "visp-images-data is not installed (scripts/install-deps.sh)";
   const std::string d = scratchDir("tracker-castle");
   const std::string cfg = writeText(d, "t.yaml",
-                                    "name: t\noutput: " + d + "/results\ndatasets:\n  - {name: castle, type: castle}\n"
+                                    "name: t\noutput: " + d + "/results\ndatasets:\n  - {name: castle, type: castle, reference_mesh: " +
+                                    std::string(BENCH_SOURCE_DIR) + "/configs/tracker/castle-scene.cao}\n"
                                     "  - {name: cube, type: visp-mbt, path: " + kVisp + "/mbt/cube}\npipelines:\n"
                                     "  - {name: model-only, type: tracker, only: [castle], params: {mode: model-only}}\n"
                                     "  - {name: model+vo, type: tracker, only: [castle], params: {mode: model+vo}}\n"
@@ -235,6 +236,8 @@ TEST(TrackerPipeline, CastleSimuAndCube) {
     const auto m = metrics(d + "/results/t/runs/castle/" + mode + "/rep-0");
     EXPECT_EQ(m["extra"]["model_tracked"], 40) << mode;  // every frame tracked on the model
     EXPECT_LT(ate(m), 0.015) << mode;                    // the regression bound (1.06 / 0.97 cm measured)
+    // The fused map in the model's frame against the castle and its cube (Table-1 block).
+    EXPECT_GT(m["c2m"]["within"][0]["share"].get<double>(), 0.95) << m["c2m"].dump();
   }
   const auto cube = metrics(d + "/results/t/runs/cube/cube/rep-0");
   EXPECT_EQ(cube["extra"]["model_tracked"], 218);
