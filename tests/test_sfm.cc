@@ -148,6 +148,42 @@ TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
     EXPECT_NE(std::find(stages.begin(), stages.end(), s), stages.end()) << s;
 }
 
+TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
+  // With looser registration thresholds some true observations are rejected while the cameras are
+  // rough; track completion adds them back once the adjusted cameras reproject them well.
+  const std::string d = scratchDir("sfm-complete");
+  SyntheticOptions so;
+  so.frames = 16;
+  so.width = 480;
+  so.height = 360;
+  so.focal = 393.75;
+  generateSynthetic(d, so);
+  DatasetSpec spec;
+  spec.name = "corridor";
+  spec.type = "tum";
+  spec.path = d;
+  const Dataset data = loadDataset(spec);
+  double ate[2];
+  int completed[2];
+  for (int on = 0; on < 2; ++on) {
+    auto p = createPipeline("sfm", Params(nlohmann::json{{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1200},
+                                                         {"complete_tracks", on == 1}},
+                                          "params"));
+    RunContext ctx;
+    ctx.work_dir = d;
+    ctx.threads = 2;
+    PipelineOutput out;
+    p->run(data, ctx, out);
+    ASSERT_EQ(out.trajectory.size(), 16u);
+    ate[on] = evaluate(data.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse;
+    completed[on] = out.extra.value("completed_observations", -1);
+  }
+  EXPECT_EQ(completed[0], 0);
+  EXPECT_GT(completed[1], 0);
+  EXPECT_LT(ate[1], 0.01) << "with track completion";
+  EXPECT_LT(ate[1], 1.5 * ate[0] + 1e-3) << "track completion must not make the reconstruction worse";
+}
+
 TEST(SfmPipeline, StrechaFountainAtQuarterResolution) {
   const std::string root = sharedDir() + "/datasets/strecha/fountain-P11";
   if (!std::filesystem::exists(root)) GTEST_SKIP() << "../shared/datasets is absent: Strecha check skipped";

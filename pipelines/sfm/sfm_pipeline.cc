@@ -38,6 +38,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   o.mapping.local_ba_neighbours = static_cast<int>(p.integer("local_ba_neighbours", o.mapping.local_ba_neighbours));
   o.mapping.refine_intrinsics = p.boolean("refine_intrinsics", false);
   o.mapping.scale_weighting = p.boolean("scale_weighting", o.mapping.scale_weighting);
+  o.mapping.complete_tracks = p.boolean("complete_tracks", o.mapping.complete_tracks);
   try {
     o.surf.validate();
     o.match.validate();
@@ -189,6 +190,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   out.extra["points3d"] = rec.points.size();
   out.extra["global_bundle_adjustments"] = rec.global_bas;
   out.extra["retriangulated_tracks"] = rec.retriangulated;
+  out.extra["completed_observations"] = rec.completed;
   // Cumulative time per registered camera (the comparison paper's Figure 17), from the run's start.
   const double before_mapping = [&] {
     double s = 0;

@@ -69,6 +69,7 @@ class Mapper {
     // Final refinement: a tighter outlier threshold, then adjust, re-triangulate, adjust.
     filter_px_ = o_.final_reproj_px;
     filterOutliers();
+    if (o_.complete_tracks) completeTracks();
     globalAdjust();
     globalAdjust();
     for (std::size_t i = 0; i < rec_.registered.size(); ++i)
@@ -315,6 +316,33 @@ class Mapper {
     const double angle = o_.min_angle_deg * M_PI / 180.0;
     for (std::size_t t = 0; t < tracks_.size(); ++t)
       if (track_point_[t] < 0 && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
+    if (o_.complete_tracks) completeTracks();
+  }
+
+  // Track completion: observations of a point's track that are not (or no longer) part of the
+  // point — rejected by a PnP RANSAC or an earlier outlier filter while the cameras were less
+  // accurate — are added back when they reproject within the current threshold (one per image:
+  // the closest). More observations per point, fewer decided by one RANSAC draw.
+  void completeTracks() {
+    for (std::size_t p = 0; p < rec_.points.size(); ++p) {
+      auto& obs = rec_.point_obs[p];
+      if (obs.empty()) continue;
+      std::set<int> have;
+      for (const auto& ob : obs) have.insert(ob.first);
+      std::map<int, std::pair<double, int>> best;  // image -> (error, keypoint)
+      for (const auto& el : tracks_[static_cast<std::size_t>(point_track_[p])]) {
+        if (!rec_.registered[static_cast<std::size_t>(el.first)] || have.count(el.first)) continue;
+        const double e = reprojectionError(rec_.poses[static_cast<std::size_t>(el.first)], rec_.K, rec_.points[p],
+                                           kps_[static_cast<std::size_t>(el.first)][static_cast<std::size_t>(el.second)]);
+        if (e >= filter_px_) continue;
+        const auto it = best.find(el.first);
+        if (it == best.end() || e < it->second.first) best[el.first] = {e, el.second};
+      }
+      for (const auto& [img, b] : best) {
+        obs.push_back({img, b.second});
+        ++rec_.completed;
+      }
+    }
   }
 
   void filterOutliers() {

@@ -27,6 +27,7 @@ struct IncrementalOptions {
   int global_ba_every = 5;       // images registered between global adjustments
   bool refine_intrinsics = false;
   bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
+  bool complete_tracks = false;   // add back track observations that fit the point after each global adjustment (measured neutral on Strecha)
   int threads = 1;
   unsigned seed = 1;
   void validate() const;
@@ -41,7 +42,7 @@ struct Reconstruction {
   PinholeK K{};
   double mapping_s = 0, ba_s = 0;
   std::vector<double> registration_s;  // seconds since mapping began, as each image was registered
-  int global_bas = 0, retriangulated = 0;
+  int global_bas = 0, retriangulated = 0, completed = 0;
 };
 
 // `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):
