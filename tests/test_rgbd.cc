@@ -11,6 +11,7 @@
 #include "src/core/evaluate.h"
 #include "src/io/ply.h"
 #include "src/rgbd/rgbd_odometry.h"
+#include "tests/test_data.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -18,15 +19,9 @@ namespace {
 
 const Dataset& corridor() {
   static const Dataset d = [] {
-    const std::string dir = scratchDir("rgbd-corridor");
     SyntheticOptions o;
     o.frames = 40;
-    generateSynthetic(dir, o);
-    DatasetSpec s;
-    s.name = "corridor";
-    s.type = "tum";
-    s.path = dir;
-    return loadDataset(s);
+    return generatedCorridor("rgbd-corridor", o);
   }();
   return d;
 }

@@ -13,6 +13,7 @@
 #include "src/core/evaluate.h"
 #include "src/sfm/bundle_adjustment.h"
 #include "src/sfm/two_view.h"
+#include "tests/test_data.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -117,15 +118,10 @@ TEST(SfmGeometry, BundleAdjustmentRecoversPerturbedScene) {
 }
 
 TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
-  const std::string d = scratchDir("sfm-corridor");
   SyntheticOptions so;
   so.frames = 40;
-  generateSynthetic(d, so);
-  DatasetSpec spec;
-  spec.name = "corridor";
-  spec.type = "tum";
-  spec.path = d;
-  const Dataset data = loadDataset(spec);
+  const Dataset data = generatedCorridor("sfm-corridor", so);
+  const std::string d = data.root;
   auto p = createPipeline("sfm", Params(nlohmann::json{{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}}, "params"));
   RunContext ctx;
   ctx.work_dir = d;
@@ -151,18 +147,13 @@ TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
 TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   // With looser registration thresholds some true observations are rejected while the cameras are
   // rough; track completion adds them back once the adjusted cameras reproject them well.
-  const std::string d = scratchDir("sfm-complete");
   SyntheticOptions so;
   so.frames = 16;
   so.width = 480;
   so.height = 360;
   so.focal = 393.75;
-  generateSynthetic(d, so);
-  DatasetSpec spec;
-  spec.name = "corridor";
-  spec.type = "tum";
-  spec.path = d;
-  const Dataset data = loadDataset(spec);
+  const Dataset data = generatedCorridor("sfm-complete", so);
+  const std::string d = data.root;
   double ate[2];
   int completed[2];
   for (int on = 0; on < 2; ++on) {

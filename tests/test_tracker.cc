@@ -15,6 +15,7 @@
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
+#include "tests/test_data.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -107,18 +108,12 @@ struct Sequence {
 const Sequence& corridorSequence() {
   static const Sequence s = [] {
     Sequence q;
-    const std::string d = scratchDir("tracker-seq");
     SyntheticOptions o;
     o.frames = 30;
     o.width = 320;
     o.height = 240;
     o.focal = 262.5;
-    generateSynthetic(d, o);
-    DatasetSpec spec;
-    spec.name = "seq";
-    spec.type = "tum";
-    spec.path = d;
-    q.data = loadDataset(spec);
+    q.data = generatedCorridor("tracker-seq", o);
     for (const Frame& f : q.data.frames) q.gt.push_back(*f.gt);
     return q;
   }();

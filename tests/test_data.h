@@ -1,0 +1,22 @@
+#pragma once
+// A generated synthetic corridor in a fresh scratch folder, loaded like any TUM-layout dataset.
+#include <string>
+
+#include "datasets/dataset.h"
+#include "datasets/loaders/registry.h"
+#include "datasets/synthetic/generator.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+
+inline Dataset generatedCorridor(const std::string& scratch_name, const SyntheticOptions& o) {
+  const std::string dir = scratchDir(scratch_name);
+  generateSynthetic(dir, o);
+  DatasetSpec s;
+  s.name = "corridor";
+  s.type = "tum";
+  s.path = dir;
+  return loadDataset(s);
+}
+
+}  // namespace bench
