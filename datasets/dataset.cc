@@ -36,11 +36,24 @@ std::size_t Dataset::framesWithGroundTruth() const {
   return n;
 }
 
+const Intrinsics& Dataset::intrinsics(std::size_t i) const {
+  const Frame& f = frames.at(i);
+  return f.K ? *f.K : K;
+}
+
+bool Dataset::perFrameIntrinsics() const {
+  for (const Frame& f : frames)
+    if (f.K) return true;
+  return false;
+}
+
 namespace {
-cv::Mat resized(const cv::Mat& m, const Dataset& d, int interp) {
+// To the frame's size after `resize` (each image keeps its own size times the factor).
+cv::Mat resized(const cv::Mat& m, const Dataset& d, std::size_t i, int interp) {
   if (d.resize == 1.0) return m;
+  const Intrinsics& K = d.intrinsics(i);
   cv::Mat out;
-  cv::resize(m, out, cv::Size(d.K.width, d.K.height), 0, 0, interp);
+  cv::resize(m, out, cv::Size(K.width, K.height), 0, 0, interp);
   return out;
 }
 
@@ -62,14 +75,14 @@ cv::Mat loadImage(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_COLOR);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return resized(m, d, cv::INTER_AREA);
+  return resized(m, d, i, cv::INTER_AREA);
 }
 
 cv::Mat loadGray(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return resized(m, d, cv::INTER_AREA);
+  return resized(m, d, i, cv::INTER_AREA);
 }
 
 cv::Mat loadDepth(const Dataset& d, std::size_t i) {
@@ -86,7 +99,7 @@ cv::Mat loadDepth(const Dataset& d, std::size_t i) {
   cv::Mat m;
   raw.convertTo(m, CV_32F, d.depth_scale);
   m.setTo(0.0f, raw == 65535);  // saturated readings (7-Scenes marks invalid depth so) are no reading
-  return resized(m, d, cv::INTER_NEAREST);
+  return resized(m, d, i, cv::INTER_NEAREST);
 }
 
 }  // namespace bench

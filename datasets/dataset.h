@@ -27,6 +27,9 @@ struct Frame {
   std::string image;    // path
   std::string depth;    // path, empty when the frame has no depth
   std::optional<Pose> gt;  // camera-to-world
+  // This frame's own intrinsics (after resize) when they differ from the dataset's, e.g. a set
+  // whose images have different sizes; unset: the dataset's K.
+  std::optional<Intrinsics> K;
 };
 
 struct Dataset {
@@ -48,6 +51,10 @@ struct Dataset {
   Trajectory groundTruth() const;
   // Number of selected frames that have a ground-truth pose.
   std::size_t framesWithGroundTruth() const;
+  // Intrinsics of frame i (its own, or the dataset's).
+  const Intrinsics& intrinsics(std::size_t i) const;
+  // True when some frame has intrinsics of its own (pipelines that need one camera refuse it).
+  bool perFrameIntrinsics() const;
 };
 
 // Colour image (BGR 8-bit, grey images converted), resized. Throws bench::Error naming the file

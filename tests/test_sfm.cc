@@ -3,6 +3,10 @@
 // Strecha at reduced resolution.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
 #include <filesystem>
 #include <opencv2/calib3d.hpp>
 #include <random>
@@ -13,6 +17,7 @@
 #include "src/core/evaluate.h"
 #include "src/sfm/bundle_adjustment.h"
 #include "src/sfm/two_view.h"
+#include "src/io/colmap_model.h"
 #include "tests/test_data.h"
 #include "tests/test_paths.h"
 
@@ -173,6 +178,62 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   EXPECT_GT(completed[1], 0);
   EXPECT_LT(ate[1], 0.01) << "with track completion";
   EXPECT_LT(ate[1], 1.5 * ate[0] + 1e-3) << "track completion must not make the reconstruction worse";
+}
+
+TEST(SfmPipeline, ImagesOfDifferentSizes) {
+  // A Strecha-layout set made from the corridor in which every other image is 3/4 the size
+  // (with its own camera file), written as EXIF-less JPEGs, one of them grey: every image loads
+  // with its own intrinsics and registers.
+  SyntheticOptions so;
+  so.frames = 14;
+  const Dataset src = generatedCorridor("sfm-sizes-src", so);
+  const std::string d = scratchDir("sfm-sizes");
+  std::filesystem::create_directories(d + "/images");
+  std::filesystem::create_directories(d + "/gt_dense_cameras");
+  for (std::size_t i = 0; i < src.frames.size(); ++i) {
+    cv::Mat img = loadImage(src, i);
+    Intrinsics K = src.K;
+    if (i % 2 == 1) {
+      K = src.K.scaled(0.75);
+      cv::resize(img, img, cv::Size(K.width, K.height), 0, 0, cv::INTER_AREA);
+    }
+    if (i == 4) cv::cvtColor(img, img, cv::COLOR_BGR2GRAY);
+    char name[32];
+    std::snprintf(name, sizeof name, "%04zu.jpg", i);
+    cv::imwrite(d + "/images/" + name, img, {cv::IMWRITE_JPEG_QUALITY, 95});
+    const Pose& T = *src.frames[i].gt;
+    std::ostringstream cam;
+    cam.precision(12);
+    cam << K.fx << " 0 " << K.cx << "\n0 " << K.fy << " " << K.cy << "\n0 0 1\n0 0 0\n";
+    for (int r = 0; r < 3; ++r) cam << T(r, 0) << " " << T(r, 1) << " " << T(r, 2) << "\n";
+    cam << T(0, 3) << " " << T(1, 3) << " " << T(2, 3) << "\n" << K.width << " " << K.height << "\n";
+    writeText(d + "/gt_dense_cameras", std::string(name) + ".camera", cam.str());
+  }
+  DatasetSpec spec;
+  spec.name = "sizes";
+  spec.type = "strecha";
+  spec.path = d;
+  const Dataset data = loadDataset(spec);
+  ASSERT_TRUE(data.perFrameIntrinsics());
+  EXPECT_EQ(data.intrinsics(1).width, 480);
+  EXPECT_EQ(loadGray(data, 1).cols, 480);
+  EXPECT_EQ(loadGray(data, 2).cols, 640);
+  EXPECT_EQ(loadImage(data, 4).channels(), 3);  // a grey JPEG loads as colour for the cloud
+  auto p = createPipeline("sfm", Params(nlohmann::json{{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1500}}, "params"));
+  RunContext ctx;
+  ctx.work_dir = d;
+  ctx.threads = 2;
+  PipelineOutput out;
+  p->run(data, ctx, out);
+  EXPECT_EQ(out.trajectory.size(), 14u);
+  const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
+  EXPECT_LT(r.ape_translation.rmse, 0.01) << "ATE rmse " << r.ape_translation.rmse;
+  const ColmapModel m = readColmapModel(d + "/model");
+  EXPECT_EQ(m.cameras.size(), 8u);  // the reference camera and one per smaller image
+  // A pipeline that needs one camera says so.
+  auto colmap = createPipeline("colmap", Params(nlohmann::json::object(), "params"));
+  PipelineOutput o2;
+  EXPECT_NE(errorOf([&] { colmap->run(data, ctx, o2); }).find("intrinsics of their own"), std::string::npos);
 }
 
 TEST(SfmPipeline, StrechaFountainAtQuarterResolution) {

@@ -59,6 +59,8 @@ Dataset loadDataset(const DatasetSpec& spec) {
     throw Error("dataset '" + spec.name + "': no camera intrinsics known; give 'intrinsics: [fx, fy, cx, cy]' in the config");
   d.resize = spec.resize;
   d.K = d.K.scaled(spec.resize);
+  for (Frame& f : d.frames)
+    if (f.K) f.K = f.K->scaled(spec.resize);
   if (!spec.reference_mesh.empty()) d.reference_mesh = spec.reference_mesh;
   if (!spec.model.empty()) d.model = spec.model;
   if (spec.model_transform) {

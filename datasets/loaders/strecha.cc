@@ -31,7 +31,11 @@ Dataset loadStrecha(const DatasetSpec& spec) {
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) R(r, c) = v[static_cast<std::size_t>(12 + r * 3 + c)];
       f.gt = makePose(R, Vec3(v[21], v[22], v[23]));
-      if (!d.K.valid()) d.K = {v[0], v[4], v[2], v[5], static_cast<int>(v[24]), static_cast<int>(v[25])};
+      const Intrinsics K{v[0], v[4], v[2], v[5], static_cast<int>(v[24]), static_cast<int>(v[25])};
+      if (!d.K.valid()) d.K = K;
+      // Images of another size or camera keep their own intrinsics.
+      else if (K.fx != d.K.fx || K.fy != d.K.fy || K.cx != d.K.cx || K.cy != d.K.cy || K.width != d.K.width || K.height != d.K.height)
+        f.K = K;
       if (!f.gt->allFinite()) throw fileError(cam, 0, "camera pose is not finite");
     }
     d.frames.push_back(f);

@@ -84,6 +84,9 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
   const std::string seed = std::to_string(ctx.seed);
   char params[256];
   // COLMAP puts the centre of the first pixel at (0.5, 0.5); the harness (like OpenCV) at (0, 0).
+  if (data.perFrameIntrinsics())
+    throw Error("dataset '" + data.name + "' has images with intrinsics of their own; the colmap pipeline passes one known camera to "
+                "COLMAP (per-image cameras are not passed yet)");
   std::snprintf(params, sizeof params, "%.10g,%.10g,%.10g,%.10g", data.K.fx, data.K.fy, data.K.cx + 0.5, data.K.cy + 0.5);
   auto step = [&](const std::string& stage, std::vector<std::string> argv) {
     const double s = monotonicSeconds();

@@ -19,6 +19,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   o.surf.octaves = static_cast<int>(p.integer("octaves", 4));
   o.surf.extended = p.boolean("extended", false);
   o.surf.upright = p.boolean("upright", false);
+  o.surf.refine_location = p.boolean("refine_location", o.surf.refine_location);
   o.match.ratio = p.number("ratio", 0.8);
   o.match.mutual = p.boolean("mutual", true);
   o.match.laplacian_gating = p.boolean("laplacian_gating", true);
@@ -61,15 +62,20 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   double t0 = monotonicSeconds();
   std::vector<SurfFeatures> feats(n);
   std::vector<std::vector<cv::Vec3b>> colors(n);
-  std::vector<std::vector<Eigen::Vector2d>> kps(n);
+  // kps: keypoints in the reference camera (the dataset's K). An image with intrinsics of its own
+  // (another size or camera) has its keypoints mapped through its own K^-1 and the reference K:
+  // the same rays, so one pinhole model serves every image. kps_image: as detected, for export.
+  std::vector<std::vector<Eigen::Vector2d>> kps(n), kps_image(n);
   std::vector<std::vector<float>> scales(n);
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
     cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
     feats[i] = detectSurf(gray, so);
+    const Intrinsics& Ki = data.intrinsics(i);
     for (const SurfKeypoint& k : feats[i].keypoints) {
-      kps[i].emplace_back(k.x, k.y);
+      kps_image[i].emplace_back(k.x, k.y);
+      kps[i].emplace_back(data.K.fx * (k.x - Ki.cx) / Ki.fx + data.K.cx, data.K.fy * (k.y - Ki.cy) / Ki.fy + data.K.cy);
       scales[i].push_back(k.scale);
       colors[i].push_back(color.at<cv::Vec3b>(std::clamp(static_cast<int>(std::lround(k.y)), 0, color.rows - 1),
                                               std::clamp(static_cast<int>(std::lround(k.x)), 0, color.cols - 1)));
@@ -108,10 +114,10 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
       const auto [i, j] = pairs[k];
       std::vector<cv::Point2f> a, c;
       for (const FeatureMatch& m : raw[k]) {
-        const auto& p = feats[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(m.a)];
-        const auto& q = feats[static_cast<std::size_t>(j)].keypoints[static_cast<std::size_t>(m.b)];
-        a.emplace_back(p.x, p.y);
-        c.emplace_back(q.x, q.y);
+        const Eigen::Vector2d& p = kps[static_cast<std::size_t>(i)][static_cast<std::size_t>(m.a)];
+        const Eigen::Vector2d& q = kps[static_cast<std::size_t>(j)][static_cast<std::size_t>(m.b)];
+        a.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+        c.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()));
       }
       const TwoViewResult tv = verifyTwoView(a, c, K, o_.verify_px, ctx.seed + static_cast<unsigned>(k), false);
       if (!tv.ok || static_cast<int>(tv.inliers.size()) < o_.min_inliers) continue;
@@ -147,6 +153,8 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   }
   PointCloud cloud;
   ColmapModel model;
+  // One COLMAP camera for the reference intrinsics (as refined), one more for each image with
+  // intrinsics of its own; 2D points as detected in each image.
   model.cameras.push_back({1, "PINHOLE", data.K.width, data.K.height, {rec.K.fx, rec.K.fy, rec.K.cx + 0.5, rec.K.cy + 0.5}});
   std::vector<long> image_id(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -155,7 +163,13 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
     im.id = static_cast<long>(model.images.size()) + 1;
     im.name = std::filesystem::path(data.frames[i].image).filename().string();
     im.world_to_camera = makePose(rec.poses[i].R, rec.poses[i].t);
-    for (const auto& k : kps[i]) im.points2d.push_back({k.x() + 0.5, k.y() + 0.5});
+    im.camera_id = 1;
+    if (data.frames[i].K) {
+      const Intrinsics& Ki = *data.frames[i].K;
+      im.camera_id = static_cast<long>(model.cameras.size()) + 1;
+      model.cameras.push_back({im.camera_id, "PINHOLE", Ki.width, Ki.height, {Ki.fx, Ki.fy, Ki.cx + 0.5, Ki.cy + 0.5}});
+    }
+    for (const auto& k : kps_image[i]) im.points2d.push_back({k.x() + 0.5, k.y() + 0.5});
     im.point3d_ids.assign(kps[i].size(), -1);
     image_id[i] = im.id;
     model.images.push_back(std::move(im));

@@ -104,6 +104,8 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
   const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
   if (use_vo && !data.hasDepth())
     throw Error("the " + toString(o_.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)");
+  if (data.perFrameIntrinsics())
+    throw Error("dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera");
   const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
   const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
   if (use_model && model_file.empty())

@@ -282,15 +282,29 @@ SurfFeatures detectSurf(const cv::Mat& gray, const SurfOptions& o) {
           const float v = m.at(r, c);
           if (v < o.hessian_threshold || !isMax(b, m, t, r, c)) continue;
           double off[3];
-          if (!interpolate(b, m, t, r, c, off)) continue;
-          if (std::abs(off[0]) > 1.0 || std::abs(off[1]) > 1.0 || std::abs(off[2]) > 1.0) continue;
+          int rr = r, cc = c;
+          if (!interpolate(b, m, t, rr, cc, off)) continue;
+          if (o.refine_location) {
+            bool inside = true;
+            for (int it = 0; it < 3 && (std::abs(off[0]) > 0.5 || std::abs(off[1]) > 0.5); ++it) {
+              cc += static_cast<int>(std::lround(off[0]));
+              rr += static_cast<int>(std::lround(off[1]));
+              if (rr < margin || rr >= m.rows - margin || cc < margin || cc >= m.cols - margin || !interpolate(b, m, t, rr, cc, off)) {
+                inside = false;
+                break;
+              }
+            }
+            if (!inside || std::abs(off[0]) > 0.5 || std::abs(off[1]) > 0.5 || std::abs(off[2]) > 1.0) continue;
+          } else if (std::abs(off[0]) > 1.0 || std::abs(off[1]) > 1.0 || std::abs(off[2]) > 1.0) {
+            continue;
+          }
           SurfKeypoint k;
-          k.x = static_cast<float>((c + off[0]) * step);
-          k.y = static_cast<float>((r + off[1]) * step);
+          k.x = static_cast<float>((cc + off[0]) * step);
+          k.y = static_cast<float>((rr + off[1]) * step);
           const double size = m.size + off[2] * (t.size - m.size);
           k.scale = static_cast<float>(1.2 * size / 9.0);
           k.response = v;
-          k.laplacian = m.lap[static_cast<std::size_t>(r) * m.cols + c];
+          k.laplacian = m.lap[static_cast<std::size_t>(rr) * m.cols + cc];
           found.push_back(k);
         }
     }

@@ -20,6 +20,10 @@ struct SurfOptions {
   bool upright = false;              // no orientation (U-SURF)
   int max_keypoints = 0;             // 0: no cap; else the strongest, spread over the image
   int grid = 8;                      // cells per side for spreading the cap
+  // Sub-pixel localisation: the quadratic fit is moved to the neighbouring sample while its offset
+  // exceeds half a sample (up to 3 moves) and kept only within half a sample; off: one fit, kept
+  // within one sample.
+  bool refine_location = false;
   int threads = 0;                   // 0: all cores
   void validate() const;             // throws std::invalid_argument naming the option
 };
