@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <random>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -169,6 +170,39 @@ TEST(Surf, BlobIsFoundAtItsScaleAndCentre) {
   EXPECT_EQ(best.laplacian, 1);
   EXPECT_GT(best.scale, 6.0 / 1.6);
   EXPECT_LT(best.scale, 6.0 * 1.6);
+}
+
+TEST(Surf, RefinedLocationOfLargeBlobs) {
+  // Large blobs are found at coarse octaves (sampling step 2-4 px): re-fitting at the neighbouring
+  // sample while the offset exceeds half a sample keeps their centres within a fraction of a step.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> frac(0.0, 1.0);
+  double err[2] = {0, 0};
+  int found[2] = {0, 0};
+  for (int trial = 0; trial < 24; ++trial) {
+    const double cx = 150 + 4 * frac(rng), cy = 140 + 4 * frac(rng), sigma = 10 + 6 * frac(rng);
+    cv::Mat img(300, 300, CV_8UC1, cv::Scalar(210));
+    for (int y = 0; y < 300; ++y)
+      for (int x = 0; x < 300; ++x)
+        img.at<uchar>(y, x) = static_cast<uchar>(210 - 160 * std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (2 * sigma * sigma)));
+    for (int refine = 0; refine < 2; ++refine) {
+      SurfOptions o;
+      o.hessian_threshold = 20;
+      o.refine_location = refine == 1;
+      const SurfFeatures f = detectSurf(img, o);
+      if (f.keypoints.empty()) continue;
+      const auto best = *std::max_element(f.keypoints.begin(), f.keypoints.end(),
+                                          [](const SurfKeypoint& a, const SurfKeypoint& b) { return a.response < b.response; });
+      err[refine] += std::hypot(best.x - cx, best.y - cy);
+      ++found[refine];
+    }
+  }
+  EXPECT_GE(found[1], 20);
+  ASSERT_GT(found[0], 0);
+  const double legacy = err[0] / found[0], refined = err[1] / found[1];
+  std::printf("large blobs: mean centre error %.3f px refined (%d of 24 found), %.3f px with one fit (%d)\n", refined, found[1], legacy, found[0]);
+  EXPECT_LT(refined, 1.0);
+  EXPECT_LE(refined, legacy + 0.05);
 }
 
 TEST(Surf, RejectsBadInput) {
