@@ -42,6 +42,19 @@ pipelines:
     type: colmap
     only: [corridor-s3, castle-simu, fountain-P11, Herz-Jesus-P8, entry-P10, 7scenes-stride4]
     params: {matching: sequential, overlap: 8, max_features: 4096}
+  # The model-aided tracker (configs/tracker.yaml has the three modes side by side).
+  - name: tracker-model-only
+    type: tracker
+    only: [castle-simu]
+    params: {mode: model-only}
+  - name: tracker-model+vo
+    type: tracker
+    only: [castle-simu]
+    params: {mode: model+vo}
+  - name: tracker-model+vo-kd
+    type: tracker
+    only: [corridor]
+    params: {mode: model+vo, features: edge+klt+depth, max_jump: 0.02}
 
 evaluation:
   alignment: sim3
