@@ -20,7 +20,9 @@ datasets:
 pipelines:
   - name: sfm
     type: sfm
-    params: {pairs: exhaustive, max_keypoints: 6000}
+    # 9000 keypoints and ratio 0.75: ATE mean over 8 seeds HJ 4.28 / entry 7.09 mm, against
+    # 4.78 / 7.65 with 6000 and 0.8 (the seed-to-seed spread is 0.5 / 1.3 mm); fountain the same.
+    params: {pairs: exhaustive, max_keypoints: 9000, ratio: 0.75}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}
