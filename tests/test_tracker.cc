@@ -253,6 +253,16 @@ TEST(TrackerPipeline, BadInputIsAClearError) {
   EXPECT_NE(configError("  - {name: x, type: tracker, params: {mode: model-and-vo}}\n").find("c.yaml:6: pipelines[0].params.mode"),
             std::string::npos);
   EXPECT_NE(configError("  - {name: x, type: tracker, params: {init: points}}\n").find("init_points"), std::string::npos);
+  // A model with an unknown keyword: the run fails naming the file and line, before ViSP sees it.
+  writeText(d, "bad.cao", "V1\n# points\n3\n0 0 0\n1 0 0\n0 1 0\ncylinders 2\n");
+  {
+    const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", base + "  - {name: x, type: tracker, params: {mode: model-only, model: " + d +
+                                                                        "/bad.cao}}\n")},
+                           d + "/log.txt");
+    EXPECT_EQ(r.code, 1) << r.output;
+    const auto m = metrics(d + "/results/t/runs/corridor/x/rep-0");
+    EXPECT_NE(m["error"].get<std::string>().find("bad.cao:"), std::string::npos) << m.dump();
+  }
   // A run whose init file has too few points fails with the file named; the matrix goes on.
   const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", base + "  - {name: x, type: tracker, params: {init: points, init_points: " + d +
                                                                       "/three.init, init_pixels: " + d + "/px.txt}}\n")},

@@ -7,6 +7,7 @@
 
 #include "pipelines/rgbd/map_fusion.h"
 #include "src/io/atomic_file.h"
+#include "src/io/mesh_io.h"
 #include "src/tracker/initial_pose.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -111,6 +112,9 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
   if (use_model && model_file.empty())
     throw Error("dataset '" + data.name + "' has no 3D model for the tracker: set the dataset's `model` or the pipeline's `model`");
   if (use_model && !fs::exists(model_file)) throw Error(model_file + ": model file not found");
+  // Our own reader checks the model first (unknown keywords, short or non-planar faces, bad
+  // indices: file:line), so ViSP only ever sees a model that parses.
+  if (use_model) readMesh(model_file);
   const Pose init = initialPose(o_, data, K);
 
   std::unique_ptr<VispModelTracker> model;
