@@ -20,9 +20,11 @@ datasets:
 pipelines:
   - name: sfm
     type: sfm
-    # 9000 keypoints and ratio 0.75: ATE mean over 8 seeds HJ 4.28 / entry 7.09 mm, against
-    # 4.78 / 7.65 with 6000 and 0.8 (the seed-to-seed spread is 0.5 / 1.3 mm); fountain the same.
-    params: {pairs: exhaustive, max_keypoints: 9000, ratio: 0.75}
+    # Measured over 4-8 seeds at full resolution (the seed-to-seed spread matters, see the issue):
+    # 12000 keypoints, ratio 0.75 and a 3 px verification threshold give HJ 3.73, entry 6.58,
+    # fountain 2.76 mm, against 4.78 / 7.65 / 2.6 with 6000, 0.8 and 1 px; the looser threshold
+    # keeps the true matches of coarse-scale keypoints and makes the result far less seed-dependent.
+    params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}
