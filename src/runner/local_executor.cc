@@ -9,10 +9,13 @@
 #include <thread>
 
 #include "src/runner/run_cell.h"
+#include "src/util/parallel.h"
 
 namespace bench {
 
-int machineCores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+namespace {
+int machineCores() { return resolveThreads(0); }
+}  // namespace
 
 int LocalExecutor::defaultThreads(const RunConfig&) const { return std::max(1, machineCores() / jobs_); }
 

@@ -17,6 +17,4 @@ class LocalExecutor : public Executor {
   int jobs_;
 };
 
-int machineCores();
-
 }  // namespace bench
