@@ -18,12 +18,6 @@ const char* const kTables[] = {"last_translation", "last_yaw", "last_pitch", "la
                                "registered", "c2m_within_0.1", "c2m_mean", "model_tracked", "losses",
                                "corrections", "ms_per_frame"};
 
-const MetricDef* def(const std::string& key) {
-  for (const MetricDef& m : summaryMetrics())
-    if (m.key == key) return &m;
-  return nullptr;
-}
-
 const nlohmann::json* cell(const nlohmann::json& s, const std::string& d, const std::string& p) {
   for (const auto& r : s.at("rows"))
     if (r.at("dataset") == d && r.at("pipeline") == p) return &r;
@@ -93,7 +87,7 @@ std::string renderReport(const nlohmann::json& s, const ReportOptions& o) {
     return r;
   };
   for (const char* key : kTables) {
-    const MetricDef* m = def(key);
+    const MetricDef* m = findMetric(key);
     if (!m) continue;
     bool any = false;
     for (const auto& d : datasets)

@@ -46,6 +46,12 @@ const std::vector<MetricDef>& summaryMetrics() {
   return m;
 }
 
+const MetricDef* findMetric(const std::string& key) {
+  for (const MetricDef& m : summaryMetrics())
+    if (m.key == key) return &m;
+  return nullptr;
+}
+
 namespace {
 
 std::vector<std::string> orderFrom(const nlohmann::json& manifest, const char* key, std::vector<std::string> found) {
@@ -174,48 +180,44 @@ nlohmann::json collectSummary(const std::string& run_dir) {
   return out;
 }
 
+namespace {
+// A Markdown table of `rows` over the metric columns `cols` (with "ok/runs" when with_ok).
+void markdownTable(std::ostream& o, const std::vector<const nlohmann::json*>& rows, const std::vector<std::string>& cols, bool with_ok) {
+  o << "| dataset | pipeline |" << (with_ok ? " ok/runs |" : "");
+  for (const std::string& c : cols) {
+    const MetricDef& m = *findMetric(c);
+    o << " " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << " |";
+  }
+  o << "\n|---|---|" << (with_ok ? "---|" : "");
+  for (std::size_t i = 0; i < cols.size(); ++i) o << "---:|";
+  o << "\n";
+  for (const nlohmann::json* row : rows) {
+    o << "| " << (*row)["dataset"].get<std::string>() << " | " << (*row)["pipeline"].get<std::string>() << " |";
+    if (with_ok) o << " " << (*row)["ok"].get<int>() << "/" << (*row)["runs"].get<int>() << " |";
+    for (const std::string& c : cols) o << " " << cellText(*row, *findMetric(c)) << " |";
+    o << "\n";
+  }
+}
+}  // namespace
+
 std::string summaryMarkdown(const nlohmann::json& s) {
   static const std::vector<std::string> cols = {"registered", "last_translation", "last_rotation", "pairwise_translation",
                                                 "pairwise_rotation", "ate_rmse", "rpe_translation", "rpe_rotation", "c2m_within_0.1", "c2m_mean",
                                                 "wall_time", "peak_rss"};
-  std::ostringstream o;
-  o << "# Summary: " << s["run_dir"].get<std::string>() << "\n\nMean over successful repeats (± sample std when more than one).\n\n";
-  o << "| dataset | pipeline | ok/runs |";
-  for (const std::string& c : cols)
-    for (const MetricDef& m : summaryMetrics())
-      if (m.key == c) o << " " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << " |";
-  o << "\n|---|---|---|";
-  for (std::size_t i = 0; i < cols.size(); ++i) o << "---:|";
-  o << "\n";
-  for (const auto& row : s["rows"]) {
-    o << "| " << row["dataset"].get<std::string>() << " | " << row["pipeline"].get<std::string>() << " | " << row["ok"].get<int>() << "/"
-      << row["runs"].get<int>() << " |";
-    for (const std::string& c : cols)
-      for (const MetricDef& m : summaryMetrics())
-        if (m.key == c) o << " " << cellText(row, m) << " |";
-    o << "\n";
-  }
-  // The model-aided tracker's rows: what the aiding buys.
+  // The model-aided tracker's rows get a table of their own: what the aiding buys.
   static const std::vector<std::string> tracker_cols = {"model_tracked", "losses", "corrections", "ms_per_frame", "model_ms_per_frame",
                                                         "vo_ms_per_frame"};
-  bool tracker_header = false;
+  std::ostringstream o;
+  o << "# Summary: " << s["run_dir"].get<std::string>() << "\n\nMean over successful repeats (± sample std when more than one).\n\n";
+  std::vector<const nlohmann::json*> all, tracker;
   for (const auto& row : s["rows"]) {
-    if (!row["metrics"].contains("model_tracked")) continue;
-    if (!tracker_header) {
-      o << "\n## Model-aided tracking\n\n| dataset | pipeline |";
-      for (const std::string& c : tracker_cols)
-        for (const MetricDef& m : summaryMetrics())
-          if (m.key == c) o << " " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << " |";
-      o << "\n|---|---|";
-      for (std::size_t i = 0; i < tracker_cols.size(); ++i) o << "---:|";
-      o << "\n";
-      tracker_header = true;
-    }
-    o << "| " << row["dataset"].get<std::string>() << " | " << row["pipeline"].get<std::string>() << " |";
-    for (const std::string& c : tracker_cols)
-      for (const MetricDef& m : summaryMetrics())
-        if (m.key == c) o << " " << cellText(row, m) << " |";
-    o << "\n";
+    all.push_back(&row);
+    if (row["metrics"].contains("model_tracked")) tracker.push_back(&row);
+  }
+  markdownTable(o, all, cols, true);
+  if (!tracker.empty()) {
+    o << "\n## Model-aided tracking\n\n";
+    markdownTable(o, tracker, tracker_cols, false);
   }
   bool any = false;
   for (const auto& row : s["rows"])

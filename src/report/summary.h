@@ -14,6 +14,8 @@ struct MetricDef {
   int precision;
 };
 const std::vector<MetricDef>& summaryMetrics();
+// The metric with this key, or null.
+const MetricDef* findMetric(const std::string& key);
 
 // Reads every RUN_DIR/runs/*/*/rep-*/metrics.json; returns the aggregated summary.
 nlohmann::json collectSummary(const std::string& run_dir);
