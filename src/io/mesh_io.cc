@@ -81,15 +81,30 @@ void readCaoInto(const std::string& path, PolygonModel& m, int depth) {
   // Faces from lines: the lines chained end to start into a polygon.
   const auto& nfl = next("number of faces from lines");
   const long n_fl = integerOf(splitFields(nfl.second)[0], path, nfl.first);
+  // One face record "n i1 .. in [name=...]": its line, fields and n, checked; and its name.
+  struct FaceRecord {
+    long line, n;
+    std::vector<std::string> fields;
+  };
+  auto faceRecord = [&](const char* what, const std::string& items) {
+    const auto& r = next(what);
+    FaceRecord fr{r.first, 0, splitFields(r.second)};
+    fr.n = fr.fields.empty() ? 0 : integerOf(fr.fields[0], path, r.first);
+    if (fr.n < 3) throw fileError(path, r.first, "a face has at least three " + items + ", this one " + std::to_string(fr.n));
+    if (static_cast<long>(fr.fields.size()) < fr.n + 1) throw fileError(path, r.first, "the face lists fewer " + items + " than it says");
+    return fr;
+  };
+  auto addFace = [&](Polygon3& poly, const FaceRecord& fr) {
+    const std::string a = attrs(fr.fields, static_cast<std::size_t>(fr.n + 1));
+    if (!a.empty() && a[0] == '\x01') throw fileError(path, fr.line, "unknown keyword '" + a.substr(1) + "'");
+    poly.name = a;
+    m.faces.push_back(poly);
+  };
   for (long i = 0; i < n_fl; ++i) {
-    const auto& r = next("faces from lines");
-    const auto f = splitFields(r.second);
-    const long n = f.empty() ? 0 : integerOf(f[0], path, r.first);
-    if (n < 3) throw fileError(path, r.first, "a face has at least three lines");
-    if (static_cast<long>(f.size()) < n + 1) throw fileError(path, r.first, "the face lists fewer lines than it says");
+    const FaceRecord fr = faceRecord("faces from lines", "lines");
     Polygon3 poly;
-    for (long j = 0; j < n; ++j) {
-      const int li = index(f[static_cast<std::size_t>(j + 1)], r.first, n_lines, 0);
+    for (long j = 0; j < fr.n; ++j) {
+      const int li = index(fr.fields[static_cast<std::size_t>(j + 1)], fr.line, n_lines, 0);
       line_used[static_cast<std::size_t>(li)] = 1;
       const auto& L = lines[static_cast<std::size_t>(li)];
       if (poly.vertices.empty()) {
@@ -102,30 +117,20 @@ void readCaoInto(const std::string& path, PolygonModel& m, int depth) {
         std::swap(poly.vertices[0], poly.vertices[1]);
         poly.vertices.push_back(L[0] == poly.vertices.back() ? L[1] : L[0]);
       } else {
-        throw fileError(path, r.first, "the face's lines do not form a chain");
+        throw fileError(path, fr.line, "the face's lines do not form a chain");
       }
     }
     if (poly.vertices.size() > 1 && poly.vertices.front() == poly.vertices.back()) poly.vertices.pop_back();
-    const std::string a = attrs(f, static_cast<std::size_t>(n + 1));
-    if (!a.empty() && a[0] == '\x01') throw fileError(path, r.first, "unknown keyword '" + a.substr(1) + "'");
-    poly.name = a;
-    m.faces.push_back(poly);
+    addFace(poly, fr);
   }
   // Faces from points.
   const auto& nfp = next("number of faces from points");
   const long n_fp = integerOf(splitFields(nfp.second)[0], path, nfp.first);
   for (long i = 0; i < n_fp; ++i) {
-    const auto& r = next("faces from points");
-    const auto f = splitFields(r.second);
-    const long n = f.empty() ? 0 : integerOf(f[0], path, r.first);
-    if (n < 3) throw fileError(path, r.first, "a face has at least three points, this one " + std::to_string(n));
-    if (static_cast<long>(f.size()) < n + 1) throw fileError(path, r.first, "the face lists fewer points than it says");
+    const FaceRecord fr = faceRecord("faces from points", "points");
     Polygon3 poly;
-    for (long j = 0; j < n; ++j) poly.vertices.push_back(index(f[static_cast<std::size_t>(j + 1)], r.first, n_points, base));
-    const std::string a = attrs(f, static_cast<std::size_t>(n + 1));
-    if (!a.empty() && a[0] == '\x01') throw fileError(path, r.first, "unknown keyword '" + a.substr(1) + "'");
-    poly.name = a;
-    m.faces.push_back(poly);
+    for (long j = 0; j < fr.n; ++j) poly.vertices.push_back(index(fr.fields[static_cast<std::size_t>(j + 1)], fr.line, n_points, base));
+    addFace(poly, fr);
   }
   for (std::size_t i = 0; i < lines.size(); ++i)
     if (!line_used[i]) m.lines.push_back(lines[i]);
