@@ -15,8 +15,14 @@ struct CliRun {
   std::string output;
 };
 
-inline CliRun bench(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv = {BENCH_EXE};
+// `env`: VAR=value settings for the child only (e.g. PATH=...), through /usr/bin/env.
+inline CliRun bench(const std::vector<std::string>& args, const std::string& log, const std::vector<std::string>& env = {}) {
+  std::vector<std::string> argv;
+  if (!env.empty()) {
+    argv.push_back("/usr/bin/env");
+    argv.insert(argv.end(), env.begin(), env.end());
+  }
+  argv.push_back(BENCH_EXE);
   argv.insert(argv.end(), args.begin(), args.end());
   std::filesystem::remove(log);
   const int code = runCommand(argv, log);

@@ -14,6 +14,7 @@
 #include "src/runner/slurm_script.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
+#include "tests/test_cli.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -174,13 +175,9 @@ Fixture fixture(const std::string& name) {
 }
 
 int benchWithPath(const Fixture& f, const std::vector<std::string>& args, const std::string& path, std::string* output) {
-  std::vector<std::string> argv = {"/usr/bin/env", "PATH=" + path, BENCH_EXE};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const std::string log = f.dir + "/log.txt";
-  fs::remove(log);
-  const int code = runCommand(argv, log);
-  *output = readFile(log);
-  return code;
+  const CliRun r = bench(args, f.dir + "/log.txt", {"PATH=" + path});
+  *output = r.output;
+  return r.code;
 }
 
 TEST(SlurmExecutor, MergesTasksAndRecordsWhatSlurmKilled) {
