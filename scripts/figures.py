@@ -32,6 +32,20 @@ def save(fig, out, name):
     plt.close(fig)
 
 
+def first_run(run_dir, d, p):
+    """The folder of a cell's first repeat (the per-run figures show one run)."""
+    return os.path.join(run_dir, "runs", d, p, "rep-0")
+
+
+def first_metrics(run_dir, d, p):
+    """metrics.json of a cell's first repeat, or None when it has none."""
+    path = os.path.join(first_run(run_dir, d, p), "metrics.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
 def load_tum(path):
     rows = []
     with open(path) as f:
@@ -78,7 +92,7 @@ def trajectories(run_dir, summary, out):
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(6.8, 2.4))
         drawn = False
         for p in summary["pipelines"]:
-            rep = os.path.join(run_dir, "runs", d, p, "rep-0")
+            rep = first_run(run_dir, d, p)
             est, gt = os.path.join(rep, "trajectory_aligned.txt"), os.path.join(rep, "groundtruth_matched.txt")
             if not (os.path.exists(est) and os.path.exists(gt)):
                 continue
@@ -112,10 +126,8 @@ def registration_time(run_dir, summary, out):
         fig, ax = plt.subplots(figsize=(3.4, 2.0))
         drawn = False
         for p in summary["pipelines"]:
-            mpath = os.path.join(run_dir, "runs", d, p, "rep-0", "metrics.json")
-            if not os.path.exists(mpath):
-                continue
-            reg = json.load(open(mpath)).get("extra", {}).get("registration_s")
+            m = first_metrics(run_dir, d, p)
+            reg = m.get("extra", {}).get("registration_s") if m else None
             if not reg:
                 continue
             ax.plot(range(1, len(reg) + 1), reg, label=p)
@@ -136,11 +148,8 @@ def c2m(run_dir, summary, out):
     made = []
     for d in summary["datasets"]:
         for p in summary["pipelines"]:
-            mpath = os.path.join(run_dir, "runs", d, p, "rep-0", "metrics.json")
-            if not os.path.exists(mpath):
-                continue
-            m = json.load(open(mpath))
-            if "c2m" not in m:
+            m = first_metrics(run_dir, d, p)
+            if not m or "c2m" not in m:
                 continue
             h = m["c2m"]["histogram"]
             edges, counts = h["edges_m"], h["counts"]
