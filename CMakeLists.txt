@@ -100,6 +100,7 @@ add_library(bench_io STATIC
   src/io/colmap_model.cc
   src/io/mesh_io.cc
   src/io/c2m_output.cc
+  src/io/json_file.cc
   src/model/tin2poly.cc
 )
 target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohmann_json)

@@ -14,6 +14,7 @@
 #include "datasets/synthetic/renderer.h"
 #include "src/core/trajectory.h"
 #include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
 #include "src/io/ply.h"
 #include "src/io/trajectory_io.h"
 #include "src/util/error.h"
@@ -171,7 +172,7 @@ void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o
   const fs::path manifest = fs::path(dir) / "synthetic.json";
   if (fs::exists(manifest)) {
     try {
-      if (nlohmann::json::parse(readFile(manifest.string())) == o.toJson()) return;
+      if (readJsonFile(manifest.string()) == o.toJson()) return;
     } catch (const std::exception&) {
       // unreadable manifest: regenerate
     }

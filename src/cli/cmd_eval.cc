@@ -4,6 +4,7 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/core/evaluate.h"
+#include "src/io/json_file.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
 #include "datasets/loaders/registry.h"
@@ -36,7 +37,7 @@ int cmdEval(int argc, char** argv) {
                 "delta", "delta-unit", "expected-frames", "run"});
   if (a.has("run")) {
     const std::string dir = a.text("run", "");
-    const CellSpec spec = CellSpec::fromJson(nlohmann::json::parse(readFile(dir + "/spec.json")));
+    const CellSpec spec = CellSpec::fromJson(readJsonFile(dir + "/spec.json"));
     EvalOptions o = spec.eval;
     try {
       if (a.has("align")) o.alignment = parseAlignment(a.text("align", ""));

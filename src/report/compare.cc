@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "src/io/json_file.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
@@ -35,7 +36,7 @@ nlohmann::json loadSummary(const std::string& path) {
   if (std::filesystem::is_directory(path)) file = (std::filesystem::path(path) / "summary.json").string();
   if (!std::filesystem::exists(file)) throw Error(file + ": no summary (run bench run or bench summary first)");
   try {
-    const nlohmann::json j = nlohmann::json::parse(readFile(file));
+    const nlohmann::json j = readJsonFile(file);
     if (!j.contains("rows")) throw Error(file + ": not a summary (no rows)");
     return j;
   } catch (const nlohmann::json::exception& e) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
 #include "src/util/text.h"
 
 namespace bench {
@@ -88,7 +89,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
   const fs::path mf = fs::path(run_dir) / "manifest.json";
   if (fs::exists(mf)) {
     try {
-      manifest = nlohmann::json::parse(readFile(mf.string()));
+      manifest = readJsonFile(mf.string());
     } catch (const std::exception&) {
     }
   }
@@ -111,14 +112,14 @@ nlohmann::json collectSummary(const std::string& run_dir) {
           const fs::path m = r.path() / "metrics.json";
           nlohmann::json j;
           try {
-            j = nlohmann::json::parse(readFile(m.string()));
+            j = readJsonFile(m.string());
           } catch (const std::exception& e) {
             problems.push_back(m.string() + ": unreadable (" + e.what() + ")");
             continue;
           }
           // Which harness revision and which config produced this run: mixed folders are flagged.
           try {
-            const auto v = nlohmann::json::parse(readFile((r.path() / "versions.json").string()));
+            const auto v = readJsonFile((r.path() / "versions.json").string());
             revisions.insert(v.value("git_revision", "?"));
           } catch (const std::exception&) {
           }

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "pipelines/colmap/colmap_pipeline.h"
+#include "src/io/json_file.h"
 #include "src/runner/versions.h"
 #include "src/util/text.h"
 
@@ -49,7 +50,7 @@ bool runSucceeded(const std::string& dir) {
   const fs::path m = fs::path(dir) / "metrics.json";
   if (!fs::exists(m)) return false;
   try {
-    return nlohmann::json::parse(readFile(m.string())).value("status", "") == "ok";
+    return readJsonFile(m.string()).value("status", "") == "ok";
   } catch (const std::exception&) {
     return false;
   }

@@ -13,6 +13,7 @@
 #include "src/geo/georef.h"
 #include "src/io/atomic_file.h"
 #include "src/io/c2m_output.h"
+#include "src/io/json_file.h"
 #include "src/io/mesh_io.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
@@ -44,7 +45,7 @@ std::string CellSpec::label() const { return dataset.name + " / " + pipeline.nam
 
 int cellMain(const std::string& spec_path) {
   try {
-    const CellSpec spec = CellSpec::fromJson(nlohmann::json::parse(readFile(spec_path)));
+    const CellSpec spec = CellSpec::fromJson(readJsonFile(spec_path));
     const fs::path dir = fs::path(spec_path).parent_path();
     cv::setNumThreads(spec.threads);  // OpenCV's own thread pool keeps to the run's share as well
     const Dataset data = loadDataset(spec.dataset);
@@ -182,7 +183,7 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
   const fs::path info_path = partial / "pipeline.json";
   if (fs::exists(info_path)) {
     try {
-      const nlohmann::json info = nlohmann::json::parse(readFile(info_path.string()));
+      const nlohmann::json info = readJsonFile(info_path.string());
       timing["stages_s"] = info.at("stages_s");
       timing["pipeline_s"] = info.at("pipeline_s");
       timing["fps"] = info.at("fps");

@@ -8,6 +8,7 @@
 
 #include "datasets/loaders/registry.h"
 #include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
 #include "src/report/summary.h"
 #include "src/runner/executor.h"
 #include "src/runner/local_executor.h"
@@ -109,7 +110,7 @@ MatrixResult collectRun(const std::string& run_dir, bool progress) {
   const fs::path slurm = fs::path(run_dir) / "slurm";
   if (!fs::exists(fs::path(run_dir) / "manifest.json"))
     throw Error(run_dir + ": not a run folder (no manifest.json; `bench run CONFIG` makes one)");
-  nlohmann::json manifest = nlohmann::json::parse(readFile((fs::path(run_dir) / "manifest.json").string()));
+  nlohmann::json manifest = readJsonFile((fs::path(run_dir) / "manifest.json").string());
   std::vector<std::string> subs;
   if (fs::exists(slurm))
     for (const auto& e : fs::directory_iterator(slurm))

@@ -10,6 +10,7 @@
 
 #include "pipelines/pipeline.h"
 #include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
 #include "src/runner/run_cell.h"
 #include "src/runner/slurm_accounting.h"
 #include "src/runner/slurm_script.h"
@@ -30,8 +31,6 @@ std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
   return s;
 }
-
-nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(readFile(p.string())); }
 
 SlurmJob jobFor(const SlurmOptions& o, const std::vector<PlannedRun>& todo, const ExecContext& ctx, const std::string& submission_dir) {
   SlurmJob job;
@@ -202,8 +201,8 @@ SubmissionState finalizeSubmission(const std::string& dir, bool progress) {
   SubmissionState st;
   st.dir = dir;
   const fs::path d(dir);
-  const nlohmann::json sub = readJson(d / "submission.json");
-  const nlohmann::json tasks = readJson(d / "tasks.json");
+  const nlohmann::json sub = readJsonFile((d / "submission.json").string());
+  const nlohmann::json tasks = readJsonFile((d / "tasks.json").string());
   st.job_id = sub.at("job_id").get<std::string>();
   const double submitted_at = sub.at("submitted_at").get<double>();
   st.tasks = static_cast<int>(tasks.at("tasks").size());
@@ -214,7 +213,7 @@ SubmissionState finalizeSubmission(const std::string& dir, bool progress) {
     const nlohmann::json& task = tasks["tasks"][k];
     const std::string run_dir = task.at("dir").get<std::string>();
     const fs::path status_path = d / "status" / (std::to_string(k) + ".json");
-    nlohmann::json status = fs::exists(status_path) ? readJson(status_path) : nlohmann::json::object();
+    nlohmann::json status = fs::exists(status_path) ? readJsonFile(status_path.string()) : nlohmann::json::object();
     const auto it = states.find(k);
     const SlurmTaskState state = it != states.end() ? it->second : SlurmTaskState{};
     nlohmann::json row = {{"task", k}, {"run", task.at("label")}, {"dir", run_dir}, {"state", state.state}, {"reason", state.reason},
@@ -270,7 +269,7 @@ void onTaskSignal(int) { g_task_stop = true; }
 }  // namespace
 
 int slurmTaskMain(const std::string& tasks_file, int index) {
-  const nlohmann::json tasks = readJson(tasks_file);
+  const nlohmann::json tasks = readJsonFile(tasks_file);
   if (index < 0 || index >= static_cast<int>(tasks.at("tasks").size()))
     throw Error(tasks_file + ": no array task " + std::to_string(index) + " (" + std::to_string(tasks.at("tasks").size()) + " tasks)");
   const nlohmann::json& task = tasks["tasks"][index];
