@@ -16,6 +16,7 @@
 #include "pipelines/registry.h"
 #include "src/core/evaluate.h"
 #include "src/sfm/bundle_adjustment.h"
+#include "src/sfm/incremental.h"
 #include "src/sfm/two_view.h"
 #include "src/io/colmap_model.h"
 #include "tests/test_data.h"
@@ -120,6 +121,40 @@ TEST(SfmGeometry, BundleAdjustmentRecoversPerturbedScene) {
   EXPECT_LT(r.final_rmse, 1e-3);
   for (std::size_t c = 0; c < cams.size(); ++c) EXPECT_LT((cams[c].centre() - s.cams[c].centre()).norm(), 1e-4);
   for (std::size_t p = 0; p < pts.size(); p += 17) EXPECT_LT((pts[p] - s.points[p]).norm(), 1e-3);
+}
+
+TEST(SfmGeometry, ConflictingMatchesAreLeftOutNotWholeTracks) {
+  // Four views of 300 points, every pair matched; the strongest pair (2, 3) also carries 40 wrong
+  // matches (point p in view 2 to point p + 1 in view 3), each of which would join two tracks into
+  // one with two features of each of those views. They are left out, and every track stays whole.
+  const Scene s = makeScene(300, 4, 11);
+  std::vector<std::vector<Eigen::Vector2d>> kps(4);
+  std::mt19937 rng(12);
+  std::normal_distribution<double> N(0, 0.2);
+  for (int c = 0; c < 4; ++c)
+    for (const Vec3& X : s.points) kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], X) + Eigen::Vector2d(N(rng), N(rng)));
+  std::vector<VerifiedPair> pairs;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) {
+      VerifiedPair vp{a, b, {}};
+      for (int p = 0; p < 300; ++p) vp.matches.emplace_back(p, p);
+      if (a == 2 && b == 3)
+        for (int p = 0; p < 80; p += 2) vp.matches.emplace_back(p, p + 1);
+      pairs.push_back(vp);
+    }
+  IncrementalOptions o;
+  o.min_angle_deg = 1.0;
+  const Reconstruction r = reconstructIncremental(kps, pairs, kK, o);
+  EXPECT_EQ(r.conflicting_matches, 40);
+  ASSERT_EQ(std::count(r.registered.begin(), r.registered.end(), 1), 4);
+  // Every point is reconstructed, from all four views (dropping the joined components would
+  // lose the 80 tracks the wrong matches touch).
+  EXPECT_GE(r.points.size(), 295u);
+  std::size_t full = 0;
+  for (const auto& obs : r.point_obs) full += obs.size() == 4;
+  EXPECT_GE(full, 290u);
+  for (const auto& obs : r.point_obs)
+    for (const auto& [img, kp] : obs) EXPECT_LT(kp, 300);
 }
 
 TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
