@@ -27,8 +27,9 @@ pipelines:
     # Three octaves instead of four (blobs up to scale 10, filters up to 99 px, not 20 and 195 px):
     # the cap is filled with finer, better-localised keypoints: entry 6.1 ± 0.1, HJ 3.3 ± 0.1,
     # fountain 2.5 ± 0.1 mm against 6.6 ± 0.4, 3.6 ± 0.3, 2.8 ± 0.2 with four (two octaves: entry
-    # 7.1, too few matches).
-    params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3}
+    # 7.1, too few matches). Local adjustments stop after 10 iterations (the global ones after 50):
+    # the same accuracy, a third less adjustment time.
+    params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3, local_ba_iterations: 10}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}

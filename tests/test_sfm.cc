@@ -298,6 +298,12 @@ TEST(SfmPipeline, BadParametersAreNamed) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("pipelines[0].params.windoww: unknown option"), std::string::npos) << e.what();
   }
+  try {
+    createPipeline("sfm", Params(nlohmann::json{{"local_ba_iterations", 0}}, "pipelines[0].params"));
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("local_ba_iterations must be at least 1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   o.mapping.min_pnp_inliers = static_cast<int>(p.integer("min_pnp_inliers", o.mapping.min_pnp_inliers));
   o.mapping.global_ba_every = static_cast<int>(p.integer("global_ba_every", o.mapping.global_ba_every));
   o.mapping.local_ba_neighbours = static_cast<int>(p.integer("local_ba_neighbours", o.mapping.local_ba_neighbours));
+  o.mapping.local_ba_iterations = static_cast<int>(p.integer("local_ba_iterations", o.mapping.local_ba_iterations));
   o.mapping.refine_intrinsics = p.boolean("refine_intrinsics", false);
   o.mapping.scale_weighting = p.boolean("scale_weighting", o.mapping.scale_weighting);
   o.mapping.complete_tracks = p.boolean("complete_tracks", o.mapping.complete_tracks);

@@ -270,7 +270,7 @@ class Mapper {
     return made;
   }
 
-  void adjust(const std::vector<char>& free_cams) {
+  void adjust(const std::vector<char>& free_cams, int max_iterations) {
     const double t0 = now();
     std::vector<BaObservation> obs;
     std::vector<char> cam_used(rec_.poses.size(), 0);
@@ -295,6 +295,7 @@ class Mapper {
     bo.refine_intrinsics = o_.refine_intrinsics && std::count(free_cams.begin(), free_cams.end(), 1) > 3;
     bo.threads = o_.threads;
     bo.huber_px = 1.0;
+    bo.max_iterations = max_iterations;
     bundleAdjust(rec_.poses, rec_.points, obs, rec_.K, bo);
     filterOutliers();
     rec_.ba_s += now() - t0;
@@ -316,12 +317,12 @@ class Mapper {
     std::vector<char> free_cams(rec_.poses.size(), 0);
     free_cams[static_cast<std::size_t>(img)] = 1;
     for (int k = 0; k < o_.local_ba_neighbours && k < static_cast<int>(order.size()); ++k) free_cams[static_cast<std::size_t>(order[static_cast<std::size_t>(k)].second)] = 1;
-    adjust(free_cams);
+    adjust(free_cams, o_.local_ba_iterations);
   }
 
   void globalAdjust() {
     std::vector<char> free_cams(rec_.registered.begin(), rec_.registered.end());
-    adjust(free_cams);
+    adjust(free_cams, BaOptions().max_iterations);
     ++rec_.global_bas;
     // Re-triangulation of the tracks that failed before the cameras were adjusted.
     const double angle = o_.min_angle_deg * M_PI / 180.0;
@@ -409,6 +410,7 @@ void IncrementalOptions::validate() const {
   if (!(min_angle_deg >= 0)) throw std::invalid_argument("sfm: min_angle_deg must be >= 0");
   if (min_pnp_inliers < 6) throw std::invalid_argument("sfm: min_pnp_inliers must be at least 6");
   if (global_ba_every < 1) throw std::invalid_argument("sfm: global_ba_every must be at least 1");
+  if (local_ba_iterations < 1) throw std::invalid_argument("sfm: local_ba_iterations must be at least 1");
 }
 
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,

@@ -24,6 +24,7 @@ struct IncrementalOptions {
   double min_angle_deg = 1.5;    // triangulation angle of a new point
   int min_pnp_inliers = 20;
   int local_ba_neighbours = 8;
+  int local_ba_iterations = 50;  // Levenberg-Marquardt iterations of a local adjustment (global ones: 50)
   int global_ba_every = 5;       // images registered between global adjustments
   bool refine_intrinsics = false;
   bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
