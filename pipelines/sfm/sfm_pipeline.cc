@@ -206,7 +206,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   out.extra["global_bundle_adjustments"] = rec.global_bas;
   out.extra["retriangulated_tracks"] = rec.retriangulated;
   out.extra["completed_observations"] = rec.completed;
-  out.extra["conflicting_matches"] = rec.conflicting_matches;
+  out.extra["ambiguous_tracks"] = rec.ambiguous_tracks;
   // Cumulative time per registered camera (the comparison paper's Figure 17), from the run's start.
   const double before_mapping = [&] {
     double s = 0;

@@ -44,7 +44,7 @@ struct Reconstruction {
   double mapping_s = 0, ba_s = 0;
   std::vector<double> registration_s;  // seconds since mapping began, as each image was registered
   int global_bas = 0, retriangulated = 0, completed = 0;
-  int conflicting_matches = 0;  // verified matches left out of the tracks: they would put two features of one image in a track
+  int ambiguous_tracks = 0;  // match components dropped: they held two features of one image
 };
 
 // `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):
