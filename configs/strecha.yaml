@@ -25,8 +25,8 @@ pipelines:
     # fountain 2.76 mm, against 4.78 / 7.65 / 2.6 with 6000, 0.8 and 1 px; the looser threshold
     # keeps the true matches of coarse-scale keypoints and makes the result far less seed-dependent.
     # Three octaves instead of four (blobs up to scale 10, filters up to 99 px, not 20 and 195 px):
-    # the cap is filled with finer, better-localised keypoints: entry 6.1 ± 0.1, HJ 3.3 ± 0.1,
-    # fountain 2.5 ± 0.1 mm against 6.6 ± 0.4, 3.6 ± 0.3, 2.8 ± 0.2 with four (two octaves: entry
+    # the cap is filled with finer, better-localised keypoints: entry 6.0 ± 0.2, HJ 3.4 ± 0.3,
+    # fountain 2.6 ± 0.1 mm against 6.6 ± 0.4, 3.6 ± 0.3, 2.8 ± 0.2 with four (two octaves: entry
     # 7.1, too few matches). Local adjustments stop after 10 iterations (the global ones after 50):
     # the same accuracy, a third less adjustment time.
     params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3, local_ba_iterations: 10}
