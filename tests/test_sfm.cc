@@ -49,6 +49,17 @@ Scene makeScene(int n_points, int n_cams, unsigned seed) {
 
 Eigen::Vector2d pix(const CameraPose& c, const Vec3& X) { return kK.project(c.toCamera(X)); }
 
+// Runs the SfM pipeline with `params` on `data` (two threads), its work folder `work_dir`.
+PipelineOutput runSfm(const Dataset& data, const nlohmann::json& params, const std::string& work_dir) {
+  auto p = createPipeline("sfm", Params(params, "params"));
+  RunContext ctx;
+  ctx.work_dir = work_dir;
+  ctx.threads = 2;
+  PipelineOutput out;
+  p->run(data, ctx, out);
+  return out;
+}
+
 TEST(SfmGeometry, FivePointMsacRecoversPoseWithOutliers) {
   const Scene s = makeScene(300, 2, 1);
   std::mt19937 rng(2);
@@ -161,12 +172,7 @@ TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
   so.frames = 40;
   const Dataset data = generatedCorridor("sfm-corridor", so);
   const std::string d = data.root;
-  auto p = createPipeline("sfm", Params(nlohmann::json{{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}}, "params"));
-  RunContext ctx;
-  ctx.work_dir = d;
-  ctx.threads = 2;
-  PipelineOutput out;
-  p->run(data, ctx, out);
+  const PipelineOutput out = runSfm(data, {{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}}, d);
   EXPECT_EQ(out.trajectory.size(), 40u);
   EvalOptions eo;
   const EvalResult r = evaluate(data.groundTruth(), out.trajectory, eo);
@@ -196,14 +202,7 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   double ate[2];
   int completed[2];
   for (int on = 0; on < 2; ++on) {
-    auto p = createPipeline("sfm", Params(nlohmann::json{{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1200},
-                                                         {"complete_tracks", on == 1}},
-                                          "params"));
-    RunContext ctx;
-    ctx.work_dir = d;
-    ctx.threads = 2;
-    PipelineOutput out;
-    p->run(data, ctx, out);
+    const PipelineOutput out = runSfm(data, {{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1200}, {"complete_tracks", on == 1}}, d);
     ASSERT_EQ(out.trajectory.size(), 16u);
     ate[on] = evaluate(data.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse;
     completed[on] = out.extra.value("completed_observations", -1);
@@ -253,12 +252,7 @@ TEST(SfmPipeline, ImagesOfDifferentSizes) {
   EXPECT_EQ(loadGray(data, 1).cols, 480);
   EXPECT_EQ(loadGray(data, 2).cols, 640);
   EXPECT_EQ(loadImage(data, 4).channels(), 3);  // a grey JPEG loads as colour for the cloud
-  auto p = createPipeline("sfm", Params(nlohmann::json{{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1500}}, "params"));
-  RunContext ctx;
-  ctx.work_dir = d;
-  ctx.threads = 2;
-  PipelineOutput out;
-  p->run(data, ctx, out);
+  const PipelineOutput out = runSfm(data, {{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1500}}, d);
   EXPECT_EQ(out.trajectory.size(), 14u);
   const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
   EXPECT_LT(r.ape_translation.rmse, 0.01) << "ATE rmse " << r.ape_translation.rmse;
@@ -266,6 +260,8 @@ TEST(SfmPipeline, ImagesOfDifferentSizes) {
   EXPECT_EQ(m.cameras.size(), 8u);  // the reference camera and one per smaller image
   // A pipeline that needs one camera says so.
   auto colmap = createPipeline("colmap", Params(nlohmann::json::object(), "params"));
+  RunContext ctx;
+  ctx.work_dir = d;
   PipelineOutput o2;
   EXPECT_NE(errorOf([&] { colmap->run(data, ctx, o2); }).find("intrinsics of their own"), std::string::npos);
 }
@@ -279,12 +275,7 @@ TEST(SfmPipeline, StrechaFountainAtQuarterResolution) {
   spec.path = root;
   spec.resize = 0.25;
   const Dataset data = loadDataset(spec);
-  auto p = createPipeline("sfm", Params(nlohmann::json{{"max_keypoints", 3000}}, "params"));
-  RunContext ctx;
-  ctx.work_dir = scratchDir("sfm-strecha");
-  ctx.threads = 2;
-  PipelineOutput out;
-  p->run(data, ctx, out);
+  const PipelineOutput out = runSfm(data, {{"max_keypoints", 3000}}, scratchDir("sfm-strecha"));
   EXPECT_EQ(out.trajectory.size(), 11u);
   const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
   EXPECT_LT(r.ape_translation.rmse, 0.03) << "ATE rmse " << r.ape_translation.rmse;  // at 768x512
