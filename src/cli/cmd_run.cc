@@ -10,6 +10,7 @@
 #include "src/runner/run_cell.h"
 #include "src/runner/run_matrix.h"
 #include "src/runner/slurm_executor.h"
+#include "src/util/parallel.h"
 
 namespace bench {
 namespace {
@@ -23,18 +24,24 @@ std::string selfExe() {
 int finish(const std::string& name, const std::string& dir, const MatrixResult& r) {
   std::fprintf(stderr, "%s: %d runs, %d ran, %d skipped, %d failed%s", name.c_str(), r.total, r.ran, r.skipped, r.failed,
                r.interrupted ? ", INTERRUPTED (finished runs kept; --resume continues)" : "");
-  if (r.complete) std::fprintf(stderr, "; tables in %s/summary.md\n", dir.c_str());
+  if (r.aborted) std::fprintf(stderr, ", STOPPED: %s (no more runs were started; --resume continues)", r.message.c_str());
+  if (!r.tables_error.empty()) std::fprintf(stderr, "; %s\n", r.tables_error.c_str());
+  else if (r.complete) std::fprintf(stderr, "; tables in %s/summary.md\n", dir.c_str());
   else std::fprintf(stderr, "; NOT COMPLETE: %s\n", r.message.c_str());
   if (r.interrupted) return 130;
   if (!r.complete) return 3;
+  if (r.aborted || !r.tables_error.empty()) return 2;
   return r.failed > 0 ? 1 : 0;
 }
 }  // namespace
 
 int cmdRun(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-    std::printf("bench run CONFIG.yaml [--resume] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
-                "  --resume          skip runs that already succeeded (rerun, or resubmit, failed and missing ones)\n"
+    std::printf("bench run CONFIG.yaml [--resume] [--wait] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
+                "  --resume          skip runs that already succeeded with the same identity (dataset, data, pipeline,\n"
+                "                    evaluation, seed, binary); rerun failed, missing and changed ones. A run of another\n"
+                "                    identity, and a run the config no longer has, is moved to RESULTS/NAME/stale/\n"
+                "  --wait            when another bench holds the results folder, wait for it (default: refuse)\n"
                 "  --quiet           no progress on stderr\n"
                 "  --executor E      local (default; or the config's executor.type) or slurm: one sbatch array job,\n"
                 "                    one task per run, followed with squeue; results merged into the same tables\n"
@@ -46,19 +53,19 @@ int cmdRun(int argc, char** argv) {
                 "mem, max_parallel, sbatch: [extra options], job_name, poll_seconds). See docs/slurm.md.\n");
     return 0;
   }
-  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run"}, {"jobs", "executor"});
+  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait"}, {"jobs", "executor"});
   if (a.positional().size() != 1) throw Error("bench run takes one config file (bench run --help)");
   const RunConfig cfg = loadConfig(a.positional()[0]);
   RunOptions opt;
   opt.resume = a.flag("resume");
   opt.progress = !a.flag("quiet");
   opt.dry_run = a.flag("dry-run");
+  opt.wait = a.flag("wait");
   opt.executor = cfg.executor;
   opt.executor.type = a.text("executor", cfg.executor.type);
   if (opt.executor.type != "local" && opt.executor.type != "slurm")
     throw Error("--executor: unknown executor '" + opt.executor.type + "' (local, slurm)");
-  opt.executor.jobs = static_cast<int>(a.number("jobs", cfg.executor.jobs));
-  if (opt.executor.jobs < 1) throw Error("--jobs must be at least 1");
+  opt.executor.jobs = static_cast<int>(a.integer("jobs", cfg.executor.jobs, 1, maxThreads()));
   opt.exe = selfExe();
   const MatrixResult r = runMatrix(cfg, opt);
   if (opt.dry_run) {

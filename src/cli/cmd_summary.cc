@@ -4,6 +4,7 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/report/summary.h"
+#include "src/runner/folder_lock.h"
 
 namespace bench {
 
@@ -12,6 +13,7 @@ int cmdSummary(int argc, char** argv) {
   if (a.positional().size() != 1) throw Error("usage: bench summary RESULTS_DIR");
   const std::string dir = a.positional()[0];
   if (!std::filesystem::is_directory(std::filesystem::path(dir) / "runs")) throw Error(dir + ": not a results folder (no runs/)");
+  const FolderLock lock(dir, "bench summary", false);
   const nlohmann::json s = writeSummary(dir);
   std::fputs(summaryMarkdown(s).c_str(), stdout);
   return 0;

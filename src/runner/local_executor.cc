@@ -35,6 +35,8 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
   const bool tty = ::isatty(2) && jobs_ == 1;
   std::mutex mu;  // counters and stderr
   auto interrupted = [&] { return ctx.interrupt && ctx.interrupt->load(); };
+  std::atomic<bool> abort{false};  // a run could not be recorded: start no more
+  auto stopping = [&] { return interrupted() || abort.load(); };
 
   auto runOne = [&](const PlannedRun& c) {
     const CellSpec& spec = c.spec;
@@ -60,16 +62,20 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     std::lock_guard<std::mutex> lock(mu);
     ++res.ran;
     if (!o.ok) ++res.failed;
+    if (o.fatal && !abort.exchange(true)) {
+      res.aborted = true;
+      res.message = c.spec.label() + ": " + o.error;
+    }
     if (ctx.progress) {
       if (tty) std::fprintf(stderr, "\n");
-      std::fprintf(stderr, "[%d/%d] %s: %s (%.1f s)\n", c.index, ctx.total, spec.label().c_str(),
-                   o.ok ? "ok" : ("FAILED: " + o.error).c_str(), s);
+      std::fprintf(stderr, "[%d/%d] %s: %s (%.1f s)%s\n", c.index, ctx.total, spec.label().c_str(),
+                   o.ok ? "ok" : ("FAILED: " + o.error).c_str(), s, o.fatal ? "; no more runs are started" : "");
     }
   };
 
   if (jobs_ == 1) {
     for (const PlannedRun& c : todo) {
-      if (interrupted()) break;
+      if (stopping()) break;
       runOne(c);
     }
   } else {
@@ -85,9 +91,9 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
         {
           std::unique_lock<std::mutex> lock(mu);
           cv.wait(lock, [&] {
-            return interrupted() || next >= todo.size() || busy_threads == 0 || busy_threads + todo[next].spec.threads <= budget;
+            return stopping() || next >= todo.size() || busy_threads == 0 || busy_threads + todo[next].spec.threads <= budget;
           });
-          if (interrupted() || next >= todo.size()) return;
+          if (stopping() || next >= todo.size()) return;
           c = &todo[next++];
           busy_threads += c->spec.threads;
         }
@@ -106,7 +112,7 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     std::thread watcher([&] {
       while (!done) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        if (interrupted()) cv.notify_all();
+        if (stopping()) cv.notify_all();
       }
     });
     for (auto& t : pool) t.join();

@@ -5,27 +5,18 @@
 
 #include "pipelines/colmap/colmap_pipeline.h"
 #include "src/io/json_file.h"
+#include "src/runner/identity.h"
 #include "src/runner/versions.h"
 #include "src/util/text.h"
 
 namespace bench {
 namespace fs = std::filesystem;
 
-namespace {
-std::string hashText(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  char b[32];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
-}  // namespace
-
 std::string cellDir(const RunConfig& c, const std::string& dataset, const std::string& pipeline, int repeat) {
   return (fs::path(c.runDir()) / "runs" / dataset / pipeline / ("rep-" + std::to_string(repeat))).string();
 }
 
-std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads) {
+std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints) {
   std::vector<PlannedRun> runs;
   for (int rep = 0; rep < cfg.repeats; ++rep)
     for (const auto& d : cfg.datasets)
@@ -39,6 +30,8 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads) {
         r.spec.threads = p.threads > 0 ? p.threads : (cfg.threads > 0 ? cfg.threads : std::max(1, default_threads));
         r.spec.timeout = p.timeout > 0 ? p.timeout : cfg.timeout;
         r.spec.eval = cfg.eval;
+        const auto fp = fingerprints.find(d.name);
+        if (fp != fingerprints.end()) r.spec.data_fingerprint = fp->second;
         r.dir = cellDir(cfg, d.name, p.name, rep);
         r.index = static_cast<int>(runs.size()) + 1;
         runs.push_back(std::move(r));
@@ -46,15 +39,22 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads) {
   return runs;
 }
 
-bool runSucceeded(const std::string& dir) {
+RunState runState(const std::string& dir) {
+  RunState s;
+  s.exists = fs::exists(dir);
   const fs::path m = fs::path(dir) / "metrics.json";
-  if (!fs::exists(m)) return false;
+  if (!s.exists || !fs::exists(m)) return s;
   try {
-    return readJsonFile(m.string()).value("status", "") == "ok";
+    const nlohmann::json j = readJsonFile(m.string());
+    s.readable = j.is_object();
+    s.ok = s.readable && j.value("status", "") == "ok";
+    if (s.readable && j.contains("identity")) s.identity = j["identity"];
   } catch (const std::exception&) {
-    return false;
   }
+  return s;
 }
+
+bool runSucceeded(const std::string& dir) { return runState(dir).ok; }
 
 nlohmann::json matrixVersions(const RunConfig& cfg) {
   nlohmann::json versions = harnessVersions();
@@ -70,10 +70,14 @@ nlohmann::json matrixManifest(const RunConfig& cfg, const nlohmann::json& versio
                       {"evaluation", evalOptionsToJson(cfg.eval)}};
   for (const auto& d : cfg.datasets) m["datasets"].push_back(d.name);
   for (const auto& p : cfg.pipelines) m["pipelines"].push_back(p.name);
-  nlohmann::json seeds = nlohmann::json::array();
-  for (const PlannedRun& r : runs)
+  nlohmann::json seeds = nlohmann::json::array(), planned = nlohmann::json::array();
+  for (const PlannedRun& r : runs) {
     seeds.push_back({{"dataset", r.spec.dataset.name}, {"pipeline", r.spec.pipeline.name}, {"repeat", r.spec.repeat}, {"seed", r.spec.seed}});
+    planned.push_back({{"dataset", r.spec.dataset.name}, {"pipeline", r.spec.pipeline.name}, {"repeat", r.spec.repeat},
+                       {"dir", fs::relative(r.dir, cfg.runDir()).string()}, {"identity", runIdentity(r.spec)["hash"]}});
+  }
   m["seeds"] = seeds;
+  m["runs"] = planned;
   return m;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The benchmark matrix as a list of runs: every pipeline on every dataset it runs on, every
 // repeat, in config order (repeat, dataset, pipeline), each with its own folder and seed.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -19,16 +20,25 @@ struct PlannedRun {
 // Folder of one run: OUTPUT/NAME/runs/DATASET/PIPELINE/rep-K.
 std::string cellDir(const RunConfig& c, const std::string& dataset, const std::string& pipeline, int repeat);
 
-// `default_threads`: the thread count of a run whose pipeline and config declare none.
-std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads);
+// `default_threads`: the thread count of a run whose pipeline and config declare none;
+// `fingerprints`: datasetFingerprint of each dataset by name (part of each run's identity).
+std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints = {});
 
+// What a run folder holds: nothing, a readable metrics.json (ok or failed, with its identity),
+// or a metrics.json that cannot be read.
+struct RunState {
+  bool exists = false, readable = false, ok = false;
+  nlohmann::json identity;  // null when not recorded
+};
+RunState runState(const std::string& dir);
 // True when the run folder holds a metrics.json with status "ok".
 bool runSucceeded(const std::string& dir);
 
 // Versions of the harness and of the tools the matrix uses (COLMAP when a pipeline is COLMAP).
 nlohmann::json matrixVersions(const RunConfig& cfg);
 
-// manifest.json: config hash, seeds, versions, packages, machine, order of datasets/pipelines.
+// manifest.json: config hash, seeds, versions, packages, machine, order of datasets/pipelines,
+// and the planned runs with their folder and identity ("runs": what the tables are made of).
 nlohmann::json matrixManifest(const RunConfig& cfg, const nlohmann::json& versions, const std::vector<PlannedRun>& runs);
 
 }  // namespace bench

@@ -2,7 +2,12 @@
 
 #include <opencv2/core.hpp>
 
+#include <unistd.h>
+
+#include <cctype>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <optional>
 #include <filesystem>
@@ -17,7 +22,9 @@
 #include "src/io/mesh_io.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
+#include "src/runner/identity.h"
 #include "src/runner/process.h"
+#include "src/runner/supervise.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
@@ -25,8 +32,8 @@ namespace bench {
 namespace fs = std::filesystem;
 
 nlohmann::json CellSpec::toJson() const {
-  return {{"dataset", dataset.toJson()}, {"pipeline", pipeline.toJson()}, {"repeat", repeat}, {"seed", seed},
-          {"threads", threads}, {"timeout", timeout}, {"evaluation", evalOptionsToJson(eval)}};
+  return {{"dataset", dataset.toJson()}, {"pipeline", pipeline.toJson()}, {"repeat", repeat}, {"seed", seed}, {"threads", threads},
+          {"timeout", timeout}, {"evaluation", evalOptionsToJson(eval)}, {"data_fingerprint", data_fingerprint}};
 }
 
 CellSpec CellSpec::fromJson(const nlohmann::json& j) {
@@ -38,12 +45,15 @@ CellSpec CellSpec::fromJson(const nlohmann::json& j) {
   c.threads = j.at("threads");
   c.timeout = j.at("timeout");
   c.eval = evalOptionsFromJson(j.at("evaluation"));
+  c.data_fingerprint = j.value("data_fingerprint", "");
   return c;
 }
 
 std::string CellSpec::label() const { return dataset.name + " / " + pipeline.name + " #" + std::to_string(repeat); }
 
-int cellMain(const std::string& spec_path) {
+namespace {
+// The child side's work, in the supervised worker process.
+int cellWork(const std::string& spec_path) {
   try {
     const CellSpec spec = CellSpec::fromJson(readJsonFile(spec_path));
     const fs::path dir = fs::path(spec_path).parent_path();
@@ -83,25 +93,60 @@ int cellMain(const std::string& spec_path) {
   }
 }
 
-nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const Dataset& data, const EvalOptions& eval,
-                           Sim3* alignment) {
+// Frames of the selection that have a ground-truth partner under the evaluation's association:
+// what a fully tracked run registers (a sparse ground truth does not lower it).
+std::size_t framesWithPartner(const Dataset& data, const Trajectory& gt, const EvalOptions& eval) {
+  Trajectory frames;
+  for (const Frame& f : data.frames) frames.push(f.stamp, Pose::Identity());
+  if (!checkTrajectory(frames).ok()) return data.framesWithGroundTruth();  // unsorted stamps: by the frames' own poses
+  return associate(gt, frames, eval.association, eval.max_diff).size();
+}
+}  // namespace
+
+int cellMain(const std::string& spec_path) { superviseTree([&] { return cellWork(spec_path); }); }
+
+void keepEvalInputs(const std::string& dir, const Dataset& data, const EvalOptions& eval) {
   const Trajectory gt = data.groundTruth();
-  if (gt.empty()) return nullptr;
+  nlohmann::json in = {{"ground_truth", !gt.empty()}, {"frames", data.frames.size()}};
+  if (!gt.empty()) {
+    const std::string text = "# timestamp tx ty tz qx qy qz qw\n" + formatTum(gt);
+    writeFileAtomic((fs::path(dir) / "groundtruth.txt").string(), text);
+    in["ground_truth_poses"] = gt.size();
+    in["ground_truth_hash"] = hashText(text);  // of the file's bytes
+    in["expected_frames"] = framesWithPartner(data, gt, eval);
+  }
+  writeFileAtomic((fs::path(dir) / "eval_input.json").string(), in.dump(2) + "\n");
+}
+
+nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const EvalOptions& eval, const std::string& out_dir,
+                           Sim3* alignment) {
+  const fs::path in_path = fs::path(dir) / "eval_input.json";
+  if (!fs::exists(in_path))
+    throw Error(dir + ": the run keeps no evaluation inputs (eval_input.json; runs made before they were kept cannot be re-evaluated "
+                      "against the ground truth they were made with: rerun them)");
+  const nlohmann::json in = readJsonFile(in_path.string());
+  if (!in.value("ground_truth", false)) return nullptr;
+  const std::string gt_path = (fs::path(dir) / "groundtruth.txt").string();
+  if (!fs::exists(gt_path) || hashText(readFile(gt_path)) != in.value("ground_truth_hash", ""))
+    throw Error(gt_path + ": missing or changed since the run was made (its hash differs from eval_input.json)");
+  const Trajectory gt = readTum(gt_path);
   const Trajectory est = readTum((fs::path(dir) / "trajectory.txt").string());
   EvalOptions o = eval;
-  o.expected_frames = data.framesWithGroundTruth();
+  o.expected_frames = in.at("expected_frames").get<std::size_t>();
   const EvalResult r = evaluate(gt, est, o);
   if (alignment) *alignment = r.alignment;
-  // The matched, aligned pair, for plots (scripts/figures.py) and for users' own analyses.
-  writeTum((fs::path(dir) / "trajectory_aligned.txt").string(), r.est_aligned);
-  writeTum((fs::path(dir) / "groundtruth_matched.txt").string(), r.gt_matched);
-  if (ds.georef) {  // WGS84 and ECEF exports; the errors above stay in local metres
-    const auto& g = *ds.georef;
-    const GeoOrigin origin{g[0], g[1], g[2], g[3]};
-    const std::vector<std::pair<std::string, Trajectory>> both = {{"estimate", r.est_aligned}, {"ground truth", r.gt_matched}};
-    writeFileAtomic((fs::path(dir) / "trajectory_wgs84.geojson").string(), trajectoriesToGeoJson(origin, both));
-    writeFileAtomic((fs::path(dir) / "trajectory.kml").string(), trajectoriesToKml(origin, both));
-    writeFileAtomic((fs::path(dir) / "trajectory_ecef.txt").string(), trajectoryToEcef(origin, r.est_aligned));
+  if (!out_dir.empty()) {
+    // The matched, aligned pair, for plots (scripts/figures.py) and for users' own analyses.
+    writeTum((fs::path(out_dir) / "trajectory_aligned.txt").string(), r.est_aligned);
+    writeTum((fs::path(out_dir) / "groundtruth_matched.txt").string(), r.gt_matched);
+    if (ds.georef) {  // WGS84 and ECEF exports; the errors above stay in local metres
+      const auto& g = *ds.georef;
+      const GeoOrigin origin{g[0], g[1], g[2], g[3]};
+      const std::vector<std::pair<std::string, Trajectory>> both = {{"estimate", r.est_aligned}, {"ground truth", r.gt_matched}};
+      writeFileAtomic((fs::path(out_dir) / "trajectory_wgs84.geojson").string(), trajectoriesToGeoJson(origin, both));
+      writeFileAtomic((fs::path(out_dir) / "trajectory.kml").string(), trajectoriesToKml(origin, both));
+      writeFileAtomic((fs::path(out_dir) / "trajectory_ecef.txt").string(), trajectoryToEcef(origin, r.est_aligned));
+    }
   }
   return evalToJson(r, o);
 }
@@ -126,36 +171,99 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
 }
 
 namespace {
-nlohmann::json runIdentity(const CellSpec& spec) {
+// What every metrics.json starts with: where the run sits in the matrix and its identity.
+nlohmann::json runHeader(const CellSpec& spec) {
   return {{"dataset", spec.dataset.name}, {"dataset_type", spec.dataset.type}, {"pipeline", spec.pipeline.name},
-          {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}};
+          {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}, {"identity", runIdentity(spec)}};
+}
+
+std::string hostName() {
+  char h[256] = {0};
+  if (::gethostname(h, sizeof h - 1) != 0) return "host";
+  std::string s = h;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+  return s;
+}
+
+// A name of its own for this attempt's partial folder: FINAL.partial-HOST-PID-N.
+std::string newPartialDir(const std::string& final_dir) {
+  static std::atomic<int> counter{0};
+  return final_dir + ".partial-" + hostName() + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
+// Partial folders of earlier attempts whose process (on this host) is gone. Those of a live
+// process, or of another host (a SLURM node), are left alone: their owner may still write.
+void removeDeadPartials(const std::string& final_dir) {
+  const fs::path parent = fs::path(final_dir).parent_path();
+  const std::string prefix = fs::path(final_dir).filename().string() + ".partial";
+  if (!fs::is_directory(parent)) return;
+  const std::string host = hostName();
+  std::vector<fs::path> dead;
+  for (const auto& e : fs::directory_iterator(parent)) {
+    const std::string n = e.path().filename().string();
+    if (!startsWith(n, prefix)) continue;
+    const std::string rest = n.substr(prefix.size());  // "" (old style) or "-HOST-PID-N"
+    bool alive = false;
+    if (startsWith(rest, "-" + host + "-")) {
+      const long pid = std::atol(rest.c_str() + host.size() + 2);
+      alive = pid > 0 && (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0);
+    } else if (!rest.empty()) {
+      alive = true;  // another host's
+    }
+    if (!alive) dead.push_back(e.path());
+  }
+  for (const fs::path& p : dead) {
+    std::error_code ec;
+    fs::remove_all(p, ec);
+  }
+}
+
+// Moves a finished partial folder into place (replacing an earlier run of the same identity).
+void publish(const fs::path& partial, const std::string& final_dir) {
+  fs::remove_all(final_dir);
+  fs::rename(partial, final_dir);
+}
+
+std::string joinTail(const std::deque<std::string>& tail) {
+  std::string t;
+  for (const std::string& l : tail) t += l + "\n";
+  return t;
 }
 }  // namespace
 
 void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const std::string& error, const std::string& log_tail,
                     const nlohmann::json& extra) {
-  const fs::path partial = final_dir + ".partial";
-  fs::remove_all(partial);
+  removeDeadPartials(final_dir);
+  const fs::path partial = newPartialDir(final_dir);
   fs::create_directories(partial);
-  nlohmann::json m = runIdentity(spec);
+  nlohmann::json m = runHeader(spec);
   for (auto it = extra.begin(); it != extra.end(); ++it) m[it.key()] = it.value();
   m["status"] = "failed";
   m["error"] = error;
   m["stderr_tail"] = log_tail;
   writeFileAtomic((partial / "spec.json").string(), spec.toJson().dump(2) + "\n");
   writeFileAtomic((partial / "metrics.json").string(), m.dump(2) + "\n");
-  fs::remove_all(final_dir);
-  fs::rename(partial, final_dir);
+  publish(partial, final_dir);
 }
 
 CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const std::string& exe, const std::string& config_text,
                     const nlohmann::json& versions, const std::atomic<bool>* interrupt,
                     const std::function<void(std::size_t, std::size_t)>& progress) {
-  const fs::path partial = final_dir + ".partial";
-  fs::remove_all(partial);
-  fs::create_directories(partial);
-  writeFileAtomic((partial / "spec.json").string(), spec.toJson().dump(2) + "\n");
-  writeFileAtomic((partial / "config.yaml").string(), config_text);
+  CellOutcome out;
+  removeDeadPartials(final_dir);
+  const fs::path partial = newPartialDir(final_dir);
+  try {
+    fs::create_directories(partial);
+    writeFileAtomic((partial / "spec.json").string(), spec.toJson().dump(2) + "\n");
+    writeFileAtomic((partial / "config.yaml").string(), config_text);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove_all(partial, ec);
+    out.error = std::string("cannot record the run: ") + e.what();
+    out.fatal = true;
+    return out;
+  }
 
   std::deque<std::string> tail;
   std::string child_error;
@@ -165,19 +273,19 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
       if (progress) progress(d, t);
       return;
     }
-    if (startsWith(line, "error: ")) child_error = line.substr(7);
-    tail.push_back(line);
+    if (startsWith(line, "error: ")) child_error = clip(line.substr(7), 2000);
+    tail.push_back(clip(line, 1000));
     if (tail.size() > 25) tail.pop_front();
   };
   const ProcessResult pr = runIsolated({exe, "_cell", (partial / "spec.json").string()}, (partial / "log.txt").string(), spec.timeout,
                                        on_line, interrupt);
-  CellOutcome out;
   if (pr.interrupted) {
-    fs::remove_all(partial);
+    std::error_code ec;
+    fs::remove_all(partial, ec);
     out.error = "interrupted";
     return out;
   }
-  nlohmann::json m = runIdentity(spec);
+  nlohmann::json m = runHeader(spec);
   nlohmann::json timing = {{"wall_s", pr.wall_s}, {"cpu_s", pr.cpu_s}, {"peak_rss_mb", pr.peak_rss_mb}};
   nlohmann::json vers = versions;
   const fs::path info_path = partial / "pipeline.json";
@@ -204,7 +312,8 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
     Sim3 alignment;
     try {
       data = loadDataset(spec.dataset);
-      m["eval"] = evaluateRun(partial.string(), spec.dataset, *data, spec.eval, &alignment);
+      keepEvalInputs(partial.string(), *data, spec.eval);
+      m["eval"] = evaluateRun(partial.string(), spec.dataset, spec.eval, partial.string(), &alignment);
     } catch (const std::exception& e) {
       error = std::string("evaluation: ") + e.what();
     }
@@ -213,22 +322,35 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
         const nlohmann::json c2m = measureCloud(partial.string(), *data, alignment, spec.threads);
         if (!c2m.is_null()) m["c2m"] = c2m;
       } catch (const std::exception& e) {
-        m["c2m_error"] = e.what();  // the trajectory's figures stand; the cloud could not be measured
+        // The trajectory's figures stay in metrics.json, but a cell whose cloud was asked to be
+        // measured and could not be is not a success.
+        error = std::string("C2M: ") + e.what();
       }
     }
   }
   m["status"] = error.empty() ? "ok" : "failed";
   if (!error.empty()) {
     m["error"] = error;
-    std::string t;
-    for (const std::string& l : tail) t += l + "\n";
-    m["stderr_tail"] = t;
+    m["stderr_tail"] = joinTail(tail);
   }
-  writeFileAtomic((partial / "timing.json").string(), timing.dump(2) + "\n");
-  writeFileAtomic((partial / "versions.json").string(), vers.dump(2) + "\n");
-  writeFileAtomic((partial / "metrics.json").string(), m.dump(2) + "\n");
-  fs::remove_all(final_dir);
-  fs::rename(partial, final_dir);
+  try {
+    writeFileAtomic((partial / "timing.json").string(), timing.dump(2) + "\n");
+    writeFileAtomic((partial / "versions.json").string(), vers.dump(2) + "\n");
+    writeFileAtomic((partial / "metrics.json").string(), m.dump(2) + "\n");
+    publish(partial, final_dir);
+  } catch (const std::exception& e) {
+    // Nothing half-written is published: the partial folder goes, the run counts as failed and
+    // the matrix stops starting runs (a full disk fails every run after it too).
+    std::error_code ec;
+    fs::remove_all(partial, ec);
+    out.error = std::string("cannot record the run: ") + e.what();
+    out.fatal = true;
+    try {  // with the partial folder gone there may be room for the failure itself
+      writeFailedRun(spec, final_dir, out.error, joinTail(tail), {{"timing", timing}});
+    } catch (const std::exception&) {
+    }
+    return out;
+  }
   out.ok = error.empty();
   out.error = error;
   out.metrics = m;

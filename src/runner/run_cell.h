@@ -20,6 +20,7 @@ struct CellSpec {
   int threads = 1;
   double timeout = 3600;
   EvalOptions eval;
+  std::string data_fingerprint;  // what the dataset spec loaded when the matrix was planned (identity.h)
   nlohmann::json toJson() const;
   static CellSpec fromJson(const nlohmann::json& j);
   std::string label() const;  // "dataset / pipeline #repeat"
@@ -31,12 +32,14 @@ int cellMain(const std::string& spec_path);
 
 struct CellOutcome {
   bool ok = false;
+  bool fatal = false;  // the run could not be recorded (e.g. disk full): start no more runs
   std::string error;
   nlohmann::json metrics;
 };
 
 // The parent side: runs the cell in `final_dir` (built in final_dir.partial, renamed when
-// complete). `exe` is the bench binary. Returns the outcome; metrics.json holds it too. When
+// complete; the partial folder's name is unique to this attempt, so an orphan of a killed
+// earlier attempt cannot write into it). `exe` is the bench binary. Returns the outcome; metrics.json holds it too. When
 // interrupted, the partial folder is removed and nothing is recorded.
 CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const std::string& exe, const std::string& config_text,
                     const nlohmann::json& versions, const std::atomic<bool>* interrupt,
@@ -47,10 +50,17 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
 void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const std::string& error, const std::string& log_tail,
                     const nlohmann::json& extra);
 
-// Evaluates a finished run folder's trajectory against the dataset `data` (loaded from `spec`;
-// used by runCell, public for re-evaluation). Returns the "eval" block of metrics.json (null when
-// the dataset has no ground truth) and, when asked, the alignment it found; throws on failure.
-nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& spec, const Dataset& data, const EvalOptions& eval,
+// Keeps in the run folder what its evaluation needs from the dataset: groundtruth.txt (the
+// ground truth as loaded, TUM) and eval_input.json (frames with a ground-truth partner, the
+// ground truth's hash). A run is then evaluated — at the end of the run and by `bench eval --run`
+// later — against the ground truth it was made with, whatever happens to the dataset.
+void keepEvalInputs(const std::string& dir, const Dataset& data, const EvalOptions& eval);
+
+// Evaluates a run folder's trajectory against the ground truth kept in it (keepEvalInputs).
+// Returns the "eval" block of metrics.json (null when the dataset had no ground truth) and, when
+// asked, the alignment it found. The matched and aligned pair (and georeferenced exports) are
+// written into `out_dir` unless it is empty. Throws on failure. Reads `dir`, never writes it.
+nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& spec, const EvalOptions& eval, const std::string& out_dir,
                            Sim3* alignment = nullptr);
 
 // C2M of a finished run's cloud.ply against the dataset's reference mesh, after the cloud is

@@ -4,6 +4,9 @@
 
 #include <atomic>
 #include <cstdio>
+#include <ctime>
+#include <map>
+#include <set>
 #include <filesystem>
 
 #include "datasets/loaders/registry.h"
@@ -11,6 +14,8 @@
 #include "src/io/json_file.h"
 #include "src/report/summary.h"
 #include "src/runner/executor.h"
+#include "src/runner/folder_lock.h"
+#include "src/runner/identity.h"
 #include "src/runner/local_executor.h"
 #include "src/runner/slurm_executor.h"
 #include "src/util/error.h"
@@ -50,46 +55,122 @@ std::unique_ptr<Executor> makeExecutor(const ExecutorSpec& spec) {
   throw Error("unknown executor '" + spec.type + "' (local, slurm)");
 }
 
+namespace {
+// RUN_DIR/stale/STAMP: where runs that no longer belong to the matrix go (never deleted).
+class StaleFolder {
+ public:
+  explicit StaleFolder(const std::string& run_dir) : run_dir_(run_dir) {}
+  // Moves RUN_DIR/runs/D/P/rep-K to RUN_DIR/stale/STAMP/runs/D/P/rep-K; returns the new place.
+  std::string keep(const std::string& dir) {
+    if (root_.empty()) {
+      char stamp[32];
+      const std::time_t t = std::time(nullptr);
+      std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&t));
+      root_ = (fs::path(run_dir_) / "stale" / stamp).string();
+      for (int k = 2; fs::exists(root_); ++k) root_ = (fs::path(run_dir_) / "stale" / (std::string(stamp) + "-" + std::to_string(k))).string();
+    }
+    const fs::path to = fs::path(root_) / fs::relative(dir, run_dir_);
+    fs::create_directories(to.parent_path());
+    fs::rename(dir, to);
+    return to.string();
+  }
+  bool used() const { return !root_.empty(); }
+  const std::string& root() const { return root_; }
+
+ private:
+  std::string run_dir_, root_;
+};
+
+// Run folders under RUN_DIR/runs that are not among `planned` (a lowered `repeats:`, a pipeline
+// or dataset taken out of the config): moved to stale/, so no table counts them.
+int moveStrays(const std::string& run_dir, const std::vector<PlannedRun>& planned, StaleFolder& stale) {
+  std::set<std::string> keep;
+  for (const PlannedRun& r : planned) keep.insert(fs::path(r.dir).lexically_normal().string());
+  const fs::path runs = fs::path(run_dir) / "runs";
+  if (!fs::is_directory(runs)) return 0;
+  std::vector<std::string> strays;
+  for (const auto& d : fs::directory_iterator(runs)) {
+    if (!d.is_directory()) continue;
+    for (const auto& p : fs::directory_iterator(d.path())) {
+      if (!p.is_directory()) continue;
+      for (const auto& r : fs::directory_iterator(p.path())) {
+        const std::string name = r.path().filename().string();
+        if (!r.is_directory() || !startsWith(name, "rep-") || name.find(".partial") != std::string::npos) continue;
+        if (!keep.count(r.path().lexically_normal().string())) strays.push_back(r.path().string());
+      }
+    }
+  }
+  for (const std::string& s : strays) stale.keep(s);
+  return static_cast<int>(strays.size());
+}
+}  // namespace
+
 MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
   MatrixResult res;
   const std::unique_ptr<Executor> exec = makeExecutor(opt.executor);
-  const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg));
-  res.total = static_cast<int>(runs.size());
-  std::vector<PlannedRun> todo;
-  for (const PlannedRun& r : runs) {
-    if (opt.resume && runSucceeded(r.dir)) {
-      ++res.skipped;
-      if (opt.progress && !opt.dry_run)
-        std::fprintf(stderr, "[%d/%d] %s: done before, skipped\n", r.index, res.total, r.spec.label().c_str());
-      continue;
-    }
-    todo.push_back(r);
-  }
   ExecContext ctx;
   ctx.cfg = &cfg;
   ctx.exe = opt.exe;
   ctx.progress = opt.progress;
-  ctx.total = res.total;
   ctx.interrupt = &g_interrupt;
-  if (opt.dry_run) {
+  if (opt.dry_run) {  // writes nothing, so no data is prepared and identities are not compared
+    std::vector<PlannedRun> todo;
+    const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg));
+    for (const PlannedRun& r : runs)
+      if (!(opt.resume && runSucceeded(r.dir))) todo.push_back(r);
+    ctx.total = static_cast<int>(runs.size());
+    res.total = ctx.total;
     res.dry_run = exec->dryRun(todo, ctx);
     return res;
   }
   exec->preflight();  // before anything is written
 
-  const SignalGuard signals;
   const std::string run_dir = cfg.runDir();
-  fs::create_directories(run_dir);
+  const FolderLock lock(run_dir, "bench run " + cfg.file, opt.wait);
+  const SignalGuard signals;
   writeFileAtomic((fs::path(run_dir) / "config.yaml").string(), cfg.text);
+
+  // Datasets that have to be made (the synthetic one) are made once, before any run; then what
+  // every dataset loads is fingerprinted, as part of each run's identity.
+  std::map<std::string, std::string> fingerprints;
+  for (const auto& d : cfg.datasets) {
+    if (d.type == "synthetic") {
+      if (opt.progress) std::fprintf(stderr, "preparing synthetic dataset '%s' in %s\n", d.name.c_str(), d.path.c_str());
+      prepareDataset(d);
+    }
+    fingerprints[d.name] = datasetFingerprint(d);
+  }
+  const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg), fingerprints);
+  res.total = static_cast<int>(runs.size());
+  ctx.total = res.total;
+
+  // Which runs can stay: with --resume, a finished run of the same identity. A run of another
+  // identity (changed params, dataset, evaluation, seed or binary) is moved to stale/, never
+  // averaged in; so is every run folder the matrix no longer has.
+  StaleFolder stale(run_dir);
+  std::vector<PlannedRun> todo;
+  for (const PlannedRun& r : runs) {
+    const RunState st = runState(r.dir);
+    const std::string change = st.exists ? identityChange(st.identity, runIdentity(r.spec)) : "";
+    if (st.exists && st.readable && !change.empty()) {
+      const std::string to = stale.keep(r.dir);
+      if (opt.progress)
+        std::fprintf(stderr, "[%d/%d] %s: made with other settings (changed: %s); kept in %s, runs again\n", r.index, res.total,
+                     r.spec.label().c_str(), change.c_str(), to.c_str());
+    } else if (opt.resume && st.ok) {
+      ++res.skipped;
+      if (opt.progress) std::fprintf(stderr, "[%d/%d] %s: done before, skipped\n", r.index, res.total, r.spec.label().c_str());
+      continue;
+    }
+    todo.push_back(r);
+  }
+  const int strays = moveStrays(run_dir, runs, stale);
+  if (strays > 0 && opt.progress)
+    std::fprintf(stderr, "%d run folder%s not in this config (fewer repeats, or a dataset or pipeline taken out): moved to %s\n", strays,
+                 strays == 1 ? "" : "s", stale.root().c_str());
+
   ctx.versions = matrixVersions(cfg);
   nlohmann::json manifest = matrixManifest(cfg, ctx.versions, runs);
-
-  // Datasets that have to be made (the synthetic one) are made once, before any run.
-  for (const auto& d : cfg.datasets) {
-    if (d.type != "synthetic") continue;
-    if (opt.progress) std::fprintf(stderr, "preparing synthetic dataset '%s' in %s\n", d.name.c_str(), d.path.c_str());
-    prepareDataset(d);
-  }
   manifest["executor"] = {{"type", exec->name()}};
   writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
 
@@ -99,14 +180,20 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
   res.interrupted = out.interrupted;
   res.complete = out.complete;
   res.message = out.message;
+  res.aborted = out.aborted;
   manifest["executor"] = out.info;
-  writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
-  if (out.complete) writeSummary(run_dir);
+  try {
+    writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
+    if (out.complete) writeSummary(run_dir);
+  } catch (const std::exception& e) {
+    res.tables_error = std::string("the tables could not be written: ") + e.what();
+  }
   return res;
 }
 
 MatrixResult collectRun(const std::string& run_dir, bool progress) {
   MatrixResult res;
+  const FolderLock lock(run_dir, "bench collect", false);
   const fs::path slurm = fs::path(run_dir) / "slurm";
   if (!fs::exists(fs::path(run_dir) / "manifest.json"))
     throw Error(run_dir + ": not a run folder (no manifest.json; `bench run CONFIG` makes one)");
@@ -141,7 +228,11 @@ MatrixResult collectRun(const std::string& run_dir, bool progress) {
     manifest["executor"] = {{"type", "slurm"}, {"jobs", jobs}};
     writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
   }
-  writeSummary(run_dir);
+  try {
+    writeSummary(run_dir);
+  } catch (const std::exception& e) {
+    res.tables_error = std::string("the tables could not be written: ") + e.what();
+  }
   return res;
 }
 

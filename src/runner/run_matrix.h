@@ -13,11 +13,14 @@ struct RunOptions {
   bool progress = true;
   bool dry_run = false;  // print what would run (the SLURM job script), write nothing
   ExecutorSpec executor;  // from the config, with the command line's overrides
+  bool wait = false;      // wait for another bench that holds the results folder, instead of refusing
 };
 
 struct MatrixResult {
   int total = 0, ran = 0, skipped = 0, failed = 0;
   bool interrupted = false;
+  bool aborted = false;  // a run could not be recorded (disk full): no more runs were started
+  std::string tables_error;  // why the tables could not be written ("" when they were)
   bool complete = true;  // false: runs are still under way elsewhere (SLURM); `bench collect` later
   std::string message;
   std::string dry_run;   // the dry run's text

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -11,6 +12,9 @@ namespace bench {
 inline int resolveThreads(int threads) {
   return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
+
+// The most threads a run or a pool may ask for: 4 x the machine's cores (more only thrash).
+inline int maxThreads() { return 4 * resolveThreads(0); }
 
 template <typename F>
 void parallelFor(std::size_t n, int threads, F fn) {
@@ -26,14 +30,19 @@ void parallelFor(std::size_t n, int threads, F fn) {
   for (std::size_t k = 0; k < t; ++k) {
     const std::size_t b = k * chunk, e = std::min(n, b + chunk);
     if (b >= e) break;
-    pool.emplace_back([&, b, e] {
+    auto body = [&, b, e] {
       try {
         fn(b, e);
       } catch (...) {
         std::lock_guard<std::mutex> lock(m);
         if (!failure) failure = std::current_exception();
       }
-    });
+    };
+    try {
+      pool.emplace_back(body);
+    } catch (const std::system_error&) {
+      body();  // no thread could be started (limits): this chunk runs here, the result is the same
+    }
   }
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
