@@ -38,7 +38,11 @@ TEST(Config, ParsesAGoodConfig) {
   EXPECT_EQ(c.repeats, 2);
   ASSERT_EQ(c.datasets.size(), 1u);
   EXPECT_EQ(c.datasets[0].synthetic.frames, 10);
-  EXPECT_EQ(c.datasets[0].path, "/tmp/bench-config-test/_data/corridor");
+  // Generated data lives in a folder of its own per options (name-HASH).
+  EXPECT_EQ(c.datasets[0].path.rfind("/tmp/bench-config-test/_data/corridor-", 0), 0u) << c.datasets[0].path;
+  std::string other = kGood;
+  other.replace(other.find("frames: 10"), 10, "frames: 11");
+  EXPECT_NE(parseConfig(other, "c.yaml").datasets[0].path, c.datasets[0].path);
   EXPECT_EQ(c.pipelines[0].params["overlap"], 5);
   EXPECT_EQ(c.eval.alignment, Alignment::Se3);
   EXPECT_EQ(c.eval.rpe.unit, DeltaUnit::Meters);
@@ -99,6 +103,69 @@ TEST(Config, EnvironmentExpansionInPaths) {
   EXPECT_EQ(parseConfig(y, "c.yaml").datasets[0].path, "/tmp");
   const std::string z = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_UNSET_VAR_X:-/tmp}\npipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_EQ(parseConfig(z, "c.yaml").datasets[0].path, "/tmp");
+}
+
+// Values that parse but would be truncated, overflow or mean nothing are errors naming
+// file:line:key (integrity #6).
+TEST(Config, OutOfRangeValuesNameFileLineAndKey) {
+  auto expectError = [](const std::string& from, const std::string& to, const std::string& want) {
+    std::string y = kGood;
+    ASSERT_NE(y.find(from), std::string::npos) << from;
+    y.replace(y.find(from), from.size(), to);
+    const std::string e = errorOf(y);
+    EXPECT_NE(e.find(want), std::string::npos) << to << " -> " << e;
+  };
+  expectError("repeats: 2", "repeats: 4294967297", "c.yaml:3: repeats: must be between 1 and 10000");
+  expectError("repeats: 2", "repeats: 2\nseed: -1", "c.yaml:4: seed: must be between 0 and");
+  expectError("repeats: 2", "repeats: 2\ntimeout: .inf", "c.yaml:4: timeout: must be a number, not '.inf'");
+  expectError("repeats: 2", "repeats: 2\ntimeout: 1e999", "c.yaml:4: timeout: must be a number");
+  expectError("repeats: 2", "repeats: 2\ntimeout: nan", "c.yaml:4: timeout: must be a finite number");
+  expectError("repeats: 2", "repeats: 2\nthreads: 100000", "c.yaml:4: threads: must be between 0 and");
+  expectError("output: /tmp/bench-config-test", "output: ''", "c.yaml:2: output: must name a folder");
+  expectError("    synthetic:", "    frames: [0, 1e30]\n    synthetic:", "datasets[0].frames: must be a list of whole numbers");
+  expectError("    synthetic:", "    frames: [0, 3.7]\n    synthetic:", "datasets[0].frames: must be a list of whole numbers");
+  expectError("overlap: 5", "overlap: 4294967297", "pipelines[0].params.overlap: must be between -2147483648 and 2147483647");
+  expectError("alignment: se3", "alignment: se3\n  n_to_align: 3.7", "evaluation.n_to_align: must be a whole number");
+  // A range error of a pipeline's own check names the option and its line.
+  std::string sfm = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\npipelines:\n  - name: s\n    type: sfm\n"
+                    "    params:\n      local_ba_iterations: 0\n";
+  EXPECT_NE(errorOf(sfm).find("c.yaml:10: pipelines[0].params.local_ba_iterations: "), std::string::npos) << errorOf(sfm);
+}
+
+TEST(Config, DuplicateKeysAndAliasBombsAreRefused) {
+  std::string y = kGood;
+  y.replace(y.find("repeats: 2"), 10, "repeats: 2\nrepeats: 3");
+  EXPECT_NE(errorOf(y).find("c.yaml:4: key 'repeats' is given twice in one mapping (first at line 3)"), std::string::npos) << errorOf(y);
+  // A "billion laughs": nine levels of nine aliases each.
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i) {
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 9; ++k) bomb += std::string(k ? ", " : "") + "*a" + std::to_string(i - 1);
+    bomb += "]\n";
+  }
+  bomb += "name: t\n";
+  EXPECT_NE(errorOf(bomb).find("c.yaml: the config expands to more than"), std::string::npos) << errorOf(bomb);
+}
+
+TEST(Config, UnsetVariablesAreErrorsAndDefaultsNest) {
+  unsetenv("BENCH_UNSET_A");
+  unsetenv("BENCH_UNSET_B");
+  const std::string head = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ";
+  const std::string tail = "\npipelines:\n  - name: c\n    type: colmap\n";
+  EXPECT_NE(errorOf(head + "${BENCH_UNSET_A}/out" + tail).find("c.yaml:5: datasets[0].path: ${BENCH_UNSET_A} is not set"), std::string::npos)
+      << errorOf(head + "${BENCH_UNSET_A}/out" + tail);
+  EXPECT_EQ(parseConfig(head + "${BENCH_UNSET_A:-${BENCH_UNSET_B:-/tmp}}" + tail, "c.yaml").datasets[0].path, "/tmp");
+  setenv("BENCH_UNSET_B", "/", 1);
+  EXPECT_EQ(parseConfig(head + "${BENCH_UNSET_A:-${BENCH_UNSET_B:-/tmp}}" + tail, "c.yaml").datasets[0].path, "/");
+  unsetenv("BENCH_UNSET_B");
+  const std::string out = "name: t\noutput: ${BENCH_UNSET_A}/o\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp" + tail;
+  EXPECT_NE(errorOf(out).find("c.yaml:2: output: ${BENCH_UNSET_A} is not set"), std::string::npos) << errorOf(out);
+}
+
+TEST(Config, ZeroQuaternionInModelTransformIsAnError) {
+  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\n    model_transform: [1, 2, 3, 0, 0, 0, 0]\n"
+                        "pipelines:\n  - name: c\n    type: colmap\n";
+  EXPECT_NE(errorOf(y).find("c.yaml:6: datasets[0].model_transform: quaternion (0 0 0 0) has norm 0"), std::string::npos) << errorOf(y);
 }
 
 }  // namespace

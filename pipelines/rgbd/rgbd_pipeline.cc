@@ -37,7 +37,7 @@ RgbdOptions RgbdOptions::parse(Params& p) {
     d.validate();
     o.fusion.validate();
   } catch (const std::exception& e) {
-    p.fail("", e.what());
+    p.failCheck(e.what());
   }
   return o;
 }

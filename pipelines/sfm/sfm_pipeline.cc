@@ -46,7 +46,7 @@ SfmOptions SfmOptions::parse(Params& p) {
     o.match.validate();
     o.mapping.validate();
   } catch (const std::invalid_argument& e) {
-    p.fail("", e.what());
+    p.failCheck(e.what());
   }
   if (o.window < 1) p.fail("window", "must be at least 1");
   if (!(o.verify_px > 0)) p.fail("verify_px", "must be positive");

@@ -58,7 +58,7 @@ TrackerOptions TrackerOptions::parse(Params& p) {
     t.validate();
     l.validate();
   } catch (const std::exception& e) {
-    p.fail("", e.what());
+    p.failCheck(e.what());
   }
   if (o.init == "pose" && o.init_pose.empty()) p.fail("init_pose", "is required with init: pose (\"tx ty tz qx qy qz qw\")");
   if (o.init == "pose_file" && o.init_pose_file.empty()) p.fail("init_pose_file", "is required with init: pose_file (ViSP MODEL.0.pos)");
@@ -88,7 +88,9 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const PinholeK& K
     std::istringstream ss(o.init_pose);
     double v[7];
     for (double& x : v)
-      if (!(ss >> x)) throw Error("init_pose: expected 7 numbers \"tx ty tz qx qy qz qw\", got '" + o.init_pose + "'");
+      if (!(ss >> x)) throw Error("init_pose: expected 7 numbers \"tx ty tz qx qy qz qw\", got '" + clip(o.init_pose) + "'");
+    const std::string q = quaternionProblem(v[3], v[4], v[5], v[6]);
+    if (!q.empty()) throw Error("init_pose: " + q);
     return poseFromQuaternion(Vec3(v[0], v[1], v[2]), v[3], v[4], v[5], v[6]);
   }
   if (o.init == "pose_file") return data.model_to_world * readVispPosePose(resolve(o.init_pose_file, data));

@@ -1,5 +1,6 @@
 #pragma once
 // Minimal command-line parsing for the subcommands: --key value, --flag, positionals.
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -48,7 +49,17 @@ class Args {
     auto it = values_.find(k);
     if (it == values_.end()) return fallback;
     double v;
-    if (!parseDouble(it->second, v)) throw Error("--" + k + " takes a number, not '" + it->second + "'");
+    if (!parseDouble(it->second, v) || !std::isfinite(v)) throw Error("--" + k + " takes a finite number, not '" + clip(it->second) + "'");
+    return v;
+  }
+  // A whole number in [lo, hi]: "3.7", "1e30" or "-1" where 0 is the least are errors naming --k.
+  long long integer(const std::string& k, long long fallback, long long lo, long long hi) const {
+    auto it = values_.find(k);
+    if (it == values_.end()) return fallback;
+    long long v;
+    if (!parseLong(it->second, v)) throw Error("--" + k + " takes a whole number, not '" + clip(it->second) + "'");
+    if (v < lo || v > hi)
+      throw Error("--" + k + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + it->second);
     return v;
   }
   const std::vector<std::string>& positional() const { return positional_; }

@@ -7,8 +7,10 @@
 
 #include "src/c2m/c2m.h"
 #include "src/cli/args.h"
+#include "src/util/parallel.h"
 #include "src/cli/commands.h"
 #include "src/io/c2m_output.h"
+#include "src/io/output_path.h"
 #include "src/io/mesh_io.h"
 
 namespace bench {
@@ -22,6 +24,8 @@ int cmdC2M(int argc, char** argv) {
       return 0;
     }
   const Args a(argc, argv, 2, {"unsigned", "json"}, {"cloud", "mesh", "max-dist", "thresholds", "out", "colored", "threads"});
+  for (const char* k : {"out", "colored"})
+    if (a.has(k)) refuseOverwritingInputs(a.text(k, ""), {a.text("cloud", ""), a.text("mesh", "")}, std::string("bench c2m --") + k);
   if (!a.has("cloud") || !a.has("mesh")) throw Error("--cloud and --mesh are required (bench c2m --help)");
   const auto t0 = std::chrono::steady_clock::now();
   // Mesh and cloud are read concurrently.
@@ -34,7 +38,7 @@ int cmdC2M(int argc, char** argv) {
   C2MOptions o;
   o.signed_distance = !a.flag("unsigned");
   o.max_distance = a.number("max-dist", o.max_distance);
-  o.threads = static_cast<int>(a.number("threads", 0));
+  o.threads = static_cast<int>(a.integer("threads", 0, 0, maxThreads()));
   const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o);
   const auto t2 = std::chrono::steady_clock::now();
   std::vector<double> th;

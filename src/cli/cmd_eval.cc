@@ -4,7 +4,9 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/core/evaluate.h"
+#include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
+#include "src/io/output_path.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
 #include "datasets/loaders/registry.h"
@@ -28,16 +30,24 @@ int cmdEval(int argc, char** argv) {
           "  --kitti-segments                    also the KITTI devkit segment metric (100..800 m)\n"
           "  --expected-frames N                 frames the pipeline was asked for (registered fraction)\n"
           "  --json                              print every figure as JSON (the keys of metrics.json)\n\n"
-          "bench eval --run RUN_DIR [--align ...] re-evaluates a finished run folder against its dataset's\n"
-          "ground truth with other options (prints the eval block of metrics.json).\n");
+          "bench eval --run RUN_DIR [--align ...] [--out FILE.json] re-evaluates a finished run with other options\n"
+          "against the ground truth kept in the run folder (the one it was made with), and prints the eval block\n"
+          "of metrics.json, or writes it to FILE.json. The run folder itself is never changed.\n");
       return 0;
     }
   const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments"},
                {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
-                "delta", "delta-unit", "expected-frames", "run"});
+                "delta", "delta-unit", "expected-frames", "run", "out"});
   if (a.has("run")) {
     const std::string dir = a.text("run", "");
-    const CellSpec spec = CellSpec::fromJson(readJsonFile(dir + "/spec.json"));
+    CellSpec spec;
+    try {
+      spec = CellSpec::fromJson(readJsonFile(dir + "/spec.json"));
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(dir + "/spec.json: not the spec of a run (" + clip(e.what()) + ")");
+    }
+    const std::string out = a.text("out", "");
+    if (!out.empty()) refuseInside(out, dir, "--out: a re-evaluation is not written into the run folder it re-evaluates");
     EvalOptions o = spec.eval;
     try {
       if (a.has("align")) o.alignment = parseAlignment(a.text("align", ""));
@@ -46,11 +56,13 @@ int cmdEval(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw Error(e.what());
     }
-    o.n_to_align = static_cast<long>(a.number("n-to-align", static_cast<double>(o.n_to_align)));
+    o.n_to_align = static_cast<long>(a.integer("n-to-align", o.n_to_align, -1, 1000000000000LL));
     o.max_diff = a.number("max-diff", o.max_diff);
     o.rpe.delta = a.number("delta", o.rpe.delta);
     if (a.flag("all-pairs")) o.rpe.all_pairs = true;
-    std::printf("%s\n", evaluateRun(dir, spec.dataset, loadDataset(spec.dataset), o).dump(2).c_str());
+    const nlohmann::json j = evaluateRun(dir, spec.dataset, o, "");
+    if (out.empty()) std::printf("%s\n", j.dump(2).c_str());
+    else writeFileAtomic(out, j.dump(2) + "\n");
     return 0;
   }
   if (!a.has("gt") || !a.has("est")) throw Error("--gt FILE and --est FILE are required (bench eval --help)");
@@ -70,12 +82,12 @@ int cmdEval(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     throw Error(e.what());
   }
-  o.n_to_align = static_cast<long>(a.number("n-to-align", -1));
+  o.n_to_align = static_cast<long>(a.integer("n-to-align", -1, -1, 1000000000000LL));
   o.max_diff = a.number("max-diff", 0.01);
   o.rpe.delta = a.number("delta", 1.0);
   o.rpe.all_pairs = a.flag("all-pairs");
   o.kitti_segments = a.flag("kitti-segments");
-  o.expected_frames = static_cast<std::size_t>(a.number("expected-frames", 0));
+  o.expected_frames = static_cast<std::size_t>(a.integer("expected-frames", 0, 0, 1000000000000LL));
   EvalResult r;
   try {
     r = evaluate(gt, est, o);

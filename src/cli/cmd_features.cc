@@ -43,8 +43,8 @@ int cmdFeatures(int argc, char** argv) {
   spec.path = a.text("path", "");
   spec.resize = a.number("resize", 1.0);
   const Dataset d = loadDataset(spec);
-  const int pairs = std::min(static_cast<int>(a.number("pairs", 5)), static_cast<int>(d.frames.size()) - 1);
-  const int cap = static_cast<int>(a.number("max-keypoints", 4000));
+  const int pairs = std::min(static_cast<int>(a.integer("pairs", 5, 1, 100000)), static_cast<int>(d.frames.size()) - 1);
+  const int cap = static_cast<int>(a.integer("max-keypoints", 4000, 1, 10000000));
   const PinholeK K{d.K.fx, d.K.fy, d.K.cx, d.K.cy};
   SurfOptions so;
   so.hessian_threshold = 10;

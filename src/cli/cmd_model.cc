@@ -5,6 +5,7 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/io/atomic_file.h"
+#include "src/io/output_path.h"
 #include "src/model/tin2poly.h"
 
 namespace bench {
@@ -20,6 +21,12 @@ int cmdModel(int argc, char** argv) {
   if (a.positional().size() != 2) throw Error("usage: bench model tin2poly IN OUT (bench model --help)");
   TinToPolyOptions o;
   o.angle_tol_deg = a.number("angle", o.angle_tol_deg);
+  try {
+    o.validate();
+  } catch (const Error& e) {
+    throw Error(std::string("--") + e.what());
+  }
+  refuseOverwritingInputs(a.positional()[1], {a.positional()[0]}, "bench model tin2poly");
   const TriangleMesh mesh = readMesh(a.positional()[0]);
   const TinToPolyResult r = tinToPolygons(mesh, o);
   const PolygonModel m = toPolygonModel(r);

@@ -25,7 +25,7 @@ int cmdReport(int argc, char** argv) {
   ReportOptions o;
   o.format = parseReportFormat(a.text("format", "md"));
   o.reference = a.text("reference", "");
-  o.seed = static_cast<std::uint64_t>(a.number("seed", 1));
+  o.seed = static_cast<std::uint64_t>(a.integer("seed", 1, 0, 4294967295LL));
   const std::string dir = a.positional()[0];
   const nlohmann::json s = std::filesystem::is_directory(std::filesystem::path(dir) / "runs") ? collectSummary(dir) : loadSummary(dir);
   std::fputs(renderReport(s, o).c_str(), stdout);

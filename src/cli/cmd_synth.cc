@@ -17,12 +17,12 @@ int cmdSynth(int argc, char** argv) {
   const Args a(argc, argv, 2, {}, {"frames", "width", "height", "fps", "focal", "seed", "image-noise", "depth-noise"});
   if (a.positional().size() != 1) throw Error("usage: bench synth OUT_DIR [options] (bench synth --help)");
   SyntheticOptions o;
-  o.frames = static_cast<int>(a.number("frames", o.frames));
-  o.width = static_cast<int>(a.number("width", o.width));
-  o.height = static_cast<int>(a.number("height", o.height));
+  o.frames = static_cast<int>(a.integer("frames", o.frames, 1, 1000000));
+  o.width = static_cast<int>(a.integer("width", o.width, 1, 100000));
+  o.height = static_cast<int>(a.integer("height", o.height, 1, 100000));
   o.fps = a.number("fps", o.fps);
   o.focal = a.number("focal", o.focal);
-  o.seed = static_cast<unsigned>(a.number("seed", o.seed));
+  o.seed = static_cast<unsigned>(a.integer("seed", o.seed, 0, 4294967295LL));
   o.image_noise = a.number("image-noise", o.image_noise);
   o.depth_noise = a.number("depth-noise", o.depth_noise);
   o.validate("");

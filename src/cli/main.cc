@@ -3,10 +3,14 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "build_info.h"
 #include "src/cli/commands.h"
+#include "src/util/error.h"
+#include "src/util/text.h"
 
 namespace {
 void usage() {
@@ -52,8 +56,19 @@ int main(int argc, char** argv) {
       std::printf("bench %s (%s)\n", BENCH_VERSION, BENCH_GIT_REVISION);
       return 0;
     }
+  } catch (const bench::Error& e) {
+    std::fprintf(stderr, "bench %s: error: %s\n", cmd.c_str(), bench::clip(e.what(), 4000).c_str());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // A library's own words ("std::bad_alloc", "vector::_M_default_append") never reach the user.
+    std::fprintf(stderr, "bench %s: error: out of memory (an input larger than this machine can hold, or a corrupt size in one)\n",
+                 cmd.c_str());
+    return 2;
+  } catch (const std::length_error&) {
+    std::fprintf(stderr, "bench %s: error: an input declares a size too large to hold (corrupt file?)\n", cmd.c_str());
+    return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench %s: error: %s\n", cmd.c_str(), e.what());
+    std::fprintf(stderr, "bench %s: error: %s\n", cmd.c_str(), bench::clip(e.what(), 4000).c_str());
     return 2;
   }
   std::fprintf(stderr, "bench: unknown command '%s'\n\n", cmd.c_str());

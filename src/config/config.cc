@@ -11,11 +11,16 @@
 #include "src/geo/georef.h"
 #include "src/config/yaml_reader.h"
 #include "src/util/error.h"
+#include "src/util/parallel.h"
 #include "src/util/text.h"
 
 namespace bench {
 namespace {
 namespace fs = std::filesystem;
+
+constexpr long long kMaxFrames = 1000000000LL;  // frame positions and strides
+constexpr long long kMaxSeed = 4294967295LL;     // seeds are unsigned 32-bit
+constexpr double kMaxTimeout = 30.0 * 24 * 3600;  // a month, in seconds
 
 bool safeName(const std::string& s) { return std::regex_match(s, std::regex("[A-Za-z0-9_.+-]+")) && s != "." && s != ".."; }
 
@@ -28,17 +33,17 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   d.type = r.requiredText("type");
   if (!isKnownDatasetType(d.type)) r.fail("type", "unknown dataset type '" + d.type + "' (" + knownDatasetTypes() + ")");
   d.path = r.text("path", "");
-  if (d.type == "synthetic" && d.path.empty()) d.path = (fs::path(cfg.output) / "_data" / d.name).string();
   if (d.type == "castle" && d.path.empty()) d.path = defaultCastlePath();
-  if (d.path.empty()) r.fail("path", "is required for a dataset of type " + d.type);
+  if (d.path.empty() && d.type != "synthetic") r.fail("path", "is required for a dataset of type " + d.type);
   if (d.type != "synthetic" && !fs::exists(d.path)) r.fail("path", "'" + d.path + "' does not exist");
   if (r.has("frames")) {
-    const std::vector<double> f = r.numbers("frames");
+    const std::vector<long long> f = r.integers("frames", -1, kMaxFrames);
     if (f.size() != 2) r.fail("frames", "must be [first, last] (last -1 for the end)");
+    if (f[0] < 0) r.fail("frames", "the first frame must be 0 or later");
     d.first = static_cast<long>(f[0]);
     d.last = static_cast<long>(f[1]);
   }
-  d.stride = r.integer("stride", 1);
+  d.stride = static_cast<long>(r.integer("stride", 1, 1, kMaxFrames));
   d.resize = r.number("resize", 1.0);
   if (r.has("intrinsics")) {
     const std::vector<double> k = r.numbers("intrinsics");
@@ -62,6 +67,8 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   if (r.has("model_transform")) {
     const std::vector<double> t = r.numbers("model_transform");
     if (t.size() != 7) r.fail("model_transform", "must be [tx, ty, tz, qx, qy, qz, qw]");
+    const std::string q = quaternionProblem(t[3], t[4], t[5], t[6]);
+    if (!q.empty()) r.fail("model_transform", q);
     d.model_transform = std::array<double, 7>{t[0], t[1], t[2], t[3], t[4], t[5], t[6]};
   }
   d.reference_mesh = r.text("reference_mesh", "");
@@ -74,15 +81,19 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
     if (d.type != "synthetic") r.fail("synthetic", "only a dataset of type synthetic takes these options");
     const YamlReader s = r.child("synthetic");
     s.allowKeys({"frames", "width", "height", "fps", "focal", "seed", "image_noise", "depth_noise"});
-    d.synthetic.frames = static_cast<int>(s.integer("frames", d.synthetic.frames));
-    d.synthetic.width = static_cast<int>(s.integer("width", d.synthetic.width));
-    d.synthetic.height = static_cast<int>(s.integer("height", d.synthetic.height));
+    d.synthetic.frames = static_cast<int>(s.integer("frames", d.synthetic.frames, 2, 1000000));
+    d.synthetic.width = static_cast<int>(s.integer("width", d.synthetic.width, 16, 20000));
+    d.synthetic.height = static_cast<int>(s.integer("height", d.synthetic.height, 16, 20000));
     d.synthetic.fps = s.number("fps", d.synthetic.fps);
     d.synthetic.focal = s.number("focal", d.synthetic.focal);
-    d.synthetic.seed = static_cast<unsigned>(s.integer("seed", d.synthetic.seed));
+    d.synthetic.seed = static_cast<unsigned>(s.integer("seed", d.synthetic.seed, 0, kMaxSeed));
     d.synthetic.image_noise = s.number("image_noise", d.synthetic.image_noise);
     d.synthetic.depth_noise = s.number("depth_noise", d.synthetic.depth_noise);
   }
+  // Generated data of its own per options: two configs with one dataset name but other options
+  // never regenerate each other's data.
+  if (d.type == "synthetic" && d.path.empty())
+    d.path = (fs::path(cfg.output) / "_data" / (d.name + "-" + hashText(d.synthetic.toJson().dump()).substr(0, 12))).string();
   try {
     d.validate();
   } catch (const Error& e) {
@@ -98,14 +109,13 @@ PipelineSpec parsePipeline(const YamlReader& r) {
   if (!safeName(p.name)) r.fail("name", "may hold only letters, digits and _ . + -");
   p.type = r.requiredText("type");
   if (!isKnownPipelineType(p.type)) r.fail("type", "unknown pipeline type '" + p.type + "' (" + knownPipelineTypes() + ")");
-  p.threads = static_cast<int>(r.integer("threads", 0));
-  if (p.threads < 0) r.fail("threads", "must be 0 (default) or more");
+  p.threads = static_cast<int>(r.integer("threads", 0, 0, maxThreads()));
   p.timeout = r.number("timeout", 0);
-  if (p.timeout < 0) r.fail("timeout", "must be positive seconds");
+  if (p.timeout < 0 || p.timeout > kMaxTimeout) r.fail("timeout", "must be positive seconds, at most " + std::to_string(static_cast<long>(kMaxTimeout)));
   if (r.has("only")) {
     const YamlReader o = r.child("only");
     if (!o.isSequence()) r.fail("only", "must be a list of dataset names");
-    for (std::size_t i = 0; i < o.size(); ++i) p.only.push_back(o.item(i).toJson().get<std::string>());
+    p.only = r.texts("only");
   }
   if (r.has("params")) {
     const YamlReader pr = r.child("params");
@@ -124,8 +134,7 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
   ExecutorSpec e;
   e.type = r.text("type", "local");
   if (e.type != "local" && e.type != "slurm") r.fail("type", "unknown executor '" + e.type + "' (local, slurm)");
-  e.jobs = static_cast<int>(r.integer("jobs", 1));
-  if (e.jobs < 1) r.fail("jobs", "must be at least 1");
+  e.jobs = static_cast<int>(r.integer("jobs", 1, 1, maxThreads()));
   if (r.has("slurm")) {
     const YamlReader s = r.child("slurm");
     if (!s.isMap()) r.fail("slurm", "must be a mapping (partition, time, cpus_per_task, mem, ...)");
@@ -133,15 +142,15 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
     SlurmOptions& o = e.slurm;
     o.partition = s.text("partition", "");
     o.time = s.text("time", "");
-    o.cpus_per_task = static_cast<int>(s.integer("cpus_per_task", 0));
+    o.cpus_per_task = static_cast<int>(s.integer("cpus_per_task", 0, 0, 4096));
     o.mem = s.text("mem", "");
-    o.max_parallel = static_cast<int>(s.integer("max_parallel", 0));
+    o.max_parallel = static_cast<int>(s.integer("max_parallel", 0, 0, 1000000));
     o.job_name = s.text("job_name", "");
     o.poll_s = s.number("poll_seconds", 5);
     if (s.has("sbatch")) {
       const YamlReader l = s.child("sbatch");
       if (!l.isSequence()) s.fail("sbatch", "must be a list of sbatch options, e.g. [--account=lab]");
-      for (std::size_t i = 0; i < l.size(); ++i) o.sbatch.push_back(l.item(i).toJson().get<std::string>());
+      o.sbatch = s.texts("sbatch");
     }
     const std::string problem = o.problem();
     if (!problem.empty()) {
@@ -160,7 +169,7 @@ EvalOptions parseEvaluation(const YamlReader& r) {
   } catch (const std::exception& e) {
     r.fail("alignment", e.what());
   }
-  o.n_to_align = r.integer("n_to_align", -1);
+  o.n_to_align = static_cast<long>(r.integer("n_to_align", -1, -1, 1000000000000LL));
   try {
     o.association = parseAssociation(r.text("association", "evo"));
   } catch (const std::exception& e) {
@@ -197,8 +206,9 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + clip(e.msg));
   }
+  checkYamlDocument(root, file);
   const YamlReader r(root, file, "");
   if (!root.IsMap()) throw Error(file + ": the config must be a YAML mapping (name, datasets, pipelines, ...)");
   r.allowKeys({"name", "output", "repeats", "seed", "timeout", "threads", "datasets", "pipelines", "evaluation", "executor"});
@@ -208,13 +218,14 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
   c.name = r.text("name", fs::path(file).stem().string());
   if (!safeName(c.name)) r.fail("name", "may hold only letters, digits and _ . + -");
   c.output = r.text("output", "results");
-  c.repeats = static_cast<int>(r.integer("repeats", 1));
-  if (c.repeats < 1) r.fail("repeats", "must be at least 1");
-  c.seed = static_cast<unsigned>(r.integer("seed", 1));
+  if (trim(c.output).empty()) r.fail("output", "must name a folder (results go to OUTPUT/NAME)");
+  c.repeats = static_cast<int>(r.integer("repeats", 1, 1, 10000));
+  // Each repeat's seed is seed + repeat, which must stay a seed too.
+  c.seed = static_cast<unsigned>(r.integer("seed", 1, 0, kMaxSeed - (c.repeats - 1)));
   c.timeout = r.number("timeout", 3600);
-  if (!(c.timeout > 0)) r.fail("timeout", "must be positive seconds");
-  c.threads = static_cast<int>(r.integer("threads", 0));
-  if (c.threads < 0) r.fail("threads", "must be 0 (all cores) or more");
+  if (!(c.timeout > 0) || c.timeout > kMaxTimeout)
+    r.fail("timeout", "must be positive seconds, at most " + std::to_string(static_cast<long>(kMaxTimeout)));
+  c.threads = static_cast<int>(r.integer("threads", 0, 0, maxThreads()));
   if (!r.has("datasets") || !r.child("datasets").isSequence() || r.child("datasets").size() == 0)
     r.fail("datasets", "must be a non-empty list");
   if (!r.has("pipelines") || !r.child("pipelines").isSequence() || r.child("pipelines").size() == 0)

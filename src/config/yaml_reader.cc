@@ -1,6 +1,8 @@
 #include "src/config/yaml_reader.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <map>
 
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -37,28 +39,73 @@ nlohmann::json nodeToJson(const YAML::Node& n) {
   return nullptr;
 }
 
+std::string scalarText(const YAML::Node& n) { return n.IsScalar() ? "'" + clip(n.Scalar()) + "'" : std::string("a list or mapping"); }
+
+}  // namespace
+
+namespace {
+// The end of the ${...} that opens at `open` (the index of its '}'), counting nested braces.
+std::size_t closingBrace(const std::string& s, std::size_t open) {
+  int depth = 0;
+  for (std::size_t i = open; i < s.size(); ++i) {
+    if (s[i] == '{') ++depth;
+    else if (s[i] == '}' && --depth == 0) return i;
+  }
+  return std::string::npos;
+}
 }  // namespace
 
 std::string expandEnv(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '$' && i + 1 < s.size() && s[i + 1] == '{') {
-      const std::size_t end = s.find('}', i);
-      if (end == std::string::npos) throw Error("unclosed ${ in '" + s + "'");
+      const std::size_t end = closingBrace(s, i + 1);
+      if (end == std::string::npos) throw Error("unclosed ${ in '" + clip(s) + "'");
       std::string name = s.substr(i + 2, end - i - 2), fallback;
       const std::size_t dash = name.find(":-");
-      if (dash != std::string::npos) {
-        fallback = name.substr(dash + 2);
+      const bool has_default = dash != std::string::npos;
+      if (has_default) {
+        fallback = expandEnv(name.substr(dash + 2));
         name = name.substr(0, dash);
       }
+      if (name.empty() || name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+        throw Error("'${" + clip(name) + "}' is not an environment variable name");
       const char* v = std::getenv(name.c_str());
-      out += (v && *v) ? std::string(v) : fallback;
+      if (v && *v) out += v;
+      else if (has_default) out += fallback;
+      else throw Error("${" + name + "} is not set (give a default with ${" + name + ":-value})");
       i = end;
     } else {
       out += s[i];
     }
   }
   return out;
+}
+
+void checkYamlDocument(const YAML::Node& root, const std::string& file, std::size_t max_nodes) {
+  std::size_t visited = 0;
+  std::vector<YAML::Node> stack = {root};
+  while (!stack.empty()) {
+    const YAML::Node n = stack.back();
+    stack.pop_back();
+    if (++visited > max_nodes)
+      throw Error(file + ": the config expands to more than " + std::to_string(max_nodes) +
+                  " values (YAML aliases repeated within each other?); refusing to read it");
+    if (n.IsMap()) {
+      std::map<std::string, int> seen;
+      for (const auto& kv : n) {
+        const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(a non-text key)");
+        const int line = kv.first.Mark().line + 1;
+        const auto [it, fresh] = seen.emplace(k, line);
+        if (!fresh)
+          throw Error(file + ":" + std::to_string(line) + ": key '" + clip(k) + "' is given twice in one mapping (first at line " +
+                      std::to_string(it->second) + ")");
+        stack.push_back(kv.second);
+      }
+    } else if (n.IsSequence()) {
+      for (const auto& e : n) stack.push_back(e);
+    }
+  }
 }
 
 std::string YamlReader::where(const std::string& key) const {
@@ -98,7 +145,11 @@ std::string YamlReader::text(const std::string& key, const std::string& fallback
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
   if (!n.IsScalar()) fail(key, "must be a string");
-  return expandEnv(n.Scalar());
+  try {
+    return expandEnv(n.Scalar());
+  } catch (const Error& e) {
+    fail(key, e.what());
+  }
 }
 
 std::string YamlReader::requiredText(const std::string& key) const {
@@ -110,16 +161,18 @@ double YamlReader::number(const std::string& key, double fallback) const {
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
   double v;
-  if (!n.IsScalar() || !parseDouble(n.Scalar(), v)) fail(key, "must be a number, not '" + (n.IsScalar() ? n.Scalar() : "a list or mapping") + "'");
+  if (!n.IsScalar() || !parseDouble(n.Scalar(), v)) fail(key, "must be a number, not " + scalarText(n));
+  if (!std::isfinite(v)) fail(key, "must be a finite number, not " + scalarText(n));
   return v;
 }
 
-long YamlReader::integer(const std::string& key, long fallback) const {
+long long YamlReader::integer(const std::string& key, long long fallback, long long lo, long long hi) const {
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
   long long v;
-  if (!n.IsScalar() || !parseLong(n.Scalar(), v)) fail(key, "must be a whole number, not '" + (n.IsScalar() ? n.Scalar() : "a list or mapping") + "'");
-  return static_cast<long>(v);
+  if (!n.IsScalar() || !parseLong(n.Scalar(), v)) fail(key, "must be a whole number, not " + scalarText(n));
+  if (v < lo || v > hi) fail(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + scalarText(n));
+  return v;
 }
 
 bool YamlReader::boolean(const std::string& key, bool fallback) const {
@@ -137,13 +190,48 @@ std::vector<double> YamlReader::numbers(const std::string& key) const {
   std::vector<double> v;
   for (const auto& e : n) {
     double x;
-    if (!e.IsScalar() || !parseDouble(e.Scalar(), x)) fail(key, "must be a list of numbers");
+    if (!e.IsScalar() || !parseDouble(e.Scalar(), x)) fail(key, "must be a list of numbers, not with " + scalarText(e));
+    if (!std::isfinite(x)) fail(key, "must be a list of finite numbers, not with " + scalarText(e));
     v.push_back(x);
   }
   return v;
 }
 
-nlohmann::json YamlReader::toJson() const { return nodeToJson(node_); }
+std::vector<long long> YamlReader::integers(const std::string& key, long long lo, long long hi) const {
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, "must be a list of whole numbers");
+  std::vector<long long> v;
+  for (const auto& e : n) {
+    long long x;
+    if (!e.IsScalar() || !parseLong(e.Scalar(), x)) fail(key, "must be a list of whole numbers, not with " + scalarText(e));
+    if (x < lo || x > hi) fail(key, "values must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + scalarText(e));
+    v.push_back(x);
+  }
+  return v;
+}
+
+std::vector<std::string> YamlReader::texts(const std::string& key) const {
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, "must be a list of strings");
+  std::vector<std::string> v;
+  for (const auto& e : n) {
+    if (!e.IsScalar()) fail(key, "must be a list of strings, not with a list or mapping");
+    try {
+      v.push_back(expandEnv(e.Scalar()));
+    } catch (const Error& err) {
+      fail(key, err.what());
+    }
+  }
+  return v;
+}
+
+nlohmann::json YamlReader::toJson() const {
+  try {
+    return nodeToJson(node_);
+  } catch (const Error& e) {
+    throw Error(where("") + ": " + (path_.empty() ? std::string("config") : path_) + ": " + e.what());
+  }
+}
 
 std::map<std::string, std::string> YamlReader::keyLines() const {
   std::map<std::string, std::string> m;

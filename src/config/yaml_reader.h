@@ -24,10 +24,13 @@ class YamlReader {
 
   std::string text(const std::string& key, const std::string& fallback) const;
   std::string requiredText(const std::string& key) const;
-  double number(const std::string& key, double fallback) const;
-  long integer(const std::string& key, long fallback) const;
+  double number(const std::string& key, double fallback) const;  // finite
+  // A whole number within [lo, hi]: "3.7", an overflow or a value out of range is an error.
+  long long integer(const std::string& key, long long fallback, long long lo, long long hi) const;
   bool boolean(const std::string& key, bool fallback) const;
-  std::vector<double> numbers(const std::string& key) const;  // a sequence of numbers
+  std::vector<double> numbers(const std::string& key) const;  // a sequence of finite numbers
+  std::vector<long long> integers(const std::string& key, long long lo, long long hi) const;
+  std::vector<std::string> texts(const std::string& key) const;  // a sequence of strings
 
   // The node as JSON, and "file:line" of each direct key (for Params error messages).
   nlohmann::json toJson() const;
@@ -42,7 +45,13 @@ class YamlReader {
   std::string file_, path_;
 };
 
-// ${VAR} and ${VAR:-default} in a string, from the environment.
+// ${VAR} and ${VAR:-default} in a string, from the environment; defaults may nest
+// (${A:-${B:-x}}). ${VAR} of an unset (or empty) VAR without a default is an error.
 std::string expandEnv(const std::string& s);
+
+// A parsed YAML document checked before it is read: a key given twice in one mapping is an
+// error naming both lines, and a document whose aliases expand past `max_nodes` nodes (a
+// "billion laughs") is refused before anything walks it.
+void checkYamlDocument(const YAML::Node& root, const std::string& file, std::size_t max_nodes = 200000);
 
 }  // namespace bench

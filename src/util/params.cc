@@ -1,6 +1,10 @@
 #include "src/util/params.h"
 
+#include <cctype>
+#include <cmath>
+
 #include "src/util/error.h"
+#include "src/util/text.h"
 
 namespace bench {
 
@@ -12,7 +16,7 @@ Params::Params(nlohmann::json values, std::string where, std::map<std::string, s
 void Params::fail(const std::string& key, const std::string& message) const {
   const auto it = lines_.find(key);
   const std::string loc = it != lines_.end() ? it->second + ": " : std::string();
-  throw Error(loc + where_ + "." + key + ": " + message);
+  throw Error(loc + where_ + (key.empty() ? "" : "." + key) + ": " + message);
 }
 
 const nlohmann::json* Params::find(const std::string& key) {
@@ -25,14 +29,31 @@ double Params::number(const std::string& key, double fallback) {
   const nlohmann::json* v = find(key);
   if (!v) return fallback;
   if (!v->is_number()) fail(key, "must be a number");
-  return v->get<double>();
+  const double d = v->get<double>();
+  if (!std::isfinite(d)) fail(key, "must be a finite number");
+  return d;
 }
 
-long Params::integer(const std::string& key, long fallback) {
+long Params::integer(const std::string& key, long fallback, long lo, long hi) {
   const nlohmann::json* v = find(key);
   if (!v) return fallback;
   if (!v->is_number_integer()) fail(key, "must be a whole number");
-  return v->get<long>();
+  if (v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(hi))
+    fail(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + v->dump());
+  const long x = v->get<long>();
+  if (x < lo || x > hi) fail(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + std::to_string(x));
+  return x;
+}
+
+void Params::failCheck(const std::string& message) const {
+  std::string best;
+  for (const std::string& k : used_) {
+    const std::size_t at = message.find(k);
+    if (at == std::string::npos || k.size() <= best.size()) continue;
+    auto word = [&](std::size_t i) { return i < message.size() && (std::isalnum(static_cast<unsigned char>(message[i])) || message[i] == '_'); };
+    if ((at == 0 || !word(at - 1)) && !word(at + k.size())) best = k;
+  }
+  fail(best, message);
 }
 
 bool Params::boolean(const std::string& key, bool fallback) {
@@ -55,7 +76,7 @@ std::string Params::choice(const std::string& key, const std::string& fallback, 
     if (c == s) return s;
   std::string all;
   for (const std::string& c : choices) all += (all.empty() ? "" : ", ") + c;
-  fail(key, "must be one of " + all + ", not '" + s + "'");
+  fail(key, "must be one of " + all + ", not '" + clip(s) + "'");
 }
 
 void Params::finish() const {

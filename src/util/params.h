@@ -16,8 +16,9 @@ class Params {
   Params(nlohmann::json values, std::string where, std::map<std::string, std::string> lines = {});
 
   bool has(const std::string& key) const { return values_.contains(key); }
-  double number(const std::string& key, double fallback);
-  long integer(const std::string& key, long fallback);
+  double number(const std::string& key, double fallback);  // finite
+  // A whole number within [lo, hi] (by default what an int holds: nothing is truncated).
+  long integer(const std::string& key, long fallback, long lo = -2147483647L - 1, long hi = 2147483647L);
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback);
   // One of `choices`.
@@ -26,6 +27,9 @@ class Params {
   void finish() const;
   // An error naming the key: "file:line: where.key: message".
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  // An options struct's own check failed with `message` ("sfm: window must be at least 1"): the
+  // error names the option the message is about (the longest option name in it), with its line.
+  [[noreturn]] void failCheck(const std::string& message) const;
   const nlohmann::json& values() const { return values_; }
 
  private:

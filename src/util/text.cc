@@ -1,6 +1,9 @@
 #include "src/util/text.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -70,6 +73,37 @@ std::vector<std::pair<long, std::string>> readLines(const std::string& path, con
     if (!line.empty() || keep_empty) out.emplace_back(no, line);
   }
   return out;
+}
+
+std::string clip(const std::string& s, std::size_t max) {
+  std::string out;
+  out.reserve(std::min(s.size(), max) + 32);
+  std::size_t i = 0;
+  while (i < s.size() && out.size() < max) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    // A well-formed UTF-8 sequence is kept whole; any other byte outside printable ASCII is '?'.
+    const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    bool ok = len > 0 && i + len <= s.size();
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
+    if (len == 1) ok = (c >= 0x20 && c < 0x7f) || c == '\t';
+    if (ok) {
+      out.append(s, i, len);
+      i += len;
+    } else {
+      out.push_back('?');
+      ++i;
+    }
+  }
+  if (i < s.size()) out += "... (" + std::to_string(s.size() - i) + " more bytes)";
+  return out;
+}
+
+std::string hashText(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  char b[32];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
 }
 
 std::string readFile(const std::string& path) {

@@ -20,6 +20,11 @@ bool endsWith(const std::string& s, const std::string& suffix);
 // file ("cannot open <what>") when it cannot be read.
 std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments,
                                                     bool keep_empty);
+// At most `max` bytes of `s` for a message: bytes that are not printable text become '?', and a
+// longer text ends with "... (N more bytes)". Messages never echo unbounded or binary input.
+std::string clip(const std::string& s, std::size_t max = 200);
+// FNV-1a, 64 bits, as 16 hex digits (identities and fingerprints, not security).
+std::string hashText(const std::string& s);
 // Reads a whole file; throws bench::Error naming the file when it cannot.
 std::string readFile(const std::string& path);
 
