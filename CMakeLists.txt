@@ -101,6 +101,7 @@ add_library(bench_io STATIC
   src/io/mesh_io.cc
   src/io/c2m_output.cc
   src/io/json_file.cc
+  src/io/output_path.cc
   src/model/tin2poly.cc
 )
 target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohmann_json)
@@ -154,6 +155,9 @@ add_library(bench_harness STATIC
   src/config/yaml_reader.cc
   src/config/config.cc
   src/runner/process.cc
+  src/runner/supervise.cc
+  src/runner/identity.cc
+  src/runner/folder_lock.cc
   src/runner/plan.cc
   src/runner/local_executor.cc
   src/runner/slurm_options.cc

@@ -1,5 +1,6 @@
 #include "datasets/dataset.h"
 
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -96,6 +97,15 @@ cv::Mat loadDepth(const Dataset& d, std::size_t i) {
     if (raw.empty()) throw fileError(f.depth, 0, "missing or unreadable depth image");
     if (raw.depth() != CV_16U) throw fileError(f.depth, 0, "depth image is not 16-bit");
   }
+  // Depth is used pixel by pixel with the colour image's intrinsics: another size means another
+  // camera (or a registration this loader does not have), never something to stretch silently.
+  const Intrinsics& K = d.intrinsics(i);
+  if (std::lround(raw.cols * d.resize) != K.width || std::lround(raw.rows * d.resize) != K.height)
+    throw fileError(f.depth, 0,
+                    "depth image is " + std::to_string(raw.cols) + "x" + std::to_string(raw.rows) + " but the colour image is " +
+                        std::to_string(static_cast<long>(std::lround(K.width / d.resize))) + "x" +
+                        std::to_string(static_cast<long>(std::lround(K.height / d.resize))) +
+                        ": depth must be registered to the colour camera, pixel for pixel");
   cv::Mat m;
   raw.convertTo(m, CV_32F, d.depth_scale);
   m.setTo(0.0f, raw == 65535);  // saturated readings (7-Scenes marks invalid depth so) are no reading

@@ -36,15 +36,13 @@ Dataset loadCastle(const DatasetSpec& spec) {
     std::snprintf(buf, sizeof buf, "Camera_%03lld.txt", n);
     const fs::path pose = fs::path(d.root) / "CameraPose" / buf;
     if (fs::exists(pose)) {
-      const std::vector<double> v = readNumbers(pose.string(), 16);
-      Pose cMo;
-      for (int r = 0; r < 4; ++r)
-        for (int k = 0; k < 4; ++k) cMo(r, k) = v[static_cast<std::size_t>(r * 4 + k)];
+      const Pose cMo = poseFromRows(readNumbers(pose.string(), 16), pose.string());
       if (!cMo.allFinite()) throw fileError(pose.string(), 0, "pose is not finite");
       f.gt = inverseRigid(cMo);
     }
     d.frames.push_back(f);
   }
+  sortFramesById(d);  // Image_2 before Image_10, whatever the zero padding
   std::string xml;
   const fs::path cfg = fs::path(d.root) / "Config" / "chateau.xml";
   if (fs::exists(cfg)) xml = readFile(cfg.string());

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
@@ -14,7 +15,8 @@ namespace bench {
 double xmlNumber(const std::string& xml, const std::string& tag, double fallback) {
   const std::regex re("<" + tag + ">\\s*([-+0-9.eE]+)\\s*</" + tag + ">");
   std::smatch m;
-  if (std::regex_search(xml, m, re)) return std::stod(m[1]);
+  double v;
+  if (std::regex_search(xml, m, re) && parseDouble(m[1], v) && std::isfinite(v)) return v;
   return fallback;
 }
 
@@ -40,6 +42,22 @@ std::vector<std::string> listFiles(const std::string& dir, const std::string& su
   return out;
 }
 
+Pose poseFromRows(const std::vector<double>& v, const std::string& path) {
+  Pose p;
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) p(r, k) = v.at(static_cast<std::size_t>(r * 4 + k));
+  if (!p.allFinite()) return p;
+  const std::string problem = rotationProblem(p.block<3, 3>(0, 0));
+  if (!problem.empty()) throw fileError(path, 0, "pose: " + problem);
+  if (std::abs(p(3, 0)) > 1e-9 || std::abs(p(3, 1)) > 1e-9 || std::abs(p(3, 2)) > 1e-9 || std::abs(p(3, 3) - 1.0) > 1e-9)
+    throw fileError(path, 0, "pose: the last row of a 4x4 pose must be 0 0 0 1");
+  return p;
+}
+
+void sortFramesById(Dataset& d) {
+  std::stable_sort(d.frames.begin(), d.frames.end(), [](const Frame& a, const Frame& b) { return a.id < b.id; });
+}
+
 std::vector<double> readNumbers(const std::string& path, std::size_t count) {
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open file");
@@ -52,7 +70,7 @@ std::vector<double> readNumbers(const std::string& path, std::size_t count) {
     if (hash != std::string::npos) line.resize(hash);
     for (const std::string& f : splitFields(line, true)) {
       double x;
-      if (!parseDouble(f, x)) throw fileError(path, no, "'" + f + "' is not a number");
+      if (!parseDouble(f, x)) throw fileError(path, no, "'" + clip(f) + "' is not a number");
       v.push_back(x);
       if (v.size() == count) break;
     }

@@ -19,4 +19,12 @@ double xmlNumber(const std::string& xml, const std::string& tag, double fallback
 
 std::vector<double> readNumbers(const std::string& path, std::size_t count);
 
+// A 4x4 row-major pose read from `path` (16 numbers): its rotation block must be a rotation and
+// its last row 0 0 0 1; else an error naming the file. Non-finite values are returned as they
+// are (some datasets mark lost tracking so; the caller decides).
+Pose poseFromRows(const std::vector<double>& v, const std::string& path);
+
+// Frames in the order of their numbers (frame-2 before frame-10), not of their file names.
+void sortFramesById(Dataset& d);
+
 }  // namespace bench

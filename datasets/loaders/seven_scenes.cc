@@ -28,20 +28,22 @@ Dataset loadSevenScenes(const DatasetSpec& spec) {
       throw fileError(c, 0, "frame file name has no frame number (frame-NNNNNN.color.*)");
     }
     f.stamp = static_cast<double>(f.id) / 30.0;
+    if (f.id > 100000000) throw fileError(c, 0, "frame number " + std::to_string(f.id) + " is out of range");
     f.image = c;
     const fs::path depth = fs::path(spec.path) / (stem + ".depth.png");
     if (fs::exists(depth)) f.depth = depth.string();
     const fs::path pose = fs::path(spec.path) / (stem + ".pose.txt");
     if (fs::exists(pose)) {
-      const std::vector<double> v = readNumbers(pose.string(), 16);
-      Pose p;
-      for (int r = 0; r < 4; ++r)
-        for (int k = 0; k < 4; ++k) p(r, k) = v[static_cast<std::size_t>(r * 4 + k)];
+      const Pose p = poseFromRows(readNumbers(pose.string(), 16), pose.string());
       // Lost tracking is written as -inf / nan in some sequences: no ground truth for that frame.
       if (p.allFinite()) f.gt = p;
     }
     d.frames.push_back(f);
   }
+  sortFramesById(d);  // frame-2 before frame-10, whatever the zero padding
+  for (std::size_t i = 1; i < d.frames.size(); ++i)
+    if (d.frames[i].id == d.frames[i - 1].id)
+      throw fileError(d.frames[i].image, 0, "frame number " + std::to_string(d.frames[i].id) + " is also " + d.frames[i - 1].image);
   const fs::path intr = fs::path(spec.path) / "camera-intrinsics.txt";
   if (fs::exists(intr)) {
     const std::vector<double> v = readNumbers(intr.string(), 9);

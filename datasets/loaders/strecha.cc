@@ -30,6 +30,8 @@ Dataset loadStrecha(const DatasetSpec& spec) {
       Mat3 R;
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) R(r, c) = v[static_cast<std::size_t>(12 + r * 3 + c)];
+      const std::string problem = rotationProblem(R);
+      if (!problem.empty()) throw fileError(cam, 0, "camera rotation: " + problem);
       f.gt = makePose(R, Vec3(v[21], v[22], v[23]));
       const Intrinsics K{v[0], v[4], v[2], v[5], static_cast<int>(v[24]), static_cast<int>(v[25])};
       if (!d.K.valid()) d.K = K;

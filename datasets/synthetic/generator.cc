@@ -1,5 +1,7 @@
 #include "datasets/synthetic/generator.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <mutex>
 #include <cstdio>
@@ -96,8 +98,17 @@ SyntheticOptions SyntheticOptions::fromJson(const nlohmann::json& j) {
   return o;
 }
 
-void generateSynthetic(const std::string& dir, const SyntheticOptions& o) {
-  o.validate("synthetic: ");
+namespace {
+// The folder holds a dataset this generator made (synthetic.json, its marker), or nothing.
+enum class Ownership { Empty, Ours, Foreign };
+Ownership ownership(const fs::path& dir) {
+  if (!fs::exists(dir)) return Ownership::Empty;
+  if (!fs::is_directory(dir)) return Ownership::Foreign;
+  if (fs::exists(dir / "synthetic.json")) return Ownership::Ours;
+  return fs::is_empty(dir) ? Ownership::Empty : Ownership::Foreign;
+}
+
+void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
   fs::create_directories(fs::path(dir) / "rgb");
   fs::create_directories(fs::path(dir) / "depth");
   fs::remove(fs::path(dir) / "synthetic.json");  // incomplete until the manifest is back
@@ -168,16 +179,52 @@ void generateSynthetic(const std::string& dir, const SyntheticOptions& o) {
   writeFileAtomic((fs::path(dir) / "synthetic.json").string(), o.toJson().dump(2) + "\n");
 }
 
-void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o) {
-  const fs::path manifest = fs::path(dir) / "synthetic.json";
-  if (fs::exists(manifest)) {
-    try {
-      if (readJsonFile(manifest.string()) == o.toJson()) return;
-    } catch (const std::exception&) {
-      // unreadable manifest: regenerate
-    }
+// Renders into a sibling folder of its own, then moves it into place: an interrupted generation
+// leaves no half dataset under `dir`.
+void generateInPlace(const std::string& dir, const SyntheticOptions& o) {
+  const fs::path target = fs::path(dir).lexically_normal();
+  const fs::path tmp = target.string() + ".generating-" + std::to_string(::getpid());
+  fs::remove_all(tmp);
+  try {
+    writeSyntheticInto(tmp.string(), o);
+    if (fs::exists(target)) fs::remove_all(target);  // empty, or a dataset of ours (checked by the callers)
+    if (target.has_parent_path()) fs::create_directories(target.parent_path());
+    fs::rename(tmp, target);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
   }
-  generateSynthetic(dir, o);
+}
+}  // namespace
+
+void generateSynthetic(const std::string& dir, const SyntheticOptions& o) {
+  o.validate("synthetic: ");
+  if (ownership(dir) == Ownership::Foreign)
+    throw Error(dir + ": not empty and not a synthetic dataset (no synthetic.json): bench writes generated data only into an empty "
+                      "folder or one it generated itself; refusing to write into it");
+  generateInPlace(dir, o);
+}
+
+void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o) {
+  o.validate("synthetic: ");
+  switch (ownership(dir)) {
+    case Ownership::Empty: generateInPlace(dir, o); return;
+    case Ownership::Foreign:
+      throw Error(dir + ": not empty and not a synthetic dataset (no synthetic.json): bench writes generated data only into an "
+                        "empty folder or one it generated itself; give the synthetic dataset another path");
+    case Ownership::Ours: break;
+  }
+  const fs::path marker = fs::path(dir) / "synthetic.json";
+  nlohmann::json made;
+  try {
+    made = readJsonFile(marker.string());
+  } catch (const std::exception& e) {
+    throw Error(marker.string() + ": unreadable generation marker (" + clip(e.what()) + "); remove the folder to generate it again");
+  }
+  if (made != o.toJson())
+    throw Error(dir + ": holds a synthetic dataset made with other options (" + clip(made.dump(), 300) +
+                "); another config's data is never regenerated: give this dataset another path");
 }
 
 }  // namespace bench

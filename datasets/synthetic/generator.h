@@ -22,9 +22,12 @@ struct SyntheticOptions {
   static SyntheticOptions fromJson(const nlohmann::json& j);
 };
 
-// Writes the dataset into `dir` (created). Deterministic for the options. Uses all cores.
+// Writes the dataset into `dir` (created). Deterministic for the options. Uses all cores. `dir`
+// must be empty (or missing) or hold a synthetic dataset (synthetic.json), which is replaced;
+// anything else is an error: a user's data is never overwritten.
 void generateSynthetic(const std::string& dir, const SyntheticOptions& o);
-// Generates unless `dir` already holds a complete dataset made with the same options.
+// For a config's `type: synthetic`: generates into an empty (or missing) `dir`; reuses a dataset
+// made with the same options; a folder with other options, or not made by bench, is an error.
 void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o);
 
 }  // namespace bench

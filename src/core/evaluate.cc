@@ -125,6 +125,16 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
     r.rpe_rotation_deg = scaled(computeStats(rel.rotation), kDeg);
   }
   if (opts.kitti_segments) r.kitti = kittiSegmentErrors(r.gt_matched, est.subset(a.est));
+  // Values that overflow the arithmetic (coordinates near the double range) give inf/NaN figures:
+  // an error, never a table of NaN.
+  const bool finite = std::isfinite(r.alignment.s) && r.alignment.R.allFinite() && r.alignment.t.allFinite() &&
+                      std::isfinite(r.ape_translation.rmse) && std::isfinite(r.ape_rotation_deg.rmse) &&
+                      std::isfinite(r.last_translation) && std::isfinite(r.pairwise_translation) &&
+                      (!r.rpe_translation || (std::isfinite(r.rpe_translation->rmse) && std::isfinite(r.rpe_rotation_deg->rmse)));
+  if (!finite)
+    throw std::invalid_argument("the errors are not finite numbers: the trajectories' values are too large for the arithmetic "
+                                "(positions of " + std::to_string(gt.positions().cwiseAbs().maxCoeff()) + " / " +
+                                std::to_string(est.positions().cwiseAbs().maxCoeff()) + " in the ground truth / estimate)");
   return r;
 }
 

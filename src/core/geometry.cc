@@ -1,10 +1,34 @@
 #include "src/core/geometry.h"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace bench {
+
+std::string quaternionProblem(double qx, double qy, double qz, double qw) {
+  if (!std::isfinite(qx) || !std::isfinite(qy) || !std::isfinite(qz) || !std::isfinite(qw)) return "quaternion is not finite";
+  const double n = std::sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
+  if (!(n >= 0.5 && n <= 2.0)) {
+    char b[160];
+    std::snprintf(b, sizeof b, "quaternion (%g %g %g %g) has norm %g: not a rotation (a unit quaternion has norm 1)", qx, qy, qz, qw, n);
+    return b;
+  }
+  return "";
+}
+
+std::string rotationProblem(const Mat3& R) {
+  if (!R.allFinite()) return "rotation is not finite";
+  const double off = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
+  if (off > 1e-2 || !(R.determinant() > 0)) {
+    char b[160];
+    std::snprintf(b, sizeof b, "the 3x3 block is not a rotation (|R^T R - I| = %.3g, det = %.3g)", off, R.determinant());
+    return b;
+  }
+  return "";
+}
 
 Pose poseFromQuaternion(const Vec3& t, double qx, double qy, double qz, double qw) {
   // Same arithmetic as the classic transformations.quaternion_matrix (q scaled by sqrt(2/n)).
@@ -102,6 +126,12 @@ Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool
   const Eigen::Matrix3Xd xc = x.colwise() - mx;
   const Eigen::Matrix3Xd yc = y.colwise() - my;
   const double sigma_x = xc.squaredNorm() / static_cast<double>(n);
+  const double sigma_y = yc.squaredNorm() / static_cast<double>(n);
+  // No spread (up to rounding, relative to where the points are): no rotation or scale is defined.
+  if (!(sigma_y > 1e-20 * std::max(1.0, my.squaredNorm())))
+    throw std::invalid_argument("the ground-truth positions are all in one place: the alignment is undefined");
+  if (with_scale && !(sigma_x > 1e-20 * std::max(1.0, mx.squaredNorm())))
+    throw std::invalid_argument("the estimated positions are all in one place: the scale of a sim3 alignment is undefined");
   const Mat3 cov = (yc * xc.transpose()) / static_cast<double>(n);
   Eigen::JacobiSVD<Mat3> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Mat3 S = Mat3::Identity();
@@ -109,7 +139,6 @@ Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool
   Sim3 out;
   out.R = svd.matrixU() * S * svd.matrixV().transpose();
   if (with_scale) {
-    if (sigma_x <= 0.0) throw std::invalid_argument("umeyama: estimate positions are all equal; scale undefined");
     out.s = (svd.singularValues().asDiagonal() * S).trace() / sigma_x;
   }
   out.t = my - out.s * (out.R * mx);

@@ -4,6 +4,7 @@
 // from files are used exactly as written, like the reference evaluator does.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 namespace bench {
@@ -14,6 +15,12 @@ using Mat3 = Eigen::Matrix3d;
 
 // Pose from translation and unit-or-not quaternion (x, y, z, w); the quaternion is normalised.
 Pose poseFromQuaternion(const Vec3& t, double qx, double qy, double qz, double qw);
+// Why (qx, qy, qz, qw) is no rotation ("" when it is one): not finite, or a norm far from 1
+// (outside [0.5, 2]; an all-zero quaternion would otherwise silently become the identity).
+std::string quaternionProblem(double qx, double qy, double qz, double qw);
+// Why the 3x3 block is no rotation ("" when it is one, up to the rounding of files written with
+// few digits: |R^T R - I| <= 1e-2 and det(R) > 0).
+std::string rotationProblem(const Mat3& R);
 // Pose from rotation and translation.
 Pose makePose(const Mat3& R, const Vec3& t);
 // Inverse of a rigid transform, using the transpose of the rotation block.
@@ -38,7 +45,9 @@ struct Sim3 {
 };
 
 // Least-squares similarity (or rigid, with_scale=false) transform mapping the columns of x onto
-// the columns of y (Umeyama 1991). Requires at least 2 columns (3 for a unique rotation).
+// the columns of y (Umeyama 1991). Requires at least 2 columns (3 for a unique rotation). Throws
+// std::invalid_argument when the alignment is undefined: the target points (ground truth) all
+// in one place, or, with scale, the source points (estimate) all in one place.
 Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale);
 
 }  // namespace bench

@@ -24,6 +24,8 @@ Eigen::Matrix3Xd Trajectory::positions() const {
 TrajectoryProblem checkTrajectory(const Trajectory& t) {
   for (std::size_t i = 0; i < t.poses.size(); ++i) {
     if (!t.poses[i].allFinite()) return {static_cast<long>(i), "pose is not finite (NaN or Inf)"};
+    const std::string r = rotationProblem(t.poses[i].block<3, 3>(0, 0));
+    if (!r.empty()) return {static_cast<long>(i), r};
     if (t.hasStamps()) {
       if (!std::isfinite(t.stamps[i])) return {static_cast<long>(i), "timestamp is not finite"};
       if (i > 0 && t.stamps[i] < t.stamps[i - 1]) return {static_cast<long>(i), "timestamps are not sorted"};

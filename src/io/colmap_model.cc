@@ -21,7 +21,7 @@ std::vector<std::pair<long, std::string>> dataLines(const std::string& path) {
 
 double num(const std::string& s, const std::string& path, long line) {
   double v;
-  if (!parseDouble(s, v)) throw fileError(path, line, "'" + s + "' is not a number");
+  if (!parseDouble(s, v)) throw fileError(path, line, "'" + clip(s) + "' is not a number");
   return v;
 }
 }  // namespace
@@ -39,6 +39,8 @@ std::vector<ColmapImage> readColmapImagesFile(const std::string& imgs) {
     im.id = static_cast<long>(num(f[0], imgs, no));
     double v[7];
     for (int i = 0; i < 7; ++i) v[i] = num(f[static_cast<std::size_t>(i + 1)], imgs, no);
+    const std::string q = quaternionProblem(v[1], v[2], v[3], v[0]);
+    if (!q.empty()) throw fileError(imgs, no, q);
     im.world_to_camera = poseFromQuaternion(Vec3(v[4], v[5], v[6]), v[1], v[2], v[3], v[0]);
     im.camera_id = static_cast<long>(num(f[8], imgs, no));
     im.name = f[9];

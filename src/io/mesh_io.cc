@@ -17,18 +17,24 @@ std::vector<std::pair<long, std::string>> records(const std::string& path) { ret
 
 long integerOf(const std::string& s, const std::string& path, long line) {
   long long v;
-  if (!parseLong(s, v)) throw fileError(path, line, "expected a whole number, found '" + s + "'");
+  if (!parseLong(s, v) || v < -2147483647LL || v > 2147483647LL) throw fileError(path, line, "expected a whole number, found '" + clip(s) + "'");
   return static_cast<long>(v);
 }
 
 double numberOf(const std::string& s, const std::string& path, long line) {
   double v;
-  if (!parseDouble(s, v) || !std::isfinite(v)) throw fileError(path, line, "expected a number, found '" + s + "'");
+  if (!parseDouble(s, v) || !std::isfinite(v)) throw fileError(path, line, "expected a number, found '" + clip(s) + "'");
   return v;
 }
 
-void readCaoInto(const std::string& path, PolygonModel& m, int depth) {
+// A model and everything it load()s: at most 16 deep and 256 files in all (an include graph that
+// loads one file from many places grows exponentially with depth otherwise).
+constexpr int kMaxCaoFiles = 256;
+
+void readCaoInto(const std::string& path, PolygonModel& m, int depth, int& files) {
   if (depth > 16) throw fileError(path, 0, "load() nesting deeper than 16 (a cycle?)");
+  if (++files > kMaxCaoFiles)
+    throw fileError(path, 0, "the model load()s more than " + std::to_string(kMaxCaoFiles) + " files in all (the same files from many places?)");
   const auto rec = records(path);
   std::size_t k = 0;
   auto next = [&](const char* what) -> const std::pair<long, std::string>& {
@@ -43,7 +49,7 @@ void readCaoInto(const std::string& path, PolygonModel& m, int depth) {
     if (a == std::string::npos || b <= a) throw fileError(path, rec[k].first, "malformed load(\"file\") directive");
     const fs::path inc = fs::path(path).parent_path() / l.substr(a + 1, b - a - 1);
     if (!fs::exists(inc)) throw fileError(path, rec[k].first, "load(): '" + inc.string() + "' does not exist");
-    readCaoInto(inc.string(), m, depth + 1);
+    readCaoInto(inc.string(), m, depth + 1, files);
     ++k;
   }
   const int base = static_cast<int>(m.vertices.size());
@@ -149,7 +155,8 @@ void readCaoInto(const std::string& path, PolygonModel& m, int depth) {
 
 PolygonModel readCao(const std::string& path) {
   PolygonModel m;
-  readCaoInto(path, m, 0);
+  int files = 0;
+  readCaoInto(path, m, 0, files);
   return m;
 }
 

@@ -1,5 +1,7 @@
 #include "src/io/ply.h"
 
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -67,7 +69,10 @@ struct Element {
 struct Header {
   bool ascii = false;
   std::vector<Element> elements;
+  std::uint64_t body_bytes = 0;  // what the file holds after end_header
 };
+
+bool integerType(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64 && t != PlyType::Unknown; }
 
 std::size_t typeSize(const std::string& t) {
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
@@ -95,13 +100,29 @@ Header readHeader(std::istream& in, const std::string& path) {
     if (f.empty()) continue;
     if (f[0] == "end_header") {
       if (!format_seen) throw fileError(path, no, "PLY header has no format line");
+      // The counts must fit the file before anything is allocated for them: every value takes at
+      // least its size in binary, and at least one byte in ASCII.
+      const std::streampos body = in.tellg();
+      in.seekg(0, std::ios::end);
+      const std::streampos end = in.tellg();
+      in.seekg(body);
+      h.body_bytes = body >= 0 && end >= body ? static_cast<std::uint64_t>(end - body) : 0;
+      long double need = 0;
+      for (const Element& e : h.elements) {
+        std::uint64_t row = 0;
+        for (const Property& p : e.props) row += h.ascii ? 1 : sizeOf(p.list ? p.count_code : p.code);
+        need += static_cast<long double>(e.count) * static_cast<long double>(row);
+        if (need > static_cast<long double>(h.body_bytes))
+          throw fileError(path, 0, "PLY header declares " + std::to_string(e.count) + " " + clip(e.name) + " elements, more than the file's " +
+                                       std::to_string(h.body_bytes) + " bytes of data can hold (truncated or corrupt file)");
+      }
       return h;
     }
     if (f[0] == "format") {
       format_seen = true;
       if (f.size() < 2) throw fileError(path, no, "malformed format line");
       if (f[1] == "ascii") h.ascii = true;
-      else if (f[1] != "binary_little_endian") throw fileError(path, no, "unsupported PLY format '" + f[1] + "'");
+      else if (f[1] != "binary_little_endian") throw fileError(path, no, "unsupported PLY format '" + clip(f[1]) + "'");
     } else if (f[0] == "element") {
       long long c = 0;
       if (f.size() < 3 || !parseLong(f[2], c) || c < 0) throw fileError(path, no, "malformed element line");
@@ -121,13 +142,23 @@ Header readHeader(std::istream& in, const std::string& path) {
         throw fileError(path, no, "malformed property line");
       }
       if (typeSize(p.type) == 0 || (p.list && typeSize(p.list_count_type) == 0))
-        throw fileError(path, no, "unknown PLY property type '" + p.type + "'");
+        throw fileError(path, no, "unknown PLY property type '" + clip(p.list && typeSize(p.type) ? p.list_count_type : p.type) + "'");
       p.code = plyType(p.type);
       if (p.list) p.count_code = plyType(p.list_count_type);
+      if (p.list && !integerType(p.count_code))
+        throw fileError(path, no, "the count of list property '" + clip(p.name) + "' must be an integer type, not " + p.list_count_type);
       h.elements.back().props.push_back(p);
     }
   }
   throw fileError(path, 0, "PLY header has no end_header (truncated file?)");
+}
+
+// A list's length as read: a whole number that the rest of the file can hold.
+std::size_t listCount(double n, const Header& h, const std::string& path, const Element& e, std::size_t row) {
+  if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(h.body_bytes))
+    throw fileError(path, 0, "element '" + clip(e.name) + "' row " + std::to_string(row) + ": list length " + std::to_string(n) +
+                                 " is not a count the file can hold");
+  return static_cast<std::size_t>(n);
 }
 
 // Visits every element's rows: cb(element, row values for scalar props, list values).
@@ -149,7 +180,7 @@ void readBody(std::istream& in, const Header& h, const std::string& path, F cb) 
       for (std::size_t r = 0; r < e.count;) {
         const std::size_t n = std::min(rows_per_block, e.count - r);
         in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(n * stride));
-        if (!in) throw fileError(path, 0, "truncated PLY data in element '" + e.name + "' near row " + std::to_string(r));
+        if (!in) throw fileError(path, 0, "truncated PLY data in element '" + clip(e.name) + "' near row " + std::to_string(r));
         for (std::size_t k = 0; k < n; ++k) {
           const unsigned char* row = buf.data() + k * stride;
           std::size_t off = 0;
@@ -169,8 +200,8 @@ void readBody(std::istream& in, const Header& h, const std::string& path, F cb) 
         if (h.ascii) {
           if (p.list) {
             double n;
-            if (!(in >> n)) throw fileError(path, 0, "truncated PLY data in element '" + e.name + "'");
-            lists[k].resize(static_cast<std::size_t>(n));
+            if (!(in >> n)) throw fileError(path, 0, "truncated PLY data in element '" + clip(e.name) + "' row " + std::to_string(r));
+            lists[k].resize(listCount(n, h, path, e, r));
             for (double& v : lists[k]) in >> v;
           } else {
             in >> vals[k];
@@ -178,13 +209,14 @@ void readBody(std::istream& in, const Header& h, const std::string& path, F cb) 
         } else {
           if (p.list) {
             const double n = readBinary(in, p.count_code);
-            lists[k].resize(static_cast<std::size_t>(n));
+            if (!in) throw fileError(path, 0, "truncated PLY data in element '" + clip(e.name) + "' row " + std::to_string(r));
+            lists[k].resize(listCount(n, h, path, e, r));
             for (double& v : lists[k]) v = readBinary(in, p.code);
           } else {
             vals[k] = readBinary(in, p.code);
           }
         }
-        if (!in) throw fileError(path, 0, "truncated PLY data in element '" + e.name + "' row " + std::to_string(r));
+        if (!in) throw fileError(path, 0, "truncated PLY data in element '" + clip(e.name) + "' row " + std::to_string(r));
       }
       cb(e, vals, lists);
     }
@@ -254,6 +286,9 @@ PointCloud readPlyCloud(const std::string& path) {
       else if (!e.props[k].list) extra.push_back(k);
     }
     if (ix < 0 || iy < 0 || iz < 0) throw fileError(path, 0, "PLY vertices have no x, y, z properties");
+    for (int k : {ix, iy, iz, ir, ig, ib})
+      if (k >= 0 && e.props[static_cast<std::size_t>(k)].list)
+        throw fileError(path, 0, "vertex property '" + e.props[static_cast<std::size_t>(k)].name + "' is a list, not a number");
     c.points.reserve(e.count);
     for (std::size_t k : extra) {
       c.scalars.emplace_back(e.props[k].name, std::vector<float>{});
@@ -285,6 +320,7 @@ TriangleMesh readPlyMesh(const std::string& path) {
       for (std::size_t k = 0; k < e.props.size(); ++k) {
         const std::string& n = e.props[k].name;
         if (n == "x" || n == "y" || n == "z") {
+          if (e.props[k].list) throw fileError(path, 0, "vertex property '" + n + "' is a list, not a number");
           p[n[0] - 'x'] = v[k];
           ++found;
         }
@@ -296,6 +332,11 @@ TriangleMesh readPlyMesh(const std::string& path) {
         if (!e.props[k].list) continue;
         const auto& idx = lists[k];
         if (idx.size() < 3) throw fileError(path, 0, "a PLY face has fewer than 3 vertices");
+        if (!integerType(e.props[k].code))
+          throw fileError(path, 0, "face property '" + e.props[k].name + "' holds " + e.props[k].type + " values: vertex indices are integers");
+        for (double x : idx)
+          if (x != std::floor(x) || x < 0 || x > 2147483647.0)
+            throw fileError(path, 0, "a face refers to vertex " + std::to_string(x) + ": not a vertex index");
         for (std::size_t j = 1; j + 1 < idx.size(); ++j)
           m.triangles.push_back({static_cast<int>(idx[0]), static_cast<int>(idx[j]), static_cast<int>(idx[j + 1])});
         break;

@@ -37,8 +37,13 @@ std::vector<double> numbers(const std::vector<std::string>& f, const std::string
                                     std::to_string(f.size()));
   std::vector<double> v(need);
   for (std::size_t i = 0; i < need; ++i)
-    if (!parseDouble(f[i], v[i])) throw fileError(path, line, "'" + f[i] + "' is not a number");
+    if (!parseDouble(f[i], v[i])) throw fileError(path, line, "'" + clip(f[i]) + "' is not a number");
   return v;
+}
+
+void checkQuaternion(double qx, double qy, double qz, double qw, const std::string& path, long line) {
+  const std::string q = quaternionProblem(qx, qy, qz, qw);
+  if (!q.empty()) throw fileError(path, line, q);
 }
 
 void check(const Trajectory& t, const std::vector<long>& lines, const std::string& path) {
@@ -95,6 +100,7 @@ Trajectory readTum(const std::string& path) {
   forEachRow(path, false, [&](const std::vector<std::string>& f, long no) {
     if (f.size() != 8) throw fileError(path, no, "a TUM line has 8 fields (stamp tx ty tz qx qy qz qw), found " + std::to_string(f.size()));
     const std::vector<double> v = numbers(f, path, no, 8, "stamp tx ty tz qx qy qz qw");
+    checkQuaternion(v[4], v[5], v[6], v[7], path, no);
     t.push(v[0], poseFromQuaternion(Vec3(v[1], v[2], v[3]), v[4], v[5], v[6], v[7]));
     lines.push_back(no);
   });
@@ -132,6 +138,7 @@ Trajectory readEuroc(const std::string& path) {
   forEachRow(path, true, [&](const std::vector<std::string>& f, long no) {
     // timestamp [ns], p_x, p_y, p_z, q_w, q_x, q_y, q_z, ...
     const std::vector<double> v = numbers(f, path, no, 8, "timestamp[ns] px py pz qw qx qy qz");
+    checkQuaternion(v[5], v[6], v[7], v[4], path, no);
     t.push(v[0] / 1e9, poseFromQuaternion(Vec3(v[1], v[2], v[3]), v[5], v[6], v[7], v[4]));
     lines.push_back(no);
   });

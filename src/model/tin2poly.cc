@@ -1,5 +1,7 @@
 #include "src/model/tin2poly.h"
 
+#include "src/util/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -38,7 +40,14 @@ std::vector<int> dropCollinear(const std::vector<Vec3>& v, std::vector<int> loop
 
 }  // namespace
 
+void TinToPolyOptions::validate() const {
+  if (!(angle_tol_deg > 0 && angle_tol_deg <= 90))
+    throw Error("angle: the tolerance between parallel normals must be in (0, 90] degrees, not " + std::to_string(angle_tol_deg));
+  if (!(collinear_tol >= 0 && collinear_tol < 1)) throw Error("collinear tolerance must be in [0, 1)");
+}
+
 TinToPolyResult tinToPolygons(const TriangleMesh& mesh, const TinToPolyOptions& o) {
+  o.validate();
   TinToPolyResult r;
   r.vertices = mesh.vertices;
   const std::size_t nt = mesh.triangles.size();
@@ -56,6 +65,8 @@ TinToPolyResult tinToPolygons(const TriangleMesh& mesh, const TinToPolyOptions& 
     normal[t] = n.normalized();
     for (int k = 0; k < 3; ++k) edge_tris[key(tr[static_cast<std::size_t>(k)], tr[static_cast<std::size_t>((k + 1) % 3)])].push_back(static_cast<int>(t));
   }
+  if (std::find(valid.begin(), valid.end(), 1) == valid.end())
+    throw Error("the mesh has no proper triangle (" + std::to_string(nt) + " triangles, all degenerate: zero area)");
   const double cos_tol = std::cos(o.angle_tol_deg * M_PI / 180.0);
   std::vector<int> region(nt, -1);
   for (std::size_t seed = 0; seed < nt; ++seed) {

@@ -14,6 +14,8 @@ namespace bench {
 struct TinToPolyOptions {
   double angle_tol_deg = 1.0;     // normals closer than this are parallel
   double collinear_tol = 1e-9;    // relative; vertices on a straight outline are dropped
+  // Throws bench::Error naming the option: angle_tol_deg in (0, 90], collinear_tol in [0, 1).
+  void validate() const;
 };
 
 struct PolygonFace {
@@ -28,6 +30,8 @@ struct TinToPolyResult {
   std::vector<PolygonFace> faces;
 };
 
+// Throws bench::Error for options out of range and for a mesh with no proper triangle (all
+// degenerate): no model is better than an empty one that looks written.
 TinToPolyResult tinToPolygons(const TriangleMesh& mesh, const TinToPolyOptions& o = {});
 
 // As a PolygonModel (a face with holes becomes one keyhole polygon: each hole joined to the
