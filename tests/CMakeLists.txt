@@ -27,6 +27,7 @@ bench_test(test_tin2poly)
 bench_test(test_georef)
 bench_test(test_slurm)
 bench_test(test_tracker)
+bench_test(test_faults)
 
 # The SLURM executor on a real single-node cluster started by the test (skipped without
 # slurmctld/slurmd/munge or root; scripts/install-deps.sh installs them).

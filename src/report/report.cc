@@ -128,7 +128,7 @@ std::string renderReport(const nlohmann::json& s, const ReportOptions& o) {
       for (std::size_t k = 0; k < pipelines.size(); ++k) {
         const Value& v = vals[k];
         std::string text;
-        if (!v.present) text = o.format == ReportFormat::Latex ? "--" : "–";
+        if (!v.present) text = "n/a";  // not measured: no figure, never a zero
         else if (v.failed) text = "FAILED";
         else {
           text = fmt(v.mean, m->precision);
@@ -176,7 +176,7 @@ std::string renderReport(const nlohmann::json& s, const ReportOptions& o) {
       for (int k = 0; k < 3; ++k) {
         const Value a = valueOf(s, d, p, rel_keys[k], o.seed), b = valueOf(s, d, ref, rel_keys[k], o.seed);
         if (!a.present || !b.present || a.failed || b.failed || b.mean == 0) {
-          cells[k] = (a.failed || b.failed) ? "FAILED" : "–";
+          cells[k] = (a.failed || b.failed) ? "FAILED" : "n/a";
           continue;
         }
         const double rel = (a.mean - b.mean) / b.mean;
@@ -191,7 +191,7 @@ std::string renderReport(const nlohmann::json& s, const ReportOptions& o) {
       if (o.format == ReportFormat::Csv) out << "relative," << p << "," << d << "," << cells[0] << "," << cells[1] << "," << cells[2] << "\n";
     }
     std::string means[3];
-    for (int k = 0; k < 3; ++k) means[k] = counts[k] ? fmt(sums[k] / counts[k], 4) : "–";
+    for (int k = 0; k < 3; ++k) means[k] = counts[k] ? fmt(sums[k] / counts[k], 4) : "n/a";
     if (o.format == ReportFormat::Markdown) out << "| **mean** | " << means[0] << " | " << means[1] << " | " << means[2] << " |\n";
     if (o.format == ReportFormat::Latex)
       out << "\\midrule\nMean & " << means[0] << " & " << means[1] << " & " << means[2] << " \\\\\n\\bottomrule\n\\end{tabular}\n\\end{table}\n";

@@ -10,6 +10,7 @@
 
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
+#include "src/util/error.h"
 #include "src/util/text.h"
 
 namespace bench {
@@ -75,7 +76,7 @@ std::string fmt(double v, int precision) {
 // "mean" or "mean ± std" for a metric of a row, or the failure mark.
 std::string cellText(const nlohmann::json& row, const MetricDef& m) {
   if (row.value("ok", 0) == 0) return "FAILED";
-  if (!row["metrics"].contains(m.key)) return "–";
+  if (!row["metrics"].contains(m.key)) return "n/a";  // not measured: no figure, never a zero
   const auto& s = row["metrics"][m.key];
   std::string t = fmt(s["mean"], m.precision);
   if (s["n"].get<int>() > 1) t += " ± " + fmt(s["std"], m.precision);
@@ -84,13 +85,27 @@ std::string cellText(const nlohmann::json& row, const MetricDef& m) {
 
 }  // namespace
 
+namespace {
+// A stand-in for a run that has no readable result: it counts as a failed run of its cell.
+nlohmann::json failedStandIn(int repeat, const std::string& error, bool missing) {
+  return {{"status", "failed"}, {"repeat", repeat}, {"error", error}, {"missing", missing}};
+}
+
+int repeatOf(const std::string& folder) {
+  long long k = -1;
+  return startsWith(folder, "rep-") && parseLong(folder.substr(4), k) ? static_cast<int>(k) : -1;
+}
+}  // namespace
+
 nlohmann::json collectSummary(const std::string& run_dir) {
   nlohmann::json manifest = nlohmann::json::object();
+  std::vector<std::string> problems;
   const fs::path mf = fs::path(run_dir) / "manifest.json";
   if (fs::exists(mf)) {
     try {
       manifest = readJsonFile(mf.string());
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+      problems.push_back(mf.string() + ": unreadable (" + clip(e.what()) + "); the tables list every run folder found");
     }
   }
   struct Cell {
@@ -98,39 +113,58 @@ nlohmann::json collectSummary(const std::string& run_dir) {
   };
   std::map<std::pair<std::string, std::string>, Cell> cells;
   std::vector<std::string> datasets, pipelines;
-  std::vector<std::string> problems;
   std::set<std::string> revisions, configs;
-  const fs::path runs = fs::path(run_dir) / "runs";
-  if (fs::is_directory(runs))
-    for (const auto& d : fs::directory_iterator(runs)) {
-      if (!d.is_directory()) continue;
-      for (const auto& p : fs::directory_iterator(d.path())) {
-        if (!p.is_directory()) continue;
-        for (const auto& r : fs::directory_iterator(p.path())) {
-          const std::string name = r.path().filename().string();
-          if (!r.is_directory() || !startsWith(name, "rep-") || endsWith(name, ".partial")) continue;
-          const fs::path m = r.path() / "metrics.json";
-          nlohmann::json j;
-          try {
-            j = readJsonFile(m.string());
-          } catch (const std::exception& e) {
-            problems.push_back(m.string() + ": unreadable (" + e.what() + ")");
-            continue;
+  auto note = [&](const std::string& ds, const std::string& pl) {
+    if (std::find(datasets.begin(), datasets.end(), ds) == datasets.end()) datasets.push_back(ds);
+    if (std::find(pipelines.begin(), pipelines.end(), pl) == pipelines.end()) pipelines.push_back(pl);
+  };
+  // One run folder: its metrics, or a failed stand-in saying why there are none.
+  auto readRun = [&](const fs::path& dir, int repeat, const std::string& identity) -> nlohmann::json {
+    const fs::path m = dir / "metrics.json";
+    if (!fs::exists(dir)) return failedStandIn(repeat, "missing: the run has not run (the matrix was interrupted or is incomplete)", true);
+    if (!fs::exists(m)) return failedStandIn(repeat, "no metrics.json: the run did not finish", false);
+    nlohmann::json j;
+    try {
+      j = readJsonFile(m.string());
+      if (!j.is_object()) throw Error("not a JSON object");
+    } catch (const std::exception& e) {
+      return failedStandIn(repeat, "metrics.json unreadable (" + clip(e.what()) + ")", false);
+    }
+    if (!identity.empty() && j.value("/identity/hash"_json_pointer, std::string()) != identity)
+      return failedStandIn(repeat, "made with other settings than this matrix (its identity differs): not counted", false);
+    // Which harness revision and which config produced this run: mixed folders are flagged.
+    try {
+      revisions.insert(readJsonFile((dir / "versions.json").string()).value("git_revision", "?"));
+    } catch (const std::exception&) {
+    }
+    if (fs::exists(dir / "config.yaml")) configs.insert(readFile((dir / "config.yaml").string()));
+    return j;
+  };
+  if (manifest.contains("runs") && manifest["runs"].is_array()) {
+    // The planned runs, exactly: a missing or unreadable one counts as a failed run of its cell,
+    // and a folder the plan does not have is not in the tables.
+    for (const auto& r : manifest["runs"]) {
+      const std::string ds = r.value("dataset", ""), pl = r.value("pipeline", "");
+      note(ds, pl);
+      cells[{ds, pl}].runs.push_back(readRun(fs::path(run_dir) / r.value("dir", ""), r.value("repeat", -1), r.value("identity", "")));
+    }
+  } else {
+    const fs::path runs = fs::path(run_dir) / "runs";
+    if (fs::is_directory(runs))
+      for (const auto& d : fs::directory_iterator(runs)) {
+        if (!d.is_directory()) continue;
+        for (const auto& p : fs::directory_iterator(d.path())) {
+          if (!p.is_directory()) continue;
+          for (const auto& r : fs::directory_iterator(p.path())) {
+            const std::string name = r.path().filename().string();
+            if (!r.is_directory() || !startsWith(name, "rep-") || name.find(".partial") != std::string::npos) continue;
+            const std::string ds = d.path().filename().string(), pl = p.path().filename().string();
+            note(ds, pl);
+            cells[{ds, pl}].runs.push_back(readRun(r.path(), repeatOf(name), ""));
           }
-          // Which harness revision and which config produced this run: mixed folders are flagged.
-          try {
-            const auto v = readJsonFile((r.path() / "versions.json").string());
-            revisions.insert(v.value("git_revision", "?"));
-          } catch (const std::exception&) {
-          }
-          if (fs::exists(r.path() / "config.yaml")) configs.insert(readFile((r.path() / "config.yaml").string()));
-          const std::string ds = d.path().filename().string(), pl = p.path().filename().string();
-          if (std::find(datasets.begin(), datasets.end(), ds) == datasets.end()) datasets.push_back(ds);
-          if (std::find(pipelines.begin(), pipelines.end(), pl) == pipelines.end()) pipelines.push_back(pl);
-          cells[{ds, pl}].runs.push_back(std::move(j));
         }
       }
-    }
+  }
   if (revisions.size() > 1) {
     std::string list;
     for (const auto& v : revisions) list += (list.empty() ? "" : ", ") + v;
@@ -148,12 +182,13 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       const auto it = cells.find({ds, pl});
       if (it == cells.end()) continue;
       nlohmann::json row = {{"dataset", ds}, {"pipeline", pl}, {"runs", it->second.runs.size()}};
-      int ok = 0;
+      int ok = 0, missing = 0;
       nlohmann::json failures = nlohmann::json::array();
       std::map<std::string, std::vector<double>> values;
       for (const auto& r : it->second.runs) {
         if (r.value("status", "") != "ok") {
           failures.push_back({{"repeat", r.value("repeat", -1)}, {"error", r.value("error", "unknown")}});
+          missing += r.value("missing", false) ? 1 : 0;
           continue;
         }
         ++ok;
@@ -163,6 +198,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
         }
       }
       row["ok"] = ok;
+      row["missing"] = missing;
       row["failures"] = failures;
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& [key, v] : values) {
@@ -271,7 +307,7 @@ std::string paperTablesMarkdown(const nlohmann::json& s) {
     for (const auto& d : s["datasets"]) {
       o << "| " << d.get<std::string>() << " |";
       for (const auto& p : s["pipelines"]) {
-        std::string t = "–";
+        std::string t = "not run";
         for (const auto& row : s["rows"])
           if (row["dataset"] == d && row["pipeline"] == p) t = cellText(row, m);
         o << " " << t << " |";

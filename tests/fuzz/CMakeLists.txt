@@ -1,0 +1,37 @@
+# Fuzz targets (clang's libFuzzer, under ASan + UBSan) for the parsers of untrusted files:
+# trajectories (TUM, KITTI, EuRoC, COLMAP images.txt), meshes (PLY, OBJ, CAO, WRL), the YAML
+# config reader, and the loaders' number/pose files. A project of its own, built by
+# scripts/fuzz.sh with clang: only the I/O and numerics sources, no OpenCV/PCL/ViSP.
+cmake_minimum_required(VERSION 3.20)
+project(slam_bench_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+add_library(fuzz_parsers STATIC
+  ${ROOT}/src/core/geometry.cc
+  ${ROOT}/src/core/trajectory.cc
+  ${ROOT}/src/util/error.cc
+  ${ROOT}/src/util/text.cc
+  ${ROOT}/src/io/atomic_file.cc
+  ${ROOT}/src/io/trajectory_io.cc
+  ${ROOT}/src/io/colmap_model.cc
+  ${ROOT}/src/io/ply.cc
+  ${ROOT}/src/io/mesh_io.cc
+  ${ROOT}/src/config/yaml_reader.cc
+)
+target_include_directories(fuzz_parsers PUBLIC ${ROOT})
+target_compile_options(fuzz_parsers PUBLIC ${SAN} -fsanitize=fuzzer-no-link)
+target_link_options(fuzz_parsers PUBLIC -fsanitize=address,undefined)
+target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+
+foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml)
+  add_executable(${t} ${t}.cc)
+  target_link_libraries(${t} PRIVATE fuzz_parsers)
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+endforeach()
