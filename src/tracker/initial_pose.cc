@@ -21,7 +21,7 @@ std::vector<std::pair<double, int>> numbers(const std::string& path, bool allow_
       if (!parseDouble(tok, v)) {
         // ViSP's own pose files end some lines with a word ("V1"); anything else is an error.
         if (allow_words && std::isalpha(static_cast<unsigned char>(tok[0]))) break;
-        throw fileError(path, line, "'" + tok + "' is not a number");
+        throw fileError(path, line, "'" + clip(tok) + "' is not a number");
       }
       out.emplace_back(v, static_cast<int>(line));
     }
