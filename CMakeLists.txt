@@ -118,6 +118,7 @@ add_library(bench_datasets STATIC
   datasets/loaders/visp_mbt.cc
   datasets/loaders/registry.cc
   datasets/loaders/loader_util.cc
+  datasets/loaders/number_files.cc
   datasets/synthetic/corridor_scene.cc
   datasets/synthetic/renderer.cc
   datasets/synthetic/generator.cc

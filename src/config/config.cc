@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
+#include <cctype>
 #include <set>
 #include <thread>
 
@@ -22,7 +22,12 @@ constexpr long long kMaxFrames = 1000000000LL;  // frame positions and strides
 constexpr long long kMaxSeed = 4294967295LL;     // seeds are unsigned 32-bit
 constexpr double kMaxTimeout = 30.0 * 24 * 3600;  // a month, in seconds
 
-bool safeName(const std::string& s) { return std::regex_match(s, std::regex("[A-Za-z0-9_.+-]+")) && s != "." && s != ".."; }
+bool safeName(const std::string& s) {
+  if (s.empty() || s.size() > 200 || s == "." || s == "..") return false;
+  for (unsigned char c : s)
+    if (!std::isalnum(c) && c != '_' && c != '.' && c != '+' && c != '-') return false;
+  return true;
+}
 
 DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   r.allowKeys({"name", "type", "path", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "model_transform",

@@ -21,7 +21,10 @@ nlohmann::json nodeToJson(const YAML::Node& n) {
     }
     case YAML::NodeType::Map: {
       nlohmann::json o = nlohmann::json::object();
-      for (const auto& kv : n) o[kv.first.as<std::string>()] = nodeToJson(kv.second);
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar()) throw Error("a mapping key must be text, not a list or mapping");
+        o[kv.first.Scalar()] = nodeToJson(kv.second);
+      }
       return o;
     }
     case YAML::NodeType::Scalar: {
@@ -94,8 +97,9 @@ void checkYamlDocument(const YAML::Node& root, const std::string& file, std::siz
     if (n.IsMap()) {
       std::map<std::string, int> seen;
       for (const auto& kv : n) {
-        const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(a non-text key)");
         const int line = kv.first.Mark().line + 1;
+        if (!kv.first.IsScalar()) throw Error(file + ":" + std::to_string(line) + ": a mapping key must be text, not a list or mapping");
+        const std::string k = kv.first.Scalar();
         const auto [it, fresh] = seen.emplace(k, line);
         if (!fresh)
           throw Error(file + ":" + std::to_string(line) + ": key '" + clip(k) + "' is given twice in one mapping (first at line " +

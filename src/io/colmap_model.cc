@@ -24,6 +24,13 @@ double num(const std::string& s, const std::string& path, long line) {
   if (!parseDouble(s, v)) throw fileError(path, line, "'" + clip(s) + "' is not a number");
   return v;
 }
+
+// An id or index: a whole number (COLMAP writes -1 for "none").
+long id(const std::string& s, const std::string& path, long line) {
+  long long v;
+  if (!parseLong(s, v) || v < -1) throw fileError(path, line, "'" + clip(s) + "' is not an id (a whole number)");
+  return static_cast<long>(v);
+}
 }  // namespace
 
 std::vector<ColmapImage> readColmapImagesFile(const std::string& imgs) {
@@ -36,13 +43,13 @@ std::vector<ColmapImage> readColmapImagesFile(const std::string& imgs) {
     if (f.size() < 10) throw fileError(imgs, no, "expected IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME");
     ColmapImage im;
     im.line = no;
-    im.id = static_cast<long>(num(f[0], imgs, no));
+    im.id = id(f[0], imgs, no);
     double v[7];
     for (int i = 0; i < 7; ++i) v[i] = num(f[static_cast<std::size_t>(i + 1)], imgs, no);
     const std::string q = quaternionProblem(v[1], v[2], v[3], v[0]);
     if (!q.empty()) throw fileError(imgs, no, q);
     im.world_to_camera = poseFromQuaternion(Vec3(v[4], v[5], v[6]), v[1], v[2], v[3], v[0]);
-    im.camera_id = static_cast<long>(num(f[8], imgs, no));
+    im.camera_id = id(f[8], imgs, no);
     im.name = f[9];
     if (k + 1 < il.size()) {
       const auto& [pno, pl] = il[k + 1];
@@ -50,7 +57,7 @@ std::vector<ColmapImage> readColmapImagesFile(const std::string& imgs) {
       if (p.size() % 3 != 0) throw fileError(imgs, pno, "POINTS2D line must hold triples X Y POINT3D_ID");
       for (std::size_t i = 0; i < p.size(); i += 3) {
         im.points2d.push_back({num(p[i], imgs, pno), num(p[i + 1], imgs, pno)});
-        im.point3d_ids.push_back(static_cast<long>(num(p[i + 2], imgs, pno)));
+        im.point3d_ids.push_back(id(p[i + 2], imgs, pno));
       }
       ++k;
     }
@@ -68,7 +75,7 @@ ColmapModel readColmapModel(const std::string& dir) {
       const auto f = splitFields(l);
       if (f.size() < 5) throw fileError(cams, no, "expected CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]");
       ColmapCamera c;
-      c.id = static_cast<long>(num(f[0], cams, no));
+      c.id = id(f[0], cams, no);
       c.model = f[1];
       c.width = static_cast<int>(num(f[2], cams, no));
       c.height = static_cast<int>(num(f[3], cams, no));
@@ -83,12 +90,12 @@ ColmapModel readColmapModel(const std::string& dir) {
       const auto f = splitFields(l);
       if (f.size() < 8 || (f.size() - 8) % 2 != 0) throw fileError(pts, no, "expected POINT3D_ID X Y Z R G B ERROR TRACK[]");
       ColmapPoint p;
-      p.id = static_cast<long>(num(f[0], pts, no));
+      p.id = id(f[0], pts, no);
       p.xyz = Vec3(num(f[1], pts, no), num(f[2], pts, no), num(f[3], pts, no));
       for (int i = 0; i < 3; ++i) p.rgb[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(num(f[static_cast<std::size_t>(4 + i)], pts, no));
       p.error = num(f[7], pts, no);
       for (std::size_t i = 8; i + 1 < f.size(); i += 2)
-        p.track.emplace_back(static_cast<long>(num(f[i], pts, no)), static_cast<long>(num(f[i + 1], pts, no)));
+        p.track.emplace_back(id(f[i], pts, no), id(f[i + 1], pts, no));
       m.points.push_back(std::move(p));
     }
   return m;

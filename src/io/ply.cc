@@ -126,6 +126,8 @@ Header readHeader(std::istream& in, const std::string& path) {
     } else if (f[0] == "element") {
       long long c = 0;
       if (f.size() < 3 || !parseLong(f[2], c) || c < 0) throw fileError(path, no, "malformed element line");
+      for (const Element& e : h.elements)
+        if (e.name == f[1]) throw fileError(path, no, "element '" + clip(f[1]) + "' is declared twice");
       h.elements.push_back({f[1], static_cast<std::size_t>(c), {}});
     } else if (f[0] == "property") {
       if (h.elements.empty()) throw fileError(path, no, "property before any element");

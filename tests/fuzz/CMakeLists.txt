@@ -1,6 +1,6 @@
 # Fuzz targets (clang's libFuzzer, under ASan + UBSan) for the parsers of untrusted files:
 # trajectories (TUM, KITTI, EuRoC, COLMAP images.txt), meshes (PLY, OBJ, CAO, WRL), the YAML
-# config reader, and the loaders' number/pose files. A project of its own, built by
+# config reader, and the dataset layouts' number files (intrinsics, 4x4 poses, cameras, XML). A project of its own, built by
 # scripts/fuzz.sh with clang: only the I/O and numerics sources, no OpenCV/PCL/ViSP.
 cmake_minimum_required(VERSION 3.20)
 project(slam_bench_fuzz LANGUAGES CXX)
@@ -24,13 +24,14 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/src/io/ply.cc
   ${ROOT}/src/io/mesh_io.cc
   ${ROOT}/src/config/yaml_reader.cc
+  ${ROOT}/datasets/loaders/number_files.cc
 )
 target_include_directories(fuzz_parsers PUBLIC ${ROOT})
 target_compile_options(fuzz_parsers PUBLIC ${SAN} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_parsers PUBLIC -fsanitize=address,undefined)
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 
-foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml)
+foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml fuzz_dataset_files)
   add_executable(${t} ${t}.cc)
   target_link_libraries(${t} PRIVATE fuzz_parsers)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
