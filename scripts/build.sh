@@ -1,6 +1,15 @@
 #!/usr/bin/env bash
 # Configures and builds into build/ (Release, ccache when present), using every core.
+#   scripts/build.sh --sanitize   the same tree with ASan + UBSan into build-asan/ (RelWithDebInfo),
+#                                 for running the unit tests under the sanitizers (docs/reliability.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--sanitize" ]; then
+  flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+  cmake --build build-asan -j "$(nproc)"
+  exit 0
+fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)"

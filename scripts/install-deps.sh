@@ -12,6 +12,7 @@ PACKAGES=(
   colmap cloudcompare
   slurmctld slurmd slurm-client munge
   python3 python3-matplotlib python3-numpy
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -18,7 +18,14 @@
 #include <sstream>
 #include <thread>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
+#include "src/core/evaluate.h"
+#include "src/io/mesh_io.h"
+#include "src/io/ply.h"
+#include "src/io/trajectory_io.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
@@ -355,6 +362,134 @@ TEST(Faults, AFailedC2MMakesTheCellFailedWithItsReason) {
   EXPECT_EQ(m["status"], "failed");
   EXPECT_NE(m["error"].get<std::string>().find("C2M: "), std::string::npos) << m.dump(2);
   EXPECT_NE(readFile(d + "/results/t/summary.md").find("| tiny | p | 0/1 | FAILED"), std::string::npos);
+}
+
+// --- 4. inputs that parse but mean nothing ----------------------------------------------------
+
+TEST(Faults, MeaninglessPosesAreErrorsNamingFileAndLine) {
+  const std::string d = scratchDir("faults-poses");
+  const std::string zero = writeText(d, "zero.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 0\n3 2 0 0 0 0 0 1\n");
+  EXPECT_NE(errorOf([&] { readTum(zero); }).find("zero.txt:2: quaternion (0 0 0 0) has norm 0"), std::string::npos)
+      << errorOf([&] { readTum(zero); });
+  const std::string tiny = writeText(d, "tiny.csv", "1,0,0,0,1e-9,0,0,0\n");
+  EXPECT_NE(errorOf([&] { readEuroc(tiny); }).find("tiny.csv:1: quaternion"), std::string::npos);
+  const std::string kitti = writeText(d, "k.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n0 0 0 1 0 0 0 2 0 0 0 3\n");
+  EXPECT_NE(errorOf([&] { readKitti(kitti, ""); }).find("k.txt:2: the 3x3 block is not a rotation"), std::string::npos)
+      << errorOf([&] { readKitti(kitti, ""); });
+  const std::string images = writeText(d, "images.txt", "1 0 0 0 0 0 0 0 1 a.png\n\n");
+  EXPECT_NE(errorOf([&] { readColmapImages(images); }).find("images.txt:1: quaternion"), std::string::npos);
+}
+
+TEST(Faults, EvaluationRefusesUndefinedAlignmentsAndNonFiniteFigures) {
+  Trajectory flat, moving, huge;
+  for (int i = 0; i < 10; ++i) {
+    flat.push(i, makePose(Mat3::Identity(), Vec3(1, 2, 3)));
+    moving.push(i, makePose(Mat3::Identity(), Vec3(i, 0.1 * i * i, 0)));
+    huge.push(i, makePose(Mat3::Identity(), Vec3(1e300 * (i + 1), 0, 0)));
+  }
+  EvalOptions o;
+  auto message = [&](const Trajectory& gt, const Trajectory& est) {
+    try {
+      evaluate(gt, est, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(flat, moving).find("ground-truth positions are all in one place"), std::string::npos);  // was ATE 0
+  o.alignment = Alignment::Se3;
+  EXPECT_NE(message(flat, moving).find("ground-truth positions are all in one place"), std::string::npos);
+  o.alignment = Alignment::None;
+  EXPECT_NE(message(moving, huge).find("not finite"), std::string::npos) << message(moving, huge);
+}
+
+TEST(Faults, DepthOfAnotherSizeIsAnErrorNamingTheFile) {
+  const std::string d = scratchDir("faults-depth");
+  fs::copy(tinyDataset(), d + "/data", fs::copy_options::recursive);
+  // One depth map of the wrong size among the right ones.
+  std::string first;
+  for (const auto& e : fs::directory_iterator(d + "/data/depth"))
+    if (first.empty() || e.path().string() < first) first = e.path().string();
+  cv::imwrite(first, cv::Mat(60, 80, CV_16U, cv::Scalar(5000)));
+  DatasetSpec s;
+  s.name = "x";
+  s.type = "tum";
+  s.path = d + "/data";
+  const Dataset data = loadDataset(s);
+  const std::string e = errorOf([&] { loadDepth(data, 0); });
+  EXPECT_NE(e.find(first + ": depth image is 80x60 but the colour image is 160x120"), std::string::npos) << e;
+  EXPECT_EQ(loadDepth(data, 1).cols, 160);
+}
+
+TEST(Faults, NumberedFramesAreInTheOrderOfTheirNumbers) {
+  const std::string d = scratchDir("faults-7scenes");
+  // Unpadded numbers: as text, frame-10 would come before frame-2.
+  for (int i : {1, 2, 10}) {
+    const std::string stem = d + "/frame-" + std::to_string(i);
+    cv::imwrite(stem + ".color.png", cv::Mat(48, 64, CV_8UC3, cv::Scalar(i, i, i)));
+    std::ofstream(stem + ".pose.txt") << "1 0 0 " << i << "\n0 1 0 0\n0 0 1 0\n0 0 0 1\n";
+  }
+  DatasetSpec s;
+  s.name = "x";
+  s.type = "7scenes";
+  s.path = d;
+  const Dataset data = loadDataset(s);
+  ASSERT_EQ(data.frames.size(), 3u);
+  EXPECT_EQ(data.frames[0].id, 1u);
+  EXPECT_EQ(data.frames[1].id, 2u);
+  EXPECT_EQ(data.frames[2].id, 10u);
+  EXPECT_DOUBLE_EQ((*data.frames[2].gt)(0, 3), 10.0);
+  std::ofstream(d + "/frame-2.pose.txt") << "0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 1\n";
+  EXPECT_NE(errorOf([&] { loadDataset(s); }).find("frame-2.pose.txt: pose: the 3x3 block is not a rotation"), std::string::npos)
+      << errorOf([&] { loadDataset(s); });
+}
+
+TEST(Faults, PlyThatParsesButMeansNothingIsAnError) {
+  const std::string d = scratchDir("faults-ply");
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string floats = writeText(d, "f.ply", head + "element face 1\nproperty list uchar float vertex_indices\nend_header\n"
+                                                          "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n");
+  EXPECT_NE(errorOf([&] { readPlyMesh(floats); }).find("vertex indices are integers"), std::string::npos) << errorOf([&] { readPlyMesh(floats); });
+  const std::string listx = writeText(d, "l.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar float x\nproperty float y\n"
+                                                  "property float z\nend_header\n2 1 2 3 4\n");
+  EXPECT_NE(errorOf([&] { readPlyCloud(listx); }).find("vertex property 'x' is a list"), std::string::npos) << errorOf([&] { readPlyCloud(listx); });
+  EXPECT_NE(errorOf([&] { readPlyMesh(listx); }).find("vertex property 'x' is a list"), std::string::npos);
+  // A count far beyond what the file holds is refused before anything is allocated for it.
+  const std::string huge = writeText(d, "h.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\nproperty float x\n"
+                                                 "property float y\nproperty float z\nend_header\nabc");
+  EXPECT_NE(errorOf([&] { readPlyCloud(huge); }).find("more than the file's 3 bytes of data can hold"), std::string::npos)
+      << errorOf([&] { readPlyCloud(huge); });
+  const std::string degenerate = writeText(d, "d.ply", head + "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                                             "0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+  const CliRun t = bench({"model", "tin2poly", degenerate, d + "/d.cao"}, d + "/t.log");
+  EXPECT_EQ(t.code, 2);
+  EXPECT_NE(t.output.find("no proper triangle"), std::string::npos) << t.output;
+  EXPECT_FALSE(fs::exists(d + "/d.cao"));
+}
+
+// --- 7. bounded work on hostile files -----------------------------------------------------------
+
+TEST(Faults, HostileFilesAreRefusedWithBoundedWorkAndMessages) {
+  const std::string d = scratchDir("faults-hostile");
+  // A CAO include graph that loads each file twice, 16 deep: 65536 loads unless bounded in total.
+  const std::string body = "0\n0\n0\n0\n";
+  for (int i = 0; i < 16; ++i)
+    writeText(d, "m" + std::to_string(i) + ".cao",
+              "V1\nload(\"m" + std::to_string(i + 1) + ".cao\")\nload(\"m" + std::to_string(i + 1) + ".cao\")\n" + body);
+  writeText(d, "m16.cao", "V1\n" + body);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(errorOf([&] { readMesh(d + "/m0.cao"); }).find("load()s more than 256 files"), std::string::npos)
+      << errorOf([&] { readMesh(d + "/m0.cao"); });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  // Binary garbage and a 100 kB token are not echoed back whole.
+  std::string junk = "1 2 3 ";
+  junk += std::string(100000, 'x');
+  junk += std::string("\x01\x02\xff\xfe", 4) + " 5 6 7 8\n";
+  const std::string f = writeText(d, "junk.txt", junk);
+  const std::string e = errorOf([&] { readTum(f); });
+  EXPECT_LT(e.size(), 600u) << e.size();
+  EXPECT_EQ(e.find('\x01'), std::string::npos);
+  EXPECT_NE(e.find("more bytes"), std::string::npos) << e;
 }
 
 // --- 8. disk full ------------------------------------------------------------------------------

@@ -20,6 +20,7 @@
 #include "src/io/ply.h"
 #include "src/io/trajectory_io.h"
 #include "src/util/error.h"
+#include "src/util/parallel.h"
 #include "src/util/text.h"
 
 namespace bench {
@@ -155,9 +156,7 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
     }
   };
   const unsigned n = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  runWorkers(static_cast<int>(n), worker);
   if (failure) std::rethrow_exception(failure);
 
   std::ostringstream rgb, depth;

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "src/runner/run_cell.h"
@@ -105,19 +106,22 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
         cv.notify_all();
       }
     };
-    std::vector<std::thread> pool;
-    for (int k = 0; k < jobs_; ++k) pool.emplace_back(worker);
     // Wake the workers when an interrupt arrives (a signal handler cannot notify).
     std::atomic<bool> done{false};
-    std::thread watcher([&] {
-      while (!done) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        if (stopping()) cv.notify_all();
-      }
-    });
-    for (auto& t : pool) t.join();
+    std::thread watcher;
+    try {
+      watcher = std::thread([&] {
+        while (!done) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+          if (stopping()) cv.notify_all();
+        }
+      });
+    } catch (const std::system_error&) {
+      // no watcher: an interrupt is then noticed when the next run ends
+    }
+    runWorkers(jobs_, worker);
     done = true;
-    watcher.join();
+    if (watcher.joinable()) watcher.join();
   }
   res.interrupted = interrupted();
   res.complete = true;  // an interrupted local matrix still gets its tables (of the finished runs)

@@ -16,6 +16,23 @@ inline int resolveThreads(int threads) {
 // The most threads a run or a pool may ask for: 4 x the machine's cores (more only thrash).
 inline int maxThreads() { return 4 * resolveThreads(0); }
 
+// Runs `worker` on up to n threads that share one queue of work, and joins them. Threads the
+// system cannot start (limits) are left out; when none starts, the worker runs on this thread.
+// Never std::terminate for want of a thread.
+template <typename F>
+void runWorkers(int n, F worker) {
+  std::vector<std::thread> pool;
+  for (int k = 0; k < n; ++k) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  if (pool.empty()) worker();
+  for (auto& t : pool) t.join();
+}
+
 template <typename F>
 void parallelFor(std::size_t n, int threads, F fn) {
   const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(resolveThreads(threads)), std::max<std::size_t>(n, 1));
