@@ -9,6 +9,17 @@
 
 namespace bench {
 
+// The corridor generated into a fresh scratch folder; returns the folder.
+inline std::string generatedCorridorFolder(const std::string& scratch_name, int frames, int width, int height) {
+  SyntheticOptions o;
+  o.frames = frames;
+  o.width = width;
+  o.height = height;
+  const std::string dir = scratchDir(scratch_name);
+  generateSynthetic(dir, o);
+  return dir;
+}
+
 inline Dataset generatedCorridor(const std::string& scratch_name, const SyntheticOptions& o) {
   const std::string dir = scratchDir(scratch_name);
   generateSynthetic(dir, o);

@@ -29,6 +29,7 @@
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
+#include "tests/test_data.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -37,15 +38,7 @@ namespace fs = std::filesystem;
 
 // A small TUM-layout dataset, made once for the whole test program.
 const std::string& tinyDataset() {
-  static const std::string dir = [] {
-    const std::string d = scratchDir("faults-data");
-    SyntheticOptions o;
-    o.frames = 12;
-    o.width = 160;
-    o.height = 120;
-    generateSynthetic(d, o);
-    return d;
-  }();
+  static const std::string dir = generatedCorridorFolder("faults-data", 12, 160, 120);
   return dir;
 }
 

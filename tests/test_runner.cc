@@ -16,6 +16,7 @@
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
+#include "tests/test_data.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -24,15 +25,7 @@ namespace fs = std::filesystem;
 
 // A small synthetic dataset, made once for the whole test program.
 const std::string& tinyDataset() {
-  static const std::string dir = [] {
-    const std::string d = scratchDir("runner-data");
-    SyntheticOptions o;
-    o.frames = 20;
-    o.width = 320;
-    o.height = 240;
-    generateSynthetic(d, o);
-    return d;
-  }();
+  static const std::string dir = generatedCorridorFolder("runner-data", 20, 320, 240);
   return dir;
 }
 

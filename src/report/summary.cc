@@ -10,6 +10,7 @@
 
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
+#include "src/runner/plan.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
@@ -149,21 +150,10 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       cells[{ds, pl}].runs.push_back(readRun(fs::path(run_dir) / r.value("dir", ""), r.value("repeat", -1), r.value("identity", "")));
     }
   } else {
-    const fs::path runs = fs::path(run_dir) / "runs";
-    if (fs::is_directory(runs))
-      for (const auto& d : fs::directory_iterator(runs)) {
-        if (!d.is_directory()) continue;
-        for (const auto& p : fs::directory_iterator(d.path())) {
-          if (!p.is_directory()) continue;
-          for (const auto& r : fs::directory_iterator(p.path())) {
-            const std::string name = r.path().filename().string();
-            if (!r.is_directory() || !startsWith(name, "rep-") || name.find(".partial") != std::string::npos) continue;
-            const std::string ds = d.path().filename().string(), pl = p.path().filename().string();
-            note(ds, pl);
-            cells[{ds, pl}].runs.push_back(readRun(r.path(), repeatOf(name), ""));
-          }
-        }
-      }
+    for (const RunFolder& f : listRunFolders(run_dir)) {
+      note(f.dataset, f.pipeline);
+      cells[{f.dataset, f.pipeline}].runs.push_back(readRun(f.path, repeatOf(f.name), ""));
+    }
   }
   if (revisions.size() > 1) {
     std::string list;

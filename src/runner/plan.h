@@ -20,6 +20,12 @@ struct PlannedRun {
 // Folder of one run: OUTPUT/NAME/runs/DATASET/PIPELINE/rep-K.
 std::string cellDir(const RunConfig& c, const std::string& dataset, const std::string& pipeline, int repeat);
 
+// The run folders found under RUN_DIR/runs (finished or failed; partial folders left out).
+struct RunFolder {
+  std::string dataset, pipeline, name, path;  // name: rep-K
+};
+std::vector<RunFolder> listRunFolders(const std::string& run_dir);
+
 // `default_threads`: the thread count of a run whose pipeline and config declare none;
 // `fingerprints`: datasetFingerprint of each dataset by name (part of each run's identity).
 std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints = {});

@@ -86,20 +86,9 @@ class StaleFolder {
 int moveStrays(const std::string& run_dir, const std::vector<PlannedRun>& planned, StaleFolder& stale) {
   std::set<std::string> keep;
   for (const PlannedRun& r : planned) keep.insert(fs::path(r.dir).lexically_normal().string());
-  const fs::path runs = fs::path(run_dir) / "runs";
-  if (!fs::is_directory(runs)) return 0;
   std::vector<std::string> strays;
-  for (const auto& d : fs::directory_iterator(runs)) {
-    if (!d.is_directory()) continue;
-    for (const auto& p : fs::directory_iterator(d.path())) {
-      if (!p.is_directory()) continue;
-      for (const auto& r : fs::directory_iterator(p.path())) {
-        const std::string name = r.path().filename().string();
-        if (!r.is_directory() || !startsWith(name, "rep-") || name.find(".partial") != std::string::npos) continue;
-        if (!keep.count(r.path().lexically_normal().string())) strays.push_back(r.path().string());
-      }
-    }
-  }
+  for (const RunFolder& f : listRunFolders(run_dir))
+    if (!keep.count(fs::path(f.path).lexically_normal().string())) strays.push_back(f.path);
   for (const std::string& s : strays) stale.keep(s);
   return static_cast<int>(strays.size());
 }
