@@ -122,6 +122,7 @@ add_library(bench_datasets STATIC
   datasets/synthetic/corridor_scene.cc
   datasets/synthetic/renderer.cc
   datasets/synthetic/generator.cc
+  datasets/synthetic/synthetic_options.cc
 )
 target_link_libraries(bench_datasets PUBLIC bench_io ${OpenCV_LIBS} Threads::Threads)
 
@@ -139,6 +140,7 @@ target_link_libraries(bench_tracker PRIVATE ${VISP_LIBRARIES})
 add_library(bench_pipelines STATIC
   pipelines/pipeline.cc
   pipelines/registry.cc
+  pipelines/pipeline_types.cc
   pipelines/colmap/colmap_pipeline.cc
   pipelines/external/external_pipeline.cc
   pipelines/sfm/sfm_pipeline.cc
@@ -155,6 +157,7 @@ target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})
 add_library(bench_harness STATIC
   src/config/yaml_reader.cc
   src/config/config.cc
+  src/config/config_load.cc
   src/runner/process.cc
   src/runner/supervise.cc
   src/runner/identity.cc

@@ -1,9 +1,17 @@
 #include "datasets/dataset_spec.h"
 
-#include "datasets/loaders/registry.h"
+#include "datasets/dataset_types.h"
 #include "src/util/error.h"
 
 namespace bench {
+
+bool isKnownDatasetType(const std::string& t) {
+  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "castle" || t == "visp-mbt" || t == "synthetic";
+}
+std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, castle, visp-mbt, synthetic"; }
+
+std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
+
 
 void DatasetSpec::validate() const {
   const std::string where = "dataset '" + name + "': ";

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "datasets/synthetic/generator.h"
+#include "datasets/synthetic/synthetic_options.h"
 
 namespace bench {
 

@@ -9,8 +9,6 @@
 
 namespace bench {
 
-bool isKnownPipelineType(const std::string& t) { return t == "colmap" || t == "external" || t == "sfm" || t == "rgbd" || t == "tracker"; }
-std::string knownPipelineTypes() { return "sfm, rgbd, tracker, colmap, external"; }
 
 std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params) {
   std::unique_ptr<Pipeline> p;

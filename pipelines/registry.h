@@ -5,11 +5,10 @@
 #include <string>
 
 #include "pipelines/pipeline.h"
+#include "pipelines/pipeline_types.h"
 
 namespace bench {
 
 std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params);
-bool isKnownPipelineType(const std::string& type);
-std::string knownPipelineTypes();
 
 }  // namespace bench

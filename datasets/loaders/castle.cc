@@ -12,7 +12,6 @@
 namespace bench {
 namespace fs = std::filesystem;
 
-std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
 
 Dataset loadCastle(const DatasetSpec& spec) {
   Dataset d;

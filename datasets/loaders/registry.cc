@@ -2,16 +2,12 @@
 
 #include <filesystem>
 
+#include "datasets/synthetic/generator.h"
 #include "src/util/error.h"
 
 namespace bench {
 
 namespace fs = std::filesystem;
-
-bool isKnownDatasetType(const std::string& t) {
-  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "castle" || t == "visp-mbt" || t == "synthetic";
-}
-std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, castle, visp-mbt, synthetic"; }
 
 std::string prepareDataset(const DatasetSpec& spec) {
   if (spec.type != "synthetic") return spec.path;

@@ -4,11 +4,10 @@
 
 #include "datasets/dataset.h"
 #include "datasets/dataset_spec.h"
+#include "datasets/dataset_types.h"
 
 namespace bench {
 
-bool isKnownDatasetType(const std::string& type);
-std::string knownDatasetTypes();
 // Reads the dataset's frame list and ground truth (not the images). For `synthetic`, the
 // dataset must have been generated first (prepareDataset).
 Dataset loadDataset(const DatasetSpec& spec);
@@ -24,7 +23,5 @@ Dataset loadEth3d(const DatasetSpec& spec);
 Dataset loadCastle(const DatasetSpec& spec);
 Dataset loadVispMbt(const DatasetSpec& spec);
 
-// Default location of ViSP's Castle-simu data (Debian package visp-images-data).
-std::string defaultCastlePath();
 
 }  // namespace bench

@@ -26,7 +26,6 @@
 namespace bench {
 namespace {
 namespace fs = std::filesystem;
-constexpr int kGeneratorVersion = 4;
 
 Intrinsics intrinsicsFor(const SyntheticOptions& o) {
   const double f = o.focal * o.width / 640.0;
@@ -72,32 +71,6 @@ void writeDoorModel(const std::string& path, const CorridorScene& s) {
 }
 }  // namespace
 
-void SyntheticOptions::validate(const std::string& where) const {
-  if (frames < 2 || frames > 100000) throw Error(where + "'synthetic.frames' must be between 2 and 100000");
-  if (width < 32 || height < 32 || width > 8192 || height > 8192) throw Error(where + "'synthetic.width/height' must be 32..8192");
-  if (!(fps > 0)) throw Error(where + "'synthetic.fps' must be positive");
-  if (!(focal > 0)) throw Error(where + "'synthetic.focal' must be positive");
-  if (!(image_noise >= 0)) throw Error(where + "'synthetic.image_noise' must be >= 0");
-  if (!(depth_noise >= 0)) throw Error(where + "'synthetic.depth_noise' must be >= 0");
-}
-
-nlohmann::json SyntheticOptions::toJson() const {
-  return {{"frames", frames}, {"width", width}, {"height", height}, {"fps", fps}, {"focal", focal},
-          {"seed", seed}, {"image_noise", image_noise}, {"depth_noise", depth_noise}, {"generator_version", kGeneratorVersion}};
-}
-
-SyntheticOptions SyntheticOptions::fromJson(const nlohmann::json& j) {
-  SyntheticOptions o;
-  o.frames = j.value("frames", o.frames);
-  o.width = j.value("width", o.width);
-  o.height = j.value("height", o.height);
-  o.fps = j.value("fps", o.fps);
-  o.focal = j.value("focal", o.focal);
-  o.seed = j.value("seed", o.seed);
-  o.image_noise = j.value("image_noise", o.image_noise);
-  o.depth_noise = j.value("depth_noise", o.depth_noise);
-  return o;
-}
 
 namespace {
 // The folder holds a dataset this generator made (synthetic.json, its marker), or nothing.

@@ -6,8 +6,8 @@
 #include <set>
 #include <thread>
 
-#include "datasets/loaders/registry.h"
-#include "pipelines/registry.h"
+#include "datasets/dataset_types.h"
+#include "pipelines/pipeline_types.h"
 #include "src/geo/georef.h"
 #include "src/config/yaml_reader.h"
 #include "src/util/error.h"
@@ -107,7 +107,7 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   return d;
 }
 
-PipelineSpec parsePipeline(const YamlReader& r) {
+PipelineSpec parsePipeline(const YamlReader& r, const ParamsCheck& check) {
   r.allowKeys({"name", "type", "params", "threads", "timeout", "only"});
   PipelineSpec p;
   p.name = r.requiredText("name");
@@ -127,9 +127,9 @@ PipelineSpec parsePipeline(const YamlReader& r) {
     if (!pr.isMap()) r.fail("params", "must be a mapping of option: value");
     p.params = pr.toJson();
     // Validation by construction: unknown options and wrong types fail here, with lines.
-    createPipeline(p.type, Params(p.params, r.keyPath("params"), pr.keyLines()));
+    check(p.type, Params(p.params, r.keyPath("params"), pr.keyLines()));
   } else {
-    createPipeline(p.type, Params(nlohmann::json::object(), r.keyPath("params")));
+    check(p.type, Params(nlohmann::json::object(), r.keyPath("params")));
   }
   return p;
 }
@@ -206,7 +206,7 @@ EvalOptions parseEvaluation(const YamlReader& r) {
 
 std::string RunConfig::runDir() const { return (fs::path(output) / name).string(); }
 
-RunConfig parseConfig(const std::string& text, const std::string& file) {
+RunConfig parseConfigWith(const std::string& text, const std::string& file, const ParamsCheck& check) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -244,7 +244,7 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
   names.clear();
   const YamlReader ps = r.child("pipelines");
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    c.pipelines.push_back(parsePipeline(ps.item(i)));
+    c.pipelines.push_back(parsePipeline(ps.item(i), check));
     if (!names.insert(c.pipelines.back().name).second) ps.item(i).fail("name", "pipeline '" + c.pipelines.back().name + "' is listed twice");
   }
   for (std::size_t i = 0; i < c.pipelines.size(); ++i)
@@ -259,10 +259,6 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
   return c;
 }
 
-RunConfig loadConfig(const std::string& path) {
-  if (!fs::exists(path)) throw Error(path + ": config file not found");
-  return parseConfig(readFile(path), path);
-}
 
 bool PipelineSpec::runsOn(const std::string& dataset) const {
   return only.empty() || std::find(only.begin(), only.end(), dataset) != only.end();

@@ -2,6 +2,7 @@
 // The benchmark config (YAML): run name and output root, datasets, pipelines, evaluation
 // options, repeats, timeouts. Every key is checked: unknown keys, wrong types and missing paths
 // are errors naming the key and the line.
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "datasets/dataset_spec.h"
 #include "src/core/evaluate.h"
 #include "src/runner/slurm_options.h"
+#include "src/util/params.h"
 
 namespace bench {
 
@@ -47,9 +49,14 @@ struct RunConfig {
   std::string runDir() const;  // output/name
 };
 
-// Parses and validates; pipeline parameters are validated by creating each pipeline once.
+// Parses and validates; pipeline parameters are validated by creating each pipeline once
+// (src/config/config_load.cc).
 RunConfig loadConfig(const std::string& path);
 RunConfig parseConfig(const std::string& yaml_text, const std::string& file_name);
+// The same with another check of each pipeline's parameters (the config fuzz target checks
+// them without building pipelines).
+using ParamsCheck = std::function<void(const std::string& type, Params params)>;
+RunConfig parseConfigWith(const std::string& yaml_text, const std::string& file_name, const ParamsCheck& check);
 
 nlohmann::json evalOptionsToJson(const EvalOptions& o);
 EvalOptions evalOptionsFromJson(const nlohmann::json& j);

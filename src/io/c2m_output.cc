@@ -6,13 +6,22 @@
 namespace bench {
 
 nlohmann::json c2mToJson(const C2MStats& s, bool signed_distance) {
+  // A statistic over no distances is absent (n/a), never 0.
   nlohmann::json within = nlohmann::json::array();
-  for (const auto& w : s.within)
-    within.push_back({{"max_distance_m", w.threshold}, {"share", w.share}, {"count", w.count}, {"mean_m", w.mean}, {"std_m", w.std}});
-  return {{"signed", signed_distance}, {"points", s.points}, {"measured", s.measured}, {"invalid", s.invalid}, {"within", within},
-          {"mean_abs_m", s.mean_abs}, {"mean_signed_m", s.mean_signed}, {"std_abs_m", s.std_abs}, {"rmse_m", s.rmse},
-          {"median_abs_m", s.median_abs}, {"p90_m", s.p90}, {"p95_m", s.p95}, {"p99_m", s.p99}, {"max_abs_m", s.max_abs},
-          {"histogram", {{"edges_m", s.histogram_edges}, {"counts", s.histogram}}}};
+  for (const auto& w : s.within) {
+    nlohmann::json j = {{"max_distance_m", w.threshold}, {"share", w.share}, {"count", w.count}};
+    if (w.count > 0) {
+      j["mean_m"] = w.mean;
+      j["std_m"] = w.std;
+    }
+    within.push_back(j);
+  }
+  nlohmann::json j = {{"signed", signed_distance}, {"points", s.points}, {"measured", s.measured}, {"invalid", s.invalid}, {"within", within}};
+  if (s.measured == 0) return j;
+  j.update({{"mean_abs_m", s.mean_abs}, {"mean_signed_m", s.mean_signed}, {"std_abs_m", s.std_abs}, {"rmse_m", s.rmse},
+            {"median_abs_m", s.median_abs}, {"p90_m", s.p90}, {"p95_m", s.p95}, {"p99_m", s.p99}, {"max_abs_m", s.max_abs},
+            {"histogram", {{"edges_m", s.histogram_edges}, {"counts", s.histogram}}}});
+  return j;
 }
 
 std::string c2mToText(const C2MStats& s) {
@@ -22,9 +31,11 @@ std::string c2mToText(const C2MStats& s) {
   o += b;
   o += "  max distance (m)   share within   mean (m)    std (m)\n";
   for (const auto& w : s.within) {
-    std::snprintf(b, sizeof b, "  %16.3f   %11.1f%%   %8.4f   %8.4f\n", w.threshold, 100 * w.share, w.mean, w.std);
+    if (w.count > 0) std::snprintf(b, sizeof b, "  %16.3f   %11.1f%%   %8.4f   %8.4f\n", w.threshold, 100 * w.share, w.mean, w.std);
+    else std::snprintf(b, sizeof b, "  %16.3f   %11.1f%%   %8s   %8s\n", w.threshold, 100 * w.share, "n/a", "n/a");
     o += b;
   }
+  if (s.measured == 0) return o + "|d|: n/a (no point could be measured)\n";
   std::snprintf(b, sizeof b, "|d|: mean %.4f, median %.4f, rmse %.4f, p95 %.4f, max %.4f m; signed mean %.4f m\n", s.mean_abs,
                 s.median_abs, s.rmse, s.p95, s.max_abs, s.mean_signed);
   o += b;

@@ -163,6 +163,9 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
   o.threads = threads;
   const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o);
   const C2MStats st = c2mStatistics(d);
+  if (st.measured == 0)
+    throw Error("no point of the cloud's " + std::to_string(st.points) + " could be measured against " + data.reference_mesh +
+                " (all non-finite or beyond the distance cap)");
   writeC2MClouds((fs::path(dir) / "cloud_c2m.ply").string(), (fs::path(dir) / "cloud_c2m_colored.ply").string(), cloud.points, d, 1.0);
   nlohmann::json j = c2mToJson(st, true);
   j["mesh"] = data.reference_mesh;

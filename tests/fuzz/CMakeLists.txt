@@ -1,5 +1,6 @@
 # Fuzz targets (clang's libFuzzer, under ASan + UBSan) for the parsers of untrusted files:
-# trajectories (TUM, KITTI, EuRoC, COLMAP images.txt), meshes (PLY, OBJ, CAO, WRL), the YAML
+# trajectories (TUM, KITTI, EuRoC, COLMAP images.txt), meshes (PLY, OBJ, CAO, WRL), the whole
+# config (parseConfigWith: datasets, pipelines, evaluation, executor), its YAML layer,
 # config reader, and the dataset layouts' number files (intrinsics, 4x4 poses, cameras, XML). A project of its own, built by
 # scripts/fuzz.sh with clang: only the I/O and numerics sources, no OpenCV/PCL/ViSP.
 cmake_minimum_required(VERSION 3.20)
@@ -11,6 +12,8 @@ get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 
 set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 add_library(fuzz_parsers STATIC
@@ -25,13 +28,26 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/src/io/mesh_io.cc
   ${ROOT}/src/config/yaml_reader.cc
   ${ROOT}/datasets/loaders/number_files.cc
+  # the config: everything but the pipelines themselves (their params are read, not built)
+  ${ROOT}/src/core/evaluate.cc
+  ${ROOT}/src/core/sync.cc
+  ${ROOT}/src/core/metrics.cc
+  ${ROOT}/src/core/stats.cc
+  ${ROOT}/src/util/params.cc
+  ${ROOT}/src/config/config.cc
+  ${ROOT}/datasets/dataset_spec.cc
+  ${ROOT}/datasets/synthetic/synthetic_options.cc
+  ${ROOT}/pipelines/pipeline_types.cc
+  ${ROOT}/src/runner/slurm_options.cc
+  ${ROOT}/src/geo/georef.cc
 )
 target_include_directories(fuzz_parsers PUBLIC ${ROOT})
 target_compile_options(fuzz_parsers PUBLIC ${SAN} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_parsers PUBLIC -fsanitize=address,undefined)
-target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+target_include_directories(fuzz_parsers PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES})
 
-foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml fuzz_dataset_files)
+foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml fuzz_dataset_files fuzz_config)
   add_executable(${t} ${t}.cc)
   target_link_libraries(${t} PRIVATE fuzz_parsers)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
