@@ -87,7 +87,7 @@ TEST(Config, MissingPathsAndRequiredKeys) {
 }
 
 TEST(Config, ModelTransform) {
-  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\n    model_transform: [1, 2, 3, 0, 0, 0, 1]\n"
+  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    model_transform: [1, 2, 3, 0, 0, 0, 1]\n"
                         "pipelines:\n  - name: c\n    type: colmap\n";
   const RunConfig c = parseConfig(y, "c.yaml");
   ASSERT_TRUE(c.datasets[0].model_transform.has_value());
@@ -98,11 +98,11 @@ TEST(Config, ModelTransform) {
 }
 
 TEST(Config, EnvironmentExpansionInPaths) {
-  setenv("BENCH_TEST_ROOT", "/tmp", 1);
+  setenv("BENCH_TEST_ROOT", "/usr", 1);
   const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_TEST_ROOT}\npipelines:\n  - name: c\n    type: colmap\n";
-  EXPECT_EQ(parseConfig(y, "c.yaml").datasets[0].path, "/tmp");
-  const std::string z = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_UNSET_VAR_X:-/tmp}\npipelines:\n  - name: c\n    type: colmap\n";
-  EXPECT_EQ(parseConfig(z, "c.yaml").datasets[0].path, "/tmp");
+  EXPECT_EQ(parseConfig(y, "c.yaml").datasets[0].path, "/usr");
+  const std::string z = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_UNSET_VAR_X:-/usr}\npipelines:\n  - name: c\n    type: colmap\n";
+  EXPECT_EQ(parseConfig(z, "c.yaml").datasets[0].path, "/usr");
 }
 
 // Values that parse but would be truncated, overflow or mean nothing are errors naming
@@ -127,7 +127,7 @@ TEST(Config, OutOfRangeValuesNameFileLineAndKey) {
   expectError("overlap: 5", "overlap: 4294967297", "pipelines[0].params.overlap: must be between -2147483648 and 2147483647");
   expectError("alignment: se3", "alignment: se3\n  n_to_align: 3.7", "evaluation.n_to_align: must be a whole number");
   // A range error of a pipeline's own check names the option and its line.
-  std::string sfm = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\npipelines:\n  - name: s\n    type: sfm\n"
+  std::string sfm = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\npipelines:\n  - name: s\n    type: sfm\n"
                     "    params:\n      local_ba_iterations: 0\n";
   EXPECT_NE(errorOf(sfm).find("c.yaml:10: pipelines[0].params.local_ba_iterations: "), std::string::npos) << errorOf(sfm);
 }
@@ -154,16 +154,22 @@ TEST(Config, UnsetVariablesAreErrorsAndDefaultsNest) {
   const std::string tail = "\npipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_NE(errorOf(head + "${BENCH_UNSET_A}/out" + tail).find("c.yaml:5: datasets[0].path: ${BENCH_UNSET_A} is not set"), std::string::npos)
       << errorOf(head + "${BENCH_UNSET_A}/out" + tail);
-  EXPECT_EQ(parseConfig(head + "${BENCH_UNSET_A:-${BENCH_UNSET_B:-/tmp}}" + tail, "c.yaml").datasets[0].path, "/tmp");
-  setenv("BENCH_UNSET_B", "/", 1);
-  EXPECT_EQ(parseConfig(head + "${BENCH_UNSET_A:-${BENCH_UNSET_B:-/tmp}}" + tail, "c.yaml").datasets[0].path, "/");
+  EXPECT_EQ(parseConfig(head + "${BENCH_UNSET_A:-${BENCH_UNSET_B:-/usr}}" + tail, "c.yaml").datasets[0].path, "/usr");
+  setenv("BENCH_UNSET_B", "/usr/share", 1);
+  EXPECT_EQ(parseConfig(head + "${BENCH_UNSET_A:-${BENCH_UNSET_B:-/usr}}" + tail, "c.yaml").datasets[0].path, "/usr/share");
   unsetenv("BENCH_UNSET_B");
-  const std::string out = "name: t\noutput: ${BENCH_UNSET_A}/o\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp" + tail;
+  const std::string out = "name: t\noutput: ${BENCH_UNSET_A}/o\ndatasets:\n  - name: x\n    type: tum\n    path: /usr" + tail;
   EXPECT_NE(errorOf(out).find("c.yaml:2: output: ${BENCH_UNSET_A} is not set"), std::string::npos) << errorOf(out);
 }
 
+TEST(Config, ResultsNeverGoIntoADatasetFolder) {
+  const std::string y = "name: t\noutput: /tmp/bench-config-ds/results\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\n"
+                        "pipelines:\n  - name: c\n    type: colmap\n";
+  EXPECT_NE(errorOf(y).find("c.yaml:2: output: the results would be written into dataset 'x'"), std::string::npos) << errorOf(y);
+}
+
 TEST(Config, ZeroQuaternionInModelTransformIsAnError) {
-  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\n    model_transform: [1, 2, 3, 0, 0, 0, 0]\n"
+  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    model_transform: [1, 2, 3, 0, 0, 0, 0]\n"
                         "pipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_NE(errorOf(y).find("c.yaml:6: datasets[0].model_transform: quaternion (0 0 0 0) has norm 0"), std::string::npos) << errorOf(y);
 }

@@ -9,6 +9,7 @@
 #include "datasets/dataset_types.h"
 #include "pipelines/pipeline_types.h"
 #include "src/geo/georef.h"
+#include "src/io/output_path.h"
 #include "src/config/yaml_reader.h"
 #include "src/util/error.h"
 #include "src/util/parallel.h"
@@ -241,6 +242,10 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
     c.datasets.push_back(parseDataset(ds.item(i), c));
     if (!names.insert(c.datasets.back().name).second) ds.item(i).fail("name", "dataset '" + c.datasets.back().name + "' is listed twice");
   }
+  // Results never go into a user's data.
+  for (const DatasetSpec& d : c.datasets)
+    if (d.type != "synthetic")
+      refuseInside(c.runDir(), d.path, r.where("output") + ": output: the results would be written into dataset '" + d.name + "'");
   names.clear();
   const YamlReader ps = r.child("pipelines");
   for (std::size_t i = 0; i < ps.size(); ++i) {

@@ -35,6 +35,7 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/src/core/stats.cc
   ${ROOT}/src/util/params.cc
   ${ROOT}/src/config/config.cc
+  ${ROOT}/src/io/output_path.cc
   ${ROOT}/datasets/dataset_spec.cc
   ${ROOT}/datasets/synthetic/synthetic_options.cc
   ${ROOT}/pipelines/pipeline_types.cc
