@@ -39,6 +39,15 @@ TEST(Compare, CatchesAccuracyTimeAndNewFailures) {
   EXPECT_NE(compareMarkdown(failing, CompareOptions()).find("now failing: killed by signal 11"), std::string::npos);
 }
 
+TEST(Compare, AGatedFigureThatVanishesIsARegression) {
+  const auto base = summary({row("a", "sfm", 0.010, 100)});
+  auto cur = summary({row("a", "sfm", 0.010, 100)});
+  cur["rows"][0]["metrics"].erase("ate_rmse");  // the run succeeds but ATE is no longer measured
+  const CompareResult r = compareSummaries(base, cur, CompareOptions());
+  EXPECT_EQ(r.regressions, 1);
+  EXPECT_NE(compareMarkdown(r, CompareOptions()).find("no longer measured"), std::string::npos) << compareMarkdown(r, CompareOptions());
+}
+
 TEST(Compare, TinyAbsoluteChangesNeverCount) {
   const auto base = summary({row("a", "sfm", 0.00001, 0.2)});
   const auto cur = summary({row("a", "sfm", 0.00004, 0.9)});  // +300 % but below 0.1 mm and 1 s

@@ -64,7 +64,12 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
     if (!ok(b) && ok(*c)) res.rows.push_back({d, p, "-", 0, 0, false, "fixed: succeeds now"});
     if (!ok(*c)) continue;
     for (const Gated& g : kGated) {
-      if (!b.at("metrics").contains(g.key) || !c->at("metrics").contains(g.key)) continue;
+      if (!b.at("metrics").contains(g.key)) continue;
+      if (!c->at("metrics").contains(g.key)) {  // a gated figure that vanished is not a pass
+        res.rows.push_back({d, p, g.key, b["metrics"][g.key]["mean"], 0, true, "no longer measured"});
+        ++res.regressions;
+        continue;
+      }
       const double vb = b["metrics"][g.key]["mean"], vc = (*c)["metrics"][g.key]["mean"];
       const double worse = g.higher_is_better ? vb - vc : vc - vb;
       const double tol = g.time ? o.tol_time : o.tol_accuracy;
@@ -89,6 +94,12 @@ std::string compareMarkdown(const CompareResult& r, const CompareOptions& o) {
   for (const auto& row : r.rows) {
     if (row.metric == "-") {
       s << "| " << row.dataset << " | " << row.pipeline << " | | | | | " << (row.regressed ? "**REGRESSION**: " : "") << row.note << " |\n";
+      continue;
+    }
+    if (!row.note.empty()) {  // a figure without a new value
+      std::snprintf(b, sizeof b, "| %s | %s | %s | %.6g | n/a | | %s%s |\n", row.dataset.c_str(), row.pipeline.c_str(), row.metric.c_str(),
+                    row.baseline, row.regressed ? "**REGRESSION**: " : "", row.note.c_str());
+      s << b;
       continue;
     }
     const double change = row.baseline != 0 ? (row.current - row.baseline) / std::abs(row.baseline) * 100 : 0;
