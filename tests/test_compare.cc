@@ -2,7 +2,10 @@
 // lets changes within tolerance pass.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "src/report/compare.h"
+#include "tests/test_paths.h"
 
 namespace bench {
 namespace {
@@ -46,6 +49,15 @@ TEST(Compare, AGatedFigureThatVanishesIsARegression) {
   const CompareResult r = compareSummaries(base, cur, CompareOptions());
   EXPECT_EQ(r.regressions, 1);
   EXPECT_NE(compareMarkdown(r, CompareOptions()).find("no longer measured"), std::string::npos) << compareMarkdown(r, CompareOptions());
+}
+
+TEST(Compare, AForeignSummaryIsAnErrorNamingTheRow) {
+  auto s = summary({row("a", "sfm", 0.010, 100), row("b", "sfm", 0.010, 100)});
+  s["rows"][1]["metrics"]["ate_rmse"]["mean"] = "small";
+  const std::string d = scratchDir("compare-shape");
+  std::ofstream(d + "/summary.json") << s.dump();
+  const std::string e = errorOf([&] { loadSummary(d); });
+  EXPECT_NE(e.find("summary.json: rows[1]: metric 'ate_rmse' needs numbers mean, std and n"), std::string::npos) << e;
 }
 
 TEST(Compare, TinyAbsoluteChangesNeverCount) {

@@ -37,7 +37,25 @@ nlohmann::json loadSummary(const std::string& path) {
   if (!std::filesystem::exists(file)) throw Error(file + ": no summary (run bench run or bench summary first)");
   try {
     const nlohmann::json j = readJsonFile(file);
-    if (!j.contains("rows")) throw Error(file + ": not a summary (no rows)");
+    if (!j.is_object() || !j.contains("rows") || !j["rows"].is_array()) throw Error(file + ": not a summary (no rows)");
+    // The shape the gate and the report read, checked once here: a hand-edited or foreign file
+    // is an error naming the row, not a library's type error later.
+    for (std::size_t i = 0; i < j["rows"].size(); ++i) {
+      const nlohmann::json& r = j["rows"][i];
+      const std::string where = file + ": rows[" + std::to_string(i) + "]";
+      if (!r.is_object() || !r.value("dataset", nlohmann::json()).is_string() || !r.value("pipeline", nlohmann::json()).is_string())
+        throw Error(where + ": needs text 'dataset' and 'pipeline'");
+      for (const char* k : {"runs", "ok"})
+        if (!r.contains(k) || !r[k].is_number_integer()) throw Error(where + ": '" + k + "' must be a whole number");
+      if (!r.contains("failures") || !r["failures"].is_array()) throw Error(where + ": 'failures' must be a list");
+      for (const auto& f : r["failures"])
+        if (!f.is_object() || !f.value("error", nlohmann::json("")).is_string()) throw Error(where + ": a failure must have a text 'error'");
+      if (!r.contains("metrics") || !r["metrics"].is_object()) throw Error(where + ": 'metrics' must be a mapping");
+      for (auto it = r["metrics"].begin(); it != r["metrics"].end(); ++it)
+        for (const char* k : {"mean", "std", "n"})
+          if (!it->is_object() || !it->contains(k) || !(*it)[k].is_number())
+            throw Error(where + ": metric '" + clip(it.key()) + "' needs numbers mean, std and n");
+    }
     return j;
   } catch (const nlohmann::json::exception& e) {
     throw Error(file + ": unreadable summary: " + e.what());
