@@ -199,7 +199,12 @@ MatrixResult collectRun(const std::string& run_dir, bool progress) {
   });
   nlohmann::json jobs = nlohmann::json::array();
   for (const std::string& s : subs) {
-    const SubmissionState st = finalizeSubmission(s, progress);
+    SubmissionState st;
+    try {
+      st = finalizeSubmission(s, progress);
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(s + ": the submission's files (submission.json, tasks.json) are damaged: " + clip(e.what()));
+    }
     res.ran += st.ok + st.failed;
     res.failed += st.failed;
     if (st.active > 0) {
@@ -208,7 +213,7 @@ MatrixResult collectRun(const std::string& run_dir, bool progress) {
     }
     jobs.push_back({{"job_id", st.job_id}, {"submission", s}, {"overhead", st.report.value("overhead", nlohmann::json())}});
   }
-  res.total = static_cast<int>(manifest.value("seeds", nlohmann::json::array()).size());
+  res.total = manifest.contains("seeds") && manifest["seeds"].is_array() ? static_cast<int>(manifest["seeds"].size()) : 0;
   if (!res.complete) {
     res.message += "the tables are written when every task has ended (bench collect " + run_dir + " again)";
     return res;
