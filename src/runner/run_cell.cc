@@ -93,12 +93,13 @@ int cellWork(const std::string& spec_path) {
   }
 }
 
-// Frames of the selection that have a ground-truth partner under the evaluation's association:
-// what a fully tracked run registers (a sparse ground truth does not lower it).
-std::size_t framesWithPartner(const Dataset& data, const Trajectory& gt, const EvalOptions& eval) {
+// Frames (by their stamps) that have a ground-truth partner under the evaluation's association:
+// what a fully tracked run registers (a sparse ground truth does not lower it). `fallback` for
+// stamps out of order, which no association by time can take.
+std::size_t framesWithPartner(const std::vector<double>& stamps, const Trajectory& gt, const EvalOptions& eval, std::size_t fallback) {
   Trajectory frames;
-  for (const Frame& f : data.frames) frames.push(f.stamp, Pose::Identity());
-  if (!checkTrajectory(frames).ok()) return data.framesWithGroundTruth();  // unsorted stamps: by the frames' own poses
+  for (double t : stamps) frames.push(t, Pose::Identity());
+  if (frames.empty() || !checkTrajectory(frames).ok()) return fallback;
   return associate(gt, frames, eval.association, eval.max_diff).size();
 }
 }  // namespace
@@ -113,7 +114,11 @@ void keepEvalInputs(const std::string& dir, const Dataset& data, const EvalOptio
     writeFileAtomic((fs::path(dir) / "groundtruth.txt").string(), text);
     in["ground_truth_poses"] = gt.size();
     in["ground_truth_hash"] = hashText(text);  // of the file's bytes
-    in["expected_frames"] = framesWithPartner(data, gt, eval);
+    std::vector<double> stamps;
+    for (const Frame& f : data.frames) stamps.push_back(f.stamp);
+    in["frame_stamps"] = stamps;  // a re-evaluation with other association options recounts from them
+    in["frames_with_ground_truth"] = data.framesWithGroundTruth();
+    in["expected_frames"] = framesWithPartner(stamps, gt, eval, data.framesWithGroundTruth());
   }
   writeFileAtomic((fs::path(dir) / "eval_input.json").string(), in.dump(2) + "\n");
 }
@@ -132,7 +137,7 @@ nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const 
   const Trajectory gt = readTum(gt_path);
   const Trajectory est = readTum((fs::path(dir) / "trajectory.txt").string());
   EvalOptions o = eval;
-  o.expected_frames = in.at("expected_frames").get<std::size_t>();
+  o.expected_frames = framesWithPartner(in.value("frame_stamps", std::vector<double>{}), gt, o, in.value("frames_with_ground_truth", std::size_t{0}));
   const EvalResult r = evaluate(gt, est, o);
   if (alignment) *alignment = r.alignment;
   if (!out_dir.empty()) {

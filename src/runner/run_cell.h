@@ -51,7 +51,7 @@ void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const st
                     const nlohmann::json& extra);
 
 // Keeps in the run folder what its evaluation needs from the dataset: groundtruth.txt (the
-// ground truth as loaded, TUM) and eval_input.json (frames with a ground-truth partner, the
+// ground truth as loaded, TUM) and eval_input.json (the frames' stamps, the
 // ground truth's hash). A run is then evaluated — at the end of the run and by `bench eval --run`
 // later — against the ground truth it was made with, whatever happens to the dataset.
 void keepEvalInputs(const std::string& dir, const Dataset& data, const EvalOptions& eval);
