@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include <opencv2/imgcodecs.hpp>
@@ -26,6 +28,7 @@
 #include "src/io/mesh_io.h"
 #include "src/io/ply.h"
 #include "src/io/trajectory_io.h"
+#include "src/util/parallel.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
@@ -458,6 +461,47 @@ TEST(Faults, PlyThatParsesButMeansNothingIsAnError) {
   EXPECT_EQ(t.code, 2);
   EXPECT_NE(t.output.find("no proper triangle"), std::string::npos) << t.output;
   EXPECT_FALSE(fs::exists(d + "/d.cao"));
+}
+
+// --- 6. a thread pool that cannot start a thread ------------------------------------------------
+
+TEST(Faults, PoolsThatCannotStartAThreadStillFinishTheWork) {
+  // A pids cgroup that admits no new task: in it, std::thread cannot start.
+  const std::string cg = "/sys/fs/cgroup/pids/bench-test-" + std::to_string(::getpid());
+  if (::mkdir(cg.c_str(), 0755) != 0) GTEST_SKIP() << "cannot make a pids cgroup here (needs root and cgroup v1 pids): " << std::strerror(errno);
+  struct Remove {
+    std::string p;
+    ~Remove() { ::rmdir(p.c_str()); }
+  } remove{cg};
+  const pid_t child = fork();
+  if (child == 0) {
+    std::ofstream(cg + "/pids.max") << "1";
+    std::ofstream(cg + "/cgroup.procs") << ::getpid();
+    bool refused = false;
+    try {
+      std::thread t([] {});
+      t.join();
+    } catch (const std::system_error&) {
+      refused = true;
+    }
+    if (!refused) _exit(3);  // the limit did not hold: nothing tested
+    std::vector<int> v(1000, 0);
+    parallelFor(v.size(), 4, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) v[i] = static_cast<int>(i);
+    });
+    std::atomic<int> next{0}, sum{0};
+    runWorkers(4, [&] {
+      for (int i = next++; i < 100; i = next++) sum += i;
+    });
+    long total = 0;
+    for (int x : v) total += x;
+    _exit(total == 999L * 1000 / 2 && sum == 4950 ? 0 : 4);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "the pool aborted (std::terminate) instead of finishing the work";
+  if (WEXITSTATUS(status) == 3) GTEST_SKIP() << "the pids limit does not stop threads here";
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 // --- 7. bounded work on hostile files -----------------------------------------------------------
