@@ -529,6 +529,37 @@ TEST(Faults, HostileFilesAreRefusedWithBoundedWorkAndMessages) {
   EXPECT_NE(e.find("more bytes"), std::string::npos) << e;
 }
 
+// --- diverged results (issue 15): numbers kept, marked ---------------------------------------
+
+TEST(Faults, ABrokenButConsistentResultIsMarkedDiverged) {
+  Trajectory gt, est;
+  for (int i = 0; i < 20; ++i) {
+    gt.push(i, makePose(Mat3::Identity(), Vec3(0.25 * i, 0.02 * i * i, 0)));
+    est.push(i, makePose(Mat3::Identity(), Vec3(0.25 * i + (i % 2 ? 1.5 : -1.5), 0.02 * i * i, 0)));
+  }
+  EvalOptions o;
+  const EvalResult clean = evaluate(gt, gt, o);
+  EXPECT_TRUE(clean.diverged_reason.empty()) << clean.diverged_reason;
+  const EvalResult broken = evaluate(gt, est, o);
+  EXPECT_NE(broken.diverged_reason.find("more than 10 % of the trajectory's extent"), std::string::npos) << broken.diverged_reason;
+  // Orientation wrong everywhere, positions right (an estimate that flipped its camera): the
+  // quick start's COLMAP corridor cell looked so (ATE 1.0 m on 5.4 m, rotation 61 deg).
+  const std::string d = scratchDir("faults-diverged");
+  const std::string pipes = "  - name: flipped\n    type: external\n    params: {command: \"awk '/^#/ {next} {print $1, $2, $3, $4, 1, 0, 0, 0}' " +
+                            gtFile() + " > $BENCH_TRAJECTORY\"}\n" + perfect();
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto m = metrics(d + "/results/t/runs/tiny/flipped/rep-0");
+  EXPECT_EQ(m["status"], "ok");
+  EXPECT_NE(m.value("diverged", "").find("orientation error"), std::string::npos) << m.dump(2);
+  EXPECT_FALSE(metrics(d + "/results/t/runs/tiny/perfect/rep-0").contains("diverged"));
+  const std::string md = readFile(d + "/results/t/summary.md");
+  EXPECT_NE(md.find("| tiny | flipped | 1/1 | 1.000 (DIVERGED)"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Diverged runs"), std::string::npos) << md;
+  EXPECT_NE(readFile(d + "/results/t/tables.md").find("(DIVERGED)"), std::string::npos);
+  EXPECT_EQ(md.find("| tiny | perfect | 1/1 | 1.000 (DIVERGED)"), std::string::npos) << md;
+}
+
 // --- 8. disk full ------------------------------------------------------------------------------
 
 TEST(Faults, AFullDiskStopsTheMatrixAndStillWritesTheTables) {

@@ -1,6 +1,7 @@
 #include "src/core/evaluate.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace bench {
@@ -131,6 +132,23 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
                       std::isfinite(r.ape_translation.rmse) && std::isfinite(r.ape_rotation_deg.rmse) &&
                       std::isfinite(r.last_translation) && std::isfinite(r.pairwise_translation) &&
                       (!r.rpe_translation || (std::isfinite(r.rpe_translation->rmse) && std::isfinite(r.rpe_rotation_deg->rmse)));
+  if (finite && opts.alignment != Alignment::None) {
+    const Eigen::Matrix3Xd g = r.gt_matched.positions();
+    r.extent_m = (g.rowwise().maxCoeff() - g.rowwise().minCoeff()).norm();
+    char b[256];
+    if (opts.alignment == Alignment::Sim3 && (r.alignment.s < 1.0 / kDegenerateScale || r.alignment.s > kDegenerateScale)) {
+      std::snprintf(b, sizeof b, "the Sim(3) scale %.3g is degenerate (outside [%.0e, %.0e])", r.alignment.s, 1.0 / kDegenerateScale,
+                    kDegenerateScale);
+      r.diverged_reason = b;
+    } else if (r.ape_translation.rmse > kDivergedAteShareOfExtent * r.extent_m) {
+      std::snprintf(b, sizeof b, "ATE %.4g m is more than %.0f %% of the trajectory's extent (%.4g m)", r.ape_translation.rmse,
+                    100 * kDivergedAteShareOfExtent, r.extent_m);
+      r.diverged_reason = b;
+    } else if (r.ape_rotation_deg.rmse > kDivergedRotationDeg) {
+      std::snprintf(b, sizeof b, "the orientation error (rmse %.3g deg) is above %.0f deg", r.ape_rotation_deg.rmse, kDivergedRotationDeg);
+      r.diverged_reason = b;
+    }
+  }
   if (!finite)
     throw std::invalid_argument("the errors are not finite numbers: the trajectories' values are too large for the arithmetic "
                                 "(positions of " + std::to_string(gt.positions().cwiseAbs().maxCoeff()) + " / " +

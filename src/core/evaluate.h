@@ -50,10 +50,20 @@ struct EvalResult {
   std::size_t rpe_pairs = 0;
   std::optional<Stats> rpe_translation, rpe_rotation_deg;
   std::optional<SegmentErrors> kitti;
+  // Plausibility (docs/metrics.md, "Diverged runs"): a result whose aligned trajectory is clearly
+  // broken keeps its numbers but is marked. Only for aligned evaluations (sim3, se3).
+  double extent_m = 0;          // diagonal of the matched ground truth's bounding box
+  std::string diverged_reason;  // "" when plausible
   // per-pose series, for plots
   Trajectory gt_matched, est_aligned;
   PoseErrors per_pose;
 };
+
+// The rule that marks a result diverged, as numbers (docs/metrics.md).
+constexpr double kDivergedAteShareOfExtent = 0.10;  // ATE rmse above 10 % of the trajectory's extent
+constexpr double kDivergedRotationDeg = 30.0;       // APE rotation rmse above 30 degrees
+constexpr double kDegenerateScale = 1e4;            // Sim(3) scale outside [1e-4, 1e4]
+constexpr double kDivergedC2MShareOfScene = 0.10;   // C2M median above 10 % of the mesh's extent
 
 // Throws std::invalid_argument (empty trajectory, no overlap in time, too few matches, ...).
 EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptions& opts);

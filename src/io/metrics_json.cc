@@ -27,6 +27,8 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   if (r.rpe_translation) rpe["translation_m"] = statsToJson(*r.rpe_translation);
   if (r.rpe_rotation_deg) rpe["rotation_deg"] = statsToJson(*r.rpe_rotation_deg);
   j["rpe"] = rpe;
+  if (o.alignment != Alignment::None)
+    j["plausibility"] = {{"extent_m", r.extent_m}, {"diverged", !r.diverged_reason.empty()}, {"reason", r.diverged_reason}};
   if (r.kitti)
     j["kitti_segments"] = {{"segments", r.kitti->segments}, {"translation_percent", r.kitti->translation * 100.0},
                            {"rotation_deg_per_m", r.kitti->rotation * 180.0 / M_PI}};
@@ -69,6 +71,7 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   std::snprintf(b, sizeof b, "pairwise     translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n",
                 r.pairwise_translation, r.pairwise_rotation_deg, r.pairwise_yaw_deg, r.pairwise_pitch_deg, r.pairwise_roll_deg);
   out += b;
+  if (!r.diverged_reason.empty()) out += "\nDIVERGED     " + r.diverged_reason + " (the figures above are of a broken result)\n";
   if (r.kitti) {
     std::snprintf(b, sizeof b, "KITTI segments  %zu: translation %.4f %%, rotation %.6f deg/m\n", r.kitti->segments,
                   r.kitti->translation * 100.0, r.kitti->rotation * 180.0 / M_PI);

@@ -81,6 +81,8 @@ std::string cellText(const nlohmann::json& row, const MetricDef& m) {
   const auto& s = row["metrics"][m.key];
   std::string t = fmt(s["mean"], m.precision);
   if (s["n"].get<int>() > 1) t += " ± " + fmt(s["std"], m.precision);
+  // A diverged run keeps its numbers, marked (docs/metrics.md): never a clean-looking figure.
+  if (row.contains("diverged") && !row["diverged"].empty()) t += " (DIVERGED)";
   return t;
 }
 
@@ -173,7 +175,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       if (it == cells.end()) continue;
       nlohmann::json row = {{"dataset", ds}, {"pipeline", pl}, {"runs", it->second.runs.size()}};
       int ok = 0, missing = 0;
-      nlohmann::json failures = nlohmann::json::array();
+      nlohmann::json failures = nlohmann::json::array(), diverged = nlohmann::json::array();
       std::map<std::string, std::vector<double>> values;
       for (const auto& r : it->second.runs) {
         if (r.value("status", "") != "ok") {
@@ -182,6 +184,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
           continue;
         }
         ++ok;
+        if (r.contains("diverged") && r["diverged"].is_string()) diverged.push_back({{"repeat", r.value("repeat", -1)}, {"reason", r["diverged"]}});
         for (const MetricDef& m : summaryMetrics()) {
           const nlohmann::json::json_pointer ptr(m.pointer);
           if (r.contains(ptr) && r[ptr].is_number()) values[m.key].push_back(r[ptr].get<double>());
@@ -190,6 +193,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       row["ok"] = ok;
       row["missing"] = missing;
       row["failures"] = failures;
+      row["diverged"] = diverged;
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& [key, v] : values) {
         double mean = 0;
@@ -255,6 +259,14 @@ std::string summaryMarkdown(const nlohmann::json& s) {
       std::replace(err.begin(), err.end(), '\n', ' ');
       o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << f["repeat"].get<int>()
         << ": " << err << "\n";
+    }
+  any = false;
+  for (const auto& row : s["rows"])
+    for (const auto& d : row.value("diverged", nlohmann::json::array())) {
+      if (!any) o << "\n## Diverged runs (numbers kept, marked DIVERGED)\n\n";
+      any = true;
+      o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << d["repeat"].get<int>()
+        << ": " << d["reason"].get<std::string>() << "\n";
     }
   for (const auto& p : s["problems"]) o << "\n- problem: " << p.get<std::string>() << "\n";
   return o.str();

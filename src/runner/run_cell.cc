@@ -175,6 +175,20 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
   nlohmann::json j = c2mToJson(st, true);
   j["mesh"] = data.reference_mesh;
   j["mesh_triangles"] = mesh.triangles.size();
+  // Plausibility (docs/metrics.md): a map whose median distance is a tenth of the whole scene.
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double scene = (hi - lo).norm();
+  j["scene_extent_m"] = scene;
+  if (st.median_abs > kDivergedC2MShareOfScene * scene) {
+    char b[200];
+    std::snprintf(b, sizeof b, "the C2M median %.4g m is more than %.0f %% of the scene's extent (%.4g m)", st.median_abs,
+                  100 * kDivergedC2MShareOfScene, scene);
+    j["diverged"] = b;
+  }
   return j;
 }
 
@@ -329,6 +343,10 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
       try {
         const nlohmann::json c2m = measureCloud(partial.string(), *data, alignment, spec.threads);
         if (!c2m.is_null()) m["c2m"] = c2m;
+        // Diverged: the numbers stay, the run is marked (its status is still ok).
+        const std::string why = m["eval"].value("/plausibility/reason"_json_pointer, std::string());
+        if (!why.empty()) m["diverged"] = why;
+        else if (!c2m.is_null() && c2m.contains("diverged")) m["diverged"] = c2m["diverged"];
       } catch (const std::exception& e) {
         // The trajectory's figures stay in metrics.json, but a cell whose cloud was asked to be
         // measured and could not be is not a success.
