@@ -49,8 +49,7 @@ std::string gtFile() { return tinyDataset() + "/groundtruth.txt"; }
 
 std::string config(const std::string& out, const std::string& pipelines, const std::string& extra = "",
                    const std::string& dataset_path = tinyDataset()) {
-  return "name: t\noutput: " + out + "\ntimeout: 600\n" + extra + "datasets:\n  - name: tiny\n    type: tum\n    path: " + dataset_path +
-         "\npipelines:\n" + pipelines;
+  return tinyConfig(out, dataset_path, pipelines, extra);
 }
 
 std::string writeConfig(const std::string& dir, const std::string& text, const std::string& name = "config.yaml") {

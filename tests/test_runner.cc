@@ -30,8 +30,7 @@ const std::string& tinyDataset() {
 }
 
 std::string config(const std::string& out, const std::string& pipelines, const std::string& extra = "") {
-  return "name: t\noutput: " + out + "\ntimeout: 600\n" + extra + "datasets:\n  - name: tiny\n    type: tum\n    path: " + tinyDataset() +
-         "\npipelines:\n" + pipelines;
+  return tinyConfig(out, tinyDataset(), pipelines, extra);
 }
 
 std::string writeConfig(const std::string& dir, const std::string& text) {

@@ -106,7 +106,7 @@ std::size_t framesWithPartner(const std::vector<double>& stamps, const Trajector
 
 int cellMain(const std::string& spec_path) { superviseTree([&] { return cellWork(spec_path); }); }
 
-void keepEvalInputs(const std::string& dir, const Dataset& data, const EvalOptions& eval) {
+void keepEvalInputs(const std::string& dir, const Dataset& data) {
   const Trajectory gt = data.groundTruth();
   nlohmann::json in = {{"ground_truth", !gt.empty()}, {"frames", data.frames.size()}};
   if (!gt.empty()) {
@@ -117,8 +117,7 @@ void keepEvalInputs(const std::string& dir, const Dataset& data, const EvalOptio
     std::vector<double> stamps;
     for (const Frame& f : data.frames) stamps.push_back(f.stamp);
     in["frame_stamps"] = stamps;  // a re-evaluation with other association options recounts from them
-    in["frames_with_ground_truth"] = data.framesWithGroundTruth();
-    in["expected_frames"] = framesWithPartner(stamps, gt, eval, data.framesWithGroundTruth());
+    in["frames_with_ground_truth"] = data.framesWithGroundTruth();  // when the stamps are out of order
   }
   writeFileAtomic((fs::path(dir) / "eval_input.json").string(), in.dump(2) + "\n");
 }
@@ -334,7 +333,7 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
     Sim3 alignment;
     try {
       data = loadDataset(spec.dataset);
-      keepEvalInputs(partial.string(), *data, spec.eval);
+      keepEvalInputs(partial.string(), *data);
       m["eval"] = evaluateRun(partial.string(), spec.dataset, spec.eval, partial.string(), &alignment);
     } catch (const std::exception& e) {
       error = std::string("evaluation: ") + e.what();

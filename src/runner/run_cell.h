@@ -54,7 +54,7 @@ void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const st
 // ground truth as loaded, TUM) and eval_input.json (the frames' stamps, the
 // ground truth's hash). A run is then evaluated — at the end of the run and by `bench eval --run`
 // later — against the ground truth it was made with, whatever happens to the dataset.
-void keepEvalInputs(const std::string& dir, const Dataset& data, const EvalOptions& eval);
+void keepEvalInputs(const std::string& dir, const Dataset& data);
 
 // Evaluates a run folder's trajectory against the ground truth kept in it (keepEvalInputs).
 // Returns the "eval" block of metrics.json (null when the dataset had no ground truth) and, when
