@@ -1,6 +1,7 @@
 // Numerics: alignment, association, pair selection, statistics, trajectory checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -129,6 +130,44 @@ TEST(Metrics, PerfectEstimateHasZeroErrorAfterSim3) {
   EXPECT_LT(r.ape_rotation_deg.rmse, 1e-6);
   EXPECT_LT(r.rpe_translation->rmse, 1e-9);
   EXPECT_NEAR(r.registered_fraction, 1.0, 0);
+}
+
+// Ground truth on a straight line (ViSP's Castle-simu is one): the positions leave the turn about
+// the line free; without the orientation fit Umeyama's answer is set by the estimate's noise and
+// the rotation errors come out at tens of degrees for a perfect estimate.
+TEST(Metrics, CollinearGroundTruthTurnIsFittedOnOrientations) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> N(0, 1);
+  Trajectory gt;
+  const Vec3 dir = Vec3(1, 0.2, -0.1).normalized();
+  for (int i = 0; i < 40; ++i) {
+    const Mat3 R = Eigen::AngleAxisd(0.02 * i, Vec3(0, 0, 1)).toRotationMatrix() * Eigen::AngleAxisd(0.3, Vec3(1, 0, 0)).toRotationMatrix();
+    gt.push(i * 0.1, makePose(R, Vec3(0.1, 0.3, 0.5) + dir * (0.01 * i)));
+  }
+  Sim3 S;
+  S.R = Eigen::AngleAxisd(2.0, Vec3(0.3, -1, 0.4).normalized()).toRotationMatrix();
+  S.t = Vec3(1, -2, 0.5);
+  S.s = 1.7;
+  Trajectory est = gt;
+  for (Pose& p : est.poses) {
+    p = S.apply(p);
+    p.block<3, 1>(0, 3) += Vec3(N(rng), N(rng), N(rng)) * 2e-4;  // the estimate's noise, off the line
+  }
+  ASSERT_TRUE(collinearAxis(gt.positions()).has_value());
+  EXPECT_LT(std::abs(std::abs(collinearAxis(gt.positions())->dot(dir)) - 1), 1e-9);
+  // Umeyama alone: positions fit, orientations do not.
+  const Sim3 plain = umeyamaAlignment(est.positions(), gt.positions(), true);
+  const Mat3 off = plain.R * S.R;  // identity when the turn is right
+  EXPECT_GT(std::acos(std::clamp((off.trace() - 1) / 2, -1.0, 1.0)), 0.1);
+  EvalOptions o;
+  const EvalResult r = evaluate(gt, est, o);
+  ASSERT_TRUE(r.collinear_axis.has_value());
+  EXPECT_LT(r.ape_translation.rmse, 5e-4);
+  EXPECT_LT(r.ape_rotation_deg.rmse, 0.05);
+  EXPECT_TRUE(r.diverged_reason.empty()) << r.diverged_reason;
+  // A trajectory that spreads in two directions is left to Umeyama (evo's figures unchanged).
+  EXPECT_FALSE(collinearAxis(randomWalk(50, 1).positions()).has_value());
+  EXPECT_FALSE(evaluate(randomWalk(50, 1), randomWalk(50, 1), o).collinear_axis.has_value());
 }
 
 TEST(Metrics, KnownOffsetGivesKnownErrors) {

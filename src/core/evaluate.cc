@@ -99,6 +99,22 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
     const Eigen::Matrix3Xd x = est_m.positions().leftCols(n);
     const Eigen::Matrix3Xd y = r.gt_matched.positions().leftCols(n);
     r.alignment = umeyamaAlignment(x, y, opts.alignment == Alignment::Sim3);
+    // Ground truth on a line (a dolly, a rail, ViSP's Castle-simu): the positions leave the turn
+    // about the line free, so it is fitted on the orientations instead of left to the noise.
+    if (const std::optional<Vec3> axis = collinearAxis(y)) {
+      std::vector<Mat3> est_r, gt_r;
+      for (long i = 0; i < n; ++i) {
+        est_r.push_back(r.alignment.R * est_m.poses[static_cast<std::size_t>(i)].block<3, 3>(0, 0));
+        gt_r.push_back(r.gt_matched.poses[static_cast<std::size_t>(i)].block<3, 3>(0, 0));
+      }
+      const double angle = rotationAboutAxis(est_r, gt_r, *axis);
+      const Mat3 turn = axisRotation(*axis, angle);
+      const Vec3 c = y.rowwise().mean();
+      r.alignment.R = turn * r.alignment.R;
+      r.alignment.t = turn * (r.alignment.t - c) + c;
+      r.collinear_axis = *axis;
+      r.turn_about_axis_deg = angle * kDeg;
+    }
     for (Pose& p : est_m.poses) p = r.alignment.apply(p);
   }
   r.est_aligned = est_m;

@@ -39,6 +39,10 @@ struct EvalResult {
   double registered_fraction = 0;
   // alignment
   Sim3 alignment;
+  // Set when the matched ground truth lies on a line (collinearAxis): the line's direction and the
+  // turn about it fitted on the orientations, which the alignment includes.
+  std::optional<Vec3> collinear_axis;
+  double turn_about_axis_deg = 0;
   // absolute errors (after alignment); rotation figures in degrees
   Stats ape_translation, ape_rotation_deg;
   // last matched pose

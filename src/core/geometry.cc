@@ -145,4 +145,26 @@ Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool
   return out;
 }
 
+std::optional<Vec3> collinearAxis(const Eigen::Matrix3Xd& y, double ratio) {
+  if (y.cols() < 2) return std::nullopt;
+  const Eigen::Matrix3Xd yc = y.colwise() - Vec3(y.rowwise().mean());
+  Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(yc, Eigen::ComputeFullU);
+  const Vec3 sv = svd.singularValues();
+  if (!(sv[0] > 0) || sv[1] > ratio * sv[0]) return std::nullopt;
+  return Vec3(svd.matrixU().col(0));
+}
+
+Mat3 axisRotation(const Vec3& axis, double angle) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
+
+double rotationAboutAxis(const std::vector<Mat3>& est, const std::vector<Mat3>& gt, const Vec3& axis) {
+  // Rot(a, t) = I + sin t K + (1 - cos t) K^2, so sum trace(Rot N) with N = sum est_i gt_i^T is
+  // c + sin t trace(K N) - cos t trace(K^2 N): largest at t = atan2(trace(K N), -trace(K^2 N)).
+  const Vec3 a = axis.normalized();
+  Mat3 K;
+  K << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  Mat3 N = Mat3::Zero();
+  for (std::size_t i = 0; i < est.size() && i < gt.size(); ++i) N += est[i] * gt[i].transpose();
+  return std::atan2((K * N).trace(), -(K * K * N).trace());
+}
+
 }  // namespace bench

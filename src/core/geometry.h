@@ -2,6 +2,9 @@
 // Rigid and similarity transforms on 4x4 homogeneous matrices, as the evaluator uses them.
 // Poses are kept as plain 4x4 matrices (not forced orthonormal), so that trajectories read
 // from files are used exactly as written, like the reference evaluator does.
+#include <optional>
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
@@ -49,5 +52,16 @@ struct Sim3 {
 // std::invalid_argument when the alignment is undefined: the target points (ground truth) all
 // in one place, or, with scale, the source points (estimate) all in one place.
 Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale);
+
+// Points on a line fix no rotation about that line: a least-squares alignment onto them is free to
+// turn about it (Umeyama's answer is then set by the estimate's noise). Returns the line's unit
+// direction when the second principal spread of `y` is below `ratio` times the first, else none.
+constexpr double kCollinearRatio = 1e-3;
+std::optional<Vec3> collinearAxis(const Eigen::Matrix3Xd& y, double ratio = kCollinearRatio);
+// The angle (radians) of the rotation Rot about `axis` that best maps the orientations `est`
+// onto `gt` (least squares on the rotation matrices: max sum trace(gt_i^T Rot est_i)).
+double rotationAboutAxis(const std::vector<Mat3>& est, const std::vector<Mat3>& gt, const Vec3& axis);
+// The rotation by `angle` about `axis` (unit).
+Mat3 axisRotation(const Vec3& axis, double angle);
 
 }  // namespace bench

@@ -18,6 +18,10 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   for (int i = 0; i < 3; ++i) R.push_back({r.alignment.R(i, 0), r.alignment.R(i, 1), r.alignment.R(i, 2)});
   j["alignment"] = {{"type", toString(o.alignment)}, {"n_to_align", o.n_to_align}, {"scale", r.alignment.s},
                     {"rotation", R}, {"translation", {r.alignment.t[0], r.alignment.t[1], r.alignment.t[2]}}};
+  if (r.collinear_axis)
+    j["alignment"]["collinear_ground_truth"] = {{"axis", {(*r.collinear_axis)[0], (*r.collinear_axis)[1], (*r.collinear_axis)[2]}},
+                                                {"turn_about_axis_deg", r.turn_about_axis_deg},
+                                                {"note", "the ground truth lies on a line: the turn about it is fitted on the orientations"}};
   j["ape"] = {{"translation_m", statsToJson(r.ape_translation)}, {"rotation_deg", statsToJson(r.ape_rotation_deg)}};
   j["last_pose"] = {{"translation_m", r.last_translation}, {"rotation_deg", r.last_rotation_deg}, {"yaw_deg", r.last_yaw_deg},
                     {"pitch_deg", r.last_pitch_deg}, {"roll_deg", r.last_roll_deg}};
@@ -54,6 +58,11 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   std::snprintf(b, sizeof b, "alignment    %s%s, scale %.10f\n", toString(o.alignment),
                 o.n_to_align > 0 ? (" on the first " + std::to_string(o.n_to_align)).c_str() : "", r.alignment.s);
   out += b;
+  if (r.collinear_axis) {
+    std::snprintf(b, sizeof b, "             the ground truth lies on a line: the turn about it (%.4f deg) is fitted on the orientations\n",
+                  r.turn_about_axis_deg);
+    out += b;
+  }
   out += "\n  statistic                      rmse         mean       median          std          min          max\n";
   row(out, "APE translation (m)", r.ape_translation);
   row(out, "APE rotation (deg)", r.ape_rotation_deg);
