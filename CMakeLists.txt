@@ -171,9 +171,19 @@ add_library(bench_harness STATIC
   src/runner/run_matrix.cc
   src/runner/run_cell.cc
   src/runner/versions.cc
+  src/report/metric_defs.cc
   src/report/summary.cc
   src/report/compare.cc
   src/report/report.cc
+  src/report/report_model.cc
+  src/report/report_markdown.cc
+  src/report/report_csv.cc
+  src/report/report_latex.cc
+  src/report/report_json.cc
+  src/report/report_html.cc
+  src/report/report_html_assets.cc
+  src/report/run_details.cc
+  src/report/terminal_summary.cc
   src/report/statistics.cc
 )
 target_link_libraries(bench_harness PUBLIC bench_pipelines bench_geo yaml-cpp)

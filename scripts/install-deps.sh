@@ -13,6 +13,8 @@ PACKAGES=(
   slurmctld slurmd slurm-client munge
   python3 python3-matplotlib python3-numpy
   clang libclang-rt-14-dev
+  chromium fonts-dejavu-core
+  texlive-latex-base texlive-latex-extra
 )
 
 missing=()

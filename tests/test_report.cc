@@ -100,5 +100,35 @@ TEST(Report, LatexUsesBooktabsAndMarksTheBest) {
   EXPECT_TRUE(j["tables"][0]["rows"][0]["cells"]["sfm"].contains("ci95"));
 }
 
+
+// A diverged cell keeps its numbers, is marked in every format and is never the best of its row.
+TEST(Report, DivergedCellsAreMarkedEverywhereAndNeverBest) {
+  nlohmann::json s = fixture();
+  for (auto& r : s["rows"])
+  {
+    if (r["dataset"] == "A" && r["pipeline"] == "sfm") r["diverged"] = {{{"repeat", 1}, {"reason", "the orientation error (rmse 61 deg) is above 30 deg"}}};
+    if (r["dataset"] == "B" && r["pipeline"] == "colmap") r["failures"] = {{{"repeat", 0}, {"error", "exited with code 3"}}};
+  }
+  ReportOptions o;
+  const std::string md = renderReport(s, o);
+  EXPECT_NE(md.find("| A | 0.0105 ± 0.0007 [0.0100, 0.0110] (DIVERGED) | **0.0210 ± 0.0014 [0.0200, 0.0220]** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- A / sfm diverged #1: the orientation error (rmse 61 deg) is above 30 deg"), std::string::npos) << md;
+  EXPECT_NE(md.find("- B / colmap failed #0: exited with code 3"), std::string::npos) << md;
+  EXPECT_EQ(md.find("## Last-pose yaw error"), std::string::npos) << "a table without a figure";
+  o.format = ReportFormat::Latex;
+  const std::string tex = renderReport(s, o);
+  EXPECT_NE(tex.find("A & 0.0105 $\\pm$ 0.0007$^\\dagger$ & \\textbf{0.0210 $\\pm$ 0.0014} \\\\"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("$^\\dagger$ diverged"), std::string::npos);
+  o.format = ReportFormat::Csv;
+  const std::string csv = renderReport(s, o);
+  EXPECT_NE(csv.find("dataset,sfm,sfm_std,sfm_status,colmap,colmap_std,colmap_status"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("A,0.0105,0.000707107,diverged,0.021,0.00141421,ok"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("B,0.0315,0.00212132,ok,,,failed"), std::string::npos) << csv;
+  o.format = ReportFormat::Json;
+  const nlohmann::json j = nlohmann::json::parse(renderReport(s, o));
+  EXPECT_FALSE(j["tables"][0]["rows"][0]["cells"]["sfm"]["best"].get<bool>());
+  EXPECT_NE(j["tables"][0]["rows"][0]["cells"]["sfm"]["diverged"].get<std::string>().find("61 deg"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace bench

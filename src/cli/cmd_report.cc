@@ -7,6 +7,7 @@
 #include "src/cli/commands.h"
 #include "src/report/compare.h"
 #include "src/report/report.h"
+#include "src/report/report_html.h"
 #include "src/report/summary.h"
 #include "src/util/subprocess.h"
 #include "build_info.h"
@@ -15,9 +16,12 @@ namespace bench {
 
 int cmdReport(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-      std::printf("bench report RESULTS_DIR [--format md|csv|latex|json] [--reference PIPELINE] [--seed N] [--figures OUT_DIR]\n\n"
-                  "The comparison paper's tables (one per metric, datasets x pipelines, best per row marked), the relative\n"
-                  "table against the reference pipeline with a mean row, and paired Wilcoxon tests on ATE.\n");
+      std::printf("bench report RESULTS_DIR [--format md|csv|latex|json|html] [--reference PIPELINE] [--seed N] [--figures OUT_DIR]\n\n"
+                  "The comparison paper's tables (one per metric, datasets x pipelines, best per row marked, failed and\n"
+                  "diverged cells marked), the relative table against the reference pipeline with a mean row, and paired\n"
+                  "Wilcoxon tests on ATE. html: the self-contained page bench run writes as RESULTS_DIR/index.html (tables,\n"
+                  "per-run detail and plots), here with absolute links to the run files. latex: tables for \\input, with\n"
+                  "\\usepackage{booktabs}.\n");
       return 0;
     }
   const Args a(argc, argv, 2, {}, {"format", "reference", "seed", "figures"});
@@ -28,7 +32,15 @@ int cmdReport(int argc, char** argv) {
   o.seed = static_cast<std::uint64_t>(a.integer("seed", 1, 0, 4294967295LL));
   const std::string dir = a.positional()[0];
   const nlohmann::json s = std::filesystem::is_directory(std::filesystem::path(dir) / "runs") ? collectSummary(dir) : loadSummary(dir);
-  std::fputs(renderReport(s, o).c_str(), stdout);
+  if (o.format == ReportFormat::Html) {
+    if (!std::filesystem::is_directory(std::filesystem::path(dir) / "runs"))
+      throw Error(dir + ": the HTML report needs the results folder (with runs/), not a summary file");
+    // Links to the run files are absolute: the page is written wherever stdout goes.
+    const std::string prefix = std::filesystem::absolute(dir).lexically_normal().string() + "/";
+    std::fputs(htmlReportOf(dir, s, prefix, o.reference, o.seed).c_str(), stdout);
+  } else {
+    std::fputs(renderReport(s, o).c_str(), stdout);
+  }
   if (a.has("figures")) {
     // The figures come from scripts/figures.py (Debian's python3-matplotlib).
     const std::string script = std::string(BENCH_SOURCE_DIR) + "/scripts/figures.py";

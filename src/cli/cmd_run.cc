@@ -3,10 +3,13 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/config/config.h"
+#include "src/report/compare.h"
+#include "src/report/terminal_summary.h"
 #include "src/runner/run_cell.h"
 #include "src/runner/run_matrix.h"
 #include "src/runner/slurm_executor.h"
@@ -21,12 +24,21 @@ std::string selfExe() {
   return exe;
 }
 
-int finish(const std::string& name, const std::string& dir, const MatrixResult& r) {
+int finish(const std::string& name, const std::string& dir, const MatrixResult& r, bool quiet) {
+  const bool tables = r.tables_error.empty() && (r.complete || r.interrupted) && std::filesystem::exists(std::filesystem::path(dir) / "summary.json");
+  if (tables && !quiet) {
+    try {
+      std::fputs(("\n" + terminalSummary(loadSummary(dir)) + "\n").c_str(), stdout);
+      std::fflush(stdout);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "(no summary on the terminal: %s)\n", e.what());
+    }
+  }
   std::fprintf(stderr, "%s: %d runs, %d ran, %d skipped, %d failed%s", name.c_str(), r.total, r.ran, r.skipped, r.failed,
                r.interrupted ? ", INTERRUPTED (finished runs kept; --resume continues)" : "");
   if (r.aborted) std::fprintf(stderr, ", STOPPED: %s (no more runs were started; --resume continues)", r.message.c_str());
   if (!r.tables_error.empty()) std::fprintf(stderr, "; %s\n", r.tables_error.c_str());
-  else if (r.complete) std::fprintf(stderr, "; tables in %s/summary.md\n", dir.c_str());
+  else if (r.complete || tables) std::fprintf(stderr, "\n  tables: %s/summary.md\n  report: %s/index.html\n", dir.c_str(), dir.c_str());
   else std::fprintf(stderr, "; NOT COMPLETE: %s\n", r.message.c_str());
   if (r.interrupted) return 130;
   if (!r.complete) return 3;
@@ -42,7 +54,7 @@ int cmdRun(int argc, char** argv) {
                 "                    evaluation, seed, binary); rerun failed, missing and changed ones. A run of another\n"
                 "                    identity, and a run the config no longer has, is moved to RESULTS/NAME/stale/\n"
                 "  --wait            when another bench holds the results folder, wait for it (default: refuse)\n"
-                "  --quiet           no progress on stderr\n"
+                "  --quiet           no progress on stderr and no summary table at the end (only the last lines)\n"
                 "  --executor E      local (default; or the config's executor.type) or slurm: one sbatch array job,\n"
                 "                    one task per run, followed with squeue; results merged into the same tables\n"
                 "  --jobs N          local: up to N isolated runs at once (default 1); a run without a declared thread\n"
@@ -72,7 +84,7 @@ int cmdRun(int argc, char** argv) {
     std::fputs(r.dry_run.c_str(), stdout);
     return 0;
   }
-  return finish(cfg.name, cfg.runDir(), r);
+  return finish(cfg.name, cfg.runDir(), r, a.flag("quiet"));
 }
 
 int cmdCollect(int argc, char** argv) {
@@ -85,7 +97,7 @@ int cmdCollect(int argc, char** argv) {
   }
   const std::string dir = argv[2];
   const MatrixResult r = collectRun(dir, true);
-  return finish(dir, dir, r);
+  return finish(dir, dir, r, false);
 }
 
 int cmdCell(int argc, char** argv) {

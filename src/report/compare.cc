@@ -6,20 +6,12 @@
 #include <sstream>
 
 #include "src/io/json_file.h"
+#include "src/report/metric_defs.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
 namespace bench {
 namespace {
-
-struct Gated {
-  const char* key;
-  bool higher_is_better;
-  bool time;
-};
-const Gated kGated[] = {{"registered", true, false},       {"ate_rmse", false, false},        {"last_translation", false, false},
-                        {"pairwise_translation", false, false}, {"rpe_translation", false, false}, {"rpe_rotation", false, false},
-                        {"c2m_mean", false, false},        {"model_tracked", true, false},    {"wall_time", false, true}};
 
 const nlohmann::json* findRow(const nlohmann::json& s, const std::string& d, const std::string& p) {
   for (const auto& r : s.at("rows"))
@@ -81,19 +73,22 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
     }
     if (!ok(b) && ok(*c)) res.rows.push_back({d, p, "-", 0, 0, false, "fixed: succeeds now"});
     if (!ok(*c)) continue;
-    for (const Gated& g : kGated) {
-      if (!b.at("metrics").contains(g.key)) continue;
-      if (!c->at("metrics").contains(g.key)) {  // a gated figure that vanished is not a pass
-        res.rows.push_back({d, p, g.key, b["metrics"][g.key]["mean"], 0, true, "no longer measured"});
+    for (const MetricDef& g : summaryMetrics()) {
+      if (g.gate == Gate::None) continue;
+      const std::string& key = g.key;
+      if (!b.at("metrics").contains(key)) continue;
+      if (!c->at("metrics").contains(key)) {  // a gated figure that vanished is not a pass
+        res.rows.push_back({d, p, key, b["metrics"][key]["mean"], 0, true, "no longer measured"});
         ++res.regressions;
         continue;
       }
-      const double vb = b["metrics"][g.key]["mean"], vc = (*c)["metrics"][g.key]["mean"];
+      const double vb = b["metrics"][key]["mean"], vc = (*c)["metrics"][key]["mean"];
       const double worse = g.higher_is_better ? vb - vc : vc - vb;
-      const double tol = g.time ? o.tol_time : o.tol_accuracy;
-      const double floor = g.time ? o.abs_time : o.abs_accuracy;
+      const bool time = g.gate == Gate::Time;
+      const double tol = time ? o.tol_time : o.tol_accuracy;
+      const double floor = time ? o.abs_time : o.abs_accuracy;
       const bool regressed = worse > floor && worse > tol * std::abs(vb);
-      res.rows.push_back({d, p, g.key, vb, vc, regressed, ""});
+      res.rows.push_back({d, p, key, vb, vc, regressed, ""});
       if (regressed) ++res.regressions;
     }
   }

@@ -9,8 +9,8 @@
 
 namespace bench {
 
-enum class ReportFormat { Markdown, Csv, Latex, Json };
-ReportFormat parseReportFormat(const std::string& s);  // md | csv | latex | json
+enum class ReportFormat { Markdown, Csv, Latex, Json, Html };
+ReportFormat parseReportFormat(const std::string& s);  // md | csv | latex | json | html
 
 struct ReportOptions {
   ReportFormat format = ReportFormat::Markdown;
@@ -18,6 +18,7 @@ struct ReportOptions {
   std::uint64_t seed = 1; // bootstrap
 };
 
+// Every format but HTML (which needs the run folders: html_report.h).
 std::string renderReport(const nlohmann::json& summary, const ReportOptions& o);
 
 }  // namespace bench

@@ -10,50 +10,13 @@
 
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
+#include "src/report/report_html.h"
 #include "src/runner/plan.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
 namespace bench {
 namespace fs = std::filesystem;
-
-const std::vector<MetricDef>& summaryMetrics() {
-  static const std::vector<MetricDef> m = {
-      {"registered", "Registered fraction", "", "/eval/registered/fraction", 3},
-      {"last_translation", "Last-pose translation error", "m", "/eval/last_pose/translation_m", 4},
-      {"last_rotation", "Last-pose rotation error", "deg", "/eval/last_pose/rotation_deg", 3},
-      {"last_yaw", "Last-pose yaw error", "deg", "/eval/last_pose/yaw_deg", 3},
-      {"last_pitch", "Last-pose pitch error", "deg", "/eval/last_pose/pitch_deg", 3},
-      {"last_roll", "Last-pose roll error", "deg", "/eval/last_pose/roll_deg", 3},
-      {"pairwise_translation", "Pairwise translation error", "m", "/eval/pairwise/translation_m", 4},
-      {"pairwise_rotation", "Pairwise rotation error", "deg", "/eval/pairwise/rotation_deg", 3},
-      {"pairwise_yaw", "Pairwise yaw error", "deg", "/eval/pairwise/yaw_deg", 3},
-      {"pairwise_pitch", "Pairwise pitch error", "deg", "/eval/pairwise/pitch_deg", 3},
-      {"pairwise_roll", "Pairwise roll error", "deg", "/eval/pairwise/roll_deg", 3},
-      {"ate_rmse", "ATE rmse", "m", "/eval/ape/translation_m/rmse", 4},
-      {"rpe_translation", "RPE translation rmse", "m", "/eval/rpe/translation_m/rmse", 4},
-      {"rpe_rotation", "RPE rotation rmse", "deg", "/eval/rpe/rotation_deg/rmse", 3},
-      {"c2m_within_0.1", "C2M share within 0.1 m", "", "/c2m/within/0/share", 3},
-      {"c2m_within_0.5", "C2M share within 0.5 m", "", "/c2m/within/2/share", 3},
-      {"c2m_mean", "C2M mean distance", "m", "/c2m/mean_abs_m", 4},
-      {"wall_time", "Wall time", "s", "/timing/wall_s", 1},
-      {"peak_rss", "Peak memory", "MB", "/timing/peak_rss_mb", 0},
-      // The model-aided tracker's own figures (runs of other pipelines do not have them).
-      {"model_tracked", "Model-tracked fraction", "", "/extra/tracked_fraction", 3},
-      {"losses", "Model losses", "", "/extra/losses", 1},
-      {"corrections", "Corrections by the model", "", "/extra/corrections", 1},
-      {"ms_per_frame", "Time per frame", "ms", "/extra/ms_per_frame", 1},
-      {"model_ms_per_frame", "Model tracking per frame", "ms", "/extra/model_ms_per_frame", 1},
-      {"vo_ms_per_frame", "Odometry per frame", "ms", "/extra/vo_ms_per_frame", 1},
-  };
-  return m;
-}
-
-const MetricDef* findMetric(const std::string& key) {
-  for (const MetricDef& m : summaryMetrics())
-    if (m.key == key) return &m;
-  return nullptr;
-}
 
 namespace {
 
@@ -92,6 +55,12 @@ namespace {
 // A stand-in for a run that has no readable result: it counts as a failed run of its cell.
 nlohmann::json failedStandIn(int repeat, const std::string& error, bool missing) {
   return {{"status", "failed"}, {"repeat", repeat}, {"error", error}, {"missing", missing}};
+}
+
+std::string lastLine(const std::string& text) {
+  std::string t = trim(text);
+  const std::size_t nl = t.find_last_of('\n');
+  return nl == std::string::npos ? t : trim(t.substr(nl + 1));
 }
 
 int repeatOf(const std::string& folder) {
@@ -179,7 +148,13 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       std::map<std::string, std::vector<double>> values;
       for (const auto& r : it->second.runs) {
         if (r.value("status", "") != "ok") {
-          failures.push_back({{"repeat", r.value("repeat", -1)}, {"error", r.value("error", "unknown")}});
+          std::string error = r.value("error", "unknown");
+          // The last words of the program itself say more than its exit code.
+          if (r.contains("stderr_tail") && r["stderr_tail"].is_string()) {
+            const std::string last = lastLine(r["stderr_tail"].get<std::string>());
+            if (!last.empty() && error.find(last) == std::string::npos) error += " (stderr: " + clip(last, 160) + ")";
+          }
+          failures.push_back({{"repeat", r.value("repeat", -1)}, {"error", error}});
           missing += r.value("missing", false) ? 1 : 0;
           continue;
         }
@@ -326,6 +301,7 @@ nlohmann::json writeSummary(const std::string& run_dir) {
   writeFileAtomic((fs::path(run_dir) / "summary.csv").string(), summaryCsv(s));
   writeFileAtomic((fs::path(run_dir) / "summary.md").string(), summaryMarkdown(s));
   writeFileAtomic((fs::path(run_dir) / "tables.md").string(), paperTablesMarkdown(s));
+  writeHtmlReport(run_dir, s);  // last: the text tables are written even when the page cannot be
   return s;
 }
 

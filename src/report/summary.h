@@ -7,19 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "src/report/metric_defs.h"
+
 namespace bench {
 
-struct MetricDef {
-  std::string key, title, unit, pointer;  // pointer: JSON pointer into metrics.json
-  int precision;
-};
-const std::vector<MetricDef>& summaryMetrics();
-// The metric with this key, or null.
-const MetricDef* findMetric(const std::string& key);
 
 // Reads every RUN_DIR/runs/*/*/rep-*/metrics.json; returns the aggregated summary.
 nlohmann::json collectSummary(const std::string& run_dir);
-// Writes summary.json, summary.csv, summary.md and tables.md into run_dir; returns the summary.
+// Writes summary.json, summary.csv, summary.md, tables.md and index.html (the HTML report) into
+// run_dir; returns the summary.
 nlohmann::json writeSummary(const std::string& run_dir);
 
 std::string summaryMarkdown(const nlohmann::json& summary);

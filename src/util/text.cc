@@ -75,6 +75,12 @@ std::vector<std::pair<long, std::string>> readLines(const std::string& path, con
   return out;
 }
 
+std::string fixed(double x, int decimals) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, x);
+  return b;
+}
+
 std::string clip(const std::string& s, std::size_t max) {
   std::string out;
   out.reserve(std::min(s.size(), max) + 32);

@@ -25,6 +25,8 @@ std::vector<std::pair<long, std::string>> readLines(const std::string& path, con
 std::string clip(const std::string& s, std::size_t max = 200);
 // FNV-1a, 64 bits, as 16 hex digits (identities and fingerprints, not security).
 std::string hashText(const std::string& s);
+// `x` with `decimals` digits after the point ("%.*f").
+std::string fixed(double x, int decimals);
 // Reads a whole file; throws bench::Error naming the file when it cannot.
 std::string readFile(const std::string& path);
 

@@ -1,0 +1,226 @@
+#include "src/report/report_html.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
+#include "src/report/report_writers.h"
+#include "src/report/run_details.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string r;
+  r.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      case '\'': r += "&#39;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+// JSON for a <script type="application/json"> block: invalid UTF-8 replaced, and no '<' (so no
+// "</script>" can end the block early).
+std::string scriptJson(const nlohmann::json& j) {
+  const std::string s = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string r;
+  r.reserve(s.size());
+  for (char c : s) r += c == '<' ? std::string("\\u003c") : std::string(1, c);
+  return r;
+}
+
+std::string number(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+std::string stateClass(const ReportCell& c) {
+  if (c.state == CellState::Failed) return "failed";
+  if (c.state != CellState::Value) return "na";
+  return std::string(c.diverged ? "diverged" : "") + (c.best ? " best" : "");
+}
+
+void paperCell(std::ostream& o, const ReportCell& c, const MetricDef& m) {
+  o << "<td class=\"" << stateClass(c) << "\"";
+  if (!c.reason.empty()) o << " title=\"" << esc(c.reason) << "\"";
+  if (c.state == CellState::Value) o << " data-v=\"" << number(c.mean) << "\"";
+  o << ">";
+  if (c.state == CellState::Failed) o << "FAILED";
+  else if (c.state == CellState::NotMeasured) o << "n/a";
+  else if (c.state == CellState::NotRun) o << "&ndash;<span class=\"sr\"> not run</span>";
+  else {
+    const std::string v = esc(valueText(c, m, " ± "));
+    o << (c.best ? "<strong>" + v + "</strong>" : v);
+    if (c.n > 1) o << " <small class=\"ci\">[" << fixed(c.ci.lo, m.precision) << ", " << fixed(c.ci.hi, m.precision) << "]</small>";
+    if (c.diverged) o << " <span class=\"tag\">DIVERGED</span>";
+  }
+  o << "</td>";
+}
+
+const nlohmann::json* metricOf(const nlohmann::json& row, const char* key) {
+  return row.contains("metrics") && row["metrics"].contains(key) ? &row["metrics"][key] : nullptr;
+}
+
+void overview(std::ostream& o, const nlohmann::json& s) {
+  o << "<section id=\"overview\"><h2>Overview</h2>\n<table class=\"sortable\" id=\"overview-table\"><thead><tr><th>dataset</th><th>pipeline</th>"
+       "<th>ok/runs</th><th>ATE rmse (m)</th><th>registered</th><th>wall time (s)</th><th>status</th></tr></thead><tbody>\n";
+  for (const auto& row : s["rows"]) {
+    const int ok = row.value("ok", 0), runs = row.value("runs", 0);
+    const bool diverged = row.contains("diverged") && row["diverged"].is_array() && !row["diverged"].empty();
+    std::string status = ok == 0 ? "FAILED" : ok < runs ? std::to_string(runs - ok) + "/" + std::to_string(runs) + " failed" : "ok";
+    if (ok > 0 && diverged) status = "DIVERGED";
+    std::string why;
+    for (const auto& f : row.value("failures", nlohmann::json::array())) why += (why.empty() ? "" : "; ") + f.value("error", std::string());
+    for (const auto& d : row.value("diverged", nlohmann::json::array())) why += (why.empty() ? "" : "; ") + d.value("reason", std::string());
+    o << "<tr><td>" << esc(row.value("dataset", "")) << "</td><td>" << esc(row.value("pipeline", "")) << "</td><td data-v=\"" << ok << "\">" << ok
+      << "/" << runs << "</td>";
+    for (const char* key : {"ate_rmse", "registered", "wall_time"}) {
+      const nlohmann::json* m = ok > 0 ? metricOf(row, key) : nullptr;
+      if (!m) {
+        if (ok == 0) o << "<td class=\"failed\" title=\"" << esc(why) << "\">FAILED</td>";
+        else o << "<td class=\"na\">n/a</td>";
+        continue;
+      }
+      const MetricDef* def = findMetric(key);
+      o << "<td data-v=\"" << number((*m)["mean"].get<double>()) << "\">" << fixed((*m)["mean"].get<double>(), def->precision) << "</td>";
+    }
+    const std::string cls = status == "ok" ? "" : status == "DIVERGED" ? "diverged" : "failed";
+    o << "<td class=\"" << cls << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">" << status << "</td></tr>\n";
+  }
+  o << "</tbody></table></section>\n";
+}
+
+void paperTables(std::ostream& o, const ReportModel& r) {
+  o << "<section id=\"tables\"><h2>Tables</h2>\n<p class=\"note\">Mean &plusmn; sample std over the successful repeats, bootstrap 95&nbsp;% CI "
+       "in brackets, the best of each row in bold (diverged cells excluded). Hover a FAILED or DIVERGED cell for the reason; click a "
+       "column heading to sort.</p>\n";
+  for (const ReportTable& t : r.tables) {
+    o << "<h3 id=\"t-" << esc(t.metric->key) << "\">" << esc(t.metric->heading()) << (t.metric->higher_is_better ? " &uarr;" : " &darr;")
+      << "</h3>\n<table class=\"sortable paper\" data-metric=\"" << esc(t.metric->key) << "\"><thead><tr><th>dataset</th>";
+    for (const auto& p : r.pipelines) o << "<th>" << esc(p) << "</th>";
+    o << "</tr></thead><tbody>\n";
+    for (std::size_t i = 0; i < t.datasets.size(); ++i) {
+      o << "<tr><td>" << esc(t.datasets[i]) << "</td>";
+      for (const ReportCell& c : t.cells[i]) paperCell(o, c, *t.metric);
+      o << "</tr>\n";
+    }
+    o << "</tbody></table>\n";
+  }
+  for (const RelativeTable& t : r.relative) {
+    o << "<h3>" << esc(t.pipeline) << " relative to " << esc(t.reference) << "</h3>\n<table class=\"sortable relative\"><thead><tr><th>dataset</th>"
+      << "<th>time</th><th>last pose</th><th>pairwise</th></tr></thead><tbody>\n";
+    for (std::size_t i = 0; i < t.datasets.size(); ++i) {
+      o << "<tr><td>" << esc(t.datasets[i]) << "</td>";
+      for (const RelativeCell& c : t.cells[i]) {
+        if (c.value) o << "<td data-v=\"" << number(*c.value) << "\">" << fixed(*c.value, 4) << "</td>";
+        else if (c.failed) o << "<td class=\"failed\" title=\"" << esc(c.reason) << "\">FAILED</td>";
+        else o << "<td class=\"na\">n/a</td>";
+      }
+      o << "</tr>\n";
+    }
+    o << "</tbody><tfoot><tr><th>mean</th>";
+    for (const auto& m : t.means) o << "<td>" << (m ? fixed(*m, 4) : "n/a") << "</td>";
+    o << "</tr></tfoot></table>\n";
+    if (t.wilcoxon) o << "<p class=\"note\">" << esc(wilcoxonLine(t)) << "</p>\n";
+  }
+  o << "</section>\n";
+}
+
+void runsTable(std::ostream& o, const nlohmann::json& runs) {
+  o << "<section id=\"runs\"><h2>Runs</h2>\n<div id=\"trajectories\"></div>\n"
+       "<p class=\"note\">Click a run for its figures, stage times, log, files and plots.</p>\n"
+       "<table class=\"sortable\" id=\"runs-table\"><thead><tr><th>dataset</th><th>pipeline</th><th>repeat</th><th>status</th>"
+       "<th>ATE rmse (m)</th><th>wall time (s)</th></tr></thead><tbody>\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const nlohmann::json& r = runs[i];
+    const std::string status = r.value("status", "unknown");
+    const bool diverged = r.contains("diverged");
+    std::string ate = "n/a", wall = "n/a";
+    for (const auto& f : r.value("figures", nlohmann::json::array())) {
+      if (f[0] == findMetric("ate_rmse")->heading()) ate = f[1];
+      if (f[0] == findMetric("wall_time")->heading()) wall = f[1];
+    }
+    const std::string why = r.value("error", std::string()) + (diverged ? r["diverged"].get<std::string>() : "");
+    o << "<tr class=\"run\" data-run=\"" << i << "\" tabindex=\"0\"><td>" << esc(r.value("dataset", "")) << "</td><td>" << esc(r.value("pipeline", ""))
+      << "</td><td data-v=\"" << r.value("repeat", -1) << "\">" << r.value("repeat", -1) << "</td><td class=\""
+      << (status != "ok" ? "failed" : diverged ? "diverged" : "") << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">"
+      << esc(status != "ok" ? status : diverged ? "diverged" : "ok") << "</td>";
+    for (const std::string& v : {ate, wall}) o << (v == "n/a" ? "<td class=\"na\">n/a" : "<td data-v=\"" + v + "\">" + v) << "</td>";
+    o << "</tr>\n";
+  }
+  o << "</tbody></table>\n<div id=\"run-detail\" hidden></div></section>\n";
+}
+
+void manifestSection(std::ostream& o, const nlohmann::json& m) {
+  o << "<section id=\"manifest\"><h2>Manifest</h2>\n<dl>";
+  auto item = [&](const std::string& k, const nlohmann::json& v) {
+    if (v.is_null()) return;
+    o << "<dt>" << esc(k) << "</dt><dd>" << esc(v.is_string() ? v.get<std::string>() : v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+      << "</dd>";
+  };
+  auto at = [&](const char* ptr) { const nlohmann::json::json_pointer p(ptr); return m.contains(p) ? m[p] : nlohmann::json(); };
+  item("harness revision", at("/versions/git_revision"));
+  item("config file", at("/config_file"));
+  item("config hash", at("/config_hash"));
+  item("repeats", at("/repeats"));
+  item("machine", at("/machine"));
+  item("executor", at("/executor"));
+  item("evaluation", at("/evaluation"));
+  item("versions", at("/versions"));
+  item("packages", at("/packages"));
+  o << "</dl></section>\n";
+}
+
+}  // namespace
+
+std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const HtmlPage& page) {
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+    << "<title>" << esc(page.title) << "</title>\n<style>" << reportCss() << "</style></head>\n<body>\n<header><h1>" << esc(page.title)
+    << "</h1><nav><a href=\"#overview\">Overview</a> <a href=\"#tables\">Tables</a> <a href=\"#runs\">Runs</a> <a href=\"#manifest\">Manifest</a>"
+    << "</nav></header>\n<main>\n";
+  if (!r.problems.empty()) {
+    o << "<section id=\"problems\" class=\"problems\"><h2>Problems</h2><ul>";
+    for (const auto& p : r.problems) o << "<li>" << esc(p) << "</li>";
+    o << "</ul></section>\n";
+  }
+  overview(o, s);
+  paperTables(o, r);
+  runsTable(o, page.runs);
+  manifestSection(o, page.manifest);
+  o << "</main>\n<footer>Written by bench report. Rules for FAILED, n/a and DIVERGED: docs/metrics.md.</footer>\n"
+    << "<script type=\"application/json\" id=\"bench-data\">"
+    << scriptJson({{"runs", page.runs}, {"link_prefix", page.link_prefix}}) << "</script>\n<script>" << reportScript() << "</script>\n</body></html>\n";
+  return o.str();
+}
+
+std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const std::string& reference,
+                         std::uint64_t seed) {
+  namespace fs = std::filesystem;
+  HtmlPage page;
+  page.link_prefix = link_prefix;
+  try {
+    page.manifest = readJsonFile((fs::path(run_dir) / "manifest.json").string());
+  } catch (const std::exception&) {
+    page.manifest = nlohmann::json::object();  // the manifest section stays empty; the summary lists the problem
+  }
+  page.title = "bench: " + page.manifest.value("name", fs::path(run_dir).filename().string());
+  if (fs::is_directory(fs::path(run_dir) / "runs")) page.runs = collectRunDetails(run_dir);
+  return reportHtml(buildReport(summary, reference, seed), summary, page);
+}
+
+void writeHtmlReport(const std::string& run_dir, const nlohmann::json& summary) {
+  writeFileAtomic((std::filesystem::path(run_dir) / "index.html").string(), htmlReportOf(run_dir, summary, ""));
+}
+
+}  // namespace bench

@@ -1,0 +1,45 @@
+#include "src/report/report_writers.h"
+
+namespace bench {
+
+std::string reportJson(const ReportModel& r) {
+  nlohmann::json j = {{"tables", nlohmann::json::array()}, {"relative", nlohmann::json::array()}};
+  for (const ReportTable& t : r.tables) {
+    nlohmann::json table = {{"metric", t.metric->key}, {"title", t.metric->heading()}, {"higher_is_better", t.metric->higher_is_better},
+                            {"rows", nlohmann::json::array()}};
+    for (std::size_t i = 0; i < t.datasets.size(); ++i) {
+      nlohmann::json row = {{"dataset", t.datasets[i]}, {"cells", nlohmann::json::object()}};
+      for (std::size_t k = 0; k < r.pipelines.size(); ++k) {
+        const ReportCell& c = t.cells[i][k];
+        if (c.state == CellState::Failed) row["cells"][r.pipelines[k]] = "failed";
+        if (c.state != CellState::Value) continue;
+        nlohmann::json v = {{"mean", c.mean}, {"std", c.std}, {"n", c.n}, {"ci95", {c.ci.lo, c.ci.hi}}, {"best", c.best}};
+        if (c.diverged) v["diverged"] = c.reason;
+        row["cells"][r.pipelines[k]] = v;
+      }
+      table["rows"].push_back(row);
+    }
+    j["tables"].push_back(table);
+  }
+  for (const RelativeTable& t : r.relative) {
+    nlohmann::json jr = {{"pipeline", t.pipeline}, {"reference", t.reference}, {"rows", nlohmann::json::array()}};
+    for (std::size_t i = 0; i < t.datasets.size(); ++i) {
+      nlohmann::json row = {{"dataset", t.datasets[i]}};
+      for (std::size_t k = 0; k < relativeKeys().size(); ++k)
+        if (t.cells[i][k].value) row[relativeKeys()[k]] = *t.cells[i][k].value;
+      jr["rows"].push_back(row);
+    }
+    if (t.wilcoxon) {
+      const WilcoxonResult& w = *t.wilcoxon;
+      jr["wilcoxon_ate"] = {{"pairs", t.wilcoxon_pairs}, {"n", w.n},           {"w_plus", w.w_plus}, {"w_minus", w.w_minus},
+                            {"p_value", w.p_value},      {"effect", w.effect}, {"exact", w.exact}};
+    }
+    j["relative"].push_back(jr);
+  }
+  nlohmann::json notes = nlohmann::json::array();
+  for (const CellNote& n : r.notes) notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}});
+  j["notes"] = notes;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace bench

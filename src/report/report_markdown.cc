@@ -1,0 +1,72 @@
+#include <cstdio>
+#include <sstream>
+
+#include "src/report/report_writers.h"
+#include "src/util/text.h"
+
+namespace bench {
+
+std::string valueText(const ReportCell& c, const MetricDef& m, const std::string& pm) {
+  std::string t = fixed(c.mean, m.precision);
+  if (c.n > 1) t += pm + fixed(c.std, m.precision);
+  return t;
+}
+
+std::string wilcoxonLine(const RelativeTable& t) {
+  if (!t.wilcoxon) return "";
+  const WilcoxonResult& w = *t.wilcoxon;
+  char b[512];
+  std::snprintf(b, sizeof b, "Wilcoxon signed-rank on ATE over %zu datasets (%s - %s): W+ %.1f, W- %.1f, p = %.4f%s, effect (rank-biserial) %.2f",
+                t.wilcoxon_pairs, t.pipeline.c_str(), t.reference.c_str(), w.w_plus, w.w_minus, w.p_value, w.exact ? " (exact)" : "", w.effect);
+  return b;
+}
+
+namespace {
+std::string relativeText(const RelativeCell& c) { return c.value ? fixed(*c.value, 4) : (c.failed ? "FAILED" : "n/a"); }
+}  // namespace
+
+std::string reportMarkdown(const ReportModel& r) {
+  std::ostringstream out;
+  out << "# Report: " << r.run_dir << "\n";
+  for (const ReportTable& t : r.tables) {
+    out << "\n## " << t.metric->heading() << "\n\n| dataset |";
+    for (const auto& p : r.pipelines) out << " " << p << " |";
+    out << "\n|---|";
+    for (std::size_t i = 0; i < r.pipelines.size(); ++i) out << "---:|";
+    out << "\n";
+    for (std::size_t i = 0; i < t.datasets.size(); ++i) {
+      out << "| " << t.datasets[i] << " |";
+      for (const ReportCell& c : t.cells[i]) {
+        std::string text = c.state == CellState::Failed ? "FAILED" : "n/a";  // not measured: no figure, never a zero
+        if (c.state == CellState::Value) {
+          text = valueText(c, *t.metric, " ± ");
+          if (c.n > 1) text += " [" + fixed(c.ci.lo, t.metric->precision) + ", " + fixed(c.ci.hi, t.metric->precision) + "]";
+          if (c.diverged) text += " (DIVERGED)";
+        }
+        out << " " << (c.best ? "**" + text + "**" : text) << " |";
+      }
+      out << "\n";
+    }
+  }
+  for (const RelativeTable& t : r.relative) {
+    out << "\n## Relative to " << t.reference << ": " << t.pipeline << "\n\n| dataset | time | last pose | pairwise |\n|---|---:|---:|---:|\n";
+    for (std::size_t i = 0; i < t.datasets.size(); ++i) {
+      out << "| " << t.datasets[i] << " |";
+      for (const RelativeCell& c : t.cells[i]) out << " " << relativeText(c) << " |";
+      out << "\n";
+    }
+    out << "| **mean** |";
+    for (const auto& m : t.means) out << " " << (m ? fixed(*m, 4) : "n/a") << " |";
+    out << "\n";
+    if (t.wilcoxon) out << "\n" << wilcoxonLine(t) << "\n";
+  }
+  if (!r.notes.empty()) out << "\n## Failed and diverged runs\n\n";
+  for (const CellNote& n : r.notes) {
+    if (!n.failed.empty()) out << "- " << n.dataset << " / " << n.pipeline << " failed " << n.failed << "\n";
+    if (!n.diverged.empty()) out << "- " << n.dataset << " / " << n.pipeline << " diverged " << n.diverged << "\n";
+  }
+  for (const auto& p : r.problems) out << "\n- problem: " << p << "\n";
+  return out.str();
+}
+
+}  // namespace bench

@@ -1,0 +1,148 @@
+#include "src/report/report_model.h"
+
+#include <algorithm>
+
+#include "src/util/error.h"
+
+namespace bench {
+namespace {
+
+const nlohmann::json* findCell(const nlohmann::json& s, const std::string& d, const std::string& p) {
+  for (const auto& r : s.at("rows"))
+    if (r.at("dataset") == d && r.at("pipeline") == p) return &r;
+  return nullptr;
+}
+
+std::string joinedReasons(const nlohmann::json& list, const char* field) {
+  std::string out;
+  for (const auto& f : list) {
+    std::string e = f.value(field, std::string());
+    std::replace(e.begin(), e.end(), '\n', ' ');
+    out += (out.empty() ? "" : "; ") + ("#" + std::to_string(f.value("repeat", -1)) + ": " + e);
+  }
+  return out;
+}
+
+ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::string& p, const std::string& key, std::uint64_t seed) {
+  ReportCell c;
+  const nlohmann::json* row = findCell(s, d, p);
+  if (!row) return c;  // NotRun
+  c.ok = row->value("ok", 0);
+  c.runs = row->value("runs", 0);
+  const nlohmann::json none = nlohmann::json::array();
+  const nlohmann::json& failures = row->contains("failures") ? (*row)["failures"] : none;
+  const nlohmann::json& diverged = row->contains("diverged") && (*row)["diverged"].is_array() ? (*row)["diverged"] : none;
+  if (c.ok == 0) {
+    c.state = CellState::Failed;
+    c.reason = joinedReasons(failures, "error");
+    return c;
+  }
+  if (!row->at("metrics").contains(key)) {
+    c.state = CellState::NotMeasured;
+    return c;
+  }
+  const auto& m = row->at("metrics").at(key);
+  c.state = CellState::Value;
+  c.mean = m.at("mean");
+  c.std = m.at("std");
+  c.n = m.at("n");
+  if (m.contains("values")) c.ci = bootstrapMeanCI(m.at("values").get<std::vector<double>>(), seed);
+  else c.ci = {c.mean, c.mean};
+  c.diverged = !diverged.empty();
+  if (c.diverged) c.reason = "diverged " + joinedReasons(diverged, "reason");
+  if (!failures.empty()) c.reason += (c.reason.empty() ? "" : "; ") + std::string("failed ") + joinedReasons(failures, "error");
+  return c;
+}
+
+}  // namespace
+
+const std::vector<std::string>& relativeKeys() {
+  static const std::vector<std::string> k = {"wall_time", "last_translation", "pairwise_translation"};
+  return k;
+}
+
+ReportModel buildReport(const nlohmann::json& s, const std::string& reference, std::uint64_t seed) {
+  ReportModel r;
+  r.run_dir = s.value("run_dir", std::string());
+  r.datasets = s.at("datasets").get<std::vector<std::string>>();
+  r.pipelines = s.at("pipelines").get<std::vector<std::string>>();
+  if (s.contains("problems")) r.problems = s.at("problems").get<std::vector<std::string>>();
+  if (r.pipelines.empty()) throw Error("the results folder has no runs to report");
+  const std::string ref = reference.empty() ? r.pipelines.front() : reference;
+  if (std::find(r.pipelines.begin(), r.pipelines.end(), ref) == r.pipelines.end()) throw Error("--reference: no pipeline '" + ref + "' in the results");
+
+  for (const auto& row : s.at("rows")) {
+    CellNote n{row.value("dataset", ""), row.value("pipeline", ""), "", ""};
+    if (row.contains("failures")) n.failed = joinedReasons(row["failures"], "error");
+    if (row.contains("diverged") && row["diverged"].is_array()) n.diverged = joinedReasons(row["diverged"], "reason");
+    if (!n.failed.empty() || !n.diverged.empty()) r.notes.push_back(n);
+  }
+  for (const std::string& key : paperTableKeys()) {
+    ReportTable t;
+    t.metric = findMetric(key);
+    if (!t.metric) continue;
+    bool any = false;
+    for (const auto& d : r.datasets) {
+      std::vector<ReportCell> row;
+      int best = -1;
+      for (std::size_t k = 0; k < r.pipelines.size(); ++k) {
+        row.push_back(cellOf(s, d, r.pipelines[k], key, seed));
+        const ReportCell& c = row.back();
+        any = any || c.state == CellState::Value;
+        if (c.state != CellState::Value || c.diverged) continue;
+        const double bm = best < 0 ? 0 : row[static_cast<std::size_t>(best)].mean;
+        if (best < 0 || (t.metric->higher_is_better ? c.mean > bm : c.mean < bm)) best = static_cast<int>(k);
+      }
+      if (best >= 0 && r.pipelines.size() > 1) row[static_cast<std::size_t>(best)].best = true;
+      t.datasets.push_back(d);
+      t.cells.push_back(row);
+    }
+    // A table with at least one figure (failed cells alone would repeat in every table; the
+    // overview and the notes list them).
+    if (any) r.tables.push_back(std::move(t));
+  }
+
+  for (const auto& p : r.pipelines) {
+    if (p == ref) continue;
+    RelativeTable rt;
+    rt.pipeline = p;
+    rt.reference = ref;
+    std::vector<double> sums(relativeKeys().size(), 0.0);
+    std::vector<int> counts(relativeKeys().size(), 0);
+    for (const auto& d : r.datasets) {
+      std::vector<RelativeCell> row;
+      for (std::size_t k = 0; k < relativeKeys().size(); ++k) {
+        const ReportCell a = cellOf(s, d, p, relativeKeys()[k], seed), b = cellOf(s, d, ref, relativeKeys()[k], seed);
+        RelativeCell rc;
+        if (a.state == CellState::Value && b.state == CellState::Value && b.mean != 0) {
+          rc.value = (a.mean - b.mean) / b.mean;
+          sums[k] += *rc.value;
+          ++counts[k];
+        } else {
+          rc.failed = a.state == CellState::Failed || b.state == CellState::Failed;
+          if (a.state == CellState::Failed) rc.reason = p + " failed " + a.reason;
+          if (b.state == CellState::Failed) rc.reason += (rc.reason.empty() ? "" : "; ") + ref + " failed " + b.reason;
+        }
+        row.push_back(rc);
+      }
+      rt.datasets.push_back(d);
+      rt.cells.push_back(row);
+    }
+    for (std::size_t k = 0; k < relativeKeys().size(); ++k)
+      rt.means.push_back(counts[k] ? std::optional<double>(sums[k] / counts[k]) : std::nullopt);
+    std::vector<double> x, y;
+    for (const auto& d : r.datasets) {
+      const ReportCell a = cellOf(s, d, p, "ate_rmse", seed), b = cellOf(s, d, ref, "ate_rmse", seed);
+      if (a.state == CellState::Value && b.state == CellState::Value) {
+        x.push_back(a.mean);
+        y.push_back(b.mean);
+      }
+    }
+    rt.wilcoxon_pairs = x.size();
+    if (!x.empty()) rt.wilcoxon = wilcoxonSignedRank(x, y);
+    r.relative.push_back(std::move(rt));
+  }
+  return r;
+}
+
+}  // namespace bench

@@ -1,0 +1,73 @@
+#pragma once
+// The report as data: what `bench report` shows, built once from a summary (pure, no I/O), and
+// written by one small writer per format (report_writers.h). Each metric table has datasets as
+// rows and pipelines as columns; a cell is a value (mean, spread, bootstrap CI, best of its row,
+// diverged or not), a failure with its reason, a figure the run did not measure, or a cell the
+// matrix did not have.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/report/metric_defs.h"
+#include "src/report/statistics.h"
+
+namespace bench {
+
+enum class CellState { Value, Failed, NotMeasured, NotRun };
+
+struct ReportCell {
+  CellState state = CellState::NotRun;
+  double mean = 0, std = 0;
+  int n = 0;
+  Interval ci;
+  bool best = false;      // best of its row (among cells that did not diverge)
+  bool diverged = false;  // some repeat was flagged (docs/metrics.md); the numbers are kept
+  int ok = 0, runs = 0;   // successful and planned repeats
+  std::string reason;     // why it failed, or which rule flagged it as diverged
+};
+
+struct ReportTable {
+  const MetricDef* metric = nullptr;
+  std::vector<std::string> datasets;           // rows
+  std::vector<std::vector<ReportCell>> cells;  // [dataset][pipeline]
+};
+
+// The paper's Table X: (pipeline - reference) / reference per dataset, with a mean row, and a
+// paired Wilcoxon test on ATE over the datasets where both succeeded.
+struct RelativeCell {
+  std::optional<double> value;
+  bool failed = false;  // no value because a side failed (else: not measured)
+  std::string reason;   // which side failed and why
+};
+struct RelativeTable {
+  std::string pipeline, reference;
+  std::vector<std::string> datasets;
+  std::vector<std::vector<RelativeCell>> cells;  // [dataset][k] for relativeKeys()
+  std::vector<std::optional<double>> means;      // [k]
+  std::size_t wilcoxon_pairs = 0;
+  std::optional<WilcoxonResult> wilcoxon;
+};
+
+// A cell with failed or diverged repeats: the reasons, per repeat ("#K: reason; ...").
+struct CellNote {
+  std::string dataset, pipeline, failed, diverged;
+};
+
+struct ReportModel {
+  std::string run_dir;
+  std::vector<std::string> datasets, pipelines;
+  std::vector<ReportTable> tables;       // paperTableKeys() order; a table without any figure is left out
+  std::vector<RelativeTable> relative;   // one per pipeline other than the reference
+  std::vector<CellNote> notes;           // in the summary's row order
+  std::vector<std::string> problems;
+};
+
+// The metric keys of the relative table's columns: time, last pose, pairwise.
+const std::vector<std::string>& relativeKeys();
+
+// `reference`: the pipeline of the relative tables (empty: the first). Throws Error on an empty
+// summary or an unknown reference.
+ReportModel buildReport(const nlohmann::json& summary, const std::string& reference, std::uint64_t seed);
+
+}  // namespace bench

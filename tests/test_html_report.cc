@@ -1,0 +1,137 @@
+// The reports as their readers meet them: the HTML page opened in Debian's headless Chromium
+// (no script error, nothing fetched, tables sort on a real click, a run's detail opens with its
+// plots, a screenshot kept under test-output/), the LaTeX tables compiled by pdflatex with
+// booktabs, and the summary bench run prints on the terminal. One small matrix made once: a real
+// pipeline (rgbd), an estimate with noise, one that is clearly broken (diverged) and one that
+// crashes, two repeats each.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "src/util/subprocess.h"
+#include "src/util/text.h"
+#include "tests/test_cli.h"
+#include "tests/test_data.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+namespace {
+namespace fs = std::filesystem;
+
+struct Matrix {
+  std::string dir, results, output;
+  int code = -1;
+};
+
+const Matrix& matrix() {
+  static const Matrix m = [] {
+    Matrix r;
+    r.dir = scratchDir("html-report");
+    const std::string data = generatedCorridorFolder("html-report-data", 24, 320, 240);
+    const std::string gt = data + "/groundtruth.txt";
+    const std::string pipes =
+        "  - name: rgbd\n    type: rgbd\n"
+        "  - name: noisy\n    type: external\n    params: {command: \"awk '/^#/ {next} {$2 += 0.003 * sin(NR); $3 += 0.002 * cos(NR); print}' " +
+        gt + " > $BENCH_TRAJECTORY\"}\n"
+        "  - name: flipped\n    type: external\n    params: {command: \"awk '/^#/ {next} {print $1, $2, $3, $4, 1, 0, 0, 0}' " + gt +
+        " > $BENCH_TRAJECTORY\"}\n"
+        "  - name: crash\n    type: external\n    params: {command: 'echo the tracker lost its map >&2; exit 3'}\n";
+    const std::string cfg = writeText(r.dir, "config.yaml", tinyConfig(r.dir + "/results", data, pipes, "repeats: 2\n"));
+    const CliRun run = bench({"run", cfg}, r.dir + "/run.log");
+    r.code = run.code;
+    r.output = run.output;
+    r.results = r.dir + "/results/t";
+    return r;
+  }();
+  return m;
+}
+
+TEST(TerminalSummary, BenchRunEndsWithTheTableAndThePaths) {
+  const Matrix& m = matrix();
+  ASSERT_EQ(m.code, 1) << m.output;  // a failed cell: exit 1, the rest of the matrix done
+  const std::string& o = m.output;
+  EXPECT_NE(o.find("dataset  pipeline  runs"), std::string::npos) << o;
+  EXPECT_NE(o.find("tiny     rgbd       2/2"), std::string::npos) << o;
+  EXPECT_NE(o.find("tiny     crash      0/2"), std::string::npos) << o;
+  EXPECT_NE(o.find("FAILED"), std::string::npos);
+  EXPECT_NE(o.find("2 DIVERGED"), std::string::npos) << o;
+  EXPECT_NE(o.find("tiny / crash #0 failed:"), std::string::npos) << o;
+  EXPECT_NE(o.find("tiny / flipped #1 diverged: the orientation error"), std::string::npos) << o;
+  EXPECT_NE(o.find("report: " + m.results + "/index.html"), std::string::npos) << o;
+  // --quiet: the last lines only.
+  const CliRun q = bench({"run", "--quiet", "--resume", m.dir + "/config.yaml"}, m.dir + "/quiet.log");
+  EXPECT_EQ(q.output.find("dataset  pipeline"), std::string::npos) << q.output;
+  EXPECT_NE(q.output.find("tables: " + m.results + "/summary.md"), std::string::npos) << q.output;
+}
+
+TEST(HtmlReport, OpensInChromiumWithoutErrorsSortsAndShowsRuns) {
+  const Matrix& m = matrix();
+  const std::string page = m.results + "/index.html";
+  ASSERT_TRUE(fs::exists(page)) << m.output;
+  const std::string html = readFile(page);
+  // Self-contained: no external script, stylesheet or image.
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("<img"), std::string::npos);
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "Debian's chromium is part of the test set-up: run scripts/install-deps.sh";
+  const std::string out = (fs::current_path() / "test-output" / "html-report").string();
+  fs::create_directories(out);
+  fs::remove(out + "/check.json");
+  const int rc = runCommand({"/usr/bin/python3", std::string(BENCH_SOURCE_DIR) + "/tests/browser/check_report.py", page, out}, out + "/check.json");
+  std::string report = readFile(out + "/check.json");
+  report = report.substr(report.find('\n') + 1);  // after the command line runCommand writes first
+  ASSERT_EQ(rc, 0) << report;
+  const nlohmann::json j = nlohmann::json::parse(report);
+  EXPECT_TRUE(j["errors"].empty()) << report;
+  EXPECT_EQ(j["checks"]["overview_rows"], 4) << report;
+  EXPECT_EQ(j["checks"]["run_rows"], 8) << report;
+  EXPECT_GE(j["checks"]["paper_tables"].get<int>(), 8) << report;
+  // Every FAILED cell says why on hover: the crash's own message.
+  EXPECT_GT(j["checks"]["failed_cells"].get<int>(), 0);
+  EXPECT_EQ(j["checks"]["failed_cells"], j["checks"]["failed_cells_with_reason"]);
+  EXPECT_NE(j["failed_reasons"][0].get<std::string>().find("exited with code 3 (stderr: the tracker lost its map)"), std::string::npos) << report;
+  EXPECT_GT(j["checks"]["diverged_cells_with_reason"].get<int>(), 0) << report;
+  // The trajectory overview (one ground truth and three estimates) and a run's three plots.
+  EXPECT_EQ(j["checks"]["trajectory_plots"], 4) << report;
+  EXPECT_EQ(j["checks"]["detail_plots"], 3) << report;  // top view, error over time, C2M histogram (rgbd has a cloud)
+  EXPECT_GT(j["checks"]["detail_links"].get<int>(), 5) << report;
+  const std::string png = readFile(out + "/report.png");
+  ASSERT_GT(png.size(), 10000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST(HtmlReport, BenchReportWritesThePageWithAbsoluteLinks) {
+  const Matrix& m = matrix();
+  const CliRun r = bench({"report", m.results, "--format", "html"}, m.dir + "/report.html");
+  ASSERT_EQ(r.code, 0) << r.output.substr(0, 2000);
+  EXPECT_NE(r.output.find("\"link_prefix\":\"" + fs::path(m.results).lexically_normal().string() + "/\""), std::string::npos);
+  EXPECT_NE(r.output.find("<table class=\"sortable paper\" data-metric=\"ate_rmse\">"), std::string::npos);
+  // A summary file alone has no runs to show: a clear error.
+  const CliRun s = bench({"report", m.results + "/summary.json", "--format", "html"}, m.dir + "/report-summary.log");
+  EXPECT_EQ(s.code, 2);
+  EXPECT_NE(s.output.find("needs the results folder"), std::string::npos) << s.output;
+}
+
+TEST(LatexReport, CompilesWithPdflatexAndBooktabs) {
+  const Matrix& m = matrix();
+  ASSERT_TRUE(fs::exists("/usr/bin/pdflatex")) << "Debian's texlive-latex-base is part of the test set-up: run scripts/install-deps.sh";
+  const std::string dir = m.dir + "/latex";
+  fs::create_directories(dir);
+  const CliRun r = bench({"report", m.results, "--format", "latex"}, dir + "/latex.log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  writeText(dir, "tables.tex", r.output.substr(r.output.find('\n') + 1));  // after the command line
+  EXPECT_NE(r.output.find("$^\\dagger$"), std::string::npos) << "diverged cells are marked";
+  EXPECT_NE(r.output.find("\\textit{failed}"), std::string::npos);
+  writeText(dir, "paper.tex", "\\documentclass{article}\n\\usepackage{booktabs}\n\\begin{document}\n\\input{tables.tex}\n\\end{document}\n");
+  const int rc = runCommand({"/bin/sh", "-c", "cd '" + dir + "' && pdflatex -interaction=nonstopmode -halt-on-error paper.tex"}, dir + "/pdflatex.log");
+  ASSERT_EQ(rc, 0) << tailOfFile(dir + "/pdflatex.log", 30);
+  ASSERT_TRUE(fs::exists(dir + "/paper.pdf"));
+  EXPECT_GT(fs::file_size(dir + "/paper.pdf"), 5000u);
+  const std::string log = readFile(dir + "/paper.log");
+  EXPECT_EQ(log.find("Undefined control sequence"), std::string::npos);
+  EXPECT_EQ(log.find("Missing $ inserted"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bench
