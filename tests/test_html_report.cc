@@ -6,6 +6,7 @@
 // crashes, two repeats each.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -131,6 +132,30 @@ TEST(LatexReport, CompilesWithPdflatexAndBooktabs) {
   const std::string log = readFile(dir + "/paper.log");
   EXPECT_EQ(log.find("Undefined control sequence"), std::string::npos);
   EXPECT_EQ(log.find("Missing $ inserted"), std::string::npos);
+}
+
+
+// bench eval --run re-evaluates a run of this matrix with the options given (issue 21: the
+// KITTI segment metric was ignored in this branch).
+TEST(BenchEval, RunBranchHonoursItsOptions) {
+  const Matrix& m = matrix();
+  const std::string run = m.results + "/runs/tiny/noisy/rep-0";
+  auto eval = [&](const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> args = {"eval", "--run", run};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun r = bench(args, m.dir + "/" + name);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return nlohmann::json::parse(r.output.substr(r.output.find('\n') + 1));
+  };
+  const nlohmann::json plain = eval({}, "eval-plain.log");
+  EXPECT_FALSE(plain.contains("kitti_segments"));
+  const nlohmann::json kitti = eval({"--kitti-segments"}, "eval-kitti.log");
+  ASSERT_TRUE(kitti.contains("kitti_segments")) << kitti.dump(2);
+  EXPECT_EQ(kitti["alignment"]["type"], "sim3");
+  const nlohmann::json none = eval({"--align", "none"}, "eval-none.log");
+  EXPECT_EQ(none["alignment"]["type"], "none");
+  // The noise is 3 mm and 2 mm on x and y: unaligned, the ATE is that noise.
+  EXPECT_NEAR(none["ape"]["translation_m"]["rmse"].get<double>(), std::sqrt(0.003 * 0.003 / 2 + 0.002 * 0.002 / 2), 4e-4) << none.dump(2);
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ int cmdEval(int argc, char** argv) {
     o.max_diff = a.number("max-diff", o.max_diff);
     o.rpe.delta = a.number("delta", o.rpe.delta);
     if (a.flag("all-pairs")) o.rpe.all_pairs = true;
+    if (a.flag("kitti-segments")) o.kitti_segments = true;
     const nlohmann::json j = evaluateRun(dir, spec.dataset, o, "");
     if (out.empty()) std::printf("%s\n", j.dump(2).c_str());
     else writeFileAtomic(out, j.dump(2) + "\n");
