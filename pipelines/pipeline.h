@@ -39,8 +39,6 @@ class Pipeline {
   virtual void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) = 0;
   // Versions of external tools it drives, for the run record (e.g. {"colmap": "3.8"}).
   virtual nlohmann::json toolVersions() const { return nlohmann::json::object(); }
-  // Replaces the run with a process of its own (external commands); default: runs in-process.
-  virtual bool execsCommand() const { return false; }
 };
 
 // Seconds since an arbitrary start, monotonic.
