@@ -69,4 +69,26 @@ std::string reportMarkdown(const ReportModel& r) {
   return out.str();
 }
 
+std::string metricTablesMarkdown(const ReportModel& r) {
+  std::ostringstream o;
+  o << "# Tables: datasets x pipelines\n";
+  for (const ReportTable& t : r.tables) {
+    o << "\n## " << t.metric->heading() << "\n\n| dataset |";
+    for (const auto& p : r.pipelines) o << " " << p << " |";
+    o << "\n|---|";
+    for (std::size_t i = 0; i < r.pipelines.size(); ++i) o << "---:|";
+    o << "\n";
+    for (std::size_t i = 0; i < t.datasets.size(); ++i) {
+      o << "| " << t.datasets[i] << " |";
+      for (const ReportCell& c : t.cells[i]) {
+        std::string text = c.state == CellState::NotRun ? "not run" : c.state == CellState::Failed ? "FAILED" : "n/a";
+        if (c.state == CellState::Value) text = valueText(c, *t.metric, " ± ") + (c.diverged ? " (DIVERGED)" : "");
+        o << " " << text << " |";
+      }
+      o << "\n";
+    }
+  }
+  return o.str();
+}
+
 }  // namespace bench

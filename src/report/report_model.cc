@@ -61,15 +61,15 @@ const std::vector<std::string>& relativeKeys() {
   return k;
 }
 
-ReportModel buildReport(const nlohmann::json& s, const std::string& reference, std::uint64_t seed) {
+ReportModel buildReport(const nlohmann::json& s, const std::string& reference, std::uint64_t seed, const std::vector<std::string>& keys) {
   ReportModel r;
   r.run_dir = s.value("run_dir", std::string());
   r.datasets = s.at("datasets").get<std::vector<std::string>>();
   r.pipelines = s.at("pipelines").get<std::vector<std::string>>();
   if (s.contains("problems")) r.problems = s.at("problems").get<std::vector<std::string>>();
-  if (r.pipelines.empty()) throw Error("the results folder has no runs to report");
-  const std::string ref = reference.empty() ? r.pipelines.front() : reference;
-  if (std::find(r.pipelines.begin(), r.pipelines.end(), ref) == r.pipelines.end()) throw Error("--reference: no pipeline '" + ref + "' in the results");
+  const std::string ref = reference.empty() ? (r.pipelines.empty() ? "" : r.pipelines.front()) : reference;
+  if (!ref.empty() && std::find(r.pipelines.begin(), r.pipelines.end(), ref) == r.pipelines.end())
+    throw Error("--reference: no pipeline '" + ref + "' in the results");
 
   for (const auto& row : s.at("rows")) {
     CellNote n{row.value("dataset", ""), row.value("pipeline", ""), "", ""};
@@ -77,7 +77,7 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
     if (row.contains("diverged") && row["diverged"].is_array()) n.diverged = joinedReasons(row["diverged"], "reason");
     if (!n.failed.empty() || !n.diverged.empty()) r.notes.push_back(n);
   }
-  for (const std::string& key : paperTableKeys()) {
+  for (const std::string& key : keys) {
     ReportTable t;
     t.metric = findMetric(key);
     if (!t.metric) continue;

@@ -66,8 +66,9 @@ struct ReportModel {
 // The metric keys of the relative table's columns: time, last pose, pairwise.
 const std::vector<std::string>& relativeKeys();
 
-// `reference`: the pipeline of the relative tables (empty: the first). Throws Error on an empty
-// summary or an unknown reference.
-ReportModel buildReport(const nlohmann::json& summary, const std::string& reference, std::uint64_t seed);
+// `reference`: the pipeline of the relative tables (empty: the first); `keys`: the metric tables,
+// in order. Throws Error on an unknown reference.
+ReportModel buildReport(const nlohmann::json& summary, const std::string& reference, std::uint64_t seed,
+                        const std::vector<std::string>& keys = paperTableKeys());
 
 }  // namespace bench

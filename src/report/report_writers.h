@@ -8,6 +8,8 @@
 namespace bench {
 
 std::string reportMarkdown(const ReportModel& m);
+// tables.md: every metric table, the cells as the summary shows them (no CI, no best mark).
+std::string metricTablesMarkdown(const ReportModel& m);
 std::string reportCsv(const ReportModel& m);
 std::string reportLatex(const ReportModel& m);  // tables for \input; needs \usepackage{booktabs}
 std::string reportJson(const ReportModel& m);

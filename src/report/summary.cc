@@ -11,6 +11,8 @@
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/report/report_html.h"
+#include "src/report/report_model.h"
+#include "src/report/report_writers.h"
 #include "src/runner/plan.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -270,29 +272,9 @@ std::string summaryCsv(const nlohmann::json& s) {
 }
 
 std::string paperTablesMarkdown(const nlohmann::json& s) {
-  std::ostringstream o;
-  o << "# Tables: datasets x pipelines\n";
-  for (const MetricDef& m : summaryMetrics()) {
-    bool measured = false;
-    for (const auto& row : s["rows"]) measured = measured || row["metrics"].contains(m.key);
-    if (!measured) continue;
-    o << "\n## " << m.title << (m.unit.empty() ? "" : " (" + m.unit + ")") << "\n\n| dataset |";
-    for (const auto& p : s["pipelines"]) o << " " << p.get<std::string>() << " |";
-    o << "\n|---|";
-    for (std::size_t i = 0; i < s["pipelines"].size(); ++i) o << "---:|";
-    o << "\n";
-    for (const auto& d : s["datasets"]) {
-      o << "| " << d.get<std::string>() << " |";
-      for (const auto& p : s["pipelines"]) {
-        std::string t = "not run";
-        for (const auto& row : s["rows"])
-          if (row["dataset"] == d && row["pipeline"] == p) t = cellText(row, m);
-        o << " " << t << " |";
-      }
-      o << "\n";
-    }
-  }
-  return o.str();
+  std::vector<std::string> keys;
+  for (const MetricDef& m : summaryMetrics()) keys.push_back(m.key);
+  return metricTablesMarkdown(buildReport(s, "", 1, keys));
 }
 
 nlohmann::json writeSummary(const std::string& run_dir) {
