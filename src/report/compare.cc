@@ -7,17 +7,12 @@
 
 #include "src/io/json_file.h"
 #include "src/report/metric_defs.h"
+#include "src/report/summary.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
 namespace bench {
 namespace {
-
-const nlohmann::json* findRow(const nlohmann::json& s, const std::string& d, const std::string& p) {
-  for (const auto& r : s.at("rows"))
-    if (r.at("dataset") == d && r.at("pipeline") == p) return &r;
-  return nullptr;
-}
 
 bool ok(const nlohmann::json& r) { return r.value("ok", 0) > 0 && r.value("ok", 0) == r.value("runs", 0); }
 
@@ -58,7 +53,7 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
   CompareResult res;
   for (const auto& b : base.at("rows")) {
     const std::string d = b.at("dataset"), p = b.at("pipeline");
-    const nlohmann::json* c = findRow(cur, d, p);
+    const nlohmann::json* c = summaryRow(cur, d, p);
     if (!c) {
       res.rows.push_back({d, p, "-", 0, 0, ok(b), ok(b) ? "missing from the new run" : "missing (failed before)"});
       if (ok(b)) ++res.regressions;
@@ -93,7 +88,7 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
     }
   }
   for (const auto& c : cur.at("rows"))
-    if (!findRow(base, c.at("dataset"), c.at("pipeline")))
+    if (!summaryRow(base, c.at("dataset"), c.at("pipeline")))
       res.rows.push_back({c.at("dataset"), c.at("pipeline"), "-", 0, 0, false, "new cell (not in the baseline)"});
   return res;
 }

@@ -23,17 +23,22 @@ std::string wilcoxonLine(const RelativeTable& t) {
 
 namespace {
 std::string relativeText(const RelativeCell& c) { return c.value ? fixed(*c.value, 4) : (c.failed ? "FAILED" : "n/a"); }
+
+// "## heading" and the head of a datasets x pipelines table.
+void tableHead(std::ostream& o, const std::string& heading, const std::vector<std::string>& pipelines) {
+  o << "\n## " << heading << "\n\n| dataset |";
+  for (const auto& p : pipelines) o << " " << p << " |";
+  o << "\n|---|";
+  for (std::size_t i = 0; i < pipelines.size(); ++i) o << "---:|";
+  o << "\n";
+}
 }  // namespace
 
 std::string reportMarkdown(const ReportModel& r) {
   std::ostringstream out;
   out << "# Report: " << r.run_dir << "\n";
   for (const ReportTable& t : r.tables) {
-    out << "\n## " << t.metric->heading() << "\n\n| dataset |";
-    for (const auto& p : r.pipelines) out << " " << p << " |";
-    out << "\n|---|";
-    for (std::size_t i = 0; i < r.pipelines.size(); ++i) out << "---:|";
-    out << "\n";
+    tableHead(out, t.metric->heading(), r.pipelines);
     for (std::size_t i = 0; i < t.datasets.size(); ++i) {
       out << "| " << t.datasets[i] << " |";
       for (const ReportCell& c : t.cells[i]) {
@@ -73,11 +78,7 @@ std::string metricTablesMarkdown(const ReportModel& r) {
   std::ostringstream o;
   o << "# Tables: datasets x pipelines\n";
   for (const ReportTable& t : r.tables) {
-    o << "\n## " << t.metric->heading() << "\n\n| dataset |";
-    for (const auto& p : r.pipelines) o << " " << p << " |";
-    o << "\n|---|";
-    for (std::size_t i = 0; i < r.pipelines.size(); ++i) o << "---:|";
-    o << "\n";
+    tableHead(o, t.metric->heading(), r.pipelines);
     for (std::size_t i = 0; i < t.datasets.size(); ++i) {
       o << "| " << t.datasets[i] << " |";
       for (const ReportCell& c : t.cells[i]) {

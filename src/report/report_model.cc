@@ -2,16 +2,11 @@
 
 #include <algorithm>
 
+#include "src/report/summary.h"
 #include "src/util/error.h"
 
 namespace bench {
 namespace {
-
-const nlohmann::json* findCell(const nlohmann::json& s, const std::string& d, const std::string& p) {
-  for (const auto& r : s.at("rows"))
-    if (r.at("dataset") == d && r.at("pipeline") == p) return &r;
-  return nullptr;
-}
 
 std::string joinedReasons(const nlohmann::json& list, const char* field) {
   std::string out;
@@ -25,7 +20,7 @@ std::string joinedReasons(const nlohmann::json& list, const char* field) {
 
 ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::string& p, const std::string& key, std::uint64_t seed) {
   ReportCell c;
-  const nlohmann::json* row = findCell(s, d, p);
+  const nlohmann::json* row = summaryRow(s, d, p);
   if (!row) return c;  // NotRun
   c.ok = row->value("ok", 0);
   c.runs = row->value("runs", 0);

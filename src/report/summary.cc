@@ -208,6 +208,12 @@ void markdownTable(std::ostream& o, const std::vector<const nlohmann::json*>& ro
 }
 }  // namespace
 
+const nlohmann::json* summaryRow(const nlohmann::json& s, const std::string& d, const std::string& p) {
+  for (const auto& r : s.at("rows"))
+    if (r.at("dataset") == d && r.at("pipeline") == p) return &r;
+  return nullptr;
+}
+
 std::string summaryMarkdown(const nlohmann::json& s) {
   static const std::vector<std::string> cols = {"registered", "last_translation", "last_rotation", "pairwise_translation",
                                                 "pairwise_rotation", "ate_rmse", "rpe_translation", "rpe_rotation", "c2m_within_0.1", "c2m_mean",

@@ -18,6 +18,9 @@ nlohmann::json collectSummary(const std::string& run_dir);
 // run_dir; returns the summary.
 nlohmann::json writeSummary(const std::string& run_dir);
 
+// The row of (dataset, pipeline) in a summary, or null.
+const nlohmann::json* summaryRow(const nlohmann::json& summary, const std::string& dataset, const std::string& pipeline);
+
 std::string summaryMarkdown(const nlohmann::json& summary);
 std::string summaryCsv(const nlohmann::json& summary);
 std::string paperTablesMarkdown(const nlohmann::json& summary);
