@@ -1,4 +1,4 @@
-// The reports as their readers meet them: the HTML page opened in Debian's headless Chromium
+// The reports as their readers meet them: the regression gate as CI calls it, the HTML page opened in Debian's headless Chromium
 // (no script error, nothing fetched, tables sort on a real click, a run's detail opens with its
 // plots, a screenshot kept under test-output/), the LaTeX tables compiled by pdflatex with
 // booktabs, and the summary bench run prints on the terminal. One small matrix made once: a real
@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "src/report/metric_defs.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
@@ -156,6 +157,72 @@ TEST(BenchEval, RunBranchHonoursItsOptions) {
   EXPECT_EQ(none["alignment"]["type"], "none");
   // The noise is 3 mm and 2 mm on x and y: unaligned, the ATE is that noise.
   EXPECT_NEAR(none["ape"]["translation_m"]["rmse"].get<double>(), std::sqrt(0.003 * 0.003 / 2 + 0.002 * 0.002 / 2), 4e-4) << none.dump(2);
+}
+
+
+// bench compare as CI calls it, on the summary.json bench run wrote: every gated figure made worse
+// beyond its tolerance is a regression (exit 1), made better is not (exit 0), in its own direction
+// (higher is better for the registered and model-tracked fractions); tolerances parse as
+// percentages and anything else is an error; a figure renamed on either side fails loudly.
+TEST(Gate, BenchCompareOnARealSummaryForEveryGatedMetricAndDirection) {
+  const Matrix& m = matrix();
+  nlohmann::json base = nlohmann::json::parse(readFile(m.results + "/summary.json"));
+  nlohmann::json* rgbd = nullptr;
+  for (auto& r : base["rows"])
+    if (r["pipeline"] == "rgbd") rgbd = &r;
+  ASSERT_NE(rgbd, nullptr);
+  (*rgbd)["metrics"]["model_tracked"] = {{"mean", 0.9}, {"std", 0.0}, {"n", 2}, {"values", {0.9, 0.9}}};  // a tracker's figure
+  const std::string base_file = writeText(m.dir, "gate-base.json", base.dump());
+  auto compare = [&](const nlohmann::json& cur, const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> args = {"compare", base_file, writeText(m.dir, name + ".json", cur.dump())};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return bench(args, m.dir + "/" + name + ".log");
+  };
+  auto changed = [&](const std::string& key, double factor) {
+    nlohmann::json cur = base;
+    for (auto& r : cur["rows"])
+      if (r["pipeline"] == "rgbd") r["metrics"][key]["mean"] = r["metrics"][key]["mean"].get<double>() * factor;
+    return cur;
+  };
+  int gated = 0;
+  for (const MetricDef& d : summaryMetrics()) {
+    if (d.gate == Gate::None) continue;
+    ASSERT_TRUE((*rgbd)["metrics"].contains(d.key)) << d.key << " is gated but the fixture does not measure it";
+    ++gated;
+    const double worse = d.higher_is_better ? 0.5 : 2.0, better = d.higher_is_better ? 1.05 : 0.5;
+    const CliRun w = compare(changed(d.key, worse), {}, "gate-worse-" + d.key);
+    EXPECT_EQ(w.code, 1) << d.key << "\n" << w.output;
+    EXPECT_NE(w.output.find("| tiny | rgbd | " + d.key + " |"), std::string::npos) << w.output;
+    EXPECT_NE(w.output.find("1 regression(s)"), std::string::npos) << d.key << "\n" << w.output;
+    const CliRun b = compare(changed(d.key, better), {}, "gate-better-" + d.key);
+    EXPECT_EQ(b.code, 0) << d.key << "\n" << b.output;
+  }
+  EXPECT_EQ(gated, 9);
+  // Tolerances: 150 % lets a doubled ATE pass; a tolerance that is not a percentage is an error.
+  EXPECT_EQ(compare(changed("ate_rmse", 2.0), {"--tol-accuracy", "150%"}, "gate-tol").code, 0);
+  EXPECT_EQ(compare(changed("ate_rmse", 2.0), {"--tol-accuracy", "50"}, "gate-tol-bare").code, 1);
+  EXPECT_EQ(compare(changed("wall_time", 2.0), {"--tol-time", "150%"}, "gate-tol-time").code, 0);
+  for (const char* bad : {"abc", "nan", "-5%", "inf"}) {
+    const CliRun r = compare(base, {"--tol-accuracy", bad}, "gate-tol-bad");
+    EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
+    EXPECT_NE(r.output.find("takes a percentage"), std::string::npos) << r.output;
+  }
+  // A figure renamed in the new summary, or in the baseline: never skipped.
+  nlohmann::json renamed = base;
+  for (auto& r : renamed["rows"])
+    if (r["pipeline"] == "rgbd") {
+      r["metrics"]["ate"] = r["metrics"]["ate_rmse"];
+      r["metrics"].erase("ate_rmse");
+    }
+  const CliRun n = compare(renamed, {}, "gate-renamed-new");
+  EXPECT_EQ(n.code, 1) << n.output;
+  EXPECT_NE(n.output.find("no longer measured"), std::string::npos) << n.output;
+  EXPECT_NE(n.output.find("unknown metric 'ate' in the new summary"), std::string::npos) << n.output;
+  const CliRun o = bench({"compare", writeText(m.dir, "gate-renamed-base.json", renamed.dump()), base_file}, m.dir + "/gate-renamed-base.log");
+  EXPECT_EQ(o.code, 1) << o.output;
+  EXPECT_NE(o.output.find("unknown metric 'ate' in the baseline"), std::string::npos) << o.output;
+  // The unchanged summary passes.
+  EXPECT_EQ(compare(base, {}, "gate-same").code, 0);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // bench compare BASELINE NEW: the regression gate (exit 1 on a regression).
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -22,7 +23,7 @@ int cmdCompare(int argc, char** argv) {
     if (v.empty()) return fallback;
     if (v.back() == '%') v.pop_back();
     double x;
-    if (!parseDouble(v, x) || x < 0) throw Error(std::string("--") + key + " takes a percentage, not '" + a.text(key, "") + "'");
+    if (!parseDouble(v, x) || !std::isfinite(x) || x < 0) throw Error(std::string("--") + key + " takes a percentage, not '" + a.text(key, "") + "'");
     return x / 100.0;
   };
   CompareOptions o;

@@ -66,6 +66,15 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
       ++res.regressions;
       continue;
     }
+    // A figure neither side's bench knows (renamed, or from another version) is never skipped.
+    for (const auto* side : {&b, c})
+      for (auto it = side->at("metrics").begin(); it != side->at("metrics").end(); ++it)
+        if (!findMetric(it.key())) {
+          res.rows.push_back({d, p, "-", 0, 0, true,
+                              "unknown metric '" + clip(it.key()) + "' in the " + (side == &b ? "baseline" : "new summary") +
+                                  " (renamed, or a summary of another bench version): the gate cannot check it"});
+          ++res.regressions;
+        }
     if (!ok(b) && ok(*c)) res.rows.push_back({d, p, "-", 0, 0, false, "fixed: succeeds now"});
     if (!ok(*c)) continue;
     for (const MetricDef& g : summaryMetrics()) {
