@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "datasets/loaders/registry.h"
+#include "src/core/geometry.h"
+#include "src/io/trajectory_io.h"
 #include "src/util/error.h"
 #include "tests/test_paths.h"
 
@@ -119,6 +121,78 @@ TEST(Loaders, SevenScenesFrames) {
   EXPECT_NEAR(ds.frames[2].stamp, 2.0 / 30.0, 1e-12);
   EXPECT_FLOAT_EQ(loadDepth(ds, 0).at<float>(0, 0), 1.5f);
   EXPECT_FLOAT_EQ(loadDepth(ds, 2).at<float>(0, 0), 0.0f);  // 65535: no reading
+}
+
+// Every reader and loader with a rotation that is not its own transpose (issue 21: all fixtures had
+// the identity): the same camera-to-world pose written in each format's own convention must come
+// back as that pose. A reader that transposed R, inverted a pose it should not (or failed to
+// invert a world-to-camera one), or read a quaternion in the wrong order fails here.
+TEST(Loaders, OrientationConventionsWithANonIdentityRotation) {
+  const Mat3 R = Eigen::AngleAxisd(0.6, Vec3(1, 2, 3).normalized()).toRotationMatrix();  // camera-to-world
+  const Vec3 C(0.7, -1.2, 2.5);                                                          // camera centre
+  ASSERT_GT((R - R.transpose()).norm(), 0.5);
+  const Eigen::Quaterniond q(R);
+  const Mat3 Rcw = R.transpose();
+  const Vec3 tcw = -Rcw * C;
+  const Eigen::Quaterniond qcw(Rcw);
+  auto expectPose = [&](const Pose& T, const std::string& what) {
+    EXPECT_LT((T.block<3, 3>(0, 0) - R).norm(), 1e-6) << what << ": rotation\n" << T;
+    EXPECT_LT((T.block<3, 1>(0, 3) - C).norm(), 1e-6) << what << ": position\n" << T;
+  };
+  auto num = [](double x) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.12f", x);
+    return std::string(b);
+  };
+  const std::string d = scratchDir("conventions");
+  // TUM: stamp tx ty tz qx qy qz qw, camera-to-world.
+  text(d + "/tum.txt", "1.0 " + num(C.x()) + " " + num(C.y()) + " " + num(C.z()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z()) + " " +
+                           num(q.w()) + "\n2.0 0 0 0 0 0 0 1\n");
+  expectPose(readTum(d + "/tum.txt").poses[0], "TUM");
+  // EuRoC: timestamp[ns], p, then q as w x y z.
+  text(d + "/euroc.csv", "#timestamp, p_x, p_y, p_z, q_w, q_x, q_y, q_z\n1000000000," + num(C.x()) + "," + num(C.y()) + "," + num(C.z()) + "," +
+                             num(q.w()) + "," + num(q.x()) + "," + num(q.y()) + "," + num(q.z()) + "\n2000000000,0,0,0,1,0,0,0\n");
+  expectPose(readEuroc(d + "/euroc.csv").poses[0], "EuRoC");
+  // KITTI: the 3x4 camera-to-world matrix, row-major.
+  std::string kitti;
+  for (int r = 0; r < 3; ++r) kitti += num(R(r, 0)) + " " + num(R(r, 1)) + " " + num(R(r, 2)) + " " + num(C[r]) + (r < 2 ? " " : "\n");
+  text(d + "/kitti.txt", kitti + "1 0 0 0 0 1 0 0 0 0 1 0\n");
+  expectPose(readKitti(d + "/kitti.txt").poses[0], "KITTI");
+  // COLMAP images.txt: world-to-camera (qvec w x y z, tvec), inverted on reading.
+  const std::string colmap_line = num(qcw.w()) + " " + num(qcw.x()) + " " + num(qcw.y()) + " " + num(qcw.z()) + " " + num(tcw.x()) + " " +
+                                  num(tcw.y()) + " " + num(tcw.z());
+  text(d + "/images.txt", "# images\n1 " + colmap_line + " 1 1.000000.png\n\n2 1 0 0 0 0 0 0 1 2.000000.png\n\n");
+  expectPose(readColmapImages(d + "/images.txt").poses[0], "COLMAP images.txt");
+  // 7-Scenes: frame-XXXXXX.pose.txt, the 4x4 camera-to-world matrix.
+  const std::string s7 = d + "/7scenes";
+  std::string m4;
+  for (int r = 0; r < 3; ++r) m4 += num(R(r, 0)) + " " + num(R(r, 1)) + " " + num(R(r, 2)) + " " + num(C[r]) + "\n";
+  for (int i = 0; i < 2; ++i) {
+    char b[64];
+    std::snprintf(b, sizeof b, "/frame-%06d", i);
+    image(s7 + b + ".color.png");
+    cv::imwrite(s7 + b + ".depth.png", cv::Mat(48, 64, CV_16U, cv::Scalar(1500)));
+    text(s7 + b + ".pose.txt", m4 + "0 0 0 1\n");
+  }
+  expectPose(*loadDataset(spec("7scenes", s7)).frames[0].gt, "7-Scenes");
+  // Strecha: K, distortion, then R (camera-to-world) and the camera centre C.
+  const std::string st = d + "/strecha";
+  std::string rc;
+  for (int r = 0; r < 3; ++r) rc += num(R(r, 0)) + " " + num(R(r, 1)) + " " + num(R(r, 2)) + "\n";
+  for (const char* n : {"0000.jpg", "0001.jpg"}) {
+    image(st + "/images/" + n);
+    text(st + "/gt_dense_cameras/" + std::string(n) + ".camera",
+         "2759.48 0 1520.69\n0 2764.16 1006.81\n0 0 1\n0 0 0\n" + rc + num(C.x()) + " " + num(C.y()) + " " + num(C.z()) + "\n3072 2048\n");
+  }
+  expectPose(*loadDataset(spec("strecha", st)).frames[0].gt, "Strecha");
+  // ETH3D: COLMAP's world-to-camera images.txt under dslr_calibration_undistorted/.
+  const std::string e3 = d + "/eth3d";
+  image(e3 + "/images/dslr_images_undistorted/DSC_0001.JPG");
+  image(e3 + "/images/dslr_images_undistorted/DSC_0002.JPG");
+  text(e3 + "/dslr_calibration_undistorted/cameras.txt", "0 PINHOLE 6048 4032 3400 3401 3000 2000\n");
+  text(e3 + "/dslr_calibration_undistorted/images.txt", "1 " + colmap_line + " 0 dslr_images_undistorted/DSC_0001.JPG\n\n"
+                                                         "2 1 0 0 0 0 0 0 0 dslr_images_undistorted/DSC_0002.JPG\n\n");
+  expectPose(*loadDataset(spec("eth3d", e3)).frames[0].gt, "ETH3D");
 }
 
 TEST(Loaders, Eth3dColmapGroundTruth) {
