@@ -4,6 +4,7 @@
 
 #include "src/report/report.h"
 #include "src/report/statistics.h"
+#include "src/report/summary.h"
 
 namespace bench {
 namespace {
@@ -128,6 +129,22 @@ TEST(Report, DivergedCellsAreMarkedEverywhereAndNeverBest) {
   const nlohmann::json j = nlohmann::json::parse(renderReport(s, o));
   EXPECT_FALSE(j["tables"][0]["rows"][0]["cells"]["sfm"]["best"].get<bool>());
   EXPECT_NE(j["tables"][0]["rows"][0]["cells"]["sfm"]["diverged"].get<std::string>().find("61 deg"), std::string::npos);
+}
+
+
+// One status for a cell in every table: a partial failure is never hidden by a divergence.
+TEST(Report, CellStatusCountsFailedAndDivergedRepeats) {
+  nlohmann::json row = {{"ok", 2}, {"runs", 2}, {"failures", nlohmann::json::array()}, {"diverged", nlohmann::json::array()}};
+  EXPECT_EQ(cellStatus(row), "ok");
+  row["ok"] = 0;
+  EXPECT_EQ(cellStatus(row), "FAILED");
+  row["ok"] = 1;
+  row["runs"] = 3;
+  EXPECT_EQ(cellStatus(row), "2 FAILED");
+  row["diverged"] = {{{"repeat", 0}, {"reason", "r"}}};
+  EXPECT_EQ(cellStatus(row), "2 FAILED, 1 DIVERGED");
+  row["runs"] = 1;
+  EXPECT_EQ(cellStatus(row), "1 DIVERGED");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "src/io/json_file.h"
 #include "src/report/report_writers.h"
 #include "src/report/run_details.h"
+#include "src/report/summary.h"
 #include "src/util/text.h"
 
 namespace bench {
@@ -76,9 +77,7 @@ void overview(std::ostream& o, const nlohmann::json& s) {
        "<th>ok/runs</th><th>ATE rmse (m)</th><th>registered</th><th>wall time (s)</th><th>status</th></tr></thead><tbody>\n";
   for (const auto& row : s["rows"]) {
     const int ok = row.value("ok", 0), runs = row.value("runs", 0);
-    const bool diverged = row.contains("diverged") && row["diverged"].is_array() && !row["diverged"].empty();
-    std::string status = ok == 0 ? "FAILED" : ok < runs ? std::to_string(runs - ok) + "/" + std::to_string(runs) + " failed" : "ok";
-    if (ok > 0 && diverged) status = "DIVERGED";
+    const std::string status = cellStatus(row);
     std::string why;
     for (const auto& f : row.value("failures", nlohmann::json::array())) why += (why.empty() ? "" : "; ") + f.value("error", std::string());
     for (const auto& d : row.value("diverged", nlohmann::json::array())) why += (why.empty() ? "" : "; ") + d.value("reason", std::string());
@@ -94,7 +93,7 @@ void overview(std::ostream& o, const nlohmann::json& s) {
       const MetricDef* def = findMetric(key);
       o << "<td data-v=\"" << number((*m)["mean"].get<double>()) << "\">" << fixed((*m)["mean"].get<double>(), def->precision) << "</td>";
     }
-    const std::string cls = status == "ok" ? "" : status == "DIVERGED" ? "diverged" : "failed";
+    const std::string cls = status == "ok" ? "" : status.find("FAILED") != std::string::npos ? "failed" : "diverged";
     o << "<td class=\"" << cls << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">" << status << "</td></tr>\n";
   }
   o << "</tbody></table></section>\n";
@@ -146,11 +145,11 @@ void runsTable(std::ostream& o, const nlohmann::json& runs) {
     const std::string status = r.value("status", "unknown");
     const bool diverged = r.contains("diverged");
     std::string ate = "n/a", wall = "n/a";
-    for (const auto& f : r.value("figures", nlohmann::json::array())) {
-      if (f[0] == findMetric("ate_rmse")->heading()) ate = f[1];
-      if (f[0] == findMetric("wall_time")->heading()) wall = f[1];
+    for (const auto& f : r.value("figures", nlohmann::json::array())) {  // [key, heading, text]
+      if (f[0] == "ate_rmse") ate = f[2];
+      if (f[0] == "wall_time") wall = f[2];
     }
-    const std::string why = r.value("error", std::string()) + (diverged ? r["diverged"].get<std::string>() : "");
+    const std::string why = diverged ? r["diverged"].get<std::string>() : r.value("error", std::string());
     o << "<tr class=\"run\" data-run=\"" << i << "\" tabindex=\"0\"><td>" << esc(r.value("dataset", "")) << "</td><td>" << esc(r.value("pipeline", ""))
       << "</td><td data-v=\"" << r.value("repeat", -1) << "\">" << r.value("repeat", -1) << "</td><td class=\""
       << (status != "ok" ? "failed" : diverged ? "diverged" : "") << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">"

@@ -229,7 +229,7 @@ const char* reportScript() {
       var fc = add(cols, 'div');
       add(fc, 'h4', 'Figures');
       var t = add(fc, 'table', undefined, 'figures');
-      r.figures.forEach(function (f) { var tr = add(t, 'tr'); add(tr, 'td', f[0]); add(tr, 'td', f[1]); });
+      r.figures.forEach(function (f) { var tr = add(t, 'tr'); add(tr, 'td', f[1]); add(tr, 'td', f[2]); });  // [key, heading, text]
     }
     if (r.stages && r.stages.length) {
       var sc = add(cols, 'div');

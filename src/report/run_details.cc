@@ -110,7 +110,7 @@ nlohmann::json detailOf(const std::string& run_dir, const std::string& rel, cons
   nlohmann::json figures = nlohmann::json::array();
   for (const MetricDef& def : summaryMetrics()) {
     const nlohmann::json::json_pointer p(def.pointer);
-    if (m.contains(p) && m[p].is_number()) figures.push_back({def.heading(), fixed(m[p].get<double>(), def.precision)});
+    if (m.contains(p) && m[p].is_number()) figures.push_back({def.key, def.heading(), fixed(m[p].get<double>(), def.precision)});
   }
   d["figures"] = figures;
   if (m.contains("/timing/stages_s"_json_pointer) && m["/timing/stages_s"_json_pointer].is_object()) {

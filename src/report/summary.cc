@@ -214,6 +214,15 @@ const nlohmann::json* summaryRow(const nlohmann::json& s, const std::string& d, 
   return nullptr;
 }
 
+std::string cellStatus(const nlohmann::json& row) {
+  const int ok = row.value("ok", 0), runs = row.value("runs", 0);
+  if (ok == 0) return "FAILED";
+  std::string status = ok < runs ? std::to_string(runs - ok) + " FAILED" : "";
+  const nlohmann::json diverged = row.value("diverged", nlohmann::json::array());
+  if (diverged.is_array() && !diverged.empty()) status += (status.empty() ? "" : ", ") + std::to_string(diverged.size()) + " DIVERGED";
+  return status.empty() ? "ok" : status;
+}
+
 std::string summaryMarkdown(const nlohmann::json& s) {
   static const std::vector<std::string> cols = {"registered", "last_translation", "last_rotation", "pairwise_translation",
                                                 "pairwise_rotation", "ate_rmse", "rpe_translation", "rpe_rotation", "c2m_within_0.1", "c2m_mean",

@@ -21,6 +21,10 @@ nlohmann::json writeSummary(const std::string& run_dir);
 // The row of (dataset, pipeline) in a summary, or null.
 const nlohmann::json* summaryRow(const nlohmann::json& summary, const std::string& dataset, const std::string& pipeline);
 
+// The status of a row, as every table shows it: "ok", "FAILED" (no repeat succeeded), or the
+// counts of failed and diverged repeats ("1 FAILED", "2 DIVERGED", "1 FAILED, 1 DIVERGED").
+std::string cellStatus(const nlohmann::json& row);
+
 std::string summaryMarkdown(const nlohmann::json& summary);
 std::string summaryCsv(const nlohmann::json& summary);
 std::string paperTablesMarkdown(const nlohmann::json& summary);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "src/report/metric_defs.h"
+#include "src/report/summary.h"
 #include "src/util/text.h"
 
 namespace bench {
@@ -33,21 +34,13 @@ std::string terminalSummary(const nlohmann::json& s) {
   for (const auto& row : s.value("rows", nlohmann::json::array())) {
     const int ok = row.value("ok", 0), runs = row.value("runs", 0);
     const auto diverged = row.value("diverged", nlohmann::json::array());
-    std::string status;
-    if (ok == 0) {
-      status = "FAILED";
-    } else {
-      if (ok < runs) status = std::to_string(runs - ok) + " FAILED";
-      if (!diverged.empty()) status += (status.empty() ? "" : ", ") + std::to_string(diverged.size()) + " DIVERGED";
-      if (status.empty()) status = "ok";
-    }
     const std::string cell = row.value("dataset", "") + " / " + row.value("pipeline", "");
     for (const auto& f : row.value("failures", nlohmann::json::array()))
       notes.push_back("  " + cell + " #" + std::to_string(f.value("repeat", -1)) + " failed: " + clip(f.value("error", std::string()), 160));
     for (const auto& d : diverged)
       notes.push_back("  " + cell + " #" + std::to_string(d.value("repeat", -1)) + " diverged: " + clip(d.value("reason", std::string()), 160));
     lines.push_back({row.value("dataset", ""), row.value("pipeline", ""), std::to_string(ok) + "/" + std::to_string(runs), figure(row, "ate_rmse", " m"), figure(row, "registered", ""),
-                     figure(row, "wall_time", " s"), status});
+                     figure(row, "wall_time", " s"), cellStatus(row)});
   }
   std::vector<std::size_t> w(lines.front().size(), 0);
   for (const auto& l : lines)
