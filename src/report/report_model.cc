@@ -1,6 +1,7 @@
 #include "src/report/report_model.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "src/report/summary.h"
 #include "src/util/error.h"
@@ -18,7 +19,9 @@ std::string joinedReasons(const nlohmann::json& list, const char* field) {
   return out;
 }
 
-ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::string& p, const std::string& key, std::uint64_t seed) {
+// `seed` of the bootstrap CI; none: the cell's mean alone is needed (relative tables, Wilcoxon).
+ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::string& p, const std::string& key,
+                  std::optional<std::uint64_t> seed = std::nullopt) {
   ReportCell c;
   const nlohmann::json* row = summaryRow(s, d, p);
   if (!row) return c;  // NotRun
@@ -41,7 +44,7 @@ ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::stri
   c.mean = m.at("mean");
   c.std = m.at("std");
   c.n = m.at("n");
-  if (m.contains("values")) c.ci = bootstrapMeanCI(m.at("values").get<std::vector<double>>(), seed);
+  if (seed && m.contains("values")) c.ci = bootstrapMeanCI(m.at("values").get<std::vector<double>>(), *seed);
   else c.ci = {c.mean, c.mean};
   c.diverged = !diverged.empty();
   if (c.diverged) c.reason = "diverged " + joinedReasons(diverged, "reason");
@@ -107,7 +110,7 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
     for (const auto& d : r.datasets) {
       std::vector<RelativeCell> row;
       for (std::size_t k = 0; k < relativeKeys().size(); ++k) {
-        const ReportCell a = cellOf(s, d, p, relativeKeys()[k], seed), b = cellOf(s, d, ref, relativeKeys()[k], seed);
+        const ReportCell a = cellOf(s, d, p, relativeKeys()[k]), b = cellOf(s, d, ref, relativeKeys()[k]);
         RelativeCell rc;
         if (a.state == CellState::Value && b.state == CellState::Value && b.mean != 0) {
           rc.value = (a.mean - b.mean) / b.mean;
@@ -127,7 +130,7 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
       rt.means.push_back(counts[k] ? std::optional<double>(sums[k] / counts[k]) : std::nullopt);
     std::vector<double> x, y;
     for (const auto& d : r.datasets) {
-      const ReportCell a = cellOf(s, d, p, "ate_rmse", seed), b = cellOf(s, d, ref, "ate_rmse", seed);
+      const ReportCell a = cellOf(s, d, p, "ate_rmse"), b = cellOf(s, d, ref, "ate_rmse");
       if (a.state == CellState::Value && b.state == CellState::Value) {
         x.push_back(a.mean);
         y.push_back(b.mean);
