@@ -213,8 +213,9 @@ std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summa
   } catch (const std::exception&) {
     page.manifest = nlohmann::json::object();  // the manifest section stays empty; the summary lists the problem
   }
+  if (!page.manifest.is_object()) page.manifest = nlohmann::json::object();  // a damaged manifest: the summary says so
   page.title = "bench: " + page.manifest.value("name", fs::path(run_dir).filename().string());
-  if (fs::is_directory(fs::path(run_dir) / "runs")) page.runs = collectRunDetails(run_dir);
+  if (fs::is_directory(fs::path(run_dir) / "runs")) page.runs = collectRunDetails(run_dir, page.manifest);
   return reportHtml(buildReport(summary, reference, seed), summary, page);
 }
 

@@ -131,14 +131,8 @@ nlohmann::json detailOf(const std::string& run_dir, const std::string& rel, cons
 
 }  // namespace
 
-nlohmann::json collectRunDetails(const std::string& run_dir, std::size_t max_points) {
+nlohmann::json collectRunDetails(const std::string& run_dir, const nlohmann::json& manifest, std::size_t max_points) {
   nlohmann::json out = nlohmann::json::array();
-  nlohmann::json manifest;
-  try {
-    manifest = readJsonFile((fs::path(run_dir) / "manifest.json").string());
-  } catch (const std::exception&) {
-    manifest = nlohmann::json::object();
-  }
   if (manifest.contains("runs") && manifest["runs"].is_array()) {
     for (const auto& r : manifest["runs"])
       out.push_back(detailOf(run_dir, r.value("dir", ""), r.value("dataset", ""), r.value("pipeline", ""), r.value("repeat", -1), max_points));

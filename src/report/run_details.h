@@ -8,8 +8,9 @@
 
 namespace bench {
 
-// One JSON object per planned run (manifest order; every run folder without a manifest), read from run_dir; a run
+// One JSON object per planned run of `manifest` (RUN_DIR/manifest.json, already read; without
+// its "runs", every run folder), read from run_dir; a run
 // without a folder or a readable metrics.json has only its status and reason.
-nlohmann::json collectRunDetails(const std::string& run_dir, std::size_t max_points = 200);
+nlohmann::json collectRunDetails(const std::string& run_dir, const nlohmann::json& manifest, std::size_t max_points = 200);
 
 }  // namespace bench
