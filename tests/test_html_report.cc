@@ -225,5 +225,23 @@ TEST(Gate, BenchCompareOnARealSummaryForEveryGatedMetricAndDirection) {
   EXPECT_EQ(compare(base, {}, "gate-same").code, 0);
 }
 
+
+// A damaged manifest does not cost the tables or the page: the summary names the problem.
+TEST(HtmlReport, ADamagedManifestStillGivesThePage) {
+  const Matrix& m = matrix();
+  const std::string copy = m.dir + "/damaged";
+  fs::remove_all(copy);
+  fs::copy(m.results, copy, fs::copy_options::recursive);
+  for (const char* text : {"[1, 2]", "{not json"}) {
+    writeText(copy, "manifest.json", text);
+    fs::remove(copy + "/index.html");
+    const CliRun r = bench({"summary", copy}, m.dir + "/damaged.log");
+    EXPECT_EQ(r.code, 0) << text << "\n" << r.output;
+    ASSERT_TRUE(fs::exists(copy + "/index.html")) << text;
+    EXPECT_NE(readFile(copy + "/index.html").find("id=\"runs-table\""), std::string::npos);
+  }
+  EXPECT_NE(readFile(copy + "/summary.md").find("manifest.json: unreadable"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace bench
