@@ -47,6 +47,7 @@ add_library(bench_core STATIC
   src/core/stats.cc
   src/core/metrics.cc
   src/core/evaluate.cc
+  src/core/orientation.cc
 )
 target_include_directories(bench_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bench_core PUBLIC Eigen3::Eigen)

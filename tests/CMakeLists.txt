@@ -12,6 +12,7 @@ endfunction()
 
 bench_test(test_eval_reference)
 bench_test(test_core)
+bench_test(test_orientation)
 bench_test(test_trajectory_io)
 bench_test(test_loaders)
 bench_test(test_synthetic)

@@ -13,6 +13,8 @@
 #include <thread>
 
 #include "datasets/synthetic/generator.h"
+#include "src/core/evaluate.h"
+#include "src/io/trajectory_io.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
@@ -223,22 +225,97 @@ TEST(Runner, MissingColmapIsAClearFailure) {
   EXPECT_NE(m["error"].get<std::string>().find("Debian package 'colmap'"), std::string::npos) << m.dump(2);
 }
 
+// bench eval as a command: each option changes what it must, and the figures are the library's.
+// The estimate is the ground truth in another frame (a similarity away), with noise and a
+// camera-side rotation, so that an option the command ignored would show.
 TEST(Runner, BenchEvalCommandLine) {
   const std::string d = scratchDir("runner-eval");
-  const std::string gt = tinyDataset() + "/groundtruth.txt";
-  const CliRun ok = bench({"eval", "--gt", gt, "--est", gt, "--json"}, d + "/ok.log");
-  ASSERT_EQ(ok.code, 0) << ok.output;
-  const auto j = nlohmann::json::parse(ok.output.substr(ok.output.find('{')));
-  EXPECT_EQ(j["association"]["matched"], 20);
-  EXPECT_LT(j["ape"]["translation_m"]["rmse"].get<double>(), 1e-9);
+  const std::string gt_file = tinyDataset() + "/groundtruth.txt";
+  const Trajectory gt = readTrajectory(gt_file);
+  Trajectory est = gt;
+  Sim3 S;
+  S.R = Eigen::AngleAxisd(0.9, Vec3(0.3, 1, -0.2).normalized()).toRotationMatrix();
+  S.t = Vec3(2, -1, 0.5);
+  S.s = 0.5;
+  const Mat3 X = Eigen::AngleAxisd(0.05, Vec3(1, 0.2, 0).normalized()).toRotationMatrix();  // 2.9 deg, camera side
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    Pose& p = est.poses[i];
+    p.block<3, 1>(0, 3) += Vec3(0.004 * std::sin(1.7 * i), 0.003 * std::cos(2.3 * i), 0.002 * std::sin(0.7 * i));
+    p.block<3, 3>(0, 0) = p.block<3, 3>(0, 0) * X;
+    p = S.apply(p);
+  }
+  const std::string est_file = d + "/est.txt";
+  writeTum(est_file, est);
+  auto cli = [&](const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> args = {"eval", "--gt", gt_file, "--est", est_file, "--json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun r = bench(args, d + "/" + name + ".log");
+    EXPECT_EQ(r.code, 0) << r.output;
+    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  };
+  auto expectSame = [](const nlohmann::json& j, const EvalResult& lib, const std::string& what) {
+    EXPECT_NEAR(j["ape"]["translation_m"]["rmse"].get<double>(), lib.ape_translation.rmse, 1e-9) << what;
+    EXPECT_NEAR(j["ape"]["rotation_deg"]["mean"].get<double>(), lib.ape_rotation_deg.mean, 1e-7) << what;
+    EXPECT_NEAR(j["alignment"]["scale"].get<double>(), lib.alignment.s, 1e-9) << what;
+    EXPECT_NEAR(j["rpe"]["translation_m"]["rmse"].get<double>(), lib.rpe_translation->rmse, 1e-9) << what;
+    EXPECT_EQ(j["rpe"]["pairs"].get<std::size_t>(), lib.rpe_pairs) << what;
+    EXPECT_EQ(j["association"]["matched"].get<std::size_t>(), lib.matched) << what;
+  };
+  // The file is written with 9 digits: the library evaluates what the command reads.
+  const Trajectory est_read = readTrajectory(est_file);
+  EvalOptions o;
+  const nlohmann::json sim3 = cli({}, "sim3");
+  expectSame(sim3, evaluate(gt, est_read, o), "sim3");
+  EXPECT_NEAR(sim3["alignment"]["scale"].get<double>(), 2.0, 0.01);
+  EXPECT_LT(sim3["ape"]["translation_m"]["rmse"].get<double>(), 0.006);
+  EXPECT_NEAR(sim3["rotation_offset"]["camera_offset_deg"].get<double>(), 0.05 * 180 / M_PI, 0.05);  // 20 noisy poses
+  o.alignment = Alignment::Se3;
+  const nlohmann::json se3 = cli({"--align", "se3"}, "se3");
+  expectSame(se3, evaluate(gt, est_read, o), "se3");
+  EXPECT_EQ(se3["alignment"]["scale"].get<double>(), 1.0);
+  EXPECT_GT(se3["ape"]["translation_m"]["rmse"].get<double>(), 0.1) << "a rigid fit cannot undo the half scale";
+  o = EvalOptions();
+  o.rotation_offset = RotationOffset::Estimate;
+  o.rotation_fit = RotationFit::Orientations;
+  const nlohmann::json both = cli({"--rotation-offset", "estimate", "--align-rotation", "orientations"}, "offsets");
+  expectSame(both, evaluate(gt, est_read, o), "offsets");
+  EXPECT_LT(both["ape"]["rotation_deg"]["mean"].get<double>(), 0.05);
+  EXPECT_GT(sim3["ape"]["rotation_deg"]["mean"].get<double>(), 2.5);
+  EXPECT_EQ(both["alignment"]["rotation_fit"], "orientations");
+  EXPECT_TRUE(both["rotation_offset"]["removed"].get<bool>());
+  o = EvalOptions();
+  o.n_to_align = 5;
+  o.rpe.delta = 3;
+  expectSame(cli({"--n-to-align", "5", "--delta", "3"}, "n5"), evaluate(gt, est_read, o), "n-to-align 5, delta 3");
+  o = EvalOptions();
+  o.association = AssociationMode::Tum;
+  o.max_diff = 0.02;
+  o.rpe.delta = 0.2;
+  o.rpe.unit = DeltaUnit::Meters;
+  o.rpe.all_pairs = true;
+  o.rpe.rel_tol = 0.5;
+  expectSame(cli({"--association", "tum", "--max-diff", "0.02", "--delta", "0.2", "--delta-unit", "m", "--all-pairs", "--rel-tol", "0.5"}, "metres"),
+             evaluate(gt, est_read, o), "metres, all pairs, rel_tol");
+  // Text output: the same figure, printed.
+  const CliRun text = bench({"eval", "--gt", gt_file, "--est", est_file}, d + "/text.log");
+  ASSERT_EQ(text.code, 0);
+  char rmse[32];
+  std::snprintf(rmse, sizeof rmse, "%12.9f", sim3["ape"]["translation_m"]["rmse"].get<double>());
+  EXPECT_NE(text.output.find(std::string("APE translation (m)    ") + rmse), std::string::npos) << text.output;
+  std::snprintf(rmse, sizeof rmse, "%.4f", sim3["rotation_offset"]["camera_offset_deg"].get<double>());
+  EXPECT_NE(text.output.find(std::string("constant camera-side offset ") + rmse + " deg"), std::string::npos) << text.output;
+  // Bad input: exit 2 naming the file; no overlap in time; a bad option value.
   std::ofstream(d + "/bad.txt") << "1 2 3\n";
-  const CliRun bad = bench({"eval", "--gt", gt, "--est", d + "/bad.txt"}, d + "/bad.log");
+  const CliRun bad = bench({"eval", "--gt", gt_file, "--est", d + "/bad.txt"}, d + "/bad.log");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("bad.txt"), std::string::npos) << bad.output;
   std::ofstream(d + "/late.txt") << "5000 0 0 0 0 0 0 1\n5001 0 0 0 0 0 0 1\n5002 1 0 0 0 0 0 1\n";
-  const CliRun late = bench({"eval", "--gt", gt, "--est", d + "/late.txt"}, d + "/late.log");
+  const CliRun late = bench({"eval", "--gt", gt_file, "--est", d + "/late.txt"}, d + "/late.log");
   EXPECT_EQ(late.code, 2);
   EXPECT_NE(late.output.find("no overlap"), std::string::npos) << late.output;
+  const CliRun sideways = bench({"eval", "--gt", gt_file, "--est", est_file, "--align-rotation", "sideways"}, d + "/sideways.log");
+  EXPECT_EQ(sideways.code, 2);
+  EXPECT_NE(sideways.output.find("align_rotation must be positions or orientations"), std::string::npos) << sideways.output;
 }
 
 }  // namespace

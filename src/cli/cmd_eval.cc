@@ -14,6 +14,26 @@
 #include "src/util/text.h"
 
 namespace bench {
+namespace {
+// The evaluation flags over `o` (the defaults, or the options a run was made with).
+void applyEvalFlags(const Args& a, EvalOptions& o) {
+  try {
+    if (a.has("align")) o.alignment = parseAlignment(a.text("align", ""));
+    if (a.has("align-rotation")) o.rotation_fit = parseRotationFit(a.text("align-rotation", ""));
+    if (a.has("rotation-offset")) o.rotation_offset = parseRotationOffset(a.text("rotation-offset", ""));
+    if (a.has("association")) o.association = parseAssociation(a.text("association", ""));
+    if (a.has("delta-unit")) o.rpe.unit = parseDeltaUnit(a.text("delta-unit", ""));
+  } catch (const std::invalid_argument& e) {
+    throw Error(e.what());
+  }
+  o.n_to_align = static_cast<long>(a.integer("n-to-align", o.n_to_align, -1, 1000000000000LL));
+  o.max_diff = a.number("max-diff", o.max_diff);
+  o.rpe.delta = a.number("delta", o.rpe.delta);
+  o.rpe.rel_tol = a.number("rel-tol", o.rpe.rel_tol);
+  if (a.flag("all-pairs")) o.rpe.all_pairs = true;
+  if (a.flag("kitti-segments")) o.kitti_segments = true;
+}
+}  // namespace
 
 int cmdEval(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
@@ -22,11 +42,16 @@ int cmdEval(int argc, char** argv) {
           "  --gt-format, --est-format auto|tum|kitti|euroc|colmap   (default auto)\n"
           "  --gt-times FILE, --est-times FILE   stamps for KITTI files (one per line)\n"
           "  --align sim3|se3|none               (default sim3)\n"
+          "  --align-rotation positions|orientations\n"
+          "                                      fit the alignment's rotation on positions (default, as evo) or orientations\n"
+          "  --rotation-offset none|estimate     remove a constant camera-side rotation before the errors (default none;\n"
+          "                                      it is always estimated and printed)\n"
           "  --n-to-align N                      align on the first N matched poses\n"
           "  --association evo|tum|index         (default evo; index when a file has no stamps)\n"
           "  --max-diff S                        association tolerance in seconds (default 0.01)\n"
           "  --delta D --delta-unit frames|m     RPE step (default 1 frames)\n"
           "  --all-pairs                         RPE over all pairs instead of consecutive ones\n"
+          "  --rel-tol F                         metres mode, all pairs: keep pairs within F x delta (default 0.1)\n"
           "  --kitti-segments                    also the KITTI devkit segment metric (100..800 m)\n"
           "  --expected-frames N                 frames the pipeline was asked for (registered fraction)\n"
           "  --json                              print every figure as JSON (the keys of metrics.json)\n\n"
@@ -37,7 +62,7 @@ int cmdEval(int argc, char** argv) {
     }
   const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments"},
                {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
-                "delta", "delta-unit", "expected-frames", "run", "out"});
+                "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol"});
   if (a.has("run")) {
     const std::string dir = a.text("run", "");
     CellSpec spec;
@@ -49,18 +74,7 @@ int cmdEval(int argc, char** argv) {
     const std::string out = a.text("out", "");
     if (!out.empty()) refuseInside(out, dir, "--out: a re-evaluation is not written into the run folder it re-evaluates");
     EvalOptions o = spec.eval;
-    try {
-      if (a.has("align")) o.alignment = parseAlignment(a.text("align", ""));
-      if (a.has("association")) o.association = parseAssociation(a.text("association", ""));
-      if (a.has("delta-unit")) o.rpe.unit = parseDeltaUnit(a.text("delta-unit", ""));
-    } catch (const std::invalid_argument& e) {
-      throw Error(e.what());
-    }
-    o.n_to_align = static_cast<long>(a.integer("n-to-align", o.n_to_align, -1, 1000000000000LL));
-    o.max_diff = a.number("max-diff", o.max_diff);
-    o.rpe.delta = a.number("delta", o.rpe.delta);
-    if (a.flag("all-pairs")) o.rpe.all_pairs = true;
-    if (a.flag("kitti-segments")) o.kitti_segments = true;
+    applyEvalFlags(a, o);
     const nlohmann::json j = evaluateRun(dir, spec.dataset, o, "");
     if (out.empty()) std::printf("%s\n", j.dump(2).c_str());
     else writeFileAtomic(out, j.dump(2) + "\n");
@@ -75,19 +89,9 @@ int cmdEval(int argc, char** argv) {
                           (t == &gt ? a.text("gt", "") : a.text("est", "")).c_str(), dup);
   }
   EvalOptions o;
-  try {
-    o.alignment = parseAlignment(a.text("align", "sim3"));
-    const std::string assoc = a.text("association", gt.hasStamps() && est.hasStamps() ? "evo" : "index");
-    o.association = parseAssociation(assoc);
-    o.rpe.unit = parseDeltaUnit(a.text("delta-unit", "frames"));
-  } catch (const std::invalid_argument& e) {
-    throw Error(e.what());
-  }
-  o.n_to_align = static_cast<long>(a.integer("n-to-align", -1, -1, 1000000000000LL));
-  o.max_diff = a.number("max-diff", 0.01);
-  o.rpe.delta = a.number("delta", 1.0);
-  o.rpe.all_pairs = a.flag("all-pairs");
-  o.kitti_segments = a.flag("kitti-segments");
+  // Without stamps on both sides, poses are matched by index.
+  if (!(gt.hasStamps() && est.hasStamps())) o.association = AssociationMode::Index;
+  applyEvalFlags(a, o);
   o.expected_frames = static_cast<std::size_t>(a.integer("expected-frames", 0, 0, 1000000000000LL));
   EvalResult r;
   try {

@@ -168,12 +168,22 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
   try {
     o.alignment = parseAlignment(r.text("alignment", "sim3"));
   } catch (const std::exception& e) {
     r.fail("alignment", e.what());
+  }
+  try {
+    o.rotation_fit = parseRotationFit(r.text("align_rotation", "positions"));
+  } catch (const std::exception& e) {
+    r.fail("align_rotation", e.what());
+  }
+  try {
+    o.rotation_offset = parseRotationOffset(r.text("rotation_offset", "none"));
+  } catch (const std::exception& e) {
+    r.fail("rotation_offset", e.what());
   }
   o.n_to_align = static_cast<long>(r.integer("n_to_align", -1, -1, 1000000000000LL));
   try {
@@ -285,14 +295,21 @@ PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
 }
 
 nlohmann::json evalOptionsToJson(const EvalOptions& o) {
-  return {{"alignment", toString(o.alignment)}, {"n_to_align", o.n_to_align}, {"association", toString(o.association)},
+  nlohmann::json j = {{"alignment", toString(o.alignment)}, {"n_to_align", o.n_to_align}, {"association", toString(o.association)},
           {"max_diff", o.max_diff}, {"kitti_segments", o.kitti_segments},
           {"rpe", {{"delta", o.rpe.delta}, {"unit", toString(o.rpe.unit)}, {"all_pairs", o.rpe.all_pairs}, {"rel_tol", o.rpe.rel_tol}}}};
+  // Written only when not the default, so that runs made before these options existed keep
+  // their identity (and --resume keeps them).
+  if (o.rotation_fit != RotationFit::Positions) j["align_rotation"] = toString(o.rotation_fit);
+  if (o.rotation_offset != RotationOffset::None) j["rotation_offset"] = toString(o.rotation_offset);
+  return j;
 }
 
 EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
   EvalOptions o;
   o.alignment = parseAlignment(j.at("alignment"));
+  o.rotation_fit = parseRotationFit(j.value("align_rotation", "positions"));
+  o.rotation_offset = parseRotationOffset(j.value("rotation_offset", "none"));
   o.n_to_align = j.at("n_to_align");
   o.association = parseAssociation(j.at("association"));
   o.max_diff = j.at("max_diff");

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "src/core/orientation.h"
+
 namespace bench {
 namespace {
 constexpr double kDeg = 180.0 / M_PI;
@@ -22,6 +24,13 @@ Stats scaled(Stats s, double f) {
   s.max *= f;
   s.sse *= f * f;
   return s;
+}
+void checkOrientations(const std::vector<Mat3>& est, const std::vector<Mat3>& gt, EvalResult::OrientationCheck& c) {
+  c.camera_offset = cameraRotationOffset(est, gt);
+  c.camera_offset_deg = rotationAngle(c.camera_offset) * kDeg;
+  c.mean_without_camera_offset_deg = meanAngle(est, gt, Mat3::Identity(), c.camera_offset) * kDeg;
+  const BothOffsets b = bothRotationOffsets(est, gt);
+  c.mean_without_both_offsets_deg = meanAngle(est, gt, b.world, b.camera) * kDeg;
 }
 }  // namespace
 
@@ -52,6 +61,18 @@ const char* toString(AssociationMode m) {
   return "?";
 }
 const char* toString(DeltaUnit u) { return u == DeltaUnit::Frames ? "frames" : "m"; }
+const char* toString(RotationFit f) { return f == RotationFit::Positions ? "positions" : "orientations"; }
+const char* toString(RotationOffset o) { return o == RotationOffset::None ? "none" : "estimate"; }
+RotationFit parseRotationFit(const std::string& s) {
+  if (s == "positions") return RotationFit::Positions;
+  if (s == "orientations") return RotationFit::Orientations;
+  throw std::invalid_argument("align_rotation must be positions or orientations, not '" + s + "'");
+}
+RotationOffset parseRotationOffset(const std::string& s) {
+  if (s == "none") return RotationOffset::None;
+  if (s == "estimate") return RotationOffset::Estimate;
+  throw std::invalid_argument("rotation_offset must be none or estimate, not '" + s + "'");
+}
 
 Alignment parseAlignment(const std::string& s) {
   if (s == "sim3") return Alignment::Sim3;
@@ -93,29 +114,67 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
   r.gt_matched = gt.subset(a.ref);
   Trajectory est_m = est.subset(a.est);
 
+  const auto rotations = [](const Trajectory& t, long n) {
+    std::vector<Mat3> out;
+    for (long i = 0; i < n; ++i) out.push_back(t.poses[static_cast<std::size_t>(i)].block<3, 3>(0, 0));
+    return out;
+  };
+  const long all = static_cast<long>(a.size());
+  const std::vector<Mat3> gt_r = rotations(r.gt_matched, all);
+  Mat3 camera = Mat3::Identity();  // the camera-side offset removed (rotation_offset: estimate)
   if (opts.alignment != Alignment::None) {
-    const long n = opts.n_to_align < 0 ? static_cast<long>(a.size()) : std::min<long>(opts.n_to_align, static_cast<long>(a.size()));
+    const long n = opts.n_to_align < 0 ? all : std::min<long>(opts.n_to_align, all);
     if (n < 3) throw std::invalid_argument("n_to_align leaves fewer than 3 poses to align");
     const Eigen::Matrix3Xd x = est_m.positions().leftCols(n);
     const Eigen::Matrix3Xd y = r.gt_matched.positions().leftCols(n);
-    r.alignment = umeyamaAlignment(x, y, opts.alignment == Alignment::Sim3);
-    // Ground truth on a line (a dolly, a rail, ViSP's Castle-simu): the positions leave the turn
-    // about the line free, so it is fitted on the orientations instead of left to the noise.
-    if (const std::optional<Vec3> axis = collinearAxis(y)) {
-      std::vector<Mat3> est_r, gt_r;
-      for (long i = 0; i < n; ++i) {
-        est_r.push_back(r.alignment.R * est_m.poses[static_cast<std::size_t>(i)].block<3, 3>(0, 0));
-        gt_r.push_back(r.gt_matched.poses[static_cast<std::size_t>(i)].block<3, 3>(0, 0));
+    const bool scale = opts.alignment == Alignment::Sim3;
+    if (opts.rotation_fit == RotationFit::Orientations) {
+      // The rotation from the orientations (with the camera-side offset when it is removed: the
+      // two are fitted together), scale and translation from the positions.
+      const std::vector<Mat3> est_r = rotations(est_m, n);
+      const std::vector<Mat3> gt_n(gt_r.begin(), gt_r.begin() + n);
+      Mat3 world;
+      if (opts.rotation_offset == RotationOffset::Estimate) {
+        const BothOffsets b = bothRotationOffsets(est_r, gt_n);
+        world = b.world;
+        camera = b.camera;
+      } else {
+        world = worldRotationOffset(est_r, gt_n);
       }
-      const double angle = rotationAboutAxis(est_r, gt_r, *axis);
-      const Mat3 turn = axisRotation(*axis, angle);
-      const Vec3 c = y.rowwise().mean();
-      r.alignment.R = turn * r.alignment.R;
-      r.alignment.t = turn * (r.alignment.t - c) + c;
-      r.collinear_axis = *axis;
-      r.turn_about_axis_deg = angle * kDeg;
+      r.alignment = alignmentWithRotation(x, y, world, scale);
+    } else {
+      r.alignment = umeyamaAlignment(x, y, scale);
+      // Ground truth on a line (a dolly, a rail, ViSP's Castle-simu): the positions leave the turn
+      // about the line free, so it is fitted on the orientations instead of left to the noise.
+      if (const std::optional<Vec3> axis = collinearAxis(y)) {
+        std::vector<Mat3> est_r = rotations(est_m, n);
+        for (Mat3& R : est_r) R = r.alignment.R * R;
+        const double angle = rotationAboutAxis(est_r, std::vector<Mat3>(gt_r.begin(), gt_r.begin() + n), *axis);
+        const Mat3 turn = axisRotation(*axis, angle);
+        const Vec3 c = y.rowwise().mean();
+        r.alignment.R = turn * r.alignment.R;
+        r.alignment.t = turn * (r.alignment.t - c) + c;
+        r.collinear_axis = *axis;
+        r.turn_about_axis_deg = angle * kDeg;
+      }
     }
     for (Pose& p : est_m.poses) p = r.alignment.apply(p);
+  }
+  // What is constant in the orientation errors, on every matched pose (docs/metrics.md).
+  {
+    const std::vector<Mat3> est_r = rotations(est_m, all);
+    checkOrientations(est_r, gt_r, r.orientation);
+    if (opts.rotation_offset == RotationOffset::Estimate) {
+      if (opts.alignment == Alignment::None || opts.rotation_fit == RotationFit::Positions) {
+        camera = r.orientation.camera_offset;
+      } else {  // fitted with the alignment's rotation: that is the one removed and reported
+        r.orientation.camera_offset = camera;
+        r.orientation.camera_offset_deg = rotationAngle(camera) * kDeg;
+        r.orientation.mean_without_camera_offset_deg = meanAngle(est_r, gt_r, Mat3::Identity(), camera) * kDeg;
+      }
+      r.orientation.removed = true;
+      for (Pose& p : est_m.poses) p.block<3, 3>(0, 0) = p.block<3, 3>(0, 0) * camera;
+    }
   }
   r.est_aligned = est_m;
 
@@ -140,6 +199,18 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
   if (!rel.pairs.empty()) {
     r.rpe_translation = computeStats(rel.translation);
     r.rpe_rotation_deg = scaled(computeStats(rel.rotation), kDeg);
+  }
+  if (r.rpe_rotation_deg && r.ape_rotation_deg.mean >= kRotationWarningMinDeg &&
+      r.ape_rotation_deg.mean >= kRotationWarningRatio * r.rpe_rotation_deg->mean) {
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "absolute rotation errors (mean %.3g deg) are %.0fx the relative ones (%.3g deg): they measure something slow or "
+                  "constant, not the error from pose to pose; %.3g deg remain without a constant camera-side rotation (%.3g deg%s), "
+                  "%.3g deg without constant rotations on both sides (docs/metrics.md, \"Rotation offsets\": align_rotation, rotation_offset)",
+                  r.ape_rotation_deg.mean, r.ape_rotation_deg.mean / std::max(r.rpe_rotation_deg->mean, 1e-12), r.rpe_rotation_deg->mean,
+                  r.orientation.mean_without_camera_offset_deg, r.orientation.camera_offset_deg, r.orientation.removed ? ", removed" : "",
+                  r.orientation.mean_without_both_offsets_deg);
+    r.rotation_warning = b;
   }
   if (opts.kitti_segments) r.kitti = kittiSegmentErrors(r.gt_matched, est.subset(a.est));
   // Values that overflow the arithmetic (coordinates near the double range) give inf/NaN figures:

@@ -10,9 +10,18 @@
 namespace bench {
 
 enum class Alignment { Sim3, Se3, None };
+// What the alignment's rotation is fitted on: the positions (Umeyama, as evo does) or the
+// orientations (W minimising the angles between gt_i and W est_i; scale and translation then
+// from the positions). docs/metrics.md, "Rotation offsets".
+enum class RotationFit { Positions, Orientations };
+// A constant rotation on the camera side (gt_i ~ est_i X): always estimated and reported; with
+// Estimate it is also removed before the errors are computed.
+enum class RotationOffset { None, Estimate };
 
 struct EvalOptions {
   Alignment alignment = Alignment::Sim3;
+  RotationFit rotation_fit = RotationFit::Positions;
+  RotationOffset rotation_offset = RotationOffset::None;
   long n_to_align = -1;  // -1: all matched poses
   AssociationMode association = AssociationMode::Evo;
   double max_diff = 0.01;  // seconds
@@ -29,6 +38,10 @@ struct EvalOptions {
 const char* toString(Alignment a);
 const char* toString(AssociationMode m);
 const char* toString(DeltaUnit u);
+const char* toString(RotationFit f);
+const char* toString(RotationOffset o);
+RotationFit parseRotationFit(const std::string& s);          // positions | orientations
+RotationOffset parseRotationOffset(const std::string& s);    // none | estimate
 Alignment parseAlignment(const std::string& s);        // sim3 | se3 | none
 AssociationMode parseAssociation(const std::string& s);  // evo | tum | index
 DeltaUnit parseDeltaUnit(const std::string& s);        // frames | m
@@ -43,6 +56,19 @@ struct EvalResult {
   // turn about it fitted on the orientations, which the alignment includes.
   std::optional<Vec3> collinear_axis;
   double turn_about_axis_deg = 0;
+  // Constant rotations found between the aligned orientations and the ground truth's (on every
+  // matched pose): the camera-side X (gt_i ~ est_i X) and what the mean absolute rotation error
+  // would be without it, and without the best constant rotations on both sides.
+  struct OrientationCheck {
+    Mat3 camera_offset = Mat3::Identity();
+    double camera_offset_deg = 0;
+    double mean_without_camera_offset_deg = 0;
+    double mean_without_both_offsets_deg = 0;
+    bool removed = false;  // rotation_offset: estimate: the errors below are after removing X
+  } orientation;
+  // Non-empty when the absolute rotation errors are large against the relative ones (see
+  // kRotationWarning*): they then measure mostly something constant, not the error over time.
+  std::string rotation_warning;
   // absolute errors (after alignment); rotation figures in degrees
   Stats ape_translation, ape_rotation_deg;
   // last matched pose
@@ -67,6 +93,10 @@ struct EvalResult {
 constexpr double kDivergedAteShareOfExtent = 0.10;  // ATE rmse above 10 % of the trajectory's extent
 constexpr double kDivergedRotationDeg = 30.0;       // APE rotation rmse above 30 degrees
 constexpr double kDegenerateScale = 1e4;            // Sim(3) scale outside [1e-4, 1e4]
+// The rotation warning: mean absolute rotation error at least 1 degree and at least 5 times the
+// mean relative one.
+constexpr double kRotationWarningMinDeg = 1.0;
+constexpr double kRotationWarningRatio = 5.0;
 constexpr double kDivergedC2MShareOfScene = 0.10;   // C2M median above 10 % of the mesh's extent
 
 // Throws std::invalid_argument (empty trajectory, no overlap in time, too few matches, ...).

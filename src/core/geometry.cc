@@ -145,6 +145,27 @@ Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool
   return out;
 }
 
+Sim3 alignmentWithRotation(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const Mat3& R, bool with_scale) {
+  if (x.cols() != y.cols()) throw std::invalid_argument("alignment: point sets differ in size");
+  if (x.cols() < 1) throw std::invalid_argument("alignment: no point pairs");
+  const Vec3 mx = x.rowwise().mean();
+  const Vec3 my = y.rowwise().mean();
+  const Eigen::Matrix3Xd xc = x.colwise() - mx;
+  const Eigen::Matrix3Xd yc = y.colwise() - my;
+  Sim3 out;
+  out.R = R;
+  if (with_scale) {
+    const double sxx = xc.squaredNorm();
+    if (!(sxx > 1e-20 * std::max(1.0, mx.squaredNorm()) * static_cast<double>(x.cols())))
+      throw std::invalid_argument("the estimated positions are all in one place: the scale of a sim3 alignment is undefined");
+    // d/ds sum |s R xc - yc|^2 = 0; a negative scale (an estimate pointing backwards) is no alignment.
+    out.s = std::max(0.0, (yc.cwiseProduct(R * xc)).sum() / sxx);
+    if (!(out.s > 0)) throw std::invalid_argument("the estimate moves against the ground truth under the fitted rotation: no positive scale aligns them");
+  }
+  out.t = my - out.s * (R * mx);
+  return out;
+}
+
 std::optional<Vec3> collinearAxis(const Eigen::Matrix3Xd& y, double ratio) {
   if (y.cols() < 2) return std::nullopt;
   const Eigen::Matrix3Xd yc = y.colwise() - Vec3(y.rowwise().mean());

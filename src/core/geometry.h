@@ -52,6 +52,9 @@ struct Sim3 {
 // std::invalid_argument when the alignment is undefined: the target points (ground truth) all
 // in one place, or, with scale, the source points (estimate) all in one place.
 Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale);
+// The least-squares scale (with_scale) and translation of y ~ s R x + t for a given rotation R.
+// Throws like umeyamaAlignment when they are undefined.
+Sim3 alignmentWithRotation(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const Mat3& R, bool with_scale);
 
 // Points on a line fix no rotation about that line: a least-squares alignment onto them is free to
 // turn about it (Umeyama's answer is then set by the estimate's noise). Returns the line's unit

@@ -16,12 +16,26 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   j["registered"] = {{"expected_frames", r.expected_frames}, {"matched_frames", r.matched}, {"fraction", r.registered_fraction}};
   nlohmann::json R = nlohmann::json::array();
   for (int i = 0; i < 3; ++i) R.push_back({r.alignment.R(i, 0), r.alignment.R(i, 1), r.alignment.R(i, 2)});
-  j["alignment"] = {{"type", toString(o.alignment)}, {"n_to_align", o.n_to_align}, {"scale", r.alignment.s},
+  j["alignment"] = {{"type", toString(o.alignment)}, {"rotation_fit", toString(o.rotation_fit)}, {"n_to_align", o.n_to_align}, {"scale", r.alignment.s},
                     {"rotation", R}, {"translation", {r.alignment.t[0], r.alignment.t[1], r.alignment.t[2]}}};
   if (r.collinear_axis)
     j["alignment"]["collinear_ground_truth"] = {{"axis", {(*r.collinear_axis)[0], (*r.collinear_axis)[1], (*r.collinear_axis)[2]}},
                                                 {"turn_about_axis_deg", r.turn_about_axis_deg},
                                                 {"note", "the ground truth lies on a line: the turn about it is fitted on the orientations"}};
+  {
+    const EvalResult::OrientationCheck& c = r.orientation;
+    const Eigen::AngleAxisd aa(c.camera_offset);
+    const Eigen::Vector4d q = quaternionFromRotation(c.camera_offset);
+    j["rotation_offset"] = {{"mode", toString(o.rotation_offset)},
+                            {"removed", c.removed},
+                            {"camera_offset_deg", c.camera_offset_deg},
+                            {"camera_offset_axis", {aa.axis()[0], aa.axis()[1], aa.axis()[2]}},
+                            {"camera_offset_quaternion_xyzw", {q[0], q[1], q[2], q[3]}},
+                            {"ape_rotation_mean_without_camera_offset_deg", c.mean_without_camera_offset_deg},
+                            {"ape_rotation_mean_without_both_offsets_deg", c.mean_without_both_offsets_deg}};
+    j["warnings"] = nlohmann::json::array();
+    if (!r.rotation_warning.empty()) j["warnings"].push_back(r.rotation_warning);
+  }
   j["ape"] = {{"translation_m", statsToJson(r.ape_translation)}, {"rotation_deg", statsToJson(r.ape_rotation_deg)}};
   j["last_pose"] = {{"translation_m", r.last_translation}, {"rotation_deg", r.last_rotation_deg}, {"yaw_deg", r.last_yaw_deg},
                     {"pitch_deg", r.last_pitch_deg}, {"roll_deg", r.last_roll_deg}};
@@ -55,8 +69,14 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   out += b;
   std::snprintf(b, sizeof b, "registered   %.4f (%zu of %zu expected frames)\n", r.registered_fraction, r.matched, r.expected_frames);
   out += b;
-  std::snprintf(b, sizeof b, "alignment    %s%s, scale %.10f\n", toString(o.alignment),
+  std::snprintf(b, sizeof b, "alignment    %s%s%s, scale %.10f\n", toString(o.alignment),
+                o.rotation_fit == RotationFit::Orientations ? ", rotation fitted on the orientations" : "",
                 o.n_to_align > 0 ? (" on the first " + std::to_string(o.n_to_align)).c_str() : "", r.alignment.s);
+  out += b;
+  std::snprintf(b, sizeof b, "rotation     constant camera-side offset %.4f deg (%s); mean APE rotation without it %.4f deg, "
+                "without constant rotations on both sides %.4f deg\n",
+                r.orientation.camera_offset_deg, r.orientation.removed ? "removed from the errors below" : "not removed",
+                r.orientation.mean_without_camera_offset_deg, r.orientation.mean_without_both_offsets_deg);
   out += b;
   if (r.collinear_axis) {
     std::snprintf(b, sizeof b, "             the ground truth lies on a line: the turn about it (%.4f deg) is fitted on the orientations\n",
@@ -80,6 +100,7 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   std::snprintf(b, sizeof b, "pairwise     translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n",
                 r.pairwise_translation, r.pairwise_rotation_deg, r.pairwise_yaw_deg, r.pairwise_pitch_deg, r.pairwise_roll_deg);
   out += b;
+  if (!r.rotation_warning.empty()) out += "\nWARNING      " + r.rotation_warning + "\n";
   if (!r.diverged_reason.empty()) out += "\nDIVERGED     " + r.diverged_reason + " (the figures above are of a broken result)\n";
   if (r.kitti) {
     std::snprintf(b, sizeof b, "KITTI segments  %zu: translation %.4f %%, rotation %.6f deg/m\n", r.kitti->segments,

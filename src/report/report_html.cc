@@ -194,6 +194,14 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
     o << "</ul></section>\n";
   }
   overview(o, s);
+  bool warned = false;
+  for (const CellNote& n : r.notes) {
+    if (n.warnings.empty()) continue;
+    if (!warned) o << "<section id=\"warnings\" class=\"warnings\"><h2>Warnings</h2><p class=\"note\">The numbers are kept; read them with the warning.</p><ul>";
+    warned = true;
+    o << "<li>" << esc(n.dataset) << " / " << esc(n.pipeline) << ": " << esc(n.warnings) << "</li>";
+  }
+  if (warned) o << "</ul></section>\n";
   paperTables(o, r);
   runsTable(o, page.runs);
   manifestSection(o, page.manifest);

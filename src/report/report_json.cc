@@ -37,7 +37,7 @@ std::string reportJson(const ReportModel& r) {
     j["relative"].push_back(jr);
   }
   nlohmann::json notes = nlohmann::json::array();
-  for (const CellNote& n : r.notes) notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}});
+  for (const CellNote& n : r.notes) notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}, {"warnings", n.warnings}});
   j["notes"] = notes;
   return j.dump(2) + "\n";
 }

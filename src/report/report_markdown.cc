@@ -65,10 +65,11 @@ std::string reportMarkdown(const ReportModel& r) {
     out << "\n";
     if (t.wilcoxon) out << "\n" << wilcoxonLine(t) << "\n";
   }
-  if (!r.notes.empty()) out << "\n## Failed and diverged runs\n\n";
+  if (!r.notes.empty()) out << "\n## Failed, diverged and warned-of runs\n\n";
   for (const CellNote& n : r.notes) {
     if (!n.failed.empty()) out << "- " << n.dataset << " / " << n.pipeline << " failed " << n.failed << "\n";
     if (!n.diverged.empty()) out << "- " << n.dataset << " / " << n.pipeline << " diverged " << n.diverged << "\n";
+    if (!n.warnings.empty()) out << "- " << n.dataset << " / " << n.pipeline << " warning " << n.warnings << "\n";
   }
   for (const auto& p : r.problems) out << "\n- problem: " << p << "\n";
   return out.str();
@@ -88,6 +89,13 @@ std::string metricTablesMarkdown(const ReportModel& r) {
       }
       o << "\n";
     }
+  }
+  bool warned = false;
+  for (const CellNote& n : r.notes) {
+    if (n.warnings.empty()) continue;
+    if (!warned) o << "\n## Warnings (numbers kept; read them with the warning)\n\n";
+    warned = true;
+    o << "- " << n.dataset << " / " << n.pipeline << ": " << n.warnings << "\n";
   }
   return o.str();
 }

@@ -70,10 +70,11 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
     throw Error("--reference: no pipeline '" + ref + "' in the results");
 
   for (const auto& row : s.at("rows")) {
-    CellNote n{row.value("dataset", ""), row.value("pipeline", ""), "", ""};
+    CellNote n{row.value("dataset", ""), row.value("pipeline", ""), "", "", ""};
     if (row.contains("failures")) n.failed = joinedReasons(row["failures"], "error");
     if (row.contains("diverged") && row["diverged"].is_array()) n.diverged = joinedReasons(row["diverged"], "reason");
-    if (!n.failed.empty() || !n.diverged.empty()) r.notes.push_back(n);
+    if (row.contains("warnings") && row["warnings"].is_array()) n.warnings = joinedReasons(row["warnings"], "warning");
+    if (!n.failed.empty() || !n.diverged.empty() || !n.warnings.empty()) r.notes.push_back(n);
   }
   for (const std::string& key : keys) {
     ReportTable t;

@@ -49,9 +49,9 @@ struct RelativeTable {
   std::optional<WilcoxonResult> wilcoxon;
 };
 
-// A cell with failed or diverged repeats: the reasons, per repeat ("#K: reason; ...").
+// A cell with failed, diverged or warned-of repeats: the reasons, per repeat ("#K: reason; ...").
 struct CellNote {
-  std::string dataset, pipeline, failed, diverged;
+  std::string dataset, pipeline, failed, diverged, warnings;
 };
 
 struct ReportModel {

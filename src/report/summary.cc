@@ -146,7 +146,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       if (it == cells.end()) continue;
       nlohmann::json row = {{"dataset", ds}, {"pipeline", pl}, {"runs", it->second.runs.size()}};
       int ok = 0, missing = 0;
-      nlohmann::json failures = nlohmann::json::array(), diverged = nlohmann::json::array();
+      nlohmann::json failures = nlohmann::json::array(), diverged = nlohmann::json::array(), warnings = nlohmann::json::array();
       std::map<std::string, std::vector<double>> values;
       for (const auto& r : it->second.runs) {
         if (r.value("status", "") != "ok") {
@@ -162,6 +162,11 @@ nlohmann::json collectSummary(const std::string& run_dir) {
         }
         ++ok;
         if (r.contains("diverged") && r["diverged"].is_string()) diverged.push_back({{"repeat", r.value("repeat", -1)}, {"reason", r["diverged"]}});
+        // What the evaluator warns of (rotation errors that are mostly a constant): kept with the row.
+        static const nlohmann::json::json_pointer kWarnings("/eval/warnings");
+        if (r.contains(kWarnings) && r[kWarnings].is_array())
+          for (const auto& w : r[kWarnings])
+            if (w.is_string()) warnings.push_back({{"repeat", r.value("repeat", -1)}, {"warning", w}});
         for (const MetricDef& m : summaryMetrics()) {
           const nlohmann::json::json_pointer ptr(m.pointer);
           if (r.contains(ptr) && r[ptr].is_number()) values[m.key].push_back(r[ptr].get<double>());
@@ -171,6 +176,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       row["missing"] = missing;
       row["failures"] = failures;
       row["diverged"] = diverged;
+      row["warnings"] = warnings;
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& [key, v] : values) {
         double mean = 0;
@@ -259,6 +265,14 @@ std::string summaryMarkdown(const nlohmann::json& s) {
       any = true;
       o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << d["repeat"].get<int>()
         << ": " << d["reason"].get<std::string>() << "\n";
+    }
+  any = false;
+  for (const auto& row : s["rows"])
+    for (const auto& w : row.value("warnings", nlohmann::json::array())) {
+      if (!any) o << "\n## Warnings (numbers kept; read them with the warning)\n\n";
+      any = true;
+      o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << w["repeat"].get<int>()
+        << ": " << w["warning"].get<std::string>() << "\n";
     }
   for (const auto& p : s["problems"]) o << "\n- problem: " << p.get<std::string>() << "\n";
   return o.str();
