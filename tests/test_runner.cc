@@ -318,5 +318,50 @@ TEST(Runner, BenchEvalCommandLine) {
   EXPECT_NE(sideways.output.find("align_rotation must be positions or orientations"), std::string::npos) << sideways.output;
 }
 
+// A pipeline whose camera is 5 degrees off the ground truth's body frame: the warning reaches
+// metrics.json, summary.json, summary.md and tables.md; with rotation_offset: estimate the offset
+// is removed and the warning goes.
+TEST(Runner, RotationWarningReachesTheTablesAndTheOffsetCanBeRemoved) {
+  const std::string d = scratchDir("runner-rotwarn");
+  Trajectory est = readTrajectory(tinyDataset() + "/groundtruth.txt");
+  const Mat3 X = Eigen::AngleAxisd(5.0 * M_PI / 180, Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
+  for (Pose& p : est.poses) p.block<3, 3>(0, 0) = p.block<3, 3>(0, 0) * X;
+  writeTum(d + "/offset.txt", est);
+  const std::string pipes = "  - name: offset\n    type: external\n    params: {command: 'cp " + d + "/offset.txt $BENCH_TRAJECTORY'}\n";
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto m = metrics(d + "/results/t/runs/tiny/offset/rep-0");
+  EXPECT_NEAR(m["eval"]["ape"]["rotation_deg"]["mean"].get<double>(), 5.0, 1e-3);
+  EXPECT_NEAR(m["eval"]["rotation_offset"]["camera_offset_deg"].get<double>(), 5.0, 1e-3);
+  ASSERT_EQ(m["eval"]["warnings"].size(), 1u) << m["eval"].dump(2);
+  const std::string warning = m["eval"]["warnings"][0];
+  EXPECT_NE(warning.find("absolute rotation errors (mean 5 deg)"), std::string::npos) << warning;
+  const auto summary = nlohmann::json::parse(readFile(d + "/results/t/summary.json"));
+  ASSERT_EQ(summary["rows"][0]["warnings"].size(), 1u) << summary.dump(2);
+  EXPECT_EQ(summary["rows"][0]["warnings"][0]["warning"], warning);
+  for (const char* file : {"summary.md", "tables.md"}) {
+    const std::string md = readFile(d + "/results/t/" + file);
+    EXPECT_NE(md.find("## Warnings"), std::string::npos) << file << "\n" << md;
+    EXPECT_NE(md.find("tiny / offset"), std::string::npos) << file;
+  }
+  EXPECT_NE(readFile(d + "/results/t/index.html").find("id=\"warnings\""), std::string::npos);
+  // Removed: the errors are the positions' alone, no warning.
+  const std::string d2 = d + "/removed";
+  fs::create_directories(d2);
+  const CliRun r2 = bench({"run", "--quiet", writeConfig(d2, config(d2 + "/results", pipes, "evaluation: {rotation_offset: estimate}\n"))},
+                          d2 + "/log.txt");
+  ASSERT_EQ(r2.code, 0) << r2.output;
+  const auto m2 = metrics(d2 + "/results/t/runs/tiny/offset/rep-0");
+  EXPECT_LT(m2["eval"]["ape"]["rotation_deg"]["mean"].get<double>(), 1e-4);
+  EXPECT_TRUE(m2["eval"]["rotation_offset"]["removed"].get<bool>());
+  EXPECT_TRUE(m2["eval"]["warnings"].empty());
+  EXPECT_EQ(readFile(d2 + "/results/t/summary.md").find("## Warnings"), std::string::npos);
+  // A value it does not know names the line.
+  const CliRun bad = bench({"run", writeConfig(d2, config(d2 + "/results", pipes, "evaluation:\n  rotation_offset: guess\n"))}, d2 + "/bad.txt");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("config.yaml:5: evaluation.rotation_offset: rotation_offset must be none or estimate, not 'guess'"),
+            std::string::npos) << bad.output;
+}
+
 }  // namespace
 }  // namespace bench
