@@ -5,6 +5,7 @@
 
 #include "src/config/config.h"
 #include "src/geo/georef.h"
+#include "tests/test_geodesy.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -24,6 +25,22 @@ TEST(Georef, KnownConversionsAtTheEquator) {
   const Geodetic up = localToGeodetic(o, Vec3(0, 0, 10));
   EXPECT_NEAR(up.height, 10.0, 1e-9);
   EXPECT_NEAR(up.lat, 0.0, 1e-12);
+}
+
+// One point 340 m off the origin, with a heading of 33 degrees, against the textbook formulas.
+TEST(Georef, OffOriginPointMatchesIndependentFormulas) {
+  const GeoOrigin o{47.3769, 8.5417, 408.0, 33.0};
+  for (const Vec3& local : {Vec3(300, -150, 25), Vec3(-80, 210, -3), Vec3(0, 0, 0)}) {
+    const Eigen::Vector3d ecef = testgeo::localToEcef(o.lat, o.lon, o.height, o.yaw_deg, local);
+    EXPECT_LT((localToEcef(o, local) - ecef).norm(), 1e-3) << local.transpose();
+    const Eigen::Vector3d g = testgeo::ecefToGeodetic(ecef);
+    const Geodetic ours = localToGeodetic(o, local);
+    EXPECT_NEAR(ours.lat, g[0], 1e-7) << local.transpose();
+    EXPECT_NEAR(ours.lon, g[1], 1e-7) << local.transpose();
+    EXPECT_NEAR(ours.height, g[2], 1e-3) << local.transpose();
+  }
+  // A heading the wrong way round (clockwise) would put (300, -150) 160 m elsewhere: the check above can tell.
+  EXPECT_GT((localToEcef(o, Vec3(300, -150, 25)) - testgeo::localToEcef(o.lat, o.lon, o.height, -o.yaw_deg, Vec3(300, -150, 25))).norm(), 100.0);
 }
 
 TEST(Georef, RoundTripAndExports) {

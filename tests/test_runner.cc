@@ -19,6 +19,7 @@
 #include "src/util/text.h"
 #include "tests/test_cli.h"
 #include "tests/test_data.h"
+#include "tests/test_geodesy.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -209,9 +210,28 @@ TEST(Runner, GeoreferencedDatasetsExportWgs84AndEcef) {
   const std::string run = d + "/results/t/runs/tiny/perfect/rep-0";
   const auto g = nlohmann::json::parse(readFile(run + "/trajectory_wgs84.geojson"));
   EXPECT_EQ(g["features"].size(), 2u);
-  EXPECT_NEAR(g["features"][1]["geometry"]["coordinates"][0][1].get<double>(), 46.52, 0.001);
-  EXPECT_TRUE(fs::exists(run + "/trajectory.kml"));
-  EXPECT_TRUE(fs::exists(run + "/trajectory_ecef.txt"));
+  // The last pose of the walk, off the origin, against the textbook formulas (tests/test_geodesy.h).
+  const Trajectory walk = readTrajectory(gt);
+  const Vec3 last = walk.position(walk.size() - 1);
+  ASSERT_GT(last.head<2>().norm(), 0.5);
+  const Eigen::Vector3d ecef = testgeo::localToEcef(46.52, 6.57, 400, 15, last);
+  const Eigen::Vector3d geo = testgeo::ecefToGeodetic(ecef);
+  for (const auto& f : g["features"]) {
+    const auto& c = f["geometry"]["coordinates"];
+    ASSERT_EQ(c.size(), walk.size());
+    EXPECT_NEAR(c.back()[0].get<double>(), geo[1], 1e-7);  // [lon, lat, height]
+    EXPECT_NEAR(c.back()[1].get<double>(), geo[0], 1e-7);
+    EXPECT_NEAR(c.back()[2].get<double>(), geo[2], 1e-3);
+  }
+  const auto rows = readLines(run + "/trajectory_ecef.txt", "ECEF", false, false);
+  ASSERT_EQ(rows.size(), walk.size());
+  const std::vector<std::string> f = splitFields(rows.back().second);
+  ASSERT_EQ(f.size(), 4u) << rows.back().second;
+  EXPECT_LT((Eigen::Vector3d(std::stod(f[1]), std::stod(f[2]), std::stod(f[3])) - ecef).norm(), 1e-3) << rows.back().second;
+  const std::string kml = readFile(run + "/trajectory.kml");
+  char lonlat[64];
+  std::snprintf(lonlat, sizeof lonlat, "%.6f", geo[1]);
+  EXPECT_NE(kml.find(lonlat), std::string::npos) << "the last point's longitude in the KML";
   EXPECT_LT(metrics(run)["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 1e-6);  // errors stay local
 }
 
