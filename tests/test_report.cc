@@ -2,6 +2,9 @@
 // values (bootstrap reproducible from its seed, Wilcoxon on a textbook example).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "src/report/report.h"
 #include "src/report/statistics.h"
 #include "src/report/summary.h"
@@ -20,6 +23,45 @@ TEST(Statistics, BootstrapIsReproducibleAndBracketsTheMean) {
   EXPECT_GT(a.hi, mean);
   EXPECT_GE(a.lo, 0.4);
   EXPECT_LE(a.hi, 10.0);
+}
+
+// Against the textbook: for a large sample the percentile bootstrap of the mean is the normal
+// interval mean ± z s / sqrt(n) (s the sample's own spread, as the resampling sees it), its width
+// falls as 1 / sqrt(n), and the confidence level sets z.
+TEST(Statistics, BootstrapMatchesTheNormalIntervalAndShrinksWithN) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> N(5.0, 2.0);
+  std::vector<double> big(400);
+  for (double& x : big) x = N(rng);
+  auto normal = [](const std::vector<double>& v, double z) {
+    double m = 0, ss = 0;
+    for (double x : v) m += x;
+    m /= static_cast<double>(v.size());
+    for (double x : v) ss += (x - m) * (x - m);
+    const double se = std::sqrt(ss / static_cast<double>(v.size())) / std::sqrt(static_cast<double>(v.size()));
+    return Interval{m - z * se, m + z * se};
+  };
+  const Interval b95 = bootstrapMeanCI(big, 7), n95 = normal(big, 1.959964);
+  const double half = (n95.hi - n95.lo) / 2;
+  EXPECT_NEAR(b95.lo, n95.lo, 0.06 * half);
+  EXPECT_NEAR(b95.hi, n95.hi, 0.06 * half);
+  const Interval b50 = bootstrapMeanCI(big, 7, 10000, 0.5), n50 = normal(big, 0.674490);
+  EXPECT_NEAR(b50.lo, n50.lo, 0.06 * half);
+  EXPECT_NEAR(b50.hi, n50.hi, 0.06 * half);
+  // A quarter of the sample: twice the width.
+  const std::vector<double> quarter(big.begin(), big.begin() + 100);
+  const Interval q = bootstrapMeanCI(quarter, 7);
+  const Interval nq = normal(quarter, 1.959964);
+  EXPECT_NEAR((q.hi - q.lo) / (b95.hi - b95.lo), (nq.hi - nq.lo) / (n95.hi - n95.lo), 0.1);
+  EXPECT_NEAR((q.hi - q.lo) / (b95.hi - b95.lo), 2.0, 0.3);
+  // Two values: the resampled means are a, (a+b)/2, b with 1/4, 1/2, 1/4: the 95 % interval is [a, b].
+  const Interval two = bootstrapMeanCI({1.0, 3.0}, 3);
+  EXPECT_DOUBLE_EQ(two.lo, 1.0);
+  EXPECT_DOUBLE_EQ(two.hi, 3.0);
+  // And at 40 %: the middle value only.
+  const Interval two40 = bootstrapMeanCI({1.0, 3.0}, 3, 10000, 0.4);
+  EXPECT_DOUBLE_EQ(two40.lo, 2.0);
+  EXPECT_DOUBLE_EQ(two40.hi, 2.0);
 }
 
 TEST(Statistics, WilcoxonTextbookExample) {
