@@ -252,8 +252,19 @@ TEST(Loaders, SharedStrechaAndSevenScenes) {
 }
 
 TEST(Loaders, UnknownTypeAndMissingPath) {
-  EXPECT_THROW(loadDataset(spec("nope", "/tmp")), Error);
-  EXPECT_THROW(loadDataset(spec("tum", "/definitely/not/here")), Error);
+  auto messageOf = [](const DatasetSpec& s) {
+    try {
+      loadDataset(s);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string unknown = messageOf(spec("nope", "/tmp"));
+  EXPECT_NE(unknown.find("'nope'"), std::string::npos) << unknown;
+  for (const char* known : {"tum", "7scenes", "strecha", "castle", "synthetic"}) EXPECT_NE(unknown.find(known), std::string::npos) << unknown;
+  const std::string missing = messageOf(spec("tum", "/definitely/not/here"));
+  EXPECT_NE(missing.find("/definitely/not/here"), std::string::npos) << missing;
 }
 
 }  // namespace

@@ -3,10 +3,13 @@
 // mesh), the external reset, and frames without depth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "datasets/loaders/registry.h"
+#include "datasets/synthetic/corridor_scene.h"
 #include "datasets/synthetic/generator.h"
+#include "datasets/synthetic/renderer.h"
 #include "pipelines/registry.h"
 #include "src/core/evaluate.h"
 #include "src/io/ply.h"
@@ -49,13 +52,29 @@ TEST(DepthLift, NearestValidBilinearAndRange) {
   EXPECT_NEAR(p.z(), 2.0, 1e-12);
 }
 
+// The depth the pipelines get (the dataset's files through its loader and depth scale) is the
+// scene's: against the renderer's metric z-depth of the same pose, pixel for pixel.
 TEST(DepthLift, DatasetDepthScaleOnSynthetic) {
   const Dataset& d = corridor();
-  const cv::Mat depth = loadDepth(d, 0);
-  double mn, mx;
-  cv::minMaxLoc(depth, &mn, &mx);
-  EXPECT_GT(mx, 3.0);   // down the corridor
-  EXPECT_LT(mx, 10.0);
+  const CorridorScene scene = makeCorridor(SyntheticOptions().seed);
+  for (std::size_t i : {std::size_t{0}, std::size_t{25}}) {
+    const cv::Mat depth = loadDepth(d, i);
+    ASSERT_TRUE(d.frames[i].gt.has_value());
+    const RenderedView truth = renderView(scene, d.K, *d.frames[i].gt);
+    ASSERT_EQ(depth.size(), truth.depth.size());
+    std::vector<double> diff;
+    for (int y = 0; y < depth.rows; y += 4)
+      for (int x = 0; x < depth.cols; x += 4)
+        if (truth.depth.at<float>(y, x) > 0 && depth.at<float>(y, x) > 0)
+          diff.push_back(std::abs(depth.at<float>(y, x) - truth.depth.at<float>(y, x)));
+    ASSERT_GT(diff.size(), 1000u);
+    std::sort(diff.begin(), diff.end());
+    EXPECT_LT(diff[diff.size() / 2], 5e-4) << "frame " << i << ": median |depth - scene| (the files keep 0.2 mm)";
+    EXPECT_LT(diff[diff.size() * 99 / 100], 2e-3) << "frame " << i;
+    double mn, mx;
+    cv::minMaxLoc(truth.depth, &mn, &mx);
+    EXPECT_GT(mx, 3.0) << "the view goes down the corridor: the comparison spans metres";
+  }
 }
 
 TEST(RgbdMotion, RecoversKnownMotionOnSyntheticPair) {

@@ -201,8 +201,11 @@ TEST(Surf, RefinedLocationOfLargeBlobs) {
   ASSERT_GT(found[0], 0);
   const double legacy = err[0] / found[0], refined = err[1] / found[1];
   std::printf("large blobs: mean centre error %.3f px refined (%d of 24 found), %.3f px with one fit (%d)\n", refined, found[1], legacy, found[0]);
-  EXPECT_LT(refined, 1.0);
-  EXPECT_LE(refined, legacy + 0.05);
+  // Measured: 0.051 px refined, 0.105 px with one fit (the images and the seed are fixed). A
+  // refinement that did nothing would leave the one-fit error; no sub-sample fit at all, ~1 px.
+  EXPECT_LT(refined, 0.08);
+  EXPECT_LT(refined, 0.7 * legacy);
+  EXPECT_LT(legacy, 0.2);
 }
 
 TEST(Surf, RejectsBadInput) {
