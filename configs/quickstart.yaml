@@ -10,7 +10,7 @@
 #   bench run configs/quickstart.yaml
 #     -> a summary on the terminal, results/quickstart/index.html, summary.md, tables.md
 #
-# Every cell is sound on every run: measured 2026-12-15 (rev c847639+) on this 2-core machine over
+# Every cell but COLMAP's is sound on every run: measured 2026-12-15 (rev c847639+) on this 2-core machine over
 # seeds 1-5 (repeats: 5) at 1 and at 2 threads per run. ATE rmse in mm, mean ± std (min-max):
 #                                      2 threads                    1 thread
 #   corridor       sfm                 1.29 ± 0.13 (1.10-1.43)      1.63 ± 0.37 (1.07-2.00)
@@ -20,10 +20,17 @@
 #   castle-simu    sfm                 1.98 ± 0.41 (1.39-2.56)      2.02 ± 0.31 (1.73-2.56)
 #   castle-simu    colmap              1.85 ± 0.45 (1.43-2.53)      seed 2 DIVERGED (31 mm, 97 deg)
 #   (COLMAP at 2 threads: 7 runs, none diverged, 1.43-12.8 mm; at 1 thread: 7 runs, 2 diverged)
-# Registered fraction 1.000 in every run; none flagged DIVERGED at the settings below. COLMAP is
+# Registered fraction 1.000 in every run; none of these flagged DIVERGED at the settings below. COLMAP is
 # not deterministic at either thread count: seed 1 gave 1.43 and 12.8 mm in two runs at 2 threads
 # (both sound) and 1.22 mm and DIVERGED at 1 thread, so its runs are pinned to 2 threads. The matrix takes
 # 172 s here (scripts/quickstart.sh, data generation included).
+# COLMAP on Castle-simu, measured again later that day (rev 0e01c45, 2 threads, seeds 1-6,
+# sequential overlap 8 / 4096 features and exhaustive / 2048): 4 of 12 runs DIVERGED, every
+# camera turned by ~90 deg (ATE 33-37 mm). Re-running COLMAP's mapper on the very database of a
+# diverged run with init_min_tri_angle 30 instead of 16 made 5 of 5 such runs sound and 1 of 2
+# sound runs diverge: the initial pair decides (a planar two-view ambiguity, see #18). Expect the
+# COLMAP cell to be flagged DIVERGED in about one quick start in three; it is then marked, never
+# shown clean.
 # What is not here, and why (measured the same day):
 #   - COLMAP on the corridor: it diverged in every try (6 of 6: sequential and exhaustive matching,
 #     640 and 320 px, every 3rd and 4th frame, 1 and 2 threads; ATE 0.40-0.91 m on a 5.4 m walk,

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <thread>
 
+#include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
 #include "src/core/evaluate.h"
 #include "src/io/trajectory_io.h"
@@ -115,23 +116,67 @@ TEST(Runner, InterruptKeepsFinishedRunsAndResumeSkipsThem) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(metrics(d + "/results/t/runs/tiny/slow" + std::to_string(i) + "/rep-0")["status"], "ok");
 }
 
-TEST(Runner, ColmapOnTinySyntheticDataset) {
+// COLMAP through the harness on Castle-simu (Debian's visp-images-data): the converted poses are
+// exactly COLMAP's own model (world-to-camera qvec/tvec inverted, image names back to frames),
+// and every run is either sound against the ground truth or flagged DIVERGED, never a broken
+// result shown clean. COLMAP 3.8 is not deterministic here: measured 2026-12-15, 4 of 12 runs on
+// Castle-simu start from an initial pair whose planar two-view ambiguity turns every camera by
+// ~90 deg (the same database gives either outcome with another init_min_tri_angle). Sound runs:
+// ATE 1.5-9.3 mm, rotation 0.39-1.8 deg.
+TEST(Runner, ColmapPosesAreItsModelAndSoundOrFlagged) {
   if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed (scripts/install-deps.sh installs it)";
+  const std::string castle = "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu";
+  if (!fs::exists(castle + "/Images")) GTEST_SKIP() << "visp-images-data is not installed (scripts/install-deps.sh installs it)";
   const std::string d = scratchDir("runner-colmap");
-  const std::string pipes = "  - name: colmap\n    type: colmap\n    params: {matching: exhaustive, max_features: 1500}\n";
-  const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  const std::string cfg = "name: t\noutput: " + d + "/results\nrepeats: 2\ndatasets:\n  - {name: castle, type: castle, path: " + castle +
+                          "}\npipelines:\n  - name: colmap\n    type: colmap\n    threads: 2\n"
+                          "    params: {matching: sequential, overlap: 8, max_features: 2048}\n";
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
-  const auto m = metrics(d + "/results/t/runs/tiny/colmap/rep-0");
-  ASSERT_EQ(m["status"], "ok") << m.dump(2);
-  EXPECT_GE(m["eval"]["registered"]["fraction"].get<double>(), 0.9);
-  // Evaluated like any other run. (COLMAP's accuracy on the corridor is its own: it misplaces a
-  // camera of its initial pair here, see the issue notes; the harness only has to report it.)
-  EXPECT_GT(m["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 0.0);
-  EXPECT_EQ(m["eval"]["association"]["matched"].get<int>(), m["frames"]["estimated"].get<int>());
-  for (const char* s : {"extraction", "matching", "mapping"}) EXPECT_TRUE(m["timing"]["stages_s"].contains(s)) << s;
-  EXPECT_TRUE(fs::exists(d + "/results/t/runs/tiny/colmap/rep-0/cloud.ply"));
-  const auto versions = nlohmann::json::parse(readFile(d + "/results/t/runs/tiny/colmap/rep-0/versions.json"));
-  EXPECT_EQ(versions["colmap"], "3.8");
+  DatasetSpec spec;
+  spec.name = "castle";
+  spec.type = "castle";
+  spec.path = castle;
+  const Dataset data = loadDataset(spec);
+  int sound = 0;
+  for (int rep = 0; rep < 2; ++rep) {
+    const std::string run = d + "/results/t/runs/castle/colmap/rep-" + std::to_string(rep);
+    const auto m = metrics(run);
+    ASSERT_EQ(m["status"], "ok") << m.dump(2);
+    EXPECT_EQ(m["eval"]["registered"]["fraction"].get<double>(), 1.0);
+    for (const char* st : {"extraction", "matching", "mapping"}) EXPECT_TRUE(m["timing"]["stages_s"].contains(st)) << st;
+    EXPECT_TRUE(fs::exists(run + "/cloud.ply"));
+    EXPECT_EQ(nlohmann::json::parse(readFile(run + "/versions.json"))["colmap"], "3.8");
+    // The trajectory is COLMAP's model: x_cam = R(q) X + t, so the camera-to-world pose is (R^T, -R^T t).
+    const Trajectory traj = readTrajectory(run + "/trajectory.txt");
+    ASSERT_EQ(traj.size(), data.frames.size());
+    std::size_t checked = 0;
+    for (const auto& [line, text] : readLines(run + "/work/colmap/model_txt_0/images.txt", "images.txt", false, true)) {
+      const std::vector<std::string> f = splitFields(text);
+      if (f.size() != 10 || f[9].find(".") == std::string::npos) continue;  // the POINTS2D lines
+      const std::size_t frame = std::stoul(f[9].substr(0, f[9].find('.')));
+      ASSERT_LT(frame, data.frames.size()) << f[9];
+      const Mat3 Rw2c = Eigen::Quaterniond(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]), std::stod(f[4])).normalized().toRotationMatrix();
+      const Vec3 t(std::stod(f[5]), std::stod(f[6]), std::stod(f[7]));
+      std::size_t row = traj.size();
+      for (std::size_t k = 0; k < traj.size(); ++k)
+        if (std::abs(traj.stamps[k] - data.frames[frame].stamp) < 1e-6) row = k;  // stamps are written with 9 decimals
+      ASSERT_LT(row, traj.size()) << "frame " << frame << " has no pose in trajectory.txt";
+      EXPECT_LT((traj.position(row) - (-Rw2c.transpose() * t)).norm(), 1e-6 * std::max(1.0, t.norm())) << f[9];
+      EXPECT_LT((Mat3(traj.poses[row].block<3, 3>(0, 0)) - Rw2c.transpose()).norm(), 1e-6) << f[9];
+      ++checked;
+    }
+    EXPECT_EQ(checked, data.frames.size());
+    const double ate = m["eval"]["ape"]["translation_m"]["rmse"], rot = m["eval"]["ape"]["rotation_deg"]["mean"];
+    if (m.contains("diverged")) {
+      EXPECT_TRUE(ate > 0.01 || rot > 5) << "flagged without a reason in its figures: " << m.dump(2);
+      continue;
+    }
+    ++sound;
+    EXPECT_LT(ate, 0.012) << "a sound COLMAP run on Castle-simu";
+    EXPECT_LT(rot, 2.0);
+  }
+  std::printf("COLMAP on Castle-simu: %d of 2 runs sound\n", sound);
 }
 
 TEST(Runner, CloudsAreMeasuredAgainstTheReferenceMesh) {
