@@ -19,11 +19,19 @@ std::string ref(const std::string& name) { return sharedDir() + "/eval-reference
     GTEST_SKIP() << "../shared/eval-reference is absent: reference figures cannot be checked here";
 
 // Printed figures carry a limited number of digits: the tolerance is the larger of 1e-6
-// relative and half a unit of the last printed digit.
+// relative and half a unit of the last printed digit. Of the 79 figures below, 55 are held to
+// 1e-6 relative (evo's positions and scales: 9-10 significant digits); 22 to their last digit
+// (evo's rotation figures, 6 significant digits: at most 8e-6 relative; TUM evaluate_ate.py, 6
+// decimals of a metre; the KITTI devkit, 4 significant digits: at most 2e-4 relative); a figure
+// printed without decimals (the scale 1 of se3 and of no alignment) exactly. README.md says so.
 void expectFigure(double got, const std::string& printed, const char* what) {
   const double want = std::stod(printed);
   const auto dot = printed.find('.');
-  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(printed.size() - dot - 1);
+  if (dot == std::string::npos) {
+    EXPECT_EQ(got, want) << what;
+    return;
+  }
+  const int decimals = static_cast<int>(printed.size() - dot - 1);
   const double tol = std::max(1e-6 * std::abs(want), 0.5 * std::pow(10.0, -decimals));
   EXPECT_NEAR(got, want, tol) << what;
 }
