@@ -111,14 +111,28 @@ TEST(C2M, TableOneBlockOnKnownNoise) {
 TEST(MeshIo, VispCastleModelsLoad) {
   const std::string dir = "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu/Models";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
-  const PolygonModel cao = readCao(dir + "/chateau.cao");  // with its load("chateau_parts/...") includes
-  EXPECT_GE(cao.faces.size(), 5u);
-  EXPECT_GE(cao.vertices.size(), 12u);
-  bool tower = false;
-  for (const auto& f : cao.faces) tower = tower || f.name == "tower_front";
-  EXPECT_TRUE(tower);
+  // chateau.cao has no geometry of its own: it loads chateau_parts/chateau_floor.cao (6 points, a
+  // hexagon "floor") and chateau_tower.cao (8 points, four quads tower_front/left/right/back).
+  const PolygonModel cao = readCao(dir + "/chateau.cao");
+  ASSERT_EQ(cao.vertices.size(), 14u);
+  ASSERT_EQ(cao.faces.size(), 5u);
+  std::vector<std::string> names;
+  for (const auto& f : cao.faces) names.push_back(f.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"floor", "tower_front", "tower_left", "tower_right", "tower_back"}));
+  EXPECT_EQ(cao.faces[0].vertices.size(), 6u);
+  // The included file's indices are its own: tower_back is its points 7 6 4 5, i.e. 13 12 10 11 here.
+  ASSERT_EQ(cao.faces[4].vertices.size(), 4u);
+  EXPECT_LT((cao.vertices[static_cast<std::size_t>(cao.faces[4].vertices[0])] - Vec3(0.04, 0.17876, -0.043)).norm(), 1e-12);
+  EXPECT_LT((cao.vertices[static_cast<std::size_t>(cao.faces[4].vertices[3])] - Vec3(-0.043, 0.17876, -0.043)).norm(), 1e-12);
+  EXPECT_LT((cao.vertices[2] - Vec3(-0.03996, 0.08069, -0.04330)).norm(), 1e-12);
   const TriangleMesh m = readMesh(dir + "/chateau.cao");
-  EXPECT_GE(m.triangles.size(), 2 * cao.faces.size() - 2);
+  EXPECT_EQ(m.triangles.size(), 4u + 4 * 2u);  // the hexagon in 4 triangles, each quad in 2
+  double area = 0;
+  for (const auto& t : m.triangles)
+    area += (m.vertices[static_cast<std::size_t>(t[1])] - m.vertices[static_cast<std::size_t>(t[0])])
+                .cross(m.vertices[static_cast<std::size_t>(t[2])] - m.vertices[static_cast<std::size_t>(t[0])])
+                .norm() / 2;
+  EXPECT_NEAR(area, 0.0405123854, 1e-7);  // (the hexagon is not quite flat: 5e-9 with another split) the five polygons' areas, summed from the file's coordinates
   const TriangleMesh w = readMesh(dir + "/chateau.wrl");
   EXPECT_GT(w.triangles.size(), 10u);
 }

@@ -103,11 +103,24 @@ TEST(SfmGeometry, TriangulationAndPnp) {
     const auto p = pix(s.cams[3], X);
     img.emplace_back(p.x(), p.y());
   }
-  cv::Mat rvec, tvec, inl;
-  ASSERT_TRUE(cv::solvePnPRansac(obj, img, cv::Matx33d(kK.fx, 0, kK.cx, 0, kK.fy, kK.cy, 0, 0, 1), cv::noArray(), rvec, tvec, false, 200,
-                                 2.0f, 0.999, inl, cv::SOLVEPNP_AP3P));
-  EXPECT_NEAR(tvec.at<double>(0), s.cams[3].t.x(), 1e-6);
-  EXPECT_NEAR(tvec.at<double>(2), s.cams[3].t.z(), 1e-6);
+  // The project's robust PnP (the one the incremental mapper registers images with), with a
+  // quarter of the correspondences wrong by tens of pixels: every outlier rejected, the pose exact.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> off(30.0, 80.0);
+  std::vector<bool> outlier(img.size(), false);
+  for (std::size_t i = 0; i < img.size(); i += 4) {
+    img[i].x += off(rng);
+    img[i].y -= off(rng);
+    outlier[i] = true;
+  }
+  const PnpResult r = solvePnpRobust(obj, img, kK, 2.0, 200, 0.999, 30, 1);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT((r.pose.R - s.cams[3].R).norm(), 1e-6);
+  EXPECT_LT((r.pose.t - s.cams[3].t).norm(), 1e-6);
+  EXPECT_EQ(r.inliers.size(), 75u);
+  for (int i : r.inliers) EXPECT_FALSE(outlier[static_cast<std::size_t>(i)]) << "outlier " << i << " kept";
+  // Too few agreeing points for min_inliers: not ok, never a made-up pose.
+  EXPECT_FALSE(solvePnpRobust(obj, img, kK, 2.0, 200, 0.999, 90, 1).ok);
 }
 
 TEST(SfmGeometry, BundleAdjustmentRecoversPerturbedScene) {
@@ -207,10 +220,15 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
     ate[on] = evaluate(data.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse;
     completed[on] = out.extra.value("completed_observations", -1);
   }
+  std::printf("track completion: %d observations added, ATE %.3f mm with, %.3f mm without\n", completed[1], ate[1] * 1e3, ate[0] * 1e3);
   EXPECT_EQ(completed[0], 0);
   EXPECT_GT(completed[1], 0);
   EXPECT_LT(ate[1], 0.01) << "with track completion";
-  EXPECT_LT(ate[1], 1.5 * ate[0] + 1e-3) << "track completion must not make the reconstruction worse";
+  // Measured (deterministic): 21 observations added, 7.906 mm with against 8.204 mm without. A
+  // completion that ignored the reprojection threshold adds 105 (tried; the ATE does not show it
+  // here, the tracks of this synthetic scene being mostly right).
+  EXPECT_LE(ate[1], ate[0]) << "track completion must not make the reconstruction worse";
+  EXPECT_LE(completed[1], 40) << "only the observations the adjusted cameras reproject within the threshold";
 }
 
 TEST(SfmPipeline, ImagesOfDifferentSizes) {
