@@ -2,14 +2,23 @@
 // and config errors, parsing of sacct/scontrol/squeue output, and the merge of task folders into
 // tables with stand-in SLURM tools (a fake sbatch that runs task 0 and "loses" task 1 to its time
 // limit, a fake sacct that says so). The real single-node cluster is tests/slurm/test_slurm_cluster.sh.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
 
 #include "datasets/synthetic/generator.h"
 #include "src/config/config.h"
+#include "src/core/evaluate.h"
+#include "src/io/trajectory_io.h"
 #include "src/runner/slurm_accounting.h"
 #include "src/runner/slurm_script.h"
 #include "src/util/subprocess.h"
@@ -221,10 +230,83 @@ TEST(SlurmExecutor, MergesTasksAndRecordsWhatSlurmKilled) {
   const auto b2 = nlohmann::json::parse(readFile(runs + "b/rep-0/metrics.json"));
   EXPECT_NE(b2["error"].get<std::string>().find("without an accounting record"), std::string::npos) << b2.dump();
   EXPECT_EQ(nlohmann::json::parse(readFile(runs + "a/rep-0/metrics.json"))["status"], "ok");  // kept, not rerun
-  // bench collect over both submissions gives the same tables.
+  // bench collect over both submissions writes the same tables again (removed first: they are its own).
   const std::string csv = readFile(f.dir + "/results/s/summary.csv");
+  for (const char* t : {"summary.csv", "summary.md", "summary.json"}) fs::remove(f.dir + "/results/s/" + t);
   EXPECT_EQ(benchWithPath(f, {"collect", f.dir + "/results/s"}, f.bin + ":/usr/bin:/bin", &out), 1) << out;
   EXPECT_EQ(readFile(f.dir + "/results/s/summary.csv"), csv);
+}
+
+// The follower (bench run) is stopped while the job waits in the queue; the tasks run later;
+// bench collect says "still active" (exit 3) until they have ended, then builds the tables from
+// what the tasks wrote: the figures are the evaluator's on those trajectories.
+TEST(SlurmExecutor, CollectAfterTheFollowerStopped) {
+  const Fixture f = fixture("slurm-follower");
+  const Trajectory gt = readTrajectory(f.data + "/groundtruth.txt");
+  Trajectory est = gt;
+  for (std::size_t i = 0; i < est.size(); ++i) est.poses[i](0, 3) += (i % 2 ? 0.01 : -0.01);  // 1 cm zig-zag
+  writeTum(f.dir + "/zigzag.txt", est);
+  const std::string cfg = writeText(f.dir, "follow.yaml",
+                                    "name: s\noutput: " + f.dir + "/results\ndatasets:\n  - {name: tiny, type: tum, path: " + f.data +
+                                        "}\npipelines:\n  - {name: a, type: external, threads: 1, params: {command: 'cp " + f.data +
+                                        "/groundtruth.txt $BENCH_TRAJECTORY'}}\n  - {name: b, type: external, threads: 1, params: {command: 'cp " +
+                                        f.dir + "/zigzag.txt $BENCH_TRAJECTORY'}}\nexecutor:\n  slurm: {poll_seconds: 0.2}\n");
+  const std::string active = f.dir + "/queue-active";
+  std::ofstream(active) << "1\n";
+  tool(f.bin, "sbatch", "echo \"$2\" > " + f.dir + "/script-path\necho 5100\n");
+  tool(f.bin, "squeue", "if [ -e " + active + " ]; then echo '0|PENDING|Priority'; echo '1|PENDING|Priority'; fi\nexit 0\n");
+  tool(f.bin, "scontrol", "if [ \"$1\" = ping ]; then echo 'Slurmctld(primary) at fake is UP'; exit 0; fi\nexit 1\n");
+  tool(f.bin, "sacct",
+       "if [ -e " + active + " ]; then echo '5100_0|PENDING|0:0|Priority|2026-12-15T10:00:00|Unknown|Unknown'; "
+       "echo '5100_1|PENDING|0:0|Priority|2026-12-15T10:00:00|Unknown|Unknown'; exit 0; fi\n"
+       "echo '5100_0|COMPLETED|0:0|None|2026-12-15T10:00:00|2026-12-15T10:05:00|2026-12-15T10:05:01'\n"
+       "echo '5100_1|COMPLETED|0:0|None|2026-12-15T10:00:00|2026-12-15T10:05:00|2026-12-15T10:05:02'\n");
+  const std::string path = f.bin + ":/usr/bin:/bin";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open((f.dir + "/follower.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 2);
+    dup2(fd, 1);
+    setenv("PATH", path.c_str(), 1);
+    execl(BENCH_EXE, BENCH_EXE, "run", cfg.c_str(), "--executor", "slurm", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto log = [&] { return fs::exists(f.dir + "/follower.log") ? readFile(f.dir + "/follower.log") : std::string(); };
+  for (int i = 0; i < 300 && log().find("0 of 2 ended") == std::string::npos; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_NE(log().find("2 pending, 0 running, 0 of 2 ended"), std::string::npos) << log();
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_NE(log().find("bench collect " + f.dir + "/results/s"), std::string::npos) << log();
+  EXPECT_FALSE(fs::exists(f.dir + "/results/s/runs/tiny/a/rep-0/metrics.json"));
+  std::string out;
+  EXPECT_EQ(benchWithPath(f, {"collect", f.dir + "/results/s"}, path, &out), 3) << out;  // still queued
+  EXPECT_NE(out.find("NOT COMPLETE"), std::string::npos) << out;
+  // The cluster runs both tasks after the follower has gone.
+  const std::string script = trim(readFile(f.dir + "/script-path"));
+  for (const char* task : {"0", "1"}) {
+    const CommandOutput t = execCapture({"env", "PATH=" + path, "SLURM_ARRAY_TASK_ID=" + std::string(task), "SLURM_JOB_ID=51" + std::string(task),
+                                         "bash", script});
+    ASSERT_EQ(t.exit_code, 0) << t.err;
+  }
+  fs::remove(active);
+  ASSERT_EQ(benchWithPath(f, {"collect", f.dir + "/results/s"}, path, &out), 0) << out;
+  const auto summary = nlohmann::json::parse(readFile(f.dir + "/results/s/summary.json"));
+  ASSERT_EQ(summary["rows"].size(), 2u);
+  const EvalResult want = evaluate(gt, readTrajectory(f.dir + "/zigzag.txt"), EvalOptions());
+  for (const auto& row : summary["rows"]) {
+    EXPECT_EQ(row["ok"], 1) << row.dump();
+    const double ate = row["metrics"]["ate_rmse"]["mean"];
+    if (row["pipeline"] == "a") EXPECT_LT(ate, 1e-9);
+    else EXPECT_NEAR(ate, want.ape_translation.rmse, 1e-9);
+  }
+  EXPECT_GT(want.ape_translation.rmse, 0.005);
+  EXPECT_NE(readFile(f.dir + "/results/s/summary.md").find("| tiny | b | 1/1 | 1.000 |"), std::string::npos);
+  const auto report = nlohmann::json::parse(readFile(f.dir + "/results/s/slurm/submission-1/report.json"));
+  EXPECT_EQ(report["ok"], 2);
+  EXPECT_EQ(report["failed"], 0);
 }
 
 TEST(SlurmExecutor, BadInputWritesNothing) {
