@@ -1,0 +1,250 @@
+// The small commands as a user calls them, each against figures computed here independently:
+// bench c2m (every flag, the statistics it prints, the histogram), bench synth, bench model
+// tin2poly and bench features-compare.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "src/io/mesh_io.h"
+#include "src/io/ply.h"
+#include "src/io/trajectory_io.h"
+#include "src/util/text.h"
+#include "tests/test_cli.h"
+#include "tests/test_paths.h"
+
+namespace bench {
+namespace {
+namespace fs = std::filesystem;
+
+// numpy's default (linear) percentile of sorted values.
+double percentile(const std::vector<double>& sorted, double p) {
+  const double pos = p / 100.0 * static_cast<double>(sorted.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(pos), hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - static_cast<double>(lo));
+}
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+double populationStd(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size()));
+}
+
+// A unit square in z = 0 (normal +z) and ten points above and below it at known distances.
+struct C2mCase {
+  std::string dir, mesh, cloud;
+  std::vector<double> z = {-0.3, -0.09, -0.04, 0.0, 0.02, 0.07, 0.12, 0.26, 0.45, 0.8};
+};
+const C2mCase& c2mCase() {
+  static const C2mCase c = [] {
+    C2mCase c;
+    c.dir = scratchDir("cmd-c2m");
+    c.mesh = writeText(c.dir, "square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
+    PointCloud pc;
+    for (std::size_t i = 0; i < c.z.size(); ++i) pc.points.emplace_back(0.1f + 0.08f * static_cast<float>(i), 0.5f, static_cast<float>(c.z[i]));
+    c.cloud = c.dir + "/cloud.ply";
+    writePly(c.cloud, pc);
+    return c;
+  }();
+  return c;
+}
+
+nlohmann::json c2mJson(const std::vector<std::string>& extra, const std::string& name) {
+  const C2mCase& c = c2mCase();
+  std::vector<std::string> args = {"c2m", "--cloud", c.cloud, "--mesh", c.mesh, "--json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const CliRun r = bench(args, c.dir + "/" + name + ".log");
+  EXPECT_EQ(r.code, 0) << r.output;
+  return nlohmann::json::parse(r.output.substr(r.output.find('{')));
+}
+
+TEST(C2mCommand, StatisticsOfKnownDistances) {
+  const C2mCase& c = c2mCase();
+  const nlohmann::json j = c2mJson({}, "plain");
+  std::vector<double> a;
+  for (double z : c.z) a.push_back(std::abs(static_cast<double>(static_cast<float>(z))));
+  std::sort(a.begin(), a.end());
+  const double tol = 1e-6;  // the cloud is stored as float
+  EXPECT_EQ(j["points"], 10);
+  EXPECT_EQ(j["measured"], 10);
+  EXPECT_TRUE(j["signed"].get<bool>());
+  EXPECT_NEAR(j["mean_signed_m"].get<double>(), mean(c.z), tol);
+  EXPECT_NEAR(j["mean_abs_m"].get<double>(), mean(a), tol);
+  EXPECT_NEAR(j["median_abs_m"].get<double>(), percentile(a, 50), tol);
+  EXPECT_NEAR(j["std_abs_m"].get<double>(), populationStd(a), tol);
+  EXPECT_NEAR(j["max_abs_m"].get<double>(), 0.8, tol);
+  for (const auto& [key, p] : std::vector<std::pair<const char*, double>>{{"p90_m", 90}, {"p95_m", 95}, {"p99_m", 99}})
+    EXPECT_NEAR(j[key].get<double>(), percentile(a, p), tol) << key;
+  double sq = 0;
+  for (double x : a) sq += x * x;
+  EXPECT_NEAR(j["rmse_m"].get<double>(), std::sqrt(sq / 10), tol);
+  // The default thresholds 0.1, 0.2, 0.5, 1 m: share of all points, mean and std of those within.
+  const std::vector<double> thresholds = {0.1, 0.2, 0.5, 1.0};
+  ASSERT_EQ(j["within"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    std::vector<double> in;
+    for (double x : a)
+      if (x <= thresholds[k]) in.push_back(x);
+    const auto& w = j["within"][k];
+    EXPECT_EQ(w["max_distance_m"].get<double>(), thresholds[k]);
+    EXPECT_EQ(w["count"].get<std::size_t>(), in.size()) << thresholds[k];
+    EXPECT_NEAR(w["share"].get<double>(), static_cast<double>(in.size()) / 10, 1e-12);
+    EXPECT_NEAR(w["mean_m"].get<double>(), mean(in), tol);
+    EXPECT_NEAR(w["std_m"].get<double>(), populationStd(in), tol);
+  }
+  // Histogram of |d|: 50 equal bins from 0 to the largest, the largest in the last bin.
+  const auto& edges = j["histogram"]["edges_m"];
+  const auto& counts = j["histogram"]["counts"];
+  ASSERT_EQ(edges.size(), 51u);
+  ASSERT_EQ(counts.size(), 50u);
+  EXPECT_EQ(edges[0].get<double>(), 0.0);
+  EXPECT_NEAR(edges[50].get<double>(), 0.8, tol);
+  const double w = a.back() / 50;  // the largest |d|, as stored (float)
+  for (std::size_t b = 0; b < 50; ++b) {
+    EXPECT_NEAR(edges[b].get<double>(), w * static_cast<double>(b), tol);
+    std::size_t n = 0;
+    for (double x : a) n += x >= w * static_cast<double>(b) - 1e-9 && (x < w * static_cast<double>(b + 1) - 1e-9 || (b == 49 && x <= a.back()));
+    EXPECT_EQ(counts[b].get<std::size_t>(), n) << "bin " << b;
+  }
+  // The text output: the same figures.
+  const CliRun text = bench({"c2m", "--cloud", c.cloud, "--mesh", c.mesh}, c.dir + "/text.log");
+  ASSERT_EQ(text.code, 0);
+  char line[160];
+  std::snprintf(line, sizeof line, "|d|: mean %.4f, median %.4f, rmse %.4f, p95 %.4f, max %.4f m; signed mean %.4f m", mean(a), percentile(a, 50),
+                std::sqrt(sq / 10), percentile(a, 95), 0.8, mean(c.z));
+  EXPECT_NE(text.output.find(line), std::string::npos) << line << "\n" << text.output;
+}
+
+TEST(C2mCommand, UnsignedMaxDistThresholdsAndOutputs) {
+  const C2mCase& c = c2mCase();
+  const nlohmann::json j = c2mJson({"--unsigned", "--max-dist", "0.5", "--thresholds", "0.05,0.15", "--out", c.dir + "/d.ply", "--colored",
+                                    c.dir + "/c.ply"},
+                                   "flags");
+  EXPECT_FALSE(j["signed"].get<bool>());
+  EXPECT_EQ(j["measured"], 9);  // 0.8 m is beyond the cap
+  EXPECT_EQ(j["invalid"], 1);
+  std::vector<double> a;
+  for (double z : c.z)
+    if (std::abs(z) <= 0.5) a.push_back(std::abs(z));
+  EXPECT_NEAR(j["mean_signed_m"].get<double>(), mean(a), 1e-6) << "unsigned: the signed mean is the mean distance";
+  EXPECT_NEAR(j["max_abs_m"].get<double>(), 0.45, 1e-6);
+  ASSERT_EQ(j["within"].size(), 2u);
+  EXPECT_EQ(j["within"][0]["count"], 3);  // 0, 0.02, 0.04
+  EXPECT_EQ(j["within"][1]["count"], 6);  // and 0.07, 0.09, 0.12
+  EXPECT_NEAR(j["within"][1]["share"].get<double>(), 0.6, 1e-12);
+  // --out: the cloud with a C2M_distance field (the unsigned distances; NaN beyond the cap);
+  // --colored: one colour per point.
+  const PointCloud out = readPlyCloud(c.dir + "/d.ply");
+  ASSERT_EQ(out.size(), 10u);
+  const auto field = std::find_if(out.scalars.begin(), out.scalars.end(), [](const auto& s) { return s.first == "C2M_distance"; });
+  ASSERT_NE(field, out.scalars.end());
+  for (std::size_t i = 0; i < 10; ++i) {
+    if (std::abs(c.z[i]) > 0.5) EXPECT_FALSE(std::isfinite(field->second[i])) << i;
+    else EXPECT_NEAR(field->second[i], std::abs(c.z[i]), 1e-6) << i;
+  }
+  const PointCloud colored = readPlyCloud(c.dir + "/c.ply");
+  ASSERT_EQ(colored.size(), 10u);
+  EXPECT_EQ(colored.colors.size(), 10u);
+  EXPECT_NE(colored.colors[0], colored.colors[4]) << "0.3 m and 0 m get different colours";
+  // Signed, the points below the square are negative in the field.
+  c2mJson({"--out", c.dir + "/s.ply"}, "signed-out");
+  const PointCloud s = readPlyCloud(c.dir + "/s.ply");
+  const auto sf = std::find_if(s.scalars.begin(), s.scalars.end(), [](const auto& x) { return x.first == "C2M_distance"; });
+  ASSERT_NE(sf, s.scalars.end());
+  EXPECT_NEAR(sf->second[0], -0.3, 1e-6);
+  EXPECT_NEAR(sf->second[9], 0.8, 1e-6);
+  // Bad flags are errors naming the flag.
+  const CliRun bad = bench({"c2m", "--cloud", c.cloud, "--mesh", c.mesh, "--thresholds", "0.1,abc"}, c.dir + "/bad.log");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("thresholds"), std::string::npos) << bad.output;
+}
+
+TEST(SynthCommand, WritesWhatItWasAskedFor) {
+  const std::string d = scratchDir("cmd-synth");
+  const CliRun r = bench({"synth", d + "/a", "--frames", "5", "--width", "64", "--height", "48", "--focal", "320", "--seed", "3"}, d + "/a.log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"rgb.txt", "depth.txt", "groundtruth.txt", "intrinsics.txt", "mesh.ply", "doors.cao", "synthetic.json"})
+    EXPECT_TRUE(fs::exists(d + "/a/" + f)) << f;
+  EXPECT_EQ(readTrajectory(d + "/a/groundtruth.txt").size(), 5u);
+  // fx = focal x width / 640, the principal point at the centre.
+  const auto k = readLines(d + "/a/intrinsics.txt", "intrinsics", false, false);
+  ASSERT_EQ(k.size(), 1u);
+  EXPECT_EQ(splitFields(k[0].second), (std::vector<std::string>{"32.000000", "32.000000", "31.500000", "23.500000"}));
+  std::size_t images = 0;
+  for (const auto& e : fs::directory_iterator(d + "/a/rgb")) {
+    const cv::Mat img = cv::imread(e.path().string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(img.cols, 64);
+    EXPECT_EQ(img.rows, 48);
+    ++images;
+  }
+  EXPECT_EQ(images, 5u);
+  for (const auto& e : fs::directory_iterator(d + "/a/depth")) EXPECT_EQ(cv::imread(e.path().string(), cv::IMREAD_UNCHANGED).type(), CV_16UC1);
+  // Deterministic for a seed; another seed, another texture.
+  ASSERT_EQ(bench({"synth", d + "/b", "--frames", "5", "--width", "64", "--height", "48", "--focal", "320", "--seed", "3"}, d + "/b.log").code, 0);
+  ASSERT_EQ(bench({"synth", d + "/c", "--frames", "5", "--width", "64", "--height", "48", "--focal", "320", "--seed", "4"}, d + "/c.log").code, 0);
+  const std::string first = fs::directory_iterator(d + "/a/rgb")->path().filename().string();
+  EXPECT_EQ(readFile(d + "/a/rgb/" + first), readFile(d + "/b/rgb/" + first));
+  EXPECT_NE(readFile(d + "/a/rgb/" + first), readFile(d + "/c/rgb/" + first));
+  EXPECT_EQ(readFile(d + "/a/groundtruth.txt"), readFile(d + "/b/groundtruth.txt"));
+}
+
+TEST(ModelCommand, Tin2polyMergesCoplanarTrianglesWithinTheAngle) {
+  const std::string d = scratchDir("cmd-tin2poly");
+  // A cube of 12 triangles, and a sheet folded by 0.5 degrees along its middle (4 triangles).
+  TriangleMesh cube;
+  for (int i = 0; i < 8; ++i) cube.vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  cube.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  writePly(d + "/cube.ply", cube);
+  ASSERT_EQ(bench({"model", "tin2poly", d + "/cube.ply", d + "/cube.cao"}, d + "/cube.log").code, 0);
+  const PolygonModel c = readCao(d + "/cube.cao");
+  EXPECT_EQ(c.faces.size(), 6u);
+  for (const auto& f : c.faces) EXPECT_EQ(f.vertices.size(), 4u);
+  EXPECT_EQ(c.vertices.size(), 8u);
+  TriangleMesh sheet;
+  const double h = std::tan(0.5 * M_PI / 180);
+  sheet.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 0, h}, {2, 1, h}};
+  sheet.triangles = {{0, 1, 2}, {1, 3, 2}, {1, 4, 3}, {4, 5, 3}};
+  writePly(d + "/sheet.ply", sheet);
+  ASSERT_EQ(bench({"model", "tin2poly", d + "/sheet.ply", d + "/one.cao"}, d + "/one.log").code, 0);  // default 1 degree
+  EXPECT_EQ(readCao(d + "/one.cao").faces.size(), 1u);
+  ASSERT_EQ(bench({"model", "tin2poly", d + "/sheet.ply", d + "/two.cao", "--angle", "0.2"}, d + "/two.log").code, 0);
+  EXPECT_EQ(readCao(d + "/two.cao").faces.size(), 2u);
+  ASSERT_EQ(bench({"model", "tin2poly", d + "/cube.ply", d + "/cube.wrl"}, d + "/wrl.log").code, 0);
+  EXPECT_EQ(readMesh(d + "/cube.wrl").triangles.size(), 12u) << "the VRML faces triangulate back to the cube";
+}
+
+TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
+  const std::string d = scratchDir("cmd-features");
+  ASSERT_EQ(bench({"synth", d + "/data", "--frames", "4", "--width", "320", "--height", "240"}, d + "/synth.log").code, 0);
+  const CliRun r = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--pairs", "2"}, d + "/f.log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 consecutive pairs"), std::string::npos) << r.output;
+  double v[2][4] = {};
+  for (int k = 0; k < 2; ++k) {
+    const std::string name = k == 0 ? "surf (ours)" : "sift (opencv)";
+    const auto at = r.output.find(name);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const std::vector<std::string> f = splitFields(r.output.substr(at + name.size(), r.output.find('\n', at) - at - name.size()));
+    ASSERT_EQ(f.size(), 4u) << r.output;
+    for (int i = 0; i < 4; ++i) v[k][i] = std::stod(f[static_cast<std::size_t>(i)]);
+    EXPECT_GT(v[k][1], 100) << name << ": keypoints per image";
+    EXPECT_GT(v[k][3], 10) << name << ": verified matches per pair";
+    EXPECT_LE(v[k][3], v[k][2]) << name << ": verified are a subset of the matches";
+  }
+  char ratio[96];
+  std::snprintf(ratio, sizeof ratio, "verified matches %.2f", v[0][3] / v[1][3]);
+  // The ratio is of the unrounded means: within the rounding of the printed counts.
+  const auto at = r.output.find("verified matches ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(std::stod(r.output.substr(at + 17)), v[0][3] / v[1][3], 0.03) << ratio << "\n" << r.output;
+}
+
+}  // namespace
+}  // namespace bench
