@@ -12,10 +12,14 @@
 #include <fstream>
 #include <thread>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
 #include "src/core/evaluate.h"
 #include "src/io/trajectory_io.h"
+#include "src/io/ply.h"
+#include "src/report/summary.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
@@ -426,6 +430,160 @@ TEST(Runner, RotationWarningReachesTheTablesAndTheOffsetCanBeRemoved) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("config.yaml:5: evaluation.rotation_offset: rotation_offset must be none or estimate, not 'guess'"),
             std::string::npos) << bad.output;
+}
+
+// What the config says reaches the runs and the tables: seeds seed + repeat, the frame range,
+// the intrinsics override scaled by resize, model_transform on the reference mesh, and the mean
+// and sample std over the real repeats in summary.json, summary.md, tables.md and bench report.
+TEST(Runner, ConfigEffectsReachTheRunsAndTheTables) {
+  const std::string d = scratchDir("runner-effects");
+  // The mesh written in a "model" frame T away, and a cloud on the mesh in the world frame.
+  const TriangleMesh mesh = readPlyMesh(tinyDataset() + "/mesh.ply");
+  const Pose T = poseFromQuaternion(Vec3(0.5, -1.0, 0.2), 0.1, 0.2, -0.3, 0.9);
+  TriangleMesh model = mesh;
+  for (Vec3& v : model.vertices) v = inverseRigid(T).block<3, 3>(0, 0) * v + inverseRigid(T).block<3, 1>(0, 3);
+  writePly(d + "/model-frame.ply", model);
+  PointCloud cloud;
+  for (const Vec3& v : mesh.vertices) cloud.points.emplace_back(v.cast<float>());
+  writePly(d + "/cloud.ply", cloud);
+  // The estimate: the ground truth with a zig-zag of seed x 0.1 mm on x, so that every repeat differs.
+  const std::string zig = "awk -v OFMT=%.9f -v CONVFMT=%.9f -v s=$BENCH_SEED -v a=AMP '/^#/ {print; next} {n++; $2 = $2 + (n % 2 ? 1 : -1) * s * a; print}' " +
+                          tinyDataset() + "/groundtruth.txt > $BENCH_TRAJECTORY; echo $BENCH_SEED > $BENCH_OUT/seed; cp $BENCH_INTRINSICS $BENCH_OUT/k.txt; "
+                          "cp $BENCH_FRAMES $BENCH_OUT/frames.txt; cp " + d + "/cloud.ply $BENCH_CLOUD";
+  auto pipeline = [&](const std::string& name, const std::string& amp) {
+    std::string c = zig;
+    c.replace(c.find("AMP"), 3, amp);
+    return "  - name: " + name + "\n    type: external\n    params: {command: \"" + c + "\"}\n";
+  };
+  const std::string cfg = "name: t\noutput: " + d + "/results\nrepeats: 3\nseed: 10\ndatasets:\n"
+                          "  - {name: moved, type: tum, path: " + tinyDataset() + ", frames: [2, 14], resize: 0.5, intrinsics: [400, 410, 150, 110], "
+                          "reference_mesh: " + d + "/model-frame.ply, model_transform: [0.5, -1.0, 0.2, 0.1, 0.2, -0.3, 0.9]}\n"
+                          "  - {name: unmoved, type: tum, path: " + tinyDataset() + ", reference_mesh: " + d + "/model-frame.ply}\n"
+                          "pipelines:\n" + pipeline("zig", "0.0001") + pipeline("zag", "0.0003");
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string runs = d + "/results/t/runs/";
+  const Trajectory gt = readTrajectory(tinyDataset() + "/groundtruth.txt");
+  std::vector<double> ate;
+  for (int rep = 0; rep < 3; ++rep) {
+    const std::string run = runs + "moved/zig/rep-" + std::to_string(rep);
+    EXPECT_EQ(trim(readFile(run + "/seed")), std::to_string(10 + rep));
+    const auto m = metrics(run);
+    EXPECT_EQ(m["seed"], 10 + rep);
+    // Frames 2..14 of 20: 13 frames asked for, 13 matched, the ground truth of that span only.
+    EXPECT_EQ(readLines(run + "/frames.txt", "frames", false, false).size(), 13u);
+    EXPECT_EQ(m["eval"]["association"]["matched"], 13);
+    EXPECT_EQ(m["eval"]["registered"]["fraction"], 1.0);
+    EXPECT_EQ(readTrajectory(run + "/groundtruth_matched.txt").stamps.front(), gt.stamps[2]);
+    // The override, then the resize: 400 x 0.5, (150 + 0.5) x 0.5 - 0.5, the image 160 x 120.
+    EXPECT_EQ(splitFields(readLines(run + "/k.txt", "k", false, false)[0].second),
+              (std::vector<std::string>{"200", "205", "74.75", "54.75", "160", "120"}));
+    // The figure is the evaluator's on the run's own trajectory.
+    Trajectory ref;
+    for (std::size_t i = 2; i <= 14; ++i) ref.push(gt.stamps[i], gt.poses[i]);
+    ate.push_back(evaluate(ref, readTrajectory(run + "/trajectory.txt"), EvalOptions()).ape_translation.rmse);
+    EXPECT_NEAR(m["eval"]["ape"]["translation_m"]["rmse"].get<double>(), ate.back(), 1e-12);
+    // model_transform puts the mesh where the cloud is: C2M ~ 0 (0.1 mm: the cloud goes through the
+    // zig-zag estimate's own Sim(3) and float storage; without the transform, metres).
+    EXPECT_LT(m["c2m"]["max_abs_m"].get<double>(), 1e-3) << m["c2m"].dump();
+  }
+  EXPECT_GT(ate[2], ate[0] * 1.1) << "the seeds reached the command";
+  EXPECT_GT(metrics(runs + "unmoved/zig/rep-0")["c2m"]["median_abs_m"].get<double>(), 0.1) << "without model_transform the mesh is elsewhere";
+  // Mean and sample std over the three repeats, in every table.
+  const double mean = (ate[0] + ate[1] + ate[2]) / 3;
+  double var = 0;
+  for (double x : ate) var += (x - mean) * (x - mean);
+  const double sd = std::sqrt(var / 2);
+  const auto summary = nlohmann::json::parse(readFile(d + "/results/t/summary.json"));
+  const nlohmann::json* row = summaryRow(summary, "moved", "zig");
+  ASSERT_NE(row, nullptr);
+  EXPECT_EQ((*row)["ok"], 3);
+  EXPECT_NEAR((*row)["metrics"]["ate_rmse"]["mean"].get<double>(), mean, 1e-12);
+  EXPECT_NEAR((*row)["metrics"]["ate_rmse"]["std"].get<double>(), sd, 1e-12);
+  EXPECT_EQ((*row)["metrics"]["ate_rmse"]["n"], 3);
+  const std::string cell = fixed(mean, 4) + " ± " + fixed(sd, 4);
+  EXPECT_NE(readFile(d + "/results/t/summary.md").find(cell), std::string::npos) << cell << "\n" << readFile(d + "/results/t/summary.md");
+  EXPECT_NE(readFile(d + "/results/t/tables.md").find(cell), std::string::npos) << cell << "\n" << readFile(d + "/results/t/tables.md");
+  // bench report: csv with the same mean and std, the relative table against --reference, Wilcoxon.
+  const CliRun csv = bench({"report", d + "/results/t", "--format", "csv"}, d + "/csv.log");
+  ASSERT_EQ(csv.code, 0) << csv.output;
+  char line[128];
+  std::snprintf(line, sizeof line, "moved,%.6g,%.6g,ok,", mean, sd);
+  EXPECT_NE(csv.output.find(line), std::string::npos) << line << "\n" << csv.output;
+  const CliRun md = bench({"report", d + "/results/t", "--reference", "zag"}, d + "/md.log");
+  ASSERT_EQ(md.code, 0) << md.output;
+  EXPECT_NE(md.output.find("## Relative to zag: zig"), std::string::npos) << md.output;
+  EXPECT_NE(md.output.find("Wilcoxon"), std::string::npos) << md.output;
+  EXPECT_EQ(bench({"report", d + "/results/t", "--reference", "nope"}, d + "/nope.log").code, 2);
+  // bench summary rebuilds the same tables from the runs.
+  const std::string before = readFile(d + "/results/t/summary.json");
+  fs::remove(d + "/results/t/summary.json");
+  const CliRun again = bench({"summary", d + "/results/t"}, d + "/summary.log");
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(readFile(d + "/results/t/summary.json"), before);
+  EXPECT_NE(again.output.find(cell), std::string::npos) << again.output;
+}
+
+// The local executor's core budget: threads: 0 is the machine's cores shared by the --jobs runs at
+// once (cores / jobs each, so two run side by side), a run asking for every core runs alone; and
+// the time and memory a run used are measured on its process tree (cpu_s, peak_rss_mb).
+TEST(Runner, CoreBudgetAndResourcesAreMeasured) {
+  const std::string d = scratchDir("runner-budget");
+  const std::string gt = tinyDataset() + "/groundtruth.txt";
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string pipes;
+  for (const std::string& name : {"share0", "share1", "all0", "all1"})
+    pipes += "  - name: " + name + "\n    type: external\n    threads: " + (name[0] == 's' ? std::string("0") : std::to_string(cores)) +
+             "\n    params: {command: 'date +%s.%N > $BENCH_OUT/start; echo $BENCH_THREADS > $BENCH_OUT/threads; sleep 1; cp " + gt +
+             " $BENCH_TRAJECTORY; date +%s.%N > $BENCH_OUT/end'}\n";
+  // Half a second of CPU and 200 MB written, in a grandchild (the shell's python; iter(f, False)
+  // calls f until it returns False: a busy loop).
+  pipes += "  - name: heavy\n    type: external\n    threads: 1\n    params: {command: \"/usr/bin/python3 -c 'import time; b = bytearray(1) * (200 << 20); "
+           "t = time.process_time(); [None for _ in iter(lambda: time.process_time() - t < 0.5, False)]' && cp " + gt + " $BENCH_TRAJECTORY\"}\n";
+  const CliRun r = bench({"run", "--jobs", "2", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string runs = d + "/results/t/runs/tiny/";
+  auto span = [&](const std::string& p) {
+    return std::pair<double, double>(std::stod(readFile(runs + p + "/rep-0/start")), std::stod(readFile(runs + p + "/rep-0/end")));
+  };
+  auto overlap = [](std::pair<double, double> a, std::pair<double, double> b) { return a.first < b.second && b.first < a.second; };
+  for (const char* p : {"share0", "share1"}) EXPECT_EQ(trim(readFile(runs + p + "/rep-0/threads")), std::to_string(std::max(1, cores / 2)));
+  for (const char* p : {"all0", "all1"}) EXPECT_EQ(trim(readFile(runs + p + "/rep-0/threads")), std::to_string(cores));
+  if (cores >= 2) EXPECT_TRUE(overlap(span("share0"), span("share1"))) << "two half-machine runs side by side";
+  EXPECT_FALSE(overlap(span("all0"), span("all1"))) << "two all-core runs overlapped";
+  for (const char* p : {"share0", "share1"}) EXPECT_FALSE(overlap(span(p), span("all0")) || overlap(span(p), span("all1"))) << p;
+  const auto m = metrics(runs + "heavy/rep-0");
+  ASSERT_EQ(m["status"], "ok") << m.dump(2);
+  EXPECT_GE(m["timing"]["cpu_s"].get<double>(), 0.45);
+  EXPECT_GE(m["timing"]["peak_rss_mb"].get<double>(), 200.0);
+  EXPECT_LT(m["timing"]["peak_rss_mb"].get<double>(), 1000.0);
+  // cpu_s is the run process's (the harness's loading and evaluation too): the busy half second shows on top.
+  EXPECT_GE(m["timing"]["cpu_s"].get<double>(), metrics(runs + "all0/rep-0")["timing"]["cpu_s"].get<double>() + 0.4);
+}
+
+// An intrinsics override on images that carry their own intrinsics is an error, not half applied.
+TEST(Runner, IntrinsicsOverrideOnPerImageIntrinsicsIsRefused) {
+  const std::string d = scratchDir("runner-kover");
+  fs::create_directories(d + "/set/images");
+  fs::create_directories(d + "/set/gt_dense_cameras");
+  const cv::Mat img(48, 64, CV_8UC1, cv::Scalar(90)), small(36, 48, CV_8UC1, cv::Scalar(90));
+  const std::string cam = "100 0 32 0 100 24 0 0 1\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 0\n";
+  cv::imwrite(d + "/set/images/0000.png", img);
+  cv::imwrite(d + "/set/images/0001.png", small);
+  std::ofstream(d + "/set/gt_dense_cameras/0000.png.camera") << cam << "64 48\n";
+  std::ofstream(d + "/set/gt_dense_cameras/0001.png.camera") << "75 0 24 0 75 18 0 0 1\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 0 0\n48 36\n";
+  DatasetSpec s;
+  s.name = "two";
+  s.type = "strecha";
+  s.path = d + "/set";
+  EXPECT_TRUE(loadDataset(s).perFrameIntrinsics());
+  s.intrinsics = std::array<double, 4>{100, 100, 32, 24};
+  try {
+    loadDataset(s);
+    FAIL() << "the override was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("1 of the 2 images have intrinsics of their own"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

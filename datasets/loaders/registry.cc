@@ -46,6 +46,14 @@ Dataset loadDataset(const DatasetSpec& spec) {
     d.ground_truth = d.ground_truth.subset(keep);
   }
   if (spec.intrinsics) {
+    // One override cannot be right for images that carry intrinsics of their own (another size or
+    // camera): it would apply to some images only, silently.
+    std::size_t own = 0;
+    for (const Frame& f : d.frames) own += f.K.has_value();
+    if (own > 0)
+      throw Error("dataset '" + spec.name + "': 'intrinsics' overrides one camera, but " + std::to_string(own) + " of the " +
+                  std::to_string(d.frames.size()) + " images have intrinsics of their own (another size or camera); leave it out, "
+                  "or correct the dataset's camera files");
     d.K.fx = (*spec.intrinsics)[0];
     d.K.fy = (*spec.intrinsics)[1];
     d.K.cx = (*spec.intrinsics)[2];
