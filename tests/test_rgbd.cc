@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <tuple>
 
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/corridor_scene.h"
@@ -117,6 +118,47 @@ TEST(PoseGraph, RecoversAPerturbedLoop) {
   double worst = 0;
   for (int i = 0; i < 40; ++i) worst = std::max(worst, (poses[static_cast<std::size_t>(i)].block<3, 1>(0, 3) - truth[static_cast<std::size_t>(i)].block<3, 1>(0, 3)).norm());
   EXPECT_LT(worst, 0.4);
+}
+
+// loop_k and random_loops reach the odometry: the number of loop-closure attempts follows from the
+// keyframes (the previous K of each new keyframe, less the one the odometry just used, and R random
+// earlier ones once there are more than K), the edges found are a share of them, and they move the
+// trajectory the pose graph returns.
+TEST(RgbdPipeline, LoopClosureOptionsAddTheirEdges) {
+  const Dataset& d = corridor();
+  auto run = [&](int k, int r, const std::string& name) {
+    auto p = createPipeline("rgbd", Params(nlohmann::json{{"loop_k", k}, {"random_loops", r}}, "params"));
+    RunContext ctx;
+    ctx.work_dir = scratchDir("rgbd-loops-" + name);
+    PipelineOutput out;
+    p->run(d, ctx, out);
+    return out;
+  };
+  const PipelineOutput none = run(0, 0, "none"), prev = run(3, 0, "prev"), rnd = run(3, 2, "random");
+  EXPECT_EQ(none.extra["loop_attempts"], 0);
+  EXPECT_EQ(none.extra["loop_edges"], 0);
+  auto bounds = [](const PipelineOutput& o, int k, int r) {
+    const int K = o.extra["keyframes"];
+    int most = 0;
+    for (int n = 0; n < K; ++n) most += std::min(n, k) + (n > k ? r : 0);
+    return std::pair<int, int>(most - K, most);
+  };
+  for (const auto& [o, k, r] : {std::tuple<const PipelineOutput&, int, int>{prev, 3, 0}, {rnd, 3, 2}}) {
+    const int attempts = o.extra["loop_attempts"], edges = o.extra["loop_edges"];
+    const auto [lo, hi] = bounds(o, k, r);
+    EXPECT_GE(attempts, lo) << "k " << k << " r " << r;
+    EXPECT_LE(attempts, hi) << "k " << k << " r " << r;
+    EXPECT_GT(edges, attempts / 4) << "most loops on this walk close";
+    EXPECT_LE(edges, attempts);
+    EXPECT_GE(o.extra["keyframes"].get<int>(), 5);
+  }
+  EXPECT_GT(rnd.extra["loop_attempts"].get<int>(), prev.extra["loop_attempts"].get<int>());
+  // The edges change the answer: the trajectories differ (and stay accurate).
+  double moved = 0;
+  for (std::size_t i = 0; i < none.trajectory.size(); ++i) moved = std::max(moved, (none.trajectory.position(i) - prev.trajectory.position(i)).norm());
+  EXPECT_GT(moved, 1e-5);
+  for (const PipelineOutput* o : {&none, &prev, &rnd})
+    EXPECT_LT(evaluate(d.groundTruth(), o->trajectory, EvalOptions()).ape_translation.rmse, 0.01);
 }
 
 TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
