@@ -201,8 +201,15 @@ TEST(Runner, CloudsAreMeasuredAgainstTheReferenceMesh) {
     EXPECT_TRUE(fs::exists(run + "/cloud_c2m.ply"));
     EXPECT_TRUE(fs::exists(run + "/cloud_c2m_colored.ply"));
   }
-  const std::string md = readFile(d + "/results/t/summary.md");
-  EXPECT_NE(md.find("C2M"), std::string::npos);
+  // The summary carries each run's figure (one repeat: the mean is the run's).
+  const auto summary = nlohmann::json::parse(readFile(d + "/results/t/summary.json"));
+  for (const char* p : {"rgbd", "sfm"}) {
+    const nlohmann::json* row = summaryRow(summary, "tiny", p);
+    ASSERT_NE(row, nullptr);
+    const auto m = metrics(d + "/results/t/runs/tiny/" + std::string(p) + "/rep-0");
+    EXPECT_EQ((*row)["metrics"]["c2m_within_0.1"]["mean"].get<double>(), m["c2m"]["within"][0]["share"].get<double>()) << p;
+    EXPECT_EQ((*row)["metrics"]["c2m_mean"]["mean"].get<double>(), m["c2m"]["mean_abs_m"].get<double>()) << p;
+  }
   // Figures of this results folder: bar charts, trajectory overlays, C2M histograms, PDF and PNG.
   const CliRun f = bench({"report", d + "/results/t", "--figures", d + "/figures"}, d + "/report.log");
   ASSERT_EQ(f.code, 0) << f.output;

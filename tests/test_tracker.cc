@@ -199,8 +199,13 @@ TEST(TrackerPipeline, ThreeModesOnAShortCorridor) {
   EXPECT_GT(mo["extra"]["losses"].get<int>(), 0) << mo["extra"].dump();  // the model alone is lost in the corridor
   EXPECT_LE(ate(mv), 0.5 * ate(vo)) << "model+vo " << ate(mv) << " vo-only " << ate(vo);
   EXPECT_LT(ate(mv), ate(mo));
+  // The per-frame times add up: the model's share of a frame is part of the whole frame.
   EXPECT_GT(mv["extra"]["model_ms_per_frame"].get<double>(), 0.0);
-  EXPECT_TRUE(mv.contains("c2m")) << "the map is measured against the corridor mesh";
+  EXPECT_LE(mv["extra"]["model_ms_per_frame"].get<double>(), mv["extra"]["ms_per_frame"].get<double>());
+  // The map measured against the corridor mesh, and on it (the tracker's own map of a 3 mm track).
+  ASSERT_TRUE(mv.contains("c2m")) << "the map is measured against the corridor mesh";
+  EXPECT_GT(mv["c2m"]["points"].get<int>(), 1000);
+  EXPECT_GT(mv["c2m"]["within"][0]["share"].get<double>(), 0.9) << mv["c2m"].dump();
   EXPECT_TRUE(fs::exists(runs + "model+vo/rep-0/tracking.txt"));
   EXPECT_EQ(nlohmann::json::parse(readFile(runs + "model+vo/rep-0/versions.json"))["visp"], "3.5.0");
   // The tables show what the aiding buys.
