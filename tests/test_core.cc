@@ -170,6 +170,77 @@ TEST(Metrics, CollinearGroundTruthTurnIsFittedOnOrientations) {
   EXPECT_FALSE(evaluate(randomWalk(50, 1), randomWalk(50, 1), o).collinear_axis.has_value());
 }
 
+// Robust alignment: 10 % of the poses displaced by about a metre. Plain Umeyama is pulled away;
+// RANSAC and Huber find the fit of the clean 90 %, and the inliers' ATE is the clean ATE.
+TEST(Metrics, RobustAlignmentIgnoresGrossOutliers) {
+  const Trajectory gt = randomWalk(300, 12);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> N(0, 1);
+  Sim3 S;
+  S.R = Eigen::AngleAxisd(1.1, Vec3(0.4, -1, 0.3).normalized()).toRotationMatrix();
+  S.t = Vec3(-2, 1, 3);
+  S.s = 0.7;
+  Trajectory clean = gt;
+  for (Pose& p : clean.poses) {
+    p.block<3, 1>(0, 3) += Vec3(N(rng), N(rng), N(rng)) * 0.005;
+    p = S.apply(p);
+  }
+  Trajectory dirty = clean;
+  std::vector<bool> outlier(gt.size(), false);
+  for (std::size_t i = 5; i < dirty.size(); i += 10) {
+    dirty.poses[i].block<3, 1>(0, 3) += S.s * Vec3(0.8 + 0.4 * std::abs(N(rng)), -0.9, 0.5);  // ~1.3 m in ground-truth metres
+    outlier[i] = true;
+  }
+  EvalOptions o;
+  const EvalResult ref = evaluate(gt, clean, o);
+  const EvalResult plain = evaluate(gt, dirty, o);
+  double clean_inliers = 0;  // the clean trajectory's ATE over the poses that are not outliers
+  {
+    std::vector<double> e;
+    for (std::size_t i = 0; i < gt.size(); ++i)
+      if (!outlier[i]) e.push_back(ref.per_pose.translation[i]);
+    clean_inliers = computeStats(e).rmse;
+  }
+  EXPECT_GT((plain.alignment.t - ref.alignment.t).norm(), 0.05) << "the outliers pull a plain fit";
+  for (RobustMethod m : {RobustMethod::Ransac, RobustMethod::Huber}) {
+    o.robust.method = m;
+    const EvalResult r = evaluate(gt, dirty, o);
+    SCOPED_TRACE(toString(m));
+    ASSERT_TRUE(r.ape_translation_inliers.has_value());
+    std::printf("%s: alignment %.4f m and scale %.5f from the clean fit, inlier ATE %.5f m (clean %.5f, plain %.5f)\n", toString(m),
+                (r.alignment.t - ref.alignment.t).norm(), r.alignment.s - ref.alignment.s, r.ape_translation_inliers->rmse, clean_inliers,
+                plain.ape_translation.rmse);
+    // RANSAC drops the outliers; Huber bounds their pull (each still pulls with force k).
+    const double tol = m == RobustMethod::Ransac ? 1.0 : 5.0;
+    EXPECT_LT((r.alignment.t - ref.alignment.t).norm(), 2e-3 * tol);
+    EXPECT_NEAR(r.alignment.s, ref.alignment.s, 1e-3 * tol);
+    EXPECT_NEAR(r.ape_translation_inliers->rmse, clean_inliers, 2e-4 * tol);
+    EXPECT_GT(r.ape_translation.rmse, 0.3) << "the plain APE still counts the outliers";
+    EXPECT_EQ(r.align_points, 300u);
+    if (m == RobustMethod::Ransac) {
+      // Every outlier out; (nearly) every clean pose in: 3 sigma keeps 97 % of a 3-D Gaussian's norms.
+      EXPECT_LE(r.align_inliers, 270u);
+      EXPECT_GE(r.align_inliers, 255u);
+    }
+  }
+  // A given threshold is used as it is.
+  o.robust.method = RobustMethod::Ransac;
+  o.robust.threshold = 0.5;
+  const EvalResult given = evaluate(gt, dirty, o);
+  EXPECT_EQ(given.robust_threshold, 0.5);
+  EXPECT_EQ(given.align_inliers, 270u);
+  // Not with a rotation fitted on orientations; a negative threshold is an error.
+  o.rotation_fit = RotationFit::Orientations;
+  EXPECT_THROW(evaluate(gt, dirty, o), std::invalid_argument);
+  o.rotation_fit = RotationFit::Positions;
+  o.robust.threshold = -1;
+  EXPECT_THROW(evaluate(gt, dirty, o), std::invalid_argument);
+  // Without outliers the robust fit is the plain one.
+  o.robust.threshold = 0;
+  o.robust.method = RobustMethod::Huber;
+  EXPECT_LT((evaluate(gt, clean, o).alignment.t - ref.alignment.t).norm(), 5e-4);
+}
+
 TEST(Metrics, KnownOffsetGivesKnownErrors) {
   const Trajectory gt = randomWalk(100, 4);
   Trajectory est = gt;

@@ -360,6 +360,17 @@ TEST(Runner, BenchEvalCommandLine) {
   EXPECT_EQ(both["alignment"]["rotation_fit"], "orientations");
   EXPECT_TRUE(both["rotation_offset"]["removed"].get<bool>());
   o = EvalOptions();
+  o.robust.method = RobustMethod::Ransac;
+  const nlohmann::json robust = cli({"--robust", "ransac"}, "robust");
+  expectSame(robust, evaluate(gt, est_read, o), "robust ransac");
+  EXPECT_EQ(robust["alignment"]["robust"]["method"], "ransac");
+  EXPECT_GT(robust["alignment"]["robust"]["inlier_share"].get<double>(), 0.5);
+  o.robust.method = RobustMethod::Huber;
+  o.robust.threshold = 0.002;
+  const nlohmann::json huber = cli({"--robust", "huber", "--robust-threshold", "0.002"}, "huber");
+  expectSame(huber, evaluate(gt, est_read, o), "robust huber");
+  EXPECT_EQ(huber["alignment"]["robust"]["threshold_m"].get<double>(), 0.002);
+  o = EvalOptions();
   o.n_to_align = 5;
   o.rpe.delta = 3;
   expectSame(cli({"--n-to-align", "5", "--delta", "3"}, "n5"), evaluate(gt, est_read, o), "n-to-align 5, delta 3");
@@ -437,6 +448,14 @@ TEST(Runner, RotationWarningReachesTheTablesAndTheOffsetCanBeRemoved) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("config.yaml:5: evaluation.rotation_offset: rotation_offset must be none or estimate, not 'guess'"),
             std::string::npos) << bad.output;
+  const CliRun bad2 = bench({"run", writeConfig(d2, config(d2 + "/results", pipes, "evaluation:\n  alignment_robust: lmeds\n"))}, d2 + "/bad2.txt");
+  EXPECT_EQ(bad2.code, 2);
+  EXPECT_NE(bad2.output.find("config.yaml:5: evaluation.alignment_robust: alignment_robust must be none, ransac or huber"), std::string::npos)
+      << bad2.output;
+  const CliRun bad3 = bench({"run", writeConfig(d2, config(d2 + "/results", pipes, "evaluation:\n  alignment_robust: ransac\n  align_rotation: orientations\n"))},
+                            d2 + "/bad3.txt");
+  EXPECT_EQ(bad3.code, 2);
+  EXPECT_NE(bad3.output.find("alignment_robust fits the rotation on positions"), std::string::npos) << bad3.output;
 }
 
 // What the config says reaches the runs and the tables: seeds seed + repeat, the frame range,

@@ -168,7 +168,7 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
   try {
     o.alignment = parseAlignment(r.text("alignment", "sim3"));
@@ -185,6 +185,12 @@ EvalOptions parseEvaluation(const YamlReader& r) {
   } catch (const std::exception& e) {
     r.fail("rotation_offset", e.what());
   }
+  try {
+    o.robust.method = parseRobustMethod(r.text("alignment_robust", "none"));
+  } catch (const std::exception& e) {
+    r.fail("alignment_robust", e.what());
+  }
+  o.robust.threshold = r.number("robust_threshold", 0.0);
   o.n_to_align = static_cast<long>(r.integer("n_to_align", -1, -1, 1000000000000LL));
   try {
     o.association = parseAssociation(r.text("association", "evo"));
@@ -302,6 +308,8 @@ nlohmann::json evalOptionsToJson(const EvalOptions& o) {
   // their identity (and --resume keeps them).
   if (o.rotation_fit != RotationFit::Positions) j["align_rotation"] = toString(o.rotation_fit);
   if (o.rotation_offset != RotationOffset::None) j["rotation_offset"] = toString(o.rotation_offset);
+  if (o.robust.method != RobustMethod::None) j["alignment_robust"] = toString(o.robust.method);
+  if (o.robust.threshold != 0) j["robust_threshold"] = o.robust.threshold;
   return j;
 }
 
@@ -310,6 +318,8 @@ EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
   o.alignment = parseAlignment(j.at("alignment"));
   o.rotation_fit = parseRotationFit(j.value("align_rotation", "positions"));
   o.rotation_offset = parseRotationOffset(j.value("rotation_offset", "none"));
+  o.robust.method = parseRobustMethod(j.value("alignment_robust", "none"));
+  o.robust.threshold = j.value("robust_threshold", 0.0);
   o.n_to_align = j.at("n_to_align");
   o.association = parseAssociation(j.at("association"));
   o.max_diff = j.at("max_diff");

@@ -42,6 +42,11 @@ void EvalOptions::validate() const {
   if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta)
     throw std::invalid_argument("rpe delta in frames must be a whole number");
   if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
+  if (!(robust.threshold >= 0) || !std::isfinite(robust.threshold))
+    throw std::invalid_argument("robust_threshold must be a non-negative number of metres (0: from the data)");
+  if (robust.method != RobustMethod::None && rotation_fit == RotationFit::Orientations)
+    throw std::invalid_argument("alignment_robust fits the rotation on positions: it cannot go with align_rotation: orientations "
+                                "(whose rotation is already a robust mean)");
 }
 
 const char* toString(Alignment a) {
@@ -116,12 +121,14 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
 
   const auto rotations = [](const Trajectory& t, long n) {
     std::vector<Mat3> out;
+    out.reserve(static_cast<std::size_t>(n));
     for (long i = 0; i < n; ++i) out.push_back(t.poses[static_cast<std::size_t>(i)].block<3, 3>(0, 0));
     return out;
   };
   const long all = static_cast<long>(a.size());
   const std::vector<Mat3> gt_r = rotations(r.gt_matched, all);
   Mat3 camera = Mat3::Identity();  // the camera-side offset removed (rotation_offset: estimate)
+  std::vector<bool> align_inlier_mask;  // robust alignment: per aligned pose
   if (opts.alignment != Alignment::None) {
     const long n = opts.n_to_align < 0 ? all : std::min<long>(opts.n_to_align, all);
     if (n < 3) throw std::invalid_argument("n_to_align leaves fewer than 3 poses to align");
@@ -143,7 +150,12 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
       }
       r.alignment = alignmentWithRotation(x, y, world, scale);
     } else {
-      r.alignment = umeyamaAlignment(x, y, scale);
+      const RobustAlignment ra = robustAlignment(x, y, scale, opts.robust);
+      r.alignment = ra.transform;
+      r.align_points = static_cast<std::size_t>(n);
+      r.align_inliers = ra.n_inliers;
+      r.robust_threshold = ra.threshold;
+      align_inlier_mask = ra.inliers;
       // Ground truth on a line (a dolly, a rail, ViSP's Castle-simu): the positions leave the turn
       // about the line free, so it is fitted on the orientations instead of left to the noise.
       if (const std::optional<Vec3> axis = collinearAxis(y)) {
@@ -182,6 +194,12 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptio
   const PoseErrors& e = r.per_pose;
   r.ape_translation = computeStats(e.translation);
   r.ape_rotation_deg = scaled(computeStats(e.rotation), kDeg);
+  if (opts.robust.method != RobustMethod::None) {
+    std::vector<double> in;
+    for (std::size_t i = 0; i < align_inlier_mask.size(); ++i)
+      if (align_inlier_mask[i]) in.push_back(e.translation[i]);
+    if (!in.empty()) r.ape_translation_inliers = computeStats(in);
+  }
   const std::size_t last = e.translation.size() - 1;
   r.last_translation = e.translation[last];
   r.last_rotation_deg = e.rotation[last] * kDeg;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "src/core/metrics.h"
+#include "src/core/robust_alignment.h"
 #include "src/core/stats.h"
 #include "src/core/sync.h"
 
@@ -22,6 +23,8 @@ struct EvalOptions {
   Alignment alignment = Alignment::Sim3;
   RotationFit rotation_fit = RotationFit::Positions;
   RotationOffset rotation_offset = RotationOffset::None;
+  // A robust position fit (alignment_robust, robust_threshold); with align_rotation: positions.
+  RobustOptions robust;
   long n_to_align = -1;  // -1: all matched poses
   AssociationMode association = AssociationMode::Evo;
   double max_diff = 0.01;  // seconds
@@ -55,6 +58,11 @@ struct EvalResult {
   // Set when the matched ground truth lies on a line (collinearAxis): the line's direction and the
   // turn about it fitted on the orientations, which the alignment includes.
   std::optional<Vec3> collinear_axis;
+  // Robust alignment: the points within the threshold (all of them without it), and the APE of
+  // those (the plain APE below keeps every pose).
+  std::size_t align_inliers = 0, align_points = 0;
+  double robust_threshold = 0;
+  std::optional<Stats> ape_translation_inliers;
   double turn_about_axis_deg = 0;
   // Constant rotations found between the aligned orientations and the ground truth's (on every
   // matched pose): the camera-side X (gt_i ~ est_i X) and what the mean absolute rotation error

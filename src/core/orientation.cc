@@ -50,6 +50,18 @@ Mat3 weiszfeld(const std::vector<Mat3>& r, Mat3 m) {
   }
   return m;
 }
+// At most kMaxOffsetPoses pairs, evenly spread.
+void evenSample(const std::vector<Mat3>& all_est, const std::vector<Mat3>& all_gt, std::vector<Mat3>& est, std::vector<Mat3>& gt) {
+  const std::size_t n_all = std::min(all_est.size(), all_gt.size());
+  const std::size_t n = std::min(n_all, kMaxOffsetPoses);
+  est.clear();
+  gt.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = n == n_all ? k : k * (n_all - 1) / (n - 1);
+    est.push_back(all_est[i]);
+    gt.push_back(all_gt[i]);
+  }
+}
 // The two one-sided fits, from a starting rotation (the previous answer, when alternating).
 Mat3 worldFrom(const std::vector<Mat3>& est, const std::vector<Mat3>& gt, const Mat3* start) {
   std::vector<Mat3> d;
@@ -65,20 +77,22 @@ Mat3 cameraFrom(const std::vector<Mat3>& est, const std::vector<Mat3>& gt, const
 
 Mat3 robustRotationMean(const std::vector<Mat3>& r) { return weiszfeld(r, chordalMean(r)); }
 
-Mat3 worldRotationOffset(const std::vector<Mat3>& est, const std::vector<Mat3>& gt) { return worldFrom(est, gt, nullptr); }
-Mat3 cameraRotationOffset(const std::vector<Mat3>& est, const std::vector<Mat3>& gt) { return cameraFrom(est, gt, nullptr); }
+Mat3 worldRotationOffset(const std::vector<Mat3>& all_est, const std::vector<Mat3>& all_gt) {
+  std::vector<Mat3> est, gt;
+  evenSample(all_est, all_gt, est, gt);
+  return worldFrom(est, gt, nullptr);
+}
+Mat3 cameraRotationOffset(const std::vector<Mat3>& all_est, const std::vector<Mat3>& all_gt) {
+  std::vector<Mat3> est, gt;
+  evenSample(all_est, all_gt, est, gt);
+  return cameraFrom(est, gt, nullptr);
+}
 
 BothOffsets bothRotationOffsets(const std::vector<Mat3>& all_est, const std::vector<Mat3>& all_gt) {
-  const std::size_t n_all = std::min(all_est.size(), all_gt.size());
   std::vector<Mat3> est, gt;
-  const std::size_t n = std::min(n_all, kMaxOffsetPoses);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = n == n_all ? k : k * (n_all - 1) / (n - 1);
-    est.push_back(all_est[i]);
-    gt.push_back(all_gt[i]);
-  }
+  evenSample(all_est, all_gt, est, gt);
   BothOffsets b;
-  b.world = worldRotationOffset(est, gt);  // the large one first (an estimate in its own frame)
+  b.world = worldFrom(est, gt, nullptr);  // the large one first (an estimate in its own frame)
   std::vector<Mat3> moved(est.size());
   for (int it = 0; it < 100; ++it) {
     for (std::size_t i = 0; i < est.size(); ++i) moved[i] = b.world * est[i];

@@ -18,6 +18,12 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   for (int i = 0; i < 3; ++i) R.push_back({r.alignment.R(i, 0), r.alignment.R(i, 1), r.alignment.R(i, 2)});
   j["alignment"] = {{"type", toString(o.alignment)}, {"rotation_fit", toString(o.rotation_fit)}, {"n_to_align", o.n_to_align}, {"scale", r.alignment.s},
                     {"rotation", R}, {"translation", {r.alignment.t[0], r.alignment.t[1], r.alignment.t[2]}}};
+  if (o.robust.method != RobustMethod::None)
+    j["alignment"]["robust"] = {{"method", toString(o.robust.method)},
+                                {"threshold_m", r.robust_threshold},
+                                {"inliers", r.align_inliers},
+                                {"points", r.align_points},
+                                {"inlier_share", r.align_points ? static_cast<double>(r.align_inliers) / static_cast<double>(r.align_points) : 0.0}};
   if (r.collinear_axis)
     j["alignment"]["collinear_ground_truth"] = {{"axis", {(*r.collinear_axis)[0], (*r.collinear_axis)[1], (*r.collinear_axis)[2]}},
                                                 {"turn_about_axis_deg", r.turn_about_axis_deg},
@@ -37,6 +43,7 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
     if (!r.rotation_warning.empty()) j["warnings"].push_back(r.rotation_warning);
   }
   j["ape"] = {{"translation_m", statsToJson(r.ape_translation)}, {"rotation_deg", statsToJson(r.ape_rotation_deg)}};
+  if (r.ape_translation_inliers) j["ape"]["translation_m_inliers"] = statsToJson(*r.ape_translation_inliers);
   j["last_pose"] = {{"translation_m", r.last_translation}, {"rotation_deg", r.last_rotation_deg}, {"yaw_deg", r.last_yaw_deg},
                     {"pitch_deg", r.last_pitch_deg}, {"roll_deg", r.last_roll_deg}};
   j["pairwise"] = {{"translation_m", r.pairwise_translation}, {"rotation_deg", r.pairwise_rotation_deg},
@@ -73,19 +80,25 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
                 o.rotation_fit == RotationFit::Orientations ? ", rotation fitted on the orientations" : "",
                 o.n_to_align > 0 ? (" on the first " + std::to_string(o.n_to_align)).c_str() : "", r.alignment.s);
   out += b;
-  std::snprintf(b, sizeof b, "rotation     constant camera-side offset %.4f deg (%s); mean APE rotation without it %.4f deg, "
-                "without constant rotations on both sides %.4f deg\n",
-                r.orientation.camera_offset_deg, r.orientation.removed ? "removed from the errors below" : "not removed",
-                r.orientation.mean_without_camera_offset_deg, r.orientation.mean_without_both_offsets_deg);
-  out += b;
+  if (o.robust.method != RobustMethod::None) {
+    std::snprintf(b, sizeof b, "             %s: %zu of %zu poses within %.6g m (%.1f %%)\n", toString(o.robust.method), r.align_inliers,
+                  r.align_points, r.robust_threshold, r.align_points ? 100.0 * r.align_inliers / r.align_points : 0.0);
+    out += b;
+  }
   if (r.collinear_axis) {
     std::snprintf(b, sizeof b, "             the ground truth lies on a line: the turn about it (%.4f deg) is fitted on the orientations\n",
                   r.turn_about_axis_deg);
     out += b;
   }
+  std::snprintf(b, sizeof b, "rotation     constant camera-side offset %.4f deg (%s); mean APE rotation without it %.4f deg, "
+                "without constant rotations on both sides %.4f deg\n",
+                r.orientation.camera_offset_deg, r.orientation.removed ? "removed from the errors below" : "not removed",
+                r.orientation.mean_without_camera_offset_deg, r.orientation.mean_without_both_offsets_deg);
+  out += b;
   out += "\n  statistic                      rmse         mean       median          std          min          max\n";
   row(out, "APE translation (m)", r.ape_translation);
   row(out, "APE rotation (deg)", r.ape_rotation_deg);
+  if (r.ape_translation_inliers) row(out, "APE transl. inliers (m)", *r.ape_translation_inliers);
   if (r.rpe_translation) {
     std::snprintf(b, sizeof b, "RPE delta %g %s%s (%zu pairs)", o.rpe.delta, toString(o.rpe.unit), o.rpe.all_pairs ? ", all pairs" : "", r.rpe_pairs);
     out += std::string("  ") + b + "\n";
