@@ -33,9 +33,11 @@ build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 
 end=$(date +%s.%N)
 sed -n '1,12p' "$dir/out.txt"
 python3 -c "import sys; t=float(sys.argv[2])-float(sys.argv[1]); print(f'bench eval: {t:.3f} s (target < 1 s; the Python reference takes about 125 s here)')" "$start" "$end"
-# The same with the robust alignment (#17: robust alignment + offset + 5 lengths under 3 s).
+# The same with the robust alignment and the time-offset search (#17: robust alignment + offset
+# + relative errors at 5 lengths under 3 s).
 rstart=$(date +%s.%N)
-build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 --delta-unit m --all-pairs --robust ransac > "$dir/robust.txt"
+build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 --delta-unit m --all-pairs --robust ransac \
+  --time-offset estimate > "$dir/robust.txt"
 rend=$(date +%s.%N)
-grep -E "ransac|APE transl" "$dir/robust.txt"
-python3 -c "import sys; a,b,c,d=map(float,sys.argv[1:]); print(f'bench eval --robust ransac: {d-c:.3f} s, {(d-c)/(b-a):.2f}x the plain evaluation')" "$start" "$end" "$rstart" "$rend"
+grep -E "time offset|ransac|APE transl" "$dir/robust.txt"
+python3 -c "import sys; a,b,c,d=map(float,sys.argv[1:]); print(f'bench eval --robust ransac --time-offset estimate: {d-c:.3f} s, {(d-c)/(b-a):.2f}x the plain evaluation')" "$start" "$end" "$rstart" "$rend"

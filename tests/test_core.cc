@@ -241,6 +241,64 @@ TEST(Metrics, RobustAlignmentIgnoresGrossOutliers) {
   EXPECT_LT((evaluate(gt, clean, o).alignment.t - ref.alignment.t).norm(), 5e-4);
 }
 
+// A known clock offset: the ground truth at 100 Hz, the estimate at 30 Hz whose stamps run 0.137 s
+// behind, in its own frame with 2 mm noise. The search finds the offset to well within a frame.
+TEST(Metrics, TimeOffsetIsFoundAndUsed) {
+  auto at = [](double t) {
+    const Vec3 p(1.5 * std::sin(0.9 * t), 1.0 * std::cos(0.6 * t), 0.3 * std::sin(1.7 * t));
+    const Mat3 R = Eigen::AngleAxisd(0.8 * std::sin(0.5 * t), Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
+    return makePose(R, p);
+  };
+  Trajectory gt, est;
+  for (int i = 0; i <= 2000; ++i) gt.push(100.0 + 0.01 * i, at(0.01 * i));
+  std::mt19937 rng(8);
+  std::normal_distribution<double> N(0, 0.002);
+  const double offset = 0.137;
+  Sim3 S;
+  S.R = Eigen::AngleAxisd(0.7, Vec3(1, 0, 1).normalized()).toRotationMatrix();
+  S.s = 0.3;
+  for (int i = 0; i < 540; ++i) {
+    const double t = 1.0 + i / 30.0;  // true time since 100 s
+    Pose p = at(t);
+    p.block<3, 1>(0, 3) += Vec3(N(rng), N(rng), N(rng));
+    est.push(100.0 + t - offset, S.apply(p));  // the estimate's clock is 0.137 s behind
+  }
+  EvalOptions o;
+  o.max_diff = 0.02;
+  const EvalResult plain = evaluate(gt, est, o);
+  o.time_offset = EvalOptions::TimeOffset::Estimate;
+  const EvalResult found = evaluate(gt, est, o);
+  ASSERT_TRUE(found.offset_search.has_value());
+  std::printf("time offset: found %.5f s for 0.137 s; ATE %.4f m without, %.4f m with\n", found.time_offset_s, plain.ape_translation.rmse,
+              found.ape_translation.rmse);
+  EXPECT_NEAR(found.time_offset_s, offset, 0.003) << "well within a frame period (33 ms)";
+  EXPECT_GT(plain.ape_translation.rmse, 0.05);
+  EXPECT_LT(found.ape_translation.rmse, 0.012);  // 2 mm noise and the ground truth's 10 ms sampling
+  // The curve has its minimum near the offset and rises away from it.
+  double lo = 1e9, lo_at = 0;
+  for (const auto& [off, e] : found.offset_search->curve)
+    if (e < lo) lo = e, lo_at = off;
+  EXPECT_NEAR(lo_at, offset, 1.0 / 60 + 1e-9);
+  EXPECT_GT(found.offset_search->curve.front().second, 5 * lo);
+  // A given offset is used as it is; none leaves the stamps alone.
+  o.time_offset = EvalOptions::TimeOffset::Given;
+  o.time_offset_s = offset;
+  const EvalResult given = evaluate(gt, est, o);
+  EXPECT_EQ(given.time_offset_s, offset);
+  EXPECT_FALSE(given.offset_search.has_value());
+  EXPECT_NEAR(given.ape_translation.rmse, found.ape_translation.rmse, 2e-3);
+  // Outside the range it is not found (the best within it is at its edge).
+  o.time_offset = EvalOptions::TimeOffset::Estimate;
+  o.offset_range = 0.05;
+  EXPECT_NEAR(evaluate(gt, est, o).time_offset_s, 0.05, 0.01);
+  EvalOptions bad;
+  EXPECT_THROW(parseTimeOffset("soon", bad), std::invalid_argument);
+  parseTimeOffset("-0.25", bad);
+  EXPECT_EQ(bad.time_offset, EvalOptions::TimeOffset::Given);
+  EXPECT_EQ(bad.time_offset_s, -0.25);
+  EXPECT_EQ(timeOffsetText(bad), "-0.25");
+}
+
 TEST(Metrics, KnownOffsetGivesKnownErrors) {
   const Trajectory gt = randomWalk(100, 4);
   Trajectory est = gt;

@@ -22,6 +22,7 @@ void applyEvalFlags(const Args& a, EvalOptions& o) {
     if (a.has("align-rotation")) o.rotation_fit = parseRotationFit(a.text("align-rotation", ""));
     if (a.has("rotation-offset")) o.rotation_offset = parseRotationOffset(a.text("rotation-offset", ""));
     if (a.has("robust")) o.robust.method = parseRobustMethod(a.text("robust", ""));
+    if (a.has("time-offset")) parseTimeOffset(a.text("time-offset", ""), o);
     if (a.has("association")) o.association = parseAssociation(a.text("association", ""));
     if (a.has("delta-unit")) o.rpe.unit = parseDeltaUnit(a.text("delta-unit", ""));
   } catch (const std::invalid_argument& e) {
@@ -32,6 +33,7 @@ void applyEvalFlags(const Args& a, EvalOptions& o) {
   o.rpe.delta = a.number("delta", o.rpe.delta);
   o.rpe.rel_tol = a.number("rel-tol", o.rpe.rel_tol);
   o.robust.threshold = a.number("robust-threshold", o.robust.threshold);
+  o.offset_range = a.number("offset-range", o.offset_range);
   if (a.flag("all-pairs")) o.rpe.all_pairs = true;
   if (a.flag("kitti-segments")) o.kitti_segments = true;
 }
@@ -51,6 +53,8 @@ int cmdEval(int argc, char** argv) {
           "  --n-to-align N                      align on the first N matched poses\n"
           "  --robust none|ransac|huber          an alignment gross errors cannot pull away (default none)\n"
           "  --robust-threshold M                its inlier threshold / Huber k in metres (default 0: from the data)\n"
+          "  --time-offset none|estimate|S       seconds added to the estimate's stamps, or estimated (default none)\n"
+          "  --offset-range S                    the estimate's search range, ± seconds (default 0.5)\n"
           "  --association evo|tum|index         (default evo; index when a file has no stamps)\n"
           "  --max-diff S                        association tolerance in seconds (default 0.01)\n"
           "  --delta D --delta-unit frames|m     RPE step (default 1 frames)\n"
@@ -66,7 +70,7 @@ int cmdEval(int argc, char** argv) {
     }
   const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments"},
                {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
-                "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold"});
+                "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold", "time-offset", "offset-range"});
   if (a.has("run")) {
     const std::string dir = a.text("run", "");
     CellSpec spec;

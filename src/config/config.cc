@@ -168,7 +168,7 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
   try {
     o.alignment = parseAlignment(r.text("alignment", "sim3"));
@@ -191,6 +191,12 @@ EvalOptions parseEvaluation(const YamlReader& r) {
     r.fail("alignment_robust", e.what());
   }
   o.robust.threshold = r.number("robust_threshold", 0.0);
+  try {
+    parseTimeOffset(r.text("time_offset", "none"), o);
+  } catch (const std::exception& e) {
+    r.fail("time_offset", e.what());
+  }
+  o.offset_range = r.number("offset_range", 0.5);
   o.n_to_align = static_cast<long>(r.integer("n_to_align", -1, -1, 1000000000000LL));
   try {
     o.association = parseAssociation(r.text("association", "evo"));
@@ -310,6 +316,8 @@ nlohmann::json evalOptionsToJson(const EvalOptions& o) {
   if (o.rotation_offset != RotationOffset::None) j["rotation_offset"] = toString(o.rotation_offset);
   if (o.robust.method != RobustMethod::None) j["alignment_robust"] = toString(o.robust.method);
   if (o.robust.threshold != 0) j["robust_threshold"] = o.robust.threshold;
+  if (o.time_offset != EvalOptions::TimeOffset::None) j["time_offset"] = timeOffsetText(o);
+  if (o.offset_range != 0.5) j["offset_range"] = o.offset_range;
   return j;
 }
 
@@ -320,6 +328,8 @@ EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
   o.rotation_offset = parseRotationOffset(j.value("rotation_offset", "none"));
   o.robust.method = parseRobustMethod(j.value("alignment_robust", "none"));
   o.robust.threshold = j.value("robust_threshold", 0.0);
+  parseTimeOffset(j.value("time_offset", "none"), o);
+  o.offset_range = j.value("offset_range", 0.5);
   o.n_to_align = j.at("n_to_align");
   o.association = parseAssociation(j.at("association"));
   o.max_diff = j.at("max_diff");

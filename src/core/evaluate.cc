@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "src/core/orientation.h"
@@ -42,6 +43,8 @@ void EvalOptions::validate() const {
   if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta)
     throw std::invalid_argument("rpe delta in frames must be a whole number");
   if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
+  if (!std::isfinite(time_offset_s)) throw std::invalid_argument("time_offset must be a number of seconds, none or estimate");
+  if (!(offset_range > 0) || !std::isfinite(offset_range)) throw std::invalid_argument("offset_range must be a positive number of seconds");
   if (!(robust.threshold >= 0) || !std::isfinite(robust.threshold))
     throw std::invalid_argument("robust_threshold must be a non-negative number of metres (0: from the data)");
   if (robust.method != RobustMethod::None && rotation_fit == RotationFit::Orientations)
@@ -68,6 +71,30 @@ const char* toString(AssociationMode m) {
 const char* toString(DeltaUnit u) { return u == DeltaUnit::Frames ? "frames" : "m"; }
 const char* toString(RotationFit f) { return f == RotationFit::Positions ? "positions" : "orientations"; }
 const char* toString(RotationOffset o) { return o == RotationOffset::None ? "none" : "estimate"; }
+void parseTimeOffset(const std::string& s, EvalOptions& o) {
+  if (s == "none") {
+    o.time_offset = EvalOptions::TimeOffset::None;
+    o.time_offset_s = 0;
+    return;
+  }
+  if (s == "estimate") {
+    o.time_offset = EvalOptions::TimeOffset::Estimate;
+    return;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+    throw std::invalid_argument("time_offset must be none, estimate or a number of seconds, not '" + s + "'");
+  o.time_offset = EvalOptions::TimeOffset::Given;
+  o.time_offset_s = v;
+}
+std::string timeOffsetText(const EvalOptions& o) {
+  if (o.time_offset == EvalOptions::TimeOffset::None) return "none";
+  if (o.time_offset == EvalOptions::TimeOffset::Estimate) return "estimate";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", o.time_offset_s);
+  return b;
+}
 RotationFit parseRotationFit(const std::string& s) {
   if (s == "positions") return RotationFit::Positions;
   if (s == "orientations") return RotationFit::Orientations;
@@ -97,11 +124,29 @@ DeltaUnit parseDeltaUnit(const std::string& s) {
   throw std::invalid_argument("rpe unit must be frames or m, not '" + s + "'");
 }
 
-EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptions& opts) {
+EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const EvalOptions& opts) {
   opts.validate();
   if (gt.empty()) throw std::invalid_argument("the ground truth is empty");
-  if (est.empty()) throw std::invalid_argument("the estimated trajectory is empty");
+  if (est_given.empty()) throw std::invalid_argument("the estimated trajectory is empty");
   EvalResult r;
+  // The estimate on the ground truth's clock.
+  Trajectory shifted;
+  if (opts.time_offset != EvalOptions::TimeOffset::None) {
+    if (!gt.hasStamps() || !est_given.hasStamps()) throw std::invalid_argument("time_offset needs stamps on both trajectories");
+    if (opts.time_offset == EvalOptions::TimeOffset::Estimate) {
+      OffsetSearchOptions so;
+      so.range = opts.offset_range;
+      so.align = opts.alignment != Alignment::None;
+      so.with_scale = opts.alignment == Alignment::Sim3;
+      r.offset_search = estimateTimeOffset(gt, est_given, so);
+      r.time_offset_s = r.offset_search->offset;
+    } else {
+      r.time_offset_s = opts.time_offset_s;
+    }
+    shifted = est_given;
+    for (double& t : shifted.stamps) t += r.time_offset_s;
+  }
+  const Trajectory& est = opts.time_offset != EvalOptions::TimeOffset::None ? shifted : est_given;
   r.gt_poses = gt.size();
   r.est_poses = est.size();
   const Association a = associate(gt, est, opts.association, opts.max_diff);

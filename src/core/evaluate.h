@@ -5,6 +5,7 @@
 
 #include "src/core/metrics.h"
 #include "src/core/robust_alignment.h"
+#include "src/core/time_offset.h"
 #include "src/core/stats.h"
 #include "src/core/sync.h"
 
@@ -25,6 +26,11 @@ struct EvalOptions {
   RotationOffset rotation_offset = RotationOffset::None;
   // A robust position fit (alignment_robust, robust_threshold); with align_rotation: positions.
   RobustOptions robust;
+  // The estimate's clock against the ground truth's (time_offset): none, a given number of
+  // seconds added to the estimate's stamps, or estimated within ±offset_range (docs/metrics.md).
+  enum class TimeOffset { None, Given, Estimate } time_offset = TimeOffset::None;
+  double time_offset_s = 0;
+  double offset_range = 0.5;
   long n_to_align = -1;  // -1: all matched poses
   AssociationMode association = AssociationMode::Evo;
   double max_diff = 0.01;  // seconds
@@ -45,6 +51,9 @@ const char* toString(RotationFit f);
 const char* toString(RotationOffset o);
 RotationFit parseRotationFit(const std::string& s);          // positions | orientations
 RotationOffset parseRotationOffset(const std::string& s);    // none | estimate
+// "none", "estimate" or a number of seconds into o's time_offset fields; throws std::invalid_argument.
+void parseTimeOffset(const std::string& s, EvalOptions& o);
+std::string timeOffsetText(const EvalOptions& o);  // the inverse: none, estimate or the number
 Alignment parseAlignment(const std::string& s);        // sim3 | se3 | none
 AssociationMode parseAssociation(const std::string& s);  // evo | tum | index
 DeltaUnit parseDeltaUnit(const std::string& s);        // frames | m
@@ -58,6 +67,10 @@ struct EvalResult {
   // Set when the matched ground truth lies on a line (collinearAxis): the line's direction and the
   // turn about it fitted on the orientations, which the alignment includes.
   std::optional<Vec3> collinear_axis;
+  // The offset added to the estimate's stamps before the association (0 without one), and the
+  // search that found it (time_offset: estimate).
+  double time_offset_s = 0;
+  std::optional<OffsetSearch> offset_search;
   // Robust alignment: the points within the threshold (all of them without it), and the APE of
   // those (the plain APE below keeps every pose).
   std::size_t align_inliers = 0, align_points = 0;

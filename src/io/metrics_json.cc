@@ -18,6 +18,17 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   for (int i = 0; i < 3; ++i) R.push_back({r.alignment.R(i, 0), r.alignment.R(i, 1), r.alignment.R(i, 2)});
   j["alignment"] = {{"type", toString(o.alignment)}, {"rotation_fit", toString(o.rotation_fit)}, {"n_to_align", o.n_to_align}, {"scale", r.alignment.s},
                     {"rotation", R}, {"translation", {r.alignment.t[0], r.alignment.t[1], r.alignment.t[2]}}};
+  if (o.time_offset != EvalOptions::TimeOffset::None) {
+    j["time_offset"] = {{"mode", o.time_offset == EvalOptions::TimeOffset::Estimate ? "estimate" : "given"}, {"offset_s", r.time_offset_s}};
+    if (r.offset_search) {
+      nlohmann::json curve = nlohmann::json::array();
+      for (const auto& [off, e] : r.offset_search->curve) curve.push_back({off, e});
+      j["time_offset"]["range_s"] = o.offset_range;
+      j["time_offset"]["rmse_m"] = r.offset_search->rmse;
+      j["time_offset"]["poses_in_span"] = r.offset_search->used;
+      j["time_offset"]["curve"] = curve;
+    }
+  }
   if (o.robust.method != RobustMethod::None)
     j["alignment"]["robust"] = {{"method", toString(o.robust.method)},
                                 {"threshold_m", r.robust_threshold},
@@ -76,6 +87,14 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   out += b;
   std::snprintf(b, sizeof b, "registered   %.4f (%zu of %zu expected frames)\n", r.registered_fraction, r.matched, r.expected_frames);
   out += b;
+  if (o.time_offset != EvalOptions::TimeOffset::None) {
+    if (r.offset_search)
+      std::snprintf(b, sizeof b, "time offset  %+.6f s added to the estimate's stamps (estimated within ±%g s: aligned rmse %.6f m there, "
+                    "against the ground truth interpolated)\n", r.time_offset_s, o.offset_range, r.offset_search->rmse);
+    else
+      std::snprintf(b, sizeof b, "time offset  %+.6f s added to the estimate's stamps (given)\n", r.time_offset_s);
+    out += b;
+  }
   std::snprintf(b, sizeof b, "alignment    %s%s%s, scale %.10f\n", toString(o.alignment),
                 o.rotation_fit == RotationFit::Orientations ? ", rotation fitted on the orientations" : "",
                 o.n_to_align > 0 ? (" on the first " + std::to_string(o.n_to_align)).c_str() : "", r.alignment.s);
