@@ -299,6 +299,62 @@ TEST(Metrics, TimeOffsetIsFoundAndUsed) {
   EXPECT_EQ(timeOffsetText(bad), "-0.25");
 }
 
+// posyaw (rpg_trajectory_evaluation's 4-DoF alignment): a known yaw and translation are
+// recovered; the yaw is the least-squares one (against a dense 1-D search); a tilt the estimate
+// has is left in the errors (sim3 would take it away); posyaw_scale adds the scale.
+TEST(Metrics, PosYawAlignmentRecoversYawAndKeepsTilt) {
+  const Trajectory gt = randomWalk(200, 21);
+  std::mt19937 rng(2);
+  std::normal_distribution<double> N(0, 0.003);
+  Sim3 S;  // ground truth -> estimate frame: a yaw of 0.6 rad and a shift
+  S.R = Eigen::AngleAxisd(0.6, Vec3::UnitZ()).toRotationMatrix();
+  S.t = Vec3(4, -2, 1);
+  Trajectory est = gt;
+  for (Pose& p : est.poses) {
+    p.block<3, 1>(0, 3) += Vec3(N(rng), N(rng), N(rng));
+    p = S.apply(p);
+  }
+  EvalOptions o;
+  o.alignment = Alignment::PosYaw;
+  const EvalResult r = evaluate(gt, est, o);
+  EXPECT_NEAR(std::atan2(r.alignment.R(1, 0), r.alignment.R(0, 0)), -0.6, 1e-3);
+  EXPECT_EQ(r.alignment.s, 1.0);
+  EXPECT_LT((r.alignment.R.col(2) - Vec3::UnitZ()).norm(), 1e-12) << "only a turn about z";
+  EXPECT_LT(r.ape_translation.rmse, 0.007);
+  // The yaw minimises the position error: no yaw of a dense search does better.
+  const Eigen::Matrix3Xd x = est.positions(), y = gt.positions();
+  auto cost = [&](double t) {
+    const Sim3 T = alignmentWithRotation(x, y, Eigen::AngleAxisd(t, Vec3::UnitZ()).toRotationMatrix(), false);
+    double c = 0;
+    for (Eigen::Index i = 0; i < x.cols(); ++i) c += (T.apply(Vec3(x.col(i))) - y.col(i)).squaredNorm();
+    return c;
+  };
+  const double found = std::atan2(r.alignment.R(1, 0), r.alignment.R(0, 0));
+  for (double t = -M_PI; t < M_PI; t += 1e-3) EXPECT_GE(cost(t), cost(found) - 1e-12) << t;
+  // A tilted estimate (2 degrees about x): posyaw cannot take the tilt out, sim3 can.
+  Trajectory tilted = est;
+  Sim3 tilt;
+  tilt.R = Eigen::AngleAxisd(2 * M_PI / 180, Vec3::UnitX()).toRotationMatrix();
+  for (Pose& p : tilted.poses) p = tilt.apply(p);
+  const EvalResult yaw_only = evaluate(gt, tilted, o);
+  EXPECT_GT(yaw_only.ape_rotation_deg.mean, 1.5);
+  EvalOptions sim3;
+  EXPECT_LT(evaluate(gt, tilted, sim3).ape_rotation_deg.mean, 0.2);
+  // With scale.
+  Trajectory half = est;
+  Sim3 h;
+  h.s = 0.5;
+  for (Pose& p : half.poses) p = h.apply(p);
+  o.alignment = Alignment::PosYawScale;
+  const EvalResult scaled = evaluate(gt, half, o);
+  EXPECT_NEAR(scaled.alignment.s, 2.0, 5e-3);
+  EXPECT_LT(scaled.ape_translation.rmse, 0.007);
+  EXPECT_EQ(parseAlignment("posyaw"), Alignment::PosYaw);
+  EXPECT_STREQ(toString(Alignment::PosYawScale), "posyaw_scale");
+  o.robust.method = RobustMethod::Ransac;
+  EXPECT_THROW(evaluate(gt, half, o), std::invalid_argument);
+}
+
 TEST(Metrics, KnownOffsetGivesKnownErrors) {
   const Trajectory gt = randomWalk(100, 4);
   Trajectory est = gt;

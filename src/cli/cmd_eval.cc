@@ -45,7 +45,7 @@ int cmdEval(int argc, char** argv) {
           "bench eval --gt FILE --est FILE [options]\n\n"
           "  --gt-format, --est-format auto|tum|kitti|euroc|colmap   (default auto)\n"
           "  --gt-times FILE, --est-times FILE   stamps for KITTI files (one per line)\n"
-          "  --align sim3|se3|none               (default sim3)\n"
+          "  --align sim3|se3|none|posyaw|posyaw_scale   (default sim3; posyaw: translation + yaw about z, as rpg)\n"
           "  --align-rotation positions|orientations\n"
           "                                      fit the alignment's rotation on positions (default, as evo) or orientations\n"
           "  --rotation-offset none|estimate     remove a constant camera-side rotation before the errors (default none;\n"

@@ -47,6 +47,9 @@ void EvalOptions::validate() const {
   if (!(offset_range > 0) || !std::isfinite(offset_range)) throw std::invalid_argument("offset_range must be a positive number of seconds");
   if (!(robust.threshold >= 0) || !std::isfinite(robust.threshold))
     throw std::invalid_argument("robust_threshold must be a non-negative number of metres (0: from the data)");
+  if ((alignment == Alignment::PosYaw || alignment == Alignment::PosYawScale) &&
+      (robust.method != RobustMethod::None || rotation_fit == RotationFit::Orientations))
+    throw std::invalid_argument("posyaw fits a turn about gravity on the positions: not with alignment_robust or align_rotation: orientations");
   if (robust.method != RobustMethod::None && rotation_fit == RotationFit::Orientations)
     throw std::invalid_argument("alignment_robust fits the rotation on positions: it cannot go with align_rotation: orientations "
                                 "(whose rotation is already a robust mean)");
@@ -57,6 +60,8 @@ const char* toString(Alignment a) {
     case Alignment::Sim3: return "sim3";
     case Alignment::Se3: return "se3";
     case Alignment::None: return "none";
+    case Alignment::PosYaw: return "posyaw";
+    case Alignment::PosYawScale: return "posyaw_scale";
   }
   return "?";
 }
@@ -110,7 +115,9 @@ Alignment parseAlignment(const std::string& s) {
   if (s == "sim3") return Alignment::Sim3;
   if (s == "se3") return Alignment::Se3;
   if (s == "none") return Alignment::None;
-  throw std::invalid_argument("alignment must be sim3, se3 or none, not '" + s + "'");
+  if (s == "posyaw") return Alignment::PosYaw;
+  if (s == "posyaw_scale") return Alignment::PosYawScale;
+  throw std::invalid_argument("alignment must be sim3, se3, none, posyaw or posyaw_scale, not '" + s + "'");
 }
 AssociationMode parseAssociation(const std::string& s) {
   if (s == "evo") return AssociationMode::Evo;
@@ -137,7 +144,7 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       OffsetSearchOptions so;
       so.range = opts.offset_range;
       so.align = opts.alignment != Alignment::None;
-      so.with_scale = opts.alignment == Alignment::Sim3;
+      so.with_scale = opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale;
       r.offset_search = estimateTimeOffset(gt, est_given, so);
       r.time_offset_s = r.offset_search->offset;
     } else {
@@ -179,8 +186,10 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
     if (n < 3) throw std::invalid_argument("n_to_align leaves fewer than 3 poses to align");
     const Eigen::Matrix3Xd x = est_m.positions().leftCols(n);
     const Eigen::Matrix3Xd y = r.gt_matched.positions().leftCols(n);
-    const bool scale = opts.alignment == Alignment::Sim3;
-    if (opts.rotation_fit == RotationFit::Orientations) {
+    const bool scale = opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale;
+    if (opts.alignment == Alignment::PosYaw || opts.alignment == Alignment::PosYawScale) {
+      r.alignment = yawAlignment(x, y, scale);  // gravity is known: no turn about the collinear axis either
+    } else if (opts.rotation_fit == RotationFit::Orientations) {
       // The rotation from the orientations (with the camera-side offset when it is removed: the
       // two are fitted together), scale and translation from the positions.
       const std::vector<Mat3> est_r = rotations(est_m, n);
@@ -286,7 +295,7 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
     const Eigen::Matrix3Xd g = r.gt_matched.positions();
     r.extent_m = (g.rowwise().maxCoeff() - g.rowwise().minCoeff()).norm();
     char b[256];
-    if (opts.alignment == Alignment::Sim3 && (r.alignment.s < 1.0 / kDegenerateScale || r.alignment.s > kDegenerateScale)) {
+    if ((opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale) && (r.alignment.s < 1.0 / kDegenerateScale || r.alignment.s > kDegenerateScale)) {
       std::snprintf(b, sizeof b, "the Sim(3) scale %.3g is degenerate (outside [%.0e, %.0e])", r.alignment.s, 1.0 / kDegenerateScale,
                     kDegenerateScale);
       r.diverged_reason = b;

@@ -11,7 +11,9 @@
 
 namespace bench {
 
-enum class Alignment { Sim3, Se3, None };
+// sim3, se3, none; posyaw: translation + turn about the ground truth's z (gravity) as
+// rpg_trajectory_evaluation; posyaw_scale: the same with a scale (monocular-inertial).
+enum class Alignment { Sim3, Se3, None, PosYaw, PosYawScale };
 // What the alignment's rotation is fitted on: the positions (Umeyama, as evo does) or the
 // orientations (W minimising the angles between gt_i and W est_i; scale and translation then
 // from the positions). docs/metrics.md, "Rotation offsets".
@@ -54,7 +56,7 @@ RotationOffset parseRotationOffset(const std::string& s);    // none | estimate
 // "none", "estimate" or a number of seconds into o's time_offset fields; throws std::invalid_argument.
 void parseTimeOffset(const std::string& s, EvalOptions& o);
 std::string timeOffsetText(const EvalOptions& o);  // the inverse: none, estimate or the number
-Alignment parseAlignment(const std::string& s);        // sim3 | se3 | none
+Alignment parseAlignment(const std::string& s);        // sim3 | se3 | none | posyaw | posyaw_scale
 AssociationMode parseAssociation(const std::string& s);  // evo | tum | index
 DeltaUnit parseDeltaUnit(const std::string& s);        // frames | m
 

@@ -145,6 +145,17 @@ Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool
   return out;
 }
 
+Sim3 yawAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale) {
+  if (x.cols() != y.cols()) throw std::invalid_argument("alignment: point sets differ in size");
+  if (x.cols() < 2) throw std::invalid_argument("alignment: need at least 2 point pairs");
+  const Eigen::Matrix3Xd xc = x.colwise() - Vec3(x.rowwise().mean());
+  const Eigen::Matrix3Xd yc = y.colwise() - Vec3(y.rowwise().mean());
+  const Mat3 C = xc * yc.transpose();
+  // trace(Rz(t) C) = cos t (C00 + C11) + sin t (C01 - C10) + C22.
+  const double theta = std::atan2(C(0, 1) - C(1, 0), C(0, 0) + C(1, 1));
+  return alignmentWithRotation(x, y, Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix(), with_scale);
+}
+
 Sim3 alignmentWithRotation(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const Mat3& R, bool with_scale) {
   if (x.cols() != y.cols()) throw std::invalid_argument("alignment: point sets differ in size");
   if (x.cols() < 1) throw std::invalid_argument("alignment: no point pairs");

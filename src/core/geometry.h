@@ -52,6 +52,11 @@ struct Sim3 {
 // std::invalid_argument when the alignment is undefined: the target points (ground truth) all
 // in one place, or, with scale, the source points (estimate) all in one place.
 Sim3 umeyamaAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale);
+// The 4-DoF alignment of visual-inertial estimates (rpg_trajectory_evaluation's posyaw): the turn
+// about the ground truth's z axis (gravity) and the translation minimising sum |y - (s Rz x + t)|^2,
+// in closed form (Rz maximises trace(Rz C), C = sum (x_i - x̄)(y_i - ȳ)^T); s = 1, or with_scale
+// its least-squares value for that turn. Throws like umeyamaAlignment.
+Sim3 yawAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale);
 // The least-squares scale (with_scale) and translation of y ~ s R x + t for a given rotation R.
 // Throws like umeyamaAlignment when they are undefined.
 Sim3 alignmentWithRotation(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const Mat3& R, bool with_scale);
