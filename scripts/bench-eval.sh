@@ -37,7 +37,7 @@ python3 -c "import sys; t=float(sys.argv[2])-float(sys.argv[1]); print(f'bench e
 # + relative errors at 5 lengths under 3 s).
 rstart=$(date +%s.%N)
 build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 --delta-unit m --all-pairs --robust ransac \
-  --time-offset estimate > "$dir/robust.txt"
+  --time-offset estimate --lengths auto > "$dir/robust.txt"
 rend=$(date +%s.%N)
-grep -E "time offset|ransac|APE transl" "$dir/robust.txt"
-python3 -c "import sys; a,b,c,d=map(float,sys.argv[1:]); print(f'bench eval --robust ransac --time-offset estimate: {d-c:.3f} s, {(d-c)/(b-a):.2f}x the plain evaluation')" "$start" "$end" "$rstart" "$rend"
+grep -E "time offset|ransac|APE transl|sub-trajectories" "$dir/robust.txt"
+python3 -c "import sys; a,b,c,d=map(float,sys.argv[1:]); print(f'bench eval --robust ransac --time-offset estimate --lengths auto: {d-c:.3f} s, {(d-c)/(b-a):.2f}x the plain evaluation')" "$start" "$end" "$rstart" "$rend"

@@ -355,6 +355,47 @@ TEST(Metrics, PosYawAlignmentRecoversYawAndKeepsTilt) {
   EXPECT_THROW(evaluate(gt, half, o), std::invalid_argument);
 }
 
+// Relative errors over sub-trajectory lengths (rpg's definition) on constructions whose errors are
+// known: a 20 m straight walk (0.1 m a pose) read 10 % too long, and one whose heading drifts by
+// 1 mrad a pose.
+TEST(Metrics, RelativeErrorsOverLengths) {
+  Trajectory gt, longer, turning;
+  for (int i = 0; i <= 200; ++i) {
+    gt.push(0.1 * i, makePose(Mat3::Identity(), Vec3(0.1 * i, 0, 0)));
+    longer.push(0.1 * i, makePose(Mat3::Identity(), Vec3(0.11 * i, 0, 0)));
+    turning.push(0.1 * i, makePose(Eigen::AngleAxisd(0.001 * i, Vec3::UnitZ()).toRotationMatrix(), Vec3(0.1 * i, 0, 0)));
+  }
+  EvalOptions o;
+  o.alignment = Alignment::None;
+  o.relative_lengths = {2.0, 30.0};
+  const EvalResult r = evaluate(gt, longer, o);
+  ASSERT_EQ(r.relative_lengths.size(), 2u);
+  const auto& l2 = r.relative_lengths[0];
+  // Starts 0..183: the end within 0.2 x 2 m of 2 m further (the last ones end early, at the walk's end).
+  EXPECT_EQ(l2.pairs, 184u);
+  EXPECT_NEAR(l2.translation.median, 0.2, 1e-9);  // 10 % of 2 m
+  EXPECT_NEAR(l2.translation_percent.median, 10.0, 1e-7);
+  EXPECT_NEAR(l2.translation.max, 0.2, 1e-9);
+  EXPECT_LT(l2.rotation_deg.max, 1e-9);
+  EXPECT_LT(l2.yaw_deg.max, 1e-9);
+  EXPECT_EQ(r.relative_lengths[1].pairs, 0u) << "longer than the walk: no pairs";
+  const EvalResult t = evaluate(gt, turning, o);
+  const double twenty_mrad = 20 * 0.001 * 180 / M_PI;  // 2 m = 20 poses of 1 mrad
+  EXPECT_NEAR(t.relative_lengths[0].rotation_deg.median, twenty_mrad, 1e-9);
+  EXPECT_NEAR(t.relative_lengths[0].yaw_deg.median, twenty_mrad, 1e-9);
+  EXPECT_NEAR(t.relative_lengths[0].rotation_deg.max, twenty_mrad, 1e-9);
+  // auto: 10-50 % of the 20 m path.
+  o.relative_lengths.clear();
+  o.relative_lengths_auto = true;
+  const EvalResult a = evaluate(gt, longer, o);
+  ASSERT_EQ(a.relative_lengths.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(a.relative_lengths[static_cast<std::size_t>(k)].length, 2.0 * (k + 1), 1e-9);
+  EXPECT_NEAR(a.relative_lengths[4].translation_percent.median, 10.0, 1e-7);
+  o.relative_lengths_auto = false;
+  o.relative_lengths = {-1};
+  EXPECT_THROW(evaluate(gt, longer, o), std::invalid_argument);
+}
+
 TEST(Metrics, KnownOffsetGivesKnownErrors) {
   const Trajectory gt = randomWalk(100, 4);
   Trajectory est = gt;

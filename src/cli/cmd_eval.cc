@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
@@ -23,6 +24,18 @@ void applyEvalFlags(const Args& a, EvalOptions& o) {
     if (a.has("rotation-offset")) o.rotation_offset = parseRotationOffset(a.text("rotation-offset", ""));
     if (a.has("robust")) o.robust.method = parseRobustMethod(a.text("robust", ""));
     if (a.has("time-offset")) parseTimeOffset(a.text("time-offset", ""), o);
+    if (a.has("lengths")) {
+      const std::string v = a.text("lengths", "");
+      o.relative_lengths.clear();
+      o.relative_lengths_auto = v == "auto";
+      if (!o.relative_lengths_auto)
+        for (const std::string& f : splitFields(v, true)) {
+          char* end = nullptr;
+          const double x = std::strtod(f.c_str(), &end);
+          if (f.empty() || end != f.c_str() + f.size()) throw Error("--lengths: '" + f + "' is not a length in metres (auto, or e.g. 1,2,5)");
+          o.relative_lengths.push_back(x);
+        }
+    }
     if (a.has("association")) o.association = parseAssociation(a.text("association", ""));
     if (a.has("delta-unit")) o.rpe.unit = parseDeltaUnit(a.text("delta-unit", ""));
   } catch (const std::invalid_argument& e) {
@@ -55,6 +68,8 @@ int cmdEval(int argc, char** argv) {
           "  --robust-threshold M                its inlier threshold / Huber k in metres (default 0: from the data)\n"
           "  --time-offset none|estimate|S       seconds added to the estimate's stamps, or estimated (default none)\n"
           "  --offset-range S                    the estimate's search range, ± seconds (default 0.5)\n"
+          "  --lengths auto|L1,L2,...            relative errors over sub-trajectories of these lengths in metres\n"
+          "                                      (auto: 10-50 % of the path, as rpg_trajectory_evaluation)\n"
           "  --association evo|tum|index         (default evo; index when a file has no stamps)\n"
           "  --max-diff S                        association tolerance in seconds (default 0.01)\n"
           "  --delta D --delta-unit frames|m     RPE step (default 1 frames)\n"
@@ -70,7 +85,7 @@ int cmdEval(int argc, char** argv) {
     }
   const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments"},
                {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
-                "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold", "time-offset", "offset-range"});
+                "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold", "time-offset", "offset-range", "lengths"});
   if (a.has("run")) {
     const std::string dir = a.text("run", "");
     CellSpec spec;

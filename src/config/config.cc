@@ -168,7 +168,7 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "relative_lengths", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
   try {
     o.alignment = parseAlignment(r.text("alignment", "sim3"));
@@ -197,6 +197,16 @@ EvalOptions parseEvaluation(const YamlReader& r) {
     r.fail("time_offset", e.what());
   }
   o.offset_range = r.number("offset_range", 0.5);
+  if (r.has("relative_lengths")) {
+    const YamlReader l = r.child("relative_lengths");
+    if (l.isSequence()) {
+      o.relative_lengths = r.numbers("relative_lengths");
+    } else if (r.text("relative_lengths", "") == "auto") {
+      o.relative_lengths_auto = true;
+    } else {
+      r.fail("relative_lengths", "must be auto (10-50 % of the path, as rpg) or a list of lengths in metres");
+    }
+  }
   o.n_to_align = static_cast<long>(r.integer("n_to_align", -1, -1, 1000000000000LL));
   try {
     o.association = parseAssociation(r.text("association", "evo"));
@@ -318,6 +328,8 @@ nlohmann::json evalOptionsToJson(const EvalOptions& o) {
   if (o.robust.threshold != 0) j["robust_threshold"] = o.robust.threshold;
   if (o.time_offset != EvalOptions::TimeOffset::None) j["time_offset"] = timeOffsetText(o);
   if (o.offset_range != 0.5) j["offset_range"] = o.offset_range;
+  if (o.relative_lengths_auto) j["relative_lengths"] = "auto";
+  else if (!o.relative_lengths.empty()) j["relative_lengths"] = o.relative_lengths;
   return j;
 }
 
@@ -330,6 +342,10 @@ EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
   o.robust.threshold = j.value("robust_threshold", 0.0);
   parseTimeOffset(j.value("time_offset", "none"), o);
   o.offset_range = j.value("offset_range", 0.5);
+  if (j.contains("relative_lengths")) {
+    if (j["relative_lengths"].is_string()) o.relative_lengths_auto = true;
+    else o.relative_lengths = j["relative_lengths"].get<std::vector<double>>();
+  }
   o.n_to_align = j.at("n_to_align");
   o.association = parseAssociation(j.at("association"));
   o.max_diff = j.at("max_diff");

@@ -43,6 +43,8 @@ void EvalOptions::validate() const {
   if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta)
     throw std::invalid_argument("rpe delta in frames must be a whole number");
   if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
+  for (double L : relative_lengths)
+    if (!(L > 0) || !std::isfinite(L)) throw std::invalid_argument("relative_lengths must be positive lengths in metres (or auto)");
   if (!std::isfinite(time_offset_s)) throw std::invalid_argument("time_offset must be a number of seconds, none or estimate");
   if (!(offset_range > 0) || !std::isfinite(offset_range)) throw std::invalid_argument("offset_range must be a positive number of seconds");
   if (!(robust.threshold >= 0) || !std::isfinite(robust.threshold))
@@ -283,6 +285,22 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
                   r.orientation.mean_without_camera_offset_deg, r.orientation.camera_offset_deg, r.orientation.removed ? ", removed" : "",
                   r.orientation.mean_without_both_offsets_deg);
     r.rotation_warning = b;
+  }
+  {
+    const std::vector<double> lengths = opts.relative_lengths_auto ? defaultSubtrajectoryLengths(r.gt_matched) : opts.relative_lengths;
+    for (double L : lengths) {
+      const SubtrajectoryErrors se = subtrajectoryErrors(r.gt_matched, est_m, L);
+      EvalResult::LengthErrors le;
+      le.length = L;
+      le.pairs = se.pairs;
+      if (se.pairs) {
+        le.translation = computeStats(se.translation);
+        le.translation_percent = computeStats(se.translation_percent);
+        le.rotation_deg = computeStats(se.rotation_deg);
+        le.yaw_deg = computeStats(se.yaw_deg);
+      }
+      r.relative_lengths.push_back(le);
+    }
   }
   if (opts.kitti_segments) r.kitti = kittiSegmentErrors(r.gt_matched, est.subset(a.est));
   // Values that overflow the arithmetic (coordinates near the double range) give inf/NaN figures:

@@ -38,6 +38,10 @@ struct EvalOptions {
   double max_diff = 0.01;  // seconds
   RpeOptions rpe;
   bool kitti_segments = false;
+  // Relative errors over sub-trajectories of these lengths (metres; relative_lengths), or rpg's
+  // default lengths (10-50 % of the path) with relative_lengths: auto. None by default.
+  std::vector<double> relative_lengths;
+  bool relative_lengths_auto = false;
   // Frames the pipeline was asked to estimate (frames with ground truth); 0: the number of
   // ground-truth poses.
   std::size_t expected_frames = 0;
@@ -103,6 +107,12 @@ struct EvalResult {
   std::size_t rpe_pairs = 0;
   std::optional<Stats> rpe_translation, rpe_rotation_deg;
   std::optional<SegmentErrors> kitti;
+  struct LengthErrors {
+    double length = 0;
+    std::size_t pairs = 0;
+    Stats translation, translation_percent, rotation_deg, yaw_deg;  // empty (n = 0) without pairs
+  };
+  std::vector<LengthErrors> relative_lengths;
   // Plausibility (docs/metrics.md, "Diverged runs"): a result whose aligned trajectory is clearly
   // broken keeps its numbers but is marked. Only for aligned evaluations (sim3, se3).
   double extent_m = 0;          // diagonal of the matched ground truth's bounding box

@@ -130,4 +130,40 @@ SegmentErrors kittiSegmentErrors(const Trajectory& gt, const Trajectory& est, co
   return out;
 }
 
+std::vector<double> defaultSubtrajectoryLengths(const Trajectory& gt) {
+  const double total = gt.size() ? pathLengths(gt).back() : 0.0;
+  std::vector<double> out;
+  for (double pct : {0.1, 0.2, 0.3, 0.4, 0.5}) {
+    const double l = std::trunc(pct * total * 100.0) / 100.0;
+    if (l > 0) out.push_back(l);
+  }
+  return out;
+}
+
+SubtrajectoryErrors subtrajectoryErrors(const Trajectory& gt, const Trajectory& est, double length) {
+  SubtrajectoryErrors r;
+  r.length = length;
+  if (!(length > 0) || gt.size() != est.size()) return r;
+  const std::vector<double> d = pathLengths(gt);
+  const double tol = 0.2 * length;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < gt.size(); ++i) {
+    // The path length is non-decreasing: the best end moves forward with the start.
+    const double want = d[i] + length;
+    j = std::max(j, i);
+    while (j + 1 < d.size() && std::abs(d[j + 1] - want) < std::abs(d[j] - want)) ++j;  // the first of ties, as rpg
+    if (!(std::abs(d[j] - want) < tol)) continue;
+    const Pose E = relativePose(relativePose(gt.poses[i], gt.poses[j]), relativePose(est.poses[i], est.poses[j]));
+    const double t = E.block<3, 1>(0, 3).norm();
+    r.translation.push_back(t);
+    r.translation_percent.push_back(100.0 * t / length);
+    r.rotation_deg.push_back(rotationAngle(E.block<3, 3>(0, 0)) * 180.0 / M_PI);
+    const Mat3 Rj = est.poses[j].block<3, 3>(0, 0);
+    const Mat3 Ew = Rj * E.block<3, 3>(0, 0) * Rj.transpose();
+    r.yaw_deg.push_back(std::abs(yawPitchRoll(Ew)[0]) * 180.0 / M_PI);
+    ++r.pairs;
+  }
+  return r;
+}
+
 }  // namespace bench

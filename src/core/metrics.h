@@ -37,6 +37,22 @@ struct RelativeErrors {
 // E = (Q_i^-1 Q_j)^-1 (P_i^-1 P_j), Q ground truth, P estimate; pairs chosen on the estimate.
 RelativeErrors relativePoseErrors(const Trajectory& gt, const Trajectory& est, const RpeOptions& o);
 
+// Relative error over sub-trajectories of a given length (rpg_trajectory_evaluation's relative
+// error, its "initial_pose" definition): for each start i the end j whose ground-truth path
+// length from i is closest to `length` (kept within 0.2 x length), E = (Q_i^-1 Q_j)^-1 (P_i^-1 P_j)
+// on the aligned estimate (so with the alignment's scale); per pair the translation |t(E)| (m and %
+// of `length`), the rotation angle of E and the yaw of E turned into the world frame by R(P_j)
+// (Z-Y-X), in degrees.
+struct SubtrajectoryErrors {
+  double length = 0;
+  std::size_t pairs = 0;
+  std::vector<double> translation, translation_percent, rotation_deg, yaw_deg;
+};
+SubtrajectoryErrors subtrajectoryErrors(const Trajectory& gt, const Trajectory& est_aligned, double length);
+// rpg's default lengths: 10, 20, 30, 40 and 50 % of the ground truth's path length, truncated to
+// centimetres.
+std::vector<double> defaultSubtrajectoryLengths(const Trajectory& gt);
+
 // KITTI odometry devkit segment metric (no alignment): mean translation error (fraction of
 // segment length) and rotation error (rad per metre) over segments starting every `step` frames.
 struct SegmentErrors {

@@ -65,6 +65,20 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   j["rpe"] = rpe;
   if (o.alignment != Alignment::None)
     j["plausibility"] = {{"extent_m", r.extent_m}, {"diverged", !r.diverged_reason.empty()}, {"reason", r.diverged_reason}};
+  if (!r.relative_lengths.empty()) {
+    nlohmann::json lens = nlohmann::json::array();
+    for (const auto& l : r.relative_lengths) {
+      nlohmann::json e = {{"length_m", l.length}, {"pairs", l.pairs}};
+      if (l.pairs) {
+        e["translation_m"] = statsToJson(l.translation);
+        e["translation_percent"] = statsToJson(l.translation_percent);
+        e["rotation_deg"] = statsToJson(l.rotation_deg);
+        e["yaw_deg"] = statsToJson(l.yaw_deg);
+      }
+      lens.push_back(e);
+    }
+    j["relative_lengths"] = lens;
+  }
   if (r.kitti)
     j["kitti_segments"] = {{"segments", r.kitti->segments}, {"translation_percent", r.kitti->translation * 100.0},
                            {"rotation_deg_per_m", r.kitti->rotation * 180.0 / M_PI}};
@@ -125,6 +139,16 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
     row(out, "RPE rotation (deg)", *r.rpe_rotation_deg);
   } else {
     out += "  RPE: no pairs at this delta\n";
+  }
+  for (const auto& l : r.relative_lengths) {
+    if (!l.pairs) {
+      std::snprintf(b, sizeof b, "  sub-trajectories of %g m: no pairs (the path is shorter)\n", l.length);
+      out += b;
+      continue;
+    }
+    std::snprintf(b, sizeof b, "  sub-trajectories of %g m (%zu pairs): translation mean %.6f m (%.4f %%), rotation mean %.5f deg, yaw mean %.5f deg\n",
+                  l.length, l.pairs, l.translation.mean, l.translation_percent.mean, l.rotation_deg.mean, l.yaw_deg.mean);
+    out += b;
   }
   std::snprintf(b, sizeof b, "\nlast pose    translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n", r.last_translation,
                 r.last_rotation_deg, r.last_yaw_deg, r.last_pitch_deg, r.last_roll_deg);
