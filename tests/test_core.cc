@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "src/core/evaluate.h"
@@ -394,6 +395,45 @@ TEST(Metrics, RelativeErrorsOverLengths) {
   o.relative_lengths_auto = false;
   o.relative_lengths = {-1};
   EXPECT_THROW(evaluate(gt, longer, o), std::invalid_argument);
+}
+
+// Pose AUC as COLMAP's benchmark computes it, against areas worked out by hand.
+TEST(Metrics, PoseAucByHand) {
+  std::vector<double> e;
+  for (int k = 0; k < 10; ++k) e.push_back(0.01 * k);
+  // Recall (k + 1) / 10 at 0.01 k: trapezoids up to 0.05 (0.0175), then recall 0.6 to 0.055.
+  EXPECT_NEAR(aucPercent(e, {0.055})[0], 100 * (0.0175 + 0.005 * 0.6) / 0.055, 1e-9);
+  EXPECT_NEAR(recallPercent(e, {0.055})[0], 60.0, 1e-12);
+  // Half the images not registered: never recalled.
+  EXPECT_NEAR(aucPercent({0.0, std::numeric_limits<double>::infinity()}, {1.0})[0], 50.0, 1e-12);
+  // Errors below the ground truth's accuracy count as none: 0.01 -> 0 (recall 0.5 from the start).
+  EXPECT_NEAR(aucPercent({0.01, 0.03}, {0.04}, 0.02)[0], 100 * (0.01 + 0.0075 + 0.01) / 0.04, 1e-9);
+  EXPECT_THROW(aucPercent({}, {1.0}), std::invalid_argument);
+  // Six registered frames of seven; one camera turned 3 degrees (the relative pairs it is in: 10 of
+  // the 30 measured), the seventh's 12 pairs at 180.
+  Trajectory gt, est;
+  for (int i = 0; i < 6; ++i) {
+    const Pose p = makePose(Eigen::AngleAxisd(0.3 * i, Vec3(0.1, 1, 0.2).normalized()).toRotationMatrix(), Vec3(i, 0.5 * i * i, 0.2 * i));
+    gt.push(i, p);
+    est.push(i, p);
+  }
+  EvalOptions o;
+  o.alignment = Alignment::None;
+  o.pose_auc = true;
+  o.expected_frames = 7;
+  const EvalResult same = evaluate(gt, est, o);
+  ASSERT_TRUE(same.pose_auc.has_value());
+  EXPECT_EQ(same.pose_auc->frames, 7u);
+  EXPECT_EQ(same.pose_auc->pairs, 42u);
+  for (double a : same.pose_auc->abs_auc) EXPECT_NEAR(a, 600.0 / 7, 1e-9);
+  for (double a : same.pose_auc->rel_auc) EXPECT_NEAR(a, 3000.0 / 42, 1e-9);
+  est.poses[2].block<3, 3>(0, 0) = est.poses[2].block<3, 3>(0, 0) * Eigen::AngleAxisd(3 * M_PI / 180, Vec3::UnitX()).toRotationMatrix();
+  const EvalResult turned = evaluate(gt, est, o);
+  // At 5 degrees: 20 pairs at 0, 10 at 3, 12 at 180 of 42: (3 x (20 + 21) / 2 + 2 x 30) / 42 / 5.
+  EXPECT_NEAR(turned.pose_auc->rel_auc[2], 100 * (3 * 41.0 / 2 + 2 * 30) / 42 / 5, 1e-6);
+  EXPECT_NEAR(turned.pose_auc->rel_recall[2], 100 * 30.0 / 42, 1e-9);
+  EXPECT_NEAR(turned.pose_auc->rel_recall[1], 100 * 20.0 / 42, 1e-9);  // 2 degrees: the turned camera's pairs out
+  EXPECT_NEAR(turned.pose_auc->abs_auc[0], 600.0 / 7, 1e-9) << "a turn moves no centre";
 }
 
 TEST(Metrics, KnownOffsetGivesKnownErrors) {

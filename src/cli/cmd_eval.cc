@@ -49,6 +49,7 @@ void applyEvalFlags(const Args& a, EvalOptions& o) {
   o.offset_range = a.number("offset-range", o.offset_range);
   if (a.flag("all-pairs")) o.rpe.all_pairs = true;
   if (a.flag("kitti-segments")) o.kitti_segments = true;
+  if (a.flag("pose-auc")) o.pose_auc = true;
 }
 }  // namespace
 
@@ -76,6 +77,7 @@ int cmdEval(int argc, char** argv) {
           "  --all-pairs                         RPE over all pairs instead of consecutive ones\n"
           "  --rel-tol F                         metres mode, all pairs: keep pairs within F x delta (default 0.1)\n"
           "  --kitti-segments                    also the KITTI devkit segment metric (100..800 m)\n"
+          "  --pose-auc                          also COLMAP's pose AUC: absolute @ 2/5/20/50 cm, relative @ 1/2/5/10 deg\n"
           "  --expected-frames N                 frames the pipeline was asked for (registered fraction)\n"
           "  --json                              print every figure as JSON (the keys of metrics.json)\n\n"
           "bench eval --run RUN_DIR [--align ...] [--out FILE.json] re-evaluates a finished run with other options\n"
@@ -83,7 +85,7 @@ int cmdEval(int argc, char** argv) {
           "of metrics.json, or writes it to FILE.json. The run folder itself is never changed.\n");
       return 0;
     }
-  const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments"},
+  const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments", "pose-auc"},
                {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
                 "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold", "time-offset", "offset-range", "lengths"});
   if (a.has("run")) {

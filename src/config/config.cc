@@ -168,7 +168,7 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "relative_lengths", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "relative_lengths", "pose_auc", "pose_auc_thresholds_m", "pose_auc_thresholds_deg", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
   try {
     o.alignment = parseAlignment(r.text("alignment", "sim3"));
@@ -197,6 +197,9 @@ EvalOptions parseEvaluation(const YamlReader& r) {
     r.fail("time_offset", e.what());
   }
   o.offset_range = r.number("offset_range", 0.5);
+  o.pose_auc = r.boolean("pose_auc", false);
+  if (r.has("pose_auc_thresholds_m")) o.auc_thresholds_m = r.numbers("pose_auc_thresholds_m");
+  if (r.has("pose_auc_thresholds_deg")) o.auc_thresholds_deg = r.numbers("pose_auc_thresholds_deg");
   if (r.has("relative_lengths")) {
     const YamlReader l = r.child("relative_lengths");
     if (l.isSequence()) {
@@ -330,6 +333,9 @@ nlohmann::json evalOptionsToJson(const EvalOptions& o) {
   if (o.offset_range != 0.5) j["offset_range"] = o.offset_range;
   if (o.relative_lengths_auto) j["relative_lengths"] = "auto";
   else if (!o.relative_lengths.empty()) j["relative_lengths"] = o.relative_lengths;
+  if (o.pose_auc) j["pose_auc"] = true;
+  if (o.auc_thresholds_m != defaultAbsThresholds()) j["pose_auc_thresholds_m"] = o.auc_thresholds_m;
+  if (o.auc_thresholds_deg != defaultRelThresholds()) j["pose_auc_thresholds_deg"] = o.auc_thresholds_deg;
   return j;
 }
 
@@ -342,6 +348,9 @@ EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
   o.robust.threshold = j.value("robust_threshold", 0.0);
   parseTimeOffset(j.value("time_offset", "none"), o);
   o.offset_range = j.value("offset_range", 0.5);
+  o.pose_auc = j.value("pose_auc", false);
+  o.auc_thresholds_m = j.value("pose_auc_thresholds_m", defaultAbsThresholds());
+  o.auc_thresholds_deg = j.value("pose_auc_thresholds_deg", defaultRelThresholds());
   if (j.contains("relative_lengths")) {
     if (j["relative_lengths"].is_string()) o.relative_lengths_auto = true;
     else o.relative_lengths = j["relative_lengths"].get<std::vector<double>>();

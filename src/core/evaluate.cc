@@ -43,6 +43,9 @@ void EvalOptions::validate() const {
   if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta)
     throw std::invalid_argument("rpe delta in frames must be a whole number");
   if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
+  for (const auto* list : {&auc_thresholds_m, &auc_thresholds_deg})
+    for (double t : *list)
+      if (!(t > 0) || !std::isfinite(t)) throw std::invalid_argument("pose AUC thresholds must be positive numbers");
   for (double L : relative_lengths)
     if (!(L > 0) || !std::isfinite(L)) throw std::invalid_argument("relative_lengths must be positive lengths in metres (or auto)");
   if (!std::isfinite(time_offset_s)) throw std::invalid_argument("time_offset must be a number of seconds, none or estimate");
@@ -302,6 +305,7 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       r.relative_lengths.push_back(le);
     }
   }
+  if (opts.pose_auc) r.pose_auc = poseAuc(r.gt_matched, est_m, r.expected_frames, opts.auc_thresholds_m, opts.auc_thresholds_deg);
   if (opts.kitti_segments) r.kitti = kittiSegmentErrors(r.gt_matched, est.subset(a.est));
   // Values that overflow the arithmetic (coordinates near the double range) give inf/NaN figures:
   // an error, never a table of NaN.

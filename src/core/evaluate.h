@@ -4,6 +4,7 @@
 #include <string>
 
 #include "src/core/metrics.h"
+#include "src/core/pose_auc.h"
 #include "src/core/robust_alignment.h"
 #include "src/core/time_offset.h"
 #include "src/core/stats.h"
@@ -42,6 +43,11 @@ struct EvalOptions {
   // default lengths (10-50 % of the path) with relative_lengths: auto. None by default.
   std::vector<double> relative_lengths;
   bool relative_lengths_auto = false;
+  // COLMAP-style pose AUC (pose_auc): absolute, at these thresholds in metres, and relative over
+  // all frame pairs, at these in degrees. Off by default.
+  bool pose_auc = false;
+  std::vector<double> auc_thresholds_m = defaultAbsThresholds();
+  std::vector<double> auc_thresholds_deg = defaultRelThresholds();
   // Frames the pipeline was asked to estimate (frames with ground truth); 0: the number of
   // ground-truth poses.
   std::size_t expected_frames = 0;
@@ -113,6 +119,7 @@ struct EvalResult {
     Stats translation, translation_percent, rotation_deg, yaw_deg;  // empty (n = 0) without pairs
   };
   std::vector<LengthErrors> relative_lengths;
+  std::optional<PoseAuc> pose_auc;
   // Plausibility (docs/metrics.md, "Diverged runs"): a result whose aligned trajectory is clearly
   // broken keeps its numbers but is marked. Only for aligned evaluations (sim3, se3).
   double extent_m = 0;          // diagonal of the matched ground truth's bounding box

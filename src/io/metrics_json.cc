@@ -79,6 +79,17 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
     }
     j["relative_lengths"] = lens;
   }
+  if (r.pose_auc) {
+    const PoseAuc& a = *r.pose_auc;
+    j["pose_auc"] = {{"frames", a.frames},
+                     {"registered", a.registered},
+                     {"absolute", {{"thresholds_m", a.abs_thresholds_m}, {"auc_percent", a.abs_auc}, {"recall_percent", a.abs_recall}}}};
+    if (a.pairs)
+      j["pose_auc"]["relative"] = {{"pairs", a.pairs}, {"thresholds_deg", a.rel_thresholds_deg}, {"auc_percent", a.rel_auc},
+                                   {"recall_percent", a.rel_recall}};
+    else
+      j["pose_auc"]["relative"] = {{"left_out", "more than " + std::to_string(kMaxAucFrames) + " frames (or fewer than 2): the pairs are not counted"}};
+  }
   if (r.kitti)
     j["kitti_segments"] = {{"segments", r.kitti->segments}, {"translation_percent", r.kitti->translation * 100.0},
                            {"rotation_deg_per_m", r.kitti->rotation * 180.0 / M_PI}};
@@ -149,6 +160,23 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
     std::snprintf(b, sizeof b, "  sub-trajectories of %g m (%zu pairs): translation mean %.6f m (%.4f %%), rotation mean %.5f deg, yaw mean %.5f deg\n",
                   l.length, l.pairs, l.translation.mean, l.translation_percent.mean, l.rotation_deg.mean, l.yaw_deg.mean);
     out += b;
+  }
+  if (r.pose_auc) {
+    const PoseAuc& a = *r.pose_auc;
+    out += "  pose AUC (absolute, " + std::to_string(a.registered) + " of " + std::to_string(a.frames) + " frames):";
+    for (std::size_t k = 0; k < a.abs_auc.size(); ++k) {
+      std::snprintf(b, sizeof b, " @%g m %.2f %%", a.abs_thresholds_m[k], a.abs_auc[k]);
+      out += b;
+    }
+    out += "\n";
+    if (a.pairs) {
+      out += "  pose AUC (relative, " + std::to_string(a.pairs) + " pairs):";
+      for (std::size_t k = 0; k < a.rel_auc.size(); ++k) {
+        std::snprintf(b, sizeof b, " @%g deg %.2f %%", a.rel_thresholds_deg[k], a.rel_auc[k]);
+        out += b;
+      }
+      out += "\n";
+    }
   }
   std::snprintf(b, sizeof b, "\nlast pose    translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n", r.last_translation,
                 r.last_rotation_deg, r.last_yaw_deg, r.last_pitch_deg, r.last_roll_deg);
