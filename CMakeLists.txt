@@ -51,6 +51,7 @@ add_library(bench_core STATIC
   src/core/robust_alignment.cc
   src/core/time_offset.cc
   src/core/pose_auc.cc
+  src/core/completeness.cc
 )
 target_include_directories(bench_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bench_core PUBLIC Eigen3::Eigen)

@@ -436,6 +436,47 @@ TEST(Metrics, PoseAucByHand) {
   EXPECT_NEAR(turned.pose_auc->abs_auc[0], 600.0 / 7, 1e-9) << "a turn moves no centre";
 }
 
+// Completeness (ETH3D's definition): an estimate that is perfect but loses the last 20 of 100
+// frames has a plain ATE of 0; filled with its last pose, the lost frames cost their distance from
+// it. A lost stretch in the middle is interpolated across.
+TEST(Metrics, CompletenessChargesLostFrames) {
+  Trajectory gt;
+  for (int i = 0; i < 100; ++i) {
+    const double s = 0.05 * i;
+    gt.push(10 + 0.1 * i, makePose(Eigen::AngleAxisd(0.5 * s, Vec3::UnitZ()).toRotationMatrix(), Vec3(2 * std::sin(s), 2 * std::cos(s) - 2, 0.1 * s)));
+  }
+  Trajectory tail_lost, middle_lost;
+  for (std::size_t i = 0; i < gt.size(); ++i) {
+    if (i < 80) tail_lost.push(gt.stamps[i], gt.poses[i]);
+    if (i < 40 || i >= 60) middle_lost.push(gt.stamps[i], gt.poses[i]);
+  }
+  EvalOptions o;
+  o.alignment = Alignment::None;
+  o.completeness = true;
+  const EvalResult r = evaluate(gt, tail_lost, o);
+  EXPECT_LT(r.ape_translation.rmse, 1e-12) << "the plain ATE rewards losing track";
+  ASSERT_TRUE(r.complete.has_value());
+  EXPECT_EQ(r.complete->frames, 100u);
+  EXPECT_EQ(r.complete->filled, 20u);
+  double sq = 0;
+  for (std::size_t k = 80; k < 100; ++k) sq += (gt.position(k) - gt.position(79)).squaredNorm();
+  EXPECT_NEAR(r.complete->ate_rmse, std::sqrt(sq / 100), 1e-12);
+  ASSERT_EQ(r.coverage.size(), 4u);
+  for (double c : r.coverage) EXPECT_NEAR(c, 0.8, 1e-12) << "80 of 100 frames, each exact";
+  // In the middle: interpolated between frames 39 and 60 (a chord of the arc).
+  const EvalResult m = evaluate(gt, middle_lost, o);
+  EXPECT_EQ(m.complete->filled, 20u);
+  double msq = 0;
+  for (std::size_t k = 40; k < 60; ++k) {
+    const double f = (gt.stamps[k] - gt.stamps[39]) / (gt.stamps[60] - gt.stamps[39]);
+    msq += (gt.position(k) - ((1 - f) * gt.position(39) + f * gt.position(60))).squaredNorm();
+  }
+  EXPECT_NEAR(m.complete->ate_rmse, std::sqrt(msq / 100), 1e-12);
+  // Aligned (sim3): still charged, the alignment cannot hide 20 frames stuck in one place.
+  o.alignment = Alignment::Sim3;
+  EXPECT_GT(evaluate(gt, tail_lost, o).complete->ate_rmse, 0.1);
+}
+
 TEST(Metrics, KnownOffsetGivesKnownErrors) {
   const Trajectory gt = randomWalk(100, 4);
   Trajectory est = gt;

@@ -471,6 +471,50 @@ TEST(Runner, RotationWarningReachesTheTablesAndTheOffsetCanBeRemoved) {
   EXPECT_NE(bad3.output.find("alignment_robust fits the rotation on positions"), std::string::npos) << bad3.output;
 }
 
+// The opt-in evaluation figures (#17) reach metrics.json and, as columns of their own, the
+// summary and tables.md; a run without them has no such column (not a zero).
+TEST(Runner, OptInEvaluationFiguresReachTheTables) {
+  const std::string d = scratchDir("runner-optin");
+  // The walk with its last 4 frames lost.
+  const Trajectory gt = readTrajectory(tinyDataset() + "/groundtruth.txt");
+  Trajectory lost;
+  for (std::size_t i = 0; i + 4 < gt.size(); ++i) lost.push(gt.stamps[i], gt.poses[i]);
+  writeTum(d + "/lost.txt", lost);
+  const std::string pipes = "  - name: lost\n    type: external\n    params: {command: 'cp " + d + "/lost.txt $BENCH_TRAJECTORY'}\n";
+  const std::string eval = "evaluation: {pose_auc: true, completeness: true, alignment_robust: ransac, time_offset: estimate, "
+                           "offset_range: 0.05, relative_lengths: auto}\n";
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes, eval))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto m = metrics(d + "/results/t/runs/tiny/lost/rep-0");
+  const auto& e = m["eval"];
+  EXPECT_EQ(e["completeness"]["filled_frames"], 4);
+  EXPECT_GT(e["completeness"]["ate_rmse_m"].get<double>(), 0.01);
+  EXPECT_NEAR(e["completeness"]["coverage_at"]["0.05"].get<double>(), 16.0 / 20, 1e-12);
+  EXPECT_NEAR(e["pose_auc"]["absolute"]["auc_at"]["0.05"].get<double>(), 80.0, 1e-6) << "16 of 20 frames exact";
+  EXPECT_NEAR(std::abs(e["time_offset"]["offset_s"].get<double>()), 0.0, 0.005);
+  EXPECT_EQ(e["alignment"]["robust"]["method"], "ransac");
+  EXPECT_EQ(e["relative_lengths"].size(), 5u);
+  const auto summary = nlohmann::json::parse(readFile(d + "/results/t/summary.json"));
+  const nlohmann::json* row = summaryRow(summary, "tiny", "lost");
+  ASSERT_NE(row, nullptr);
+  for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
+           {"ate_complete", e["completeness"]["ate_rmse_m"]}, {"coverage_0.05", 0.8}, {"pose_auc_5cm", 80.0},
+           {"pose_auc_5deg", e["pose_auc"]["relative"]["auc_at"]["5"]}, {"ate_inliers", e["ape"]["translation_m_inliers"]["rmse"]},
+           {"time_offset", e["time_offset"]["offset_s"]}}) {
+    ASSERT_TRUE((*row)["metrics"].contains(key)) << key;
+    EXPECT_NEAR((*row)["metrics"][key]["mean"].get<double>(), value, 1e-9) << key;
+  }
+  const std::string tables = readFile(d + "/results/t/tables.md");
+  for (const char* h : {"ATE rmse, lost frames filled (ETH3D) (m)", "Pose AUC at 5 cm (absolute) (%)", "Share of all frames within 5 cm"})
+    EXPECT_NE(tables.find(h), std::string::npos) << h << "\n" << tables;
+  // A plain run: no such figure, no such table.
+  const std::string d2 = d + "/plain";
+  fs::create_directories(d2);
+  ASSERT_EQ(bench({"run", "--quiet", writeConfig(d2, config(d2 + "/results", pipes))}, d2 + "/log.txt").code, 0);
+  EXPECT_EQ(readFile(d2 + "/results/t/tables.md").find("Pose AUC"), std::string::npos);
+  EXPECT_FALSE(metrics(d2 + "/results/t/runs/tiny/lost/rep-0")["eval"].contains("pose_auc"));
+}
+
 // What the config says reaches the runs and the tables: seeds seed + repeat, the frame range,
 // the intrinsics override scaled by resize, model_transform on the reference mesh, and the mean
 // and sample std over the real repeats in summary.json, summary.md, tables.md and bench report.

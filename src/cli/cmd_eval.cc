@@ -50,6 +50,7 @@ void applyEvalFlags(const Args& a, EvalOptions& o) {
   if (a.flag("all-pairs")) o.rpe.all_pairs = true;
   if (a.flag("kitti-segments")) o.kitti_segments = true;
   if (a.flag("pose-auc")) o.pose_auc = true;
+  if (a.flag("completeness")) o.completeness = true;
 }
 }  // namespace
 
@@ -78,6 +79,8 @@ int cmdEval(int argc, char** argv) {
           "  --rel-tol F                         metres mode, all pairs: keep pairs within F x delta (default 0.1)\n"
           "  --kitti-segments                    also the KITTI devkit segment metric (100..800 m)\n"
           "  --pose-auc                          also COLMAP's pose AUC: absolute @ 2/5/20/50 cm, relative @ 1/2/5/10 deg\n"
+          "  --completeness                      also ETH3D's ATE with lost frames filled, and the share of all frames\n"
+          "                                      within 1/5/10/50 cm (a lost frame is never within)\n"
           "  --expected-frames N                 frames the pipeline was asked for (registered fraction)\n"
           "  --json                              print every figure as JSON (the keys of metrics.json)\n\n"
           "bench eval --run RUN_DIR [--align ...] [--out FILE.json] re-evaluates a finished run with other options\n"
@@ -85,7 +88,7 @@ int cmdEval(int argc, char** argv) {
           "of metrics.json, or writes it to FILE.json. The run folder itself is never changed.\n");
       return 0;
     }
-  const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments", "pose-auc"},
+  const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments", "pose-auc", "completeness"},
                {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
                 "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold", "time-offset", "offset-range", "lengths"});
   if (a.has("run")) {

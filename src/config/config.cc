@@ -168,7 +168,7 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "relative_lengths", "pose_auc", "pose_auc_thresholds_m", "pose_auc_thresholds_deg", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "relative_lengths", "pose_auc", "pose_auc_thresholds_m", "pose_auc_thresholds_deg", "completeness", "coverage_thresholds_m", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
   try {
     o.alignment = parseAlignment(r.text("alignment", "sim3"));
@@ -198,6 +198,8 @@ EvalOptions parseEvaluation(const YamlReader& r) {
   }
   o.offset_range = r.number("offset_range", 0.5);
   o.pose_auc = r.boolean("pose_auc", false);
+  o.completeness = r.boolean("completeness", false);
+  if (r.has("coverage_thresholds_m")) o.coverage_thresholds_m = r.numbers("coverage_thresholds_m");
   if (r.has("pose_auc_thresholds_m")) o.auc_thresholds_m = r.numbers("pose_auc_thresholds_m");
   if (r.has("pose_auc_thresholds_deg")) o.auc_thresholds_deg = r.numbers("pose_auc_thresholds_deg");
   if (r.has("relative_lengths")) {
@@ -334,6 +336,8 @@ nlohmann::json evalOptionsToJson(const EvalOptions& o) {
   if (o.relative_lengths_auto) j["relative_lengths"] = "auto";
   else if (!o.relative_lengths.empty()) j["relative_lengths"] = o.relative_lengths;
   if (o.pose_auc) j["pose_auc"] = true;
+  if (o.completeness) j["completeness"] = true;
+  if (o.coverage_thresholds_m != EvalOptions().coverage_thresholds_m) j["coverage_thresholds_m"] = o.coverage_thresholds_m;
   if (o.auc_thresholds_m != defaultAbsThresholds()) j["pose_auc_thresholds_m"] = o.auc_thresholds_m;
   if (o.auc_thresholds_deg != defaultRelThresholds()) j["pose_auc_thresholds_deg"] = o.auc_thresholds_deg;
   return j;
@@ -349,6 +353,8 @@ EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
   parseTimeOffset(j.value("time_offset", "none"), o);
   o.offset_range = j.value("offset_range", 0.5);
   o.pose_auc = j.value("pose_auc", false);
+  o.completeness = j.value("completeness", false);
+  o.coverage_thresholds_m = j.value("coverage_thresholds_m", EvalOptions().coverage_thresholds_m);
   o.auc_thresholds_m = j.value("pose_auc_thresholds_m", defaultAbsThresholds());
   o.auc_thresholds_deg = j.value("pose_auc_thresholds_deg", defaultRelThresholds());
   if (j.contains("relative_lengths")) {

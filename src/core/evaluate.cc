@@ -43,7 +43,7 @@ void EvalOptions::validate() const {
   if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta)
     throw std::invalid_argument("rpe delta in frames must be a whole number");
   if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
-  for (const auto* list : {&auc_thresholds_m, &auc_thresholds_deg})
+  for (const auto* list : {&auc_thresholds_m, &auc_thresholds_deg, &coverage_thresholds_m})
     for (double t : *list)
       if (!(t > 0) || !std::isfinite(t)) throw std::invalid_argument("pose AUC thresholds must be positive numbers");
   for (double L : relative_lengths)
@@ -304,6 +304,13 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       }
       r.relative_lengths.push_back(le);
     }
+  }
+  if (opts.completeness) {
+    if (!gt.hasStamps() || !est.hasStamps()) throw std::invalid_argument("completeness needs stamps on both trajectories");
+    // The ground truth of every frame asked for (not only the matched ones), the estimate filled.
+    r.complete = eth3dCompleteness(gt, est, opts.alignment != Alignment::None,
+                                   opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale, opts.max_diff);
+    r.coverage = coverageAt(e.translation, std::max(r.expected_frames, e.translation.size()), opts.coverage_thresholds_m);
   }
   if (opts.pose_auc) r.pose_auc = poseAuc(r.gt_matched, est_m, r.expected_frames, opts.auc_thresholds_m, opts.auc_thresholds_deg);
   if (opts.kitti_segments) r.kitti = kittiSegmentErrors(r.gt_matched, est.subset(a.est));

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "src/core/completeness.h"
 #include "src/core/metrics.h"
 #include "src/core/pose_auc.h"
 #include "src/core/robust_alignment.h"
@@ -46,6 +47,10 @@ struct EvalOptions {
   // COLMAP-style pose AUC (pose_auc): absolute, at these thresholds in metres, and relative over
   // all frame pairs, at these in degrees. Off by default.
   bool pose_auc = false;
+  // Scores that do not reward losing track (completeness: true): ETH3D's ATE with lost frames
+  // filled, and the share of all frames within coverage_thresholds_m (docs/metrics.md).
+  bool completeness = false;
+  std::vector<double> coverage_thresholds_m = {0.01, 0.05, 0.1, 0.5};
   std::vector<double> auc_thresholds_m = defaultAbsThresholds();
   std::vector<double> auc_thresholds_deg = defaultRelThresholds();
   // Frames the pipeline was asked to estimate (frames with ground truth); 0: the number of
@@ -120,6 +125,8 @@ struct EvalResult {
   };
   std::vector<LengthErrors> relative_lengths;
   std::optional<PoseAuc> pose_auc;
+  std::optional<Completeness> complete;
+  std::vector<double> coverage;  // per coverage threshold: share of the expected frames within it
   // Plausibility (docs/metrics.md, "Diverged runs"): a result whose aligned trajectory is clearly
   // broken keeps its numbers but is marked. Only for aligned evaluations (sim3, se3).
   double extent_m = 0;          // diagonal of the matched ground truth's bounding box

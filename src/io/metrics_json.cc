@@ -9,6 +9,20 @@ nlohmann::json statsToJson(const Stats& s) {
           {"min", s.min}, {"max", s.max}, {"sse", s.sse}};
 }
 
+namespace {
+// {"0.05": value, ...}: each figure under its threshold's name, so that a table column can name
+// a threshold and find nothing (n/a) when a config chose other thresholds.
+nlohmann::json byThreshold(const std::vector<double>& thresholds, const std::vector<double>& values) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t k = 0; k < thresholds.size() && k < values.size(); ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%g", thresholds[k]);
+    j[name] = values[k];
+  }
+  return j;
+}
+}  // namespace
+
 nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   nlohmann::json j;
   j["association"] = {{"mode", toString(o.association)}, {"max_diff", o.max_diff}, {"gt_poses", r.gt_poses},
@@ -79,14 +93,24 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
     }
     j["relative_lengths"] = lens;
   }
+  if (r.complete) {
+    j["completeness"] = {{"definition", "ETH3D SLAM benchmark: the estimate interpolated at every ground-truth frame, lost frames filled"},
+                         {"frames", r.complete->frames},
+                         {"filled_frames", r.complete->filled},
+                         {"ate_rmse_m", r.complete->ate_rmse},
+                         {"coverage_thresholds_m", o.coverage_thresholds_m},
+                         {"coverage", r.coverage},
+                         {"coverage_at", byThreshold(o.coverage_thresholds_m, r.coverage)}};
+  }
   if (r.pose_auc) {
     const PoseAuc& a = *r.pose_auc;
     j["pose_auc"] = {{"frames", a.frames},
                      {"registered", a.registered},
-                     {"absolute", {{"thresholds_m", a.abs_thresholds_m}, {"auc_percent", a.abs_auc}, {"recall_percent", a.abs_recall}}}};
+                     {"absolute", {{"thresholds_m", a.abs_thresholds_m}, {"auc_percent", a.abs_auc}, {"recall_percent", a.abs_recall},
+                                   {"auc_at", byThreshold(a.abs_thresholds_m, a.abs_auc)}}}};
     if (a.pairs)
       j["pose_auc"]["relative"] = {{"pairs", a.pairs}, {"thresholds_deg", a.rel_thresholds_deg}, {"auc_percent", a.rel_auc},
-                                   {"recall_percent", a.rel_recall}};
+                                   {"recall_percent", a.rel_recall}, {"auc_at", byThreshold(a.rel_thresholds_deg, a.rel_auc)}};
     else
       j["pose_auc"]["relative"] = {{"left_out", "more than " + std::to_string(kMaxAucFrames) + " frames (or fewer than 2): the pairs are not counted"}};
   }
@@ -160,6 +184,16 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
     std::snprintf(b, sizeof b, "  sub-trajectories of %g m (%zu pairs): translation mean %.6f m (%.4f %%), rotation mean %.5f deg, yaw mean %.5f deg\n",
                   l.length, l.pairs, l.translation.mean, l.translation_percent.mean, l.rotation_deg.mean, l.yaw_deg.mean);
     out += b;
+  }
+  if (r.complete) {
+    std::snprintf(b, sizeof b, "  complete (ETH3D): ATE rmse %.9f m over %zu frames, %zu of them lost and filled; within", r.complete->ate_rmse,
+                  r.complete->frames, r.complete->filled);
+    out += b;
+    for (std::size_t k = 0; k < r.coverage.size(); ++k) {
+      std::snprintf(b, sizeof b, " %g m: %.1f %%", o.coverage_thresholds_m[k], 100 * r.coverage[k]);
+      out += b;
+    }
+    out += " of all frames\n";
   }
   if (r.pose_auc) {
     const PoseAuc& a = *r.pose_auc;

@@ -22,6 +22,13 @@ const std::vector<MetricDef>& summaryMetrics() {
       {"c2m_within_0.1", "C2M share within 0.1 m", "", "/c2m/within/0/share", 3, hi},
       {"c2m_within_0.5", "C2M share within 0.5 m", "", "/c2m/within/2/share", 3, hi},
       {"c2m_mean", "C2M mean distance", "m", "/c2m/mean_abs_m", 4, !hi, Gate::Accuracy},
+      // Opt-in evaluation figures (docs/metrics.md): a column only where a run measured them.
+      {"ate_inliers", "ATE rmse of the robust alignment's inliers", "m", "/eval/ape/translation_m_inliers/rmse", 4, !hi},
+      {"time_offset", "Estimated time offset", "s", "/eval/time_offset/offset_s", 4},
+      {"ate_complete", "ATE rmse, lost frames filled (ETH3D)", "m", "/eval/completeness/ate_rmse_m", 4, !hi},
+      {"coverage_0.05", "Share of all frames within 5 cm", "", "/eval/completeness/coverage_at/0.05", 3, hi},
+      {"pose_auc_5cm", "Pose AUC at 5 cm (absolute)", "%", "/eval/pose_auc/absolute/auc_at/0.05", 2, hi},
+      {"pose_auc_5deg", "Pose AUC at 5 deg (relative)", "%", "/eval/pose_auc/relative/auc_at/5", 2, hi},
       {"wall_time", "Wall time", "s", "/timing/wall_s", 1, !hi, Gate::Time},
       {"peak_rss", "Peak memory", "MB", "/timing/peak_rss_mb", 0},
       // The model-aided tracker's own figures (runs of other pipelines do not have them).
