@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Figures of a results folder (Debian's python3-matplotlib): grouped bar charts per metric
 (datasets x pipelines, error bars from repeats), top-view trajectory overlays after alignment,
-translation error over time, cumulative time per registered camera, and the C2M histogram with the cumulative share and the Table-1
-thresholds. PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
+translation error over time, cumulative time per registered camera, the C2M histogram with the cumulative share and the Table-1
+thresholds, and box plots of the relative error per sub-trajectory length (runs evaluated with relative_lengths). PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
 
 usage: scripts/figures.py RESULTS_DIR [OUT_DIR]      (default OUT_DIR: RESULTS_DIR/figures)
 """
@@ -174,6 +174,44 @@ def c2m(run_dir, summary, out):
     return made
 
 
+def relative_lengths(run_dir, summary, out):
+    """Box plots of the relative translation error (%) per sub-trajectory length (rpg style), one
+    figure per dataset, a box per pipeline (first repeat) in each length group; from the boxes
+    (min, quartiles, median, max) metrics.json keeps. Only for runs evaluated with relative_lengths."""
+    made = []
+    for d in summary["datasets"]:
+        groups = {}
+        for p in summary["pipelines"]:
+            m = first_metrics(run_dir, d, p)
+            for e in (m or {}).get("eval", {}).get("relative_lengths", []):
+                if e.get("pairs", 0) and "translation_percent_box" in e:
+                    groups.setdefault(e["length_m"], []).append((p, e["translation_percent_box"]))
+        if not groups:
+            continue
+        ps = [p for p in summary["pipelines"] if any(q == p for g in groups.values() for q, _ in g)]
+        fig, ax = plt.subplots(figsize=(3.4, 2.2))
+        width = 0.8 / max(1, len(ps))
+        colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for gi, length in enumerate(sorted(groups)):
+            for p, b in groups[length]:
+                k = ps.index(p)
+                stats = [{"whislo": b[0], "q1": b[1], "med": b[2], "q3": b[3], "whishi": b[4], "fliers": []}]
+                bp = ax.bxp(stats, positions=[gi + (k - (len(ps) - 1) / 2) * width], widths=width * 0.9, patch_artist=True, showfliers=False)
+                for box in bp["boxes"]:
+                    box.set_facecolor(colors[k % len(colors)])
+        ax.set_xticks(range(len(groups)))
+        ax.set_xticklabels([f"{x:g}" for x in sorted(groups)])
+        ax.set_xlabel("sub-trajectory length (m)")
+        ax.set_ylabel("translation error (%)")
+        for k, p in enumerate(ps):
+            ax.plot([], [], "s", color=colors[k % len(colors)], label=p)
+        ax.legend(frameon=False)
+        ax.set_title(f"Relative error per length: {d}")
+        save(fig, out, f"relative_lengths_{d}")
+        made.append(f"relative_lengths_{d}")
+    return made
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
@@ -184,7 +222,8 @@ def main():
         sys.exit(f"{path}: no summary (run bench run or bench summary first)")
     summary = json.load(open(path))
     os.makedirs(out, exist_ok=True)
-    made = bars(summary, out) + trajectories(run_dir, summary, out) + registration_time(run_dir, summary, out) + c2m(run_dir, summary, out)
+    made = (bars(summary, out) + trajectories(run_dir, summary, out) + registration_time(run_dir, summary, out) + c2m(run_dir, summary, out)
+            + relative_lengths(run_dir, summary, out))
     print(f"{len(made)} figures (PDF and PNG) in {out}")
 
 

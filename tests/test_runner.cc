@@ -507,6 +507,24 @@ TEST(Runner, OptInEvaluationFiguresReachTheTables) {
   const std::string tables = readFile(d + "/results/t/tables.md");
   for (const char* h : {"ATE rmse, lost frames filled (ETH3D) (m)", "Pose AUC at 5 cm (absolute) (%)", "Share of all frames within 5 cm"})
     EXPECT_NE(tables.find(h), std::string::npos) << h << "\n" << tables;
+  // The report has them too, and the figures a box plot per sub-trajectory length.
+  // (20 frames ~0.3 m apart: the shortest auto lengths find no end within 0.2 x their length.)
+  const nlohmann::json* with_pairs = nullptr;
+  for (const auto& l : e["relative_lengths"])
+    if (l["pairs"].get<int>() > 0 && !with_pairs) with_pairs = &l;
+  ASSERT_NE(with_pairs, nullptr) << e["relative_lengths"].dump();
+  const auto& box = (*with_pairs)["translation_percent_box"];
+  ASSERT_EQ(box.size(), 5u);
+  for (int k = 0; k < 4; ++k) EXPECT_LE(box[k].get<double>(), box[k + 1].get<double>());
+  EXPECT_NEAR(box[2].get<double>(), (*with_pairs)["translation_percent"]["median"].get<double>(), 1e-12);
+  const CliRun report = bench({"report", d + "/results/t", "--figures", d + "/figures"}, d + "/report.log");
+  ASSERT_EQ(report.code, 0) << report.output;
+  EXPECT_NE(report.output.find("## Pose AUC at 5 deg (relative) (%)"), std::string::npos) << report.output;
+  for (const char* ext : {".pdf", ".png"}) {
+    const std::string f = d + "/figures/relative_lengths_tiny" + ext;
+    ASSERT_TRUE(fs::exists(f)) << f;
+    EXPECT_GT(fs::file_size(f), 1000u);
+  }
   // A plain run: no such figure, no such table.
   const std::string d2 = d + "/plain";
   fs::create_directories(d2);

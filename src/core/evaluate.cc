@@ -1,5 +1,6 @@
 #include "src/core/evaluate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -301,6 +302,14 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
         le.translation_percent = computeStats(se.translation_percent);
         le.rotation_deg = computeStats(se.rotation_deg);
         le.yaw_deg = computeStats(se.yaw_deg);
+        std::vector<double> v = se.translation_percent;
+        std::sort(v.begin(), v.end());
+        const auto q = [&](double p) {
+          const double pos = p * static_cast<double>(v.size() - 1);
+          const std::size_t lo = static_cast<std::size_t>(pos), hi = std::min(lo + 1, v.size() - 1);
+          return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
+        };
+        le.translation_percent_box = {v.front(), q(0.25), q(0.5), q(0.75), v.back()};
       }
       r.relative_lengths.push_back(le);
     }

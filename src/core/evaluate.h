@@ -1,5 +1,6 @@
 #pragma once
 // The evaluator: association, alignment, then every figure the harness reports. Numerics only.
+#include <array>
 #include <optional>
 #include <string>
 
@@ -122,6 +123,9 @@ struct EvalResult {
     double length = 0;
     std::size_t pairs = 0;
     Stats translation, translation_percent, rotation_deg, yaw_deg;  // empty (n = 0) without pairs
+    // The translation error in % as a box: min, first quartile, median, third quartile, max
+    // (numpy's linear quantiles), for the box plots of the figures.
+    std::array<double, 5> translation_percent_box{};
   };
   std::vector<LengthErrors> relative_lengths;
   std::optional<PoseAuc> pose_auc;

@@ -88,6 +88,8 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
         e["translation_percent"] = statsToJson(l.translation_percent);
         e["rotation_deg"] = statsToJson(l.rotation_deg);
         e["yaw_deg"] = statsToJson(l.yaw_deg);
+        const auto& bx = l.translation_percent_box;
+        e["translation_percent_box"] = {bx[0], bx[1], bx[2], bx[3], bx[4]};
       }
       lens.push_back(e);
     }
