@@ -500,7 +500,7 @@ TEST(Runner, OptInEvaluationFiguresReachTheTables) {
   for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
            {"ate_complete", e["completeness"]["ate_rmse_m"]}, {"coverage_0.05", 0.8}, {"pose_auc_5cm", 80.0},
            {"pose_auc_5deg", e["pose_auc"]["relative"]["auc_at"]["5"]}, {"ate_inliers", e["ape"]["translation_m_inliers"]["rmse"]},
-           {"time_offset", e["time_offset"]["offset_s"]}}) {
+           {"time_offset", e["time_offset"]["offset_s"]}, {"rpe_lengths", e["relative_lengths_mean_percent"]}}) {
     ASSERT_TRUE((*row)["metrics"].contains(key)) << key;
     EXPECT_NEAR((*row)["metrics"][key]["mean"].get<double>(), value, 1e-9) << key;
   }

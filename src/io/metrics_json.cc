@@ -94,6 +94,13 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
       lens.push_back(e);
     }
     j["relative_lengths"] = lens;
+    // One figure for the tables: the mean over the lengths that have pairs of their mean error in %
+    // (as the KITTI devkit averages its lengths); absent when none has pairs.
+    double sum = 0;
+    int n = 0;
+    for (const auto& l : r.relative_lengths)
+      if (l.pairs) sum += l.translation_percent.mean, ++n;
+    if (n) j["relative_lengths_mean_percent"] = sum / n;
   }
   if (r.complete) {
     j["completeness"] = {{"definition", "ETH3D SLAM benchmark: the estimate interpolated at every ground-truth frame, lost frames filled"},

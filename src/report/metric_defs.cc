@@ -25,6 +25,7 @@ const std::vector<MetricDef>& summaryMetrics() {
       // Opt-in evaluation figures (docs/metrics.md): a column only where a run measured them.
       {"ate_inliers", "ATE rmse of the robust alignment's inliers", "m", "/eval/ape/translation_m_inliers/rmse", 4, !hi},
       {"time_offset", "Estimated time offset", "s", "/eval/time_offset/offset_s", 4},
+      {"rpe_lengths", "Relative error over the sub-trajectory lengths", "%", "/eval/relative_lengths_mean_percent", 3, !hi},
       {"ate_complete", "ATE rmse, lost frames filled (ETH3D)", "m", "/eval/completeness/ate_rmse_m", 4, !hi},
       {"coverage_0.05", "Share of all frames within 5 cm", "", "/eval/completeness/coverage_at/0.05", 3, hi},
       {"pose_auc_5cm", "Pose AUC at 5 cm (absolute)", "%", "/eval/pose_auc/absolute/auc_at/0.05", 2, hi},
@@ -54,7 +55,7 @@ const std::vector<std::string>& paperTableKeys() {
                                              "registered", "c2m_within_0.1", "c2m_mean", "model_tracked", "losses",
                                              "corrections", "ms_per_frame",
                                              // opt-in evaluation figures: a table only where a run has them
-                                             "ate_inliers", "time_offset", "ate_complete", "coverage_0.05", "pose_auc_5cm", "pose_auc_5deg"};
+                                             "ate_inliers", "time_offset", "rpe_lengths", "ate_complete", "coverage_0.05", "pose_auc_5cm", "pose_auc_5deg"};
   return k;
 }
 
