@@ -40,19 +40,8 @@ configure_file(src/util/build_info.h.in ${CMAKE_BINARY_DIR}/generated/build_info
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # --- core: numerics only (trajectory, sync, geometry, metrics); no I/O ------------------------
-add_library(bench_core STATIC
-  src/core/geometry.cc
-  src/core/trajectory.cc
-  src/core/sync.cc
-  src/core/stats.cc
-  src/core/metrics.cc
-  src/core/evaluate.cc
-  src/core/orientation.cc
-  src/core/robust_alignment.cc
-  src/core/time_offset.cc
-  src/core/pose_auc.cc
-  src/core/completeness.cc
-)
+include(${CMAKE_SOURCE_DIR}/cmake/core_sources.cmake)
+add_library(bench_core STATIC ${BENCH_CORE_SOURCES})
 target_include_directories(bench_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
 

@@ -16,9 +16,10 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
 set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+include(${ROOT}/cmake/core_sources.cmake)
+list(TRANSFORM BENCH_CORE_SOURCES PREPEND ${ROOT}/)
 add_library(fuzz_parsers STATIC
-  ${ROOT}/src/core/geometry.cc
-  ${ROOT}/src/core/trajectory.cc
+  ${BENCH_CORE_SOURCES}
   ${ROOT}/src/util/error.cc
   ${ROOT}/src/util/text.cc
   ${ROOT}/src/io/atomic_file.cc
@@ -29,10 +30,6 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/src/config/yaml_reader.cc
   ${ROOT}/datasets/loaders/number_files.cc
   # the config: everything but the pipelines themselves (their params are read, not built)
-  ${ROOT}/src/core/evaluate.cc
-  ${ROOT}/src/core/sync.cc
-  ${ROOT}/src/core/metrics.cc
-  ${ROOT}/src/core/stats.cc
   ${ROOT}/src/util/params.cc
   ${ROOT}/src/config/config.cc
   ${ROOT}/src/io/output_path.cc
