@@ -633,7 +633,7 @@ TEST(Runner, CoreBudgetAndResourcesAreMeasured) {
   const std::string gt = tinyDataset() + "/groundtruth.txt";
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string pipes;
-  for (const std::string& name : {"share0", "share1", "all0", "all1"})
+  for (const std::string name : {"share0", "share1", "all0", "all1"})
     pipes += "  - name: " + name + "\n    type: external\n    threads: " + (name[0] == 's' ? std::string("0") : std::to_string(cores)) +
              "\n    params: {command: 'date +%s.%N > $BENCH_OUT/start; echo $BENCH_THREADS > $BENCH_OUT/threads; sleep 1; cp " + gt +
              " $BENCH_TRAJECTORY; date +%s.%N > $BENCH_OUT/end'}\n";
@@ -650,7 +650,9 @@ TEST(Runner, CoreBudgetAndResourcesAreMeasured) {
   auto overlap = [](std::pair<double, double> a, std::pair<double, double> b) { return a.first < b.second && b.first < a.second; };
   for (const char* p : {"share0", "share1"}) EXPECT_EQ(trim(readFile(runs + p + "/rep-0/threads")), std::to_string(std::max(1, cores / 2)));
   for (const char* p : {"all0", "all1"}) EXPECT_EQ(trim(readFile(runs + p + "/rep-0/threads")), std::to_string(cores));
-  if (cores >= 2) EXPECT_TRUE(overlap(span("share0"), span("share1"))) << "two half-machine runs side by side";
+  if (cores >= 2) {
+    EXPECT_TRUE(overlap(span("share0"), span("share1"))) << "two half-machine runs side by side";
+  }
   EXPECT_FALSE(overlap(span("all0"), span("all1"))) << "two all-core runs overlapped";
   for (const char* p : {"share0", "share1"}) EXPECT_FALSE(overlap(span(p), span("all0")) || overlap(span(p), span("all1"))) << p;
   const auto m = metrics(runs + "heavy/rep-0");
