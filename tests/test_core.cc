@@ -291,7 +291,10 @@ TEST(Metrics, TimeOffsetIsFoundAndUsed) {
   // Outside the range it is not found (the best within it is at its edge).
   o.time_offset = EvalOptions::TimeOffset::Estimate;
   o.offset_range = 0.05;
-  EXPECT_NEAR(evaluate(gt, est, o).time_offset_s, 0.05, 0.01);
+  const EvalResult edge = evaluate(gt, est, o);
+  EXPECT_NEAR(edge.time_offset_s, 0.05, 0.01);
+  EXPECT_NE(edge.offset_warning.find("at the edge of its search range"), std::string::npos) << "never a silent edge value";
+  EXPECT_TRUE(found.offset_warning.empty()) << found.offset_warning;
   EvalOptions bad;
   EXPECT_THROW(parseTimeOffset("soon", bad), std::invalid_argument);
   parseTimeOffset("-0.25", bad);

@@ -153,6 +153,12 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       so.with_scale = opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale;
       r.offset_search = estimateTimeOffset(gt, est_given, so);
       r.time_offset_s = r.offset_search->offset;
+      if (std::abs(r.time_offset_s) >= 0.99 * opts.offset_range) {
+        char b[256];
+        std::snprintf(b, sizeof b, "the estimated time offset (%+.4g s) is at the edge of its search range (±%g s): the true offset may lie "
+                      "beyond it; widen offset_range", r.time_offset_s, opts.offset_range);
+        r.offset_warning = b;
+      }
     } else {
       r.time_offset_s = opts.time_offset_s;
     }

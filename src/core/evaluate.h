@@ -108,6 +108,9 @@ struct EvalResult {
   // Non-empty when the absolute rotation errors are large against the relative ones (see
   // kRotationWarning*): they then measure mostly something constant, not the error over time.
   std::string rotation_warning;
+  // Non-empty when the estimated time offset lies at the edge of its search range (the true one
+  // may be beyond it).
+  std::string offset_warning;
   // absolute errors (after alignment); rotation figures in degrees
   Stats ape_translation, ape_rotation_deg;
   // last matched pose

@@ -66,6 +66,7 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
                             {"ape_rotation_mean_without_both_offsets_deg", c.mean_without_both_offsets_deg}};
     j["warnings"] = nlohmann::json::array();
     if (!r.rotation_warning.empty()) j["warnings"].push_back(r.rotation_warning);
+    if (!r.offset_warning.empty()) j["warnings"].push_back(r.offset_warning);
   }
   j["ape"] = {{"translation_m", statsToJson(r.ape_translation)}, {"rotation_deg", statsToJson(r.ape_rotation_deg)}};
   if (r.ape_translation_inliers) j["ape"]["translation_m_inliers"] = statsToJson(*r.ape_translation_inliers);
@@ -228,6 +229,7 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
                 r.pairwise_translation, r.pairwise_rotation_deg, r.pairwise_yaw_deg, r.pairwise_pitch_deg, r.pairwise_roll_deg);
   out += b;
   if (!r.rotation_warning.empty()) out += "\nWARNING      " + r.rotation_warning + "\n";
+  if (!r.offset_warning.empty()) out += "\nWARNING      " + r.offset_warning + "\n";
   if (!r.diverged_reason.empty()) out += "\nDIVERGED     " + r.diverged_reason + " (the figures above are of a broken result)\n";
   if (r.kitti) {
     std::snprintf(b, sizeof b, "KITTI segments  %zu: translation %.4f %%, rotation %.6f deg/m\n", r.kitti->segments,
