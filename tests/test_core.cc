@@ -230,7 +230,15 @@ TEST(Metrics, RobustAlignmentIgnoresGrossOutliers) {
   const EvalResult given = evaluate(gt, dirty, o);
   EXPECT_EQ(given.robust_threshold, 0.5);
   EXPECT_EQ(given.align_inliers, 270u);
-  // Not with a rotation fitted on orientations; a negative threshold is an error.
+  // Not without an alignment, nor with a rotation fitted on orientations; a negative threshold is an error.
+  {
+    EvalOptions none = o;
+    none.alignment = Alignment::None;
+    EXPECT_THROW(evaluate(gt, dirty, none), std::invalid_argument);
+    none.robust.method = RobustMethod::None;
+    none.rotation_fit = RotationFit::Orientations;
+    EXPECT_THROW(evaluate(gt, dirty, none), std::invalid_argument);
+  }
   o.rotation_fit = RotationFit::Orientations;
   EXPECT_THROW(evaluate(gt, dirty, o), std::invalid_argument);
   o.rotation_fit = RotationFit::Positions;

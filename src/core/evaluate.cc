@@ -53,6 +53,11 @@ void EvalOptions::validate() const {
   if (!(offset_range > 0) || !std::isfinite(offset_range)) throw std::invalid_argument("offset_range must be a positive number of seconds");
   if (!(robust.threshold >= 0) || !std::isfinite(robust.threshold))
     throw std::invalid_argument("robust_threshold must be a non-negative number of metres (0: from the data)");
+  // Options that shape an alignment mean nothing without one: an error, not silently ignored.
+  if (alignment == Alignment::None && robust.method != RobustMethod::None)
+    throw std::invalid_argument("alignment_robust needs an alignment (sim3, se3, posyaw): with alignment none there is nothing to fit");
+  if (alignment == Alignment::None && rotation_fit == RotationFit::Orientations)
+    throw std::invalid_argument("align_rotation: orientations needs an alignment (sim3 or se3): with alignment none there is nothing to fit");
   if ((alignment == Alignment::PosYaw || alignment == Alignment::PosYawScale) &&
       (robust.method != RobustMethod::None || rotation_fit == RotationFit::Orientations))
     throw std::invalid_argument("posyaw fits a turn about gravity on the positions: not with alignment_robust or align_rotation: orientations");
