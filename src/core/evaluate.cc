@@ -313,14 +313,8 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
         le.translation_percent = computeStats(se.translation_percent);
         le.rotation_deg = computeStats(se.rotation_deg);
         le.yaw_deg = computeStats(se.yaw_deg);
-        std::vector<double> v = se.translation_percent;
-        std::sort(v.begin(), v.end());
-        const auto q = [&](double p) {
-          const double pos = p * static_cast<double>(v.size() - 1);
-          const std::size_t lo = static_cast<std::size_t>(pos), hi = std::min(lo + 1, v.size() - 1);
-          return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
-        };
-        le.translation_percent_box = {v.front(), q(0.25), q(0.5), q(0.75), v.back()};
+        const std::vector<double>& v = se.translation_percent;
+        le.translation_percent_box = {percentile(v, 0), percentile(v, 25), percentile(v, 50), percentile(v, 75), percentile(v, 100)};
       }
       r.relative_lengths.push_back(le);
     }

@@ -248,32 +248,22 @@ std::string summaryMarkdown(const nlohmann::json& s) {
     o << "\n## Model-aided tracking\n\n";
     markdownTable(o, tracker, tracker_cols, false);
   }
-  bool any = false;
-  for (const auto& row : s["rows"])
-    for (const auto& f : row["failures"]) {
-      if (!any) o << "\n## Failed runs\n\n";
-      any = true;
-      std::string err = f["error"];
-      std::replace(err.begin(), err.end(), '\n', ' ');
-      o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << f["repeat"].get<int>()
-        << ": " << err << "\n";
-    }
-  any = false;
-  for (const auto& row : s["rows"])
-    for (const auto& d : row.value("diverged", nlohmann::json::array())) {
-      if (!any) o << "\n## Diverged runs (numbers kept, marked DIVERGED)\n\n";
-      any = true;
-      o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << d["repeat"].get<int>()
-        << ": " << d["reason"].get<std::string>() << "\n";
-    }
-  any = false;
-  for (const auto& row : s["rows"])
-    for (const auto& w : row.value("warnings", nlohmann::json::array())) {
-      if (!any) o << "\n## Warnings (numbers kept; read them with the warning)\n\n";
-      any = true;
-      o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << w["repeat"].get<int>()
-        << ": " << w["warning"].get<std::string>() << "\n";
-    }
+  // One list per kind of note on the repeats: failed, diverged, warned of.
+  const auto notes = [&](const char* list, const char* text, const char* heading) {
+    bool any = false;
+    for (const auto& row : s["rows"])
+      for (const auto& n : row.value(list, nlohmann::json::array())) {
+        if (!any) o << "\n## " << heading << "\n\n";
+        any = true;
+        std::string t = n.value(text, std::string());
+        std::replace(t.begin(), t.end(), '\n', ' ');
+        o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << n.value("repeat", -1) << ": " << t
+          << "\n";
+      }
+  };
+  notes("failures", "error", "Failed runs");
+  notes("diverged", "reason", "Diverged runs (numbers kept, marked DIVERGED)");
+  notes("warnings", "warning", "Warnings (numbers kept; read them with the warning)");
   for (const auto& p : s["problems"]) o << "\n- problem: " << p.get<std::string>() << "\n";
   return o.str();
 }
