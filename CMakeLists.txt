@@ -22,6 +22,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d cali
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CURL REQUIRED)
+find_package(LibArchive REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Ceres REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
 find_package(GeographicLib REQUIRED)
@@ -95,10 +98,11 @@ add_library(bench_io STATIC
   src/io/mesh_io.cc
   src/io/c2m_output.cc
   src/io/json_file.cc
+  src/config/yaml_reader.cc
   src/io/output_path.cc
   src/model/tin2poly.cc
 )
-target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohmann_json)
+target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohmann_json yaml-cpp)
 
 # --- datasets: loaders of the public layouts and the synthetic generator ----------------------
 add_library(bench_datasets STATIC
@@ -108,6 +112,8 @@ add_library(bench_datasets STATIC
   datasets/loaders/strecha.cc
   datasets/loaders/seven_scenes.cc
   datasets/loaders/eth3d.cc
+  datasets/loaders/euroc.cc
+  datasets/loaders/kitti.cc
   datasets/loaders/castle.cc
   datasets/loaders/visp_mbt.cc
   datasets/loaders/registry.cc
@@ -149,7 +155,6 @@ target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})
 
 # --- harness: config, runner, reports --------------------------------------------------------
 add_library(bench_harness STATIC
-  src/config/yaml_reader.cc
   src/config/config.cc
   src/config/config_load.cc
   src/runner/process.cc
@@ -179,8 +184,17 @@ add_library(bench_harness STATIC
   src/report/run_details.cc
   src/report/terminal_summary.cc
   src/report/statistics.cc
+  src/data/catalog.cc
+  src/data/data_paths.cc
+  src/data/config_sources.cc
+  src/data/download.cc
+  src/data/archive.cc
+  src/data/sha256.cc
+  src/data/fetch.cc
 )
-target_link_libraries(bench_harness PUBLIC bench_pipelines bench_geo yaml-cpp)
+target_link_libraries(bench_harness PUBLIC bench_pipelines bench_geo yaml-cpp PRIVATE CURL::libcurl LibArchive::LibArchive OpenSSL::Crypto)
+# The catalogue the data commands and `source:` read unless BENCH_CATALOG names another.
+set_source_files_properties(src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS BENCH_DEFAULT_CATALOG="${CMAKE_SOURCE_DIR}/datasets/catalog.yaml")
 
 # --- the CLI: thin ----------------------------------------------------------------------------
 add_executable(bench
@@ -194,6 +208,7 @@ add_executable(bench
   src/cli/cmd_compare.cc
   src/cli/cmd_report.cc
   src/cli/cmd_model.cc
+  src/cli/cmd_data.cc
 )
 target_link_libraries(bench PRIVATE bench_harness)
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -58,6 +59,17 @@ cv::Mat resized(const cv::Mat& m, const Dataset& d, std::size_t i, int interp) {
   return out;
 }
 
+// Undistorted to the pinhole camera K (resized images: the coefficients are in normalised
+// coordinates, so they hold at any scale).
+cv::Mat undistorted(const cv::Mat& m, const Dataset& d, std::size_t i) {
+  if (d.distortion.empty()) return m;
+  const Intrinsics& K = d.intrinsics(i);
+  const cv::Matx33d k(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+  cv::Mat out;
+  cv::undistort(m, out, k, d.distortion);
+  return out;
+}
+
 cv::Mat readVispBin(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(path, 0, "cannot open depth file");
@@ -76,14 +88,14 @@ cv::Mat loadImage(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_COLOR);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return resized(m, d, i, cv::INTER_AREA);
+  return undistorted(resized(m, d, i, cv::INTER_AREA), d, i);
 }
 
 cv::Mat loadGray(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return resized(m, d, i, cv::INTER_AREA);
+  return undistorted(resized(m, d, i, cv::INTER_AREA), d, i);
 }
 
 cv::Mat loadDepth(const Dataset& d, std::size_t i) {

@@ -38,6 +38,9 @@ struct Dataset {
   double resize = 1.0;     // applied to images and depth on load
   DepthFormat depth_format = DepthFormat::None;
   double depth_scale = 0;  // metres per depth unit
+  // Lens distortion of the images as stored (OpenCV order k1 k2 p1 p2 [k3]); empty: none. The
+  // images are undistorted on load (loadImage, loadGray), so pipelines see a pinhole camera K.
+  std::vector<double> distortion;
   std::vector<Frame> frames;  // after frame range and stride
   // Full ground-truth trajectory at its own rate (e.g. TUM motion capture at 100 Hz); when empty,
   // the per-frame poses are the ground truth.

@@ -6,9 +6,10 @@
 namespace bench {
 
 bool isKnownDatasetType(const std::string& t) {
-  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "castle" || t == "visp-mbt" || t == "synthetic";
+  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "euroc" || t == "kitti" || t == "castle" || t == "visp-mbt" ||
+         t == "synthetic";
 }
-std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, castle, visp-mbt, synthetic"; }
+std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, euroc, kitti, castle, visp-mbt, synthetic"; }
 
 std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
 
@@ -32,6 +33,7 @@ void DatasetSpec::validate() const {
 nlohmann::json DatasetSpec::toJson() const {
   nlohmann::json j = {{"name", name}, {"type", type}, {"path", path}, {"first", first}, {"last", last}, {"stride", stride},
                       {"resize", resize}, {"max_diff", max_diff}, {"reference_mesh", reference_mesh}, {"model", model}};
+  if (!source.empty()) j["source"] = source;
   if (intrinsics) j["intrinsics"] = *intrinsics;
   if (model_transform) j["model_transform"] = *model_transform;
   if (georef) j["georef"] = *georef;
@@ -49,6 +51,7 @@ DatasetSpec DatasetSpec::fromJson(const nlohmann::json& j) {
   s.stride = j.at("stride");
   s.resize = j.at("resize");
   s.max_diff = j.at("max_diff");
+  s.source = j.value("source", "");
   s.reference_mesh = j.value("reference_mesh", "");
   s.model = j.value("model", "");
   if (j.contains("intrinsics")) s.intrinsics = j["intrinsics"].get<std::array<double, 4>>();

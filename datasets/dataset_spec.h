@@ -12,6 +12,7 @@ struct DatasetSpec {
   std::string name;
   std::string type;  // tum | strecha | 7scenes | eth3d | castle | synthetic
   std::string path;  // dataset root (for synthetic: where it is generated)
+  std::string source;  // the catalogue entry the data comes from (datasets/catalog.yaml), or ""
   long first = 0;    // first frame (position in the dataset's own order)
   long last = -1;    // last frame, inclusive; -1 = to the end
   long stride = 1;

@@ -15,6 +15,7 @@ PACKAGES=(
   clang libclang-rt-14-dev
   chromium fonts-dejavu-core
   texlive-latex-base texlive-latex-extra
+  libcurl4-openssl-dev libarchive-dev libssl-dev
 )
 
 missing=()

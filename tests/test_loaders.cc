@@ -9,6 +9,7 @@
 #include "src/core/geometry.h"
 #include "src/io/trajectory_io.h"
 #include "src/util/error.h"
+#include "tests/test_layouts.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -265,6 +266,97 @@ TEST(Loaders, UnknownTypeAndMissingPath) {
   for (const char* known : {"tum", "7scenes", "strecha", "castle", "synthetic"}) EXPECT_NE(unknown.find(known), std::string::npos) << unknown;
   const std::string missing = messageOf(spec("tum", "/definitely/not/here"));
   EXPECT_NE(missing.find("/definitely/not/here"), std::string::npos) << missing;
+}
+
+
+// EuRoC's ground truth is the body's (IMU) pose; the loader gives the camera's through cam0's
+// T_BS. At the first frame the body is at (0, 2, 3) with no rotation, so by hand the camera is
+// at (0, 2, 3) + t_BS and looks along the third column of R_BS.
+TEST(Loaders, EurocGroundTruthIsMovedFromTheBodyToTheCamera) {
+  const std::string d = scratchDir("euroc");
+  layouts::writeEuroc(d, 6);
+  Dataset ds = loadDataset(spec("euroc", d));
+  ASSERT_EQ(ds.frames.size(), 6u);
+  EXPECT_NEAR(ds.frames[0].stamp, 1403636579.763555584, 1e-6);
+  EXPECT_NEAR(ds.frames[1].stamp - ds.frames[0].stamp, 0.05, 1e-6);
+  EXPECT_DOUBLE_EQ(ds.K.fx, 458.654);
+  EXPECT_DOUBLE_EQ(ds.K.cy, 248.375);
+  EXPECT_EQ(ds.K.width, 64);
+  ASSERT_EQ(ds.distortion.size(), 4u);
+  EXPECT_DOUBLE_EQ(ds.distortion[0], -0.28340811);
+  ASSERT_TRUE(ds.frames[0].gt.has_value());
+  const Pose& c0 = *ds.frames[0].gt;
+  EXPECT_NEAR(c0(0, 3), -0.0216401454975, 1e-9);
+  EXPECT_NEAR(c0(1, 3), 1.935323013232, 1e-9);
+  EXPECT_NEAR(c0(2, 3), 3.00981073058949, 1e-9);
+  EXPECT_NEAR(c0(0, 2), 0.00414029679422, 1e-9);
+  EXPECT_NEAR(c0(1, 2), 0.025715529948, 1e-9);
+  EXPECT_NEAR(c0(2, 2), 0.999660727178, 1e-9);
+  // Frame 4 (t = 0.2 s): the body at (0.02, 2, 3) turned 0.02 rad about z; the camera's centre is
+  // the body's plus the turned lever arm: x = 0.02 + cos(0.02) tx - sin(0.02) ty.
+  const Pose& c4 = *ds.frames[4].gt;
+  EXPECT_NEAR(c4(0, 3), 0.02 + std::cos(0.02) * -0.0216401454975 - std::sin(0.02) * -0.064676986768, 1e-8);
+  EXPECT_NEAR(c4(1, 3), 2 + std::sin(0.02) * -0.0216401454975 + std::cos(0.02) * -0.064676986768, 1e-8);
+  // The full 200 Hz ground truth is moved too.
+  ASSERT_GT(ds.ground_truth.size(), 40u);
+  EXPECT_NEAR(ds.ground_truth.poses[4](2, 3), 3.00981073058949, 1e-9);  // t = 0: the 5th line
+  // Images are undistorted on load: the grey image differs from the file, with the same size.
+  const cv::Mat raw = cv::imread(ds.frames[0].image, cv::IMREAD_GRAYSCALE);
+  const cv::Mat und = loadGray(ds, 0);
+  ASSERT_EQ(und.size(), raw.size());
+  EXPECT_GT(cv::norm(raw, und, cv::NORM_L1), 1000.0);
+}
+
+TEST(Loaders, EurocBadFilesAreNamed) {
+  const std::string d = scratchDir("euroc-bad");
+  layouts::writeEuroc(d, 3);
+  text(d + "/mav0/cam0/data.csv", "#timestamp [ns],filename\n1403636579763555584,a.png\nnot-a-time,b.png\n");
+  std::string e = errorOf([&] { loadDataset(spec("euroc", d)); });
+  EXPECT_NE(e.find("data.csv:3"), std::string::npos) << e;
+  layouts::writeEuroc(d, 3);
+  text(d + "/mav0/cam0/sensor.yaml", "%YAML:1.0\ncamera_model: pinhole\nintrinsics: [1, 2, 3, 4]\nresolution: [64, 48]\n"
+                                     "distortion_model: equidistant\ndistortion_coefficients: [0.1, 0.2, 0.3, 0.4]\n");
+  e = errorOf([&] { loadDataset(spec("euroc", d)); });
+  EXPECT_NE(e.find("equidistant"), std::string::npos) << e;
+}
+
+TEST(Loaders, KittiPosesFramesAndCalibration) {
+  const std::string d = scratchDir("kitti");
+  layouts::writeKitti(d, "03", 5);
+  Dataset ds = loadDataset(spec("kitti", d + "/dataset/sequences/03"));
+  ASSERT_EQ(ds.frames.size(), 5u);
+  EXPECT_DOUBLE_EQ(ds.K.fx, 718.856);
+  EXPECT_DOUBLE_EQ(ds.K.cx, 607.1928);
+  EXPECT_DOUBLE_EQ(ds.K.cy, 185.2157);
+  EXPECT_EQ(ds.K.width, 96);
+  EXPECT_NEAR(ds.frames[3].stamp, 0.310914, 1e-9);
+  ASSERT_TRUE(ds.frames[3].gt.has_value());
+  EXPECT_NEAR((*ds.frames[3].gt)(2, 3), 2.4, 1e-12);
+  EXPECT_NEAR((*ds.frames[3].gt)(0, 3), 0.0, 1e-12);  // image_0: the poses' own camera
+  EXPECT_TRUE(ds.distortion.empty());                 // rectified
+}
+
+// With the colour camera (image_2 only), the poses of the grey camera move to it: P2 puts it
+// t = K^-1 P2[:,3] = (0.0599389, -0.0011306, 0.0037798) m from the grey one (x_cam2 = x_cam0 + t),
+// so its centre is at -t in the grey camera's frame: 6 cm to the left.
+TEST(Loaders, KittiColourCameraPosesAreMovedByItsProjection) {
+  const std::string d = scratchDir("kitti2");
+  layouts::writeKitti(d, "00", 3, "image_2");
+  Dataset ds = loadDataset(spec("kitti", d + "/dataset/sequences/00"));
+  ASSERT_EQ(ds.frames.size(), 3u);
+  const Pose& p = *ds.frames[2].gt;
+  EXPECT_NEAR(p(0, 3), -(45.38225 - 607.1928 * 0.003779761) / 718.856, 1e-9);
+  EXPECT_NEAR(p(0, 3), -0.0599389, 1e-6);
+  EXPECT_NEAR(p(1, 3), (0.1130887 + 185.2157 * 0.003779761) / 718.856, 1e-9);
+  EXPECT_NEAR(p(2, 3), 1.6 - 0.003779761, 1e-9);
+}
+
+TEST(Loaders, KittiCountsMustAgree) {
+  const std::string d = scratchDir("kitti-bad");
+  layouts::writeKitti(d, "00", 4);
+  text(d + "/dataset/poses/00.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n");
+  const std::string e = errorOf([&] { loadDataset(spec("kitti", d + "/dataset/sequences/00")); });
+  EXPECT_NE(e.find("1 poses for 4 images"), std::string::npos) << e;
 }
 
 }  // namespace

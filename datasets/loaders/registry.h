@@ -20,6 +20,8 @@ Dataset loadTum(const DatasetSpec& spec);
 Dataset loadStrecha(const DatasetSpec& spec);
 Dataset loadSevenScenes(const DatasetSpec& spec);
 Dataset loadEth3d(const DatasetSpec& spec);
+Dataset loadEuroc(const DatasetSpec& spec);
+Dataset loadKitti(const DatasetSpec& spec);
 Dataset loadCastle(const DatasetSpec& spec);
 Dataset loadVispMbt(const DatasetSpec& spec);
 

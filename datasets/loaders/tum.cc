@@ -1,6 +1,7 @@
 // TUM RGB-D layout: rgb.txt, depth.txt, groundtruth.txt ("stamp path" lists; TUM poses), depth
 // PNG 16-bit with factor 5000. Intrinsics: the config's, an intrinsics.txt beside the lists
-// ("fx fy cx cy"), or the published values of the freiburg1/2/3 sensors.
+// ("fx fy cx cy"; ETH3D SLAM's calibration.txt is the same), or the published values of the
+// freiburg1/2/3 sensors. ETH3D's SLAM datasets are in this layout.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -99,7 +100,8 @@ Dataset loadTum(const DatasetSpec& spec) {
     }
     d.frames.push_back(f);
   }
-  const std::string intr = (fs::path(spec.path) / "intrinsics.txt").string();
+  std::string intr = (fs::path(spec.path) / "intrinsics.txt").string();
+  if (!fs::exists(intr)) intr = (fs::path(spec.path) / "calibration.txt").string();
   if (fs::exists(intr)) {
     const auto v = readNumbers(intr, 4);
     d.K.fx = v[0];

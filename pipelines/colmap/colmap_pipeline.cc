@@ -59,7 +59,8 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
   fs::create_directories(images);
   const std::string log = (work / "colmap.log").string();
 
-  // Frames as images COLMAP can read, named by position; resized copies when asked to resize.
+  // Frames as images COLMAP can read, named by position; resized or undistorted copies when the
+  // dataset is resized or its lens distorts (COLMAP is given the pinhole K).
   double t0 = monotonicSeconds();
   std::map<std::string, std::size_t> frame_of;
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
@@ -68,7 +69,7 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     const bool readable = ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".pgm" || ext == ".ppm";
     std::string name;
-    if (data.resize == 1.0 && readable) {
+    if (data.resize == 1.0 && readable && data.distortion.empty()) {
       name = frameName(i, ext);
       fs::create_symlink(fs::absolute(src), images / name);
     } else {

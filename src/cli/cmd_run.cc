@@ -8,6 +8,7 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/config/config.h"
+#include "src/data/config_sources.h"
 #include "src/report/compare.h"
 #include "src/report/terminal_summary.h"
 #include "src/runner/run_cell.h"
@@ -49,10 +50,12 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
 
 int cmdRun(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-    std::printf("bench run CONFIG.yaml [--resume] [--wait] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
+    std::printf("bench run CONFIG.yaml [--resume] [--fetch] [--wait] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
                 "  --resume          skip runs that already succeeded with the same identity (dataset, data, pipeline,\n"
                 "                    evaluation, seed, binary); rerun failed, missing and changed ones. A run of another\n"
                 "                    identity, and a run the config no longer has, is moved to RESULTS/NAME/stale/\n"
+                "  --fetch           fetch the datasets the config names by catalogue entry (source:) that are not in the\n"
+                "                    cache yet (bench data fetch), before any run starts; without it a missing one is an error\n"
                 "  --wait            when another bench holds the results folder, wait for it (default: refuse)\n"
                 "  --quiet           no progress on stderr and no summary table at the end (only the last lines)\n"
                 "  --executor E      local (default; or the config's executor.type) or slurm: one sbatch array job,\n"
@@ -65,9 +68,12 @@ int cmdRun(int argc, char** argv) {
                 "mem, max_parallel, sbatch: [extra options], job_name, poll_seconds). See docs/slurm.md.\n");
     return 0;
   }
-  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait"}, {"jobs", "executor"});
+  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait", "fetch"}, {"jobs", "executor"});
   if (a.positional().size() != 1) throw Error("bench run takes one config file (bench run --help)");
-  const RunConfig cfg = loadConfig(a.positional()[0]);
+  RunConfig cfg = loadConfig(a.positional()[0]);
+  FetchOptions fetch = FetchOptions::fromEnvironment();
+  fetch.download.quiet = a.flag("quiet");
+  ensureSources(cfg, a.flag("fetch"), DataStore::fromEnvironment(), fetch);
   RunOptions opt;
   opt.resume = a.flag("resume");
   opt.progress = !a.flag("quiet");

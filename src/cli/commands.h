@@ -13,4 +13,5 @@ int cmdC2M(int argc, char** argv);
 int cmdCompare(int argc, char** argv);
 int cmdReport(int argc, char** argv);
 int cmdModel(int argc, char** argv);
+int cmdData(int argc, char** argv);
 }  // namespace bench

@@ -18,7 +18,9 @@ void usage() {
                "bench %s (%s) - offline SfM/SLAM benchmark harness\n\n"
                "usage: bench COMMAND [options]\n\n"
                "  run CONFIG.yaml [--resume] [--jobs N]  run every pipeline on every dataset, evaluate, write tables\n"
+               "      [--fetch]                          ... fetching the datasets it names by catalogue entry first\n"
                "      [--executor local|slurm] [--dry-run]  ... here, or as one SLURM array job (dry run: print the script)\n"
+               "  data list|fetch|verify|path|rm|pin    the public datasets by name: download, verify, cache\n"
                "  collect RUN_DIR                        merge a SLURM run's tasks (failures with SLURM's reason), write tables\n"
                "  eval --gt FILE --est FILE [options]    evaluate one trajectory against ground truth\n"
                "  synth OUT_DIR [options]                generate the synthetic corridor dataset\n"
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
     if (cmd == "compare") return bench::cmdCompare(argc, argv);
     if (cmd == "report") return bench::cmdReport(argc, argv);
     if (cmd == "model") return bench::cmdModel(argc, argv);
+    if (cmd == "data") return bench::cmdData(argc, argv);
     if (cmd == "features-compare") return bench::cmdFeatures(argc, argv);
     if (cmd == "collect") return bench::cmdCollect(argc, argv);
     if (cmd == "_cell") return bench::cmdCell(argc, argv);

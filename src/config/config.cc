@@ -8,6 +8,8 @@
 
 #include "datasets/dataset_types.h"
 #include "pipelines/pipeline_types.h"
+#include "src/data/catalog.h"
+#include "src/data/data_paths.h"
 #include "src/geo/georef.h"
 #include "src/io/output_path.h"
 #include "src/config/yaml_reader.h"
@@ -31,17 +33,33 @@ bool safeName(const std::string& s) {
 }
 
 DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
-  r.allowKeys({"name", "type", "path", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "model_transform",
+  r.allowKeys({"name", "type", "path", "source", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "model_transform",
                "georef", "synthetic"});
   DatasetSpec d;
   d.name = r.requiredText("name");
   if (!safeName(d.name)) r.fail("name", "may hold only letters, digits and _ . + -");
-  d.type = r.requiredText("type");
-  if (!isKnownDatasetType(d.type)) r.fail("type", "unknown dataset type '" + d.type + "' (" + knownDatasetTypes() + ")");
-  d.path = r.text("path", "");
-  if (d.type == "castle" && d.path.empty()) d.path = defaultCastlePath();
-  if (d.path.empty() && d.type != "synthetic") r.fail("path", "is required for a dataset of type " + d.type);
-  if (d.type != "synthetic" && !fs::exists(d.path)) r.fail("path", "'" + d.path + "' does not exist");
+  d.source = r.text("source", "");
+  if (!d.source.empty()) {
+    // A catalogue entry: its loader is the type, its cache folder (or a mirror's copy) the path;
+    // whether it is there is checked before a run starts (bench run --fetch fetches it).
+    if (r.has("path")) r.fail("path", "give source (a catalogue entry) or path, not both");
+    const CatalogEntry* e = nullptr;
+    try {
+      e = &defaultCatalog().at(d.source);
+    } catch (const Error& x) {
+      r.fail("source", x.what());
+    }
+    d.type = r.text("type", e->loader);
+    if (d.type != e->loader) r.fail("type", "'" + d.type + "' but the catalogue's " + d.source + " is read by the " + e->loader + " loader");
+    d.path = datasetPath(DataStore::fromEnvironment(), *e);
+  } else {
+    d.type = r.requiredText("type");
+    if (!isKnownDatasetType(d.type)) r.fail("type", "unknown dataset type '" + d.type + "' (" + knownDatasetTypes() + ")");
+    d.path = r.text("path", "");
+    if (d.type == "castle" && d.path.empty()) d.path = defaultCastlePath();
+    if (d.path.empty() && d.type != "synthetic") r.fail("path", "is required for a dataset of type " + d.type + " (or name a catalogue entry with source:)");
+    if (d.type != "synthetic" && !fs::exists(d.path)) r.fail("path", "'" + d.path + "' does not exist");
+  }
   if (r.has("frames")) {
     const std::vector<long long> f = r.integers("frames", -1, kMaxFrames);
     if (f.size() != 2) r.fail("frames", "must be [first, last] (last -1 for the end)");

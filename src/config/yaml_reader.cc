@@ -112,11 +112,16 @@ void checkYamlDocument(const YAML::Node& root, const std::string& file, std::siz
   }
 }
 
-std::string YamlReader::where(const std::string& key) const {
+YAML::Mark YamlReader::mark(const std::string& key) const {
   YAML::Mark m = node_.Mark();
   if (!key.empty() && node_.IsMap())
     for (const auto& kv : node_)
       if (kv.first.Scalar() == key) m = kv.first.Mark();
+  return m;
+}
+
+std::string YamlReader::where(const std::string& key) const {
+  const YAML::Mark m = mark(key);
   if (m.line < 0) return file_;
   return file_ + ":" + std::to_string(m.line + 1);
 }

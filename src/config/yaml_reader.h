@@ -38,6 +38,7 @@ class YamlReader {
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   std::string where(const std::string& key) const;  // "file:line"
+  YAML::Mark mark(const std::string& key) const;    // of the key (0-based line and column)
   std::string keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
  private:

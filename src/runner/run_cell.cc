@@ -194,8 +194,10 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
 namespace {
 // What every metrics.json starts with: where the run sits in the matrix and its identity.
 nlohmann::json runHeader(const CellSpec& spec) {
-  return {{"dataset", spec.dataset.name}, {"dataset_type", spec.dataset.type}, {"pipeline", spec.pipeline.name},
-          {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}, {"identity", runIdentity(spec)}};
+  nlohmann::json h = {{"dataset", spec.dataset.name}, {"dataset_type", spec.dataset.type}, {"pipeline", spec.pipeline.name},
+                      {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}, {"identity", runIdentity(spec)}};
+  if (!spec.dataset.source.empty()) h["dataset_source"] = spec.dataset.source;  // the catalogue entry the data came from
+  return h;
 }
 
 std::string hostName() {

@@ -1,7 +1,7 @@
 # Fuzz targets (clang's libFuzzer, under ASan + UBSan) for the parsers of untrusted files:
 # trajectories (TUM, KITTI, EuRoC, COLMAP images.txt), meshes (PLY, OBJ, CAO, WRL), the whole
 # config (parseConfigWith: datasets, pipelines, evaluation, executor), its YAML layer,
-# config reader, and the dataset layouts' number files (intrinsics, 4x4 poses, cameras, XML). A project of its own, built by
+# config reader, the dataset catalogue, and the dataset layouts' number files (intrinsics, 4x4 poses, cameras, XML). A project of its own, built by
 # scripts/fuzz.sh with clang: only the I/O and numerics sources, no OpenCV/PCL/ViSP.
 cmake_minimum_required(VERSION 3.20)
 project(slam_bench_fuzz LANGUAGES CXX)
@@ -38,14 +38,18 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/pipelines/pipeline_types.cc
   ${ROOT}/src/runner/slurm_options.cc
   ${ROOT}/src/geo/georef.cc
+  # the dataset catalogue (`source:` in a config resolves through it)
+  ${ROOT}/src/data/catalog.cc
+  ${ROOT}/src/data/data_paths.cc
 )
+set_source_files_properties(${ROOT}/src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS BENCH_DEFAULT_CATALOG="${ROOT}/datasets/catalog.yaml")
 target_include_directories(fuzz_parsers PUBLIC ${ROOT})
 target_compile_options(fuzz_parsers PUBLIC ${SAN} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_parsers PUBLIC -fsanitize=address,undefined)
 target_include_directories(fuzz_parsers PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES})
 
-foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml fuzz_dataset_files fuzz_config)
+foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml fuzz_dataset_files fuzz_config fuzz_catalog)
   add_executable(${t} ${t}.cc)
   target_link_libraries(${t} PRIVATE fuzz_parsers)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)

@@ -1,0 +1,36 @@
+#include "src/data/config_sources.h"
+
+#include <algorithm>
+
+#include "src/util/error.h"
+
+namespace bench {
+
+std::vector<std::string> configSources(const RunConfig& cfg) {
+  std::vector<std::string> out;
+  for (const DatasetSpec& d : cfg.datasets)
+    if (!d.source.empty() && std::find(out.begin(), out.end(), d.source) == out.end()) out.push_back(d.source);
+  return out;
+}
+
+void ensureSources(RunConfig& cfg, bool fetch, const DataStore& store, const FetchOptions& o) {
+  const Catalog& catalog = defaultCatalog();
+  std::vector<std::string> missing;
+  for (const std::string& name : configSources(cfg)) {
+    const CatalogEntry& e = catalog.at(name);
+    const DataState s = dataStatus(store, e).state;
+    if (s == DataState::Fetched || s == DataState::Mirror) continue;
+    if (fetch) fetchDataset(store, e, o);
+    else missing.push_back(name);
+  }
+  if (!missing.empty()) {
+    std::string names;
+    for (const std::string& m : missing) names += " " + m;
+    throw Error(cfg.file + ": " + std::to_string(missing.size()) + " dataset(s) of the config are not fetched:" + names +
+                "; run 'bench data fetch" + names + "' (or 'bench run --fetch " + cfg.file + "'); the cache is " + store.root);
+  }
+  for (DatasetSpec& d : cfg.datasets)
+    if (!d.source.empty()) d.path = datasetPath(store, catalog.at(d.source));
+}
+
+}  // namespace bench
