@@ -1,5 +1,7 @@
-# The full matrix, every pipeline on every dataset available on this machine, with repeats.
-# scripts/nightly.sh runs it and gates it against results/baseline/summary.json.
+# The full matrix, every pipeline on every dataset, with repeats. The real datasets are named by
+# catalogue entry (datasets/catalog.yaml): scripts/nightly.sh fetches them (bench data fetch
+# --config; a clean runner downloads them once and caches them, this machine reads ../shared as
+# a mirror), runs the matrix and gates it against results/baseline/summary.json.
 name: nightly
 output: results
 repeats: 2
@@ -14,20 +16,18 @@ datasets:
   - name: castle-simu
     type: castle
   - name: fountain-P11
-    type: strecha
-    path: ${BENCH_SHARED_DIR:-../shared}/datasets/strecha/fountain-P11
+    source: strecha/fountain-P11
   - name: Herz-Jesus-P8
-    type: strecha
-    path: ${BENCH_SHARED_DIR:-../shared}/datasets/strecha/Herz-Jesus-P8
+    source: strecha/Herz-Jesus-P8
   - name: entry-P10
-    type: strecha
-    path: ${BENCH_SHARED_DIR:-../shared}/datasets/strecha/entry-P10
+    source: strecha/entry-P10
+  # The first 600 frames (all that ../shared holds; the published archive has 1000).
   - name: 7scenes-redkitchen
-    type: 7scenes
-    path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
+    source: 7scenes/redkitchen-demo
+    frames: [0, 599]
   - name: 7scenes-stride4
-    type: 7scenes
-    path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
+    source: 7scenes/redkitchen-demo
+    frames: [0, 599]
     stride: 4
 
 pipelines:

@@ -7,6 +7,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
+# The real datasets: from the cache ($BENCH_DATA_DIR, kept between runs by the workflow), else
+# from a mirror (../shared on the project's own machines), else downloaded and verified.
+if [ -z "${BENCH_DATA_MIRROR:-}" ] && [ -d "${BENCH_SHARED_DIR:-../shared}/datasets" ]; then
+  export BENCH_DATA_MIRROR="$(cd "${BENCH_SHARED_DIR:-../shared}/datasets" && pwd)"
+fi
+build/bench data fetch --config configs/nightly.yaml
 start=$(date +%s)
 build/bench run configs/nightly.yaml --resume || true   # failed cells are in the tables and the gate
 end=$(date +%s)

@@ -10,6 +10,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <thread>
 
 #include "datasets/loaders/registry.h"
@@ -374,6 +376,103 @@ TEST(Fetch, PinWritesTheRecordedChecksumsIntoTheCatalogue) {
   EXPECT_EQ(f.code, 2);
   EXPECT_NE(f.output.find("checksum mismatch"), std::string::npos) << f.output;
   EXPECT_NE(f.output.find("(" + std::to_string(fs::file_size(e.served + "/tum/tiny.tgz")) + " bytes)"), std::string::npos) << f.output;
+}
+
+// The corridor (TUM layout, with ground truth) rewritten in the layouts the nightly's real
+// sources are published in: a Strecha set (images/ + gt_dense_cameras/*.camera) and the
+// tsdf-fusion-python copy of 7-Scenes (frame-NNNNNN.{color.png,depth.png,pose.txt} +
+// camera-intrinsics.txt).
+void strechaFromCorridor(const Dataset& c, const std::string& set) {
+  fs::create_directories(set + "/images");
+  fs::create_directories(set + "/gt_dense_cameras");
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%04zu.png", i);
+    fs::copy_file(c.frames[i].image, set + "/images/" + name);
+    const Pose& p = *c.frames[i].gt;
+    std::ostringstream o;
+    o.precision(17);
+    o << c.K.fx << " 0 " << c.K.cx << "\n0 " << c.K.fy << " " << c.K.cy << "\n0 0 1\n0 0 0\n";
+    for (int r = 0; r < 3; ++r) o << p(r, 0) << " " << p(r, 1) << " " << p(r, 2) << "\n";
+    o << p(0, 3) << " " << p(1, 3) << " " << p(2, 3) << "\n" << c.K.width << " " << c.K.height << "\n";
+    writeText(set + "/gt_dense_cameras", std::string(name) + ".camera", o.str());
+  }
+}
+
+void sevenScenesFromCorridor(const Dataset& c, const std::string& dir) {
+  fs::create_directories(dir);
+  std::ostringstream k;
+  k.precision(17);
+  k << c.K.fx << " 0 " << c.K.cx << "\n0 " << c.K.fy << " " << c.K.cy << "\n0 0 1\n";
+  writeText(dir, "camera-intrinsics.txt", k.str());
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    char stem[32];
+    std::snprintf(stem, sizeof stem, "frame-%06zu", i);
+    fs::copy_file(c.frames[i].image, dir + "/" + stem + ".color.png");
+    cv::Mat mm;
+    loadDepth(c, i).convertTo(mm, CV_16U, 1000.0);  // metres to 7-Scenes' millimetres
+    cv::imwrite(dir + "/" + stem + ".depth.png", mm);
+    const Pose& p = *c.frames[i].gt;
+    std::ostringstream o;
+    o.precision(17);
+    for (int r = 0; r < 4; ++r) o << p(r, 0) << " " << p(r, 1) << " " << p(r, 2) << " " << p(r, 3) << "\n";
+    writeText(dir, std::string(stem) + ".pose.txt", o.str());
+  }
+}
+
+// The nightly's real datasets come through `bench data` on a runner without ../shared: the test
+// server stands in for github.com as an http mirror (BENCH_DATA_MIRROR=http://...), serving the
+// two archives the four sources come from, in their published layouts. `bench data fetch
+// --config configs/nightly.yaml` fetches and verifies them (the openMVG archive once for three
+// sets), `bench run --fetch --dry-run configs/nightly.yaml` plans the whole matrix on them, and
+// the nightly's own dataset entries then run, evaluated, in a matrix of the nightly's SfM and
+// RGB-D pipelines.
+TEST(Fetch, NightlyDatasetsThroughAnHttpMirror) {
+  const std::string dir = scratchDir("fetch-nightly");
+  DatasetSpec cs;
+  cs.name = "c";
+  cs.type = "tum";
+  cs.path = generatedCorridorFolder("fetch-nightly-corridor", 20, 320, 240);
+  const Dataset c = loadDataset(cs);
+  const std::string stage = dir + "/stage";
+  for (const char* set : {"fountain-P11", "Herz-Jesus-P8", "entry-P10"})
+    strechaFromCorridor(c, stage + "/SfM_quality_evaluation-master/Benchmarking_Camera_Calibration_2008/" + set);
+  sevenScenesFromCorridor(c, stage + "/tsdf-fusion-python-master/data");
+  const std::string served = dir + "/served";
+  const std::string gh = served + "/github.com";
+  fs::create_directories(gh + "/openMVG/SfM_quality_evaluation/archive/refs/heads");
+  fs::create_directories(gh + "/andyzeng/tsdf-fusion-python/archive/refs/heads");
+  ASSERT_EQ(sh("cd " + stage + " && " + zip() + gh + "/openMVG/SfM_quality_evaluation/archive/refs/heads/master.zip SfM_quality_evaluation-master"), 0);
+  ASSERT_EQ(sh("cd " + stage + " && " + zip() + gh + "/andyzeng/tsdf-fusion-python/archive/refs/heads/master.zip tsdf-fusion-python-master"), 0);
+  Server s(served);
+  const std::vector<std::string> env = {"BENCH_DATA_DIR=" + dir + "/cache", "BENCH_DATA_MIRROR=" + s.url(""), "BENCH_CATALOG="};
+  const std::string nightly = std::string(BENCH_SOURCE_DIR) + "/configs/nightly.yaml";
+  const CliRun f = bench({"data", "fetch", "--config", nightly}, dir + "/fetch.log", env);
+  ASSERT_EQ(f.code, 0) << f.output;
+  EXPECT_EQ(count(s.requests(), "GET /github.com/openMVG/SfM_quality_evaluation/archive/refs/heads/master.zip"), 1u);
+  EXPECT_EQ(count(s.requests(), "GET /github.com/andyzeng/tsdf-fusion-python/archive/refs/heads/master.zip"), 1u);
+  const CliRun v = bench({"data", "verify"}, dir + "/verify.log", env);
+  EXPECT_EQ(v.code, 0) << v.output;
+  for (const char* n : {"strecha/fountain-P11:", "strecha/Herz-Jesus-P8:", "strecha/entry-P10:", "7scenes/redkitchen-demo:"})
+    EXPECT_NE(v.output.find(std::string(n) + " verified"), std::string::npos) << v.output;
+  const CliRun plan = bench({"run", "--fetch", "--dry-run", nightly}, dir + "/plan.log", env);
+  ASSERT_EQ(plan.code, 0) << plan.output;
+  EXPECT_NE(plan.output.find("fountain-P11 / colmap"), std::string::npos) << plan.output;
+  // The nightly's own dataset entries (their YAML blocks as written), run and evaluated.
+  const std::string text = readFile(nightly);
+  const std::size_t a = text.find("  - name: fountain-P11\n"), b = text.find("\npipelines:");
+  ASSERT_NE(a, std::string::npos);
+  const std::string cfg = writeText(dir, "nightly-sources.yaml",
+                                    "name: n\noutput: " + dir + "/results\ntimeout: 900\ndatasets:\n" + text.substr(a, b - a) +
+                                    "\npipelines:\n  - name: sfm\n    type: sfm\n    only: [fountain-P11, Herz-Jesus-P8, entry-P10]\n"
+                                    "    params: {max_keypoints: 1500}\n  - name: rgbd\n    type: rgbd\n    only: [7scenes-redkitchen, 7scenes-stride4]\n");
+  const CliRun r = bench({"run", "--quiet", "--fetch", cfg}, dir + "/run.log", env);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* run : {"fountain-P11/sfm", "Herz-Jesus-P8/sfm", "entry-P10/sfm", "7scenes-redkitchen/rgbd", "7scenes-stride4/rgbd"}) {
+    const auto m = metrics(dir + "/results/n/runs/" + run + "/rep-0");
+    EXPECT_EQ(m["status"], "ok") << run;
+    EXPECT_LT(m["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 0.05) << run;
+  }
 }
 
 TEST(Fetch, ConfigSourceErrorsNameTheLine) {

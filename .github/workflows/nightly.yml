@@ -11,6 +11,14 @@ jobs:
     steps:
       - run: apt-get update && apt-get install -y git
       - uses: actions/checkout@v4
+      # The fetched datasets, kept between nights; a new catalogue (other URLs or checksums)
+      # starts a new cache.
+      - name: Dataset cache
+        uses: actions/cache@v4
+        with:
+          path: ~/.cache/slam-bench
+          key: datasets-${{ hashFiles('datasets/catalog.yaml', 'configs/nightly.yaml') }}
+          restore-keys: datasets-
       - name: Full matrix and regression gate
         run: scripts/nightly.sh
       - name: Tables and figures
