@@ -114,6 +114,7 @@ add_library(bench_datasets STATIC
   datasets/loaders/eth3d.cc
   datasets/loaders/euroc.cc
   datasets/loaders/kitti.cc
+  datasets/loaders/icl_nuim.cc
   datasets/loaders/castle.cc
   datasets/loaders/visp_mbt.cc
   datasets/loaders/registry.cc

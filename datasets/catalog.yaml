@@ -594,3 +594,65 @@ groups:
             extract: [dataset/poses/10.txt]
         folder: dataset/sequences/10
         note: "left grey camera (image_0) with the ground-truth poses; the three archives hold all 22 sequences and are downloaded once"
+  - group: icl-nuim
+    loader: icl-nuim
+    licence: "CC BY 3.0"
+    citation: "A. Handa, T. Whelan, J. McDonald, A. J. Davison: A Benchmark for RGB-D Visual Odometry, 3D Reconstruction and SLAM. ICRA 2014"
+    homepage: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/iclnuim.html
+    entries:
+      - name: icl-nuim/lr_kt0
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/living_room_traj0_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/livingRoom0.gt.freiburg
+            archive: false
+        folder: ""
+        note: "living room, trajectory 0 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"
+      - name: icl-nuim/lr_kt1
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/living_room_traj1_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/livingRoom1.gt.freiburg
+            archive: false
+        folder: ""
+        note: "living room, trajectory 1 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"
+      - name: icl-nuim/lr_kt2
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/living_room_traj2_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/livingRoom2.gt.freiburg
+            archive: false
+        folder: ""
+        note: "living room, trajectory 2 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"
+      - name: icl-nuim/lr_kt3
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/living_room_traj3_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/livingRoom3.gt.freiburg
+            archive: false
+        folder: ""
+        note: "living room, trajectory 3 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"
+      - name: icl-nuim/of_kt0
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/traj0_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/traj0.gt.freiburg
+            archive: false
+        folder: ""
+        note: "office room, trajectory 0 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"
+      - name: icl-nuim/of_kt1
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/traj1_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/traj1.gt.freiburg
+            archive: false
+        folder: ""
+        note: "office room, trajectory 1 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"
+      - name: icl-nuim/of_kt2
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/traj2_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/traj2.gt.freiburg
+            archive: false
+        folder: ""
+        note: "office room, trajectory 2 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"
+      - name: icl-nuim/of_kt3
+        files:
+          - url: https://www.doc.ic.ac.uk/~ahanda/traj3_frei_png.tar.gz
+          - url: https://www.doc.ic.ac.uk/~ahanda/VaFRIC/traj3.gt.freiburg
+            archive: false
+        folder: ""
+        note: "office room, trajectory 3 (TUM-compatible PNGs); the camera convention (fy sign) is measured on load"

@@ -61,6 +61,11 @@ cv::Mat resized(const cv::Mat& m, const Dataset& d, std::size_t i, int interp) {
 
 // Undistorted to the pinhole camera K (resized images: the coefficients are in normalised
 // coordinates, so they hold at any scale).
+cv::Mat upright(cv::Mat m, const Dataset& d) {
+  if (d.flip_vertical) cv::flip(m, m, 0);
+  return m;
+}
+
 cv::Mat undistorted(const cv::Mat& m, const Dataset& d, std::size_t i) {
   if (d.distortion.empty()) return m;
   const Intrinsics& K = d.intrinsics(i);
@@ -88,14 +93,14 @@ cv::Mat loadImage(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_COLOR);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return undistorted(resized(m, d, i, cv::INTER_AREA), d, i);
+  return undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
 }
 
 cv::Mat loadGray(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return undistorted(resized(m, d, i, cv::INTER_AREA), d, i);
+  return undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
 }
 
 cv::Mat loadDepth(const Dataset& d, std::size_t i) {
@@ -121,7 +126,7 @@ cv::Mat loadDepth(const Dataset& d, std::size_t i) {
   cv::Mat m;
   raw.convertTo(m, CV_32F, d.depth_scale);
   m.setTo(0.0f, raw == 65535);  // saturated readings (7-Scenes marks invalid depth so) are no reading
-  return resized(m, d, i, cv::INTER_NEAREST);
+  return resized(upright(m, d), d, i, cv::INTER_NEAREST);
 }
 
 }  // namespace bench

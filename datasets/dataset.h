@@ -41,6 +41,12 @@ struct Dataset {
   // Lens distortion of the images as stored (OpenCV order k1 k2 p1 p2 [k3]); empty: none. The
   // images are undistorted on load (loadImage, loadGray), so pipelines see a pinhole camera K.
   std::vector<double> distortion;
+  // The images and depth are stored upside down for K's camera (ICL-NUIM's fy < 0 convention):
+  // they are flipped back on load.
+  bool flip_vertical = false;
+  // The image files are not what K describes (distortion, flip): programs that read the files
+  // themselves get converted copies (loadImage).
+  bool filesNeedConversion() const { return !distortion.empty() || flip_vertical; }
   std::vector<Frame> frames;  // after frame range and stride
   // Full ground-truth trajectory at its own rate (e.g. TUM motion capture at 100 Hz); when empty,
   // the per-frame poses are the ground truth.

@@ -86,6 +86,7 @@ void buildArchives(const std::string& served, const std::string& scratch) {
   fs::copy(generatedCorridorFolder("fetch-corridor", 14, 320, 240), tum, fs::copy_options::recursive);
   fs::create_directories(served + "/tum");
   ASSERT_EQ(sh("tar czf " + served + "/tum/tiny.tgz -C " + scratch + "/stage-tum rgbd_dataset_tiny"), 0);
+  writeText(served + "/tum", "notes.txt", "published beside the archive\n");
   layouts::writeEuroc(scratch + "/stage-euroc", 8);
   fs::create_directories(served + "/euroc");
   ASSERT_EQ(sh("cd " + scratch + "/stage-euroc && python3 -m zipfile -c " + served + "/euroc/tiny.zip mav0"), 0);
@@ -107,7 +108,9 @@ std::string catalogue(const Server& s, const std::string& extra = "") {
          "      - name: kitti/00\n        loader: kitti\n        folder: dataset/sequences/00\n        files:\n"
          "          - url: " + s.url("kitti/gray.zip") + "\n            extract: [dataset/sequences/00/]\n"
          "          - url: " + s.url("kitti/calib.zip") + "\n            extract: [dataset/sequences/00/]\n"
-         "          - url: " + s.url("kitti/poses.zip") + "\n            extract: [dataset/poses/00.txt]\n" + extra;
+         "          - url: " + s.url("kitti/poses.zip") + "\n            extract: [dataset/poses/00.txt]\n"
+         "      - name: tum/tiny-notes\n        loader: tum\n        folder: rgbd_dataset_tiny\n        files:\n"
+         "          - url: " + s.url("tum/tiny.tgz") + "\n          - url: " + s.url("tum/notes.txt") + "\n            archive: false\n" + extra;
 }
 
 struct Env {
@@ -151,6 +154,12 @@ TEST(Fetch, FetchVerifyListLoadAndRun) {
     EXPECT_NE(row.find("B*"), std::string::npos) << row;
   }
   EXPECT_EQ(bench({"data", "verify"}, e.dir + "/verify.log", e.vars()).code, 0);
+  // A file published beside the archive (ICL-NUIM's ground truth is so) lands in the dataset's
+  // folder; the archive both entries use was downloaded once.
+  ASSERT_EQ(bench({"data", "fetch", "tum/tiny-notes"}, e.dir + "/notes.log", e.vars()).code, 0);
+  EXPECT_EQ(readFile(e.cache + "/tum/tiny-notes/rgbd_dataset_tiny/notes.txt"), "published beside the archive\n");
+  EXPECT_TRUE(fs::exists(e.cache + "/tum/tiny-notes/rgbd_dataset_tiny/rgb.txt"));
+  EXPECT_EQ(count(s.requests(), "GET /tum/tiny.tgz"), 1u);
   // Only sequence 00 was extracted from the archives that hold 00 and 01.
   const CliRun p = bench({"data", "path", "kitti/00"}, e.dir + "/path.log", e.vars());
   ASSERT_EQ(p.code, 0) << p.output;
@@ -495,7 +504,7 @@ TEST(Fetch, ConfigSourceErrorsNameTheLine) {
   // The repository's own catalogue parses, and names every kind the issue lists.
   const Catalog repo = loadCatalog(std::string(BENCH_SOURCE_DIR) + "/datasets/catalog.yaml");
   for (const char* n : {"tum/fr1_xyz", "tum/fr1_360", "tum/fr1_rpy", "eth3d/sofa_1", "7scenes/redkitchen", "strecha/fountain-P11",
-                        "euroc/MH_01_easy", "euroc/V2_03_difficult", "kitti/00", "eth3d-highres/courtyard"})
+                        "euroc/MH_01_easy", "euroc/V2_03_difficult", "kitti/00", "eth3d-highres/courtyard", "icl-nuim/lr_kt0", "icl-nuim/of_kt3"})
     EXPECT_NE(repo.find(n), nullptr) << n;
 }
 

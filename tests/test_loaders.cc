@@ -9,6 +9,7 @@
 #include "src/core/geometry.h"
 #include "src/io/trajectory_io.h"
 #include "src/util/error.h"
+#include "tests/test_data.h"
 #include "tests/test_layouts.h"
 #include "tests/test_paths.h"
 
@@ -349,6 +350,78 @@ TEST(Loaders, KittiColourCameraPosesAreMovedByItsProjection) {
   EXPECT_NEAR(p(0, 3), -0.0599389, 1e-6);
   EXPECT_NEAR(p(1, 3), (0.1130887 + 185.2157 * 0.003779761) / 718.856, 1e-9);
   EXPECT_NEAR(p(2, 3), 1.6 - 0.003779761, 1e-9);
+}
+
+// The corridor rendered with ICL-NUIM's camera (640x480, f 481.2, centre 319.5 239.5), written in
+// the TUM-compatible ICL-NUIM layout; `upside_down`: images and depth stored with the rows
+// reversed (the fy < 0 convention).
+std::string iclFixture(const std::string& name, bool upside_down, bool reversed_poses = false) {
+  static const std::string corridor = [] {
+    SyntheticOptions o;
+    o.frames = 16;
+    o.width = 640;
+    o.height = 480;
+    o.focal = 481.2;
+    const std::string dir = scratchDir("icl-corridor");
+    generateSynthetic(dir, o);
+    return dir;
+  }();
+  const Dataset c = loadDataset(spec("tum", corridor));
+  const std::string d = scratchDir(name);
+  fs::create_directories(d + "/living_room_traj0_frei_png/rgb");
+  fs::create_directories(d + "/living_room_traj0_frei_png/depth");
+  std::string assoc, gt;
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    cv::Mat rgb = cv::imread(c.frames[i].image, cv::IMREAD_COLOR), depth = cv::imread(c.frames[i].depth, cv::IMREAD_ANYDEPTH);
+    if (upside_down) {
+      cv::flip(rgb, rgb, 0);
+      cv::flip(depth, depth, 0);
+    }
+    const std::string n = std::to_string(i);
+    cv::imwrite(d + "/living_room_traj0_frei_png/rgb/" + n + ".png", rgb);
+    cv::imwrite(d + "/living_room_traj0_frei_png/depth/" + n + ".png", depth);
+    assoc += n + " depth/" + n + ".png " + n + " rgb/" + n + ".png\n";
+    const Pose& p = *c.frames[reversed_poses ? c.frames.size() - 1 - i : i].gt;
+    const Eigen::Quaterniond q(Mat3(p.block<3, 3>(0, 0)));
+    char line[256];
+    std::snprintf(line, sizeof line, "%zu %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", i, p(0, 3), p(1, 3), p(2, 3), q.x(), q.y(), q.z(), q.w());
+    gt += line;
+  }
+  text(d + "/living_room_traj0_frei_png/associations.txt", assoc);
+  text(d + "/livingRoom0.gt.freiburg", gt);  // published beside the archive, as bench data places it
+  return d;
+}
+
+TEST(Loaders, IclNuimUprightFramesAndGroundTruth) {
+  const std::string d = iclFixture("icl-up", false);
+  const Dataset ds = loadDataset(spec("icl-nuim", d));
+  ASSERT_EQ(ds.frames.size(), 16u);
+  EXPECT_FALSE(ds.flip_vertical);
+  EXPECT_DOUBLE_EQ(ds.K.fx, 481.2);
+  EXPECT_DOUBLE_EQ(ds.K.fy, 480.0);
+  EXPECT_NEAR(ds.frames[9].stamp, 0.3, 1e-12);
+  ASSERT_TRUE(ds.frames[9].gt.has_value());
+  EXPECT_EQ(ds.ground_truth.size(), 16u);
+  const cv::Mat file = cv::imread(ds.frames[5].image, cv::IMREAD_COLOR);
+  EXPECT_EQ(cv::norm(loadImage(ds, 5), file, cv::NORM_L1), 0.0);
+}
+
+// Stored upside down: the loader finds it from the depth and the poses, and undoes it on load.
+TEST(Loaders, IclNuimUpsideDownStorageIsMeasuredAndUndone) {
+  const std::string up = iclFixture("icl-up2", false), down = iclFixture("icl-down", true);
+  const Dataset a = loadDataset(spec("icl-nuim", up)), b = loadDataset(spec("icl-nuim", down));
+  EXPECT_FALSE(a.flip_vertical);
+  EXPECT_TRUE(b.flip_vertical);
+  EXPECT_EQ(cv::norm(loadImage(a, 7), loadImage(b, 7), cv::NORM_L1), 0.0);
+  EXPECT_EQ(cv::norm(loadDepth(a, 7), loadDepth(b, 7), cv::NORM_L1), 0.0);
+  EXPECT_TRUE(b.filesNeedConversion());
+}
+
+TEST(Loaders, IclNuimGroundTruthThatDisagreesWithTheDepthIsAnError) {
+  const std::string d = iclFixture("icl-wrong", false, true);
+  const std::string e = errorOf([&] { loadDataset(spec("icl-nuim", d)); });
+  EXPECT_NE(e.find("agree with neither"), std::string::npos) << e;
+  EXPECT_NE(e.find("livingRoom0.gt.freiburg"), std::string::npos) << e;
 }
 
 TEST(Loaders, KittiCountsMustAgree) {

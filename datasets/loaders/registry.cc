@@ -26,6 +26,7 @@ Dataset loadDataset(const DatasetSpec& spec) {
   else if (spec.type == "eth3d") d = loadEth3d(spec);
   else if (spec.type == "euroc") d = loadEuroc(spec);
   else if (spec.type == "kitti") d = loadKitti(spec);
+  else if (spec.type == "icl-nuim") d = loadIclNuim(spec);
   else if (spec.type == "castle") d = loadCastle(spec);
   else if (spec.type == "visp-mbt") d = loadVispMbt(spec);
   d.name = spec.name;

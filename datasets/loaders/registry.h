@@ -22,6 +22,7 @@ Dataset loadSevenScenes(const DatasetSpec& spec);
 Dataset loadEth3d(const DatasetSpec& spec);
 Dataset loadEuroc(const DatasetSpec& spec);
 Dataset loadKitti(const DatasetSpec& spec);
+Dataset loadIclNuim(const DatasetSpec& spec);
 Dataset loadCastle(const DatasetSpec& spec);
 Dataset loadVispMbt(const DatasetSpec& spec);
 

@@ -28,6 +28,12 @@ std::string localMirror(const std::string& m) {
 
 const char* const kFetchMeta = ".bench-fetch.json";
 
+std::string datasetRoot(const std::string& entry_dir, const std::string& folder) {
+  std::string p = (fs::path(entry_dir) / folder).lexically_normal().string();
+  while (p.size() > 1 && p.back() == '/') p.pop_back();
+  return p;
+}
+
 std::string urlFileName(const std::string& url) {
   std::string u = url.substr(0, url.find_first_of("?#"));
   const std::size_t slash = u.find_last_of('/');
@@ -113,7 +119,7 @@ DataStatus dataStatus(const DataStore& store, const CatalogEntry& e) {
   const std::string dir = store.entryDir(e);
   if (fetchMeta(dir).is_object()) {
     s.state = DataState::Fetched;
-    s.path = (fs::path(dir) / e.folder).lexically_normal().string();
+    s.path = datasetRoot(dir, e.folder);
     s.bytes = treeBytes(dir);
     return s;
   }
@@ -133,7 +139,7 @@ DataStatus dataStatus(const DataStore& store, const CatalogEntry& e) {
       s.bytes += static_cast<long long>(fs::file_size(d, ec));
     }
   }
-  s.path = (fs::path(dir) / e.folder).lexically_normal().string();
+  s.path = datasetRoot(dir, e.folder);
   return s;
 }
 

@@ -46,6 +46,8 @@ extern const char* const kFetchMeta;
 nlohmann::json fetchMeta(const std::string& entry_dir);
 // "b.zip" of "https://host/a/b.zip?x".
 std::string urlFileName(const std::string& url);
+// The dataset's root: the entry's folder inside its cache folder (no trailing slash).
+std::string datasetRoot(const std::string& entry_dir, const std::string& folder);
 // Bytes of the regular files under dir.
 long long treeBytes(const std::string& dir);
 

@@ -175,7 +175,7 @@ std::string fetchDataset(const DataStore& store, const CatalogEntry& e, const Fe
     fs::rename(tmp, dir);
     if (!o.download.quiet)
       std::fprintf(stderr, "%s: %zu files, %s, at %s\n", e.name.c_str(), n, humanBytes(static_cast<double>(treeBytes(dir))).c_str(),
-                   (fs::path(dir) / e.folder).lexically_normal().c_str());
+                   datasetRoot(dir, e.folder).c_str());
   } catch (const std::exception& x) {
     fs::remove_all(tmp, ec);
     const std::string w = x.what();
@@ -188,7 +188,7 @@ std::string fetchDataset(const DataStore& store, const CatalogEntry& e, const Fe
     if (fe || !dynamic_cast<const Error*>(&x)) throw Error(e.name + ": cannot extract (" + w + "); nothing was left half-extracted");
     throw;
   }
-  return (fs::path(dir) / e.folder).lexically_normal().string();
+  return datasetRoot(dir, e.folder);
 }
 
 std::vector<std::string> verifyDataset(const DataStore& store, const CatalogEntry& e) {
