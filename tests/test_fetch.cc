@@ -199,23 +199,69 @@ TEST(Fetch, FetchVerifyListLoadAndRun) {
   EXPECT_EQ(spec["dataset"]["path"], e.cache + "/tum/tiny/rgbd_dataset_tiny");
 }
 
+// The camera trajectories the fixtures were made from, as a perfect pipeline would write them:
+// KITTI's left camera drives 0.8 m per frame along z; EuRoC's camera is the body's pose times
+// cam0's T_BS (by hand, not through the loader).
+std::string tumLine(double t, const Pose& p) {
+  const Eigen::Quaterniond q(Mat3(p.block<3, 3>(0, 0)));
+  char b[256];
+  std::snprintf(b, sizeof b, "%.9f %.12f %.12f %.12f %.12f %.12f %.12f %.12f\n", t, p(0, 3), p(1, 3), p(2, 3), q.x(), q.y(), q.z(), q.w());
+  return b;
+}
+
+std::string perfectKitti(int frames) {
+  std::string out;
+  for (int i = 0; i < frames; ++i) {
+    Pose p = Pose::Identity();
+    p(2, 3) = 0.8 * i;
+    char t[64];
+    std::snprintf(t, sizeof t, "%.6e", 0.103638 * i);  // as times.txt has it
+    out += tumLine(std::atof(t), p);
+  }
+  return out;
+}
+
+std::string perfectEuroc(int frames) {
+  Pose tbs = Pose::Identity();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) tbs(r, c) = layouts::kEurocTBS[r * 4 + c];
+  std::string out;
+  for (int i = 0; i < frames; ++i) {
+    const double t = 0.05 * i;
+    Pose body = Pose::Identity();
+    body.block<3, 3>(0, 0) = Eigen::AngleAxisd(0.1 * t, Vec3::UnitZ()).toRotationMatrix();
+    body.block<3, 1>(0, 3) = Vec3(0.1 * t, 2, 3);
+    out += tumLine(static_cast<double>(layouts::kEurocT0 + 50000000LL * i) * 1e-9, body * tbs);
+  }
+  return out;
+}
+
 TEST(Fetch, RunWithFetchGetsWhatIsMissingAndWithoutItSaysWhatToRun) {
   Env e = setUp("fetch-run");
   Server s(e.served);
   e.catalog = writeText(e.dir, "catalog.yaml", catalogue(s));
+  const std::string k = writeText(e.dir, "kitti-est.txt", perfectKitti(6)), u = writeText(e.dir, "euroc-est.txt", perfectEuroc(6));
   const std::string cfg = writeText(e.dir, "run.yaml",
                                     "name: t\noutput: " + e.dir + "/results\ntimeout: 600\ndatasets:\n  - name: k\n    source: kitti/00\n"
                                     "  - name: u\n    source: euroc/tiny\n    frames: [0, 5]\npipelines:\n"
-                                    "  - name: perfect\n    type: external\n    params: {command: 'exit 1'}\n");
+                                    "  - name: perfect-k\n    type: external\n    only: [k]\n    params: {command: 'cp " + k + " $BENCH_TRAJECTORY'}\n"
+                                    "  - name: perfect-u\n    type: external\n    only: [u]\n    params: {command: 'cp " + u + " $BENCH_TRAJECTORY'}\n"
+                                    "evaluation: {alignment: se3}\n");
   const CliRun no = bench({"run", "--quiet", cfg}, e.dir + "/no.log", e.vars());
   EXPECT_EQ(no.code, 2) << no.output;
   EXPECT_NE(no.output.find("bench data fetch kitti/00 euroc/tiny"), std::string::npos) << no.output;
   EXPECT_TRUE(s.requests().empty());
   EXPECT_FALSE(fs::exists(e.dir + "/results/t/runs"));
   const CliRun yes = bench({"run", "--quiet", "--fetch", cfg}, e.dir + "/yes.log", e.vars());
-  EXPECT_EQ(yes.code, 1) << yes.output;  // the runs ran (and this pipeline fails on purpose)
-  EXPECT_TRUE(fs::exists(e.dir + "/results/t/runs/k/perfect/rep-0/metrics.json")) << yes.output;
-  EXPECT_TRUE(fs::exists(e.dir + "/results/t/runs/u/perfect/rep-0/metrics.json")) << yes.output;
+  ASSERT_EQ(yes.code, 0) << yes.output;
+  // The camera trajectories match the fetched ground truth exactly: the loaders gave the camera's
+  // poses (EuRoC's body poses moved by T_BS) at the frames' times.
+  for (const char* run : {"k/perfect-k", "u/perfect-u"}) {
+    const auto m = metrics(e.dir + "/results/t/runs/" + run + "/rep-0");
+    EXPECT_EQ(m["eval"]["association"]["matched"].get<int>(), 6) << run << m["eval"].dump();
+    EXPECT_LT(m["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 1e-6) << run;
+    EXPECT_LT(m["eval"]["ape"]["rotation_deg"]["max"].get<double>(), 1e-5) << run;
+  }
   EXPECT_EQ(count(s.requests(), "GET /kitti/gray.zip"), 1u);
 }
 
