@@ -16,6 +16,7 @@
 
 #include "datasets/loaders/registry.h"
 #include "src/data/catalog.h"
+#include "src/data/download.h"
 #include "src/data/sha256.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
@@ -528,6 +529,32 @@ TEST(Fetch, NightlyDatasetsThroughAnHttpMirror) {
     EXPECT_EQ(m["status"], "ok") << run;
     EXPECT_LT(m["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 0.05) << run;
   }
+}
+
+// On a terminal (a pseudo-terminal from script(1)): a progress bar redrawn in place, with bytes,
+// percentage, rate and ETA; before any download, `list --remote` shows the sizes the server
+// announces.
+TEST(Fetch, ProgressBarOnATerminalAndRemoteSizes) {
+  Env e = setUp("fetch-progress");
+  Server s(e.served);
+  e.catalog = writeText(e.dir, "catalog.yaml", catalogue(s));
+  const auto size = fs::file_size(e.served + "/tum/tiny.tgz");
+  const CliRun l = bench({"data", "list", "--remote"}, e.dir + "/list.log", e.vars());
+  ASSERT_EQ(l.code, 0) << l.output;
+  const std::size_t at = l.output.find("tum/tiny ");
+  ASSERT_NE(at, std::string::npos) << l.output;
+  const std::string row = l.output.substr(at, l.output.find('\n', at) - at);
+  EXPECT_NE(row.find("~" + humanBytes(static_cast<double>(size))), std::string::npos) << row;
+  EXPECT_NE(row.find("missing"), std::string::npos) << row;
+  s.behave("{\"/tum/tiny.tgz\": {\"rate\": " + std::to_string(size / 2) + "}}");  // about 2 s
+  std::string cmd = "script -qec '/usr/bin/env";
+  for (const std::string& v : e.vars()) cmd += " " + v;
+  cmd += " " + std::string(BENCH_EXE) + " data fetch tum/tiny' /dev/null > " + e.dir + "/tty.log 2>&1";
+  ASSERT_EQ(sh(cmd), 0) << readFile(e.dir + "/tty.log");
+  const std::string out = readFile(e.dir + "/tty.log");
+  EXPECT_NE(out.find("\r  tum/tiny tiny.tgz  "), std::string::npos) << out;
+  EXPECT_NE(out.find(" %)"), std::string::npos) << out;
+  EXPECT_NE(out.find("/s  ETA 0:00:0"), std::string::npos) << out;
 }
 
 TEST(Fetch, ConfigSourceErrorsNameTheLine) {

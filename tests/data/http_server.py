@@ -5,7 +5,8 @@ asks for in ROOT/.behaviour.json, per path:
   {"/a.tgz": {"drop_after": 5000,   # the first GET sends 5000 bytes, then drops the connection
               "fail_first": 2,      # the first 2 GETs answer 503
               "status": 404,        # every GET answers this status
-              "no_range": true}}    # Range is ignored (the whole file, 200)
+              "no_range": true,     # Range is ignored (the whole file, 200)
+              "rate": 1000000}}     # bytes per second at most
 Every request is appended to ROOT/.requests.log as "METHOD PATH RANGE". Prints the port on the
 first line of stdout once it listens (port 0: any free port)."""
 import http.server
@@ -13,6 +14,7 @@ import json
 import os
 import sys
 import threading
+import time
 
 ROOT = os.path.abspath(sys.argv[1])
 PORT = int(sys.argv[2]) if len(sys.argv) > 2 else 0
@@ -94,6 +96,7 @@ class Handler(http.server.BaseHTTPRequestHandler):
         self.send_header("Accept-Ranges", "bytes")
         self.end_headers()
         drop = int(b.get("drop_after", -1)) if n == 1 else -1
+        rate = float(b.get("rate", 0))
         with open(p, "rb") as f:
             f.seek(start)
             sent = 0
@@ -109,6 +112,8 @@ class Handler(http.server.BaseHTTPRequestHandler):
                     return
                 self.wfile.write(chunk)
                 sent += len(chunk)
+                if rate > 0:
+                    time.sleep(len(chunk) / rate)
 
 
 class Server(http.server.ThreadingHTTPServer):
