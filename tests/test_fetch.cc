@@ -88,6 +88,7 @@ void buildArchives(const std::string& served, const std::string& scratch) {
   fs::create_directories(served + "/tum");
   ASSERT_EQ(sh("tar czf " + served + "/tum/tiny.tgz -C " + scratch + "/stage-tum rgbd_dataset_tiny"), 0);
   writeText(served + "/tum", "notes.txt", "published beside the archive\n");
+  ASSERT_EQ(sh("tar cf " + served + "/tum/tiny.tar -C " + scratch + "/stage-tum rgbd_dataset_tiny"), 0);
   layouts::writeEuroc(scratch + "/stage-euroc", 8);
   fs::create_directories(served + "/euroc");
   ASSERT_EQ(sh("cd " + scratch + "/stage-euroc && python3 -m zipfile -c " + served + "/euroc/tiny.zip mav0"), 0);
@@ -110,6 +111,7 @@ std::string catalogue(const Server& s, const std::string& extra = "") {
          "          - url: " + s.url("kitti/gray.zip") + "\n            extract: [dataset/sequences/00/]\n"
          "          - url: " + s.url("kitti/calib.zip") + "\n            extract: [dataset/sequences/00/]\n"
          "          - url: " + s.url("kitti/poses.zip") + "\n            extract: [dataset/poses/00.txt]\n"
+         "      - name: tum/tiny-tar\n        loader: tum\n        url: " + s.url("tum/tiny.tar") + "\n        folder: rgbd_dataset_tiny\n"
          "      - name: tum/tiny-notes\n        loader: tum\n        folder: rgbd_dataset_tiny\n        files:\n"
          "          - url: " + s.url("tum/tiny.tgz") + "\n          - url: " + s.url("tum/notes.txt") + "\n            archive: false\n" + extra;
 }
@@ -161,6 +163,9 @@ TEST(Fetch, FetchVerifyListLoadAndRun) {
   EXPECT_EQ(readFile(e.cache + "/tum/tiny-notes/rgbd_dataset_tiny/notes.txt"), "published beside the archive\n");
   EXPECT_TRUE(fs::exists(e.cache + "/tum/tiny-notes/rgbd_dataset_tiny/rgb.txt"));
   EXPECT_EQ(count(s.requests(), "GET /tum/tiny.tgz"), 1u);
+  // A plain tar extracts the same files as the tgz.
+  ASSERT_EQ(bench({"data", "fetch", "tum/tiny-tar"}, e.dir + "/tar.log", e.vars()).code, 0);
+  EXPECT_EQ(readFile(e.cache + "/tum/tiny-tar/rgbd_dataset_tiny/groundtruth.txt"), readFile(e.cache + "/tum/tiny/rgbd_dataset_tiny/groundtruth.txt"));
   // Only sequence 00 was extracted from the archives that hold 00 and 01.
   const CliRun p = bench({"data", "path", "kitti/00"}, e.dir + "/path.log", e.vars());
   ASSERT_EQ(p.code, 0) << p.output;

@@ -127,10 +127,9 @@ int cmdData(int argc, char** argv) {
     if (names.size() <= 1) throw Error("bench data fetch: name the datasets (bench data list), or --config CONFIG.yaml");
     const FetchOptions o = fetchOptions(a);
     for (std::size_t i = 1; i < names.size(); ++i) {
-      const std::string path = fetchDataset(s, c.at(names[i]), o);
+      fetchDataset(s, c.at(names[i]), o);
       const std::vector<std::string> problems = verifyDataset(s, c.at(names[i]));
       if (!problems.empty()) throw Error(names[i] + ": fetched but does not verify: " + problems.front());
-      (void)path;
     }
     return 0;
   }
@@ -138,6 +137,10 @@ int cmdData(int argc, char** argv) {
     int bad = 0;
     const auto entries = selected(c, s, names, true);
     for (const CatalogEntry* e : entries) {
+      if (dataStatus(s, *e).state == DataState::Mirror) {
+        std::printf("%s: the mirror's copy, used in place (nothing recorded to verify it against)\n", e->name.c_str());
+        continue;
+      }
       const std::vector<std::string> problems = verifyDataset(s, *e);
       std::printf("%s: %s\n", e->name.c_str(), problems.empty() ? "verified" : "FAILED");
       for (const std::string& p : problems) std::printf("  %s\n", p.c_str());

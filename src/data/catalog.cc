@@ -166,18 +166,21 @@ Catalog parseCatalog(const std::string& yaml_text, const std::string& file) {
     throw fileError(file, e.mark.line + 1, "not valid YAML: " + e.msg);
   }
   checkYamlDocument(root, file);
+  if (!root.IsMap()) throw fileError(file, 1, "a catalogue is a mapping with version and groups");
   const YamlReader r(root, file, "");
   r.allowKeys({"version", "groups"});
   if (r.integer("version", 1, 1, 1) != 1) r.fail("version", "must be 1");
   Catalog c;
   c.file = file;
   c.text = yaml_text;
+  if (!r.has("groups")) r.fail("groups", "is required (a list of groups)");
   const YamlReader groups = r.child("groups");
   if (!groups.isSequence()) r.fail("groups", "must be a list of groups");
   std::set<std::string> seen;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const YamlReader gr = groups.item(g);
     gr.allowKeys({"group", "loader", "licence", "citation", "homepage", "entries"});
+    if (!gr.has("entries")) gr.fail("entries", "is required (a list of entries)");
     const YamlReader es = gr.child("entries");
     if (!es.isSequence()) gr.fail("entries", "must be a list of entries");
     for (std::size_t i = 0; i < es.size(); ++i) {

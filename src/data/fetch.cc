@@ -75,6 +75,9 @@ json obtain(const DataStore& store, const CatalogEntry& e, const CatalogFile& f,
       break;
     } catch (const NotFound& nf) {
       problems += std::string("; ") + nf.what();
+    } catch (const Error& x) {  // a mirror that fails is passed over, never the end of the fetch
+      if (!o.download.quiet) std::fprintf(stderr, "  %s: the mirror failed (%s); trying the next source\n", e.name.c_str(), x.what());
+      problems += std::string("; ") + x.what();
     }
   }
   if (!done) {

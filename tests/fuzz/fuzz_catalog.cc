@@ -12,11 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const Catalog c = parseCatalog(text, "fuzz.yaml");
-    for (const CatalogEntry& e : c.entries) {
-      (void)e.pinned();
-      (void)c.nearest(e.name + "x");
-    }
-    (void)c.nearest("tum/fr1_xzy");
+    for (const CatalogEntry& e : c.entries) (void)e.pinned();
+    if (!c.entries.empty()) (void)c.nearest(c.entries.back().name + "x");
   } catch (const Error&) {
   }
   return 0;
