@@ -95,6 +95,7 @@ add_library(bench_io STATIC
   src/io/ply.cc
   src/io/metrics_json.cc
   src/io/colmap_model.cc
+  src/io/nvm.cc
   src/io/mesh_io.cc
   src/io/c2m_output.cc
   src/io/json_file.cc

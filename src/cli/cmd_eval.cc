@@ -58,7 +58,7 @@ int cmdEval(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
       std::printf(
           "bench eval --gt FILE --est FILE [options]\n\n"
-          "  --gt-format, --est-format auto|tum|kitti|euroc|colmap   (default auto)\n"
+          "  --gt-format, --est-format auto|tum|kitti|euroc|colmap|nvm   (default auto)\n"
           "  --gt-times FILE, --est-times FILE   stamps for KITTI files (one per line)\n"
           "  --align sim3|se3|none|posyaw|posyaw_scale   (default sim3; posyaw: translation + yaw about z, as rpg)\n"
           "  --align-rotation positions|orientations\n"
@@ -71,7 +71,7 @@ int cmdEval(int argc, char** argv) {
           "  --time-offset none|estimate|S       seconds added to the estimate's stamps, or estimated (default none)\n"
           "  --offset-range S                    the estimate's search range, ± seconds (default 0.5)\n"
           "  --lengths auto|L1,L2,...            relative errors over sub-trajectories of these lengths in metres\n"
-          "                                      (auto: 10-50 % of the path, as rpg_trajectory_evaluation)\n"
+          "                                      (auto: 10-50 %% of the path, as rpg_trajectory_evaluation)\n"
           "  --association evo|tum|index         (default evo; index when a file has no stamps)\n"
           "  --max-diff S                        association tolerance in seconds (default 0.01)\n"
           "  --delta D --delta-unit frames|m     RPE step (default 1 frames)\n"

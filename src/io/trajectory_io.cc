@@ -9,6 +9,7 @@
 
 #include "src/io/atomic_file.h"
 #include "src/io/colmap_model.h"
+#include "src/io/nvm.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
@@ -60,24 +61,27 @@ TrajectoryFormat parseTrajectoryFormat(const std::string& s) {
   if (s == "kitti") return TrajectoryFormat::Kitti;
   if (s == "euroc") return TrajectoryFormat::Euroc;
   if (s == "colmap") return TrajectoryFormat::Colmap;
-  throw Error("unknown trajectory format '" + s + "' (tum, kitti, euroc, colmap)");
+  if (s == "nvm") return TrajectoryFormat::Nvm;
+  throw Error("unknown trajectory format '" + s + "' (tum, kitti, euroc, colmap, nvm)");
 }
 
 TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
   const std::string name = std::filesystem::path(path).filename().string();
   if (name == "images.txt") return TrajectoryFormat::Colmap;
   if (endsWith(name, ".csv")) return TrajectoryFormat::Euroc;
+  if (endsWith(name, ".nvm")) return TrajectoryFormat::Nvm;
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open trajectory file");
   std::string line;
   while (std::getline(in, line)) {
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
+    if (startsWith(t, "NVM_V3")) return TrajectoryFormat::Nvm;
     const std::size_t n = splitFields(t).size();
     if (n == 12) return TrajectoryFormat::Kitti;
     if (n == 8) return TrajectoryFormat::Tum;
     throw fileError(path, 0, "cannot tell the format from the first line (" + std::to_string(n) +
-                                 " fields): pass the format (tum, kitti, euroc, colmap)");
+                                 " fields): pass the format (tum, kitti, euroc, colmap, nvm)");
   }
   throw fileError(path, 0, "no poses in file");
 }
@@ -89,6 +93,7 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat fmt, const s
     case TrajectoryFormat::Kitti: return readKitti(path, times_path);
     case TrajectoryFormat::Euroc: return readEuroc(path);
     case TrajectoryFormat::Colmap: return readColmapImages(path);
+    case TrajectoryFormat::Nvm: return readNvmTrajectory(path);
     case TrajectoryFormat::Auto: break;
   }
   throw Error("unreachable trajectory format");

@@ -1,5 +1,5 @@
 #pragma once
-// Trajectory files: TUM, KITTI, EuRoC CSV, COLMAP images.txt. Readers name the file and line of
+// Trajectory files: TUM, KITTI, EuRoC CSV, COLMAP images.txt, VisualSFM NVM (src/io/nvm.h). Readers name the file and line of
 // any malformed entry, and check the result (finite poses, sorted unique stamps).
 #include <string>
 
@@ -7,9 +7,9 @@
 
 namespace bench {
 
-enum class TrajectoryFormat { Auto, Tum, Kitti, Euroc, Colmap };
+enum class TrajectoryFormat { Auto, Tum, Kitti, Euroc, Colmap, Nvm };
 
-TrajectoryFormat parseTrajectoryFormat(const std::string& s);  // auto|tum|kitti|euroc|colmap
+TrajectoryFormat parseTrajectoryFormat(const std::string& s);  // auto|tum|kitti|euroc|colmap|nvm
 // Guess from the name and the first data line.
 TrajectoryFormat detectTrajectoryFormat(const std::string& path);
 

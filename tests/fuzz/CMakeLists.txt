@@ -25,6 +25,7 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/src/io/atomic_file.cc
   ${ROOT}/src/io/trajectory_io.cc
   ${ROOT}/src/io/colmap_model.cc
+  ${ROOT}/src/io/nvm.cc
   ${ROOT}/src/io/ply.cc
   ${ROOT}/src/io/mesh_io.cc
   ${ROOT}/src/config/yaml_reader.cc

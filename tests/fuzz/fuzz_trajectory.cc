@@ -1,4 +1,4 @@
-// Every trajectory reader on the same bytes: an error (bench::Error) is fine, anything else
+// Every trajectory reader (TUM, KITTI, EuRoC, COLMAP images.txt, NVM) on the same bytes: an error (bench::Error) is fine, anything else
 // (a crash, a sanitizer report, another exception type) is a finding.
 #include <cstddef>
 #include <cstdint>
@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                     images = fuzzFile(data, size, "images.txt");
   const std::pair<std::string, TrajectoryFormat> cases[] = {{tum, TrajectoryFormat::Tum},   {tum, TrajectoryFormat::Kitti},
                                                             {csv, TrajectoryFormat::Euroc}, {images, TrajectoryFormat::Colmap},
-                                                            {tum, TrajectoryFormat::Auto}};
+                                                            {tum, TrajectoryFormat::Nvm},   {tum, TrajectoryFormat::Auto}};
   for (const auto& [path, fmt] : cases) {
     try {
       const Trajectory t = readTrajectory(path, fmt, "");
