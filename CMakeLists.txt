@@ -145,6 +145,7 @@ add_library(bench_pipelines STATIC
   pipelines/pipeline_types.cc
   pipelines/colmap/colmap_pipeline.cc
   pipelines/external/external_pipeline.cc
+  pipelines/vsfm/vsfm_pipeline.cc
   pipelines/sfm/sfm_pipeline.cc
   pipelines/rgbd/rgbd_pipeline.cc
   pipelines/rgbd/map_fusion.cc

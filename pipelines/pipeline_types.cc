@@ -2,7 +2,7 @@
 
 namespace bench {
 
-bool isKnownPipelineType(const std::string& t) { return t == "colmap" || t == "external" || t == "sfm" || t == "rgbd" || t == "tracker"; }
-std::string knownPipelineTypes() { return "sfm, rgbd, tracker, colmap, external"; }
+bool isKnownPipelineType(const std::string& t) { return t == "colmap" || t == "external" || t == "sfm" || t == "rgbd" || t == "tracker" || t == "vsfm"; }
+std::string knownPipelineTypes() { return "sfm, rgbd, tracker, colmap, vsfm, external"; }
 
 }  // namespace bench

@@ -5,6 +5,7 @@
 #include "pipelines/rgbd/rgbd_pipeline.h"
 #include "pipelines/sfm/sfm_pipeline.h"
 #include "pipelines/tracker/tracker_pipeline.h"
+#include "pipelines/vsfm/vsfm_pipeline.h"
 #include "src/util/error.h"
 
 namespace bench {
@@ -17,6 +18,7 @@ std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params)
   else if (type == "rgbd") p = std::make_unique<RgbdPipeline>(RgbdOptions::parse(params));
   else if (type == "tracker") p = std::make_unique<TrackerPipeline>(TrackerOptions::parse(params));
   else if (type == "external") p = std::make_unique<ExternalPipeline>(ExternalOptions::parse(params));
+  else if (type == "vsfm") p = std::make_unique<VsfmPipeline>(VsfmOptions::parse(params));
   else throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
   params.finish();
   return p;

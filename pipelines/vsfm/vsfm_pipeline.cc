@@ -1,0 +1,126 @@
+#include "pipelines/vsfm/vsfm_pipeline.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+
+#include "src/io/atomic_file.h"
+#include "src/io/nvm.h"
+#include "src/util/error.h"
+#include "src/util/subprocess.h"
+#include "src/util/text.h"
+
+namespace bench {
+namespace fs = std::filesystem;
+
+VsfmOptions VsfmOptions::parse(Params& p) {
+  VsfmOptions o;
+  o.binary = p.text("binary", o.binary);
+  if (o.binary.empty()) p.fail("binary", "names the VisualSFM executable (a path, or a name on PATH)");
+  o.calibration = p.choice("calibration", o.calibration, {"fixed", "shared", "free"});
+  o.extra_args = splitFields(p.text("extra_args", ""));
+  return o;
+}
+
+std::string findExecutable(const std::string& binary) {
+  if (binary.find('/') != std::string::npos) return ::access(binary.c_str(), X_OK) == 0 ? fs::absolute(binary).string() : "";
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const fs::path p = fs::path(dirs.substr(start, end - start).empty() ? "." : dirs.substr(start, end - start)) / binary;
+    if (::access(p.c_str(), X_OK) == 0 && fs::is_regular_file(p)) return p.string();
+    start = end + 1;
+  }
+  return "";
+}
+
+nlohmann::json VsfmPipeline::toolVersions() const {
+  // VisualSFM prints no version; the executable is named (and its size) so a change shows.
+  const std::string exe = findExecutable(o_.binary);
+  if (exe.empty()) return {{"visualsfm", ""}};
+  std::error_code ec;
+  return {{"visualsfm", exe + " (" + std::to_string(fs::file_size(exe, ec)) + " bytes)"}};
+}
+
+void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const std::string exe = findExecutable(o_.binary);
+  if (exe.empty())
+    throw Error("VisualSFM not found ('" + o_.binary + "' is not an executable path nor on PATH). It is not a Debian package: "
+                "get it from http://ccwu.me/vsfm/ (build it with SiftGPU and PBA as its instructions say), then put VisualSFM on "
+                "PATH or give the pipeline 'binary: /path/to/VisualSFM'");
+  if (o_.calibration == "fixed" && data.perFrameIntrinsics())
+    throw Error("dataset '" + data.name + "' has images with intrinsics of their own; calibration: fixed passes one camera "
+                "(use calibration: free)");
+  const fs::path work = fs::path(ctx.work_dir) / "work" / "vsfm";
+  fs::remove_all(work);
+  const fs::path images = work / "images";
+  fs::create_directories(images);
+  // Frames as files named by position (converted copies when the files are not what K says).
+  std::map<std::string, std::size_t> frame_of;
+  std::string list;
+  for (std::size_t i = 0; i < data.frames.size(); ++i) {
+    char name[32];
+    const std::string ext = fs::path(data.frames[i].image).extension().string();
+    const bool copy = data.resize != 1.0 || data.filesNeedConversion() || (ext != ".jpg" && ext != ".png" && ext != ".pgm");
+    std::snprintf(name, sizeof name, "%06zu%s", i, copy ? ".png" : ext.c_str());
+    const fs::path dst = images / name;
+    if (copy) {
+      if (!cv::imwrite(dst.string(), loadImage(data, i))) throw Error("cannot write " + dst.string());
+    } else {
+      fs::create_symlink(fs::absolute(data.frames[i].image), dst);
+    }
+    frame_of[name] = i;
+    list += dst.string() + "\n";
+  }
+  writeFileAtomic((work / "images.txt").string(), list);
+  std::string mode = "sfm";
+  if (o_.calibration == "shared") mode += "+shared";
+  if (o_.calibration == "fixed") {
+    // The principal point from the corner of the first pixel, as COLMAP takes it: an assumption
+    // for VisualSFM, whose documentation does not say (README, "vsfm").
+    char k[160];
+    std::snprintf(k, sizeof k, "+k=%.10g,%.10g,%.10g,%.10g", data.K.fx, data.K.cx + 0.5, data.K.fy, data.K.cy + 0.5);
+    mode += k;
+  }
+  const std::string nvm = (work / "model.nvm").string(), log = (work / "vsfm.log").string();
+  std::vector<std::string> argv = {exe, mode, (work / "images.txt").string(), nvm};
+  argv.insert(argv.end(), o_.extra_args.begin(), o_.extra_args.end());
+  ctx.progress(0, data.frames.size());
+  const double t0 = monotonicSeconds();
+  const int rc = runCommand(argv, log);
+  out.addStage("visualsfm", monotonicSeconds() - t0);
+  if (rc != 0) throw Error("VisualSFM failed with exit code " + std::to_string(rc) + "; its log ends:\n" + tailOfFile(log, 15));
+  if (!fs::exists(nvm)) throw Error("VisualSFM wrote no model (" + nvm + "); its log ends:\n" + tailOfFile(log, 15));
+  const NvmFile f = readNvm(nvm);
+  const NvmModel& m = f.largest();
+  std::vector<std::pair<std::size_t, Pose>> reg;
+  std::vector<char> registered(data.frames.size(), 0);
+  for (const NvmCamera& c : m.cameras) {
+    const auto it = frame_of.find(fs::path(c.name).filename().string());
+    if (it == frame_of.end()) throw fileError(nvm, c.line, "camera '" + clip(c.name) + "' is none of the images VisualSFM was given");
+    if (registered[it->second]) throw fileError(nvm, c.line, "image '" + clip(c.name) + "' has two cameras in one model");
+    reg.emplace_back(it->second, c.cameraToWorld());
+    registered[it->second] = 1;
+  }
+  std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [i, p] : reg) out.trajectory.push(data.frames[i].stamp, p);
+  for (std::size_t i = 0; i < data.frames.size(); ++i)
+    if (!registered[i]) out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": not registered by VisualSFM");
+  PointCloud cloud;
+  for (const NvmPoint& p : m.points) {
+    cloud.points.emplace_back(p.xyz.cast<float>());
+    cloud.colors.push_back(p.rgb);
+  }
+  out.cloud = std::move(cloud);
+  out.extra["models"] = f.models.size();
+  out.extra["registered_images"] = m.cameras.size();
+  out.extra["points3d"] = m.points.size();
+  ctx.progress(data.frames.size(), data.frames.size());
+}
+
+}  // namespace bench

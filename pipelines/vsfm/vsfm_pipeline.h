@@ -1,0 +1,37 @@
+#pragma once
+// VisualSFM (Wu, "Towards Linear-time Incremental Structure from Motion", 3DV 2013), the
+// comparison paper's best system, driven through its command line:
+//   VisualSFM sfm[+shared|+k=fx,cx,fy,cy] IMAGES.txt OUT.nvm [extra args]
+// It is not a Debian package: `binary:` names it (default VisualSFM on PATH); without it the run
+// fails saying how to get it. The largest model of OUT.nvm is the trajectory (cameras mapped back
+// to frames by image name) and its points the cloud.
+#include <string>
+#include <vector>
+
+#include "pipelines/pipeline.h"
+
+namespace bench {
+
+struct VsfmOptions {
+  std::string binary = "VisualSFM";
+  // fixed: the dataset's intrinsics (+k=fx,cx,fy,cy); shared: one calibration estimated for all
+  // images (+shared); free: VisualSFM's own per-image estimate.
+  std::string calibration = "fixed";
+  std::vector<std::string> extra_args;  // appended to the command line
+  static VsfmOptions parse(Params& p);
+};
+
+class VsfmPipeline : public Pipeline {
+ public:
+  explicit VsfmPipeline(VsfmOptions o) : o_(std::move(o)) {}
+  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  nlohmann::json toolVersions() const override;
+
+ private:
+  VsfmOptions o_;
+};
+
+// The executable `binary` names (a path, or a name looked up on PATH), or "" when there is none.
+std::string findExecutable(const std::string& binary);
+
+}  // namespace bench
