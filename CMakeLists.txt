@@ -159,6 +159,7 @@ target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})
 # --- harness: config, runner, reports --------------------------------------------------------
 add_library(bench_harness STATIC
   src/config/config.cc
+  src/config/sweep.cc
   src/config/config_load.cc
   src/runner/process.cc
   src/runner/supervise.cc

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <cctype>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -12,6 +13,7 @@
 #include "src/data/data_paths.h"
 #include "src/geo/georef.h"
 #include "src/io/output_path.h"
+#include "src/config/sweep.h"
 #include "src/config/yaml_reader.h"
 #include "src/util/error.h"
 #include "src/util/parallel.h"
@@ -126,8 +128,9 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   return d;
 }
 
-PipelineSpec parsePipeline(const YamlReader& r, const ParamsCheck& check) {
-  r.allowKeys({"name", "type", "params", "threads", "timeout", "only"});
+// One pipeline entry; with sweep: or zip:, one pipeline per combination of parameters.
+std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& check) {
+  r.allowKeys({"name", "type", "params", "threads", "timeout", "only", "sweep", "zip"});
   PipelineSpec p;
   p.name = r.requiredText("name");
   if (!safeName(p.name)) r.fail("name", "may hold only letters, digits and _ . + -");
@@ -141,16 +144,46 @@ PipelineSpec parsePipeline(const YamlReader& r, const ParamsCheck& check) {
     if (!o.isSequence()) r.fail("only", "must be a list of dataset names");
     p.only = r.texts("only");
   }
+  std::map<std::string, std::string> lines;
   if (r.has("params")) {
     const YamlReader pr = r.child("params");
     if (!pr.isMap()) r.fail("params", "must be a mapping of option: value");
     p.params = pr.toJson();
-    // Validation by construction: unknown options and wrong types fail here, with lines.
-    check(p.type, Params(p.params, r.keyPath("params"), pr.keyLines()));
-  } else {
-    check(p.type, Params(nlohmann::json::object(), r.keyPath("params")));
+    lines = pr.keyLines();
   }
-  return p;
+  if (!r.has("sweep") && !r.has("zip")) {
+    // Validation by construction: unknown options and wrong types fail here, with lines.
+    check(p.type, Params(p.params, r.keyPath("params"), lines));
+    return {p};
+  }
+  nlohmann::json grid = nlohmann::json::object(), zip = nlohmann::json::object();
+  for (const char* key : {"sweep", "zip"}) {
+    if (!r.has(key)) continue;
+    const YamlReader s = r.child(key);
+    if (!s.isMap()) r.fail(key, "must be a mapping of option: [values]");
+    for (const auto& [k, l] : s.keyLines()) lines[k] = l;
+    (std::string(key) == "sweep" ? grid : zip) = s.toJson();
+  }
+  for (const auto* g : {&grid, &zip})
+    for (const auto& [k, v] : g->items())
+      if (p.params.contains(k)) r.fail(g == &grid ? "sweep" : "zip", k + ": is in params too (give it in one place)");
+  std::vector<nlohmann::json> combos;
+  try {
+    combos = sweepCombinations(grid, zip);
+  } catch (const std::invalid_argument& e) {
+    r.fail(r.has("sweep") ? "sweep" : "zip", e.what());
+  }
+  std::vector<PipelineSpec> out;
+  for (const nlohmann::json& c : combos) {
+    PipelineSpec q = p;
+    q.name = sweepName(p.name, c);
+    q.sweep_base = p.name;
+    q.sweep = c;
+    for (const auto& [k, v] : c.items()) q.params[k] = v;
+    check(q.type, Params(q.params, r.keyPath("params") + " of " + q.name, lines));
+    out.push_back(std::move(q));
+  }
+  return out;
 }
 
 ExecutorSpec parseExecutor(const YamlReader& r) {
@@ -303,10 +336,11 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
       refuseInside(c.runDir(), d.path, r.where("output") + ": output: the results would be written into dataset '" + d.name + "'");
   names.clear();
   const YamlReader ps = r.child("pipelines");
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    c.pipelines.push_back(parsePipeline(ps.item(i), check));
-    if (!names.insert(c.pipelines.back().name).second) ps.item(i).fail("name", "pipeline '" + c.pipelines.back().name + "' is listed twice");
-  }
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    for (PipelineSpec& p : parsePipeline(ps.item(i), check)) {
+      if (!names.insert(p.name).second) ps.item(i).fail("name", "pipeline '" + p.name + "' is listed twice");
+      c.pipelines.push_back(std::move(p));
+    }
   for (std::size_t i = 0; i < c.pipelines.size(); ++i)
     for (const std::string& d : c.pipelines[i].only)
       if (std::none_of(c.datasets.begin(), c.datasets.end(), [&](const DatasetSpec& x) { return x.name == d; }))
@@ -325,7 +359,9 @@ bool PipelineSpec::runsOn(const std::string& dataset) const {
 }
 
 nlohmann::json PipelineSpec::toJson() const {
-  return {{"name", name}, {"type", type}, {"params", params}, {"threads", threads}, {"timeout", timeout}, {"only", only}};
+  nlohmann::json j = {{"name", name}, {"type", type}, {"params", params}, {"threads", threads}, {"timeout", timeout}, {"only", only}};
+  if (!sweep_base.empty()) j["sweep"] = {{"base", sweep_base}, {"params", sweep}};  // only then: other identities stay
+  return j;
 }
 
 PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
@@ -336,6 +372,10 @@ PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
   p.threads = j.at("threads");
   p.timeout = j.at("timeout");
   p.only = j.value("only", std::vector<std::string>{});
+  if (j.contains("sweep")) {
+    p.sweep_base = j["sweep"].at("base");
+    p.sweep = j["sweep"].at("params");
+  }
   return p;
 }
 

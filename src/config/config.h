@@ -20,6 +20,9 @@ struct PipelineSpec {
   int threads = 0;      // 0: the run's default
   double timeout = 0;   // seconds; 0: the run's default
   std::vector<std::string> only;  // datasets this pipeline runs on; empty: all
+  // One combination of a sweep (src/config/sweep.h): the entry's name and its swept parameters.
+  std::string sweep_base;
+  nlohmann::json sweep = nlohmann::json::object();
   bool runsOn(const std::string& dataset) const;
   nlohmann::json toJson() const;
   static PipelineSpec fromJson(const nlohmann::json& j);

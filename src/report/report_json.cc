@@ -36,6 +36,22 @@ std::string reportJson(const ReportModel& r) {
     }
     j["relative"].push_back(jr);
   }
+  j["sweeps"] = nlohmann::json::array();
+  for (const SweepView& v : r.sweeps) {
+    nlohmann::json sv = {{"base", v.base}, {"params", v.params}, {"metric", "ate_rmse"}, {"combinations", nlohmann::json::array()}, {"best", nlohmann::json::object()}};
+    for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+      nlohmann::json c = {{"pipeline", v.pipelines[k]}, {"values", v.values[k]}, {"cells", nlohmann::json::object()}};
+      for (std::size_t i = 0; i < v.datasets.size(); ++i) {
+        const ReportCell& x = v.cells[i][k];
+        if (x.state == CellState::Failed) c["cells"][v.datasets[i]] = "failed";
+        if (x.state == CellState::Value) c["cells"][v.datasets[i]] = {{"mean", x.mean}, {"std", x.std}, {"n", x.n}, {"ci95", {x.ci.lo, x.ci.hi}}};
+      }
+      sv["combinations"].push_back(c);
+    }
+    for (std::size_t i = 0; i < v.datasets.size(); ++i)
+      sv["best"][v.datasets[i]] = v.best[i] < 0 ? std::string("none succeeded") : v.pipelines[static_cast<std::size_t>(v.best[i])];
+    j["sweeps"].push_back(sv);
+  }
   nlohmann::json notes = nlohmann::json::array();
   for (const CellNote& n : r.notes) notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}, {"warnings", n.warnings}});
   j["notes"] = notes;

@@ -65,6 +65,34 @@ std::string reportMarkdown(const ReportModel& r) {
     out << "\n";
     if (t.wilcoxon) out << "\n" << wilcoxonLine(t) << "\n";
   }
+  for (const SweepView& v : r.sweeps) {
+    const MetricDef& m = *findMetric("ate_rmse");
+    out << "\n## Sweep: " << v.base << " (" << m.heading() << ")\n\n|";
+    for (const auto& p : v.params) out << " " << p << " |";
+    for (const auto& d : v.datasets) out << " " << d << " |";
+    out << "\n|";
+    for (std::size_t i = 0; i < v.params.size() + v.datasets.size(); ++i) out << "---:|";
+    out << "\n";
+    for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+      out << "|";
+      for (const auto& p : v.params) out << " " << (v.values[k][p].is_string() ? v.values[k][p].get<std::string>() : v.values[k][p].dump()) << " |";
+      for (std::size_t i = 0; i < v.datasets.size(); ++i) {
+        const ReportCell& c = v.cells[i][k];
+        std::string text = c.state == CellState::Failed ? "FAILED" : c.state == CellState::NotRun ? "not run" : "n/a";
+        if (c.state == CellState::Value) {
+          text = valueText(c, m, " ± ");
+          if (c.n > 1) text += " [" + fixed(c.ci.lo, m.precision) + ", " + fixed(c.ci.hi, m.precision) + "]";
+          if (c.diverged) text += " (DIVERGED)";
+        }
+        out << " " << (c.best ? "**" + text + "**" : text) << " |";
+      }
+      out << "\n";
+    }
+    out << "\nBest per dataset:";
+    for (std::size_t i = 0; i < v.datasets.size(); ++i)
+      out << (i ? ";" : "") << " " << v.datasets[i] << ": " << (v.best[i] < 0 ? "none succeeded" : v.pipelines[static_cast<std::size_t>(v.best[i])]);
+    out << "\n";
+  }
   if (!r.notes.empty()) out << "\n## Failed, diverged and warned-of runs\n\n";
   for (const CellNote& n : r.notes) {
     if (!n.failed.empty()) out << "- " << n.dataset << " / " << n.pipeline << " failed " << n.failed << "\n";

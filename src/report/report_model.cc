@@ -101,6 +101,44 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
     if (any) r.tables.push_back(std::move(t));
   }
 
+  // Sweeps: the combinations of each entry, in the matrix's pipeline order.
+  for (const std::string& p : r.pipelines) {
+    const nlohmann::json* sweep = nullptr;
+    for (const auto& row : s.at("rows"))
+      if (row.value("pipeline", "") == p && row.contains("sweep") && row["sweep"].is_object()) sweep = &row["sweep"];
+    if (!sweep) continue;
+    const std::string base = sweep->value("base", "");
+    auto v = std::find_if(r.sweeps.begin(), r.sweeps.end(), [&](const SweepView& x) { return x.base == base; });
+    if (v == r.sweeps.end()) {
+      r.sweeps.push_back(SweepView{});
+      v = r.sweeps.end() - 1;
+      v->base = base;
+      const nlohmann::json params = sweep->value("params", nlohmann::json::object());
+      for (const auto& [k, x] : params.items()) v->params.push_back(k);
+    }
+    v->pipelines.push_back(p);
+    v->values.push_back(sweep->value("params", nlohmann::json::object()));
+  }
+  for (SweepView& v : r.sweeps) {
+    const MetricDef* ate = findMetric("ate_rmse");
+    for (const std::string& d : r.datasets) {
+      std::vector<ReportCell> row;
+      int best = -1;
+      for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+        row.push_back(cellOf(s, d, v.pipelines[k], "ate_rmse", seed));
+        const ReportCell& c = row.back();
+        if (c.state != CellState::Value || c.diverged) continue;
+        if (best < 0 || (ate->higher_is_better ? c.mean > row[static_cast<std::size_t>(best)].mean : c.mean < row[static_cast<std::size_t>(best)].mean))
+          best = static_cast<int>(k);
+      }
+      if (std::all_of(row.begin(), row.end(), [](const ReportCell& c) { return c.state == CellState::NotRun; })) continue;
+      if (best >= 0) row[static_cast<std::size_t>(best)].best = true;
+      v.datasets.push_back(d);
+      v.cells.push_back(row);
+      v.best.push_back(best);
+    }
+  }
+
   for (const auto& p : r.pipelines) {
     if (p == ref) continue;
     RelativeTable rt;

@@ -54,12 +54,25 @@ struct CellNote {
   std::string dataset, pipeline, failed, diverged, warnings;
 };
 
+// A parameter sweep (src/config/sweep.h): one entry's combinations side by side per dataset on
+// ATE RMSE, the best of each dataset marked.
+struct SweepView {
+  std::string base;
+  std::vector<std::string> params;           // the swept parameters, in name order
+  std::vector<std::string> pipelines;        // [combination] its pipeline name
+  std::vector<nlohmann::json> values;        // [combination] parameter -> value
+  std::vector<std::string> datasets;
+  std::vector<std::vector<ReportCell>> cells;  // [dataset][combination]
+  std::vector<int> best;                     // [dataset] the best combination, -1: none succeeded
+};
+
 struct ReportModel {
   std::string run_dir;
   std::vector<std::string> datasets, pipelines;
   std::vector<ReportTable> tables;       // paperTableKeys() order; a table without any figure is left out
   std::vector<RelativeTable> relative;   // one per pipeline other than the reference
   std::vector<CellNote> notes;           // in the summary's row order
+  std::vector<SweepView> sweeps;         // in the order of their first combination
   std::vector<std::string> problems;
 };
 

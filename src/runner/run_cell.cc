@@ -197,6 +197,7 @@ nlohmann::json runHeader(const CellSpec& spec) {
   nlohmann::json h = {{"dataset", spec.dataset.name}, {"dataset_type", spec.dataset.type}, {"pipeline", spec.pipeline.name},
                       {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}, {"identity", runIdentity(spec)}};
   if (!spec.dataset.source.empty()) h["dataset_source"] = spec.dataset.source;  // the catalogue entry the data came from
+  if (!spec.pipeline.sweep_base.empty()) h["sweep"] = {{"base", spec.pipeline.sweep_base}, {"params", spec.pipeline.sweep}};
   return h;
 }
 

@@ -33,6 +33,7 @@ add_library(fuzz_parsers STATIC
   # the config: everything but the pipelines themselves (their params are read, not built)
   ${ROOT}/src/util/params.cc
   ${ROOT}/src/config/config.cc
+  ${ROOT}/src/config/sweep.cc
   ${ROOT}/src/io/output_path.cc
   ${ROOT}/datasets/dataset_spec.cc
   ${ROOT}/datasets/synthetic/synthetic_options.cc
