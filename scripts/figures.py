@@ -2,7 +2,8 @@
 """Figures of a results folder (Debian's python3-matplotlib): grouped bar charts per metric
 (datasets x pipelines, error bars from repeats), top-view trajectory overlays after alignment,
 translation error over time, cumulative time per registered camera, the C2M histogram with the cumulative share and the Table-1
-thresholds, and box plots of the relative error per sub-trajectory length (runs evaluated with relative_lengths). PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
+thresholds, box plots of the relative error per sub-trajectory length (runs evaluated with relative_lengths), and
+ATE against each swept parameter of a parameter sweep with 95 % CI bands. PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
 
 usage: scripts/figures.py RESULTS_DIR [OUT_DIR]      (default OUT_DIR: RESULTS_DIR/figures)
 """
@@ -212,6 +213,67 @@ def relative_lengths(run_dir, summary, out):
     return made
 
 
+def mean_ci(values, mean):
+    """95 % percentile-bootstrap interval of the mean of the repeats (seeded: figures are
+    deterministic); the mean itself when there is one repeat."""
+    if len(values) < 2:
+        return mean, mean
+    import numpy as np
+    rng = np.random.default_rng(1)
+    v = np.asarray(values, dtype=float)
+    means = v[rng.integers(0, len(v), size=(2000, len(v)))].mean(axis=1)
+    return float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))
+
+
+def sweeps(summary, out, key="ate_rmse"):
+    """Parameter sweeps (pipelines with sweep:): ATE against each swept parameter, one line per
+    dataset with its 95 % CI band; with several parameters, each point is the best combination of
+    the others at that value (the profile). A value whose combinations all failed is marked x."""
+    made = []
+    bases = {}
+    for r in summary["rows"]:
+        if isinstance(r.get("sweep"), dict):
+            bases.setdefault(r["sweep"]["base"], []).append(r)
+    for base, rows in bases.items():
+        params = sorted(rows[0]["sweep"]["params"])
+        for p in params:
+            # The values as written (JSON text): numbers along a numeric axis, anything else in order.
+            xs_all = {json.dumps(r["sweep"]["params"][p]) for r in rows}
+            numeric = all(isinstance(json.loads(x), (int, float)) and not isinstance(json.loads(x), bool) for x in xs_all)
+            xs_all = sorted(xs_all, key=(lambda x: json.loads(x)) if numeric else None)
+            pos = {x: (json.loads(x) if numeric else i) for i, x in enumerate(xs_all)}
+            fig, ax = plt.subplots(figsize=(3.4, 2.0))
+            for d in summary["datasets"]:
+                pts, failed = [], []
+                for x in xs_all:
+                    cands = [r for r in rows if r["dataset"] == d and json.dumps(r["sweep"]["params"][p]) == x]
+                    good = [r for r in cands if r["ok"] and key in r["metrics"]]
+                    if good:
+                        b = min(good, key=lambda r: r["metrics"][key]["mean"])
+                        m = b["metrics"][key]
+                        lo, hi = mean_ci(m.get("values", []), m["mean"])
+                        pts.append((pos[x], m["mean"], lo, hi))
+                    elif cands:
+                        failed.append(pos[x])
+                if not pts and not failed:
+                    continue
+                line = ax.plot([q[0] for q in pts], [q[1] for q in pts], "o-", markersize=2, label=d)[0]
+                ax.fill_between([q[0] for q in pts], [q[2] for q in pts], [q[3] for q in pts], alpha=0.25, color=line.get_color())
+                for x in failed:  # a failed setting is marked, never drawn as zero
+                    ax.text(x, ax.get_ylim()[0], "×", ha="center", va="bottom", color="red")
+            if not numeric:
+                ax.set_xticks(list(pos.values()))
+                ax.set_xticklabels([x.strip('"') for x in xs_all])
+            ax.set_xlabel(p)
+            ax.set_ylabel("ATE rmse (m)")
+            ax.set_title(f"Sweep: {base}" + (" (others at their best)" if len(params) > 1 else ""))
+            ax.legend(frameon=False)
+            name = f"sweep_{base}_{p}"
+            save(fig, out, name)
+            made.append(name)
+    return made
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
@@ -223,7 +285,7 @@ def main():
     summary = json.load(open(path))
     os.makedirs(out, exist_ok=True)
     made = (bars(summary, out) + trajectories(run_dir, summary, out) + registration_time(run_dir, summary, out) + c2m(run_dir, summary, out)
-            + relative_lengths(run_dir, summary, out))
+            + relative_lengths(run_dir, summary, out) + sweeps(summary, out))
     print(f"{len(made)} figures (PDF and PNG) in {out}")
 
 

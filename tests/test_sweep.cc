@@ -2,6 +2,8 @@
 // combinations run through bench run with its report section (the best setting per dataset).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "src/config/config.h"
 #include "src/config/sweep.h"
 #include "tests/test_cli.h"
@@ -10,6 +12,7 @@
 
 namespace bench {
 namespace {
+namespace fs = std::filesystem;
 
 TEST(Sweep, GridTimesZipWithDeterministicNames) {
   const auto c = sweepCombinations(nlohmann::json::parse(R"({"ratio": [0.7, 0.8], "max_keypoints": [2000, 4000, 8000]})"),
@@ -88,6 +91,11 @@ TEST(Sweep, SixCombinationsRunAndTheReportNamesTheBestPerDataset) {
     }
   EXPECT_EQ(s["best"]["tiny"], best);
   EXPECT_NE(md.output.find("Best per dataset: tiny: " + best), std::string::npos) << md.output;
+  // The sweep figures: ATE against each swept parameter, PDF and PNG.
+  const CliRun f = bench({"report", d + "/results/t", "--figures", d + "/figures"}, d + "/figures.log");
+  ASSERT_EQ(f.code, 0) << f.output;
+  for (const char* name : {"sweep_rgbd_max_keypoints", "sweep_rgbd_ratio"})
+    for (const char* ext : {".pdf", ".png"}) EXPECT_GT(fs::file_size(d + "/figures/" + name + ext), 5000u) << name << ext;
 }
 
 }  // namespace
