@@ -44,4 +44,10 @@ class Pipeline {
 // Seconds since an arbitrary start, monotonic.
 double monotonicSeconds();
 
+// What an external reconstruction registered, as the output: `registered` (frame index,
+// camera-to-world) in frame order as the trajectory, a note for every frame it left out ("frame
+// N: not registered by TOOL"). A frame given twice is an error.
+void setRegisteredFrames(const Dataset& data, std::vector<std::pair<std::size_t, Pose>> registered, const std::string& tool,
+                         PipelineOutput& out);
+
 }  // namespace bench

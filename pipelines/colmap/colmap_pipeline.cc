@@ -138,17 +138,11 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
   }
   if (best.images.empty()) throw Error("COLMAP registered no images (no model was reconstructed); its log ends:\n" + tailOfFile(log, 15));
   std::vector<std::pair<std::size_t, Pose>> reg;
-  std::vector<char> registered(data.frames.size(), 0);
   for (const ColmapImage& im : best.images) {
     const auto it = frame_of.find(im.name);
-    if (it == frame_of.end()) continue;
-    reg.emplace_back(it->second, inverseRigid(im.world_to_camera));
-    registered[it->second] = 1;
+    if (it != frame_of.end()) reg.emplace_back(it->second, inverseRigid(im.world_to_camera));
   }
-  std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [i, p] : reg) out.trajectory.push(data.frames[i].stamp, p);
-  for (std::size_t i = 0; i < data.frames.size(); ++i)
-    if (!registered[i]) out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": not registered by COLMAP");
+  setRegisteredFrames(data, std::move(reg), "COLMAP", out);
   PointCloud cloud;
   for (const ColmapPoint& p : best.points) {
     cloud.points.emplace_back(p.xyz.cast<float>());

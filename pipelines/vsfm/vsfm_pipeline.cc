@@ -99,18 +99,12 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   const NvmFile f = readNvm(nvm);
   const NvmModel& m = f.largest();
   std::vector<std::pair<std::size_t, Pose>> reg;
-  std::vector<char> registered(data.frames.size(), 0);
   for (const NvmCamera& c : m.cameras) {
     const auto it = frame_of.find(fs::path(c.name).filename().string());
     if (it == frame_of.end()) throw fileError(nvm, c.line, "camera '" + clip(c.name) + "' is none of the images VisualSFM was given");
-    if (registered[it->second]) throw fileError(nvm, c.line, "image '" + clip(c.name) + "' has two cameras in one model");
     reg.emplace_back(it->second, c.cameraToWorld());
-    registered[it->second] = 1;
   }
-  std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [i, p] : reg) out.trajectory.push(data.frames[i].stamp, p);
-  for (std::size_t i = 0; i < data.frames.size(); ++i)
-    if (!registered[i]) out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": not registered by VisualSFM");
+  setRegisteredFrames(data, std::move(reg), "VisualSFM", out);
   PointCloud cloud;
   for (const NvmPoint& p : m.points) {
     cloud.points.emplace_back(p.xyz.cast<float>());
