@@ -50,4 +50,15 @@ double monotonicSeconds();
 void setRegisteredFrames(const Dataset& data, std::vector<std::pair<std::size_t, Pose>> registered, const std::string& tool,
                          PipelineOutput& out);
 
+// A reconstruction's points (anything with `xyz` and `rgb`: COLMAP's, NVM's) as a coloured cloud.
+template <class Points>
+PointCloud colouredCloud(const Points& points) {
+  PointCloud cloud;
+  for (const auto& p : points) {
+    cloud.points.emplace_back(p.xyz.template cast<float>());
+    cloud.colors.push_back(p.rgb);
+  }
+  return cloud;
+}
+
 }  // namespace bench

@@ -143,12 +143,7 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
     if (it != frame_of.end()) reg.emplace_back(it->second, inverseRigid(im.world_to_camera));
   }
   setRegisteredFrames(data, std::move(reg), "COLMAP", out);
-  PointCloud cloud;
-  for (const ColmapPoint& p : best.points) {
-    cloud.points.emplace_back(p.xyz.cast<float>());
-    cloud.colors.push_back(p.rgb);
-  }
-  out.cloud = std::move(cloud);
+  out.cloud = colouredCloud(best.points);
   out.extra["models"] = models;
   out.extra["registered_images"] = best.images.size();
   out.extra["points3d"] = best.points.size();

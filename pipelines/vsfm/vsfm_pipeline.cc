@@ -105,12 +105,7 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
     reg.emplace_back(it->second, c.cameraToWorld());
   }
   setRegisteredFrames(data, std::move(reg), "VisualSFM", out);
-  PointCloud cloud;
-  for (const NvmPoint& p : m.points) {
-    cloud.points.emplace_back(p.xyz.cast<float>());
-    cloud.colors.push_back(p.rgb);
-  }
-  out.cloud = std::move(cloud);
+  out.cloud = colouredCloud(m.points);
   out.extra["models"] = f.models.size();
   out.extra["registered_images"] = m.cameras.size();
   out.extra["points3d"] = m.points.size();
