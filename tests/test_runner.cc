@@ -17,6 +17,7 @@
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
 #include "src/core/evaluate.h"
+#include "src/io/colmap_model.h"
 #include "src/io/trajectory_io.h"
 #include "src/io/ply.h"
 #include "src/report/summary.h"
@@ -155,7 +156,20 @@ TEST(Runner, ColmapPosesAreItsModelAndSoundOrFlagged) {
     const Trajectory traj = readTrajectory(run + "/trajectory.txt");
     ASSERT_EQ(traj.size(), data.frames.size());
     std::size_t checked = 0;
-    for (const auto& [line, text] : readLines(run + "/work/colmap/model_txt_0/images.txt", "images.txt", false, true)) {
+    // The pipeline keeps COLMAP's largest model; COLMAP numbers its models 0, 1, ... and a small
+    // model 0 beside the full one happens (seen in CI: 3 images in model 0, 40 in model 1).
+    std::string largest;
+    std::size_t most = 0;
+    for (const auto& e : fs::directory_iterator(run + "/work/colmap"))
+      if (e.is_directory() && e.path().filename().string().rfind("model_txt_", 0) == 0) {
+        const std::size_t n = readColmapImagesFile((e.path() / "images.txt").string()).size();
+        if (n > most) {
+          most = n;
+          largest = (e.path() / "images.txt").string();
+        }
+      }
+    ASSERT_FALSE(largest.empty());
+    for (const auto& [line, text] : readLines(largest, "images.txt", false, true)) {
       const std::vector<std::string> f = splitFields(text);
       if (f.size() != 10 || f[9].find(".") == std::string::npos) continue;  // the POINTS2D lines
       const std::size_t frame = std::stoul(f[9].substr(0, f[9].find('.')));
