@@ -109,6 +109,7 @@ target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohma
 add_library(bench_datasets STATIC
   datasets/dataset.cc
   datasets/dataset_spec.cc
+  datasets/perturbation.cc
   datasets/loaders/tum.cc
   datasets/loaders/strecha.cc
   datasets/loaders/seven_scenes.cc
@@ -166,6 +167,7 @@ add_library(bench_harness STATIC
   src/runner/identity.cc
   src/runner/folder_lock.cc
   src/runner/plan.cc
+  src/runner/estimate.cc
   src/runner/local_executor.cc
   src/runner/slurm_options.cc
   src/runner/slurm_script.cc
@@ -179,6 +181,7 @@ add_library(bench_harness STATIC
   src/report/compare.cc
   src/report/report.cc
   src/report/report_model.cc
+  src/report/report_svg.cc
   src/report/report_markdown.cc
   src/report/report_csv.cc
   src/report/report_latex.cc

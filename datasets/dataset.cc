@@ -93,14 +93,18 @@ cv::Mat loadImage(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_COLOR);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
+  m = undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
+  perturbImage(m, d.perturb, d.frames[i].id);
+  return m;
 }
 
 cv::Mat loadGray(const Dataset& d, std::size_t i) {
   const std::string& p = d.frames.at(i).image;
   cv::Mat m = cv::imread(p, cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  return undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
+  m = undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
+  perturbImage(m, d.perturb, d.frames[i].id);
+  return m;
 }
 
 cv::Mat loadDepth(const Dataset& d, std::size_t i) {
@@ -126,7 +130,9 @@ cv::Mat loadDepth(const Dataset& d, std::size_t i) {
   cv::Mat m;
   raw.convertTo(m, CV_32F, d.depth_scale);
   m.setTo(0.0f, raw == 65535);  // saturated readings (7-Scenes marks invalid depth so) are no reading
-  return resized(upright(m, d), d, i, cv::INTER_NEAREST);
+  m = resized(upright(m, d), d, i, cv::INTER_NEAREST);
+  perturbDepth(m, d.perturb, f.id);
+  return m;
 }
 
 }  // namespace bench

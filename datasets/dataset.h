@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "datasets/perturbation.h"
 #include "src/core/trajectory.h"
 
 namespace bench {
@@ -44,9 +45,14 @@ struct Dataset {
   // The images and depth are stored upside down for K's camera (ICL-NUIM's fy < 0 convention):
   // they are flipped back on load.
   bool flip_vertical = false;
-  // The image files are not what K describes (distortion, flip): programs that read the files
-  // themselves get converted copies (loadImage).
-  bool filesNeedConversion() const { return !distortion.empty() || flip_vertical; }
+  // Noise, blur, brightness, depth noise, applied on load (the dropped frames and the lower
+  // resolution are already in `frames` and `resize`).
+  Perturbation perturb;
+  // The image files are not what K describes (resized, distorted, flipped, perturbed): programs
+  // that read the files themselves get converted copies (loadImage).
+  bool filesNeedConversion() const { return resize != 1.0 || !distortion.empty() || flip_vertical || perturb.changesImages(); }
+  // Likewise for the depth files (loadDepth).
+  bool depthNeedsConversion() const { return resize != 1.0 || flip_vertical || perturb.changesDepth(); }
   std::vector<Frame> frames;  // after frame range and stride
   // Full ground-truth trajectory at its own rate (e.g. TUM motion capture at 100 Hz); when empty,
   // the per-frame poses are the ground truth.

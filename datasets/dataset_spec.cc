@@ -28,6 +28,11 @@ void DatasetSpec::validate() const {
       if (!(v > 0)) throw Error(where + "'intrinsics' must be four positive numbers fx fy cx cy");
   if (!(max_diff > 0)) throw Error(where + "'max_diff' must be positive");
   if (type == "synthetic") synthetic.validate(where);
+  for (const PerturbAxis& a : perturbAxes()) {
+    const std::string why = Perturbation().set(a.name, perturb.*a.field);
+    if (!why.empty()) throw Error(where + "perturb." + a.name + ": " + why);
+  }
+  if (!(resize * perturb.resolution <= 4)) throw Error(where + "'resize' times the perturbation's resolution must be at most 4");
 }
 
 nlohmann::json DatasetSpec::toJson() const {
@@ -38,6 +43,14 @@ nlohmann::json DatasetSpec::toJson() const {
   if (model_transform) j["model_transform"] = *model_transform;
   if (georef) j["georef"] = *georef;
   if (type == "synthetic") j["synthetic"] = synthetic.toJson();
+  if (perturb.any()) j["perturb"] = perturb.toJson();  // only then: other identities stay
+  if (!perturb_base.empty()) j["perturbation"] = {{"base", perturb_base}, {"levels", perturb_levels}};
+  return j;
+}
+
+nlohmann::json DatasetSpec::identityJson() const {
+  nlohmann::json j = toJson();
+  j.erase("perturbation");
   return j;
 }
 
@@ -58,6 +71,11 @@ DatasetSpec DatasetSpec::fromJson(const nlohmann::json& j) {
   if (j.contains("model_transform")) s.model_transform = j["model_transform"].get<std::array<double, 7>>();
   if (j.contains("georef")) s.georef = j["georef"].get<std::array<double, 4>>();
   if (j.contains("synthetic")) s.synthetic = SyntheticOptions::fromJson(j["synthetic"]);
+  if (j.contains("perturb")) s.perturb = Perturbation::fromJson(j["perturb"]);
+  if (j.contains("perturbation")) {
+    s.perturb_base = j["perturbation"].at("base");
+    s.perturb_levels = j["perturbation"].at("levels");
+  }
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "datasets/perturbation.h"
 #include "datasets/synthetic/synthetic_options.h"
 
 namespace bench {
@@ -26,10 +27,19 @@ struct DatasetSpec {
   // Geodetic origin and heading of the dataset's local frame: lat, lon (deg), height (m), yaw (deg).
   std::optional<std::array<double, 4>> georef;
   SyntheticOptions synthetic;  // type synthetic only
+  // Applied on load (datasets/perturbation.h); none by default.
+  Perturbation perturb;
+  // A copy made by the config's `perturb:`: the dataset it was made from and its level on each
+  // axis of the family (axis -> level; the unperturbed copy has every axis at its identity).
+  // Report data only: not part of a run's identity (adding an axis keeps the others' runs).
+  std::string perturb_base;
+  nlohmann::json perturb_levels;
 
   // Throws bench::Error naming the offending key.
   void validate() const;
   nlohmann::json toJson() const;
+  // toJson without the report-only family data: what a run's identity hashes.
+  nlohmann::json identityJson() const;
   static DatasetSpec fromJson(const nlohmann::json& j);
 };
 

@@ -3,9 +3,13 @@
 (datasets x pipelines, error bars from repeats), top-view trajectory overlays after alignment,
 translation error over time, cumulative time per registered camera, the C2M histogram with the cumulative share and the Table-1
 thresholds, box plots of the relative error per sub-trajectory length (runs evaluated with relative_lengths), and
-ATE against each swept parameter of a parameter sweep with 95 % CI bands. PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
+ATE against each swept parameter of a parameter sweep with 95 % CI bands, and the robustness curves of perturbed
+datasets (ATE and registered fraction against each perturbation's level, one line per pipeline, ringed where it
+breaks). PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
 
-usage: scripts/figures.py RESULTS_DIR [OUT_DIR]      (default OUT_DIR: RESULTS_DIR/figures)
+usage: scripts/figures.py RESULTS_DIR [OUT_DIR] [REPORT_JSON]   (default OUT_DIR: RESULTS_DIR/figures)
+REPORT_JSON: `bench report --format json` of the same folder (bench report --figures passes it); the robustness
+curves and their break levels come from it.
 """
 import json
 import os
@@ -274,6 +278,53 @@ def sweeps(summary, out, key="ate_rmse"):
     return made
 
 
+def robustness(report, out):
+    """Robustness curves (datasets with perturb:) as the report model has them: per base dataset and
+    axis, ATE rmse (95 % CI band) and registered fraction against the level, one line per pipeline;
+    a failed level is an x on the axis, never a zero; the level where a pipeline breaks is ringed."""
+    made = []
+    if report is None:
+        return made
+    for view in report.get("robustness", []):
+        for a in view["axes"]:
+            levels = a["levels"]
+            order = sorted(range(len(levels)), key=lambda i: levels[i])
+            fig, axes = plt.subplots(1, 2, figsize=(6.8, 2.2))
+            for k, p in enumerate(view.get("pipelines", sorted(a["pipelines"]))):
+                cur = a["pipelines"][p]
+                colour = f"C{k % 10}"
+                brk = cur.get("breaks_at")
+                for ax, key in ((axes[0], "ate_rmse"), (axes[1], "registered")):
+                    pts, failed = [], []
+                    for i in order:
+                        c = cur[key][i]
+                        if isinstance(c, dict):
+                            pts.append((levels[i], c["mean"], c["ci95"][0], c["ci95"][1]))
+                        elif c == "failed":
+                            failed.append(levels[i])
+                    if pts:
+                        ax.plot([q[0] for q in pts], [q[1] for q in pts], "o-", markersize=2, color=colour, label=p)
+                        ax.fill_between([q[0] for q in pts], [q[2] for q in pts], [q[3] for q in pts], alpha=0.2, color=colour)
+                    for x in failed:
+                        ax.plot([x], [0], marker="x", color="red", markersize=4, clip_on=False)
+                    if brk is not None:
+                        at = [q for q in pts if q[0] == brk]
+                        ax.plot([brk], [at[0][1] if at else 0], marker="o", markersize=7, markerfacecolor="none",
+                                markeredgecolor=colour, clip_on=False)
+            axes[0].set_ylabel("ATE rmse (m)")
+            axes[1].set_ylabel("Registered fraction")
+            axes[1].set_ylim(0, 1.05)
+            axes[1].axhline(view.get("break_fraction", 0.8), color="grey", linestyle=":", linewidth=0.6)
+            for ax in axes:
+                ax.set_xlabel(a["axis"])
+            axes[0].set_title(f"Robustness: {view['base']}, {a['axis']}")
+            axes[0].legend(frameon=False)
+            name = f"robustness_{view['base']}_{a['axis']}"
+            save(fig, out, name)
+            made.append(name)
+    return made
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
@@ -283,10 +334,13 @@ def main():
     if not os.path.exists(path):
         sys.exit(f"{path}: no summary (run bench run or bench summary first)")
     summary = json.load(open(path))
+    report = json.load(open(sys.argv[3])) if len(sys.argv) > 3 else None
     os.makedirs(out, exist_ok=True)
     made = (bars(summary, out) + trajectories(run_dir, summary, out) + registration_time(run_dir, summary, out) + c2m(run_dir, summary, out)
-            + relative_lengths(run_dir, summary, out) + sweeps(summary, out))
+            + relative_lengths(run_dir, summary, out) + sweeps(summary, out) + robustness(report, out))
     print(f"{len(made)} figures (PDF and PNG) in {out}")
+    if report is None and any(isinstance(r.get("perturbation"), dict) for r in summary["rows"]):
+        print("robustness figures: give the report (bench report RESULTS_DIR --figures OUT_DIR does)")
 
 
 if __name__ == "__main__":

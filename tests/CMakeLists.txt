@@ -35,6 +35,7 @@ bench_test(test_fetch)
 bench_test(test_nvm)
 bench_test(test_vsfm)
 bench_test(test_sweep)
+bench_test(test_perturb)
 
 # The SLURM executor on a real single-node cluster started by the test (skipped without
 # slurmctld/slurmd/munge or root; scripts/install-deps.sh installs them).

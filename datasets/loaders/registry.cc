@@ -41,6 +41,11 @@ Dataset loadDataset(const DatasetSpec& spec) {
   std::vector<Frame> sel;
   for (long i = spec.first; i <= last; i += spec.stride) sel.push_back(d.frames[static_cast<std::size_t>(i)]);
   d.frames = std::move(sel);
+  if (spec.perturb.drop_frames > 0) {  // the kept frames keep their stamps: the ground truth still matches
+    std::vector<Frame> kept;
+    for (std::size_t k : keptFrames(d.frames.size(), spec.perturb)) kept.push_back(d.frames[k]);
+    d.frames = std::move(kept);
+  }
   if (!d.ground_truth.empty()) {  // keep the ground truth of the selected time span only
     const double t0 = d.frames.front().stamp - spec.max_diff, t1 = d.frames.back().stamp + spec.max_diff;
     std::vector<std::size_t> keep;
@@ -64,10 +69,11 @@ Dataset loadDataset(const DatasetSpec& spec) {
   }
   if (!d.K.valid())
     throw Error("dataset '" + spec.name + "': no camera intrinsics known; give 'intrinsics: [fx, fy, cx, cy]' in the config");
-  d.resize = spec.resize;
-  d.K = d.K.scaled(spec.resize);
+  d.resize = spec.resize * spec.perturb.resolution;
+  d.K = d.K.scaled(d.resize);
   for (Frame& f : d.frames)
-    if (f.K) f.K = f.K->scaled(spec.resize);
+    if (f.K) f.K = f.K->scaled(d.resize);
+  d.perturb = spec.perturb;
   if (!spec.reference_mesh.empty()) d.reference_mesh = spec.reference_mesh;
   if (!spec.model.empty()) d.model = spec.model;
   if (spec.model_transform) {

@@ -69,7 +69,7 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     const bool readable = ext == ".jpg" || ext == ".jpeg" || ext == ".png" || ext == ".pgm" || ext == ".ppm";
     std::string name;
-    if (data.resize == 1.0 && readable && !data.filesNeedConversion()) {
+    if (readable && !data.filesNeedConversion()) {
       name = frameName(i, ext);
       fs::create_symlink(fs::absolute(src), images / name);
     } else {

@@ -66,7 +66,7 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     char name[32];
     const std::string ext = fs::path(data.frames[i].image).extension().string();
-    const bool copy = data.resize != 1.0 || data.filesNeedConversion() || (ext != ".jpg" && ext != ".png" && ext != ".pgm");
+    const bool copy = data.filesNeedConversion() || (ext != ".jpg" && ext != ".png" && ext != ".pgm");
     std::snprintf(name, sizeof name, "%06zu%s", i, copy ? ".png" : ext.c_str());
     const fs::path dst = images / name;
     if (copy) {

@@ -5,6 +5,7 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/io/atomic_file.h"
 #include "src/report/compare.h"
 #include "src/report/report.h"
 #include "src/report/report_html.h"
@@ -16,20 +17,27 @@ namespace bench {
 
 int cmdReport(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-      std::printf("bench report RESULTS_DIR [--format md|csv|latex|json|html] [--reference PIPELINE] [--seed N] [--figures OUT_DIR]\n\n"
+      std::printf("bench report RESULTS_DIR [--format md|csv|latex|json|html] [--reference PIPELINE] [--seed N] [--break-fraction F]\n"
+                  "             [--figures OUT_DIR]\n\n"
                   "The comparison paper's tables (one per metric, datasets x pipelines, best per row marked, failed and\n"
                   "diverged cells marked), the relative table against the reference pipeline with a mean row, and paired\n"
                   "Wilcoxon tests on ATE. html: the self-contained page bench run writes as RESULTS_DIR/index.html (tables,\n"
                   "per-run detail and plots), here with absolute links to the run files. latex: tables for \\input, with\n"
-                  "\\usepackage{booktabs}.\n");
+                  "\\usepackage{booktabs}.\n"
+                  "Sweeps (pipelines with sweep:) get a table and, in html and the figures, ATE against each parameter;\n"
+                  "perturbed datasets (perturb:) the robustness curves and where each pipeline breaks: the first level at\n"
+                  "which a repeat fails or diverges or the registered fraction falls below --break-fraction (0.8).\n"
+                  "--figures: PDF and PNG (scripts/figures.py) of the same report.\n");
       return 0;
     }
-  const Args a(argc, argv, 2, {}, {"format", "reference", "seed", "figures"});
+  const Args a(argc, argv, 2, {}, {"format", "reference", "seed", "figures", "break-fraction"});
   if (a.positional().size() != 1) throw Error("usage: bench report RESULTS_DIR (bench report --help)");
   ReportOptions o;
   o.format = parseReportFormat(a.text("format", "md"));
   o.reference = a.text("reference", "");
   o.seed = static_cast<std::uint64_t>(a.integer("seed", 1, 0, 4294967295LL));
+  o.break_fraction = a.number("break-fraction", kDefaultBreakFraction);
+  if (!(o.break_fraction >= 0 && o.break_fraction <= 1)) throw Error("--break-fraction must be a share of the frames, in [0, 1]");
   const std::string dir = a.positional()[0];
   const nlohmann::json s = std::filesystem::is_directory(std::filesystem::path(dir) / "runs") ? collectSummary(dir) : loadSummary(dir);
   if (o.format == ReportFormat::Html) {
@@ -37,14 +45,20 @@ int cmdReport(int argc, char** argv) {
       throw Error(dir + ": the HTML report needs the results folder (with runs/), not a summary file");
     // Links to the run files are absolute: the page is written wherever stdout goes.
     const std::string prefix = std::filesystem::absolute(dir).lexically_normal().string() + "/";
-    std::fputs(htmlReportOf(dir, s, prefix, o.reference, o.seed).c_str(), stdout);
+    std::fputs(htmlReportOf(dir, s, prefix, o.reference, o.seed, o.break_fraction).c_str(), stdout);
   } else {
     std::fputs(renderReport(s, o).c_str(), stdout);
   }
   if (a.has("figures")) {
     // The figures come from scripts/figures.py (Debian's python3-matplotlib).
+    // The report model goes with it (robustness: the break levels are the model's, not redrawn).
     const std::string script = std::string(BENCH_SOURCE_DIR) + "/scripts/figures.py";
-    const int rc = runCommand({"/usr/bin/python3", script, dir, a.text("figures", "")}, a.text("figures", "") + ".log");
+    const std::string out = a.text("figures", "");
+    std::filesystem::create_directories(out);
+    ReportOptions jo = o;
+    jo.format = ReportFormat::Json;
+    writeFileAtomic((std::filesystem::path(out) / "report.json").string(), renderReport(s, jo));
+    const int rc = runCommand({"/usr/bin/python3", script, dir, out, (std::filesystem::path(out) / "report.json").string()}, out + ".log");
     std::fputs(tailOfFile(a.text("figures", "") + ".log", 5).c_str(), stderr);
     if (rc != 0) throw Error("figures failed (" + script + "), see " + a.text("figures", "") + ".log");
   }

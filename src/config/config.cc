@@ -36,7 +36,7 @@ bool safeName(const std::string& s) {
 
 DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   r.allowKeys({"name", "type", "path", "source", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "model_transform",
-               "georef", "synthetic"});
+               "georef", "synthetic", "perturb", "perturb_mode"});
   DatasetSpec d;
   d.name = r.requiredText("name");
   if (!safeName(d.name)) r.fail("name", "may hold only letters, digits and _ . + -");
@@ -126,6 +126,45 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
     throw Error(r.where("") + ": " + e.what());
   }
   return d;
+}
+
+// A dataset entry; with perturb:, one dataset per perturbation level (datasets/perturbation.h),
+// each perturbed on load with the config's seed.
+std::vector<DatasetSpec> parseDatasets(const YamlReader& r, const RunConfig& cfg) {
+  const DatasetSpec d = parseDataset(r, cfg);
+  if (!r.has("perturb")) {
+    if (r.has("perturb_mode")) r.fail("perturb_mode", "goes with perturb:");
+    return {d};
+  }
+  const YamlReader pr = r.child("perturb");
+  if (!pr.isMap()) r.fail("perturb", "must be a mapping of perturbation: [levels] (" + perturbAxisNames() + ")");
+  const std::string mode = r.text("perturb_mode", "each");
+  if (mode != "each" && mode != "grid") r.fail("perturb_mode", "must be each (one axis at a time, the robustness curves) or grid (every combination)");
+  std::vector<nlohmann::json> levels;
+  try {
+    levels = perturbationLevels(pr.toJson(), mode == "grid");
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string axis = what.substr(0, what.find(':'));
+    if (pr.has(axis)) pr.fail(axis, what.substr(what.find(':') + 2));
+    r.fail("perturb", what);
+  }
+  std::vector<DatasetSpec> out;
+  for (const nlohmann::json& l : levels) {
+    DatasetSpec q = d;
+    q.name = perturbationName(d.name, l);
+    q.perturb_base = d.name;
+    q.perturb_levels = l;
+    for (const auto& [k, v] : l.items()) q.perturb.set(k, v.get<double>());  // checked by perturbationLevels
+    q.perturb.seed = cfg.seed;
+    try {
+      q.validate();
+    } catch (const Error& e) {
+      r.fail("perturb", e.what());
+    }
+    out.push_back(std::move(q));
+  }
+  return out;
 }
 
 // One pipeline entry; with sweep: or zip:, one pipeline per combination of parameters.
@@ -326,25 +365,37 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
     r.fail("pipelines", "must be a non-empty list");
   std::set<std::string> names;
   const YamlReader ds = r.child("datasets");
-  for (std::size_t i = 0; i < ds.size(); ++i) {
-    c.datasets.push_back(parseDataset(ds.item(i), c));
-    if (!names.insert(c.datasets.back().name).second) ds.item(i).fail("name", "dataset '" + c.datasets.back().name + "' is listed twice");
-  }
+  for (std::size_t i = 0; i < ds.size(); ++i)
+    for (DatasetSpec& d : parseDatasets(ds.item(i), c)) {
+      if (!names.insert(d.name).second) ds.item(i).fail("name", "dataset '" + d.name + "' is listed twice");
+      c.datasets.push_back(std::move(d));
+    }
   // Results never go into a user's data.
   for (const DatasetSpec& d : c.datasets)
     if (d.type != "synthetic")
       refuseInside(c.runDir(), d.path, r.where("output") + ": output: the results would be written into dataset '" + d.name + "'");
   names.clear();
   const YamlReader ps = r.child("pipelines");
+  std::vector<std::size_t> entry;  // [pipeline] its entry in the config (a sweep's combinations share one)
   for (std::size_t i = 0; i < ps.size(); ++i)
     for (PipelineSpec& p : parsePipeline(ps.item(i), check)) {
       if (!names.insert(p.name).second) ps.item(i).fail("name", "pipeline '" + p.name + "' is listed twice");
       c.pipelines.push_back(std::move(p));
+      entry.push_back(i);
     }
-  for (std::size_t i = 0; i < c.pipelines.size(); ++i)
-    for (const std::string& d : c.pipelines[i].only)
-      if (std::none_of(c.datasets.begin(), c.datasets.end(), [&](const DatasetSpec& x) { return x.name == d; }))
-        ps.item(i).fail("only", "'" + d + "' is not one of the datasets");
+  for (std::size_t i = 0; i < c.pipelines.size(); ++i) {
+    std::vector<std::string> only;  // a perturbed dataset's entry name stands for all its copies
+    for (const std::string& d : c.pipelines[i].only) {
+      bool found = false;
+      for (const DatasetSpec& x : c.datasets)
+        if (x.name == d || x.perturb_base == d) {
+          found = true;
+          if (std::find(only.begin(), only.end(), x.name) == only.end()) only.push_back(x.name);
+        }
+      if (!found) ps.item(entry[i]).fail("only", "'" + d + "' is not one of the datasets");
+    }
+    c.pipelines[i].only = only;
+  }
   if (r.has("evaluation")) c.eval = parseEvaluation(r.child("evaluation"));
   if (r.has("executor")) {
     if (!r.child("executor").isMap()) r.fail("executor", "must be a mapping (type, jobs, slurm)");

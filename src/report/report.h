@@ -16,6 +16,7 @@ struct ReportOptions {
   ReportFormat format = ReportFormat::Markdown;
   std::string reference;  // pipeline for the relative table (empty: the first one)
   std::uint64_t seed = 1; // bootstrap
+  double break_fraction = 0.8;  // robustness: registered below this is broken (report_model.h)
 };
 
 // Every format but HTML (which needs the run folders: html_report.h).

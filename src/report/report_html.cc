@@ -1,11 +1,13 @@
 #include "src/report/report_html.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/report/report_writers.h"
+#include "src/report/report_svg.h"
 #include "src/report/run_details.h"
 #include "src/report/summary.h"
 #include "src/util/text.h"
@@ -13,21 +15,7 @@
 namespace bench {
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string r;
-  r.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      case '\'': r += "&#39;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
+std::string esc(const std::string& s) { return xmlEscape(s); }
 
 // JSON for a <script type="application/json"> block: invalid UTF-8 replaced, and no '<' (so no
 // "</script>" can end the block early).
@@ -135,6 +123,137 @@ void paperTables(std::ostream& o, const ReportModel& r) {
   o << "</section>\n";
 }
 
+std::string valueLabel(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+// Sweeps: per swept parameter, ATE against its value, one line per dataset (with several
+// parameters, each point the best combination of the others at that value); the table of every
+// combination with the best per dataset in bold.
+void sweepsSection(std::ostream& o, const ReportModel& r) {
+  if (r.sweeps.empty()) return;
+  const MetricDef& m = *findMetric("ate_rmse");
+  o << "<section id=\"sweeps\"><h2>Sweeps</h2>\n";
+  for (const SweepView& v : r.sweeps) {
+    o << "<h3>Sweep: " << esc(v.base) << "</h3>\n<div class=\"plots\">";
+    for (const std::string& p : v.params) {
+      std::vector<nlohmann::json> xs;
+      for (const auto& c : v.values)
+        if (std::find(xs.begin(), xs.end(), c[p]) == xs.end()) xs.push_back(c[p]);
+      const bool numeric = std::all_of(xs.begin(), xs.end(), [](const nlohmann::json& x) { return x.is_number(); });
+      std::sort(xs.begin(), xs.end(), [&](const nlohmann::json& a, const nlohmann::json& b) {
+        return numeric ? a.get<double>() < b.get<double>() : valueLabel(a) < valueLabel(b);
+      });
+      SvgPlot plot;
+      plot.title = v.base + (v.params.size() > 1 ? " (others at their best)" : "");
+      plot.xlabel = p;
+      plot.ylabel = m.heading();
+      plot.id = "sweep-" + v.base + "-" + p;
+      if (!numeric)
+        for (const auto& x : xs) plot.xticks.push_back(valueLabel(x));
+      for (std::size_t i = 0; i < v.datasets.size(); ++i) {
+        SvgSeries ser;
+        ser.label = v.datasets[i];
+        for (std::size_t j = 0; j < xs.size(); ++j) {
+          const double at = numeric ? xs[j].get<double>() : static_cast<double>(j);
+          const ReportCell* best = nullptr;
+          bool any = false;
+          for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+            if (v.values[k][p] != xs[j]) continue;
+            const ReportCell& c = v.cells[i][k];
+            any = any || c.state != CellState::NotRun;
+            if (c.state == CellState::Value && !c.diverged && (!best || c.mean < best->mean)) best = &c;
+          }
+          if (best) {
+            ser.x.push_back(at);
+            ser.y.push_back(best->mean);
+            ser.lo.push_back(best->ci.lo);
+            ser.hi.push_back(best->ci.hi);
+          } else if (any) {
+            ser.failed_x.push_back(at);
+          }
+        }
+        plot.series.push_back(ser);
+      }
+      o << svgLinePlot(plot);
+    }
+    o << "</div>\n<table class=\"sortable sweep\"><thead><tr>";
+    for (const auto& p : v.params) o << "<th>" << esc(p) << "</th>";
+    for (const auto& d : v.datasets) o << "<th>" << esc(d) << "</th>";
+    o << "</tr></thead><tbody>\n";
+    for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+      o << "<tr title=\"" << esc(v.pipelines[k]) << "\">";
+      for (const auto& p : v.params) o << "<td>" << esc(valueLabel(v.values[k][p])) << "</td>";
+      for (std::size_t i = 0; i < v.datasets.size(); ++i) paperCell(o, v.cells[i][k], m);
+      o << "</tr>\n";
+    }
+    o << "</tbody></table>\n<p class=\"note\">Best per dataset:";
+    for (std::size_t i = 0; i < v.datasets.size(); ++i)
+      o << (i ? ";" : "") << " " << esc(v.datasets[i]) << ": "
+        << esc(v.best[i] < 0 ? std::string("none succeeded") : v.pipelines[static_cast<std::size_t>(v.best[i])]);
+    o << "</p>\n";
+  }
+  o << "</section>\n";
+}
+
+// Robustness: per perturbation axis, ATE and registered fraction against the level, one line per
+// pipeline, a ring where it breaks; the table with the break levels.
+void robustnessSection(std::ostream& o, const ReportModel& r) {
+  if (r.robustness.empty()) return;
+  const MetricDef& ate = *findMetric("ate_rmse");
+  const MetricDef& reg = *findMetric("registered");
+  o << "<section id=\"robustness\"><h2>Robustness</h2>\n<p class=\"note\">Accuracy against the level of each perturbation (the others "
+       "off). A pipeline breaks at the first level, by severity, where a repeat fails or diverges or it registers less than "
+    << fixed(r.break_fraction, 2) << " of the frames (ringed; &#215;: failed, no value).</p>\n";
+  for (const RobustnessView& v : r.robustness)
+    for (const RobustnessCurve& c : v.curves) {
+      o << "<h3>" << esc(v.base) << ": " << esc(c.axis) << "</h3>\n<div class=\"plots\">";
+      for (int which = 0; which < 2; ++which) {
+        SvgPlot plot;
+        plot.title = v.base + ": " + (which == 0 ? ate.heading() : reg.heading()) + " vs " + c.axis;
+        plot.xlabel = c.axis;
+        plot.ylabel = which == 0 ? ate.heading() : reg.heading();
+        plot.id = "robustness-" + v.base + "-" + c.axis + (which == 0 ? "-ate" : "-registered");
+        plot.y_from_zero = which == 1;
+        std::vector<std::size_t> order(c.levels.size());  // drawn by level, not by severity
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.levels[a] < c.levels[b]; });
+        for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+          SvgSeries ser;
+          ser.label = v.pipelines[k];
+          for (std::size_t i : order) {
+            const ReportCell& cell = (which == 0 ? c.ate : c.registered)[i][k];
+            if (cell.state == CellState::Value) {
+              if (c.breaks[k] == static_cast<int>(i)) ser.break_point = static_cast<int>(ser.x.size());
+              ser.x.push_back(c.levels[i]);
+              ser.y.push_back(cell.mean);
+              ser.lo.push_back(cell.ci.lo);
+              ser.hi.push_back(cell.ci.hi);
+            } else if (cell.state == CellState::Failed) {
+              ser.failed_x.push_back(c.levels[i]);
+              if (c.breaks[k] == static_cast<int>(i)) {
+                ser.break_failed = true;
+                ser.break_x = c.levels[i];
+              }
+            }
+          }
+          plot.series.push_back(ser);
+        }
+        o << svgLinePlot(plot);
+      }
+      o << "</div>\n<table class=\"robustness\"><thead><tr><th>" << esc(c.axis) << "</th>";
+      for (const auto& p : v.pipelines) o << "<th>" << esc(p) << "</th>";
+      o << "</tr></thead><tbody>\n";
+      for (std::size_t i = 0; i < c.levels.size(); ++i) {
+        o << "<tr><td title=\"" << esc(c.datasets[i]) << "\">" << esc(levelText(c.levels[i])) << "</td>";
+        for (std::size_t k = 0; k < v.pipelines.size(); ++k) paperCell(o, c.ate[i][k], ate);
+        o << "</tr>\n";
+      }
+      o << "</tbody><tfoot><tr><th>breaks at</th>";
+      for (std::size_t k = 0; k < v.pipelines.size(); ++k) o << "<td class=\"breaks\">" << esc(breakText(c, k)) << "</td>";
+      o << "</tr></tfoot></table>\n";
+    }
+  o << "</section>\n";
+}
+
 void runsTable(std::ostream& o, const nlohmann::json& runs) {
   o << "<section id=\"runs\"><h2>Runs</h2>\n<div id=\"trajectories\"></div>\n"
        "<p class=\"note\">Click a run for its figures, stage times, log, files and plots.</p>\n"
@@ -186,7 +305,9 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<title>" << esc(page.title) << "</title>\n<style>" << reportCss() << "</style></head>\n<body>\n<header><h1>" << esc(page.title)
-    << "</h1><nav><a href=\"#overview\">Overview</a> <a href=\"#tables\">Tables</a> <a href=\"#runs\">Runs</a> <a href=\"#manifest\">Manifest</a>"
+    << "</h1><nav><a href=\"#overview\">Overview</a> <a href=\"#tables\">Tables</a> "
+    << (r.sweeps.empty() ? "" : "<a href=\"#sweeps\">Sweeps</a> ") << (r.robustness.empty() ? "" : "<a href=\"#robustness\">Robustness</a> ")
+    << "<a href=\"#runs\">Runs</a> <a href=\"#manifest\">Manifest</a>"
     << "</nav></header>\n<main>\n";
   if (!r.problems.empty()) {
     o << "<section id=\"problems\" class=\"problems\"><h2>Problems</h2><ul>";
@@ -203,6 +324,8 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
   }
   if (warned) o << "</ul></section>\n";
   paperTables(o, r);
+  sweepsSection(o, r);
+  robustnessSection(o, r);
   runsTable(o, page.runs);
   manifestSection(o, page.manifest);
   o << "</main>\n<footer>Written by bench report. Rules for FAILED, n/a and DIVERGED: docs/metrics.md.</footer>\n"
@@ -212,7 +335,7 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
 }
 
 std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const std::string& reference,
-                         std::uint64_t seed) {
+                         std::uint64_t seed, double break_fraction) {
   namespace fs = std::filesystem;
   HtmlPage page;
   page.link_prefix = link_prefix;
@@ -224,7 +347,7 @@ std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summa
   if (!page.manifest.is_object()) page.manifest = nlohmann::json::object();  // a damaged manifest: the summary says so
   page.title = "bench: " + page.manifest.value("name", fs::path(run_dir).filename().string());
   if (fs::is_directory(fs::path(run_dir) / "runs")) page.runs = collectRunDetails(run_dir, page.manifest);
-  return reportHtml(buildReport(summary, reference, seed), summary, page);
+  return reportHtml(buildReport(summary, reference, seed, paperTableKeys(), break_fraction), summary, page);
 }
 
 void writeHtmlReport(const std::string& run_dir, const nlohmann::json& summary) {

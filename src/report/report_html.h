@@ -22,7 +22,7 @@ std::string reportHtml(const ReportModel& m, const nlohmann::json& summary, cons
 
 // The page of a results folder: its summary, manifest and run folders. `link_prefix` as above.
 std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix,
-                         const std::string& reference = "", std::uint64_t seed = 1);
+                         const std::string& reference = "", std::uint64_t seed = 1, double break_fraction = kDefaultBreakFraction);
 // Writes RUN_DIR/index.html (atomically) from its summary.
 void writeHtmlReport(const std::string& run_dir, const nlohmann::json& summary);
 

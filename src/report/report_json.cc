@@ -52,6 +52,30 @@ std::string reportJson(const ReportModel& r) {
       sv["best"][v.datasets[i]] = v.best[i] < 0 ? std::string("none succeeded") : v.pipelines[static_cast<std::size_t>(v.best[i])];
     j["sweeps"].push_back(sv);
   }
+  j["robustness"] = nlohmann::json::array();
+  auto cellJson = [](const ReportCell& x) -> nlohmann::json {
+    if (x.state == CellState::Failed) return "failed";
+    if (x.state != CellState::Value) return nullptr;
+    return {{"mean", x.mean}, {"std", x.std}, {"n", x.n}, {"ci95", {x.ci.lo, x.ci.hi}}, {"ok", x.ok}, {"runs", x.runs}, {"diverged", x.diverged}};
+  };
+  for (const RobustnessView& v : r.robustness) {
+    nlohmann::json rv = {{"base", v.base}, {"break_fraction", r.break_fraction}, {"pipelines", v.pipelines}, {"axes", nlohmann::json::array()}};
+    for (const RobustnessCurve& c : v.curves) {
+      nlohmann::json a = {{"axis", c.axis}, {"levels", c.levels}, {"datasets", c.datasets}, {"pipelines", nlohmann::json::object()}};
+      for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+        nlohmann::json p = {{"ate_rmse", nlohmann::json::array()}, {"registered", nlohmann::json::array()}};
+        for (std::size_t i = 0; i < c.levels.size(); ++i) {
+          p["ate_rmse"].push_back(cellJson(c.ate[i][k]));
+          p["registered"].push_back(cellJson(c.registered[i][k]));
+        }
+        p["breaks_at"] = c.breaks[k] < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.levels[static_cast<std::size_t>(c.breaks[k])]);
+        p["why"] = c.why[k];
+        a["pipelines"][v.pipelines[k]] = p;
+      }
+      rv["axes"].push_back(a);
+    }
+    j["robustness"].push_back(rv);
+  }
   nlohmann::json notes = nlohmann::json::array();
   for (const CellNote& n : r.notes) notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}, {"warnings", n.warnings}});
   j["notes"] = notes;

@@ -21,6 +21,17 @@ std::string wilcoxonLine(const RelativeTable& t) {
   return b;
 }
 
+std::string levelText(double level) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", level);
+  return b;
+}
+
+std::string breakText(const RobustnessCurve& c, std::size_t k) {
+  if (c.breaks[k] < 0) return "none up to " + c.axis + "=" + levelText(c.levels.back());
+  return c.axis + "=" + levelText(c.levels[static_cast<std::size_t>(c.breaks[k])]) + " (" + c.why[k] + ")";
+}
+
 namespace {
 std::string relativeText(const RelativeCell& c) { return c.value ? fixed(*c.value, 4) : (c.failed ? "FAILED" : "n/a"); }
 
@@ -92,6 +103,33 @@ std::string reportMarkdown(const ReportModel& r) {
     for (std::size_t i = 0; i < v.datasets.size(); ++i)
       out << (i ? ";" : "") << " " << v.datasets[i] << ": " << (v.best[i] < 0 ? "none succeeded" : v.pipelines[static_cast<std::size_t>(v.best[i])]);
     out << "\n";
+  }
+  for (const RobustnessView& v : r.robustness) {
+    const MetricDef& m = *findMetric("ate_rmse");
+    out << "\n## Robustness: " << v.base << " (" << m.heading() << ", registered fraction in brackets; broken: a repeat failed or diverged, "
+        << "or registered < " << levelText(r.break_fraction) << ")\n";
+    for (const RobustnessCurve& c : v.curves) {
+      out << "\n### " << c.axis << "\n\n| " << c.axis << " |";
+      for (const auto& p : v.pipelines) out << " " << p << " |";
+      out << "\n|---:|";
+      for (std::size_t k = 0; k < v.pipelines.size(); ++k) out << "---:|";
+      out << "\n";
+      for (std::size_t i = 0; i < c.levels.size(); ++i) {
+        out << "| " << levelText(c.levels[i]) << " |";
+        for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+          const ReportCell& a = c.ate[i][k];
+          const ReportCell& g = c.registered[i][k];
+          std::string text = a.state == CellState::Failed ? "FAILED" : a.state == CellState::NotRun ? "not run" : "n/a";
+          if (a.state == CellState::Value) text = valueText(a, m, " ± ") + (a.diverged ? " (DIVERGED)" : "");
+          if (g.state == CellState::Value) text += " (" + fixed(g.mean, 2) + ")";
+          out << " " << (c.breaks[k] == static_cast<int>(i) ? "**" + text + "**" : text) << " |";
+        }
+        out << "\n";
+      }
+      out << "\nBreaks at:";
+      for (std::size_t k = 0; k < v.pipelines.size(); ++k) out << (k ? ";" : "") << " " << v.pipelines[k] << ": " << breakText(c, k);
+      out << "\n";
+    }
   }
   if (!r.notes.empty()) out << "\n## Failed, diverged and warned-of runs\n\n";
   for (const CellNote& n : r.notes) {

@@ -1,8 +1,12 @@
 #include "src/report/report_model.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <optional>
+#include <set>
 
+#include "datasets/perturbation.h"
 #include "src/report/summary.h"
 #include "src/util/error.h"
 
@@ -52,6 +56,97 @@ ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::stri
   return c;
 }
 
+// How far a level is from doing nothing: factors (identity 1) by their log, others by distance.
+double severity(const std::string& axis, double level) {
+  const PerturbAxis* a = findPerturbAxis(axis);
+  if (a && a->identity == 1) return std::abs(std::log(level));
+  return std::abs(level - (a ? a->identity : 0));
+}
+
+std::vector<RobustnessView> robustnessViews(const nlohmann::json& s, const std::vector<std::string>& datasets,
+                                            const std::vector<std::string>& pipelines, std::uint64_t seed, double break_fraction) {
+  std::vector<RobustnessView> out;
+  std::map<std::string, std::map<std::string, nlohmann::json>> family;  // base -> dataset -> levels
+  for (const auto& row : s.at("rows"))
+    if (row.contains("perturbation") && row["perturbation"].is_object() && row["perturbation"].contains("levels"))
+      family[row["perturbation"].value("base", "")][row.value("dataset", "")] = row["perturbation"]["levels"];
+  for (const std::string& d : datasets) {  // in the order of each family's first dataset
+    std::string base;
+    for (const auto& [b, members] : family)
+      if (members.count(d)) base = b;
+    if (base.empty() || std::any_of(out.begin(), out.end(), [&](const RobustnessView& v) { return v.base == base; })) continue;
+    RobustnessView v;
+    v.base = base;
+    const auto& members = family[base];
+    for (const std::string& p : pipelines)
+      for (const auto& [m, l] : members)
+        if (summaryRow(s, m, p)) {
+          v.pipelines.push_back(p);
+          break;
+        }
+    std::set<std::string> axes;
+    for (const auto& [m, l] : members)
+      for (const auto& [k, x] : l.items()) axes.insert(k);
+    for (const std::string& axis : axes) {
+      RobustnessCurve c;
+      c.axis = axis;
+      std::vector<std::pair<double, std::string>> on;  // (level, dataset) with the other axes at their identity
+      for (const auto& [m, l] : members) {
+        bool others = l.contains(axis);
+        for (const auto& [k, x] : l.items()) {
+          const PerturbAxis* a = findPerturbAxis(k);
+          if (k != axis && (!a || !x.is_number() || x.get<double>() != a->identity)) others = false;
+        }
+        if (others && l[axis].is_number()) on.emplace_back(l[axis].get<double>(), m);
+      }
+      std::sort(on.begin(), on.end(), [&](const auto& a, const auto& b) {
+        const double sa = severity(axis, a.first), sb = severity(axis, b.first);
+        return sa != sb ? sa < sb : a.first < b.first;
+      });
+      if (on.size() < 2) continue;  // a curve needs two levels
+      for (const auto& [level, m] : on) {
+        c.levels.push_back(level);
+        c.datasets.push_back(m);
+        std::vector<ReportCell> ate, reg;
+        for (const std::string& p : v.pipelines) {
+          ate.push_back(cellOf(s, m, p, "ate_rmse", seed));
+          reg.push_back(cellOf(s, m, p, "registered", seed));
+        }
+        c.ate.push_back(ate);
+        c.registered.push_back(reg);
+      }
+      for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
+        int at = -1;
+        std::string why;
+        for (std::size_t i = 0; i < c.levels.size() && at < 0; ++i) {
+          const ReportCell& a = c.ate[i][k];
+          const ReportCell& r = c.registered[i][k];
+          if (a.state == CellState::NotRun) continue;
+          char b[200];
+          if (a.state == CellState::Failed || a.ok < a.runs) {
+            why = a.ok == 0 ? "failed" : std::to_string(a.runs - a.ok) + " of " + std::to_string(a.runs) + " repeats failed";
+          } else if (a.diverged) {
+            why = "diverged";
+          } else if (r.state == CellState::Value && r.mean < break_fraction) {
+            std::snprintf(b, sizeof b, "registered %.3g < %.3g", r.mean, break_fraction);
+            why = b;
+          } else if (r.state != CellState::Value) {
+            why = "no registered fraction";
+          } else {
+            continue;
+          }
+          at = static_cast<int>(i);
+        }
+        c.breaks.push_back(at);
+        c.why.push_back(why);
+      }
+      v.curves.push_back(std::move(c));
+    }
+    if (!v.curves.empty()) out.push_back(std::move(v));
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& relativeKeys() {
@@ -59,8 +154,10 @@ const std::vector<std::string>& relativeKeys() {
   return k;
 }
 
-ReportModel buildReport(const nlohmann::json& s, const std::string& reference, std::uint64_t seed, const std::vector<std::string>& keys) {
+ReportModel buildReport(const nlohmann::json& s, const std::string& reference, std::uint64_t seed, const std::vector<std::string>& keys,
+                        double break_fraction) {
   ReportModel r;
+  r.break_fraction = break_fraction;
   r.run_dir = s.value("run_dir", std::string());
   r.datasets = s.at("datasets").get<std::vector<std::string>>();
   r.pipelines = s.at("pipelines").get<std::vector<std::string>>();
@@ -138,6 +235,8 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
       v.best.push_back(best);
     }
   }
+
+  r.robustness = robustnessViews(s, r.datasets, r.pipelines, seed, break_fraction);
 
   for (const auto& p : r.pipelines) {
     if (p == ref) continue;

@@ -66,6 +66,24 @@ struct SweepView {
   std::vector<int> best;                     // [dataset] the best combination, -1: none succeeded
 };
 
+// A perturbed dataset's family (the config's perturb:): per axis, each pipeline's ATE RMSE and
+// registered fraction against the level (the other axes at their identity), and where each
+// pipeline breaks: the first level, in order of severity, at which a repeat fails or diverges
+// or the registered fraction falls below `break_fraction`.
+struct RobustnessCurve {
+  std::string axis;
+  std::vector<double> levels;                            // by severity, the identity first
+  std::vector<std::string> datasets;                     // [level] the dataset row
+  std::vector<std::vector<ReportCell>> ate, registered;  // [level][pipeline]
+  std::vector<int> breaks;                               // [pipeline] the level it breaks at, -1: none
+  std::vector<std::string> why;                          // [pipeline] what broke it there
+};
+struct RobustnessView {
+  std::string base;
+  std::vector<std::string> pipelines;
+  std::vector<RobustnessCurve> curves;  // one per axis, in name order
+};
+
 struct ReportModel {
   std::string run_dir;
   std::vector<std::string> datasets, pipelines;
@@ -73,6 +91,8 @@ struct ReportModel {
   std::vector<RelativeTable> relative;   // one per pipeline other than the reference
   std::vector<CellNote> notes;           // in the summary's row order
   std::vector<SweepView> sweeps;         // in the order of their first combination
+  std::vector<RobustnessView> robustness;  // in the order of their first dataset
+  double break_fraction = 0;
   std::vector<std::string> problems;
 };
 
@@ -81,7 +101,9 @@ const std::vector<std::string>& relativeKeys();
 
 // `reference`: the pipeline of the relative tables (empty: the first); `keys`: the metric tables,
 // in order. Throws Error on an unknown reference.
+// `break_fraction`: the registered fraction below which a pipeline counts as broken (robustness).
+constexpr double kDefaultBreakFraction = 0.8;
 ReportModel buildReport(const nlohmann::json& summary, const std::string& reference, std::uint64_t seed,
-                        const std::vector<std::string>& keys = paperTableKeys());
+                        const std::vector<std::string>& keys = paperTableKeys(), double break_fraction = kDefaultBreakFraction);
 
 }  // namespace bench

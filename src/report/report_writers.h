@@ -18,5 +18,10 @@ std::string reportJson(const ReportModel& m);
 std::string valueText(const ReportCell& c, const MetricDef& m, const std::string& pm);
 // The Wilcoxon line of a relative table ("" when there were no pairs).
 std::string wilcoxonLine(const RelativeTable& t);
+// Where pipeline k breaks on a robustness curve: "blur=3 (registered 0.42 < 0.8)", or
+// "none up to blur=5".
+std::string breakText(const RobustnessCurve& c, std::size_t k);
+// A level as written in dataset names: %g.
+std::string levelText(double level);
 
 }  // namespace bench

@@ -149,7 +149,8 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       nlohmann::json failures = nlohmann::json::array(), diverged = nlohmann::json::array(), warnings = nlohmann::json::array();
       std::map<std::string, std::vector<double>> values;
       for (const auto& r : it->second.runs) {
-        if (!row.contains("sweep") && r.contains("sweep") && r["sweep"].is_object()) row["sweep"] = r["sweep"];
+        for (const char* k : {"sweep", "perturbation"})
+          if (!row.contains(k) && r.contains(k) && r[k].is_object()) row[k] = r[k];
         if (r.value("status", "") != "ok") {
           std::string error = r.value("error", "unknown");
           // The last words of the program itself say more than its exit code.

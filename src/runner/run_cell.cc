@@ -198,6 +198,8 @@ nlohmann::json runHeader(const CellSpec& spec) {
                       {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}, {"identity", runIdentity(spec)}};
   if (!spec.dataset.source.empty()) h["dataset_source"] = spec.dataset.source;  // the catalogue entry the data came from
   if (!spec.pipeline.sweep_base.empty()) h["sweep"] = {{"base", spec.pipeline.sweep_base}, {"params", spec.pipeline.sweep}};
+  // A perturbed copy (the config's perturb:): the dataset it was made from and its levels.
+  if (!spec.dataset.perturb_base.empty()) h["perturbation"] = {{"base", spec.dataset.perturb_base}, {"levels", spec.dataset.perturb_levels}};
   return h;
 }
 

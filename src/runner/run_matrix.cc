@@ -13,6 +13,7 @@
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/report/summary.h"
+#include "src/runner/estimate.h"
 #include "src/runner/executor.h"
 #include "src/runner/folder_lock.h"
 #include "src/runner/identity.h"
@@ -109,7 +110,8 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
       if (!(opt.resume && runSucceeded(r.dir))) todo.push_back(r);
     ctx.total = static_cast<int>(runs.size());
     res.total = ctx.total;
-    res.dry_run = exec->dryRun(todo, ctx);
+    const int parallel = opt.executor.type == "local" ? opt.executor.jobs : opt.executor.slurm.max_parallel;
+    res.dry_run = estimateText(estimateMatrix(runs, todo, parallel), cfg.repeats) + exec->dryRun(todo, ctx);
     return res;
   }
   exec->preflight();  // before anything is written

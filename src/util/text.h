@@ -27,6 +27,8 @@ std::string clip(const std::string& s, std::size_t max = 200);
 std::string hashText(const std::string& s);
 // `x` with `decimals` digits after the point ("%.*f").
 std::string fixed(double x, int decimals);
+// For HTML and SVG text and attributes: & < > " ' escaped.
+std::string xmlEscape(const std::string& s);
 // Reads a whole file; throws bench::Error naming the file when it cannot.
 std::string readFile(const std::string& path);
 

@@ -1,0 +1,191 @@
+#include "datasets/perturbation.h"
+
+#include <cmath>
+#include <cstdint>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <stdexcept>
+
+namespace bench {
+
+const std::vector<PerturbAxis>& perturbAxes() {
+  static const std::vector<PerturbAxis> axes = {
+      {"image_noise", &Perturbation::image_noise, 0, 0, 100, false, "Gaussian image noise, sigma in grey levels (0-255)"},
+      {"blur", &Perturbation::blur, 0, 0, 50, false, "Gaussian blur, sigma in pixels of the image as loaded"},
+      {"brightness", &Perturbation::brightness, 1, 0, 10, true, "intensities multiplied by this factor, clipped to 0-255"},
+      {"depth_noise", &Perturbation::depth_noise, 0, 0, 1, false, "Gaussian depth noise, metres at 1 m (grows with depth squared)"},
+      {"drop_frames", &Perturbation::drop_frames, 0, 0, 0.95, false, "share of the frames dropped at random (the others keep their stamps)"},
+      {"resolution", &Perturbation::resolution, 1, 0.05, 1, false, "images, depth and intrinsics scaled by this factor"},
+  };
+  return axes;
+}
+
+const PerturbAxis* findPerturbAxis(const std::string& name) {
+  for (const PerturbAxis& a : perturbAxes())
+    if (name == a.name) return &a;
+  return nullptr;
+}
+
+std::string perturbAxisNames() {
+  std::string s;
+  for (const PerturbAxis& a : perturbAxes()) s += (s.empty() ? "" : ", ") + std::string(a.name);
+  return s;
+}
+
+bool Perturbation::any() const {
+  for (const PerturbAxis& a : perturbAxes())
+    if (this->*a.field != a.identity) return true;
+  return false;
+}
+
+nlohmann::json Perturbation::toJson() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const PerturbAxis& a : perturbAxes())
+    if (this->*a.field != a.identity) j[a.name] = this->*a.field;
+  if (!j.empty()) j["seed"] = seed;
+  return j;
+}
+
+Perturbation Perturbation::fromJson(const nlohmann::json& j) {
+  Perturbation p;
+  for (const PerturbAxis& a : perturbAxes()) p.*a.field = j.value(a.name, a.identity);
+  p.seed = j.value("seed", 0u);
+  return p;
+}
+
+std::string Perturbation::set(const std::string& name, double level) {
+  const PerturbAxis* a = findPerturbAxis(name);
+  if (!a) return "unknown perturbation '" + name + "' (" + perturbAxisNames() + ")";
+  if (!std::isfinite(level) || level > a->hi || level < a->lo || (a->lo_open && level == a->lo)) {
+    char b[160];
+    std::snprintf(b, sizeof b, "level %g is outside %s%g, %g] (%s)", level, a->lo_open ? "(" : "[", a->lo, a->hi, a->what);
+    return b;
+  }
+  this->*a->field = level;
+  return "";
+}
+
+namespace {
+// A generator of its own for each (seed, frame, use): the same numbers whatever else was loaded.
+std::uint64_t mix(std::uint64_t seed, std::uint64_t frame, std::uint64_t salt) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL ^ (frame + 0x632BE59BD9B4E019ULL) * 0xBF58476D1CE4E5B9ULL ^ salt * 0x94D049BB133111EBULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return (z ^ (z >> 31)) | 1;  // cv::RNG treats 0 as "pick a default"
+}
+}  // namespace
+
+void perturbImage(cv::Mat& image, const Perturbation& p, std::size_t frame) {
+  if (!p.changesImages() || image.empty()) return;
+  if (image.depth() != CV_8U) throw std::invalid_argument("perturbImage: an 8-bit image is expected");
+  cv::Mat f;
+  image.convertTo(f, CV_32F, p.brightness);
+  if (p.blur > 0) cv::GaussianBlur(f, f, cv::Size(0, 0), p.blur, p.blur, cv::BORDER_REFLECT_101);
+  if (p.image_noise > 0) {
+    cv::Mat n(image.rows, image.cols, CV_32F);
+    cv::RNG rng(mix(p.seed, frame, 1));
+    rng.fill(n, cv::RNG::NORMAL, 0.0, p.image_noise);
+    if (f.channels() > 1) {
+      std::vector<cv::Mat> same(static_cast<std::size_t>(f.channels()), n);
+      cv::merge(same, n);
+    }
+    f += n;
+  }
+  f.convertTo(image, image.type());  // rounded and clipped to 0..255
+}
+
+void perturbDepth(cv::Mat& depth, const Perturbation& p, std::size_t frame) {
+  if (!p.changesDepth() || depth.empty()) return;
+  if (depth.type() != CV_32F) throw std::invalid_argument("perturbDepth: depth in metres (32-bit float) is expected");
+  cv::Mat n(depth.rows, depth.cols, CV_32F);
+  cv::RNG rng(mix(p.seed, frame, 2));
+  rng.fill(n, cv::RNG::NORMAL, 0.0, 1.0);
+  for (int y = 0; y < depth.rows; ++y) {
+    float* z = depth.ptr<float>(y);
+    const float* e = n.ptr<float>(y);
+    for (int x = 0; x < depth.cols; ++x) {
+      if (!(z[x] > 0)) continue;
+      const float v = z[x] + e[x] * static_cast<float>(p.depth_noise) * z[x] * z[x];
+      z[x] = v > 0 ? v : 0.0f;
+    }
+  }
+}
+
+std::vector<std::size_t> keptFrames(std::size_t n, const Perturbation& p) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::size_t drop = static_cast<std::size_t>(std::llround(p.drop_frames * static_cast<double>(n)));
+  if (n < 2) drop = 0;
+  else drop = std::min(drop, n - 2);
+  // Fisher-Yates with the generator's raw numbers (std::shuffle's algorithm is the library's).
+  std::mt19937_64 rng(mix(p.seed, 0, 3));
+  for (std::size_t i = 0; i < drop; ++i) {
+    const std::size_t j = i + static_cast<std::size_t>(rng() % (n - i));
+    std::swap(order[i], order[j]);
+  }
+  std::vector<std::size_t> keep(order.begin() + static_cast<std::ptrdiff_t>(drop), order.end());
+  std::sort(keep.begin(), keep.end());
+  return keep;
+}
+
+std::vector<nlohmann::json> perturbationLevels(const nlohmann::json& axes, bool grid) {
+  if (!axes.is_object() || axes.empty()) throw std::invalid_argument("must be a mapping of perturbation: [levels] (" + perturbAxisNames() + ")");
+  nlohmann::json identity = nlohmann::json::object();
+  for (const auto& [k, v] : axes.items()) {
+    const PerturbAxis* a = findPerturbAxis(k);
+    if (!a) throw std::invalid_argument(k + ": unknown perturbation (" + perturbAxisNames() + ")");
+    if (!v.is_array() || v.empty()) throw std::invalid_argument(k + ": must be a non-empty list of levels");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_number()) throw std::invalid_argument(k + ": levels must be numbers");
+      Perturbation p;
+      const std::string why = p.set(k, v[i].get<double>());
+      if (!why.empty()) throw std::invalid_argument(k + ": " + why);
+      for (std::size_t j = 0; j < i; ++j)
+        if (v[j].get<double>() == v[i].get<double>()) throw std::invalid_argument(k + ": level " + v[i].dump() + " is listed twice");
+    }
+    identity[k] = a->identity;
+  }
+  std::vector<nlohmann::json> out;
+  auto seen = [&](const nlohmann::json& l) {
+    for (const auto& o : out) {
+      bool same = true;
+      for (const auto& [k, v] : l.items()) same = same && o[k].get<double>() == v.get<double>();
+      if (same) return true;
+    }
+    return false;
+  };
+  if (grid) {
+    out.push_back(nlohmann::json::object());
+    for (const auto& [k, v] : axes.items()) {
+      std::vector<nlohmann::json> next;
+      for (const auto& c : out)
+        for (const auto& x : v) {
+          nlohmann::json d = c;
+          d[k] = x;
+          next.push_back(std::move(d));
+          if (next.size() > 10000) throw std::invalid_argument(k + ": more than 10000 combinations");
+        }
+      out = std::move(next);
+    }
+    return out;
+  }
+  for (const auto& [k, v] : axes.items())
+    for (const auto& x : v) {
+      nlohmann::json l = identity;
+      l[k] = x;
+      if (!seen(l)) out.push_back(std::move(l));  // the unperturbed copy, once
+    }
+  return out;
+}
+
+std::string perturbationName(const std::string& base, const nlohmann::json& levels) {
+  std::string s;
+  for (const auto& [k, v] : levels.items()) {  // nlohmann's objects iterate in name order
+    const PerturbAxis* a = findPerturbAxis(k);
+    if (a && v.get<double>() == a->identity) continue;
+    s += (s.empty() ? "" : ",") + k + "=" + v.dump();
+  }
+  return s.empty() ? base : base + "[" + s + "]";
+}
+
+}  // namespace bench
