@@ -74,6 +74,7 @@ target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)
 add_library(bench_c2m STATIC
   src/c2m/point_triangle.cc
   src/c2m/aabb_tree.cc
+  src/c2m/pseudo_normals.cc
   src/c2m/c2m.cc
 )
 target_include_directories(bench_c2m PUBLIC ${CMAKE_SOURCE_DIR})

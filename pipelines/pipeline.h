@@ -37,6 +37,11 @@ class Pipeline {
   virtual ~Pipeline() = default;
   // Throws on failure (the runner records the run as failed with the message).
   virtual void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) = 0;
+  // What `data` lacks for this pipeline (depth, one camera for all images, a model, enough
+  // frames), or "" when nothing is missing. Checked for every (dataset, pipeline) pair before a
+  // matrix starts any run (a config error), and by each run before it starts. A program missing
+  // on this machine is not a requirement of the data: its runs fail with the reason.
+  virtual std::string unmetRequirement(const Dataset& data) const { (void)data; return ""; }
   // Versions of external tools it drives, for the run record (e.g. {"colmap": "3.8"}).
   virtual nlohmann::json toolVersions() const { return nlohmann::json::object(); }
 };

@@ -8,8 +8,8 @@ datasets (ATE and registered fraction against each perturbation's level, one lin
 breaks). PDF and PNG, deterministic, sized for a two-column paper (3.4 in wide).
 
 usage: scripts/figures.py RESULTS_DIR [OUT_DIR] [REPORT_JSON]   (default OUT_DIR: RESULTS_DIR/figures)
-REPORT_JSON: `bench report --format json` of the same folder (bench report --figures passes it); the robustness
-curves and their break levels come from it.
+REPORT_JSON: `bench report --format json` of the same folder (bench report --figures passes it); the sweep and
+robustness figures (which settings count, the break levels) come from it.
 """
 import json
 import os
@@ -217,54 +217,39 @@ def relative_lengths(run_dir, summary, out):
     return made
 
 
-def mean_ci(values, mean):
-    """95 % percentile-bootstrap interval of the mean of the repeats (seeded: figures are
-    deterministic); the mean itself when there is one repeat."""
-    if len(values) < 2:
-        return mean, mean
-    import numpy as np
-    rng = np.random.default_rng(1)
-    v = np.asarray(values, dtype=float)
-    means = v[rng.integers(0, len(v), size=(2000, len(v)))].mean(axis=1)
-    return float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))
-
-
-def sweeps(summary, out, key="ate_rmse"):
-    """Parameter sweeps (pipelines with sweep:): ATE against each swept parameter, one line per
-    dataset with its 95 % CI band; with several parameters, each point is the best combination of
-    the others at that value (the profile). A value whose combinations all failed is marked x."""
+def sweeps(report, datasets, out):
+    """Parameter sweeps (pipelines with sweep:) as the report model has them: ATE against each swept
+    parameter, one line per dataset with its 95 % CI band; with several parameters, each point is
+    the best sound combination of the others at that value (the profile). A value without a sound
+    combination (all failed, diverged or registered too little) is marked x, never drawn as zero."""
     made = []
-    bases = {}
-    for r in summary["rows"]:
-        if isinstance(r.get("sweep"), dict):
-            bases.setdefault(r["sweep"]["base"], []).append(r)
-    for base, rows in bases.items():
-        params = sorted(rows[0]["sweep"]["params"])
+    if report is None:
+        return made
+    for sw in report.get("sweeps", []):
+        base, params, combos = sw["base"], sw["params"], sw["combinations"]
         for p in params:
             # The values as written (JSON text): numbers along a numeric axis, anything else in order.
-            xs_all = {json.dumps(r["sweep"]["params"][p]) for r in rows}
+            xs_all = {json.dumps(c["values"][p]) for c in combos}
             numeric = all(isinstance(json.loads(x), (int, float)) and not isinstance(json.loads(x), bool) for x in xs_all)
             xs_all = sorted(xs_all, key=(lambda x: json.loads(x)) if numeric else None)
             pos = {x: (json.loads(x) if numeric else i) for i, x in enumerate(xs_all)}
             fig, ax = plt.subplots(figsize=(3.4, 2.0))
-            for d in summary["datasets"]:
+            for d in datasets:
                 pts, failed = [], []
                 for x in xs_all:
-                    cands = [r for r in rows if r["dataset"] == d and json.dumps(r["sweep"]["params"][p]) == x]
-                    good = [r for r in cands if r["ok"] and key in r["metrics"]]
+                    cells = [c["cells"].get(d) for c in combos if json.dumps(c["values"][p]) == x]
+                    good = [c for c in cells if isinstance(c, dict) and c.get("sound", True)]
                     if good:
-                        b = min(good, key=lambda r: r["metrics"][key]["mean"])
-                        m = b["metrics"][key]
-                        lo, hi = mean_ci(m.get("values", []), m["mean"])
-                        pts.append((pos[x], m["mean"], lo, hi))
-                    elif cands:
+                        b = min(good, key=lambda c: c["mean"])
+                        pts.append((pos[x], b["mean"], b["ci95"][0], b["ci95"][1]))
+                    elif any(c is not None for c in cells):
                         failed.append(pos[x])
                 if not pts and not failed:
                     continue
                 line = ax.plot([q[0] for q in pts], [q[1] for q in pts], "o-", markersize=2, label=d)[0]
                 ax.fill_between([q[0] for q in pts], [q[2] for q in pts], [q[3] for q in pts], alpha=0.25, color=line.get_color())
-                for x in failed:  # a failed setting is marked, never drawn as zero
-                    ax.text(x, ax.get_ylim()[0], "×", ha="center", va="bottom", color="red")
+                for x in failed:
+                    ax.plot([x], [0], marker="x", color="red", markersize=4, clip_on=False)
             if not numeric:
                 ax.set_xticks(list(pos.values()))
                 ax.set_xticklabels([x.strip('"') for x in xs_all])
@@ -337,10 +322,10 @@ def main():
     report = json.load(open(sys.argv[3])) if len(sys.argv) > 3 else None
     os.makedirs(out, exist_ok=True)
     made = (bars(summary, out) + trajectories(run_dir, summary, out) + registration_time(run_dir, summary, out) + c2m(run_dir, summary, out)
-            + relative_lengths(run_dir, summary, out) + sweeps(summary, out) + robustness(report, out))
+            + relative_lengths(run_dir, summary, out) + sweeps(report, summary["datasets"], out) + robustness(report, out))
     print(f"{len(made)} figures (PDF and PNG) in {out}")
-    if report is None and any(isinstance(r.get("perturbation"), dict) for r in summary["rows"]):
-        print("robustness figures: give the report (bench report RESULTS_DIR --figures OUT_DIR does)")
+    if report is None and any(isinstance(r.get("perturbation"), dict) or isinstance(r.get("sweep"), dict) for r in summary["rows"]):
+        print("sweep and robustness figures: give the report (bench report RESULTS_DIR --figures OUT_DIR does)")
 
 
 if __name__ == "__main__":

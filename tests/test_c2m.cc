@@ -41,9 +41,10 @@ TriangleMesh unitCube() { return unitCubeMesh(); }
 TEST(C2M, CubeDistancesAndSigns) {
   const TriangleMesh m = unitCube();
   const AabbTree tree(m.vertices, m.triangles);
+  const PseudoNormals normals(m.vertices, m.triangles);
   std::vector<Eigen::Vector3f> pts = {{0.5f, 0.5f, 1.5f}, {0.5f, 0.5f, 0.9f}, {2.f, 2.f, 2.f}, {0.5f, -0.25f, 0.5f}, {1.5f, 0.5f, -1.f}};
   C2MOptions o;
-  const std::vector<float> d = cloudToMeshDistances(pts, tree, o);
+  const std::vector<float> d = cloudToMeshDistances(pts, tree, o, &normals);
   EXPECT_NEAR(d[0], 0.5, 1e-6);              // above the top face: outside, positive
   EXPECT_NEAR(d[1], -0.1, 1e-6);             // inside, below the top face: negative
   EXPECT_NEAR(d[2], std::sqrt(3.0), 1e-6);   // nearest is the corner (1, 1, 1)
@@ -81,6 +82,131 @@ TEST(C2M, MatchesBruteForceOnARandomMesh) {
   }
 }
 
+// A prism: the polygon (counter-clockwise in x-y, star-shaped from vertex `fan`) from z = 0 to h,
+// closed and oriented outwards.
+TriangleMesh prism(const std::vector<Eigen::Vector2d>& poly, int fan, double h) {
+  TriangleMesh m;
+  const int n = static_cast<int>(poly.size());
+  for (const auto& p : poly) m.vertices.emplace_back(p.x(), p.y(), 0);
+  for (const auto& p : poly) m.vertices.emplace_back(p.x(), p.y(), h);
+  for (int k = 1; k + 1 < n; ++k) {
+    const int a = fan, b = (fan + k) % n, c = (fan + k + 1) % n;
+    m.triangles.push_back({a, c, b});          // bottom, facing down
+    m.triangles.push_back({n + a, n + b, n + c});  // top, facing up
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    m.triangles.push_back({i, j, n + j});
+    m.triangles.push_back({i, n + j, n + i});
+  }
+  return m;
+}
+
+bool insidePolygon(const std::vector<Eigen::Vector2d>& poly, double x, double y) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y() > y) != (poly[j].y() > y) && x < (poly[j].x() - poly[i].x()) * (y - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
+      in = !in;
+  return in;
+}
+
+TEST(PseudoNormals, ClosedOpenWeldedAndMisorientedMeshes) {
+  const TriangleMesh cube = unitCube();
+  const PseudoNormals closed(cube.vertices, cube.triangles);
+  EXPECT_TRUE(closed.closed());
+  EXPECT_EQ(closed.edges(), 18u);
+  EXPECT_EQ(closed.vertices(), 8u);
+  // One vertex copy per triangle (as many PLY exports store it): welded back, still closed.
+  TriangleMesh soup;
+  for (const auto& t : cube.triangles) {
+    const int b = static_cast<int>(soup.vertices.size());
+    for (int k : t) soup.vertices.push_back(cube.vertices[static_cast<std::size_t>(k)]);
+    soup.triangles.push_back({b, b + 1, b + 2});
+  }
+  EXPECT_TRUE(PseudoNormals(soup.vertices, soup.triangles).closed());
+  // The top face taken away: its 4 rim edges and 4 corners are open.
+  TriangleMesh open = cube;
+  open.triangles.erase(open.triangles.begin() + 2, open.triangles.begin() + 4);
+  const PseudoNormals o(open.vertices, open.triangles);
+  EXPECT_FALSE(o.closed());
+  EXPECT_EQ(o.openEdges(), 4u);  // the rim (the removed face's diagonal is gone with it)
+  EXPECT_EQ(o.openVertices(), 4u);
+  // One triangle turned over: its three edges are not consistently oriented.
+  TriangleMesh flipped = cube;
+  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
+  const PseudoNormals f(flipped.vertices, flipped.triangles);
+  EXPECT_EQ(f.openEdges(), 3u);
+  EXPECT_EQ(f.openVertices(), 3u);
+  // Two cubes touching at one corner: the shared vertex is two fans, open; every edge is closed.
+  TriangleMesh two = cube;
+  for (const auto& v : cube.vertices) two.vertices.push_back(v + V(1, 1, 1));
+  for (const auto& t : cube.triangles) two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  const PseudoNormals bowtie(two.vertices, two.triangles);
+  EXPECT_EQ(bowtie.openEdges(), 0u);
+  EXPECT_EQ(bowtie.openVertices(), 1u);
+}
+
+// Points just outside sharp convex edges and corners and just inside sharp concave ones, in the
+// directions where the nearest triangle's normal can point the wrong way: the pseudo-normal signs
+// every one right, the face normal does not.
+TEST(C2M, PseudoNormalSignsAreRightAtSharpEdgesAndCorners) {
+  const double h = 1.0;
+  const std::vector<std::vector<Eigen::Vector2d>> shapes = {
+      {{0, 0}, {1, 0}, {0.5, 3}},                                               // a knife edge at (0.5, 3): 19 deg
+      {{0, 0}, {2, 0}, {2, 2}, {1.1, 2}, {1, 0.3}, {0.9, 2}, {0, 2}},            // a narrow notch down to (1, 0.3)
+  };
+  const std::vector<int> fans = {0, 4};
+  std::size_t points = 0, wrong_pseudo = 0, wrong_face = 0;
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    const auto& poly = shapes[s];
+    const TriangleMesh m = prism(poly, fans[s], h);
+    const AabbTree tree(m.vertices, m.triangles);
+    const PseudoNormals normals(m.vertices, m.triangles);
+    ASSERT_TRUE(normals.closed());
+    std::vector<Eigen::Vector3f> pts;
+    const int n = static_cast<int>(poly.size());
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d p = poly[static_cast<std::size_t>(i)], a = poly[static_cast<std::size_t>((i + n - 1) % n)], b = poly[static_cast<std::size_t>((i + 1) % n)];
+      // Outward normals of the two walls at this vertical edge.
+      const Eigen::Vector2d d1 = (p - a).normalized(), d2 = (b - p).normalized();
+      const Eigen::Vector2d n1(d1.y(), -d1.x()), n2(d2.y(), -d2.x());
+      const bool convex = d1.x() * d2.y() - d1.y() * d2.x() > 0;
+      for (int k = 0; k <= 20; ++k) {  // across the edge's normal cone, outside a convex edge, inside a concave one
+        const double t = k / 20.0;
+        const Eigen::Vector2d dir = ((1 - t) * n1 + t * n2).normalized() * (convex ? 1.0 : -1.0);
+        for (double z : {0.5 * h, h, 0.0}) {  // the edge's middle, its top and bottom corners
+          for (double up : {0.0, 0.5, 1.0}) {
+            if (z == 0.5 * h && up > 0) continue;
+            const double e = 1e-3, dz = z == h ? up : z == 0 ? -up : 0;
+            const Eigen::Vector3d q = Eigen::Vector3d(p.x() + e * dir.x(), p.y() + e * dir.y(), z + e * dz);
+            pts.emplace_back(q.cast<float>());
+          }
+        }
+      }
+    }
+    // And a cloud around the whole shape.
+    std::mt19937 rng(static_cast<unsigned>(11 + s));
+    std::uniform_real_distribution<double> U(-0.5, 3.5), Z(-0.5, 1.5);
+    for (int i = 0; i < 3000; ++i) pts.emplace_back(static_cast<float>(U(rng)), static_cast<float>(U(rng)), static_cast<float>(Z(rng)));
+    C2MOptions o;
+    const std::vector<float> pseudo = cloudToMeshDistances(pts, tree, o, &normals);
+    o.sign = C2MSign::Face;
+    const std::vector<float> face = cloudToMeshDistances(pts, tree, o);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector3d q = pts[i].cast<double>();
+      const bool inside = q.z() > 0 && q.z() < h && insidePolygon(poly, q.x(), q.y());
+      if (std::abs(pseudo[i]) < 1e-6) continue;  // on the surface: no side
+      ++points;
+      EXPECT_NEAR(std::abs(pseudo[i]), std::abs(face[i]), 1e-12);
+      if ((pseudo[i] < 0) != inside) ++wrong_pseudo;
+      if ((face[i] < 0) != inside) ++wrong_face;
+    }
+  }
+  std::printf("signed against the truth on %zu points: pseudo-normal %zu wrong, face normal %zu wrong\n", points, wrong_pseudo, wrong_face);
+  EXPECT_EQ(wrong_pseudo, 0u) << "of " << points << " points";
+  EXPECT_GT(wrong_face, 10u) << "the face normal is wrong at sharp edges: else these points test nothing";
+}
+
 TEST(C2M, TableOneBlockOnKnownNoise) {
   // Points on the plane z = 0 with Gaussian noise sigma = 0.1 along z.
   TriangleMesh m;
@@ -93,7 +219,8 @@ TEST(C2M, TableOneBlockOnKnownNoise) {
   std::vector<Eigen::Vector3f> pts;
   for (int i = 0; i < 200000; ++i) pts.emplace_back(static_cast<float>(U(rng)), static_cast<float>(U(rng)), static_cast<float>(N(rng)));
   pts.emplace_back(std::nanf(""), 0.f, 0.f);  // a NaN point is counted as invalid, not as zero
-  const C2MStats s = c2mStatistics(cloudToMeshDistances(pts, tree, C2MOptions()), {0.1, 0.2, 0.5});
+  const PseudoNormals normals(m.vertices, m.triangles);
+  const C2MStats s = c2mStatistics(cloudToMeshDistances(pts, tree, C2MOptions(), &normals), {0.1, 0.2, 0.5});
   EXPECT_EQ(s.invalid, 1u);
   EXPECT_NEAR(s.within[0].share, 0.6827, 0.004);  // within one sigma
   EXPECT_NEAR(s.within[1].share, 0.9545, 0.003);
@@ -197,7 +324,8 @@ TEST(C2M, AgreesWithCloudCompare) {
   ASSERT_EQ(cc.size(), cloud.size());
   ASSERT_FALSE(cc.scalars.empty());
   const AabbTree tree(cube.vertices, cube.triangles);
-  const std::vector<float> ours = cloudToMeshDistances(cloud.points, tree, C2MOptions());
+  const PseudoNormals normals(cube.vertices, cube.triangles);
+  const std::vector<float> ours = cloudToMeshDistances(cloud.points, tree, C2MOptions(), &normals);
   double worst = 0;
   for (std::size_t i = 0; i < ours.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(ours[i] - cc.scalars[0].second[i])));
   EXPECT_LT(worst, 1e-5) << "largest per-point difference to CloudCompare's signed C2M";

@@ -26,6 +26,7 @@
 #include "tests/test_cli.h"
 #include "tests/test_data.h"
 #include "tests/test_geodesy.h"
+#include "tests/test_layouts.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -313,6 +314,26 @@ TEST(Runner, MissingColmapIsAClearFailure) {
   const auto m = metrics(d + "/results/t/runs/tiny/colmap/rep-0");
   EXPECT_EQ(m["status"], "failed");
   EXPECT_NE(m["error"].get<std::string>().find("Debian package 'colmap'"), std::string::npos) << m.dump(2);
+}
+
+// What a pipeline needs of a dataset is checked for every pair before any run: rgbd and the
+// tracker's model+vo on data without depth, named together, and nothing runs; with `only:` the
+// rest of the matrix runs.
+TEST(Runner, PipelineRequirementsAreCheckedForEveryPairBeforeAnyRun) {
+  const std::string d = scratchDir("runner-requirements");
+  layouts::writeEuroc(d + "/mav", 6);  // monocular: no depth
+  const std::string head = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: mav\n    type: euroc\n    path: " + d + "/mav\n"
+                           "  - name: tiny\n    type: tum\n    path: " + generatedCorridorFolder("runner-requirements-data", 16, 320, 240) + "\npipelines:\n";
+  const std::string pipes = "  - name: rgbd\n    type: rgbd\n  - name: vo\n    type: tracker\n    params: {mode: vo-only}\n";
+  const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", head + pipes)}, d + "/log.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("dataset 'mav' / pipeline 'rgbd': dataset 'mav' has no depth"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dataset 'mav' / pipeline 'vo': the vo-only mode needs depth"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("dataset 'tiny' /"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d + "/results/t/runs")) << "no run started";
+  const CliRun ok = bench({"run", "--quiet", writeText(d, "c.yaml", head + "  - name: rgbd\n    type: rgbd\n    only: [tiny]\n")}, d + "/log2.txt");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(d + "/results/t/runs/tiny/rgbd/rep-0/metrics.json"));
 }
 
 // bench eval as a command: each option changes what it must, and the figures are the library's.

@@ -49,6 +49,14 @@ std::string colmapVersion(const std::string& binary) {
 
 nlohmann::json ColmapPipeline::toolVersions() const { return {{"colmap", colmapVersion(o_.binary)}}; }
 
+std::string ColmapPipeline::unmetRequirement(const Dataset& data) const {
+  if (data.perFrameIntrinsics())
+    return "dataset '" + data.name + "' has images with intrinsics of their own; the colmap pipeline passes one known camera to COLMAP "
+           "(per-image cameras are not passed yet)";
+  if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames: COLMAP needs at least two images";
+  return "";
+}
+
 void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   if (!programAvailable(o_.binary))
     throw Error("COLMAP is not installed: '" + o_.binary + "' is not on PATH (Debian package 'colmap'; scripts/install-deps.sh installs it)");
@@ -85,9 +93,6 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
   const std::string seed = std::to_string(ctx.seed);
   char params[256];
   // COLMAP puts the centre of the first pixel at (0.5, 0.5); the harness (like OpenCV) at (0, 0).
-  if (data.perFrameIntrinsics())
-    throw Error("dataset '" + data.name + "' has images with intrinsics of their own; the colmap pipeline passes one known camera to "
-                "COLMAP (per-image cameras are not passed yet)");
   std::snprintf(params, sizeof params, "%.10g,%.10g,%.10g,%.10g", data.K.fx, data.K.fy, data.K.cx + 0.5, data.K.cy + 0.5);
   auto step = [&](const std::string& stage, std::vector<std::string> argv) {
     const double s = monotonicSeconds();

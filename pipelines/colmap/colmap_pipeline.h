@@ -25,6 +25,7 @@ class ColmapPipeline : public Pipeline {
  public:
   explicit ColmapPipeline(ColmapOptions o) : o_(std::move(o)) {}
   void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  std::string unmetRequirement(const Dataset& data) const override;
   nlohmann::json toolVersions() const override;
 
  private:

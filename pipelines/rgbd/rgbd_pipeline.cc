@@ -42,10 +42,13 @@ RgbdOptions RgbdOptions::parse(Params& p) {
   return o;
 }
 
+std::string RgbdPipeline::unmetRequirement(const Dataset& data) const {
+  if (!data.hasDepth()) return "dataset '" + data.name + "' has no depth: the rgbd pipeline needs colour and depth frames";
+  if (data.perFrameIntrinsics()) return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
+  return "";
+}
+
 void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  if (!data.hasDepth()) throw Error("dataset '" + data.name + "' has no depth: the rgbd pipeline needs colour and depth frames");
-  if (data.perFrameIntrinsics())
-    throw Error("dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera");
   const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
   RgbdOdometryOptions oo = o_.odometry;
   oo.surf.threads = ctx.threads;

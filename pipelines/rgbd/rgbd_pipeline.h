@@ -18,6 +18,7 @@ class RgbdPipeline : public Pipeline {
  public:
   explicit RgbdPipeline(RgbdOptions o) : o_(std::move(o)) {}
   void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  std::string unmetRequirement(const Dataset& data) const override;
 
  private:
   RgbdOptions o_;

@@ -54,9 +54,13 @@ SfmOptions SfmOptions::parse(Params& p) {
   return o;
 }
 
+std::string SfmPipeline::unmetRequirement(const Dataset& data) const {
+  if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames: the SfM baseline needs at least two images";
+  return "";
+}
+
 void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
-  if (n < 2) throw Error("the SfM baseline needs at least two images");
   SurfOptions so = o_.surf;
   so.threads = ctx.threads;
   // Features (SURF is parallel inside) and each keypoint's colour.

@@ -28,6 +28,7 @@ class SfmPipeline : public Pipeline {
  public:
   explicit SfmPipeline(SfmOptions o) : o_(std::move(o)) {}
   void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  std::string unmetRequirement(const Dataset& data) const override;
 
  private:
   SfmOptions o_;

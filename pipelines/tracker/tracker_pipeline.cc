@@ -102,18 +102,22 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const PinholeK& K
 
 }  // namespace
 
-void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  if (data.frames.empty()) throw Error("dataset '" + data.name + "' has no frames");
+std::string TrackerPipeline::unmetRequirement(const Dataset& data) const {
+  if (data.frames.empty()) return "dataset '" + data.name + "' has no frames";
   const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
-  if (use_vo && !data.hasDepth())
-    throw Error("the " + toString(o_.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)");
-  if (data.perFrameIntrinsics())
-    throw Error("dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera");
-  const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
+  if (use_vo && !data.hasDepth()) return "the " + toString(o_.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)";
+  if (data.perFrameIntrinsics()) return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
   const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
   if (use_model && model_file.empty())
-    throw Error("dataset '" + data.name + "' has no 3D model for the tracker: set the dataset's `model` or the pipeline's `model`");
-  if (use_model && !fs::exists(model_file)) throw Error(model_file + ": model file not found");
+    return "dataset '" + data.name + "' has no 3D model for the tracker: set the dataset's `model` or the pipeline's `model`";
+  if (use_model && !fs::exists(model_file)) return model_file + ": model file not found";
+  return "";
+}
+
+void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
+  const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
+  const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
   // Our own reader checks the model first (unknown keywords, short or non-planar faces, bad
   // indices: file:line), so ViSP only ever sees a model that parses.
   if (use_model) readMesh(model_file);

@@ -28,6 +28,7 @@ class TrackerPipeline : public Pipeline {
  public:
   explicit TrackerPipeline(TrackerOptions o) : o_(std::move(o)) {}
   void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  std::string unmetRequirement(const Dataset& data) const override;
   nlohmann::json toolVersions() const override;
 
  private:

@@ -47,15 +47,19 @@ nlohmann::json VsfmPipeline::toolVersions() const {
   return {{"visualsfm", exe + " (" + std::to_string(fs::file_size(exe, ec)) + " bytes)"}};
 }
 
+std::string VsfmPipeline::unmetRequirement(const Dataset& data) const {
+  if (o_.calibration == "fixed" && data.perFrameIntrinsics())
+    return "dataset '" + data.name + "' has images with intrinsics of their own; calibration: fixed passes one camera (use calibration: free)";
+  return "";
+}
+
 void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  // A program missing on this machine fails the run with the reason (the matrix goes on).
   const std::string exe = findExecutable(o_.binary);
   if (exe.empty())
     throw Error("VisualSFM not found ('" + o_.binary + "' is not an executable path nor on PATH). It is not a Debian package: "
                 "get it from http://ccwu.me/vsfm/ (build it with SiftGPU and PBA as its instructions say), then put VisualSFM on "
                 "PATH or give the pipeline 'binary: /path/to/VisualSFM'");
-  if (o_.calibration == "fixed" && data.perFrameIntrinsics())
-    throw Error("dataset '" + data.name + "' has images with intrinsics of their own; calibration: fixed passes one camera "
-                "(use calibration: free)");
   const fs::path work = fs::path(ctx.work_dir) / "work" / "vsfm";
   fs::remove_all(work);
   const fs::path images = work / "images";

@@ -25,6 +25,7 @@ class VsfmPipeline : public Pipeline {
  public:
   explicit VsfmPipeline(VsfmOptions o) : o_(std::move(o)) {}
   void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  std::string unmetRequirement(const Dataset& data) const override;
   nlohmann::json toolVersions() const override;
 
  private:

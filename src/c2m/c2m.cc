@@ -9,13 +9,25 @@
 
 namespace bench {
 
+C2MSign parseC2MSign(const std::string& s) {
+  if (s == "pseudonormal") return C2MSign::PseudoNormal;
+  if (s == "face") return C2MSign::Face;
+  throw std::invalid_argument("the sign must be pseudonormal (the side of the surface, right at edges and corners) or face (the nearest "
+                              "triangle's normal, as CloudCompare), not '" + s + "'");
+}
+
+const char* toString(C2MSign s) { return s == C2MSign::Face ? "face" : "pseudonormal"; }
+
 void C2MOptions::validate() const {
   if (!(max_distance > 0)) throw std::invalid_argument("c2m: max_distance must be positive");
 }
 
-std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o) {
+std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o,
+                                        const PseudoNormals* normals) {
   o.validate();
   if (tree.triangles() == 0) throw std::invalid_argument("c2m: the mesh has no (non-degenerate) triangles");
+  const bool pseudo = o.signed_distance && o.sign == C2MSign::PseudoNormal;
+  if (pseudo && !normals) throw std::invalid_argument("c2m: signing by pseudo-normals needs the mesh's pseudo-normals");
   std::vector<float> d(points.size(), std::numeric_limits<float>::quiet_NaN());
   // Points are visited in Morton (Z-curve) order, so that consecutive queries are near each other
   // and the previous point's triangle bounds the next search.
@@ -66,7 +78,7 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
       if (n.triangle < 0) continue;
       hint = n.triangle;
       double v = n.distance;
-      if (o.signed_distance && tree.normal(n.triangle).dot(p - n.point) < 0) v = -v;
+      if (o.signed_distance && (pseudo ? normals->at(n.triangle, n.region) : tree.normal(n.triangle)).dot(p - n.point) < 0) v = -v;
       d[i] = static_cast<float>(v);
     }
   });

@@ -1,25 +1,37 @@
 #pragma once
 // Cloud-to-mesh (C2M) distances, as CloudCompare's C2M tool defines them: for every point of a
 // cloud, the exact distance to the nearest triangle of the reference mesh, signed by the side of
-// that triangle's normal (positive in front); and the statistics of the model-aided tracking
+// the mesh the point is on (positive in front): by the angle-weighted pseudo-normal of the
+// closest feature where the surface is closed around it (pseudo_normals.h; right at edges and
+// corners too), else by the nearest triangle's normal (CloudCompare's rule, `face`); and the
+// statistics of the model-aided tracking
 // paper's Table 1 (share of points within each maximum distance, mean and std of their
 // distances), plus rmse, median, percentiles and a histogram. Numerics only.
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "src/c2m/aabb_tree.h"
+#include "src/c2m/pseudo_normals.h"
 
 namespace bench {
 
+enum class C2MSign { PseudoNormal, Face };
+C2MSign parseC2MSign(const std::string& s);  // pseudonormal | face; throws std::invalid_argument
+const char* toString(C2MSign s);
+
 struct C2MOptions {
   bool signed_distance = true;
+  C2MSign sign = C2MSign::PseudoNormal;
   double max_distance = std::numeric_limits<double>::infinity();  // search cap: farther points get NaN
   int threads = 0;
   void validate() const;
 };
 
 // One value per point: signed (or unsigned) distance, NaN for NaN points and points beyond the cap.
-std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o);
+// `normals`: the mesh's pseudo-normals, needed for signed distances with C2MSign::PseudoNormal.
+std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o,
+                                        const PseudoNormals* normals = nullptr);
 
 struct C2MThresholdStats {
   double threshold = 0, share = 0, mean = 0, std = 0;  // of |d| among the points within

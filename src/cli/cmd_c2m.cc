@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <future>
+#include <optional>
 #include <sys/resource.h>
 
 #include "src/c2m/c2m.h"
@@ -17,13 +18,16 @@ namespace bench {
 
 int cmdC2M(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-      std::printf("bench c2m --cloud CLOUD.ply --mesh MESH.{ply,obj,cao,wrl} [--unsigned] [--max-dist D]\n"
+      std::printf("bench c2m --cloud CLOUD.ply --mesh MESH.{ply,obj,cao,wrl} [--unsigned] [--sign pseudonormal|face] [--max-dist D]\n"
                   "          [--thresholds 0.1,0.2,0.5,1.0] [--out OUT.ply] [--colored OUT_COLOR.ply] [--json] [--threads N]\n\n"
-                  "Distance of every cloud point to the nearest mesh triangle (signed by the triangle's normal unless\n"
-                  "--unsigned), the share of points within each threshold with the mean and std of their distances.\n");
+                  "Distance of every cloud point to the nearest mesh triangle, the share of points within each threshold\n"
+                  "with the mean and std of their distances. Signed (unless --unsigned) by the side of the surface:\n"
+                  "pseudonormal (default): the angle-weighted pseudo-normal of the closest face, edge or vertex where\n"
+                  "the surface is closed around it (right at edges and corners), the nearest triangle's normal where it\n"
+                  "is open; face: the nearest triangle's normal everywhere (CloudCompare's rule).\n");
       return 0;
     }
-  const Args a(argc, argv, 2, {"unsigned", "json"}, {"cloud", "mesh", "max-dist", "thresholds", "out", "colored", "threads"});
+  const Args a(argc, argv, 2, {"unsigned", "json"}, {"cloud", "mesh", "max-dist", "thresholds", "out", "colored", "threads", "sign"});
   for (const char* k : {"out", "colored"})
     if (a.has(k)) refuseOverwritingInputs(a.text(k, ""), {a.text("cloud", ""), a.text("mesh", "")}, std::string("bench c2m --") + k);
   if (!a.has("cloud") || !a.has("mesh")) throw Error("--cloud and --mesh are required (bench c2m --help)");
@@ -37,9 +41,18 @@ int cmdC2M(int argc, char** argv) {
   const AabbTree tree(mesh.vertices, mesh.triangles);
   C2MOptions o;
   o.signed_distance = !a.flag("unsigned");
+  try {
+    o.sign = parseC2MSign(a.text("sign", "pseudonormal"));
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("--sign: ") + e.what());
+  }
+  if (a.has("sign") && !o.signed_distance) throw Error("--sign goes with signed distances, not with --unsigned");
+  const bool pseudo = o.signed_distance && o.sign == C2MSign::PseudoNormal;
+  std::optional<PseudoNormals> normals;
+  if (pseudo) normals.emplace(mesh.vertices, mesh.triangles);
   o.max_distance = a.number("max-dist", o.max_distance);
   o.threads = static_cast<int>(a.integer("threads", 0, 0, maxThreads()));
-  const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o);
+  const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o, normals ? &*normals : nullptr);
   const auto t2 = std::chrono::steady_clock::now();
   std::vector<double> th;
   for (const std::string& s : splitFields(a.text("thresholds", "0.1,0.2,0.5,1.0"), true)) {
@@ -57,10 +70,20 @@ int cmdC2M(int argc, char** argv) {
     nlohmann::json j = c2mToJson(st, o.signed_distance);
     j["mesh_triangles"] = mesh.triangles.size();
     j["degenerate_triangles"] = tree.degenerate();
+    if (o.signed_distance) j["sign"] = toString(o.sign);
+    if (normals) j["mesh_topology"] = {{"closed", normals->closed()}, {"edges", normals->edges()}, {"open_edges", normals->openEdges()},
+                                       {"vertices", normals->vertices()}, {"open_vertices", normals->openVertices()}};
     j["timing"] = {{"load_s", load_s}, {"distances_s", dist_s}, {"peak_rss_mb", ru.ru_maxrss / 1024.0}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("mesh %zu triangles (%zu degenerate left out)\n%s", mesh.triangles.size(), tree.degenerate(), c2mToText(st).c_str());
+    std::printf("mesh %zu triangles (%zu degenerate left out)\n", mesh.triangles.size(), tree.degenerate());
+    if (normals)
+      std::printf("signed by pseudo-normals: %s (%zu of %zu edges and %zu of %zu vertices open: signed by their face there)\n",
+                  normals->closed() ? "the mesh is closed" : "the mesh is not closed everywhere", normals->openEdges(), normals->edges(),
+                  normals->openVertices(), normals->vertices());
+    else if (o.signed_distance)
+      std::printf("signed by the nearest triangle's normal (--sign face)\n");
+    std::fputs(c2mToText(st).c_str(), stdout);
     std::printf("time: load %.2f s, distances %.2f s; peak memory %.0f MB\n", load_s, dist_s, ru.ru_maxrss / 1024.0);
   }
   return 0;

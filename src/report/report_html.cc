@@ -160,7 +160,7 @@ void sweepsSection(std::ostream& o, const ReportModel& r) {
             if (v.values[k][p] != xs[j]) continue;
             const ReportCell& c = v.cells[i][k];
             any = any || c.state != CellState::NotRun;
-            if (c.state == CellState::Value && !c.diverged && (!best || c.mean < best->mean)) best = &c;
+            if (v.sound[i][k] && (!best || c.mean < best->mean)) best = &c;
           }
           if (best) {
             ser.x.push_back(at);
@@ -168,7 +168,7 @@ void sweepsSection(std::ostream& o, const ReportModel& r) {
             ser.lo.push_back(best->ci.lo);
             ser.hi.push_back(best->ci.hi);
           } else if (any) {
-            ser.failed_x.push_back(at);
+            ser.failed_x.push_back(at);  // failed, diverged or tracked too little at every combination
           }
         }
         plot.series.push_back(ser);

@@ -44,7 +44,8 @@ std::string reportJson(const ReportModel& r) {
       for (std::size_t i = 0; i < v.datasets.size(); ++i) {
         const ReportCell& x = v.cells[i][k];
         if (x.state == CellState::Failed) c["cells"][v.datasets[i]] = "failed";
-        if (x.state == CellState::Value) c["cells"][v.datasets[i]] = {{"mean", x.mean}, {"std", x.std}, {"n", x.n}, {"ci95", {x.ci.lo, x.ci.hi}}};
+        if (x.state == CellState::Value)
+          c["cells"][v.datasets[i]] = {{"mean", x.mean}, {"std", x.std}, {"n", x.n}, {"ci95", {x.ci.lo, x.ci.hi}}, {"sound", v.sound[i][k] != 0}};
       }
       sv["combinations"].push_back(c);
     }

@@ -220,11 +220,15 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
     const MetricDef* ate = findMetric("ate_rmse");
     for (const std::string& d : r.datasets) {
       std::vector<ReportCell> row;
+      std::vector<char> sound;
       int best = -1;
       for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
         row.push_back(cellOf(s, d, v.pipelines[k], "ate_rmse", seed));
         const ReportCell& c = row.back();
-        if (c.state != CellState::Value || c.diverged) continue;
+        // The best setting is one that tracked: a low ATE over a fifth of the frames is not better.
+        const ReportCell reg = cellOf(s, d, v.pipelines[k], "registered");
+        sound.push_back(c.state == CellState::Value && !c.diverged && !(reg.state == CellState::Value && reg.mean < break_fraction));
+        if (!sound.back()) continue;
         if (best < 0 || (ate->higher_is_better ? c.mean > row[static_cast<std::size_t>(best)].mean : c.mean < row[static_cast<std::size_t>(best)].mean))
           best = static_cast<int>(k);
       }
@@ -232,6 +236,7 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
       if (best >= 0) row[static_cast<std::size_t>(best)].best = true;
       v.datasets.push_back(d);
       v.cells.push_back(row);
+      v.sound.push_back(sound);
       v.best.push_back(best);
     }
   }

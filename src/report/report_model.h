@@ -55,7 +55,8 @@ struct CellNote {
 };
 
 // A parameter sweep (src/config/sweep.h): one entry's combinations side by side per dataset on
-// ATE RMSE, the best of each dataset marked.
+// ATE RMSE, the best of each dataset marked (among the combinations that did not diverge and
+// registered at least `break_fraction` of the frames).
 struct SweepView {
   std::string base;
   std::vector<std::string> params;           // the swept parameters, in name order
@@ -63,6 +64,7 @@ struct SweepView {
   std::vector<nlohmann::json> values;        // [combination] parameter -> value
   std::vector<std::string> datasets;
   std::vector<std::vector<ReportCell>> cells;  // [dataset][combination]
+  std::vector<std::vector<char>> sound;        // [dataset][combination] may be the best (see above)
   std::vector<int> best;                     // [dataset] the best combination, -1: none succeeded
 };
 

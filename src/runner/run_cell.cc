@@ -60,6 +60,8 @@ int cellWork(const std::string& spec_path) {
     cv::setNumThreads(spec.threads);  // OpenCV's own thread pool keeps to the run's share as well
     const Dataset data = loadDataset(spec.dataset);
     std::unique_ptr<Pipeline> p = createPipeline(spec.pipeline.type, Params(spec.pipeline.params, "pipeline.params"));
+    const std::string unmet = p->unmetRequirement(data);
+    if (!unmet.empty()) throw Error(unmet);
     RunContext ctx;
     ctx.work_dir = dir.string();
     ctx.seed = spec.seed;
@@ -163,9 +165,10 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
   // The trajectory's alignment (estimate -> ground truth) applies to the map as well.
   for (auto& p : cloud.points) p = S.apply(Vec3(p.cast<double>())).cast<float>();
   const AabbTree tree(mesh.vertices, mesh.triangles);
+  const PseudoNormals normals(mesh.vertices, mesh.triangles);
   C2MOptions o;
   o.threads = threads;
-  const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o);
+  const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o, &normals);
   const C2MStats st = c2mStatistics(d);
   if (st.measured == 0)
     throw Error("no point of the cloud's " + std::to_string(st.points) + " could be measured against " + data.reference_mesh +
@@ -174,6 +177,8 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
   nlohmann::json j = c2mToJson(st, true);
   j["mesh"] = data.reference_mesh;
   j["mesh_triangles"] = mesh.triangles.size();
+  j["sign"] = toString(o.sign);
+  j["mesh_closed"] = normals.closed();
   // Plausibility (docs/metrics.md): a map whose median distance is a tenth of the whole scene.
   Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
   for (const auto& v : mesh.vertices) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "datasets/loaders/registry.h"
+#include "pipelines/registry.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/report/summary.h"
@@ -131,6 +132,24 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
     }
     fingerprints[d.name] = datasetFingerprint(d);
   }
+  // What each pipeline needs of each dataset (depth, one camera, a model, its program), for every
+  // pair, before any run starts: one message naming them all.
+  std::string unmet;
+  for (const auto& d : cfg.datasets) {
+    Dataset data;
+    try {
+      data = loadDataset(d);
+    } catch (const std::exception&) {
+      continue;  // a dataset that does not load: each of its runs fails with the loader's reason
+    }
+    for (const auto& p : cfg.pipelines) {
+      if (!p.runsOn(d.name)) continue;
+      const std::string why = createPipeline(p.type, Params(p.params, "pipeline.params"))->unmetRequirement(data);
+      if (!why.empty()) unmet += "\n  dataset '" + d.name + "' / pipeline '" + p.name + "': " + why;
+    }
+  }
+  if (!unmet.empty())
+    throw Error(cfg.file + ": some pipelines cannot run on some datasets (leave the pair out with the pipeline's only: [datasets]):" + unmet);
   const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg), fingerprints);
   res.total = static_cast<int>(runs.size());
   ctx.total = res.total;

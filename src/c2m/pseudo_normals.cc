@@ -1,0 +1,127 @@
+#include "src/c2m/pseudo_normals.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace bench {
+
+PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t)
+    : face_normal_(t.size(), Eigen::Vector3d::Zero()), corner_(t.size(), {-1, -1, -1}), edge_(t.size(), {-1, -1, -1}) {
+  // Weld: one id per distinct position.
+  std::vector<int> order(v.size()), weld(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto less = [&](int a, int b) {
+    const Eigen::Vector3d &p = v[static_cast<std::size_t>(a)], &q = v[static_cast<std::size_t>(b)];
+    return p.x() != q.x() ? p.x() < q.x() : p.y() != q.y() ? p.y() < q.y() : p.z() < q.z();
+  };
+  std::sort(order.begin(), order.end(), less);
+  int ids = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (k > 0 && v[static_cast<std::size_t>(order[k])] != v[static_cast<std::size_t>(order[k - 1])]) ++ids;
+    weld[static_cast<std::size_t>(order[k])] = ids;
+  }
+  vertex_normal_.assign(order.empty() ? 0 : static_cast<std::size_t>(ids + 1), Eigen::Vector3d::Zero());
+
+  // Faces (the degenerate ones, which the tree leaves out too, take no part), their angles at
+  // each corner, and one record per directed edge.
+  struct HalfEdge {
+    int lo, hi, tri, slot;
+    bool forward;  // lo -> hi in the face's order
+  };
+  std::vector<HalfEdge> half;
+  half.reserve(3 * t.size());
+  std::vector<int> faces_at(vertex_normal_.size(), 0), first_at(vertex_normal_.size(), -1);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const Eigen::Vector3d& a = v[static_cast<std::size_t>(t[i][0])];
+    const Eigen::Vector3d& b = v[static_cast<std::size_t>(t[i][1])];
+    const Eigen::Vector3d& c = v[static_cast<std::size_t>(t[i][2])];
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    if (!(n.norm() > 1e-14)) continue;
+    face_normal_[i] = n.normalized();
+    const Eigen::Vector3d* p[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      const int w = weld[static_cast<std::size_t>(t[i][static_cast<std::size_t>(k)])];
+      corner_[i][static_cast<std::size_t>(k)] = w;
+      const Eigen::Vector3d u = (*p[(k + 1) % 3] - *p[k]).normalized(), s = (*p[(k + 2) % 3] - *p[k]).normalized();
+      vertex_normal_[static_cast<std::size_t>(w)] += std::acos(std::clamp(u.dot(s), -1.0, 1.0)) * face_normal_[i];
+      ++faces_at[static_cast<std::size_t>(w)];
+      if (first_at[static_cast<std::size_t>(w)] < 0) first_at[static_cast<std::size_t>(w)] = static_cast<int>(i);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int x = corner_[i][static_cast<std::size_t>(k)], y = corner_[i][static_cast<std::size_t>((k + 1) % 3)];
+      half.push_back({std::min(x, y), std::max(x, y), static_cast<int>(i), k, x < y});
+    }
+  }
+  // Edges: the directed edges grouped by their two vertices. Closed: exactly two faces, one in
+  // each direction (consistently oriented).
+  std::sort(half.begin(), half.end(), [](const HalfEdge& a, const HalfEdge& b) { return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi; });
+  std::vector<std::array<int, 2>> edge_tris;
+  for (std::size_t k = 0; k < half.size();) {
+    std::size_t e = k;
+    while (e < half.size() && half[e].lo == half[k].lo && half[e].hi == half[k].hi) ++e;
+    const int id = static_cast<int>(edge_normal_.size());
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t j = k; j < e; ++j) {
+      sum += face_normal_[static_cast<std::size_t>(half[j].tri)];
+      edge_[static_cast<std::size_t>(half[j].tri)][static_cast<std::size_t>(half[j].slot)] = id;
+    }
+    const bool closed = e - k == 2 && half[k].forward != half[k + 1].forward;
+    edge_normal_.push_back(sum);
+    edge_closed_.push_back(closed);
+    edge_tris.push_back({half[k].tri, e - k >= 2 ? half[k + 1].tri : -1});
+    open_edges_ += !closed;
+    k = e;
+  }
+  // Vertices: closed when every edge at it is closed and its faces form one fan (walking across
+  // the edges at the vertex from one face comes back to it after visiting all of them).
+  vertex_closed_.assign(vertex_normal_.size(), 0);
+  for (std::size_t w = 0; w < vertex_normal_.size(); ++w) {
+    if (first_at[w] < 0) continue;  // no face: never the closest point
+    const int start = first_at[w];
+    int tri = start, came = -1, steps = 0;
+    bool ok = true;
+    do {
+      const auto& c = corner_[static_cast<std::size_t>(tri)];
+      const int k = c[0] == static_cast<int>(w) ? 0 : c[1] == static_cast<int>(w) ? 1 : 2;
+      // The two edges of this face at w: from corner k, and into corner k.
+      const int e1 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>(k)], e2 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>((k + 2) % 3)];
+      const int out = e1 != came ? e1 : e2;
+      if (!edge_closed_[static_cast<std::size_t>(out)]) {
+        ok = false;
+        break;
+      }
+      const auto& two = edge_tris[static_cast<std::size_t>(out)];
+      tri = two[0] == tri ? two[1] : two[0];
+      came = out;
+      ++steps;
+    } while (tri != start && steps <= faces_at[w]);
+    vertex_closed_[w] = ok && tri == start && steps == faces_at[w];
+    open_vertices_ += !vertex_closed_[w];
+  }
+}
+
+const Eigen::Vector3d& PseudoNormals::at(int triangle, TriangleRegion region) const {
+  const std::size_t i = static_cast<std::size_t>(triangle);
+  auto edge = [&](int k) -> const Eigen::Vector3d& {
+    const int e = edge_[i][static_cast<std::size_t>(k)];
+    return e >= 0 && edge_closed_[static_cast<std::size_t>(e)] ? edge_normal_[static_cast<std::size_t>(e)] : face_normal_[i];
+  };
+  auto vertex = [&](int k) -> const Eigen::Vector3d& {
+    const int w = corner_[i][static_cast<std::size_t>(k)];
+    return w >= 0 && vertex_closed_[static_cast<std::size_t>(w)] ? vertex_normal_[static_cast<std::size_t>(w)] : face_normal_[i];
+  };
+  switch (region) {
+    case TriangleRegion::Face: return face_normal_[i];
+    case TriangleRegion::EdgeAB: return edge(0);
+    case TriangleRegion::EdgeBC: return edge(1);
+    case TriangleRegion::EdgeCA: return edge(2);
+    case TriangleRegion::VertexA: return vertex(0);
+    case TriangleRegion::VertexB: return vertex(1);
+    case TriangleRegion::VertexC: return vertex(2);
+  }
+  return face_normal_[i];
+}
+
+}  // namespace bench

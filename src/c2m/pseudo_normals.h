@@ -1,0 +1,45 @@
+#pragma once
+// The side of a mesh a point is on, by construction: the angle-weighted pseudo-normal (Bærentzen
+// & Aanæs, "Signed distance computation using the angle weighted pseudonormal", 2005) of the
+// feature the closest point lies on — the face's normal inside a face, the sum of the two faces'
+// normals on an edge, the angle-weighted sum of the incident faces' normals at a vertex. For a
+// closed, consistently oriented surface the sign of (p - closest) . pseudo-normal is the side of
+// p, also at edges and corners where the nearest triangle's own normal can say the wrong thing.
+// Vertices are welded by exact position (meshes stored with one vertex copy per face are common).
+// Where the surface is not closed around an edge or a vertex (a boundary, three faces on one edge,
+// faces oriented against each other, two fans meeting at one vertex), there is no inside there and
+// the nearest triangle's normal is used, as CloudCompare does. Numerics only.
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "src/c2m/point_triangle.h"
+
+namespace bench {
+
+class PseudoNormals {
+ public:
+  PseudoNormals(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles);
+  // The normal that decides the side of a point whose closest point on `triangle` is in `region`
+  // (unit length not guaranteed; only its direction matters).
+  const Eigen::Vector3d& at(int triangle, TriangleRegion region) const;
+
+  // Edges (between welded vertices) that are not shared by exactly two faces of opposite
+  // orientation; vertices whose faces do not form one closed fan. Zero for a closed mesh.
+  std::size_t openEdges() const { return open_edges_; }
+  std::size_t openVertices() const { return open_vertices_; }
+  std::size_t edges() const { return edge_normal_.size(); }
+  std::size_t vertices() const { return vertex_normal_.size(); }
+  bool closed() const { return open_edges_ == 0 && open_vertices_ == 0; }
+
+ private:
+  std::vector<Eigen::Vector3d> face_normal_;            // per input triangle (zero: degenerate)
+  std::vector<std::array<int, 3>> corner_;              // per input triangle: welded vertex of a, b, c
+  std::vector<std::array<int, 3>> edge_;                // per input triangle: edge of ab, bc, ca
+  std::vector<Eigen::Vector3d> edge_normal_, vertex_normal_;
+  std::vector<char> edge_closed_, vertex_closed_;
+  std::size_t open_edges_ = 0, open_vertices_ = 0;
+};
+
+}  // namespace bench
