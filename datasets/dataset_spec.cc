@@ -5,12 +5,6 @@
 
 namespace bench {
 
-bool isKnownDatasetType(const std::string& t) {
-  return t == "tum" || t == "strecha" || t == "7scenes" || t == "eth3d" || t == "euroc" || t == "kitti" || t == "icl-nuim" || t == "castle" || t == "visp-mbt" ||
-         t == "synthetic";
-}
-std::string knownDatasetTypes() { return "tum, strecha, 7scenes, eth3d, euroc, kitti, icl-nuim, castle, visp-mbt, synthetic"; }
-
 std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
 
 

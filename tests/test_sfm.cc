@@ -276,12 +276,10 @@ TEST(SfmPipeline, ImagesOfDifferentSizes) {
   EXPECT_LT(r.ape_translation.rmse, 0.01) << "ATE rmse " << r.ape_translation.rmse;
   const ColmapModel m = readColmapModel(d + "/model");
   EXPECT_EQ(m.cameras.size(), 8u);  // the reference camera and one per smaller image
-  // A pipeline that needs one camera says so.
+  // A pipeline that needs one camera says so (checked before any run: Runner.PipelineRequirements...).
   auto colmap = createPipeline("colmap", Params(nlohmann::json::object(), "params"));
-  RunContext ctx;
-  ctx.work_dir = d;
-  PipelineOutput o2;
-  EXPECT_NE(errorOf([&] { colmap->run(data, ctx, o2); }).find("intrinsics of their own"), std::string::npos);
+  EXPECT_NE(colmap->unmetRequirement(data).find("intrinsics of their own"), std::string::npos);
+  EXPECT_EQ(createPipeline("sfm", Params(nlohmann::json::object(), "params"))->unmetRequirement(data), "");
 }
 
 TEST(SfmPipeline, StrechaFountainAtQuarterResolution) {

@@ -1,6 +1,7 @@
 #include "datasets/loaders/registry.h"
 
 #include <filesystem>
+#include <vector>
 
 #include "datasets/synthetic/generator.h"
 #include "src/util/error.h"
@@ -8,6 +9,38 @@
 namespace bench {
 
 namespace fs = std::filesystem;
+
+namespace {
+// Every dataset type, once: its name and its loader (the synthetic corridor is written in TUM's layout).
+struct DatasetType {
+  const char* name;
+  Dataset (*load)(const DatasetSpec&);
+};
+const std::vector<DatasetType>& datasetTypes() {
+  static const std::vector<DatasetType> t = {{"tum", loadTum},       {"strecha", loadStrecha}, {"7scenes", loadSevenScenes}, {"eth3d", loadEth3d},
+                                             {"euroc", loadEuroc},   {"kitti", loadKitti},     {"icl-nuim", loadIclNuim},    {"castle", loadCastle},
+                                             {"visp-mbt", loadVispMbt}, {"synthetic", loadTum}};
+  return t;
+}
+
+Dataset (*loaderOf(const std::string& type))(const DatasetSpec&) {
+  for (const DatasetType& t : datasetTypes())
+    if (type == t.name) return t.load;
+  throw Error("unknown dataset type '" + type + "' (" + knownDatasetTypes() + ")");
+}
+}  // namespace
+
+bool isKnownDatasetType(const std::string& type) {
+  for (const DatasetType& t : datasetTypes())
+    if (type == t.name) return true;
+  return false;
+}
+
+std::string knownDatasetTypes() {
+  std::string s;
+  for (const DatasetType& t : datasetTypes()) s += (s.empty() ? "" : ", ") + std::string(t.name);
+  return s;
+}
 
 std::string prepareDataset(const DatasetSpec& spec) {
   if (spec.type != "synthetic") return spec.path;
@@ -19,16 +52,7 @@ Dataset loadDataset(const DatasetSpec& spec) {
   spec.validate();
   if (spec.type != "castle" && spec.type != "synthetic" && !fs::exists(spec.path))
     throw Error("dataset '" + spec.name + "': path '" + spec.path + "' does not exist");
-  Dataset d;
-  if (spec.type == "tum" || spec.type == "synthetic") d = loadTum(spec);
-  else if (spec.type == "strecha") d = loadStrecha(spec);
-  else if (spec.type == "7scenes") d = loadSevenScenes(spec);
-  else if (spec.type == "eth3d") d = loadEth3d(spec);
-  else if (spec.type == "euroc") d = loadEuroc(spec);
-  else if (spec.type == "kitti") d = loadKitti(spec);
-  else if (spec.type == "icl-nuim") d = loadIclNuim(spec);
-  else if (spec.type == "castle") d = loadCastle(spec);
-  else if (spec.type == "visp-mbt") d = loadVispMbt(spec);
+  Dataset d = loaderOf(spec.type)(spec);
   d.name = spec.name;
   d.type = spec.type;
   if (d.frames.empty()) throw Error("dataset '" + spec.name + "': no frames found under '" + d.root + "'");

@@ -2,8 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
-#include "pipelines/colmap/colmap_pipeline.h"
+#include "pipelines/registry.h"
 #include "src/io/json_file.h"
 #include "src/runner/identity.h"
 #include "src/runner/versions.h"
@@ -76,9 +77,18 @@ bool runSucceeded(const std::string& dir) { return runState(dir).ok; }
 
 nlohmann::json matrixVersions(const RunConfig& cfg) {
   nlohmann::json versions = harnessVersions();
-  bool uses_colmap = false;
-  for (const auto& p : cfg.pipelines) uses_colmap = uses_colmap || p.type == "colmap";
-  if (uses_colmap) versions["colmap"] = colmapVersion();
+  // The tools each pipeline drives, as the pipeline itself names them (once per type and binary:
+  // a sweep of one program asks it once). Two binaries of one tool are both named.
+  std::set<std::string> asked;
+  for (const auto& p : cfg.pipelines) {
+    const std::string key = p.type + "\n" + p.params.value("binary", std::string());
+    if (!asked.insert(key).second) continue;
+    const nlohmann::json tools = createPipeline(p.type, Params(p.params, "pipeline.params"))->toolVersions();
+    for (const auto& [tool, version] : tools.items()) {
+      if (!versions.contains(tool)) versions[tool] = version;
+      else if (versions[tool] != version) versions[tool + " (" + p.name + ")"] = version;
+    }
+  }
   return versions;
 }
 
