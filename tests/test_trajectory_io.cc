@@ -1,16 +1,40 @@
 // Trajectory files: formats, and bad input named by file and line.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "src/io/trajectory_io.h"
 #include "src/util/error.h"
+#include "src/util/text.h"
 #include "tests/test_paths.h"
 
 namespace bench {
 namespace {
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) { return writeText(dir, name, text); }
+
+// The fast number parse of the trajectory readers accepts exactly what strtod does, to the bit.
+TEST(TrajectoryIo, FastParseAcceptsWhatStrtodAccepts) {
+  for (const char* t : {"1.5", "+1.5", "-0", "0", "1e5", "1.", ".5", "-.5e-3", "1e400", "1e-400", "0x1p3", "nan", "inf", "-inf", "infinity",
+                        "abc", "1.5x", "++1", "+-1", "", "+", "-", "1e", "3.141592653589793238462643", "4.9e-324", "1.7976931348623157e308",
+                        "00012", "1,5", " 1"}) {
+    double a = 0, b = 0;
+    const bool ok_a = parseDouble(std::string(t), a), ok_b = parseDoubleView(std::string_view(t), b);
+    EXPECT_EQ(ok_a, ok_b) << "'" << t << "'";
+    if (ok_a && ok_b && !std::isnan(a)) {
+      EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "'" << t << "'";
+    }
+  }
+  std::vector<std::string_view> f;
+  splitFieldViews("  1\t2,3 ,, 4\r", true, f);
+  EXPECT_EQ(f, (std::vector<std::string_view>{"1", "2", "3", "4"}));
+  splitFieldViews("a b", false, f);
+  EXPECT_EQ(f, (std::vector<std::string_view>{"a", "b"}));
+  splitFieldViews("   ", false, f);
+  EXPECT_TRUE(f.empty());
+}
 
 TEST(TrajectoryIo, ReadsEveryFormat) {
   const std::string d = scratchDir("trajio");

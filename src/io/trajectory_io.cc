@@ -1,11 +1,13 @@
 #include "src/io/trajectory_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "src/io/atomic_file.h"
 #include "src/io/colmap_model.h"
@@ -16,29 +18,51 @@
 namespace bench {
 namespace {
 
-// Reads numeric rows, skipping blank and '#' lines; calls row(fields, line_no).
-template <typename F>
-void forEachRow(const std::string& path, bool commas, F row) {
-  std::ifstream in(path);
+// Reads numeric rows, skipping blank and '#' / '%' lines; calls reserve(lines) once, then
+// row(fields, line_no) with the fields as views into the file's text (read in one go: no
+// allocation per line or field).
+template <typename R, typename F>
+void forEachRow(const std::string& path, bool commas, R reserve, F row) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(path, 0, "cannot open trajectory file");
-  std::string line;
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size >= 0) {  // a file: one read of its size
+    text.resize(static_cast<std::size_t>(size));
+    in.seekg(0);
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  } else {  // a pipe: as it comes
+    in.clear();
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
+  }
+  if (in.bad()) throw fileError(path, 0, "cannot read trajectory file");
+  reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  std::vector<std::string_view> f;
   long no = 0;
-  while (std::getline(in, line)) {
+  for (std::size_t pos = 0; pos < text.size();) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
     ++no;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#' || t[0] == '%') continue;
-    row(splitFields(t, commas), no);
+    splitFieldViews(std::string_view(text).substr(pos, end - pos), commas, f);
+    pos = end + 1;
+    if (f.empty() || f[0][0] == '#' || f[0][0] == '%') continue;
+    row(f, no);
   }
 }
 
-std::vector<double> numbers(const std::vector<std::string>& f, const std::string& path, long line, std::size_t need,
-                            const char* what) {
-  if (f.size() < need)
-    throw fileError(path, line, std::string("expected ") + std::to_string(need) + " numbers (" + what + "), found " +
-                                    std::to_string(f.size()));
-  std::vector<double> v(need);
-  for (std::size_t i = 0; i < need; ++i)
-    if (!parseDouble(f[i], v[i])) throw fileError(path, line, "'" + clip(f[i]) + "' is not a number");
+using Fields = std::vector<std::string_view>;
+
+// The first `need` fields as numbers (into a fixed array: no allocation).
+template <std::size_t N>
+std::array<double, N> numbers(const Fields& f, const std::string& path, long line, const char* what) {
+  if (f.size() < N)
+    throw fileError(path, line, std::string("expected ") + std::to_string(N) + " numbers (" + what + "), found " + std::to_string(f.size()));
+  std::array<double, N> v{};
+  for (std::size_t i = 0; i < N; ++i)
+    if (!parseDoubleView(f[i], v[i])) throw fileError(path, line, "'" + clip(std::string(f[i])) + "' is not a number");
   return v;
 }
 
@@ -99,12 +123,21 @@ Trajectory readTrajectory(const std::string& path, TrajectoryFormat fmt, const s
   throw Error("unreachable trajectory format");
 }
 
+// Room for `n` poses (with stamps) and their line numbers.
+auto reserveFor(Trajectory& t, std::vector<long>& lines, bool stamps) {
+  return [&t, &lines, stamps](std::size_t n) {
+    t.poses.reserve(n);
+    if (stamps) t.stamps.reserve(n);
+    lines.reserve(n);
+  };
+}
+
 Trajectory readTum(const std::string& path) {
   Trajectory t;
   std::vector<long> lines;
-  forEachRow(path, false, [&](const std::vector<std::string>& f, long no) {
+  forEachRow(path, false, reserveFor(t, lines, true), [&](const Fields& f, long no) {
     if (f.size() != 8) throw fileError(path, no, "a TUM line has 8 fields (stamp tx ty tz qx qy qz qw), found " + std::to_string(f.size()));
-    const std::vector<double> v = numbers(f, path, no, 8, "stamp tx ty tz qx qy qz qw");
+    const auto v = numbers<8>(f, path, no, "stamp tx ty tz qx qy qz qw");
     checkQuaternion(v[4], v[5], v[6], v[7], path, no);
     t.push(v[0], poseFromQuaternion(Vec3(v[1], v[2], v[3]), v[4], v[5], v[6], v[7]));
     lines.push_back(no);
@@ -116,9 +149,9 @@ Trajectory readTum(const std::string& path) {
 Trajectory readKitti(const std::string& path, const std::string& times_path) {
   Trajectory t;
   std::vector<long> lines;
-  forEachRow(path, false, [&](const std::vector<std::string>& f, long no) {
+  forEachRow(path, false, reserveFor(t, lines, false), [&](const Fields& f, long no) {
     if (f.size() != 12) throw fileError(path, no, "a KITTI line has 12 numbers (3x4 row-major), found " + std::to_string(f.size()));
-    const std::vector<double> v = numbers(f, path, no, 12, "3x4 row-major pose");
+    const auto v = numbers<12>(f, path, no, "3x4 row-major pose");
     Pose p = Pose::Identity();
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) p(r, c) = v[static_cast<std::size_t>(r * 4 + c)];
@@ -126,8 +159,8 @@ Trajectory readKitti(const std::string& path, const std::string& times_path) {
     lines.push_back(no);
   });
   if (!times_path.empty()) {
-    forEachRow(times_path, false, [&](const std::vector<std::string>& f, long no) {
-      t.stamps.push_back(numbers(f, times_path, no, 1, "time")[0]);
+    forEachRow(times_path, false, [&](std::size_t n) { t.stamps.reserve(n); }, [&](const Fields& f, long no) {
+      t.stamps.push_back(numbers<1>(f, times_path, no, "time")[0]);
     });
     if (t.stamps.size() != t.poses.size())
       throw fileError(times_path, 0, std::to_string(t.stamps.size()) + " times for " + std::to_string(t.poses.size()) +
@@ -140,9 +173,9 @@ Trajectory readKitti(const std::string& path, const std::string& times_path) {
 Trajectory readEuroc(const std::string& path) {
   Trajectory t;
   std::vector<long> lines;
-  forEachRow(path, true, [&](const std::vector<std::string>& f, long no) {
+  forEachRow(path, true, reserveFor(t, lines, true), [&](const Fields& f, long no) {
     // timestamp [ns], p_x, p_y, p_z, q_w, q_x, q_y, q_z, ...
-    const std::vector<double> v = numbers(f, path, no, 8, "timestamp[ns] px py pz qw qx qy qz");
+    const auto v = numbers<8>(f, path, no, "timestamp[ns] px py pz qw qx qy qz");
     checkQuaternion(v[5], v[6], v[7], v[4], path, no);
     t.push(v[0] / 1e9, poseFromQuaternion(Vec3(v[1], v[2], v[3]), v[5], v[6], v[7], v[4]));
     lines.push_back(no);

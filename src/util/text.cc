@@ -1,5 +1,8 @@
 #include "src/util/text.h"
 
+#include <charconv>
+#include <cmath>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
@@ -33,6 +36,30 @@ bool parseDouble(const std::string& s, double& out) {
   errno = 0;
   out = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size() && errno != ERANGE;
+}
+
+void splitFieldViews(std::string_view line, bool commas, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t start = 0;
+  bool in = false;
+  for (std::size_t i = 0; i <= line.size(); ++i) {
+    const char c = i < line.size() ? line[i] : ' ';
+    const bool sep = c == ' ' || c == '\t' || c == '\r' || c == '\n' || (commas && c == ',');
+    if (sep && in) out.push_back(line.substr(start, i - start));
+    if (!sep && !in) start = i;
+    in = !sep;
+  }
+}
+
+bool parseDoubleView(std::string_view s, double& out) {
+  if (s.empty()) return false;
+  // from_chars takes no leading '+' (strtod does); anything else it does not take whole (hex
+  // floats, out of range) goes to strtod, so both accept exactly the same text.
+  const std::string_view t = s.size() > 1 && s[0] == '+' && s[1] != '+' && s[1] != '-' ? s.substr(1) : s;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+  // Subnormal results: strtod reports them as out of range, so its verdict is the one.
+  if (r.ec == std::errc() && r.ptr == t.data() + t.size() && std::fpclassify(out) != FP_SUBNORMAL) return true;
+  return parseDouble(std::string(s), out);
 }
 
 bool parseLong(const std::string& s, long long& out) {

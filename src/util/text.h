@@ -1,6 +1,7 @@
 #pragma once
 // Small text helpers for the line-oriented file formats.
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -10,6 +11,10 @@ namespace bench {
 std::vector<std::string> splitFields(const std::string& line, bool commas = false);
 // Strict number parse: the whole field must be a number ("nan"/"inf" are accepted and returned).
 bool parseDouble(const std::string& s, double& out);
+// The same without copies, for bulk readers: the fields of `line` as views into it (`out` is
+// reused), and a number that must fill the whole field (what strtod accepts, faster).
+void splitFieldViews(std::string_view line, bool commas, std::vector<std::string_view>& out);
+bool parseDoubleView(std::string_view s, double& out);
 bool parseLong(const std::string& s, long long& out);
 std::string trim(const std::string& s);
 bool startsWith(const std::string& s, const std::string& prefix);
