@@ -111,6 +111,7 @@ add_library(bench_datasets STATIC
   datasets/dataset.cc
   datasets/dataset_spec.cc
   datasets/perturbation.cc
+  datasets/perturb_images.cc
   datasets/loaders/tum.cc
   datasets/loaders/strecha.cc
   datasets/loaders/seven_scenes.cc

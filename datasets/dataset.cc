@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "datasets/perturb_images.h"
 #include "src/util/error.h"
 
 namespace bench {

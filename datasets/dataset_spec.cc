@@ -4,6 +4,22 @@
 #include "src/util/error.h"
 
 namespace bench {
+namespace {
+// Every dataset type, once (their loaders: datasets/loaders/registry.cc).
+const char* const kTypes[] = {"tum", "strecha", "7scenes", "eth3d", "euroc", "kitti", "icl-nuim", "castle", "visp-mbt", "synthetic"};
+}  // namespace
+
+bool isKnownDatasetType(const std::string& t) {
+  for (const char* k : kTypes)
+    if (t == k) return true;
+  return false;
+}
+
+std::string knownDatasetTypes() {
+  std::string s;
+  for (const char* k : kTypes) s += (s.empty() ? "" : ", ") + std::string(k);
+  return s;
+}
 
 std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
 

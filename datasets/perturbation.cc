@@ -1,8 +1,8 @@
 #include "datasets/perturbation.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
-#include <opencv2/imgproc.hpp>
 #include <random>
 #include <stdexcept>
 
@@ -65,50 +65,11 @@ std::string Perturbation::set(const std::string& name, double level) {
   return "";
 }
 
-namespace {
-// A generator of its own for each (seed, frame, use): the same numbers whatever else was loaded.
-std::uint64_t mix(std::uint64_t seed, std::uint64_t frame, std::uint64_t salt) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL ^ (frame + 0x632BE59BD9B4E019ULL) * 0xBF58476D1CE4E5B9ULL ^ salt * 0x94D049BB133111EBULL;
+std::uint64_t perturbationSeed(const Perturbation& p, std::uint64_t frame, std::uint64_t use) {
+  std::uint64_t z = p.seed * 0x9E3779B97F4A7C15ULL ^ (frame + 0x632BE59BD9B4E019ULL) * 0xBF58476D1CE4E5B9ULL ^ use * 0x94D049BB133111EBULL;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return (z ^ (z >> 31)) | 1;  // cv::RNG treats 0 as "pick a default"
-}
-}  // namespace
-
-void perturbImage(cv::Mat& image, const Perturbation& p, std::size_t frame) {
-  if (!p.changesImages() || image.empty()) return;
-  if (image.depth() != CV_8U) throw std::invalid_argument("perturbImage: an 8-bit image is expected");
-  cv::Mat f;
-  image.convertTo(f, CV_32F, p.brightness);
-  if (p.blur > 0) cv::GaussianBlur(f, f, cv::Size(0, 0), p.blur, p.blur, cv::BORDER_REFLECT_101);
-  if (p.image_noise > 0) {
-    cv::Mat n(image.rows, image.cols, CV_32F);
-    cv::RNG rng(mix(p.seed, frame, 1));
-    rng.fill(n, cv::RNG::NORMAL, 0.0, p.image_noise);
-    if (f.channels() > 1) {
-      std::vector<cv::Mat> same(static_cast<std::size_t>(f.channels()), n);
-      cv::merge(same, n);
-    }
-    f += n;
-  }
-  f.convertTo(image, image.type());  // rounded and clipped to 0..255
-}
-
-void perturbDepth(cv::Mat& depth, const Perturbation& p, std::size_t frame) {
-  if (!p.changesDepth() || depth.empty()) return;
-  if (depth.type() != CV_32F) throw std::invalid_argument("perturbDepth: depth in metres (32-bit float) is expected");
-  cv::Mat n(depth.rows, depth.cols, CV_32F);
-  cv::RNG rng(mix(p.seed, frame, 2));
-  rng.fill(n, cv::RNG::NORMAL, 0.0, 1.0);
-  for (int y = 0; y < depth.rows; ++y) {
-    float* z = depth.ptr<float>(y);
-    const float* e = n.ptr<float>(y);
-    for (int x = 0; x < depth.cols; ++x) {
-      if (!(z[x] > 0)) continue;
-      const float v = z[x] + e[x] * static_cast<float>(p.depth_noise) * z[x] * z[x];
-      z[x] = v > 0 ? v : 0.0f;
-    }
-  }
+  return (z ^ (z >> 31)) | 1;  // never 0 (cv::RNG treats 0 as "pick a default")
 }
 
 std::vector<std::size_t> keptFrames(std::size_t n, const Perturbation& p) {
@@ -118,7 +79,7 @@ std::vector<std::size_t> keptFrames(std::size_t n, const Perturbation& p) {
   if (n < 2) drop = 0;
   else drop = std::min(drop, n - 2);
   // Fisher-Yates with the generator's raw numbers (std::shuffle's algorithm is the library's).
-  std::mt19937_64 rng(mix(p.seed, 0, 3));
+  std::mt19937_64 rng(perturbationSeed(p, 0, 3));
   for (std::size_t i = 0; i < drop; ++i) {
     const std::size_t j = i + static_cast<std::size_t>(rng() % (n - i));
     std::swap(order[i], order[j]);

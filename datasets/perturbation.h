@@ -2,10 +2,10 @@
 // Perturbations of a dataset's input, applied on load and never written into the dataset's
 // folder: image noise, blur and brightness, depth noise, dropped frames, a lower resolution.
 // Deterministic from a seed (and the frame's number), so every pipeline and every repeat sees
-// the same perturbed data. One table (perturbAxes) declares the axes: the config's parser,
+// the same perturbed data (the images themselves: perturb_images.h). One table (perturbAxes) declares the axes: the config's parser,
 // its checks and docs/data.md's list come from it.
 #include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,12 +42,8 @@ const std::vector<PerturbAxis>& perturbAxes();
 const PerturbAxis* findPerturbAxis(const std::string& name);
 std::string perturbAxisNames();  // "image_noise, blur, ..."
 
-// Blur, brightness, then noise, on an 8-bit grey or colour image (in place). The noise of frame
-// `frame` is the same field whether the image is loaded in colour or grey.
-void perturbImage(cv::Mat& image, const Perturbation& p, std::size_t frame);
-// Depth in metres (CV_32F, 0 = no reading): z + N(0, (depth_noise z^2)^2); readings pushed to or
-// below 0 become no reading.
-void perturbDepth(cv::Mat& depth, const Perturbation& p, std::size_t frame);
+// The seed of the generator for (frame, use): the same numbers whatever else was loaded.
+std::uint64_t perturbationSeed(const Perturbation& p, std::uint64_t frame, std::uint64_t use);
 // Positions (0..n-1, ascending) kept when round(drop_frames * n) of n frames are dropped at
 // random; at least two are kept.
 std::vector<std::size_t> keptFrames(std::size_t n, const Perturbation& p);

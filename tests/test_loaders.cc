@@ -1,6 +1,9 @@
 // Dataset loaders on small fixtures written here, and on the real data when it is present.
 #include <gtest/gtest.h>
 
+#include "pipelines/registry.h"
+#include "src/util/text.h"
+
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -32,6 +35,12 @@ DatasetSpec spec(const std::string& type, const std::string& path) {
   s.type = type;
   s.path = path;
   return s;
+}
+
+TEST(Loaders, EveryTypeHasALoader) {
+  for (const std::string& t : splitFields(knownDatasetTypes(), true)) EXPECT_TRUE(hasDatasetLoader(t)) << t;
+  EXPECT_FALSE(hasDatasetLoader("no-such-layout"));
+  for (const std::string& t : splitFields(knownPipelineTypes(), true)) EXPECT_NO_THROW(createPipeline(t, Params(t == "external" ? nlohmann::json{{"command", "true"}} : nlohmann::json::object(), "params"))) << t;
 }
 
 TEST(Loaders, TumAssociatesDepthAndGroundTruth) {

@@ -11,7 +11,8 @@ namespace bench {
 namespace fs = std::filesystem;
 
 namespace {
-// Every dataset type, once: its name and its loader (the synthetic corridor is written in TUM's layout).
+// The loader of every dataset type (datasets/dataset_types.h names them; Loaders.EveryTypeHasALoader
+// checks the two agree). The synthetic corridor is written in TUM's layout.
 struct DatasetType {
   const char* name;
   Dataset (*load)(const DatasetSpec&);
@@ -30,16 +31,10 @@ Dataset (*loaderOf(const std::string& type))(const DatasetSpec&) {
 }
 }  // namespace
 
-bool isKnownDatasetType(const std::string& type) {
+bool hasDatasetLoader(const std::string& type) {
   for (const DatasetType& t : datasetTypes())
     if (type == t.name) return true;
   return false;
-}
-
-std::string knownDatasetTypes() {
-  std::string s;
-  for (const DatasetType& t : datasetTypes()) s += (s.empty() ? "" : ", ") + std::string(t.name);
-  return s;
 }
 
 std::string prepareDataset(const DatasetSpec& spec) {

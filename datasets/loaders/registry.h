@@ -8,6 +8,8 @@
 
 namespace bench {
 
+// True when `type` has a loader (every type of knownDatasetTypes() must).
+bool hasDatasetLoader(const std::string& type);
 // Reads the dataset's frame list and ground truth (not the images). For `synthetic`, the
 // dataset must have been generated first (prepareDataset).
 Dataset loadDataset(const DatasetSpec& spec);

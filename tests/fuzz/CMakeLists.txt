@@ -36,6 +36,7 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/src/config/sweep.cc
   ${ROOT}/src/io/output_path.cc
   ${ROOT}/datasets/dataset_spec.cc
+  ${ROOT}/datasets/perturbation.cc
   ${ROOT}/datasets/synthetic/synthetic_options.cc
   ${ROOT}/pipelines/pipeline_types.cc
   ${ROOT}/src/runner/slurm_options.cc
