@@ -90,6 +90,7 @@ add_library(bench_io STATIC
   src/util/error.cc
   src/util/text.cc
   src/util/params.cc
+  src/util/grid.cc
   src/util/subprocess.cc
   src/io/atomic_file.cc
   src/io/trajectory_io.cc

@@ -1,7 +1,11 @@
 #include "datasets/dataset_spec.h"
 
+#include <algorithm>
+#include <iterator>
+
 #include "datasets/dataset_types.h"
 #include "src/util/error.h"
+#include "src/util/text.h"
 
 namespace bench {
 namespace {
@@ -9,17 +13,8 @@ namespace {
 const char* const kTypes[] = {"tum", "strecha", "7scenes", "eth3d", "euroc", "kitti", "icl-nuim", "castle", "visp-mbt", "synthetic"};
 }  // namespace
 
-bool isKnownDatasetType(const std::string& t) {
-  for (const char* k : kTypes)
-    if (t == k) return true;
-  return false;
-}
-
-std::string knownDatasetTypes() {
-  std::string s;
-  for (const char* k : kTypes) s += (s.empty() ? "" : ", ") + std::string(k);
-  return s;
-}
+bool isKnownDatasetType(const std::string& t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); }
+std::string knownDatasetTypes() { return joinNames(kTypes); }
 
 std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
 

@@ -6,6 +6,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "src/util/grid.h"
+#include "src/util/text.h"
+
 namespace bench {
 
 const std::vector<PerturbAxis>& perturbAxes() {
@@ -27,9 +30,9 @@ const PerturbAxis* findPerturbAxis(const std::string& name) {
 }
 
 std::string perturbAxisNames() {
-  std::string s;
-  for (const PerturbAxis& a : perturbAxes()) s += (s.empty() ? "" : ", ") + std::string(a.name);
-  return s;
+  std::vector<const char*> names;
+  for (const PerturbAxis& a : perturbAxes()) names.push_back(a.name);
+  return joinNames(names);
 }
 
 bool Perturbation::any() const {
@@ -115,21 +118,7 @@ std::vector<nlohmann::json> perturbationLevels(const nlohmann::json& axes, bool 
     }
     return false;
   };
-  if (grid) {
-    out.push_back(nlohmann::json::object());
-    for (const auto& [k, v] : axes.items()) {
-      std::vector<nlohmann::json> next;
-      for (const auto& c : out)
-        for (const auto& x : v) {
-          nlohmann::json d = c;
-          d[k] = x;
-          next.push_back(std::move(d));
-          if (next.size() > 10000) throw std::invalid_argument(k + ": more than 10000 combinations");
-        }
-      out = std::move(next);
-    }
-    return out;
-  }
+  if (grid) return gridCombinations(axes, {nlohmann::json::object()}, 10000);
   for (const auto& [k, v] : axes.items())
     for (const auto& x : v) {
       nlohmann::json l = identity;

@@ -1,21 +1,17 @@
 #include "pipelines/pipeline_types.h"
 
+#include <algorithm>
+#include <iterator>
+
+#include "src/util/text.h"
+
 namespace bench {
 namespace {
 // Every pipeline type, once (created by pipelines/registry.cc).
 const char* const kTypes[] = {"sfm", "rgbd", "tracker", "colmap", "vsfm", "external"};
 }  // namespace
 
-bool isKnownPipelineType(const std::string& t) {
-  for (const char* k : kTypes)
-    if (t == k) return true;
-  return false;
-}
-
-std::string knownPipelineTypes() {
-  std::string s;
-  for (const char* k : kTypes) s += (s.empty() ? "" : ", ") + std::string(k);
-  return s;
-}
+bool isKnownPipelineType(const std::string& t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); }
+std::string knownPipelineTypes() { return joinNames(kTypes); }
 
 }  // namespace bench

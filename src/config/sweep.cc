@@ -3,6 +3,8 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "src/util/grid.h"
+
 namespace bench {
 namespace {
 
@@ -36,20 +38,17 @@ std::vector<nlohmann::json> sweepCombinations(const nlohmann::json& grid, const 
     for (const auto& [k, v] : zip.items())
       for (std::size_t i = 0; i < n; ++i) out[i][k] = v[i];
   }
-  if (grid.is_object())
+  if (grid.is_object()) {
     for (const auto& [k, v] : grid.items()) {
       checkList("sweep." + k, v);
       if (zip.is_object() && zip.contains(k)) throw std::invalid_argument("sweep." + k + ": is in zip too");
-      std::vector<nlohmann::json> next;
-      for (const auto& c : out)
-        for (const auto& x : v) {
-          nlohmann::json d = c;
-          d[k] = x;
-          next.push_back(std::move(d));
-          if (next.size() > max) throw std::invalid_argument("sweep: more than " + std::to_string(max) + " combinations");
-        }
-      out = std::move(next);
     }
+    try {
+      out = gridCombinations(grid, std::move(out), max);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument("sweep: more than " + std::to_string(max) + " combinations");
+    }
+  }
   return out;
 }
 

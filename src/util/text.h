@@ -32,6 +32,13 @@ std::string clip(const std::string& s, std::size_t max = 200);
 std::string hashText(const std::string& s);
 // `x` with `decimals` digits after the point ("%.*f").
 std::string fixed(double x, int decimals);
+// "a, b, c": the names of a list, for messages that say what is accepted.
+template <class Names>
+std::string joinNames(const Names& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+  return s;
+}
 // For HTML and SVG text and attributes: & < > " ' escaped.
 std::string xmlEscape(const std::string& s);
 // Reads a whole file; throws bench::Error naming the file when it cannot.
