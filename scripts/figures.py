@@ -248,8 +248,8 @@ def sweeps(report, datasets, out):
                     continue
                 line = ax.plot([q[0] for q in pts], [q[1] for q in pts], "o-", markersize=2, label=d)[0]
                 ax.fill_between([q[0] for q in pts], [q[2] for q in pts], [q[3] for q in pts], alpha=0.25, color=line.get_color())
-                for x in failed:
-                    ax.plot([x], [0], marker="x", color="red", markersize=4, clip_on=False)
+                for x in failed:  # on the axis line (axes coordinates), never a value of zero
+                    ax.plot([x], [0], marker="x", color="red", markersize=4, clip_on=False, transform=ax.get_xaxis_transform())
             if not numeric:
                 ax.set_xticks(list(pos.values()))
                 ax.set_xticklabels([x.strip('"') for x in xs_all])
@@ -290,12 +290,15 @@ def robustness(report, out):
                     if pts:
                         ax.plot([q[0] for q in pts], [q[1] for q in pts], "o-", markersize=2, color=colour, label=p)
                         ax.fill_between([q[0] for q in pts], [q[2] for q in pts], [q[3] for q in pts], alpha=0.2, color=colour)
-                    for x in failed:
-                        ax.plot([x], [0], marker="x", color="red", markersize=4, clip_on=False)
+                    for x in failed:  # on the axis line (axes coordinates), never a value of zero
+                        ax.plot([x], [0], marker="x", color="red", markersize=4, clip_on=False, transform=ax.get_xaxis_transform())
                     if brk is not None:
                         at = [q for q in pts if q[0] == brk]
-                        ax.plot([brk], [at[0][1] if at else 0], marker="o", markersize=7, markerfacecolor="none",
-                                markeredgecolor=colour, clip_on=False)
+                        ring = dict(marker="o", markersize=7, markerfacecolor="none", markeredgecolor=colour, clip_on=False)
+                        if at:
+                            ax.plot([brk], [at[0][1]], **ring)
+                        else:  # it broke by failing: the ring goes round the x on the axis
+                            ax.plot([brk], [0], transform=ax.get_xaxis_transform(), **ring)
             axes[0].set_ylabel("ATE rmse (m)")
             axes[1].set_ylabel("Registered fraction")
             axes[1].set_ylim(0, 1.05)
