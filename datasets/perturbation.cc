@@ -99,6 +99,7 @@ std::vector<nlohmann::json> perturbationLevels(const nlohmann::json& axes, bool 
     const PerturbAxis* a = findPerturbAxis(k);
     if (!a) throw std::invalid_argument(k + ": unknown perturbation (" + perturbAxisNames() + ")");
     if (!v.is_array() || v.empty()) throw std::invalid_argument(k + ": must be a non-empty list of levels");
+    if (v.size() > 1000) throw std::invalid_argument(k + ": at most 1000 levels");
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (!v[i].is_number()) throw std::invalid_argument(k + ": levels must be numbers");
       Perturbation p;
@@ -109,21 +110,18 @@ std::vector<nlohmann::json> perturbationLevels(const nlohmann::json& axes, bool 
     }
     identity[k] = a->identity;
   }
-  std::vector<nlohmann::json> out;
-  auto seen = [&](const nlohmann::json& l) {
-    for (const auto& o : out) {
-      bool same = true;
-      for (const auto& [k, v] : l.items()) same = same && o[k].get<double>() == v.get<double>();
-      if (same) return true;
-    }
-    return false;
-  };
   if (grid) return gridCombinations(axes, {nlohmann::json::object()}, 10000);
+  // One axis at a time; an axis' identity level is the unperturbed copy, made once.
+  std::vector<nlohmann::json> out;
+  bool clean = false;
   for (const auto& [k, v] : axes.items())
     for (const auto& x : v) {
+      const bool is_identity = x.get<double>() == identity[k].get<double>();
+      if (is_identity && clean) continue;
+      clean = clean || is_identity;
       nlohmann::json l = identity;
       l[k] = x;
-      if (!seen(l)) out.push_back(std::move(l));  // the unperturbed copy, once
+      out.push_back(std::move(l));
     }
   return out;
 }
