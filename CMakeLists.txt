@@ -207,10 +207,17 @@ target_link_libraries(bench_harness PUBLIC bench_pipelines bench_geo yaml-cpp PR
 set_source_files_properties(src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS BENCH_DEFAULT_CATALOG="${CMAKE_SOURCE_DIR}/datasets/catalog.yaml")
 
 # --- the CLI: thin ----------------------------------------------------------------------------
-add_executable(bench
+# Two executables. bench-full has every command and links the pipelines' libraries (OpenCV,
+# Ceres, PCL, ViSP: ~300 shared libraries, 0.3 s and 100 MB before main). bench, the one users
+# call, runs the light commands (eval, c2m, model) with the harness's own libraries and hands every
+# other command to bench-full beside it (src/cli/main_lean.cc).
+add_library(bench_cli_common STATIC src/cli/run_command.cc src/cli/eval_flags.cc)
+target_link_libraries(bench_cli_common PUBLIC bench_io)
+add_executable(bench-full
   src/cli/main.cc
   src/cli/cmd_run.cc
   src/cli/cmd_eval.cc
+  src/cli/cmd_eval_run.cc
   src/cli/cmd_synth.cc
   src/cli/cmd_summary.cc
   src/cli/cmd_features.cc
@@ -220,7 +227,15 @@ add_executable(bench
   src/cli/cmd_model.cc
   src/cli/cmd_data.cc
 )
-target_link_libraries(bench PRIVATE bench_harness)
+target_link_libraries(bench-full PRIVATE bench_cli_common bench_harness)
+add_executable(bench
+  src/cli/main_lean.cc
+  src/cli/cmd_eval.cc
+  src/cli/cmd_c2m.cc
+  src/cli/cmd_model.cc
+)
+target_link_libraries(bench PRIVATE bench_cli_common bench_io bench_c2m bench_core)
+add_dependencies(bench bench-full)
 
 # --- tests ----------------------------------------------------------------------------------
 option(BENCH_BUILD_TESTS "Build the test suite" ON)

@@ -13,8 +13,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/bench ] || scripts/build.sh
 command -v CloudCompare >/dev/null || { echo "CloudCompare is not installed (apt-get install cloudcompare)"; exit 1; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+# BENCH_C2M_DIR=DIR keeps the generated scenes and outputs in DIR (to profile or rerun one tool).
+if [ -n "${BENCH_C2M_DIR:-}" ]; then dir=$BENCH_C2M_DIR; mkdir -p "$dir"; else dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT; fi
 
 /usr/bin/python3 - "$dir" <<'PY'
 import sys, numpy as np

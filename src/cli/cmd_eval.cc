@@ -4,55 +4,16 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/eval_flags.h"
 #include "src/core/evaluate.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/io/output_path.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trajectory_io.h"
-#include "datasets/loaders/registry.h"
-#include "src/runner/run_cell.h"
 #include "src/util/text.h"
 
 namespace bench {
-namespace {
-// The evaluation flags over `o` (the defaults, or the options a run was made with).
-void applyEvalFlags(const Args& a, EvalOptions& o) {
-  try {
-    if (a.has("align")) o.alignment = parseAlignment(a.text("align", ""));
-    if (a.has("align-rotation")) o.rotation_fit = parseRotationFit(a.text("align-rotation", ""));
-    if (a.has("rotation-offset")) o.rotation_offset = parseRotationOffset(a.text("rotation-offset", ""));
-    if (a.has("robust")) o.robust.method = parseRobustMethod(a.text("robust", ""));
-    if (a.has("time-offset")) parseTimeOffset(a.text("time-offset", ""), o);
-    if (a.has("lengths")) {
-      const std::string v = a.text("lengths", "");
-      o.relative_lengths.clear();
-      o.relative_lengths_auto = v == "auto";
-      if (!o.relative_lengths_auto)
-        for (const std::string& f : splitFields(v, true)) {
-          char* end = nullptr;
-          const double x = std::strtod(f.c_str(), &end);
-          if (f.empty() || end != f.c_str() + f.size()) throw Error("--lengths: '" + f + "' is not a length in metres (auto, or e.g. 1,2,5)");
-          o.relative_lengths.push_back(x);
-        }
-    }
-    if (a.has("association")) o.association = parseAssociation(a.text("association", ""));
-    if (a.has("delta-unit")) o.rpe.unit = parseDeltaUnit(a.text("delta-unit", ""));
-  } catch (const std::invalid_argument& e) {
-    throw Error(e.what());
-  }
-  o.n_to_align = static_cast<long>(a.integer("n-to-align", o.n_to_align, -1, 1000000000000LL));
-  o.max_diff = a.number("max-diff", o.max_diff);
-  o.rpe.delta = a.number("delta", o.rpe.delta);
-  o.rpe.rel_tol = a.number("rel-tol", o.rpe.rel_tol);
-  o.robust.threshold = a.number("robust-threshold", o.robust.threshold);
-  o.offset_range = a.number("offset-range", o.offset_range);
-  if (a.flag("all-pairs")) o.rpe.all_pairs = true;
-  if (a.flag("kitti-segments")) o.kitti_segments = true;
-  if (a.flag("pose-auc")) o.pose_auc = true;
-  if (a.flag("completeness")) o.completeness = true;
-}
-}  // namespace
 
 int cmdEval(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
@@ -88,26 +49,8 @@ int cmdEval(int argc, char** argv) {
           "of metrics.json, or writes it to FILE.json. The run folder itself is never changed.\n");
       return 0;
     }
-  const Args a(argc, argv, 2, {"json", "all-pairs", "kitti-segments", "pose-auc", "completeness"},
-               {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
-                "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold", "time-offset", "offset-range", "lengths"});
-  if (a.has("run")) {
-    const std::string dir = a.text("run", "");
-    CellSpec spec;
-    try {
-      spec = CellSpec::fromJson(readJsonFile(dir + "/spec.json"));
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(dir + "/spec.json: not the spec of a run (" + clip(e.what()) + ")");
-    }
-    const std::string out = a.text("out", "");
-    if (!out.empty()) refuseInside(out, dir, "--out: a re-evaluation is not written into the run folder it re-evaluates");
-    EvalOptions o = spec.eval;
-    applyEvalFlags(a, o);
-    const nlohmann::json j = evaluateRun(dir, spec.dataset, o, "");
-    if (out.empty()) std::printf("%s\n", j.dump(2).c_str());
-    else writeFileAtomic(out, j.dump(2) + "\n");
-    return 0;
-  }
+  const Args a = evalArgs(argc, argv);
+  if (a.has("run")) throw Error("--run is evaluated by cmdEvalRun (the dispatcher routes it there)");
   if (!a.has("gt") || !a.has("est")) throw Error("--gt FILE and --est FILE are required (bench eval --help)");
   const Trajectory gt = readTrajectory(a.text("gt", ""), parseTrajectoryFormat(a.text("gt-format", "auto")), a.text("gt-times", ""));
   const Trajectory est = readTrajectory(a.text("est", ""), parseTrajectoryFormat(a.text("est-format", "auto")), a.text("est-times", ""));

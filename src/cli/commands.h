@@ -3,6 +3,7 @@
 namespace bench {
 int cmdRun(int argc, char** argv);
 int cmdEval(int argc, char** argv);
+int cmdEvalRun(int argc, char** argv);
 int cmdSynth(int argc, char** argv);
 int cmdCell(int argc, char** argv);
 int cmdTask(int argc, char** argv);

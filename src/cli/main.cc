@@ -1,16 +1,15 @@
-// bench: the benchmark harness command line. Thin: each subcommand parses its arguments and
-// calls the library.
+// bench-full: every bench command, with the pipelines' libraries (OpenCV, Ceres, PCL, ViSP)
+// linked. Users call `bench` (main_lean.cc), which runs the light commands itself and hands the
+// others to this executable. Thin: each subcommand parses its arguments and calls the library.
 #include <cstdio>
 #include <cstring>
-#include <exception>
-#include <new>
-#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "build_info.h"
 #include "src/cli/commands.h"
-#include "src/util/error.h"
-#include "src/util/text.h"
+#include "src/cli/eval_flags.h"
+#include "src/cli/run_command.h"
 
 namespace {
 void usage() {
@@ -41,38 +40,17 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string cmd = argv[1];
-  try {
-    if (cmd == "run") return bench::cmdRun(argc, argv);
-    if (cmd == "eval") return bench::cmdEval(argc, argv);
-    if (cmd == "synth") return bench::cmdSynth(argc, argv);
-    if (cmd == "summary") return bench::cmdSummary(argc, argv);
-    if (cmd == "c2m") return bench::cmdC2M(argc, argv);
-    if (cmd == "compare") return bench::cmdCompare(argc, argv);
-    if (cmd == "report") return bench::cmdReport(argc, argv);
-    if (cmd == "model") return bench::cmdModel(argc, argv);
-    if (cmd == "data") return bench::cmdData(argc, argv);
-    if (cmd == "features-compare") return bench::cmdFeatures(argc, argv);
-    if (cmd == "collect") return bench::cmdCollect(argc, argv);
-    if (cmd == "_cell") return bench::cmdCell(argc, argv);
-    if (cmd == "_task") return bench::cmdTask(argc, argv);
-    if (cmd == "--version") {
-      std::printf("bench %s (%s)\n", BENCH_VERSION, BENCH_GIT_REVISION);
-      return 0;
-    }
-  } catch (const bench::Error& e) {
-    std::fprintf(stderr, "bench %s: error: %s\n", cmd.c_str(), bench::clip(e.what(), 4000).c_str());
-    return 2;
-  } catch (const std::bad_alloc&) {
-    // A library's own words ("std::bad_alloc", "vector::_M_default_append") never reach the user.
-    std::fprintf(stderr, "bench %s: error: out of memory (an input larger than this machine can hold, or a corrupt size in one)\n",
-                 cmd.c_str());
-    return 2;
-  } catch (const std::length_error&) {
-    std::fprintf(stderr, "bench %s: error: an input declares a size too large to hold (corrupt file?)\n", cmd.c_str());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench %s: error: %s\n", cmd.c_str(), bench::clip(e.what(), 4000).c_str());
-    return 2;
+  const std::pair<const char*, bench::CommandFunction> commands[] = {
+      {"run", bench::cmdRun},         {"eval", bench::cmdEval},         {"synth", bench::cmdSynth},
+      {"summary", bench::cmdSummary}, {"c2m", bench::cmdC2M},           {"compare", bench::cmdCompare},
+      {"report", bench::cmdReport},   {"model", bench::cmdModel},       {"data", bench::cmdData},
+      {"features-compare", bench::cmdFeatures}, {"collect", bench::cmdCollect}, {"_cell", bench::cmdCell},
+      {"_task", bench::cmdTask}};
+  for (const auto& [name, fn] : commands)
+    if (cmd == name) return bench::runCommand(name, cmd == "eval" && bench::evalOfARun(argc, argv) ? bench::cmdEvalRun : fn, argc, argv);
+  if (cmd == "--version") {
+    std::printf("bench %s (%s)\n", BENCH_VERSION, BENCH_GIT_REVISION);
+    return 0;
   }
   std::fprintf(stderr, "bench: unknown command '%s'\n\n", cmd.c_str());
   usage();

@@ -1,0 +1,36 @@
+// bench: the command users call. The commands that need only the harness's own light libraries
+// (evaluating trajectories, cloud-to-mesh distances, model conversion) run here, so they start
+// in milliseconds and hold no memory for libraries they do not use; every other command (run,
+// synth, report, data, ...) is handed, with its arguments unchanged, to bench-full in the same
+// folder (exec: same process, same signals and exit code), which links the pipelines' libraries.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <unistd.h>
+#include <utility>
+
+#include "src/cli/commands.h"
+#include "src/cli/eval_flags.h"
+#include "src/cli/run_command.h"
+
+int main(int argc, char** argv) {
+  if (argc >= 2) {
+    const std::string cmd = argv[1];
+    const std::pair<const char*, bench::CommandFunction> lean[] = {{"eval", bench::cmdEval}, {"c2m", bench::cmdC2M}, {"model", bench::cmdModel}};
+    for (const auto& [name, fn] : lean)
+      if (cmd == name && !(cmd == "eval" && bench::evalOfARun(argc, argv))) return bench::runCommand(name, fn, argc, argv);
+  }
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) {
+    std::fprintf(stderr, "bench: error: cannot find the bench executable (/proc/self/exe)\n");
+    return 2;
+  }
+  self[n] = '\0';
+  std::string full(self);
+  full = full.substr(0, full.rfind('/') + 1) + "bench-full";
+  ::execv(full.c_str(), argv);
+  std::fprintf(stderr, "bench: error: cannot start %s (%s); it is built beside bench (cmake --build build)\n", full.c_str(), std::strerror(errno));
+  return 2;
+}
