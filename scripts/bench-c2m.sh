@@ -3,12 +3,15 @@
 # end (load, distances, save) in one run, on two scenes it generates itself:
 #   terrain  a wavy height field, 100,352 triangles; 810,000 points with 5 cm noise and 2 % outliers
 #   city     a city block: 144 closed boxes (buildings, sharp edges and corners) standing 20 cm
-#            above a closed ground slab (touching solids are not a surface with an inside), 275,616
+#            above a closed ground slab (touching solids are not a surface with an inside), 274,752
 #            triangles; 900,000 points near the walls, roofs and open ground with 5 cm noise and
 #            3 % outliers up to 3 m away
-# For each: both times and their ratio, the largest per-point difference of |d|, and on the city
-# the points each tool signs against the truth (inside a box or the slab is negative), counted
-# where |d| > 1e-6 m.
+#   city10m  the scale case: the same block finer, 1,000,832 triangles, and 10,000,000 points
+#            (BENCH_C2M_LARGE=0 leaves it out)
+# For each: both times end to end and their ratio, the distance computation alone as each tool
+# reports it, both peak memories, the largest per-point difference of |d|, and on the cities the
+# points each tool signs against the truth (inside a box or the slab is negative), counted where
+# |d| > 1e-6 m.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/bench ] || scripts/build.sh
@@ -17,7 +20,7 @@ command -v CloudCompare >/dev/null || { echo "CloudCompare is not installed (apt
 if [ -n "${BENCH_C2M_DIR:-}" ]; then dir=$BENCH_C2M_DIR; mkdir -p "$dir"; else dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT; fi
 
 /usr/bin/python3 - "$dir" <<'PY'
-import sys, numpy as np
+import os, sys, numpy as np
 d = sys.argv[1]
 
 def write_mesh(path, v, tri):
@@ -75,68 +78,83 @@ def box(lo, hi, cells):
             tris.append(t if outward else t[:, [0, 2, 1]])
     return pts, np.concatenate(tris)
 
-rng = np.random.default_rng(2)
-verts, faces, boxes = [], [], []
-def add(lo, hi, cells):
-    p, t = box(np.array(lo, float), np.array(hi, float), cells)
-    t += sum(len(x) for x in verts)
-    verts.append(p); faces.append(t); boxes.append((np.array(lo, float), np.array(hi, float)))
-L, cell = 144.0, 12.0
-add([0, 0, -0.5], [L, L, 0], (160, 160, 1))               # the ground slab
-for gx in range(12):
-    for gy in range(12):
-        w, dpt, h = rng.uniform(6, 10), rng.uniform(6, 10), rng.uniform(3, 20)
-        x0, y0 = gx * cell + rng.uniform(1, cell - 1 - w), gy * cell + rng.uniform(1, cell - 1 - dpt)
-        add([x0, y0, 0.2], [x0 + w, y0 + dpt, 0.2 + h], (9, 9, 12))
-v = np.concatenate(verts); t = np.concatenate(faces)
-write_mesh(f"{d}/city-mesh.ply", v, t)
-# Points near the visible surfaces: walls and roofs of the buildings, the ground outside them.
-m = 900000
-area = []
-for k, (lo, hi) in enumerate(boxes[1:]):
-    sx, sy, sz = hi - lo
-    area.append(sx * sy + 2 * (sx + sy) * sz)
-area = np.array(area); ground = L * L - sum((hi - lo)[0] * (hi - lo)[1] for lo, hi in boxes[1:])
-share_ground = ground / (ground + area.sum())
-pts = []
-ng = int(m * share_ground)
-while sum(len(p) for p in pts) < ng:                       # open ground: rejection outside footprints
-    q = np.stack([rng.uniform(0, L, ng), rng.uniform(0, L, ng), np.zeros(ng)], 1)
-    free = np.ones(ng, bool)
-    for lo, hi in boxes[1:]:
-        free &= ~((q[:, 0] >= lo[0]) & (q[:, 0] <= hi[0]) & (q[:, 1] >= lo[1]) & (q[:, 1] <= hi[1]))
-    pts.append(q[free])
-pts = [np.concatenate(pts)[:ng]]
-counts = rng.multinomial(m - ng, area / area.sum())
-for (lo, hi), k in zip(boxes[1:], counts):
-    sx, sy, sz = hi - lo
-    fa = np.array([sx * sy, sy * sz, sy * sz, sx * sz, sx * sz])   # roof, walls -x +x -y +y
-    f = rng.choice(5, k, p=fa / fa.sum()); r = rng.random((k, 3))
-    q = lo + r * (hi - lo)
-    q[f == 0, 2] = hi[2]; q[f == 1, 0] = lo[0]; q[f == 2, 0] = hi[0]; q[f == 3, 1] = lo[1]; q[f == 4, 1] = hi[1]
-    pts.append(q)
-p = np.concatenate(pts)
-p += rng.normal(0, 0.05, p.shape)
-out = rng.random(m) < 0.03
-dirs = rng.normal(size=(out.sum(), 3)); dirs /= np.linalg.norm(dirs, axis=1)[:, None]
-p[out] += dirs * rng.uniform(0, 3, out.sum())[:, None]
-write_cloud(f"{d}/city-cloud.ply", p)
-inside = np.zeros(m, bool)
-for lo, hi in boxes:
-    inside |= np.all((p > lo) & (p < hi), axis=1)
-np.save(f"{d}/city-inside.npy", inside)
-print(f"terrain: 100352 triangles, 810000 points; city: {len(t)} triangles, {m} points ({inside.mean()*100:.1f} % inside)")
+def city(name, slab_cells, box_cells, m, seed):
+    """The city block: closed boxes on a closed slab; m points near the visible faces."""
+    rng = np.random.default_rng(seed)
+    verts, faces, boxes = [], [], []
+    def add(lo, hi, cells):
+        p, t = box(np.array(lo, float), np.array(hi, float), cells)
+        t += sum(len(x) for x in verts)
+        verts.append(p); faces.append(t); boxes.append((np.array(lo, float), np.array(hi, float)))
+    L, cell = 144.0, 12.0
+    add([0, 0, -0.5], [L, L, 0], (slab_cells, slab_cells, 1))               # the ground slab
+    for gx in range(12):
+        for gy in range(12):
+            w, dpt, h = rng.uniform(6, 10), rng.uniform(6, 10), rng.uniform(3, 20)
+            x0, y0 = gx * cell + rng.uniform(1, cell - 1 - w), gy * cell + rng.uniform(1, cell - 1 - dpt)
+            add([x0, y0, 0.2], [x0 + w, y0 + dpt, 0.2 + h], box_cells)
+    v = np.concatenate(verts); t = np.concatenate(faces)
+    write_mesh(f"{d}/{name}-mesh.ply", v, t)
+    # Points near the visible surfaces: walls and roofs of the buildings, the ground outside them.
+    area = []
+    for k, (lo, hi) in enumerate(boxes[1:]):
+        sx, sy, sz = hi - lo
+        area.append(sx * sy + 2 * (sx + sy) * sz)
+    area = np.array(area); ground = L * L - sum((hi - lo)[0] * (hi - lo)[1] for lo, hi in boxes[1:])
+    share_ground = ground / (ground + area.sum())
+    pts = []
+    ng = int(m * share_ground)
+    while sum(len(p) for p in pts) < ng:                       # open ground: rejection outside footprints
+        q = np.stack([rng.uniform(0, L, ng), rng.uniform(0, L, ng), np.zeros(ng)], 1)
+        free = np.ones(ng, bool)
+        for lo, hi in boxes[1:]:
+            free &= ~((q[:, 0] >= lo[0]) & (q[:, 0] <= hi[0]) & (q[:, 1] >= lo[1]) & (q[:, 1] <= hi[1]))
+        pts.append(q[free])
+    pts = [np.concatenate(pts)[:ng]]
+    counts = rng.multinomial(m - ng, area / area.sum())
+    for (lo, hi), k in zip(boxes[1:], counts):
+        sx, sy, sz = hi - lo
+        fa = np.array([sx * sy, sy * sz, sy * sz, sx * sz, sx * sz])   # roof, walls -x +x -y +y
+        f = rng.choice(5, k, p=fa / fa.sum()); r = rng.random((k, 3))
+        q = lo + r * (hi - lo)
+        q[f == 0, 2] = hi[2]; q[f == 1, 0] = lo[0]; q[f == 2, 0] = hi[0]; q[f == 3, 1] = lo[1]; q[f == 4, 1] = hi[1]
+        pts.append(q)
+    p = np.concatenate(pts)
+    p += rng.normal(0, 0.05, p.shape)
+    out = rng.random(m) < 0.03
+    dirs = rng.normal(size=(out.sum(), 3)); dirs /= np.linalg.norm(dirs, axis=1)[:, None]
+    p[out] += dirs * rng.uniform(0, 3, out.sum())[:, None]
+    write_cloud(f"{d}/{name}-cloud.ply", p)
+    inside = np.zeros(m, bool)
+    for lo, hi in boxes:
+        inside |= np.all((p > lo) & (p < hi), axis=1)
+    np.save(f"{d}/{name}-inside.npy", inside)
+    inside_share = inside.mean()
+    print(f"{name}: {len(t)} triangles, {m} points ({inside_share*100:.1f} % inside)")
+
+print("terrain: 100352 triangles, 810000 points")
+city("city", 160, (9, 9, 12), 900000, 2)
+if os.environ.get("BENCH_C2M_LARGE", "1") != "0":
+    # The scale case: ten million points against a million triangles.
+    city("city10m", 320, (16, 16, 24), 10000000, 3)
 PY
 
-for scene in terrain city; do
+scenes="terrain city"
+[ "${BENCH_C2M_LARGE:-1}" = 0 ] || scenes="$scenes city10m"
+for scene in $scenes; do
   t0=$(date +%s.%N)
-  build/bench c2m --cloud "$dir/$scene-cloud.ply" --mesh "$dir/$scene-mesh.ply" --out "$dir/$scene-ours.ply" > "$dir/$scene-ours.txt"
+  /usr/bin/time -f "%M" -o "$dir/$scene-ours.rss" build/bench c2m --cloud "$dir/$scene-cloud.ply" --mesh "$dir/$scene-mesh.ply" \
+    --out "$dir/$scene-ours.ply" > "$dir/$scene-ours.txt"
   t1=$(date +%s.%N)
-  QT_QPA_PLATFORM=offscreen CloudCompare -SILENT -AUTO_SAVE OFF -C_EXPORT_FMT PLY -PLY_EXPORT_FMT BINARY_LE -O "$dir/$scene-cloud.ply" \
-    -O "$dir/$scene-mesh.ply" -C2M_DIST -SAVE_CLOUDS FILE "$dir/$scene-cc.ply" > "$dir/$scene-cc.log" 2>&1
+  QT_QPA_PLATFORM=offscreen /usr/bin/time -f "%M" -o "$dir/$scene-cc.rss" CloudCompare -SILENT -AUTO_SAVE OFF -C_EXPORT_FMT PLY \
+    -PLY_EXPORT_FMT BINARY_LE -O "$dir/$scene-cloud.ply" -O "$dir/$scene-mesh.ply" -C2M_DIST -SAVE_CLOUDS FILE "$dir/$scene-cc.ply" \
+    > "$dir/$scene-cc.log" 2>&1
   t2=$(date +%s.%N)
   echo "== $scene"
   grep -E "^(mesh|signed|time)" "$dir/$scene-ours.txt"
+  echo "distance computation: bench c2m $(sed -n 's/^time: .*distances \([0-9.]*\) s.*/\1/p' "$dir/$scene-ours.txt") s (tree, pseudo-normals and queries)," \
+    "CloudCompare $(grep -o 'Time: [0-9.]*' "$dir/$scene-cc.log" | awk '{s += $2} END {print s}') s (approximate + exact pass)"
+  echo "peak memory: bench c2m $(( $(tail -1 "$dir/$scene-ours.rss") / 1024 )) MB, CloudCompare $(( $(tail -1 "$dir/$scene-cc.rss") / 1024 )) MB"
   /usr/bin/python3 - "$dir" "$scene" "$t0" "$t1" "$t2" <<'PY'
 import os, sys, numpy as np
 d, scene, t0, t1, t2 = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:])

@@ -2,6 +2,8 @@
 // a cloud with known noise, ViSP model loading, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -79,6 +81,88 @@ TEST(C2M, MatchesBruteForceOnARandomMesh) {
     for (const auto& t : m.triangles)
       best = std::min(best, closestPointOnTriangle(pts[i].cast<double>(), m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]).distance2);
     EXPECT_NEAR(d[i], std::sqrt(best), 1e-6);
+  }
+}
+
+// The answer is the same to the bit however the cloud is cut into chunks and threads (ties go to
+// the lower triangle index, not to whichever the traversal met first): a height field of right
+// triangles has many exact ties along the shared diagonals and edges.
+TEST(C2M, ChunksAndThreadsDoNotChangeTheAnswer) {
+  TriangleMesh m;
+  const int n = 40;
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) m.vertices.emplace_back(x * 0.25, y * 0.25, 0.1 * std::sin(x * 0.7) * std::cos(y * 0.4));
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 2, d = a + n + 1;
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  const AabbTree tree(m.vertices, m.triangles);
+  const PseudoNormals normals(m.vertices, m.triangles);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(-1, 11);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 5000; ++i) pts.emplace_back(U(rng), U(rng), U(rng) * 0.1f - 0.5f);
+  for (int i = 0; i < 200; ++i) pts.emplace_back(std::round(U(rng) * 4) / 4, std::round(U(rng) * 4) / 4, 0.5f);  // above vertices: ties
+  pts[17] = Eigen::Vector3f(std::nanf(""), 0, 0);
+  C2MOptions o;
+  const std::vector<float> ref = cloudToMeshDistances(pts, tree, o, &normals);
+  for (const auto& [chunk, threads] : std::vector<std::pair<std::size_t, int>>{{97, 1}, {97, 3}, {1, 2}, {100000, 1}}) {
+    C2MOptions c;
+    c.chunk_points = chunk;
+    c.threads = threads;
+    std::vector<std::pair<std::size_t, std::size_t>> calls;
+    c.progress = [&](std::size_t done, std::size_t total) { calls.emplace_back(done, total); };
+    const std::vector<float> d = cloudToMeshDistances(pts, tree, c, &normals);
+    ASSERT_EQ(d.size(), ref.size());
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (std::isnan(ref[i])) {
+        EXPECT_TRUE(std::isnan(d[i])) << i;
+      } else {
+        EXPECT_EQ(d[i], ref[i]) << "point " << i << ", chunks of " << chunk << ", " << threads << " threads";
+      }
+    }
+    ASSERT_EQ(calls.size(), (pts.size() + chunk - 1) / chunk);
+    for (std::size_t k = 0; k < calls.size(); ++k) {
+      EXPECT_EQ(calls[k].second, pts.size());
+      if (k > 0) {
+        EXPECT_GT(calls[k].first, calls[k - 1].first);
+      }
+    }
+    EXPECT_EQ(calls.back().first, pts.size());
+  }
+  EXPECT_TRUE(std::isnan(ref[17]));
+}
+
+// The median and the percentiles by selection are the sorted array's, exactly.
+TEST(C2M, StatisticsBySelectionEqualTheSortedOnes) {
+  std::mt19937 rng(9);
+  std::lognormal_distribution<float> L(-3, 1);
+  for (std::size_t n : {1u, 2u, 3u, 10u, 101u, 20000u}) {
+    std::vector<float> d;
+    for (std::size_t i = 0; i < n; ++i) d.push_back(i % 3 ? L(rng) : -L(rng));
+    d.push_back(std::nanf(""));
+    const C2MStats s = c2mStatistics(d);
+    std::vector<double> a;
+    for (float v : d)
+      if (std::isfinite(v)) a.push_back(std::abs(v));
+    std::sort(a.begin(), a.end());
+    auto pct = [&](double p) {
+      const double pos = p / 100.0 * static_cast<double>(a.size() - 1);
+      const std::size_t lo = static_cast<std::size_t>(pos), hi = std::min(lo + 1, a.size() - 1);
+      return a[lo] + (a[hi] - a[lo]) * (pos - static_cast<double>(lo));
+    };
+    EXPECT_EQ(s.measured, n);
+    EXPECT_EQ(s.invalid, 1u);
+    EXPECT_EQ(s.median_abs, pct(50)) << n;
+    EXPECT_EQ(s.p90, pct(90)) << n;
+    EXPECT_EQ(s.p95, pct(95)) << n;
+    EXPECT_EQ(s.p99, pct(99)) << n;
+    EXPECT_EQ(s.max_abs, a.back());
+    std::size_t in_bins = 0;
+    for (std::size_t c : s.histogram) in_bins += c;
+    EXPECT_EQ(in_bins, n);
   }
 }
 

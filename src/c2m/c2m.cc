@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
+#include <future>
 #include <stdexcept>
+#include <system_error>
 
 #include "src/util/parallel.h"
 
@@ -21,6 +23,27 @@ const char* toString(C2MSign s) { return s == C2MSign::Face ? "face" : "pseudono
 void C2MOptions::validate() const {
   if (!(max_distance > 0)) throw std::invalid_argument("c2m: max_distance must be positive");
 }
+
+namespace {
+// The tree on this thread, the pseudo-normals (when asked for) on another meanwhile.
+AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo,
+                   std::optional<PseudoNormals>& normals) {
+  if (!pseudo) return AabbTree(v, t);
+  std::future<PseudoNormals> pending;
+  try {
+    pending = std::async(std::launch::async, [&] { return PseudoNormals(v, t); });
+  } catch (const std::system_error&) {  // no thread to be had: one after the other
+    normals.emplace(v, t);
+    return AabbTree(v, t);
+  }
+  AabbTree tree(v, t);
+  normals.emplace(pending.get());
+  return tree;
+}
+}  // namespace
+
+C2MReference::C2MReference(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo)
+    : tree(buildBoth(v, t, pseudo, normals)) {}
 
 std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o,
                                         const PseudoNormals* normals) {
@@ -47,19 +70,26 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
     x = (x | x << 2) & 0x1249249249249249ull;
     return x;
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::uint64_t key = ~0ull;
-    if (points[i].allFinite()) {
+  // In chunks of the input, so that memory beyond the cloud and its distances stays bounded
+  // (32 bytes a point of one chunk) however large the cloud; the answer does not depend on the
+  // order (ties go to the lower triangle index).
+  const std::size_t chunk = std::max<std::size_t>(o.chunk_points, 1);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order, tmp;
+  std::vector<std::size_t> count(65537);
+  for (std::size_t c0 = 0; c0 < points.size(); c0 += chunk) {
+    const std::size_t c1 = std::min(points.size(), c0 + chunk);
+    order.resize(c1 - c0);
+    std::size_t valid = 0;
+    for (std::size_t i = c0; i < c1; ++i) {
+      if (!points[i].allFinite()) continue;
       const Eigen::Vector3f q = ((points[i] - lo).cwiseQuotient(ext) * 2097151.0f).cwiseMax(0.0f).cwiseMin(2097151.0f);
-      key = spread(static_cast<std::uint64_t>(q.x())) | spread(static_cast<std::uint64_t>(q.y())) << 1 | spread(static_cast<std::uint64_t>(q.z())) << 2;
+      const std::uint64_t key = spread(static_cast<std::uint64_t>(q.x())) | spread(static_cast<std::uint64_t>(q.y())) << 1 |
+                                spread(static_cast<std::uint64_t>(q.z())) << 2;
+      order[valid++] = {key, static_cast<std::uint32_t>(i - c0)};
     }
-    order[i] = {key, static_cast<std::uint32_t>(i)};
-  }
-  // LSD radix sort on the 63-bit keys, 16 bits a pass (faster than a comparison sort here).
-  {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> tmp(order.size());
-    std::vector<std::size_t> count(65537);
+    order.resize(valid);
+    // LSD radix sort on the 63-bit keys, 16 bits a pass (faster than a comparison sort here).
+    tmp.resize(valid);
     for (int shift = 0; shift < 64; shift += 16) {
       std::fill(count.begin(), count.end(), 0);
       for (const auto& e : order) ++count[((e.first >> shift) & 0xffff) + 1];
@@ -67,28 +97,28 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
       for (const auto& e : order) tmp[count[(e.first >> shift) & 0xffff]++] = e;
       order.swap(tmp);
     }
+    parallelFor(valid, o.threads, [&](std::size_t b, std::size_t e) {
+      int hint = -1;
+      for (std::size_t k = b; k < e; ++k) {
+        const std::size_t i = c0 + order[k].second;
+        const Eigen::Vector3d p = points[i].cast<double>();
+        const NearestTriangle n = tree.nearest(p, o.max_distance, hint);
+        if (n.triangle < 0) continue;
+        hint = n.triangle;
+        double v = n.distance;
+        if (o.signed_distance && (pseudo ? normals->at(n.triangle, n.region) : tree.normal(n.triangle)).dot(p - n.point) < 0) v = -v;
+        d[i] = static_cast<float>(v);
+      }
+    });
+    if (o.progress) o.progress(c1, points.size());
   }
-  parallelFor(points.size(), o.threads, [&](std::size_t b, std::size_t e) {
-    int hint = -1;
-    for (std::size_t k = b; k < e; ++k) {
-      const std::size_t i = order[k].second;
-      const Eigen::Vector3d p = points[i].cast<double>();
-      if (!p.allFinite()) continue;
-      const NearestTriangle n = tree.nearest(p, o.max_distance, hint);
-      if (n.triangle < 0) continue;
-      hint = n.triangle;
-      double v = n.distance;
-      if (o.signed_distance && (pseudo ? normals->at(n.triangle, n.region) : tree.normal(n.triangle)).dot(p - n.point) < 0) v = -v;
-      d[i] = static_cast<float>(v);
-    }
-  });
   return d;
 }
 
 C2MStats c2mStatistics(const std::vector<float>& distances, const std::vector<double>& thresholds, int bins) {
   C2MStats s;
   s.points = distances.size();
-  std::vector<double> a;
+  std::vector<float> a;  // |d|: exact in float, as d is; half the memory of doubles
   a.reserve(distances.size());
   double sum_signed = 0;
   for (float v : distances) {
@@ -96,7 +126,7 @@ C2MStats c2mStatistics(const std::vector<float>& distances, const std::vector<do
       ++s.invalid;
       continue;
     }
-    a.push_back(std::abs(static_cast<double>(v)));
+    a.push_back(std::abs(v));
     sum_signed += v;
   }
   s.measured = a.size();
@@ -118,23 +148,39 @@ C2MStats c2mStatistics(const std::vector<float>& distances, const std::vector<do
     s.within.push_back(w);
   }
   if (a.empty()) return s;
-  std::sort(a.begin(), a.end());  // once, for the median and the percentiles
-  auto pct = [&](double p) {
-    const double pos = p / 100.0 * static_cast<double>(a.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(pos), hi = std::min(lo + 1, a.size() - 1);
-    return a[lo] + (a[hi] - a[lo]) * (pos - static_cast<double>(lo));
-  };
-  double sum = 0, sum2 = 0;
+  double sum = 0, sum2 = 0;  // in the points' order, before the selection below moves them
   for (double v : a) {
     sum += v;
     sum2 += v * v;
   }
+  // The order statistics the percentiles interpolate between, by selection (each nth_element
+  // on what lies above the previous one) rather than a full sort: the same values, in O(n).
+  const auto rank = [&](double p) { return p / 100.0 * static_cast<double>(a.size() - 1); };
+  std::vector<std::size_t> ks;
+  for (double p : {50.0, 90.0, 95.0, 99.0}) {
+    const std::size_t lo = static_cast<std::size_t>(rank(p));
+    ks.push_back(lo);
+    ks.push_back(std::min(lo + 1, a.size() - 1));
+  }
+  std::sort(ks.begin(), ks.end());
+  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  std::size_t from = 0;
+  for (std::size_t k : ks) {
+    std::nth_element(a.begin() + static_cast<std::ptrdiff_t>(from), a.begin() + static_cast<std::ptrdiff_t>(k), a.end());
+    from = k + 1;
+  }
+  auto pct = [&](double p) {
+    const double pos = rank(p);
+    const std::size_t lo = static_cast<std::size_t>(pos), hi = std::min(lo + 1, a.size() - 1);
+    const double x = a[lo], y = a[hi];
+    return x + (y - x) * (pos - static_cast<double>(lo));
+  };
   const double n = static_cast<double>(a.size());
   s.mean_abs = sum / n;
   s.std_abs = std::sqrt(std::max(0.0, sum2 / n - s.mean_abs * s.mean_abs));
   s.rmse = std::sqrt(sum2 / n);
   s.median_abs = pct(50);
-  s.max_abs = a.back();
+  s.max_abs = *std::max_element(a.begin(), a.end());
   s.mean_signed = sum_signed / n;
   s.p90 = pct(90);
   s.p95 = pct(95);

@@ -7,7 +7,10 @@
 // statistics of the model-aided tracking
 // paper's Table 1 (share of points within each maximum distance, mean and std of their
 // distances), plus rmse, median, percentiles and a histogram. Numerics only.
+#include <cstddef>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +28,17 @@ struct C2MOptions {
   C2MSign sign = C2MSign::PseudoNormal;
   double max_distance = std::numeric_limits<double>::infinity();  // search cap: farther points get NaN
   int threads = 0;
+  std::size_t chunk_points = std::size_t{1} << 20;  // measured at a time (32 bytes of working memory each)
+  std::function<void(std::size_t done, std::size_t total)> progress;  // after each chunk, on the calling thread
   void validate() const;
+};
+
+// The reference mesh made ready for queries: its tree and, for C2MSign::PseudoNormal, its
+// pseudo-normals (built at the same time, on two threads).
+struct C2MReference {
+  C2MReference(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles, bool pseudo_normals);
+  std::optional<PseudoNormals> normals;  // declared first: the tree's construction fills it in
+  AabbTree tree;
 };
 
 // One value per point: signed (or unsigned) distance, NaN for NaN points and points beyond the cap.

@@ -38,7 +38,6 @@ int cmdC2M(int argc, char** argv) {
   const TriangleMesh mesh = mesh_future.get();
   if (cloud.points.empty()) throw Error(a.text("cloud", "") + ": the cloud has no points");
   const auto t1 = std::chrono::steady_clock::now();
-  const AabbTree tree(mesh.vertices, mesh.triangles);
   C2MOptions o;
   o.signed_distance = !a.flag("unsigned");
   try {
@@ -47,11 +46,20 @@ int cmdC2M(int argc, char** argv) {
     throw Error(std::string("--sign: ") + e.what());
   }
   if (a.has("sign") && !o.signed_distance) throw Error("--sign goes with signed distances, not with --unsigned");
-  const bool pseudo = o.signed_distance && o.sign == C2MSign::PseudoNormal;
-  std::optional<PseudoNormals> normals;
-  if (pseudo) normals.emplace(mesh.vertices, mesh.triangles);
+  const C2MReference ref(mesh.vertices, mesh.triangles, o.signed_distance && o.sign == C2MSign::PseudoNormal);
+  const AabbTree& tree = ref.tree;
+  const std::optional<PseudoNormals>& normals = ref.normals;
   o.max_distance = a.number("max-dist", o.max_distance);
   o.threads = static_cast<int>(a.integer("threads", 0, 0, maxThreads()));
+  // A progress line on stderr for clouds of more than one chunk, at most once a second.
+  auto last = std::chrono::steady_clock::now();
+  o.progress = [&](std::size_t done, std::size_t total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (total <= o.chunk_points || (done < total && now - last < std::chrono::seconds(1))) return;
+    last = now;
+    std::fprintf(stderr, "c2m: %zu of %zu points (%.0f %%), %.1f s\n", done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total),
+                 std::chrono::duration<double>(now - t1).count());
+  };
   const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o, normals ? &*normals : nullptr);
   const auto t2 = std::chrono::steady_clock::now();
   std::vector<double> th;

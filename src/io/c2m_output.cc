@@ -44,23 +44,25 @@ std::string c2mToText(const C2MStats& s) {
 
 void writeC2MClouds(const std::string& path, const std::string& colored_path, const std::vector<Eigen::Vector3f>& points,
                     const std::vector<float>& d, double color_max) {
-  PointCloud c;
-  c.points = points;
-  c.scalars.emplace_back("C2M_distance", d);
+  PointCloudView c;  // the caller's arrays, not copies: clouds can be large
+  c.points = &points;
+  c.scalars.emplace_back("C2M_distance", &d);
   writePly(path, c);
   if (colored_path.empty()) return;
   c.scalars.clear();
-  c.colors.reserve(points.size());
+  std::vector<std::array<std::uint8_t, 3>> colors;
+  colors.reserve(points.size());
   for (float v : d) {
     if (!std::isfinite(v)) {
-      c.colors.push_back({128, 128, 128});
+      colors.push_back({128, 128, 128});
       continue;
     }
     const double t = std::min(1.0, std::abs(v) / color_max);
     // blue -> green -> red
     const double r = std::clamp(2 * t - 1, 0.0, 1.0), g = 1 - std::abs(2 * t - 1), bl = std::clamp(1 - 2 * t, 0.0, 1.0);
-    c.colors.push_back({static_cast<std::uint8_t>(255 * r), static_cast<std::uint8_t>(255 * g), static_cast<std::uint8_t>(255 * bl)});
+    colors.push_back({static_cast<std::uint8_t>(255 * r), static_cast<std::uint8_t>(255 * g), static_cast<std::uint8_t>(255 * bl)});
   }
+  c.colors = &colors;
   writePly(colored_path, c);
 }
 

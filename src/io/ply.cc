@@ -1,5 +1,7 @@
 #include "src/io/ply.h"
 
+#include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -228,22 +230,33 @@ void readBody(std::istream& in, const Header& h, const std::string& path, F cb) 
 }  // namespace
 
 void writePly(const std::string& path, const PointCloud& c) {
+  PointCloudView v;
+  v.points = &c.points;
+  if (!c.colors.empty()) v.colors = &c.colors;
+  for (const auto& s : c.scalars) v.scalars.emplace_back(s.first, &s.second);
+  writePly(path, v);
+}
+
+void writePly(const std::string& path, const PointCloudView& c) {
+  const std::size_t n = c.points->size();
+  if ((c.colors && c.colors->size() != n) || std::any_of(c.scalars.begin(), c.scalars.end(), [&](const auto& s) { return s.second->size() != n; }))
+    throw std::invalid_argument("writePly: every per-point field needs one value per point");
   writeFileAtomic(path, [&](std::ostream& o) {
-    o << "ply\nformat binary_little_endian 1.0\ncomment written by slam-bench\nelement vertex " << c.size()
+    o << "ply\nformat binary_little_endian 1.0\ncomment written by slam-bench\nelement vertex " << n
       << "\nproperty float x\nproperty float y\nproperty float z\n";
-    if (!c.colors.empty()) o << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    if (c.colors) o << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
     for (const auto& s : c.scalars) o << "property float " << s.first << "\n";
     o << "end_header\n";
     // Rows are packed into a buffer and written in blocks.
-    const std::size_t row = 12 + (c.colors.empty() ? 0 : 3) + 4 * c.scalars.size();
+    const std::size_t row = 12 + (c.colors ? 3 : 0) + 4 * c.scalars.size();
     std::vector<char> buf;
-    buf.reserve(std::min<std::size_t>(c.size(), 1 << 16) * row);
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      auto add = [&](const void* p, std::size_t n) { buf.insert(buf.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n); };
-      add(c.points[i].data(), 12);
-      if (!c.colors.empty()) add(c.colors[i].data(), 3);
-      for (const auto& s : c.scalars) add(&s.second[i], 4);
-      if (buf.size() >= (1u << 16) * row || i + 1 == c.size()) {
+    buf.reserve(std::min<std::size_t>(n, 1 << 16) * row);
+    for (std::size_t i = 0; i < n; ++i) {
+      auto add = [&](const void* p, std::size_t k) { buf.insert(buf.end(), static_cast<const char*>(p), static_cast<const char*>(p) + k); };
+      add((*c.points)[i].data(), 12);
+      if (c.colors) add((*c.colors)[i].data(), 3);
+      for (const auto& s : c.scalars) add(&(*s.second)[i], 4);
+      if (buf.size() >= (1u << 16) * row || i + 1 == n) {
         o.write(buf.data(), static_cast<std::streamsize>(buf.size()));
         buf.clear();
       }

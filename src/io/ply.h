@@ -23,7 +23,15 @@ struct TriangleMesh {
   std::vector<std::array<std::uint8_t, 3>> vertex_colors;  // optional
 };
 
+// A cloud's arrays held elsewhere, written without copying them (large clouds).
+struct PointCloudView {
+  const std::vector<Eigen::Vector3f>* points = nullptr;
+  const std::vector<std::array<std::uint8_t, 3>>* colors = nullptr;  // null or one per point
+  std::vector<std::pair<std::string, const std::vector<float>*>> scalars;
+};
+
 void writePly(const std::string& path, const PointCloud& cloud);  // atomic, binary
+void writePly(const std::string& path, const PointCloudView& cloud);
 void writePly(const std::string& path, const TriangleMesh& mesh);  // atomic, binary
 // Reads the vertex element (x, y, z, optional red/green/blue and other scalar properties).
 PointCloud readPlyCloud(const std::string& path);
