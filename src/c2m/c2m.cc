@@ -97,7 +97,8 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
       for (const auto& e : order) tmp[count[(e.first >> shift) & 0xffff]++] = e;
       order.swap(tmp);
     }
-    parallelFor(valid, o.threads, [&](std::size_t b, std::size_t e) {
+    // Blocks taken as the threads free up: outliers and edges make some regions slower.
+    parallelForBlocks(valid, o.threads, 4096, [&](std::size_t b, std::size_t e) {
       int hint = -1;
       for (std::size_t k = b; k < e; ++k) {
         const std::size_t i = c0 + order[k].second;

@@ -56,7 +56,21 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
   }
   // Edges: the directed edges grouped by their two vertices. Closed: exactly two faces, one in
   // each direction (consistently oriented).
-  std::sort(half.begin(), half.end(), [](const HalfEdge& a, const HalfEdge& b) { return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi; });
+  // Grouped by a counting sort on the lower vertex, then by the higher one within each (few)
+  // group: linear, where one comparison sort of all of them was the slowest step here. Stable,
+  // so a group keeps the faces' order.
+  {
+    std::vector<std::size_t> start(vertex_normal_.size() + 1, 0);
+    for (const HalfEdge& h : half) ++start[static_cast<std::size_t>(h.lo) + 1];
+    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    std::vector<HalfEdge> by_lo(half.size());
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (const HalfEdge& h : half) by_lo[fill[static_cast<std::size_t>(h.lo)]++] = h;
+    for (std::size_t w = 0; w + 1 < start.size(); ++w)  // insertion sort: a vertex has a handful of edges
+      for (std::size_t i = start[w] + 1; i < start[w + 1]; ++i)
+        for (std::size_t j = i; j > start[w] && by_lo[j - 1].hi > by_lo[j].hi; --j) std::swap(by_lo[j - 1], by_lo[j]);
+    half.swap(by_lo);
+  }
   std::vector<std::array<int, 2>> edge_tris;
   for (std::size_t k = 0; k < half.size();) {
     std::size_t e = k;

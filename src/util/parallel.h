@@ -1,6 +1,7 @@
 #pragma once
 // parallelFor: splits [0, n) into contiguous chunks over `threads` threads (0 = all cores).
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <mutex>
 #include <system_error>
@@ -62,6 +63,33 @@ void parallelFor(std::size_t n, int threads, F fn) {
     }
   }
   for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// Like parallelFor, but the threads take blocks of `block` items from a shared counter as they
+// finish them, so that uneven costs (a slow region of the input) are shared out. fn(b, e) is
+// called once per block; the first exception stops the others and is rethrown here.
+template <typename F>
+void parallelForBlocks(std::size_t n, int threads, std::size_t block, F fn) {
+  block = std::max<std::size_t>(block, 1);
+  const std::size_t blocks = (n + block - 1) / block;
+  const int t = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(resolveThreads(threads)), std::max<std::size_t>(blocks, 1)));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex m;
+  runWorkers(t, [&] {
+    try {
+      for (;;) {
+        const std::size_t b = next.fetch_add(block);
+        if (b >= n) break;
+        fn(b, std::min(n, b + block));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(m);
+      if (!failure) failure = std::current_exception();
+      next = n;
+    }
+  });
   if (failure) std::rethrow_exception(failure);
 }
 
