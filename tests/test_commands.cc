@@ -65,6 +65,30 @@ nlohmann::json c2mJson(const std::vector<std::string>& extra, const std::string&
   return nlohmann::json::parse(r.output.substr(r.output.find('{')));
 }
 
+// bench itself links none of the pipelines' libraries (its dynamic section names no OpenCV, PCL,
+// ViSP or Ceres' glog), runs its light commands itself and hands the others to bench-full beside it,
+// which does link them; an unknown command and a delegated one answer as before.
+TEST(LeanBench, LightCommandsHereTheOthersInBenchFull) {
+  const std::string exe = BENCH_EXE, full = fs::path(exe).parent_path().string() + "/bench-full";
+  const std::string lean_bytes = readFile(exe), full_bytes = readFile(full);
+  for (const char* lib : {"libopencv_core", "libpcl_common", "libvisp_core", "libglog"}) {
+    EXPECT_EQ(lean_bytes.find(lib), std::string::npos) << lib << " is linked into bench";
+    EXPECT_NE(full_bytes.find(lib), std::string::npos) << lib << " is not linked into bench-full";
+  }
+  const std::string d = scratchDir("lean-bench");
+  const CliRun help = bench({"eval", "--help"}, d + "/help.log");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.output.find("bench eval --gt FILE --est FILE"), std::string::npos) << help.output;
+  const CliRun version = bench({"--version"}, d + "/version.log");  // handed over
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.output.find("\nbench 0."), std::string::npos) << version.output;
+  const CliRun unknown = bench({"frobnicate"}, d + "/unknown.log");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.output.find("unknown command 'frobnicate'"), std::string::npos) << unknown.output;
+  const CliRun synth = bench({"synth", "--help"}, d + "/synth.log");  // a bench-full command
+  EXPECT_EQ(synth.code, 0) << synth.output;
+}
+
 TEST(C2mCommand, StatisticsOfKnownDistances) {
   const C2mCase& c = c2mCase();
   const nlohmann::json j = c2mJson({}, "plain");
