@@ -12,7 +12,7 @@ PACKAGES=(
   colmap cloudcompare
   slurmctld slurmd slurm-client munge
   python3 python3-matplotlib python3-numpy
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   chromium fonts-dejavu-core
   texlive-latex-base texlive-latex-extra
   libcurl4-openssl-dev libarchive-dev libssl-dev
