@@ -23,10 +23,10 @@ struct Intrinsics {
 enum class DepthFormat { None, Png16, VispBin };
 
 struct Frame {
-  std::size_t id = 0;   // the frame number in the original dataset
-  double stamp = 0;     // seconds
-  std::string image;    // path
-  std::string depth;    // path, empty when the frame has no depth
+  std::size_t id = 0;      // the frame number in the original dataset
+  double stamp = 0;        // seconds
+  std::string image;       // path
+  std::string depth;       // path, empty when the frame has no depth
   std::optional<Pose> gt;  // camera-to-world
   // This frame's own intrinsics (after resize) when they differ from the dataset's, e.g. a set
   // whose images have different sizes; unset: the dataset's K.
@@ -35,8 +35,8 @@ struct Frame {
 
 struct Dataset {
   std::string name, type, root;
-  Intrinsics K;            // after resize
-  double resize = 1.0;     // applied to images and depth on load
+  Intrinsics K;         // after resize
+  double resize = 1.0;  // applied to images and depth on load
   DepthFormat depth_format = DepthFormat::None;
   double depth_scale = 0;  // metres per depth unit
   // Lens distortion of the images as stored (OpenCV order k1 k2 p1 p2 [k3]); empty: none. The
@@ -57,8 +57,8 @@ struct Dataset {
   // Full ground-truth trajectory at its own rate (e.g. TUM motion capture at 100 Hz); when empty,
   // the per-frame poses are the ground truth.
   Trajectory ground_truth;
-  std::string reference_mesh;  // optional: PLY/OBJ mesh of the scene, for C2M
-  std::string model;           // optional: CAO/WRL model, for model-based tracking
+  std::string reference_mesh;              // optional: PLY/OBJ mesh of the scene, for C2M
+  std::string model;                       // optional: CAO/WRL model, for model-based tracking
   Pose model_to_world = Pose::Identity();  // frame of reference_mesh and model in the world
 
   bool hasDepth() const { return depth_format != DepthFormat::None; }

@@ -18,7 +18,6 @@ std::string knownDatasetTypes() { return joinNames(kTypes); }
 
 std::string defaultCastlePath() { return "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu"; }
 
-
 void DatasetSpec::validate() const {
   const std::string where = "dataset '" + name + "': ";
   if (name.empty()) throw Error("dataset: 'name' is required");
@@ -41,8 +40,10 @@ void DatasetSpec::validate() const {
 }
 
 nlohmann::json DatasetSpec::toJson() const {
-  nlohmann::json j = {{"name", name}, {"type", type}, {"path", path}, {"first", first}, {"last", last}, {"stride", stride},
-                      {"resize", resize}, {"max_diff", max_diff}, {"reference_mesh", reference_mesh}, {"model", model}};
+  nlohmann::json j = {{"name", name},     {"type", type},         {"path", path},
+                      {"first", first},   {"last", last},         {"stride", stride},
+                      {"resize", resize}, {"max_diff", max_diff}, {"reference_mesh", reference_mesh},
+                      {"model", model}};
   if (!source.empty()) j["source"] = source;
   if (intrinsics) j["intrinsics"] = *intrinsics;
   if (model_transform) j["model_transform"] = *model_transform;

@@ -11,16 +11,16 @@ namespace bench {
 
 struct DatasetSpec {
   std::string name;
-  std::string type;  // tum | strecha | 7scenes | eth3d | castle | synthetic
-  std::string path;  // dataset root (for synthetic: where it is generated)
+  std::string type;    // tum | strecha | 7scenes | eth3d | castle | synthetic
+  std::string path;    // dataset root (for synthetic: where it is generated)
   std::string source;  // the catalogue entry the data comes from (datasets/catalog.yaml), or ""
-  long first = 0;    // first frame (position in the dataset's own order)
-  long last = -1;    // last frame, inclusive; -1 = to the end
+  long first = 0;      // first frame (position in the dataset's own order)
+  long last = -1;      // last frame, inclusive; -1 = to the end
   long stride = 1;
   double resize = 1.0;
   std::optional<std::array<double, 4>> intrinsics;  // fx fy cx cy, overrides the dataset's
-  double max_diff = 0.02;  // TUM: association of rgb/depth/ground truth, seconds
-  std::string reference_mesh, model;  // optional overrides
+  double max_diff = 0.02;                           // TUM: association of rgb/depth/ground truth, seconds
+  std::string reference_mesh, model;                // optional overrides
   // The model's frame to the dataset's world frame, for reference_mesh and model:
   // tx ty tz qx qy qz qw (as a TUM pose).
   std::optional<std::array<double, 7>> model_transform;

@@ -42,5 +42,4 @@ void perturbDepth(cv::Mat& depth, const Perturbation& p, std::size_t frame) {
   }
 }
 
-
 }  // namespace bench

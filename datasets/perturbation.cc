@@ -79,8 +79,10 @@ std::vector<std::size_t> keptFrames(std::size_t n, const Perturbation& p) {
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::size_t drop = static_cast<std::size_t>(std::llround(p.drop_frames * static_cast<double>(n)));
-  if (n < 2) drop = 0;
-  else drop = std::min(drop, n - 2);
+  if (n < 2)
+    drop = 0;
+  else
+    drop = std::min(drop, n - 2);
   // Fisher-Yates with the generator's raw numbers (std::shuffle's algorithm is the library's).
   std::mt19937_64 rng(perturbationSeed(p, 0, 3));
   for (std::size_t i = 0; i < drop; ++i) {

@@ -7,12 +7,9 @@
 
 namespace bench {
 
-double monotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double monotonicSeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-void setRegisteredFrames(const Dataset& data, std::vector<std::pair<std::size_t, Pose>> registered, const std::string& tool,
-                         PipelineOutput& out) {
+void setRegisteredFrames(const Dataset& data, std::vector<std::pair<std::size_t, Pose>> registered, const std::string& tool, PipelineOutput& out) {
   std::sort(registered.begin(), registered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<char> seen(data.frames.size(), 0);
   for (const auto& [i, p] : registered) {

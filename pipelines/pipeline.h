@@ -27,8 +27,8 @@ struct PipelineOutput {
   Trajectory trajectory;  // camera-to-world, stamped with the frames' stamps; only estimated frames
   std::optional<PointCloud> cloud;
   std::vector<std::pair<std::string, double>> stages;  // name, seconds
-  std::vector<std::string> notes;  // e.g. which frames failed and why
-  nlohmann::json extra = nlohmann::json::object();  // pipeline-specific counters
+  std::vector<std::string> notes;                      // e.g. which frames failed and why
+  nlohmann::json extra = nlohmann::json::object();     // pipeline-specific counters
   void addStage(const std::string& name, double seconds) { stages.emplace_back(name, seconds); }
 };
 
@@ -41,7 +41,10 @@ class Pipeline {
   // frames), or "" when nothing is missing. Checked for every (dataset, pipeline) pair before a
   // matrix starts any run (a config error), and by each run before it starts. A program missing
   // on this machine is not a requirement of the data: its runs fail with the reason.
-  virtual std::string unmetRequirement(const Dataset& data) const { (void)data; return ""; }
+  virtual std::string unmetRequirement(const Dataset& data) const {
+    (void)data;
+    return "";
+  }
   // Versions of external tools it drives, for the run record (e.g. {"colmap": "3.8"}).
   virtual nlohmann::json toolVersions() const { return nlohmann::json::object(); }
 };
@@ -52,8 +55,7 @@ double monotonicSeconds();
 // What an external reconstruction registered, as the output: `registered` (frame index,
 // camera-to-world) in frame order as the trajectory, a note for every frame it left out ("frame
 // N: not registered by TOOL"). A frame given twice is an error.
-void setRegisteredFrames(const Dataset& data, std::vector<std::pair<std::size_t, Pose>> registered, const std::string& tool,
-                         PipelineOutput& out);
+void setRegisteredFrames(const Dataset& data, std::vector<std::pair<std::size_t, Pose>> registered, const std::string& tool, PipelineOutput& out);
 
 // A reconstruction's points (anything with `xyz` and `rgb`: COLMAP's, NVM's) as a coloured cloud.
 template <class Points>

@@ -47,9 +47,9 @@ TEST(C2M, CubeDistancesAndSigns) {
   std::vector<Eigen::Vector3f> pts = {{0.5f, 0.5f, 1.5f}, {0.5f, 0.5f, 0.9f}, {2.f, 2.f, 2.f}, {0.5f, -0.25f, 0.5f}, {1.5f, 0.5f, -1.f}};
   C2MOptions o;
   const std::vector<float> d = cloudToMeshDistances(pts, tree, o, &normals);
-  EXPECT_NEAR(d[0], 0.5, 1e-6);              // above the top face: outside, positive
-  EXPECT_NEAR(d[1], -0.1, 1e-6);             // inside, below the top face: negative
-  EXPECT_NEAR(d[2], std::sqrt(3.0), 1e-6);   // nearest is the corner (1, 1, 1)
+  EXPECT_NEAR(d[0], 0.5, 1e-6);             // above the top face: outside, positive
+  EXPECT_NEAR(d[1], -0.1, 1e-6);            // inside, below the top face: negative
+  EXPECT_NEAR(d[2], std::sqrt(3.0), 1e-6);  // nearest is the corner (1, 1, 1)
   EXPECT_NEAR(d[3], 0.25, 1e-6);
   EXPECT_NEAR(d[4], std::sqrt(0.25 + 1.0), 1e-6);  // nearest is the edge x = 1, z = 0
   o.signed_distance = false;
@@ -175,7 +175,7 @@ TriangleMesh prism(const std::vector<Eigen::Vector2d>& poly, int fan, double h) 
   for (const auto& p : poly) m.vertices.emplace_back(p.x(), p.y(), h);
   for (int k = 1; k + 1 < n; ++k) {
     const int a = fan, b = (fan + k) % n, c = (fan + k + 1) % n;
-    m.triangles.push_back({a, c, b});          // bottom, facing down
+    m.triangles.push_back({a, c, b});              // bottom, facing down
     m.triangles.push_back({n + a, n + b, n + c});  // top, facing up
   }
   for (int i = 0; i < n; ++i) {
@@ -236,8 +236,8 @@ TEST(PseudoNormals, ClosedOpenWeldedAndMisorientedMeshes) {
 TEST(C2M, PseudoNormalSignsAreRightAtSharpEdgesAndCorners) {
   const double h = 1.0;
   const std::vector<std::vector<Eigen::Vector2d>> shapes = {
-      {{0, 0}, {1, 0}, {0.5, 3}},                                               // a knife edge at (0.5, 3): 19 deg
-      {{0, 0}, {2, 0}, {2, 2}, {1.1, 2}, {1, 0.3}, {0.9, 2}, {0, 2}},            // a narrow notch down to (1, 0.3)
+      {{0, 0}, {1, 0}, {0.5, 3}},                                      // a knife edge at (0.5, 3): 19 deg
+      {{0, 0}, {2, 0}, {2, 2}, {1.1, 2}, {1, 0.3}, {0.9, 2}, {0, 2}},  // a narrow notch down to (1, 0.3)
   };
   const std::vector<int> fans = {0, 4};
   std::size_t points = 0, wrong_pseudo = 0, wrong_face = 0;
@@ -250,7 +250,8 @@ TEST(C2M, PseudoNormalSignsAreRightAtSharpEdgesAndCorners) {
     std::vector<Eigen::Vector3f> pts;
     const int n = static_cast<int>(poly.size());
     for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d p = poly[static_cast<std::size_t>(i)], a = poly[static_cast<std::size_t>((i + n - 1) % n)], b = poly[static_cast<std::size_t>((i + 1) % n)];
+      const Eigen::Vector2d p = poly[static_cast<std::size_t>(i)], a = poly[static_cast<std::size_t>((i + n - 1) % n)],
+                            b = poly[static_cast<std::size_t>((i + 1) % n)];
       // Outward normals of the two walls at this vertical edge.
       const Eigen::Vector2d d1 = (p - a).normalized(), d2 = (b - p).normalized();
       const Eigen::Vector2d n1(d1.y(), -d1.x()), n2(d2.y(), -d2.x());
@@ -342,8 +343,10 @@ TEST(MeshIo, VispCastleModelsLoad) {
   for (const auto& t : m.triangles)
     area += (m.vertices[static_cast<std::size_t>(t[1])] - m.vertices[static_cast<std::size_t>(t[0])])
                 .cross(m.vertices[static_cast<std::size_t>(t[2])] - m.vertices[static_cast<std::size_t>(t[0])])
-                .norm() / 2;
-  EXPECT_NEAR(area, 0.0405123854, 1e-7);  // (the hexagon is not quite flat: 5e-9 with another split) the five polygons' areas, summed from the file's coordinates
+                .norm() /
+            2;
+  EXPECT_NEAR(area, 0.0405123854,
+              1e-7);  // (the hexagon is not quite flat: 5e-9 with another split) the five polygons' areas, summed from the file's coordinates
   const TriangleMesh w = readMesh(dir + "/chateau.wrl");
   EXPECT_GT(w.triangles.size(), 10u);
 }
@@ -352,7 +355,8 @@ std::string write(const std::string& name, const std::string& text) { return wri
 
 TEST(MeshIo, BadModelsNameFileAndLine) {
   const std::string head = "V1\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0\n0\n";
-  EXPECT_NE(errorOf([&] { readCao(write("a.cao", head + "1\n2 0 1\n0\n0\n")); }).find("a.cao:10: a face has at least three points"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readCao(write("a.cao", head + "1\n2 0 1\n0\n0\n")); }).find("a.cao:10: a face has at least three points"),
+            std::string::npos);
   EXPECT_NE(errorOf([&] { readCao(write("b.cao", head + "1\n4 0 1 2 3 colour=red blah\n0\n0\n")); }).find("b.cao:10: unknown keyword 'blah'"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { readCao(write("c.cao", head + "1\n3 0 1 7\n0\n0\n")); }).find("index 7 is out of range"), std::string::npos);
@@ -361,9 +365,12 @@ TEST(MeshIo, BadModelsNameFileAndLine) {
   const std::string bent = "V1\n4\n0 0 0\n1 0 0\n1 1 0.8\n0 1 0\n0\n0\n1\n4 0 1 2 3 name=bent\n0\n0\n";
   EXPECT_NE(errorOf([&] { readMesh(write("e.cao", bent)); }).find("(bent) is not planar"), std::string::npos);
   // Truncated PLY and an empty mesh.
-  EXPECT_NE(errorOf([&] { readPlyMesh(write("t.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0\n")); })
-                .find("truncated"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] {
+        readPlyMesh(write("t.ply",
+                          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0\n"));
+      }).find("truncated"),
+      std::string::npos);
   EXPECT_NE(errorOf([&] { readMesh(write("empty.obj", "v 0 0 0\n")); }).find("no faces"), std::string::npos);
   // A degenerate triangle is left out of the tree (and counted), not a source of zero distances.
   const TriangleMesh deg = readMesh(write("deg.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n"));
@@ -379,7 +386,9 @@ TEST(MeshIo, ObjAndWrlPolygonsTriangulated) {
   double area = 0;
   for (const auto& t : l.triangles) area += 0.5 * (l.vertices[t[1]] - l.vertices[t[0]]).cross(l.vertices[t[2]] - l.vertices[t[0]]).norm();
   EXPECT_NEAR(area, 3.0, 1e-12);
-  const TriangleMesh w = readMesh(write("q.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0, 1 1 0, 0 1 0] }\n coordIndex [0, 1, 2, 3, -1] } }\n"));
+  const TriangleMesh w = readMesh(write(
+      "q.wrl",
+      "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0, 1 1 0, 0 1 0] }\n coordIndex [0, 1, 2, 3, -1] } }\n"));
   EXPECT_EQ(w.triangles.size(), 2u);
 }
 

@@ -148,9 +148,8 @@ TEST(C2mCommand, StatisticsOfKnownDistances) {
 
 TEST(C2mCommand, UnsignedMaxDistThresholdsAndOutputs) {
   const C2mCase& c = c2mCase();
-  const nlohmann::json j = c2mJson({"--unsigned", "--max-dist", "0.5", "--thresholds", "0.05,0.15", "--out", c.dir + "/d.ply", "--colored",
-                                    c.dir + "/c.ply"},
-                                   "flags");
+  const nlohmann::json j =
+      c2mJson({"--unsigned", "--max-dist", "0.5", "--thresholds", "0.05,0.15", "--out", c.dir + "/d.ply", "--colored", c.dir + "/c.ply"}, "flags");
   EXPECT_FALSE(j["signed"].get<bool>());
   EXPECT_EQ(j["measured"], 9);  // 0.8 m is beyond the cap
   EXPECT_EQ(j["invalid"], 1);
@@ -170,8 +169,10 @@ TEST(C2mCommand, UnsignedMaxDistThresholdsAndOutputs) {
   const auto field = std::find_if(out.scalars.begin(), out.scalars.end(), [](const auto& s) { return s.first == "C2M_distance"; });
   ASSERT_NE(field, out.scalars.end());
   for (std::size_t i = 0; i < 10; ++i) {
-    if (std::abs(c.z[i]) > 0.5) EXPECT_FALSE(std::isfinite(field->second[i])) << i;
-    else EXPECT_NEAR(field->second[i], std::abs(c.z[i]), 1e-6) << i;
+    if (std::abs(c.z[i]) > 0.5)
+      EXPECT_FALSE(std::isfinite(field->second[i])) << i;
+    else
+      EXPECT_NEAR(field->second[i], std::abs(c.z[i]), 1e-6) << i;
   }
   const PointCloud colored = readPlyCloud(c.dir + "/c.ply");
   ASSERT_EQ(colored.size(), 10u);
@@ -224,7 +225,8 @@ TEST(ModelCommand, Tin2polyMergesCoplanarTrianglesWithinTheAngle) {
   // A cube of 12 triangles, and a sheet folded by 0.5 degrees along its middle (4 triangles).
   TriangleMesh cube;
   for (int i = 0; i < 8; ++i) cube.vertices.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  cube.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  cube.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   writePly(d + "/cube.ply", cube);
   ASSERT_EQ(bench({"model", "tin2poly", d + "/cube.ply", d + "/cube.cao"}, d + "/cube.log").code, 0);
   const PolygonModel c = readCao(d + "/cube.cao");

@@ -26,7 +26,8 @@ nlohmann::json row(const std::string& d, const std::string& p, double ate, doubl
 nlohmann::json summary(std::vector<nlohmann::json> rows) { return {{"rows", rows}}; }
 
 TEST(Compare, CatchesAccuracyTimeAndNewFailures) {
-  const auto base = summary({row("a", "sfm", 0.010, 100), row("b", "sfm", 0.020, 100), row("c", "sfm", 0.030, 100), row("d", "sfm", 0.01, 10, false)});
+  const auto base =
+      summary({row("a", "sfm", 0.010, 100), row("b", "sfm", 0.020, 100), row("c", "sfm", 0.030, 100), row("d", "sfm", 0.01, 10, false)});
   const auto cur = summary({row("a", "sfm", 0.0105, 110),  // within 10 % / 25 %: fine
                             row("b", "sfm", 0.025, 100),   // 25 % worse ATE
                             row("c", "sfm", 0.030, 140),   // 40 % slower

@@ -87,8 +87,9 @@ TEST(Config, MissingPathsAndRequiredKeys) {
 }
 
 TEST(Config, ModelTransform) {
-  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    model_transform: [1, 2, 3, 0, 0, 0, 1]\n"
-                        "pipelines:\n  - name: c\n    type: colmap\n";
+  const std::string y =
+      "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    model_transform: [1, 2, 3, 0, 0, 0, 1]\n"
+      "pipelines:\n  - name: c\n    type: colmap\n";
   const RunConfig c = parseConfig(y, "c.yaml");
   ASSERT_TRUE(c.datasets[0].model_transform.has_value());
   EXPECT_DOUBLE_EQ((*c.datasets[0].model_transform)[2], 3);
@@ -101,7 +102,8 @@ TEST(Config, EnvironmentExpansionInPaths) {
   setenv("BENCH_TEST_ROOT", "/usr", 1);
   const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_TEST_ROOT}\npipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_EQ(parseConfig(y, "c.yaml").datasets[0].path, "/usr");
-  const std::string z = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_UNSET_VAR_X:-/usr}\npipelines:\n  - name: c\n    type: colmap\n";
+  const std::string z =
+      "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_UNSET_VAR_X:-/usr}\npipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_EQ(parseConfig(z, "c.yaml").datasets[0].path, "/usr");
 }
 
@@ -127,8 +129,9 @@ TEST(Config, OutOfRangeValuesNameFileLineAndKey) {
   expectError("overlap: 5", "overlap: 4294967297", "pipelines[0].params.overlap: must be between -2147483648 and 2147483647");
   expectError("alignment: se3", "alignment: se3\n  n_to_align: 3.7", "evaluation.n_to_align: must be a whole number");
   // A range error of a pipeline's own check names the option and its line.
-  std::string sfm = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\npipelines:\n  - name: s\n    type: sfm\n"
-                    "    params:\n      local_ba_iterations: 0\n";
+  std::string sfm =
+      "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\npipelines:\n  - name: s\n    type: sfm\n"
+      "    params:\n      local_ba_iterations: 0\n";
   EXPECT_NE(errorOf(sfm).find("c.yaml:10: pipelines[0].params.local_ba_iterations: "), std::string::npos) << errorOf(sfm);
 }
 
@@ -163,14 +166,16 @@ TEST(Config, UnsetVariablesAreErrorsAndDefaultsNest) {
 }
 
 TEST(Config, ResultsNeverGoIntoADatasetFolder) {
-  const std::string y = "name: t\noutput: /tmp/bench-config-ds/results\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\n"
-                        "pipelines:\n  - name: c\n    type: colmap\n";
+  const std::string y =
+      "name: t\noutput: /tmp/bench-config-ds/results\ndatasets:\n  - name: x\n    type: tum\n    path: /tmp\n"
+      "pipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_NE(errorOf(y).find("c.yaml:2: output: the results would be written into dataset 'x'"), std::string::npos) << errorOf(y);
 }
 
 TEST(Config, ZeroQuaternionInModelTransformIsAnError) {
-  const std::string y = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    model_transform: [1, 2, 3, 0, 0, 0, 0]\n"
-                        "pipelines:\n  - name: c\n    type: colmap\n";
+  const std::string y =
+      "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    model_transform: [1, 2, 3, 0, 0, 0, 0]\n"
+      "pipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_NE(errorOf(y).find("c.yaml:6: datasets[0].model_transform: quaternion (0 0 0 0) has norm 0"), std::string::npos) << errorOf(y);
 }
 

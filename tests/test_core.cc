@@ -454,7 +454,8 @@ TEST(Metrics, CompletenessChargesLostFrames) {
   Trajectory gt;
   for (int i = 0; i < 100; ++i) {
     const double s = 0.05 * i;
-    gt.push(10 + 0.1 * i, makePose(Eigen::AngleAxisd(0.5 * s, Vec3::UnitZ()).toRotationMatrix(), Vec3(2 * std::sin(s), 2 * std::cos(s) - 2, 0.1 * s)));
+    gt.push(10 + 0.1 * i,
+            makePose(Eigen::AngleAxisd(0.5 * s, Vec3::UnitZ()).toRotationMatrix(), Vec3(2 * std::sin(s), 2 * std::cos(s) - 2, 0.1 * s)));
   }
   Trajectory tail_lost, middle_lost;
   for (std::size_t i = 0; i < gt.size(); ++i) {

@@ -22,8 +22,7 @@ inline std::string generatedCorridorFolder(const std::string& scratch_name, int 
 
 // A bench config: results in `out`, one TUM-layout dataset "tiny" at `dataset`, the given
 // pipelines (YAML list items) and any extra top-level keys.
-inline std::string tinyConfig(const std::string& out, const std::string& dataset, const std::string& pipelines,
-                              const std::string& extra = "") {
+inline std::string tinyConfig(const std::string& out, const std::string& dataset, const std::string& pipelines, const std::string& extra = "") {
   return "name: t\noutput: " + out + "\ntimeout: 600\n" + extra + "datasets:\n  - name: tiny\n    type: tum\n    path: " + dataset +
          "\npipelines:\n" + pipelines;
 }

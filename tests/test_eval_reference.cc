@@ -14,9 +14,8 @@ namespace {
 
 std::string ref(const std::string& name) { return sharedDir() + "/eval-reference/" + name; }
 
-#define SKIP_WITHOUT_REFERENCE()                                                                     \
-  if (!std::filesystem::exists(ref("README.md")))                                                    \
-    GTEST_SKIP() << "../shared/eval-reference is absent: reference figures cannot be checked here";
+#define SKIP_WITHOUT_REFERENCE() \
+  if (!std::filesystem::exists(ref("README.md"))) GTEST_SKIP() << "../shared/eval-reference is absent: reference figures cannot be checked here";
 
 // Printed figures carry a limited number of digits: the tolerance is the larger of 1e-6
 // relative and half a unit of the last printed digit. Of the 79 figures below, 55 are held to
@@ -42,8 +41,7 @@ struct Case {
   RpeOptions rpe;
 };
 
-EvalResult run(const Trajectory& gt, const Trajectory& est, const Case& c, AssociationMode m = AssociationMode::Evo,
-               double max_diff = 0.01) {
+EvalResult run(const Trajectory& gt, const Trajectory& est, const Case& c, AssociationMode m = AssociationMode::Evo, double max_diff = 0.01) {
   EvalOptions o;
   o.alignment = c.align;
   o.n_to_align = c.n_to_align;
@@ -53,9 +51,9 @@ EvalResult run(const Trajectory& gt, const Trajectory& est, const Case& c, Assoc
   return evaluate(gt, est, o);
 }
 
-void expectRow(const EvalResult& r, std::size_t matched, const char* scale, const char* rmse, const char* mean, const char* median,
-               const char* std, const char* max, const char* rot_rmse, const char* last_t, const char* last_r, const char* rpe_t,
-               const char* rpe_r, std::size_t pairs) {
+void expectRow(const EvalResult& r, std::size_t matched, const char* scale, const char* rmse, const char* mean, const char* median, const char* std,
+               const char* max, const char* rot_rmse, const char* last_t, const char* last_r, const char* rpe_t, const char* rpe_r,
+               std::size_t pairs) {
   EXPECT_EQ(r.matched, matched);
   expectFigure(r.alignment.s, scale, "scale");
   expectFigure(r.ape_translation.rmse, rmse, "APE rmse");
@@ -85,34 +83,34 @@ class Fr2Desk : public ::testing::Test {
 };
 
 TEST_F(Fr2Desk, Sim3) {
-  expectRow(run(gt, est, {}), 2174, "0.9969698308", "0.006123163", "0.005586197", "0.005305225", "0.002507494", "0.021476786",
-            "0.989036", "0.0061299", "1.22426", "0.003485017", "0.280519", 2173);
+  expectRow(run(gt, est, {}), 2174, "0.9969698308", "0.006123163", "0.005586197", "0.005305225", "0.002507494", "0.021476786", "0.989036",
+            "0.0061299", "1.22426", "0.003485017", "0.280519", 2173);
 }
 TEST_F(Fr2Desk, Se3) {
   Case c;
   c.align = Alignment::Se3;
-  expectRow(run(gt, est, c), 2174, "1", "0.008118978", "0.007491777", "0.007414630", "0.003129070", "0.024299594", "0.989036",
-            "0.0107168", "1.22426", "0.003490321", "0.280519", 2173);
+  expectRow(run(gt, est, c), 2174, "1", "0.008118978", "0.007491777", "0.007414630", "0.003129070", "0.024299594", "0.989036", "0.0107168", "1.22426",
+            "0.003490321", "0.280519", 2173);
 }
 TEST_F(Fr2Desk, NoAlignment) {
   Case c;
   c.align = Alignment::None;
-  expectRow(run(gt, est, c), 2174, "1", "3.173993542", "2.949693888", "2.594642465", "1.171981644", "5.066735062", "132.478584",
-            "2.1653501", "131.55321", "0.003490321", "0.280519", 2173);
+  expectRow(run(gt, est, c), 2174, "1", "3.173993542", "2.949693888", "2.594642465", "1.171981644", "5.066735062", "132.478584", "2.1653501",
+            "131.55321", "0.003490321", "0.280519", 2173);
 }
 TEST_F(Fr2Desk, Sim3FirstHundred) {
   Case c;
   c.n_to_align = 100;
-  expectRow(run(gt, est, c), 2174, "0.9950330073", "0.043702752", "0.035913529", "0.032352082", "0.024902789", "0.088479139",
-            "1.901794", "0.0247834", "2.07730", "0.003483373", "0.280519", 2173);
+  expectRow(run(gt, est, c), 2174, "0.9950330073", "0.043702752", "0.035913529", "0.032352082", "0.024902789", "0.088479139", "1.901794", "0.0247834",
+            "2.07730", "0.003483373", "0.280519", 2173);
 }
 TEST_F(Fr2Desk, Sim3RpeOneMetreAllPairs) {
   Case c;
   c.rpe.delta = 1.0;
   c.rpe.unit = DeltaUnit::Meters;
   c.rpe.all_pairs = true;
-  expectRow(run(gt, est, c), 2174, "0.9969698308", "0.006123163", nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-            "0.011526860", "0.597650", 1933);
+  expectRow(run(gt, est, c), 2174, "0.9969698308", "0.006123163", nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "0.011526860",
+            "0.597650", 1933);
 }
 TEST_F(Fr2Desk, TumModeGreedyOneToOne) {
   Case c;
@@ -139,8 +137,8 @@ TEST(Kitti00, Sim3Rpe100mAllPairs) {
   c.rpe.unit = DeltaUnit::Meters;
   c.rpe.all_pairs = true;
   const EvalResult r = run(gt, est, c, AssociationMode::Index);
-  expectRow(r, 4541, "1.0046980765", "0.937709074", "0.872692632", "0.844691013", "0.343082901", "2.693499864", "0.756301",
-            "1.2057105", "0.56547", "1.185949393", "0.898384", 4458);
+  expectRow(r, 4541, "1.0046980765", "0.937709074", "0.872692632", "0.844691013", "0.343082901", "2.693499864", "0.756301", "1.2057105", "0.56547",
+            "1.185949393", "0.898384", 4458);
 }
 
 TEST(Kitti00, DevkitSegments) {
@@ -156,8 +154,8 @@ TEST(V102, EurocGroundTruthTumEstimate) {
   SKIP_WITHOUT_REFERENCE();
   const Trajectory gt = readEuroc(ref("V102_groundtruth.csv"));
   const Trajectory est = readTum(ref("V102.txt"));
-  expectRow(run(gt, est, {}), 798, "0.9796982522", "0.083841388", "0.074841085", "0.071945179", "0.037791406", "0.226651792",
-            "2.716771", "0.1445547", "0.65183", "0.014710655", "0.357616", 797);
+  expectRow(run(gt, est, {}), 798, "0.9796982522", "0.083841388", "0.074841085", "0.071945179", "0.037791406", "0.226651792", "2.716771", "0.1445547",
+            "0.65183", "0.014710655", "0.357616", 797);
 }
 
 }  // namespace

@@ -126,8 +126,7 @@ TEST(Faults, ResumeAfterAConfigChangeNeverAveragesStaleRuns) {
   EXPECT_NE(r.output.find("1 run folder not in this config"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(runs + "rep-1"));
   std::size_t kept = 0;
-  for (const auto& e : fs::recursive_directory_iterator(d + "/results/t/stale"))
-    kept += e.path().filename() == "metrics.json";
+  for (const auto& e : fs::recursive_directory_iterator(d + "/results/t/stale")) kept += e.path().filename() == "metrics.json";
   EXPECT_EQ(kept, 2u) << "both retired runs are kept under stale/, never deleted";
   const std::string md = readFile(d + "/results/t/summary.md");
   EXPECT_NE(md.find("| tiny | p | 1/1 |"), std::string::npos) << md;
@@ -144,8 +143,9 @@ TEST(Faults, ReEvaluationNeverChangesTheRunAndUsesItsOwnGroundTruth) {
   // A dataset of our own that we then change under the finished run.
   const std::string data = d + "/data";
   fs::copy(tinyDataset(), data, fs::copy_options::recursive);
-  const std::string cfg = writeConfig(d, config(d + "/results", "  - name: p\n    type: external\n    params: {command: 'cp " + data +
-                                                                      "/groundtruth.txt $BENCH_TRAJECTORY'}\n", "", data));
+  const std::string cfg = writeConfig(
+      d, config(d + "/results", "  - name: p\n    type: external\n    params: {command: 'cp " + data + "/groundtruth.txt $BENCH_TRAJECTORY'}\n", "",
+                data));
   ASSERT_EQ(bench({"run", "--quiet", cfg}, d + "/1.log").code, 0) << readFile(d + "/1.log");
   const std::string run = d + "/results/t/runs/tiny/p/rep-0";
   std::map<std::string, std::string> before;
@@ -184,9 +184,8 @@ TEST(Faults, ReEvaluationNeverChangesTheRunAndUsesItsOwnGroundTruth) {
 
 TEST(Faults, ASecondBenchOnOneResultsFolderIsRefused) {
   const std::string d = scratchDir("faults-lock");
-  const std::string cfg =
-      writeConfig(d, config(d + "/results", "  - name: slow\n    type: external\n    params: {command: 'sleep 3; cp " + gtFile() +
-                                                " $BENCH_TRAJECTORY'}\n"));
+  const std::string cfg = writeConfig(
+      d, config(d + "/results", "  - name: slow\n    type: external\n    params: {command: 'sleep 3; cp " + gtFile() + " $BENCH_TRAJECTORY'}\n"));
   const pid_t first = spawnBench({"run", "--quiet", cfg}, d + "/first.log");
   for (int i = 0; i < 100 && !fs::exists(d + "/results/t/manifest.json"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const CliRun second = bench({"run", "--quiet", cfg}, d + "/second.log");
@@ -250,11 +249,11 @@ TEST(Faults, OutputsNeverOverwriteTheirInputs) {
 
 TEST(Faults, ADaemonisedChildDiesWithItsRun) {
   const std::string d = scratchDir("faults-daemon");
-  const std::string pipes =
-      "  - name: daemon\n    type: external\n    params: {command: 'setsid sleep 300 & echo $! > " + d + "/ok.pid; cp " + gtFile() +
-      " $BENCH_TRAJECTORY'}\n"
-      "  - name: hang\n    type: external\n    timeout: 2\n    params: {command: 'setsid sh -c \"sleep 300\" & echo $! > " + d +
-      "/hang.pid; sleep 300'}\n";
+  const std::string pipes = "  - name: daemon\n    type: external\n    params: {command: 'setsid sleep 300 & echo $! > " + d + "/ok.pid; cp " +
+                            gtFile() +
+                            " $BENCH_TRAJECTORY'}\n"
+                            "  - name: hang\n    type: external\n    timeout: 2\n    params: {command: 'setsid sh -c \"sleep 300\" & echo $! > " +
+                            d + "/hang.pid; sleep 300'}\n";
   const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
   EXPECT_EQ(r.code, 1) << r.output;
   const pid_t ok = readPid(d + "/ok.pid"), hang = readPid(d + "/hang.pid");
@@ -290,9 +289,10 @@ TEST(Faults, KillDashNineOfBenchEndsTheRunsAndResumeStartsClean) {
 
 TEST(Faults, AFloodOfOutputWithoutNewlinesIsStillStoppedAndBounded) {
   const std::string d = scratchDir("faults-flood");
-  const std::string pipes = "  - name: flood\n    type: external\n    timeout: 3\n    params: {command: 'cat /dev/zero'}\n"
-                            "  - name: lines\n    type: external\n    params: {command: 'yes | head -c 30000000; cp " + gtFile() +
-                            " $BENCH_TRAJECTORY'}\n";
+  const std::string pipes =
+      "  - name: flood\n    type: external\n    timeout: 3\n    params: {command: 'cat /dev/zero'}\n"
+      "  - name: lines\n    type: external\n    params: {command: 'yes | head -c 30000000; cp " +
+      gtFile() + " $BENCH_TRAJECTORY'}\n";
   const auto t0 = std::chrono::steady_clock::now();
   const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 40.0);
@@ -347,8 +347,8 @@ TEST(Faults, SparseGroundTruthDoesNotLowerTheRegisteredFraction) {
 TEST(Faults, AFailedC2MMakesTheCellFailedWithItsReason) {
   const std::string d = scratchDir("faults-c2m");
   // The pipeline writes a cloud that is not a PLY file; the dataset has a reference mesh.
-  const std::string pipes = "  - name: p\n    type: external\n    params: {command: 'cp " + gtFile() +
-                            " $BENCH_TRAJECTORY; echo garbage > $BENCH_CLOUD'}\n";
+  const std::string pipes =
+      "  - name: p\n    type: external\n    params: {command: 'cp " + gtFile() + " $BENCH_TRAJECTORY; echo garbage > $BENCH_CLOUD'}\n";
   std::string text = config(d + "/results", pipes);
   text.replace(text.find("\npipelines:"), 0, "\n    reference_mesh: " + tinyDataset() + "/mesh.ply");
   const CliRun r = bench({"run", "--quiet", writeConfig(d, text)}, d + "/1.log");
@@ -442,20 +442,26 @@ TEST(Faults, NumberedFramesAreInTheOrderOfTheirNumbers) {
 TEST(Faults, PlyThatParsesButMeansNothingIsAnError) {
   const std::string d = scratchDir("faults-ply");
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
-  const std::string floats = writeText(d, "f.ply", head + "element face 1\nproperty list uchar float vertex_indices\nend_header\n"
-                                                          "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n");
+  const std::string floats = writeText(d, "f.ply",
+                                       head +
+                                           "element face 1\nproperty list uchar float vertex_indices\nend_header\n"
+                                           "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n");
   EXPECT_NE(errorOf([&] { readPlyMesh(floats); }).find("vertex indices are integers"), std::string::npos) << errorOf([&] { readPlyMesh(floats); });
-  const std::string listx = writeText(d, "l.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar float x\nproperty float y\n"
-                                                  "property float z\nend_header\n2 1 2 3 4\n");
+  const std::string listx = writeText(d, "l.ply",
+                                      "ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar float x\nproperty float y\n"
+                                      "property float z\nend_header\n2 1 2 3 4\n");
   EXPECT_NE(errorOf([&] { readPlyCloud(listx); }).find("vertex property 'x' is a list"), std::string::npos) << errorOf([&] { readPlyCloud(listx); });
   EXPECT_NE(errorOf([&] { readPlyMesh(listx); }).find("vertex property 'x' is a list"), std::string::npos);
   // A count far beyond what the file holds is refused before anything is allocated for it.
-  const std::string huge = writeText(d, "h.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\nproperty float x\n"
-                                                 "property float y\nproperty float z\nend_header\nabc");
+  const std::string huge = writeText(d, "h.ply",
+                                     "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\nproperty float x\n"
+                                     "property float y\nproperty float z\nend_header\nabc");
   EXPECT_NE(errorOf([&] { readPlyCloud(huge); }).find("more than the file's 3 bytes of data can hold"), std::string::npos)
       << errorOf([&] { readPlyCloud(huge); });
-  const std::string degenerate = writeText(d, "d.ply", head + "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                                                             "0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+  const std::string degenerate = writeText(d, "d.ply",
+                                           head +
+                                               "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                               "0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
   const CliRun t = bench({"model", "tin2poly", degenerate, d + "/d.cao"}, d + "/t.log");
   EXPECT_EQ(t.code, 2);
   EXPECT_NE(t.output.find("no proper triangle"), std::string::npos) << t.output;

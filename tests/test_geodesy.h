@@ -7,9 +7,9 @@
 
 namespace bench::testgeo {
 
-constexpr double kA = 6378137.0;                  // WGS84 semi-major axis (m)
-constexpr double kF = 1.0 / 298.257223563;        // flattening
-constexpr double kE2 = kF * (2.0 - kF);           // first eccentricity squared
+constexpr double kA = 6378137.0;            // WGS84 semi-major axis (m)
+constexpr double kF = 1.0 / 298.257223563;  // flattening
+constexpr double kE2 = kF * (2.0 - kF);     // first eccentricity squared
 constexpr double kRad = M_PI / 180.0;
 
 inline Eigen::Vector3d geodeticToEcef(double lat_deg, double lon_deg, double h) {

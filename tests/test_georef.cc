@@ -67,8 +67,9 @@ TEST(Georef, RoundTripAndExports) {
 }
 
 TEST(Georef, ConfigValidation) {
-  const std::string base = "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    georef: {lat: 47.1, lon: 8.2, height: 400, yaw: 10}\n"
-                           "pipelines:\n  - name: c\n    type: colmap\n";
+  const std::string base =
+      "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\n    georef: {lat: 47.1, lon: 8.2, height: 400, yaw: 10}\n"
+      "pipelines:\n  - name: c\n    type: colmap\n";
   const RunConfig c = parseConfig(base, "c.yaml");
   ASSERT_TRUE(c.datasets[0].georef.has_value());
   EXPECT_DOUBLE_EQ((*c.datasets[0].georef)[3], 10);

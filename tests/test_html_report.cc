@@ -35,8 +35,10 @@ const Matrix& matrix() {
     const std::string pipes =
         "  - name: rgbd\n    type: rgbd\n"
         "  - name: noisy\n    type: external\n    params: {command: \"awk '/^#/ {next} {$2 += 0.003 * sin(NR); $3 += 0.002 * cos(NR); print}' " +
-        gt + " > $BENCH_TRAJECTORY\"}\n"
-        "  - name: flipped\n    type: external\n    params: {command: \"awk '/^#/ {next} {print $1, $2, $3, $4, 1, 0, 0, 0}' " + gt +
+        gt +
+        " > $BENCH_TRAJECTORY\"}\n"
+        "  - name: flipped\n    type: external\n    params: {command: \"awk '/^#/ {next} {print $1, $2, $3, $4, 1, 0, 0, 0}' " +
+        gt +
         " > $BENCH_TRAJECTORY\"}\n"
         "  - name: crash\n    type: external\n    params: {command: 'echo the tracker lost its map >&2; exit 3'}\n";
     const std::string cfg = writeText(r.dir, "config.yaml", tinyConfig(r.dir + "/results", data, pipes, "repeats: 2\n"));
@@ -126,7 +128,8 @@ TEST(LatexReport, CompilesWithPdflatexAndBooktabs) {
   EXPECT_NE(r.output.find("$^\\dagger$"), std::string::npos) << "diverged cells are marked";
   EXPECT_NE(r.output.find("\\textit{failed}"), std::string::npos);
   writeText(dir, "paper.tex", "\\documentclass{article}\n\\usepackage{booktabs}\n\\begin{document}\n\\input{tables.tex}\n\\end{document}\n");
-  const int rc = runCommand({"/bin/sh", "-c", "cd '" + dir + "' && pdflatex -interaction=nonstopmode -halt-on-error paper.tex"}, dir + "/pdflatex.log");
+  const int rc =
+      runCommand({"/bin/sh", "-c", "cd '" + dir + "' && pdflatex -interaction=nonstopmode -halt-on-error paper.tex"}, dir + "/pdflatex.log");
   ASSERT_EQ(rc, 0) << tailOfFile(dir + "/pdflatex.log", 30);
   ASSERT_TRUE(fs::exists(dir + "/paper.pdf"));
   EXPECT_GT(fs::file_size(dir + "/paper.pdf"), 5000u);
@@ -134,7 +137,6 @@ TEST(LatexReport, CompilesWithPdflatexAndBooktabs) {
   EXPECT_EQ(log.find("Undefined control sequence"), std::string::npos);
   EXPECT_EQ(log.find("Missing $ inserted"), std::string::npos);
 }
-
 
 // bench eval --run re-evaluates a run of this matrix with the options given (issue 21: the
 // KITTI segment metric was ignored in this branch).
@@ -158,7 +160,6 @@ TEST(BenchEval, RunBranchHonoursItsOptions) {
   // The noise is 3 mm and 2 mm on x and y: unaligned, the ATE is that noise.
   EXPECT_NEAR(none["ape"]["translation_m"]["rmse"].get<double>(), std::sqrt(0.003 * 0.003 / 2 + 0.002 * 0.002 / 2), 4e-4) << none.dump(2);
 }
-
 
 // bench compare as CI calls it, on the summary.json bench run wrote: every gated figure made worse
 // beyond its tolerance is a regression (exit 1), made better is not (exit 0), in its own direction
@@ -224,7 +225,6 @@ TEST(Gate, BenchCompareOnARealSummaryForEveryGatedMetricAndDirection) {
   // The unchanged summary passes.
   EXPECT_EQ(compare(base, {}, "gate-same").code, 0);
 }
-
 
 // A damaged manifest does not cost the tables or the page: the summary names the problem.
 TEST(HtmlReport, ADamagedManifestStillGivesThePage) {

@@ -25,10 +25,22 @@ inline void textureImage(const std::string& path, int w, int h, int seed) {
 }
 
 // EuRoC's cam0 T_BS (MH_01_easy's sensor.yaml): the camera in the body (IMU) frame.
-constexpr double kEurocTBS[16] = {0.0148655429818,  -0.999880929698, 0.00414029679422, -0.0216401454975,
-                                  0.999557249008,   0.0149672133247, 0.025715529948,   -0.064676986768,
-                                  -0.0257744366974, 0.00375618835797, 0.999660727178,  0.00981073058949,
-                                  0.0,              0.0,             0.0,              1.0};
+constexpr double kEurocTBS[16] = {0.0148655429818,
+                                  -0.999880929698,
+                                  0.00414029679422,
+                                  -0.0216401454975,
+                                  0.999557249008,
+                                  0.0149672133247,
+                                  0.025715529948,
+                                  -0.064676986768,
+                                  -0.0257744366974,
+                                  0.00375618835797,
+                                  0.999660727178,
+                                  0.00981073058949,
+                                  0.0,
+                                  0.0,
+                                  0.0,
+                                  1.0};
 constexpr long long kEurocT0 = 1403636579763555584LL;  // ns
 
 // ROOT/mav0/... with `frames` images at 20 Hz from kEurocT0 and ground truth at 200 Hz from 20 ms
@@ -48,13 +60,15 @@ inline void writeEuroc(const std::string& root, int frames, int w = 64, int h = 
     std::snprintf(b, sizeof b, "%.12g", kEurocTBS[i]);
     tbs += (i ? ", " : "") + std::string(b);
   }
-  put(cam + "/sensor.yaml", "%YAML:1.0\n---\nsensor_type: camera\ncomment: VI-Sensor cam0 (MT9M034)\n\nT_BS:\n  cols: 4\n  rows: 4\n  data: [" + tbs +
-                                "]\n\nrate_hz: 20\nresolution: [" + std::to_string(w) + ", " + std::to_string(h) +
-                                "]\ncamera_model: pinhole\nintrinsics: [458.654, 457.296, 367.215, 248.375] #fu, fv, cu, cv\n"
-                                "distortion_model: radial-tangential\ndistortion_coefficients: [-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05]\n");
-  std::string gt = "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], q_RS_z [], v_RS_R_x [m s^-1], "
-                   "v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], b_w_RS_S_x [rad s^-1], b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], "
-                   "b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], b_a_RS_S_z [m s^-2]\n";
+  put(cam + "/sensor.yaml",
+      "%YAML:1.0\n---\nsensor_type: camera\ncomment: VI-Sensor cam0 (MT9M034)\n\nT_BS:\n  cols: 4\n  rows: 4\n  data: [" + tbs +
+          "]\n\nrate_hz: 20\nresolution: [" + std::to_string(w) + ", " + std::to_string(h) +
+          "]\ncamera_model: pinhole\nintrinsics: [458.654, 457.296, 367.215, 248.375] #fu, fv, cu, cv\n"
+          "distortion_model: radial-tangential\ndistortion_coefficients: [-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05]\n");
+  std::string gt =
+      "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], q_RS_z [], v_RS_R_x [m s^-1], "
+      "v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], b_w_RS_S_x [rad s^-1], b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], "
+      "b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], b_a_RS_S_z [m s^-2]\n";
   for (long long k = -4; k <= 10LL * frames + 4; ++k) {
     const double t = 0.005 * static_cast<double>(k);
     const double a = 0.1 * t;
@@ -84,8 +98,8 @@ constexpr const char* kKittiCalib =
 
 // ROOT/dataset/sequences/NN/{image_0 or image_2, calib.txt, times.txt} and ROOT/dataset/poses/NN.txt:
 // the camera drives straight ahead (0.8 m per frame along its z) with identity rotation.
-inline void writeKitti(const std::string& root, const std::string& seq, int frames, const std::string& image_dir = "image_0",
-                       int w = 96, int h = 32) {
+inline void writeKitti(const std::string& root, const std::string& seq, int frames, const std::string& image_dir = "image_0", int w = 96,
+                       int h = 32) {
   const std::string s = root + "/dataset/sequences/" + seq;
   std::string times, poses;
   for (int i = 0; i < frames; ++i) {
@@ -96,8 +110,10 @@ inline void writeKitti(const std::string& root, const std::string& seq, int fram
     std::snprintf(t, sizeof t, "%.6e\n", 0.103638 * i);
     times += t;
     char p[200];
-    std::snprintf(p, sizeof p, "1.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 1.000000e+00 0.000000e+00 0.000000e+00 "
-                  "0.000000e+00 0.000000e+00 1.000000e+00 %.6e\n", 0.8 * i);
+    std::snprintf(p, sizeof p,
+                  "1.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 1.000000e+00 0.000000e+00 0.000000e+00 "
+                  "0.000000e+00 0.000000e+00 1.000000e+00 %.6e\n",
+                  0.8 * i);
     poses += p;
   }
   put(s + "/calib.txt", kKittiCalib);

@@ -40,7 +40,8 @@ DatasetSpec spec(const std::string& type, const std::string& path) {
 TEST(Loaders, EveryTypeHasALoader) {
   for (const std::string& t : splitFields(knownDatasetTypes(), true)) EXPECT_TRUE(hasDatasetLoader(t)) << t;
   EXPECT_FALSE(hasDatasetLoader("no-such-layout"));
-  for (const std::string& t : splitFields(knownPipelineTypes(), true)) EXPECT_NO_THROW(createPipeline(t, Params(t == "external" ? nlohmann::json{{"command", "true"}} : nlohmann::json::object(), "params"))) << t;
+  for (const std::string& t : splitFields(knownPipelineTypes(), true))
+    EXPECT_NO_THROW(createPipeline(t, Params(t == "external" ? nlohmann::json{{"command", "true"}} : nlohmann::json::object(), "params"))) << t;
 }
 
 TEST(Loaders, TumAssociatesDepthAndGroundTruth) {
@@ -170,8 +171,8 @@ TEST(Loaders, OrientationConventionsWithANonIdentityRotation) {
   text(d + "/kitti.txt", kitti + "1 0 0 0 0 1 0 0 0 0 1 0\n");
   expectPose(readKitti(d + "/kitti.txt").poses[0], "KITTI");
   // COLMAP images.txt: world-to-camera (qvec w x y z, tvec), inverted on reading.
-  const std::string colmap_line = num(qcw.w()) + " " + num(qcw.x()) + " " + num(qcw.y()) + " " + num(qcw.z()) + " " + num(tcw.x()) + " " +
-                                  num(tcw.y()) + " " + num(tcw.z());
+  const std::string colmap_line =
+      num(qcw.w()) + " " + num(qcw.x()) + " " + num(qcw.y()) + " " + num(qcw.z()) + " " + num(tcw.x()) + " " + num(tcw.y()) + " " + num(tcw.z());
   text(d + "/images.txt", "# images\n1 " + colmap_line + " 1 1.000000.png\n\n2 1 0 0 0 0 0 0 1 2.000000.png\n\n");
   expectPose(readColmapImages(d + "/images.txt").poses[0], "COLMAP images.txt");
   // 7-Scenes: frame-XXXXXX.pose.txt, the 4x4 camera-to-world matrix.
@@ -201,8 +202,9 @@ TEST(Loaders, OrientationConventionsWithANonIdentityRotation) {
   image(e3 + "/images/dslr_images_undistorted/DSC_0001.JPG");
   image(e3 + "/images/dslr_images_undistorted/DSC_0002.JPG");
   text(e3 + "/dslr_calibration_undistorted/cameras.txt", "0 PINHOLE 6048 4032 3400 3401 3000 2000\n");
-  text(e3 + "/dslr_calibration_undistorted/images.txt", "1 " + colmap_line + " 0 dslr_images_undistorted/DSC_0001.JPG\n\n"
-                                                         "2 1 0 0 0 0 0 0 0 dslr_images_undistorted/DSC_0002.JPG\n\n");
+  text(e3 + "/dslr_calibration_undistorted/images.txt", "1 " + colmap_line +
+                                                            " 0 dslr_images_undistorted/DSC_0001.JPG\n\n"
+                                                            "2 1 0 0 0 0 0 0 0 dslr_images_undistorted/DSC_0002.JPG\n\n");
   expectPose(*loadDataset(spec("eth3d", e3)).frames[0].gt, "ETH3D");
 }
 
@@ -278,7 +280,6 @@ TEST(Loaders, UnknownTypeAndMissingPath) {
   EXPECT_NE(missing.find("/definitely/not/here"), std::string::npos) << missing;
 }
 
-
 // EuRoC's ground truth is the body's (IMU) pose; the loader gives the camera's through cam0's
 // T_BS. At the first frame the body is at (0, 2, 3) with no rotation, so by hand the camera is
 // at (0, 2, 3) + t_BS and looks along the third column of R_BS.
@@ -324,8 +325,9 @@ TEST(Loaders, EurocBadFilesAreNamed) {
   std::string e = errorOf([&] { loadDataset(spec("euroc", d)); });
   EXPECT_NE(e.find("data.csv:3"), std::string::npos) << e;
   layouts::writeEuroc(d, 3);
-  text(d + "/mav0/cam0/sensor.yaml", "%YAML:1.0\ncamera_model: pinhole\nintrinsics: [1, 2, 3, 4]\nresolution: [64, 48]\n"
-                                     "distortion_model: equidistant\ndistortion_coefficients: [0.1, 0.2, 0.3, 0.4]\n");
+  text(d + "/mav0/cam0/sensor.yaml",
+       "%YAML:1.0\ncamera_model: pinhole\nintrinsics: [1, 2, 3, 4]\nresolution: [64, 48]\n"
+       "distortion_model: equidistant\ndistortion_coefficients: [0.1, 0.2, 0.3, 0.4]\n");
   e = errorOf([&] { loadDataset(spec("euroc", d)); });
   EXPECT_NE(e.find("equidistant"), std::string::npos) << e;
 }

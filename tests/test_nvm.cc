@@ -58,8 +58,9 @@ TEST(Nvm, ColmapsNvmExportReadsBackAsItsTextModel) {
   writeColmapModel(d + "/txt", circleModel(9, 40));
   const ColmapModel text = readColmapModel(d + "/txt");
   ::setenv("QT_QPA_PLATFORM", "offscreen", 1);
-  ASSERT_EQ(runCommand({"colmap", "model_converter", "--input_path", d + "/txt", "--output_path", d + "/m.nvm", "--output_type", "NVM"},
-                       d + "/colmap.log"), 0)
+  ASSERT_EQ(
+      runCommand({"colmap", "model_converter", "--input_path", d + "/txt", "--output_path", d + "/m.nvm", "--output_type", "NVM"}, d + "/colmap.log"),
+      0)
       << readFile(d + "/colmap.log");
   const NvmFile nvm = readNvm(d + "/m.nvm");
   ASSERT_EQ(nvm.models.size(), 1u);
@@ -73,7 +74,8 @@ TEST(Nvm, ColmapsNvmExportReadsBackAsItsTextModel) {
   }
   ASSERT_EQ(m.points.size(), text.points.size());
   for (std::size_t k = 0; k < m.points.size(); ++k) {
-    const auto p = std::find_if(text.points.begin(), text.points.end(), [&](const ColmapPoint& x) { return (x.xyz - m.points[k].xyz).norm() < 1e-9; });
+    const auto p =
+        std::find_if(text.points.begin(), text.points.end(), [&](const ColmapPoint& x) { return (x.xyz - m.points[k].xyz).norm() < 1e-9; });
     ASSERT_NE(p, text.points.end()) << k;
     EXPECT_EQ(p->rgb, m.points[k].rgb);
     EXPECT_EQ(p->track.size(), m.points[k].measurements.size());

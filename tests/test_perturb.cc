@@ -122,8 +122,10 @@ TEST(Perturb, EachPerturbationDoesWhatItSaysOnLoadDeterministically) {
   for (int y = 0; y < z0.rows; ++y)
     for (int x = 0; x < z0.cols; ++x) {
       const float u = z0.at<float>(y, x), v = z1.at<float>(y, x);
-      if (u == 0) EXPECT_EQ(v, 0.0f);
-      else e.push_back((v - u) / (u * u));
+      if (u == 0)
+        EXPECT_EQ(v, 0.0f);
+      else
+        e.push_back((v - u) / (u * u));
     }
   ASSERT_GT(e.size(), 1000u);
   EXPECT_NEAR(stddev(cv::Mat(e)), 0.01, 0.001);
@@ -160,8 +162,10 @@ TEST(Perturb, ConfigExpandsTheDatasetAndNamesErrorsByLine) {
   const std::string d = scratchDir("perturb-config");
   const std::string data = generatedCorridorFolder("perturb-config-data", 4, 64, 48);
   const std::string head = "name: t\noutput: " + d + "/results\nseed: 5\ndatasets:\n  - name: c\n    type: tum\n    path: " + data + "\n";
-  const RunConfig c = parseConfig(head + "    perturb: {image_noise: [0, 2, 5], drop_frames: [0.2]}\n"
-                                         "pipelines:\n  - name: sfm\n    type: sfm\n    only: [c]\n", "c.yaml");
+  const RunConfig c = parseConfig(head +
+                                      "    perturb: {image_noise: [0, 2, 5], drop_frames: [0.2]}\n"
+                                      "pipelines:\n  - name: sfm\n    type: sfm\n    only: [c]\n",
+                                  "c.yaml");
   ASSERT_EQ(c.datasets.size(), 4u);
   EXPECT_EQ(c.datasets[0].name, "c[drop_frames=0.2]");
   EXPECT_EQ(c.datasets[1].name, "c");
@@ -197,8 +201,16 @@ nlohmann::json familySummary() {
   for (int i = 0; i < 3; ++i)
     for (const std::string p : {"a", "b"}) {
       const std::string d = s["datasets"][i];
-      nlohmann::json row = {{"dataset", d}, {"pipeline", p}, {"runs", 2}, {"ok", 2},
-                            {"perturbation", {{"base", "c"}, {"levels", {{"image_noise", i == 0 ? 0 : i == 1 ? 2 : 5}}}}}};
+      nlohmann::json row = {{"dataset", d},
+                            {"pipeline", p},
+                            {"runs", 2},
+                            {"ok", 2},
+                            {"perturbation",
+                             {{"base", "c"},
+                              {"levels",
+                               {{"image_noise", i == 0   ? 0
+                                                : i == 1 ? 2
+                                                         : 5}}}}}};
       const double reg = p == "a" ? reg_a[i] : 1.0;
       row["metrics"] = {{"ate_rmse", {{"mean", 0.01 * (i + 1)}, {"std", 0.001}, {"n", 2}, {"values", {0.01 * (i + 1), 0.01 * (i + 1)}}}},
                         {"registered", {{"mean", reg}, {"std", 0}, {"n", 2}, {"values", {reg, reg}}}}};
@@ -236,8 +248,9 @@ TEST(Perturb, SweepTimesPerturbationRunsWithItsReportFiguresAndDryRunEstimate) {
     return hashText(all);
   };
   const std::string before = folderHash();
-  const std::string config = "name: t\noutput: " + d + "/results\ntimeout: 600\nexecutor: {jobs: 2}\ndatasets:\n  - name: corridor\n    type: tum\n    path: " +
-                             data + "\n    perturb: {image_noise: [0, 4, 12], drop_frames: [0.25]}\npipelines:\n"
+  const std::string config = "name: t\noutput: " + d +
+                             "/results\ntimeout: 600\nexecutor: {jobs: 2}\ndatasets:\n  - name: corridor\n    type: tum\n    path: " + data +
+                             "\n    perturb: {image_noise: [0, 4, 12], drop_frames: [0.25]}\npipelines:\n"
                              "  - name: rgbd\n    type: rgbd\n    sweep: {max_keypoints: [300, 1500], ratio: [0.6, 0.7, 0.8]}\n";
   const std::string cfg = writeText(d, "run.yaml", config);
   const CliRun dry = bench({"run", "--dry-run", cfg}, d + "/dry.log");
@@ -300,9 +313,10 @@ TEST(Perturb, SweepTimesPerturbationRunsWithItsReportFiguresAndDryRunEstimate) {
 TEST(Perturb, AHundredCellSweepIsCountedAndGoesToSlurmAsOneArray) {
   const std::string d = scratchDir("perturb-big");
   const std::string data = generatedCorridorFolder("perturb-big-data", 4, 64, 48);
-  const std::string cfg = writeText(d, "big.yaml", tinyConfig(d + "/results", data,
-                                                              "  - name: rgbd\n    type: rgbd\n    sweep: {max_keypoints: [100, 200, 300, 400, 500], "
-                                                              "ratio: [0.5, 0.6, 0.7, 0.8, 0.9], loop_k: [0, 1, 2, 3, 4]}\n"));
+  const std::string cfg = writeText(d, "big.yaml",
+                                    tinyConfig(d + "/results", data,
+                                               "  - name: rgbd\n    type: rgbd\n    sweep: {max_keypoints: [100, 200, 300, 400, 500], "
+                                               "ratio: [0.5, 0.6, 0.7, 0.8, 0.9], loop_k: [0, 1, 2, 3, 4]}\n"));
   const CliRun local = bench({"run", "--dry-run", "--jobs", "2", cfg}, d + "/local.log");
   ASSERT_EQ(local.code, 0) << local.output;
   EXPECT_NE(local.output.find("= 125 cells, 1 repeat: 125 runs, 125 to run"), std::string::npos) << local.output.substr(0, 400);

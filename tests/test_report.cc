@@ -143,13 +143,12 @@ TEST(Report, LatexUsesBooktabsAndMarksTheBest) {
   EXPECT_TRUE(j["tables"][0]["rows"][0]["cells"]["sfm"].contains("ci95"));
 }
 
-
 // A diverged cell keeps its numbers, is marked in every format and is never the best of its row.
 TEST(Report, DivergedCellsAreMarkedEverywhereAndNeverBest) {
   nlohmann::json s = fixture();
-  for (auto& r : s["rows"])
-  {
-    if (r["dataset"] == "A" && r["pipeline"] == "sfm") r["diverged"] = {{{"repeat", 1}, {"reason", "the orientation error (rmse 61 deg) is above 30 deg"}}};
+  for (auto& r : s["rows"]) {
+    if (r["dataset"] == "A" && r["pipeline"] == "sfm")
+      r["diverged"] = {{{"repeat", 1}, {"reason", "the orientation error (rmse 61 deg) is above 30 deg"}}};
     if (r["dataset"] == "B" && r["pipeline"] == "colmap") r["failures"] = {{{"repeat", 0}, {"error", "exited with code 3"}}};
   }
   ReportOptions o;
@@ -172,7 +171,6 @@ TEST(Report, DivergedCellsAreMarkedEverywhereAndNeverBest) {
   EXPECT_FALSE(j["tables"][0]["rows"][0]["cells"]["sfm"]["best"].get<bool>());
   EXPECT_NE(j["tables"][0]["rows"][0]["cells"]["sfm"]["diverged"].get<std::string>().find("61 deg"), std::string::npos);
 }
-
 
 // One status for a cell in every table: a partial failure is never hidden by a divergence.
 TEST(Report, CellStatusCountsFailedAndDivergedRepeats) {

@@ -39,8 +39,8 @@ TEST(DepthLift, NearestValidBilinearAndRange) {
   d.at<float>(2, 1) = 2.0f;
   d.at<float>(2, 2) = 2.2f;
   DepthLiftOptions o;
-  EXPECT_DOUBLE_EQ(depthAt(d, 1.2, 1.1, o), 2.0);        // nearest reading
-  EXPECT_DOUBLE_EQ(depthAt(d, 0.0, 0.0, o), 2.0);        // a valid neighbour within 3x3
+  EXPECT_DOUBLE_EQ(depthAt(d, 1.2, 1.1, o), 2.0);   // nearest reading
+  EXPECT_DOUBLE_EQ(depthAt(d, 0.0, 0.0, o), 2.0);   // a valid neighbour within 3x3
   EXPECT_NEAR(depthAt(d, 3.0, 3.0, o), 2.2, 1e-6);  // float depth
   d.at<float>(2, 2) = 2.05f;
   o.bilinear = true;
@@ -105,18 +105,21 @@ TEST(PoseGraph, RecoversAPerturbedLoop) {
   }
   std::vector<PoseEdge> edges;
   const Pose bias = makePose(Eigen::AngleAxisd(0.01, Vec3::UnitZ()).toRotationMatrix(), Vec3(0.02, 0, 0));
-  for (int i = 0; i + 1 < 40; ++i) edges.push_back({i, i + 1, relativePose(truth[static_cast<std::size_t>(i)], truth[static_cast<std::size_t>(i + 1)]) * bias, 100});
+  for (int i = 0; i + 1 < 40; ++i)
+    edges.push_back({i, i + 1, relativePose(truth[static_cast<std::size_t>(i)], truth[static_cast<std::size_t>(i + 1)]) * bias, 100});
   edges.push_back({0, 39, relativePose(truth[0], truth[39]), 100});
   std::vector<Pose> poses(40);
   poses[0] = truth[0];
-  for (int i = 1; i < 40; ++i) poses[static_cast<std::size_t>(i)] = poses[static_cast<std::size_t>(i - 1)] * edges[static_cast<std::size_t>(i - 1)].T_from_to;
+  for (int i = 1; i < 40; ++i)
+    poses[static_cast<std::size_t>(i)] = poses[static_cast<std::size_t>(i - 1)] * edges[static_cast<std::size_t>(i - 1)].T_from_to;
   const double drift = (poses[39].block<3, 1>(0, 3) - truth[39].block<3, 1>(0, 3)).norm();
   optimisePoseGraph(poses, edges, {0}, PoseGraphOptions());
   const double after = (poses[39].block<3, 1>(0, 3) - truth[39].block<3, 1>(0, 3)).norm();
   EXPECT_GT(drift, 0.5);
   EXPECT_LT(after, 0.1 * drift);
   double worst = 0;
-  for (int i = 0; i < 40; ++i) worst = std::max(worst, (poses[static_cast<std::size_t>(i)].block<3, 1>(0, 3) - truth[static_cast<std::size_t>(i)].block<3, 1>(0, 3)).norm());
+  for (int i = 0; i < 40; ++i)
+    worst = std::max(worst, (poses[static_cast<std::size_t>(i)].block<3, 1>(0, 3) - truth[static_cast<std::size_t>(i)].block<3, 1>(0, 3)).norm());
   EXPECT_LT(worst, 0.4);
 }
 
@@ -155,10 +158,10 @@ TEST(RgbdPipeline, LoopClosureOptionsAddTheirEdges) {
   EXPECT_GT(rnd.extra["loop_attempts"].get<int>(), prev.extra["loop_attempts"].get<int>());
   // The edges change the answer: the trajectories differ (and stay accurate).
   double moved = 0;
-  for (std::size_t i = 0; i < none.trajectory.size(); ++i) moved = std::max(moved, (none.trajectory.position(i) - prev.trajectory.position(i)).norm());
+  for (std::size_t i = 0; i < none.trajectory.size(); ++i)
+    moved = std::max(moved, (none.trajectory.position(i) - prev.trajectory.position(i)).norm());
   EXPECT_GT(moved, 1e-5);
-  for (const PipelineOutput* o : {&none, &prev, &rnd})
-    EXPECT_LT(evaluate(d.groundTruth(), o->trajectory, EvalOptions()).ape_translation.rmse, 0.01);
+  for (const PipelineOutput* o : {&none, &prev, &rnd}) EXPECT_LT(evaluate(d.groundTruth(), o->trajectory, EvalOptions()).ape_translation.rmse, 0.01);
 }
 
 TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
@@ -171,7 +174,7 @@ TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
   ASSERT_EQ(out.trajectory.size(), 40u);
   const EvalResult r = evaluate(d.groundTruth(), out.trajectory, EvalOptions());
   EXPECT_LT(r.ape_translation.rmse, 0.01) << r.ape_translation.rmse;  // 1.8 m walk
-  EXPECT_NEAR(r.alignment.s, 1.0, 0.01);  // depth gives metric scale
+  EXPECT_NEAR(r.alignment.s, 1.0, 0.01);                              // depth gives metric scale
   ASSERT_TRUE(out.cloud.has_value());
   ASSERT_GT(out.cloud->size(), 5000u);
   // The map is in the first camera's frame: bring it to the world with the first ground-truth pose.

@@ -56,7 +56,8 @@ TEST(Runner, CrashAndHangAreFailedRunsAndTheMatrixGoesOn) {
       "  - name: crash\n    type: external\n    params: {command: 'kill -SEGV $$'}\n"
       "  - name: hang\n    type: external\n    timeout: 2\n    params: {command: 'sleep 60'}\n"
       "  - name: garbage\n    type: external\n    params: {command: 'echo not a pose > $BENCH_TRAJECTORY'}\n"
-      "  - name: perfect\n    type: external\n    params: {command: 'cp " + gt + " $BENCH_TRAJECTORY'}\n";
+      "  - name: perfect\n    type: external\n    params: {command: 'cp " +
+      gt + " $BENCH_TRAJECTORY'}\n";
   const auto t0 = std::chrono::steady_clock::now();
   const CliRun r = bench({"run", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0) << "the hang must be cut by its timeout";
@@ -247,8 +248,10 @@ TEST(Runner, JobsRunIndependentRunsAtOnce) {
   const std::string gt = tinyDataset() + "/groundtruth.txt";
   std::string pipes;
   for (int i = 0; i < 4; ++i)
-    pipes += "  - name: p" + std::to_string(i) + "\n    type: external\n    threads: 1\n    params: {command: 'date +%s.%N > $BENCH_OUT/start; sleep 1; "
-             "cp " + gt + " $BENCH_TRAJECTORY; date +%s.%N > $BENCH_OUT/end'}\n";
+    pipes += "  - name: p" + std::to_string(i) +
+             "\n    type: external\n    threads: 1\n    params: {command: 'date +%s.%N > $BENCH_OUT/start; sleep 1; "
+             "cp " +
+             gt + " $BENCH_TRAJECTORY; date +%s.%N > $BENCH_OUT/end'}\n";
   const CliRun r = bench({"run", "--jobs", "2", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
   std::vector<std::pair<double, double>> spans;
@@ -275,7 +278,8 @@ TEST(Runner, GeoreferencedDatasetsExportWgs84AndEcef) {
   const std::string gt = tinyDataset() + "/groundtruth.txt";
   const std::string cfg = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: tiny\n    type: tum\n    path: " + tinyDataset() +
                           "\n    georef: {lat: 46.52, lon: 6.57, height: 400, yaw: 15}\npipelines:\n  - name: perfect\n    type: external\n"
-                          "    params: {command: 'cp " + gt + " $BENCH_TRAJECTORY'}\n";
+                          "    params: {command: 'cp " +
+                          gt + " $BENCH_TRAJECTORY'}\n";
   const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string run = d + "/results/t/runs/tiny/perfect/rep-0";
@@ -322,8 +326,10 @@ TEST(Runner, MissingColmapIsAClearFailure) {
 TEST(Runner, PipelineRequirementsAreCheckedForEveryPairBeforeAnyRun) {
   const std::string d = scratchDir("runner-requirements");
   layouts::writeEuroc(d + "/mav", 6);  // monocular: no depth
-  const std::string head = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: mav\n    type: euroc\n    path: " + d + "/mav\n"
-                           "  - name: tiny\n    type: tum\n    path: " + generatedCorridorFolder("runner-requirements-data", 16, 320, 240) + "\npipelines:\n";
+  const std::string head = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: mav\n    type: euroc\n    path: " + d +
+                           "/mav\n"
+                           "  - name: tiny\n    type: tum\n    path: " +
+                           generatedCorridorFolder("runner-requirements-data", 16, 320, 240) + "\npipelines:\n";
   const std::string pipes = "  - name: rgbd\n    type: rgbd\n  - name: vo\n    type: tracker\n    params: {mode: vo-only}\n";
   const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", head + pipes)}, d + "/log.txt");
   EXPECT_EQ(r.code, 2) << r.output;
@@ -483,8 +489,8 @@ TEST(Runner, RotationWarningReachesTheTablesAndTheOffsetCanBeRemoved) {
   // Removed: the errors are the positions' alone, no warning.
   const std::string d2 = d + "/removed";
   fs::create_directories(d2);
-  const CliRun r2 = bench({"run", "--quiet", writeConfig(d2, config(d2 + "/results", pipes, "evaluation: {rotation_offset: estimate}\n"))},
-                          d2 + "/log.txt");
+  const CliRun r2 =
+      bench({"run", "--quiet", writeConfig(d2, config(d2 + "/results", pipes, "evaluation: {rotation_offset: estimate}\n"))}, d2 + "/log.txt");
   ASSERT_EQ(r2.code, 0) << r2.output;
   const auto m2 = metrics(d2 + "/results/t/runs/tiny/offset/rep-0");
   EXPECT_LT(m2["eval"]["ape"]["rotation_deg"]["mean"].get<double>(), 1e-4);
@@ -494,14 +500,15 @@ TEST(Runner, RotationWarningReachesTheTablesAndTheOffsetCanBeRemoved) {
   // A value it does not know names the line.
   const CliRun bad = bench({"run", writeConfig(d2, config(d2 + "/results", pipes, "evaluation:\n  rotation_offset: guess\n"))}, d2 + "/bad.txt");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.output.find("config.yaml:5: evaluation.rotation_offset: rotation_offset must be none or estimate, not 'guess'"),
-            std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("config.yaml:5: evaluation.rotation_offset: rotation_offset must be none or estimate, not 'guess'"), std::string::npos)
+      << bad.output;
   const CliRun bad2 = bench({"run", writeConfig(d2, config(d2 + "/results", pipes, "evaluation:\n  alignment_robust: lmeds\n"))}, d2 + "/bad2.txt");
   EXPECT_EQ(bad2.code, 2);
   EXPECT_NE(bad2.output.find("config.yaml:5: evaluation.alignment_robust: alignment_robust must be none, ransac or huber"), std::string::npos)
       << bad2.output;
-  const CliRun bad3 = bench({"run", writeConfig(d2, config(d2 + "/results", pipes, "evaluation:\n  alignment_robust: ransac\n  align_rotation: orientations\n"))},
-                            d2 + "/bad3.txt");
+  const CliRun bad3 =
+      bench({"run", writeConfig(d2, config(d2 + "/results", pipes, "evaluation:\n  alignment_robust: ransac\n  align_rotation: orientations\n"))},
+            d2 + "/bad3.txt");
   EXPECT_EQ(bad3.code, 2);
   EXPECT_NE(bad3.output.find("alignment_robust fits the rotation on positions"), std::string::npos) << bad3.output;
 }
@@ -516,8 +523,9 @@ TEST(Runner, OptInEvaluationFiguresReachTheTables) {
   for (std::size_t i = 0; i + 4 < gt.size(); ++i) lost.push(gt.stamps[i], gt.poses[i]);
   writeTum(d + "/lost.txt", lost);
   const std::string pipes = "  - name: lost\n    type: external\n    params: {command: 'cp " + d + "/lost.txt $BENCH_TRAJECTORY'}\n";
-  const std::string eval = "evaluation: {pose_auc: true, completeness: true, alignment_robust: ransac, time_offset: estimate, "
-                           "offset_range: 0.05, relative_lengths: auto}\n";
+  const std::string eval =
+      "evaluation: {pose_auc: true, completeness: true, alignment_robust: ransac, time_offset: estimate, "
+      "offset_range: 0.05, relative_lengths: auto}\n";
   const CliRun r = bench({"run", "--quiet", writeConfig(d, config(d + "/results", pipes, eval))}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto m = metrics(d + "/results/t/runs/tiny/lost/rep-0");
@@ -532,10 +540,13 @@ TEST(Runner, OptInEvaluationFiguresReachTheTables) {
   const auto summary = nlohmann::json::parse(readFile(d + "/results/t/summary.json"));
   const nlohmann::json* row = summaryRow(summary, "tiny", "lost");
   ASSERT_NE(row, nullptr);
-  for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
-           {"ate_complete", e["completeness"]["ate_rmse_m"]}, {"coverage_0.05", 0.8}, {"pose_auc_5cm", 80.0},
-           {"pose_auc_5deg", e["pose_auc"]["relative"]["auc_at"]["5"]}, {"ate_inliers", e["ape"]["translation_m_inliers"]["rmse"]},
-           {"time_offset", e["time_offset"]["offset_s"]}, {"rpe_lengths", e["relative_lengths_mean_percent"]}}) {
+  for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{{"ate_complete", e["completeness"]["ate_rmse_m"]},
+                                                                              {"coverage_0.05", 0.8},
+                                                                              {"pose_auc_5cm", 80.0},
+                                                                              {"pose_auc_5deg", e["pose_auc"]["relative"]["auc_at"]["5"]},
+                                                                              {"ate_inliers", e["ape"]["translation_m_inliers"]["rmse"]},
+                                                                              {"time_offset", e["time_offset"]["offset_s"]},
+                                                                              {"rpe_lengths", e["relative_lengths_mean_percent"]}}) {
     ASSERT_TRUE((*row)["metrics"].contains(key)) << key;
     EXPECT_NEAR((*row)["metrics"][key]["mean"].get<double>(), value, 1e-9) << key;
   }
@@ -583,19 +594,30 @@ TEST(Runner, ConfigEffectsReachTheRunsAndTheTables) {
   for (const Vec3& v : mesh.vertices) cloud.points.emplace_back(v.cast<float>());
   writePly(d + "/cloud.ply", cloud);
   // The estimate: the ground truth with a zig-zag of seed x 0.1 mm on x, so that every repeat differs.
-  const std::string zig = "awk -v OFMT=%.9f -v CONVFMT=%.9f -v s=$BENCH_SEED -v a=AMP '/^#/ {print; next} {n++; $2 = $2 + (n % 2 ? 1 : -1) * s * a; print}' " +
-                          tinyDataset() + "/groundtruth.txt > $BENCH_TRAJECTORY; echo $BENCH_SEED > $BENCH_OUT/seed; cp $BENCH_INTRINSICS $BENCH_OUT/k.txt; "
-                          "cp $BENCH_FRAMES $BENCH_OUT/frames.txt; cp " + d + "/cloud.ply $BENCH_CLOUD";
+  const std::string zig =
+      "awk -v OFMT=%.9f -v CONVFMT=%.9f -v s=$BENCH_SEED -v a=AMP '/^#/ {print; next} {n++; $2 = $2 + (n % 2 ? 1 : -1) * s * a; print}' " +
+      tinyDataset() +
+      "/groundtruth.txt > $BENCH_TRAJECTORY; echo $BENCH_SEED > $BENCH_OUT/seed; cp $BENCH_INTRINSICS $BENCH_OUT/k.txt; "
+      "cp $BENCH_FRAMES $BENCH_OUT/frames.txt; cp " +
+      d + "/cloud.ply $BENCH_CLOUD";
   auto pipeline = [&](const std::string& name, const std::string& amp) {
     std::string c = zig;
     c.replace(c.find("AMP"), 3, amp);
     return "  - name: " + name + "\n    type: external\n    params: {command: \"" + c + "\"}\n";
   };
-  const std::string cfg = "name: t\noutput: " + d + "/results\nrepeats: 3\nseed: 10\ndatasets:\n"
-                          "  - {name: moved, type: tum, path: " + tinyDataset() + ", frames: [2, 14], resize: 0.5, intrinsics: [400, 410, 150, 110], "
-                          "reference_mesh: " + d + "/model-frame.ply, model_transform: [0.5, -1.0, 0.2, 0.1, 0.2, -0.3, 0.9]}\n"
-                          "  - {name: unmoved, type: tum, path: " + tinyDataset() + ", reference_mesh: " + d + "/model-frame.ply}\n"
-                          "pipelines:\n" + pipeline("zig", "0.0001") + pipeline("zag", "0.0003");
+  const std::string cfg = "name: t\noutput: " + d +
+                          "/results\nrepeats: 3\nseed: 10\ndatasets:\n"
+                          "  - {name: moved, type: tum, path: " +
+                          tinyDataset() +
+                          ", frames: [2, 14], resize: 0.5, intrinsics: [400, 410, 150, 110], "
+                          "reference_mesh: " +
+                          d +
+                          "/model-frame.ply, model_transform: [0.5, -1.0, 0.2, 0.1, 0.2, -0.3, 0.9]}\n"
+                          "  - {name: unmoved, type: tum, path: " +
+                          tinyDataset() + ", reference_mesh: " + d +
+                          "/model-frame.ply}\n"
+                          "pipelines:\n" +
+                          pipeline("zig", "0.0001") + pipeline("zag", "0.0003");
   const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string runs = d + "/results/t/runs/";
@@ -674,8 +696,10 @@ TEST(Runner, CoreBudgetAndResourcesAreMeasured) {
              " $BENCH_TRAJECTORY; date +%s.%N > $BENCH_OUT/end'}\n";
   // Half a second of CPU and 200 MB written, in a grandchild (the shell's python; iter(f, False)
   // calls f until it returns False: a busy loop).
-  pipes += "  - name: heavy\n    type: external\n    threads: 1\n    params: {command: \"/usr/bin/python3 -c 'import time; b = bytearray(1) * (200 << 20); "
-           "t = time.process_time(); [None for _ in iter(lambda: time.process_time() - t < 0.5, False)]' && cp " + gt + " $BENCH_TRAJECTORY\"}\n";
+  pipes +=
+      "  - name: heavy\n    type: external\n    threads: 1\n    params: {command: \"/usr/bin/python3 -c 'import time; b = bytearray(1) * (200 << 20); "
+      "t = time.process_time(); [None for _ in iter(lambda: time.process_time() - t < 0.5, False)]' && cp " +
+      gt + " $BENCH_TRAJECTORY\"}\n";
   const CliRun r = bench({"run", "--jobs", "2", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string runs = d + "/results/t/runs/tiny/";

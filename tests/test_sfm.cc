@@ -157,7 +157,8 @@ TEST(SfmGeometry, AmbiguousTracksAreDropped) {
   std::mt19937 rng(12);
   std::normal_distribution<double> N(0, 0.2);
   for (int c = 0; c < 4; ++c)
-    for (const Vec3& X : s.points) kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], X) + Eigen::Vector2d(N(rng), N(rng)));
+    for (const Vec3& X : s.points)
+      kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], X) + Eigen::Vector2d(N(rng), N(rng)));
   std::vector<VerifiedPair> pairs;
   for (int a = 0; a < 4; ++a)
     for (int b = a + 1; b < 4; ++b) {

@@ -90,8 +90,7 @@ TEST(SlurmOptions, Validation) {
 }
 
 TEST(SlurmOptions, ConfigErrorsNameKeyAndLine) {
-  const std::string base =
-      "name: t\ndatasets:\n  - {name: s, type: synthetic, path: /tmp/x}\npipelines:\n  - {name: r, type: rgbd}\nexecutor:\n";
+  const std::string base = "name: t\ndatasets:\n  - {name: s, type: synthetic, path: /tmp/x}\npipelines:\n  - {name: r, type: rgbd}\nexecutor:\n";
   auto err = [&](const std::string& tail) { return errorOf([&] { parseConfig(base + tail, "c.yaml"); }); };
   EXPECT_NE(err("  type: pbs\n").find("c.yaml:7: executor.type: unknown executor 'pbs'"), std::string::npos) << err("  type: pbs\n");
   const std::string t = "  slurm:\n    partition: p\n    time: soon\n";
@@ -133,8 +132,7 @@ TEST(SlurmAccounting, ParsesSacct) {
   EXPECT_TRUE(slurmStateActive(t.at(4).state));
   EXPECT_TRUE(slurmStateFinished(t.at(1).state));
   EXPECT_EQ(describeSlurmEnd(t.at(1)), "SLURM TIMEOUT: the task ran into its time limit (reason TimeLimit, from sacct)");
-  EXPECT_EQ(describeSlurmEnd(t.at(2)),
-            "SLURM OUT_OF_MEMORY: the task ran out of its memory allocation (exit code 0:125, from sacct)");
+  EXPECT_EQ(describeSlurmEnd(t.at(2)), "SLURM OUT_OF_MEMORY: the task ran out of its memory allocation (exit code 0:125, from sacct)");
 }
 
 TEST(SlurmAccounting, ParsesScontrolAndSqueue) {
@@ -257,10 +255,11 @@ TEST(SlurmExecutor, CollectAfterTheFollowerStopped) {
   tool(f.bin, "squeue", "if [ -e " + active + " ]; then echo '0|PENDING|Priority'; echo '1|PENDING|Priority'; fi\nexit 0\n");
   tool(f.bin, "scontrol", "if [ \"$1\" = ping ]; then echo 'Slurmctld(primary) at fake is UP'; exit 0; fi\nexit 1\n");
   tool(f.bin, "sacct",
-       "if [ -e " + active + " ]; then echo '5100_0|PENDING|0:0|Priority|2026-12-15T10:00:00|Unknown|Unknown'; "
-       "echo '5100_1|PENDING|0:0|Priority|2026-12-15T10:00:00|Unknown|Unknown'; exit 0; fi\n"
-       "echo '5100_0|COMPLETED|0:0|None|2026-12-15T10:00:00|2026-12-15T10:05:00|2026-12-15T10:05:01'\n"
-       "echo '5100_1|COMPLETED|0:0|None|2026-12-15T10:00:00|2026-12-15T10:05:00|2026-12-15T10:05:02'\n");
+       "if [ -e " + active +
+           " ]; then echo '5100_0|PENDING|0:0|Priority|2026-12-15T10:00:00|Unknown|Unknown'; "
+           "echo '5100_1|PENDING|0:0|Priority|2026-12-15T10:00:00|Unknown|Unknown'; exit 0; fi\n"
+           "echo '5100_0|COMPLETED|0:0|None|2026-12-15T10:00:00|2026-12-15T10:05:00|2026-12-15T10:05:01'\n"
+           "echo '5100_1|COMPLETED|0:0|None|2026-12-15T10:00:00|2026-12-15T10:05:00|2026-12-15T10:05:02'\n");
   const std::string path = f.bin + ":/usr/bin:/bin";
   const pid_t pid = fork();
   if (pid == 0) {
@@ -287,8 +286,8 @@ TEST(SlurmExecutor, CollectAfterTheFollowerStopped) {
   // The cluster runs both tasks after the follower has gone.
   const std::string script = trim(readFile(f.dir + "/script-path"));
   for (const char* task : {"0", "1"}) {
-    const CommandOutput t = execCapture({"env", "PATH=" + path, "SLURM_ARRAY_TASK_ID=" + std::string(task), "SLURM_JOB_ID=51" + std::string(task),
-                                         "bash", script});
+    const CommandOutput t =
+        execCapture({"env", "PATH=" + path, "SLURM_ARRAY_TASK_ID=" + std::string(task), "SLURM_JOB_ID=51" + std::string(task), "bash", script});
     ASSERT_EQ(t.exit_code, 0) << t.err;
   }
   fs::remove(active);
@@ -299,8 +298,10 @@ TEST(SlurmExecutor, CollectAfterTheFollowerStopped) {
   for (const auto& row : summary["rows"]) {
     EXPECT_EQ(row["ok"], 1) << row.dump();
     const double ate = row["metrics"]["ate_rmse"]["mean"];
-    if (row["pipeline"] == "a") EXPECT_LT(ate, 1e-9);
-    else EXPECT_NEAR(ate, want.ape_translation.rmse, 1e-9);
+    if (row["pipeline"] == "a")
+      EXPECT_LT(ate, 1e-9);
+    else
+      EXPECT_NEAR(ate, want.ape_translation.rmse, 1e-9);
   }
   EXPECT_GT(want.ape_translation.rmse, 0.005);
   EXPECT_NE(readFile(f.dir + "/results/s/summary.md").find("| tiny | b | 1/1 | 1.000 |"), std::string::npos);
@@ -328,8 +329,7 @@ TEST(SlurmExecutor, BadInputWritesNothing) {
   tool(f.bin, "scontrol", "echo 'Slurmctld(primary) at fake is UP'\n");
   tool(f.bin, "sbatch", "echo 'sbatch: error: Batch job submission failed: Invalid account or account/partition combination' >&2; exit 1\n");
   EXPECT_EQ(benchWithPath(f, {"run", f.cfg, "--executor", "slurm"}, f.bin + ":/usr/bin:/bin", &out), 2);
-  EXPECT_NE(out.find("sbatch rejected the job (exit code 1): sbatch: error: Batch job submission failed: Invalid account"),
-            std::string::npos) << out;
+  EXPECT_NE(out.find("sbatch rejected the job (exit code 1): sbatch: error: Batch job submission failed: Invalid account"), std::string::npos) << out;
   EXPECT_TRUE(fs::is_empty(f.dir + "/results/s/slurm"));
   // The dry run writes nothing and needs no SLURM tools at all.
   fs::remove_all(f.dir + "/results");

@@ -163,8 +163,8 @@ TEST(Surf, BlobIsFoundAtItsScaleAndCentre) {
   o.hessian_threshold = 50;
   const SurfFeatures f = detectSurf(img, o);
   ASSERT_FALSE(f.keypoints.empty());
-  const auto best = *std::max_element(f.keypoints.begin(), f.keypoints.end(),
-                                      [](const SurfKeypoint& a, const SurfKeypoint& b) { return a.response < b.response; });
+  const auto best =
+      *std::max_element(f.keypoints.begin(), f.keypoints.end(), [](const SurfKeypoint& a, const SurfKeypoint& b) { return a.response < b.response; });
   EXPECT_NEAR(best.x, 100.3, 0.6);
   EXPECT_NEAR(best.y, 90.6, 0.6);
   EXPECT_EQ(best.laplacian, 1);

@@ -39,8 +39,10 @@ TEST(Sweep, GridTimesZipWithDeterministicNames) {
 TEST(Sweep, ConfigExpandsEachCombinationIntoAPipelineAndChecksIt) {
   const std::string d = scratchDir("sweep-config");
   const std::string head = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: c\n    type: synthetic\npipelines:\n";
-  const RunConfig c = parseConfig(head + "  - name: rgbd\n    type: rgbd\n    params: {max_depth: 8}\n"
-                                         "    sweep: {loop_k: [0, 5, 10], ratio: [0.7, 0.8]}\n  - name: sfm\n    type: sfm\n", "c.yaml");
+  const RunConfig c = parseConfig(head +
+                                      "  - name: rgbd\n    type: rgbd\n    params: {max_depth: 8}\n"
+                                      "    sweep: {loop_k: [0, 5, 10], ratio: [0.7, 0.8]}\n  - name: sfm\n    type: sfm\n",
+                                  "c.yaml");
   ASSERT_EQ(c.pipelines.size(), 7u);
   EXPECT_EQ(c.pipelines[0].name, "rgbd[loop_k=0,ratio=0.7]");
   EXPECT_EQ(c.pipelines[5].name, "rgbd[loop_k=10,ratio=0.8]");
@@ -49,22 +51,20 @@ TEST(Sweep, ConfigExpandsEachCombinationIntoAPipelineAndChecksIt) {
   EXPECT_EQ(PipelineSpec::fromJson(c.pipelines[5].toJson()).sweep, c.pipelines[5].sweep);
   EXPECT_FALSE(c.pipelines[6].toJson().contains("sweep"));  // unswept: as before
   // A value the pipeline refuses names the combination and the line of the swept option.
-  const std::string bad = errorOf([&] {
-    parseConfig(head + "  - name: rgbd\n    type: rgbd\n    sweep:\n      loop_k: [5, -3]\n", "c.yaml");
-  });
+  const std::string bad = errorOf([&] { parseConfig(head + "  - name: rgbd\n    type: rgbd\n    sweep:\n      loop_k: [5, -3]\n", "c.yaml"); });
   EXPECT_NE(bad.find("c.yaml:10"), std::string::npos) << bad;
   EXPECT_NE(bad.find("rgbd[loop_k=-3]"), std::string::npos) << bad;
-  const std::string twice = errorOf([&] {
-    parseConfig(head + "  - name: rgbd\n    type: rgbd\n    params: {loop_k: 3}\n    sweep: {loop_k: [5, 6]}\n", "c.yaml");
-  });
+  const std::string twice =
+      errorOf([&] { parseConfig(head + "  - name: rgbd\n    type: rgbd\n    params: {loop_k: 3}\n    sweep: {loop_k: [5, 6]}\n", "c.yaml"); });
   EXPECT_NE(twice.find("loop_k: is in params too"), std::string::npos) << twice;
 }
 
 TEST(Sweep, SixCombinationsRunAndTheReportNamesTheBestPerDataset) {
   const std::string d = scratchDir("sweep-run");
   const std::string data = generatedCorridorFolder("sweep-data", 16, 320, 240);
-  const std::string cfg = writeText(d, "run.yaml", tinyConfig(d + "/results", data,
-                                                              "  - name: rgbd\n    type: rgbd\n    sweep: {max_keypoints: [300, 1500], ratio: [0.6, 0.7, 0.8]}\n"));
+  const std::string cfg = writeText(
+      d, "run.yaml",
+      tinyConfig(d + "/results", data, "  - name: rgbd\n    type: rgbd\n    sweep: {max_keypoints: [300, 1500], ratio: [0.6, 0.7, 0.8]}\n"));
   const CliRun r = bench({"run", "--quiet", cfg}, d + "/run.log");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto m = metrics(d + "/results/t/runs/tiny/rgbd[max_keypoints=1500,ratio=0.7]/rep-0");

@@ -36,7 +36,8 @@ TEST(TinToPoly, CubeBecomesSixOutwardQuads) {
     EXPECT_GT(f.normal.dot(c - Vec3(0.5, 0.5, 0.5)), 0.4);  // outward
     // The loop winds counter-clockwise about the normal.
     Vec3 s = Vec3::Zero();
-    for (std::size_t i = 0; i < 4; ++i) s += r.vertices[static_cast<std::size_t>(f.outer[i])].cross(r.vertices[static_cast<std::size_t>(f.outer[(i + 1) % 4])]);
+    for (std::size_t i = 0; i < 4; ++i)
+      s += r.vertices[static_cast<std::size_t>(f.outer[i])].cross(r.vertices[static_cast<std::size_t>(f.outer[(i + 1) % 4])]);
     EXPECT_GT(s.dot(f.normal), 0);
   }
 }

@@ -46,7 +46,9 @@ TEST(TrackerInit, PnpFromInitPointsRecoversThePose) {
   EXPECT_LT(r.rms_px, 0.01);
 
   // Bad input: too few points, counts that differ, points that do not match the pixels.
-  EXPECT_NE(errorOf([&] { readVispInitPoints(writeText(d, "few.init", "3\n0 0 0\n1 0 0\n0 1 0\n")); }).find("few.init:1: 3 points: the initial pose needs at least 4"),
+  EXPECT_NE(errorOf([&] {
+              readVispInitPoints(writeText(d, "few.init", "3\n0 0 0\n1 0 0\n0 1 0\n"));
+            }).find("few.init:1: 3 points: the initial pose needs at least 4"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { readVispInitPoints(writeText(d, "short.init", "4\n0 0 0\n1 0 0\n0 1 0\n")); }).find("found fewer"), std::string::npos);
   EXPECT_NE(errorOf([&] { readPixelPoints(writeText(d, "bad.px", "1 2\n3 x\n")); }).find("bad.px:2: 'x' is not a number"), std::string::npos);
@@ -128,8 +130,10 @@ std::vector<TrackedFrame> runAided(TrackMode mode, FakeModelTracker* model, Trac
   ModelAidedTracker t(mode, mode == TrackMode::VoOnly ? nullptr : model, vo.get(), LossThresholds());
   for (std::size_t i = 0; i < s.data.frames.size(); ++i) {
     const cv::Mat gray = loadGray(s.data, i), depth = loadDepth(s.data, i);
-    if (i == 0) t.start(s.data.frames[i].stamp, gray, depth, s.gt[0]);
-    else t.step(s.data.frames[i].stamp, gray, depth);
+    if (i == 0)
+      t.start(s.data.frames[i].stamp, gray, depth, s.gt[0]);
+    else
+      t.step(s.data.frames[i].stamp, gray, depth);
   }
   t.finish();
   *stats = t.stats();
@@ -219,17 +223,22 @@ TEST(TrackerPipeline, ThreeModesOnAShortCorridor) {
 TEST(TrackerPipeline, CastleSimuAndCube) {
   if (!fs::exists(kVisp + "/mbt-depth/Castle-simu/Images")) GTEST_SKIP() << "visp-images-data is not installed (scripts/install-deps.sh)";
   const std::string d = scratchDir("tracker-castle");
-  const std::string cfg = writeText(d, "t.yaml",
-                                    "name: t\noutput: " + d + "/results\ndatasets:\n  - {name: castle, type: castle, reference_mesh: " +
-                                    std::string(BENCH_SOURCE_DIR) + "/configs/tracker/castle-scene.cao}\n"
-                                    "  - {name: cube, type: visp-mbt, path: " + kVisp + "/mbt/cube}\npipelines:\n"
-                                    "  - {name: model-only, type: tracker, only: [castle], params: {mode: model-only}}\n"
-                                    "  - {name: model+vo, type: tracker, only: [castle], params: {mode: model+vo}}\n"
-                                    "  - {name: cube, type: tracker, only: [cube], params: {mode: model-only, features: edge+klt, init: points, "
-                                    "init_points: cube.init, init_pixels: " + std::string(BENCH_SOURCE_DIR) + "/configs/tracker/cube.0.px, xml: cube.xml}}\n"
-                                    "  - {name: cube-wrl, type: tracker, only: [cube], params: {mode: model-only, model: cube.wrl, init: pose_file, "
-                                    "init_pose_file: cube.0.pos, xml: cube.xml}}\n"
-                                    "evaluation: {alignment: none}\n");
+  const std::string cfg =
+      writeText(d, "t.yaml",
+                "name: t\noutput: " + d + "/results\ndatasets:\n  - {name: castle, type: castle, reference_mesh: " + std::string(BENCH_SOURCE_DIR) +
+                    "/configs/tracker/castle-scene.cao}\n"
+                    "  - {name: cube, type: visp-mbt, path: " +
+                    kVisp +
+                    "/mbt/cube}\npipelines:\n"
+                    "  - {name: model-only, type: tracker, only: [castle], params: {mode: model-only}}\n"
+                    "  - {name: model+vo, type: tracker, only: [castle], params: {mode: model+vo}}\n"
+                    "  - {name: cube, type: tracker, only: [cube], params: {mode: model-only, features: edge+klt, init: points, "
+                    "init_points: cube.init, init_pixels: " +
+                    std::string(BENCH_SOURCE_DIR) +
+                    "/configs/tracker/cube.0.px, xml: cube.xml}}\n"
+                    "  - {name: cube-wrl, type: tracker, only: [cube], params: {mode: model-only, model: cube.wrl, init: pose_file, "
+                    "init_pose_file: cube.0.pos, xml: cube.xml}}\n"
+                    "evaluation: {alignment: none}\n");
   const CliRun r = bench({"run", "--quiet", "--jobs", "2", cfg}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* mode : {"model-only", "model+vo"}) {
@@ -241,7 +250,7 @@ TEST(TrackerPipeline, CastleSimuAndCube) {
   }
   const auto cube = metrics(d + "/results/t/runs/cube/cube/rep-0");
   EXPECT_EQ(cube["extra"]["model_tracked"], 218);
-  EXPECT_TRUE(cube["eval"].is_null());  // no ground truth in mbt/cube
+  EXPECT_TRUE(cube["eval"].is_null());                                                           // no ground truth in mbt/cube
   EXPECT_EQ(metrics(d + "/results/t/runs/cube/cube-wrl/rep-0")["extra"]["model_tracked"], 218);  // the VRML model works too
 }
 
@@ -261,17 +270,19 @@ TEST(TrackerPipeline, BadInputIsAClearError) {
   // A model with an unknown keyword: the run fails naming the file and line, before ViSP sees it.
   writeText(d, "bad.cao", "V1\n# points\n3\n0 0 0\n1 0 0\n0 1 0\ncylinders 2\n");
   {
-    const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", base + "  - {name: x, type: tracker, params: {mode: model-only, model: " + d +
-                                                                        "/bad.cao}}\n")},
-                           d + "/log.txt");
+    const CliRun r = bench(
+        {"run", "--quiet", writeText(d, "c.yaml", base + "  - {name: x, type: tracker, params: {mode: model-only, model: " + d + "/bad.cao}}\n")},
+        d + "/log.txt");
     EXPECT_EQ(r.code, 1) << r.output;
     const auto m = metrics(d + "/results/t/runs/corridor/x/rep-0");
     EXPECT_NE(m["error"].get<std::string>().find("bad.cao:"), std::string::npos) << m.dump();
   }
   // A run whose init file has too few points fails with the file named; the matrix goes on.
-  const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", base + "  - {name: x, type: tracker, params: {init: points, init_points: " + d +
-                                                                      "/three.init, init_pixels: " + d + "/px.txt}}\n")},
-                         d + "/log.txt");
+  const CliRun r = bench(
+      {"run", "--quiet",
+       writeText(d, "c.yaml",
+                 base + "  - {name: x, type: tracker, params: {init: points, init_points: " + d + "/three.init, init_pixels: " + d + "/px.txt}}\n")},
+      d + "/log.txt");
   EXPECT_EQ(r.code, 1) << r.output;
   const auto m = metrics(d + "/results/t/runs/corridor/x/rep-0");
   EXPECT_NE(m["error"].get<std::string>().find("three.init:1: 3 points: the initial pose needs at least 4"), std::string::npos) << m.dump();

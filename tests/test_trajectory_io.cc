@@ -17,9 +17,21 @@ std::string write(const std::string& dir, const std::string& name, const std::st
 
 // The fast number parse of the trajectory readers accepts exactly what strtod does, to the bit.
 TEST(TrajectoryIo, FastParseAcceptsWhatStrtodAccepts) {
-  for (const char* t : {"1.5", "+1.5", "-0", "0", "1e5", "1.", ".5", "-.5e-3", "1e400", "1e-400", "0x1p3", "nan", "inf", "-inf", "infinity",
-                        "abc", "1.5x", "++1", "+-1", "", "+", "-", "1e", "3.141592653589793238462643", "4.9e-324", "1.7976931348623157e308",
-                        "00012", "1,5", " 1"}) {
+  for (const char* t : {"1.5",      "+1.5",
+                        "-0",       "0",
+                        "1e5",      "1.",
+                        ".5",       "-.5e-3",
+                        "1e400",    "1e-400",
+                        "0x1p3",    "nan",
+                        "inf",      "-inf",
+                        "infinity", "abc",
+                        "1.5x",     "++1",
+                        "+-1",      "",
+                        "+",        "-",
+                        "1e",       "3.141592653589793238462643",
+                        "4.9e-324", "1.7976931348623157e308",
+                        "00012",    "1,5",
+                        " 1"}) {
     double a = 0, b = 0;
     const bool ok_a = parseDouble(std::string(t), a), ok_b = parseDoubleView(std::string_view(t), b);
     EXPECT_EQ(ok_a, ok_b) << "'" << t << "'";

@@ -52,17 +52,21 @@ TEST(Vsfm, StandInExecutableMakesANormalCell) {
   writeNvm(d + "/answer.nvm", f);
   const std::string script = writeText(d, "VisualSFM",
                                        "#!/bin/sh\n"
-                                       "echo \"$@\" > " + d + "/argv.txt\n"
-                                       "case \"$1\" in sfm*) ;; *) echo 'not sfm' >&2; exit 3;; esac\n"
-                                       "test \"$(wc -l < \"$2\")\" -eq 12 || { echo 'wrong image list' >&2; exit 4; }\n"
-                                       "for f in $(cat \"$2\"); do test -r \"$f\" || exit 5; done\n"
-                                       "cp " + d + "/answer.nvm \"$3\"\n");
+                                       "echo \"$@\" > " +
+                                           d +
+                                           "/argv.txt\n"
+                                           "case \"$1\" in sfm*) ;; *) echo 'not sfm' >&2; exit 3;; esac\n"
+                                           "test \"$(wc -l < \"$2\")\" -eq 12 || { echo 'wrong image list' >&2; exit 4; }\n"
+                                           "for f in $(cat \"$2\"); do test -r \"$f\" || exit 5; done\n"
+                                           "cp " +
+                                           d + "/answer.nvm \"$3\"\n");
   fs::permissions(script, fs::perms::owner_all);
-  const std::string cfg = writeText(d, "run.yaml", tinyConfig(d + "/results", data,
-                                                              "  - name: vsfm\n    type: vsfm\n    params: {binary: " + script +
-                                                                  ", extra_args: '--verbose 1'}\n"
-                                                                  "  - name: vsfm-missing\n    type: vsfm\n    params: {binary: " + d +
-                                                                  "/not-installed/VisualSFM}\n"));
+  const std::string cfg = writeText(d, "run.yaml",
+                                    tinyConfig(d + "/results", data,
+                                               "  - name: vsfm\n    type: vsfm\n    params: {binary: " + script +
+                                                   ", extra_args: '--verbose 1'}\n"
+                                                   "  - name: vsfm-missing\n    type: vsfm\n    params: {binary: " +
+                                                   d + "/not-installed/VisualSFM}\n"));
   const CliRun r = bench({"run", "--quiet", cfg}, d + "/run.log");
   EXPECT_EQ(r.code, 1) << r.output;  // the missing one fails, the other is a normal run
   const auto ok = metrics(d + "/results/t/runs/tiny/vsfm/rep-0");
@@ -87,7 +91,8 @@ TEST(Vsfm, StandInExecutableMakesANormalCell) {
 
 TEST(Vsfm, OptionsAreChecked) {
   const std::string d = scratchDir("vsfm-options");
-  const std::string cfg = writeText(d, "run.yaml", tinyConfig(d + "/results", scratchDir("vsfm-options-data"), "  - name: v\n    type: vsfm\n    params: {calibration: guess}\n"));
+  const std::string cfg = writeText(
+      d, "run.yaml", tinyConfig(d + "/results", scratchDir("vsfm-options-data"), "  - name: v\n    type: vsfm\n    params: {calibration: guess}\n"));
   const CliRun r = bench({"run", cfg}, d + "/run.log");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("calibration"), std::string::npos) << r.output;

@@ -12,7 +12,6 @@
 namespace bench {
 namespace fs = std::filesystem;
 
-
 Dataset loadCastle(const DatasetSpec& spec) {
   Dataset d;
   d.root = spec.path.empty() ? defaultCastlePath() : spec.path;

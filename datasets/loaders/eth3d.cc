@@ -50,8 +50,7 @@ Dataset loadEth3d(const DatasetSpec& spec) {
       calib = (fs::path(spec.path) / sub).lexically_normal().string();
       break;
     }
-  if (calib.empty())
-    throw fileError(spec.path, 0, "no COLMAP model (cameras.txt, images.txt) in dslr_calibration_undistorted/ or the root");
+  if (calib.empty()) throw fileError(spec.path, 0, "no COLMAP model (cameras.txt, images.txt) in dslr_calibration_undistorted/ or the root");
   const ColmapModel model = readColmapModel(calib);
   const std::string cameras_txt = (fs::path(calib) / "cameras.txt").string();
   struct Item {

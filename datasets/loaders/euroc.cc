@@ -65,8 +65,7 @@ Dataset loadEuroc(const DatasetSpec& spec) {
   if (s.resolution.size() != 2) throw fileError(sensor, 0, "resolution must be [width, height]");
   Dataset d;
   d.root = spec.path;
-  d.K = {s.intrinsics[0], s.intrinsics[1], s.intrinsics[2], s.intrinsics[3], static_cast<int>(s.resolution[0]),
-         static_cast<int>(s.resolution[1])};
+  d.K = {s.intrinsics[0], s.intrinsics[1], s.intrinsics[2], s.intrinsics[3], static_cast<int>(s.resolution[0]), static_cast<int>(s.resolution[1])};
   if (!s.distortion.empty()) {
     if (s.distortion_model != "radial-tangential")
       throw fileError(sensor, 0, "distortion_model '" + s.distortion_model + "': only radial-tangential is undistorted here");

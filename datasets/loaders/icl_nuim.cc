@@ -130,16 +130,16 @@ Dataset loadIclNuim(const DatasetSpec& spec) {
     flipped += b;
     ++counted;
   }
-  if (counted == 0)
-    throw fileError(gt_file, 0, "cannot tell the camera convention (image rows with or against y): no frames that moved and overlap");
+  if (counted == 0) throw fileError(gt_file, 0, "cannot tell the camera convention (image rows with or against y): no frames that moved and overlap");
   up /= counted;
   flipped /= counted;
   const double best = std::max(up, flipped);
   // A scene symmetric about its horizon agrees with both in part (the synthetic corridor: 100 %
   // against 52 %); one convention must clearly win.
   if (best < 0.6 || best - std::min(up, flipped) < 0.25)
-    throw fileError(gt_file, 0, "depth and ground truth agree with neither camera convention (" + fixed(100 * up, 0) + " % upright, " +
-                                    fixed(100 * flipped, 0) + " % flipped of the depth lands where the poses say): wrong ground-truth file?");
+    throw fileError(gt_file, 0,
+                    "depth and ground truth agree with neither camera convention (" + fixed(100 * up, 0) + " % upright, " + fixed(100 * flipped, 0) +
+                        " % flipped of the depth lands where the poses say): wrong ground-truth file?");
   d.flip_vertical = flipped > up;
   return d;
 }

@@ -11,7 +11,6 @@
 
 namespace bench {
 
-
 void imageSize(const std::string& path, int& width, int& height) {
   const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (m.empty()) throw fileError(path, 0, "missing or unreadable image");
@@ -34,10 +33,8 @@ std::vector<std::string> listFiles(const std::string& dir, const std::string& su
   return out;
 }
 
-
 void sortFramesById(Dataset& d) {
   std::stable_sort(d.frames.begin(), d.frames.end(), [](const Frame& a, const Frame& b) { return a.id < b.id; });
 }
-
 
 }  // namespace bench

@@ -37,8 +37,7 @@ std::vector<double> readNumbers(const std::string& path, std::size_t count) {
       if (v.size() == count) break;
     }
   }
-  if (v.size() < count)
-    throw fileError(path, 0, "expected " + std::to_string(count) + " numbers, found " + std::to_string(v.size()));
+  if (v.size() < count) throw fileError(path, 0, "expected " + std::to_string(count) + " numbers, found " + std::to_string(v.size()));
   return v;
 }
 

@@ -18,9 +18,9 @@ struct DatasetType {
   Dataset (*load)(const DatasetSpec&);
 };
 const std::vector<DatasetType>& datasetTypes() {
-  static const std::vector<DatasetType> t = {{"tum", loadTum},       {"strecha", loadStrecha}, {"7scenes", loadSevenScenes}, {"eth3d", loadEth3d},
-                                             {"euroc", loadEuroc},   {"kitti", loadKitti},     {"icl-nuim", loadIclNuim},    {"castle", loadCastle},
-                                             {"visp-mbt", loadVispMbt}, {"synthetic", loadTum}};
+  static const std::vector<DatasetType> t = {
+      {"tum", loadTum},     {"strecha", loadStrecha},  {"7scenes", loadSevenScenes}, {"eth3d", loadEth3d},      {"euroc", loadEuroc},
+      {"kitti", loadKitti}, {"icl-nuim", loadIclNuim}, {"castle", loadCastle},       {"visp-mbt", loadVispMbt}, {"synthetic", loadTum}};
   return t;
 }
 
@@ -54,8 +54,8 @@ Dataset loadDataset(const DatasetSpec& spec) {
   // Frame range and stride, by position in the dataset's own order.
   const long n = static_cast<long>(d.frames.size());
   if (spec.first >= n)
-    throw Error("dataset '" + spec.name + "': 'frames' starts at " + std::to_string(spec.first) + " but the dataset has " +
-                std::to_string(n) + " frames");
+    throw Error("dataset '" + spec.name + "': 'frames' starts at " + std::to_string(spec.first) + " but the dataset has " + std::to_string(n) +
+                " frames");
   const long last = spec.last < 0 ? n - 1 : std::min(spec.last, n - 1);
   std::vector<Frame> sel;
   for (long i = spec.first; i <= last; i += spec.stride) sel.push_back(d.frames[static_cast<std::size_t>(i)]);
@@ -79,15 +79,15 @@ Dataset loadDataset(const DatasetSpec& spec) {
     for (const Frame& f : d.frames) own += f.K.has_value();
     if (own > 0)
       throw Error("dataset '" + spec.name + "': 'intrinsics' overrides one camera, but " + std::to_string(own) + " of the " +
-                  std::to_string(d.frames.size()) + " images have intrinsics of their own (another size or camera); leave it out, "
+                  std::to_string(d.frames.size()) +
+                  " images have intrinsics of their own (another size or camera); leave it out, "
                   "or correct the dataset's camera files");
     d.K.fx = (*spec.intrinsics)[0];
     d.K.fy = (*spec.intrinsics)[1];
     d.K.cx = (*spec.intrinsics)[2];
     d.K.cy = (*spec.intrinsics)[3];
   }
-  if (!d.K.valid())
-    throw Error("dataset '" + spec.name + "': no camera intrinsics known; give 'intrinsics: [fx, fy, cx, cy]' in the config");
+  if (!d.K.valid()) throw Error("dataset '" + spec.name + "': no camera intrinsics known; give 'intrinsics: [fx, fy, cx, cy]' in the config");
   d.resize = spec.resize * spec.perturb.resolution;
   d.K = d.K.scaled(d.resize);
   for (Frame& f : d.frames)

@@ -28,5 +28,4 @@ Dataset loadIclNuim(const DatasetSpec& spec);
 Dataset loadCastle(const DatasetSpec& spec);
 Dataset loadVispMbt(const DatasetSpec& spec);
 
-
 }  // namespace bench

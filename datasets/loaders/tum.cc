@@ -57,12 +57,17 @@ long nearestEntry(const std::vector<double>& stamps, double s, double max_diff) 
 }
 
 bool freiburgDefaults(const std::string& root, Intrinsics& K) {
-  const std::string name = fs::path(root).lexically_normal().filename().string() + fs::path(root).lexically_normal().parent_path().filename().string();
+  const std::string name =
+      fs::path(root).lexically_normal().filename().string() + fs::path(root).lexically_normal().parent_path().filename().string();
   auto has = [&](const char* s) { return name.find(s) != std::string::npos; };
-  if (has("freiburg1")) K = {517.3, 516.5, 318.6, 255.3, 640, 480};
-  else if (has("freiburg2")) K = {520.9, 521.0, 325.1, 249.7, 640, 480};
-  else if (has("freiburg3")) K = {535.4, 539.2, 320.1, 247.6, 640, 480};
-  else return false;
+  if (has("freiburg1"))
+    K = {517.3, 516.5, 318.6, 255.3, 640, 480};
+  else if (has("freiburg2"))
+    K = {520.9, 521.0, 325.1, 249.7, 640, 480};
+  else if (has("freiburg3"))
+    K = {535.4, 539.2, 320.1, 247.6, 640, 480};
+  else
+    return false;
   return true;
 }
 }  // namespace

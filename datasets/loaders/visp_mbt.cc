@@ -17,7 +17,8 @@ Dataset loadVispMbt(const DatasetSpec& spec) {
   const fs::path base = dir.parent_path() / dir.filename();  // DIR/NAME (no trailing slash)
   d.root = base.parent_path().string();
   const std::string xml_path = base.string() + ".xml";
-  if (!fs::exists(xml_path)) throw fileError(xml_path, 0, "the camera settings of the sequence are missing (ViSP mbt layout: NAME/ images beside NAME.xml)");
+  if (!fs::exists(xml_path))
+    throw fileError(xml_path, 0, "the camera settings of the sequence are missing (ViSP mbt layout: NAME/ images beside NAME.xml)");
   const std::string xml = readFile(xml_path);
   const double px = xmlNumber(xml, "px", 0), py = xmlNumber(xml, "py", 0);
   if (!(px > 0 && py > 0)) throw fileError(xml_path, 0, "no <camera> with <px> and <py>");

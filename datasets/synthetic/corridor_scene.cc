@@ -7,7 +7,8 @@ namespace bench {
 namespace {
 
 std::uint32_t hash3(std::int64_t x, std::int64_t y, std::uint32_t seed) {
-  std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(y) + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull;
+  std::uint64_t h =
+      static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(y) + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull;
   h ^= seed * 0x94D049BB133111EBull;
   h ^= h >> 31;
   h *= 0xD6E8FEB86659FD93ull;
@@ -53,10 +54,10 @@ CorridorScene makeCorridor(std::uint32_t seed) {
   // Floor and ceiling, normals up and down, into the corridor.
   // The floor reaches into the door recesses (depth 0.12 m below) so no gap shows there.
   s.quads.push_back(quad({0, -hw - 0.12, 0}, {L, 0, 0}, {0, W + 0.24, 0}, floor_m));  // normal +z
-  s.quads.push_back(quad({0, hw, H}, {L, 0, 0}, {0, -W, 0}, ceil_m));   // normal -z
+  s.quads.push_back(quad({0, hw, H}, {L, 0, 0}, {0, -W, 0}, ceil_m));                 // normal -z
   // End walls.
-  s.quads.push_back(quad({0, -hw, 0}, {0, W, 0}, {0, 0, H}, end_m));   // x = 0, normal +x
-  s.quads.push_back(quad({L, hw, 0}, {0, -W, 0}, {0, 0, H}, end_m));   // x = L, normal -x
+  s.quads.push_back(quad({0, -hw, 0}, {0, W, 0}, {0, 0, H}, end_m));  // x = 0, normal +x
+  s.quads.push_back(quad({L, hw, 0}, {0, -W, 0}, {0, 0, H}, end_m));  // x = L, normal -x
 
   // Doors: openings in the side walls, the leaf recessed by `depth`, with three jambs.
   const double door_w = 0.9, door_h = 2.05, depth = 0.12;
@@ -77,8 +78,10 @@ CorridorScene makeCorridor(std::uint32_t seed) {
     // Left wall (y = +hw) has normal -y; right wall (y = -hw) normal +y.
     auto wallRect = [&](double x0, double x1, double z0, double z1) {
       if (x1 - x0 <= 1e-9 || z1 - z0 <= 1e-9) return;
-      if (left) s.quads.push_back(quad({x0, y, z0}, {x1 - x0, 0, 0}, {0, 0, z1 - z0}, wm));
-      else s.quads.push_back(quad({x0, y, z0}, {0, 0, z1 - z0}, {x1 - x0, 0, 0}, wm));
+      if (left)
+        s.quads.push_back(quad({x0, y, z0}, {x1 - x0, 0, 0}, {0, 0, z1 - z0}, wm));
+      else
+        s.quads.push_back(quad({x0, y, z0}, {0, 0, z1 - z0}, {x1 - x0, 0, 0}, wm));
     };
     double x = 0;
     for (const Door& d : doors) {
@@ -89,8 +92,10 @@ CorridorScene makeCorridor(std::uint32_t seed) {
       const double yl = left ? hw + depth : -hw - depth;  // the recessed leaf plane
       const double sgn = left ? 1.0 : -1.0;
       // Leaf, facing into the corridor.
-      if (left) s.quads.push_back(quad({d.x0, yl, 0}, {door_w, 0, 0}, {0, 0, door_h}, door_m, true));
-      else s.quads.push_back(quad({d.x0, yl, 0}, {0, 0, door_h}, {door_w, 0, 0}, door_m, true));
+      if (left)
+        s.quads.push_back(quad({d.x0, yl, 0}, {door_w, 0, 0}, {0, 0, door_h}, door_m, true));
+      else
+        s.quads.push_back(quad({d.x0, yl, 0}, {0, 0, door_h}, {door_w, 0, 0}, door_m, true));
       // Jambs: at x = x0 (normal +x), at x = x0 + w (normal -x), and the head (normal -z).
       const Vec3 into(0, sgn * depth, 0);
       s.quads.push_back(quad({d.x0, y, 0}, left ? into : Vec3(0, 0, door_h), left ? Vec3(0, 0, door_h) : into, jamb_m, true));

@@ -20,8 +20,8 @@ struct Quad {
 };
 
 struct Material {
-  Vec3 color;        // base albedo, RGB in [0, 1]
-  double contrast;   // texture amplitude
+  Vec3 color;       // base albedo, RGB in [0, 1]
+  double contrast;  // texture amplitude
   std::uint32_t seed;
 };
 

@@ -65,12 +65,14 @@ void writeDoorModel(const std::string& path, const CorridorScene& s) {
   }
   std::ostringstream o;
   o << "V1\n# Door frames of the synthetic corridor (leaf and jambs of each door), world frame, metres.\n"
-    << "# 3D Points\n" << np << "\n" << pts.str() << "# 3D Lines\n0\n# Faces from 3D lines\n0\n# Faces from 3D points\n"
-    << nf << "\n" << faces.str() << "# 3D cylinders\n0\n# 3D circles\n0\n";
+    << "# 3D Points\n"
+    << np << "\n"
+    << pts.str() << "# 3D Lines\n0\n# Faces from 3D lines\n0\n# Faces from 3D points\n"
+    << nf << "\n"
+    << faces.str() << "# 3D cylinders\n0\n# 3D circles\n0\n";
   writeFileAtomic(path, o.str());
 }
 }  // namespace
-
 
 namespace {
 // The folder holds a dataset this generator made (synthetic.json, its marker), or nothing.
@@ -89,8 +91,7 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
   const CorridorScene scene = makeCorridor(o.seed);
   const Intrinsics K = intrinsicsFor(o);
   Trajectory gt;
-  for (int i = 0; i < o.frames; ++i)
-    gt.push(1000.0 + i / o.fps, corridorCameraPose(scene, static_cast<double>(i) / (o.frames - 1)));
+  for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, corridorCameraPose(scene, static_cast<double>(i) / (o.frames - 1)));
 
   std::atomic<int> next{0};
   std::exception_ptr failure;
@@ -119,8 +120,7 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
             depth16.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(units <= 0 || units > 65535 ? 0 : units);
           }
         const std::string name = stampName(gt.stamps[static_cast<std::size_t>(i)]) + ".png";
-        if (!cv::imwrite((fs::path(dir) / "rgb" / name).string(), v.color) ||
-            !cv::imwrite((fs::path(dir) / "depth" / name).string(), depth16))
+        if (!cv::imwrite((fs::path(dir) / "rgb" / name).string(), v.color) || !cv::imwrite((fs::path(dir) / "depth" / name).string(), depth16))
           throw Error("cannot write images into " + dir);
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
@@ -143,8 +143,8 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
   writeFileAtomic((fs::path(dir) / "depth.txt").string(), depth.str());
   writeTum((fs::path(dir) / "groundtruth.txt").string(), gt);
   char intr[256];
-  std::snprintf(intr, sizeof intr, "# fx fy cx cy (pixels), image %dx%d, depth factor 5000\n%.6f %.6f %.6f %.6f\n", K.width, K.height,
-                K.fx, K.fy, K.cx, K.cy);
+  std::snprintf(intr, sizeof intr, "# fx fy cx cy (pixels), image %dx%d, depth factor 5000\n%.6f %.6f %.6f %.6f\n", K.width, K.height, K.fx, K.fy,
+                K.cx, K.cy);
   writeFileAtomic((fs::path(dir) / "intrinsics.txt").string(), intr);
   writeMesh((fs::path(dir) / "mesh.ply").string(), scene);
   writeDoorModel((fs::path(dir) / "doors.cao").string(), scene);
@@ -173,19 +173,24 @@ void generateInPlace(const std::string& dir, const SyntheticOptions& o) {
 void generateSynthetic(const std::string& dir, const SyntheticOptions& o) {
   o.validate("synthetic: ");
   if (ownership(dir) == Ownership::Foreign)
-    throw Error(dir + ": not empty and not a synthetic dataset (no synthetic.json): bench writes generated data only into an empty "
-                      "folder or one it generated itself; refusing to write into it");
+    throw Error(dir +
+                ": not empty and not a synthetic dataset (no synthetic.json): bench writes generated data only into an empty "
+                "folder or one it generated itself; refusing to write into it");
   generateInPlace(dir, o);
 }
 
 void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o) {
   o.validate("synthetic: ");
   switch (ownership(dir)) {
-    case Ownership::Empty: generateInPlace(dir, o); return;
+    case Ownership::Empty:
+      generateInPlace(dir, o);
+      return;
     case Ownership::Foreign:
-      throw Error(dir + ": not empty and not a synthetic dataset (no synthetic.json): bench writes generated data only into an "
-                        "empty folder or one it generated itself; give the synthetic dataset another path");
-    case Ownership::Ours: break;
+      throw Error(dir +
+                  ": not empty and not a synthetic dataset (no synthetic.json): bench writes generated data only into an "
+                  "empty folder or one it generated itself; give the synthetic dataset another path");
+    case Ownership::Ours:
+      break;
   }
   const fs::path marker = fs::path(dir) / "synthetic.json";
   nlohmann::json made;

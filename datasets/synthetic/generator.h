@@ -8,7 +8,6 @@
 
 namespace bench {
 
-
 // Writes the dataset into `dir` (created). Deterministic for the options. Uses all cores. `dir`
 // must be empty (or missing) or hold a synthetic dataset (synthetic.json), which is replaced;
 // anything else is an error: a user's data is never overwritten.

@@ -17,8 +17,7 @@ RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const P
   };
   std::vector<Prepared> qs;
   for (const Quad& q : scene.quads)
-    qs.push_back({q.origin, q.axis_u.cross(q.axis_v).normalized(), q.axis_u.normalized(), q.axis_v.normalized(), q.axis_u.norm(),
-                  q.axis_v.norm()});
+    qs.push_back({q.origin, q.axis_u.cross(q.axis_v).normalized(), q.axis_u.normalized(), q.axis_v.normalized(), q.axis_u.norm(), q.axis_v.norm()});
   const double fmean = 0.5 * (K.fx + K.fy);
   for (int y = 0; y < K.height; ++y) {
     cv::Vec3b* crow = v.color.ptr<cv::Vec3b>(y);
@@ -57,9 +56,16 @@ RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const P
       const Vec3 pw = q.origin + hu * qs[static_cast<std::size_t>(hit)].eu + hv * qs[static_cast<std::size_t>(hit)].ev;
       const Vec3& n = qs[static_cast<std::size_t>(hit)].n;
       double tu, tv;
-      if (std::abs(n.z()) > 0.5) { tu = pw.x(); tv = pw.y(); }
-      else if (std::abs(n.y()) > 0.5) { tu = pw.x(); tv = pw.z(); }
-      else { tu = pw.y(); tv = pw.z(); }
+      if (std::abs(n.z()) > 0.5) {
+        tu = pw.x();
+        tv = pw.y();
+      } else if (std::abs(n.y()) > 0.5) {
+        tu = pw.x();
+        tv = pw.z();
+      } else {
+        tu = pw.y();
+        tv = pw.z();
+      }
       // Parallel planes of one material (the jambs of different doors) must not look alike:
       // shift the texture by the plane's offset along its normal.
       const double plane = n.dot(q.origin);

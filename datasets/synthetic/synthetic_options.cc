@@ -17,8 +17,15 @@ void SyntheticOptions::validate(const std::string& where) const {
 }
 
 nlohmann::json SyntheticOptions::toJson() const {
-  return {{"frames", frames}, {"width", width}, {"height", height}, {"fps", fps}, {"focal", focal},
-          {"seed", seed}, {"image_noise", image_noise}, {"depth_noise", depth_noise}, {"generator_version", kGeneratorVersion}};
+  return {{"frames", frames},
+          {"width", width},
+          {"height", height},
+          {"fps", fps},
+          {"focal", focal},
+          {"seed", seed},
+          {"image_noise", image_noise},
+          {"depth_noise", depth_noise},
+          {"generator_version", kGeneratorVersion}};
 }
 
 SyntheticOptions SyntheticOptions::fromJson(const nlohmann::json& j) {

@@ -11,7 +11,7 @@ struct SyntheticOptions {
   int width = 640;
   int height = 480;
   double fps = 30.0;
-  double focal = 525.0;      // pixels, for 640 wide (scaled with width)
+  double focal = 525.0;  // pixels, for 640 wide (scaled with width)
   unsigned seed = 1;
   double image_noise = 0.0;  // Gaussian, grey levels (sigma)
   double depth_noise = 0.0;  // Gaussian, metres at 1 m depth (grows with depth squared)

@@ -51,7 +51,8 @@ nlohmann::json ColmapPipeline::toolVersions() const { return {{"colmap", colmapV
 
 std::string ColmapPipeline::unmetRequirement(const Dataset& data) const {
   if (data.perFrameIntrinsics())
-    return "dataset '" + data.name + "' has images with intrinsics of their own; the colmap pipeline passes one known camera to COLMAP "
+    return "dataset '" + data.name +
+           "' has images with intrinsics of their own; the colmap pipeline passes one known camera to COLMAP "
            "(per-image cameras are not passed yet)";
   if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames: COLMAP needs at least two images";
   return "";
@@ -98,33 +99,63 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
     const double s = monotonicSeconds();
     const int rc = runCommand(argv, log);
     out.addStage(stage, monotonicSeconds() - s);
-    if (rc != 0)
-      throw Error("colmap " + argv[1] + " failed with exit code " + std::to_string(rc) + "; its log ends:\n" + tailOfFile(log, 15));
+    if (rc != 0) throw Error("colmap " + argv[1] + " failed with exit code " + std::to_string(rc) + "; its log ends:\n" + tailOfFile(log, 15));
   };
-  step("extraction", {o_.binary, "feature_extractor", "--database_path", db, "--image_path", images.string(),
-                      "--ImageReader.camera_model", "PINHOLE", "--ImageReader.single_camera", "1",
-                      "--ImageReader.camera_params", params, "--SiftExtraction.use_gpu", "0",
-                      "--SiftExtraction.num_threads", threads, "--SiftExtraction.max_image_size",
-                      std::to_string(o_.max_image_size), "--SiftExtraction.max_num_features", std::to_string(o_.max_features),
-                      "--random_seed", seed});
+  step("extraction", {o_.binary,
+                      "feature_extractor",
+                      "--database_path",
+                      db,
+                      "--image_path",
+                      images.string(),
+                      "--ImageReader.camera_model",
+                      "PINHOLE",
+                      "--ImageReader.single_camera",
+                      "1",
+                      "--ImageReader.camera_params",
+                      params,
+                      "--SiftExtraction.use_gpu",
+                      "0",
+                      "--SiftExtraction.num_threads",
+                      threads,
+                      "--SiftExtraction.max_image_size",
+                      std::to_string(o_.max_image_size),
+                      "--SiftExtraction.max_num_features",
+                      std::to_string(o_.max_features),
+                      "--random_seed",
+                      seed});
   ctx.progress(data.frames.size() / 3, data.frames.size());
   if (o_.matching == "exhaustive") {
-    step("matching", {o_.binary, "exhaustive_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0",
-                      "--SiftMatching.num_threads", threads, "--random_seed", seed});
+    step("matching", {o_.binary, "exhaustive_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", threads,
+                      "--random_seed", seed});
   } else {
-    step("matching", {o_.binary, "sequential_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0",
-                      "--SiftMatching.num_threads", threads, "--SequentialMatching.overlap", std::to_string(o_.overlap),
-                      "--SequentialMatching.quadratic_overlap", o_.quadratic_overlap ? "1" : "0",
-                      "--SequentialMatching.loop_detection", "0", "--random_seed", seed});
+    step("matching", {o_.binary, "sequential_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", threads,
+                      "--SequentialMatching.overlap", std::to_string(o_.overlap), "--SequentialMatching.quadratic_overlap",
+                      o_.quadratic_overlap ? "1" : "0", "--SequentialMatching.loop_detection", "0", "--random_seed", seed});
   }
   ctx.progress(2 * data.frames.size() / 3, data.frames.size());
   const fs::path sparse = work / "sparse";
   fs::create_directories(sparse);
   const std::string refine = o_.refine_intrinsics ? "1" : "0";
-  step("mapping", {o_.binary, "mapper", "--database_path", db, "--image_path", images.string(), "--output_path", sparse.string(),
-                   "--Mapper.num_threads", threads, "--Mapper.ba_refine_focal_length", refine,
-                   "--Mapper.ba_refine_principal_point", refine, "--Mapper.ba_refine_extra_params", refine,
-                   "--Mapper.min_model_size", std::to_string(o_.min_model_size), "--random_seed", seed});
+  step("mapping", {o_.binary,
+                   "mapper",
+                   "--database_path",
+                   db,
+                   "--image_path",
+                   images.string(),
+                   "--output_path",
+                   sparse.string(),
+                   "--Mapper.num_threads",
+                   threads,
+                   "--Mapper.ba_refine_focal_length",
+                   refine,
+                   "--Mapper.ba_refine_principal_point",
+                   refine,
+                   "--Mapper.ba_refine_extra_params",
+                   refine,
+                   "--Mapper.min_model_size",
+                   std::to_string(o_.min_model_size),
+                   "--random_seed",
+                   seed});
 
   // The largest model wins; COLMAP numbers them 0, 1, ...
   t0 = monotonicSeconds();
@@ -134,8 +165,8 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
     if (!e.is_directory()) continue;
     const fs::path txt = work / ("model_txt_" + e.path().filename().string());
     fs::create_directories(txt);
-    const int rc = runCommand({o_.binary, "model_converter", "--input_path", e.path().string(), "--output_path", txt.string(),
-                               "--output_type", "TXT"}, log);
+    const int rc =
+        runCommand({o_.binary, "model_converter", "--input_path", e.path().string(), "--output_path", txt.string(), "--output_type", "TXT"}, log);
     if (rc != 0) throw Error("colmap model_converter failed; its log ends:\n" + tailOfFile(log, 10));
     ColmapModel m = readColmapModel(txt.string());
     ++models;

@@ -11,8 +11,8 @@
 namespace bench {
 
 struct FusionOptions {
-  double voxel = 0.02;      // leaf size, metres
-  int pixel_step = 4;       // back-project every n-th pixel of a keyframe
+  double voxel = 0.02;  // leaf size, metres
+  int pixel_step = 4;   // back-project every n-th pixel of a keyframe
   bool outlier_removal = false;
   int sor_neighbours = 20;
   double sor_stddev = 2.0;

@@ -44,7 +44,8 @@ RgbdOptions RgbdOptions::parse(Params& p) {
 
 std::string RgbdPipeline::unmetRequirement(const Dataset& data) const {
   if (!data.hasDepth()) return "dataset '" + data.name + "' has no depth: the rgbd pipeline needs colour and depth frames";
-  if (data.perFrameIntrinsics()) return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
+  if (data.perFrameIntrinsics())
+    return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
   return "";
 }
 
@@ -103,8 +104,10 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   const double fusion_s = monotonicSeconds() - t0 + sample_s;
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     const FrameRecord& r = odo.frames()[i];
-    if (r.status == FrameStatus::Lost) out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": " + r.failure);
-    else out.trajectory.push(data.frames[i].stamp, r.pose);
+    if (r.status == FrameStatus::Lost)
+      out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": " + r.failure);
+    else
+      out.trajectory.push(data.frames[i].stamp, r.pose);
   }
   const OdometryStats& s = odo.stats();
   out.addStage("load", load_s);
@@ -113,10 +116,16 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   out.addStage("loop_closures", s.loops_s);
   out.addStage("optimisation", s.optimisation_s);
   out.addStage("fusion", fusion_s);
-  out.extra = {{"frames", s.frames},          {"lost", s.lost},           {"keyframes", s.keyframes},
-               {"loop_edges", s.loop_edges},  {"loop_attempts", s.loop_attempts}, {"relocalised", s.relocalised},
-               {"optimisations", s.optimisations}, {"tracking_fps", tracking_s > 0 ? static_cast<double>(data.frames.size()) / tracking_s : 0.0},
-               {"map_points", out.cloud->size()}, {"registration_s", registration}};
+  out.extra = {{"frames", s.frames},
+               {"lost", s.lost},
+               {"keyframes", s.keyframes},
+               {"loop_edges", s.loop_edges},
+               {"loop_attempts", s.loop_attempts},
+               {"relocalised", s.relocalised},
+               {"optimisations", s.optimisations},
+               {"tracking_fps", tracking_s > 0 ? static_cast<double>(data.frames.size()) / tracking_s : 0.0},
+               {"map_points", out.cloud->size()},
+               {"registration_s", registration}};
   ctx.progress(data.frames.size(), data.frames.size());
 }
 

@@ -105,8 +105,10 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const PinholeK& K
 std::string TrackerPipeline::unmetRequirement(const Dataset& data) const {
   if (data.frames.empty()) return "dataset '" + data.name + "' has no frames";
   const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
-  if (use_vo && !data.hasDepth()) return "the " + toString(o_.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)";
-  if (data.perFrameIntrinsics()) return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
+  if (use_vo && !data.hasDepth())
+    return "the " + toString(o_.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)";
+  if (data.perFrameIntrinsics())
+    return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
   const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
   if (use_model && model_file.empty())
     return "dataset '" + data.name + "' has no 3D model for the tracker: set the dataset's `model` or the pipeline's `model`";

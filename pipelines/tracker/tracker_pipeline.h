@@ -15,12 +15,12 @@ struct TrackerOptions {
   std::string model;  // CAO/WRL; empty: the dataset's model
   ModelTrackerOptions tracker;
   LossThresholds loss;
-  RgbdOptions vo;      // odometry and map fusion, the rgbd pipeline's options
-  std::string init = "groundtruth";  // groundtruth | pose | pose_file | points
-  std::string init_pose;             // "tx ty tz qx qy qz qw", camera-to-world
-  std::string init_pose_file;        // ViSP MODEL.0.pos (cMo)
+  RgbdOptions vo;                        // odometry and map fusion, the rgbd pipeline's options
+  std::string init = "groundtruth";      // groundtruth | pose | pose_file | points
+  std::string init_pose;                 // "tx ty tz qx qy qz qw", camera-to-world
+  std::string init_pose_file;            // ViSP MODEL.0.pos (cMo)
   std::string init_points, init_pixels;  // ViSP MODEL.init and the pixel positions in the first image
-  int map_every = 5;  // model-only: every n-th frame with depth goes into the map
+  int map_every = 5;                     // model-only: every n-th frame with depth goes into the map
   static TrackerOptions parse(Params& p);
 };
 

@@ -57,7 +57,8 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   // A program missing on this machine fails the run with the reason (the matrix goes on).
   const std::string exe = findExecutable(o_.binary);
   if (exe.empty())
-    throw Error("VisualSFM not found ('" + o_.binary + "' is not an executable path nor on PATH). It is not a Debian package: "
+    throw Error("VisualSFM not found ('" + o_.binary +
+                "' is not an executable path nor on PATH). It is not a Debian package: "
                 "get it from http://ccwu.me/vsfm/ (build it with SiftGPU and PBA as its instructions say), then put VisualSFM on "
                 "PATH or give the pipeline 'binary: /path/to/VisualSFM'");
   const fs::path work = fs::path(ctx.work_dir) / "work" / "vsfm";

@@ -40,20 +40,20 @@ class AabbTree {
   std::size_t memoryBytes() const;
 
  private:
-  struct Node {                    // 64 bytes: one cache line
-    float lo[2][3], hi[2][3];      // the two children's boxes
-    std::int32_t index[2];         // inner child: its node; leaf child: its first triangle
-    std::int32_t count[2];         // leaf child: its number of triangles; 0 for an inner child
+  struct Node {                // 64 bytes: one cache line
+    float lo[2][3], hi[2][3];  // the two children's boxes
+    std::int32_t index[2];     // inner child: its node; leaf child: its first triangle
+    std::int32_t count[2];     // leaf child: its number of triangles; 0 for an inner child
   };
   struct Tri {
     Eigen::Vector3d a, b, c, n;  // n: unit normal
     int id;
   };
   void testLeaf(const Eigen::Vector3d& p, int first, int count, int skip, double& best2, NearestTriangle& best) const;
-  std::vector<Tri> tris_;                // in leaf order
-  std::vector<int> slot_;                // input triangle -> index in tris_ (-1: degenerate)
+  std::vector<Tri> tris_;  // in leaf order
+  std::vector<int> slot_;  // input triangle -> index in tris_ (-1: degenerate)
   std::vector<Node> nodes_;
-  int root_count_ = 0;                   // > 0: the whole mesh is one leaf (nodes_ is empty)
+  int root_count_ = 0;  // > 0: the whole mesh is one leaf (nodes_ is empty)
   std::size_t degenerate_ = 0;
 };
 

@@ -14,8 +14,10 @@ namespace bench {
 C2MSign parseC2MSign(const std::string& s) {
   if (s == "pseudonormal") return C2MSign::PseudoNormal;
   if (s == "face") return C2MSign::Face;
-  throw std::invalid_argument("the sign must be pseudonormal (the side of the surface, right at edges and corners) or face (the nearest "
-                              "triangle's normal, as CloudCompare), not '" + s + "'");
+  throw std::invalid_argument(
+      "the sign must be pseudonormal (the side of the surface, right at edges and corners) or face (the nearest "
+      "triangle's normal, as CloudCompare), not '" +
+      s + "'");
 }
 
 const char* toString(C2MSign s) { return s == C2MSign::Face ? "face" : "pseudonormal"; }
@@ -83,8 +85,8 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
     for (std::size_t i = c0; i < c1; ++i) {
       if (!points[i].allFinite()) continue;
       const Eigen::Vector3f q = ((points[i] - lo).cwiseQuotient(ext) * 2097151.0f).cwiseMax(0.0f).cwiseMin(2097151.0f);
-      const std::uint64_t key = spread(static_cast<std::uint64_t>(q.x())) | spread(static_cast<std::uint64_t>(q.y())) << 1 |
-                                spread(static_cast<std::uint64_t>(q.z())) << 2;
+      const std::uint64_t key =
+          spread(static_cast<std::uint64_t>(q.x())) | spread(static_cast<std::uint64_t>(q.y())) << 1 | spread(static_cast<std::uint64_t>(q.z())) << 2;
       order[valid++] = {key, static_cast<std::uint32_t>(i - c0)};
     }
     order.resize(valid);

@@ -100,7 +100,8 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
       const auto& c = corner_[static_cast<std::size_t>(tri)];
       const int k = c[0] == static_cast<int>(w) ? 0 : c[1] == static_cast<int>(w) ? 1 : 2;
       // The two edges of this face at w: from corner k, and into corner k.
-      const int e1 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>(k)], e2 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>((k + 2) % 3)];
+      const int e1 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>(k)],
+                e2 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>((k + 2) % 3)];
       const int out = e1 != came ? e1 : e2;
       if (!edge_closed_[static_cast<std::size_t>(out)]) {
         ok = false;
@@ -127,13 +128,20 @@ const Eigen::Vector3d& PseudoNormals::at(int triangle, TriangleRegion region) co
     return w >= 0 && vertex_closed_[static_cast<std::size_t>(w)] ? vertex_normal_[static_cast<std::size_t>(w)] : face_normal_[i];
   };
   switch (region) {
-    case TriangleRegion::Face: return face_normal_[i];
-    case TriangleRegion::EdgeAB: return edge(0);
-    case TriangleRegion::EdgeBC: return edge(1);
-    case TriangleRegion::EdgeCA: return edge(2);
-    case TriangleRegion::VertexA: return vertex(0);
-    case TriangleRegion::VertexB: return vertex(1);
-    case TriangleRegion::VertexC: return vertex(2);
+    case TriangleRegion::Face:
+      return face_normal_[i];
+    case TriangleRegion::EdgeAB:
+      return edge(0);
+    case TriangleRegion::EdgeBC:
+      return edge(1);
+    case TriangleRegion::EdgeCA:
+      return edge(2);
+    case TriangleRegion::VertexA:
+      return vertex(0);
+    case TriangleRegion::VertexB:
+      return vertex(1);
+    case TriangleRegion::VertexC:
+      return vertex(2);
   }
   return face_normal_[i];
 }

@@ -34,9 +34,9 @@ class PseudoNormals {
   bool closed() const { return open_edges_ == 0 && open_vertices_ == 0; }
 
  private:
-  std::vector<Eigen::Vector3d> face_normal_;            // per input triangle (zero: degenerate)
-  std::vector<std::array<int, 3>> corner_;              // per input triangle: welded vertex of a, b, c
-  std::vector<std::array<int, 3>> edge_;                // per input triangle: edge of ab, bc, ca
+  std::vector<Eigen::Vector3d> face_normal_;  // per input triangle (zero: degenerate)
+  std::vector<std::array<int, 3>> corner_;    // per input triangle: welded vertex of a, b, c
+  std::vector<std::array<int, 3>> edge_;      // per input triangle: edge of ab, bc, ca
   std::vector<Eigen::Vector3d> edge_normal_, vertex_normal_;
   std::vector<char> edge_closed_, vertex_closed_;
   std::size_t open_edges_ = 0, open_vertices_ = 0;

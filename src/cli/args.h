@@ -58,8 +58,7 @@ class Args {
     if (it == values_.end()) return fallback;
     long long v;
     if (!parseLong(it->second, v)) throw Error("--" + k + " takes a whole number, not '" + clip(it->second) + "'");
-    if (v < lo || v > hi)
-      throw Error("--" + k + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + it->second);
+    if (v < lo || v > hi) throw Error("--" + k + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + it->second);
     return v;
   }
   const std::vector<std::string>& positional() const { return positional_; }

@@ -18,15 +18,16 @@ namespace bench {
 
 int cmdC2M(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-      std::printf("bench c2m --cloud CLOUD.ply --mesh MESH.{ply,obj,cao,wrl} [--unsigned] [--sign pseudonormal|face] [--max-dist D]\n"
-                  "          [--thresholds 0.1,0.2,0.5,1.0] [--out OUT.ply] [--colored OUT_COLOR.ply] [--json] [--threads N]\n\n"
-                  "Distance of every cloud point to the nearest mesh triangle, the share of points within each threshold\n"
-                  "with the mean and std of their distances. Signed (unless --unsigned) by the side of the surface:\n"
-                  "pseudonormal (default): the angle-weighted pseudo-normal of the closest face, edge or vertex where\n"
-                  "the surface is closed around it (right at edges and corners), the nearest triangle's normal where it\n"
-                  "is open; face: the nearest triangle's normal everywhere (CloudCompare's rule).\n");
-      return 0;
-    }
+    std::printf(
+        "bench c2m --cloud CLOUD.ply --mesh MESH.{ply,obj,cao,wrl} [--unsigned] [--sign pseudonormal|face] [--max-dist D]\n"
+        "          [--thresholds 0.1,0.2,0.5,1.0] [--out OUT.ply] [--colored OUT_COLOR.ply] [--json] [--threads N]\n\n"
+        "Distance of every cloud point to the nearest mesh triangle, the share of points within each threshold\n"
+        "with the mean and std of their distances. Signed (unless --unsigned) by the side of the surface:\n"
+        "pseudonormal (default): the angle-weighted pseudo-normal of the closest face, edge or vertex where\n"
+        "the surface is closed around it (right at edges and corners), the nearest triangle's normal where it\n"
+        "is open; face: the nearest triangle's normal everywhere (CloudCompare's rule).\n");
+    return 0;
+  }
   const Args a(argc, argv, 2, {"unsigned", "json"}, {"cloud", "mesh", "max-dist", "thresholds", "out", "colored", "threads", "sign"});
   for (const char* k : {"out", "colored"})
     if (a.has(k)) refuseOverwritingInputs(a.text(k, ""), {a.text("cloud", ""), a.text("mesh", "")}, std::string("bench c2m --") + k);
@@ -79,8 +80,12 @@ int cmdC2M(int argc, char** argv) {
     j["mesh_triangles"] = mesh.triangles.size();
     j["degenerate_triangles"] = tree.degenerate();
     if (o.signed_distance) j["sign"] = toString(o.sign);
-    if (normals) j["mesh_topology"] = {{"closed", normals->closed()}, {"edges", normals->edges()}, {"open_edges", normals->openEdges()},
-                                       {"vertices", normals->vertices()}, {"open_vertices", normals->openVertices()}};
+    if (normals)
+      j["mesh_topology"] = {{"closed", normals->closed()},
+                            {"edges", normals->edges()},
+                            {"open_edges", normals->openEdges()},
+                            {"vertices", normals->vertices()},
+                            {"open_vertices", normals->openVertices()}};
     j["timing"] = {{"load_s", load_s}, {"distances_s", dist_s}, {"peak_rss_mb", ru.ru_maxrss / 1024.0}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {

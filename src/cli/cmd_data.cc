@@ -76,9 +76,10 @@ int list(const Catalog& c, const DataStore& s, bool remote) {
     const bool here = st.state == DataState::Fetched || st.state == DataState::Mirror;
     std::printf("%-40s %-8s %10s  %-8s %s\n", e.name.c_str(), e.loader.c_str(), size.c_str(), status.c_str(), here ? st.path.c_str() : "");
   }
-  std::printf("\n%zu entries, %d fetched; cache %s%s\nsize: pinned in the catalogue; * extracted size on disk (not pinned); "
-              "~ announced by the server; ? unknown until fetched or --remote\n",
-              c.entries.size(), fetched, s.root.c_str(), s.mirror.empty() ? "" : ("; mirror " + s.mirror).c_str());
+  std::printf(
+      "\n%zu entries, %d fetched; cache %s%s\nsize: pinned in the catalogue; * extracted size on disk (not pinned); "
+      "~ announced by the server; ? unknown until fetched or --remote\n",
+      c.entries.size(), fetched, s.root.c_str(), s.mirror.empty() ? "" : ("; mirror " + s.mirror).c_str());
   return 0;
 }
 

@@ -28,8 +28,10 @@ int cmdEvalRun(int argc, char** argv) {
   EvalOptions o = spec.eval;
   applyEvalFlags(a, o);
   const nlohmann::json j = evaluateRun(dir, spec.dataset, o, "");
-  if (out.empty()) std::printf("%s\n", j.dump(2).c_str());
-  else writeFileAtomic(out, j.dump(2) + "\n");
+  if (out.empty())
+    std::printf("%s\n", j.dump(2).c_str());
+  else
+    writeFileAtomic(out, j.dump(2) + "\n");
   return 0;
 }
 

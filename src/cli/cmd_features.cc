@@ -31,11 +31,12 @@ int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point
 
 int cmdFeatures(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-      std::printf("bench features-compare --type TYPE --path DATASET [--resize F] [--pairs N] [--max-keypoints N]\n\n"
-                  "Consecutive image pairs of the dataset; prints per-image time, keypoints, ratio-test matches and\n"
-                  "verified (five-point MSAC, 1 px) matches of the in-house SURF (FLANN) and OpenCV's SIFT (FLANN).\n");
-      return 0;
-    }
+    std::printf(
+        "bench features-compare --type TYPE --path DATASET [--resize F] [--pairs N] [--max-keypoints N]\n\n"
+        "Consecutive image pairs of the dataset; prints per-image time, keypoints, ratio-test matches and\n"
+        "verified (five-point MSAC, 1 px) matches of the in-house SURF (FLANN) and OpenCV's SIFT (FLANN).\n");
+    return 0;
+  }
   const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints"});
   DatasetSpec spec;
   spec.name = "features";
@@ -76,8 +77,10 @@ int cmdFeatures(int argc, char** argv) {
     const auto m = matchFeatures(sfeat[static_cast<std::size_t>(i)], ia, sfeat[static_cast<std::size_t>(i + 1)], ib, mo);
     std::vector<cv::Point2f> pa, pb;
     for (const auto& x : m) {
-      pa.emplace_back(sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(x.a)].x, sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(x.a)].y);
-      pb.emplace_back(sfeat[static_cast<std::size_t>(i + 1)].keypoints[static_cast<std::size_t>(x.b)].x, sfeat[static_cast<std::size_t>(i + 1)].keypoints[static_cast<std::size_t>(x.b)].y);
+      pa.emplace_back(sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(x.a)].x,
+                      sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(x.a)].y);
+      pb.emplace_back(sfeat[static_cast<std::size_t>(i + 1)].keypoints[static_cast<std::size_t>(x.b)].x,
+                      sfeat[static_cast<std::size_t>(i + 1)].keypoints[static_cast<std::size_t>(x.b)].y);
     }
     surf.matches += m.size();
     surf.verified += static_cast<std::size_t>(verifiedCount(pa, pb, K));

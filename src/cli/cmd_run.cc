@@ -38,9 +38,12 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
   std::fprintf(stderr, "%s: %d runs, %d ran, %d skipped, %d failed%s", name.c_str(), r.total, r.ran, r.skipped, r.failed,
                r.interrupted ? ", INTERRUPTED (finished runs kept; --resume continues)" : "");
   if (r.aborted) std::fprintf(stderr, ", STOPPED: %s (no more runs were started; --resume continues)", r.message.c_str());
-  if (!r.tables_error.empty()) std::fprintf(stderr, "; %s\n", r.tables_error.c_str());
-  else if (r.complete || tables) std::fprintf(stderr, "\n  tables: %s/summary.md\n  report: %s/index.html\n", dir.c_str(), dir.c_str());
-  else std::fprintf(stderr, "; NOT COMPLETE: %s\n", r.message.c_str());
+  if (!r.tables_error.empty())
+    std::fprintf(stderr, "; %s\n", r.tables_error.c_str());
+  else if (r.complete || tables)
+    std::fprintf(stderr, "\n  tables: %s/summary.md\n  report: %s/index.html\n", dir.c_str(), dir.c_str());
+  else
+    std::fprintf(stderr, "; NOT COMPLETE: %s\n", r.message.c_str());
   if (r.interrupted) return 130;
   if (!r.complete) return 3;
   if (r.aborted || !r.tables_error.empty()) return 2;
@@ -50,22 +53,23 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
 
 int cmdRun(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-    std::printf("bench run CONFIG.yaml [--resume] [--fetch] [--wait] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
-                "  --resume          skip runs that already succeeded with the same identity (dataset, data, pipeline,\n"
-                "                    evaluation, seed, binary); rerun failed, missing and changed ones. A run of another\n"
-                "                    identity, and a run the config no longer has, is moved to RESULTS/NAME/stale/\n"
-                "  --fetch           fetch the datasets the config names by catalogue entry (source:) that are not in the\n"
-                "                    cache yet (bench data fetch), before any run starts; without it a missing one is an error\n"
-                "  --wait            when another bench holds the results folder, wait for it (default: refuse)\n"
-                "  --quiet           no progress on stderr and no summary table at the end (only the last lines)\n"
-                "  --executor E      local (default; or the config's executor.type) or slurm: one sbatch array job,\n"
-                "                    one task per run, followed with squeue; results merged into the same tables\n"
-                "  --jobs N          local: up to N isolated runs at once (default 1); a run without a declared thread\n"
-                "                    count gets cores / N threads, and runs start only while their threads fit the cores\n"
-                "  --dry-run         print what would run (for slurm: the job script) and write nothing\n\n"
-                "SLURM assumes a shared filesystem: the results folder, the datasets and this binary at the same\n"
-                "paths on every node. Options in the config's executor.slurm block (partition, time, cpus_per_task,\n"
-                "mem, max_parallel, sbatch: [extra options], job_name, poll_seconds). See docs/slurm.md.\n");
+    std::printf(
+        "bench run CONFIG.yaml [--resume] [--fetch] [--wait] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
+        "  --resume          skip runs that already succeeded with the same identity (dataset, data, pipeline,\n"
+        "                    evaluation, seed, binary); rerun failed, missing and changed ones. A run of another\n"
+        "                    identity, and a run the config no longer has, is moved to RESULTS/NAME/stale/\n"
+        "  --fetch           fetch the datasets the config names by catalogue entry (source:) that are not in the\n"
+        "                    cache yet (bench data fetch), before any run starts; without it a missing one is an error\n"
+        "  --wait            when another bench holds the results folder, wait for it (default: refuse)\n"
+        "  --quiet           no progress on stderr and no summary table at the end (only the last lines)\n"
+        "  --executor E      local (default; or the config's executor.type) or slurm: one sbatch array job,\n"
+        "                    one task per run, followed with squeue; results merged into the same tables\n"
+        "  --jobs N          local: up to N isolated runs at once (default 1); a run without a declared thread\n"
+        "                    count gets cores / N threads, and runs start only while their threads fit the cores\n"
+        "  --dry-run         print what would run (for slurm: the job script) and write nothing\n\n"
+        "SLURM assumes a shared filesystem: the results folder, the datasets and this binary at the same\n"
+        "paths on every node. Options in the config's executor.slurm block (partition, time, cpus_per_task,\n"
+        "mem, max_parallel, sbatch: [extra options], job_name, poll_seconds). See docs/slurm.md.\n");
     return 0;
   }
   const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait", "fetch"}, {"jobs", "executor"});
@@ -95,10 +99,11 @@ int cmdRun(int argc, char** argv) {
 
 int cmdCollect(int argc, char** argv) {
   if (wantsHelp(argc, argv) || argc != 3) {
-    std::printf("bench collect RUN_DIR\n\n"
-                "Merges a run folder whose runs went to SLURM: asks sacct (or scontrol) about every task, records\n"
-                "the tasks SLURM killed (time limit, memory, node failure) as failed runs with the reason, and\n"
-                "writes the summary tables once no task is pending or running. Exit 3 while tasks are active.\n");
+    std::printf(
+        "bench collect RUN_DIR\n\n"
+        "Merges a run folder whose runs went to SLURM: asks sacct (or scontrol) about every task, records\n"
+        "the tasks SLURM killed (time limit, memory, node failure) as failed runs with the reason, and\n"
+        "writes the summary tables once no task is pending or running. Exit 3 while tasks are active.\n");
     return wantsHelp(argc, argv) ? 0 : 2;
   }
   const std::string dir = argv[2];

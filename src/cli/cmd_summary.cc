@@ -10,9 +10,10 @@ namespace bench {
 
 int cmdSummary(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-    std::printf("bench summary RESULTS_DIR\n\n"
-                "Rebuilds the tables of a results folder from its runs' metrics.json: summary.json, summary.csv,\n"
-                "summary.md, tables.md and index.html (the runs are read, never changed), and prints summary.md.\n");
+    std::printf(
+        "bench summary RESULTS_DIR\n\n"
+        "Rebuilds the tables of a results folder from its runs' metrics.json: summary.json, summary.csv,\n"
+        "summary.md, tables.md and index.html (the runs are read, never changed), and prints summary.md.\n");
     return 0;
   }
   const Args a(argc, argv, 2, {}, {});

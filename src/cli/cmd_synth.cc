@@ -9,13 +9,14 @@ namespace bench {
 
 int cmdSynth(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
-      std::printf("bench synth OUT_DIR [--frames 120] [--width 640] [--height 480] [--fps 30] [--focal 525]\n"
-                  "                    [--seed 1] [--image-noise SIGMA] [--depth-noise SIGMA_AT_1M]\n\n"
-                  "Renders the synthetic corridor (TUM RGB-D layout, mesh.ply, doors.cao) into OUT_DIR.\n"
-                  "--focal is in pixels for a 640-pixel-wide image and scales with --width (fx = focal x width / 640;\n"
-                  "intrinsics.txt holds the result).\n");
-      return 0;
-    }
+    std::printf(
+        "bench synth OUT_DIR [--frames 120] [--width 640] [--height 480] [--fps 30] [--focal 525]\n"
+        "                    [--seed 1] [--image-noise SIGMA] [--depth-noise SIGMA_AT_1M]\n\n"
+        "Renders the synthetic corridor (TUM RGB-D layout, mesh.ply, doors.cao) into OUT_DIR.\n"
+        "--focal is in pixels for a 640-pixel-wide image and scales with --width (fx = focal x width / 640;\n"
+        "intrinsics.txt holds the result).\n");
+    return 0;
+  }
   const Args a(argc, argv, 2, {}, {"frames", "width", "height", "fps", "focal", "seed", "image-noise", "depth-noise"});
   if (a.positional().size() != 1) throw Error("usage: bench synth OUT_DIR [options] (bench synth --help)");
   SyntheticOptions o;

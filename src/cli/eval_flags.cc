@@ -11,8 +11,29 @@ namespace bench {
 
 Args evalArgs(int argc, char** argv) {
   return Args(argc, argv, 2, {"json", "all-pairs", "kitti-segments", "pose-auc", "completeness"},
-               {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "align", "n-to-align", "association", "max-diff",
-                "delta", "delta-unit", "expected-frames", "run", "out", "align-rotation", "rotation-offset", "rel-tol", "robust", "robust-threshold", "time-offset", "offset-range", "lengths"});
+              {"gt",
+               "est",
+               "gt-format",
+               "est-format",
+               "gt-times",
+               "est-times",
+               "align",
+               "n-to-align",
+               "association",
+               "max-diff",
+               "delta",
+               "delta-unit",
+               "expected-frames",
+               "run",
+               "out",
+               "align-rotation",
+               "rotation-offset",
+               "rel-tol",
+               "robust",
+               "robust-threshold",
+               "time-offset",
+               "offset-range",
+               "lengths"});
 }
 
 bool evalOfARun(int argc, char** argv) {

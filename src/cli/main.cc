@@ -40,12 +40,13 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string cmd = argv[1];
-  const std::pair<const char*, bench::CommandFunction> commands[] = {
-      {"run", bench::cmdRun},         {"eval", bench::cmdEval},         {"synth", bench::cmdSynth},
-      {"summary", bench::cmdSummary}, {"c2m", bench::cmdC2M},           {"compare", bench::cmdCompare},
-      {"report", bench::cmdReport},   {"model", bench::cmdModel},       {"data", bench::cmdData},
-      {"features-compare", bench::cmdFeatures}, {"collect", bench::cmdCollect}, {"_cell", bench::cmdCell},
-      {"_task", bench::cmdTask}};
+  const std::pair<const char*, bench::CommandFunction> commands[] = {{"run", bench::cmdRun},         {"eval", bench::cmdEval},
+                                                                     {"synth", bench::cmdSynth},     {"summary", bench::cmdSummary},
+                                                                     {"c2m", bench::cmdC2M},         {"compare", bench::cmdCompare},
+                                                                     {"report", bench::cmdReport},   {"model", bench::cmdModel},
+                                                                     {"data", bench::cmdData},       {"features-compare", bench::cmdFeatures},
+                                                                     {"collect", bench::cmdCollect}, {"_cell", bench::cmdCell},
+                                                                     {"_task", bench::cmdTask}};
   for (const auto& [name, fn] : commands)
     if (cmd == name) return bench::runCommand(name, cmd == "eval" && bench::evalOfARun(argc, argv) ? bench::cmdEvalRun : fn, argc, argv);
   if (cmd == "--version") {

@@ -23,8 +23,8 @@ namespace bench {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr long long kMaxFrames = 1000000000LL;  // frame positions and strides
-constexpr long long kMaxSeed = 4294967295LL;     // seeds are unsigned 32-bit
+constexpr long long kMaxFrames = 1000000000LL;    // frame positions and strides
+constexpr long long kMaxSeed = 4294967295LL;      // seeds are unsigned 32-bit
 constexpr double kMaxTimeout = 30.0 * 24 * 3600;  // a month, in seconds
 
 bool safeName(const std::string& s) {
@@ -59,7 +59,8 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
     if (!isKnownDatasetType(d.type)) r.fail("type", "unknown dataset type '" + d.type + "' (" + knownDatasetTypes() + ")");
     d.path = r.text("path", "");
     if (d.type == "castle" && d.path.empty()) d.path = defaultCastlePath();
-    if (d.path.empty() && d.type != "synthetic") r.fail("path", "is required for a dataset of type " + d.type + " (or name a catalogue entry with source:)");
+    if (d.path.empty() && d.type != "synthetic")
+      r.fail("path", "is required for a dataset of type " + d.type + " (or name a catalogue entry with source:)");
     if (d.type != "synthetic" && !fs::exists(d.path)) r.fail("path", "'" + d.path + "' does not exist");
   }
   if (r.has("frames")) {
@@ -139,7 +140,8 @@ std::vector<DatasetSpec> parseDatasets(const YamlReader& r, const RunConfig& cfg
   const YamlReader pr = r.child("perturb");
   if (!pr.isMap()) r.fail("perturb", "must be a mapping of perturbation: [levels] (" + perturbAxisNames() + ")");
   const std::string mode = r.text("perturb_mode", "each");
-  if (mode != "each" && mode != "grid") r.fail("perturb_mode", "must be each (one axis at a time, the robustness curves) or grid (every combination)");
+  if (mode != "each" && mode != "grid")
+    r.fail("perturb_mode", "must be each (one axis at a time, the robustness curves) or grid (every combination)");
   std::vector<nlohmann::json> levels;
   try {
     levels = perturbationLevels(pr.toJson(), mode == "grid");
@@ -177,7 +179,8 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& 
   if (!isKnownPipelineType(p.type)) r.fail("type", "unknown pipeline type '" + p.type + "' (" + knownPipelineTypes() + ")");
   p.threads = static_cast<int>(r.integer("threads", 0, 0, maxThreads()));
   p.timeout = r.number("timeout", 0);
-  if (p.timeout < 0 || p.timeout > kMaxTimeout) r.fail("timeout", "must be positive seconds, at most " + std::to_string(static_cast<long>(kMaxTimeout)));
+  if (p.timeout < 0 || p.timeout > kMaxTimeout)
+    r.fail("timeout", "must be positive seconds, at most " + std::to_string(static_cast<long>(kMaxTimeout)));
   if (r.has("only")) {
     const YamlReader o = r.child("only");
     if (!o.isSequence()) r.fail("only", "must be a list of dataset names");
@@ -258,7 +261,9 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range", "relative_lengths", "pose_auc", "pose_auc_thresholds_m", "pose_auc_thresholds_deg", "completeness", "coverage_thresholds_m", "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
+  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range",
+               "relative_lengths", "pose_auc", "pose_auc_thresholds_m", "pose_auc_thresholds_deg", "completeness", "coverage_thresholds_m",
+               "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
   EvalOptions o;
   try {
     o.alignment = parseAlignment(r.text("alignment", "sim3"));
@@ -359,10 +364,8 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
   if (!(c.timeout > 0) || c.timeout > kMaxTimeout)
     r.fail("timeout", "must be positive seconds, at most " + std::to_string(static_cast<long>(kMaxTimeout)));
   c.threads = static_cast<int>(r.integer("threads", 0, 0, maxThreads()));
-  if (!r.has("datasets") || !r.child("datasets").isSequence() || r.child("datasets").size() == 0)
-    r.fail("datasets", "must be a non-empty list");
-  if (!r.has("pipelines") || !r.child("pipelines").isSequence() || r.child("pipelines").size() == 0)
-    r.fail("pipelines", "must be a non-empty list");
+  if (!r.has("datasets") || !r.child("datasets").isSequence() || r.child("datasets").size() == 0) r.fail("datasets", "must be a non-empty list");
+  if (!r.has("pipelines") || !r.child("pipelines").isSequence() || r.child("pipelines").size() == 0) r.fail("pipelines", "must be a non-empty list");
   std::set<std::string> names;
   const YamlReader ds = r.child("datasets");
   for (std::size_t i = 0; i < ds.size(); ++i)
@@ -404,10 +407,7 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
   return c;
 }
 
-
-bool PipelineSpec::runsOn(const std::string& dataset) const {
-  return only.empty() || std::find(only.begin(), only.end(), dataset) != only.end();
-}
+bool PipelineSpec::runsOn(const std::string& dataset) const { return only.empty() || std::find(only.begin(), only.end(), dataset) != only.end(); }
 
 nlohmann::json PipelineSpec::toJson() const {
   nlohmann::json j = {{"name", name}, {"type", type}, {"params", params}, {"threads", threads}, {"timeout", timeout}, {"only", only}};
@@ -431,9 +431,12 @@ PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
 }
 
 nlohmann::json evalOptionsToJson(const EvalOptions& o) {
-  nlohmann::json j = {{"alignment", toString(o.alignment)}, {"n_to_align", o.n_to_align}, {"association", toString(o.association)},
-          {"max_diff", o.max_diff}, {"kitti_segments", o.kitti_segments},
-          {"rpe", {{"delta", o.rpe.delta}, {"unit", toString(o.rpe.unit)}, {"all_pairs", o.rpe.all_pairs}, {"rel_tol", o.rpe.rel_tol}}}};
+  nlohmann::json j = {{"alignment", toString(o.alignment)},
+                      {"n_to_align", o.n_to_align},
+                      {"association", toString(o.association)},
+                      {"max_diff", o.max_diff},
+                      {"kitti_segments", o.kitti_segments},
+                      {"rpe", {{"delta", o.rpe.delta}, {"unit", toString(o.rpe.unit)}, {"all_pairs", o.rpe.all_pairs}, {"rel_tol", o.rpe.rel_tol}}}};
   // Written only when not the default, so that runs made before these options existed keep
   // their identity (and --resume keeps them).
   if (o.rotation_fit != RotationFit::Positions) j["align_rotation"] = toString(o.rotation_fit);
@@ -442,8 +445,10 @@ nlohmann::json evalOptionsToJson(const EvalOptions& o) {
   if (o.robust.threshold != 0) j["robust_threshold"] = o.robust.threshold;
   if (o.time_offset != EvalOptions::TimeOffset::None) j["time_offset"] = timeOffsetText(o);
   if (o.offset_range != 0.5) j["offset_range"] = o.offset_range;
-  if (o.relative_lengths_auto) j["relative_lengths"] = "auto";
-  else if (!o.relative_lengths.empty()) j["relative_lengths"] = o.relative_lengths;
+  if (o.relative_lengths_auto)
+    j["relative_lengths"] = "auto";
+  else if (!o.relative_lengths.empty())
+    j["relative_lengths"] = o.relative_lengths;
   if (o.pose_auc) j["pose_auc"] = true;
   if (o.completeness) j["completeness"] = true;
   if (o.coverage_thresholds_m != EvalOptions().coverage_thresholds_m) j["coverage_thresholds_m"] = o.coverage_thresholds_m;
@@ -467,8 +472,10 @@ EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
   o.auc_thresholds_m = j.value("pose_auc_thresholds_m", defaultAbsThresholds());
   o.auc_thresholds_deg = j.value("pose_auc_thresholds_deg", defaultRelThresholds());
   if (j.contains("relative_lengths")) {
-    if (j["relative_lengths"].is_string()) o.relative_lengths_auto = true;
-    else o.relative_lengths = j["relative_lengths"].get<std::vector<double>>();
+    if (j["relative_lengths"].is_string())
+      o.relative_lengths_auto = true;
+    else
+      o.relative_lengths = j["relative_lengths"].get<std::vector<double>>();
   }
   o.n_to_align = j.at("n_to_align");
   o.association = parseAssociation(j.at("association"));

@@ -17,8 +17,8 @@ namespace bench {
 struct PipelineSpec {
   std::string name, type;
   nlohmann::json params = nlohmann::json::object();
-  int threads = 0;      // 0: the run's default
-  double timeout = 0;   // seconds; 0: the run's default
+  int threads = 0;                // 0: the run's default
+  double timeout = 0;             // seconds; 0: the run's default
   std::vector<std::string> only;  // datasets this pipeline runs on; empty: all
   // One combination of a sweep (src/config/sweep.h): the entry's name and its swept parameters.
   std::string sweep_base;
@@ -36,8 +36,8 @@ struct ExecutorSpec {
 };
 
 struct RunConfig {
-  std::string file;       // the config's path
-  std::string text;       // the config as written (copied into every run folder)
+  std::string file;  // the config's path
+  std::string text;  // the config as written (copied into every run folder)
   std::string name;
   std::string output = "results";
   int repeats = 1;

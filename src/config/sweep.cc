@@ -30,7 +30,8 @@ std::vector<nlohmann::json> sweepCombinations(const nlohmann::json& grid, const 
     std::size_t n = 0;
     for (const auto& [k, v] : zip.items()) {
       checkList("zip." + k, v);
-      if (n == 0) n = v.size();
+      if (n == 0)
+        n = v.size();
       else if (v.size() != n)
         throw std::invalid_argument("zip." + k + ": has " + std::to_string(v.size()) + " values, the other zip lists " + std::to_string(n));
     }

@@ -13,7 +13,8 @@ namespace {
 nlohmann::json nodeToJson(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined: return nullptr;
+    case YAML::NodeType::Undefined:
+      return nullptr;
     case YAML::NodeType::Sequence: {
       nlohmann::json a = nlohmann::json::array();
       for (const auto& e : n) a.push_back(nodeToJson(e));
@@ -51,8 +52,10 @@ namespace {
 std::size_t closingBrace(const std::string& s, std::size_t open) {
   int depth = 0;
   for (std::size_t i = open; i < s.size(); ++i) {
-    if (s[i] == '{') ++depth;
-    else if (s[i] == '}' && --depth == 0) return i;
+    if (s[i] == '{')
+      ++depth;
+    else if (s[i] == '}' && --depth == 0)
+      return i;
   }
   return std::string::npos;
 }
@@ -74,9 +77,12 @@ std::string expandEnv(const std::string& s) {
       if (name.empty() || name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
         throw Error("'${" + clip(name) + "}' is not an environment variable name");
       const char* v = std::getenv(name.c_str());
-      if (v && *v) out += v;
-      else if (has_default) out += fallback;
-      else throw Error("${" + name + "} is not set (give a default with ${" + name + ":-value})");
+      if (v && *v)
+        out += v;
+      else if (has_default)
+        out += fallback;
+      else
+        throw Error("${" + name + "} is not set (give a default with ${" + name + ":-value})");
       i = end;
     } else {
       out += s[i];
@@ -126,9 +132,7 @@ std::string YamlReader::where(const std::string& key) const {
   return file_ + ":" + std::to_string(m.line + 1);
 }
 
-void YamlReader::fail(const std::string& key, const std::string& message) const {
-  throw Error(where(key) + ": " + keyPath(key) + ": " + message);
-}
+void YamlReader::fail(const std::string& key, const std::string& message) const { throw Error(where(key) + ": " + keyPath(key) + ": " + message); }
 
 void YamlReader::allowKeys(const std::vector<std::string>& known) const {
   if (!node_.IsMap()) {

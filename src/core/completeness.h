@@ -16,9 +16,9 @@ namespace bench {
 std::vector<Pose> posesAtStamps(const Trajectory& est, const std::vector<double>& stamps);
 
 struct Completeness {
-  std::size_t frames = 0;   // frames with ground truth
-  std::size_t filled = 0;   // of them, without an estimate within max_diff (filled by interpolation / the last pose)
-  double ate_rmse = 0;      // after the alignment fitted on all frames
+  std::size_t frames = 0;  // frames with ground truth
+  std::size_t filled = 0;  // of them, without an estimate within max_diff (filled by interpolation / the last pose)
+  double ate_rmse = 0;     // after the alignment fitted on all frames
   Sim3 alignment;
 };
 // `with_scale`/`align`: as the evaluation's alignment. gt must have stamps.

@@ -38,11 +38,9 @@ void checkOrientations(const std::vector<Mat3>& est, const std::vector<Mat3>& gt
 
 void EvalOptions::validate() const {
   if (n_to_align == 0 || n_to_align < -1) throw std::invalid_argument("n_to_align must be -1 (all) or a positive count");
-  if (association != AssociationMode::Index && !(max_diff > 0))
-    throw std::invalid_argument("max_diff must be a positive number of seconds");
+  if (association != AssociationMode::Index && !(max_diff > 0)) throw std::invalid_argument("max_diff must be a positive number of seconds");
   if (!(rpe.delta > 0)) throw std::invalid_argument("rpe delta must be positive");
-  if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta)
-    throw std::invalid_argument("rpe delta in frames must be a whole number");
+  if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta) throw std::invalid_argument("rpe delta in frames must be a whole number");
   if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
   for (const auto* list : {&auc_thresholds_m, &auc_thresholds_deg, &coverage_thresholds_m})
     for (double t : *list)
@@ -62,25 +60,34 @@ void EvalOptions::validate() const {
       (robust.method != RobustMethod::None || rotation_fit == RotationFit::Orientations))
     throw std::invalid_argument("posyaw fits a turn about gravity on the positions: not with alignment_robust or align_rotation: orientations");
   if (robust.method != RobustMethod::None && rotation_fit == RotationFit::Orientations)
-    throw std::invalid_argument("alignment_robust fits the rotation on positions: it cannot go with align_rotation: orientations "
-                                "(whose rotation is already a robust mean)");
+    throw std::invalid_argument(
+        "alignment_robust fits the rotation on positions: it cannot go with align_rotation: orientations "
+        "(whose rotation is already a robust mean)");
 }
 
 const char* toString(Alignment a) {
   switch (a) {
-    case Alignment::Sim3: return "sim3";
-    case Alignment::Se3: return "se3";
-    case Alignment::None: return "none";
-    case Alignment::PosYaw: return "posyaw";
-    case Alignment::PosYawScale: return "posyaw_scale";
+    case Alignment::Sim3:
+      return "sim3";
+    case Alignment::Se3:
+      return "se3";
+    case Alignment::None:
+      return "none";
+    case Alignment::PosYaw:
+      return "posyaw";
+    case Alignment::PosYawScale:
+      return "posyaw_scale";
   }
   return "?";
 }
 const char* toString(AssociationMode m) {
   switch (m) {
-    case AssociationMode::Evo: return "evo";
-    case AssociationMode::Tum: return "tum";
-    case AssociationMode::Index: return "index";
+    case AssociationMode::Evo:
+      return "evo";
+    case AssociationMode::Tum:
+      return "tum";
+    case AssociationMode::Index:
+      return "index";
   }
   return "?";
 }
@@ -160,8 +167,10 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       r.time_offset_s = r.offset_search->offset;
       if (std::abs(r.time_offset_s) >= 0.99 * opts.offset_range) {
         char b[256];
-        std::snprintf(b, sizeof b, "the estimated time offset (%+.4g s) is at the edge of its search range (±%g s): the true offset may lie "
-                      "beyond it; widen offset_range", r.time_offset_s, opts.offset_range);
+        std::snprintf(b, sizeof b,
+                      "the estimated time offset (%+.4g s) is at the edge of its search range (±%g s): the true offset may lie "
+                      "beyond it; widen offset_range",
+                      r.time_offset_s, opts.offset_range);
         r.offset_warning = b;
       }
     } else {
@@ -196,7 +205,7 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
   };
   const long all = static_cast<long>(a.size());
   const std::vector<Mat3> gt_r = rotations(r.gt_matched, all);
-  Mat3 camera = Mat3::Identity();  // the camera-side offset removed (rotation_offset: estimate)
+  Mat3 camera = Mat3::Identity();       // the camera-side offset removed (rotation_offset: estimate)
   std::vector<bool> align_inlier_mask;  // robust alignment: per aligned pose
   if (opts.alignment != Alignment::None) {
     const long n = opts.n_to_align < 0 ? all : std::min<long>(opts.n_to_align, all);
@@ -331,14 +340,15 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
   // Values that overflow the arithmetic (coordinates near the double range) give inf/NaN figures:
   // an error, never a table of NaN.
   const bool finite = std::isfinite(r.alignment.s) && r.alignment.R.allFinite() && r.alignment.t.allFinite() &&
-                      std::isfinite(r.ape_translation.rmse) && std::isfinite(r.ape_rotation_deg.rmse) &&
-                      std::isfinite(r.last_translation) && std::isfinite(r.pairwise_translation) &&
+                      std::isfinite(r.ape_translation.rmse) && std::isfinite(r.ape_rotation_deg.rmse) && std::isfinite(r.last_translation) &&
+                      std::isfinite(r.pairwise_translation) &&
                       (!r.rpe_translation || (std::isfinite(r.rpe_translation->rmse) && std::isfinite(r.rpe_rotation_deg->rmse)));
   if (finite && opts.alignment != Alignment::None) {
     const Eigen::Matrix3Xd g = r.gt_matched.positions();
     r.extent_m = (g.rowwise().maxCoeff() - g.rowwise().minCoeff()).norm();
     char b[256];
-    if ((opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale) && (r.alignment.s < 1.0 / kDegenerateScale || r.alignment.s > kDegenerateScale)) {
+    if ((opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale) &&
+        (r.alignment.s < 1.0 / kDegenerateScale || r.alignment.s > kDegenerateScale)) {
       std::snprintf(b, sizeof b, "the Sim(3) scale %.3g is degenerate (outside [%.0e, %.0e])", r.alignment.s, 1.0 / kDegenerateScale,
                     kDegenerateScale);
       r.diverged_reason = b;
@@ -352,9 +362,11 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
     }
   }
   if (!finite)
-    throw std::invalid_argument("the errors are not finite numbers: the trajectories' values are too large for the arithmetic "
-                                "(positions of " + std::to_string(gt.positions().cwiseAbs().maxCoeff()) + " / " +
-                                std::to_string(est.positions().cwiseAbs().maxCoeff()) + " in the ground truth / estimate)");
+    throw std::invalid_argument(
+        "the errors are not finite numbers: the trajectories' values are too large for the arithmetic "
+        "(positions of " +
+        std::to_string(gt.positions().cwiseAbs().maxCoeff()) + " / " + std::to_string(est.positions().cwiseAbs().maxCoeff()) +
+        " in the ground truth / estimate)");
   return r;
 }
 

@@ -67,14 +67,14 @@ const char* toString(AssociationMode m);
 const char* toString(DeltaUnit u);
 const char* toString(RotationFit f);
 const char* toString(RotationOffset o);
-RotationFit parseRotationFit(const std::string& s);          // positions | orientations
-RotationOffset parseRotationOffset(const std::string& s);    // none | estimate
+RotationFit parseRotationFit(const std::string& s);        // positions | orientations
+RotationOffset parseRotationOffset(const std::string& s);  // none | estimate
 // "none", "estimate" or a number of seconds into o's time_offset fields; throws std::invalid_argument.
 void parseTimeOffset(const std::string& s, EvalOptions& o);
-std::string timeOffsetText(const EvalOptions& o);  // the inverse: none, estimate or the number
-Alignment parseAlignment(const std::string& s);        // sim3 | se3 | none | posyaw | posyaw_scale
+std::string timeOffsetText(const EvalOptions& o);        // the inverse: none, estimate or the number
+Alignment parseAlignment(const std::string& s);          // sim3 | se3 | none | posyaw | posyaw_scale
 AssociationMode parseAssociation(const std::string& s);  // evo | tum | index
-DeltaUnit parseDeltaUnit(const std::string& s);        // frames | m
+DeltaUnit parseDeltaUnit(const std::string& s);          // frames | m
 
 struct EvalResult {
   // association
@@ -116,8 +116,7 @@ struct EvalResult {
   // last matched pose
   double last_translation = 0, last_rotation_deg = 0, last_yaw_deg = 0, last_pitch_deg = 0, last_roll_deg = 0;
   // pairwise error of the comparison paper: mean over matched poses
-  double pairwise_translation = 0, pairwise_rotation_deg = 0, pairwise_yaw_deg = 0, pairwise_pitch_deg = 0,
-         pairwise_roll_deg = 0;
+  double pairwise_translation = 0, pairwise_rotation_deg = 0, pairwise_yaw_deg = 0, pairwise_pitch_deg = 0, pairwise_roll_deg = 0;
   // relative errors
   std::size_t rpe_pairs = 0;
   std::optional<Stats> rpe_translation, rpe_rotation_deg;
@@ -151,7 +150,7 @@ constexpr double kDegenerateScale = 1e4;            // Sim(3) scale outside [1e-
 // mean relative one.
 constexpr double kRotationWarningMinDeg = 1.0;
 constexpr double kRotationWarningRatio = 5.0;
-constexpr double kDivergedC2MShareOfScene = 0.10;   // C2M median above 10 % of the mesh's extent
+constexpr double kDivergedC2MShareOfScene = 0.10;  // C2M median above 10 % of the mesh's extent
 
 // Throws std::invalid_argument (empty trajectory, no overlap in time, too few matches, ...).
 EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptions& opts);

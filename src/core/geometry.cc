@@ -171,7 +171,8 @@ Sim3 alignmentWithRotation(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y,
       throw std::invalid_argument("the estimated positions are all in one place: the scale of a sim3 alignment is undefined");
     // d/ds sum |s R xc - yc|^2 = 0; a negative scale (an estimate pointing backwards) is no alignment.
     out.s = std::max(0.0, (yc.cwiseProduct(R * xc)).sum() / sxx);
-    if (!(out.s > 0)) throw std::invalid_argument("the estimate moves against the ground truth under the fitted rotation: no positive scale aligns them");
+    if (!(out.s > 0))
+      throw std::invalid_argument("the estimate moves against the ground truth under the fitted rotation: no positive scale aligns them");
   }
   out.t = my - out.s * (R * mx);
   return out;

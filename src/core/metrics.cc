@@ -95,8 +95,7 @@ RelativeErrors relativePoseErrors(const Trajectory& gt, const Trajectory& est, c
   return r;
 }
 
-SegmentErrors kittiSegmentErrors(const Trajectory& gt, const Trajectory& est, const std::vector<double>& lengths,
-                                 std::size_t step) {
+SegmentErrors kittiSegmentErrors(const Trajectory& gt, const Trajectory& est, const std::vector<double>& lengths, std::size_t step) {
   if (gt.size() != est.size()) throw std::invalid_argument("kittiSegmentErrors: sizes differ");
   // The devkit's definitions, evaluated in double precision (as the reference figures are).
   const std::vector<double> dist = pathLengths(gt);

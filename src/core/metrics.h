@@ -12,7 +12,7 @@ namespace bench {
 // that error rotation (absolute values, radians).
 struct PoseErrors {
   std::vector<double> translation;
-  std::vector<double> rotation;  // radians
+  std::vector<double> rotation;          // radians
   std::vector<double> yaw, pitch, roll;  // radians, absolute
 };
 PoseErrors absolutePoseErrors(const Trajectory& gt, const Trajectory& est);
@@ -61,7 +61,6 @@ struct SegmentErrors {
   double rotation = 0;     // rad / m
 };
 SegmentErrors kittiSegmentErrors(const Trajectory& gt, const Trajectory& est,
-                                 const std::vector<double>& lengths = {100, 200, 300, 400, 500, 600, 700, 800},
-                                 std::size_t step = 10);
+                                 const std::vector<double>& lengths = {100, 200, 300, 400, 500, 600, 700, 800}, std::size_t step = 10);
 
 }  // namespace bench

@@ -60,8 +60,8 @@ namespace {
 double angleDeg(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI; }
 }  // namespace
 
-PoseAuc poseAuc(const Trajectory& gt, const Trajectory& est, std::size_t expected, const std::vector<double>& abs_t,
-                const std::vector<double>& rel_t, double min_baseline) {
+PoseAuc poseAuc(const Trajectory& gt, const Trajectory& est, std::size_t expected, const std::vector<double>& abs_t, const std::vector<double>& rel_t,
+                double min_baseline) {
   if (gt.size() != est.size()) throw std::invalid_argument("pose AUC: the trajectories are not matched pose for pose");
   PoseAuc r;
   r.registered = gt.size();

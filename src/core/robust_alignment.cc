@@ -30,9 +30,12 @@ Sim3 fitOn(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const std::vect
 
 const char* toString(RobustMethod m) {
   switch (m) {
-    case RobustMethod::None: return "none";
-    case RobustMethod::Ransac: return "ransac";
-    case RobustMethod::Huber: return "huber";
+    case RobustMethod::None:
+      return "none";
+    case RobustMethod::Ransac:
+      return "ransac";
+    case RobustMethod::Huber:
+      return "huber";
   }
   return "?";
 }

@@ -25,7 +25,7 @@ struct RobustAlignment {
   Sim3 transform;
   std::vector<bool> inliers;  // per point: within the threshold (Huber: at full weight)
   std::size_t n_inliers = 0;
-  double threshold = 0;       // the one used, metres
+  double threshold = 0;  // the one used, metres
 };
 
 // Weighted least-squares similarity (Umeyama with weights >= 0; all-equal weights give

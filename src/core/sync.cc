@@ -76,8 +76,7 @@ Association associate(const Trajectory& ref, const Trajectory& est, AssociationM
     std::iota(a.est.begin(), a.est.end(), 0);
     return a;
   }
-  if (!ref.hasStamps() || !est.hasStamps())
-    throw std::invalid_argument("association by timestamp needs timestamps in both trajectories");
+  if (!ref.hasStamps() || !est.hasStamps()) throw std::invalid_argument("association by timestamp needs timestamps in both trajectories");
   return mode == AssociationMode::Evo ? associateEvo(ref, est, max_diff) : associateTum(ref, est, max_diff);
 }
 

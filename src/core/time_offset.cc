@@ -12,14 +12,14 @@ namespace {
 
 // The aligned position rmse of the estimate against the ground truth interpolated at the
 // estimate's stamps + offset; `used` the poses inside the ground truth's span (NaN when too few).
-double rmseAt(const Trajectory& gt, const Trajectory& est, double offset, bool align, bool with_scale, std::size_t min_used,
-              std::size_t* used) {
+double rmseAt(const Trajectory& gt, const Trajectory& est, double offset, bool align, bool with_scale, std::size_t min_used, std::size_t* used) {
   Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(est.size())), y(3, static_cast<Eigen::Index>(est.size()));
   Eigen::Index k = 0;
   for (std::size_t i = 0; i < est.size(); ++i) {
     const double t = est.stamps[i] + offset;
     if (t < gt.stamps.front() || t > gt.stamps.back()) continue;
-    const std::size_t j1 = std::max<std::size_t>(1, static_cast<std::size_t>(std::lower_bound(gt.stamps.begin(), gt.stamps.end(), t) - gt.stamps.begin()));
+    const std::size_t j1 =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lower_bound(gt.stamps.begin(), gt.stamps.end(), t) - gt.stamps.begin()));
     const std::size_t j = j1 - 1;
     const double span = gt.stamps[j1] - gt.stamps[j];
     const double f = span > 0 ? std::clamp((t - gt.stamps[j]) / span, 0.0, 1.0) : 0.0;

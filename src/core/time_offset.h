@@ -10,15 +10,15 @@
 namespace bench {
 
 struct OffsetSearchOptions {
-  double range = 0.5;        // seconds either side of 0
-  bool with_scale = true;    // the alignment of each candidate: sim3, or se3
-  bool align = true;         // false: no alignment (errors in the ground truth's frame as they are)
+  double range = 0.5;      // seconds either side of 0
+  bool with_scale = true;  // the alignment of each candidate: sim3, or se3
+  bool align = true;       // false: no alignment (errors in the ground truth's frame as they are)
 };
 
 struct OffsetSearch {
-  double offset = 0;  // seconds to add to the estimate's stamps
-  double rmse = 0;    // the aligned position rmse there (interpolated ground truth)
-  std::size_t used = 0;  // estimate poses (all of them) inside the ground truth's time span at that offset
+  double offset = 0;                             // seconds to add to the estimate's stamps
+  double rmse = 0;                               // the aligned position rmse there (interpolated ground truth)
+  std::size_t used = 0;                          // estimate poses (all of them) inside the ground truth's time span at that offset
   std::vector<std::pair<double, double>> curve;  // (offset, rmse) of the coarse search
 };
 

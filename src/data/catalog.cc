@@ -16,8 +16,10 @@ namespace {
 std::vector<std::string> splitPath(const std::string& s) {
   std::vector<std::string> out(1);
   for (char c : s) {
-    if (c == '/') out.emplace_back();
-    else out.back() += c;
+    if (c == '/')
+      out.emplace_back();
+    else
+      out.back() += c;
   }
   return out;
 }
@@ -80,8 +82,8 @@ CatalogFile parseFile(const YamlReader& r, const std::string& url_key) {
 }
 
 CatalogEntry parseEntry(const YamlReader& r, const YamlReader& group) {
-  r.allowKeys({"name", "loader", "url", "sha256", "bytes", "extract", "archive", "files", "folder", "nested", "mirror", "note", "licence",
-               "citation", "homepage"});
+  r.allowKeys({"name", "loader", "url", "sha256", "bytes", "extract", "archive", "files", "folder", "nested", "mirror", "note", "licence", "citation",
+               "homepage"});
   CatalogEntry e;
   e.line = r.mark("").line + 1;
   e.name = r.requiredText("name");

@@ -9,11 +9,11 @@ namespace bench {
 
 struct CatalogFile {
   std::string url;
-  std::string sha256;  // pinned (lower-case hex); empty: recorded at the first download
+  std::string sha256;   // pinned (lower-case hex); empty: recorded at the first download
   long long bytes = 0;  // pinned size; 0: unknown until downloaded
   // Archive members to extract (path prefixes); empty: the entry's folder (or everything).
   std::vector<std::string> extract;
-  bool archive = true;  // false: a plain file, copied into the entry's folder as its own name
+  bool archive = true;               // false: a plain file, copied into the entry's folder as its own name
   int url_line = 0, url_column = 0;  // where `url:` is in the catalogue (1-based), for `pin`
 };
 
@@ -22,7 +22,7 @@ struct CatalogEntry {
   std::string loader;  // a dataset type (datasets/dataset_types.h)
   std::string folder;  // the dataset's root inside the extracted tree ("" = the tree itself)
   std::string licence, citation, homepage, note;
-  std::string mirror;  // the dataset already extracted in a local mirror, relative to it
+  std::string mirror;   // the dataset already extracted in a local mirror, relative to it
   bool nested = false;  // zip archives inside the extracted folder are extracted in place
   std::vector<CatalogFile> files;
   int line = 0;

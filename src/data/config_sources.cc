@@ -20,14 +20,16 @@ void ensureSources(RunConfig& cfg, bool fetch, const DataStore& store, const Fet
     const CatalogEntry& e = catalog.at(name);
     const DataState s = dataStatus(store, e).state;
     if (s == DataState::Fetched || s == DataState::Mirror) continue;
-    if (fetch) fetchDataset(store, e, o);
-    else missing.push_back(name);
+    if (fetch)
+      fetchDataset(store, e, o);
+    else
+      missing.push_back(name);
   }
   if (!missing.empty()) {
     std::string names;
     for (const std::string& m : missing) names += " " + m;
-    throw Error(cfg.file + ": " + std::to_string(missing.size()) + " dataset(s) of the config are not fetched:" + names +
-                "; run 'bench data fetch" + names + "' (or 'bench run --fetch " + cfg.file + "'); the cache is " + store.root);
+    throw Error(cfg.file + ": " + std::to_string(missing.size()) + " dataset(s) of the config are not fetched:" + names + "; run 'bench data fetch" +
+                names + "' (or 'bench run --fetch " + cfg.file + "'); the cache is " + store.root);
   }
   for (DatasetSpec& d : cfg.datasets)
     if (!d.source.empty()) d.path = datasetPath(store, catalog.at(d.source));

@@ -61,10 +61,14 @@ long long treeBytes(const std::string& dir) {
 
 const char* toString(DataState s) {
   switch (s) {
-    case DataState::Missing: return "missing";
-    case DataState::Partial: return "partial";
-    case DataState::Fetched: return "fetched";
-    case DataState::Mirror: return "mirror";
+    case DataState::Missing:
+      return "missing";
+    case DataState::Partial:
+      return "partial";
+    case DataState::Fetched:
+      return "fetched";
+    case DataState::Mirror:
+      return "mirror";
   }
   return "?";
 }
@@ -76,9 +80,12 @@ DataStore DataStore::fromEnvironment() {
   } else {
     const char* xdg = std::getenv("XDG_CACHE_HOME");
     const char* home = std::getenv("HOME");
-    if (xdg && *xdg) s.root = (fs::path(xdg) / "slam-bench").string();
-    else if (home && *home) s.root = (fs::path(home) / ".cache" / "slam-bench").string();
-    else throw Error("no place for the dataset cache: set BENCH_DATA_DIR (HOME is not set)");
+    if (xdg && *xdg)
+      s.root = (fs::path(xdg) / "slam-bench").string();
+    else if (home && *home)
+      s.root = (fs::path(home) / ".cache" / "slam-bench").string();
+    else
+      throw Error("no place for the dataset cache: set BENCH_DATA_DIR (HOME is not set)");
   }
   s.root = fs::absolute(s.root).lexically_normal().string();
   if (const char* m = std::getenv("BENCH_DATA_MIRROR"); m && *m) s.mirror = m;

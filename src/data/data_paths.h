@@ -21,9 +21,9 @@ struct DataStore {
   std::string mirror;
   static DataStore fromEnvironment();
 
-  std::string entryDir(const CatalogEntry& e) const;           // ROOT/NAME
-  std::string downloadPath(const CatalogFile& f) const;        // ROOT/_downloads/<hash>-<file name>
-  std::string mirrorFolder(const CatalogEntry& e) const;       // the extracted copy in a local mirror, or ""
+  std::string entryDir(const CatalogEntry& e) const;      // ROOT/NAME
+  std::string downloadPath(const CatalogFile& f) const;   // ROOT/_downloads/<hash>-<file name>
+  std::string mirrorFolder(const CatalogEntry& e) const;  // the extracted copy in a local mirror, or ""
   std::vector<std::string> mirrorUrls(const CatalogFile& f) const;
 };
 
@@ -32,8 +32,8 @@ const char* toString(DataState s);
 
 struct DataStatus {
   DataState state = DataState::Missing;
-  std::string path;      // the dataset's root folder (where a config's source: points)
-  long long bytes = 0;   // on disk (fetched) or downloaded so far (partial)
+  std::string path;     // the dataset's root folder (where a config's source: points)
+  long long bytes = 0;  // on disk (fetched) or downloaded so far (partial)
 };
 
 DataStatus dataStatus(const DataStore& store, const CatalogEntry& e);

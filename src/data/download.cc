@@ -122,8 +122,9 @@ long long download(const std::string& url, const std::string& dest, const Downlo
   for (int attempt = 0; attempt <= o.retries; ++attempt) {
     if (attempt > 0) {
       const double wait = std::min(60.0, o.backoff_seconds * std::pow(2.0, attempt - 1));
-      if (!o.quiet) std::fprintf(stderr, "  %s: %s; retry %d of %d in %s s\n", o.label.c_str(), last_problem.c_str(), attempt, o.retries,
-                                 fixed(wait, wait < 10 ? 1 : 0).c_str());
+      if (!o.quiet)
+        std::fprintf(stderr, "  %s: %s; retry %d of %d in %s s\n", o.label.c_str(), last_problem.c_str(), attempt, o.retries,
+                     fixed(wait, wait < 10 ? 1 : 0).c_str());
       std::this_thread::sleep_for(std::chrono::duration<double>(wait));
     }
     std::error_code ec;

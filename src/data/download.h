@@ -10,12 +10,12 @@
 namespace bench {
 
 struct DownloadOptions {
-  int retries = 5;              // attempts after the first, on network errors and HTTP 5xx/429
-  double backoff_seconds = 1;   // the wait before retry k is backoff * 2^(k-1), at most 60 s
-  long stall_seconds = 60;      // a transfer that moves no byte for this long is retried
-  bool terminal = false;        // a progress bar (\r) instead of plain lines
+  int retries = 5;             // attempts after the first, on network errors and HTTP 5xx/429
+  double backoff_seconds = 1;  // the wait before retry k is backoff * 2^(k-1), at most 60 s
+  long stall_seconds = 60;     // a transfer that moves no byte for this long is retried
+  bool terminal = false;       // a progress bar (\r) instead of plain lines
   bool quiet = false;
-  std::string label;            // what the progress lines name
+  std::string label;  // what the progress lines name
 };
 
 // Thrown for an answer that retrying cannot change (HTTP 404, a file:// path that is missing).

@@ -47,8 +47,7 @@ std::string nowIso() {
 // Gets one file into the download cache, checked; returns {sha256, bytes, where it came from}.
 json obtain(const DataStore& store, const CatalogEntry& e, const CatalogFile& f, const FetchOptions& o) {
   const std::string dest = store.downloadPath(f);
-  const FolderLock lock((fs::path(store.root) / "_locks" / ("dl-" + fs::path(dest).filename().string())).string(),
-                        "downloading " + f.url, true);
+  const FolderLock lock((fs::path(store.root) / "_locks" / ("dl-" + fs::path(dest).filename().string())).string(), "downloading " + f.url, true);
   std::string from = "cache";
   if (fs::exists(dest)) {
     const auto [sha, bytes] = recorded(dest);
@@ -168,10 +167,9 @@ std::string fetchDataset(const DataStore& store, const CatalogEntry& e, const Fe
       n += k;
     }
     if (e.nested) n += extractNestedZips(tmp.string());
-    if (!fs::is_directory(tmp / e.folder))
-      throw Error(e.name + ": the archive has no folder '" + e.folder + "' (the publisher changed its layout?)");
-    const json meta = {{"name", e.name}, {"folder", e.folder}, {"loader", e.loader}, {"fetched", nowIso()},
-                       {"files", files},  {"manifest", manifestOf(tmp.string())}};
+    if (!fs::is_directory(tmp / e.folder)) throw Error(e.name + ": the archive has no folder '" + e.folder + "' (the publisher changed its layout?)");
+    const json meta = {{"name", e.name},      {"folder", e.folder}, {"loader", e.loader},
+                       {"fetched", nowIso()}, {"files", files},     {"manifest", manifestOf(tmp.string())}};
     writeFileAtomic((tmp / kFetchMeta).string(), meta.dump(1) + "\n");
     if (fs::exists(dir)) fs::remove_all(dir);
     fs::create_directories(fs::path(dir).parent_path());
@@ -220,9 +218,11 @@ std::vector<std::string> verifyDataset(const DataStore& store, const CatalogEntr
   for (const auto& [rel, size] : manifest.items()) {
     const fs::path p = fs::path(dir) / rel;
     std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) problems.push_back(p.string() + ": missing");
+    if (!fs::is_regular_file(p, ec))
+      problems.push_back(p.string() + ": missing");
     else if (fs::file_size(p, ec) != size.get<std::uintmax_t>())
-      problems.push_back(p.string() + ": " + std::to_string(fs::file_size(p, ec)) + " bytes, extracted with " + std::to_string(size.get<long long>()));
+      problems.push_back(p.string() + ": " + std::to_string(fs::file_size(p, ec)) + " bytes, extracted with " +
+                         std::to_string(size.get<long long>()));
   }
   return problems;
 }

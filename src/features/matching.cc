@@ -124,7 +124,8 @@ std::vector<std::pair<int, int>> selectPairs(const std::vector<SurfFeatures>& f,
         if (std::abs(j - i) > window && !g[static_cast<std::size_t>(i)].empty() && !g[static_cast<std::size_t>(j)].empty())
           sim.emplace_back(g[static_cast<std::size_t>(i)].dot(g[static_cast<std::size_t>(j)]), j);
       std::sort(sim.rbegin(), sim.rend());
-      for (int k = 0; k < retrieval && k < static_cast<int>(sim.size()); ++k) pairs.insert({std::min(i, sim[static_cast<std::size_t>(k)].second), std::max(i, sim[static_cast<std::size_t>(k)].second)});
+      for (int k = 0; k < retrieval && k < static_cast<int>(sim.size()); ++k)
+        pairs.insert({std::min(i, sim[static_cast<std::size_t>(k)].second), std::max(i, sim[static_cast<std::size_t>(k)].second)});
     }
   }
   return {pairs.begin(), pairs.end()};

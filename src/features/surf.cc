@@ -38,8 +38,8 @@ struct Integral {
 };
 
 struct Layer {
-  int size = 0;   // filter side L
-  int step = 1;   // sampling step (pixels)
+  int size = 0;  // filter side L
+  int step = 1;  // sampling step (pixels)
   int rows = 0, cols = 0;
   int margin = 0;  // samples within this many of the border are invalid
   std::vector<float> det;
@@ -275,7 +275,8 @@ SurfFeatures detectSurf(const cv::Mat& gray, const SurfOptions& o) {
     if (!fits) break;
     for (Layer& L : layers) computeLayer(I, L, o.threads);
     for (int i = 1; i + 1 < o.intervals; ++i) {
-      const Layer &b = layers[static_cast<std::size_t>(i - 1)], &m = layers[static_cast<std::size_t>(i)], &t = layers[static_cast<std::size_t>(i + 1)];
+      const Layer &b = layers[static_cast<std::size_t>(i - 1)], &m = layers[static_cast<std::size_t>(i)],
+                  &t = layers[static_cast<std::size_t>(i + 1)];
       const int margin = t.margin + 1;
       for (int r = margin; r < m.rows - margin; ++r)
         for (int c = margin; c < m.cols - margin; ++c) {

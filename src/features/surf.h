@@ -14,26 +14,26 @@ namespace bench {
 struct SurfOptions {
   double hessian_threshold = 100.0;  // on det(H) of the area-normalised responses, intensities 0..255
   int octaves = 4;
-  int intervals = 4;                 // filter sizes per octave (the middle ones are searched)
-  int init_step = 1;                 // sampling step of the first octave (pixels)
-  bool extended = false;             // 128-dimensional descriptor
-  bool upright = false;              // no orientation (U-SURF)
-  int max_keypoints = 0;             // 0: no cap; else the strongest, spread over the image
-  int grid = 8;                      // cells per side for spreading the cap
+  int intervals = 4;      // filter sizes per octave (the middle ones are searched)
+  int init_step = 1;      // sampling step of the first octave (pixels)
+  bool extended = false;  // 128-dimensional descriptor
+  bool upright = false;   // no orientation (U-SURF)
+  int max_keypoints = 0;  // 0: no cap; else the strongest, spread over the image
+  int grid = 8;           // cells per side for spreading the cap
   // Sub-pixel localisation: the quadratic fit is moved to the neighbouring sample while its offset
   // exceeds half a sample (up to 3 moves) and kept only within half a sample; off: one fit, kept
   // within one sample.
   bool refine_location = false;
-  int threads = 0;                   // 0: all cores
-  void validate() const;             // throws std::invalid_argument naming the option
+  int threads = 0;        // 0: all cores
+  void validate() const;  // throws std::invalid_argument naming the option
 };
 
 struct SurfKeypoint {
-  float x = 0, y = 0;     // pixels, centre of the first pixel at (0, 0)
-  float scale = 0;        // sigma = 1.2 * filter size / 9
-  float angle = 0;        // radians, direction of the dominant orientation
-  float response = 0;     // det(H)
-  int laplacian = 0;      // sign of the trace of H: +1 or -1 (dark blob on bright, or the reverse)
+  float x = 0, y = 0;  // pixels, centre of the first pixel at (0, 0)
+  float scale = 0;     // sigma = 1.2 * filter size / 9
+  float angle = 0;     // radians, direction of the dominant orientation
+  float response = 0;  // det(H)
+  int laplacian = 0;   // sign of the trace of H: +1 or -1 (dark blob on bright, or the reverse)
 };
 
 struct SurfFeatures {

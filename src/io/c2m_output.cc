@@ -18,8 +18,15 @@ nlohmann::json c2mToJson(const C2MStats& s, bool signed_distance) {
   }
   nlohmann::json j = {{"signed", signed_distance}, {"points", s.points}, {"measured", s.measured}, {"invalid", s.invalid}, {"within", within}};
   if (s.measured == 0) return j;
-  j.update({{"mean_abs_m", s.mean_abs}, {"mean_signed_m", s.mean_signed}, {"std_abs_m", s.std_abs}, {"rmse_m", s.rmse},
-            {"median_abs_m", s.median_abs}, {"p90_m", s.p90}, {"p95_m", s.p95}, {"p99_m", s.p99}, {"max_abs_m", s.max_abs},
+  j.update({{"mean_abs_m", s.mean_abs},
+            {"mean_signed_m", s.mean_signed},
+            {"std_abs_m", s.std_abs},
+            {"rmse_m", s.rmse},
+            {"median_abs_m", s.median_abs},
+            {"p90_m", s.p90},
+            {"p95_m", s.p95},
+            {"p99_m", s.p99},
+            {"max_abs_m", s.max_abs},
             {"histogram", {{"edges_m", s.histogram_edges}, {"counts", s.histogram}}}});
   return j;
 }
@@ -31,19 +38,21 @@ std::string c2mToText(const C2MStats& s) {
   o += b;
   o += "  max distance (m)   share within   mean (m)    std (m)\n";
   for (const auto& w : s.within) {
-    if (w.count > 0) std::snprintf(b, sizeof b, "  %16.3f   %11.1f%%   %8.4f   %8.4f\n", w.threshold, 100 * w.share, w.mean, w.std);
-    else std::snprintf(b, sizeof b, "  %16.3f   %11.1f%%   %8s   %8s\n", w.threshold, 100 * w.share, "n/a", "n/a");
+    if (w.count > 0)
+      std::snprintf(b, sizeof b, "  %16.3f   %11.1f%%   %8.4f   %8.4f\n", w.threshold, 100 * w.share, w.mean, w.std);
+    else
+      std::snprintf(b, sizeof b, "  %16.3f   %11.1f%%   %8s   %8s\n", w.threshold, 100 * w.share, "n/a", "n/a");
     o += b;
   }
   if (s.measured == 0) return o + "|d|: n/a (no point could be measured)\n";
-  std::snprintf(b, sizeof b, "|d|: mean %.4f, median %.4f, rmse %.4f, p95 %.4f, max %.4f m; signed mean %.4f m\n", s.mean_abs,
-                s.median_abs, s.rmse, s.p95, s.max_abs, s.mean_signed);
+  std::snprintf(b, sizeof b, "|d|: mean %.4f, median %.4f, rmse %.4f, p95 %.4f, max %.4f m; signed mean %.4f m\n", s.mean_abs, s.median_abs, s.rmse,
+                s.p95, s.max_abs, s.mean_signed);
   o += b;
   return o;
 }
 
-void writeC2MClouds(const std::string& path, const std::string& colored_path, const std::vector<Eigen::Vector3f>& points,
-                    const std::vector<float>& d, double color_max) {
+void writeC2MClouds(const std::string& path, const std::string& colored_path, const std::vector<Eigen::Vector3f>& points, const std::vector<float>& d,
+                    double color_max) {
   PointCloudView c;  // the caller's arrays, not copies: clouds can be large
   c.points = &points;
   c.scalars.emplace_back("C2M_distance", &d);

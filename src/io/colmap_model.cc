@@ -15,9 +15,7 @@ namespace fs = std::filesystem;
 
 // Data lines of a COLMAP text file with their line numbers (comments skipped, empty lines kept
 // because an image's POINTS2D line may be empty).
-std::vector<std::pair<long, std::string>> dataLines(const std::string& path) {
-  return readLines(path, "COLMAP model file", false, true);
-}
+std::vector<std::pair<long, std::string>> dataLines(const std::string& path) { return readLines(path, "COLMAP model file", false, true); }
 
 double num(const std::string& s, const std::string& path, long line) {
   double v;
@@ -94,8 +92,7 @@ ColmapModel readColmapModel(const std::string& dir) {
       p.xyz = Vec3(num(f[1], pts, no), num(f[2], pts, no), num(f[3], pts, no));
       for (int i = 0; i < 3; ++i) p.rgb[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(num(f[static_cast<std::size_t>(4 + i)], pts, no));
       p.error = num(f[7], pts, no);
-      for (std::size_t i = 8; i + 1 < f.size(); i += 2)
-        p.track.emplace_back(id(f[i], pts, no), id(f[i + 1], pts, no));
+      for (std::size_t i = 8; i + 1 < f.size(); i += 2) p.track.emplace_back(id(f[i], pts, no), id(f[i + 1], pts, no));
       m.points.push_back(std::move(p));
     }
   return m;
@@ -104,8 +101,8 @@ ColmapModel readColmapModel(const std::string& dir) {
 void writeColmapModel(const std::string& dir, const ColmapModel& m) {
   fs::create_directories(dir);
   std::ostringstream c;
-  c << "# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n# Number of cameras: "
-    << m.cameras.size() << "\n";
+  c << "# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n# Number of cameras: " << m.cameras.size()
+    << "\n";
   c.precision(17);
   for (const auto& cam : m.cameras) {
     c << cam.id << " " << cam.model << " " << cam.width << " " << cam.height;
@@ -116,12 +113,13 @@ void writeColmapModel(const std::string& dir, const ColmapModel& m) {
   std::ostringstream i;
   i.precision(17);
   i << "# Image list with two lines of data per image:\n#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
-       "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: " << m.images.size() << "\n";
+       "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: "
+    << m.images.size() << "\n";
   for (const auto& im : m.images) {
     const Eigen::Vector4d q = quaternionFromRotation(im.world_to_camera.block<3, 3>(0, 0));
     const Vec3 t = im.world_to_camera.block<3, 1>(0, 3);
-    i << im.id << " " << q[3] << " " << q[0] << " " << q[1] << " " << q[2] << " " << t[0] << " " << t[1] << " " << t[2] << " "
-      << im.camera_id << " " << im.name << "\n";
+    i << im.id << " " << q[3] << " " << q[0] << " " << q[1] << " " << q[2] << " " << t[0] << " " << t[1] << " " << t[2] << " " << im.camera_id << " "
+      << im.name << "\n";
     for (std::size_t k = 0; k < im.points2d.size(); ++k)
       i << (k ? " " : "") << im.points2d[k][0] << " " << im.points2d[k][1] << " " << im.point3d_ids[k];
     i << "\n";
@@ -130,10 +128,11 @@ void writeColmapModel(const std::string& dir, const ColmapModel& m) {
   std::ostringstream p;
   p.precision(17);
   p << "# 3D point list with one line of data per point:\n#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, POINT2D_IDX)\n"
-       "# Number of points: " << m.points.size() << "\n";
+       "# Number of points: "
+    << m.points.size() << "\n";
   for (const auto& pt : m.points) {
-    p << pt.id << " " << pt.xyz[0] << " " << pt.xyz[1] << " " << pt.xyz[2] << " " << int(pt.rgb[0]) << " " << int(pt.rgb[1]) << " "
-      << int(pt.rgb[2]) << " " << pt.error;
+    p << pt.id << " " << pt.xyz[0] << " " << pt.xyz[1] << " " << pt.xyz[2] << " " << int(pt.rgb[0]) << " " << int(pt.rgb[1]) << " " << int(pt.rgb[2])
+      << " " << pt.error;
     for (const auto& [im, kp] : pt.track) p << " " << im << " " << kp;
     p << "\n";
   }

@@ -80,8 +80,10 @@ void readCaoInto(const std::string& path, PolygonModel& m, int depth, int& files
   auto attrs = [](const std::vector<std::string>& f, std::size_t from) {
     std::string name;
     for (std::size_t i = from; i < f.size(); ++i)
-      if (startsWith(f[i], "name=")) name = f[i].substr(5);
-      else if (f[i].find('=') == std::string::npos) return std::string("\x01") + f[i];  // unexpected token
+      if (startsWith(f[i], "name="))
+        name = f[i].substr(5);
+      else if (f[i].find('=') == std::string::npos)
+        return std::string("\x01") + f[i];  // unexpected token
     return name;
   };
   // Faces from lines: the lines chained end to start into a polygon.
@@ -276,11 +278,13 @@ TriangleMesh triangulate(const PolygonModel& m, const std::string& source, doubl
     double dev = 0;
     for (Eigen::Index i = 0; i < A.rows(); ++i) dev = std::max(dev, std::abs(A.row(i).dot(n)));
     if (dev > tol * size * 2)
-      throw fileError(source, 0, "face " + std::to_string(fi) + (m.faces[fi].name.empty() ? "" : " (" + m.faces[fi].name + ")") +
-                                     " is not planar: a vertex lies " + std::to_string(dev) + " from its plane");
+      throw fileError(source, 0,
+                      "face " + std::to_string(fi) + (m.faces[fi].name.empty() ? "" : " (" + m.faces[fi].name + ")") +
+                          " is not planar: a vertex lies " + std::to_string(dev) + " from its plane");
     // Ear clipping in the plane, oriented like the polygon (Newell normal).
     Vec3 newell = Vec3::Zero();
-    for (std::size_t i = 0; i < v.size(); ++i) newell += m.vertices[static_cast<std::size_t>(v[i])].cross(m.vertices[static_cast<std::size_t>(v[(i + 1) % v.size()])]);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      newell += m.vertices[static_cast<std::size_t>(v[i])].cross(m.vertices[static_cast<std::size_t>(v[(i + 1) % v.size()])]);
     const Vec3 nz = newell.norm() > 0 ? newell.normalized() : n;
     const Vec3 ux = (std::abs(nz.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(nz).normalized();
     const Vec3 uy = nz.cross(ux);
@@ -301,7 +305,8 @@ TriangleMesh triangulate(const PolygonModel& m, const std::string& source, doubl
         for (int q : idx) {
           if (q == a || q == b || q == d) continue;
           const auto& Q = p[static_cast<std::size_t>(q)];
-          if (cross2(p[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(b)], Q) >= 0 && cross2(p[static_cast<std::size_t>(b)], p[static_cast<std::size_t>(d)], Q) >= 0 &&
+          if (cross2(p[static_cast<std::size_t>(a)], p[static_cast<std::size_t>(b)], Q) >= 0 &&
+              cross2(p[static_cast<std::size_t>(b)], p[static_cast<std::size_t>(d)], Q) >= 0 &&
               cross2(p[static_cast<std::size_t>(d)], p[static_cast<std::size_t>(a)], Q) >= 0) {
             inside = true;
             break;
@@ -315,9 +320,11 @@ TriangleMesh triangulate(const PolygonModel& m, const std::string& source, doubl
       }
       if (!clipped) break;
     }
-    if (idx.size() == 3) out.triangles.push_back({v[static_cast<std::size_t>(idx[0])], v[static_cast<std::size_t>(idx[1])], v[static_cast<std::size_t>(idx[2])]});
-    else for (std::size_t i = 1; i + 1 < idx.size(); ++i)  // self-intersecting outline: fan what is left
-      out.triangles.push_back({v[static_cast<std::size_t>(idx[0])], v[static_cast<std::size_t>(idx[i])], v[static_cast<std::size_t>(idx[i + 1])]});
+    if (idx.size() == 3)
+      out.triangles.push_back({v[static_cast<std::size_t>(idx[0])], v[static_cast<std::size_t>(idx[1])], v[static_cast<std::size_t>(idx[2])]});
+    else
+      for (std::size_t i = 1; i + 1 < idx.size(); ++i)  // self-intersecting outline: fan what is left
+        out.triangles.push_back({v[static_cast<std::size_t>(idx[0])], v[static_cast<std::size_t>(idx[i])], v[static_cast<std::size_t>(idx[i + 1])]});
   }
   return out;
 }
@@ -326,11 +333,16 @@ TriangleMesh readMesh(const std::string& path, const Pose& T) {
   std::string ext = fs::path(path).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(ch));
   TriangleMesh m;
-  if (ext == ".ply") m = readPlyMesh(path);
-  else if (ext == ".obj") m = triangulate(readObj(path), path);
-  else if (ext == ".cao") m = triangulate(readCao(path), path);
-  else if (ext == ".wrl" || ext == ".vrml") m = triangulate(readWrl(path), path);
-  else throw fileError(path, 0, "unknown mesh format '" + ext + "' (ply, obj, cao, wrl)");
+  if (ext == ".ply")
+    m = readPlyMesh(path);
+  else if (ext == ".obj")
+    m = triangulate(readObj(path), path);
+  else if (ext == ".cao")
+    m = triangulate(readCao(path), path);
+  else if (ext == ".wrl" || ext == ".vrml")
+    m = triangulate(readWrl(path), path);
+  else
+    throw fileError(path, 0, "unknown mesh format '" + ext + "' (ply, obj, cao, wrl)");
   if (m.triangles.empty()) throw fileError(path, 0, "the mesh has no faces");
   if (!T.isIdentity())
     for (Vec3& v : m.vertices) v = T.block<3, 3>(0, 0) * v + T.block<3, 1>(0, 3);

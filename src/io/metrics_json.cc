@@ -5,8 +5,7 @@
 namespace bench {
 
 nlohmann::json statsToJson(const Stats& s) {
-  return {{"n", s.n}, {"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median}, {"std", s.std},
-          {"min", s.min}, {"max", s.max}, {"sse", s.sse}};
+  return {{"n", s.n}, {"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median}, {"std", s.std}, {"min", s.min}, {"max", s.max}, {"sse", s.sse}};
 }
 
 namespace {
@@ -25,13 +24,17 @@ nlohmann::json byThreshold(const std::vector<double>& thresholds, const std::vec
 
 nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   nlohmann::json j;
-  j["association"] = {{"mode", toString(o.association)}, {"max_diff", o.max_diff}, {"gt_poses", r.gt_poses},
-                      {"est_poses", r.est_poses}, {"matched", r.matched}};
+  j["association"] = {
+      {"mode", toString(o.association)}, {"max_diff", o.max_diff}, {"gt_poses", r.gt_poses}, {"est_poses", r.est_poses}, {"matched", r.matched}};
   j["registered"] = {{"expected_frames", r.expected_frames}, {"matched_frames", r.matched}, {"fraction", r.registered_fraction}};
   nlohmann::json R = nlohmann::json::array();
   for (int i = 0; i < 3; ++i) R.push_back({r.alignment.R(i, 0), r.alignment.R(i, 1), r.alignment.R(i, 2)});
-  j["alignment"] = {{"type", toString(o.alignment)}, {"rotation_fit", toString(o.rotation_fit)}, {"n_to_align", o.n_to_align}, {"scale", r.alignment.s},
-                    {"rotation", R}, {"translation", {r.alignment.t[0], r.alignment.t[1], r.alignment.t[2]}}};
+  j["alignment"] = {{"type", toString(o.alignment)},
+                    {"rotation_fit", toString(o.rotation_fit)},
+                    {"n_to_align", o.n_to_align},
+                    {"scale", r.alignment.s},
+                    {"rotation", R},
+                    {"translation", {r.alignment.t[0], r.alignment.t[1], r.alignment.t[2]}}};
   if (o.time_offset != EvalOptions::TimeOffset::None) {
     j["time_offset"] = {{"mode", o.time_offset == EvalOptions::TimeOffset::Estimate ? "estimate" : "given"}, {"offset_s", r.time_offset_s}};
     if (r.offset_search) {
@@ -70,10 +73,16 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   }
   j["ape"] = {{"translation_m", statsToJson(r.ape_translation)}, {"rotation_deg", statsToJson(r.ape_rotation_deg)}};
   if (r.ape_translation_inliers) j["ape"]["translation_m_inliers"] = statsToJson(*r.ape_translation_inliers);
-  j["last_pose"] = {{"translation_m", r.last_translation}, {"rotation_deg", r.last_rotation_deg}, {"yaw_deg", r.last_yaw_deg},
-                    {"pitch_deg", r.last_pitch_deg}, {"roll_deg", r.last_roll_deg}};
-  j["pairwise"] = {{"translation_m", r.pairwise_translation}, {"rotation_deg", r.pairwise_rotation_deg},
-                   {"yaw_deg", r.pairwise_yaw_deg}, {"pitch_deg", r.pairwise_pitch_deg}, {"roll_deg", r.pairwise_roll_deg}};
+  j["last_pose"] = {{"translation_m", r.last_translation},
+                    {"rotation_deg", r.last_rotation_deg},
+                    {"yaw_deg", r.last_yaw_deg},
+                    {"pitch_deg", r.last_pitch_deg},
+                    {"roll_deg", r.last_roll_deg}};
+  j["pairwise"] = {{"translation_m", r.pairwise_translation},
+                   {"rotation_deg", r.pairwise_rotation_deg},
+                   {"yaw_deg", r.pairwise_yaw_deg},
+                   {"pitch_deg", r.pairwise_pitch_deg},
+                   {"roll_deg", r.pairwise_roll_deg}};
   nlohmann::json rpe = {{"delta", o.rpe.delta}, {"unit", toString(o.rpe.unit)}, {"all_pairs", o.rpe.all_pairs}, {"pairs", r.rpe_pairs}};
   if (r.rpe_translation) rpe["translation_m"] = statsToJson(*r.rpe_translation);
   if (r.rpe_rotation_deg) rpe["rotation_deg"] = statsToJson(*r.rpe_rotation_deg);
@@ -116,16 +125,24 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
     const PoseAuc& a = *r.pose_auc;
     j["pose_auc"] = {{"frames", a.frames},
                      {"registered", a.registered},
-                     {"absolute", {{"thresholds_m", a.abs_thresholds_m}, {"auc_percent", a.abs_auc}, {"recall_percent", a.abs_recall},
-                                   {"auc_at", byThreshold(a.abs_thresholds_m, a.abs_auc)}}}};
+                     {"absolute",
+                      {{"thresholds_m", a.abs_thresholds_m},
+                       {"auc_percent", a.abs_auc},
+                       {"recall_percent", a.abs_recall},
+                       {"auc_at", byThreshold(a.abs_thresholds_m, a.abs_auc)}}}};
     if (a.pairs)
-      j["pose_auc"]["relative"] = {{"pairs", a.pairs}, {"thresholds_deg", a.rel_thresholds_deg}, {"auc_percent", a.rel_auc},
-                                   {"recall_percent", a.rel_recall}, {"auc_at", byThreshold(a.rel_thresholds_deg, a.rel_auc)}};
+      j["pose_auc"]["relative"] = {{"pairs", a.pairs},
+                                   {"thresholds_deg", a.rel_thresholds_deg},
+                                   {"auc_percent", a.rel_auc},
+                                   {"recall_percent", a.rel_recall},
+                                   {"auc_at", byThreshold(a.rel_thresholds_deg, a.rel_auc)}};
     else
-      j["pose_auc"]["relative"] = {{"left_out", "more than " + std::to_string(kMaxAucFrames) + " frames (or fewer than 2): the pairs are not counted"}};
+      j["pose_auc"]["relative"] = {
+          {"left_out", "more than " + std::to_string(kMaxAucFrames) + " frames (or fewer than 2): the pairs are not counted"}};
   }
   if (r.kitti)
-    j["kitti_segments"] = {{"segments", r.kitti->segments}, {"translation_percent", r.kitti->translation * 100.0},
+    j["kitti_segments"] = {{"segments", r.kitti->segments},
+                           {"translation_percent", r.kitti->translation * 100.0},
                            {"rotation_deg_per_m", r.kitti->rotation * 180.0 / M_PI}};
   return j;
 }
@@ -141,15 +158,17 @@ void row(std::string& out, const char* name, const Stats& s) {
 std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   std::string out;
   char b[512];
-  std::snprintf(b, sizeof b, "association  %s, max_diff %g s: %zu matched of %zu estimated / %zu ground-truth poses\n",
-                toString(o.association), o.max_diff, r.matched, r.est_poses, r.gt_poses);
+  std::snprintf(b, sizeof b, "association  %s, max_diff %g s: %zu matched of %zu estimated / %zu ground-truth poses\n", toString(o.association),
+                o.max_diff, r.matched, r.est_poses, r.gt_poses);
   out += b;
   std::snprintf(b, sizeof b, "registered   %.4f (%zu of %zu expected frames)\n", r.registered_fraction, r.matched, r.expected_frames);
   out += b;
   if (o.time_offset != EvalOptions::TimeOffset::None) {
     if (r.offset_search)
-      std::snprintf(b, sizeof b, "time offset  %+.6f s added to the estimate's stamps (estimated within ±%g s: aligned rmse %.6f m there, "
-                    "against the ground truth interpolated)\n", r.time_offset_s, o.offset_range, r.offset_search->rmse);
+      std::snprintf(b, sizeof b,
+                    "time offset  %+.6f s added to the estimate's stamps (estimated within ±%g s: aligned rmse %.6f m there, "
+                    "against the ground truth interpolated)\n",
+                    r.time_offset_s, o.offset_range, r.offset_search->rmse);
     else
       std::snprintf(b, sizeof b, "time offset  %+.6f s added to the estimate's stamps (given)\n", r.time_offset_s);
     out += b;
@@ -168,7 +187,8 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
                   r.turn_about_axis_deg);
     out += b;
   }
-  std::snprintf(b, sizeof b, "rotation     constant camera-side offset %.4f deg (%s); mean APE rotation without it %.4f deg, "
+  std::snprintf(b, sizeof b,
+                "rotation     constant camera-side offset %.4f deg (%s); mean APE rotation without it %.4f deg, "
                 "without constant rotations on both sides %.4f deg\n",
                 r.orientation.camera_offset_deg, r.orientation.removed ? "removed from the errors below" : "not removed",
                 r.orientation.mean_without_camera_offset_deg, r.orientation.mean_without_both_offsets_deg);
@@ -191,8 +211,9 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
       out += b;
       continue;
     }
-    std::snprintf(b, sizeof b, "  sub-trajectories of %g m (%zu pairs): translation mean %.6f m (%.4f %%), rotation mean %.5f deg, yaw mean %.5f deg\n",
-                  l.length, l.pairs, l.translation.mean, l.translation_percent.mean, l.rotation_deg.mean, l.yaw_deg.mean);
+    std::snprintf(b, sizeof b,
+                  "  sub-trajectories of %g m (%zu pairs): translation mean %.6f m (%.4f %%), rotation mean %.5f deg, yaw mean %.5f deg\n", l.length,
+                  l.pairs, l.translation.mean, l.translation_percent.mean, l.rotation_deg.mean, l.yaw_deg.mean);
     out += b;
   }
   if (r.complete) {
@@ -225,15 +246,15 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   std::snprintf(b, sizeof b, "\nlast pose    translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n", r.last_translation,
                 r.last_rotation_deg, r.last_yaw_deg, r.last_pitch_deg, r.last_roll_deg);
   out += b;
-  std::snprintf(b, sizeof b, "pairwise     translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n",
-                r.pairwise_translation, r.pairwise_rotation_deg, r.pairwise_yaw_deg, r.pairwise_pitch_deg, r.pairwise_roll_deg);
+  std::snprintf(b, sizeof b, "pairwise     translation %.7f m, rotation %.5f deg (yaw %.5f, pitch %.5f, roll %.5f)\n", r.pairwise_translation,
+                r.pairwise_rotation_deg, r.pairwise_yaw_deg, r.pairwise_pitch_deg, r.pairwise_roll_deg);
   out += b;
   if (!r.rotation_warning.empty()) out += "\nWARNING      " + r.rotation_warning + "\n";
   if (!r.offset_warning.empty()) out += "\nWARNING      " + r.offset_warning + "\n";
   if (!r.diverged_reason.empty()) out += "\nDIVERGED     " + r.diverged_reason + " (the figures above are of a broken result)\n";
   if (r.kitti) {
-    std::snprintf(b, sizeof b, "KITTI segments  %zu: translation %.4f %%, rotation %.6f deg/m\n", r.kitti->segments,
-                  r.kitti->translation * 100.0, r.kitti->rotation * 180.0 / M_PI);
+    std::snprintf(b, sizeof b, "KITTI segments  %zu: translation %.4f %%, rotation %.6f deg/m\n", r.kitti->segments, r.kitti->translation * 100.0,
+                  r.kitti->rotation * 180.0 / M_PI);
     out += b;
   }
   return out;

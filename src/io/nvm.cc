@@ -54,7 +54,8 @@ class Tokens {
     const long at = line();
     const std::string t = text(what);
     long long v;
-    if (!parseLong(t, v) || v < 0 || v > max) throw fileError(path_, at, std::string(what) + ": '" + clip(t) + "' is not a count in [0, " + std::to_string(max) + "]");
+    if (!parseLong(t, v) || v < 0 || v > max)
+      throw fileError(path_, at, std::string(what) + ": '" + clip(t) + "' is not a count in [0, " + std::to_string(max) + "]");
     return static_cast<long>(v);
   }
   const std::string& path() const { return path_; }
@@ -93,7 +94,9 @@ NvmModel readModel(Tokens& t, long cameras) {
       NvmMeasurement me;
       const long at = t.line();
       me.image = t.count("image index");
-      if (me.image >= cameras) throw fileError(t.path(), at, "measurement of image " + std::to_string(me.image) + " but the model has " + std::to_string(cameras) + " cameras");
+      if (me.image >= cameras)
+        throw fileError(t.path(), at,
+                        "measurement of image " + std::to_string(me.image) + " but the model has " + std::to_string(cameras) + " cameras");
       me.feature = t.count("feature index");
       me.x = t.number("measurement x");
       me.y = t.number("measurement y");
@@ -168,7 +171,8 @@ Trajectory readNvmTrajectory(const std::string& path) {
   for (std::size_t i = 0; i < cams.size(); ++i) numbered = numbered && parseDouble(std::filesystem::path(cams[i]->name).stem().string(), stamps[i]);
   std::vector<std::size_t> order(cams.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return numbered ? stamps[a] < stamps[b] : cams[a]->name < cams[b]->name; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return numbered ? stamps[a] < stamps[b] : cams[a]->name < cams[b]->name; });
   Trajectory t;
   for (std::size_t i : order) {
     if (numbered) t.stamps.push_back(stamps[i]);

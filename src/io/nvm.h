@@ -18,7 +18,7 @@ struct NvmCamera {
   std::string name;
   double focal = 0;
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // world-to-camera
-  Vec3 center = Vec3::Zero();                                     // in the world
+  Vec3 center = Vec3::Zero();                                    // in the world
   double radial = 0;
   long line = 0;
   Pose cameraToWorld() const;

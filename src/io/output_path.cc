@@ -14,8 +14,7 @@ void refuseOverwritingInputs(const std::string& out, const std::vector<std::stri
   for (const std::string& in : inputs) {
     if (in.empty()) continue;
     std::error_code e1, e2;
-    const bool same = (fs::exists(out, e1) && fs::exists(in, e2) && fs::equivalent(out, in, ec)) ||
-                      (!o.empty() && fs::weakly_canonical(in, e1) == o);
+    const bool same = (fs::exists(out, e1) && fs::exists(in, e2) && fs::equivalent(out, in, ec)) || (!o.empty() && fs::weakly_canonical(in, e1) == o);
     if (same) throw Error(what + ": the output " + out + " is the input " + in + " (refusing to overwrite it)");
   }
 }

@@ -36,25 +36,61 @@ PlyType plyType(const std::string& t) {
 
 std::size_t sizeOf(PlyType t) {
   switch (t) {
-    case PlyType::Int8: case PlyType::UInt8: return 1;
-    case PlyType::Int16: case PlyType::UInt16: return 2;
-    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
-    case PlyType::Float64: return 8;
-    default: return 0;
+    case PlyType::Int8:
+    case PlyType::UInt8:
+      return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16:
+      return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      return 8;
+    default:
+      return 0;
   }
 }
 
 inline double decodeAs(const unsigned char* b, PlyType t) {
   switch (t) {
-    case PlyType::Float32: { float v; std::memcpy(&v, b, 4); return v; }
-    case PlyType::Float64: { double v; std::memcpy(&v, b, 8); return v; }
-    case PlyType::UInt8: return b[0];
-    case PlyType::Int8: return static_cast<double>(static_cast<std::int8_t>(b[0]));
-    case PlyType::Int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-    case PlyType::UInt16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-    case PlyType::Int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-    case PlyType::UInt32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-    default: return 0;
+    case PlyType::Float32: {
+      float v;
+      std::memcpy(&v, b, 4);
+      return v;
+    }
+    case PlyType::Float64: {
+      double v;
+      std::memcpy(&v, b, 8);
+      return v;
+    }
+    case PlyType::UInt8:
+      return b[0];
+    case PlyType::Int8:
+      return static_cast<double>(static_cast<std::int8_t>(b[0]));
+    case PlyType::Int16: {
+      std::int16_t v;
+      std::memcpy(&v, b, 2);
+      return v;
+    }
+    case PlyType::UInt16: {
+      std::uint16_t v;
+      std::memcpy(&v, b, 2);
+      return v;
+    }
+    case PlyType::Int32: {
+      std::int32_t v;
+      std::memcpy(&v, b, 4);
+      return v;
+    }
+    case PlyType::UInt32: {
+      std::uint32_t v;
+      std::memcpy(&v, b, 4);
+      return v;
+    }
+    default:
+      return 0;
   }
 }
 
@@ -115,16 +151,19 @@ Header readHeader(std::istream& in, const std::string& path) {
         for (const Property& p : e.props) row += h.ascii ? 1 : sizeOf(p.list ? p.count_code : p.code);
         need += static_cast<long double>(e.count) * static_cast<long double>(row);
         if (need > static_cast<long double>(h.body_bytes))
-          throw fileError(path, 0, "PLY header declares " + std::to_string(e.count) + " " + clip(e.name) + " elements, more than the file's " +
-                                       std::to_string(h.body_bytes) + " bytes of data can hold (truncated or corrupt file)");
+          throw fileError(path, 0,
+                          "PLY header declares " + std::to_string(e.count) + " " + clip(e.name) + " elements, more than the file's " +
+                              std::to_string(h.body_bytes) + " bytes of data can hold (truncated or corrupt file)");
       }
       return h;
     }
     if (f[0] == "format") {
       format_seen = true;
       if (f.size() < 2) throw fileError(path, no, "malformed format line");
-      if (f[1] == "ascii") h.ascii = true;
-      else if (f[1] != "binary_little_endian") throw fileError(path, no, "unsupported PLY format '" + clip(f[1]) + "'");
+      if (f[1] == "ascii")
+        h.ascii = true;
+      else if (f[1] != "binary_little_endian")
+        throw fileError(path, no, "unsupported PLY format '" + clip(f[1]) + "'");
     } else if (f[0] == "element") {
       long long c = 0;
       if (f.size() < 3 || !parseLong(f[2], c) || c < 0) throw fileError(path, no, "malformed element line");
@@ -160,8 +199,9 @@ Header readHeader(std::istream& in, const std::string& path) {
 // A list's length as read: a whole number that the rest of the file can hold.
 std::size_t listCount(double n, const Header& h, const std::string& path, const Element& e, std::size_t row) {
   if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(h.body_bytes))
-    throw fileError(path, 0, "element '" + clip(e.name) + "' row " + std::to_string(row) + ": list length " + std::to_string(n) +
-                                 " is not a count the file can hold");
+    throw fileError(
+        path, 0,
+        "element '" + clip(e.name) + "' row " + std::to_string(row) + ": list length " + std::to_string(n) + " is not a count the file can hold");
   return static_cast<std::size_t>(n);
 }
 
@@ -296,9 +336,20 @@ PointCloud readPlyCloud(const std::string& path) {
     for (std::size_t k = 0; k < e.props.size(); ++k) {
       const std::string& n = e.props[k].name;
       const int ki = static_cast<int>(k);
-      if (n == "x") ix = ki; else if (n == "y") iy = ki; else if (n == "z") iz = ki;
-      else if (n == "red") ir = ki; else if (n == "green") ig = ki; else if (n == "blue") ib = ki;
-      else if (!e.props[k].list) extra.push_back(k);
+      if (n == "x")
+        ix = ki;
+      else if (n == "y")
+        iy = ki;
+      else if (n == "z")
+        iz = ki;
+      else if (n == "red")
+        ir = ki;
+      else if (n == "green")
+        ig = ki;
+      else if (n == "blue")
+        ib = ki;
+      else if (!e.props[k].list)
+        extra.push_back(k);
     }
     if (ix < 0 || iy < 0 || iz < 0) throw fileError(path, 0, "PLY vertices have no x, y, z properties");
     for (int k : {ix, iy, iz, ir, ig, ib})

@@ -12,7 +12,7 @@ namespace bench {
 
 struct PointCloud {
   std::vector<Eigen::Vector3f> points;
-  std::vector<std::array<std::uint8_t, 3>> colors;  // empty or one per point
+  std::vector<std::array<std::uint8_t, 3>> colors;                  // empty or one per point
   std::vector<std::pair<std::string, std::vector<float>>> scalars;  // named per-point fields
   std::size_t size() const { return points.size(); }
 };

@@ -104,8 +104,8 @@ TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
     const std::size_t n = splitFields(t).size();
     if (n == 12) return TrajectoryFormat::Kitti;
     if (n == 8) return TrajectoryFormat::Tum;
-    throw fileError(path, 0, "cannot tell the format from the first line (" + std::to_string(n) +
-                                 " fields): pass the format (tum, kitti, euroc, colmap, nvm)");
+    throw fileError(
+        path, 0, "cannot tell the format from the first line (" + std::to_string(n) + " fields): pass the format (tum, kitti, euroc, colmap, nvm)");
   }
   throw fileError(path, 0, "no poses in file");
 }
@@ -113,12 +113,18 @@ TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
 Trajectory readTrajectory(const std::string& path, TrajectoryFormat fmt, const std::string& times_path) {
   if (fmt == TrajectoryFormat::Auto) fmt = detectTrajectoryFormat(path);
   switch (fmt) {
-    case TrajectoryFormat::Tum: return readTum(path);
-    case TrajectoryFormat::Kitti: return readKitti(path, times_path);
-    case TrajectoryFormat::Euroc: return readEuroc(path);
-    case TrajectoryFormat::Colmap: return readColmapImages(path);
-    case TrajectoryFormat::Nvm: return readNvmTrajectory(path);
-    case TrajectoryFormat::Auto: break;
+    case TrajectoryFormat::Tum:
+      return readTum(path);
+    case TrajectoryFormat::Kitti:
+      return readKitti(path, times_path);
+    case TrajectoryFormat::Euroc:
+      return readEuroc(path);
+    case TrajectoryFormat::Colmap:
+      return readColmapImages(path);
+    case TrajectoryFormat::Nvm:
+      return readNvmTrajectory(path);
+    case TrajectoryFormat::Auto:
+      break;
   }
   throw Error("unreachable trajectory format");
 }
@@ -159,12 +165,11 @@ Trajectory readKitti(const std::string& path, const std::string& times_path) {
     lines.push_back(no);
   });
   if (!times_path.empty()) {
-    forEachRow(times_path, false, [&](std::size_t n) { t.stamps.reserve(n); }, [&](const Fields& f, long no) {
-      t.stamps.push_back(numbers<1>(f, times_path, no, "time")[0]);
-    });
+    forEachRow(
+        times_path, false, [&](std::size_t n) { t.stamps.reserve(n); },
+        [&](const Fields& f, long no) { t.stamps.push_back(numbers<1>(f, times_path, no, "time")[0]); });
     if (t.stamps.size() != t.poses.size())
-      throw fileError(times_path, 0, std::to_string(t.stamps.size()) + " times for " + std::to_string(t.poses.size()) +
-                                         " poses in " + path);
+      throw fileError(times_path, 0, std::to_string(t.stamps.size()) + " times for " + std::to_string(t.poses.size()) + " poses in " + path);
   }
   check(t, lines, path);
   return t;
@@ -198,9 +203,8 @@ Trajectory readColmapImages(const std::string& path) {
     entries.push_back(e);
   }
   const bool stamps = !entries.empty() && std::all_of(entries.begin(), entries.end(), [](const Entry& e) { return e.has_stamp; });
-  std::sort(entries.begin(), entries.end(), [&](const Entry& a, const Entry& b) {
-    return stamps ? a.stamp < b.stamp : a.image->name < b.image->name;
-  });
+  std::sort(entries.begin(), entries.end(),
+            [&](const Entry& a, const Entry& b) { return stamps ? a.stamp < b.stamp : a.image->name < b.image->name; });
   Trajectory t;
   std::vector<long> lines;
   for (const Entry& e : entries) {
@@ -219,8 +223,8 @@ std::string formatTum(const Trajectory& t) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Eigen::Vector4d q = quaternionFromRotation(t.poses[i].block<3, 3>(0, 0));
     const Vec3 p = t.position(i);
-    std::snprintf(buf, sizeof buf, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", t.hasStamps() ? t.stamps[i] : static_cast<double>(i),
-                  p[0], p[1], p[2], q[0], q[1], q[2], q[3]);
+    std::snprintf(buf, sizeof buf, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", t.hasStamps() ? t.stamps[i] : static_cast<double>(i), p[0], p[1],
+                  p[2], q[0], q[1], q[2], q[3]);
     out += buf;
   }
   return out;

@@ -14,8 +14,7 @@ TrajectoryFormat parseTrajectoryFormat(const std::string& s);  // auto|tum|kitti
 TrajectoryFormat detectTrajectoryFormat(const std::string& path);
 
 // `times_path`: optional KITTI times file (one stamp per line) giving stamps to a KITTI file.
-Trajectory readTrajectory(const std::string& path, TrajectoryFormat fmt = TrajectoryFormat::Auto,
-                          const std::string& times_path = "");
+Trajectory readTrajectory(const std::string& path, TrajectoryFormat fmt = TrajectoryFormat::Auto, const std::string& times_path = "");
 
 Trajectory readTum(const std::string& path);
 Trajectory readKitti(const std::string& path, const std::string& times_path = "");

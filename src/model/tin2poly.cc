@@ -16,7 +16,8 @@ std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)};
 // Signed area of a loop projected on the plane with normal n.
 double loopArea(const std::vector<Vec3>& v, const std::vector<int>& loop, const Vec3& n) {
   Vec3 s = Vec3::Zero();
-  for (std::size_t i = 0; i < loop.size(); ++i) s += v[static_cast<std::size_t>(loop[i])].cross(v[static_cast<std::size_t>(loop[(i + 1) % loop.size()])]);
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    s += v[static_cast<std::size_t>(loop[i])].cross(v[static_cast<std::size_t>(loop[(i + 1) % loop.size()])]);
   return 0.5 * s.dot(n);
 }
 
@@ -63,7 +64,8 @@ TinToPolyResult tinToPolygons(const TriangleMesh& mesh, const TinToPolyOptions& 
       continue;
     }
     normal[t] = n.normalized();
-    for (int k = 0; k < 3; ++k) edge_tris[key(tr[static_cast<std::size_t>(k)], tr[static_cast<std::size_t>((k + 1) % 3)])].push_back(static_cast<int>(t));
+    for (int k = 0; k < 3; ++k)
+      edge_tris[key(tr[static_cast<std::size_t>(k)], tr[static_cast<std::size_t>((k + 1) % 3)])].push_back(static_cast<int>(t));
   }
   if (std::find(valid.begin(), valid.end(), 1) == valid.end())
     throw Error("the mesh has no proper triangle (" + std::to_string(nt) + " triangles, all degenerate: zero area)");

@@ -12,8 +12,8 @@
 namespace bench {
 
 struct TinToPolyOptions {
-  double angle_tol_deg = 1.0;     // normals closer than this are parallel
-  double collinear_tol = 1e-9;    // relative; vertices on a straight outline are dropped
+  double angle_tol_deg = 1.0;   // normals closer than this are parallel
+  double collinear_tol = 1e-9;  // relative; vertices on a straight outline are dropped
   // Throws bench::Error naming the option: angle_tol_deg in (0, 90], collinear_tol in [0, 1).
   void validate() const;
 };

@@ -52,10 +52,10 @@ const MetricDef* findMetric(const std::string& key) {
 const std::vector<std::string>& paperTableKeys() {
   static const std::vector<std::string> k = {"last_translation", "last_yaw", "last_pitch", "last_roll", "pairwise_translation", "pairwise_yaw",
                                              "pairwise_pitch", "pairwise_roll", "wall_time", "ate_rmse", "rpe_translation", "rpe_rotation",
-                                             "registered", "c2m_within_0.1", "c2m_mean", "model_tracked", "losses",
-                                             "corrections", "ms_per_frame",
+                                             "registered", "c2m_within_0.1", "c2m_mean", "model_tracked", "losses", "corrections", "ms_per_frame",
                                              // opt-in evaluation figures: a table only where a run has them
-                                             "ate_inliers", "time_offset", "rpe_lengths", "ate_complete", "coverage_0.05", "pose_auc_5cm", "pose_auc_5deg"};
+                                             "ate_inliers", "time_offset", "rpe_lengths", "ate_complete", "coverage_0.05", "pose_auc_5cm",
+                                             "pose_auc_5deg"};
   return k;
 }
 

@@ -19,11 +19,16 @@ std::string renderReport(const nlohmann::json& summary, const ReportOptions& o) 
   if (!summary.contains("pipelines") || summary["pipelines"].empty()) throw Error("the results folder has no runs to report");
   const ReportModel m = buildReport(summary, o.reference, o.seed, paperTableKeys(), o.break_fraction);
   switch (o.format) {
-    case ReportFormat::Markdown: return reportMarkdown(m);
-    case ReportFormat::Csv: return reportCsv(m);
-    case ReportFormat::Latex: return reportLatex(m);
-    case ReportFormat::Json: return reportJson(m);
-    case ReportFormat::Html: break;
+    case ReportFormat::Markdown:
+      return reportMarkdown(m);
+    case ReportFormat::Csv:
+      return reportCsv(m);
+    case ReportFormat::Latex:
+      return reportLatex(m);
+    case ReportFormat::Json:
+      return reportJson(m);
+    case ReportFormat::Html:
+      break;
   }
   throw Error("the HTML report needs the results folder (bench report RESULTS_DIR --format html)");
 }

@@ -14,8 +14,8 @@ ReportFormat parseReportFormat(const std::string& s);  // md | csv | latex | jso
 
 struct ReportOptions {
   ReportFormat format = ReportFormat::Markdown;
-  std::string reference;  // pipeline for the relative table (empty: the first one)
-  std::uint64_t seed = 1; // bootstrap
+  std::string reference;        // pipeline for the relative table (empty: the first one)
+  std::uint64_t seed = 1;       // bootstrap
   double break_fraction = 0.8;  // robustness: registered below this is broken (report_model.h)
 };
 

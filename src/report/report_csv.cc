@@ -21,8 +21,10 @@ std::string reportCsv(const ReportModel& r) {
     for (std::size_t i = 0; i < t.datasets.size(); ++i) {
       out << t.datasets[i];
       for (const ReportCell& c : t.cells[i]) {
-        if (c.state == CellState::Value) out << "," << c.mean << "," << c.std;
-        else out << ",,";  // no figure: empty, never zero
+        if (c.state == CellState::Value)
+          out << "," << c.mean << "," << c.std;
+        else
+          out << ",,";  // no figure: empty, never zero
         out << "," << stateName(c);
       }
       out << "\n";

@@ -44,9 +44,12 @@ void paperCell(std::ostream& o, const ReportCell& c, const MetricDef& m) {
   if (!c.reason.empty()) o << " title=\"" << esc(c.reason) << "\"";
   if (c.state == CellState::Value) o << " data-v=\"" << number(c.mean) << "\"";
   o << ">";
-  if (c.state == CellState::Failed) o << "FAILED";
-  else if (c.state == CellState::NotMeasured) o << "n/a";
-  else if (c.state == CellState::NotRun) o << "&ndash;<span class=\"sr\"> not run</span>";
+  if (c.state == CellState::Failed)
+    o << "FAILED";
+  else if (c.state == CellState::NotMeasured)
+    o << "n/a";
+  else if (c.state == CellState::NotRun)
+    o << "&ndash;<span class=\"sr\"> not run</span>";
   else {
     const std::string v = esc(valueText(c, m, " ± "));
     o << (c.best ? "<strong>" + v + "</strong>" : v);
@@ -74,8 +77,10 @@ void overview(std::ostream& o, const nlohmann::json& s) {
     for (const char* key : {"ate_rmse", "registered", "wall_time"}) {
       const nlohmann::json* m = ok > 0 ? metricOf(row, key) : nullptr;
       if (!m) {
-        if (ok == 0) o << "<td class=\"failed\" title=\"" << esc(why) << "\">FAILED</td>";
-        else o << "<td class=\"na\">n/a</td>";
+        if (ok == 0)
+          o << "<td class=\"failed\" title=\"" << esc(why) << "\">FAILED</td>";
+        else
+          o << "<td class=\"na\">n/a</td>";
         continue;
       }
       const MetricDef* def = findMetric(key);
@@ -109,9 +114,12 @@ void paperTables(std::ostream& o, const ReportModel& r) {
     for (std::size_t i = 0; i < t.datasets.size(); ++i) {
       o << "<tr><td>" << esc(t.datasets[i]) << "</td>";
       for (const RelativeCell& c : t.cells[i]) {
-        if (c.value) o << "<td data-v=\"" << number(*c.value) << "\">" << fixed(*c.value, 4) << "</td>";
-        else if (c.failed) o << "<td class=\"failed\" title=\"" << esc(c.reason) << "\">FAILED</td>";
-        else o << "<td class=\"na\">n/a</td>";
+        if (c.value)
+          o << "<td data-v=\"" << number(*c.value) << "\">" << fixed(*c.value, 4) << "</td>";
+        else if (c.failed)
+          o << "<td class=\"failed\" title=\"" << esc(c.reason) << "\">FAILED</td>";
+        else
+          o << "<td class=\"na\">n/a</td>";
       }
       o << "</tr>\n";
     }
@@ -269,10 +277,16 @@ void runsTable(std::ostream& o, const nlohmann::json& runs) {
       if (f[0] == "wall_time") wall = f[2];
     }
     const std::string why = diverged ? r["diverged"].get<std::string>() : r.value("error", std::string());
-    o << "<tr class=\"run\" data-run=\"" << i << "\" tabindex=\"0\"><td>" << esc(r.value("dataset", "")) << "</td><td>" << esc(r.value("pipeline", ""))
-      << "</td><td data-v=\"" << r.value("repeat", -1) << "\">" << r.value("repeat", -1) << "</td><td class=\""
-      << (status != "ok" ? "failed" : diverged ? "diverged" : "") << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">"
-      << esc(status != "ok" ? status : diverged ? "diverged" : "ok") << "</td>";
+    o << "<tr class=\"run\" data-run=\"" << i << "\" tabindex=\"0\"><td>" << esc(r.value("dataset", "")) << "</td><td>"
+      << esc(r.value("pipeline", "")) << "</td><td data-v=\"" << r.value("repeat", -1) << "\">" << r.value("repeat", -1) << "</td><td class=\""
+      << (status != "ok" ? "failed"
+          : diverged     ? "diverged"
+                         : "")
+      << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">"
+      << esc(status != "ok" ? status
+             : diverged     ? "diverged"
+                            : "ok")
+      << "</td>";
     for (const std::string& v : {ate, wall}) o << (v == "n/a" ? "<td class=\"na\">n/a" : "<td data-v=\"" + v + "\">" + v) << "</td>";
     o << "</tr>\n";
   }
@@ -283,10 +297,13 @@ void manifestSection(std::ostream& o, const nlohmann::json& m) {
   o << "<section id=\"manifest\"><h2>Manifest</h2>\n<dl>";
   auto item = [&](const std::string& k, const nlohmann::json& v) {
     if (v.is_null()) return;
-    o << "<dt>" << esc(k) << "</dt><dd>" << esc(v.is_string() ? v.get<std::string>() : v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
-      << "</dd>";
+    o << "<dt>" << esc(k) << "</dt><dd>"
+      << esc(v.is_string() ? v.get<std::string>() : v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) << "</dd>";
   };
-  auto at = [&](const char* ptr) { const nlohmann::json::json_pointer p(ptr); return m.contains(p) ? m[p] : nlohmann::json(); };
+  auto at = [&](const char* ptr) {
+    const nlohmann::json::json_pointer p(ptr);
+    return m.contains(p) ? m[p] : nlohmann::json();
+  };
   item("harness revision", at("/versions/git_revision"));
   item("config file", at("/config_file"));
   item("config hash", at("/config_hash"));
@@ -305,9 +322,8 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<title>" << esc(page.title) << "</title>\n<style>" << reportCss() << "</style></head>\n<body>\n<header><h1>" << esc(page.title)
-    << "</h1><nav><a href=\"#overview\">Overview</a> <a href=\"#tables\">Tables</a> "
-    << (r.sweeps.empty() ? "" : "<a href=\"#sweeps\">Sweeps</a> ") << (r.robustness.empty() ? "" : "<a href=\"#robustness\">Robustness</a> ")
-    << "<a href=\"#runs\">Runs</a> <a href=\"#manifest\">Manifest</a>"
+    << "</h1><nav><a href=\"#overview\">Overview</a> <a href=\"#tables\">Tables</a> " << (r.sweeps.empty() ? "" : "<a href=\"#sweeps\">Sweeps</a> ")
+    << (r.robustness.empty() ? "" : "<a href=\"#robustness\">Robustness</a> ") << "<a href=\"#runs\">Runs</a> <a href=\"#manifest\">Manifest</a>"
     << "</nav></header>\n<main>\n";
   if (!r.problems.empty()) {
     o << "<section id=\"problems\" class=\"problems\"><h2>Problems</h2><ul>";
@@ -318,7 +334,8 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
   bool warned = false;
   for (const CellNote& n : r.notes) {
     if (n.warnings.empty()) continue;
-    if (!warned) o << "<section id=\"warnings\" class=\"warnings\"><h2>Warnings</h2><p class=\"note\">The numbers are kept; read them with the warning.</p><ul>";
+    if (!warned)
+      o << "<section id=\"warnings\" class=\"warnings\"><h2>Warnings</h2><p class=\"note\">The numbers are kept; read them with the warning.</p><ul>";
     warned = true;
     o << "<li>" << esc(n.dataset) << " / " << esc(n.pipeline) << ": " << esc(n.warnings) << "</li>";
   }
@@ -329,8 +346,8 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
   runsTable(o, page.runs);
   manifestSection(o, page.manifest);
   o << "</main>\n<footer>Written by bench report. Rules for FAILED, n/a and DIVERGED: docs/metrics.md.</footer>\n"
-    << "<script type=\"application/json\" id=\"bench-data\">"
-    << scriptJson({{"runs", page.runs}, {"link_prefix", page.link_prefix}}) << "</script>\n<script>" << reportScript() << "</script>\n</body></html>\n";
+    << "<script type=\"application/json\" id=\"bench-data\">" << scriptJson({{"runs", page.runs}, {"link_prefix", page.link_prefix}})
+    << "</script>\n<script>" << reportScript() << "</script>\n</body></html>\n";
   return o.str();
 }
 

@@ -15,14 +15,14 @@ struct HtmlPage {
   std::string title;
   nlohmann::json manifest = nlohmann::json::object();
   nlohmann::json runs = nlohmann::json::array();  // collectRunDetails()
-  std::string link_prefix;                          // how links to run files start ("" next to runs/)
+  std::string link_prefix;                        // how links to run files start ("" next to runs/)
 };
 
 std::string reportHtml(const ReportModel& m, const nlohmann::json& summary, const HtmlPage& page);
 
 // The page of a results folder: its summary, manifest and run folders. `link_prefix` as above.
-std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix,
-                         const std::string& reference = "", std::uint64_t seed = 1, double break_fraction = kDefaultBreakFraction);
+std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const std::string& reference = "",
+                         std::uint64_t seed = 1, double break_fraction = kDefaultBreakFraction);
 // Writes RUN_DIR/index.html (atomically) from its summary.
 void writeHtmlReport(const std::string& run_dir, const nlohmann::json& summary);
 

@@ -5,7 +5,9 @@ namespace bench {
 std::string reportJson(const ReportModel& r) {
   nlohmann::json j = {{"tables", nlohmann::json::array()}, {"relative", nlohmann::json::array()}};
   for (const ReportTable& t : r.tables) {
-    nlohmann::json table = {{"metric", t.metric->key}, {"title", t.metric->heading()}, {"higher_is_better", t.metric->higher_is_better},
+    nlohmann::json table = {{"metric", t.metric->key},
+                            {"title", t.metric->heading()},
+                            {"higher_is_better", t.metric->higher_is_better},
                             {"rows", nlohmann::json::array()}};
     for (std::size_t i = 0; i < t.datasets.size(); ++i) {
       nlohmann::json row = {{"dataset", t.datasets[i]}, {"cells", nlohmann::json::object()}};
@@ -38,7 +40,11 @@ std::string reportJson(const ReportModel& r) {
   }
   j["sweeps"] = nlohmann::json::array();
   for (const SweepView& v : r.sweeps) {
-    nlohmann::json sv = {{"base", v.base}, {"params", v.params}, {"metric", "ate_rmse"}, {"combinations", nlohmann::json::array()}, {"best", nlohmann::json::object()}};
+    nlohmann::json sv = {{"base", v.base},
+                         {"params", v.params},
+                         {"metric", "ate_rmse"},
+                         {"combinations", nlohmann::json::array()},
+                         {"best", nlohmann::json::object()}};
     for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
       nlohmann::json c = {{"pipeline", v.pipelines[k]}, {"values", v.values[k]}, {"cells", nlohmann::json::object()}};
       for (std::size_t i = 0; i < v.datasets.size(); ++i) {
@@ -78,7 +84,8 @@ std::string reportJson(const ReportModel& r) {
     j["robustness"].push_back(rv);
   }
   nlohmann::json notes = nlohmann::json::array();
-  for (const CellNote& n : r.notes) notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}, {"warnings", n.warnings}});
+  for (const CellNote& n : r.notes)
+    notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}, {"warnings", n.warnings}});
   j["notes"] = notes;
   return j.dump(2) + "\n";
 }

@@ -48,8 +48,10 @@ ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::stri
   c.mean = m.at("mean");
   c.std = m.at("std");
   c.n = m.at("n");
-  if (seed && m.contains("values")) c.ci = bootstrapMeanCI(m.at("values").get<std::vector<double>>(), *seed);
-  else c.ci = {c.mean, c.mean};
+  if (seed && m.contains("values"))
+    c.ci = bootstrapMeanCI(m.at("values").get<std::vector<double>>(), *seed);
+  else
+    c.ci = {c.mean, c.mean};
   c.diverged = !diverged.empty();
   if (c.diverged) c.reason = "diverged " + joinedReasons(diverged, "reason");
   if (!failures.empty()) c.reason += (c.reason.empty() ? "" : "; ") + std::string("failed ") + joinedReasons(failures, "error");
@@ -229,7 +231,8 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
         const ReportCell reg = cellOf(s, d, v.pipelines[k], "registered");
         sound.push_back(c.state == CellState::Value && !c.diverged && !(reg.state == CellState::Value && reg.mean < break_fraction));
         if (!sound.back()) continue;
-        if (best < 0 || (ate->higher_is_better ? c.mean > row[static_cast<std::size_t>(best)].mean : c.mean < row[static_cast<std::size_t>(best)].mean))
+        if (best < 0 ||
+            (ate->higher_is_better ? c.mean > row[static_cast<std::size_t>(best)].mean : c.mean < row[static_cast<std::size_t>(best)].mean))
           best = static_cast<int>(k);
       }
       if (std::all_of(row.begin(), row.end(), [](const ReportCell& c) { return c.state == CellState::NotRun; })) continue;
@@ -269,8 +272,7 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
       rt.datasets.push_back(d);
       rt.cells.push_back(row);
     }
-    for (std::size_t k = 0; k < relativeKeys().size(); ++k)
-      rt.means.push_back(counts[k] ? std::optional<double>(sums[k] / counts[k]) : std::nullopt);
+    for (std::size_t k = 0; k < relativeKeys().size(); ++k) rt.means.push_back(counts[k] ? std::optional<double>(sums[k] / counts[k]) : std::nullopt);
     std::vector<double> x, y;
     for (const auto& d : r.datasets) {
       const ReportCell a = cellOf(s, d, p, "ate_rmse"), b = cellOf(s, d, ref, "ate_rmse");

@@ -59,13 +59,13 @@ struct CellNote {
 // registered at least `break_fraction` of the frames).
 struct SweepView {
   std::string base;
-  std::vector<std::string> params;           // the swept parameters, in name order
-  std::vector<std::string> pipelines;        // [combination] its pipeline name
-  std::vector<nlohmann::json> values;        // [combination] parameter -> value
+  std::vector<std::string> params;     // the swept parameters, in name order
+  std::vector<std::string> pipelines;  // [combination] its pipeline name
+  std::vector<nlohmann::json> values;  // [combination] parameter -> value
   std::vector<std::string> datasets;
   std::vector<std::vector<ReportCell>> cells;  // [dataset][combination]
   std::vector<std::vector<char>> sound;        // [dataset][combination] may be the best (see above)
-  std::vector<int> best;                     // [dataset] the best combination, -1: none succeeded
+  std::vector<int> best;                       // [dataset] the best combination, -1: none succeeded
 };
 
 // A perturbed dataset's family (the config's perturb:): per axis, each pipeline's ATE RMSE and
@@ -89,10 +89,10 @@ struct RobustnessView {
 struct ReportModel {
   std::string run_dir;
   std::vector<std::string> datasets, pipelines;
-  std::vector<ReportTable> tables;       // paperTableKeys() order; a table without any figure is left out
-  std::vector<RelativeTable> relative;   // one per pipeline other than the reference
-  std::vector<CellNote> notes;           // in the summary's row order
-  std::vector<SweepView> sweeps;         // in the order of their first combination
+  std::vector<ReportTable> tables;         // paperTableKeys() order; a table without any figure is left out
+  std::vector<RelativeTable> relative;     // one per pipeline other than the reference
+  std::vector<CellNote> notes;             // in the summary's row order
+  std::vector<SweepView> sweeps;           // in the order of their first combination
   std::vector<RobustnessView> robustness;  // in the order of their first dataset
   double break_fraction = 0;
   std::vector<std::string> problems;

@@ -21,8 +21,10 @@ std::string num(double v) {
 
 std::string tick(double v) {
   char b[32];
-  if (v == std::round(v) && std::abs(v) < 1e7) std::snprintf(b, sizeof b, "%.0f", v);
-  else std::snprintf(b, sizeof b, "%.3g", v);
+  if (v == std::round(v) && std::abs(v) < 1e7)
+    std::snprintf(b, sizeof b, "%.0f", v);
+  else
+    std::snprintf(b, sizeof b, "%.3g", v);
   return b;
 }
 
@@ -84,9 +86,10 @@ std::string svgLinePlot(const SvgPlot& p) {
   for (std::size_t i = 0; i < xs.size() && i < 24; ++i)
     o << "<text x=\"" << num(X(xs[i])) << "\" y=\"" << num(T + ph + 13) << "\" font-size=\"10\" text-anchor=\"middle\">"
       << esc(p.xticks.empty() ? tick(xs[i]) : p.xticks[i]) << "</text>";
-  o << "<text x=\"" << num(L + pw / 2) << "\" y=\"" << num(T + ph + 30) << "\" font-size=\"11\" text-anchor=\"middle\">" << esc(p.xlabel) << "</text>";
-  o << "<text x=\"12\" y=\"" << num(T + ph / 2) << "\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 12 " << num(T + ph / 2) << ")\">"
-    << esc(p.ylabel) << "</text>";
+  o << "<text x=\"" << num(L + pw / 2) << "\" y=\"" << num(T + ph + 30) << "\" font-size=\"11\" text-anchor=\"middle\">" << esc(p.xlabel)
+    << "</text>";
+  o << "<text x=\"12\" y=\"" << num(T + ph / 2) << "\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 12 " << num(T + ph / 2)
+    << ")\">" << esc(p.ylabel) << "</text>";
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const SvgSeries& s = p.series[k];
     const char* c = colour(k);
@@ -101,16 +104,16 @@ std::string svgLinePlot(const SvgPlot& p) {
     for (std::size_t i = 0; i < s.x.size(); ++i) line += num(X(s.x[i])) + "," + num(Y(s.y[i])) + " ";
     o << "<polyline points=\"" << line << "\" fill=\"none\" stroke=\"" << c << "\" stroke-width=\"1.5\"/>";
     for (std::size_t i = 0; i < s.x.size(); ++i)
-      o << "<circle class=\"point\" cx=\"" << num(X(s.x[i])) << "\" cy=\"" << num(Y(s.y[i])) << "\" r=\"2.5\" fill=\"" << c << "\"><title>" << esc(s.label)
-        << ": " << tick(s.y[i]) << "</title></circle>";
+      o << "<circle class=\"point\" cx=\"" << num(X(s.x[i])) << "\" cy=\"" << num(Y(s.y[i])) << "\" r=\"2.5\" fill=\"" << c << "\"><title>"
+        << esc(s.label) << ": " << tick(s.y[i]) << "</title></circle>";
     for (double f : s.failed_x)  // no value: marked on the axis, never drawn as a zero
-      o << "<text class=\"failed-mark\" x=\"" << num(X(f)) << "\" y=\"" << num(T + ph - 3) << "\" font-size=\"12\" fill=\"#c0392b\" text-anchor=\"middle\"><title>"
-        << esc(s.label) << ": failed</title>&#215;</text>";
+      o << "<text class=\"failed-mark\" x=\"" << num(X(f)) << "\" y=\"" << num(T + ph - 3)
+        << "\" font-size=\"12\" fill=\"#c0392b\" text-anchor=\"middle\"><title>" << esc(s.label) << ": failed</title>&#215;</text>";
     if (s.break_point >= 0 || s.break_failed) {
       const double bx = s.break_point >= 0 ? X(s.x[static_cast<std::size_t>(s.break_point)]) : X(s.break_x);
       const double by = s.break_point >= 0 ? Y(s.y[static_cast<std::size_t>(s.break_point)]) : T + ph - 7;
-      o << "<circle class=\"break\" cx=\"" << num(bx) << "\" cy=\"" << num(by) << "\" r=\"6\" fill=\"none\" stroke=\"" << c << "\" stroke-width=\"1.5\"><title>"
-        << esc(s.label) << " breaks here</title></circle>";
+      o << "<circle class=\"break\" cx=\"" << num(bx) << "\" cy=\"" << num(by) << "\" r=\"6\" fill=\"none\" stroke=\"" << c
+        << "\" stroke-width=\"1.5\"><title>" << esc(s.label) << " breaks here</title></circle>";
     }
     o << "</g>";
     const double ly = T + ph + B + 10 + 13 * static_cast<double>(k);

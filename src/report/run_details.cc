@@ -68,8 +68,7 @@ void addTrajectories(const fs::path& dir, std::size_t max_points, nlohmann::json
   a = std::min(order[0], order[1]);
   b = std::max(order[0], order[1]);
   const char* names = "xyz";
-  nlohmann::json gpts = nlohmann::json::array(), epts = nlohmann::json::array(), t = nlohmann::json::array(),
-                 err = nlohmann::json::array();
+  nlohmann::json gpts = nlohmann::json::array(), epts = nlohmann::json::array(), t = nlohmann::json::array(), err = nlohmann::json::array();
   const double t0 = gt.hasStamps() ? gt.stamps.front() : 0;
   for (std::size_t i : thinned(gt.size(), max_points)) {
     gpts.push_back({sig4(g(a, static_cast<long>(i))), sig4(g(b, static_cast<long>(i)))});

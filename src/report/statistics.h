@@ -14,11 +14,11 @@ struct Interval {
 Interval bootstrapMeanCI(const std::vector<double>& values, std::uint64_t seed, int resamples = 10000, double confidence = 0.95);
 
 struct WilcoxonResult {
-  std::size_t n = 0;        // pairs with a non-zero difference
+  std::size_t n = 0;               // pairs with a non-zero difference
   double w_plus = 0, w_minus = 0;  // rank sums of positive and negative differences (x - y)
-  double p_value = 1;       // two-sided; exact for n <= 25 without ties, normal approximation otherwise
-  double z = 0;             // of the normal approximation (0 when exact)
-  double effect = 0;        // matched-pairs rank-biserial correlation (w_plus - w_minus) / (w_plus + w_minus)
+  double p_value = 1;              // two-sided; exact for n <= 25 without ties, normal approximation otherwise
+  double z = 0;                    // of the normal approximation (0 when exact)
+  double effect = 0;               // matched-pairs rank-biserial correlation (w_plus - w_minus) / (w_plus + w_minus)
   bool exact = false;
 };
 

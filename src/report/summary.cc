@@ -232,12 +232,12 @@ std::string cellStatus(const nlohmann::json& row) {
 }
 
 std::string summaryMarkdown(const nlohmann::json& s) {
-  static const std::vector<std::string> cols = {"registered", "last_translation", "last_rotation", "pairwise_translation",
-                                                "pairwise_rotation", "ate_rmse", "rpe_translation", "rpe_rotation", "c2m_within_0.1", "c2m_mean",
-                                                "wall_time", "peak_rss"};
+  static const std::vector<std::string> cols = {"registered",        "last_translation", "last_rotation",   "pairwise_translation",
+                                                "pairwise_rotation", "ate_rmse",         "rpe_translation", "rpe_rotation",
+                                                "c2m_within_0.1",    "c2m_mean",         "wall_time",       "peak_rss"};
   // The model-aided tracker's rows get a table of their own: what the aiding buys.
-  static const std::vector<std::string> tracker_cols = {"model_tracked", "losses", "corrections", "ms_per_frame", "model_ms_per_frame",
-                                                        "vo_ms_per_frame"};
+  static const std::vector<std::string> tracker_cols = {"model_tracked",      "losses",         "corrections", "ms_per_frame",
+                                                        "model_ms_per_frame", "vo_ms_per_frame"};
   std::ostringstream o;
   o << "# Summary: " << s["run_dir"].get<std::string>() << "\n\nMean over successful repeats (± sample std when more than one).\n\n";
   std::vector<const nlohmann::json*> all, tracker;

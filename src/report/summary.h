@@ -11,7 +11,6 @@
 
 namespace bench {
 
-
 // Reads every RUN_DIR/runs/*/*/rep-*/metrics.json; returns the aggregated summary.
 nlohmann::json collectSummary(const std::string& run_dir);
 // Writes summary.json, summary.csv, summary.md, tables.md and index.html (the HTML report) into

@@ -39,8 +39,8 @@ std::string terminalSummary(const nlohmann::json& s) {
       notes.push_back("  " + cell + " #" + std::to_string(f.value("repeat", -1)) + " failed: " + clip(f.value("error", std::string()), 160));
     for (const auto& d : diverged)
       notes.push_back("  " + cell + " #" + std::to_string(d.value("repeat", -1)) + " diverged: " + clip(d.value("reason", std::string()), 160));
-    lines.push_back({row.value("dataset", ""), row.value("pipeline", ""), std::to_string(ok) + "/" + std::to_string(runs), figure(row, "ate_rmse", " m"), figure(row, "registered", ""),
-                     figure(row, "wall_time", " s"), cellStatus(row)});
+    lines.push_back({row.value("dataset", ""), row.value("pipeline", ""), std::to_string(ok) + "/" + std::to_string(runs),
+                     figure(row, "ate_rmse", " m"), figure(row, "registered", ""), figure(row, "wall_time", " s"), cellStatus(row)});
   }
   std::vector<std::size_t> w(lines.front().size(), 0);
   for (const auto& l : lines)

@@ -6,7 +6,8 @@ namespace bench {
 namespace {
 
 struct RelativePoseError {
-  RelativePoseError(const Pose& meas, double sqrt_w, double rot_w) : q_meas(Mat3(meas.block<3, 3>(0, 0))), t_meas(meas.block<3, 1>(0, 3)), sw(sqrt_w), rw(rot_w) {}
+  RelativePoseError(const Pose& meas, double sqrt_w, double rot_w)
+      : q_meas(Mat3(meas.block<3, 3>(0, 0))), t_meas(meas.block<3, 1>(0, 3)), sw(sqrt_w), rw(rot_w) {}
   template <typename T>
   bool operator()(const T* qa, const T* ta, const T* qb, const T* tb, T* res) const {
     Eigen::Map<const Eigen::Quaternion<T>> Qa(qa), Qb(qb);
@@ -28,8 +29,7 @@ struct RelativePoseError {
 
 }  // namespace
 
-double optimisePoseGraph(std::vector<Pose>& poses, const std::vector<PoseEdge>& edges, const std::vector<int>& fixed,
-                         const PoseGraphOptions& o) {
+double optimisePoseGraph(std::vector<Pose>& poses, const std::vector<PoseEdge>& edges, const std::vector<int>& fixed, const PoseGraphOptions& o) {
   const std::size_t n = poses.size();
   std::vector<Eigen::Quaterniond> q(n);
   std::vector<Vec3> t(n);

@@ -21,7 +21,6 @@ struct PoseGraphOptions {
 };
 
 // Optimises `poses` in place; nodes in `fixed` (or node 0 when empty) stay. Returns the final cost.
-double optimisePoseGraph(std::vector<Pose>& poses, const std::vector<PoseEdge>& edges, const std::vector<int>& fixed,
-                         const PoseGraphOptions& o);
+double optimisePoseGraph(std::vector<Pose>& poses, const std::vector<PoseEdge>& edges, const std::vector<int>& fixed, const PoseGraphOptions& o);
 
 }  // namespace bench

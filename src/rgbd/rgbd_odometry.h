@@ -18,12 +18,12 @@ struct RgbdOdometryOptions {
   SurfOptions surf;
   DepthLiftOptions lift;
   MotionOptions motion;
-  int loop_k = 10;                    // previous keyframes each new keyframe is matched against
-  int random_loops = 3;               // extra random earlier keyframes per new keyframe
-  double keyframe_translation = 0.08; // metres since the last keyframe
-  double keyframe_rotation_deg = 8;   // degrees since the last keyframe
-  int keyframe_max_gap = 10;          // frames
-  int optimise_every = 10;            // new keyframes between incremental optimisations (0: only at the end)
+  int loop_k = 10;                     // previous keyframes each new keyframe is matched against
+  int random_loops = 3;                // extra random earlier keyframes per new keyframe
+  double keyframe_translation = 0.08;  // metres since the last keyframe
+  double keyframe_rotation_deg = 8;    // degrees since the last keyframe
+  int keyframe_max_gap = 10;           // frames
+  int optimise_every = 10;             // new keyframes between incremental optimisations (0: only at the end)
   PoseGraphOptions graph;
   RgbdOdometryOptions();
   void validate() const;

@@ -39,9 +39,12 @@ std::vector<double> earlierTimes(const PlannedRun& r) {
 
 std::string duration(double s) {
   char b[64];
-  if (s < 90) std::snprintf(b, sizeof b, "%.0f s", s);
-  else if (s < 5400) std::snprintf(b, sizeof b, "%.0f min", s / 60);
-  else std::snprintf(b, sizeof b, "%.1f h", s / 3600);
+  if (s < 90)
+    std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 5400)
+    std::snprintf(b, sizeof b, "%.0f min", s / 60);
+  else
+    std::snprintf(b, sizeof b, "%.1f h", s / 3600);
   return b;
 }
 }  // namespace
@@ -102,8 +105,8 @@ std::string estimateText(const MatrixEstimate& e, int repeats) {
   if (e.todo == 0) return s;
   if (e.known == 0) return s + "# estimated time: unknown (no earlier runs of these cells in this results folder)\n";
   const std::size_t unknown = e.todo - e.known - e.guessed;
-  std::snprintf(b, sizeof b, "# estimated time: %s%s with %d at once (%s of run time), from earlier runs of %zu of the %zu", unknown ? "at least " : "",
-                duration(e.wall_seconds).c_str(), e.parallel, duration(e.run_seconds).c_str(), e.known, e.todo);
+  std::snprintf(b, sizeof b, "# estimated time: %s%s with %d at once (%s of run time), from earlier runs of %zu of the %zu",
+                unknown ? "at least " : "", duration(e.wall_seconds).c_str(), e.parallel, duration(e.run_seconds).c_str(), e.known, e.todo);
   s += b;
   if (e.guessed) s += "; " + std::to_string(e.guessed) + " at their pipeline's mean elsewhere";
   if (unknown) s += "; " + std::to_string(unknown) + " unknown (not counted)";

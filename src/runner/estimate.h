@@ -10,10 +10,10 @@ namespace bench {
 
 struct MatrixEstimate {
   std::size_t datasets = 0, pipelines = 0, cells = 0, runs = 0, todo = 0;
-  std::size_t known = 0;     // runs to do whose cell ran before with the same dataset and pipeline settings
-  std::size_t guessed = 0;   // runs to do estimated by their pipeline's mean on other datasets
-  double run_seconds = 0;    // the estimated run times, summed (known and guessed)
-  double wall_seconds = 0;   // the same runs spread over `parallel` slots (longest first)
+  std::size_t known = 0;    // runs to do whose cell ran before with the same dataset and pipeline settings
+  std::size_t guessed = 0;  // runs to do estimated by their pipeline's mean on other datasets
+  double run_seconds = 0;   // the estimated run times, summed (known and guessed)
+  double wall_seconds = 0;  // the same runs spread over `parallel` slots (longest first)
   int parallel = 1;
 };
 

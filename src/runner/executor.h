@@ -26,10 +26,10 @@ struct ExecContext {
 struct ExecOutcome {
   int ran = 0, failed = 0;
   bool interrupted = false;
-  bool aborted = false;             // a run could not be recorded (disk full): no more were started
-  bool complete = true;             // every run ended: the tables can be built now
+  bool aborted = false;                            // a run could not be recorded (disk full): no more were started
+  bool complete = true;                            // every run ended: the tables can be built now
   nlohmann::json info = nlohmann::json::object();  // executor facts for the manifest
-  std::string message;              // for the user, when not complete
+  std::string message;                             // for the user, when not complete
 };
 
 class Executor {

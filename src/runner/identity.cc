@@ -10,8 +10,8 @@
 namespace bench {
 
 nlohmann::json runIdentity(const CellSpec& spec) {
-  const nlohmann::json pipeline = {{"type", spec.pipeline.type}, {"params", spec.pipeline.params}, {"threads", spec.threads},
-                                   {"timeout", spec.timeout}};
+  const nlohmann::json pipeline = {
+      {"type", spec.pipeline.type}, {"params", spec.pipeline.params}, {"threads", spec.threads}, {"timeout", spec.timeout}};
   nlohmann::json id = {{"dataset", hashText(spec.dataset.identityJson().dump())},
                        {"data", spec.data_fingerprint},
                        {"pipeline", hashText(pipeline.dump())},

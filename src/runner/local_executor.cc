@@ -22,11 +22,10 @@ int LocalExecutor::defaultThreads(const RunConfig&) const { return std::max(1, m
 
 std::string LocalExecutor::dryRun(const std::vector<PlannedRun>& todo, const ExecContext& ctx) const {
   std::ostringstream s;
-  s << "# local executor: " << todo.size() << " of " << ctx.total << " runs, up to " << jobs_ << " at once on " << machineCores()
-    << " cores\n";
+  s << "# local executor: " << todo.size() << " of " << ctx.total << " runs, up to " << jobs_ << " at once on " << machineCores() << " cores\n";
   for (const PlannedRun& r : todo)
-    s << "[" << r.index << "/" << ctx.total << "] " << r.spec.label() << "  threads " << r.spec.threads << "  timeout " << r.spec.timeout
-      << " s  -> " << r.dir << "\n";
+    s << "[" << r.index << "/" << ctx.total << "] " << r.spec.label() << "  threads " << r.spec.threads << "  timeout " << r.spec.timeout << " s  -> "
+      << r.dir << "\n";
   return s.str();
 }
 
@@ -69,8 +68,8 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     }
     if (ctx.progress) {
       if (tty) std::fprintf(stderr, "\n");
-      std::fprintf(stderr, "[%d/%d] %s: %s (%.1f s)%s\n", c.index, ctx.total, spec.label().c_str(),
-                   o.ok ? "ok" : ("FAILED: " + o.error).c_str(), s, o.fatal ? "; no more runs are started" : "");
+      std::fprintf(stderr, "[%d/%d] %s: %s (%.1f s)%s\n", c.index, ctx.total, spec.label().c_str(), o.ok ? "ok" : ("FAILED: " + o.error).c_str(), s,
+                   o.fatal ? "; no more runs are started" : "");
     }
   };
 
@@ -91,9 +90,7 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
         const PlannedRun* c = nullptr;
         {
           std::unique_lock<std::mutex> lock(mu);
-          cv.wait(lock, [&] {
-            return stopping() || next >= todo.size() || busy_threads == 0 || busy_threads + todo[next].spec.threads <= budget;
-          });
+          cv.wait(lock, [&] { return stopping() || next >= todo.size() || busy_threads == 0 || busy_threads + todo[next].spec.threads <= budget; });
           if (stopping() || next >= todo.size()) return;
           c = &todo[next++];
           busy_threads += c->spec.threads;

@@ -85,24 +85,34 @@ nlohmann::json matrixVersions(const RunConfig& cfg) {
     if (!asked.insert(key).second) continue;
     const nlohmann::json tools = createPipeline(p.type, Params(p.params, "pipeline.params"))->toolVersions();
     for (const auto& [tool, version] : tools.items()) {
-      if (!versions.contains(tool)) versions[tool] = version;
-      else if (versions[tool] != version) versions[tool + " (" + p.name + ")"] = version;
+      if (!versions.contains(tool))
+        versions[tool] = version;
+      else if (versions[tool] != version)
+        versions[tool + " (" + p.name + ")"] = version;
     }
   }
   return versions;
 }
 
 nlohmann::json matrixManifest(const RunConfig& cfg, const nlohmann::json& versions, const std::vector<PlannedRun>& runs) {
-  nlohmann::json m = {{"name", cfg.name}, {"config_file", cfg.file}, {"config_hash", hashText(cfg.text)},
-                      {"versions", versions}, {"packages", packageVersions()}, {"machine", machineInfo()}, {"repeats", cfg.repeats},
+  nlohmann::json m = {{"name", cfg.name},
+                      {"config_file", cfg.file},
+                      {"config_hash", hashText(cfg.text)},
+                      {"versions", versions},
+                      {"packages", packageVersions()},
+                      {"machine", machineInfo()},
+                      {"repeats", cfg.repeats},
                       {"evaluation", evalOptionsToJson(cfg.eval)}};
   for (const auto& d : cfg.datasets) m["datasets"].push_back(d.name);
   for (const auto& p : cfg.pipelines) m["pipelines"].push_back(p.name);
   nlohmann::json seeds = nlohmann::json::array(), planned = nlohmann::json::array();
   for (const PlannedRun& r : runs) {
     seeds.push_back({{"dataset", r.spec.dataset.name}, {"pipeline", r.spec.pipeline.name}, {"repeat", r.spec.repeat}, {"seed", r.spec.seed}});
-    planned.push_back({{"dataset", r.spec.dataset.name}, {"pipeline", r.spec.pipeline.name}, {"repeat", r.spec.repeat},
-                       {"dir", fs::relative(r.dir, cfg.runDir()).string()}, {"identity", runIdentity(r.spec)["hash"]}});
+    planned.push_back({{"dataset", r.spec.dataset.name},
+                       {"pipeline", r.spec.pipeline.name},
+                       {"repeat", r.spec.repeat},
+                       {"dir", fs::relative(r.dir, cfg.runDir()).string()},
+                       {"identity", runIdentity(r.spec)["hash"]}});
   }
   m["seeds"] = seeds;
   m["runs"] = planned;

@@ -135,7 +135,9 @@ ProcessResult runIsolated(const std::vector<std::string>& argv, const std::strin
   struct rusage ru {};
   double kill_sent = 0;
   while (true) {
-    struct pollfd p {fds[0], POLLIN, 0};
+    struct pollfd p {
+      fds[0], POLLIN, 0
+    };
     ::poll(&p, 1, 100);
     drain(4u << 20);
     const pid_t w = ::wait4(pid, &status, WNOHANG, &ru);

@@ -9,8 +9,8 @@
 namespace bench {
 
 struct ProcessResult {
-  int exit_code = -1;     // when it exited
-  int signal = 0;         // when a signal ended it
+  int exit_code = -1;  // when it exited
+  int signal = 0;      // when a signal ended it
   bool timed_out = false;
   bool interrupted = false;  // stopped because the user interrupted the harness
   double wall_s = 0, cpu_s = 0;

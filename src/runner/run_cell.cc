@@ -32,8 +32,14 @@ namespace bench {
 namespace fs = std::filesystem;
 
 nlohmann::json CellSpec::toJson() const {
-  return {{"dataset", dataset.toJson()}, {"pipeline", pipeline.toJson()}, {"repeat", repeat}, {"seed", seed}, {"threads", threads},
-          {"timeout", timeout}, {"evaluation", evalOptionsToJson(eval)}, {"data_fingerprint", data_fingerprint}};
+  return {{"dataset", dataset.toJson()},
+          {"pipeline", pipeline.toJson()},
+          {"repeat", repeat},
+          {"seed", seed},
+          {"threads", threads},
+          {"timeout", timeout},
+          {"evaluation", evalOptionsToJson(eval)},
+          {"data_fingerprint", data_fingerprint}};
 }
 
 CellSpec CellSpec::fromJson(const nlohmann::json& j) {
@@ -106,7 +112,9 @@ std::size_t framesWithPartner(const std::vector<double>& stamps, const Trajector
 }
 }  // namespace
 
-int cellMain(const std::string& spec_path) { superviseTree([&] { return cellWork(spec_path); }); }
+int cellMain(const std::string& spec_path) {
+  superviseTree([&] { return cellWork(spec_path); });
+}
 
 void keepEvalInputs(const std::string& dir, const Dataset& data) {
   const Trajectory gt = data.groundTruth();
@@ -118,18 +126,18 @@ void keepEvalInputs(const std::string& dir, const Dataset& data) {
     in["ground_truth_hash"] = hashText(text);  // of the file's bytes
     std::vector<double> stamps;
     for (const Frame& f : data.frames) stamps.push_back(f.stamp);
-    in["frame_stamps"] = stamps;  // a re-evaluation with other association options recounts from them
+    in["frame_stamps"] = stamps;                                    // a re-evaluation with other association options recounts from them
     in["frames_with_ground_truth"] = data.framesWithGroundTruth();  // when the stamps are out of order
   }
   writeFileAtomic((fs::path(dir) / "eval_input.json").string(), in.dump(2) + "\n");
 }
 
-nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const EvalOptions& eval, const std::string& out_dir,
-                           Sim3* alignment) {
+nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const EvalOptions& eval, const std::string& out_dir, Sim3* alignment) {
   const fs::path in_path = fs::path(dir) / "eval_input.json";
   if (!fs::exists(in_path))
-    throw Error(dir + ": the run keeps no evaluation inputs (eval_input.json; runs made before they were kept cannot be re-evaluated "
-                      "against the ground truth they were made with: rerun them)");
+    throw Error(dir +
+                ": the run keeps no evaluation inputs (eval_input.json; runs made before they were kept cannot be re-evaluated "
+                "against the ground truth they were made with: rerun them)");
   const nlohmann::json in = readJsonFile(in_path.string());
   if (!in.value("ground_truth", false)) return nullptr;
   const std::string gt_path = (fs::path(dir) / "groundtruth.txt").string();
@@ -199,8 +207,10 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
 namespace {
 // What every metrics.json starts with: where the run sits in the matrix and its identity.
 nlohmann::json runHeader(const CellSpec& spec) {
-  nlohmann::json h = {{"dataset", spec.dataset.name}, {"dataset_type", spec.dataset.type}, {"pipeline", spec.pipeline.name},
-                      {"pipeline_type", spec.pipeline.type}, {"repeat", spec.repeat}, {"seed", spec.seed}, {"identity", runIdentity(spec)}};
+  nlohmann::json h = {{"dataset", spec.dataset.name},   {"dataset_type", spec.dataset.type},
+                      {"pipeline", spec.pipeline.name}, {"pipeline_type", spec.pipeline.type},
+                      {"repeat", spec.repeat},          {"seed", spec.seed},
+                      {"identity", runIdentity(spec)}};
   if (!spec.dataset.source.empty()) h["dataset_source"] = spec.dataset.source;  // the catalogue entry the data came from
   if (!spec.pipeline.sweep_base.empty()) h["sweep"] = {{"base", spec.pipeline.sweep_base}, {"params", spec.pipeline.sweep}};
   // A perturbed copy (the config's perturb:): the dataset it was made from and its levels.
@@ -308,8 +318,8 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
     tail.push_back(clip(line, 1000));
     if (tail.size() > 25) tail.pop_front();
   };
-  const ProcessResult pr = runIsolated({exe, "_cell", (partial / "spec.json").string()}, (partial / "log.txt").string(), spec.timeout,
-                                       on_line, interrupt);
+  const ProcessResult pr =
+      runIsolated({exe, "_cell", (partial / "spec.json").string()}, (partial / "log.txt").string(), spec.timeout, on_line, interrupt);
   if (pr.interrupted) {
     std::error_code ec;
     fs::remove_all(partial, ec);
@@ -354,8 +364,10 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
         if (!c2m.is_null()) m["c2m"] = c2m;
         // Diverged: the numbers stay, the run is marked (its status is still ok).
         const std::string why = m["eval"].value("/plausibility/reason"_json_pointer, std::string());
-        if (!why.empty()) m["diverged"] = why;
-        else if (!c2m.is_null() && c2m.contains("diverged")) m["diverged"] = c2m["diverged"];
+        if (!why.empty())
+          m["diverged"] = why;
+        else if (!c2m.is_null() && c2m.contains("diverged"))
+          m["diverged"] = c2m["diverged"];
       } catch (const std::exception& e) {
         // The trajectory's figures stay in metrics.json, but a cell whose cloud was asked to be
         // measured and could not be is not a success.

@@ -31,7 +31,8 @@ std::atomic<bool> g_interrupt{false};
 void onSignal(int) { g_interrupt = true; }
 
 struct SignalGuard {  // SIGINT/SIGTERM set g_interrupt while the matrix runs
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
   SignalGuard() {
     g_interrupt = false;
     struct sigaction sa {};
@@ -205,8 +206,7 @@ MatrixResult collectRun(const std::string& run_dir, bool progress) {
   MatrixResult res;
   const FolderLock lock(run_dir, "bench collect", false);
   const fs::path slurm = fs::path(run_dir) / "slurm";
-  if (!fs::exists(fs::path(run_dir) / "manifest.json"))
-    throw Error(run_dir + ": not a run folder (no manifest.json; `bench run CONFIG` makes one)");
+  if (!fs::exists(fs::path(run_dir) / "manifest.json")) throw Error(run_dir + ": not a run folder (no manifest.json; `bench run CONFIG` makes one)");
   nlohmann::json manifest = readJsonFile((fs::path(run_dir) / "manifest.json").string());
   std::vector<std::string> subs;
   if (fs::exists(slurm))

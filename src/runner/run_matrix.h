@@ -11,7 +11,7 @@ struct RunOptions {
   bool resume = false;  // skip runs that already succeeded; rerun failed and missing ones
   std::string exe;      // the bench binary (runs are `exe _cell SPEC`)
   bool progress = true;
-  bool dry_run = false;  // print what would run (the SLURM job script), write nothing
+  bool dry_run = false;   // print what would run (the SLURM job script), write nothing
   ExecutorSpec executor;  // from the config, with the command line's overrides
   bool wait = false;      // wait for another bench that holds the results folder, instead of refusing
 };
@@ -19,11 +19,11 @@ struct RunOptions {
 struct MatrixResult {
   int total = 0, ran = 0, skipped = 0, failed = 0;
   bool interrupted = false;
-  bool aborted = false;  // a run could not be recorded (disk full): no more runs were started
+  bool aborted = false;      // a run could not be recorded (disk full): no more runs were started
   std::string tables_error;  // why the tables could not be written ("" when they were)
-  bool complete = true;  // false: runs are still under way elsewhere (SLURM); `bench collect` later
+  bool complete = true;      // false: runs are still under way elsewhere (SLURM); `bench collect` later
   std::string message;
-  std::string dry_run;   // the dry run's text
+  std::string dry_run;  // the dry run's text
 };
 
 // Runs the matrix, then writes the summary tables. Ctrl-C (SIGINT) or SIGTERM stops the current

@@ -4,7 +4,6 @@
 #include <sstream>
 #include <vector>
 
-
 namespace bench {
 namespace {
 
@@ -112,9 +111,8 @@ SlurmTasks parseSqueue(const std::string& text) {
 }
 
 bool slurmStateActive(const std::string& s) {
-  static const std::set<std::string> active = {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "REQUEUED", "RESIZING",
-                                               "SUSPENDED", "STAGE_OUT", "SIGNALING", "RESV_DEL_HOLD", "REQUEUE_FED",
-                                               "REQUEUE_HOLD", "STOPPED"};
+  static const std::set<std::string> active = {"PENDING",   "RUNNING",   "CONFIGURING",   "COMPLETING",  "REQUEUED",     "RESIZING", "SUSPENDED",
+                                               "STAGE_OUT", "SIGNALING", "RESV_DEL_HOLD", "REQUEUE_FED", "REQUEUE_HOLD", "STOPPED"};
   return active.count(s) > 0;
 }
 
@@ -122,15 +120,24 @@ bool slurmStateFinished(const std::string& s) { return !s.empty() && !slurmState
 
 std::string describeSlurmEnd(const SlurmTaskState& t) {
   std::string why;
-  if (t.state == "TIMEOUT") why = "the task ran into its time limit";
-  else if (t.state == "OUT_OF_MEMORY") why = "the task ran out of its memory allocation";
-  else if (t.state == "NODE_FAIL") why = "its node failed";
-  else if (t.state == "CANCELLED") why = "the task was cancelled";
-  else if (t.state == "PREEMPTED") why = "the task was preempted";
-  else if (t.state == "BOOT_FAIL") why = "its node failed to boot";
-  else if (t.state == "DEADLINE") why = "the task missed its deadline";
-  else if (t.state == "FAILED") why = "the task failed";
-  else why = "the task ended";
+  if (t.state == "TIMEOUT")
+    why = "the task ran into its time limit";
+  else if (t.state == "OUT_OF_MEMORY")
+    why = "the task ran out of its memory allocation";
+  else if (t.state == "NODE_FAIL")
+    why = "its node failed";
+  else if (t.state == "CANCELLED")
+    why = "the task was cancelled";
+  else if (t.state == "PREEMPTED")
+    why = "the task was preempted";
+  else if (t.state == "BOOT_FAIL")
+    why = "its node failed to boot";
+  else if (t.state == "DEADLINE")
+    why = "the task missed its deadline";
+  else if (t.state == "FAILED")
+    why = "the task failed";
+  else
+    why = "the task ended";
   std::string s = "SLURM " + t.state + ": " + why;
   std::vector<std::string> details;
   if (!t.reason.empty() && t.reason != "None") details.push_back("reason " + t.reason);

@@ -9,11 +9,11 @@
 namespace bench {
 
 struct SlurmTaskState {
-  std::string state;      // COMPLETED, FAILED, TIMEOUT, OUT_OF_MEMORY, NODE_FAIL, CANCELLED, PENDING, RUNNING, ...
-  std::string reason;     // SLURM's reason field ("None", "TimeLimit", "Resources", ...)
-  std::string exit_code;  // "0:0", "1:0", "0:15"
+  std::string state;               // COMPLETED, FAILED, TIMEOUT, OUT_OF_MEMORY, NODE_FAIL, CANCELLED, PENDING, RUNNING, ...
+  std::string reason;              // SLURM's reason field ("None", "TimeLimit", "Resources", ...)
+  std::string exit_code;           // "0:0", "1:0", "0:15"
   std::string submit, start, end;  // as SLURM prints them
-  std::string source;     // "sacct", "scontrol", "squeue"
+  std::string source;              // "sacct", "scontrol", "squeue"
 };
 
 using SlurmTasks = std::map<int, SlurmTaskState>;  // by array task index

@@ -23,9 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double epochSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double epochSeconds() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
@@ -142,12 +140,11 @@ ExecOutcome SlurmExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     throw Error("sbatch rejected the job (exit code " + std::to_string(sb.exit_code) + "): " + trimmed(sb.err + sb.out) +
                 "; nothing was submitted, runs on disk are kept");
   }
-  writeFileAtomic(sub + "/submission.json", nlohmann::json({{"job_id", job_id},
-                                                            {"submitted_at", submitted_at},
-                                                            {"tasks", job.tasks},
-                                                            {"cpus_per_task", job.cpus},
-                                                            {"time", job.time}})
-                                                .dump(2) + "\n");
+  writeFileAtomic(
+      sub + "/submission.json",
+      nlohmann::json({{"job_id", job_id}, {"submitted_at", submitted_at}, {"tasks", job.tasks}, {"cpus_per_task", job.cpus}, {"time", job.time}})
+              .dump(2) +
+          "\n");
   res.info["job_id"] = job_id;
   res.info["submission"] = sub;
   if (ctx.progress) std::fprintf(stderr, "slurm: submitted job %s, %d array tasks (%s)\n", job_id.c_str(), job.tasks, sub.c_str());
@@ -163,8 +160,8 @@ ExecOutcome SlurmExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     if (ctx.interrupt && *ctx.interrupt) {
       res.interrupted = true;
       res.complete = false;
-      res.message = "job " + job_id + " keeps running on the cluster (scancel " + job_id + " stops it); `bench collect " +
-                    ctx.cfg->runDir() + "` builds the tables when it has ended";
+      res.message = "job " + job_id + " keeps running on the cluster (scancel " + job_id + " stops it); `bench collect " + ctx.cfg->runDir() +
+                    "` builds the tables when it has ended";
       return res;
     }
     SlurmTasks active;
@@ -172,8 +169,8 @@ ExecOutcome SlurmExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     if (!activeTasks(job_id, active, error)) {
       if (++misses >= 12) {
         res.complete = false;
-        res.message = "lost contact with the SLURM controller (squeue: " + error + "); job " + job_id +
-                      " may still run: `bench collect " + ctx.cfg->runDir() + "` builds the tables when it has ended";
+        res.message = "lost contact with the SLURM controller (squeue: " + error + "); job " + job_id + " may still run: `bench collect " +
+                      ctx.cfg->runDir() + "` builds the tables when it has ended";
         return res;
       }
       continue;
@@ -182,8 +179,8 @@ ExecOutcome SlurmExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     int pending = 0, running = 0;
     for (const auto& [k, t] : active) (t.state == "PENDING" ? pending : running)++;
     const int ended = job.tasks - pending - running;
-    const std::string line = std::to_string(pending) + " pending, " + std::to_string(running) + " running, " + std::to_string(ended) +
-                             " of " + std::to_string(job.tasks) + " ended";
+    const std::string line = std::to_string(pending) + " pending, " + std::to_string(running) + " running, " + std::to_string(ended) + " of " +
+                             std::to_string(job.tasks) + " ended";
     if (ctx.progress && line != last_line) std::fprintf(stderr, "slurm job %s: %s\n", job_id.c_str(), line.c_str());
     last_line = line;
     if (active.empty()) break;
@@ -216,8 +213,13 @@ SubmissionState finalizeSubmission(const std::string& dir, bool progress) {
     nlohmann::json status = fs::exists(status_path) ? readJsonFile(status_path.string()) : nlohmann::json::object();
     const auto it = states.find(k);
     const SlurmTaskState state = it != states.end() ? it->second : SlurmTaskState{};
-    nlohmann::json row = {{"task", k}, {"run", task.at("label")}, {"dir", run_dir}, {"state", state.state}, {"reason", state.reason},
-                          {"exit_code", state.exit_code}, {"source", state.source}};
+    nlohmann::json row = {{"task", k},
+                          {"run", task.at("label")},
+                          {"dir", run_dir},
+                          {"state", state.state},
+                          {"reason", state.reason},
+                          {"exit_code", state.exit_code},
+                          {"source", state.source}};
     if (status.contains("start")) {
       const double wait = status["start"].get<double>() - submitted_at;
       waits.push_back(wait);
@@ -232,10 +234,11 @@ SubmissionState finalizeSubmission(const std::string& dir, bool progress) {
       row["result"] = "active";
     } else {
       // SLURM ended the task before it could record its run (or it never started).
-      const std::string why = state.state.empty()
-                                  ? "SLURM: task " + std::to_string(k) + " of job " + st.job_id + " ended without a result and without an "
-                                    "accounting record (see " + (d / "logs").string() + ")"
-                                  : describeSlurmEnd(state);
+      const std::string why = state.state.empty() ? "SLURM: task " + std::to_string(k) + " of job " + st.job_id +
+                                                        " ended without a result and without an "
+                                                        "accounting record (see " +
+                                                        (d / "logs").string() + ")"
+                                                  : describeSlurmEnd(state);
       const std::string log = (d / "logs" / ("task-" + std::to_string(k) + ".out")).string();
       const CellSpec spec = CellSpec::fromJson(task.at("spec"));
       writeFailedRun(spec, run_dir, why, fs::exists(log) ? tailOfFile(log, 25) : "",
@@ -256,8 +259,8 @@ SubmissionState finalizeSubmission(const std::string& dir, bool progress) {
     }
     st.report["overhead"] = {{"submit_to_start_mean_s", sum / waits.size()}, {"submit_to_start_max_s", mx}, {"tasks_started", waits.size()}};
     if (progress)
-      std::fprintf(stderr, "slurm job %s: submission to start %.2f s mean, %.2f s max over %zu tasks\n", st.job_id.c_str(),
-                   sum / waits.size(), mx, waits.size());
+      std::fprintf(stderr, "slurm job %s: submission to start %.2f s mean, %.2f s max over %zu tasks\n", st.job_id.c_str(), sum / waits.size(), mx,
+                   waits.size());
   }
   writeFileAtomic((d / "report.json").string(), st.report.dump(2) + "\n");
   return st;

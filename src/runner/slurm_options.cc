@@ -13,12 +13,11 @@ std::string SlurmOptions::problem() const {
   static const std::regex mem_re(R"(^\d+[KMGT]?$)");
   static const std::regex word_re(R"(^[A-Za-z0-9_.,+-]+$)");
   // std::regex recurses per character: long values are refused before any regex sees them.
-  for (const auto& [key, v] : {std::pair<const char*, const std::string*>{"partition", &partition}, {"time", &time}, {"mem", &mem},
-                                {"job_name", &job_name}})
+  for (const auto& [key, v] :
+       {std::pair<const char*, const std::string*>{"partition", &partition}, {"time", &time}, {"mem", &mem}, {"job_name", &job_name}})
     if (v->size() > 200) return std::string(key) + ": a value of " + std::to_string(v->size()) + " characters is too long";
   if (!partition.empty() && !std::regex_match(partition, word_re)) return "partition: '" + clip(partition) + "' is not a partition name";
-  if (!time.empty() && !std::regex_match(time, time_re))
-    return "time: '" + clip(time) + "' is not a SLURM time (MM, MM:SS, HH:MM:SS, D-HH:MM:SS)";
+  if (!time.empty() && !std::regex_match(time, time_re)) return "time: '" + clip(time) + "' is not a SLURM time (MM, MM:SS, HH:MM:SS, D-HH:MM:SS)";
   if (cpus_per_task < 0) return "cpus_per_task: must be 0 (from the runs' threads) or more";
   if (!mem.empty() && !std::regex_match(mem, mem_re)) return "mem: '" + clip(mem) + "' is not a SLURM memory size (e.g. 4000, 8G)";
   if (max_parallel < 0) return "max_parallel: must be 0 (no limit) or more";

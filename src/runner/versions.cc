@@ -51,8 +51,10 @@ nlohmann::json machineInfo() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
   char host[256] = {0};
   ::gethostname(host, sizeof host - 1);
-  return {{"cpu", cpu}, {"cores", std::thread::hardware_concurrency()},
-          {"memory_gb", static_cast<double>(pages) * static_cast<double>(page) / (1024.0 * 1024.0 * 1024.0)}, {"host", host}};
+  return {{"cpu", cpu},
+          {"cores", std::thread::hardware_concurrency()},
+          {"memory_gb", static_cast<double>(pages) * static_cast<double>(page) / (1024.0 * 1024.0 * 1024.0)},
+          {"host", host}};
 }
 
 }  // namespace bench

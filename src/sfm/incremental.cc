@@ -26,8 +26,8 @@ struct UnionFind {
 
 class Mapper {
  public:
-  Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const PinholeK& K,
-         const IncrementalOptions& o, const std::vector<std::vector<float>>& scales)
+  Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const PinholeK& K, const IncrementalOptions& o,
+         const std::vector<std::vector<float>>& scales)
       : kps_(kps), pairs_(pairs), o_(o), scales_(scales) {
     rec_.K = K;
     const std::size_t n = kps.size();
@@ -73,8 +73,10 @@ class Mapper {
     globalAdjust();
     globalAdjust();
     for (std::size_t i = 0; i < rec_.registered.size(); ++i)
-      if (!rec_.registered[i] && rec_.failure[i].empty()) rec_.failure[i] = "not registered: no 2D-3D correspondences through tracks";
-      else if (rec_.registered[i]) rec_.failure[i].clear();
+      if (!rec_.registered[i] && rec_.failure[i].empty())
+        rec_.failure[i] = "not registered: no 2D-3D correspondences through tracks";
+      else if (rec_.registered[i])
+        rec_.failure[i].clear();
     compact();
     rec_.mapping_s = now() - t0 - rec_.ba_s;
     return rec_;
@@ -206,7 +208,8 @@ class Mapper {
       rec_.failure[static_cast<std::size_t>(img)] = "too few 2D-3D matches (" + std::to_string(obj.size()) + ")";
       return false;
     }
-    const PnpResult pnp = solvePnpRobust(obj, pix, rec_.K, o_.reproj_px, 1000, 0.999, o_.min_pnp_inliers, o_.seed + static_cast<unsigned>(img) * 7919u);
+    const PnpResult pnp =
+        solvePnpRobust(obj, pix, rec_.K, o_.reproj_px, 1000, 0.999, o_.min_pnp_inliers, o_.seed + static_cast<unsigned>(img) * 7919u);
     if (!pnp.ok) {
       rec_.failure[static_cast<std::size_t>(img)] =
           "PnP RANSAC found " + std::to_string(pnp.inliers.size()) + " inliers of " + std::to_string(obj.size()) + " 2D-3D matches";
@@ -309,7 +312,8 @@ class Mapper {
     std::sort(order.rbegin(), order.rend());
     std::vector<char> free_cams(rec_.poses.size(), 0);
     free_cams[static_cast<std::size_t>(img)] = 1;
-    for (int k = 0; k < o_.local_ba_neighbours && k < static_cast<int>(order.size()); ++k) free_cams[static_cast<std::size_t>(order[static_cast<std::size_t>(k)].second)] = 1;
+    for (int k = 0; k < o_.local_ba_neighbours && k < static_cast<int>(order.size()); ++k)
+      free_cams[static_cast<std::size_t>(order[static_cast<std::size_t>(k)].second)] = 1;
     adjust(free_cams, o_.local_ba_iterations);
   }
 
@@ -358,7 +362,8 @@ class Mapper {
       std::vector<Vec3> centres;
       for (const auto& ob : obs) {
         const CameraPose& c = rec_.poses[static_cast<std::size_t>(ob.first)];
-        if (reprojectionError(c, rec_.K, rec_.points[p], kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]) < filter_px_) {
+        if (reprojectionError(c, rec_.K, rec_.points[p], kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]) <
+            filter_px_) {
           keep.push_back(ob);
           centres.push_back(c.centre());
         }

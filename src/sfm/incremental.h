@@ -28,7 +28,7 @@ struct IncrementalOptions {
   int global_ba_every = 5;       // images registered between global adjustments
   bool refine_intrinsics = false;
   bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
-  bool complete_tracks = false;   // add back track observations that fit the point after each global adjustment (measured neutral on Strecha)
+  bool complete_tracks = false;  // add back track observations that fit the point after each global adjustment (measured neutral on Strecha)
   int threads = 1;
   unsigned seed = 1;
   void validate() const;
@@ -36,8 +36,8 @@ struct IncrementalOptions {
 
 struct Reconstruction {
   std::vector<char> registered;
-  std::vector<CameraPose> poses;           // world-to-camera, per image
-  std::vector<std::string> failure;        // per image: why it was not registered ("" when it was)
+  std::vector<CameraPose> poses;     // world-to-camera, per image
+  std::vector<std::string> failure;  // per image: why it was not registered ("" when it was)
   std::vector<Vec3> points;
   std::vector<std::vector<std::pair<int, int>>> point_obs;  // (image, keypoint) per point
   PinholeK K{};
@@ -50,7 +50,6 @@ struct Reconstruction {
 // `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):
 // their detection scales, for scale_weighting.
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
-                                      const PinholeK& K, const IncrementalOptions& o,
-                                      const std::vector<std::vector<float>>& scales = {});
+                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales = {});
 
 }  // namespace bench

@@ -49,8 +49,8 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
   return r;
 }
 
-PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K,
-                         double threshold_px, int iterations, double confidence, int min_inliers, unsigned seed) {
+PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K, double threshold_px,
+                         int iterations, double confidence, int min_inliers, unsigned seed) {
   PnpResult r;
   if (static_cast<int>(object.size()) < std::max(4, min_inliers)) return r;
   const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);

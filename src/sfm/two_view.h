@@ -44,8 +44,8 @@ struct PnpResult {
 
 // PnP RANSAC (P3P minimal solver, threshold in pixels), then Levenberg-Marquardt refinement on
 // the inliers. `ok` when at least min_inliers agree.
-PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K,
-                         double threshold_px, int iterations, double confidence, int min_inliers, unsigned seed);
+PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K, double threshold_px,
+                         int iterations, double confidence, int min_inliers, unsigned seed);
 
 // Linear (DLT) triangulation from two or more views; false when degenerate.
 bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, Vec3& X);

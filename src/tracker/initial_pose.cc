@@ -63,8 +63,8 @@ Pose readVispPosePose(const std::string& path) {
   return inverseRigid(cMo);
 }
 
-PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K,
-                         const std::string& what, double max_rms_px) {
+PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, const std::string& what,
+                         double max_rms_px) {
   if (world.size() < 4) throw Error(what + ": " + std::to_string(world.size()) + " 3D points; the initial pose needs at least 4");
   if (pixels.size() != world.size())
     throw Error(what + ": " + std::to_string(world.size()) + " 3D points but " + std::to_string(pixels.size()) + " pixel positions");
@@ -77,8 +77,7 @@ PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen
   const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
   cv::Mat rvec, tvec;
   // EPnP for a start (works for planar and non-planar sets), then Levenberg-Marquardt.
-  if (!cv::solvePnP(obj, img, Km, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_EPNP))
-    throw Error(what + ": PnP found no pose for the points");
+  if (!cv::solvePnP(obj, img, Km, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_EPNP)) throw Error(what + ": PnP found no pose for the points");
   cv::solvePnPRefineLM(obj, img, Km, cv::noArray(), rvec, tvec);
   cv::Mat R;
   cv::Rodrigues(rvec, R);

@@ -18,17 +18,23 @@ TrackMode parseTrackMode(const std::string& s) {
 
 std::string toString(TrackMode m) {
   switch (m) {
-    case TrackMode::ModelOnly: return "model-only";
-    case TrackMode::VoOnly: return "vo-only";
-    default: return "model+vo";
+    case TrackMode::ModelOnly:
+      return "model-only";
+    case TrackMode::VoOnly:
+      return "vo-only";
+    default:
+      return "model+vo";
   }
 }
 
 std::string toString(TrackStatus s) {
   switch (s) {
-    case TrackStatus::Model: return "model-tracked";
-    case TrackStatus::Aided: return "aided";
-    default: return "lost";
+    case TrackStatus::Model:
+      return "model-tracked";
+    case TrackStatus::Aided:
+      return "aided";
+    default:
+      return "lost";
   }
 }
 
@@ -136,8 +142,10 @@ const TrackedFrame& ModelAidedTracker::step(double stamp, const cv::Mat& gray, c
     const double t0 = now();
     // The prediction: the odometry's pose when it has one; else the last trusted pose, so a
     // tracker that went astray starts again from where the model was last seen.
-    if (vo_ok) model_->setPose(gray, vo_pose);
-    else if (before != TrackStatus::Model) model_->setPose(gray, last_good_);
+    if (vo_ok)
+      model_->setPose(gray, vo_pose);
+    else if (before != TrackStatus::Model)
+      model_->setPose(gray, last_good_);
     const ModelTrackResult r = model_->track(gray, depth);
     stats_.model_s += now() - t0;
     f.projection_error_deg = r.ok ? r.projection_error_deg : -1;
@@ -176,9 +184,12 @@ const TrackedFrame& ModelAidedTracker::step(double stamp, const cv::Mat& gray, c
   vo_index_.push_back(vo_ && vo_ok ? vo_->lastTracked() : -1);
   frames_.push_back(f);
   ++stats_.frames;
-  if (f.status == TrackStatus::Model) ++stats_.model;
-  else if (f.status == TrackStatus::Aided) ++stats_.aided;
-  else ++stats_.lost;
+  if (f.status == TrackStatus::Model)
+    ++stats_.model;
+  else if (f.status == TrackStatus::Aided)
+    ++stats_.aided;
+  else
+    ++stats_.lost;
   return frames_.back();
 }
 

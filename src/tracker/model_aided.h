@@ -33,7 +33,7 @@ struct LossThresholds {
 struct TrackedFrame {
   double stamp = 0;
   TrackStatus status = TrackStatus::Lost;
-  Pose pose = Pose::Identity();  // camera-to-world (model frame); meaningful unless Lost
+  Pose pose = Pose::Identity();      // camera-to-world (model frame); meaningful unless Lost
   double projection_error_deg = -1;  // of the model tracker, when it ran
   int features = 0;
   double residual = 0;

@@ -14,7 +14,7 @@ namespace bench {
 
 struct ModelTrackerOptions {
   bool edges = true, klt = false, depth = false;  // feature types
-  std::string xml;  // a ViSP XML settings file, loaded first (the options below then override it)
+  std::string xml;                                // a ViSP XML settings file, loaded first (the options below then override it)
   // Moving edges.
   int me_mask_size = 5, me_mask_number = 180, me_range = 8, me_sample_step = 4;
   double me_threshold = 10000, me_mu1 = 0.5, me_mu2 = 0.5;
@@ -32,7 +32,7 @@ struct ModelTrackerOptions {
 };
 
 struct ModelTrackResult {
-  bool ok = false;                 // the tracker ran without an exception
+  bool ok = false;  // the tracker ran without an exception
   Pose camera_to_world = Pose::Identity();
   double projection_error_deg = 90;  // ViSP's mean angle between projected model edges and image gradients
   int features = 0;                  // valid features used by the last pose estimate
@@ -54,8 +54,7 @@ class FrameModelTracker {
 class VispModelTracker : public FrameModelTracker {
  public:
   // `model_to_world` places the model in the dataset's world frame.
-  VispModelTracker(const std::string& model_file, const Pose& model_to_world, const PinholeK& K, int width, int height,
-                   const ModelTrackerOptions& o);
+  VispModelTracker(const std::string& model_file, const Pose& model_to_world, const PinholeK& K, int width, int height, const ModelTrackerOptions& o);
   ~VispModelTracker() override;
   void setPose(const cv::Mat& gray, const Pose& camera_to_world) override;
   ModelTrackResult track(const cv::Mat& gray, const cv::Mat& depth) override;

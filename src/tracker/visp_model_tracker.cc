@@ -127,8 +127,10 @@ void VispModelTracker::setPose(const cv::Mat& gray, const Pose& camera_to_world)
   const vpHomogeneousMatrix cMo = toVisp(inverseRigid(camera_to_world));
   try {
     // initFromPose the first time (builds the visible faces), setPose afterwards.
-    if (!impl_->initialised) impl_->tracker.initFromPose(impl_->I, cMo);
-    else impl_->tracker.setPose(impl_->I, cMo);
+    if (!impl_->initialised)
+      impl_->tracker.initFromPose(impl_->I, cMo);
+    else
+      impl_->tracker.setPose(impl_->I, cMo);
     impl_->initialised = true;
   } catch (const vpException&) {
     // A pose from which nothing of the model is visible is not an error: the next track() fails.

@@ -10,9 +10,7 @@
 
 namespace bench {
 
-inline int resolveThreads(int threads) {
-  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
+inline int resolveThreads(int threads) { return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 // The most threads a run or a pool may ask for: 4 x the machine's cores (more only thrash).
 inline int maxThreads() { return 4 * resolveThreads(0); }

@@ -78,12 +78,9 @@ std::string trim(const std::string& s) {
 }
 
 bool startsWith(const std::string& s, const std::string& p) { return s.size() >= p.size() && s.compare(0, p.size(), p) == 0; }
-bool endsWith(const std::string& s, const std::string& p) {
-  return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0;
-}
+bool endsWith(const std::string& s, const std::string& p) { return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0; }
 
-std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments,
-                                                    bool keep_empty) {
+std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments, bool keep_empty) {
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open " + what);
   std::vector<std::pair<long, std::string>> out;
@@ -152,12 +149,23 @@ std::string xmlEscape(const std::string& s) {
   r.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      case '\'': r += "&#39;"; break;
-      default: r += c;
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      case '\'':
+        r += "&#39;";
+        break;
+      default:
+        r += c;
     }
   }
   return r;

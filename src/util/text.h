@@ -23,8 +23,7 @@ bool endsWith(const std::string& s, const std::string& suffix);
 // '#' are skipped; with `inline_comments`, everything after a '#' is dropped too. Empty lines are
 // kept only with `keep_empty` (a COLMAP image's empty POINTS2D line matters). Throws naming the
 // file ("cannot open <what>") when it cannot be read.
-std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments,
-                                                    bool keep_empty);
+std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments, bool keep_empty);
 // At most `max` bytes of `s` for a message: bytes that are not printable text become '?', and a
 // longer text ends with "... (N more bytes)". Messages never echo unbounded or binary input.
 std::string clip(const std::string& s, std::size_t max = 200);

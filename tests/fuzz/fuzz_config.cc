@@ -15,10 +15,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const RunConfig c = parseConfigWith(text, "fuzz.yaml", [](const std::string&, Params p) {
       for (auto it = p.values().begin(); it != p.values().end(); ++it) {
         const nlohmann::json& v = it.value();
-        if (v.is_number_integer()) (void)p.integer(it.key(), 0);
-        else if (v.is_number()) (void)p.number(it.key(), 0);
-        else if (v.is_boolean()) (void)p.boolean(it.key(), false);
-        else if (v.is_string()) (void)p.text(it.key(), "");
+        if (v.is_number_integer())
+          (void)p.integer(it.key(), 0);
+        else if (v.is_number())
+          (void)p.number(it.key(), 0);
+        else if (v.is_boolean())
+          (void)p.boolean(it.key(), false);
+        else if (v.is_string())
+          (void)p.text(it.key(), "");
       }
     });
     for (const auto& d : c.datasets) (void)DatasetSpec::fromJson(d.toJson());

@@ -9,8 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace bench;
-  const std::string tum = fuzzFile(data, size, "traj.txt"), csv = fuzzFile(data, size, "traj.csv"),
-                    images = fuzzFile(data, size, "images.txt");
+  const std::string tum = fuzzFile(data, size, "traj.txt"), csv = fuzzFile(data, size, "traj.csv"), images = fuzzFile(data, size, "images.txt");
   const std::pair<std::string, TrajectoryFormat> cases[] = {{tum, TrajectoryFormat::Tum},   {tum, TrajectoryFormat::Kitti},
                                                             {csv, TrajectoryFormat::Euroc}, {images, TrajectoryFormat::Colmap},
                                                             {tum, TrajectoryFormat::Nvm},   {tum, TrajectoryFormat::Auto}};
