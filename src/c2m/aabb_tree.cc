@@ -212,8 +212,4 @@ Eigen::Vector3d AabbTree::normal(int triangle) const {
   return s >= 0 ? tris_[static_cast<std::size_t>(s)].n : Eigen::Vector3d::Zero();
 }
 
-std::size_t AabbTree::memoryBytes() const {
-  return nodes_.capacity() * sizeof(Node) + tris_.capacity() * sizeof(Tri) + slot_.capacity() * sizeof(int);
-}
-
 }  // namespace bench

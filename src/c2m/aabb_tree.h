@@ -36,8 +36,6 @@ class AabbTree {
   std::size_t degenerate() const { return degenerate_; }
   // Unit normal of a triangle (from its vertex order).
   Eigen::Vector3d normal(int triangle) const;
-  // Bytes held (nodes, triangles, normals, index maps).
-  std::size_t memoryBytes() const;
 
  private:
   struct Node {                // 64 bytes: one cache line
