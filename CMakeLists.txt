@@ -125,7 +125,9 @@ add_library(bench_datasets STATIC
   datasets/loaders/registry.cc
   datasets/loaders/loader_util.cc
   datasets/loaders/number_files.cc
+  datasets/synthetic/quad_scene.cc
   datasets/synthetic/corridor_scene.cc
+  datasets/synthetic/courtyard_scene.cc
   datasets/synthetic/renderer.cc
   datasets/synthetic/generator.cc
   datasets/synthetic/synthetic_options.cc

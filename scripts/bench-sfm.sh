@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# Benchmark: the SURF SfM baseline beside COLMAP on the three Strecha sets at full resolution, in
-# one run (configs/strecha.yaml). Prints ATE rmse (Sim(3)), registered images and wall time of
-# both, and the time ratio. Target: every image registered, ATE no worse than COLMAP's, time at
-# most a quarter of COLMAP's. Needs ../shared (or BENCH_SHARED_DIR).
-# Both pipelines are randomised (RANSAC): REPEATS=N (default 1) runs every cell N times with
-# seeds 1..N and prints mean ± std; differences below the spread are not differences.
+# Benchmark: the SURF SfM baseline beside COLMAP, in one run per set of scenes. Prints ATE rmse
+# (Sim(3)), registered images and wall time of both, and the time ratio. Target (#18): every image
+# registered, ATE no worse than COLMAP's, time at most a quarter of COLMAP's.
+#   courtyard  the loop-heavy synthetic courtyard (configs/courtyard.yaml): 30 views of 1920x1280
+#              on one loop, generated on first use; nothing to download
+#   strecha    the three Strecha sets at full resolution (configs/strecha.yaml); needs ../shared
+#              (or BENCH_SHARED_DIR), skipped with a message without it
+# SETS="courtyard strecha" (default) picks them. Both pipelines are randomised (RANSAC): REPEATS=N
+# (default 1) runs every cell N times with seeds 1..N and prints mean ± std; differences below
+# the spread are not differences.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/bench ] || scripts/build.sh
@@ -12,9 +16,16 @@ out=${BENCH_RESULTS:-results}
 repeats=${REPEATS:-1}
 cfg=$(mktemp --suffix=.yaml)
 trap 'rm -f "$cfg"' EXIT
-sed "s/^timeout: .*/&\nrepeats: $repeats/" configs/strecha.yaml > "$cfg"
-build/bench run "$cfg" || true   # failed cells still give a table
-/usr/bin/python3 - "$out/strecha/summary.json" <<'PY'
+for set in ${SETS:-courtyard strecha}; do
+  if [ "$set" = strecha ] && [ ! -d "${BENCH_SHARED_DIR:-../shared}/datasets/strecha" ]; then
+    echo "== strecha: skipped (no ${BENCH_SHARED_DIR:-../shared}/datasets/strecha; set BENCH_SHARED_DIR)"
+    continue
+  fi
+  [ -f "configs/$set.yaml" ] || { echo "unknown set '$set' (courtyard, strecha)"; exit 2; }
+  sed "s/^timeout: .*/&\nrepeats: $repeats/" "configs/$set.yaml" > "$cfg"
+  build/bench run "$cfg" > "$out/bench-sfm-$set.log" 2>&1 || true   # failed cells still give a table
+  echo "== $set (configs/$set.yaml; the run's log: $out/bench-sfm-$set.log)"
+  /usr/bin/python3 - "$out/$set/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 rows = {(r["dataset"], r["pipeline"]): r for r in s["rows"]}
@@ -30,3 +41,4 @@ for d in s["datasets"]:
     print(f'{d:16} {ate(a):>14} {ate(b):>14} {get(a,"registered"):8.2f} {get(b,"registered"):10.2f} '
           f'{ta:8.1f} {tb:9.1f} {ta/tb if tb == tb and tb > 0 else float("nan"):10.3f}')
 PY
+done

@@ -49,6 +49,19 @@ TEST(Config, ParsesAGoodConfig) {
   EXPECT_TRUE(c.eval.rpe.all_pairs);
 }
 
+// A synthetic dataset's scene sets the defaults of the other keys; an unknown scene names its line.
+TEST(Config, SyntheticSceneDefaultsAndErrors) {
+  std::string y = kGood;
+  y.replace(y.find("{frames: 10, width: 64, height: 48}"), 35, "{scene: courtyard, frames: 20}");
+  const RunConfig c = parseConfig(y, "c.yaml");
+  EXPECT_EQ(c.datasets[0].synthetic.scene, "courtyard");
+  EXPECT_EQ(c.datasets[0].synthetic.frames, 20);
+  EXPECT_EQ(c.datasets[0].synthetic.width, 1920);  // the courtyard's own default
+  EXPECT_NE(c.datasets[0].path, parseConfig(kGood, "c.yaml").datasets[0].path);
+  y.replace(y.find("courtyard"), 9, "courtyrd");
+  EXPECT_NE(errorOf(y).find("c.yaml:7: datasets[0].synthetic.scene: must be corridor or courtyard, not 'courtyrd'"), std::string::npos) << errorOf(y);
+}
+
 TEST(Config, UnknownKeysNameKeyAndLine) {
   std::string y = kGood;
   y.replace(y.find("repeats"), 7, "repeets");

@@ -1,5 +1,5 @@
-// The synthetic corridor: deterministic, geometrically consistent (depth, poses and mesh agree),
-// textured enough for feature detectors, and loadable as a TUM dataset.
+// The synthetic scenes: deterministic, geometrically consistent (depth, poses and mesh agree),
+// textured enough for feature detectors, and loadable as a TUM dataset; the courtyard closes its loop.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,8 +8,11 @@
 
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/corridor_scene.h"
+#include "datasets/synthetic/courtyard_scene.h"
+#include "datasets/synthetic/renderer.h"
 #include "datasets/synthetic/generator.h"
 #include "src/io/ply.h"
+#include "src/util/error.h"
 #include "src/util/text.h"
 #include "tests/test_paths.h"
 
@@ -60,43 +63,125 @@ TEST(Synthetic, DeterministicForASeed) {
   EXPECT_NE(readFile(a.frames[3].image), readFile(c.frames[3].image));
 }
 
+// Pixels of frame a (every 11th) lie on the mesh, and where frame b sees them unoccluded it sees
+// them at the same depth: the share of those that agree, and how many frame b sees. `open_sky`:
+// pixels that see nothing (depth 0, the sky) are allowed, but not most of them.
+struct Agreement {
+  int checked = 0, consistent = 0;
+};
+Agreement depthAgrees(const Dataset& d, std::size_t a, std::size_t b, bool open_sky = false) {
+  const TriangleMesh mesh = readPlyMesh(d.reference_mesh);
+  std::vector<std::pair<Vec3, double>> planes;  // of the mesh triangles
+  for (const auto& t : mesh.triangles) {
+    const Vec3 p = mesh.vertices[t[0]], q = mesh.vertices[t[1]], r = mesh.vertices[t[2]];
+    const Vec3 n = (q - p).cross(r - p).normalized();
+    planes.emplace_back(n, n.dot(p));
+  }
+  const cv::Mat depth_a = loadDepth(d, a), depth_b = loadDepth(d, b);
+  const Pose Ta = *d.frames[a].gt, Tb = *d.frames[b].gt;
+  Agreement r;
+  int sky = 0, pixels = 0;
+  for (int y = 5; y < depth_a.rows; y += 11)
+    for (int x = 5; x < depth_a.cols; x += 11) {
+      const double z = depth_a.at<float>(y, x);
+      ++pixels;
+      if (z <= 0) {
+        ++sky;
+        if (!open_sky) ADD_FAILURE() << "frame " << a << " pixel " << x << "," << y << " sees nothing";
+        continue;
+      }
+      const Vec3 pc((x - d.K.cx) / d.K.fx * z, (y - d.K.cy) / d.K.fy * z, z);
+      const Vec3 pw = Ta.block<3, 3>(0, 0) * pc + Ta.block<3, 1>(0, 3);
+      double best = 1e9;
+      for (const auto& [n, off] : planes) best = std::min(best, std::abs(n.dot(pw) - off));
+      EXPECT_LT(best, 2e-3 * std::max(1.0, z / 3)) << "frame " << a << " pixel " << x << "," << y << " lies off the mesh";
+      const Vec3 q = inverseRigid(Tb).block<3, 3>(0, 0) * pw + inverseRigid(Tb).block<3, 1>(0, 3);
+      if (q.z() <= 0.1) continue;
+      const int u = static_cast<int>(std::lround(d.K.fx * q.x() / q.z() + d.K.cx));
+      const int v = static_cast<int>(std::lround(d.K.fy * q.y() / q.z() + d.K.cy));
+      if (u < 0 || v < 0 || u >= depth_b.cols || v >= depth_b.rows) continue;
+      ++r.checked;
+      if (std::abs(depth_b.at<float>(v, u) - q.z()) < 0.02 * q.z()) ++r.consistent;
+    }
+  EXPECT_LT(sky, pixels / 2) << "frame " << a << " sees mostly sky";
+  return r;
+}
+
 TEST(Synthetic, DepthPosesAndMeshAgree) {
   const Dataset d = generated("synth-geo", small());
   EXPECT_DOUBLE_EQ(d.depth_scale, 1.0 / 5000.0);
   ASSERT_FALSE(d.reference_mesh.empty());
   ASSERT_FALSE(d.model.empty());
-  const TriangleMesh mesh = readPlyMesh(d.reference_mesh);
-  ASSERT_GT(mesh.triangles.size(), 20u);
-  // Planes of the mesh triangles.
-  std::vector<std::pair<Vec3, double>> planes;
-  for (const auto& t : mesh.triangles) {
-    const Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
-    const Vec3 n = (b - a).cross(c - a).normalized();
-    planes.emplace_back(n, n.dot(a));
+  ASSERT_GT(readPlyMesh(d.reference_mesh).triangles.size(), 20u);
+  const Agreement r = depthAgrees(d, 0, 5);
+  ASSERT_GT(r.checked, 50);
+  EXPECT_GT(r.consistent, 0.9 * r.checked);
+}
+
+SyntheticOptions smallCourtyard() {
+  SyntheticOptions o = SyntheticOptions::defaultsFor("courtyard");
+  o.frames = 24;
+  o.width = 360;
+  o.height = 240;
+  return o;
+}
+
+TEST(Synthetic, CourtyardClosesItsLoop) {
+  const SyntheticOptions o = smallCourtyard();
+  const Dataset d = generated("synth-yard", o);
+  ASSERT_EQ(d.frames.size(), 24u);
+  EXPECT_TRUE(d.model.empty()) << "the courtyard has no door model";
+  ASSERT_FALSE(d.reference_mesh.empty());
+  // Geometry consistent between neighbours, and the last view sees much of what the first saw
+  // (the loop), while the view half way round sees none of it.
+  for (const auto& [a, b] : {std::pair<std::size_t, std::size_t>{0, 1}, {23, 0}, {0, 23}}) {
+    const Agreement r = depthAgrees(d, a, b, true);
+    EXPECT_GT(r.checked, 200) << a << " -> " << b;
+    EXPECT_GT(r.consistent, 0.85 * r.checked) << a << " -> " << b;
   }
-  const cv::Mat depth0 = loadDepth(d, 0), depth5 = loadDepth(d, 5);
-  const Pose T0 = *d.frames[0].gt, T5 = *d.frames[5].gt;
-  int checked = 0, consistent = 0;
-  for (int y = 5; y < depth0.rows; y += 11)
-    for (int x = 5; x < depth0.cols; x += 11) {
-      const double z = depth0.at<float>(y, x);
-      ASSERT_GT(z, 0.0);
-      const Vec3 pc((x - d.K.cx) / d.K.fx * z, (y - d.K.cy) / d.K.fy * z, z);
-      const Vec3 pw = T0.block<3, 3>(0, 0) * pc + T0.block<3, 1>(0, 3);
-      double best = 1e9;
-      for (const auto& [n, off] : planes) best = std::min(best, std::abs(n.dot(pw) - off));
-      EXPECT_LT(best, 2e-3) << "pixel " << x << "," << y << " lies off the mesh";
-      // Seen again from frame 5 where not occluded: the same depth there.
-      const Vec3 q = inverseRigid(T5).block<3, 3>(0, 0) * pw + inverseRigid(T5).block<3, 1>(0, 3);
-      if (q.z() <= 0.1) continue;
-      const int u = static_cast<int>(std::lround(d.K.fx * q.x() / q.z() + d.K.cx));
-      const int v = static_cast<int>(std::lround(d.K.fy * q.y() / q.z() + d.K.cy));
-      if (u < 0 || v < 0 || u >= depth5.cols || v >= depth5.rows) continue;
-      ++checked;
-      if (std::abs(depth5.at<float>(v, u) - q.z()) < 0.02 * q.z()) ++consistent;
-    }
-  ASSERT_GT(checked, 50);
-  EXPECT_GT(consistent, 0.9 * checked);
+  EXPECT_EQ(depthAgrees(d, 0, 12, true).consistent, 0);
+  // One loop: the camera comes back to where it started, and its heading winds once round.
+  const Pose &first = *d.frames.front().gt, &last = *d.frames.back().gt;
+  EXPECT_LT((first.block<3, 1>(0, 3) - last.block<3, 1>(0, 3)).norm(), 1.5);
+  double turned = 0;
+  for (std::size_t i = 0; i < d.frames.size(); ++i) {
+    const Vec3 za = d.frames[i].gt->block<3, 1>(0, 2), zb = d.frames[(i + 1) % d.frames.size()].gt->block<3, 1>(0, 2);
+    const double step = std::atan2(za.x() * zb.y() - za.y() * zb.x(), za.x() * zb.x() + za.y() * zb.y());
+    EXPECT_GT(step, 0.1) << "a wide baseline: each view turns on by more than 6 degrees";
+    turned += step;
+  }
+  EXPECT_NEAR(turned, 2 * M_PI, 1e-9);
+}
+
+// Culling the quads a camera sees from behind is safe only where the scene is closed: rendering
+// every quad gives the same image, to the byte.
+TEST(Synthetic, CourtyardRendersTheSameWithoutCulling) {
+  CourtyardScene yard = makeCourtyard(3);
+  const Intrinsics K{300, 300, 179.5, 119.5, 360, 240};
+  for (double s : {0.0, 0.3, 0.62}) {
+    const Pose T = courtyardCameraPose(yard, s);
+    yard.one_sided = true;
+    const RenderedView a = renderView(yard, K, T);
+    yard.one_sided = false;
+    const RenderedView b = renderView(yard, K, T);
+    EXPECT_EQ(cv::norm(a.color, b.color, cv::NORM_INF), 0.0) << s;
+    EXPECT_EQ(cv::norm(a.depth, b.depth, cv::NORM_INF), 0.0) << s;
+    EXPECT_GT(cv::countNonZero(a.depth > 0), 0.75 * 360 * 240) << "most pixels see a wall or the ground";
+  }
+}
+
+TEST(Synthetic, SceneDefaultsAndIdentity) {
+  EXPECT_EQ(SyntheticOptions::defaultsFor("courtyard").frames, 30);
+  EXPECT_EQ(SyntheticOptions::defaultsFor("courtyard").width, 1920);
+  EXPECT_THROW(SyntheticOptions::defaultsFor("castle"), Error);
+  // The corridor's JSON has no scene key (its datasets keep their identity); a courtyard's does,
+  // and reads back as a courtyard.
+  EXPECT_FALSE(SyntheticOptions().toJson().contains("scene"));
+  const nlohmann::json j = smallCourtyard().toJson();
+  EXPECT_EQ(j.at("scene"), "courtyard");
+  const SyntheticOptions back = SyntheticOptions::fromJson(j);
+  EXPECT_EQ(back.scene, "courtyard");
+  EXPECT_EQ(back.toJson(), j);
 }
 
 TEST(Synthetic, TexturedEnoughForFeatures) {

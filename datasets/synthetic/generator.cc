@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "datasets/synthetic/corridor_scene.h"
+#include "datasets/synthetic/courtyard_scene.h"
 #include "datasets/synthetic/renderer.h"
 #include "src/core/trajectory.h"
 #include "src/io/atomic_file.h"
@@ -38,7 +40,7 @@ std::string stampName(double t) {
   return b;
 }
 
-void writeMesh(const std::string& path, const CorridorScene& s) {
+void writeMesh(const std::string& path, const QuadScene& s) {
   TriangleMesh m;
   for (const Quad& q : s.quads) {
     const int b = static_cast<int>(m.vertices.size());
@@ -52,7 +54,7 @@ void writeMesh(const std::string& path, const CorridorScene& s) {
   writePly(path, m);
 }
 
-void writeDoorModel(const std::string& path, const CorridorScene& s) {
+void writeDoorModel(const std::string& path, const QuadScene& s) {
   std::ostringstream pts, faces;
   int np = 0, nf = 0;
   for (const Quad& q : s.quads) {
@@ -88,10 +90,18 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
   fs::create_directories(fs::path(dir) / "rgb");
   fs::create_directories(fs::path(dir) / "depth");
   fs::remove(fs::path(dir) / "synthetic.json");  // incomplete until the manifest is back
-  const CorridorScene scene = makeCorridor(o.seed);
-  const Intrinsics K = intrinsicsFor(o);
+  QuadScene scene;
   Trajectory gt;
-  for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, corridorCameraPose(scene, static_cast<double>(i) / (o.frames - 1)));
+  if (o.scene == "courtyard") {
+    const CourtyardScene yard = makeCourtyard(o.seed);
+    for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, courtyardCameraPose(yard, static_cast<double>(i) / o.frames));
+    scene = yard;
+  } else {
+    const CorridorScene corridor = makeCorridor(o.seed);
+    for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, corridorCameraPose(corridor, static_cast<double>(i) / (o.frames - 1)));
+    scene = corridor;
+  }
+  const Intrinsics K = intrinsicsFor(o);
 
   std::atomic<int> next{0};
   std::exception_ptr failure;
@@ -133,8 +143,8 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
   if (failure) std::rethrow_exception(failure);
 
   std::ostringstream rgb, depth;
-  rgb << "# color images\n# synthetic corridor\n# timestamp filename\n";
-  depth << "# depth maps\n# synthetic corridor\n# timestamp filename\n";
+  rgb << "# color images\n# synthetic " << o.scene << "\n# timestamp filename\n";
+  depth << "# depth maps\n# synthetic " << o.scene << "\n# timestamp filename\n";
   for (double t : gt.stamps) {
     rgb << stampName(t) << " rgb/" << stampName(t) << ".png\n";
     depth << stampName(t) << " depth/" << stampName(t) << ".png\n";
@@ -147,7 +157,8 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
                 K.cx, K.cy);
   writeFileAtomic((fs::path(dir) / "intrinsics.txt").string(), intr);
   writeMesh((fs::path(dir) / "mesh.ply").string(), scene);
-  writeDoorModel((fs::path(dir) / "doors.cao").string(), scene);
+  if (std::any_of(scene.quads.begin(), scene.quads.end(), [](const Quad& q) { return q.door; }))
+    writeDoorModel((fs::path(dir) / "doors.cao").string(), scene);  // a model for the tracker, where the scene has doors
   writeFileAtomic((fs::path(dir) / "synthetic.json").string(), o.toJson().dump(2) + "\n");
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// `bench synth`: the embedded default dataset. Renders the corridor from a known trajectory into
+// `bench synth`: the embedded default dataset. Renders a scene from a known trajectory into
 // TUM RGB-D layout (rgb/, depth/, rgb.txt, depth.txt, groundtruth.txt, intrinsics.txt), plus the
 // scene mesh (mesh.ply) and the door-frame model (doors.cao, ViSP CAO format).
 #include <string>

@@ -5,7 +5,7 @@
 
 namespace bench {
 
-RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const Pose& T) {
+RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose& T) {
   RenderedView v;
   v.color.create(K.height, K.width, CV_8UC3);
   v.depth.create(K.height, K.width, CV_32F);
@@ -14,10 +14,32 @@ RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const P
   struct Prepared {
     Vec3 o, n, eu, ev;
     double lu, lv;
+    std::size_t index;  // in scene.quads
   };
+  // Only the quads some pixel's ray can hit: a quad wholly behind one of the view's four side
+  // planes (a pixel's margin outside the image) or behind the camera is left out, and so, in a
+  // one-sided scene, is a quad seen from behind. None of these can be the nearest hit, so the
+  // image is the same as with every quad, only sooner.
+  const Mat3 Rt = R.transpose();
+  const double x0 = (-1.5 - K.cx) / K.fx, x1 = (K.width + 0.5 - K.cx) / K.fx;
+  const double y0 = (-1.5 - K.cy) / K.fy, y1 = (K.height + 0.5 - K.cy) / K.fy;
   std::vector<Prepared> qs;
-  for (const Quad& q : scene.quads)
-    qs.push_back({q.origin, q.axis_u.cross(q.axis_v).normalized(), q.axis_u.normalized(), q.axis_v.normalized(), q.axis_u.norm(), q.axis_v.norm()});
+  for (std::size_t k = 0; k < scene.quads.size(); ++k) {
+    const Quad& q = scene.quads[k];
+    const Vec3 n = q.axis_u.cross(q.axis_v).normalized();
+    if (scene.one_sided && n.dot(c - q.origin) <= 0) continue;
+    bool out[5] = {true, true, true, true, true};  // left, right, top, bottom, behind
+    for (const Vec3& corner : {q.origin, Vec3(q.origin + q.axis_u), Vec3(q.origin + q.axis_u + q.axis_v), Vec3(q.origin + q.axis_v)}) {
+      const Vec3 p = Rt * (corner - c);
+      out[0] = out[0] && p.x() < x0 * p.z();
+      out[1] = out[1] && p.x() > x1 * p.z();
+      out[2] = out[2] && p.y() < y0 * p.z();
+      out[3] = out[3] && p.y() > y1 * p.z();
+      out[4] = out[4] && p.z() <= 1e-6;
+    }
+    if (out[0] || out[1] || out[2] || out[3] || out[4]) continue;
+    qs.push_back({q.origin, n, q.axis_u.normalized(), q.axis_v.normalized(), q.axis_u.norm(), q.axis_v.norm(), k});
+  }
   const double fmean = 0.5 * (K.fx + K.fy);
   for (int y = 0; y < K.height; ++y) {
     cv::Vec3b* crow = v.color.ptr<cv::Vec3b>(y);
@@ -51,7 +73,7 @@ RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const P
       // Pixel footprint on the surface: distance / focal, stretched by the grazing angle.
       const double cosang = std::max(0.15, std::abs(qs[static_cast<std::size_t>(hit)].n.dot(d.normalized())));
       const double footprint = best * dc.norm() / fmean / cosang;
-      const Quad& q = scene.quads[static_cast<std::size_t>(hit)];
+      const Quad& q = scene.quads[qs[static_cast<std::size_t>(hit)].index];
       // Texture coordinates anchored in the world so adjacent quads of a wall continue.
       const Vec3 pw = q.origin + hu * qs[static_cast<std::size_t>(hit)].eu + hv * qs[static_cast<std::size_t>(hit)].ev;
       const Vec3& n = qs[static_cast<std::size_t>(hit)].n;

@@ -1,9 +1,9 @@
 #pragma once
-// Ray-casting renderer of the corridor scene: colour (8-bit BGR) and z-depth (metres).
+// Ray-casting renderer of a synthetic scene: colour (8-bit BGR) and z-depth (metres).
 #include <opencv2/core.hpp>
 
 #include "datasets/dataset.h"
-#include "datasets/synthetic/corridor_scene.h"
+#include "datasets/synthetic/quad_scene.h"
 
 namespace bench {
 
@@ -12,6 +12,6 @@ struct RenderedView {
   cv::Mat depth;  // CV_32F, metres along the optical axis, 0 where nothing is hit
 };
 
-RenderedView renderView(const CorridorScene& scene, const Intrinsics& K, const Pose& camera_to_world);
+RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose& camera_to_world);
 
 }  // namespace bench

@@ -1,5 +1,5 @@
 #pragma once
-// The synthetic corridor's options (a config's `synthetic:` block, `bench synth`'s flags): they
+// The synthetic scenes' options (a config's `synthetic:` block, `bench synth`'s flags): they
 // travel in specs as JSON and mark a generated folder (synthetic.json).
 #include <nlohmann/json.hpp>
 #include <string>
@@ -7,6 +7,10 @@
 namespace bench {
 
 struct SyntheticOptions {
+  // corridor: the embedded default (a walk down a corridor with doors, RGB-D, a door model);
+  // courtyard: the loop-heavy SfM scene (one loop inside a yard of windowed facades, few wide-
+  // baseline high-resolution views; defaults of its own: courtyard()).
+  std::string scene = "corridor";
   int frames = 120;
   int width = 640;
   int height = 480;
@@ -16,6 +20,9 @@ struct SyntheticOptions {
   double image_noise = 0.0;  // Gaussian, grey levels (sigma)
   double depth_noise = 0.0;  // Gaussian, metres at 1 m depth (grows with depth squared)
 
+  // The defaults of a scene: the corridor's are the members' own; the courtyard's 30 views of
+  // 1920x1280 (fx 1575). Throws bench::Error for an unknown scene.
+  static SyntheticOptions defaultsFor(const std::string& scene);
   void validate(const std::string& where) const;  // throws bench::Error naming the key
   nlohmann::json toJson() const;
   static SyntheticOptions fromJson(const nlohmann::json& j);

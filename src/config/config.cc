@@ -107,7 +107,10 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   if (r.has("synthetic")) {
     if (d.type != "synthetic") r.fail("synthetic", "only a dataset of type synthetic takes these options");
     const YamlReader s = r.child("synthetic");
-    s.allowKeys({"frames", "width", "height", "fps", "focal", "seed", "image_noise", "depth_noise"});
+    s.allowKeys({"scene", "frames", "width", "height", "fps", "focal", "seed", "image_noise", "depth_noise"});
+    const std::string scene = s.text("scene", d.synthetic.scene);
+    if (scene != "corridor" && scene != "courtyard") s.fail("scene", "must be corridor or courtyard, not '" + scene + "'");
+    d.synthetic = SyntheticOptions::defaultsFor(scene);  // the other keys' defaults are the scene's
     d.synthetic.frames = static_cast<int>(s.integer("frames", d.synthetic.frames, 2, 1000000));
     d.synthetic.width = static_cast<int>(s.integer("width", d.synthetic.width, 16, 20000));
     d.synthetic.height = static_cast<int>(s.integer("height", d.synthetic.height, 16, 20000));

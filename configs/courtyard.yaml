@@ -1,0 +1,26 @@
+# The loop-heavy scene of #18: the synthetic courtyard (bench synth --scene courtyard), 30 views
+# of 1920x1280 on one loop inside a yard of windowed facades, the last views seeing the wall the
+# first saw, so an incremental SfM must close the loop. The SURF SfM baseline beside COLMAP
+# (exhaustive matching), as scripts/bench-sfm.sh runs it. Nothing to download.
+name: courtyard
+output: results
+timeout: 3600
+
+datasets:
+  - name: courtyard
+    type: synthetic
+    synthetic: {scene: courtyard, seed: 1}
+
+pipelines:
+  - name: sfm
+    type: sfm
+    # The Strecha settings (configs/strecha.yaml): images of the same size and kind.
+    params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3, local_ba_iterations: 10}
+  - name: colmap
+    type: colmap
+    params: {matching: exhaustive}
+
+evaluation:
+  alignment: sim3
+  association: evo     # frame i carries stamp i: estimates match their frames exactly
+  rpe: {delta: 1, unit: frames}

@@ -1,0 +1,38 @@
+#pragma once
+// What the synthetic scenes are made of: textured rectangles (quads) and their materials, and the
+// band-limited procedural texture the renderer paints them with. Geometry only; no I/O.
+#include <cstdint>
+#include <vector>
+
+#include "src/core/geometry.h"
+
+namespace bench {
+
+struct Quad {
+  Vec3 origin;   // one corner
+  Vec3 axis_u;   // edge from the corner (full length)
+  Vec3 axis_v;   // the other edge (full length)
+  int material;  // index into the scene's materials
+  bool door;     // part of a door (leaf or jamb): goes into the door model
+  Vec3 normal() const { return axis_u.cross(axis_v).normalized(); }
+};
+
+struct Material {
+  Vec3 color;       // base albedo, RGB in [0, 1]
+  double contrast;  // texture amplitude
+  std::uint32_t seed;
+};
+
+struct QuadScene {
+  std::vector<Quad> quads;  // normals towards where the cameras are
+  std::vector<Material> materials;
+  // Every quad is the visible side of a solid, seen only from the side its normal points to: the
+  // renderer may skip the quads a camera sees from behind.
+  bool one_sided = false;
+};
+
+// Albedo of a material at surface coordinates (u, v) in metres, band-limited to features larger
+// than `footprint` metres (the size of a pixel there), so that distant texture does not alias.
+Vec3 shade(const Material& m, double u, double v, double footprint);
+
+}  // namespace bench
