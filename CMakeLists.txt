@@ -90,6 +90,7 @@ add_library(bench_io STATIC
   src/util/error.cc
   src/util/text.cc
   src/util/params.cc
+  src/util/option_table.cc
   src/util/grid.cc
   src/util/subprocess.cc
   src/io/atomic_file.cc
@@ -221,6 +222,7 @@ add_executable(bench-full
   src/cli/cmd_eval.cc
   src/cli/cmd_eval_run.cc
   src/cli/cmd_synth.cc
+  src/cli/cmd_params.cc
   src/cli/cmd_summary.cc
   src/cli/cmd_features.cc
   src/cli/cmd_c2m.cc

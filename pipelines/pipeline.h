@@ -12,7 +12,7 @@
 
 #include "datasets/dataset.h"
 #include "src/io/ply.h"
-#include "src/util/params.h"
+#include "src/util/option_table.h"
 
 namespace bench {
 

@@ -13,5 +13,6 @@ const char* const kTypes[] = {"sfm", "rgbd", "tracker", "colmap", "vsfm", "exter
 
 bool isKnownPipelineType(const std::string& t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); }
 std::string knownPipelineTypes() { return joinNames(kTypes); }
+std::vector<std::string> pipelineTypes() { return {std::begin(kTypes), std::end(kTypes)}; }
 
 }  // namespace bench

@@ -30,4 +30,19 @@ std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params)
   return p;
 }
 
+std::vector<OptionInfo> pipelineOptions(const std::string& type) {
+  if (type == "colmap") return ColmapOptions::table().describe(ColmapOptions());
+  if (type == "sfm") return SfmOptions::table().describe(SfmOptions::defaults());
+  if (type == "rgbd") return RgbdOptions::table().describe(RgbdOptions());
+  if (type == "tracker") {  // its own options, then the odometry's (the rgbd pipeline's)
+    std::vector<OptionInfo> o = TrackerOptions::table().describe(TrackerOptions());
+    const std::vector<OptionInfo> vo = RgbdOptions::table().describe(RgbdOptions());
+    o.insert(o.end(), vo.begin(), vo.end());
+    return o;
+  }
+  if (type == "external") return ExternalOptions::table().describe(ExternalOptions());
+  if (type == "vsfm") return VsfmOptions::table().describe(VsfmOptions());
+  throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
+}
+
 }  // namespace bench

@@ -89,6 +89,28 @@ TEST(LeanBench, LightCommandsHereTheOthersInBenchFull) {
   EXPECT_EQ(synth.code, 0) << synth.output;
 }
 
+// docs/params.md is what `bench params --markdown` prints from the option tables: editing an
+// option without regenerating the docs fails here (bench params --markdown > docs/params.md).
+TEST(ParamsCommand, TheDocsAreTheOptionTables) {
+  const std::string d = scratchDir("params-cmd");
+  const CliRun md = bench({"params", "--markdown"}, d + "/md.log");
+  ASSERT_EQ(md.code, 0) << md.output;
+  const std::string printed = md.output.substr(md.output.find('\n') + 1);  // after the "$ bench ..." line
+  EXPECT_EQ(printed, readFile(std::string(BENCH_SOURCE_DIR) + "/docs/params.md"))
+      << "docs/params.md is stale: bench params --markdown > docs/params.md";
+  for (const char* block : {"sfm", "rgbd", "tracker", "colmap", "vsfm", "external", "synthetic"}) {
+    const CliRun r = bench({"params", block}, d + "/" + block + ".log");
+    EXPECT_EQ(r.code, 0) << block << ": " << r.output;
+    EXPECT_GT(std::count(r.output.begin(), r.output.end(), '\n'), 0) << block;
+  }
+  const CliRun sfm = bench({"params", "sfm"}, d + "/sfm.log");
+  EXPECT_NE(sfm.output.find("octaves"), std::string::npos) << sfm.output;
+  EXPECT_NE(sfm.output.find("[1 .. 8]"), std::string::npos) << sfm.output;
+  const CliRun unknown = bench({"params", "slam"}, d + "/unknown.log");
+  EXPECT_NE(unknown.code, 0);
+  EXPECT_NE(unknown.output.find("unknown pipeline type 'slam'"), std::string::npos) << unknown.output;
+}
+
 TEST(C2mCommand, StatisticsOfKnownDistances) {
   const C2mCase& c = c2mCase();
   const nlohmann::json j = c2mJson({}, "plain");

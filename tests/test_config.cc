@@ -1,6 +1,7 @@
 // Config parsing: every error names the key and the line.
 #include <gtest/gtest.h>
 
+#include "pipelines/registry.h"
 #include "src/config/config.h"
 #include "src/util/error.h"
 
@@ -59,7 +60,35 @@ TEST(Config, SyntheticSceneDefaultsAndErrors) {
   EXPECT_EQ(c.datasets[0].synthetic.width, 1920);  // the courtyard's own default
   EXPECT_NE(c.datasets[0].path, parseConfig(kGood, "c.yaml").datasets[0].path);
   y.replace(y.find("courtyard"), 9, "courtyrd");
-  EXPECT_NE(errorOf(y).find("c.yaml:7: datasets[0].synthetic.scene: must be corridor or courtyard, not 'courtyrd'"), std::string::npos) << errorOf(y);
+  EXPECT_NE(errorOf(y).find("c.yaml:7: datasets[0].synthetic.scene: must be one of corridor, courtyard, not 'courtyrd'"), std::string::npos)
+      << errorOf(y);
+}
+
+// Every option the tables describe is one the pipeline reads, its default within its own range;
+// a value out of the table's range is an error naming file:line:key.
+TEST(Config, EveryDescribedOptionIsReadAndRangeErrorsNameTheKey) {
+  for (const std::string& type : pipelineTypes()) {
+    nlohmann::json all = nlohmann::json::object();
+    for (const OptionInfo& o : pipelineOptions(type)) {
+      if (o.type == "integer")
+        all[o.key] = std::stoll(o.default_value);
+      else if (o.type == "number")
+        all[o.key] = std::stod(o.default_value);
+      else if (o.type == "boolean")
+        all[o.key] = o.default_value == "true";
+      else
+        all[o.key] = o.default_value == "(required)" || o.default_value == "\"\"" ? std::string(o.key == "command" || o.key == "binary" ? "x" : "")
+                                                                                  : o.default_value;
+      EXPECT_FALSE(o.doc.empty()) << type << "." << o.key;
+    }
+    EXPECT_NO_THROW(createPipeline(type, Params(all, "pipelines[0].params"))) << type << ": " << all.dump();
+  }
+  const std::string sfm =
+      "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\npipelines:\n  - name: s\n    type: sfm\n    params:\n      ratio: 0.7\n      octaves: 9\n";
+  EXPECT_NE(errorOf(sfm).find("c.yaml:11: pipelines[0].params.octaves: octaves must be between 1 and 8, not 9"), std::string::npos) << errorOf(sfm);
+  std::string y = kGood;
+  y.replace(y.find("frames: 10"), 10, "fps: 0");
+  EXPECT_NE(errorOf(y).find("c.yaml:7: datasets[0].synthetic.fps: fps must be above 0, not 0"), std::string::npos) << errorOf(y);
 }
 
 TEST(Config, UnknownKeysNameKeyAndLine) {

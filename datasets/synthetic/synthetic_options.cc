@@ -1,5 +1,7 @@
 #include "datasets/synthetic/synthetic_options.h"
 
+#include <limits>
+
 #include "src/util/error.h"
 
 namespace bench {
@@ -23,45 +25,65 @@ SyntheticOptions SyntheticOptions::defaultsFor(const std::string& scene) {
   return o;
 }
 
+const OptionTable<SyntheticOptions>& SyntheticOptions::table() {
+  using O = SyntheticOptions;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> t =
+      OptionTable<O>()
+          .choice(
+              "scene", [](O& o) -> std::string& { return o.scene; }, {"corridor", "courtyard"},
+              "corridor: a walk down a corridor with doors (RGB-D, door model); courtyard: one loop inside a yard of windowed facades "
+              "(30 views of 1920x1280 by default)")
+          .integer(
+              "frames", [](O& o) -> int& { return o.frames; }, 2, 100000, "images rendered along the scene's camera path")
+          .integer(
+              "width", [](O& o) -> int& { return o.width; }, 32, 8192, "image width", "px")
+          .integer(
+              "height", [](O& o) -> int& { return o.height; }, 32, 8192, "image height", "px")
+          .number(
+              "fps", [](O& o) -> double& { return o.fps; }, 0, kInf, true, "frame rate of the time stamps", "Hz")
+          .number(
+              "focal", [](O& o) -> double& { return o.focal; }, 0, kInf, true, "focal length for a 640-pixel-wide image (scaled with width)", "px")
+          .whole(
+              "seed", [](O& o) -> unsigned& { return o.seed; }, "the scene's materials and layout, and the noise")
+          .number(
+              "image_noise", [](O& o) -> double& { return o.image_noise; }, 0, kInf, false, "Gaussian image noise (sigma)", "grey levels")
+          .number(
+              "depth_noise", [](O& o) -> double& { return o.depth_noise; }, 0, kInf, false,
+              "Gaussian depth noise at 1 m (sigma; grows with depth squared)", "m");
+  return t;
+}
+
+SyntheticOptions SyntheticOptions::read(Params& p) {
+  SyntheticOptions o = defaultsFor(p.choice("scene", "corridor", {"corridor", "courtyard"}));
+  table().read(p, o);
+  return o;
+}
+
 void SyntheticOptions::validate(const std::string& where) const {
-  if (scene != "corridor" && scene != "courtyard") throw Error(where + "'synthetic.scene' must be corridor or courtyard");
-  if (frames < 2 || frames > 100000) throw Error(where + "'synthetic.frames' must be between 2 and 100000");
-  if (width < 32 || height < 32 || width > 8192 || height > 8192) throw Error(where + "'synthetic.width/height' must be 32..8192");
-  if (!(fps > 0)) throw Error(where + "'synthetic.fps' must be positive");
-  if (!(focal > 0)) throw Error(where + "'synthetic.focal' must be positive");
-  if (!(image_noise >= 0)) throw Error(where + "'synthetic.image_noise' must be >= 0");
-  if (!(depth_noise >= 0)) throw Error(where + "'synthetic.depth_noise' must be >= 0");
+  const std::string problem = table().problem(*this);
+  if (!problem.empty()) throw Error(where + "synthetic." + problem);
 }
 
 nlohmann::json SyntheticOptions::toJson() const {
-  nlohmann::json j = {{"frames", frames},
-                      {"width", width},
-                      {"height", height},
-                      {"fps", fps},
-                      {"focal", focal},
-                      {"seed", seed},
-                      {"image_noise", image_noise},
-                      {"depth_noise", depth_noise},
-                      {"generator_version", kGeneratorVersion}};
+  nlohmann::json j = table().toJson(*this);
+  j["generator_version"] = kGeneratorVersion;
   // The corridor's JSON (its datasets' identity and generation marker) stays what it was before
   // there were other scenes: its data is not regenerated, nor its results rerun.
-  if (scene != "corridor") {
-    j["scene"] = scene;
+  if (scene == "corridor")
+    j.erase("scene");
+  else
     j["scene_version"] = kCourtyardVersion;
-  }
   return j;
 }
 
 SyntheticOptions SyntheticOptions::fromJson(const nlohmann::json& j) {
-  SyntheticOptions o = defaultsFor(j.value("scene", std::string("corridor")));
-  o.frames = j.value("frames", o.frames);
-  o.width = j.value("width", o.width);
-  o.height = j.value("height", o.height);
-  o.fps = j.value("fps", o.fps);
-  o.focal = j.value("focal", o.focal);
-  o.seed = j.value("seed", o.seed);
-  o.image_noise = j.value("image_noise", o.image_noise);
-  o.depth_noise = j.value("depth_noise", o.depth_noise);
+  nlohmann::json options = j;
+  options.erase("generator_version");
+  options.erase("scene_version");
+  Params p(options, "synthetic");
+  SyntheticOptions o = read(p);
+  p.finish();
   return o;
 }
 

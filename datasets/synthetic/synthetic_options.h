@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "src/util/option_table.h"
+
 namespace bench {
 
 struct SyntheticOptions {
@@ -23,6 +25,10 @@ struct SyntheticOptions {
   // The defaults of a scene: the corridor's are the members' own; the courtyard's 30 views of
   // 1920x1280 (fx 1575). Throws bench::Error for an unknown scene.
   static SyntheticOptions defaultsFor(const std::string& scene);
+  // Every option, once: read from a config block (the scene first: it sets the others' defaults),
+  // checked, written as JSON, described by `bench params synthetic` and `bench synth --help`.
+  static const OptionTable<SyntheticOptions>& table();
+  static SyntheticOptions read(Params& p);
   void validate(const std::string& where) const;  // throws bench::Error naming the key
   nlohmann::json toJson() const;
   static SyntheticOptions fromJson(const nlohmann::json& j);

@@ -23,20 +23,35 @@ std::string frameName(std::size_t i, const std::string& ext) {
 
 }  // namespace
 
+const OptionTable<ColmapOptions>& ColmapOptions::table() {
+  using O = ColmapOptions;
+  static const OptionTable<O> t =
+      OptionTable<O>()
+          .text(
+              "binary", [](O& o) -> std::string& { return o.binary; }, "the colmap executable (a name on PATH or a path)")
+          .choice(
+              "matching", [](O& o) -> std::string& { return o.matching; }, {"exhaustive", "sequential"},
+              "COLMAP's exhaustive_matcher or sequential_matcher")
+          .integer(
+              "overlap", [](O& o) -> int& { return o.overlap; }, 1, 2147483647, "sequential matching: following images matched with each")
+          .boolean(
+              "quadratic_overlap", [](O& o) -> bool& { return o.quadratic_overlap; }, "sequential matching: also the images 2^k ahead")
+          .integer(
+              "max_image_size", [](O& o) -> int& { return o.max_image_size; }, 100, 2147483647,
+              "SIFT extraction: images are downscaled to at most this size", "px")
+          .integer(
+              "max_features", [](O& o) -> int& { return o.max_features; }, 100, 2147483647, "SIFT extraction: features per image")
+          .boolean(
+              "refine_intrinsics", [](O& o) -> bool& { return o.refine_intrinsics; },
+              "let the mapper refine focal length and principal point (off: the dataset's calibration is kept)")
+          .integer(
+              "min_model_size", [](O& o) -> int& { return o.min_model_size; }, 2, 2147483647, "the mapper's smallest model (registered images)");
+  return t;
+}
+
 ColmapOptions ColmapOptions::parse(Params& p) {
   ColmapOptions o;
-  o.binary = p.text("binary", o.binary);
-  o.matching = p.choice("matching", o.matching, {"exhaustive", "sequential"});
-  o.overlap = p.integer("overlap", o.overlap);
-  if (o.overlap < 1) p.fail("overlap", "must be at least 1");
-  o.quadratic_overlap = p.boolean("quadratic_overlap", o.quadratic_overlap);
-  o.max_image_size = p.integer("max_image_size", o.max_image_size);
-  if (o.max_image_size < 100) p.fail("max_image_size", "must be at least 100 pixels");
-  o.max_features = p.integer("max_features", o.max_features);
-  if (o.max_features < 100) p.fail("max_features", "must be at least 100");
-  o.refine_intrinsics = p.boolean("refine_intrinsics", o.refine_intrinsics);
-  o.min_model_size = p.integer("min_model_size", o.min_model_size);
-  if (o.min_model_size < 2) p.fail("min_model_size", "must be at least 2");
+  table().read(p, o);
   return o;
 }
 

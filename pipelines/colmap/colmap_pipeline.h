@@ -11,13 +11,14 @@ namespace bench {
 struct ColmapOptions {
   std::string binary = "colmap";
   std::string matching = "exhaustive";  // exhaustive | sequential
-  long overlap = 10;                    // sequential matching: neighbours per image
+  int overlap = 10;                     // sequential matching: neighbours per image
   bool quadratic_overlap = true;        // sequential matching: also neighbours at 2^k
-  long max_image_size = 3200;
-  long max_features = 8192;
+  int max_image_size = 3200;
+  int max_features = 8192;
   bool refine_intrinsics = false;
-  long min_model_size = 3;
+  int min_model_size = 3;
 
+  static const OptionTable<ColmapOptions>& table();
   static ColmapOptions parse(Params& p);
 };
 

@@ -1,38 +1,85 @@
 #include "pipelines/rgbd/rgbd_pipeline.h"
 
+#include <algorithm>
 #include <future>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "src/util/error.h"
 
 namespace bench {
 
+const OptionTable<RgbdOptions>& RgbdOptions::table() {
+  using O = RgbdOptions;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr int kMax = 2147483647;
+  static const OptionTable<O> t =
+      OptionTable<O>()
+          .number(
+              "hessian_threshold", [](O& o) -> double& { return o.odometry.surf.hessian_threshold; }, 0, kInf, false,
+              "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
+          .integer(
+              "max_keypoints", [](O& o) -> int& { return o.odometry.surf.max_keypoints; }, 0, kMax,
+              "SURF: the strongest keypoints kept per frame, spread over an 8x8 grid (0: all)")
+          .integer(
+              "octaves", [](O& o) -> int& { return o.odometry.surf.octaves; }, 1, 8, "SURF: scale octaves searched")
+          .integer(
+              "init_step", [](O& o) -> int& { return o.odometry.surf.init_step; }, 1, 4, "SURF: sampling step of the first octave", "px")
+          .boolean(
+              "upright", [](O& o) -> bool& { return o.odometry.surf.upright; }, "SURF: no orientation (U-SURF)")
+          .number(
+              "ratio", [](O& o) -> double& { return o.odometry.motion.match.ratio; }, 0, 1, true,
+              "matching: Lowe's ratio test, nearest / second nearest")
+          .choice(
+              "matcher", [](O& o) -> std::string& { return o.matcher; }, {"brute", "flann"}, "exact nearest neighbours (brute) or FLANN's kd-trees")
+          .number(
+              "pnp_px", [](O& o) -> double& { return o.odometry.motion.pnp_px; }, 0, kInf, true, "PnP RANSAC inlier threshold", "px")
+          .integer(
+              "min_inliers", [](O& o) -> int& { return o.odometry.motion.min_inliers; }, 6, kMax,
+              "a frame's motion needs at least this many PnP inliers")
+          .number(
+              "min_depth", [](O& o) -> double& { return o.odometry.lift.min_depth; }, 0, kInf, false,
+              "depth below this is not used (below max_depth)", "m")
+          .number(
+              "max_depth", [](O& o) -> double& { return o.odometry.lift.max_depth; }, 0, kInf, true, "depth beyond this is not used", "m")
+          .boolean(
+              "bilinear_depth", [](O& o) -> bool& { return o.odometry.lift.bilinear; },
+              "interpolate depth at a keypoint from its four pixels when they agree")
+          .integer(
+              "loop_k", [](O& o) -> int& { return o.odometry.loop_k; }, 0, kMax, "previous keyframes each new keyframe is matched with")
+          .integer(
+              "random_loops", [](O& o) -> int& { return o.odometry.random_loops; }, 0, kMax,
+              "extra random earlier keyframes each new keyframe is matched with")
+          .number(
+              "keyframe_translation", [](O& o) -> double& { return o.odometry.keyframe_translation; }, 0, kInf, false,
+              "a new keyframe after this much translation", "m")
+          .number(
+              "keyframe_rotation_deg", [](O& o) -> double& { return o.odometry.keyframe_rotation_deg; }, 0, 360, false,
+              "a new keyframe after this much rotation", "deg")
+          .integer(
+              "keyframe_max_gap", [](O& o) -> int& { return o.odometry.keyframe_max_gap; }, 1, kMax, "a new keyframe after at most this many frames")
+          .integer(
+              "optimise_every", [](O& o) -> int& { return o.odometry.optimise_every; }, 0, kMax,
+              "new keyframes between pose-graph optimisations (0: only at the end)")
+          .number(
+              "voxel", [](O& o) -> double& { return o.fusion.voxel; }, 0, kInf, true, "voxel size of the fused cloud", "m")
+          .integer(
+              "pixel_step", [](O& o) -> int& { return o.fusion.pixel_step; }, 1, kMax, "fusion: every n-th pixel of a keyframe's depth", "px")
+          .boolean(
+              "outlier_removal", [](O& o) -> bool& { return o.fusion.outlier_removal; }, "fusion: statistical outlier removal of the fused cloud")
+          .number(
+              "map_max_depth", [](O& o) -> double& { return o.map_max_depth; }, 0, kInf, false,
+              "fusion: depth beyond this is not fused (0: max_depth, at most 6 m)", "m");
+  return t;
+}
+
 RgbdOptions RgbdOptions::parse(Params& p) {
   RgbdOptions o;
+  table().read(p, o);
   RgbdOdometryOptions& d = o.odometry;
-  d.surf.hessian_threshold = p.number("hessian_threshold", d.surf.hessian_threshold);
-  d.surf.max_keypoints = static_cast<int>(p.integer("max_keypoints", d.surf.max_keypoints));
-  d.surf.octaves = static_cast<int>(p.integer("octaves", d.surf.octaves));
-  d.surf.init_step = static_cast<int>(p.integer("init_step", d.surf.init_step));
-  d.surf.upright = p.boolean("upright", d.surf.upright);
-  d.motion.match.ratio = p.number("ratio", d.motion.match.ratio);
-  d.motion.match.brute_force = p.choice("matcher", d.motion.match.brute_force ? "brute" : "flann", {"brute", "flann"}) == "brute";
-  d.motion.pnp_px = p.number("pnp_px", d.motion.pnp_px);
-  d.motion.min_inliers = static_cast<int>(p.integer("min_inliers", d.motion.min_inliers));
-  d.lift.min_depth = p.number("min_depth", d.lift.min_depth);
-  d.lift.max_depth = p.number("max_depth", d.lift.max_depth);
-  d.lift.bilinear = p.boolean("bilinear_depth", d.lift.bilinear);
-  d.loop_k = static_cast<int>(p.integer("loop_k", d.loop_k));
-  d.random_loops = static_cast<int>(p.integer("random_loops", d.random_loops));
-  d.keyframe_translation = p.number("keyframe_translation", d.keyframe_translation);
-  d.keyframe_rotation_deg = p.number("keyframe_rotation_deg", d.keyframe_rotation_deg);
-  d.keyframe_max_gap = static_cast<int>(p.integer("keyframe_max_gap", d.keyframe_max_gap));
-  d.optimise_every = static_cast<int>(p.integer("optimise_every", d.optimise_every));
-  o.fusion.voxel = p.number("voxel", o.fusion.voxel);
-  o.fusion.pixel_step = static_cast<int>(p.integer("pixel_step", o.fusion.pixel_step));
-  o.fusion.outlier_removal = p.boolean("outlier_removal", o.fusion.outlier_removal);
+  d.motion.match.brute_force = o.matcher == "brute";
   o.fusion.min_depth = d.lift.min_depth;
-  o.fusion.max_depth = p.number("map_max_depth", std::min(d.lift.max_depth, 6.0));
+  o.fusion.max_depth = o.map_max_depth > 0 ? o.map_max_depth : std::min(d.lift.max_depth, 6.0);
   try {
     d.validate();
     o.fusion.validate();

@@ -11,6 +11,9 @@ namespace bench {
 struct RgbdOptions {
   RgbdOdometryOptions odometry;
   FusionOptions fusion;
+  std::string matcher = "brute";  // brute | flann: odometry.motion.match.brute_force (a few hundred features a frame: exact search is faster)
+  double map_max_depth = 0;       // fusion.max_depth (0: min(max_depth, 6 m))
+  static const OptionTable<RgbdOptions>& table();
   static RgbdOptions parse(Params& p);
 };
 

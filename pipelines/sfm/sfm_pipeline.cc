@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
@@ -12,35 +13,95 @@
 
 namespace bench {
 
-SfmOptions SfmOptions::parse(Params& p) {
+SfmOptions SfmOptions::defaults() {
   SfmOptions o;
-  o.surf.hessian_threshold = p.number("hessian_threshold", 10.0);
-  o.surf.max_keypoints = static_cast<int>(p.integer("max_keypoints", 4000));
-  o.surf.octaves = static_cast<int>(p.integer("octaves", 4));
-  o.surf.extended = p.boolean("extended", false);
-  o.surf.upright = p.boolean("upright", false);
-  o.surf.refine_location = p.boolean("refine_location", o.surf.refine_location);
-  o.match.ratio = p.number("ratio", 0.8);
-  o.match.mutual = p.boolean("mutual", true);
-  o.match.laplacian_gating = p.boolean("laplacian_gating", true);
-  o.match.trees = static_cast<int>(p.integer("trees", 4));
-  o.match.checks = static_cast<int>(p.integer("checks", 64));
-  o.pairs = p.choice("pairs", o.pairs, {"auto", "exhaustive", "sequential"});
-  o.window = static_cast<int>(p.integer("window", o.window));
-  o.retrieval = static_cast<int>(p.integer("retrieval", o.retrieval));
-  o.exhaustive_max = static_cast<int>(p.integer("exhaustive_max", o.exhaustive_max));
-  o.verify_px = p.number("verify_px", o.verify_px);
-  o.min_inliers = static_cast<int>(p.integer("min_inliers", o.min_inliers));
-  o.mapping.reproj_px = p.number("reproj_px", o.mapping.reproj_px);
-  o.mapping.final_reproj_px = p.number("final_reproj_px", o.mapping.final_reproj_px);
-  o.mapping.min_angle_deg = p.number("min_angle_deg", o.mapping.min_angle_deg);
-  o.mapping.min_pnp_inliers = static_cast<int>(p.integer("min_pnp_inliers", o.mapping.min_pnp_inliers));
-  o.mapping.global_ba_every = static_cast<int>(p.integer("global_ba_every", o.mapping.global_ba_every));
-  o.mapping.local_ba_neighbours = static_cast<int>(p.integer("local_ba_neighbours", o.mapping.local_ba_neighbours));
-  o.mapping.local_ba_iterations = static_cast<int>(p.integer("local_ba_iterations", o.mapping.local_ba_iterations));
-  o.mapping.refine_intrinsics = p.boolean("refine_intrinsics", false);
-  o.mapping.scale_weighting = p.boolean("scale_weighting", o.mapping.scale_weighting);
-  o.mapping.complete_tracks = p.boolean("complete_tracks", o.mapping.complete_tracks);
+  o.surf.hessian_threshold = 10.0;
+  o.surf.max_keypoints = 4000;
+  return o;
+}
+
+const OptionTable<SfmOptions>& SfmOptions::table() {
+  using O = SfmOptions;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> t =
+      OptionTable<O>()
+          .number(
+              "hessian_threshold", [](O& o) -> double& { return o.surf.hessian_threshold; }, 0, kInf, false,
+              "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
+          .integer(
+              "max_keypoints", [](O& o) -> int& { return o.surf.max_keypoints; }, 0, 2147483647,
+              "SURF: the strongest keypoints kept per image, spread over an 8x8 grid (0: all)")
+          .integer(
+              "octaves", [](O& o) -> int& { return o.surf.octaves; }, 1, 8, "SURF: scale octaves searched (each doubles the filter sizes)")
+          .boolean(
+              "extended", [](O& o) -> bool& { return o.surf.extended; }, "SURF: 128-dimensional descriptors instead of 64")
+          .boolean(
+              "upright", [](O& o) -> bool& { return o.surf.upright; }, "SURF: no orientation (U-SURF), for cameras that do not roll")
+          .boolean(
+              "refine_location", [](O& o) -> bool& { return o.surf.refine_location; },
+              "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample")
+          .number(
+              "ratio", [](O& o) -> double& { return o.match.ratio; }, 0, 1, true, "matching: Lowe's ratio test, nearest / second nearest")
+          .boolean(
+              "mutual", [](O& o) -> bool& { return o.match.mutual; }, "matching: keep only matches that are each other's nearest")
+          .boolean(
+              "laplacian_gating", [](O& o) -> bool& { return o.match.laplacian_gating; },
+              "matching: compare only keypoints with the same sign of the Laplacian")
+          .integer(
+              "trees", [](O& o) -> int& { return o.match.trees; }, 1, 32, "matching: randomised kd-trees of the FLANN index")
+          .integer(
+              "checks", [](O& o) -> int& { return o.match.checks; }, 1, 2147483647, "matching: leaves FLANN visits per query")
+          .choice(
+              "pairs", [](O& o) -> std::string& { return o.pairs; }, {"auto", "exhaustive", "sequential"},
+              "image pairs matched: all, or each with its next `window` (auto: exhaustive up to `exhaustive_max` images)")
+          .integer(
+              "window", [](O& o) -> int& { return o.window; }, 1, 2147483647, "sequential: following images each image is matched with")
+          .integer(
+              "retrieval", [](O& o) -> int& { return o.retrieval; }, 0, 2147483647,
+              "sequential: extra pairs per image chosen by descriptor statistics (loops)")
+          .integer(
+              "exhaustive_max", [](O& o) -> int& { return o.exhaustive_max; }, 0, 2147483647, "auto: exhaustive matching up to this many images")
+          .number(
+              "verify_px", [](O& o) -> double& { return o.verify_px; }, 0, kInf, true,
+              "MSAC inlier threshold of the essential matrix in verification", "px")
+          .integer(
+              "min_inliers", [](O& o) -> int& { return o.min_inliers; }, 8, 2147483647, "a pair with fewer verified matches is dropped")
+          .number(
+              "reproj_px", [](O& o) -> double& { return o.mapping.reproj_px; }, 0, kInf, true,
+              "triangulation, PnP and filtering threshold of the reprojection error", "px")
+          .number(
+              "final_reproj_px", [](O& o) -> double& { return o.mapping.final_reproj_px; }, 0, kInf, true,
+              "the last adjustments filter observations at this reprojection error", "px")
+          .number(
+              "min_angle_deg", [](O& o) -> double& { return o.mapping.min_angle_deg; }, 0, 180, false, "smallest triangulation angle of a new point",
+              "deg")
+          .integer(
+              "min_pnp_inliers", [](O& o) -> int& { return o.mapping.min_pnp_inliers; }, 6, 2147483647,
+              "an image is registered with at least this many PnP inliers")
+          .integer(
+              "global_ba_every", [](O& o) -> int& { return o.mapping.global_ba_every; }, 1, 2147483647,
+              "images registered between global bundle adjustments")
+          .integer(
+              "local_ba_neighbours", [](O& o) -> int& { return o.mapping.local_ba_neighbours; }, 0, 2147483647,
+              "images adjusted with each newly registered one (local bundle adjustment)")
+          .integer(
+              "local_ba_iterations", [](O& o) -> int& { return o.mapping.local_ba_iterations; }, 1, 2147483647,
+              "Levenberg-Marquardt iterations of a local adjustment (global ones: 50)")
+          .boolean(
+              "refine_intrinsics", [](O& o) -> bool& { return o.mapping.refine_intrinsics; },
+              "adjust the focal length and principal point in bundle adjustment")
+          .boolean(
+              "scale_weighting", [](O& o) -> bool& { return o.mapping.scale_weighting; },
+              "weight observations by 1 / (keypoint scale / 1.2) in bundle adjustment")
+          .boolean(
+              "complete_tracks", [](O& o) -> bool& { return o.mapping.complete_tracks; },
+              "after each global adjustment, add back the track observations that fit their point");
+  return t;
+}
+
+SfmOptions SfmOptions::parse(Params& p) {
+  SfmOptions o = defaults();
+  table().read(p, o);
   try {
     o.surf.validate();
     o.match.validate();
@@ -48,9 +109,6 @@ SfmOptions SfmOptions::parse(Params& p) {
   } catch (const std::invalid_argument& e) {
     p.failCheck(e.what());
   }
-  if (o.window < 1) p.fail("window", "must be at least 1");
-  if (!(o.verify_px > 0)) p.fail("verify_px", "must be positive");
-  if (o.min_inliers < 8) p.fail("min_inliers", "must be at least 8");
   return o;
 }
 

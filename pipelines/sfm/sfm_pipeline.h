@@ -7,6 +7,7 @@
 #include "src/features/matching.h"
 #include "src/features/surf.h"
 #include "src/sfm/incremental.h"
+#include "src/util/option_table.h"
 
 namespace bench {
 
@@ -21,6 +22,8 @@ struct SfmOptions {
   int min_inliers = 30;        // a pair with fewer verified matches is dropped
   IncrementalOptions mapping;
 
+  static SfmOptions defaults();  // the pipeline's own (the detector's threshold and cap differ from SurfOptions')
+  static const OptionTable<SfmOptions>& table();
   static SfmOptions parse(Params& p);
 };
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -15,48 +16,89 @@
 namespace bench {
 namespace fs = std::filesystem;
 
+const OptionTable<TrackerOptions>& TrackerOptions::table() {
+  using O = TrackerOptions;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr int kMax = 2147483647;
+  static const OptionTable<O> t =
+      OptionTable<O>()
+          .choice(
+              "mode", [](O& o) -> std::string& { return o.mode_name; }, {"model-only", "vo-only", "model+vo"},
+              "the model tracker alone, the RGB-D odometry alone, or the tracker aided by the odometry")
+          .text(
+              "model", [](O& o) -> std::string& { return o.model; }, "CAO/WRL model (relative: to the dataset's folder); empty: the dataset's")
+          .choice(
+              "features", [](O& o) -> std::string& { return o.features; }, {"edge", "edge+klt", "edge+depth", "edge+klt+depth", "klt", "depth"},
+              "what ViSP's model-based tracker follows: moving edges, KLT points, dense depth")
+          .text(
+              "xml", [](O& o) -> std::string& { return o.tracker.xml; }, "a ViSP tracker settings file, read after the options below")
+          .integer(
+              "me_mask_size", [](O& o) -> int& { return o.tracker.me_mask_size; }, 3, kMax, "moving edges: mask size", "px")
+          .integer(
+              "me_mask_number", [](O& o) -> int& { return o.tracker.me_mask_number; }, 1, kMax, "moving edges: mask orientations")
+          .integer(
+              "me_range", [](O& o) -> int& { return o.tracker.me_range; }, 1, kMax, "moving edges: search range along the normal", "px")
+          .integer(
+              "me_sample_step", [](O& o) -> int& { return o.tracker.me_sample_step; }, 1, kMax, "moving edges: sampling step along an edge", "px")
+          .number(
+              "me_threshold", [](O& o) -> double& { return o.tracker.me_threshold; }, 0, kInf, false, "moving edges: likelihood threshold")
+          .integer(
+              "klt_max_features", [](O& o) -> int& { return o.tracker.klt_max_features; }, 1, kMax, "KLT: points tracked")
+          .integer(
+              "depth_step", [](O& o) -> int& { return o.tracker.depth_step; }, 1, kMax, "dense depth: sampling step", "px")
+          .number(
+              "near", [](O& o) -> double& { return o.tracker.near; }, 0, kInf, true, "near clipping distance (below far)", "m")
+          .number(
+              "far", [](O& o) -> double& { return o.tracker.far; }, 0, kInf, true, "far clipping distance", "m")
+          .boolean(
+              "fov_clipping", [](O& o) -> bool& { return o.tracker.fov_clipping; }, "clip the model to the field of view")
+          .boolean(
+              "scanline", [](O& o) -> bool& { return o.tracker.scanline; }, "scan-line visibility of the model's faces")
+          .number(
+              "angle_appear", [](O& o) -> double& { return o.tracker.angle_appear_deg; }, 0, 90, true,
+              "a face appears below this angle to the view (at most angle_disappear)", "deg")
+          .number(
+              "angle_disappear", [](O& o) -> double& { return o.tracker.angle_disappear_deg; }, 0, 90, true,
+              "a face disappears beyond this angle to the view", "deg")
+          .number(
+              "max_projection_error", [](O& o) -> double& { return o.loss.max_projection_error_deg; }, 0, 90, true,
+              "the model is lost above this ViSP projection error", "deg")
+          .integer(
+              "min_features", [](O& o) -> int& { return o.loss.min_features; }, 0, kMax, "the model is lost with fewer valid features")
+          .number(
+              "max_residual", [](O& o) -> double& { return o.loss.max_residual; }, 0, kInf, false,
+              "the model is lost above this rms residual of its pose (0: not checked)")
+          .number(
+              "max_jump", [](O& o) -> double& { return o.loss.max_jump_m; }, 0, kInf, false,
+              "the model is lost when its pose jumps farther from the odometry's (0: not checked)", "m")
+          .choice(
+              "init", [](O& o) -> std::string& { return o.init; }, {"groundtruth", "pose", "pose_file", "points"},
+              "the first pose: the ground truth's, a given pose, ViSP's MODEL.0.pos, or 2D-3D points")
+          .text(
+              "init_pose", [](O& o) -> std::string& { return o.init_pose; }, "init: pose: \"tx ty tz qx qy qz qw\", camera to world")
+          .text(
+              "init_pose_file", [](O& o) -> std::string& { return o.init_pose_file; }, "init: pose_file: ViSP MODEL.0.pos (cMo)")
+          .text(
+              "init_points", [](O& o) -> std::string& { return o.init_points; }, "init: points: ViSP MODEL.init (3D points)")
+          .text(
+              "init_pixels", [](O& o) -> std::string& { return o.init_pixels; }, "init: points: their pixels in the first image (u v a line)")
+          .integer(
+              "map_every", [](O& o) -> int& { return o.map_every; }, 1, kMax, "model-only: every n-th frame with depth goes into the map");
+  return t;
+}
+
 TrackerOptions TrackerOptions::parse(Params& p) {
   TrackerOptions o;
   o.vo = RgbdOptions::parse(p);  // the odometry's own keys (max_keypoints, loop_k, voxel, ...)
-  try {
-    o.mode = parseTrackMode(p.choice("mode", "model+vo", {"model-only", "vo-only", "model+vo"}));
-  } catch (const Error& e) {
-    p.fail("mode", e.what());
-  }
-  o.model = p.text("model", "");
+  table().read(p, o);
+  o.mode = parseTrackMode(o.mode_name);
   ModelTrackerOptions& t = o.tracker;
-  const std::string features = p.choice("features", "edge", {"edge", "edge+klt", "edge+depth", "edge+klt+depth", "klt", "depth"});
-  t.edges = features.find("edge") != std::string::npos;
-  t.klt = features.find("klt") != std::string::npos;
-  t.depth = features.find("depth") != std::string::npos;
-  t.xml = p.text("xml", "");
-  t.me_mask_size = static_cast<int>(p.integer("me_mask_size", t.me_mask_size));
-  t.me_mask_number = static_cast<int>(p.integer("me_mask_number", t.me_mask_number));
-  t.me_range = static_cast<int>(p.integer("me_range", t.me_range));
-  t.me_sample_step = static_cast<int>(p.integer("me_sample_step", t.me_sample_step));
-  t.me_threshold = p.number("me_threshold", t.me_threshold);
-  t.klt_max_features = static_cast<int>(p.integer("klt_max_features", t.klt_max_features));
-  t.depth_step = static_cast<int>(p.integer("depth_step", t.depth_step));
-  t.near = p.number("near", t.near);
-  t.far = p.number("far", t.far);
-  t.fov_clipping = p.boolean("fov_clipping", t.fov_clipping);
-  t.scanline = p.boolean("scanline", t.scanline);
-  t.angle_appear_deg = p.number("angle_appear", t.angle_appear_deg);
-  t.angle_disappear_deg = p.number("angle_disappear", t.angle_disappear_deg);
-  LossThresholds& l = o.loss;
-  l.max_projection_error_deg = p.number("max_projection_error", l.max_projection_error_deg);
-  l.min_features = static_cast<int>(p.integer("min_features", l.min_features));
-  l.max_residual = p.number("max_residual", l.max_residual);
-  l.max_jump_m = p.number("max_jump", l.max_jump_m);
-  o.init = p.choice("init", "groundtruth", {"groundtruth", "pose", "pose_file", "points"});
-  o.init_pose = p.text("init_pose", "");
-  o.init_pose_file = p.text("init_pose_file", "");
-  o.init_points = p.text("init_points", "");
-  o.init_pixels = p.text("init_pixels", "");
-  o.map_every = static_cast<int>(p.integer("map_every", o.map_every));
+  t.edges = o.features.find("edge") != std::string::npos;
+  t.klt = o.features.find("klt") != std::string::npos;
+  t.depth = o.features.find("depth") != std::string::npos;
   try {
     t.validate();
-    l.validate();
+    o.loss.validate();
   } catch (const std::exception& e) {
     p.failCheck(e.what());
   }
@@ -64,7 +106,6 @@ TrackerOptions TrackerOptions::parse(Params& p) {
   if (o.init == "pose_file" && o.init_pose_file.empty()) p.fail("init_pose_file", "is required with init: pose_file (ViSP MODEL.0.pos)");
   if (o.init == "points" && (o.init_points.empty() || o.init_pixels.empty()))
     p.fail("init_points", "init: points needs init_points (ViSP MODEL.init) and init_pixels (u v per point)");
-  if (o.map_every < 1) p.fail("map_every", "must be at least 1");
   return o;
 }
 

@@ -21,6 +21,9 @@ struct TrackerOptions {
   std::string init_pose_file;            // ViSP MODEL.0.pos (cMo)
   std::string init_points, init_pixels;  // ViSP MODEL.init and the pixel positions in the first image
   int map_every = 5;                     // model-only: every n-th frame with depth goes into the map
+  std::string mode_name = "model+vo";    // mode, as the config names it
+  std::string features = "edge";         // tracker.edges/klt/depth, as the config names them
+  static const OptionTable<TrackerOptions>& table();
   static TrackerOptions parse(Params& p);
 };
 

@@ -16,12 +16,23 @@
 namespace bench {
 namespace fs = std::filesystem;
 
+const OptionTable<VsfmOptions>& VsfmOptions::table() {
+  using O = VsfmOptions;
+  static const OptionTable<O> t =
+      OptionTable<O>()
+          .text(
+              "binary", [](O& o) -> std::string& { return o.binary; }, "the VisualSFM executable (a path, or a name on PATH)", true)
+          .choice(
+              "calibration", [](O& o) -> std::string& { return o.calibration; }, {"fixed", "shared", "free"},
+              "fixed: the dataset's intrinsics (+k=fx,cx,fy,cy); shared: one calibration estimated for all images; free: per image")
+          .text(
+              "extra_args", [](O& o) -> std::string& { return o.extra_args; }, "appended to VisualSFM's command line (split at spaces)");
+  return t;
+}
+
 VsfmOptions VsfmOptions::parse(Params& p) {
   VsfmOptions o;
-  o.binary = p.text("binary", o.binary);
-  if (o.binary.empty()) p.fail("binary", "names the VisualSFM executable (a path, or a name on PATH)");
-  o.calibration = p.choice("calibration", o.calibration, {"fixed", "shared", "free"});
-  o.extra_args = splitFields(p.text("extra_args", ""));
+  table().read(p, o);
   return o;
 }
 
@@ -94,7 +105,8 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   }
   const std::string nvm = (work / "model.nvm").string(), log = (work / "vsfm.log").string();
   std::vector<std::string> argv = {exe, mode, (work / "images.txt").string(), nvm};
-  argv.insert(argv.end(), o_.extra_args.begin(), o_.extra_args.end());
+  const std::vector<std::string> extra = splitFields(o_.extra_args);
+  argv.insert(argv.end(), extra.begin(), extra.end());
   ctx.progress(0, data.frames.size());
   const double t0 = monotonicSeconds();
   const int rc = runCommand(argv, log);

@@ -17,7 +17,8 @@ struct VsfmOptions {
   // fixed: the dataset's intrinsics (+k=fx,cx,fy,cy); shared: one calibration estimated for all
   // images (+shared); free: VisualSFM's own per-image estimate.
   std::string calibration = "fixed";
-  std::vector<std::string> extra_args;  // appended to the command line
+  std::string extra_args;  // appended to the command line, split at spaces
+  static const OptionTable<VsfmOptions>& table();
   static VsfmOptions parse(Params& p);
 };
 

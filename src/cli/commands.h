@@ -15,4 +15,5 @@ int cmdCompare(int argc, char** argv);
 int cmdReport(int argc, char** argv);
 int cmdModel(int argc, char** argv);
 int cmdData(int argc, char** argv);
+int cmdParams(int argc, char** argv);
 }  // namespace bench

@@ -22,7 +22,8 @@ void usage() {
                "  data list|fetch|verify|path|rm|pin    the public datasets by name: download, verify, cache\n"
                "  collect RUN_DIR                        merge a SLURM run's tasks (failures with SLURM's reason), write tables\n"
                "  eval --gt FILE --est FILE [options]    evaluate one trajectory against ground truth\n"
-               "  synth OUT_DIR [options]                generate the synthetic corridor dataset\n"
+               "  synth OUT_DIR [options]                generate a synthetic dataset (the corridor, the courtyard)\n"
+               "  params [TYPE] [--markdown]             every option of a pipeline type or of synthetic data: default, range, doc\n"
                "  summary RESULTS_DIR                    rebuild the summary tables of a results folder\n"
                "  c2m --cloud C --mesh M [options]       cloud-to-mesh distances (CloudCompare's C2M)\n"
                "  compare BASELINE NEW [--tol-...]       regression gate between two results (exit 1 on regression)\n"
@@ -45,8 +46,8 @@ int main(int argc, char** argv) {
                                                                      {"c2m", bench::cmdC2M},         {"compare", bench::cmdCompare},
                                                                      {"report", bench::cmdReport},   {"model", bench::cmdModel},
                                                                      {"data", bench::cmdData},       {"features-compare", bench::cmdFeatures},
-                                                                     {"collect", bench::cmdCollect}, {"_cell", bench::cmdCell},
-                                                                     {"_task", bench::cmdTask}};
+                                                                     {"collect", bench::cmdCollect}, {"params", bench::cmdParams},
+                                                                     {"_cell", bench::cmdCell},      {"_task", bench::cmdTask}};
   for (const auto& [name, fn] : commands)
     if (cmd == name) return bench::runCommand(name, cmd == "eval" && bench::evalOfARun(argc, argv) ? bench::cmdEvalRun : fn, argc, argv);
   if (cmd == "--version") {

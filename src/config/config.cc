@@ -107,18 +107,10 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   if (r.has("synthetic")) {
     if (d.type != "synthetic") r.fail("synthetic", "only a dataset of type synthetic takes these options");
     const YamlReader s = r.child("synthetic");
-    s.allowKeys({"scene", "frames", "width", "height", "fps", "focal", "seed", "image_noise", "depth_noise"});
-    const std::string scene = s.text("scene", d.synthetic.scene);
-    if (scene != "corridor" && scene != "courtyard") s.fail("scene", "must be corridor or courtyard, not '" + scene + "'");
-    d.synthetic = SyntheticOptions::defaultsFor(scene);  // the other keys' defaults are the scene's
-    d.synthetic.frames = static_cast<int>(s.integer("frames", d.synthetic.frames, 2, 1000000));
-    d.synthetic.width = static_cast<int>(s.integer("width", d.synthetic.width, 16, 20000));
-    d.synthetic.height = static_cast<int>(s.integer("height", d.synthetic.height, 16, 20000));
-    d.synthetic.fps = s.number("fps", d.synthetic.fps);
-    d.synthetic.focal = s.number("focal", d.synthetic.focal);
-    d.synthetic.seed = static_cast<unsigned>(s.integer("seed", d.synthetic.seed, 0, kMaxSeed));
-    d.synthetic.image_noise = s.number("image_noise", d.synthetic.image_noise);
-    d.synthetic.depth_noise = s.number("depth_noise", d.synthetic.depth_noise);
+    if (!s.isMap()) r.fail("synthetic", "must be a mapping of option: value");
+    Params p(s.toJson(), s.path(), s.keyLines());
+    d.synthetic = SyntheticOptions::read(p);
+    p.finish();
   }
   // Generated data of its own per options: two configs with one dataset name but other options
   // never regenerate each other's data.

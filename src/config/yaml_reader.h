@@ -40,6 +40,7 @@ class YamlReader {
   std::string where(const std::string& key) const;  // "file:line"
   YAML::Mark mark(const std::string& key) const;    // of the key (0-based line and column)
   std::string keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& path() const { return path_; }
 
  private:
   YAML::Node node_;
