@@ -14,17 +14,14 @@ CorridorScene makeCorridor(std::uint32_t seed) {
   CorridorScene s;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  auto addMaterial = [&](Vec3 c, double contrast) {
-    s.materials.push_back({c, contrast, static_cast<std::uint32_t>(rng())});
-    return static_cast<int>(s.materials.size() - 1);
-  };
-  const int floor_m = addMaterial({0.45, 0.40, 0.35}, 0.9);
-  const int ceil_m = addMaterial({0.85, 0.85, 0.82}, 0.6);
-  const int wall_l = addMaterial({0.75, 0.70, 0.60}, 0.9);
-  const int wall_r = addMaterial({0.60, 0.70, 0.75}, 0.9);
-  const int end_m = addMaterial({0.70, 0.60, 0.70}, 0.9);
-  const int door_m = addMaterial({0.40, 0.22, 0.10}, 0.7);
-  const int jamb_m = addMaterial({0.95, 0.95, 0.95}, 0.25);
+  auto material = [&](const Vec3& c, double contrast) { return addMaterial(s, rng, c, contrast); };
+  const int floor_m = material({0.45, 0.40, 0.35}, 0.9);
+  const int ceil_m = material({0.85, 0.85, 0.82}, 0.6);
+  const int wall_l = material({0.75, 0.70, 0.60}, 0.9);
+  const int wall_r = material({0.60, 0.70, 0.75}, 0.9);
+  const int end_m = material({0.70, 0.60, 0.70}, 0.9);
+  const int door_m = material({0.40, 0.22, 0.10}, 0.7);
+  const int jamb_m = material({0.95, 0.95, 0.95}, 0.25);
 
   const double L = s.length, W = s.width, H = s.height, hw = W / 2;
   // Floor and ceiling, normals up and down, into the corridor.
@@ -92,15 +89,7 @@ Pose corridorCameraPose(const CorridorScene& scene, double s) {
   const double yaw = 0.45 * std::sin(2 * M_PI * 1.0 * s);
   const double pitch = 0.08 * std::sin(2 * M_PI * 1.7 * s + 0.5);
   const double roll = 0.03 * std::sin(2 * M_PI * 1.1 * s);
-  // Camera axes at zero angles: z forward = +x, x right = -y, y down = -z.
-  Mat3 R0;
-  R0.col(0) = Vec3(0, -1, 0);
-  R0.col(1) = Vec3(0, 0, -1);
-  R0.col(2) = Vec3(1, 0, 0);
-  const Mat3 Rz = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
-  const Mat3 Ry = Eigen::AngleAxisd(-pitch, Vec3::UnitY()).toRotationMatrix();
-  const Mat3 Rx = Eigen::AngleAxisd(roll, Vec3::UnitX()).toRotationMatrix();
-  return makePose(Rz * Ry * Rx * R0, Vec3(x, y, z));
+  return headingPose(yaw, pitch, roll, Vec3(x, y, z));
 }
 
 }  // namespace bench

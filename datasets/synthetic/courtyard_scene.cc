@@ -10,17 +10,14 @@ CourtyardScene makeCourtyard(std::uint32_t seed) {
   s.one_sided = true;  // the facades are the insides of a closed yard, seen from within
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  auto addMaterial = [&](Vec3 c, double contrast) {
-    s.materials.push_back({c, contrast, static_cast<std::uint32_t>(rng())});
-    return static_cast<int>(s.materials.size() - 1);
-  };
-  const int ground_m = addMaterial({0.50, 0.47, 0.42}, 0.9);
+  auto material = [&](const Vec3& c, double contrast) { return addMaterial(s, rng, c, contrast); };
+  const int ground_m = material({0.50, 0.47, 0.42}, 0.9);
   // Each facade its own material: opposite walls must not look alike (the texture is anchored in
   // world coordinates, and opposite walls share their plane offset).
-  const int wall_m[4] = {addMaterial({0.78, 0.66, 0.52}, 0.9), addMaterial({0.62, 0.68, 0.74}, 0.9), addMaterial({0.74, 0.74, 0.62}, 0.9),
-                         addMaterial({0.70, 0.58, 0.62}, 0.9)};
-  const int glass_m = addMaterial({0.20, 0.24, 0.28}, 0.5);
-  const int reveal_m = addMaterial({0.90, 0.88, 0.84}, 0.35);
+  const int wall_m[4] = {material({0.78, 0.66, 0.52}, 0.9), material({0.62, 0.68, 0.74}, 0.9), material({0.74, 0.74, 0.62}, 0.9),
+                         material({0.70, 0.58, 0.62}, 0.9)};
+  const int glass_m = material({0.20, 0.24, 0.28}, 0.5);
+  const int reveal_m = material({0.90, 0.88, 0.84}, 0.35);
 
   const double X = s.half_x, Y = s.half_y, H = s.height;
   // Ground, normal up.
@@ -69,7 +66,7 @@ CourtyardScene makeCourtyard(std::uint32_t seed) {
   facade(Vec3(-X, -Y, 0), Vec3(0, 1, 0), 2 * Y, wall_m[3]);  // west wall, facing east
   // Planters along the walls: boxes (four sides and a top, facing out) that stand in front of
   // the facades, so that no view is one plane.
-  const int planter_m = addMaterial({0.45, 0.52, 0.38}, 0.9);
+  const int planter_m = material({0.45, 0.52, 0.38}, 0.9);
   auto box = [&](const Vec3& lo, const Vec3& size) {
     const Vec3 ex(size.x(), 0, 0), ey(0, size.y(), 0), ez(0, 0, size.z());
     s.quads.push_back({lo, ez, ey, planter_m, false});       // x = lo, normal -x
@@ -107,15 +104,7 @@ Pose courtyardCameraPose(const CourtyardScene& scene, double s) {
   const double yaw = a + 0.1 * std::sin(3 * a);
   const double pitch = 0.1 + 0.05 * std::sin(2 * a + 1.0);
   const double roll = 0.03 * std::sin(4 * a);
-  // Camera axes at zero angles: z forward = +x, x right = -y, y down = -z.
-  Mat3 R0;
-  R0.col(0) = Vec3(0, -1, 0);
-  R0.col(1) = Vec3(0, 0, -1);
-  R0.col(2) = Vec3(1, 0, 0);
-  const Mat3 Rz = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
-  const Mat3 Ry = Eigen::AngleAxisd(-pitch, Vec3::UnitY()).toRotationMatrix();
-  const Mat3 Rx = Eigen::AngleAxisd(roll, Vec3::UnitX()).toRotationMatrix();
-  return makePose(Rz * Ry * Rx * R0, c);
+  return headingPose(yaw, pitch, roll, c);
 }
 
 }  // namespace bench

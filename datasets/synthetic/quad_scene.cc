@@ -1,6 +1,7 @@
 #include "datasets/synthetic/quad_scene.h"
 
 #include <algorithm>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace bench {
@@ -31,6 +32,23 @@ double valueNoise(double x, double y, std::uint32_t seed) {
 }
 
 }  // namespace
+
+int addMaterial(QuadScene& scene, std::mt19937& rng, const Vec3& color, double contrast) {
+  scene.materials.push_back({color, contrast, static_cast<std::uint32_t>(rng())});
+  return static_cast<int>(scene.materials.size() - 1);
+}
+
+Pose headingPose(double yaw, double pitch, double roll, const Vec3& centre) {
+  // Camera axes at zero angles: z forward = +x, x right = -y, y down = -z.
+  Mat3 R0;
+  R0.col(0) = Vec3(0, -1, 0);
+  R0.col(1) = Vec3(0, 0, -1);
+  R0.col(2) = Vec3(1, 0, 0);
+  const Mat3 Rz = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  const Mat3 Ry = Eigen::AngleAxisd(-pitch, Vec3::UnitY()).toRotationMatrix();
+  const Mat3 Rx = Eigen::AngleAxisd(roll, Vec3::UnitX()).toRotationMatrix();
+  return makePose(Rz * Ry * Rx * R0, centre);
+}
 
 Vec3 shade(const Material& m, double u, double v, double footprint) {
   // Fades a feature of size lambda out as it nears the pixel footprint (no aliasing far away).

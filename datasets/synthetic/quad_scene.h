@@ -2,6 +2,7 @@
 // What the synthetic scenes are made of: textured rectangles (quads) and their materials, and the
 // band-limited procedural texture the renderer paints them with. Geometry only; no I/O.
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "src/core/geometry.h"
@@ -30,6 +31,13 @@ struct QuadScene {
   // renderer may skip the quads a camera sees from behind.
   bool one_sided = false;
 };
+
+// Adds a material with the next seed from rng; returns its index.
+int addMaterial(QuadScene& scene, std::mt19937& rng, const Vec3& color, double contrast);
+
+// Camera-to-world pose of a camera at `centre` with heading `yaw` about +z (0: looking along +x),
+// `pitch` up and `roll` about its optical axis; OpenCV camera axes (x right, y down, z forward).
+Pose headingPose(double yaw, double pitch, double roll, const Vec3& centre);
 
 // Albedo of a material at surface coordinates (u, v) in metres, band-limited to features larger
 // than `footprint` metres (the size of a pixel there), so that distant texture does not alias.
