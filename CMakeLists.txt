@@ -97,6 +97,7 @@ add_library(bench_io STATIC
   src/io/trajectory_io.cc
   src/io/ply.cc
   src/io/metrics_json.cc
+  src/io/eval_options.cc
   src/io/colmap_model.cc
   src/io/nvm.cc
   src/io/mesh_io.cc

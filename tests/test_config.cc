@@ -223,3 +223,84 @@ TEST(Config, ZeroQuaternionInModelTransformIsAnError) {
 
 }  // namespace
 }  // namespace bench
+
+namespace bench {
+namespace {
+
+// The evaluation options come from one table (src/io/eval_options.h): the JSON a run keeps is the
+// one runs were made with before the table (their identity, and --resume, depend on it), every
+// option round-trips, and range errors name file:line and the key, nested ones included.
+TEST(EvalOptionTable, JsonIsTheRunsIdentityAndEveryOptionRoundTrips) {
+  EXPECT_EQ(evalOptionsToJson(EvalOptions()).dump(),
+            R"({"alignment":"sim3","association":"evo","kitti_segments":false,"max_diff":0.01,"n_to_align":-1,)"
+            R"("rpe":{"all_pairs":false,"delta":1.0,"rel_tol":0.1,"unit":"frames"}})");
+  EvalOptions o;
+  o.alignment = Alignment::Se3;
+  o.rotation_fit = RotationFit::Orientations;
+  o.rotation_offset = RotationOffset::Estimate;
+  o.robust.threshold = 0.2;
+  o.time_offset = EvalOptions::TimeOffset::Given;
+  o.time_offset_s = -0.25;
+  o.offset_range = 2;
+  o.relative_lengths = {1, 2.5};
+  o.pose_auc = o.completeness = o.kitti_segments = o.rpe.all_pairs = true;
+  o.auc_thresholds_m = {0.1};
+  o.auc_thresholds_deg = {3, 6};
+  o.coverage_thresholds_m = {0.02};
+  o.n_to_align = 7;
+  o.association = AssociationMode::Tum;
+  o.max_diff = 0.02;
+  o.rpe.delta = 2;
+  o.rpe.unit = DeltaUnit::Meters;
+  o.rpe.rel_tol = 0.3;
+  const nlohmann::json j = evalOptionsToJson(o);
+  EXPECT_EQ(j.dump(),
+            R"({"align_rotation":"orientations","alignment":"se3","association":"tum","completeness":true,"coverage_thresholds_m":[0.02],)"
+            R"("kitti_segments":true,"max_diff":0.02,"n_to_align":7,"offset_range":2.0,"pose_auc":true,"pose_auc_thresholds_deg":[3.0,6.0],)"
+            R"("pose_auc_thresholds_m":[0.1],"relative_lengths":[1.0,2.5],"robust_threshold":0.2,"rotation_offset":"estimate",)"
+            R"("rpe":{"all_pairs":true,"delta":2.0,"rel_tol":0.3,"unit":"m"},"time_offset":"-0.25"})");
+  EXPECT_EQ(evalOptionsToJson(evalOptionsFromJson(j)), j);
+  // Each option on its own, read back from the JSON, changes that option only.
+  for (const EvalOption& e : evalOptionTable()) {
+    nlohmann::json one = evalOptionsToJson(EvalOptions());
+    const nlohmann::json v = e.get(o);
+    if (e.key.rfind("rpe.", 0) == 0)
+      one["rpe"][e.key.substr(4)] = v;
+    else
+      one[e.key] = v;
+    EXPECT_EQ(e.get(evalOptionsFromJson(one)), v) << e.key;
+  }
+  nlohmann::json a = evalOptionsToJson(EvalOptions());
+  a["relative_lengths"] = "auto";
+  EXPECT_TRUE(evalOptionsFromJson(a).relative_lengths_auto);
+}
+
+TEST(EvalOptionTable, ConfigErrorsNameFileLineAndKey) {
+  auto errorWith = [](const std::string& evaluation) {
+    std::string y = kGood;
+    y.replace(y.find("evaluation:"), std::string::npos, "evaluation:\n" + evaluation);
+    return errorOf(y);
+  };
+  EXPECT_NE(errorWith("  offset_range: 0\n").find("c.yaml:13: evaluation.offset_range: offset_range must be above 0, not 0"), std::string::npos)
+      << errorWith("  offset_range: 0\n");
+  const std::string nested = errorWith("  alignment: se3\n  rpe:\n    delta: 1\n    rel_tol: -1\n");
+  EXPECT_NE(nested.find("c.yaml:16: evaluation.rpe.rel_tol: rpe.rel_tol must be at least 0, not -1"), std::string::npos) << nested;
+  const std::string typo = errorWith("  rpe:\n    dleta: 1\n");
+  EXPECT_NE(typo.find("c.yaml:14: evaluation.rpe.dleta: unknown key (known: delta, unit, all_pairs, rel_tol)"), std::string::npos) << typo;
+  const std::string frames = errorWith("  rpe: {delta: 1.5}\n");
+  EXPECT_NE(frames.find("c.yaml:13: evaluation.rpe.delta: rpe.delta in frames must be a whole number"), std::string::npos) << frames;
+  const std::string across = errorWith("  alignment: none\n  alignment_robust: ransac\n");
+  EXPECT_NE(across.find("c.yaml:14: evaluation.alignment_robust: alignment_robust needs an alignment"), std::string::npos) << across;
+  const std::string list = errorWith("  pose_auc_thresholds_m: [0.1, -2]\n");
+  EXPECT_NE(list.find("c.yaml:13: evaluation.pose_auc_thresholds_m: pose_auc_thresholds_m must be positive numbers, not -2"), std::string::npos)
+      << list;
+  const RunConfig c = parseConfig(std::string(kGood).replace(std::string(kGood).find("evaluation:"), std::string::npos,
+                                                             "evaluation:\n  time_offset: 0.5\n  relative_lengths: auto\n"),
+                                  "c.yaml");
+  EXPECT_EQ(c.eval.time_offset, EvalOptions::TimeOffset::Given);
+  EXPECT_EQ(c.eval.time_offset_s, 0.5);
+  EXPECT_TRUE(c.eval.relative_lengths_auto);
+}
+
+}  // namespace
+}  // namespace bench

@@ -457,6 +457,16 @@ TEST(Runner, BenchEvalCommandLine) {
   const CliRun sideways = bench({"eval", "--gt", gt_file, "--est", est_file, "--align-rotation", "sideways"}, d + "/sideways.log");
   EXPECT_EQ(sideways.code, 2);
   EXPECT_NE(sideways.output.find("align_rotation must be positions or orientations"), std::string::npos) << sideways.output;
+  // The flags are the evaluation options' table: its ranges, and the options a config has.
+  const CliRun negative = bench({"eval", "--gt", gt_file, "--est", est_file, "--max-diff", "-1"}, d + "/negative.log");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_NE(negative.output.find("--max-diff: max_diff must be at least 0, not -1"), std::string::npos) << negative.output;
+  o = EvalOptions();
+  o.pose_auc = true;
+  o.auc_thresholds_m = {0.001, 0.003};
+  const nlohmann::json auc = cli({"--pose-auc", "--pose-auc-thresholds-m", "0.001,0.003"}, "auc");
+  expectSame(auc, evaluate(gt, est_read, o), "pose AUC thresholds");
+  EXPECT_EQ(auc["pose_auc"]["absolute"]["thresholds_m"], nlohmann::json({0.001, 0.003})) << auc["pose_auc"].dump();
 }
 
 // A pipeline whose camera is 5 degrees off the ground truth's body frame: the warning reaches

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <opencv2/calib3d.hpp>
 #include <random>
+#include <set>
 
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
@@ -179,6 +180,50 @@ TEST(SfmGeometry, AmbiguousTracksAreDropped) {
     EXPECT_EQ(obs.size(), 4u);
     for (const auto& [img, kp] : obs) EXPECT_GE(kp, 80) << "a point from an ambiguous component";
   }
+}
+
+TEST(SfmGeometry, AmbiguousTracksAreResolvedByGeometry) {
+  // The scene of AmbiguousTracksAreDropped with resolve_ambiguous: each of the 40 components
+  // holds two points (p and p + 1, four views each) joined by one wrong match; both are found,
+  // every observation of a point is a feature of that point, and none is used twice.
+  const Scene s = makeScene(300, 4, 11);
+  std::vector<std::vector<Eigen::Vector2d>> kps(4);
+  std::mt19937 rng(12);
+  std::normal_distribution<double> N(0, 0.2);
+  for (int c = 0; c < 4; ++c)
+    for (const Vec3& X : s.points)
+      kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], X) + Eigen::Vector2d(N(rng), N(rng)));
+  std::vector<VerifiedPair> pairs;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) {
+      VerifiedPair vp{a, b, {}};
+      for (int p = 0; p < 300; ++p) vp.matches.emplace_back(p, p);
+      if (a == 2 && b == 3)
+        for (int p = 0; p < 80; p += 2) vp.matches.emplace_back(p, p + 1);
+      pairs.push_back(vp);
+    }
+  IncrementalOptions o;
+  o.min_angle_deg = 1.0;
+  o.resolve_ambiguous = true;
+  const Reconstruction r = reconstructIncremental(kps, pairs, kK, o);
+  EXPECT_EQ(r.ambiguous_tracks, 40);
+  ASSERT_EQ(std::count(r.registered.begin(), r.registered.end(), 1), 4);
+  EXPECT_GE(r.points.size(), 295u);
+  EXPECT_LE(r.points.size(), 300u);
+  EXPECT_GE(r.resolved_points, 76);
+  std::set<std::pair<int, int>> seen;
+  int from_components = 0;
+  for (const auto& obs : r.point_obs) {
+    EXPECT_EQ(obs.size(), 4u);
+    std::set<int> imgs;
+    for (const auto& [img, kp] : obs) {
+      EXPECT_EQ(kp, obs.front().second) << "a point holds features of two scene points";
+      EXPECT_TRUE(imgs.insert(img).second) << "two features of one image in a point";
+      EXPECT_TRUE(seen.insert({img, kp}).second) << "a feature in two points";
+    }
+    from_components += obs.front().second < 80;
+  }
+  EXPECT_GE(from_components, 76);
 }
 
 TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {

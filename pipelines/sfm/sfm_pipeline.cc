@@ -95,7 +95,10 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
               "weight observations by 1 / (keypoint scale / 1.2) in bundle adjustment")
           .boolean(
               "complete_tracks", [](O& o) -> bool& { return o.mapping.complete_tracks; },
-              "after each global adjustment, add back the track observations that fit their point");
+              "after each global adjustment, add back the track observations that fit their point")
+          .boolean(
+              "resolve_ambiguous", [](O& o) -> bool& { return o.mapping.resolve_ambiguous; },
+              "keep a match component with two features of one image and split it by geometry into points, instead of dropping it");
   return t;
 }
 
@@ -269,6 +272,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   out.extra["retriangulated_tracks"] = rec.retriangulated;
   out.extra["completed_observations"] = rec.completed;
   out.extra["ambiguous_tracks"] = rec.ambiguous_tracks;
+  if (o_.mapping.resolve_ambiguous) out.extra["resolved_points"] = rec.resolved_points;
   // Cumulative time per registered camera (the comparison paper's Figure 17), from the run's start.
   const double before_mapping = [&] {
     double s = 0;

@@ -1,39 +1,22 @@
 #include "src/cli/eval_flags.h"
 
-#include <cstdlib>
+#include <set>
 #include <stdexcept>
 #include <string>
 
+#include "src/io/eval_options.h"
 #include "src/util/error.h"
-#include "src/util/text.h"
 
 namespace bench {
 
+// The evaluation options' flags come from their table (src/io/eval_options.h): a boolean option
+// is a switch, every other takes a value.
 Args evalArgs(int argc, char** argv) {
-  return Args(argc, argv, 2, {"json", "all-pairs", "kitti-segments", "pose-auc", "completeness"},
-              {"gt",
-               "est",
-               "gt-format",
-               "est-format",
-               "gt-times",
-               "est-times",
-               "align",
-               "n-to-align",
-               "association",
-               "max-diff",
-               "delta",
-               "delta-unit",
-               "expected-frames",
-               "run",
-               "out",
-               "align-rotation",
-               "rotation-offset",
-               "rel-tol",
-               "robust",
-               "robust-threshold",
-               "time-offset",
-               "offset-range",
-               "lengths"});
+  std::set<std::string> switches = {"json"};
+  std::set<std::string> valued = {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "expected-frames", "run", "out"};
+  for (const EvalOption& e : evalOptionTable())
+    if (!e.flag.empty()) (e.type == "boolean" ? switches : valued).insert(e.flag);
+  return Args(argc, argv, 2, switches, valued);
 }
 
 bool evalOfARun(int argc, char** argv) {
@@ -43,39 +26,50 @@ bool evalOfARun(int argc, char** argv) {
 }
 
 void applyEvalFlags(const Args& a, EvalOptions& o) {
-  try {
-    if (a.has("align")) o.alignment = parseAlignment(a.text("align", ""));
-    if (a.has("align-rotation")) o.rotation_fit = parseRotationFit(a.text("align-rotation", ""));
-    if (a.has("rotation-offset")) o.rotation_offset = parseRotationOffset(a.text("rotation-offset", ""));
-    if (a.has("robust")) o.robust.method = parseRobustMethod(a.text("robust", ""));
-    if (a.has("time-offset")) parseTimeOffset(a.text("time-offset", ""), o);
-    if (a.has("lengths")) {
-      const std::string v = a.text("lengths", "");
-      o.relative_lengths.clear();
-      o.relative_lengths_auto = v == "auto";
-      if (!o.relative_lengths_auto)
-        for (const std::string& f : splitFields(v, true)) {
-          char* end = nullptr;
-          const double x = std::strtod(f.c_str(), &end);
-          if (f.empty() || end != f.c_str() + f.size()) throw Error("--lengths: '" + f + "' is not a length in metres (auto, or e.g. 1,2,5)");
-          o.relative_lengths.push_back(x);
-        }
+  for (const EvalOption& e : evalOptionTable()) {
+    if (e.flag.empty()) continue;
+    try {
+      if (e.type == "boolean") {
+        if (a.flag(e.flag)) e.set(o, true);
+      } else if (a.has(e.flag)) {
+        e.set(o, flagValue(a.text(e.flag, "")));
+      }
+    } catch (const std::invalid_argument& x) {
+      throw Error("--" + e.flag + ": " + x.what());
     }
-    if (a.has("association")) o.association = parseAssociation(a.text("association", ""));
-    if (a.has("delta-unit")) o.rpe.unit = parseDeltaUnit(a.text("delta-unit", ""));
-  } catch (const std::invalid_argument& e) {
-    throw Error(e.what());
   }
-  o.n_to_align = static_cast<long>(a.integer("n-to-align", o.n_to_align, -1, 1000000000000LL));
-  o.max_diff = a.number("max-diff", o.max_diff);
-  o.rpe.delta = a.number("delta", o.rpe.delta);
-  o.rpe.rel_tol = a.number("rel-tol", o.rpe.rel_tol);
-  o.robust.threshold = a.number("robust-threshold", o.robust.threshold);
-  o.offset_range = a.number("offset-range", o.offset_range);
-  if (a.flag("all-pairs")) o.rpe.all_pairs = true;
-  if (a.flag("kitti-segments")) o.kitti_segments = true;
-  if (a.flag("pose-auc")) o.pose_auc = true;
-  if (a.flag("completeness")) o.completeness = true;
+}
+
+std::string evalFlagsHelp() {
+  constexpr std::size_t kColumn = 36, kWidth = 118;
+  std::string s;
+  for (const EvalOption& e : evalOptionTable()) {
+    if (e.flag.empty()) continue;
+    std::string value = e.type == "choice" || e.type == "text" ? e.range : e.type == "list" ? "A,B,..." : "X";
+    if (e.type == "list" && e.range.rfind("auto", 0) == 0) value = "auto|" + value;
+    for (std::size_t at; (at = value.find(" | ")) != std::string::npos;) value.replace(at, 3, "|");
+    std::string line = "  --" + e.flag + (e.type == "boolean" ? "" : " " + value);
+    line += line.size() < kColumn ? std::string(kColumn - line.size(), ' ') : "\n" + std::string(kColumn, ' ');
+    const std::string doc =
+        e.doc + (e.unit.empty() ? "" : " [" + e.unit + "]") + (e.type == "boolean" ? "" : " (default " + evalOptionDefault(e) + ")");
+    // The doc wrapped at word boundaries under its column.
+    std::size_t col = line.size() - line.rfind('\n') - 1;
+    for (std::size_t i = 0; i < doc.size();) {
+      std::size_t j = doc.find(' ', i);
+      if (j == std::string::npos) j = doc.size();
+      if (col > kColumn && col + (j - i) > kWidth) {
+        if (line.back() == ' ') line.pop_back();
+        line += "\n" + std::string(kColumn, ' ');
+        col = kColumn;
+      }
+      line += doc.substr(i, j - i) + (j < doc.size() ? " " : "");
+      col += j - i + 1;
+      i = j + 1;
+    }
+    if (line.back() == ' ') line.pop_back();
+    s += line + "\n";
+  }
+  return s;
 }
 
 }  // namespace bench

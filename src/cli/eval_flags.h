@@ -4,10 +4,14 @@
 #include "src/cli/args.h"
 #include "src/core/evaluate.h"
 
+#include <string>
+
 namespace bench {
 Args evalArgs(int argc, char** argv);
 // The evaluation flags over `o` (the defaults, or the options a run was made with).
 void applyEvalFlags(const Args& a, EvalOptions& o);
+// The evaluation flags of `bench eval --help`, from the options' table.
+std::string evalFlagsHelp();
 // `bench eval --run DIR`: re-evaluating a run folder.
 bool evalOfARun(int argc, char** argv);
 }  // namespace bench

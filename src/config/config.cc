@@ -256,78 +256,8 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 }
 
 EvalOptions parseEvaluation(const YamlReader& r) {
-  r.allowKeys({"alignment", "align_rotation", "rotation_offset", "alignment_robust", "robust_threshold", "time_offset", "offset_range",
-               "relative_lengths", "pose_auc", "pose_auc_thresholds_m", "pose_auc_thresholds_deg", "completeness", "coverage_thresholds_m",
-               "n_to_align", "association", "max_diff", "rpe", "kitti_segments"});
-  EvalOptions o;
-  try {
-    o.alignment = parseAlignment(r.text("alignment", "sim3"));
-  } catch (const std::exception& e) {
-    r.fail("alignment", e.what());
-  }
-  try {
-    o.rotation_fit = parseRotationFit(r.text("align_rotation", "positions"));
-  } catch (const std::exception& e) {
-    r.fail("align_rotation", e.what());
-  }
-  try {
-    o.rotation_offset = parseRotationOffset(r.text("rotation_offset", "none"));
-  } catch (const std::exception& e) {
-    r.fail("rotation_offset", e.what());
-  }
-  try {
-    o.robust.method = parseRobustMethod(r.text("alignment_robust", "none"));
-  } catch (const std::exception& e) {
-    r.fail("alignment_robust", e.what());
-  }
-  o.robust.threshold = r.number("robust_threshold", 0.0);
-  try {
-    parseTimeOffset(r.text("time_offset", "none"), o);
-  } catch (const std::exception& e) {
-    r.fail("time_offset", e.what());
-  }
-  o.offset_range = r.number("offset_range", 0.5);
-  o.pose_auc = r.boolean("pose_auc", false);
-  o.completeness = r.boolean("completeness", false);
-  if (r.has("coverage_thresholds_m")) o.coverage_thresholds_m = r.numbers("coverage_thresholds_m");
-  if (r.has("pose_auc_thresholds_m")) o.auc_thresholds_m = r.numbers("pose_auc_thresholds_m");
-  if (r.has("pose_auc_thresholds_deg")) o.auc_thresholds_deg = r.numbers("pose_auc_thresholds_deg");
-  if (r.has("relative_lengths")) {
-    const YamlReader l = r.child("relative_lengths");
-    if (l.isSequence()) {
-      o.relative_lengths = r.numbers("relative_lengths");
-    } else if (r.text("relative_lengths", "") == "auto") {
-      o.relative_lengths_auto = true;
-    } else {
-      r.fail("relative_lengths", "must be auto (10-50 % of the path, as rpg) or a list of lengths in metres");
-    }
-  }
-  o.n_to_align = static_cast<long>(r.integer("n_to_align", -1, -1, 1000000000000LL));
-  try {
-    o.association = parseAssociation(r.text("association", "evo"));
-  } catch (const std::exception& e) {
-    r.fail("association", e.what());
-  }
-  o.max_diff = r.number("max_diff", 0.01);
-  o.kitti_segments = r.boolean("kitti_segments", false);
-  if (r.has("rpe")) {
-    const YamlReader p = r.child("rpe");
-    p.allowKeys({"delta", "unit", "all_pairs", "rel_tol"});
-    o.rpe.delta = p.number("delta", 1.0);
-    try {
-      o.rpe.unit = parseDeltaUnit(p.text("unit", "frames"));
-    } catch (const std::exception& e) {
-      p.fail("unit", e.what());
-    }
-    o.rpe.all_pairs = p.boolean("all_pairs", false);
-    o.rpe.rel_tol = p.number("rel_tol", 0.1);
-  }
-  try {
-    o.validate();
-  } catch (const std::exception& e) {
-    throw Error(r.where("") + ": evaluation: " + e.what());
-  }
-  return o;
+  if (!r.isMap() && !r.toJson().is_null()) r.fail("", "must be a mapping of key: value");
+  return readEvalOptions(r.toJson(), r.path(), r.keyLines(), r.has("rpe") ? r.child("rpe").keyLines() : std::map<std::string, std::string>());
 }
 
 }  // namespace
@@ -423,64 +353,6 @@ PipelineSpec PipelineSpec::fromJson(const nlohmann::json& j) {
     p.sweep = j["sweep"].at("params");
   }
   return p;
-}
-
-nlohmann::json evalOptionsToJson(const EvalOptions& o) {
-  nlohmann::json j = {{"alignment", toString(o.alignment)},
-                      {"n_to_align", o.n_to_align},
-                      {"association", toString(o.association)},
-                      {"max_diff", o.max_diff},
-                      {"kitti_segments", o.kitti_segments},
-                      {"rpe", {{"delta", o.rpe.delta}, {"unit", toString(o.rpe.unit)}, {"all_pairs", o.rpe.all_pairs}, {"rel_tol", o.rpe.rel_tol}}}};
-  // Written only when not the default, so that runs made before these options existed keep
-  // their identity (and --resume keeps them).
-  if (o.rotation_fit != RotationFit::Positions) j["align_rotation"] = toString(o.rotation_fit);
-  if (o.rotation_offset != RotationOffset::None) j["rotation_offset"] = toString(o.rotation_offset);
-  if (o.robust.method != RobustMethod::None) j["alignment_robust"] = toString(o.robust.method);
-  if (o.robust.threshold != 0) j["robust_threshold"] = o.robust.threshold;
-  if (o.time_offset != EvalOptions::TimeOffset::None) j["time_offset"] = timeOffsetText(o);
-  if (o.offset_range != 0.5) j["offset_range"] = o.offset_range;
-  if (o.relative_lengths_auto)
-    j["relative_lengths"] = "auto";
-  else if (!o.relative_lengths.empty())
-    j["relative_lengths"] = o.relative_lengths;
-  if (o.pose_auc) j["pose_auc"] = true;
-  if (o.completeness) j["completeness"] = true;
-  if (o.coverage_thresholds_m != EvalOptions().coverage_thresholds_m) j["coverage_thresholds_m"] = o.coverage_thresholds_m;
-  if (o.auc_thresholds_m != defaultAbsThresholds()) j["pose_auc_thresholds_m"] = o.auc_thresholds_m;
-  if (o.auc_thresholds_deg != defaultRelThresholds()) j["pose_auc_thresholds_deg"] = o.auc_thresholds_deg;
-  return j;
-}
-
-EvalOptions evalOptionsFromJson(const nlohmann::json& j) {
-  EvalOptions o;
-  o.alignment = parseAlignment(j.at("alignment"));
-  o.rotation_fit = parseRotationFit(j.value("align_rotation", "positions"));
-  o.rotation_offset = parseRotationOffset(j.value("rotation_offset", "none"));
-  o.robust.method = parseRobustMethod(j.value("alignment_robust", "none"));
-  o.robust.threshold = j.value("robust_threshold", 0.0);
-  parseTimeOffset(j.value("time_offset", "none"), o);
-  o.offset_range = j.value("offset_range", 0.5);
-  o.pose_auc = j.value("pose_auc", false);
-  o.completeness = j.value("completeness", false);
-  o.coverage_thresholds_m = j.value("coverage_thresholds_m", EvalOptions().coverage_thresholds_m);
-  o.auc_thresholds_m = j.value("pose_auc_thresholds_m", defaultAbsThresholds());
-  o.auc_thresholds_deg = j.value("pose_auc_thresholds_deg", defaultRelThresholds());
-  if (j.contains("relative_lengths")) {
-    if (j["relative_lengths"].is_string())
-      o.relative_lengths_auto = true;
-    else
-      o.relative_lengths = j["relative_lengths"].get<std::vector<double>>();
-  }
-  o.n_to_align = j.at("n_to_align");
-  o.association = parseAssociation(j.at("association"));
-  o.max_diff = j.at("max_diff");
-  o.kitti_segments = j.value("kitti_segments", false);
-  o.rpe.delta = j.at("rpe").at("delta");
-  o.rpe.unit = parseDeltaUnit(j.at("rpe").at("unit"));
-  o.rpe.all_pairs = j.at("rpe").at("all_pairs");
-  o.rpe.rel_tol = j.at("rpe").value("rel_tol", 0.1);
-  return o;
 }
 
 }  // namespace bench

@@ -9,6 +9,7 @@
 
 #include "datasets/dataset_spec.h"
 #include "src/core/evaluate.h"
+#include "src/io/eval_options.h"
 #include "src/runner/slurm_options.h"
 #include "src/util/params.h"
 
@@ -60,8 +61,5 @@ RunConfig parseConfig(const std::string& yaml_text, const std::string& file_name
 // them without building pipelines).
 using ParamsCheck = std::function<void(const std::string& type, Params params)>;
 RunConfig parseConfigWith(const std::string& yaml_text, const std::string& file_name, const ParamsCheck& check);
-
-nlohmann::json evalOptionsToJson(const EvalOptions& o);
-EvalOptions evalOptionsFromJson(const nlohmann::json& j);
 
 }  // namespace bench

@@ -39,9 +39,9 @@ void checkOrientations(const std::vector<Mat3>& est, const std::vector<Mat3>& gt
 void EvalOptions::validate() const {
   if (n_to_align == 0 || n_to_align < -1) throw std::invalid_argument("n_to_align must be -1 (all) or a positive count");
   if (association != AssociationMode::Index && !(max_diff > 0)) throw std::invalid_argument("max_diff must be a positive number of seconds");
-  if (!(rpe.delta > 0)) throw std::invalid_argument("rpe delta must be positive");
-  if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta) throw std::invalid_argument("rpe delta in frames must be a whole number");
-  if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe rel_tol must be non-negative");
+  if (!(rpe.delta > 0)) throw std::invalid_argument("rpe.delta must be positive");
+  if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta) throw std::invalid_argument("rpe.delta in frames must be a whole number");
+  if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe.rel_tol must be non-negative");
   for (const auto* list : {&auc_thresholds_m, &auc_thresholds_deg, &coverage_thresholds_m})
     for (double t : *list)
       if (!(t > 0) || !std::isfinite(t)) throw std::invalid_argument("pose AUC thresholds must be positive numbers");

@@ -6,8 +6,10 @@
 #include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
+#include <random>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 namespace bench {
 namespace {
@@ -112,22 +114,30 @@ class Mapper {
     // component is dropped (measured: keeping its strongest-pair-first parts instead adds 60 %
     // more points on the synthetic corridor's repeated texture, 24 % more ATE, twice the
     // adjustment time; neutral on Strecha).
+    // With resolve_ambiguous the component is kept instead, and its points are found by their
+    // geometry once its images are registered (triangulateAmbiguous): each point is the largest
+    // subset of its features, one per image, that one 3D point explains.
     std::vector<std::vector<std::pair<int, int>>> kept;
     for (auto& t : tracks_) {
       if (t.size() < 2) continue;
       std::set<int> imgs;
       bool ok = true;
-      for (const auto& ob : t) ok = ok && imgs.insert(ob.first).second;
+      for (const auto& ob : t) ok = imgs.insert(ob.first).second && ok;
       if (!ok) {
         ++rec_.ambiguous_tracks;
-        continue;
+        // A component with many features per image is a chain through repeated texture, not a
+        // few tracks joined by a wrong match: too many hypotheses, and little to find in it.
+        if (!o_.resolve_ambiguous || imgs.size() < 2 || t.size() > 3 * imgs.size()) continue;
+        ambiguous_.push_back(1);
+      } else {
+        ambiguous_.push_back(0);
       }
       kept.push_back(t);
     }
     tracks_ = std::move(kept);
     for (std::size_t t = 0; t < tracks_.size(); ++t)
       for (const auto& ob : tracks_[t]) track_of_[static_cast<std::size_t>(id(ob.first, ob.second))] = static_cast<int>(t);
-    track_point_.assign(tracks_.size(), -1);
+    track_points_.assign(tracks_.size(), {});
   }
 
   bool initialise() {
@@ -168,7 +178,7 @@ class Mapper {
 
   void resetModel() {
     std::fill(rec_.registered.begin(), rec_.registered.end(), 0);
-    std::fill(track_point_.begin(), track_point_.end(), -1);
+    for (auto& tp : track_points_) tp.clear();
     rec_.points.clear();
     rec_.point_obs.clear();
     point_track_.clear();
@@ -181,7 +191,7 @@ class Mapper {
       int n = 0;
       for (int k = 0; k < static_cast<int>(kps_[i].size()); ++k) {
         const int t = track_of_[static_cast<std::size_t>(id(static_cast<int>(i), k))];
-        if (t >= 0 && track_point_[static_cast<std::size_t>(t)] >= 0) ++n;
+        if (t >= 0 && !track_points_[static_cast<std::size_t>(t)].empty()) ++n;
       }
       if (n > best_n) {
         best_n = n;
@@ -194,15 +204,18 @@ class Mapper {
   bool registerImage(int img) {
     std::vector<cv::Point3d> obj;
     std::vector<cv::Point2d> pix;
-    std::vector<int> kp_of;
+    std::vector<int> kp_of, point_of;  // per 2D-3D match: keypoint and point (an ambiguous track's keypoint has one per point)
     for (int k = 0; k < static_cast<int>(kps_[static_cast<std::size_t>(img)].size()); ++k) {
       const int t = track_of_[static_cast<std::size_t>(id(img, k))];
-      if (t < 0 || track_point_[static_cast<std::size_t>(t)] < 0) continue;
-      const Vec3& X = rec_.points[static_cast<std::size_t>(track_point_[static_cast<std::size_t>(t)])];
-      obj.emplace_back(X.x(), X.y(), X.z());
-      const auto& p = kps_[static_cast<std::size_t>(img)][static_cast<std::size_t>(k)];
-      pix.emplace_back(p.x(), p.y());
-      kp_of.push_back(k);
+      if (t < 0) continue;
+      for (int pt : track_points_[static_cast<std::size_t>(t)]) {
+        const Vec3& X = rec_.points[static_cast<std::size_t>(pt)];
+        obj.emplace_back(X.x(), X.y(), X.z());
+        const auto& p = kps_[static_cast<std::size_t>(img)][static_cast<std::size_t>(k)];
+        pix.emplace_back(p.x(), p.y());
+        kp_of.push_back(k);
+        point_of.push_back(pt);
+      }
     }
     if (static_cast<int>(obj.size()) < o_.min_pnp_inliers) {
       rec_.failure[static_cast<std::size_t>(img)] = "too few 2D-3D matches (" + std::to_string(obj.size()) + ")";
@@ -217,17 +230,26 @@ class Mapper {
     }
     rec_.poses[static_cast<std::size_t>(img)] = pnp.pose;
     rec_.registered[static_cast<std::size_t>(img)] = 1;
-    // Attach the image's inlier observations to their points.
+    // Attach the image's inlier observations to their points: one keypoint per point and one
+    // point per keypoint, the closest first (only an ambiguous track's inliers can compete).
+    std::vector<std::tuple<double, int, int>> cand;  // (error, point, keypoint)
     for (int r : pnp.inliers) {
-      const int k = kp_of[static_cast<std::size_t>(r)];
-      const int t = track_of_[static_cast<std::size_t>(id(img, k))];
-      rec_.point_obs[static_cast<std::size_t>(track_point_[static_cast<std::size_t>(t)])].push_back({img, k});
+      const int k = kp_of[static_cast<std::size_t>(r)], pt = point_of[static_cast<std::size_t>(r)];
+      cand.emplace_back(reprojectionError(pnp.pose, rec_.K, rec_.points[static_cast<std::size_t>(pt)],
+                                          kps_[static_cast<std::size_t>(img)][static_cast<std::size_t>(k)]),
+                        pt, k);
     }
+    std::stable_sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); });
+    std::set<int> used_points, used_kps;
+    for (const auto& [e, pt, k] : cand)
+      if (used_points.insert(pt).second && used_kps.insert(k).second) rec_.point_obs[static_cast<std::size_t>(pt)].push_back({img, k});
     return true;
   }
 
   // Tries to triangulate one track from its registered observations; returns the point index.
   int triangulateTrack(int t, double min_angle_rad) {
+    if (ambiguous_[static_cast<std::size_t>(t)]) return triangulateAmbiguous(t, min_angle_rad);
+    if (!track_points_[static_cast<std::size_t>(t)].empty()) return -1;
     std::vector<CameraPose> poses;
     std::vector<Eigen::Vector2d> px;
     std::vector<std::pair<int, int>> obs;
@@ -247,12 +269,102 @@ class Mapper {
     for (std::size_t i = 0; i < poses.size(); ++i)
       if (poses[i].toCamera(X).z() > 0 && reprojectionError(poses[i], rec_.K, X, px[i]) < o_.reproj_px) good.push_back(obs[i]);
     if (good.size() < 2) return -1;
+    return addPoint(t, X, std::move(good));
+  }
+
+  int addPoint(int t, const Vec3& X, std::vector<std::pair<int, int>> obs) {
     const int p = static_cast<int>(rec_.points.size());
     rec_.points.push_back(X);
-    rec_.point_obs.push_back(good);
+    rec_.point_obs.push_back(std::move(obs));
     point_track_.push_back(t);
-    track_point_[static_cast<std::size_t>(t)] = p;
+    track_points_[static_cast<std::size_t>(t)].push_back(p);
     return p;
+  }
+
+  // The features of track t that one of its points holds.
+  std::set<std::pair<int, int>> usedFeatures(int t) const {
+    std::set<std::pair<int, int>> used;
+    for (int p : track_points_[static_cast<std::size_t>(t)])
+      for (const auto& ob : rec_.point_obs[static_cast<std::size_t>(p)]) used.insert(ob);
+    return used;
+  }
+
+  // For each image, the observation of `cand` closest to X within the threshold, in front of the
+  // camera; the sum of their errors in `cost`.
+  std::vector<std::size_t> closestPerImage(const std::vector<std::pair<int, int>>& cand, const Vec3& X, double& cost) const {
+    std::map<int, std::pair<double, std::size_t>> best;  // image -> (error, index in cand)
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      const CameraPose& c = rec_.poses[static_cast<std::size_t>(cand[i].first)];
+      if (c.toCamera(X).z() <= 0) continue;
+      const double e = reprojectionError(c, rec_.K, X, kps_[static_cast<std::size_t>(cand[i].first)][static_cast<std::size_t>(cand[i].second)]);
+      if (e >= o_.reproj_px) continue;
+      const auto it = best.find(cand[i].first);
+      if (it == best.end() || e < it->second.first) best[cand[i].first] = {e, i};
+    }
+    std::vector<std::size_t> in;
+    cost = 0;
+    for (const auto& [img, b] : best) {
+      in.push_back(b.second);
+      cost += b.first;
+    }
+    return in;
+  }
+
+  // A point of an ambiguous track (resolve_ambiguous): among the track's registered features
+  // that no point of it holds, the largest set, one per image, that one 3D point explains. Two-
+  // view hypotheses (every pair of a small set, 64 drawn pairs of a larger one), the best by
+  // inliers then by error, refined by DLT on its inliers.
+  int triangulateAmbiguous(int t, double min_angle_rad) {
+    const std::set<std::pair<int, int>> used = usedFeatures(t);
+    std::vector<std::pair<int, int>> cand;
+    std::set<int> imgs;
+    for (const auto& ob : tracks_[static_cast<std::size_t>(t)])
+      if (rec_.registered[static_cast<std::size_t>(ob.first)] && !used.count(ob)) {
+        cand.push_back(ob);
+        imgs.insert(ob.first);
+      }
+    if (imgs.size() < 2) return -1;
+    std::vector<std::pair<std::size_t, std::size_t>> hyp;
+    for (std::size_t i = 0; i < cand.size(); ++i)
+      for (std::size_t j = i + 1; j < cand.size(); ++j)
+        if (cand[i].first != cand[j].first) hyp.emplace_back(i, j);
+    if (hyp.size() > 64) {
+      std::mt19937 rng(o_.seed * 2654435761u + static_cast<unsigned>(t));
+      std::shuffle(hyp.begin(), hyp.end(), rng);
+      hyp.resize(64);
+    }
+    auto pixel = [&](const std::pair<int, int>& ob) { return kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]; };
+    auto pose = [&](const std::pair<int, int>& ob) { return rec_.poses[static_cast<std::size_t>(ob.first)]; };
+    std::vector<std::size_t> best;
+    double best_cost = 0;
+    for (const auto& [i, j] : hyp) {
+      Vec3 X;
+      if (!triangulateDlt({pose(cand[i]), pose(cand[j])}, {pixel(cand[i]), pixel(cand[j])}, rec_.K, X)) continue;
+      if (triangulationAngle({pose(cand[i]).centre(), pose(cand[j]).centre()}, X) < min_angle_rad) continue;
+      double cost = 0;
+      std::vector<std::size_t> in = closestPerImage(cand, X, cost);
+      if (in.size() > best.size() || (in.size() == best.size() && cost < best_cost)) {
+        best = std::move(in);
+        best_cost = cost;
+      }
+    }
+    if (best.size() < 2) return -1;
+    std::vector<CameraPose> poses;
+    std::vector<Eigen::Vector2d> px;
+    std::vector<Vec3> centres;
+    for (std::size_t i : best) {
+      poses.push_back(pose(cand[i]));
+      px.push_back(pixel(cand[i]));
+      centres.push_back(poses.back().centre());
+    }
+    Vec3 X;
+    if (!triangulateDlt(poses, px, rec_.K, X) || triangulationAngle(centres, X) < min_angle_rad) return -1;
+    double cost = 0;
+    std::vector<std::pair<int, int>> good;
+    for (std::size_t i : closestPerImage(cand, X, cost)) good.push_back(cand[i]);
+    if (good.size() < 2) return -1;
+    ++rec_.resolved_points;
+    return addPoint(t, X, std::move(good));
   }
 
   int triangulateNew(int img) {
@@ -260,7 +372,7 @@ class Mapper {
     const double angle = o_.min_angle_deg * M_PI / 180.0;
     for (int k = 0; k < static_cast<int>(kps_[static_cast<std::size_t>(img)].size()); ++k) {
       const int t = track_of_[static_cast<std::size_t>(id(img, k))];
-      if (t < 0 || track_point_[static_cast<std::size_t>(t)] >= 0) continue;
+      if (t < 0 || (!ambiguous_[static_cast<std::size_t>(t)] && !track_points_[static_cast<std::size_t>(t)].empty())) continue;
       if (triangulateTrack(t, angle) >= 0) ++made;
     }
     return made;
@@ -324,7 +436,7 @@ class Mapper {
     // Re-triangulation of the tracks that failed before the cameras were adjusted.
     const double angle = o_.min_angle_deg * M_PI / 180.0;
     for (std::size_t t = 0; t < tracks_.size(); ++t)
-      if (track_point_[t] < 0 && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
+      while ((ambiguous_[t] || track_points_[t].empty()) && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
     if (o_.complete_tracks) completeTracks();
   }
 
@@ -338,9 +450,11 @@ class Mapper {
       if (obs.empty()) continue;
       std::set<int> have;
       for (const auto& ob : obs) have.insert(ob.first);
+      const int t = point_track_[p];
+      const std::set<std::pair<int, int>> used = ambiguous_[static_cast<std::size_t>(t)] ? usedFeatures(t) : std::set<std::pair<int, int>>();
       std::map<int, std::pair<double, int>> best;  // image -> (error, keypoint)
-      for (const auto& el : tracks_[static_cast<std::size_t>(point_track_[p])]) {
-        if (!rec_.registered[static_cast<std::size_t>(el.first)] || have.count(el.first)) continue;
+      for (const auto& el : tracks_[static_cast<std::size_t>(t)]) {
+        if (!rec_.registered[static_cast<std::size_t>(el.first)] || have.count(el.first) || used.count(el)) continue;
         const double e = reprojectionError(rec_.poses[static_cast<std::size_t>(el.first)], rec_.K, rec_.points[p],
                                            kps_[static_cast<std::size_t>(el.first)][static_cast<std::size_t>(el.second)]);
         if (e >= filter_px_) continue;
@@ -370,7 +484,8 @@ class Mapper {
       }
       if (keep.size() < 2 || triangulationAngle(centres, rec_.points[p]) < 0.5 * o_.min_angle_deg * M_PI / 180.0) {
         keep.clear();  // the point is dropped; its track may be triangulated again later
-        track_point_[static_cast<std::size_t>(point_track_[p])] = -1;
+        auto& tp = track_points_[static_cast<std::size_t>(point_track_[p])];
+        tp.erase(std::remove(tp.begin(), tp.end(), static_cast<int>(p)), tp.end());
       }
       obs = std::move(keep);
     }
@@ -393,8 +508,10 @@ class Mapper {
   IncrementalOptions o_;
   const std::vector<std::vector<float>>& scales_;
   Reconstruction rec_;
-  std::vector<int> offset_, track_of_, track_point_, point_track_;
+  std::vector<int> offset_, track_of_, point_track_;
   std::vector<std::vector<std::pair<int, int>>> tracks_;
+  std::vector<char> ambiguous_;                 // per track: a component with two features of one image (resolve_ambiguous)
+  std::vector<std::vector<int>> track_points_;  // per track: its points (at most one unless ambiguous)
   int gauge_ = -1, first_ = 0;
   double filter_px_ = 0;
   double t_init_ = 0;

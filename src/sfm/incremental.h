@@ -29,6 +29,10 @@ struct IncrementalOptions {
   bool refine_intrinsics = false;
   bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
   bool complete_tracks = false;  // add back track observations that fit the point after each global adjustment (measured neutral on Strecha)
+  // Keep a match component that holds two features of one image and find its points by their
+  // geometry (the largest subsets, one feature per image, that one 3D point explains) instead of
+  // dropping it.
+  bool resolve_ambiguous = false;
   int threads = 1;
   unsigned seed = 1;
   void validate() const;
@@ -44,7 +48,8 @@ struct Reconstruction {
   double mapping_s = 0, ba_s = 0;
   std::vector<double> registration_s;  // seconds since mapping began, as each image was registered
   int global_bas = 0, retriangulated = 0, completed = 0;
-  int ambiguous_tracks = 0;  // match components dropped: they held two features of one image
+  int ambiguous_tracks = 0;  // match components that held two features of one image (dropped unless resolve_ambiguous)
+  int resolved_points = 0;   // points made from such components (resolve_ambiguous)
 };
 
 // `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):

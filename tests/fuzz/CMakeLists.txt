@@ -33,6 +33,7 @@ add_library(fuzz_parsers STATIC
   # the config: everything but the pipelines themselves (their params are read, not built)
   ${ROOT}/src/util/params.cc
   ${ROOT}/src/util/option_table.cc
+  ${ROOT}/src/io/eval_options.cc
   ${ROOT}/src/util/grid.cc
   ${ROOT}/src/config/config.cc
   ${ROOT}/src/config/sweep.cc
