@@ -292,6 +292,20 @@ TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
   const auto at = r.output.find("verified matches ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_NEAR(std::stod(r.output.substr(at + 17)), v[0][3] / v[1][3], 0.03) << ratio << "\n" << r.output;
+  // The synthetic data has depth and poses: each detector's matches against the truth. A wrong
+  // pose convention or depth lookup would put nearly every match pixels away.
+  const auto truth = r.output.find("ratio-test matches against the ground truth");
+  ASSERT_NE(truth, std::string::npos) << r.output;
+  for (const std::string name : {"surf (ours)", "sift (opencv)"}) {
+    const auto line = r.output.find(name, truth);
+    ASSERT_NE(line, std::string::npos) << r.output;
+    const std::string l = r.output.substr(line, r.output.find('\n', line) - line);
+    const std::size_t checked = std::stoul(l.substr(name.size()));
+    const std::size_t within = std::stoul(l.substr(l.find("within 3 px") + 11));
+    const double median = std::stod(l.substr(l.find("median") + 6));
+    EXPECT_GT(within, checked / 2) << l;
+    EXPECT_LT(median, 1.0) << l;
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "src/io/colmap_model.h"
@@ -12,6 +13,23 @@
 #include "src/util/parallel.h"
 
 namespace bench {
+
+namespace {
+
+// OpenCV's SIFT in the form the matcher and the mapper take (sigma as the scale, descriptors of
+// unit length; no Laplacian sign, so laplacian_gating compares nothing).
+SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints) {
+  std::vector<cv::KeyPoint> kp;
+  cv::Mat desc;
+  cv::SIFT::create(max_keypoints)->detectAndCompute(gray, cv::noArray(), kp, desc);
+  SurfFeatures f;
+  for (const cv::KeyPoint& k : kp) f.keypoints.push_back({k.pt.x, k.pt.y, k.size / 2.0f, static_cast<float>(k.angle * M_PI / 180.0), k.response, 0});
+  desc.convertTo(f.descriptors, CV_32F);
+  for (int r = 0; r < f.descriptors.rows; ++r) cv::normalize(f.descriptors.row(r), f.descriptors.row(r));
+  return f;
+}
+
+}  // namespace
 
 SfmOptions SfmOptions::defaults() {
   SfmOptions o;
@@ -25,6 +43,9 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   static const OptionTable<O> t =
       OptionTable<O>()
+          .choice(
+              "detector", [](O& o) -> std::string& { return o.detector; }, {"surf", "sift"},
+              "features: the in-house SURF, or OpenCV's SIFT (max_keypoints applies; an experiment: which share of the error is the features')")
           .number(
               "hessian_threshold", [](O& o) -> double& { return o.surf.hessian_threshold; }, 0, kInf, false,
               "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
@@ -137,7 +158,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
     cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
-    feats[i] = detectSurf(gray, so);
+    feats[i] = o_.detector == "sift" ? detectSift(gray, so.max_keypoints) : detectSurf(gray, so);
     const Intrinsics& Ki = data.intrinsics(i);
     for (const SurfKeypoint& k : feats[i].keypoints) {
       kps_image[i].emplace_back(k.x, k.y);

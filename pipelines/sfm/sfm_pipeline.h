@@ -12,6 +12,9 @@
 namespace bench {
 
 struct SfmOptions {
+  // surf (the baseline's own) or sift (OpenCV's): an experiment that tells the features' share of
+  // the error from the mapper's; every other option is the same for both.
+  std::string detector = "surf";
   SurfOptions surf;
   MatchOptions match;
   std::string pairs = "auto";  // auto | exhaustive | sequential

@@ -1,6 +1,8 @@
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
+#include <exception>
+#include <thread>
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
@@ -33,8 +35,25 @@ int cmdEval(int argc, char** argv) {
   const Args a = evalArgs(argc, argv);
   if (a.has("run")) throw Error("--run is evaluated by cmdEvalRun (the dispatcher routes it there)");
   if (!a.has("gt") || !a.has("est")) throw Error("--gt FILE and --est FILE are required (bench eval --help)");
-  const Trajectory gt = readTrajectory(a.text("gt", ""), parseTrajectoryFormat(a.text("gt-format", "auto")), a.text("gt-times", ""));
-  const Trajectory est = readTrajectory(a.text("est", ""), parseTrajectoryFormat(a.text("est-format", "auto")), a.text("est-times", ""));
+  // The two files are read at the same time (long trajectories: parsing is a third of the time);
+  // an error in the ground truth is reported before one in the estimate, as when read in turn.
+  Trajectory gt, est;
+  std::exception_ptr gt_error, est_error;
+  std::thread gt_reader([&] {
+    try {
+      gt = readTrajectory(a.text("gt", ""), parseTrajectoryFormat(a.text("gt-format", "auto")), a.text("gt-times", ""));
+    } catch (...) {
+      gt_error = std::current_exception();
+    }
+  });
+  try {
+    est = readTrajectory(a.text("est", ""), parseTrajectoryFormat(a.text("est-format", "auto")), a.text("est-times", ""));
+  } catch (...) {
+    est_error = std::current_exception();
+  }
+  gt_reader.join();
+  if (gt_error) std::rethrow_exception(gt_error);
+  if (est_error) std::rethrow_exception(est_error);
   for (const auto* t : {&gt, &est}) {
     const std::size_t dup = countDuplicateStamps(*t);
     if (dup)

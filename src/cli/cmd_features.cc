@@ -3,6 +3,8 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -22,6 +24,72 @@ struct Tally {
   std::size_t keypoints = 0, matches = 0, verified = 0;
 };
 
+// Against the ground truth (a dataset with depth and poses, as the synthetic scenes): a match's
+// keypoint in image a, lifted with a's depth there and moved by the true relative pose, lands
+// this far (px) from its partner in b; < 0 where the depth is missing or not smooth (an edge).
+double truthError(const cv::Mat& depth_a, const Pose& a_to_world, const Pose& b_to_world, const Intrinsics& K, cv::Point2f pa, cv::Point2f pb,
+                  cv::Point2d* projected = nullptr) {
+  const int x0 = static_cast<int>(std::floor(pa.x)), y0 = static_cast<int>(std::floor(pa.y));
+  if (depth_a.empty() || x0 < 0 || y0 < 0 || x0 + 1 >= depth_a.cols || y0 + 1 >= depth_a.rows) return -1;
+  const float z00 = depth_a.at<float>(y0, x0), z01 = depth_a.at<float>(y0, x0 + 1), z10 = depth_a.at<float>(y0 + 1, x0),
+              z11 = depth_a.at<float>(y0 + 1, x0 + 1);
+  const float lo = std::min({z00, z01, z10, z11}), hi = std::max({z00, z01, z10, z11});
+  if (!(lo > 0) || hi > 1.02f * lo) return -1;
+  const double fx = pa.x - x0, fy = pa.y - y0;
+  const double z = (1 - fy) * ((1 - fx) * z00 + fx * z01) + fy * ((1 - fx) * z10 + fx * z11);
+  const Vec3 Xa(z * (pa.x - K.cx) / K.fx, z * (pa.y - K.cy) / K.fy, z);
+  const Pose b_from_a = b_to_world.inverse() * a_to_world;
+  const Vec3 Xb = b_from_a.block<3, 3>(0, 0) * Xa + b_from_a.block<3, 1>(0, 3);
+  if (!(Xb.z() > 0)) return -1;
+  if (projected) *projected = {K.fx * Xb.x() / Xb.z() + K.cx, K.fy * Xb.y() / Xb.z() + K.cy};
+  return std::hypot(K.fx * Xb.x() / Xb.z() + K.cx - pb.x, K.fy * Xb.y() / Xb.z() + K.cy - pb.y);
+}
+
+// Of the matches with a ground-truth error, those within 3 px (the others are wrong matches).
+// The keypoint of b nearest to p among those of a scale within 30 % of sigma: how far the
+// detector's own repeatability allows a match to be (the matched partner may be another one).
+double nearestOfScale(const std::vector<cv::Point2f>& pts, const std::vector<double>& sigmas, cv::Point2d p, double sigma) {
+  double best = 1e9;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double dx = pts[i].x - p.x, dy = pts[i].y - p.y;
+    if (std::abs(dx) > 3 || std::abs(dy) > 3 || sigmas[i] > 1.3 * sigma || sigmas[i] * 1.3 < sigma) continue;
+    best = std::min(best, std::hypot(dx, dy));
+  }
+  return best;
+}
+
+// By the keypoint's scale (sigma, px) in the first image: where the error comes from.
+struct TruthTally {
+  std::vector<double> err;
+  std::vector<std::vector<double>> by_scale = std::vector<std::vector<double>>(4);
+  std::size_t checked = 0;
+  void add(double e, double sigma) {
+    if (e < 0) return;
+    ++checked;
+    if (e >= 3) return;
+    err.push_back(e);
+    by_scale[sigma < 2 ? 0 : sigma < 4 ? 1 : sigma < 8 ? 2 : 3].push_back(e);
+  }
+  static std::string summary(std::vector<double> v) {
+    if (v.empty()) return "-";
+    std::sort(v.begin(), v.end());
+    double ss = 0;
+    for (double e : v) ss += e * e;
+    char b[96];
+    std::snprintf(b, sizeof b, "%6zu: median %.3f, rms %.3f, 90%% %.3f px", v.size(), v[v.size() / 2], std::sqrt(ss / static_cast<double>(v.size())),
+                  v[v.size() * 9 / 10]);
+    return b;
+  }
+  std::string text() const {
+    if (err.empty()) return "no match with depth";
+    std::string s = std::to_string(checked) + " with depth, within 3 px " + summary(err) + "\n";
+    const char* bins[] = {"sigma < 2", "sigma 2-4", "sigma 4-8", "sigma >= 8"};
+    for (int i = 0; i < 4; ++i)
+      s += std::string("      ") + bins[i] + std::string(12 - std::strlen(bins[i]), ' ') + summary(by_scale[static_cast<std::size_t>(i)]) + "\n";
+    return s;
+  }
+};
+
 int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const PinholeK& K) {
   const TwoViewResult r = verifyTwoView(a, b, K, 1.0, 1, false);
   return r.ok ? static_cast<int>(r.inliers.size()) : 0;
@@ -32,12 +100,15 @@ int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point
 int cmdFeatures(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
     std::printf(
-        "bench features-compare --type TYPE --path DATASET [--resize F] [--pairs N] [--max-keypoints N]\n\n"
+        "bench features-compare --type TYPE --path DATASET [--resize F] [--pairs N] [--max-keypoints N]\n"
+        "                       [--surf-refine none|iterate]\n\n"
         "Consecutive image pairs of the dataset; prints per-image time, keypoints, ratio-test matches and\n"
-        "verified (five-point MSAC, 1 px) matches of the in-house SURF (FLANN) and OpenCV's SIFT (FLANN).\n");
+        "verified (five-point MSAC, 1 px) matches of the in-house SURF (FLANN) and OpenCV's SIFT (FLANN).\n"
+        "On a dataset with depth and ground-truth poses (the synthetic scenes) also how far each match lies\n"
+        "from where the truth puts it: the keypoints' localisation error.\n");
     return 0;
   }
-  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints"});
+  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints", "surf-refine"});
   DatasetSpec spec;
   spec.name = "features";
   spec.type = a.text("type", "strecha");
@@ -50,10 +121,15 @@ int cmdFeatures(int argc, char** argv) {
   SurfOptions so;
   so.hessian_threshold = 10;
   so.max_keypoints = cap;
+  const std::string refine = a.text("surf-refine", "none");
+  if (refine != "none" && refine != "iterate") throw Error("--surf-refine: none or iterate, not '" + refine + "'");
+  so.refine_location = refine == "iterate";
   MatchOptions mo;
   auto sift = cv::SIFT::create(cap);
   cv::FlannBasedMatcher flann;
   Tally surf, sf;
+  TruthTally surf_truth, sift_truth, surf_near, sift_near;
+  const bool truth = d.depth_format != DepthFormat::None && !d.frames.empty() && d.frames[0].gt;
   std::vector<SurfFeatures> sfeat;
   std::vector<std::vector<cv::KeyPoint>> skp;
   std::vector<cv::Mat> sdesc;
@@ -83,16 +159,51 @@ int cmdFeatures(int argc, char** argv) {
                       sfeat[static_cast<std::size_t>(i + 1)].keypoints[static_cast<std::size_t>(x.b)].y);
     }
     surf.matches += m.size();
+    const cv::Mat depth = truth ? loadDepth(d, static_cast<std::size_t>(i)) : cv::Mat();
+    const Frame &fa = d.frames[static_cast<std::size_t>(i)], &fb = d.frames[static_cast<std::size_t>(i + 1)];
+    if (truth && fa.gt && fb.gt)
+      for (std::size_t k = 0; k < pa.size(); ++k) {
+        cv::Point2d proj;
+        const double sigma = sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(m[k].a)].scale;
+        const double e = truthError(depth, *fa.gt, *fb.gt, d.K, pa[k], pb[k], &proj);
+        surf_truth.add(e, sigma);
+        if (e >= 0) {
+          std::vector<cv::Point2f> bp;
+          std::vector<double> bs;
+          for (const SurfKeypoint& q : sfeat[static_cast<std::size_t>(i + 1)].keypoints) {
+            bp.emplace_back(q.x, q.y);
+            bs.push_back(q.scale);
+          }
+          surf_near.add(nearestOfScale(bp, bs, proj, sigma), sigma);
+        }
+      }
     surf.verified += static_cast<std::size_t>(verifiedCount(pa, pb, K));
     std::vector<std::vector<cv::DMatch>> knn;
     flann.knnMatch(sdesc[static_cast<std::size_t>(i)], sdesc[static_cast<std::size_t>(i + 1)], knn, 2);
     std::vector<cv::Point2f> qa, qb;
+    std::vector<double> qsigma;
     for (const auto& v : knn)
       if (v.size() == 2 && v[0].distance < mo.ratio * v[1].distance) {
+        qsigma.push_back(skp[static_cast<std::size_t>(i)][static_cast<std::size_t>(v[0].queryIdx)].size / 2.0);
         qa.push_back(skp[static_cast<std::size_t>(i)][static_cast<std::size_t>(v[0].queryIdx)].pt);
         qb.push_back(skp[static_cast<std::size_t>(i + 1)][static_cast<std::size_t>(v[0].trainIdx)].pt);
       }
     sf.matches += qa.size();
+    if (truth && fa.gt && fb.gt)
+      for (std::size_t k = 0; k < qa.size(); ++k) {
+        cv::Point2d proj;
+        const double e = truthError(depth, *fa.gt, *fb.gt, d.K, qa[k], qb[k], &proj);
+        sift_truth.add(e, qsigma[k]);
+        if (e >= 0) {
+          std::vector<cv::Point2f> bp;
+          std::vector<double> bs;
+          for (const cv::KeyPoint& q : skp[static_cast<std::size_t>(i + 1)]) {
+            bp.push_back(q.pt);
+            bs.push_back(q.size / 2.0);
+          }
+          sift_near.add(nearestOfScale(bp, bs, proj, qsigma[k]), qsigma[k]);
+        }
+      }
     sf.verified += static_cast<std::size_t>(verifiedCount(qa, qb, K));
   }
   const double imgs = pairs + 1;
@@ -103,6 +214,12 @@ int cmdFeatures(int argc, char** argv) {
                 static_cast<double>(t.verified) / pairs);
   std::printf("ratio surf/sift: time %.2f, verified matches %.2f\n", surf.seconds / sf.seconds,
               static_cast<double>(surf.verified) / std::max<std::size_t>(1, sf.verified));
+  if (truth) {
+    std::printf("ratio-test matches against the ground truth (depth and poses), consecutive pairs:\n");
+    std::printf("surf (ours)    %ssift (opencv)  %s", surf_truth.text().c_str(), sift_truth.text().c_str());
+    std::printf("the nearest keypoint of b of a similar scale (repeatability) to the same matches:\n");
+    std::printf("surf (ours)    %ssift (opencv)  %s", surf_near.text().c_str(), sift_near.text().c_str());
+  }
   return 0;
 }
 

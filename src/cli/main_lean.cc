@@ -5,6 +5,7 @@
 // folder (exec: same process, same signals and exit code), which links the pipelines' libraries.
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <unistd.h>
@@ -14,12 +15,32 @@
 #include "src/cli/eval_flags.h"
 #include "src/cli/run_command.h"
 
+namespace {
+
+// The light commands hold large arrays (a 200,000-pose pair is ~150 MB of poses, copies and
+// errors; a C2M cloud more): on 4 KiB pages most of their time goes to page faults. glibc's
+// malloc puts large allocations on transparent huge pages when its hugetlb tunable is set at
+// start, so the command restarts itself once with it (scripts/bench-eval.sh measures the
+// difference). A GLIBC_TUNABLES of the user's own is left alone; if the restart fails, the
+// command runs as it is.
+void restartOnHugePages(char** argv) {
+  if (std::getenv("GLIBC_TUNABLES") || std::getenv("BENCH_NO_HUGE_PAGES")) return;
+  if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+  ::unsetenv("GLIBC_TUNABLES");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc >= 2) {
     const std::string cmd = argv[1];
     const std::pair<const char*, bench::CommandFunction> lean[] = {{"eval", bench::cmdEval}, {"c2m", bench::cmdC2M}, {"model", bench::cmdModel}};
     for (const auto& [name, fn] : lean)
-      if (cmd == name && !(cmd == "eval" && bench::evalOfARun(argc, argv))) return bench::runCommand(name, fn, argc, argv);
+      if (cmd == name && !(cmd == "eval" && bench::evalOfARun(argc, argv))) {
+        restartOnHugePages(argv);
+        return bench::runCommand(name, fn, argc, argv);
+      }
   }
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);

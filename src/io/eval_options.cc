@@ -24,8 +24,7 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 // An option given by its text: Parse turns the text into the member (throwing its own message),
 // Text the member back into the text.
 template <class Parse, class Text>
-EvalOption choiceOption(std::string key, std::string flag, std::vector<std::string> choices, std::string doc, bool always, Parse parse,
-                        Text text) {
+EvalOption choiceOption(std::string key, std::string flag, std::vector<std::string> choices, std::string doc, bool always, Parse parse, Text text) {
   EvalOption e{std::move(key), std::move(flag), "choice", join(choices, " | "), "", std::move(doc), always, {}, {}};
   e.set = [key = e.key, choices, parse](EvalOptions& o, const J& j) {
     if (!j.is_string()) throw Bad(key + " must be one of " + join(choices, ", "));
@@ -44,8 +43,8 @@ double finiteNumber(const std::string& key, const J& j) {
 
 EvalOption numberOption(std::string key, std::string flag, std::function<double&(EvalOptions&)> ref, double lo, bool lo_open, std::string unit,
                         std::string doc, bool always = false) {
-  EvalOption e{std::move(key), std::move(flag), "number", optionRangeText(lo, INFINITY, lo_open, false), std::move(unit), std::move(doc), always,
-               {}, {}};
+  EvalOption e{
+      std::move(key), std::move(flag), "number", optionRangeText(lo, INFINITY, lo_open, false), std::move(unit), std::move(doc), always, {}, {}};
   e.set = [key = e.key, ref, lo, lo_open](EvalOptions& o, const J& j) {
     const double v = finiteNumber(key, j);
     if (v < lo || (lo_open && v == lo)) throw Bad(key + " must be " + optionRangePhrase(lo, INFINITY, lo_open) + ", not " + optionNumberText(v));
@@ -105,8 +104,9 @@ std::vector<EvalOption> makeTable() {
       "alignment of the estimate to the ground truth (posyaw: translation + turn about gravity, as rpg_trajectory_evaluation)", true,
       [](O& o, const std::string& s) { o.alignment = parseAlignment(s); }, [](const O& o) { return toString(o.alignment); }));
   t.push_back(choiceOption(
-      "align_rotation", "align-rotation", {"positions", "orientations"}, "fit the alignment's rotation on the positions (as evo) or on the orientations",
-      false, [](O& o, const std::string& s) { o.rotation_fit = parseRotationFit(s); }, [](const O& o) { return toString(o.rotation_fit); }));
+      "align_rotation", "align-rotation", {"positions", "orientations"},
+      "fit the alignment's rotation on the positions (as evo) or on the orientations", false,
+      [](O& o, const std::string& s) { o.rotation_fit = parseRotationFit(s); }, [](const O& o) { return toString(o.rotation_fit); }));
   t.push_back(choiceOption(
       "rotation_offset", "rotation-offset", {"none", "estimate"},
       "remove a constant camera-side rotation before the errors (it is always estimated and reported)", false,
@@ -118,8 +118,15 @@ std::vector<EvalOption> makeTable() {
       "robust_threshold", "robust-threshold", [](O& o) -> double& { return o.robust.threshold; }, 0, false, "m",
       "the robust alignment's inlier threshold or Huber k (0: from the data)"));
   {
-    EvalOption e{"time_offset", "time-offset", "text", "none | estimate | seconds", "s",
-                 "seconds added to the estimate's stamps, or estimated within ± offset_range", false, {}, {}};
+    EvalOption e{"time_offset",
+                 "time-offset",
+                 "text",
+                 "none | estimate | seconds",
+                 "s",
+                 "seconds added to the estimate's stamps, or estimated within ± offset_range",
+                 false,
+                 {},
+                 {}};
     e.set = [](O& o, const J& j) {
       if (j.is_number()) {
         o.time_offset = EvalOptions::TimeOffset::Given;
@@ -137,8 +144,15 @@ std::vector<EvalOption> makeTable() {
       "offset_range", "offset-range", [](O& o) -> double& { return o.offset_range; }, 0, true, "s",
       "time_offset: estimate searches within ± this many seconds"));
   {
-    EvalOption e{"relative_lengths", "lengths", "list", "auto | > 0 each", "m",
-                 "relative errors over sub-trajectories of these lengths (auto: 10-50 % of the path, as rpg_trajectory_evaluation)", false, {}, {}};
+    EvalOption e{"relative_lengths",
+                 "lengths",
+                 "list",
+                 "auto | > 0 each",
+                 "m",
+                 "relative errors over sub-trajectories of these lengths (auto: 10-50 % of the path, as rpg_trajectory_evaluation)",
+                 false,
+                 {},
+                 {}};
     e.set = [](O& o, const J& j) {
       o.relative_lengths.clear();
       o.relative_lengths_auto = j.is_string() && j.get<std::string>() == "auto";
@@ -182,11 +196,11 @@ std::vector<EvalOption> makeTable() {
       "kitti_segments", "kitti-segments", [](O& o) -> bool& { return o.kitti_segments; }, "also the KITTI devkit's segment metric (100..800 m)",
       true));
   t.push_back(numberOption(
-      "rpe.delta", "delta", [](O& o) -> double& { return o.rpe.delta; }, 0, true, "",
-      "the relative pose error's step, in rpe.unit (whole in frames)", true));
+      "rpe.delta", "delta", [](O& o) -> double& { return o.rpe.delta; }, 0, true, "", "the relative pose error's step, in rpe.unit (whole in frames)",
+      true));
   t.push_back(choiceOption(
-      "rpe.unit", "delta-unit", {"frames", "m"}, "the unit of rpe.delta", true,
-      [](O& o, const std::string& s) { o.rpe.unit = parseDeltaUnit(s); }, [](const O& o) { return toString(o.rpe.unit); }));
+      "rpe.unit", "delta-unit", {"frames", "m"}, "the unit of rpe.delta", true, [](O& o, const std::string& s) { o.rpe.unit = parseDeltaUnit(s); },
+      [](const O& o) { return toString(o.rpe.unit); }));
   t.push_back(booleanOption(
       "rpe.all_pairs", "all-pairs", [](O& o) -> bool& { return o.rpe.all_pairs; }, "relative errors over all pairs instead of consecutive ones",
       true));
