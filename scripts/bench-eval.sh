@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Benchmark: bench eval on a 200,000-pose TUM pair (100 Hz random walk; the estimate scaled,
-# shifted and noisy), APE with sim3 plus RPE with delta 1 m over all pairs. Target: under 1 s.
+# shifted and noisy), APE with sim3 plus RPE with delta 1 m over all pairs. Target (#14): under 0.5 s.
 # Usage: scripts/bench-eval.sh [POSES]   (builds first if needed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,16 +28,27 @@ with open(f"{d}/gt.txt", "w") as g, open(f"{d}/est.txt", "w") as e:
                 f"{0.5*z+2+random.gauss(0,0.005):.6f} 0 0 {q2z:.9f} {q2w:.9f}\n")
 PY
 echo "pair: $n poses each"
-start=$(date +%s.%N)
-build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 --delta-unit m --all-pairs > "$dir/out.txt"
-end=$(date +%s.%N)
+# The best of three runs of a command (seconds): the machine's noise is one-sided.
+best3() {
+  local best=""
+  for _ in 1 2 3; do
+    local s e
+    s=$(date +%s.%N)
+    "$@" > "$dir/out.txt"
+    e=$(date +%s.%N)
+    best=$(python3 -c "import sys; t=float(sys.argv[2])-float(sys.argv[1]); b=sys.argv[3]; print(t if not b or t < float(b) else b)" "$s" "$e" "$best")
+  done
+  echo "$best"
+}
+plain=(build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 --delta-unit m --all-pairs)
+t_plain=$(best3 "${plain[@]}")
 sed -n '1,12p' "$dir/out.txt"
-python3 -c "import sys; t=float(sys.argv[2])-float(sys.argv[1]); print(f'bench eval: {t:.3f} s (target < 1 s; the Python reference takes about 125 s here)')" "$start" "$end"
+# The same without huge pages (the light commands restart themselves on them: docs/architecture.md).
+t_small=$(BENCH_NO_HUGE_PAGES=1 best3 "${plain[@]}")
+python3 -c "import sys; a,b=map(float,sys.argv[1:]); print(f'bench eval: {a:.3f} s, best of 3 (target < 0.5 s; the Python reference takes about 125 s here); on 4 KiB pages {b:.3f} s: huge pages {b/a:.2f}x faster')" "$t_plain" "$t_small"
 # The same with the robust alignment and the time-offset search (#17: robust alignment + offset
 # + relative errors at 5 lengths under 3 s).
-rstart=$(date +%s.%N)
-build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 --delta-unit m --all-pairs --robust ransac \
-  --time-offset estimate --lengths auto > "$dir/robust.txt"
-rend=$(date +%s.%N)
-grep -E "time offset|ransac|APE transl|sub-trajectories" "$dir/robust.txt"
-python3 -c "import sys; a,b,c,d=map(float,sys.argv[1:]); print(f'bench eval --robust ransac --time-offset estimate --lengths auto: {d-c:.3f} s, {(d-c)/(b-a):.2f}x the plain evaluation')" "$start" "$end" "$rstart" "$rend"
+t_robust=$(best3 build/bench eval --gt "$dir/gt.txt" --est "$dir/est.txt" --align sim3 --delta 1 --delta-unit m --all-pairs --robust ransac \
+  --time-offset estimate --lengths auto)
+grep -E "time offset|ransac|APE transl|sub-trajectories" "$dir/out.txt"
+python3 -c "import sys; a,b=map(float,sys.argv[1:]); print(f'bench eval --robust ransac --time-offset estimate --lengths auto: {b:.3f} s, {b/a:.2f}x the plain evaluation')" "$t_plain" "$t_robust"

@@ -102,6 +102,18 @@ TEST(SlurmOptions, ConfigErrorsNameKeyAndLine) {
   EXPECT_EQ(c.executor.slurm.partition, "long");
   ASSERT_EQ(c.executor.slurm.sbatch.size(), 1u);
   EXPECT_DOUBLE_EQ(c.executor.slurm.poll_s, 2);
+  // The options' table (SlurmOptions::table): ranges name the key, a whole number is a time or a
+  // memory size as written, a list must hold strings.
+  const std::string cpus = "  slurm:\n    cpus_per_task: -1\n";
+  EXPECT_NE(err(cpus).find("c.yaml:8: executor.slurm.cpus_per_task: cpus_per_task must be between 0 and 4096, not -1"), std::string::npos)
+      << err(cpus);
+  const std::string list = "  slurm:\n    sbatch: [3]\n";
+  EXPECT_NE(err(list).find("c.yaml:8: executor.slurm.sbatch: must be a list of strings"), std::string::npos) << err(list);
+  const std::string jobs = "  jobs: 100000\n";
+  EXPECT_NE(err(jobs).find("c.yaml:7: executor.jobs: jobs must be between 1 and 4096"), std::string::npos) << err(jobs);
+  const RunConfig n = parseConfig(base + "  type: slurm\n  slurm: {time: 10, mem: 8000}\n", "c.yaml");
+  EXPECT_EQ(n.executor.slurm.time, "10");
+  EXPECT_EQ(n.executor.slurm.mem, "8000");
 }
 
 TEST(SlurmAccounting, ArrayExpressions) {

@@ -289,6 +289,8 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   out.extra["pairs_verified"] = verified.size();
   out.extra["registered_images"] = out.trajectory.size();
   out.extra["points3d"] = rec.points.size();
+  out.extra["observations"] = rec.observations;
+  out.extra["track_features"] = rec.track_features;
   out.extra["global_bundle_adjustments"] = rec.global_bas;
   out.extra["retriangulated_tracks"] = rec.retriangulated;
   out.extra["completed_observations"] = rec.completed;

@@ -7,6 +7,7 @@
 #include "pipelines/registry.h"
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/config/config.h"
 #include "src/io/eval_options.h"
 
 namespace bench {
@@ -15,11 +16,14 @@ std::string paramsMarkdown() {
   std::string s =
       "# Options\n\n"
       "Every option of every pipeline type (a config's `pipelines[].params:`), of the synthetic datasets\n"
-      "(`datasets[].synthetic:`) and of the evaluation (`evaluation:`, and the flags of `bench eval`), with its default, range and unit. Generated from the option tables the config\n"
+      "(`datasets[].synthetic:`), of the executor (`executor:`) and of the evaluation (`evaluation:`, and the flags\n"
+      "of `bench eval`), with its default, range and unit. Generated from the option tables the config\n"
       "is read and checked with: `bench params --markdown > docs/params.md` (a test fails when this file is stale);\n"
       "`bench params TYPE` prints one block on the terminal.\n";
   for (const std::string& t : pipelineTypes()) s += "\n## `type: " + t + "`\n\n" + optionsMarkdown(pipelineOptions(t));
   s += "\n## `synthetic:` (datasets of `type: synthetic`)\n\n" + optionsMarkdown(SyntheticOptions::table().describe(SyntheticOptions()));
+  s += "\n## `executor:`\n\n" + optionsMarkdown(ExecutorSpec::table().describe(ExecutorSpec()));
+  s += "\n## `executor.slurm:`\n\n" + optionsMarkdown(SlurmOptions::table().describe(SlurmOptions()));
   s += "\n## `evaluation:`\n\n"
        "`rpe.X` is `X` inside the `rpe:` block. Each option is also a flag of `bench eval` (named in its row).\n"
        "Checks across options (alignment_robust needs an alignment, say) follow the reading of each.\n\n" +
@@ -31,8 +35,8 @@ int cmdParams(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
     std::printf(
         "bench params [TYPE] [--markdown]\n\n"
-        "The options of a pipeline type (%s), of synthetic datasets (synthetic) or of the evaluation\n"
-        "(evaluation): default, range, unit\n"
+        "The options of a pipeline type (%s), of synthetic datasets (synthetic), of the evaluation\n"
+        "(evaluation) or of the executor (executor, slurm): default, range, unit\n"
         "and what each does. Without TYPE: all of them. --markdown: as docs/params.md.\n",
         knownPipelineTypes().c_str());
     return 0;
@@ -45,6 +49,8 @@ int cmdParams(int argc, char** argv) {
     } else {
       for (const std::string& t : pipelineTypes()) std::printf("type: %s\n%s\n", t.c_str(), optionsText(pipelineOptions(t)).c_str());
       std::printf("synthetic:\n%s\n", optionsText(SyntheticOptions::table().describe(SyntheticOptions())).c_str());
+      std::printf("executor:\n%s\n", optionsText(ExecutorSpec::table().describe(ExecutorSpec())).c_str());
+      std::printf("executor.slurm:\n%s\n", optionsText(SlurmOptions::table().describe(SlurmOptions())).c_str());
       std::printf("evaluation:\n%s", optionsText(describeEvalOptions()).c_str());
     }
     return 0;
@@ -52,6 +58,8 @@ int cmdParams(int argc, char** argv) {
   const std::string type = a.positional()[0];
   const std::vector<OptionInfo> o = type == "synthetic"    ? SyntheticOptions::table().describe(SyntheticOptions())
                                     : type == "evaluation" ? describeEvalOptions()
+                                    : type == "executor"   ? ExecutorSpec::table().describe(ExecutorSpec())
+                                    : type == "slurm"      ? SlurmOptions::table().describe(SlurmOptions())
                                                            : pipelineOptions(type);
   std::printf("%s", (a.flag("markdown") ? optionsMarkdown(o) : optionsText(o)).c_str());
   return 0;

@@ -224,29 +224,24 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& 
 }
 
 ExecutorSpec parseExecutor(const YamlReader& r) {
-  r.allowKeys({"type", "jobs", "slurm"});
+  std::vector<std::string> keys = ExecutorSpec::table().keys();
+  keys.push_back("slurm");
+  r.allowKeys(keys);
   ExecutorSpec e;
-  e.type = r.text("type", "local");
-  if (e.type != "local" && e.type != "slurm") r.fail("type", "unknown executor '" + e.type + "' (local, slurm)");
-  e.jobs = static_cast<int>(r.integer("jobs", 1, 1, maxThreads()));
+  nlohmann::json top = r.toJson();
+  top.erase("slurm");
+  Params p(top, r.path(), r.keyLines());
+  ExecutorSpec::table().read(p, e);
+  if (e.type != "local" && e.type != "slurm") p.fail("type", "unknown executor '" + e.type + "' (local, slurm)");
+  if (e.jobs > maxThreads())
+    p.fail("jobs", "must be between 1 and " + std::to_string(maxThreads()) + " (4x this machine's cores), not " + std::to_string(e.jobs));
   if (r.has("slurm")) {
     const YamlReader s = r.child("slurm");
     if (!s.isMap()) r.fail("slurm", "must be a mapping (partition, time, cpus_per_task, mem, ...)");
-    s.allowKeys({"partition", "time", "cpus_per_task", "mem", "max_parallel", "sbatch", "job_name", "poll_seconds"});
-    SlurmOptions& o = e.slurm;
-    o.partition = s.text("partition", "");
-    o.time = s.text("time", "");
-    o.cpus_per_task = static_cast<int>(s.integer("cpus_per_task", 0, 0, 4096));
-    o.mem = s.text("mem", "");
-    o.max_parallel = static_cast<int>(s.integer("max_parallel", 0, 0, 1000000));
-    o.job_name = s.text("job_name", "");
-    o.poll_s = s.number("poll_seconds", 5);
-    if (s.has("sbatch")) {
-      const YamlReader l = s.child("sbatch");
-      if (!l.isSequence()) s.fail("sbatch", "must be a list of sbatch options, e.g. [--account=lab]");
-      o.sbatch = s.texts("sbatch");
-    }
-    const std::string problem = o.problem();
+    s.allowKeys(SlurmOptions::table().keys());
+    Params q(s.toJson(), s.path(), s.keyLines());
+    SlurmOptions::table().read(q, e.slurm);
+    const std::string problem = e.slurm.problem();
     if (!problem.empty()) {
       const std::string key = problem.substr(0, problem.find(':'));
       s.fail(key, problem.substr(problem.find(':') + 2));
@@ -261,6 +256,18 @@ EvalOptions parseEvaluation(const YamlReader& r) {
 }
 
 }  // namespace
+
+const OptionTable<ExecutorSpec>& ExecutorSpec::table() {
+  using O = ExecutorSpec;
+  static const OptionTable<O> t =
+      OptionTable<O>()
+          .text(
+              "type", [](O& o) -> std::string& { return o.type; },
+              "local or slurm: where the runs go, this machine or a SLURM cluster (one array job; docs/slurm.md)")
+          .integer(
+              "jobs", [](O& o) -> int& { return o.jobs; }, 1, 4096, "local: runs at once, each with its own threads (at most 4x the cores)");
+  return t;
+}
 
 std::string RunConfig::runDir() const { return (fs::path(output) / name).string(); }
 

@@ -34,6 +34,7 @@ struct ExecutorSpec {
   std::string type = "local";  // local | slurm
   int jobs = 1;                // local: runs at once
   SlurmOptions slurm;
+  static const OptionTable<ExecutorSpec>& table();  // `executor:` (its `slurm:` block: SlurmOptions::table)
 };
 
 struct RunConfig {

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "src/util/option_table.h"
+
 namespace bench {
 
 struct SlurmOptions {
@@ -18,6 +20,8 @@ struct SlurmOptions {
 
   // The first problem found, as "key: message" (empty when the options are valid).
   std::string problem() const;
+  // Key, default, range and doc of each option (`executor.slurm:`); problem() checks the values.
+  static const OptionTable<SlurmOptions>& table();
 };
 
 }  // namespace bench

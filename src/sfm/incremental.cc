@@ -498,6 +498,9 @@ class Mapper {
       if (rec_.point_obs[p].size() >= 2) {
         pts.push_back(rec_.points[p]);
         obs.push_back(rec_.point_obs[p]);
+        rec_.observations += static_cast<long>(rec_.point_obs[p].size());
+        for (const auto& el : tracks_[static_cast<std::size_t>(point_track_[p])])
+          rec_.track_features += rec_.registered[static_cast<std::size_t>(el.first)];
       }
     rec_.points = std::move(pts);
     rec_.point_obs = std::move(obs);

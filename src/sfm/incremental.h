@@ -50,6 +50,9 @@ struct Reconstruction {
   int global_bas = 0, retriangulated = 0, completed = 0;
   int ambiguous_tracks = 0;  // match components that held two features of one image (dropped unless resolve_ambiguous)
   int resolved_points = 0;   // points made from such components (resolve_ambiguous)
+  // Of the final points: their observations, and the features of their tracks in registered
+  // images (what the observations could have been).
+  long observations = 0, track_features = 0;
 };
 
 // `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):

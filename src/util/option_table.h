@@ -49,6 +49,15 @@ class OptionTable {
   OptionTable& text(std::string key, std::function<std::string&(T&)> get, std::string doc, bool required = false) {
     return add({std::move(key), std::move(doc), "", std::move(get), 0, 0, false, {}, required});
   }
+  // Text that may be written as a whole number (`mem: 8000`).
+  OptionTable& scalar(std::string key, std::function<std::string&(T&)> get, std::string doc) {
+    Field f{std::move(key), std::move(doc), "", std::move(get), 0, 0, false, {}};
+    f.scalar = true;
+    return add(std::move(f));
+  }
+  OptionTable& texts(std::string key, std::function<std::vector<std::string>&(T&)> get, std::string doc) {
+    return add({std::move(key), std::move(doc), "", std::move(get), 0, 0, false, {}});
+  }
   OptionTable& choice(std::string key, std::function<std::string&(T&)> get, std::vector<std::string> choices, std::string doc) {
     return add({std::move(key), std::move(doc), "", std::move(get), 0, 0, false, std::move(choices)});
   }
@@ -73,8 +82,11 @@ class OptionTable {
         v = p.boolean(f.key, v);
       } else if (auto* s = std::get_if<std::function<std::string&(T&)>>(&f.get)) {
         std::string& v = (*s)(o);
-        v = f.choices.empty() ? p.text(f.key, v) : p.choice(f.key, v, f.choices);
+        v = !f.choices.empty() ? p.choice(f.key, v, f.choices) : f.scalar ? p.scalarText(f.key, v) : p.text(f.key, v);
         if (f.required && v.empty()) p.fail(f.key, "is required: " + f.doc);
+      } else if (auto* l = std::get_if<std::function<std::vector<std::string>&(T&)>>(&f.get)) {
+        std::vector<std::string>& v = (*l)(o);
+        v = p.texts(f.key, v);
       }
     }
   }
@@ -144,6 +156,10 @@ class OptionTable {
         i.type = f.choices.empty() ? "text" : "choice";
         i.default_value = (*s)(m).empty() ? (f.required ? "(required)" : "\"\"") : (*s)(m);
         for (const std::string& c : f.choices) i.range += (i.range.empty() ? "" : " | ") + c;
+      } else if (auto* l = std::get_if<std::function<std::vector<std::string>&(T&)>>(&f.get)) {
+        i.type = "list of text";
+        for (const std::string& x : (*l)(m)) i.default_value += (i.default_value.empty() ? "" : ", ") + x;
+        if (i.default_value.empty()) i.default_value = "[]";
       }
       out.push_back(std::move(i));
     }
@@ -152,7 +168,7 @@ class OptionTable {
 
  private:
   using Getter = std::variant<std::function<int&(T&)>, std::function<unsigned&(T&)>, std::function<double&(T&)>, std::function<bool&(T&)>,
-                              std::function<std::string&(T&)>>;
+                              std::function<std::string&(T&)>, std::function<std::vector<std::string>&(T&)>>;
   struct Field {
     std::string key, doc, unit;
     Getter get;
@@ -160,6 +176,7 @@ class OptionTable {
     bool lo_open;
     std::vector<std::string> choices;
     bool required = false;
+    bool scalar = false;  // text: a whole number is taken as written
   };
   static void check(const Params& p, const Field& f, double v) {
     if (v < f.lo || v > f.hi || (f.lo_open && v == f.lo))

@@ -70,6 +70,26 @@ std::string Params::text(const std::string& key, const std::string& fallback) {
   return v->get<std::string>();
 }
 
+std::string Params::scalarText(const std::string& key, const std::string& fallback) {
+  const nlohmann::json* v = find(key);
+  if (!v) return fallback;
+  if (v->is_number_integer()) return v->dump();
+  if (!v->is_string()) fail(key, "must be a string");
+  return v->get<std::string>();
+}
+
+std::vector<std::string> Params::texts(const std::string& key, const std::vector<std::string>& fallback) {
+  const nlohmann::json* v = find(key);
+  if (!v) return fallback;
+  if (!v->is_array()) fail(key, "must be a list of strings");
+  std::vector<std::string> out;
+  for (const nlohmann::json& e : *v) {
+    if (!e.is_string()) fail(key, "must be a list of strings, not " + clip(e.dump()));
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
 std::string Params::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) {
   const std::string s = text(key, fallback);
   for (const std::string& c : choices)

@@ -21,6 +21,9 @@ class Params {
   long integer(const std::string& key, long fallback, long lo = -2147483647L - 1, long hi = 2147483647L);
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback);
+  // Text that may also be written as a whole number (a SLURM time of `10` minutes, `mem: 8000`).
+  std::string scalarText(const std::string& key, const std::string& fallback);
+  std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& fallback);  // a list of strings
   // One of `choices`.
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
   // Throws when a key was never asked for (a typo, or an option this pipeline does not have).
