@@ -108,6 +108,9 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
           .integer(
               "local_ba_iterations", [](O& o) -> int& { return o.mapping.local_ba_iterations; }, 1, 2147483647,
               "Levenberg-Marquardt iterations of a local adjustment (global ones: 50)")
+          .number(
+              "huber_px", [](O& o) -> double& { return o.mapping.huber_px; }, 0, kInf, true,
+              "bundle adjustment: scale of the Huber loss (residuals above it count linearly)", "px")
           .boolean(
               "refine_intrinsics", [](O& o) -> bool& { return o.mapping.refine_intrinsics; },
               "adjust the focal length and principal point in bundle adjustment")

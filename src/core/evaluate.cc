@@ -268,9 +268,10 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       for (Pose& p : est_m.poses) p.block<3, 3>(0, 0) = p.block<3, 3>(0, 0) * camera;
     }
   }
-  r.est_aligned = est_m;
+  r.est_aligned = std::move(est_m);  // what follows reads the aligned estimate from the result
+  const Trajectory& aligned = r.est_aligned;
 
-  r.per_pose = absolutePoseErrors(r.gt_matched, est_m);
+  r.per_pose = absolutePoseErrors(r.gt_matched, aligned);
   const PoseErrors& e = r.per_pose;
   r.ape_translation = computeStats(e.translation);
   r.ape_rotation_deg = scaled(computeStats(e.rotation), kDeg);
@@ -292,7 +293,7 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
   r.pairwise_pitch_deg = mean(e.pitch) * kDeg;
   r.pairwise_roll_deg = mean(e.roll) * kDeg;
 
-  const RelativeErrors rel = relativePoseErrors(r.gt_matched, est_m, opts.rpe);
+  const RelativeErrors rel = relativePoseErrors(r.gt_matched, aligned, opts.rpe);
   r.rpe_pairs = rel.pairs.size();
   if (!rel.pairs.empty()) {
     r.rpe_translation = computeStats(rel.translation);
@@ -313,7 +314,7 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
   {
     const std::vector<double> lengths = opts.relative_lengths_auto ? defaultSubtrajectoryLengths(r.gt_matched) : opts.relative_lengths;
     for (double L : lengths) {
-      const SubtrajectoryErrors se = subtrajectoryErrors(r.gt_matched, est_m, L);
+      const SubtrajectoryErrors se = subtrajectoryErrors(r.gt_matched, aligned, L);
       EvalResult::LengthErrors le;
       le.length = L;
       le.pairs = se.pairs;
@@ -335,7 +336,7 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
                                    opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale, opts.max_diff);
     r.coverage = coverageAt(e.translation, std::max(r.expected_frames, e.translation.size()), opts.coverage_thresholds_m);
   }
-  if (opts.pose_auc) r.pose_auc = poseAuc(r.gt_matched, est_m, r.expected_frames, opts.auc_thresholds_m, opts.auc_thresholds_deg);
+  if (opts.pose_auc) r.pose_auc = poseAuc(r.gt_matched, aligned, r.expected_frames, opts.auc_thresholds_m, opts.auc_thresholds_deg);
   if (opts.kitti_segments) r.kitti = kittiSegmentErrors(r.gt_matched, est.subset(a.est));
   // Values that overflow the arithmetic (coordinates near the double range) give inf/NaN figures:
   // an error, never a table of NaN.

@@ -9,6 +9,11 @@
 #include <sstream>
 #include <string_view>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "src/io/atomic_file.h"
 #include "src/io/colmap_model.h"
 #include "src/io/nvm.h"
@@ -18,27 +23,51 @@
 namespace bench {
 namespace {
 
-// Reads numeric rows, skipping blank and '#' / '%' lines; calls reserve(lines) once, then
-// row(fields, line_no) with the fields as views into the file's text (read in one go: no
-// allocation per line or field).
-template <typename R, typename F>
-void forEachRow(const std::string& path, bool commas, R reserve, F row) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fileError(path, 0, "cannot open trajectory file");
-  std::string text;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size >= 0) {  // a file: one read of its size
-    text.resize(static_cast<std::size_t>(size));
-    in.seekg(0);
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  } else {  // a pipe: as it comes
-    in.clear();
+// A file's bytes: mapped when it is a regular file (no copy, nothing zeroed: a 200,000-pose file
+// is 14 MB), else (a pipe) read as it comes.
+class FileText {
+ public:
+  explicit FileText(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw fileError(path, 0, "cannot open trajectory file");
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      void* m = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (m != MAP_FAILED) {
+        map_ = m;
+        size_ = static_cast<std::size_t>(st.st_size);
+        ::close(fd);
+        return;
+      }
+    }
+    ::close(fd);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fileError(path, 0, "cannot open trajectory file");
     std::ostringstream all;
     all << in.rdbuf();
-    text = all.str();
+    if (in.bad()) throw fileError(path, 0, "cannot read trajectory file");
+    copy_ = all.str();
   }
-  if (in.bad()) throw fileError(path, 0, "cannot read trajectory file");
+  ~FileText() {
+    if (map_) ::munmap(map_, size_);
+  }
+  FileText(const FileText&) = delete;
+  FileText& operator=(const FileText&) = delete;
+  std::string_view text() const { return map_ ? std::string_view(static_cast<const char*>(map_), size_) : std::string_view(copy_); }
+
+ private:
+  void* map_ = nullptr;
+  std::size_t size_ = 0;
+  std::string copy_;
+};
+
+// Reads numeric rows, skipping blank and '#' / '%' lines; calls reserve(lines) once, then
+// row(fields, line_no) with the fields as views into the file's text (no allocation per line or
+// field).
+template <typename R, typename F>
+void forEachRow(const std::string& path, bool commas, R reserve, F row) {
+  const FileText file(path);
+  const std::string_view text = file.text();
   reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   std::vector<std::string_view> f;
   long no = 0;
@@ -46,7 +75,7 @@ void forEachRow(const std::string& path, bool commas, R reserve, F row) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
     ++no;
-    splitFieldViews(std::string_view(text).substr(pos, end - pos), commas, f);
+    splitFieldViews(text.substr(pos, end - pos), commas, f);
     pos = end + 1;
     if (f.empty() || f[0][0] == '#' || f[0][0] == '%') continue;
     row(f, no);

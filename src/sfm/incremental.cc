@@ -402,7 +402,7 @@ class Mapper {
     bo.gauge_camera = gauge_;
     bo.refine_intrinsics = o_.refine_intrinsics && std::count(free_cams.begin(), free_cams.end(), 1) > 3;
     bo.threads = o_.threads;
-    bo.huber_px = 1.0;
+    bo.huber_px = o_.huber_px;
     bo.max_iterations = max_iterations;
     bundleAdjust(rec_.poses, rec_.points, obs, rec_.K, bo);
     filterOutliers();
@@ -529,6 +529,7 @@ void IncrementalOptions::validate() const {
   if (min_pnp_inliers < 6) throw std::invalid_argument("sfm: min_pnp_inliers must be at least 6");
   if (global_ba_every < 1) throw std::invalid_argument("sfm: global_ba_every must be at least 1");
   if (local_ba_iterations < 1) throw std::invalid_argument("sfm: local_ba_iterations must be at least 1");
+  if (!(huber_px > 0)) throw std::invalid_argument("sfm: huber_px must be positive");
 }
 
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,

@@ -26,6 +26,7 @@ struct IncrementalOptions {
   int local_ba_neighbours = 8;
   int local_ba_iterations = 50;  // Levenberg-Marquardt iterations of a local adjustment (global ones: 50)
   int global_ba_every = 5;       // images registered between global adjustments
+  double huber_px = 1.0;         // bundle adjustment: the Huber loss's scale (quadratic below it)
   bool refine_intrinsics = false;
   bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
   bool complete_tracks = false;  // add back track observations that fit the point after each global adjustment (measured neutral on Strecha)
