@@ -226,6 +226,59 @@ TEST(SfmGeometry, AmbiguousTracksAreResolvedByGeometry) {
   EXPECT_GE(from_components, 76);
 }
 
+TEST(SfmGeometry, TracksContinueByProjection) {
+  // Four views of 300 points; view 3's features of points 0..99 were never matched (no pair holds
+  // them), and beside each lies a decoy keypoint 1.5 px away with another descriptor. With
+  // continue_tracks the 100 points find their feature in view 3 (and never the decoy); without
+  // it they keep three observations.
+  const Scene s = makeScene(300, 4, 11);
+  std::mt19937 rng(13);
+  std::normal_distribution<double> N(0, 0.2);
+  std::vector<std::vector<Eigen::Vector2d>> kps(4);
+  std::vector<cv::Mat> desc(4);
+  cv::Mat point_desc(300, 64, CV_32F), decoy_desc(100, 64, CV_32F);
+  cv::randn(point_desc, 0, 1);
+  cv::randn(decoy_desc, 0, 1);
+  for (int r = 0; r < 300; ++r) cv::normalize(point_desc.row(r), point_desc.row(r));
+  for (int r = 0; r < 100; ++r) cv::normalize(decoy_desc.row(r), decoy_desc.row(r));
+  for (int c = 0; c < 4; ++c) {
+    for (const Vec3& X : s.points)
+      kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], X) + Eigen::Vector2d(N(rng), N(rng)));
+    desc[static_cast<std::size_t>(c)] = point_desc.clone();
+  }
+  for (int p = 0; p < 100; ++p) kps[3].push_back(kps[3][static_cast<std::size_t>(p)] + Eigen::Vector2d(1.5, 0));
+  cv::vconcat(desc[3], decoy_desc, desc[3]);
+  std::vector<VerifiedPair> pairs;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) {
+      VerifiedPair vp{a, b, {}};
+      for (int p = b == 3 ? 100 : 0; p < 300; ++p) vp.matches.emplace_back(p, p);
+      pairs.push_back(vp);
+    }
+  IncrementalOptions o;
+  o.min_angle_deg = 1.0;
+  auto inView3 = [](const Reconstruction& r) {
+    int n = 0;
+    for (const auto& obs : r.point_obs)
+      for (const auto& [img, kp] : obs)
+        if (img == 3 && kp < 100) ++n;
+    return n;
+  };
+  const Reconstruction plain = reconstructIncremental(kps, pairs, kK, o, {}, desc);
+  ASSERT_EQ(std::count(plain.registered.begin(), plain.registered.end(), 1), 4);
+  EXPECT_EQ(inView3(plain), 0);
+  o.continue_tracks = true;
+  const Reconstruction r = reconstructIncremental(kps, pairs, kK, o, {}, desc);
+  ASSERT_EQ(std::count(r.registered.begin(), r.registered.end(), 1), 4);
+  EXPECT_GE(inView3(r), 95);
+  EXPECT_EQ(r.continued, inView3(r));
+  for (const auto& obs : r.point_obs)
+    for (const auto& [img, kp] : obs) {
+      EXPECT_LT(kp, 300) << "a decoy became an observation";
+      EXPECT_EQ(kp, obs.front().second) << "an observation of another point";
+    }
+}
+
 TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
   SyntheticOptions so;
   so.frames = 40;

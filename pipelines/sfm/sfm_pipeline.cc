@@ -121,6 +121,13 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
               "complete_tracks", [](O& o) -> bool& { return o.mapping.complete_tracks; },
               "after each global adjustment, add back the track observations that fit their point")
           .boolean(
+              "continue_tracks", [](O& o) -> bool& { return o.mapping.continue_tracks; },
+              "after each global adjustment, look for each point in the registered images that lack it: an unmatched keypoint near its "
+              "projection with a close descriptor becomes an observation")
+          .number(
+              "continue_max_distance", [](O& o) -> double& { return o.mapping.continue_max_distance; }, 0, 2, true,
+              "continue_tracks: the largest descriptor distance accepted")
+          .boolean(
               "resolve_ambiguous", [](O& o) -> bool& { return o.mapping.resolve_ambiguous; },
               "keep a match component with two features of one image and split it by geometry into points, instead of dropping it");
   return t;
@@ -228,7 +235,10 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   std::size_t best_pair = 0;
   for (const auto& v : verified) best_pair = std::max(best_pair, v.matches.size());
   std::fprintf(stderr, "sfm: %zu images, %zu pairs matched, %zu verified (largest %zu inliers)\n", n, pairs.size(), verified.size(), best_pair);
-  const Reconstruction rec = reconstructIncremental(kps, verified, K, mo, scales);
+  std::vector<cv::Mat> descriptors;
+  if (mo.continue_tracks)
+    for (const SurfFeatures& f : feats) descriptors.push_back(f.descriptors);
+  const Reconstruction rec = reconstructIncremental(kps, verified, K, mo, scales, descriptors);
   if (std::none_of(rec.registered.begin(), rec.registered.end(), [](char r) { return r != 0; }))
     throw Error("no image registered: " + (rec.failure.empty() ? std::string("no images") : rec.failure.front()));
   out.addStage("mapping", rec.mapping_s);
@@ -298,6 +308,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   out.extra["retriangulated_tracks"] = rec.retriangulated;
   out.extra["completed_observations"] = rec.completed;
   out.extra["ambiguous_tracks"] = rec.ambiguous_tracks;
+  if (o_.mapping.continue_tracks) out.extra["continued_observations"] = rec.continued;
   if (o_.mapping.resolve_ambiguous) out.extra["resolved_points"] = rec.resolved_points;
   // Cumulative time per registered camera (the comparison paper's Figure 17), from the run's start.
   const double before_mapping = [&] {

@@ -29,8 +29,8 @@ struct UnionFind {
 class Mapper {
  public:
   Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const PinholeK& K, const IncrementalOptions& o,
-         const std::vector<std::vector<float>>& scales)
-      : kps_(kps), pairs_(pairs), o_(o), scales_(scales) {
+         const std::vector<std::vector<float>>& scales, const std::vector<cv::Mat>& descriptors)
+      : kps_(kps), pairs_(pairs), o_(o), scales_(scales), desc_(descriptors) {
     rec_.K = K;
     const std::size_t n = kps.size();
     rec_.registered.assign(n, 0);
@@ -72,6 +72,7 @@ class Mapper {
     filter_px_ = o_.final_reproj_px;
     filterOutliers();
     if (o_.complete_tracks) completeTracks();
+    if (o_.continue_tracks) continueTracks();
     globalAdjust();
     globalAdjust();
     for (std::size_t i = 0; i < rec_.registered.size(); ++i)
@@ -438,6 +439,70 @@ class Mapper {
     for (std::size_t t = 0; t < tracks_.size(); ++t)
       while ((ambiguous_[t] || track_points_[t].empty()) && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
     if (o_.complete_tracks) completeTracks();
+    if (o_.continue_tracks) continueTracks();
+  }
+
+  // continue_tracks: see IncrementalOptions. Candidates come from a grid of each image's
+  // keypoints (cells of the search radius), only keypoints in no track (never matched).
+  void continueTracks() {
+    if (desc_.size() != kps_.size()) return;
+    const double r = filter_px_;
+    if (grid_.empty()) {
+      grid_.resize(kps_.size());
+      for (std::size_t i = 0; i < kps_.size(); ++i)
+        for (int k = 0; k < static_cast<int>(kps_[i].size()); ++k)
+          if (track_of_[static_cast<std::size_t>(id(static_cast<int>(i), k))] < 0)
+            grid_[i][cellOf(kps_[i][static_cast<std::size_t>(k)])].push_back(k);
+    }
+    std::vector<char> used(static_cast<std::size_t>(offset_.back()), 0);
+    for (const auto& obs : rec_.point_obs)
+      for (const auto& ob : obs) used[static_cast<std::size_t>(id(ob.first, ob.second))] = 1;
+    const long cell = static_cast<long>(std::ceil(r / kCell));
+    for (std::size_t p = 0; p < rec_.points.size(); ++p) {
+      auto& obs = rec_.point_obs[p];
+      if (obs.empty()) continue;
+      std::set<int> have;
+      for (const auto& ob : obs) have.insert(ob.first);
+      std::vector<std::pair<int, int>> added;
+      for (std::size_t img = 0; img < kps_.size(); ++img) {
+        if (!rec_.registered[img] || have.count(static_cast<int>(img))) continue;
+        const CameraPose& c = rec_.poses[img];
+        const Vec3 pc = c.toCamera(rec_.points[p]);
+        if (pc.z() <= 0) continue;
+        const Eigen::Vector2d x = rec_.K.project(pc);
+        const std::pair<long, long> at = cellOf(x);
+        double best = 1e9, second = 1e9;
+        int best_k = -1;
+        for (long cy = at.second - cell; cy <= at.second + cell; ++cy)
+          for (long cx = at.first - cell; cx <= at.first + cell; ++cx) {
+            const auto it = grid_[img].find({cx, cy});
+            if (it == grid_[img].end()) continue;
+            for (int k : it->second) {
+              if (used[static_cast<std::size_t>(id(static_cast<int>(img), k))] || (kps_[img][static_cast<std::size_t>(k)] - x).norm() >= r) continue;
+              double d = 1e9;
+              for (const auto& ob : obs)
+                d = std::min(d, cv::norm(desc_[img].row(k), desc_[static_cast<std::size_t>(ob.first)].row(ob.second), cv::NORM_L2));
+              if (d < best) {
+                second = best;
+                best = d;
+                best_k = k;
+              } else if (d < second) {
+                second = d;
+              }
+            }
+          }
+        if (best_k < 0 || best > o_.continue_max_distance || best > 0.8 * second) continue;
+        added.push_back({static_cast<int>(img), best_k});
+        used[static_cast<std::size_t>(id(static_cast<int>(img), best_k))] = 1;
+      }
+      for (const auto& ob : added) obs.push_back(ob);
+      rec_.continued += static_cast<int>(added.size());
+    }
+  }
+
+  static constexpr double kCell = 8.0;  // px
+  static std::pair<long, long> cellOf(const Eigen::Vector2d& x) {
+    return {static_cast<long>(std::floor(x.x() / kCell)), static_cast<long>(std::floor(x.y() / kCell))};
   }
 
   // Track completion: observations of a point's track that are not (or no longer) part of the
@@ -510,6 +575,8 @@ class Mapper {
   const std::vector<VerifiedPair>& pairs_;
   IncrementalOptions o_;
   const std::vector<std::vector<float>>& scales_;
+  const std::vector<cv::Mat>& desc_;
+  std::vector<std::map<std::pair<long, long>, std::vector<int>>> grid_;  // per image: cell -> keypoints in no track (continue_tracks)
   Reconstruction rec_;
   std::vector<int> offset_, track_of_, point_track_;
   std::vector<std::vector<std::pair<int, int>>> tracks_;
@@ -533,9 +600,10 @@ void IncrementalOptions::validate() const {
 }
 
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
-                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales) {
+                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales,
+                                      const std::vector<cv::Mat>& descriptors) {
   o.validate();
-  Mapper m(keypoints, pairs, K, o, scales);
+  Mapper m(keypoints, pairs, K, o, scales, descriptors);
   return m.run();
 }
 

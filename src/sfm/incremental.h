@@ -4,6 +4,7 @@
 // next image by PnP RANSAC on 2D-3D matches through the tracks, local and periodic global bundle
 // adjustment, re-triangulation of failed tracks after adjustment, and outlier filtering.
 // Numerics only: keypoints and verified matches in, cameras and points out.
+#include <opencv2/core.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,13 @@ struct IncrementalOptions {
   // geometry (the largest subsets, one feature per image, that one 3D point explains) instead of
   // dropping it.
   bool resolve_ambiguous = false;
+  // Track continuation by projection (needs the descriptors): after each global adjustment, each
+  // point is looked for in the registered images that have no observation of it — a keypoint
+  // within the reprojection threshold of where the point projects, never matched to anything,
+  // whose descriptor is the closest there to the point's own (within continue_max_distance, and
+  // clearly closer than the next candidate) becomes an observation.
+  bool continue_tracks = false;
+  double continue_max_distance = 0.3;  // descriptor distance (unit-length descriptors)
   int threads = 1;
   unsigned seed = 1;
   void validate() const;
@@ -54,11 +62,14 @@ struct Reconstruction {
   // Of the final points: their observations, and the features of their tracks in registered
   // images (what the observations could have been).
   long observations = 0, track_features = 0;
+  int continued = 0;  // observations added by continue_tracks
 };
 
 // `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):
-// their detection scales, for scale_weighting.
+// their detection scales, for scale_weighting; `descriptors[i]` (optional): one CV_32F row per
+// keypoint, for continue_tracks.
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
-                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales = {});
+                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales = {},
+                                      const std::vector<cv::Mat>& descriptors = {});
 
 }  // namespace bench
