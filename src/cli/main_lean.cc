@@ -24,7 +24,8 @@ namespace {
 // difference). A GLIBC_TUNABLES of the user's own is left alone; if the restart fails, the
 // command runs as it is.
 void restartOnHugePages(char** argv) {
-  if (std::getenv("GLIBC_TUNABLES") || std::getenv("BENCH_NO_HUGE_PAGES")) return;
+  const char* off = std::getenv("BENCH_NO_HUGE_PAGES");
+  if (std::getenv("GLIBC_TUNABLES") || (off && *off && std::string(off) != "0")) return;
   if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
   ::execv("/proc/self/exe", argv);
   ::unsetenv("GLIBC_TUNABLES");
