@@ -148,11 +148,10 @@ TEST(SfmGeometry, BundleAdjustmentRecoversPerturbedScene) {
   for (std::size_t p = 0; p < pts.size(); p += 17) EXPECT_LT((pts[p] - s.points[p]).norm(), 1e-3);
 }
 
-TEST(SfmGeometry, AmbiguousTracksAreDropped) {
-  // Four views of 300 points, every pair matched; pair (2, 3) also carries 40 wrong matches
-  // (point p in view 2 to point p + 1 in view 3, p even and < 80), each of which joins the tracks
-  // of p and p + 1 into one component with two features of views 2 and 3. Those 40 components
-  // are dropped whole; the other 220 tracks are reconstructed from all four views.
+// Four views of 300 points, every pair matched; pair (2, 3) also carries 40 wrong matches
+// (point p in view 2 to point p + 1 in view 3, p even and < 80), each of which joins the tracks
+// of p and p + 1 into one component with two features of views 2 and 3.
+std::pair<std::vector<std::vector<Eigen::Vector2d>>, std::vector<VerifiedPair>> fourViewsWithWrongMatches() {
   const Scene s = makeScene(300, 4, 11);
   std::vector<std::vector<Eigen::Vector2d>> kps(4);
   std::mt19937 rng(12);
@@ -169,6 +168,15 @@ TEST(SfmGeometry, AmbiguousTracksAreDropped) {
         for (int p = 0; p < 80; p += 2) vp.matches.emplace_back(p, p + 1);
       pairs.push_back(vp);
     }
+  return {kps, pairs};
+}
+
+TEST(SfmGeometry, AmbiguousTracksAreDropped) {
+  // Four views of 300 points, every pair matched; pair (2, 3) also carries 40 wrong matches
+  // (point p in view 2 to point p + 1 in view 3, p even and < 80), each of which joins the tracks
+  // of p and p + 1 into one component with two features of views 2 and 3. Those 40 components
+  // are dropped whole; the other 220 tracks are reconstructed from all four views.
+  const auto [kps, pairs] = fourViewsWithWrongMatches();
   IncrementalOptions o;
   o.min_angle_deg = 1.0;
   const Reconstruction r = reconstructIncremental(kps, pairs, kK, o);
@@ -186,22 +194,7 @@ TEST(SfmGeometry, AmbiguousTracksAreResolvedByGeometry) {
   // The scene of AmbiguousTracksAreDropped with resolve_ambiguous: each of the 40 components
   // holds two points (p and p + 1, four views each) joined by one wrong match; both are found,
   // every observation of a point is a feature of that point, and none is used twice.
-  const Scene s = makeScene(300, 4, 11);
-  std::vector<std::vector<Eigen::Vector2d>> kps(4);
-  std::mt19937 rng(12);
-  std::normal_distribution<double> N(0, 0.2);
-  for (int c = 0; c < 4; ++c)
-    for (const Vec3& X : s.points)
-      kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], X) + Eigen::Vector2d(N(rng), N(rng)));
-  std::vector<VerifiedPair> pairs;
-  for (int a = 0; a < 4; ++a)
-    for (int b = a + 1; b < 4; ++b) {
-      VerifiedPair vp{a, b, {}};
-      for (int p = 0; p < 300; ++p) vp.matches.emplace_back(p, p);
-      if (a == 2 && b == 3)
-        for (int p = 0; p < 80; p += 2) vp.matches.emplace_back(p, p + 1);
-      pairs.push_back(vp);
-    }
+  const auto [kps, pairs] = fourViewsWithWrongMatches();
   IncrementalOptions o;
   o.min_angle_deg = 1.0;
   o.resolve_ambiguous = true;
