@@ -304,3 +304,18 @@ TEST(EvalOptionTable, ConfigErrorsNameFileLineAndKey) {
 
 }  // namespace
 }  // namespace bench
+
+namespace bench {
+namespace {
+
+// An option of the SURF detector given with detector: sift would be read and mean nothing.
+TEST(Config, SurfOptionsWithSiftAreErrors) {
+  const std::string sfm =
+      "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\npipelines:\n  - name: s\n    type: sfm\n"
+      "    params:\n      detector: sift\n      octaves: 3\n";
+  EXPECT_NE(errorOf(sfm).find("c.yaml:11: pipelines[0].params.octaves: octaves is an option of the SURF detector"), std::string::npos)
+      << errorOf(sfm);
+}
+
+}  // namespace
+}  // namespace bench

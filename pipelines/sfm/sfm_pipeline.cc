@@ -136,6 +136,10 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
 SfmOptions SfmOptions::parse(Params& p) {
   SfmOptions o = defaults();
   table().read(p, o);
+  // SIFT has its own detector and no Laplacian sign: these would be read and mean nothing.
+  if (o.detector == "sift")
+    for (const char* key : {"hessian_threshold", "octaves", "extended", "upright", "refine_location", "laplacian_gating"})
+      if (p.has(key)) p.fail(key, std::string(key) + " is an option of the SURF detector: with detector: sift it means nothing");
   try {
     o.surf.validate();
     o.match.validate();

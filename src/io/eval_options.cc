@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <algorithm>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "src/util/error.h"
@@ -15,19 +14,13 @@ namespace {
 using J = nlohmann::json;
 using Bad = std::invalid_argument;
 
-std::string join(const std::vector<std::string>& v, const char* sep) {
-  std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : sep) + x;
-  return s;
-}
-
 // An option given by its text: Parse turns the text into the member (throwing its own message),
 // Text the member back into the text.
 template <class Parse, class Text>
 EvalOption choiceOption(std::string key, std::string flag, std::vector<std::string> choices, std::string doc, bool always, Parse parse, Text text) {
-  EvalOption e{std::move(key), std::move(flag), "choice", join(choices, " | "), "", std::move(doc), always, {}, {}};
+  EvalOption e{std::move(key), std::move(flag), "choice", joinNames(choices, " | "), "", std::move(doc), always, {}, {}};
   e.set = [key = e.key, choices, parse](EvalOptions& o, const J& j) {
-    if (!j.is_string()) throw Bad(key + " must be one of " + join(choices, ", "));
+    if (!j.is_string()) throw Bad(key + " must be one of " + joinNames(choices));
     parse(o, j.get<std::string>());
   };
   e.get = [text](const EvalOptions& o) { return J(text(o)); };
@@ -75,9 +68,8 @@ std::vector<double> positiveList(const std::string& key, const J& j) {
     add(j.get<double>());
   } else if (j.is_string()) {
     for (const std::string& f : splitFields(j.get<std::string>(), true)) {
-      char* end = nullptr;
-      const double v = std::strtod(f.c_str(), &end);
-      if (f.empty() || end != f.c_str() + f.size()) throw Bad(key + " must be positive numbers (e.g. 1,2,5), not '" + f + "'");
+      double v = 0;
+      if (!parseDouble(f, v)) throw Bad(key + " must be positive numbers (e.g. 1,2,5), not '" + clip(f) + "'");
       add(v);
     }
   } else if (j.is_array()) {
@@ -251,7 +243,7 @@ EvalOptions readEvalOptions(const J& block, const std::string& where, const std:
   auto unknown = [](const J& j, const std::vector<std::string>& known, const Params& p) {
     if (!j.is_object()) p.fail("", "must be a mapping of key: value");
     for (auto it = j.begin(); it != j.end(); ++it)
-      if (std::find(known.begin(), known.end(), it.key()) == known.end()) p.fail(it.key(), "unknown key (known: " + join(known, ", ") + ")");
+      if (std::find(known.begin(), known.end(), it.key()) == known.end()) p.fail(it.key(), "unknown key (known: " + joinNames(known) + ")");
   };
   if (block.is_null()) return EvalOptions();
   unknown(block, known_top, top);
@@ -304,9 +296,10 @@ EvalOptions evalOptionsFromJson(const J& j) {
 }
 
 J flagValue(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return J(v);
+  long long i = 0;
+  double v = 0;
+  if (parseLong(text, i)) return J(i);
+  if (parseDouble(text, v) && std::isfinite(v)) return J(v);
   return J(text);
 }
 

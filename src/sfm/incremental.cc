@@ -242,10 +242,17 @@ class Mapper {
     }
     std::stable_sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); });
     std::set<int> used_points, used_kps;
-    for (const auto& [e, pt, k] : cand)
-      if (used_points.insert(pt).second && used_kps.insert(k).second) rec_.point_obs[static_cast<std::size_t>(pt)].push_back({img, k});
+    for (const auto& [e, pt, k] : cand) {
+      if (used_points.count(pt) || used_kps.count(k)) continue;
+      used_points.insert(pt);
+      used_kps.insert(k);
+      rec_.point_obs[static_cast<std::size_t>(pt)].push_back({img, k});
+    }
     return true;
   }
+
+  // Whether track t may give a(nother) point: one without a point yet, or an ambiguous one.
+  bool needsPoint(int t) const { return ambiguous_[static_cast<std::size_t>(t)] || track_points_[static_cast<std::size_t>(t)].empty(); }
 
   // Tries to triangulate one track from its registered observations; returns the point index.
   int triangulateTrack(int t, double min_angle_rad) {
@@ -373,7 +380,7 @@ class Mapper {
     const double angle = o_.min_angle_deg * M_PI / 180.0;
     for (int k = 0; k < static_cast<int>(kps_[static_cast<std::size_t>(img)].size()); ++k) {
       const int t = track_of_[static_cast<std::size_t>(id(img, k))];
-      if (t < 0 || (!ambiguous_[static_cast<std::size_t>(t)] && !track_points_[static_cast<std::size_t>(t)].empty())) continue;
+      if (t < 0 || !needsPoint(t)) continue;
       if (triangulateTrack(t, angle) >= 0) ++made;
     }
     return made;
@@ -437,7 +444,7 @@ class Mapper {
     // Re-triangulation of the tracks that failed before the cameras were adjusted.
     const double angle = o_.min_angle_deg * M_PI / 180.0;
     for (std::size_t t = 0; t < tracks_.size(); ++t)
-      while ((ambiguous_[t] || track_points_[t].empty()) && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
+      while (needsPoint(static_cast<int>(t)) && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
     if (o_.complete_tracks) completeTracks();
     if (o_.continue_tracks) continueTracks();
   }
@@ -445,7 +452,6 @@ class Mapper {
   // continue_tracks: see IncrementalOptions. Candidates come from a grid of each image's
   // keypoints (cells of the search radius), only keypoints in no track (never matched).
   void continueTracks() {
-    if (desc_.size() != kps_.size()) return;
     const double r = filter_px_;
     if (grid_.empty()) {
       grid_.resize(kps_.size());
@@ -603,6 +609,9 @@ Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vecto
                                       const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales,
                                       const std::vector<cv::Mat>& descriptors) {
   o.validate();
+  if (o.continue_tracks && descriptors.size() != keypoints.size())
+    throw std::invalid_argument("continue_tracks needs the descriptors of every image (" + std::to_string(descriptors.size()) + " for " +
+                                std::to_string(keypoints.size()) + " images)");
   Mapper m(keypoints, pairs, K, o, scales, descriptors);
   return m.run();
 }

@@ -33,9 +33,9 @@ std::string hashText(const std::string& s);
 std::string fixed(double x, int decimals);
 // "a, b, c": the names of a list, for messages that say what is accepted.
 template <class Names>
-std::string joinNames(const Names& names) {
+std::string joinNames(const Names& names, const std::string& separator = ", ") {
   std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+  for (const auto& n : names) s += (s.empty() ? "" : separator) + std::string(n);
   return s;
 }
 // For HTML and SVG text and attributes: & < > " ' escaped.
