@@ -15,6 +15,18 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+# Linking is most of an incremental build (about 30 executables after a change in src/core, on 2
+# cores): lld links test_sfm in 0.4 s where ld.bfd takes 2.7 s (gold 0.6 s). The fastest linker
+# the compiler accepts is used.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld BENCH_HAVE_LLD)
+check_linker_flag(CXX -fuse-ld=gold BENCH_HAVE_GOLD)
+if(BENCH_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+elseif(BENCH_HAVE_GOLD)
+  add_link_options(-fuse-ld=gold)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -42,10 +54,25 @@ configure_file(src/util/build_info.h.in ${CMAKE_BINARY_DIR}/generated/build_info
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Folders are libraries: each folder under src/ (and datasets/, pipelines/) is one library that
+# links what its includes show, nothing more (docs/architecture.md draws the layers). Every
+# target sees the tree from its root ("src/core/...") and the generated build_info.h.
+include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+
+# --- util: errors, text, parameters, option tables, processes (no numerics, no formats) -------
+add_library(bench_util STATIC
+  src/util/error.cc
+  src/util/text.cc
+  src/util/params.cc
+  src/util/option_table.cc
+  src/util/grid.cc
+  src/util/subprocess.cc
+)
+target_link_libraries(bench_util PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+
 # --- core: numerics only (trajectory, sync, geometry, metrics); no I/O ------------------------
 include(${CMAKE_SOURCE_DIR}/cmake/core_sources.cmake)
 add_library(bench_core STATIC ${BENCH_CORE_SOURCES})
-target_include_directories(bench_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
 
 # --- features: in-house SURF and matching (numerics on images; no I/O) ----------------------
@@ -53,22 +80,24 @@ add_library(bench_features STATIC
   src/features/surf.cc
   src/features/matching.cc
 )
-target_include_directories(bench_features PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bench_features PUBLIC ${OpenCV_LIBS} Threads::Threads)
+target_link_libraries(bench_features PUBLIC bench_util ${OpenCV_LIBS})
 
 # --- sfm: two-view geometry, bundle adjustment, incremental reconstruction (numerics) --------
 add_library(bench_sfm STATIC
   src/sfm/two_view.cc
   src/sfm/bundle_adjustment.cc
   src/sfm/incremental.cc
+)
+target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)
+
+# --- rgbd: frames with depth, motion from depth, pose graph, RGB-D odometry (numerics) --------
+add_library(bench_rgbd STATIC
   src/rgbd/rgbd_frame.cc
   src/rgbd/motion.cc
   src/rgbd/pose_graph.cc
   src/rgbd/rgbd_odometry.cc
 )
-target_include_directories(bench_sfm PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bench_sfm PUBLIC bench_features)
-target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)
+target_link_libraries(bench_rgbd PUBLIC bench_core bench_features bench_sfm ${OpenCV_LIBS} Ceres::ceres)
 
 # --- c2m: cloud-to-mesh distances (AABB tree, exact point-triangle distance; numerics) --------
 add_library(bench_c2m STATIC
@@ -77,22 +106,15 @@ add_library(bench_c2m STATIC
   src/c2m/pseudo_normals.cc
   src/c2m/c2m.cc
 )
-target_include_directories(bench_c2m PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bench_c2m PUBLIC bench_core)
+target_link_libraries(bench_c2m PUBLIC bench_core bench_util)
 
 # --- geo: georeferencing exports (GeographicLib in this library only) -------------------------
 add_library(bench_geo STATIC src/geo/georef.cc)
-target_include_directories(bench_geo PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_include_directories(bench_geo PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(bench_geo PUBLIC bench_core PRIVATE ${GeographicLib_LIBRARIES})
 
-# --- io: files (trajectories, clouds, json, atomic writes) -------------------------------------
+# --- io: files (trajectories, clouds, meshes, models, json, yaml, atomic writes, locks) -------
 add_library(bench_io STATIC
-  src/util/error.cc
-  src/util/text.cc
-  src/util/params.cc
-  src/util/option_table.cc
-  src/util/grid.cc
-  src/util/subprocess.cc
   src/io/atomic_file.cc
   src/io/trajectory_io.cc
   src/io/ply.cc
@@ -103,11 +125,15 @@ add_library(bench_io STATIC
   src/io/mesh_io.cc
   src/io/c2m_output.cc
   src/io/json_file.cc
-  src/config/yaml_reader.cc
+  src/io/yaml_reader.cc
+  src/io/folder_lock.cc
   src/io/output_path.cc
-  src/model/tin2poly.cc
 )
-target_link_libraries(bench_io PUBLIC bench_core bench_c2m nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(bench_io PUBLIC bench_core bench_util bench_c2m nlohmann_json::nlohmann_json yaml-cpp)
+
+# --- model: CAD models for the tracker from survey data (tin2poly) ----------------------------
+add_library(bench_model STATIC src/model/tin2poly.cc)
+target_link_libraries(bench_model PUBLIC bench_io bench_util)
 
 # --- datasets: loaders of the public layouts and the synthetic generator ----------------------
 add_library(bench_datasets STATIC
@@ -134,7 +160,7 @@ add_library(bench_datasets STATIC
   datasets/synthetic/generator.cc
   datasets/synthetic/synthetic_options.cc
 )
-target_link_libraries(bench_datasets PUBLIC bench_io ${OpenCV_LIBS} Threads::Threads)
+target_link_libraries(bench_datasets PUBLIC bench_io bench_util bench_core ${OpenCV_LIBS})
 
 # --- tracker: ViSP model-based tracking (ViSP headers in visp_model_tracker.cc only) ----------
 add_library(bench_tracker STATIC
@@ -142,7 +168,7 @@ add_library(bench_tracker STATIC
   src/tracker/model_aided.cc
   src/tracker/initial_pose.cc
 )
-target_link_libraries(bench_tracker PUBLIC bench_core bench_sfm bench_io ${OpenCV_LIBS})
+target_link_libraries(bench_tracker PUBLIC bench_core bench_rgbd bench_sfm bench_util ${OpenCV_LIBS})
 target_include_directories(bench_tracker PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(bench_tracker PRIVATE ${VISP_LIBRARIES})
 
@@ -159,30 +185,53 @@ add_library(bench_pipelines STATIC
   pipelines/rgbd/map_fusion.cc
   pipelines/tracker/tracker_pipeline.cc
 )
-target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_sfm bench_c2m bench_tracker)
+target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_io bench_rgbd bench_sfm bench_tracker bench_util)
 # PCL only where the map is fused (one translation unit).
 target_include_directories(bench_pipelines PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})
 
-# --- harness: config, runner, reports --------------------------------------------------------
-add_library(bench_harness STATIC
+# --- data: the dataset catalogue, downloads, archives, checksums (libcurl, libarchive here) -----
+add_library(bench_data STATIC
+  src/data/catalog.cc
+  src/data/data_paths.cc
+  src/data/download.cc
+  src/data/archive.cc
+  src/data/sha256.cc
+  src/data/fetch.cc
+)
+target_link_libraries(bench_data PUBLIC bench_datasets bench_io bench_util PRIVATE CURL::libcurl LibArchive::LibArchive OpenSSL::Crypto)
+# The catalogue the data commands and `source:` read unless BENCH_CATALOG names another.
+set_source_files_properties(src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS BENCH_DEFAULT_CATALOG="${CMAKE_SOURCE_DIR}/datasets/catalog.yaml")
+
+# --- config: what a config declares (datasets, pipelines, evaluation, executor, sweeps) -------
+add_library(bench_config STATIC
   src/config/config.cc
   src/config/sweep.cc
   src/config/config_load.cc
+  src/config/slurm_options.cc
+  src/config/config_sources.cc
+)
+target_link_libraries(bench_config PUBLIC bench_core bench_data bench_datasets bench_geo bench_io bench_pipelines bench_util yaml-cpp)
+
+# --- runner: the matrix of isolated runs, local or on SLURM ------------------------------------
+add_library(bench_runner STATIC
   src/runner/process.cc
   src/runner/supervise.cc
   src/runner/identity.cc
-  src/runner/folder_lock.cc
   src/runner/plan.cc
   src/runner/estimate.cc
   src/runner/local_executor.cc
-  src/runner/slurm_options.cc
   src/runner/slurm_script.cc
   src/runner/slurm_accounting.cc
   src/runner/slurm_executor.cc
   src/runner/run_matrix.cc
   src/runner/run_cell.cc
   src/runner/versions.cc
+)
+target_link_libraries(bench_runner PUBLIC bench_c2m bench_config bench_datasets bench_geo bench_io bench_pipelines bench_util ${OpenCV_LIBS})
+
+# --- report: tables, statistics, comparisons, the HTML report (reads run folders) ------------
+add_library(bench_report STATIC
   src/report/metric_defs.cc
   src/report/summary.cc
   src/report/compare.cc
@@ -198,17 +247,8 @@ add_library(bench_harness STATIC
   src/report/run_details.cc
   src/report/terminal_summary.cc
   src/report/statistics.cc
-  src/data/catalog.cc
-  src/data/data_paths.cc
-  src/data/config_sources.cc
-  src/data/download.cc
-  src/data/archive.cc
-  src/data/sha256.cc
-  src/data/fetch.cc
 )
-target_link_libraries(bench_harness PUBLIC bench_pipelines bench_geo yaml-cpp PRIVATE CURL::libcurl LibArchive::LibArchive OpenSSL::Crypto)
-# The catalogue the data commands and `source:` read unless BENCH_CATALOG names another.
-set_source_files_properties(src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS BENCH_DEFAULT_CATALOG="${CMAKE_SOURCE_DIR}/datasets/catalog.yaml")
+target_link_libraries(bench_report PUBLIC bench_datasets bench_io bench_runner bench_util)
 
 # --- the CLI: thin ----------------------------------------------------------------------------
 # Two executables. bench-full has every command and links the pipelines' libraries (OpenCV,
@@ -232,14 +272,14 @@ add_executable(bench-full
   src/cli/cmd_model.cc
   src/cli/cmd_data.cc
 )
-target_link_libraries(bench-full PRIVATE bench_cli_common bench_harness)
+target_link_libraries(bench-full PRIVATE bench_cli_common bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
 add_executable(bench
   src/cli/main_lean.cc
   src/cli/cmd_eval.cc
   src/cli/cmd_c2m.cc
   src/cli/cmd_model.cc
 )
-target_link_libraries(bench PRIVATE bench_cli_common bench_io bench_c2m bench_core)
+target_link_libraries(bench PRIVATE bench_cli_common bench_io bench_model bench_c2m bench_core)
 add_dependencies(bench bench-full)
 
 # --- tests ----------------------------------------------------------------------------------

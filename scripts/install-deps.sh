@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake ccache pkg-config git
+  build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev
   libflann-dev libpcl-dev libvisp-dev visp-images-data
   libyaml-cpp-dev nlohmann-json3-dev libgeographiclib-dev
@@ -12,7 +12,7 @@ PACKAGES=(
   colmap cloudcompare
   slurmctld slurmd slurm-client munge
   python3 python3-matplotlib python3-numpy
-  clang libclang-rt-14-dev clang-format
+  clang libclang-rt-14-dev clang-format lld
   chromium fonts-dejavu-core
   texlive-latex-base texlive-latex-extra
   libcurl4-openssl-dev libarchive-dev libssl-dev

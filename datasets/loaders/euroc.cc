@@ -9,7 +9,7 @@
 
 #include "datasets/loaders/loader_util.h"
 #include "datasets/loaders/registry.h"
-#include "src/config/yaml_reader.h"
+#include "src/io/yaml_reader.h"
 #include "src/io/trajectory_io.h"
 #include "src/util/error.h"
 #include "src/util/text.h"

@@ -5,7 +5,7 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/config/config.h"
-#include "src/data/config_sources.h"
+#include "src/config/config_sources.h"
 #include "src/data/fetch.h"
 
 namespace bench {

@@ -8,8 +8,9 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/config/config.h"
-#include "src/data/config_sources.h"
+#include "src/config/config_sources.h"
 #include "src/report/compare.h"
+#include "src/report/summary.h"
 #include "src/report/terminal_summary.h"
 #include "src/runner/run_cell.h"
 #include "src/runner/run_matrix.h"
@@ -24,6 +25,8 @@ std::string selfExe() {
   if (n <= 0) throw Error("cannot find the bench executable (/proc/self/exe)");
   return exe;
 }
+
+void writeTables(const std::string& run_dir) { writeSummary(run_dir); }
 
 int finish(const std::string& name, const std::string& dir, const MatrixResult& r, bool quiet) {
   const bool tables = r.tables_error.empty() && (r.complete || r.interrupted) && std::filesystem::exists(std::filesystem::path(dir) / "summary.json");
@@ -89,7 +92,7 @@ int cmdRun(int argc, char** argv) {
     throw Error("--executor: unknown executor '" + opt.executor.type + "' (local, slurm)");
   opt.executor.jobs = static_cast<int>(a.integer("jobs", cfg.executor.jobs, 1, maxThreads()));
   opt.exe = selfExe();
-  const MatrixResult r = runMatrix(cfg, opt);
+  const MatrixResult r = runMatrix(cfg, opt, writeTables);
   if (opt.dry_run) {
     std::fputs(r.dry_run.c_str(), stdout);
     return 0;
@@ -107,7 +110,7 @@ int cmdCollect(int argc, char** argv) {
     return wantsHelp(argc, argv) ? 0 : 2;
   }
   const std::string dir = argv[2];
-  const MatrixResult r = collectRun(dir, true);
+  const MatrixResult r = collectRun(dir, true, writeTables);
   return finish(dir, dir, r, false);
 }
 

@@ -4,7 +4,7 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/report/summary.h"
-#include "src/runner/folder_lock.h"
+#include "src/io/folder_lock.h"
 
 namespace bench {
 

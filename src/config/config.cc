@@ -14,7 +14,7 @@
 #include "src/geo/georef.h"
 #include "src/io/output_path.h"
 #include "src/config/sweep.h"
-#include "src/config/yaml_reader.h"
+#include "src/io/yaml_reader.h"
 #include "src/util/error.h"
 #include "src/util/parallel.h"
 #include "src/util/text.h"

@@ -10,7 +10,7 @@
 #include "datasets/dataset_spec.h"
 #include "src/core/evaluate.h"
 #include "src/io/eval_options.h"
-#include "src/runner/slurm_options.h"
+#include "src/config/slurm_options.h"
 #include "src/util/params.h"
 
 namespace bench {

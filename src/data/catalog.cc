@@ -6,7 +6,7 @@
 #include <set>
 
 #include "datasets/dataset_types.h"
-#include "src/config/yaml_reader.h"
+#include "src/io/yaml_reader.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 

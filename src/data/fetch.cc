@@ -12,7 +12,7 @@
 #include "src/data/archive.h"
 #include "src/data/sha256.h"
 #include "src/io/atomic_file.h"
-#include "src/runner/folder_lock.h"
+#include "src/io/folder_lock.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 

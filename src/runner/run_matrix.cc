@@ -13,10 +13,9 @@
 #include "pipelines/registry.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
-#include "src/report/summary.h"
 #include "src/runner/estimate.h"
 #include "src/runner/executor.h"
-#include "src/runner/folder_lock.h"
+#include "src/io/folder_lock.h"
 #include "src/runner/identity.h"
 #include "src/runner/local_executor.h"
 #include "src/runner/slurm_executor.h"
@@ -97,7 +96,7 @@ int moveStrays(const std::string& run_dir, const std::vector<PlannedRun>& planne
 }
 }  // namespace
 
-MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
+MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableWriter& write_tables) {
   MatrixResult res;
   const std::unique_ptr<Executor> exec = makeExecutor(opt.executor);
   ExecContext ctx;
@@ -195,14 +194,14 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt) {
   manifest["executor"] = out.info;
   try {
     writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
-    if (out.complete) writeSummary(run_dir);
+    if (out.complete) write_tables(run_dir);
   } catch (const std::exception& e) {
     res.tables_error = std::string("the tables could not be written: ") + e.what();
   }
   return res;
 }
 
-MatrixResult collectRun(const std::string& run_dir, bool progress) {
+MatrixResult collectRun(const std::string& run_dir, bool progress, const TableWriter& write_tables) {
   MatrixResult res;
   const FolderLock lock(run_dir, "bench collect", false);
   const fs::path slurm = fs::path(run_dir) / "slurm";
@@ -244,7 +243,7 @@ MatrixResult collectRun(const std::string& run_dir, bool progress) {
     writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
   }
   try {
-    writeSummary(run_dir);
+    write_tables(run_dir);
   } catch (const std::exception& e) {
     res.tables_error = std::string("the tables could not be written: ") + e.what();
   }

@@ -7,7 +7,7 @@
 // Shared-filesystem assumptions: the results folder, the datasets and the bench binary are at the
 // same paths on the submitting machine and on every node.
 #include "src/runner/executor.h"
-#include "src/runner/slurm_options.h"
+#include "src/config/slurm_options.h"
 
 namespace bench {
 

@@ -2,7 +2,7 @@
 // The sbatch array job: one array task per run. Pure text generation (tested against golden text).
 #include <string>
 
-#include "src/runner/slurm_options.h"
+#include "src/config/slurm_options.h"
 
 namespace bench {
 

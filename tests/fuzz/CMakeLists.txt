@@ -28,7 +28,7 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/src/io/nvm.cc
   ${ROOT}/src/io/ply.cc
   ${ROOT}/src/io/mesh_io.cc
-  ${ROOT}/src/config/yaml_reader.cc
+  ${ROOT}/src/io/yaml_reader.cc
   ${ROOT}/datasets/loaders/number_files.cc
   # the config: everything but the pipelines themselves (their params are read, not built)
   ${ROOT}/src/util/params.cc
@@ -42,7 +42,7 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/datasets/perturbation.cc
   ${ROOT}/datasets/synthetic/synthetic_options.cc
   ${ROOT}/pipelines/pipeline_types.cc
-  ${ROOT}/src/runner/slurm_options.cc
+  ${ROOT}/src/config/slurm_options.cc
   ${ROOT}/src/geo/georef.cc
   # the dataset catalogue (`source:` in a config resolves through it)
   ${ROOT}/src/data/catalog.cc

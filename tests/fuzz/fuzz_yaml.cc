@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "src/config/yaml_reader.h"
+#include "src/io/yaml_reader.h"
 #include "src/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,4 +1,4 @@
-#include "src/config/yaml_reader.h"
+#include "src/io/yaml_reader.h"
 
 #include <cmath>
 #include <cstdlib>

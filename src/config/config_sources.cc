@@ -1,4 +1,4 @@
-#include "src/data/config_sources.h"
+#include "src/config/config_sources.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "src/runner/folder_lock.h"
+#include "src/io/folder_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

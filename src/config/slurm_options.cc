@@ -1,4 +1,4 @@
-#include "src/runner/slurm_options.h"
+#include "src/config/slurm_options.h"
 
 #include <regex>
 #include <utility>

@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""Checks that folders are libraries and that includes follow the links (docs/architecture.md).
+
+Reads the library targets of the top-level CMakeLists.txt (`add_library(bench_X STATIC files)` and
+`target_link_libraries(bench_X ...)`), and fails when
+  - a folder's sources are spread over two libraries, or a library holds two folders;
+  - a file includes a header of a folder whose library its own library does not link (directly
+    or through what it links), e.g. src/runner including src/report.
+The CLI (src/cli) and tests may include anything. Exit 0 when clean, 1 with one line per finding.
+"""
+import os
+import re
+import sys
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+TOP_FOLDERS = ("src", "datasets", "pipelines")  # src/<name> is a folder; datasets/ and pipelines/ are one each
+FREE = ("src/cli",)  # may include every library
+
+
+def folder_of(path):
+    parts = path.split("/")
+    if parts[0] == "src" and len(parts) > 2:
+        return "src/" + parts[1]
+    return parts[0] if parts[0] in TOP_FOLDERS else None
+
+
+def read_cmake(path):
+    text = re.sub(r"#[^\n]*", "", open(path).read())
+    # Lists set in included files (cmake/core_sources.cmake): substituted where they are used.
+    for name in re.findall(r"include\(\$\{CMAKE_SOURCE_DIR\}/(cmake/[\w.]+)\)", text):
+        sub = re.sub(r"#[^\n]*", "", open(os.path.join(ROOT, name)).read())
+        for var, body in re.findall(r"set\((\w+)\s+([^)]*)\)", sub):
+            text = text.replace("${%s}" % var, body)
+    libs, links = {}, {}
+    for m in re.finditer(r"add_library\(\s*(bench_\w+)\s+STATIC\s+([^)]*)\)", text):
+        libs[m.group(1)] = m.group(2).split()
+    for m in re.finditer(r"target_link_libraries\(\s*(bench_\w+)\s+([^)]*)\)", text):
+        links.setdefault(m.group(1), set()).update(t for t in m.group(2).split() if t.startswith("bench_"))
+    return libs, links
+
+
+def main():
+    libs, links = read_cmake(os.path.join(ROOT, "CMakeLists.txt"))
+    problems = []
+    lib_of_folder = {}
+    for lib, files in sorted(libs.items()):
+        folders = {folder_of(f) for f in files}
+        folders.discard(None)
+        if len(folders) > 1:
+            problems.append("%s holds sources of %s: one folder per library" % (lib, ", ".join(sorted(folders))))
+        for f in folders:
+            if f in lib_of_folder and lib_of_folder[f] != lib:
+                problems.append("%s is built into %s and %s: one library per folder" % (f, lib_of_folder[f], lib))
+            lib_of_folder[f] = lib
+
+    def closure(lib, seen=None):
+        seen = set() if seen is None else seen
+        for dep in links.get(lib, ()):
+            if dep not in seen:
+                seen.add(dep)
+                closure(dep, seen)
+        return seen
+
+    reach = {lib: closure(lib) | {lib} for lib in libs}
+    include = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
+    for top in TOP_FOLDERS:
+        for dirpath, _, names in os.walk(os.path.join(ROOT, top)):
+            for name in sorted(names):
+                if not name.endswith((".h", ".cc")):
+                    continue
+                rel = os.path.relpath(os.path.join(dirpath, name), ROOT)
+                here = folder_of(rel)
+                if here is None or here in FREE:
+                    continue
+                if here not in lib_of_folder:
+                    if name.endswith(".cc"):
+                        problems.append("%s: its folder %s is in no library" % (rel, here))
+                    continue
+                own = lib_of_folder[here]
+                for lineno, line in enumerate(open(os.path.join(ROOT, rel)), 1):
+                    m = include.match(line)
+                    if not m:
+                        continue
+                    there = folder_of(m.group(1))
+                    if there is None or there == here or there not in lib_of_folder:
+                        continue
+                    if lib_of_folder[there] not in reach[own]:
+                        problems.append("%s:%d: includes %s, but %s (%s) does not link %s (%s)" %
+                                        (rel, lineno, m.group(1), own, here, lib_of_folder[there], there))
+    for p in problems:
+        print("check-layers: " + p)
+    if problems:
+        return 1
+    print("check-layers: %d libraries, one folder each; every include follows the links" % len(lib_of_folder))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
