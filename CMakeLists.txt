@@ -86,6 +86,9 @@ target_link_libraries(bench_features PUBLIC bench_util ${OpenCV_LIBS})
 add_library(bench_sfm STATIC
   src/sfm/two_view.cc
   src/sfm/bundle_adjustment.cc
+  src/sfm/tracks.cc
+  src/sfm/initial_pair.cc
+  src/sfm/next_image.cc
   src/sfm/incremental.cc
 )
 target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)

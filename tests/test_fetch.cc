@@ -467,7 +467,7 @@ void strechaFromCorridor(const Dataset& c, const std::string& set) {
   fs::create_directories(set + "/images");
   fs::create_directories(set + "/gt_dense_cameras");
   for (std::size_t i = 0; i < c.frames.size(); ++i) {
-    char name[16];
+    char name[32];
     std::snprintf(name, sizeof name, "%04zu.png", i);
     fs::copy_file(c.frames[i].image, set + "/images/" + name);
     const Pose& p = *c.frames[i].gt;

@@ -190,6 +190,32 @@ TEST(SfmGeometry, AmbiguousTracksAreDropped) {
   }
 }
 
+TEST(SfmGeometry, TheMappersThresholdsAreItsOptions) {
+  // The scene above, reconstructed as a whole by default; each moved threshold, set out of
+  // reach, stops the mapper where it applies.
+  const auto [kps, pairs] = fourViewsWithWrongMatches();
+  IncrementalOptions o;
+  o.min_angle_deg = 1.0;
+  auto registered = [&](const IncrementalOptions& opt) {
+    const Reconstruction r = reconstructIncremental(kps, pairs, kK, opt);
+    return std::make_pair(std::count(r.registered.begin(), r.registered.end(), 1), r.failure[0]);
+  };
+  EXPECT_EQ(registered(o).first, 4);
+  IncrementalOptions no_init = o;
+  no_init.init.min_matches = 100000;
+  EXPECT_EQ(registered(no_init).first, 0);
+  EXPECT_NE(registered(no_init).second.find("no initial pair"), std::string::npos);
+  IncrementalOptions few_points = o;
+  few_points.init.min_points = 100000;
+  EXPECT_EQ(registered(few_points).first, 0);
+  IncrementalOptions no_next = o;
+  no_next.next_min_correspondences = 100000;
+  EXPECT_EQ(registered(no_next).first, 2);  // the initial pair only
+  IncrementalOptions bad = o;
+  bad.pnp_confidence = 0;
+  EXPECT_THROW(reconstructIncremental(kps, pairs, kK, bad), std::invalid_argument);
+}
+
 TEST(SfmGeometry, AmbiguousTracksAreResolvedByGeometry) {
   // The scene of AmbiguousTracksAreDropped with resolve_ambiguous: each of the 40 components
   // holds two points (p and p + 1, four views each) joined by one wrong match; both are found,

@@ -107,7 +107,7 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
               "images adjusted with each newly registered one (local bundle adjustment)")
           .integer(
               "local_ba_iterations", [](O& o) -> int& { return o.mapping.local_ba_iterations; }, 1, 2147483647,
-              "Levenberg-Marquardt iterations of a local adjustment (global ones: 50)")
+              "Levenberg-Marquardt iterations of a local adjustment")
           .number(
               "huber_px", [](O& o) -> double& { return o.mapping.huber_px; }, 0, kInf, true,
               "bundle adjustment: scale of the Huber loss (residuals above it count linearly)", "px")
@@ -129,7 +129,44 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
               "continue_tracks: the largest descriptor distance accepted")
           .boolean(
               "resolve_ambiguous", [](O& o) -> bool& { return o.mapping.resolve_ambiguous; },
-              "keep a match component with two features of one image and split it by geometry into points, instead of dropping it");
+              "keep a match component with two features of one image and split it by geometry into points, instead of dropping it")
+          .integer(
+              "ambiguous_max_per_image", [](O& o) -> int& { return o.mapping.ambiguous_max_per_image; }, 1, 2147483647,
+              "resolve_ambiguous: a component with more features per image than this (on average) is a chain through repeated texture: dropped")
+          .integer(
+              "ambiguous_hypotheses", [](O& o) -> int& { return o.mapping.ambiguous_hypotheses; }, 1, 2147483647,
+              "resolve_ambiguous: two-view hypotheses drawn for each point of a component")
+          .number(
+              "continue_ratio", [](O& o) -> double& { return o.mapping.continue_ratio; }, 0, 1, true,
+              "continue_tracks: the closest candidate's descriptor distance at most this share of the next closest's")
+          .integer(
+              "init_candidates", [](O& o) -> int& { return o.mapping.init.candidates; }, 1, 2147483647,
+              "initial pair: verified pairs tried at most, most matches first")
+          .integer(
+              "init_min_matches", [](O& o) -> int& { return o.mapping.init.min_matches; }, 0, 2147483647,
+              "initial pair: pairs with fewer verified matches are not tried")
+          .integer(
+              "init_min_inliers", [](O& o) -> int& { return o.mapping.init.min_inliers; }, 5, 2147483647,
+              "initial pair: inliers of its essential matrix, verified again at init_verify_px")
+          .number(
+              "init_verify_px", [](O& o) -> double& { return o.mapping.init_verify_px; }, 0, kInf, false,
+              "initial pair: MSAC threshold of the second verification (0: a quarter of reproj_px)", "px")
+          .number(
+              "init_max_homography_ratio", [](O& o) -> double& { return o.mapping.init.max_homography_ratio; }, 0, kInf, true,
+              "initial pair: refused when a homography explains more than this share of the essential matrix's inliers (planar, or little "
+              "baseline)")
+          .integer(
+              "init_min_points", [](O& o) -> int& { return o.mapping.init.min_points; }, 1, 2147483647, "initial pair: points it must triangulate")
+          .integer(
+              "next_min_correspondences", [](O& o) -> int& { return o.mapping.next_min_correspondences; }, 1, 2147483647,
+              "an image is tried for registration when it sees at least this many triangulated tracks")
+          .integer(
+              "pnp_iterations", [](O& o) -> int& { return o.mapping.pnp_iterations; }, 1, 2147483647, "registration: RANSAC iterations of PnP")
+          .number(
+              "pnp_confidence", [](O& o) -> double& { return o.mapping.pnp_confidence; }, 0, 1, true, "registration: RANSAC confidence of PnP")
+          .integer(
+              "global_ba_iterations", [](O& o) -> int& { return o.mapping.global_ba_iterations; }, 1, 2147483647,
+              "Levenberg-Marquardt iterations of a global adjustment");
   return t;
 }
 

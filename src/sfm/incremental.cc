@@ -1,5 +1,7 @@
 #include "src/sfm/incremental.h"
 
+#include "src/sfm/next_image.h"
+
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -16,16 +18,6 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-struct UnionFind {
-  std::vector<int> p;
-  explicit UnionFind(int n) : p(static_cast<std::size_t>(n)) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) {
-    while (p[static_cast<std::size_t>(x)] != x) x = p[static_cast<std::size_t>(x)] = p[static_cast<std::size_t>(p[static_cast<std::size_t>(x)])];
-    return x;
-  }
-  void unite(int a, int b) { p[static_cast<std::size_t>(find(a))] = find(b); }
-};
-
 class Mapper {
  public:
   Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const PinholeK& K, const IncrementalOptions& o,
@@ -37,7 +29,10 @@ class Mapper {
     rec_.poses.resize(n);
     rec_.failure.assign(n, "");
     filter_px_ = o.reproj_px;
-    buildTracks();
+    for (const auto& k : kps) counts_.push_back(static_cast<int>(k.size()));
+    tracks_ = buildTracks(counts_, pairs, o.resolve_ambiguous, o.ambiguous_max_per_image);
+    rec_.ambiguous_tracks = tracks_.ambiguous_components;
+    track_points_.assign(tracks_.tracks.size(), {});
   }
 
   Reconstruction run() {
@@ -86,70 +81,11 @@ class Mapper {
   }
 
  private:
-  int id(int img, int kp) const { return offset_[static_cast<std::size_t>(img)] + kp; }
-
-  void buildTracks() {
-    offset_.assign(kps_.size() + 1, 0);
-    for (std::size_t i = 0; i < kps_.size(); ++i) offset_[i + 1] = offset_[i] + static_cast<int>(kps_[i].size());
-    UnionFind uf(offset_.back());
-    for (const auto& p : pairs_)
-      for (const auto& m : p.matches) uf.unite(id(p.a, m.first), id(p.b, m.second));
-    std::map<int, int> track_of_root;
-    track_of_.assign(static_cast<std::size_t>(offset_.back()), -1);
-    for (std::size_t img = 0; img < kps_.size(); ++img)
-      for (int k = 0; k < static_cast<int>(kps_[img].size()); ++k) {
-        const int r = uf.find(id(static_cast<int>(img), k));
-        auto it = track_of_root.find(r);
-        int t;
-        if (it == track_of_root.end()) {
-          t = static_cast<int>(tracks_.size());
-          track_of_root[r] = t;
-          tracks_.emplace_back();
-        } else {
-          t = it->second;
-        }
-        tracks_[static_cast<std::size_t>(t)].push_back({static_cast<int>(img), k});
-      }
-    // Keep tracks seen in at least two images, with one feature per image. A component with two
-    // features of one image holds a wrong match somewhere; which one is unknown, so the whole
-    // component is dropped (measured: keeping its strongest-pair-first parts instead adds 60 %
-    // more points on the synthetic corridor's repeated texture, 24 % more ATE, twice the
-    // adjustment time; neutral on Strecha).
-    // With resolve_ambiguous the component is kept instead, and its points are found by their
-    // geometry once its images are registered (triangulateAmbiguous): each point is the largest
-    // subset of its features, one per image, that one 3D point explains.
-    std::vector<std::vector<std::pair<int, int>>> kept;
-    for (auto& t : tracks_) {
-      if (t.size() < 2) continue;
-      std::set<int> imgs;
-      bool ok = true;
-      for (const auto& ob : t) ok = imgs.insert(ob.first).second && ok;
-      if (!ok) {
-        ++rec_.ambiguous_tracks;
-        // A component with many features per image is a chain through repeated texture, not a
-        // few tracks joined by a wrong match: too many hypotheses, and little to find in it.
-        if (!o_.resolve_ambiguous || imgs.size() < 2 || t.size() > 3 * imgs.size()) continue;
-        ambiguous_.push_back(1);
-      } else {
-        ambiguous_.push_back(0);
-      }
-      kept.push_back(t);
-    }
-    tracks_ = std::move(kept);
-    for (std::size_t t = 0; t < tracks_.size(); ++t)
-      for (const auto& ob : tracks_[t]) track_of_[static_cast<std::size_t>(id(ob.first, ob.second))] = static_cast<int>(t);
-    track_points_.assign(tracks_.size(), {});
-  }
-
   bool initialise() {
-    // Candidates by inliers; the first whose two views have baseline (the homography explains
-    // clearly fewer matches than the essential matrix, and points triangulate at an angle).
-    std::vector<std::size_t> order(pairs_.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return pairs_[x].matches.size() > pairs_[y].matches.size(); });
-    for (std::size_t k = 0; k < order.size() && k < 300; ++k) {
-      const VerifiedPair& p = pairs_[order[k]];
-      if (p.matches.size() < 60) break;
+    // Candidates by inliers; the first whose two views have baseline (src/sfm/initial_pair.h).
+    const double verify_px = o_.init_verify_px > 0 ? o_.init_verify_px : o_.reproj_px / 4.0;
+    for (std::size_t c : initialPairCandidates(pairs_, o_.init)) {
+      const VerifiedPair& p = pairs_[c];
       std::vector<cv::Point2f> a, b;
       for (const auto& m : p.matches) {
         const auto& x = kps_[static_cast<std::size_t>(p.a)][static_cast<std::size_t>(m.first)];
@@ -157,16 +93,15 @@ class Mapper {
         a.emplace_back(static_cast<float>(x.x()), static_cast<float>(x.y()));
         b.emplace_back(static_cast<float>(y.x()), static_cast<float>(y.y()));
       }
-      const TwoViewResult tv = verifyTwoView(a, b, rec_.K, o_.reproj_px / 4.0, o_.seed, true);
-      if (!tv.ok || tv.inliers.size() < 50) continue;
-      if (tv.homography_inliers > 0.7 * static_cast<double>(tv.inliers.size())) continue;  // too planar or too little baseline
+      const TwoViewResult tv = verifyTwoView(a, b, rec_.K, verify_px, o_.seed, true);
+      if (!initialPairRejection(tv, o_.init).empty()) continue;
       rec_.poses[static_cast<std::size_t>(p.a)] = CameraPose();
       rec_.poses[static_cast<std::size_t>(p.b)] = tv.pose;
       rec_.registered[static_cast<std::size_t>(p.a)] = rec_.registered[static_cast<std::size_t>(p.b)] = 1;
       gauge_ = p.b;
       first_ = p.a;
       const int made = triangulateNew(p.b);
-      if (made < 30) {
+      if (made < o_.init.min_points) {
         resetModel();
         continue;
       }
@@ -186,20 +121,9 @@ class Mapper {
   }
 
   int nextImage(const std::set<int>& rejected) const {
-    int best = -1, best_n = 0;
-    for (std::size_t i = 0; i < kps_.size(); ++i) {
-      if (rec_.registered[i] || rejected.count(static_cast<int>(i))) continue;
-      int n = 0;
-      for (int k = 0; k < static_cast<int>(kps_[i].size()); ++k) {
-        const int t = track_of_[static_cast<std::size_t>(id(static_cast<int>(i), k))];
-        if (t >= 0 && !track_points_[static_cast<std::size_t>(t)].empty()) ++n;
-      }
-      if (n > best_n) {
-        best_n = n;
-        best = static_cast<int>(i);
-      }
-    }
-    return best_n >= 6 ? best : -1;
+    std::vector<char> has_point(track_points_.size());
+    for (std::size_t t = 0; t < track_points_.size(); ++t) has_point[t] = !track_points_[t].empty();
+    return chooseNextImage(tracks_, counts_, rec_.registered, has_point, rejected, o_.next_min_correspondences);
   }
 
   bool registerImage(int img) {
@@ -207,7 +131,7 @@ class Mapper {
     std::vector<cv::Point2d> pix;
     std::vector<int> kp_of, point_of;  // per 2D-3D match: keypoint and point (an ambiguous track's keypoint has one per point)
     for (int k = 0; k < static_cast<int>(kps_[static_cast<std::size_t>(img)].size()); ++k) {
-      const int t = track_of_[static_cast<std::size_t>(id(img, k))];
+      const int t = tracks_.trackOf(img, k);
       if (t < 0) continue;
       for (int pt : track_points_[static_cast<std::size_t>(t)]) {
         const Vec3& X = rec_.points[static_cast<std::size_t>(pt)];
@@ -222,8 +146,8 @@ class Mapper {
       rec_.failure[static_cast<std::size_t>(img)] = "too few 2D-3D matches (" + std::to_string(obj.size()) + ")";
       return false;
     }
-    const PnpResult pnp =
-        solvePnpRobust(obj, pix, rec_.K, o_.reproj_px, 1000, 0.999, o_.min_pnp_inliers, o_.seed + static_cast<unsigned>(img) * 7919u);
+    const PnpResult pnp = solvePnpRobust(obj, pix, rec_.K, o_.reproj_px, o_.pnp_iterations, o_.pnp_confidence, o_.min_pnp_inliers,
+                                         o_.seed + static_cast<unsigned>(img) * 7919u);
     if (!pnp.ok) {
       rec_.failure[static_cast<std::size_t>(img)] =
           "PnP RANSAC found " + std::to_string(pnp.inliers.size()) + " inliers of " + std::to_string(obj.size()) + " 2D-3D matches";
@@ -252,17 +176,17 @@ class Mapper {
   }
 
   // Whether track t may give a(nother) point: one without a point yet, or an ambiguous one.
-  bool needsPoint(int t) const { return ambiguous_[static_cast<std::size_t>(t)] || track_points_[static_cast<std::size_t>(t)].empty(); }
+  bool needsPoint(int t) const { return tracks_.ambiguous[static_cast<std::size_t>(t)] || track_points_[static_cast<std::size_t>(t)].empty(); }
 
   // Tries to triangulate one track from its registered observations; returns the point index.
   int triangulateTrack(int t, double min_angle_rad) {
-    if (ambiguous_[static_cast<std::size_t>(t)]) return triangulateAmbiguous(t, min_angle_rad);
+    if (tracks_.ambiguous[static_cast<std::size_t>(t)]) return triangulateAmbiguous(t, min_angle_rad);
     if (!track_points_[static_cast<std::size_t>(t)].empty()) return -1;
     std::vector<CameraPose> poses;
     std::vector<Eigen::Vector2d> px;
     std::vector<std::pair<int, int>> obs;
     std::vector<Vec3> centres;
-    for (const auto& ob : tracks_[static_cast<std::size_t>(t)]) {
+    for (const auto& ob : tracks_.tracks[static_cast<std::size_t>(t)]) {
       if (!rec_.registered[static_cast<std::size_t>(ob.first)]) continue;
       poses.push_back(rec_.poses[static_cast<std::size_t>(ob.first)]);
       px.push_back(kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]);
@@ -326,7 +250,7 @@ class Mapper {
     const std::set<std::pair<int, int>> used = usedFeatures(t);
     std::vector<std::pair<int, int>> cand;
     std::set<int> imgs;
-    for (const auto& ob : tracks_[static_cast<std::size_t>(t)])
+    for (const auto& ob : tracks_.tracks[static_cast<std::size_t>(t)])
       if (rec_.registered[static_cast<std::size_t>(ob.first)] && !used.count(ob)) {
         cand.push_back(ob);
         imgs.insert(ob.first);
@@ -336,10 +260,10 @@ class Mapper {
     for (std::size_t i = 0; i < cand.size(); ++i)
       for (std::size_t j = i + 1; j < cand.size(); ++j)
         if (cand[i].first != cand[j].first) hyp.emplace_back(i, j);
-    if (hyp.size() > 64) {
+    if (hyp.size() > static_cast<std::size_t>(o_.ambiguous_hypotheses)) {
       std::mt19937 rng(o_.seed * 2654435761u + static_cast<unsigned>(t));
       std::shuffle(hyp.begin(), hyp.end(), rng);
-      hyp.resize(64);
+      hyp.resize(static_cast<std::size_t>(o_.ambiguous_hypotheses));
     }
     auto pixel = [&](const std::pair<int, int>& ob) { return kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]; };
     auto pose = [&](const std::pair<int, int>& ob) { return rec_.poses[static_cast<std::size_t>(ob.first)]; };
@@ -379,7 +303,7 @@ class Mapper {
     int made = 0;
     const double angle = o_.min_angle_deg * M_PI / 180.0;
     for (int k = 0; k < static_cast<int>(kps_[static_cast<std::size_t>(img)].size()); ++k) {
-      const int t = track_of_[static_cast<std::size_t>(id(img, k))];
+      const int t = tracks_.trackOf(img, k);
       if (t < 0 || !needsPoint(t)) continue;
       if (triangulateTrack(t, angle) >= 0) ++made;
     }
@@ -439,11 +363,11 @@ class Mapper {
 
   void globalAdjust() {
     std::vector<char> free_cams(rec_.registered.begin(), rec_.registered.end());
-    adjust(free_cams, BaOptions().max_iterations);
+    adjust(free_cams, o_.global_ba_iterations);
     ++rec_.global_bas;
     // Re-triangulation of the tracks that failed before the cameras were adjusted.
     const double angle = o_.min_angle_deg * M_PI / 180.0;
-    for (std::size_t t = 0; t < tracks_.size(); ++t)
+    for (std::size_t t = 0; t < tracks_.tracks.size(); ++t)
       while (needsPoint(static_cast<int>(t)) && triangulateTrack(static_cast<int>(t), angle) >= 0) ++rec_.retriangulated;
     if (o_.complete_tracks) completeTracks();
     if (o_.continue_tracks) continueTracks();
@@ -457,12 +381,11 @@ class Mapper {
       grid_.resize(kps_.size());
       for (std::size_t i = 0; i < kps_.size(); ++i)
         for (int k = 0; k < static_cast<int>(kps_[i].size()); ++k)
-          if (track_of_[static_cast<std::size_t>(id(static_cast<int>(i), k))] < 0)
-            grid_[i][cellOf(kps_[i][static_cast<std::size_t>(k)])].push_back(k);
+          if (tracks_.trackOf(static_cast<int>(i), k) < 0) grid_[i][cellOf(kps_[i][static_cast<std::size_t>(k)])].push_back(k);
     }
-    std::vector<char> used(static_cast<std::size_t>(offset_.back()), 0);
+    std::vector<char> used(static_cast<std::size_t>(tracks_.features()), 0);
     for (const auto& obs : rec_.point_obs)
-      for (const auto& ob : obs) used[static_cast<std::size_t>(id(ob.first, ob.second))] = 1;
+      for (const auto& ob : obs) used[static_cast<std::size_t>(tracks_.featureId(ob.first, ob.second))] = 1;
     const long cell = static_cast<long>(std::ceil(r / kCell));
     for (std::size_t p = 0; p < rec_.points.size(); ++p) {
       auto& obs = rec_.point_obs[p];
@@ -484,7 +407,9 @@ class Mapper {
             const auto it = grid_[img].find({cx, cy});
             if (it == grid_[img].end()) continue;
             for (int k : it->second) {
-              if (used[static_cast<std::size_t>(id(static_cast<int>(img), k))] || (kps_[img][static_cast<std::size_t>(k)] - x).norm() >= r) continue;
+              if (used[static_cast<std::size_t>(tracks_.featureId(static_cast<int>(img), k))] ||
+                  (kps_[img][static_cast<std::size_t>(k)] - x).norm() >= r)
+                continue;
               double d = 1e9;
               for (const auto& ob : obs)
                 d = std::min(d, cv::norm(desc_[img].row(k), desc_[static_cast<std::size_t>(ob.first)].row(ob.second), cv::NORM_L2));
@@ -497,9 +422,9 @@ class Mapper {
               }
             }
           }
-        if (best_k < 0 || best > o_.continue_max_distance || best > 0.8 * second) continue;
+        if (best_k < 0 || best > o_.continue_max_distance || best > o_.continue_ratio * second) continue;
         added.push_back({static_cast<int>(img), best_k});
-        used[static_cast<std::size_t>(id(static_cast<int>(img), best_k))] = 1;
+        used[static_cast<std::size_t>(tracks_.featureId(static_cast<int>(img), best_k))] = 1;
       }
       for (const auto& ob : added) obs.push_back(ob);
       rec_.continued += static_cast<int>(added.size());
@@ -522,9 +447,9 @@ class Mapper {
       std::set<int> have;
       for (const auto& ob : obs) have.insert(ob.first);
       const int t = point_track_[p];
-      const std::set<std::pair<int, int>> used = ambiguous_[static_cast<std::size_t>(t)] ? usedFeatures(t) : std::set<std::pair<int, int>>();
+      const std::set<std::pair<int, int>> used = tracks_.ambiguous[static_cast<std::size_t>(t)] ? usedFeatures(t) : std::set<std::pair<int, int>>();
       std::map<int, std::pair<double, int>> best;  // image -> (error, keypoint)
-      for (const auto& el : tracks_[static_cast<std::size_t>(t)]) {
+      for (const auto& el : tracks_.tracks[static_cast<std::size_t>(t)]) {
         if (!rec_.registered[static_cast<std::size_t>(el.first)] || have.count(el.first) || used.count(el)) continue;
         const double e = reprojectionError(rec_.poses[static_cast<std::size_t>(el.first)], rec_.K, rec_.points[p],
                                            kps_[static_cast<std::size_t>(el.first)][static_cast<std::size_t>(el.second)]);
@@ -570,7 +495,7 @@ class Mapper {
         pts.push_back(rec_.points[p]);
         obs.push_back(rec_.point_obs[p]);
         rec_.observations += static_cast<long>(rec_.point_obs[p].size());
-        for (const auto& el : tracks_[static_cast<std::size_t>(point_track_[p])])
+        for (const auto& el : tracks_.tracks[static_cast<std::size_t>(point_track_[p])])
           rec_.track_features += rec_.registered[static_cast<std::size_t>(el.first)];
       }
     rec_.points = std::move(pts);
@@ -584,9 +509,9 @@ class Mapper {
   const std::vector<cv::Mat>& desc_;
   std::vector<std::map<std::pair<long, long>, std::vector<int>>> grid_;  // per image: cell -> keypoints in no track (continue_tracks)
   Reconstruction rec_;
-  std::vector<int> offset_, track_of_, point_track_;
-  std::vector<std::vector<std::pair<int, int>>> tracks_;
-  std::vector<char> ambiguous_;                 // per track: a component with two features of one image (resolve_ambiguous)
+  std::vector<int> counts_;  // keypoints per image
+  FeatureTracks tracks_;
+  std::vector<int> point_track_;
   std::vector<std::vector<int>> track_points_;  // per track: its points (at most one unless ambiguous)
   int gauge_ = -1, first_ = 0;
   double filter_px_ = 0;
@@ -603,6 +528,18 @@ void IncrementalOptions::validate() const {
   if (global_ba_every < 1) throw std::invalid_argument("sfm: global_ba_every must be at least 1");
   if (local_ba_iterations < 1) throw std::invalid_argument("sfm: local_ba_iterations must be at least 1");
   if (!(huber_px > 0)) throw std::invalid_argument("sfm: huber_px must be positive");
+  if (init.candidates < 1) throw std::invalid_argument("sfm: init_candidates must be at least 1");
+  if (init.min_inliers < 5) throw std::invalid_argument("sfm: init_min_inliers must be at least 5");
+  if (!(init.max_homography_ratio > 0)) throw std::invalid_argument("sfm: init_max_homography_ratio must be positive");
+  if (init.min_points < 1) throw std::invalid_argument("sfm: init_min_points must be at least 1");
+  if (!(init_verify_px >= 0)) throw std::invalid_argument("sfm: init_verify_px must be >= 0");
+  if (next_min_correspondences < 1) throw std::invalid_argument("sfm: next_min_correspondences must be at least 1");
+  if (pnp_iterations < 1) throw std::invalid_argument("sfm: pnp_iterations must be at least 1");
+  if (!(pnp_confidence > 0 && pnp_confidence <= 1)) throw std::invalid_argument("sfm: pnp_confidence must be in (0, 1]");
+  if (global_ba_iterations < 1) throw std::invalid_argument("sfm: global_ba_iterations must be at least 1");
+  if (ambiguous_max_per_image < 1) throw std::invalid_argument("sfm: ambiguous_max_per_image must be at least 1");
+  if (ambiguous_hypotheses < 1) throw std::invalid_argument("sfm: ambiguous_hypotheses must be at least 1");
+  if (!(continue_ratio > 0 && continue_ratio <= 1)) throw std::invalid_argument("sfm: continue_ratio must be in (0, 1]");
 }
 
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,

@@ -10,20 +10,23 @@
 #include <vector>
 
 #include "src/sfm/bundle_adjustment.h"
+#include "src/sfm/initial_pair.h"
+#include "src/sfm/tracks.h"
 #include "src/sfm/two_view.h"
 
 namespace bench {
-
-struct VerifiedPair {
-  int a, b;                                  // image indices
-  std::vector<std::pair<int, int>> matches;  // keypoint indices (in a, in b), geometric inliers
-};
 
 struct IncrementalOptions {
   double reproj_px = 4.0;        // triangulation, PnP and filtering threshold
   double final_reproj_px = 2.0;  // the last adjustments filter observations at this threshold
   double min_angle_deg = 1.5;    // triangulation angle of a new point
   int min_pnp_inliers = 20;
+  InitialPairOptions init;
+  double init_verify_px = 0;         // MSAC threshold of the initial pair's verification (0: a quarter of reproj_px)
+  int next_min_correspondences = 6;  // an image is tried when it sees at least this many triangulated tracks
+  int pnp_iterations = 1000;         // RANSAC iterations of an image's registration
+  double pnp_confidence = 0.999;     // RANSAC confidence of an image's registration
+  int global_ba_iterations = 50;     // Levenberg-Marquardt iterations of a global adjustment
   int local_ba_neighbours = 8;
   int local_ba_iterations = 50;  // Levenberg-Marquardt iterations of a local adjustment (global ones: 50)
   int global_ba_every = 5;       // images registered between global adjustments
@@ -35,6 +38,8 @@ struct IncrementalOptions {
   // geometry (the largest subsets, one feature per image, that one 3D point explains) instead of
   // dropping it.
   bool resolve_ambiguous = false;
+  int ambiguous_max_per_image = 3;  // a component with more features per image (on average) is dropped all the same
+  int ambiguous_hypotheses = 64;    // two-view hypotheses drawn per point of an ambiguous component
   // Track continuation by projection (needs the descriptors): after each global adjustment, each
   // point is looked for in the registered images that have no observation of it — a keypoint
   // within the reprojection threshold of where the point projects, never matched to anything,
@@ -42,6 +47,7 @@ struct IncrementalOptions {
   // clearly closer than the next candidate) becomes an observation.
   bool continue_tracks = false;
   double continue_max_distance = 0.3;  // descriptor distance (unit-length descriptors)
+  double continue_ratio = 0.8;         // the closest candidate's distance at most this share of the next one's
   int threads = 1;
   unsigned seed = 1;
   void validate() const;

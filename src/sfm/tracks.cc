@@ -1,0 +1,76 @@
+#include "src/sfm/tracks.h"
+
+#include <map>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace bench {
+namespace {
+
+struct UnionFind {
+  std::vector<int> p;
+  explicit UnionFind(int n) : p(static_cast<std::size_t>(n)) { std::iota(p.begin(), p.end(), 0); }
+  int find(int x) {
+    while (p[static_cast<std::size_t>(x)] != x) x = p[static_cast<std::size_t>(x)] = p[static_cast<std::size_t>(p[static_cast<std::size_t>(x)])];
+    return x;
+  }
+  void unite(int a, int b) { p[static_cast<std::size_t>(find(a))] = find(b); }
+};
+
+}  // namespace
+
+FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<VerifiedPair>& pairs, bool keep_ambiguous, int max_per_image) {
+  FeatureTracks out;
+  const int images = static_cast<int>(keypoints.size());
+  out.offset_.assign(keypoints.size() + 1, 0);
+  for (std::size_t i = 0; i < keypoints.size(); ++i) out.offset_[i + 1] = out.offset_[i] + keypoints[i];
+  auto id = [&](int img, int kp) { return out.offset_[static_cast<std::size_t>(img)] + kp; };
+  UnionFind uf(out.offset_.back());
+  for (const auto& p : pairs) {
+    if (p.a < 0 || p.a >= images || p.b < 0 || p.b >= images || p.a == p.b)
+      throw std::invalid_argument("tracks: pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") is not two of the " +
+                                  std::to_string(images) + " images");
+    for (const auto& m : p.matches) {
+      if (m.first < 0 || m.first >= keypoints[static_cast<std::size_t>(p.a)] || m.second < 0 || m.second >= keypoints[static_cast<std::size_t>(p.b)])
+        throw std::invalid_argument("tracks: a match of pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") names a keypoint the image does not have");
+      uf.unite(id(p.a, m.first), id(p.b, m.second));
+    }
+  }
+  // Components in order of their first feature (image, then keypoint).
+  std::map<int, int> component_of_root;
+  std::vector<std::vector<Feature>> components;
+  for (int img = 0; img < images; ++img)
+    for (int k = 0; k < keypoints[static_cast<std::size_t>(img)]; ++k) {
+      const int r = uf.find(id(img, k));
+      const auto it = component_of_root.find(r);
+      int c;
+      if (it == component_of_root.end()) {
+        c = static_cast<int>(components.size());
+        component_of_root[r] = c;
+        components.emplace_back();
+      } else {
+        c = it->second;
+      }
+      components[static_cast<std::size_t>(c)].push_back({img, k});
+    }
+  for (auto& t : components) {
+    if (t.size() < 2) continue;
+    std::set<int> imgs;
+    bool one_per_image = true;
+    for (const auto& ob : t) one_per_image = imgs.insert(ob.first).second && one_per_image;
+    if (!one_per_image) {
+      ++out.ambiguous_components;
+      if (!keep_ambiguous || imgs.size() < 2 || t.size() > static_cast<std::size_t>(max_per_image) * imgs.size()) continue;
+    }
+    out.ambiguous.push_back(one_per_image ? 0 : 1);
+    out.tracks.push_back(std::move(t));
+  }
+  out.track_of_.assign(static_cast<std::size_t>(out.offset_.back()), -1);
+  for (std::size_t t = 0; t < out.tracks.size(); ++t)
+    for (const auto& ob : out.tracks[t]) out.track_of_[static_cast<std::size_t>(id(ob.first, ob.second))] = static_cast<int>(t);
+  return out;
+}
+
+}  // namespace bench

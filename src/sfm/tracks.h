@@ -1,0 +1,40 @@
+#pragma once
+// Feature tracks: the connected components of the verified matches over all images (union-find
+// over every feature), each a list of (image, keypoint). A component that holds two features of
+// one image has a wrong match somewhere and which one is unknown: it is dropped, or kept and
+// flagged ambiguous (its points are then split out by geometry, IncrementalOptions::
+// resolve_ambiguous). Numerics only.
+#include <utility>
+#include <vector>
+
+namespace bench {
+
+struct VerifiedPair {
+  int a, b;                                  // image indices
+  std::vector<std::pair<int, int>> matches;  // keypoint indices (in a, in b), geometric inliers
+};
+
+using Feature = std::pair<int, int>;  // (image, keypoint)
+
+struct FeatureTracks {
+  std::vector<std::vector<Feature>> tracks;  // kept tracks, by first feature in (image, keypoint) order
+  std::vector<char> ambiguous;               // per track: two features of one image (kept to be resolved)
+  int ambiguous_components = 0;              // components with two features of one image, kept or not
+  // The track of a feature, -1 when it is in none (never matched, or its component was dropped).
+  int trackOf(int image, int keypoint) const { return track_of_[static_cast<std::size_t>(offset_[static_cast<std::size_t>(image)] + keypoint)]; }
+  // Index of a feature among all features (offset of its image + keypoint), for per-feature arrays.
+  int featureId(int image, int keypoint) const { return offset_[static_cast<std::size_t>(image)] + keypoint; }
+  int features() const { return offset_.back(); }
+
+ private:
+  friend FeatureTracks buildTracks(const std::vector<int>&, const std::vector<VerifiedPair>&, bool, int);
+  std::vector<int> offset_{0}, track_of_;
+};
+
+// `keypoints[i]`: the number of features of image i. With `keep_ambiguous`, a component with two
+// features of one image is kept (flagged) when it spans at least two images and holds at most
+// `max_per_image` features per image on average — more is a chain through repeated texture, not a
+// few tracks joined by a wrong match. Components of one feature are never tracks.
+FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<VerifiedPair>& pairs, bool keep_ambiguous, int max_per_image = 3);
+
+}  // namespace bench

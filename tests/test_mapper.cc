@@ -1,0 +1,121 @@
+// The incremental mapper's units, each on its own: feature tracks, the initial pair's candidates
+// and checks, the choice of the next image (src/sfm/tracks.h, initial_pair.h, next_image.h).
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "src/sfm/initial_pair.h"
+#include "src/sfm/next_image.h"
+#include "src/sfm/tracks.h"
+
+namespace bench {
+namespace {
+
+VerifiedPair pair(int a, int b, std::vector<std::pair<int, int>> m) { return VerifiedPair{a, b, std::move(m)}; }
+
+TEST(Tracks, MatchesChainIntoOneTrackPerComponent) {
+  // Three images of three features. (0,0)-(1,0)-(2,2) chain through two pairs; (0,1)-(1,1) and
+  // (1,2)-(2,0) are two-view tracks; (0,2) and (2,1) are matched to nothing.
+  const FeatureTracks t = buildTracks({3, 3, 3}, {pair(0, 1, {{0, 0}, {1, 1}}), pair(1, 2, {{0, 2}, {2, 0}})}, false);
+  ASSERT_EQ(t.tracks.size(), 3u);
+  EXPECT_EQ(t.tracks[0], (std::vector<Feature>{{0, 0}, {1, 0}, {2, 2}}));  // by first feature, (image, keypoint) order
+  EXPECT_EQ(t.tracks[1], (std::vector<Feature>{{0, 1}, {1, 1}}));
+  EXPECT_EQ(t.tracks[2], (std::vector<Feature>{{1, 2}, {2, 0}}));
+  EXPECT_EQ(t.ambiguous, (std::vector<char>{0, 0, 0}));
+  EXPECT_EQ(t.ambiguous_components, 0);
+  for (std::size_t k = 0; k < t.tracks.size(); ++k)
+    for (const auto& [img, kp] : t.tracks[k]) EXPECT_EQ(t.trackOf(img, kp), static_cast<int>(k));
+  EXPECT_EQ(t.trackOf(0, 2), -1);
+  EXPECT_EQ(t.trackOf(2, 1), -1);
+  EXPECT_EQ(t.features(), 9);
+  EXPECT_EQ(t.featureId(2, 1), 7);
+}
+
+TEST(Tracks, TwoFeaturesOfOneImageDropOrFlagTheComponent) {
+  // (0,0)-(1,0)-(2,0)-(0,1): the loop comes back to image 0 on another feature, so one of the
+  // three matches is wrong. (0,2)-(1,2) is a sound track beside it.
+  const std::vector<VerifiedPair> pairs = {pair(0, 1, {{0, 0}, {2, 2}}), pair(1, 2, {{0, 0}}), pair(2, 0, {{0, 1}})};
+  const FeatureTracks dropped = buildTracks({3, 3, 3}, pairs, false);
+  EXPECT_EQ(dropped.ambiguous_components, 1);
+  ASSERT_EQ(dropped.tracks.size(), 1u);
+  EXPECT_EQ(dropped.tracks[0], (std::vector<Feature>{{0, 2}, {1, 2}}));
+  EXPECT_EQ(dropped.trackOf(0, 0), -1);
+  EXPECT_EQ(dropped.trackOf(0, 1), -1);
+
+  const FeatureTracks kept = buildTracks({3, 3, 3}, pairs, true);
+  EXPECT_EQ(kept.ambiguous_components, 1);
+  ASSERT_EQ(kept.tracks.size(), 2u);
+  EXPECT_EQ(kept.tracks[0], (std::vector<Feature>{{0, 0}, {0, 1}, {1, 0}, {2, 0}}));
+  EXPECT_EQ(kept.ambiguous, (std::vector<char>{1, 0}));
+  EXPECT_EQ(kept.trackOf(0, 1), 0);
+
+  // Four features over three images is more than one per image: dropped all the same.
+  const FeatureTracks chain = buildTracks({3, 3, 3}, pairs, true, 1);
+  EXPECT_EQ(chain.ambiguous_components, 1);
+  ASSERT_EQ(chain.tracks.size(), 1u);
+  EXPECT_EQ(chain.ambiguous, (std::vector<char>{0}));
+}
+
+TEST(Tracks, PairsThatNameMissingImagesOrKeypointsAreErrors) {
+  EXPECT_THROW(buildTracks({3, 3}, {pair(0, 2, {{0, 0}})}, false), std::invalid_argument);
+  EXPECT_THROW(buildTracks({3, 3}, {pair(1, 1, {{0, 1}})}, false), std::invalid_argument);
+  EXPECT_THROW(buildTracks({3, 3}, {pair(0, 1, {{0, 3}})}, false), std::invalid_argument);
+  EXPECT_THROW(buildTracks({3, 3}, {pair(0, 1, {{-1, 0}})}, false), std::invalid_argument);
+  EXPECT_NO_THROW(buildTracks({3, 3}, {pair(0, 1, {{2, 2}})}, false));
+}
+
+std::vector<VerifiedPair> pairsWithMatches(const std::vector<int>& counts) {
+  std::vector<VerifiedPair> out;
+  for (int n : counts) out.push_back(pair(0, 1, std::vector<std::pair<int, int>>(static_cast<std::size_t>(n), {0, 0})));
+  return out;
+}
+
+TEST(InitialPair, CandidatesByMatchesCappedAndCutAtTheMinimum) {
+  const std::vector<VerifiedPair> pairs = pairsWithMatches({10, 80, 70, 200, 61, 59});
+  InitialPairOptions o;  // at least 60 matches, 300 candidates
+  EXPECT_EQ(initialPairCandidates(pairs, o), (std::vector<std::size_t>{3, 1, 2, 4}));
+  o.candidates = 2;
+  EXPECT_EQ(initialPairCandidates(pairs, o), (std::vector<std::size_t>{3, 1}));
+  o.candidates = 300;
+  o.min_matches = 75;
+  EXPECT_EQ(initialPairCandidates(pairs, o), (std::vector<std::size_t>{3, 1}));
+  o.min_matches = 201;
+  EXPECT_TRUE(initialPairCandidates(pairs, o).empty());
+}
+
+TEST(InitialPair, RejectionsSayWhy) {
+  InitialPairOptions o;  // 50 inliers, homography at most 0.7 of them
+  TwoViewResult tv;
+  EXPECT_EQ(initialPairRejection(tv, o), "no essential matrix");
+  tv.ok = true;
+  tv.inliers.assign(49, 0);
+  EXPECT_EQ(initialPairRejection(tv, o), "49 inliers (fewer than 50)");
+  tv.inliers.assign(100, 0);
+  tv.homography_inliers = 71;
+  EXPECT_NE(initialPairRejection(tv, o).find("a homography explains 71 of the 100 inliers"), std::string::npos);
+  tv.homography_inliers = 70;
+  EXPECT_EQ(initialPairRejection(tv, o), "");
+  o.max_homography_ratio = 0.5;
+  EXPECT_NE(initialPairRejection(tv, o), "");
+}
+
+TEST(NextImage, TheOneThatSeesMostTriangulatedTracksAboveTheMinimum) {
+  // Four images of four features, each matched with image 0; image 3 only on features 0 and 1.
+  const std::vector<VerifiedPair> pairs = {pair(0, 1, {{0, 0}, {1, 1}, {2, 2}, {3, 3}}), pair(0, 2, {{0, 0}, {1, 1}, {2, 2}, {3, 3}}),
+                                           pair(0, 3, {{0, 0}, {1, 1}})};
+  const FeatureTracks t = buildTracks({4, 4, 4, 4}, pairs, false);
+  ASSERT_EQ(t.tracks.size(), 4u);
+  const std::vector<char> registered = {1, 0, 0, 0};
+  const std::vector<char> has_point = {1, 1, 1, 0};  // tracks 0-2 triangulated
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {}, 2), 1);  // 1 and 2 tie at 3: the lower
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1}, 2), 2);
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1, 2}, 2), 3);    // 2 correspondences
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1, 2}, 3), -1);   // below the minimum
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, {1, 1, 1, 1}, has_point, {}, 1), -1);     // all registered
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, {0, 0, 0, 0}, {}, 1), -1);    // nothing triangulated
+}
+
+}  // namespace
+}  // namespace bench
