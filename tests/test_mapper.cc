@@ -108,13 +108,13 @@ TEST(NextImage, TheOneThatSeesMostTriangulatedTracksAboveTheMinimum) {
   const FeatureTracks t = buildTracks({4, 4, 4, 4}, pairs, false);
   ASSERT_EQ(t.tracks.size(), 4u);
   const std::vector<char> registered = {1, 0, 0, 0};
-  const std::vector<char> has_point = {1, 1, 1, 0};  // tracks 0-2 triangulated
+  const std::vector<char> has_point = {1, 1, 1, 0};                              // tracks 0-2 triangulated
   EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {}, 2), 1);  // 1 and 2 tie at 3: the lower
   EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1}, 2), 2);
-  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1, 2}, 2), 3);    // 2 correspondences
-  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1, 2}, 3), -1);   // below the minimum
-  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, {1, 1, 1, 1}, has_point, {}, 1), -1);     // all registered
-  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, {0, 0, 0, 0}, {}, 1), -1);    // nothing triangulated
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1, 2}, 2), 3);   // 2 correspondences
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1, 2}, 3), -1);  // below the minimum
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, {1, 1, 1, 1}, has_point, {}, 1), -1);    // all registered
+  EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, {0, 0, 0, 0}, {}, 1), -1);   // nothing triangulated
 }
 
 }  // namespace

@@ -12,11 +12,11 @@
 namespace bench {
 
 struct InitialPairOptions {
-  int candidates = 300;                 // pairs tried at most, most matches first
-  int min_matches = 60;                 // pairs with fewer verified matches are not tried
-  int min_inliers = 50;                 // inliers of the pair's essential matrix, verified again
-  double max_homography_ratio = 0.7;    // homography inliers / essential inliers above it: too planar, or too little baseline
-  int min_points = 30;                  // points the pair must triangulate
+  int candidates = 300;               // pairs tried at most, most matches first
+  int min_matches = 60;               // pairs with fewer verified matches are not tried
+  int min_inliers = 50;               // inliers of the pair's essential matrix, verified again
+  double max_homography_ratio = 0.7;  // homography inliers / essential inliers above it: too planar, or too little baseline
+  int min_points = 30;                // points the pair must triangulate
 };
 
 // Indices into `pairs` in the order they are tried: by matches, most first, at most

@@ -34,7 +34,8 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
                                   std::to_string(images) + " images");
     for (const auto& m : p.matches) {
       if (m.first < 0 || m.first >= keypoints[static_cast<std::size_t>(p.a)] || m.second < 0 || m.second >= keypoints[static_cast<std::size_t>(p.b)])
-        throw std::invalid_argument("tracks: a match of pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") names a keypoint the image does not have");
+        throw std::invalid_argument("tracks: a match of pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) +
+                                    ") names a keypoint the image does not have");
       uf.unite(id(p.a, m.first), id(p.b, m.second));
     }
   }
