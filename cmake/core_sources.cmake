@@ -2,6 +2,7 @@
 # (tests/fuzz, its own clang build) both take them from here.
 set(BENCH_CORE_SOURCES
   src/core/geometry.cc
+  src/core/camera.cc
   src/core/trajectory.cc
   src/core/sync.cc
   src/core/stats.cc

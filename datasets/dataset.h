@@ -8,17 +8,10 @@
 #include <vector>
 
 #include "datasets/perturbation.h"
+#include "src/core/camera.h"
 #include "src/core/trajectory.h"
 
 namespace bench {
-
-struct Intrinsics {
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  int width = 0, height = 0;
-  // Intrinsics of the image resized by factor f (pixel centres preserved).
-  Intrinsics scaled(double f) const;
-  bool valid() const { return fx > 0 && fy > 0 && width > 0 && height > 0; }
-};
 
 enum class DepthFormat { None, Png16, VispBin };
 

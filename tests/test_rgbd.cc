@@ -30,7 +30,7 @@ const Dataset& corridor() {
   return d;
 }
 
-PinholeK kOf(const Dataset& d) { return {d.K.fx, d.K.fy, d.K.cx, d.K.cy}; }
+Intrinsics kOf(const Dataset& d) { return d.K; }
 
 TEST(DepthLift, NearestValidBilinearAndRange) {
   cv::Mat d(4, 4, CV_32F, cv::Scalar(0));
@@ -47,7 +47,7 @@ TEST(DepthLift, NearestValidBilinearAndRange) {
   EXPECT_NEAR(depthAt(d, 1.5, 1.5, o), (2.0 * 3 + 2.05) / 4, 1e-6);
   o.max_depth = 1.5;
   EXPECT_DOUBLE_EQ(depthAt(d, 1.5, 1.5, o), 0.0);  // out of range: no reading
-  const PinholeK K{500, 500, 320, 240};
+  const Intrinsics K{500, 500, 320, 240};
   const Vec3 p = backProject(K, 420, 240, 2.0);
   EXPECT_NEAR(p.x(), 0.4, 1e-12);
   EXPECT_NEAR(p.z(), 2.0, 1e-12);
@@ -80,7 +80,7 @@ TEST(DepthLift, DatasetDepthScaleOnSynthetic) {
 
 TEST(RgbdMotion, RecoversKnownMotionOnSyntheticPair) {
   const Dataset& d = corridor();
-  const PinholeK K = kOf(d);
+  const Intrinsics K = kOf(d);
   RgbdOdometryOptions o;
   auto frame = [&](std::size_t i) {
     cv::Mat g = loadGray(d, i);
@@ -200,7 +200,7 @@ TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
 
 TEST(RgbdOdometry, ExternalResetReanchorsTheMap) {
   const Dataset& d = corridor();
-  const PinholeK K = kOf(d);
+  const Intrinsics K = kOf(d);
   RgbdOdometry odo(K, RgbdOdometryOptions(), 1);
   for (std::size_t i = 0; i < 10; ++i) odo.track(d.frames[i].stamp, loadGray(d, i), loadDepth(d, i));
   odo.resetPose(*d.frames[9].gt);  // from now on, poses are in the dataset's world frame

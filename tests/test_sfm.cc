@@ -26,7 +26,7 @@
 namespace bench {
 namespace {
 
-const PinholeK kK{500, 500, 320, 240};
+const Intrinsics kK{500, 500, 320, 240};
 
 struct Scene {
   std::vector<Vec3> points;
@@ -138,7 +138,7 @@ TEST(SfmGeometry, BundleAdjustmentRecoversPerturbedScene) {
     cams[c].t += Vec3(N(rng), N(rng), N(rng)) * 0.02;
   }
   for (Vec3& X : pts) X += Vec3(N(rng), N(rng), N(rng)) * 0.05;
-  PinholeK K = kK;
+  Intrinsics K = kK;
   BaOptions o;
   o.fixed_cameras = {1, 1, 0, 0, 0};  // two fixed cameras fix the gauge, scale included
   const BaReport r = bundleAdjust(cams, pts, obs, K, o);

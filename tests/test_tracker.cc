@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 const std::string kVisp = "/usr/share/visp-images-data/ViSP-images";
 
 TEST(TrackerInit, PnpFromInitPointsRecoversThePose) {
-  const PinholeK K{600, 610, 320, 240};
+  const Intrinsics K{600, 610, 320, 240};
   const Pose truth = poseFromQuaternion(Vec3(0.3, -0.1, -1.2), 0.05, -0.1, 0.02, 0.99);  // camera-to-world
   const std::string d = scratchDir("tracker-init");
   const std::vector<Vec3> pts = {{0, 0, 0}, {0.5, 0, 0}, {0.5, 0.4, 0.1}, {0, 0.4, 0.3}, {0.2, 0.2, 0.5}};
@@ -64,7 +64,7 @@ TEST(TrackerInit, VispCubeFilesAgree) {
   if (!fs::exists(kVisp + "/mbt/cube.init")) GTEST_SKIP() << "visp-images-data is not installed (scripts/install-deps.sh installs it)";
   // The .0.pos pose ViSP ships and the PnP pose from cube.init and hand-clicked pixels agree.
   const Pose from_pos = readVispPosePose(kVisp + "/mbt/cube.0.pos");
-  const PinholeK K{547.7367575, 542.0744058, 338.7036994, 234.5083345};
+  const Intrinsics K{547.7367575, 542.0744058, 338.7036994, 234.5083345};
   const PnpInit pnp = solveInitialPose(readVispInitPoints(kVisp + "/mbt/cube.init"),
                                        readPixelPoints(std::string(BENCH_SOURCE_DIR) + "/configs/tracker/cube.0.px"), K, "cube");
   EXPECT_LT((pnp.camera_to_world.block<3, 1>(0, 3) - from_pos.block<3, 1>(0, 3)).norm(), 0.01);
@@ -124,7 +124,7 @@ const Sequence& corridorSequence() {
 
 std::vector<TrackedFrame> runAided(TrackMode mode, FakeModelTracker* model, TrackStats* stats) {
   const Sequence& s = corridorSequence();
-  const PinholeK K{s.data.K.fx, s.data.K.fy, s.data.K.cx, s.data.K.cy};
+  const Intrinsics K = s.data.K;
   std::unique_ptr<RgbdOdometry> vo;
   if (mode != TrackMode::ModelOnly) vo = std::make_unique<RgbdOdometry>(K, RgbdOdometryOptions(), 1u);
   ModelAidedTracker t(mode, mode == TrackMode::VoOnly ? nullptr : model, vo.get(), LossThresholds());

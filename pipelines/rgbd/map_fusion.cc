@@ -16,7 +16,7 @@ void FusionOptions::validate() const {
   if (!(max_depth > min_depth)) throw std::invalid_argument("map: max_depth must exceed min_depth");
 }
 
-KeyframeSamples sampleKeyframe(const cv::Mat& color, const cv::Mat& depth, const PinholeK& K, const FusionOptions& o) {
+KeyframeSamples sampleKeyframe(const cv::Mat& color, const cv::Mat& depth, const Intrinsics& K, const FusionOptions& o) {
   KeyframeSamples s;
   if (depth.empty()) return s;
   for (int y = 0; y < depth.rows; y += o.pixel_step)

@@ -26,7 +26,7 @@ struct KeyframeSamples {
   std::vector<std::array<std::uint8_t, 3>> colors;  // RGB
 };
 
-KeyframeSamples sampleKeyframe(const cv::Mat& color_bgr, const cv::Mat& depth_m, const PinholeK& K, const FusionOptions& o);
+KeyframeSamples sampleKeyframe(const cv::Mat& color_bgr, const cv::Mat& depth_m, const Intrinsics& K, const FusionOptions& o);
 
 // Transforms each keyframe's samples by its camera-to-world pose and fuses them.
 PointCloud fuseMap(const std::vector<KeyframeSamples>& keyframes, const std::vector<Pose>& camera_to_world, const FusionOptions& o);

@@ -97,7 +97,7 @@ std::string RgbdPipeline::unmetRequirement(const Dataset& data) const {
 }
 
 void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
+  const Intrinsics K = data.K;
   RgbdOdometryOptions oo = o_.odometry;
   oo.surf.threads = ctx.threads;
   oo.graph.threads = ctx.threads;

@@ -243,7 +243,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
 
   // Geometric verification.
   t0 = monotonicSeconds();
-  const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
+  const Intrinsics K = data.K;
   std::vector<VerifiedPair> verified;
   std::mutex mu;
   parallelFor(pairs.size(), ctx.threads, [&](std::size_t b, std::size_t e) {

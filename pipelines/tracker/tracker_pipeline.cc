@@ -120,7 +120,7 @@ std::string resolve(const std::string& path, const Dataset& data) {
   return fs::exists(in_data) ? in_data.string() : path;
 }
 
-Pose initialPose(const TrackerOptions& o, const Dataset& data, const PinholeK& K) {
+Pose initialPose(const TrackerOptions& o, const Dataset& data, const Intrinsics& K) {
   if (o.init == "groundtruth") {
     if (!data.frames[0].gt) throw Error("init: groundtruth, but the first frame of '" + data.name + "' has no ground-truth pose");
     return *data.frames[0].gt;
@@ -159,7 +159,7 @@ std::string TrackerPipeline::unmetRequirement(const Dataset& data) const {
 
 void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
-  const PinholeK K{data.K.fx, data.K.fy, data.K.cx, data.K.cy};
+  const Intrinsics K = data.K;
   const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
   // Our own reader checks the model first (unknown keywords, short or non-planar faces, bad
   // indices: file:line), so ViSP only ever sees a model that parses.

@@ -90,7 +90,7 @@ struct TruthTally {
   }
 };
 
-int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const PinholeK& K) {
+int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K) {
   const TwoViewResult r = verifyTwoView(a, b, K, 1.0, 1, false);
   return r.ok ? static_cast<int>(r.inliers.size()) : 0;
 }
@@ -117,7 +117,7 @@ int cmdFeatures(int argc, char** argv) {
   const Dataset d = loadDataset(spec);
   const int pairs = std::min(static_cast<int>(a.integer("pairs", 5, 1, 100000)), static_cast<int>(d.frames.size()) - 1);
   const int cap = static_cast<int>(a.integer("max-keypoints", 4000, 1, 10000000));
-  const PinholeK K{d.K.fx, d.K.fy, d.K.cx, d.K.cy};
+  const Intrinsics K = d.K;
   SurfOptions so;
   so.hessian_threshold = 10;
   so.max_keypoints = cap;

@@ -14,7 +14,7 @@ void MotionOptions::validate() const {
 }
 
 MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index, const RgbdFrame& cur, const FeatureIndex& cur_index,
-                            const PinholeK& K, const MotionOptions& o, unsigned seed) {
+                            const Intrinsics& K, const MotionOptions& o, unsigned seed) {
   MotionResult r;
   const std::vector<FeatureMatch> m = matchFeatures(ref.features, ref_index, cur.features, cur_index, o.match);
   std::vector<cv::Point3d> obj;

@@ -22,6 +22,6 @@ struct MotionResult {
 };
 
 MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index, const RgbdFrame& cur, const FeatureIndex& cur_index,
-                            const PinholeK& K, const MotionOptions& o, unsigned seed);
+                            const Intrinsics& K, const MotionOptions& o, unsigned seed);
 
 }  // namespace bench

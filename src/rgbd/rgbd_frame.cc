@@ -42,7 +42,7 @@ double depthAt(const cv::Mat& d, double x, double y, const DepthLiftOptions& o) 
   return best;
 }
 
-RgbdFrame makeRgbdFrame(const cv::Mat& gray, const cv::Mat& depth_m, const PinholeK& K, const SurfOptions& so, const DepthLiftOptions& lo) {
+RgbdFrame makeRgbdFrame(const cv::Mat& gray, const cv::Mat& depth_m, const Intrinsics& K, const SurfOptions& so, const DepthLiftOptions& lo) {
   RgbdFrame f;
   f.features = detectSurf(gray, so);
   f.points.reserve(f.features.keypoints.size());

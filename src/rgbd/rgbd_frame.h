@@ -20,8 +20,8 @@ struct DepthLiftOptions {
 double depthAt(const cv::Mat& depth_m, double x, double y, const DepthLiftOptions& o);
 
 // Back-projection of a pixel with depth z into the camera frame.
-inline Vec3 backProject(const PinholeK& K, double x, double y, double z) { return K.ray(x, y) * z; }
-inline Eigen::Vector3f backProjectF(const PinholeK& K, double x, double y, double z) { return backProject(K, x, y, z).cast<float>(); }
+inline Vec3 backProject(const Intrinsics& K, double x, double y, double z) { return K.ray(x, y) * z; }
+inline Eigen::Vector3f backProjectF(const Intrinsics& K, double x, double y, double z) { return backProject(K, x, y, z).cast<float>(); }
 
 struct RgbdFrame {
   SurfFeatures features;
@@ -29,6 +29,6 @@ struct RgbdFrame {
   int valid = 0;             // keypoints with a 3D point
 };
 
-RgbdFrame makeRgbdFrame(const cv::Mat& gray, const cv::Mat& depth_m, const PinholeK& K, const SurfOptions& so, const DepthLiftOptions& lo);
+RgbdFrame makeRgbdFrame(const cv::Mat& gray, const cv::Mat& depth_m, const Intrinsics& K, const SurfOptions& so, const DepthLiftOptions& lo);
 
 }  // namespace bench

@@ -28,7 +28,7 @@ void RgbdOdometryOptions::validate() const {
   if (optimise_every < 0) throw std::invalid_argument("rgbd: optimise_every must be >= 0");
 }
 
-RgbdOdometry::RgbdOdometry(const PinholeK& K, RgbdOdometryOptions o, unsigned seed) : K_(K), o_(std::move(o)), seed_(seed) { o_.validate(); }
+RgbdOdometry::RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed) : K_(K), o_(std::move(o)), seed_(seed) { o_.validate(); }
 RgbdOdometry::~RgbdOdometry() = default;
 
 const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const cv::Mat& depth) {

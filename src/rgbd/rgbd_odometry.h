@@ -47,7 +47,7 @@ struct OdometryStats {
 
 class RgbdOdometry {
  public:
-  RgbdOdometry(const PinholeK& K, RgbdOdometryOptions o, unsigned seed);
+  RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed);
   ~RgbdOdometry();
   // Tracks the next frame; `depth` in metres (CV_32F). Returns its record.
   const FrameRecord& track(double stamp, const cv::Mat& gray, const cv::Mat& depth);
@@ -74,7 +74,7 @@ class RgbdOdometry {
   bool relocalise(std::size_t idx, const Indexed& cur, FrameRecord& rec);
   void addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f);
 
-  PinholeK K_;
+  Intrinsics K_;
   RgbdOdometryOptions o_;
   unsigned seed_;
   std::vector<FrameRecord> frames_;

@@ -25,7 +25,7 @@ struct Reprojection {
   double u, v, w;
 };
 
-double rmse(const std::vector<CameraPose>& poses, const std::vector<Vec3>& points, const std::vector<BaObservation>& obs, const PinholeK& K) {
+double rmse(const std::vector<CameraPose>& poses, const std::vector<Vec3>& points, const std::vector<BaObservation>& obs, const Intrinsics& K) {
   if (obs.empty()) return 0;
   double s = 0;
   for (const auto& o : obs) {
@@ -37,7 +37,7 @@ double rmse(const std::vector<CameraPose>& poses, const std::vector<Vec3>& point
 
 }  // namespace
 
-BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points, const std::vector<BaObservation>& obs, PinholeK& K,
+BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points, const std::vector<BaObservation>& obs, Intrinsics& K,
                       const BaOptions& o) {
   BaReport rep;
   rep.initial_rmse = rmse(poses, points, obs, K);

@@ -30,7 +30,7 @@ struct BaReport {
   bool converged = false;
 };
 
-BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points, const std::vector<BaObservation>& obs, PinholeK& K,
+BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points, const std::vector<BaObservation>& obs, Intrinsics& K,
                       const BaOptions& o);
 
 }  // namespace bench

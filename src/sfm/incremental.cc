@@ -20,8 +20,8 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 
 class Mapper {
  public:
-  Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const PinholeK& K, const IncrementalOptions& o,
-         const std::vector<std::vector<float>>& scales, const std::vector<cv::Mat>& descriptors)
+  Mapper(const std::vector<std::vector<Eigen::Vector2d>>& kps, const std::vector<VerifiedPair>& pairs, const Intrinsics& K,
+         const IncrementalOptions& o, const std::vector<std::vector<float>>& scales, const std::vector<cv::Mat>& descriptors)
       : kps_(kps), pairs_(pairs), o_(o), scales_(scales), desc_(descriptors) {
     rec_.K = K;
     const std::size_t n = kps.size();
@@ -543,7 +543,7 @@ void IncrementalOptions::validate() const {
 }
 
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
-                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales,
+                                      const Intrinsics& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales,
                                       const std::vector<cv::Mat>& descriptors) {
   o.validate();
   if (o.continue_tracks && descriptors.size() != keypoints.size())

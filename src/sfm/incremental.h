@@ -59,7 +59,7 @@ struct Reconstruction {
   std::vector<std::string> failure;  // per image: why it was not registered ("" when it was)
   std::vector<Vec3> points;
   std::vector<std::vector<std::pair<int, int>>> point_obs;  // (image, keypoint) per point
-  PinholeK K{};
+  Intrinsics K{};
   double mapping_s = 0, ba_s = 0;
   std::vector<double> registration_s;  // seconds since mapping began, as each image was registered
   int global_bas = 0, retriangulated = 0, completed = 0;
@@ -75,7 +75,7 @@ struct Reconstruction {
 // their detection scales, for scale_weighting; `descriptors[i]` (optional): one CV_32F row per
 // keypoint, for continue_tracks.
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
-                                      const PinholeK& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales = {},
+                                      const Intrinsics& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales = {},
                                       const std::vector<cv::Mat>& descriptors = {});
 
 }  // namespace bench

@@ -6,7 +6,7 @@
 
 namespace bench {
 
-TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const PinholeK& K, double threshold_px,
+TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K, double threshold_px,
                             unsigned seed, bool with_pose) {
   TwoViewResult r;
   if (a.size() < 8) return r;
@@ -49,7 +49,7 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
   return r;
 }
 
-PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K, double threshold_px,
+PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const Intrinsics& K, double threshold_px,
                          int iterations, double confidence, int min_inliers, unsigned seed) {
   PnpResult r;
   if (static_cast<int>(object.size()) < std::max(4, min_inliers)) return r;
@@ -78,7 +78,7 @@ PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vect
   return r;
 }
 
-bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, Vec3& X) {
+bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const Intrinsics& K, Vec3& X) {
   const std::size_t n = poses.size();
   if (n < 2 || pixels.size() != n) return false;
   Eigen::MatrixXd A(2 * n, 4);
@@ -97,7 +97,7 @@ bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eige
   return X.allFinite();
 }
 
-double reprojectionError(const CameraPose& p, const PinholeK& K, const Vec3& X, const Eigen::Vector2d& px) {
+double reprojectionError(const CameraPose& p, const Intrinsics& K, const Vec3& X, const Eigen::Vector2d& px) {
   const Vec3 c = p.toCamera(X);
   if (c.z() <= 1e-9) return 1e9;
   return (K.project(c) - px).norm();

@@ -7,15 +7,10 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "src/core/camera.h"
 #include "src/core/geometry.h"
 
 namespace bench {
-
-struct PinholeK {
-  double fx, fy, cx, cy;
-  Eigen::Vector2d project(const Vec3& pc) const { return {fx * pc.x() / pc.z() + cx, fy * pc.y() / pc.z() + cy}; }
-  Vec3 ray(double u, double v) const { return Vec3((u - cx) / fx, (v - cy) / fy, 1.0); }
-};
 
 struct CameraPose {
   Mat3 R = Mat3::Identity();
@@ -33,7 +28,7 @@ struct TwoViewResult {
 
 // Essential matrix by the five-point algorithm inside MSAC (OpenCV's USAC_MSAC), threshold in
 // pixels; then the pose with the most points in front of both cameras.
-TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const PinholeK& K, double threshold_px,
+TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K, double threshold_px,
                             unsigned seed, bool with_pose);
 
 struct PnpResult {
@@ -44,13 +39,13 @@ struct PnpResult {
 
 // PnP RANSAC (P3P minimal solver, threshold in pixels), then Levenberg-Marquardt refinement on
 // the inliers. `ok` when at least min_inliers agree.
-PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const PinholeK& K, double threshold_px,
+PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const Intrinsics& K, double threshold_px,
                          int iterations, double confidence, int min_inliers, unsigned seed);
 
 // Linear (DLT) triangulation from two or more views; false when degenerate.
-bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, Vec3& X);
+bool triangulateDlt(const std::vector<CameraPose>& poses, const std::vector<Eigen::Vector2d>& pixels, const Intrinsics& K, Vec3& X);
 
-double reprojectionError(const CameraPose& p, const PinholeK& K, const Vec3& X, const Eigen::Vector2d& px);
+double reprojectionError(const CameraPose& p, const Intrinsics& K, const Vec3& X, const Eigen::Vector2d& px);
 // Largest angle (radians) between the rays from the camera centres to X.
 double triangulationAngle(const std::vector<Vec3>& centres, const Vec3& X);
 

@@ -63,7 +63,7 @@ Pose readVispPosePose(const std::string& path) {
   return inverseRigid(cMo);
 }
 
-PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, const std::string& what,
+PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen::Vector2d>& pixels, const Intrinsics& K, const std::string& what,
                          double max_rms_px) {
   if (world.size() < 4) throw Error(what + ": " + std::to_string(world.size()) + " 3D points; the initial pose needs at least 4");
   if (pixels.size() != world.size())

@@ -25,7 +25,7 @@ struct PnpInit {
 // Solves the first pose from >= 4 correspondences (points in the world frame). Throws with the
 // file names when there are too few points, the counts differ, or the points do not fit the
 // image (reprojection error above max_rms_px: the points do not match the model).
-PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen::Vector2d>& pixels, const PinholeK& K, const std::string& what,
+PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen::Vector2d>& pixels, const Intrinsics& K, const std::string& what,
                          double max_rms_px = 10);
 
 }  // namespace bench

@@ -54,7 +54,8 @@ class FrameModelTracker {
 class VispModelTracker : public FrameModelTracker {
  public:
   // `model_to_world` places the model in the dataset's world frame.
-  VispModelTracker(const std::string& model_file, const Pose& model_to_world, const PinholeK& K, int width, int height, const ModelTrackerOptions& o);
+  VispModelTracker(const std::string& model_file, const Pose& model_to_world, const Intrinsics& K, int width, int height,
+                   const ModelTrackerOptions& o);
   ~VispModelTracker() override;
   void setPose(const cv::Mat& gray, const Pose& camera_to_world) override;
   ModelTrackResult track(const cv::Mat& gray, const cv::Mat& depth) override;

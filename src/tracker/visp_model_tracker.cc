@@ -54,14 +54,14 @@ void toVispImage(const cv::Mat& gray, vpImage<unsigned char>& I) {
 struct VispModelTracker::Impl {
   vpMbGenericTracker tracker;
   vpImage<unsigned char> I;
-  PinholeK K;
+  Intrinsics K;
   ModelTrackerOptions o;
   std::vector<vpColVector> cloud;
   bool initialised = false;
   explicit Impl(int types) : tracker(1, types) {}
 };
 
-VispModelTracker::VispModelTracker(const std::string& model_file, const Pose& model_to_world, const PinholeK& K, int width, int height,
+VispModelTracker::VispModelTracker(const std::string& model_file, const Pose& model_to_world, const Intrinsics& K, int width, int height,
                                    const ModelTrackerOptions& o) {
   o.validate();
   int types = 0;
