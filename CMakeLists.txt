@@ -209,6 +209,7 @@ set_source_files_properties(src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS B
 # --- config: what a config declares (datasets, pipelines, evaluation, executor, sweeps) -------
 add_library(bench_config STATIC
   src/config/config.cc
+  src/config/dataset_options.cc
   src/config/sweep.cc
   src/config/config_load.cc
   src/config/slurm_options.cc

@@ -98,7 +98,7 @@ TEST(ParamsCommand, TheDocsAreTheOptionTables) {
   const std::string printed = md.output.substr(md.output.find('\n') + 1);  // after the "$ bench ..." line
   EXPECT_EQ(printed, readFile(std::string(BENCH_SOURCE_DIR) + "/docs/params.md"))
       << "docs/params.md is stale: bench params --markdown > docs/params.md";
-  for (const char* block : {"sfm", "rgbd", "tracker", "colmap", "vsfm", "external", "synthetic"}) {
+  for (const char* block : {"sfm", "rgbd", "tracker", "colmap", "vsfm", "external", "dataset", "synthetic", "executor", "slurm", "evaluation"}) {
     const CliRun r = bench({"params", block}, d + "/" + block + ".log");
     EXPECT_EQ(r.code, 0) << block << ": " << r.output;
     EXPECT_GT(std::count(r.output.begin(), r.output.end(), '\n'), 0) << block;

@@ -1,8 +1,11 @@
 // Config parsing: every error names the key and the line.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "pipelines/registry.h"
 #include "src/config/config.h"
+#include "src/config/dataset_options.h"
 #include "src/util/error.h"
 
 namespace bench {
@@ -147,6 +150,37 @@ TEST(Config, EnvironmentExpansionInPaths) {
   const std::string z =
       "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_UNSET_VAR_X:-/usr}\npipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_EQ(parseConfig(z, "c.yaml").datasets[0].path, "/usr");
+}
+
+// A dataset entry is read by its table (src/config/dataset_options.cc): every key a row, each
+// error at the key's own line, and `bench params dataset` lists exactly the keys it reads.
+TEST(DatasetKeys, EachKeyIsARowAndItsErrorsNameItsLine) {
+  auto errorWith = [](const std::string& extra) {
+    std::string y = kGood;
+    y.replace(y.find("    synthetic:"), 0, extra);
+    return errorOf(y);
+  };
+  EXPECT_NE(errorWith("    resize: 5\n").find("c.yaml:7: datasets[0].resize: must be above 0 and at most 4, not 5"), std::string::npos)
+      << errorWith("    resize: 5\n");
+  EXPECT_NE(errorWith("    resize: 0\n").find("c.yaml:7: datasets[0].resize:"), std::string::npos);
+  EXPECT_NE(errorWith("    max_diff: -1\n").find("c.yaml:7: datasets[0].max_diff: must be above 0, not -1"), std::string::npos)
+      << errorWith("    max_diff: -1\n");
+  EXPECT_NE(errorWith("    intrinsics: [500, 500, 0, 240]\n").find("c.yaml:7: datasets[0].intrinsics: must be four positive numbers"),
+            std::string::npos);
+  EXPECT_NE(errorWith("    stride: 0\n").find("c.yaml:7: datasets[0].stride: must be between 1 and"), std::string::npos);
+  EXPECT_NE(errorWith("    source: no/such\n").find("c.yaml:7: datasets[0].source:"), std::string::npos);
+  EXPECT_NE(errorWith("    strid: 2\n").find("c.yaml:7: datasets[0].strid: unknown key"), std::string::npos);
+  std::set<std::string> keys;
+  for (const OptionInfo& o : describeDatasetOptions()) {
+    EXPECT_FALSE(o.doc.empty()) << o.key;
+    EXPECT_TRUE(keys.insert(o.key).second) << o.key << " twice";
+  }
+  for (const char* k : {"name", "type", "path", "source", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model",
+                        "model_transform", "georef", "synthetic", "perturb", "perturb_mode"})
+    EXPECT_TRUE(keys.count(k)) << k;
+  EXPECT_EQ(keys.size(), 16u);
+  // Rows read in order: a path with a source is refused whichever comes first in the file.
+  EXPECT_NE(errorWith("    path: /usr\n    source: tum/fr1_xyz\n").find("give source (a catalogue entry) or path, not both"), std::string::npos);
 }
 
 // Values that parse but would be truncated, overflow or mean nothing are errors naming

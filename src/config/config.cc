@@ -13,6 +13,7 @@
 #include "src/data/data_paths.h"
 #include "src/geo/georef.h"
 #include "src/io/output_path.h"
+#include "src/config/dataset_options.h"
 #include "src/config/sweep.h"
 #include "src/io/yaml_reader.h"
 #include "src/util/error.h"
@@ -23,95 +24,11 @@ namespace bench {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr long long kMaxFrames = 1000000000LL;    // frame positions and strides
 constexpr long long kMaxSeed = 4294967295LL;      // seeds are unsigned 32-bit
 constexpr double kMaxTimeout = 30.0 * 24 * 3600;  // a month, in seconds
 
-bool safeName(const std::string& s) {
-  if (s.empty() || s.size() > 200 || s == "." || s == "..") return false;
-  for (unsigned char c : s)
-    if (!std::isalnum(c) && c != '_' && c != '.' && c != '+' && c != '-') return false;
-  return true;
-}
-
 DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
-  r.allowKeys({"name", "type", "path", "source", "frames", "stride", "resize", "intrinsics", "max_diff", "reference_mesh", "model", "model_transform",
-               "georef", "synthetic", "perturb", "perturb_mode"});
-  DatasetSpec d;
-  d.name = r.requiredText("name");
-  if (!safeName(d.name)) r.fail("name", "may hold only letters, digits and _ . + -");
-  d.source = r.text("source", "");
-  if (!d.source.empty()) {
-    // A catalogue entry: its loader is the type, its cache folder (or a mirror's copy) the path;
-    // whether it is there is checked before a run starts (bench run --fetch fetches it).
-    if (r.has("path")) r.fail("path", "give source (a catalogue entry) or path, not both");
-    const CatalogEntry* e = nullptr;
-    try {
-      e = &defaultCatalog().at(d.source);
-    } catch (const Error& x) {
-      r.fail("source", x.what());
-    }
-    d.type = r.text("type", e->loader);
-    if (d.type != e->loader) r.fail("type", "'" + d.type + "' but the catalogue's " + d.source + " is read by the " + e->loader + " loader");
-    d.path = datasetPath(DataStore::fromEnvironment(), *e);
-  } else {
-    d.type = r.requiredText("type");
-    if (!isKnownDatasetType(d.type)) r.fail("type", "unknown dataset type '" + d.type + "' (" + knownDatasetTypes() + ")");
-    d.path = r.text("path", "");
-    if (d.type == "castle" && d.path.empty()) d.path = defaultCastlePath();
-    if (d.path.empty() && d.type != "synthetic")
-      r.fail("path", "is required for a dataset of type " + d.type + " (or name a catalogue entry with source:)");
-    if (d.type != "synthetic" && !fs::exists(d.path)) r.fail("path", "'" + d.path + "' does not exist");
-  }
-  if (r.has("frames")) {
-    const std::vector<long long> f = r.integers("frames", -1, kMaxFrames);
-    if (f.size() != 2) r.fail("frames", "must be [first, last] (last -1 for the end)");
-    if (f[0] < 0) r.fail("frames", "the first frame must be 0 or later");
-    d.first = static_cast<long>(f[0]);
-    d.last = static_cast<long>(f[1]);
-  }
-  d.stride = static_cast<long>(r.integer("stride", 1, 1, kMaxFrames));
-  d.resize = r.number("resize", 1.0);
-  if (r.has("intrinsics")) {
-    const std::vector<double> k = r.numbers("intrinsics");
-    if (k.size() != 4) r.fail("intrinsics", "must be [fx, fy, cx, cy]");
-    d.intrinsics = std::array<double, 4>{k[0], k[1], k[2], k[3]};
-  }
-  d.max_diff = r.number("max_diff", 0.02);
-  if (r.has("georef")) {
-    const YamlReader g = r.child("georef");
-    g.allowKeys({"lat", "lon", "height", "yaw"});
-    for (const char* k : {"lat", "lon"})
-      if (!g.has(k)) g.fail(k, "is required (degrees)");
-    GeoOrigin o{g.number("lat", 0), g.number("lon", 0), g.number("height", 0), g.number("yaw", 0)};
-    try {
-      o.validate();
-    } catch (const std::invalid_argument& e) {
-      g.fail("", e.what());
-    }
-    d.georef = std::array<double, 4>{o.lat, o.lon, o.height, o.yaw_deg};
-  }
-  if (r.has("model_transform")) {
-    const std::vector<double> t = r.numbers("model_transform");
-    if (t.size() != 7) r.fail("model_transform", "must be [tx, ty, tz, qx, qy, qz, qw]");
-    const std::string q = quaternionProblem(t[3], t[4], t[5], t[6]);
-    if (!q.empty()) r.fail("model_transform", q);
-    d.model_transform = std::array<double, 7>{t[0], t[1], t[2], t[3], t[4], t[5], t[6]};
-  }
-  d.reference_mesh = r.text("reference_mesh", "");
-  d.model = r.text("model", "");
-  for (const char* key : {"reference_mesh", "model"}) {
-    const std::string p = r.text(key, "");
-    if (!p.empty() && !fs::exists(p)) r.fail(key, "'" + p + "' does not exist");
-  }
-  if (r.has("synthetic")) {
-    if (d.type != "synthetic") r.fail("synthetic", "only a dataset of type synthetic takes these options");
-    const YamlReader s = r.child("synthetic");
-    if (!s.isMap()) r.fail("synthetic", "must be a mapping of option: value");
-    Params p(s.toJson(), s.path(), s.keyLines());
-    d.synthetic = SyntheticOptions::read(p);
-    p.finish();
-  }
+  DatasetSpec d = readDatasetEntry(r);  // src/config/dataset_options.cc: every key
   // Generated data of its own per options: two configs with one dataset name but other options
   // never regenerate each other's data.
   if (d.type == "synthetic" && d.path.empty())
@@ -169,7 +86,7 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& 
   r.allowKeys({"name", "type", "params", "threads", "timeout", "only", "sweep", "zip"});
   PipelineSpec p;
   p.name = r.requiredText("name");
-  if (!safeName(p.name)) r.fail("name", "may hold only letters, digits and _ . + -");
+  if (!isSafeName(p.name)) r.fail("name", "may hold only letters, digits and _ . + -");
   p.type = r.requiredText("type");
   if (!isKnownPipelineType(p.type)) r.fail("type", "unknown pipeline type '" + p.type + "' (" + knownPipelineTypes() + ")");
   p.threads = static_cast<int>(r.integer("threads", 0, 0, maxThreads()));
@@ -286,7 +203,7 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
   c.file = file;
   c.text = text;
   c.name = r.text("name", fs::path(file).stem().string());
-  if (!safeName(c.name)) r.fail("name", "may hold only letters, digits and _ . + -");
+  if (!isSafeName(c.name)) r.fail("name", "may hold only letters, digits and _ . + -");
   c.output = r.text("output", "results");
   if (trim(c.output).empty()) r.fail("output", "must name a folder (results go to OUTPUT/NAME)");
   c.repeats = static_cast<int>(r.integer("repeats", 1, 1, 10000));

@@ -1,5 +1,6 @@
 #include "src/util/text.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
@@ -169,6 +170,13 @@ std::string xmlEscape(const std::string& s) {
     }
   }
   return r;
+}
+
+bool isSafeName(const std::string& s) {
+  if (s.empty() || s.size() > 200 || s == "." || s == "..") return false;
+  for (unsigned char c : s)
+    if (!std::isalnum(c) && c != '_' && c != '.' && c != '+' && c != '-') return false;
+  return true;
 }
 
 }  // namespace bench

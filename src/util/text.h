@@ -43,4 +43,7 @@ std::string xmlEscape(const std::string& s);
 // Reads a whole file; throws bench::Error naming the file when it cannot.
 std::string readFile(const std::string& path);
 
+// A name that is also a folder name: 1-200 letters, digits and _ . + -, not "." or "..".
+bool isSafeName(const std::string& s);
+
 }  // namespace bench
