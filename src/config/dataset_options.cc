@@ -21,7 +21,8 @@ std::vector<DatasetKey> makeKeys() {
   using R = const YamlReader&;
   using D = DatasetSpec&;
   std::vector<DatasetKey> k;
-  k.push_back({"name", "text", "(required)", "letters, digits, _ . + -", "", "the dataset's name in tables and run folders", [](R r, D d) {
+  k.push_back({"name", "text", "(required)", "letters, digits, _ . + -", "", "the dataset's name in tables and run folders",
+               [](R r, D d) {
                  d.name = r.requiredText("name");
                  if (!isSafeName(d.name)) r.fail("name", "may hold only letters, digits and _ . + -");
                },
@@ -77,10 +78,10 @@ std::vector<DatasetKey> makeKeys() {
                [](R r, D d) { d.stride = static_cast<long>(r.integer("stride", 1, 1, kMaxFrames)); }});
   k.push_back({"resize", "number", "1", "> 0 .. 4", "", "images (and depth, intrinsics) scaled by this factor on load", [](R r, D d) {
                  d.resize = r.number("resize", 1.0);
-                 if (!(d.resize > 0 && d.resize <= 4)) r.fail("resize", "must be " + optionRangePhrase(0, 4, true) + ", not " + optionNumberText(d.resize));
+                 if (!(d.resize > 0 && d.resize <= 4))
+                   r.fail("resize", "must be " + optionRangePhrase(0, 4, true) + ", not " + optionNumberText(d.resize));
                }});
-  k.push_back({"intrinsics", "[fx, fy, cx, cy]", "the dataset's", "four numbers > 0", "px", "overrides the dataset's own intrinsics",
-               [](R r, D d) {
+  k.push_back({"intrinsics", "[fx, fy, cx, cy]", "the dataset's", "four numbers > 0", "px", "overrides the dataset's own intrinsics", [](R r, D d) {
                  const std::vector<double> v = r.numbers("intrinsics");
                  if (v.size() != 4) r.fail("intrinsics", "must be [fx, fy, cx, cy]");
                  for (double x : v)
@@ -93,8 +94,7 @@ std::vector<DatasetKey> makeKeys() {
                  if (!(d.max_diff > 0)) r.fail("max_diff", "must be above 0, not " + optionNumberText(d.max_diff));
                }});
   k.push_back({"georef", "{lat, lon, height, yaw}", "(none)", "lat, lon required (deg); height m; yaw deg", "",
-               "geodetic origin and heading of the dataset's local frame: trajectories and clouds are also written georeferenced",
-               [](R r, D d) {
+               "geodetic origin and heading of the dataset's local frame: trajectories and clouds are also written georeferenced", [](R r, D d) {
                  const YamlReader g = r.child("georef");
                  g.allowKeys({"lat", "lon", "height", "yaw"});
                  for (const char* key : {"lat", "lon"})
@@ -116,27 +116,28 @@ std::vector<DatasetKey> makeKeys() {
                  d.model_transform = std::array<double, 7>{t[0], t[1], t[2], t[3], t[4], t[5], t[6]};
                }});
   for (const char* key : {"reference_mesh", "model"}) {
-    const std::string what = key == std::string("model") ? "the 3D model for the tracker (.cao, .wrl), instead of the dataset's"
-                                                         : "the mesh the cloud is measured against (C2M; .ply, .obj, .cao, .wrl), instead of the dataset's";
+    const std::string what = key == std::string("model")
+                                 ? "the 3D model for the tracker (.cao, .wrl), instead of the dataset's"
+                                 : "the mesh the cloud is measured against (C2M; .ply, .obj, .cao, .wrl), instead of the dataset's";
     k.push_back({key, "text", "\"\"", "an existing file", "", what, [key](R r, D d) {
                    const std::string p = r.text(key, "");
                    if (!p.empty() && !fs::exists(p)) r.fail(key, "'" + p + "' does not exist");
                    (key == std::string("model") ? d.model : d.reference_mesh) = p;
                  }});
   }
-  k.push_back({"synthetic", "mapping", "the scene's defaults", "`bench params synthetic`", "", "type synthetic: the generated scene's options",
-               [](R r, D d) {
-                 if (d.type != "synthetic") r.fail("synthetic", "only a dataset of type synthetic takes these options");
-                 const YamlReader s = r.child("synthetic");
-                 if (!s.isMap()) r.fail("synthetic", "must be a mapping of option: value");
-                 Params p(s.toJson(), s.path(), s.keyLines());
-                 d.synthetic = SyntheticOptions::read(p);
-                 p.finish();
-               }});
-  k.push_back({"perturb", "mapping", "(none)", perturbAxisNames(), "",
-               "perturbation: axis: [levels]; one dataset per level (docs/experiments.md)", nullptr});
-  k.push_back({"perturb_mode", "choice", "each", "each | grid", "", "each: one axis at a time (the robustness curves); grid: every combination",
-               nullptr});
+  k.push_back(
+      {"synthetic", "mapping", "the scene's defaults", "`bench params synthetic`", "", "type synthetic: the generated scene's options", [](R r, D d) {
+         if (d.type != "synthetic") r.fail("synthetic", "only a dataset of type synthetic takes these options");
+         const YamlReader s = r.child("synthetic");
+         if (!s.isMap()) r.fail("synthetic", "must be a mapping of option: value");
+         Params p(s.toJson(), s.path(), s.keyLines());
+         d.synthetic = SyntheticOptions::read(p);
+         p.finish();
+       }});
+  k.push_back(
+      {"perturb", "mapping", "(none)", perturbAxisNames(), "", "perturbation: axis: [levels]; one dataset per level (docs/experiments.md)", nullptr});
+  k.push_back(
+      {"perturb_mode", "choice", "each", "each | grid", "", "each: one axis at a time (the robustness curves); grid: every combination", nullptr});
   return k;
 }
 
