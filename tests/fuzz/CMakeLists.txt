@@ -43,6 +43,7 @@ add_library(fuzz_parsers STATIC
   ${ROOT}/datasets/synthetic/synthetic_options.cc
   ${ROOT}/pipelines/pipeline_types.cc
   ${ROOT}/src/config/slurm_options.cc
+  ${ROOT}/src/config/dataset_options.cc
   ${ROOT}/src/geo/georef.cc
   # the dataset catalogue (`source:` in a config resolves through it)
   ${ROOT}/src/data/catalog.cc
