@@ -32,7 +32,7 @@ ColmapModel circleModel(int n, int points) {
     ColmapImage im;
     im.id = i + 1;
     im.name = std::to_string(1000 + i) + ".500000.png";
-    im.world_to_camera = inverseRigid(makePose(R_cw, c));
+    im.cam_from_world = inverseRigid(makePose(R_cw, c));
     m.images.push_back(im);
   }
   for (int k = 0; k < points; ++k) {
@@ -42,7 +42,7 @@ ColmapModel circleModel(int n, int points) {
     p.rgb = {static_cast<std::uint8_t>(k % 256), 100, static_cast<std::uint8_t>(255 - k % 256)};
     for (int i = 0; i < n; i += 2) {
       ColmapImage& im = m.images[static_cast<std::size_t>(i)];
-      const Vec3 x = im.world_to_camera.block<3, 3>(0, 0) * p.xyz + im.world_to_camera.block<3, 1>(0, 3);
+      const Vec3 x = im.cam_from_world.block<3, 3>(0, 0) * p.xyz + im.cam_from_world.block<3, 1>(0, 3);
       im.points2d.push_back({500 * x.x() / x.z() + 320, 500 * x.y() / x.z() + 240});
       im.point3d_ids.push_back(p.id);
       p.track.push_back({im.id, static_cast<long>(im.points2d.size() - 1)});
@@ -70,7 +70,7 @@ TEST(Nvm, ColmapsNvmExportReadsBackAsItsTextModel) {
     const auto c = std::find_if(m.cameras.begin(), m.cameras.end(), [&](const NvmCamera& x) { return x.name == im.name; });
     ASSERT_NE(c, m.cameras.end()) << im.name;
     EXPECT_NEAR(c->focal, 500.0, 1e-9);
-    EXPECT_LT((c->cameraToWorld() - inverseRigid(im.world_to_camera)).cwiseAbs().maxCoeff(), 1e-9) << im.name;
+    EXPECT_LT((c->cameraToWorld() - inverseRigid(im.cam_from_world)).cwiseAbs().maxCoeff(), 1e-9) << im.name;
   }
   ASSERT_EQ(m.points.size(), text.points.size());
   for (std::size_t k = 0; k < m.points.size(); ++k) {

@@ -80,8 +80,8 @@ TEST(SfmGeometry, FivePointMsacRecoversPoseWithOutliers) {
   for (int i : r.inliers) EXPECT_NE(i % 4, 0) << "an outlier was kept";
   const CameraPose& truth = s.cams[1];  // relative to cams[0], which is the identity
   // The MSAC model before any refinement (bundle adjustment refines it in the pipeline).
-  EXPECT_LT(rotationAngle(r.pose.R.transpose() * truth.R), 1.0 * M_PI / 180);
-  EXPECT_LT(std::acos(std::clamp(r.pose.t.normalized().dot(truth.t.normalized()), -1.0, 1.0)), 3.0 * M_PI / 180);
+  EXPECT_LT(rotationAngle(r.second_from_first.R.transpose() * truth.R), 1.0 * M_PI / 180);
+  EXPECT_LT(std::acos(std::clamp(r.second_from_first.t.normalized().dot(truth.t.normalized()), -1.0, 1.0)), 3.0 * M_PI / 180);
 }
 
 TEST(SfmGeometry, TriangulationAndPnp) {
@@ -116,8 +116,8 @@ TEST(SfmGeometry, TriangulationAndPnp) {
   }
   const PnpResult r = solvePnpRobust(obj, img, kK, 2.0, 200, 0.999, 30, 1);
   ASSERT_TRUE(r.ok);
-  EXPECT_LT((r.pose.R - s.cams[3].R).norm(), 1e-6);
-  EXPECT_LT((r.pose.t - s.cams[3].t).norm(), 1e-6);
+  EXPECT_LT((r.cam_from_world.R - s.cams[3].R).norm(), 1e-6);
+  EXPECT_LT((r.cam_from_world.t - s.cams[3].t).norm(), 1e-6);
   EXPECT_EQ(r.inliers.size(), 75u);
   for (int i : r.inliers) EXPECT_FALSE(outlier[static_cast<std::size_t>(i)]) << "outlier " << i << " kept";
   // Too few agreeing points for min_inliers: not ok, never a made-up pose.

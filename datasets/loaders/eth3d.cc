@@ -59,7 +59,7 @@ Dataset loadEth3d(const DatasetSpec& spec) {
     long cam;
   };
   std::vector<Item> items;
-  for (const ColmapImage& im : model.images) items.push_back({im.name, inverseRigid(im.world_to_camera), im.camera_id});
+  for (const ColmapImage& im : model.images) items.push_back({im.name, inverseRigid(im.cam_from_world), im.camera_id});
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.name < b.name; });
   for (std::size_t i = 0; i < items.size(); ++i) {
     Frame f;

@@ -191,7 +191,7 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
   std::vector<std::pair<std::size_t, Pose>> reg;
   for (const ColmapImage& im : best.images) {
     const auto it = frame_of.find(im.name);
-    if (it != frame_of.end()) reg.emplace_back(it->second, inverseRigid(im.world_to_camera));
+    if (it != frame_of.end()) reg.emplace_back(it->second, inverseRigid(im.cam_from_world));
   }
   setRegisteredFrames(data, std::move(reg), "COLMAP", out);
   out.cloud = colouredCloud(best.points);

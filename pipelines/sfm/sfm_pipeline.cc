@@ -287,7 +287,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
 
   for (std::size_t i = 0; i < n; ++i) {
     if (rec.registered[i]) {
-      out.trajectory.push(data.frames[i].stamp, inverseRigid(makePose(rec.poses[i].R, rec.poses[i].t)));
+      out.trajectory.push(data.frames[i].stamp, inverseRigid(makePose(rec.cam_from_world[i].R, rec.cam_from_world[i].t)));
     } else {
       out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": " + rec.failure[i]);
     }
@@ -303,7 +303,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
     ColmapImage im;
     im.id = static_cast<long>(model.images.size()) + 1;
     im.name = std::filesystem::path(data.frames[i].image).filename().string();
-    im.world_to_camera = makePose(rec.poses[i].R, rec.poses[i].t);
+    im.cam_from_world = makePose(rec.cam_from_world[i].R, rec.cam_from_world[i].t);
     im.camera_id = 1;
     if (data.frames[i].K) {
       const Intrinsics& Ki = *data.frames[i].K;

@@ -46,7 +46,7 @@ std::vector<ColmapImage> readColmapImagesFile(const std::string& imgs) {
     for (int i = 0; i < 7; ++i) v[i] = num(f[static_cast<std::size_t>(i + 1)], imgs, no);
     const std::string q = quaternionProblem(v[1], v[2], v[3], v[0]);
     if (!q.empty()) throw fileError(imgs, no, q);
-    im.world_to_camera = poseFromQuaternion(Vec3(v[4], v[5], v[6]), v[1], v[2], v[3], v[0]);
+    im.cam_from_world = poseFromQuaternion(Vec3(v[4], v[5], v[6]), v[1], v[2], v[3], v[0]);
     im.camera_id = id(f[8], imgs, no);
     im.name = f[9];
     if (k + 1 < il.size()) {
@@ -116,8 +116,8 @@ void writeColmapModel(const std::string& dir, const ColmapModel& m) {
        "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: "
     << m.images.size() << "\n";
   for (const auto& im : m.images) {
-    const Eigen::Vector4d q = quaternionFromRotation(im.world_to_camera.block<3, 3>(0, 0));
-    const Vec3 t = im.world_to_camera.block<3, 1>(0, 3);
+    const Eigen::Vector4d q = quaternionFromRotation(im.cam_from_world.block<3, 3>(0, 0));
+    const Vec3 t = im.cam_from_world.block<3, 1>(0, 3);
     i << im.id << " " << q[3] << " " << q[0] << " " << q[1] << " " << q[2] << " " << t[0] << " " << t[1] << " " << t[2] << " " << im.camera_id << " "
       << im.name << "\n";
     for (std::size_t k = 0; k < im.points2d.size(); ++k)

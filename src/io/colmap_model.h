@@ -13,7 +13,7 @@ struct ColmapImage {
   long id = 0;
   long camera_id = 1;
   std::string name;
-  Pose world_to_camera = Pose::Identity();
+  Pose cam_from_world = Pose::Identity();
   std::vector<std::array<double, 2>> points2d;
   std::vector<long> point3d_ids;  // -1 where the keypoint has no 3D point
   long line = 0;                  // where it was read from

@@ -238,7 +238,7 @@ Trajectory readColmapImages(const std::string& path) {
   std::vector<long> lines;
   for (const Entry& e : entries) {
     if (stamps) t.stamps.push_back(e.stamp);
-    t.poses.push_back(inverseRigid(e.image->world_to_camera));  // world-to-camera -> camera-to-world
+    t.poses.push_back(inverseRigid(e.image->cam_from_world));  // -> world_from_cam
     lines.push_back(e.image->line);
   }
   check(t, lines, path);

@@ -36,7 +36,7 @@ MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index,
     r.failure = "PnP RANSAC: " + std::to_string(pnp.inliers.size()) + " inliers of " + std::to_string(r.matches);
     return r;
   }
-  r.T_cur_ref = makePose(pnp.pose.R, pnp.pose.t);
+  r.T_cur_ref = makePose(pnp.cam_from_world.R, pnp.cam_from_world.t);
   r.inliers = static_cast<int>(pnp.inliers.size());
   r.ok = true;
   return r;

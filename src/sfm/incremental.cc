@@ -26,7 +26,7 @@ class Mapper {
     rec_.K = K;
     const std::size_t n = kps.size();
     rec_.registered.assign(n, 0);
-    rec_.poses.resize(n);
+    rec_.cam_from_world.resize(n);
     rec_.failure.assign(n, "");
     filter_px_ = o.reproj_px;
     for (const auto& k : kps) counts_.push_back(static_cast<int>(k.size()));
@@ -95,8 +95,8 @@ class Mapper {
       }
       const TwoViewResult tv = verifyTwoView(a, b, rec_.K, verify_px, o_.seed, true);
       if (!initialPairRejection(tv, o_.init).empty()) continue;
-      rec_.poses[static_cast<std::size_t>(p.a)] = CameraPose();
-      rec_.poses[static_cast<std::size_t>(p.b)] = tv.pose;
+      rec_.cam_from_world[static_cast<std::size_t>(p.a)] = CameraPose();
+      rec_.cam_from_world[static_cast<std::size_t>(p.b)] = tv.second_from_first;
       rec_.registered[static_cast<std::size_t>(p.a)] = rec_.registered[static_cast<std::size_t>(p.b)] = 1;
       gauge_ = p.b;
       first_ = p.a;
@@ -153,14 +153,14 @@ class Mapper {
           "PnP RANSAC found " + std::to_string(pnp.inliers.size()) + " inliers of " + std::to_string(obj.size()) + " 2D-3D matches";
       return false;
     }
-    rec_.poses[static_cast<std::size_t>(img)] = pnp.pose;
+    rec_.cam_from_world[static_cast<std::size_t>(img)] = pnp.cam_from_world;
     rec_.registered[static_cast<std::size_t>(img)] = 1;
     // Attach the image's inlier observations to their points: one keypoint per point and one
     // point per keypoint, the closest first (only an ambiguous track's inliers can compete).
     std::vector<std::tuple<double, int, int>> cand;  // (error, point, keypoint)
     for (int r : pnp.inliers) {
       const int k = kp_of[static_cast<std::size_t>(r)], pt = point_of[static_cast<std::size_t>(r)];
-      cand.emplace_back(reprojectionError(pnp.pose, rec_.K, rec_.points[static_cast<std::size_t>(pt)],
+      cand.emplace_back(reprojectionError(pnp.cam_from_world, rec_.K, rec_.points[static_cast<std::size_t>(pt)],
                                           kps_[static_cast<std::size_t>(img)][static_cast<std::size_t>(k)]),
                         pt, k);
     }
@@ -188,7 +188,7 @@ class Mapper {
     std::vector<Vec3> centres;
     for (const auto& ob : tracks_.tracks[static_cast<std::size_t>(t)]) {
       if (!rec_.registered[static_cast<std::size_t>(ob.first)]) continue;
-      poses.push_back(rec_.poses[static_cast<std::size_t>(ob.first)]);
+      poses.push_back(rec_.cam_from_world[static_cast<std::size_t>(ob.first)]);
       px.push_back(kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]);
       obs.push_back(ob);
       centres.push_back(poses.back().centre());
@@ -226,7 +226,7 @@ class Mapper {
   std::vector<std::size_t> closestPerImage(const std::vector<std::pair<int, int>>& cand, const Vec3& X, double& cost) const {
     std::map<int, std::pair<double, std::size_t>> best;  // image -> (error, index in cand)
     for (std::size_t i = 0; i < cand.size(); ++i) {
-      const CameraPose& c = rec_.poses[static_cast<std::size_t>(cand[i].first)];
+      const CameraPose& c = rec_.cam_from_world[static_cast<std::size_t>(cand[i].first)];
       if (c.toCamera(X).z() <= 0) continue;
       const double e = reprojectionError(c, rec_.K, X, kps_[static_cast<std::size_t>(cand[i].first)][static_cast<std::size_t>(cand[i].second)]);
       if (e >= o_.reproj_px) continue;
@@ -266,7 +266,7 @@ class Mapper {
       hyp.resize(static_cast<std::size_t>(o_.ambiguous_hypotheses));
     }
     auto pixel = [&](const std::pair<int, int>& ob) { return kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]; };
-    auto pose = [&](const std::pair<int, int>& ob) { return rec_.poses[static_cast<std::size_t>(ob.first)]; };
+    auto pose = [&](const std::pair<int, int>& ob) { return rec_.cam_from_world[static_cast<std::size_t>(ob.first)]; };
     std::vector<std::size_t> best;
     double best_cost = 0;
     for (const auto& [i, j] : hyp) {
@@ -313,7 +313,7 @@ class Mapper {
   void adjust(const std::vector<char>& free_cams, int max_iterations) {
     const double t0 = now();
     std::vector<BaObservation> obs;
-    std::vector<char> cam_used(rec_.poses.size(), 0);
+    std::vector<char> cam_used(rec_.cam_from_world.size(), 0);
     for (std::size_t p = 0; p < rec_.points.size(); ++p) {
       if (rec_.point_obs[p].empty()) continue;
       bool touches = false;
@@ -328,15 +328,15 @@ class Mapper {
       }
     }
     BaOptions bo;
-    bo.fixed_cameras.assign(rec_.poses.size(), 1);
-    for (std::size_t i = 0; i < rec_.poses.size(); ++i) bo.fixed_cameras[i] = !(free_cams[i] && rec_.registered[i]);
+    bo.fixed_cameras.assign(rec_.cam_from_world.size(), 1);
+    for (std::size_t i = 0; i < rec_.cam_from_world.size(); ++i) bo.fixed_cameras[i] = !(free_cams[i] && rec_.registered[i]);
     bo.fixed_cameras[static_cast<std::size_t>(first_)] = 1;
     bo.gauge_camera = gauge_;
     bo.refine_intrinsics = o_.refine_intrinsics && std::count(free_cams.begin(), free_cams.end(), 1) > 3;
     bo.threads = o_.threads;
     bo.huber_px = o_.huber_px;
     bo.max_iterations = max_iterations;
-    bundleAdjust(rec_.poses, rec_.points, obs, rec_.K, bo);
+    bundleAdjust(rec_.cam_from_world, rec_.points, obs, rec_.K, bo);
     filterOutliers();
     rec_.ba_s += now() - t0;
   }
@@ -354,7 +354,7 @@ class Mapper {
     std::vector<std::pair<int, int>> order;
     for (const auto& [i, n] : shared) order.emplace_back(n, i);
     std::sort(order.rbegin(), order.rend());
-    std::vector<char> free_cams(rec_.poses.size(), 0);
+    std::vector<char> free_cams(rec_.cam_from_world.size(), 0);
     free_cams[static_cast<std::size_t>(img)] = 1;
     for (int k = 0; k < o_.local_ba_neighbours && k < static_cast<int>(order.size()); ++k)
       free_cams[static_cast<std::size_t>(order[static_cast<std::size_t>(k)].second)] = 1;
@@ -395,7 +395,7 @@ class Mapper {
       std::vector<std::pair<int, int>> added;
       for (std::size_t img = 0; img < kps_.size(); ++img) {
         if (!rec_.registered[img] || have.count(static_cast<int>(img))) continue;
-        const CameraPose& c = rec_.poses[img];
+        const CameraPose& c = rec_.cam_from_world[img];
         const Vec3 pc = c.toCamera(rec_.points[p]);
         if (pc.z() <= 0) continue;
         const Eigen::Vector2d x = rec_.K.project(pc);
@@ -451,7 +451,7 @@ class Mapper {
       std::map<int, std::pair<double, int>> best;  // image -> (error, keypoint)
       for (const auto& el : tracks_.tracks[static_cast<std::size_t>(t)]) {
         if (!rec_.registered[static_cast<std::size_t>(el.first)] || have.count(el.first) || used.count(el)) continue;
-        const double e = reprojectionError(rec_.poses[static_cast<std::size_t>(el.first)], rec_.K, rec_.points[p],
+        const double e = reprojectionError(rec_.cam_from_world[static_cast<std::size_t>(el.first)], rec_.K, rec_.points[p],
                                            kps_[static_cast<std::size_t>(el.first)][static_cast<std::size_t>(el.second)]);
         if (e >= filter_px_) continue;
         const auto it = best.find(el.first);
@@ -471,7 +471,7 @@ class Mapper {
       std::vector<std::pair<int, int>> keep;
       std::vector<Vec3> centres;
       for (const auto& ob : obs) {
-        const CameraPose& c = rec_.poses[static_cast<std::size_t>(ob.first)];
+        const CameraPose& c = rec_.cam_from_world[static_cast<std::size_t>(ob.first)];
         if (reprojectionError(c, rec_.K, rec_.points[p], kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]) <
             filter_px_) {
           keep.push_back(ob);

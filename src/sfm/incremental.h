@@ -55,8 +55,8 @@ struct IncrementalOptions {
 
 struct Reconstruction {
   std::vector<char> registered;
-  std::vector<CameraPose> poses;     // world-to-camera, per image
-  std::vector<std::string> failure;  // per image: why it was not registered ("" when it was)
+  std::vector<CameraPose> cam_from_world;  // per image
+  std::vector<std::string> failure;        // per image: why it was not registered ("" when it was)
   std::vector<Vec3> points;
   std::vector<std::vector<std::pair<int, int>>> point_obs;  // (image, keypoint) per point
   Intrinsics K{};

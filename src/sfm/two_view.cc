@@ -37,8 +37,8 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
     Eigen::Vector3d te;
     cv::cv2eigen(R, Re);
     cv::cv2eigen(t, te);
-    r.pose.R = Re;
-    r.pose.t = te;
+    r.second_from_first.R = Re;
+    r.second_from_first.t = te;
     cv::Mat hmask;
     const cv::Mat H = cv::findHomography(a, b, cv::RANSAC, threshold_px, hmask, 1000, 0.999);
     r.homography_inliers = H.empty() ? 0 : cv::countNonZero(hmask);
@@ -72,9 +72,9 @@ PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vect
   cv::Rodrigues(rvec, R);
   Eigen::Matrix3d Re;
   cv::cv2eigen(R, Re);
-  r.pose.R = Re;
-  r.pose.t = Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
-  r.ok = r.pose.R.allFinite() && r.pose.t.allFinite();
+  r.cam_from_world.R = Re;
+  r.cam_from_world.t = Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+  r.ok = r.cam_from_world.R.allFinite() && r.cam_from_world.t.allFinite();
   return r;
 }
 

@@ -2,8 +2,9 @@
 // Two-view and multi-view geometry for the incremental SfM baseline: geometric verification
 // (five-point essential matrix inside MSAC), relative pose (SVD decomposition with the
 // cheirality check), triangulation (linear DLT over any number of views) and reprojection.
-// Numerics only. Cameras are world-to-camera (R, t); pixels use the centre-of-first-pixel-at-0
-// convention.
+// Numerics only. Pixels use the centre-of-first-pixel-at-0 convention. Poses are named by what
+// they map, as COLMAP names them: cam_from_world takes world points into the camera
+// (x_cam = R x_world + t), world_from_cam the other way (the trajectories' convention).
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 namespace bench {
 
+// A camera as cam_from_world (R, t): the pose of every camera in the SfM numerics.
 struct CameraPose {
   Mat3 R = Mat3::Identity();
   Vec3 t = Vec3::Zero();
@@ -21,8 +23,8 @@ struct CameraPose {
 
 struct TwoViewResult {
   bool ok = false;
-  std::vector<int> inliers;  // indices into the input correspondences
-  CameraPose pose;           // of the second view, the first at identity; |t| = 1
+  std::vector<int> inliers;      // indices into the input correspondences
+  CameraPose second_from_first;  // the second camera, the first at identity; |t| = 1
   int homography_inliers = 0;
 };
 
@@ -33,8 +35,8 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
 
 struct PnpResult {
   bool ok = false;
-  CameraPose pose;           // world-to-camera (object-to-camera)
-  std::vector<int> inliers;  // indices into the correspondences
+  CameraPose cam_from_world;  // the object's frame is the world
+  std::vector<int> inliers;   // indices into the correspondences
 };
 
 // PnP RANSAC (P3P minimal solver, threshold in pixels), then Levenberg-Marquardt refinement on
