@@ -6,6 +6,9 @@
 #include "pipelines/registry.h"
 #include "src/config/config.h"
 #include "src/config/dataset_options.h"
+#include "src/features/matching.h"
+#include "src/features/surf.h"
+#include "src/util/option_table.h"
 #include "src/util/error.h"
 
 namespace bench {
@@ -150,6 +153,40 @@ TEST(Config, EnvironmentExpansionInPaths) {
   const std::string z =
       "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: ${BENCH_UNSET_VAR_X:-/usr}\npipelines:\n  - name: c\n    type: colmap\n";
   EXPECT_EQ(parseConfig(z, "c.yaml").datasets[0].path, "/usr");
+}
+
+// The SURF and matching options are declared once (SurfOptions::table(), MatchOptions::table())
+// and included by every pipeline that exposes them: the same row, range and doc in each.
+TEST(OptionTableInclude, SharedRowsAreDeclaredOnce) {
+  auto row = [](const std::vector<OptionInfo>& rows, const std::string& key) {
+    for (const OptionInfo& o : rows)
+      if (o.key == key) return o;
+    return OptionInfo{};
+  };
+  const std::vector<OptionInfo> surf = SurfOptions::table().describe(SurfOptions());
+  for (const char* type : {"sfm", "rgbd"})
+    for (const char* key : {"hessian_threshold", "octaves", "upright", "max_keypoints"}) {
+      const OptionInfo a = row(pipelineOptions(type), key), b = row(surf, key);
+      EXPECT_EQ(a.doc, b.doc) << type << "." << key;
+      EXPECT_EQ(a.range, b.range) << type << "." << key;
+      EXPECT_FALSE(a.doc.empty()) << type << "." << key;
+    }
+  EXPECT_EQ(row(pipelineOptions("rgbd"), "ratio").doc, row(MatchOptions::table().describe(MatchOptions()), "ratio").doc);
+  EXPECT_TRUE(row(pipelineOptions("rgbd"), "extended").key.empty());  // only the rows a pipeline includes
+  // Read through the including table: the part's own range, the pipeline's key.
+  EXPECT_THROW(createPipeline("rgbd", Params(nlohmann::json{{"octaves", 9}}, "params")), Error);
+  struct Holder {
+    SurfOptions surf;
+  };
+  EXPECT_THROW(OptionTable<Holder>().include(
+                   SurfOptions::table(), std::function<SurfOptions&(Holder&)>([](Holder& h) -> SurfOptions& { return h.surf; }), {"no_such_option"}),
+               std::logic_error);
+  Holder h;
+  const OptionTable<Holder> t = OptionTable<Holder>().include(
+      SurfOptions::table(), std::function<SurfOptions&(Holder&)>([](Holder& x) -> SurfOptions& { return x.surf; }), {"octaves"});
+  Params p(nlohmann::json{{"octaves", 2}}, "params");
+  t.read(p, h);
+  EXPECT_EQ(h.surf.octaves, 2);
 }
 
 // A dataset entry is read by its table (src/config/dataset_options.cc): every key a row, each

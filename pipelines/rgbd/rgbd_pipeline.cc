@@ -15,21 +15,9 @@ const OptionTable<RgbdOptions>& RgbdOptions::table() {
   constexpr int kMax = 2147483647;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .number(
-              "hessian_threshold", [](O& o) -> double& { return o.odometry.surf.hessian_threshold; }, 0, kInf, false,
-              "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
-          .integer(
-              "max_keypoints", [](O& o) -> int& { return o.odometry.surf.max_keypoints; }, 0, kMax,
-              "SURF: the strongest keypoints kept per frame, spread over an 8x8 grid (0: all)")
-          .integer(
-              "octaves", [](O& o) -> int& { return o.odometry.surf.octaves; }, 1, 8, "SURF: scale octaves searched")
-          .integer(
-              "init_step", [](O& o) -> int& { return o.odometry.surf.init_step; }, 1, 4, "SURF: sampling step of the first octave", "px")
-          .boolean(
-              "upright", [](O& o) -> bool& { return o.odometry.surf.upright; }, "SURF: no orientation (U-SURF)")
-          .number(
-              "ratio", [](O& o) -> double& { return o.odometry.motion.match.ratio; }, 0, 1, true,
-              "matching: Lowe's ratio test, nearest / second nearest")
+          .include(SurfOptions::table(), std::function<SurfOptions&(O&)>([](O& o) -> SurfOptions& { return o.odometry.surf; }),
+                   {"hessian_threshold", "max_keypoints", "octaves", "init_step", "upright"})
+          .include(MatchOptions::table(), std::function<MatchOptions&(O&)>([](O& o) -> MatchOptions& { return o.odometry.motion.match; }), {"ratio"})
           .choice(
               "matcher", [](O& o) -> std::string& { return o.matcher; }, {"brute", "flann"}, "exact nearest neighbours (brute) or FLANN's kd-trees")
           .number(

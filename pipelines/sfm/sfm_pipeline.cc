@@ -46,32 +46,10 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
           .choice(
               "detector", [](O& o) -> std::string& { return o.detector; }, {"surf", "sift"},
               "features: the in-house SURF, or OpenCV's SIFT (max_keypoints applies; an experiment: which share of the error is the features')")
-          .number(
-              "hessian_threshold", [](O& o) -> double& { return o.surf.hessian_threshold; }, 0, kInf, false,
-              "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
-          .integer(
-              "max_keypoints", [](O& o) -> int& { return o.surf.max_keypoints; }, 0, 2147483647,
-              "SURF: the strongest keypoints kept per image, spread over an 8x8 grid (0: all)")
-          .integer(
-              "octaves", [](O& o) -> int& { return o.surf.octaves; }, 1, 8, "SURF: scale octaves searched (each doubles the filter sizes)")
-          .boolean(
-              "extended", [](O& o) -> bool& { return o.surf.extended; }, "SURF: 128-dimensional descriptors instead of 64")
-          .boolean(
-              "upright", [](O& o) -> bool& { return o.surf.upright; }, "SURF: no orientation (U-SURF), for cameras that do not roll")
-          .boolean(
-              "refine_location", [](O& o) -> bool& { return o.surf.refine_location; },
-              "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample")
-          .number(
-              "ratio", [](O& o) -> double& { return o.match.ratio; }, 0, 1, true, "matching: Lowe's ratio test, nearest / second nearest")
-          .boolean(
-              "mutual", [](O& o) -> bool& { return o.match.mutual; }, "matching: keep only matches that are each other's nearest")
-          .boolean(
-              "laplacian_gating", [](O& o) -> bool& { return o.match.laplacian_gating; },
-              "matching: compare only keypoints with the same sign of the Laplacian")
-          .integer(
-              "trees", [](O& o) -> int& { return o.match.trees; }, 1, 32, "matching: randomised kd-trees of the FLANN index")
-          .integer(
-              "checks", [](O& o) -> int& { return o.match.checks; }, 1, 2147483647, "matching: leaves FLANN visits per query")
+          .include(SurfOptions::table(), std::function<SurfOptions&(O&)>([](O& o) -> SurfOptions& { return o.surf; }),
+                   {"hessian_threshold", "max_keypoints", "octaves", "extended", "upright", "refine_location"})
+          .include(MatchOptions::table(), std::function<MatchOptions&(O&)>([](O& o) -> MatchOptions& { return o.match; }),
+                   {"ratio", "mutual", "laplacian_gating", "trees", "checks"})
           .choice(
               "pairs", [](O& o) -> std::string& { return o.pairs; }, {"auto", "exhaustive", "sequential"},
               "image pairs matched: all, or each with its next `window` (auto: exhaustive up to `exhaustive_max` images)")

@@ -11,6 +11,9 @@
 
 namespace bench {
 
+template <class T>
+class OptionTable;
+
 struct MatchOptions {
   bool brute_force = false;  // exact nearest neighbours instead of the kd-tree (faster for a few hundred features)
   double ratio = 0.8;
@@ -19,6 +22,8 @@ struct MatchOptions {
   int trees = 4;
   int checks = 64;
   void validate() const;
+  // The options a config may set, each declared once (pipelines include the rows they expose).
+  static const OptionTable<MatchOptions>& table();
 };
 
 struct FeatureMatch {

@@ -11,6 +11,9 @@
 
 namespace bench {
 
+template <class T>
+class OptionTable;
+
 struct SurfOptions {
   double hessian_threshold = 100.0;  // on det(H) of the area-normalised responses, intensities 0..255
   int octaves = 4;
@@ -26,6 +29,8 @@ struct SurfOptions {
   bool refine_location = false;
   int threads = 0;        // 0: all cores
   void validate() const;  // throws std::invalid_argument naming the option
+  // The options a config may set, each declared once (pipelines include the rows they expose).
+  static const OptionTable<SurfOptions>& table();
 };
 
 struct SurfKeypoint {

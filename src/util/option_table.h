@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -60,6 +61,25 @@ class OptionTable {
   }
   OptionTable& choice(std::string key, std::function<std::string&(T&)> get, std::vector<std::string> choices, std::string doc) {
     return add({std::move(key), std::move(doc), "", std::move(get), 0, 0, false, std::move(choices)});
+  }
+  // The rows `keys` of a part's own table (a pipeline's SURF options: SurfOptions::table()), in
+  // that order, reaching the part through `part`: one declaration of each option for every
+  // struct that holds the part. A key the part's table does not have is a programming error.
+  template <class S>
+  OptionTable& include(const OptionTable<S>& sub, std::function<S&(T&)> part, const std::vector<std::string>& keys) {
+    for (const std::string& k : keys) {
+      const auto it = std::find_if(sub.fields_.begin(), sub.fields_.end(), [&](const auto& f) { return f.key == k; });
+      if (it == sub.fields_.end()) throw std::logic_error("OptionTable::include: no option " + k);
+      Field f{it->key, it->doc, it->unit, {}, it->lo, it->hi, it->lo_open, it->choices, it->required, it->scalar};
+      std::visit(
+          [&](const auto& g) {
+            using Ref = decltype(g(std::declval<S&>()));
+            f.get = std::function<Ref(T&)>([g, part](T& o) -> Ref { return g(part(o)); });
+          },
+          it->get);
+      add(std::move(f));
+    }
+    return *this;
   }
 
   // Reads the options present in p into o, which holds the defaults; a value of the wrong type,
@@ -167,6 +187,8 @@ class OptionTable {
   }
 
  private:
+  template <class U>
+  friend class OptionTable;
   using Getter = std::variant<std::function<int&(T&)>, std::function<unsigned&(T&)>, std::function<double&(T&)>, std::function<bool&(T&)>,
                               std::function<std::string&(T&)>, std::function<std::vector<std::string>&(T&)>>;
   struct Field {
