@@ -259,7 +259,12 @@ target_link_libraries(bench_report PUBLIC bench_datasets bench_io bench_runner b
 # Ceres, PCL, ViSP: ~300 shared libraries, 0.3 s and 100 MB before main). bench, the one users
 # call, runs the light commands (eval, c2m, model) with the harness's own libraries and hands every
 # other command to bench-full beside it (src/cli/main_lean.cc).
-add_library(bench_cli_common STATIC src/cli/run_command.cc src/cli/eval_flags.cc)
+# docs/cli.md is every command's --help (src/cli/help.cc): embedded at configure time, and a
+# change to it configures again.
+file(READ ${CMAKE_SOURCE_DIR}/docs/cli.md BENCH_CLI_MD)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/cli.md)
+configure_file(src/cli/cli_md.cc.in ${CMAKE_BINARY_DIR}/generated/cli_md.cc @ONLY)
+add_library(bench_cli_common STATIC src/cli/run_command.cc src/cli/eval_flags.cc src/cli/help.cc ${CMAKE_BINARY_DIR}/generated/cli_md.cc)
 target_link_libraries(bench_cli_common PUBLIC bench_io)
 add_executable(bench-full
   src/cli/main.cc

@@ -111,6 +111,35 @@ TEST(ParamsCommand, TheDocsAreTheOptionTables) {
   EXPECT_NE(unknown.output.find("unknown pipeline type 'slam'"), std::string::npos) << unknown.output;
 }
 
+// Every command's --help is its section of docs/cli.md, compiled in: the page and the program
+// say the same (a section with a {name} is filled in from the program's tables).
+TEST(HelpCommand, EveryCommandsHelpIsItsSectionOfTheDocs) {
+  const std::string d = scratchDir("help-cmd");
+  const std::string md = readFile(std::string(BENCH_SOURCE_DIR) + "/docs/cli.md");
+  int sections = 0;
+  for (std::size_t at = md.find("\n## `bench "); at != std::string::npos; at = md.find("\n## `bench ", at + 1)) ++sections;
+  const std::vector<std::string> commands = {"run",     "collect", "eval",  "synth", "summary",          "report",
+                                             "compare", "c2m",     "model", "data",  "features-compare", "params"};
+  EXPECT_EQ(sections, static_cast<int>(commands.size()));
+  for (const std::string& c : commands) {
+    const CliRun r = bench({c, "--help"}, d + "/" + c + ".log");
+    EXPECT_EQ(r.code, 0) << c << ": " << r.output;
+    const std::string printed = r.output.substr(r.output.find('\n') + 1);  // after the "$ bench ..." line
+    EXPECT_EQ(printed.rfind("bench " + c, 0), 0u) << c << ": " << printed;
+    const std::size_t at = md.find("## `bench " + c + "`\n");
+    ASSERT_NE(at, std::string::npos) << c << " has no section in docs/cli.md";
+    const std::size_t begin = md.find("```text\n", at) + 8;
+    const std::string block = md.substr(begin, md.find("\n```", begin) - begin + 1);
+    if (block.find('{') == std::string::npos || c == "model") {
+      EXPECT_EQ(printed, block) << c;
+    } else {
+      EXPECT_EQ(printed.substr(0, block.find('{')), block.substr(0, block.find('{'))) << c;
+      EXPECT_EQ(printed.find("{eval_flags}"), std::string::npos);
+    }
+  }
+  EXPECT_NE(bench({"params", "--help"}, d + "/p.log").output.find("sfm"), std::string::npos);  // {pipeline_types} filled in
+}
+
 TEST(C2mCommand, StatisticsOfKnownDistances) {
   const C2mCase& c = c2mCase();
   const nlohmann::json j = c2mJson({}, "plain");

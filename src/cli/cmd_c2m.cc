@@ -10,6 +10,7 @@
 #include "src/cli/args.h"
 #include "src/util/parallel.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/io/c2m_output.h"
 #include "src/io/output_path.h"
 #include "src/io/mesh_io.h"
@@ -17,17 +18,7 @@
 namespace bench {
 
 int cmdC2M(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench c2m --cloud CLOUD.ply --mesh MESH.{ply,obj,cao,wrl} [--unsigned] [--sign pseudonormal|face] [--max-dist D]\n"
-        "          [--thresholds 0.1,0.2,0.5,1.0] [--out OUT.ply] [--colored OUT_COLOR.ply] [--json] [--threads N]\n\n"
-        "Distance of every cloud point to the nearest mesh triangle, the share of points within each threshold\n"
-        "with the mean and std of their distances. Signed (unless --unsigned) by the side of the surface:\n"
-        "pseudonormal (default): the angle-weighted pseudo-normal of the closest face, edge or vertex where\n"
-        "the surface is closed around it (right at edges and corners), the nearest triangle's normal where it\n"
-        "is open; face: the nearest triangle's normal everywhere (CloudCompare's rule).\n");
-    return 0;
-  }
+  if (printHelp(argc, argv, "c2m")) return 0;
   const Args a(argc, argv, 2, {"unsigned", "json"}, {"cloud", "mesh", "max-dist", "thresholds", "out", "colored", "threads", "sign"});
   for (const char* k : {"out", "colored"})
     if (a.has(k)) refuseOverwritingInputs(a.text(k, ""), {a.text("cloud", ""), a.text("mesh", "")}, std::string("bench c2m --") + k);

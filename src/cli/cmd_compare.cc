@@ -5,18 +5,13 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/report/compare.h"
 
 namespace bench {
 
 int cmdCompare(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench compare BASELINE NEW [--tol-accuracy 10%%] [--tol-time 25%%]\n\n"
-        "BASELINE and NEW: summary.json files or results folders. Prints a Markdown table and exits 1 when an\n"
-        "accuracy figure or the wall time of a cell got worse beyond tolerance, or a run that succeeded fails.\n");
-    return 0;
-  }
+  if (printHelp(argc, argv, "compare")) return 0;
   const Args a(argc, argv, 2, {}, {"tol-accuracy", "tol-time"});
   if (a.positional().size() != 2) throw Error("usage: bench compare BASELINE NEW (bench compare --help)");
   auto percent = [&](const char* key, double fallback) {

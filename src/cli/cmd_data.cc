@@ -4,29 +4,13 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/config/config.h"
 #include "src/config/config_sources.h"
 #include "src/data/fetch.h"
 
 namespace bench {
 namespace {
-
-void help() {
-  std::printf(
-      "bench data COMMAND ...   the public datasets by name (catalogue: datasets/catalog.yaml)\n\n"
-      "  list [--remote]              every catalogue entry: loader, size, status (fetched, partial, missing, mirror), path;\n"
-      "                               --remote asks the servers for the sizes not pinned in the catalogue\n"
-      "  fetch NAME... [--config C]   download (resumed, retried), verify, extract; --config: every source of a config\n"
-      "        [--force] [--retries N] [--quiet]\n"
-      "  verify [NAME...]             check archives against their checksums and the extracted files (default: all fetched)\n"
-      "  path NAME                    where the dataset is (exit 1 when not fetched)\n"
-      "  info NAME                    loader, URLs, checksums, licence and citation\n"
-      "  rm NAME...                   remove the extracted dataset and the archives no other fetched entry uses\n"
-      "  pin [NAME...]                write the checksums recorded at download into the catalogue (default: all fetched)\n\n"
-      "Environment: BENCH_DATA_DIR (the cache; default ~/.cache/slam-bench), BENCH_DATA_MIRROR (a folder, file:// or\n"
-      "http(s):// base holding the publishers' files as HOST/PATH or by file name, or a folder holding the datasets\n"
-      "already extracted), BENCH_CATALOG (another catalogue), BENCH_DATA_RETRIES, BENCH_DATA_BACKOFF (seconds).\n");
-}
 
 FetchOptions fetchOptions(const Args& a) {
   FetchOptions o = FetchOptions::fromEnvironment();
@@ -98,7 +82,7 @@ int info(const CatalogEntry& e, const DataStore& s) {
 
 int cmdData(int argc, char** argv) {
   if (argc < 3 || wantsHelp(argc, argv)) {
-    help();
+    std::fputs(commandHelp("data").c_str(), stdout);
     return argc < 3 ? 2 : 0;
   }
   const std::string sub = argv[2];

@@ -6,6 +6,7 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/cli/eval_flags.h"
 #include "src/core/evaluate.h"
 #include "src/io/atomic_file.h"
@@ -18,20 +19,7 @@
 namespace bench {
 
 int cmdEval(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench eval --gt FILE --est FILE [options]\n\n"
-        "  --gt-format, --est-format auto|tum|kitti|euroc|colmap|nvm   (default auto)\n"
-        "  --gt-times FILE, --est-times FILE   stamps for KITTI files (one per line)\n"
-        "  --expected-frames N                 frames the pipeline was asked for (registered fraction)\n"
-        "  --json                              print every figure as JSON (the keys of metrics.json)\n\n"
-        "The evaluation options (as in a config's evaluation: block; bench params evaluation):\n%s\n"
-        "bench eval --run RUN_DIR [--align ...] [--out FILE.json] re-evaluates a finished run with other options\n"
-        "against the ground truth kept in the run folder (the one it was made with), and prints the eval block\n"
-        "of metrics.json, or writes it to FILE.json. The run folder itself is never changed.\n",
-        evalFlagsHelp().c_str());
-    return 0;
-  }
+  if (printHelp(argc, argv, "eval", {{"eval_flags", evalFlagsHelp()}})) return 0;
   const Args a = evalArgs(argc, argv);
   if (a.has("run")) throw Error("--run is evaluated by cmdEvalRun (the dispatcher routes it there)");
   if (!a.has("gt") || !a.has("est")) throw Error("--gt FILE and --est FILE are required (bench eval --help)");

@@ -12,6 +12,7 @@
 #include "pipelines/pipeline.h"
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/features/matching.h"
 #include "src/features/surf.h"
 #include "src/sfm/two_view.h"
@@ -98,16 +99,7 @@ int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point
 }  // namespace
 
 int cmdFeatures(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench features-compare --type TYPE --path DATASET [--resize F] [--pairs N] [--max-keypoints N]\n"
-        "                       [--surf-refine none|iterate]\n\n"
-        "Consecutive image pairs of the dataset; prints per-image time, keypoints, ratio-test matches and\n"
-        "verified (five-point MSAC, 1 px) matches of the in-house SURF (FLANN) and OpenCV's SIFT (FLANN).\n"
-        "On a dataset with depth and ground-truth poses (the synthetic scenes) also how far each match lies\n"
-        "from where the truth puts it: the keypoints' localisation error.\n");
-    return 0;
-  }
+  if (printHelp(argc, argv, "features-compare")) return 0;
   const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints", "surf-refine"});
   DatasetSpec spec;
   spec.name = "features";

@@ -4,6 +4,7 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/io/atomic_file.h"
 #include "src/io/output_path.h"
 #include "src/model/tin2poly.h"
@@ -12,10 +13,7 @@ namespace bench {
 
 int cmdModel(int argc, char** argv) {
   if (argc < 3 || !std::strcmp(argv[2], "--help") || std::strcmp(argv[2], "tin2poly") != 0) {
-    std::printf(
-        "bench model tin2poly IN.{ply,obj} OUT.{cao,wrl} [--angle DEG]\n\n"
-        "Merges triangles that share an edge and have parallel normals (within --angle, default 1 degree)\n"
-        "into polygon faces whose outlines match image edges; writes ViSP CAO or VRML.\n");
+    std::fputs(commandHelp("model").c_str(), stdout);
     return argc >= 3 && !std::strcmp(argv[2], "--help") ? 0 : 2;
   }
   const Args a(argc, argv, 3, {}, {"angle"});

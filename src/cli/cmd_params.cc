@@ -8,6 +8,7 @@
 #include "pipelines/registry.h"
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/config/config.h"
 #include "src/config/dataset_options.h"
 #include "src/io/eval_options.h"
@@ -56,15 +57,7 @@ std::string paramsMarkdown() {
 }
 
 int cmdParams(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench params [TYPE] [--markdown]\n\n"
-        "The options of a pipeline type (%s), of a dataset entry (dataset), of synthetic datasets\n"
-        "(synthetic), of the evaluation (evaluation) or of the executor (executor, slurm): default, range, unit\n"
-        "and what each does. Without TYPE: all of them. --markdown: as docs/params.md.\n",
-        knownPipelineTypes().c_str());
-    return 0;
-  }
+  if (printHelp(argc, argv, "params", {{"pipeline_types", knownPipelineTypes()}})) return 0;
   const Args a(argc, argv, 2, {"markdown"}, {});
   if (a.positional().size() > 1) throw Error("usage: bench params [TYPE] [--markdown] (bench params --help)");
   if (a.positional().empty()) {

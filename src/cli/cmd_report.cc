@@ -5,6 +5,7 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/io/atomic_file.h"
 #include "src/report/compare.h"
 #include "src/report/report.h"
@@ -16,21 +17,7 @@
 namespace bench {
 
 int cmdReport(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench report RESULTS_DIR [--format md|csv|latex|json|html] [--reference PIPELINE] [--seed N] [--break-fraction F]\n"
-        "             [--figures OUT_DIR]\n\n"
-        "The comparison paper's tables (one per metric, datasets x pipelines, best per row marked, failed and\n"
-        "diverged cells marked), the relative table against the reference pipeline with a mean row, and paired\n"
-        "Wilcoxon tests on ATE. html: the self-contained page bench run writes as RESULTS_DIR/index.html (tables,\n"
-        "per-run detail and plots), here with absolute links to the run files. latex: tables for \\input, with\n"
-        "\\usepackage{booktabs}.\n"
-        "Sweeps (pipelines with sweep:) get a table and, in html and the figures, ATE against each parameter;\n"
-        "perturbed datasets (perturb:) the robustness curves and where each pipeline breaks: the first level at\n"
-        "which a repeat fails or diverges or the registered fraction falls below --break-fraction (0.8).\n"
-        "--figures: PDF and PNG (scripts/figures.py) of the same report.\n");
-    return 0;
-  }
+  if (printHelp(argc, argv, "report")) return 0;
   const Args a(argc, argv, 2, {}, {"format", "reference", "seed", "figures", "break-fraction"});
   if (a.positional().size() != 1) throw Error("usage: bench report RESULTS_DIR (bench report --help)");
   ReportOptions o;

@@ -7,6 +7,7 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/config/config.h"
 #include "src/config/config_sources.h"
 #include "src/report/compare.h"
@@ -55,26 +56,7 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
 }  // namespace
 
 int cmdRun(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench run CONFIG.yaml [--resume] [--fetch] [--wait] [--quiet] [--executor local|slurm] [--jobs N] [--dry-run]\n\n"
-        "  --resume          skip runs that already succeeded with the same identity (dataset, data, pipeline,\n"
-        "                    evaluation, seed, binary); rerun failed, missing and changed ones. A run of another\n"
-        "                    identity, and a run the config no longer has, is moved to RESULTS/NAME/stale/\n"
-        "  --fetch           fetch the datasets the config names by catalogue entry (source:) that are not in the\n"
-        "                    cache yet (bench data fetch), before any run starts; without it a missing one is an error\n"
-        "  --wait            when another bench holds the results folder, wait for it (default: refuse)\n"
-        "  --quiet           no progress on stderr and no summary table at the end (only the last lines)\n"
-        "  --executor E      local (default; or the config's executor.type) or slurm: one sbatch array job,\n"
-        "                    one task per run, followed with squeue; results merged into the same tables\n"
-        "  --jobs N          local: up to N isolated runs at once (default 1); a run without a declared thread\n"
-        "                    count gets cores / N threads, and runs start only while their threads fit the cores\n"
-        "  --dry-run         print what would run (for slurm: the job script) and write nothing\n\n"
-        "SLURM assumes a shared filesystem: the results folder, the datasets and this binary at the same\n"
-        "paths on every node. Options in the config's executor.slurm block (partition, time, cpus_per_task,\n"
-        "mem, max_parallel, sbatch: [extra options], job_name, poll_seconds). See docs/slurm.md.\n");
-    return 0;
-  }
+  if (printHelp(argc, argv, "run")) return 0;
   const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait", "fetch"}, {"jobs", "executor"});
   if (a.positional().size() != 1) throw Error("bench run takes one config file (bench run --help)");
   RunConfig cfg = loadConfig(a.positional()[0]);
@@ -101,13 +83,10 @@ int cmdRun(int argc, char** argv) {
 }
 
 int cmdCollect(int argc, char** argv) {
-  if (wantsHelp(argc, argv) || argc != 3) {
-    std::printf(
-        "bench collect RUN_DIR\n\n"
-        "Merges a run folder whose runs went to SLURM: asks sacct (or scontrol) about every task, records\n"
-        "the tasks SLURM killed (time limit, memory, node failure) as failed runs with the reason, and\n"
-        "writes the summary tables once no task is pending or running. Exit 3 while tasks are active.\n");
-    return wantsHelp(argc, argv) ? 0 : 2;
+  if (printHelp(argc, argv, "collect")) return 0;
+  if (argc != 3) {
+    std::fputs(commandHelp("collect").c_str(), stdout);
+    return 2;
   }
   const std::string dir = argv[2];
   const MatrixResult r = collectRun(dir, true, writeTables);

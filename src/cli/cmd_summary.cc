@@ -3,19 +3,14 @@
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 #include "src/report/summary.h"
 #include "src/io/folder_lock.h"
 
 namespace bench {
 
 int cmdSummary(int argc, char** argv) {
-  if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench summary RESULTS_DIR\n\n"
-        "Rebuilds the tables of a results folder from its runs' metrics.json: summary.json, summary.csv,\n"
-        "summary.md, tables.md and index.html (the runs are read, never changed), and prints summary.md.\n");
-    return 0;
-  }
+  if (printHelp(argc, argv, "summary")) return 0;
   const Args a(argc, argv, 2, {}, {});
   if (a.positional().size() != 1) throw Error("usage: bench summary RESULTS_DIR");
   const std::string dir = a.positional()[0];

@@ -6,6 +6,7 @@
 #include "datasets/synthetic/generator.h"
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
+#include "src/cli/help.h"
 
 namespace bench {
 namespace {
@@ -18,15 +19,9 @@ std::string flagOf(std::string key) {
 int cmdSynth(int argc, char** argv) {
   const OptionTable<SyntheticOptions>& table = SyntheticOptions::table();
   if (wantsHelp(argc, argv)) {
-    std::printf(
-        "bench synth OUT_DIR [--OPTION VALUE ...]\n\n"
-        "Renders a synthetic scene (TUM RGB-D layout, mesh.ply; doors.cao for the corridor) into OUT_DIR.\n"
-        "The options are a config's `synthetic:` keys, with dashes (the corridor's defaults; the courtyard's\n"
-        "own are 30 frames of 1920x1280):\n\n");
     std::vector<OptionInfo> options = table.describe(SyntheticOptions());
     for (OptionInfo& o : options) o.key = "--" + flagOf(o.key);
-    std::printf("%s", optionsText(options).c_str());
-    return 0;
+    return printHelp(argc, argv, "synth", {{"synthetic_options", optionsText(options)}}) ? 0 : 1;
   }
   std::set<std::string> flags;
   for (const std::string& k : table.keys()) flags.insert(flagOf(k));
