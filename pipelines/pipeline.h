@@ -49,6 +49,22 @@ class Pipeline {
   virtual nlohmann::json toolVersions() const { return nlohmann::json::object(); }
 };
 
+// Every pipeline is this class for its options struct (parsed by the struct's table): a pipeline's
+// header names it (`using SfmPipeline = PipelineOf<SfmOptions>;`) and declares the members it
+// defines in its .cc (`template <> void SfmPipeline::run(...);`): run always, unmetRequirement
+// and toolVersions when it has requirements or drives an external tool.
+template <class Options>
+class PipelineOf final : public Pipeline {
+ public:
+  explicit PipelineOf(Options o) : o_(std::move(o)) {}
+  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
+  std::string unmetRequirement(const Dataset& data) const override { return Pipeline::unmetRequirement(data); }
+  nlohmann::json toolVersions() const override { return Pipeline::toolVersions(); }
+
+ private:
+  Options o_;
+};
+
 // Seconds since an arbitrary start, monotonic.
 double monotonicSeconds();
 

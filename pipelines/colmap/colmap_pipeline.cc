@@ -62,8 +62,12 @@ std::string colmapVersion(const std::string& binary) {
   return "";
 }
 
-nlohmann::json ColmapPipeline::toolVersions() const { return {{"colmap", colmapVersion(o_.binary)}}; }
+template <>
+nlohmann::json ColmapPipeline::toolVersions() const {
+  return {{"colmap", colmapVersion(o_.binary)}};
+}
 
+template <>
 std::string ColmapPipeline::unmetRequirement(const Dataset& data) const {
   if (data.perFrameIntrinsics())
     return "dataset '" + data.name +
@@ -73,6 +77,7 @@ std::string ColmapPipeline::unmetRequirement(const Dataset& data) const {
   return "";
 }
 
+template <>
 void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   if (!programAvailable(o_.binary))
     throw Error("COLMAP is not installed: '" + o_.binary + "' is not on PATH (Debian package 'colmap'; scripts/install-deps.sh installs it)");

@@ -22,16 +22,13 @@ struct ColmapOptions {
   static ColmapOptions parse(Params& p);
 };
 
-class ColmapPipeline : public Pipeline {
- public:
-  explicit ColmapPipeline(ColmapOptions o) : o_(std::move(o)) {}
-  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
-  std::string unmetRequirement(const Dataset& data) const override;
-  nlohmann::json toolVersions() const override;
-
- private:
-  ColmapOptions o_;
-};
+using ColmapPipeline = PipelineOf<ColmapOptions>;
+template <>
+void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+template <>
+std::string ColmapPipeline::unmetRequirement(const Dataset& data) const;
+template <>
+nlohmann::json ColmapPipeline::toolVersions() const;
 
 // "3.8" from `colmap -h`, or "" when COLMAP is not installed.
 std::string colmapVersion(const std::string& binary = "colmap");

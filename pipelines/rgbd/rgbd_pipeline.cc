@@ -77,6 +77,7 @@ RgbdOptions RgbdOptions::parse(Params& p) {
   return o;
 }
 
+template <>
 std::string RgbdPipeline::unmetRequirement(const Dataset& data) const {
   if (!data.hasDepth()) return "dataset '" + data.name + "' has no depth: the rgbd pipeline needs colour and depth frames";
   if (data.perFrameIntrinsics())
@@ -84,6 +85,7 @@ std::string RgbdPipeline::unmetRequirement(const Dataset& data) const {
   return "";
 }
 
+template <>
 void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const Intrinsics K = data.K;
   RgbdOdometryOptions oo = o_.odometry;

@@ -17,14 +17,10 @@ struct RgbdOptions {
   static RgbdOptions parse(Params& p);
 };
 
-class RgbdPipeline : public Pipeline {
- public:
-  explicit RgbdPipeline(RgbdOptions o) : o_(std::move(o)) {}
-  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
-  std::string unmetRequirement(const Dataset& data) const override;
-
- private:
-  RgbdOptions o_;
-};
+using RgbdPipeline = PipelineOf<RgbdOptions>;
+template <>
+void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+template <>
+std::string RgbdPipeline::unmetRequirement(const Dataset& data) const;
 
 }  // namespace bench

@@ -165,11 +165,13 @@ SfmOptions SfmOptions::parse(Params& p) {
   return o;
 }
 
+template <>
 std::string SfmPipeline::unmetRequirement(const Dataset& data) const {
   if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames: the SfM baseline needs at least two images";
   return "";
 }
 
+template <>
 void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
   SurfOptions so = o_.surf;

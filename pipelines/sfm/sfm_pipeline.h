@@ -30,14 +30,10 @@ struct SfmOptions {
   static SfmOptions parse(Params& p);
 };
 
-class SfmPipeline : public Pipeline {
- public:
-  explicit SfmPipeline(SfmOptions o) : o_(std::move(o)) {}
-  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
-  std::string unmetRequirement(const Dataset& data) const override;
-
- private:
-  SfmOptions o_;
-};
+using SfmPipeline = PipelineOf<SfmOptions>;
+template <>
+void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+template <>
+std::string SfmPipeline::unmetRequirement(const Dataset& data) const;
 
 }  // namespace bench

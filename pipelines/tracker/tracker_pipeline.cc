@@ -109,7 +109,10 @@ TrackerOptions TrackerOptions::parse(Params& p) {
   return o;
 }
 
-nlohmann::json TrackerPipeline::toolVersions() const { return {{"visp", vispVersion()}}; }
+template <>
+nlohmann::json TrackerPipeline::toolVersions() const {
+  return {{"visp", vispVersion()}};
+}
 
 namespace {
 
@@ -143,6 +146,7 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const Intrinsics&
 
 }  // namespace
 
+template <>
 std::string TrackerPipeline::unmetRequirement(const Dataset& data) const {
   if (data.frames.empty()) return "dataset '" + data.name + "' has no frames";
   const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
@@ -157,6 +161,7 @@ std::string TrackerPipeline::unmetRequirement(const Dataset& data) const {
   return "";
 }
 
+template <>
 void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
   const Intrinsics K = data.K;

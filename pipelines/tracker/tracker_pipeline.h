@@ -27,15 +27,12 @@ struct TrackerOptions {
   static TrackerOptions parse(Params& p);
 };
 
-class TrackerPipeline : public Pipeline {
- public:
-  explicit TrackerPipeline(TrackerOptions o) : o_(std::move(o)) {}
-  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
-  std::string unmetRequirement(const Dataset& data) const override;
-  nlohmann::json toolVersions() const override;
-
- private:
-  TrackerOptions o_;
-};
+using TrackerPipeline = PipelineOf<TrackerOptions>;
+template <>
+void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+template <>
+std::string TrackerPipeline::unmetRequirement(const Dataset& data) const;
+template <>
+nlohmann::json TrackerPipeline::toolVersions() const;
 
 }  // namespace bench

@@ -50,6 +50,7 @@ std::string findExecutable(const std::string& binary) {
   return "";
 }
 
+template <>
 nlohmann::json VsfmPipeline::toolVersions() const {
   // VisualSFM prints no version; the executable is named (and its size) so a change shows.
   const std::string exe = findExecutable(o_.binary);
@@ -58,12 +59,14 @@ nlohmann::json VsfmPipeline::toolVersions() const {
   return {{"visualsfm", exe + " (" + std::to_string(fs::file_size(exe, ec)) + " bytes)"}};
 }
 
+template <>
 std::string VsfmPipeline::unmetRequirement(const Dataset& data) const {
   if (o_.calibration == "fixed" && data.perFrameIntrinsics())
     return "dataset '" + data.name + "' has images with intrinsics of their own; calibration: fixed passes one camera (use calibration: free)";
   return "";
 }
 
+template <>
 void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   // A program missing on this machine fails the run with the reason (the matrix goes on).
   const std::string exe = findExecutable(o_.binary);

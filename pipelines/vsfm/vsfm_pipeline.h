@@ -22,16 +22,13 @@ struct VsfmOptions {
   static VsfmOptions parse(Params& p);
 };
 
-class VsfmPipeline : public Pipeline {
- public:
-  explicit VsfmPipeline(VsfmOptions o) : o_(std::move(o)) {}
-  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
-  std::string unmetRequirement(const Dataset& data) const override;
-  nlohmann::json toolVersions() const override;
-
- private:
-  VsfmOptions o_;
-};
+using VsfmPipeline = PipelineOf<VsfmOptions>;
+template <>
+void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+template <>
+std::string VsfmPipeline::unmetRequirement(const Dataset& data) const;
+template <>
+nlohmann::json VsfmPipeline::toolVersions() const;
 
 // The executable `binary` names (a path, or a name looked up on PATH), or "" when there is none.
 std::string findExecutable(const std::string& binary);
