@@ -78,23 +78,22 @@ cv::Mat readVispBin(const std::string& path) {
 }
 }  // namespace
 
-cv::Mat loadImage(const Dataset& d, std::size_t i) {
+namespace {
+// Frame i's image as imread reads it with `flags`, made upright, resized, undistorted and perturbed
+// as the dataset says.
+cv::Mat loadFrameImage(const Dataset& d, std::size_t i, int flags) {
   const std::string& p = d.frames.at(i).image;
-  cv::Mat m = cv::imread(p, cv::IMREAD_COLOR);
+  cv::Mat m = cv::imread(p, flags);
   if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
   m = undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
   perturbImage(m, d.perturb, d.frames[i].id);
   return m;
 }
+}  // namespace
 
-cv::Mat loadGray(const Dataset& d, std::size_t i) {
-  const std::string& p = d.frames.at(i).image;
-  cv::Mat m = cv::imread(p, cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw fileError(p, 0, "missing or unreadable image");
-  m = undistorted(resized(upright(m, d), d, i, cv::INTER_AREA), d, i);
-  perturbImage(m, d.perturb, d.frames[i].id);
-  return m;
-}
+cv::Mat loadImage(const Dataset& d, std::size_t i) { return loadFrameImage(d, i, cv::IMREAD_COLOR); }
+
+cv::Mat loadGray(const Dataset& d, std::size_t i) { return loadFrameImage(d, i, cv::IMREAD_GRAYSCALE); }
 
 cv::Mat loadDepth(const Dataset& d, std::size_t i) {
   const Frame& f = d.frames.at(i);
