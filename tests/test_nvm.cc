@@ -70,7 +70,7 @@ TEST(Nvm, ColmapsNvmExportReadsBackAsItsTextModel) {
     const auto c = std::find_if(m.cameras.begin(), m.cameras.end(), [&](const NvmCamera& x) { return x.name == im.name; });
     ASSERT_NE(c, m.cameras.end()) << im.name;
     EXPECT_NEAR(c->focal, 500.0, 1e-9);
-    EXPECT_LT((c->cameraToWorld() - inverseRigid(im.cam_from_world)).cwiseAbs().maxCoeff(), 1e-9) << im.name;
+    EXPECT_LT((c->worldFromCam() - inverseRigid(im.cam_from_world)).cwiseAbs().maxCoeff(), 1e-9) << im.name;
   }
   ASSERT_EQ(m.points.size(), text.points.size());
   for (std::size_t k = 0; k < m.points.size(); ++k) {
@@ -123,7 +123,7 @@ TEST(Nvm, WriteReadRoundTripAndSeveralModels) {
       EXPECT_EQ(a.name, b.name);
       EXPECT_EQ(a.focal, b.focal);
       EXPECT_EQ(a.radial, b.radial);
-      EXPECT_LT((a.cameraToWorld() - b.cameraToWorld()).cwiseAbs().maxCoeff(), 1e-15);
+      EXPECT_LT((a.worldFromCam() - b.worldFromCam()).cwiseAbs().maxCoeff(), 1e-15);
     }
   EXPECT_EQ(g.models[1].points[0].measurements[1].image, 4);
   EXPECT_EQ(g.models[1].points[0].measurements[0].x, -12.25);

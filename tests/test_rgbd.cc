@@ -207,9 +207,9 @@ TEST(RgbdOdometry, ExternalResetReanchorsTheMap) {
   for (std::size_t i = 10; i < 14; ++i) odo.track(d.frames[i].stamp, loadGray(d, i), loadDepth(d, i));
   EXPECT_EQ(odo.stats().resets, 1);
   EXPECT_EQ(odo.frames()[9].status, FrameStatus::Anchored);
-  EXPECT_LT((odo.frames()[13].pose.block<3, 1>(0, 3) - d.frames[13].gt->block<3, 1>(0, 3)).norm(), 0.01);
+  EXPECT_LT((odo.frames()[13].world_from_cam.block<3, 1>(0, 3) - d.frames[13].gt->block<3, 1>(0, 3)).norm(), 0.01);
   odo.optimise();  // the anchor stays where it was put
-  EXPECT_LT((odo.frames()[9].pose - *d.frames[9].gt).norm(), 1e-9);
+  EXPECT_LT((odo.frames()[9].world_from_cam - *d.frames[9].gt).norm(), 1e-9);
 }
 
 TEST(RgbdOdometry, FramesWithoutDepthAreLostNotInvented) {

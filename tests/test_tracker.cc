@@ -41,8 +41,8 @@ TEST(TrackerInit, PnpFromInitPointsRecoversThePose) {
   const auto world = readVispInitPoints(writeText(d, "m.init", init));
   const auto pixels = readPixelPoints(writeText(d, "m.0.px", px));
   const PnpInit r = solveInitialPose(world, pixels, K, "m.init");
-  EXPECT_LT((r.camera_to_world.block<3, 1>(0, 3) - truth.block<3, 1>(0, 3)).norm(), 1e-3);
-  EXPECT_LT(rotationAngle(r.camera_to_world.block<3, 3>(0, 0).transpose() * truth.block<3, 3>(0, 0)), 1e-3);
+  EXPECT_LT((r.world_from_cam.block<3, 1>(0, 3) - truth.block<3, 1>(0, 3)).norm(), 1e-3);
+  EXPECT_LT(rotationAngle(r.world_from_cam.block<3, 3>(0, 0).transpose() * truth.block<3, 3>(0, 0)), 1e-3);
   EXPECT_LT(r.rms_px, 0.01);
 
   // Bad input: too few points, counts that differ, points that do not match the pixels.
@@ -67,7 +67,7 @@ TEST(TrackerInit, VispCubeFilesAgree) {
   const Intrinsics K{547.7367575, 542.0744058, 338.7036994, 234.5083345};
   const PnpInit pnp = solveInitialPose(readVispInitPoints(kVisp + "/mbt/cube.init"),
                                        readPixelPoints(std::string(BENCH_SOURCE_DIR) + "/configs/tracker/cube.0.px"), K, "cube");
-  EXPECT_LT((pnp.camera_to_world.block<3, 1>(0, 3) - from_pos.block<3, 1>(0, 3)).norm(), 0.01);
+  EXPECT_LT((pnp.world_from_cam.block<3, 1>(0, 3) - from_pos.block<3, 1>(0, 3)).norm(), 0.01);
   EXPECT_LT(pnp.rms_px, 1.0);
 }
 
@@ -87,8 +87,8 @@ class FakeModelTracker : public FrameModelTracker {
       return r;
     }
     r.ok = true;
-    r.camera_to_world = gt_[static_cast<std::size_t>(i)];
-    if (std::find(astray_.begin(), astray_.end(), i) != astray_.end()) r.camera_to_world(0, 3) += 0.3;
+    r.world_from_cam = gt_[static_cast<std::size_t>(i)];
+    if (std::find(astray_.begin(), astray_.end(), i) != astray_.end()) r.world_from_cam(0, 3) += 0.3;
     r.projection_error_deg = 5;
     r.features = 200;
     r.residual = 0.01;
@@ -158,7 +158,7 @@ TEST(ModelAided, OdometryCarriesThePoseAndTheModelCorrectsIt) {
   EXPECT_TRUE(f[15].corrected && f[22].corrected && f[26].corrected);
   EXPECT_EQ(st.resets, st.model - 1);  // every model-tracked frame after the first resets the odometry
   // Aided frames stay close to the truth: the odometry chained from the last model pose.
-  for (int i : {10, 12, 14, 20, 21, 25}) EXPECT_LT(err(f[i].pose, s.gt[i]), 0.03) << i;
+  for (int i : {10, 12, 14, 20, 21, 25}) EXPECT_LT(err(f[i].world_from_cam, s.gt[i]), 0.03) << i;
   EXPECT_GT(model.set_pose_calls, 25);  // the odometry's pose is the model tracker's prediction
 }
 
@@ -176,7 +176,7 @@ TEST(ModelAided, ModesSideBySide) {
   EXPECT_EQ(st.aided, 30);
   EXPECT_EQ(st.losses, 0);
   EXPECT_EQ(st.resets, 0);
-  EXPECT_LT(err(b[29].pose, s.gt[29]), 0.05);
+  EXPECT_LT(err(b[29].world_from_cam, s.gt[29]), 0.05);
   EXPECT_NE(errorOf([&] { ModelAidedTracker(TrackMode::ModelVo, nullptr, nullptr, LossThresholds()); }).find("needs a model tracker"),
             std::string::npos);
 }

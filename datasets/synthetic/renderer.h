@@ -12,6 +12,6 @@ struct RenderedView {
   cv::Mat depth;  // CV_32F, metres along the optical axis, 0 where nothing is hit
 };
 
-RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose& camera_to_world);
+RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose& world_from_cam);
 
 }  // namespace bench

@@ -29,6 +29,6 @@ struct KeyframeSamples {
 KeyframeSamples sampleKeyframe(const cv::Mat& color_bgr, const cv::Mat& depth_m, const Intrinsics& K, const FusionOptions& o);
 
 // Transforms each keyframe's samples by its camera-to-world pose and fuses them.
-PointCloud fuseMap(const std::vector<KeyframeSamples>& keyframes, const std::vector<Pose>& camera_to_world, const FusionOptions& o);
+PointCloud fuseMap(const std::vector<KeyframeSamples>& keyframes, const std::vector<Pose>& world_from_cam, const FusionOptions& o);
 
 }  // namespace bench

@@ -136,7 +136,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   const double tracking_s = monotonicSeconds() - t_start;
   double t0 = monotonicSeconds();
   std::vector<Pose> kf_poses;
-  for (std::size_t f : sample_frame) kf_poses.push_back(odo.frames()[f].pose);
+  for (std::size_t f : sample_frame) kf_poses.push_back(odo.frames()[f].world_from_cam);
   out.cloud = fuseMap(samples, kf_poses, o_.fusion);
   const double fusion_s = monotonicSeconds() - t0 + sample_s;
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
@@ -144,7 +144,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
     if (r.status == FrameStatus::Lost)
       out.notes.push_back("frame " + std::to_string(data.frames[i].id) + ": " + r.failure);
     else
-      out.trajectory.push(data.frames[i].stamp, r.pose);
+      out.trajectory.push(data.frames[i].stamp, r.world_from_cam);
   }
   const OdometryStats& s = odo.stats();
   out.addStage("load", load_s);

@@ -141,7 +141,7 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const Intrinsics&
   const std::string pts = resolve(o.init_points, data), px = resolve(o.init_pixels, data);
   std::vector<Vec3> world = readVispInitPoints(pts);
   for (Vec3& p : world) p = data.model_to_world.block<3, 3>(0, 0) * p + data.model_to_world.block<3, 1>(0, 3);
-  return solveInitialPose(world, readPixelPoints(px), K, pts + " / " + px).camera_to_world;
+  return solveInitialPose(world, readPixelPoints(px), K, pts + " / " + px).world_from_cam;
 }
 
 }  // namespace
@@ -217,7 +217,7 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
   double t0 = monotonicSeconds();
   if (!samples.empty()) {
     std::vector<Pose> poses;
-    for (std::size_t f : sample_frame) poses.push_back(frames[f].pose);
+    for (std::size_t f : sample_frame) poses.push_back(frames[f].world_from_cam);
     out.cloud = fuseMap(samples, poses, o_.vo.fusion);
   }
   fusion_s += monotonicSeconds() - t0;
@@ -232,7 +232,7 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
     if (f.status == TrackStatus::Lost) {
       if (out.notes.size() < 50) out.notes.push_back("frame " + std::to_string(data.frames[i].id) + " lost: " + f.why);
     } else {
-      out.trajectory.push(f.stamp, f.pose);
+      out.trajectory.push(f.stamp, f.world_from_cam);
     }
   }
   writeFileAtomic((fs::path(ctx.work_dir) / "tracking.txt").string(), status.str());

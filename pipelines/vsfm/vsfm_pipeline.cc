@@ -122,7 +122,7 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   for (const NvmCamera& c : m.cameras) {
     const auto it = frame_of.find(fs::path(c.name).filename().string());
     if (it == frame_of.end()) throw fileError(nvm, c.line, "camera '" + clip(c.name) + "' is none of the images VisualSFM was given");
-    reg.emplace_back(it->second, c.cameraToWorld());
+    reg.emplace_back(it->second, c.worldFromCam());
   }
   setRegisteredFrames(data, std::move(reg), "VisualSFM", out);
   out.cloud = colouredCloud(m.points);

@@ -108,7 +108,7 @@ NvmModel readModel(Tokens& t, long cameras) {
 }
 }  // namespace
 
-Pose NvmCamera::cameraToWorld() const { return makePose(rotation.toRotationMatrix().transpose(), center); }
+Pose NvmCamera::worldFromCam() const { return makePose(rotation.toRotationMatrix().transpose(), center); }
 
 const NvmModel& NvmFile::largest() const {
   const NvmModel* best = nullptr;
@@ -176,7 +176,7 @@ Trajectory readNvmTrajectory(const std::string& path) {
   Trajectory t;
   for (std::size_t i : order) {
     if (numbered) t.stamps.push_back(stamps[i]);
-    t.poses.push_back(cams[i]->cameraToWorld());
+    t.poses.push_back(cams[i]->worldFromCam());
   }
   for (std::size_t k = 1; numbered && k < order.size(); ++k)
     if (stamps[order[k]] == stamps[order[k - 1]])

@@ -21,7 +21,7 @@ struct NvmCamera {
   Vec3 center = Vec3::Zero();                                    // in the world
   double radial = 0;
   long line = 0;
-  Pose cameraToWorld() const;
+  Pose worldFromCam() const;
 };
 
 struct NvmMeasurement {

@@ -50,7 +50,7 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
       return rec;
     }
     rec.status = FrameStatus::Tracked;
-    rec.pose = Pose::Identity();
+    rec.world_from_cam = Pose::Identity();
     last_ = static_cast<int>(idx);
     anchors_.push_back(last_);
     prev_ = cur;
@@ -63,7 +63,7 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
   stats_.motion_s += now() - t0;
   if (m.ok) {
     const Pose T_prev_cur = inverseRigid(m.T_cur_ref);
-    rec.pose = frames_[static_cast<std::size_t>(last_)].pose * T_prev_cur;
+    rec.world_from_cam = frames_[static_cast<std::size_t>(last_)].world_from_cam * T_prev_cur;
     rec.status = FrameStatus::Tracked;
     rec.inliers = m.inliers;
     edges_.push_back({last_, static_cast<int>(idx), T_prev_cur, static_cast<double>(m.inliers)});
@@ -75,7 +75,7 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
   last_ = static_cast<int>(idx);
 
   // A new keyframe when the camera moved enough since the last one.
-  const Pose rel = relativePose(frames_[keyframes_.back().frame].pose, rec.pose);
+  const Pose rel = relativePose(frames_[keyframes_.back().frame].world_from_cam, rec.world_from_cam);
   const bool moved = rel.block<3, 1>(0, 3).norm() > o_.keyframe_translation ||
                      rotationAngle(rel.block<3, 3>(0, 0)) * 180.0 / M_PI > o_.keyframe_rotation_deg ||
                      static_cast<int>(idx - keyframes_.back().frame) >= o_.keyframe_max_gap;
@@ -90,7 +90,7 @@ bool RgbdOdometry::relocalise(std::size_t idx, const Indexed& cur, FrameRecord& 
     const MotionResult m = estimateMotion(it->f->data, *it->f->index, cur.data, *cur.index, K_, o_.motion, seed_ + static_cast<unsigned>(idx) * 31u);
     if (!m.ok) continue;
     const Pose T_kf_cur = inverseRigid(m.T_cur_ref);
-    rec.pose = frames_[it->frame].pose * T_kf_cur;
+    rec.world_from_cam = frames_[it->frame].world_from_cam * T_kf_cur;
     rec.status = FrameStatus::Tracked;
     rec.inliers = m.inliers;
     edges_.push_back({static_cast<int>(it->frame), static_cast<int>(idx), T_kf_cur, static_cast<double>(m.inliers)});
@@ -136,10 +136,10 @@ void RgbdOdometry::addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f
   }
 }
 
-void RgbdOdometry::resetPose(const Pose& camera_to_world) {
+void RgbdOdometry::resetPose(const Pose& world_from_cam) {
   if (last_ < 0) throw std::logic_error("resetPose before any frame was tracked");
   FrameRecord& rec = frames_[static_cast<std::size_t>(last_)];
-  rec.pose = camera_to_world;
+  rec.world_from_cam = world_from_cam;
   rec.status = FrameStatus::Anchored;
   anchors_.push_back(last_);
   ++stats_.resets;
@@ -149,10 +149,10 @@ void RgbdOdometry::optimise() {
   if (edges_.empty()) return;
   const double t0 = now();
   std::vector<Pose> poses(frames_.size());
-  for (std::size_t i = 0; i < frames_.size(); ++i) poses[i] = frames_[i].pose;
+  for (std::size_t i = 0; i < frames_.size(); ++i) poses[i] = frames_[i].world_from_cam;
   optimisePoseGraph(poses, edges_, anchors_, o_.graph);
   for (std::size_t i = 0; i < frames_.size(); ++i)
-    if (frames_[i].status != FrameStatus::Lost) frames_[i].pose = poses[i];
+    if (frames_[i].status != FrameStatus::Lost) frames_[i].world_from_cam = poses[i];
   ++stats_.optimisations;
   stats_.optimisation_s += now() - t0;
 }

@@ -34,7 +34,7 @@ enum class FrameStatus { Tracked, Lost, Anchored };
 struct FrameRecord {
   double stamp = 0;
   FrameStatus status = FrameStatus::Lost;
-  Pose pose = Pose::Identity();  // camera-to-world; meaningful unless Lost
+  Pose world_from_cam = Pose::Identity();  // meaningful unless Lost
   int inliers = 0;
   bool keyframe = false;
   std::string failure;
@@ -51,9 +51,9 @@ class RgbdOdometry {
   ~RgbdOdometry();
   // Tracks the next frame; `depth` in metres (CV_32F). Returns its record.
   const FrameRecord& track(double stamp, const cv::Mat& gray, const cv::Mat& depth);
-  // External re-anchoring: the last tracked frame is at `camera_to_world`; the map continues in
+  // External re-anchoring: the last tracked frame is at `world_from_cam`; the map continues in
   // that frame and the next optimisation keeps this pose fixed.
-  void resetPose(const Pose& camera_to_world);
+  void resetPose(const Pose& world_from_cam);
   // Optimises the whole pose graph and updates every tracked frame's pose.
   void optimise();
   const std::vector<FrameRecord>& frames() const { return frames_; }

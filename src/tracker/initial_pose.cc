@@ -99,7 +99,7 @@ PnpInit solveInitialPose(const std::vector<Vec3>& world, const std::vector<Eigen
     std::snprintf(b, sizeof b, "%.1f px", out.rms_px);
     throw Error(what + ": the points do not match the pixel positions (reprojection error " + b + " at the best pose)");
   }
-  out.camera_to_world = inverseRigid(cw);
+  out.world_from_cam = inverseRigid(cw);
   return out;
 }
 

@@ -19,7 +19,7 @@ std::vector<Eigen::Vector2d> readPixelPoints(const std::string& path);
 Pose readVispPosePose(const std::string& path);
 
 struct PnpInit {
-  Pose camera_to_world = Pose::Identity();
+  Pose world_from_cam = Pose::Identity();
   double rms_px = 0;  // reprojection error of the points at the solved pose
 };
 // Solves the first pose from >= 4 correspondences (points in the world frame). Throws with the

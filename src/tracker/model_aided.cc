@@ -74,7 +74,7 @@ bool ModelAidedTracker::trusted(const ModelTrackResult& r, const Pose* predictio
     return false;
   }
   if (prediction && t_.max_jump_m > 0) {
-    const double jump = (r.camera_to_world.block<3, 1>(0, 3) - prediction->block<3, 1>(0, 3)).norm();
+    const double jump = (r.world_from_cam.block<3, 1>(0, 3) - prediction->block<3, 1>(0, 3)).norm();
     if (jump > t_.max_jump_m) {
       std::snprintf(b, sizeof b, "pose %.2f m from the odometry's prediction > %.2f", jump, t_.max_jump_m);
       why = b;
@@ -84,26 +84,26 @@ bool ModelAidedTracker::trusted(const ModelTrackResult& r, const Pose* predictio
   return true;
 }
 
-const TrackedFrame& ModelAidedTracker::start(double stamp, const cv::Mat& gray, const cv::Mat& depth, const Pose& camera_to_world) {
+const TrackedFrame& ModelAidedTracker::start(double stamp, const cv::Mat& gray, const cv::Mat& depth, const Pose& world_from_cam) {
   if (!frames_.empty()) throw Error("ModelAidedTracker::start: already started");
   TrackedFrame f;
   f.stamp = stamp;
   f.status = mode_ == TrackMode::VoOnly ? TrackStatus::Aided : TrackStatus::Model;
-  f.pose = camera_to_world;
+  f.world_from_cam = world_from_cam;
   if (vo_) {
     const double t0 = now();
     if (vo_->track(stamp, gray, depth).status != FrameStatus::Lost) {
-      vo_->resetPose(camera_to_world);  // the odometry continues in the model's frame
+      vo_->resetPose(world_from_cam);  // the odometry continues in the model's frame
       vo_anchored_ = true;
     }
     stats_.vo_s += now() - t0;
   }
   if (model_) {
     const double t0 = now();
-    model_->setPose(gray, camera_to_world);
+    model_->setPose(gray, world_from_cam);
     stats_.model_s += now() - t0;
   }
-  last_good_ = camera_to_world;
+  last_good_ = world_from_cam;
   vo_index_.push_back(vo_ ? vo_->lastTracked() : -1);
   frames_.push_back(f);
   ++stats_.frames;
@@ -124,14 +124,14 @@ const TrackedFrame& ModelAidedTracker::step(double stamp, const cv::Mat& gray, c
     const FrameRecord& r = vo_->track(stamp, gray, depth);
     stats_.vo_s += now() - t0;
     vo_ok = r.status != FrameStatus::Lost;
-    vo_pose = r.pose;
+    vo_pose = r.world_from_cam;
     if (vo_ok && !vo_anchored_) {
       // The odometry started without a known pose (its first frames had no depth): its poses are
       // in its own frame until a pose is known for one of them.
       if (mode_ == TrackMode::VoOnly) {
-        vo_->resetPose(frames_.back().status != TrackStatus::Lost ? frames_.back().pose : last_good_);
+        vo_->resetPose(frames_.back().status != TrackStatus::Lost ? frames_.back().world_from_cam : last_good_);
         vo_anchored_ = true;
-        vo_pose = vo_->frames()[static_cast<std::size_t>(vo_->lastTracked())].pose;
+        vo_pose = vo_->frames()[static_cast<std::size_t>(vo_->lastTracked())].world_from_cam;
       } else {
         vo_ok = false;
       }
@@ -154,13 +154,13 @@ const TrackedFrame& ModelAidedTracker::step(double stamp, const cv::Mat& gray, c
     model_ok = trusted(r, vo_ok ? &vo_pose : nullptr, f.why);
     if (model_ok) {
       f.status = TrackStatus::Model;
-      f.pose = r.camera_to_world;
-      last_good_ = r.camera_to_world;
+      f.world_from_cam = r.world_from_cam;
+      last_good_ = r.world_from_cam;
       if (vo_) {
         if (vo_->lastTracked() >= 0 && vo_->frames().back().status != FrameStatus::Lost) {  // correct the odometry at the model's pose
           vo_anchored_ = true;
           const double t1 = now();
-          vo_->resetPose(r.camera_to_world);
+          vo_->resetPose(r.world_from_cam);
           stats_.vo_s += now() - t1;
           ++stats_.resets;
         }
@@ -174,7 +174,7 @@ const TrackedFrame& ModelAidedTracker::step(double stamp, const cv::Mat& gray, c
   if (!model_ok) {
     if (vo_ok) {
       f.status = TrackStatus::Aided;
-      f.pose = vo_pose;
+      f.world_from_cam = vo_pose;
     } else {
       f.status = TrackStatus::Lost;
       if (f.why.empty()) f.why = "the odometry lost the frame";
@@ -201,7 +201,7 @@ void ModelAidedTracker::finish() {
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     if (frames_[i].status != TrackStatus::Aided || vo_index_[i] < 0) continue;
     const FrameRecord& r = vo_->frames()[static_cast<std::size_t>(vo_index_[i])];
-    if (r.status != FrameStatus::Lost) frames_[i].pose = r.pose;
+    if (r.status != FrameStatus::Lost) frames_[i].world_from_cam = r.world_from_cam;
   }
 }
 

@@ -33,8 +33,8 @@ struct LossThresholds {
 struct TrackedFrame {
   double stamp = 0;
   TrackStatus status = TrackStatus::Lost;
-  Pose pose = Pose::Identity();      // camera-to-world (model frame); meaningful unless Lost
-  double projection_error_deg = -1;  // of the model tracker, when it ran
+  Pose world_from_cam = Pose::Identity();  // the model frame is the world; meaningful unless Lost
+  double projection_error_deg = -1;        // of the model tracker, when it ran
   int features = 0;
   double residual = 0;
   bool corrected = false;  // the model took over again after aided frames: odometry reset here
@@ -54,7 +54,7 @@ class ModelAidedTracker {
   // `model` is null in vo-only mode, `vo` null in model-only mode.
   ModelAidedTracker(TrackMode mode, FrameModelTracker* model, RgbdOdometry* vo, LossThresholds t);
   // The first frame, at a known pose (the initialisation).
-  const TrackedFrame& start(double stamp, const cv::Mat& gray, const cv::Mat& depth, const Pose& camera_to_world);
+  const TrackedFrame& start(double stamp, const cv::Mat& gray, const cv::Mat& depth, const Pose& world_from_cam);
   const TrackedFrame& step(double stamp, const cv::Mat& gray, const cv::Mat& depth);
   // Ends the sequence: the odometry's pose graph is optimised with the model poses as fixed
   // anchors, and the aided frames take their corrected poses.

@@ -33,7 +33,7 @@ struct ModelTrackerOptions {
 
 struct ModelTrackResult {
   bool ok = false;  // the tracker ran without an exception
-  Pose camera_to_world = Pose::Identity();
+  Pose world_from_cam = Pose::Identity();
   double projection_error_deg = 90;  // ViSP's mean angle between projected model edges and image gradients
   int features = 0;                  // valid features used by the last pose estimate
   double residual = 0;               // rms of the last virtual visual servoing residual
@@ -45,7 +45,7 @@ class FrameModelTracker {
  public:
   virtual ~FrameModelTracker() = default;
   // Sets the pose the next track() starts from (a prediction or a re-initialisation).
-  virtual void setPose(const cv::Mat& gray, const Pose& camera_to_world) = 0;
+  virtual void setPose(const cv::Mat& gray, const Pose& world_from_cam) = 0;
   // Tracks one frame; `depth` (CV_32F metres) may be empty. Never throws: a ViSP exception is a
   // result with ok == false.
   virtual ModelTrackResult track(const cv::Mat& gray, const cv::Mat& depth) = 0;
@@ -57,7 +57,7 @@ class VispModelTracker : public FrameModelTracker {
   VispModelTracker(const std::string& model_file, const Pose& model_to_world, const Intrinsics& K, int width, int height,
                    const ModelTrackerOptions& o);
   ~VispModelTracker() override;
-  void setPose(const cv::Mat& gray, const Pose& camera_to_world) override;
+  void setPose(const cv::Mat& gray, const Pose& world_from_cam) override;
   ModelTrackResult track(const cv::Mat& gray, const cv::Mat& depth) override;
 
  private:

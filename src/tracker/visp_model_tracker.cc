@@ -122,9 +122,9 @@ VispModelTracker::VispModelTracker(const std::string& model_file, const Pose& mo
 
 VispModelTracker::~VispModelTracker() = default;
 
-void VispModelTracker::setPose(const cv::Mat& gray, const Pose& camera_to_world) {
+void VispModelTracker::setPose(const cv::Mat& gray, const Pose& world_from_cam) {
   toVispImage(gray, impl_->I);
-  const vpHomogeneousMatrix cMo = toVisp(inverseRigid(camera_to_world));
+  const vpHomogeneousMatrix cMo = toVisp(inverseRigid(world_from_cam));
   try {
     // initFromPose the first time (builds the visible faces), setPose afterwards.
     if (!impl_->initialised)
@@ -165,14 +165,14 @@ ModelTrackResult VispModelTracker::track(const cv::Mat& gray, const cv::Mat& dep
     }
     vpHomogeneousMatrix cMo;
     m.tracker.getPose(cMo);
-    r.camera_to_world = inverseRigid(fromVisp(cMo));
+    r.world_from_cam = inverseRigid(fromVisp(cMo));
     r.projection_error_deg = m.tracker.getProjectionError();
     r.features = static_cast<int>(m.tracker.getNbFeaturesEdge() + m.tracker.getNbFeaturesKlt() + m.tracker.getNbFeaturesDepthDense());
     const vpColVector e = m.tracker.getError();
     double ss = 0;
     for (unsigned i = 0; i < e.getRows(); ++i) ss += e[i] * e[i];
     r.residual = e.getRows() > 0 ? std::sqrt(ss / e.getRows()) : 0.0;
-    r.ok = r.camera_to_world.allFinite();
+    r.ok = r.world_from_cam.allFinite();
     if (!r.ok) r.failure = "the tracker returned a non-finite pose";
   } catch (const vpException& e) {
     r.ok = false;
