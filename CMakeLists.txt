@@ -89,6 +89,7 @@ add_library(bench_sfm STATIC
   src/sfm/tracks.cc
   src/sfm/initial_pair.cc
   src/sfm/next_image.cc
+  src/sfm/triangulation.cc
   src/sfm/incremental.cc
 )
 target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)

@@ -9,6 +9,7 @@
 #include "src/sfm/initial_pair.h"
 #include "src/sfm/next_image.h"
 #include "src/sfm/tracks.h"
+#include "src/sfm/triangulation.h"
 
 namespace bench {
 namespace {
@@ -115,6 +116,56 @@ TEST(NextImage, TheOneThatSeesMostTriangulatedTracksAboveTheMinimum) {
   EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, has_point, {1, 2}, 3), -1);  // below the minimum
   EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, {1, 1, 1, 1}, has_point, {}, 1), -1);    // all registered
   EXPECT_EQ(chooseNextImage(t, {4, 4, 4, 4}, registered, {0, 0, 0, 0}, {}, 1), -1);   // nothing triangulated
+}
+
+// `n` cameras 0.5 m apart on x, looking along z at a point 4 m away.
+struct Views {
+  Intrinsics K{500, 500, 320, 240};
+  std::vector<CameraPose> cams;
+  Vec3 X{0.3, -0.2, 4.0};
+  std::vector<Eigen::Vector2d> px;
+  explicit Views(int n = 3) {
+    for (int i = 0; i < n; ++i) {
+      CameraPose c;
+      c.t = -Vec3(0.5 * i, 0, 0);
+      cams.push_back(c);
+      px.push_back(K.project(c.toCamera(X)));
+    }
+  }
+};
+
+TEST(Triangulation, TheTracksPointWithTheObservationsThatFitIt) {
+  Views v;
+  const double deg = M_PI / 180;
+  std::optional<TrackPoint> p = triangulateTrackPoint(v.cams, v.px, v.K, 1.5 * deg, 4.0);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_LT((p->X - v.X).norm(), 1e-9);
+  EXPECT_EQ(p->kept, (std::vector<std::size_t>{0, 1, 2}));
+  // Six views, the last one wrong by 15 px: the point comes from all six, the ones kept fit it, the last is not.
+  Views six(6);
+  six.px[5] += Eigen::Vector2d(15, 0);
+  p = triangulateTrackPoint(six.cams, six.px, six.K, 1.5 * deg, 4.0);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_GE(p->kept.size(), 4u);
+  for (std::size_t i : p->kept) {
+    EXPECT_NE(i, 5u) << "the wrong observation is kept";
+    EXPECT_LT(reprojectionError(six.cams[i], six.K, p->X, six.px[i]), 4.0) << i;
+  }
+  // Three views whose rays meet at 14 degrees: not enough when 20 are asked for; one view is not a point.
+  EXPECT_FALSE(triangulateTrackPoint(v.cams, v.px, v.K, 20 * deg, 4.0).has_value());
+  EXPECT_FALSE(triangulateTrackPoint({v.cams[0]}, {v.px[0]}, v.K, 0, 4.0).has_value());
+}
+
+TEST(Triangulation, APointKeepsTheObservationsWithinTheThresholdOrIsDropped) {
+  Views v;
+  const double deg = M_PI / 180;
+  EXPECT_EQ(observationsToKeep(v.X, v.cams, v.px, v.K, 2.0, 0.75 * deg), (std::vector<std::size_t>{0, 1, 2}));
+  v.px[1] += Eigen::Vector2d(0, 3);
+  EXPECT_EQ(observationsToKeep(v.X, v.cams, v.px, v.K, 2.0, 0.75 * deg), (std::vector<std::size_t>{0, 2}));
+  v.px[2] += Eigen::Vector2d(3, 0);
+  EXPECT_TRUE(observationsToKeep(v.X, v.cams, v.px, v.K, 2.0, 0.75 * deg).empty());  // one left: dropped
+  v = Views();
+  EXPECT_TRUE(observationsToKeep(v.X, v.cams, v.px, v.K, 2.0, 20 * deg).empty());  // the rays meet at too small an angle
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "src/sfm/incremental.h"
 
 #include "src/sfm/next_image.h"
+#include "src/sfm/triangulation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -182,26 +183,20 @@ class Mapper {
   int triangulateTrack(int t, double min_angle_rad) {
     if (tracks_.ambiguous[static_cast<std::size_t>(t)]) return triangulateAmbiguous(t, min_angle_rad);
     if (!track_points_[static_cast<std::size_t>(t)].empty()) return -1;
-    std::vector<CameraPose> poses;
+    std::vector<CameraPose> cams;
     std::vector<Eigen::Vector2d> px;
     std::vector<std::pair<int, int>> obs;
-    std::vector<Vec3> centres;
     for (const auto& ob : tracks_.tracks[static_cast<std::size_t>(t)]) {
       if (!rec_.registered[static_cast<std::size_t>(ob.first)]) continue;
-      poses.push_back(rec_.cam_from_world[static_cast<std::size_t>(ob.first)]);
+      cams.push_back(rec_.cam_from_world[static_cast<std::size_t>(ob.first)]);
       px.push_back(kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]);
       obs.push_back(ob);
-      centres.push_back(poses.back().centre());
     }
-    if (poses.size() < 2) return -1;
-    Vec3 X;
-    if (!triangulateDlt(poses, px, rec_.K, X)) return -1;
-    if (triangulationAngle(centres, X) < min_angle_rad) return -1;
+    const std::optional<TrackPoint> point = triangulateTrackPoint(cams, px, rec_.K, min_angle_rad, o_.reproj_px);
+    if (!point) return -1;
     std::vector<std::pair<int, int>> good;
-    for (std::size_t i = 0; i < poses.size(); ++i)
-      if (poses[i].toCamera(X).z() > 0 && reprojectionError(poses[i], rec_.K, X, px[i]) < o_.reproj_px) good.push_back(obs[i]);
-    if (good.size() < 2) return -1;
-    return addPoint(t, X, std::move(good));
+    for (std::size_t i : point->kept) good.push_back(obs[i]);
+    return addPoint(t, point->X, std::move(good));
   }
 
   int addPoint(int t, const Vec3& X, std::vector<std::pair<int, int>> obs) {
@@ -468,18 +463,16 @@ class Mapper {
     for (std::size_t p = 0; p < rec_.points.size(); ++p) {
       auto& obs = rec_.point_obs[p];
       if (obs.empty()) continue;
-      std::vector<std::pair<int, int>> keep;
-      std::vector<Vec3> centres;
+      std::vector<CameraPose> cams;
+      std::vector<Eigen::Vector2d> px;
       for (const auto& ob : obs) {
-        const CameraPose& c = rec_.cam_from_world[static_cast<std::size_t>(ob.first)];
-        if (reprojectionError(c, rec_.K, rec_.points[p], kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]) <
-            filter_px_) {
-          keep.push_back(ob);
-          centres.push_back(c.centre());
-        }
+        cams.push_back(rec_.cam_from_world[static_cast<std::size_t>(ob.first)]);
+        px.push_back(kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]);
       }
-      if (keep.size() < 2 || triangulationAngle(centres, rec_.points[p]) < 0.5 * o_.min_angle_deg * M_PI / 180.0) {
-        keep.clear();  // the point is dropped; its track may be triangulated again later
+      std::vector<std::pair<int, int>> keep;
+      for (std::size_t i : observationsToKeep(rec_.points[p], cams, px, rec_.K, filter_px_, 0.5 * o_.min_angle_deg * M_PI / 180.0))
+        keep.push_back(obs[i]);
+      if (keep.empty()) {  // the point is dropped; its track may be triangulated again later
         auto& tp = track_points_[static_cast<std::size_t>(point_track_[p])];
         tp.erase(std::remove(tp.begin(), tp.end(), static_cast<int>(p)), tp.end());
       }
