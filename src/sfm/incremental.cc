@@ -460,11 +460,13 @@ class Mapper {
   }
 
   void filterOutliers() {
+    std::vector<CameraPose> cams;  // per point, reused: this runs after every adjustment
+    std::vector<Eigen::Vector2d> px;
     for (std::size_t p = 0; p < rec_.points.size(); ++p) {
       auto& obs = rec_.point_obs[p];
       if (obs.empty()) continue;
-      std::vector<CameraPose> cams;
-      std::vector<Eigen::Vector2d> px;
+      cams.clear();
+      px.clear();
       for (const auto& ob : obs) {
         cams.push_back(rec_.cam_from_world[static_cast<std::size_t>(ob.first)]);
         px.push_back(kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]);
