@@ -208,6 +208,11 @@ TEST(SfmGeometry, TheMappersThresholdsAreItsOptions) {
   IncrementalOptions few_points = o;
   few_points.init.min_points = 100000;
   EXPECT_EQ(registered(few_points).first, 0);
+  // The failure says why: no candidate at all, or why the pair with the most matches was refused.
+  EXPECT_NE(registered(no_init).second.find("no image pair has 100000 verified matches (init_min_matches)"), std::string::npos)
+      << registered(no_init).second;
+  EXPECT_NE(registered(few_points).second.find("(the pair with the most matches, of "), std::string::npos) << registered(few_points).second;
+  EXPECT_NE(registered(few_points).second.find("points triangulated (fewer than 100000)"), std::string::npos) << registered(few_points).second;
   IncrementalOptions no_next = o;
   no_next.next_min_correspondences = 100000;
   EXPECT_EQ(registered(no_next).first, 2);  // the initial pair only

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "datasets/synthetic/synthetic_options.h"
+#include "pipelines/pipeline_types.h"
 #include "pipelines/registry.h"
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
@@ -74,8 +75,10 @@ int cmdParams(int argc, char** argv) {
       std::printf("%s", (a.flag("markdown") ? optionsMarkdown(b.options()) : optionsText(b.options())).c_str());
       return 0;
     }
-  pipelineOptions(type);  // throws: unknown pipeline type, with the known ones
-  throw Error("bench params: unknown block '" + type + "'");
+  std::vector<std::string> others;
+  for (const Block& b : blocks())
+    if (!isKnownPipelineType(b.name)) others.push_back(b.name);
+  throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + "), nor one of the other blocks (" + joinNames(others) + ")");
 }
 
 }  // namespace bench

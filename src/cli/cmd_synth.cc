@@ -21,7 +21,8 @@ int cmdSynth(int argc, char** argv) {
   if (wantsHelp(argc, argv)) {
     std::vector<OptionInfo> options = table.describe(SyntheticOptions());
     for (OptionInfo& o : options) o.key = "--" + flagOf(o.key);
-    return printHelp(argc, argv, "synth", {{"synthetic_options", optionsText(options)}}) ? 0 : 1;
+    std::fputs(commandHelp("synth", {{"synthetic_options", optionsText(options)}}).c_str(), stdout);
+    return 0;
   }
   std::set<std::string> flags;
   for (const std::string& k : table.keys()) flags.insert(flagOf(k));

@@ -39,9 +39,10 @@ class Mapper {
   Reconstruction run() {
     const double t0 = now();
     t_init_ = t0;
-    if (!initialise()) {
+    const std::string no_init = initialise();
+    if (!no_init.empty()) {
       for (auto& f : rec_.failure)
-        if (f.empty()) f = "no initial pair: no image pair with enough verified matches and baseline";
+        if (f.empty()) f = "no initial pair: " + no_init;
       rec_.mapping_s = now() - t0 - rec_.ba_s;
       return rec_;
     }
@@ -82,10 +83,14 @@ class Mapper {
   }
 
  private:
-  bool initialise() {
-    // Candidates by inliers; the first whose two views have baseline (src/sfm/initial_pair.h).
+  // Starts the model from the first candidate pair that has baseline (src/sfm/initial_pair.h);
+  // "" when it did, else why the candidate with the most matches could not.
+  std::string initialise() {
     const double verify_px = o_.init_verify_px > 0 ? o_.init_verify_px : o_.reproj_px / 4.0;
-    for (std::size_t c : initialPairCandidates(pairs_, o_.init)) {
+    const std::vector<std::size_t> candidates = initialPairCandidates(pairs_, o_.init);
+    if (candidates.empty()) return "no image pair has " + std::to_string(o_.init.min_matches) + " verified matches (init_min_matches)";
+    std::string first_reason;
+    for (std::size_t c : candidates) {
       const VerifiedPair& p = pairs_[c];
       std::vector<cv::Point2f> a, b;
       for (const auto& m : p.matches) {
@@ -95,7 +100,17 @@ class Mapper {
         b.emplace_back(static_cast<float>(y.x()), static_cast<float>(y.y()));
       }
       const TwoViewResult tv = verifyTwoView(a, b, rec_.K, verify_px, o_.seed, true);
-      if (!initialPairRejection(tv, o_.init).empty()) continue;
+      // Why the first candidate (the most matches) failed: what the failure says.
+      auto refused = [&](const std::string& why) {
+        if (first_reason.empty())
+          first_reason = "images " + std::to_string(p.a) + " and " + std::to_string(p.b) + " (the pair with the most matches, of " +
+                         std::to_string(candidates.size()) + " tried): " + why;
+      };
+      const std::string why = initialPairRejection(tv, o_.init);
+      if (!why.empty()) {
+        refused(why);
+        continue;
+      }
       rec_.cam_from_world[static_cast<std::size_t>(p.a)] = CameraPose();
       rec_.cam_from_world[static_cast<std::size_t>(p.b)] = tv.second_from_first;
       rec_.registered[static_cast<std::size_t>(p.a)] = rec_.registered[static_cast<std::size_t>(p.b)] = 1;
@@ -103,14 +118,15 @@ class Mapper {
       first_ = p.a;
       const int made = triangulateNew(p.b);
       if (made < o_.init.min_points) {
+        refused(std::to_string(made) + " points triangulated (fewer than " + std::to_string(o_.init.min_points) + ")");
         resetModel();
         continue;
       }
       globalAdjust();
       rec_.registration_s = {now() - t_init_, now() - t_init_};  // the initial pair
-      return true;
+      return "";
     }
-    return false;
+    return first_reason;
   }
 
   void resetModel() {

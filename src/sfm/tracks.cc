@@ -56,6 +56,11 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
       }
       components[static_cast<std::size_t>(c)].push_back({img, k});
     }
+  // Dropping a whole ambiguous component is measured, not assumed: keeping its strongest-pair-first
+  // parts instead gave 60 % more points on the synthetic corridor's repeated texture, 24 % more
+  // ATE and twice the adjustment time (neutral on Strecha). A component with many features per
+  // image is a chain through repeated texture rather than a few tracks joined by one wrong match:
+  // too many hypotheses, little to find in it (max_per_image).
   for (auto& t : components) {
     if (t.size() < 2) continue;
     std::set<int> imgs;
