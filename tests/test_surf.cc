@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "datasets/synthetic/generator.h"
+#include "src/features/matching.h"
 #include "src/features/surf.h"
 #include "tests/test_paths.h"
 
@@ -218,3 +219,88 @@ TEST(Surf, RejectsBadInput) {
 
 }  // namespace
 }  // namespace bench
+
+namespace {
+// Random unit descriptors with random Laplacian signs; the second set holds noisy copies of
+// some of the first, so there are true matches, ambiguous ones and none.
+bench::SurfFeatures randomFeatures(int n, int dim, std::mt19937& rng, const bench::SurfFeatures* copy_of = nullptr) {
+  bench::SurfFeatures f;
+  f.descriptors.create(n, dim, CV_32F);
+  std::normal_distribution<float> N(0, 1);
+  std::uniform_int_distribution<int> sign(0, 1);
+  for (int i = 0; i < n; ++i) {
+    bench::SurfKeypoint k;
+    k.laplacian = sign(rng) ? 1 : -1;
+    cv::Mat row = f.descriptors.row(i);
+    if (copy_of && i % 3 != 2 && i < copy_of->descriptors.rows) {
+      k.laplacian = copy_of->keypoints[static_cast<std::size_t>(i)].laplacian;
+      for (int d = 0; d < dim; ++d) row.at<float>(d) = copy_of->descriptors.at<float>(i, d) + 0.15f * N(rng) / std::sqrt(static_cast<float>(dim));
+    } else {
+      for (int d = 0; d < dim; ++d) row.at<float>(d) = N(rng);
+    }
+    cv::normalize(row, row);
+    f.keypoints.push_back(k);
+  }
+  return f;
+}
+}  // namespace
+
+// The brute-force matcher computes each pair's distance once, in a table per Laplacian sign:
+// its matches must be exactly those of the ratio test, the mutual check and the gating written
+// out pair by pair in double precision.
+TEST(Matching, BruteForceMatchesAreTheExactRatioMutualAndGatedMatches) {
+  std::mt19937 rng(7);
+  for (int dim : {64, 128, 12}) {
+    const bench::SurfFeatures a = randomFeatures(300, dim, rng);
+    const bench::SurfFeatures b = randomFeatures(280, dim, rng, &a);
+    for (bool mutual : {true, false})
+      for (bool gating : {true, false}) {
+        bench::MatchOptions o;
+        o.brute_force = true;
+        o.mutual = mutual;
+        o.laplacian_gating = gating;
+        o.ratio = 0.8;
+        const bench::FeatureIndex ia(a, o), ib(b, o);
+        const std::vector<bench::FeatureMatch> got = bench::matchFeatures(a, ia, b, ib, o);
+        auto dist = [&](int i, int j) { return cv::norm(a.descriptors.row(i), b.descriptors.row(j), cv::NORM_L2); };
+        auto same = [&](int i, int j) {
+          return !gating || a.keypoints[static_cast<std::size_t>(i)].laplacian == b.keypoints[static_cast<std::size_t>(j)].laplacian;
+        };
+        std::vector<std::pair<int, int>> want;
+        for (int i = 0; i < a.descriptors.rows; ++i) {
+          int j0 = -1;
+          double d0 = 1e9, d1 = 1e9;
+          for (int j = 0; j < b.descriptors.rows; ++j) {
+            if (!same(i, j)) continue;
+            const double d = dist(i, j);
+            if (d < d0) {
+              d1 = d0;
+              d0 = d;
+              j0 = j;
+            } else if (d < d1) {
+              d1 = d;
+            }
+          }
+          if (j0 < 0 || d1 >= 1e9 || d0 >= o.ratio * d1) continue;
+          if (mutual) {
+            int back = -1;
+            double bd = 1e9;
+            for (int k = 0; k < a.descriptors.rows; ++k)
+              if (same(k, j0) && dist(k, j0) < bd) {
+                bd = dist(k, j0);
+                back = k;
+              }
+            if (back != i) continue;
+          }
+          want.emplace_back(i, j0);
+        }
+        ASSERT_GT(want.size(), 50u) << "dim " << dim;
+        ASSERT_EQ(got.size(), want.size()) << "dim " << dim << " mutual " << mutual << " gating " << gating;
+        for (std::size_t k = 0; k < got.size(); ++k) {
+          EXPECT_EQ(got[k].a, want[k].first);
+          EXPECT_EQ(got[k].b, want[k].second);
+          EXPECT_NEAR(got[k].distance, dist(got[k].a, got[k].b), 1e-5);
+        }
+      }
+  }
+}

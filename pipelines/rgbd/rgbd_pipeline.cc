@@ -1,6 +1,7 @@
 #include "pipelines/rgbd/rgbd_pipeline.h"
 
 #include <algorithm>
+#include <deque>
 #include <future>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -89,40 +90,47 @@ template <>
 void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const Intrinsics K = data.K;
   RgbdOdometryOptions oo = o_.odometry;
-  oo.surf.threads = ctx.threads;
+  oo.surf.threads = 1;
   oo.graph.threads = ctx.threads;
   RgbdOdometry odo(K, oo, ctx.seed);
   std::vector<KeyframeSamples> samples;
   std::vector<std::size_t> sample_frame;
   double load_s = 0, sample_s = 0;
   const double t_start = monotonicSeconds();
-  // Frames are decoded one ahead, on a second thread, while the current one is tracked (only when
-  // the run may use more than one thread; with one, each frame is decoded when it is needed).
+  // Frames are decoded, and their features found, ahead of tracking on other threads: as many
+  // frames at once as the run has threads (each frame on one thread: SURF's own threads would
+  // only compete with them); with one thread, each frame is prepared when it is needed. So the
+  // features stage runs beside the others: the stages add up to more than the wall time.
   struct Loaded {
-    cv::Mat color, depth, gray;
-    double seconds = 0;
+    cv::Mat color, depth;
+    std::shared_ptr<const PreparedFrame> frame;
   };
-  auto load = [&data](std::size_t i) {
+  auto load = [&data, &odo](std::size_t i) {
     Loaded l;
-    const double t = monotonicSeconds();
     l.color = loadImage(data, i);
     l.depth = loadDepth(data, i);
-    cv::cvtColor(l.color, l.gray, cv::COLOR_BGR2GRAY);
-    l.seconds = monotonicSeconds() - t;
+    cv::Mat gray;
+    cv::cvtColor(l.color, gray, cv::COLOR_BGR2GRAY);
+    l.frame = odo.prepare(gray, l.depth.empty() ? cv::Mat(gray.size(), CV_32F, cv::Scalar(0)) : l.depth);
     return l;
   };
   const auto policy = ctx.threads > 1 ? std::launch::async : std::launch::deferred;
-  std::future<Loaded> next = std::async(policy, load, 0);
+  const std::size_t ahead = static_cast<std::size_t>(std::max(1, ctx.threads));
+  std::deque<std::future<Loaded>> next;
+  std::size_t requested = 0;
   std::vector<double> registration;  // seconds since the start, as each frame got its pose
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     double t0 = monotonicSeconds();
-    Loaded cur = next.get();
-    if (i + 1 < data.frames.size()) next = std::async(policy, load, i + 1);
-    load_s += monotonicSeconds() - t0;  // time spent waiting for the frame
+    for (; requested < data.frames.size() && requested <= i + ahead - (policy == std::launch::deferred ? 1 : 0); ++requested)
+      next.push_back(std::async(policy, load, requested));
+    Loaded cur = next.front().get();
+    next.pop_front();
+    // The time spent waiting for the frame (decoding, and features not hidden behind tracking),
+    // less the features' own time when they ran here.
+    load_s += std::max(0.0, monotonicSeconds() - t0 - (policy == std::launch::deferred ? cur.frame->seconds : 0.0));
     const cv::Mat& color = cur.color;
     const cv::Mat& depth = cur.depth;
-    const cv::Mat& gray = cur.gray;
-    const FrameRecord& r = odo.track(data.frames[i].stamp, gray, depth.empty() ? cv::Mat(gray.size(), CV_32F, cv::Scalar(0)) : depth);
+    const FrameRecord& r = odo.track(data.frames[i].stamp, cur.frame);
     if (r.keyframe) {
       t0 = monotonicSeconds();
       samples.push_back(sampleKeyframe(color, depth, K, o_.fusion));

@@ -104,9 +104,91 @@ void FeatureIndex::knn2(const float* desc, int laplacian, int out_idx[2], float 
   }
 }
 
+namespace {
+
+// Squared L2 distance of every row of A (na x dim) to every row of B (nb x dim), row-major into
+// out (na x nb). Eight partial sums a pair, so the compiler vectorises the loop without
+// reassociating anything: the AVX2 clone (chosen at load time where the CPU has it) and the
+// baseline one give the same floats.
+__attribute__((target_clones("avx2", "default"))) void squaredDistances(const float* A, int na, const float* B, int nb, int dim, float* out) {
+  for (int i = 0; i < na; ++i) {
+    const float* a = A + static_cast<std::ptrdiff_t>(i) * dim;
+    for (int j = 0; j < nb; ++j) {
+      const float* b = B + static_cast<std::ptrdiff_t>(j) * dim;
+      float acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      int k = 0;
+      for (; k + 8 <= dim; k += 8)
+        for (int l = 0; l < 8; ++l) {
+          const float d = a[k + l] - b[k + l];
+          acc[l] += d * d;
+        }
+      float s = ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7]));
+      for (; k < dim; ++k) {
+        const float d = a[k] - b[k];
+        s += d * d;
+      }
+      out[static_cast<std::ptrdiff_t>(i) * nb + j] = s;
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureIndex& ia, const SurfFeatures& fb, const FeatureIndex& ib,
                                         const MatchOptions& o) {
   std::vector<FeatureMatch> out;
+  const FeatureIndex::Impl& A = *ia.impl_;
+  const FeatureIndex::Impl& B = *ib.impl_;
+  if (A.brute && B.brute && A.gating == B.gating) {
+    // The same rule as knn2 below: the nearest of a slot with fewer than two entries is none;
+    // among equal distances the first row wins.
+    std::vector<float> d2;
+    for (int s = 0; s < 2; ++s) {
+      if (!B.built[s] || (o.mutual && !A.built[s]) || A.ids[s].empty()) continue;
+      if (!A.built[s]) {  // a single feature of this sign (no table of its own), no mutual check
+        const int i = A.ids[s][0];
+        int idx[2];
+        float d[2];
+        ib.knn2(fa.descriptors.ptr<float>(i), fa.keypoints[static_cast<std::size_t>(i)].laplacian, idx, d);
+        if (idx[0] >= 0 && idx[1] >= 0 && d[0] < o.ratio * d[1]) out.push_back({i, idx[0], d[0]});
+        continue;
+      }
+      const int na = static_cast<int>(A.ids[s].size()), nb = static_cast<int>(B.ids[s].size());
+      d2.resize(static_cast<std::size_t>(na) * static_cast<std::size_t>(nb));
+      squaredDistances(A.desc[s].ptr<float>(), na, B.desc[s].ptr<float>(), nb, A.desc[s].cols, d2.data());
+      for (int i = 0; i < na; ++i) {
+        const float* row = &d2[static_cast<std::size_t>(i) * static_cast<std::size_t>(nb)];
+        float best[2] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
+        int bj = -1;
+        for (int j = 0; j < nb; ++j) {
+          if (row[j] < best[0]) {
+            best[1] = best[0];
+            best[0] = row[j];
+            bj = j;
+          } else if (row[j] < best[1]) {
+            best[1] = row[j];
+          }
+        }
+        const float d0 = std::sqrt(best[0]), d1 = std::sqrt(best[1]);
+        if (d0 >= o.ratio * d1) continue;
+        if (o.mutual) {
+          int back = -1;
+          float bd = std::numeric_limits<float>::max();
+          for (int k = 0; k < na; ++k) {
+            const float v = d2[static_cast<std::size_t>(k) * static_cast<std::size_t>(nb) + static_cast<std::size_t>(bj)];
+            if (v < bd) {
+              bd = v;
+              back = k;
+            }
+          }
+          if (back != i) continue;
+        }
+        out.push_back({A.ids[s][static_cast<std::size_t>(i)], B.ids[s][static_cast<std::size_t>(bj)], d0});
+      }
+    }
+    std::sort(out.begin(), out.end(), [](const FeatureMatch& x, const FeatureMatch& y) { return x.a < y.a; });
+    return out;
+  }
   for (int i = 0; i < static_cast<int>(fa.keypoints.size()); ++i) {
     int idx[2];
     float d[2];

@@ -41,6 +41,10 @@ class FeatureIndex {
   FeatureIndex& operator=(const FeatureIndex&) = delete;
   // Two nearest neighbours (indices into the image's keypoints; -1 when fewer) and distances.
   void knn2(const float* desc, int laplacian, int out_idx[2], float out_dist[2]) const;
+  // With brute_force on both sides and the same gating, every pair's distance is computed once
+  // (a table per Laplacian sign) and serves the ratio test and the mutual check alike.
+  friend std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureIndex& ia, const SurfFeatures& fb, const FeatureIndex& ib,
+                                                 const MatchOptions& o);
 
  private:
   struct Impl;

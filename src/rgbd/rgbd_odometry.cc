@@ -31,17 +31,23 @@ void RgbdOdometryOptions::validate() const {
 RgbdOdometry::RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed) : K_(K), o_(std::move(o)), seed_(seed) { o_.validate(); }
 RgbdOdometry::~RgbdOdometry() = default;
 
-const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const cv::Mat& depth) {
+std::shared_ptr<const PreparedFrame> RgbdOdometry::prepare(const cv::Mat& gray, const cv::Mat& depth) const {
+  const double t0 = now();
+  auto f = std::make_shared<PreparedFrame>();
+  f->data = makeRgbdFrame(gray, depth, K_, o_.surf, o_.lift);
+  f->index = std::make_unique<FeatureIndex>(f->data.features, o_.motion.match);
+  f->seconds = now() - t0;
+  return f;
+}
+
+const FrameRecord& RgbdOdometry::track(double stamp, std::shared_ptr<const PreparedFrame> cur) {
+  if (!cur || !cur->index) throw std::invalid_argument("RgbdOdometry::track: a frame from prepare() is needed");
   const std::size_t idx = frames_.size();
   frames_.emplace_back();
   FrameRecord& rec = frames_.back();
   rec.stamp = stamp;
   ++stats_.frames;
-  double t0 = now();
-  auto cur = std::make_shared<Indexed>();
-  cur->data = makeRgbdFrame(gray, depth, K_, o_.surf, o_.lift);
-  cur->index = std::make_unique<FeatureIndex>(cur->data.features, o_.motion.match);
-  stats_.features_s += now() - t0;
+  stats_.features_s += cur->seconds;
 
   if (last_ < 0) {  // the first frame with depth anchors the world
     if (cur->data.valid < o_.motion.min_inliers) {
@@ -58,7 +64,7 @@ const FrameRecord& RgbdOdometry::track(double stamp, const cv::Mat& gray, const 
     return frames_[idx];
   }
 
-  t0 = now();
+  const double t0 = now();
   const MotionResult m = estimateMotion(prev_->data, *prev_->index, cur->data, *cur->index, K_, o_.motion, seed_ + static_cast<unsigned>(idx));
   stats_.motion_s += now() - t0;
   if (m.ok) {

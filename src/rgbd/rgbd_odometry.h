@@ -45,12 +45,24 @@ struct OdometryStats {
   double features_s = 0, motion_s = 0, loops_s = 0, optimisation_s = 0;
 };
 
+// A frame's features lifted with its depth and indexed for matching: all the odometry needs of
+// an image. It depends on nothing the odometry has seen, so a caller may prepare the next frame
+// on another thread while the current one is tracked.
+struct PreparedFrame {
+  RgbdFrame data;
+  std::unique_ptr<FeatureIndex> index;
+  double seconds = 0;  // the time it took
+};
+
 class RgbdOdometry {
  public:
   RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed);
   ~RgbdOdometry();
-  // Tracks the next frame; `depth` in metres (CV_32F). Returns its record.
-  const FrameRecord& track(double stamp, const cv::Mat& gray, const cv::Mat& depth);
+  // `depth` in metres (CV_32F). Safe to call from any thread, beside track().
+  std::shared_ptr<const PreparedFrame> prepare(const cv::Mat& gray, const cv::Mat& depth) const;
+  // Tracks the next frame. Returns its record.
+  const FrameRecord& track(double stamp, std::shared_ptr<const PreparedFrame> frame);
+  const FrameRecord& track(double stamp, const cv::Mat& gray, const cv::Mat& depth) { return track(stamp, prepare(gray, depth)); }
   // External re-anchoring: the last tracked frame is at `world_from_cam`; the map continues in
   // that frame and the next optimisation keeps this pose fixed.
   void resetPose(const Pose& world_from_cam);
@@ -62,11 +74,8 @@ class RgbdOdometry {
   int lastTracked() const { return last_; }
 
  private:
-  // A frame's features with their kd-tree, shared by the odometry's reference and the keyframes.
-  struct Indexed {
-    RgbdFrame data;
-    std::unique_ptr<FeatureIndex> index;
-  };
+  // A frame's features with their index, shared by the odometry's reference and the keyframes.
+  using Indexed = PreparedFrame;
   struct Keyframe {
     std::size_t frame;
     std::shared_ptr<const Indexed> f;
