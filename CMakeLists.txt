@@ -100,6 +100,7 @@ add_library(bench_rgbd STATIC
   src/rgbd/motion.cc
   src/rgbd/pose_graph.cc
   src/rgbd/rgbd_odometry.cc
+  src/rgbd/keyframe_ba.cc
 )
 target_link_libraries(bench_rgbd PUBLIC bench_core bench_features bench_sfm ${OpenCV_LIBS} Ceres::ceres)
 

@@ -1,7 +1,9 @@
-# The RGB-D variant beside COLMAP (monocular, sequential matching) on the 600 7-Scenes frames in
-# ../shared/datasets and on the synthetic corridor. COLMAP takes over an hour on the full 600
-# frames on 2 cores (see ../shared/datasets/README.md): it runs on every 4th frame (the
-# 7scenes-stride4 entry), beside the RGB-D variant on the same 150 frames and on all 600.
+# The RGB-D variant (with and without its keyframe bundle adjustment, and without loop closures)
+# beside the monocular SfM baseline and COLMAP (monocular, sequential matching), on the 600
+# 7-Scenes frames in ../shared/datasets and on the synthetic corridor, noise-free and with depth
+# noise. scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP leave those out, REPEATS=N).
+# COLMAP takes over an hour on the full 600 frames on 2 cores (see ../shared/datasets/README.md):
+# it runs on every 4th frame (the 7scenes-stride4 entry), beside the others on the same 150 frames.
 name: rgbd
 output: results
 timeout: 7200
@@ -9,6 +11,9 @@ timeout: 7200
 datasets:
   - name: corridor
     type: synthetic
+  - name: corridor-dn     # depth noise 5 mm at 1 m, growing with depth squared
+    type: synthetic
+    synthetic: {depth_noise: 0.005}
   - name: 7scenes-redkitchen
     type: 7scenes
     path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
@@ -18,14 +23,21 @@ datasets:
     stride: 4
 
 pipelines:
-  - name: rgbd            # the default: K = 10 previous keyframes and 3 random earlier ones
+  - name: rgbd            # the default: K = 10 previous keyframes and 3 random earlier ones, keyframe BA
     type: rgbd
-  - name: rgbd-k0         # no loop closures: frame-to-frame odometry only
+  - name: rgbd-noba       # the same without the keyframe bundle adjustment (pose graph only)
+    type: rgbd
+    params: {keyframe_ba: false}
+  - name: rgbd-k0         # no loop closures: frame-to-frame odometry only (and the keyframe BA)
     type: rgbd
     params: {loop_k: 0, random_loops: 0}
   - name: rgbd-k10        # the paper's experiment: the previous 10 (key)frames only
     type: rgbd
     params: {loop_k: 10, random_loops: 0}
+  - name: sfm             # the monocular baseline on the same frames (600 frames: about 15 min)
+    type: sfm
+    only: [corridor, 7scenes-redkitchen, 7scenes-stride4]
+    params: {max_keypoints: 6000}
   - name: colmap
     type: colmap
     only: [corridor, 7scenes-stride4]

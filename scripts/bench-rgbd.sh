@@ -1,35 +1,59 @@
 #!/usr/bin/env bash
-# Benchmark: the RGB-D variant on the 600 7-Scenes frames (and the synthetic corridor) with
-# K = 0 and 10 previous keyframes and with extra random comparisons, beside COLMAP (every 4th
-# frame; its full 600-frame figure is in ../shared/datasets/README.md). Prints ATE rmse after
-# Sim(3) and SE(3) alignment, frames per second end to end and the per-stage split.
-# SKIP_COLMAP=1 leaves COLMAP out. Needs ../shared (or BENCH_SHARED_DIR).
+# Benchmark: the RGB-D variant on the 600 7-Scenes frames and on the synthetic corridor
+# (noise-free and with depth noise), with and without its keyframe bundle adjustment and with
+# K = 0 / 10 previous keyframes, beside the monocular SfM baseline and COLMAP on the same frames
+# (configs/rgbd.yaml; COLMAP on every 4th 7-Scenes frame). Prints ATE rmse after Sim(3) (mean ±
+# std over the repeats), frames per second end to end, the per-stage split, and the two targets
+# of #18: RGB-D ATE <= 0.8x the monocular one on the same 7-Scenes frames, >= 45 frames/s.
+# SKIP_COLMAP=1 / SKIP_SFM=1 leave those out; REPEATS=N (default 1) runs seeds 1..N. Needs
+# ../shared (or BENCH_SHARED_DIR) for 7-Scenes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/bench ] || scripts/build.sh
-cfg=configs/rgbd.yaml
-if [ "${SKIP_COLMAP:-0}" = 1 ]; then
-  cfg=$(mktemp --suffix=.yaml)
-  sed '/- name: colmap/,$d' configs/rgbd.yaml > "$cfg"
-  printf 'evaluation:\n  alignment: sim3\n' >> "$cfg"
-fi
-build/bench run "$cfg" || true
-/usr/bin/python3 - results/rgbd <<'PY'
-import json, os, subprocess, sys
+out=${BENCH_RESULTS:-results}
+cfg=$(mktemp --suffix=.yaml)
+trap 'rm -f "$cfg"' EXIT
+/usr/bin/python3 - configs/rgbd.yaml "$cfg" "${REPEATS:-1}" "${SKIP_COLMAP:-0}" "${SKIP_SFM:-0}" "$out" <<'PY'
+import sys
+src, dst, repeats, skip_colmap, skip_sfm, out = sys.argv[1:]
+text = open(src).read().replace("output: results", f"output: {out}").replace("timeout: 7200", f"timeout: 7200\nrepeats: {repeats}")
+blocks, keep = text.split("\n  - name: "), []
+for b in blocks:
+    name = b.split("\n", 1)[0].split()[0]
+    if (name == "colmap" and skip_colmap == "1") or (name == "sfm" and skip_sfm == "1"):
+        b = b[b.index("\nevaluation:"):] if "\nevaluation:" in b else ""
+        if keep and b: keep[-1] += b
+        continue
+    keep.append(b)
+open(dst, "w").write("\n  - name: ".join(keep))
+PY
+build/bench run "$cfg" > "$out/bench-rgbd.log" 2>&1 || true   # failed cells still give a table
+echo "== configs/rgbd.yaml (the run's log: $out/bench-rgbd.log)"
+/usr/bin/python3 - "$out/rgbd" <<'PY'
+import glob, json, statistics, sys
 run = sys.argv[1]
 s = json.load(open(f"{run}/summary.json"))
-print(f'{"dataset":20} {"pipeline":16} {"frames":>6} {"ATE sim3 cm":>11} {"ATE se3 cm":>10} {"fps":>6}  stages (ms/frame)')
+def ms(v):
+    return (statistics.mean(v), statistics.stdev(v) if len(v) > 1 else 0.0) if v else (float("nan"), 0.0)
+print(f'{"dataset":20} {"pipeline":10} {"runs":>4} {"ATE sim3 cm":>14} {"fps":>12}  stages of rep-0 (ms/frame)')
+ate = {}
 for r in s["rows"]:
     d, p = r["dataset"], r["pipeline"]
-    rep = f"{run}/runs/{d}/{p}/rep-0"
-    m = json.load(open(f"{rep}/metrics.json"))
-    if m["status"] != "ok":
-        print(f"{d:20} {p:16} FAILED: {m.get('error', '')[:60]}"); continue
-    n = m["frames"]["total"]
-    out = subprocess.run(["build/bench", "eval", "--run", rep, "--align", "se3"], capture_output=True, text=True)
-    se3 = json.loads(out.stdout)["ape"]["translation_m"]["rmse"] if out.returncode == 0 else float("nan")
-    stages = m["timing"].get("stages_s", {})
-    split = " ".join(f"{k} {1000*v/n:.1f}" for k, v in stages.items())
-    fps = n / m["timing"]["wall_s"]
-    print(f'{d:20} {p:16} {n:6d} {100*m["eval"]["ape"]["translation_m"]["rmse"]:11.2f} {100*se3:10.2f} {fps:6.1f}  {split}')
+    reps = sorted(glob.glob(f"{run}/runs/{d}/{p}/rep-*/metrics.json"))
+    ms_ = [json.load(open(f)) for f in reps]
+    ok = [m for m in ms_ if m["status"] == "ok"]
+    if not ok:
+        print(f'{d:20} {p:10} FAILED: {(ms_[0].get("error", "") if ms_ else "no run")[:70]}')
+        continue
+    a = ms([100 * m["eval"]["ape"]["translation_m"]["rmse"] for m in ok])
+    f = ms([m["frames"]["total"] / m["timing"]["wall_s"] for m in ok])
+    ate[(d, p)] = a[0]
+    n = ok[0]["frames"]["total"]
+    split = " ".join(f"{k} {1000*v/n:.1f}" for k, v in ok[0]["timing"].get("stages_s", {}).items())
+    print(f'{d:20} {p:10} {len(ok):4d} {a[0]:7.2f} ± {a[1]:4.2f} {f[0]:6.1f} ± {f[1]:3.1f}  {split}')
+for d in ("7scenes-redkitchen", "7scenes-stride4", "corridor", "corridor-dn"):
+    if (d, "rgbd") in ate and (d, "sfm") in ate:
+        print(f'{d}: rgbd / sfm ATE = {ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')
+if ("corridor-dn", "rgbd") in ate and ("corridor", "sfm") in ate:
+    print(f'corridor-dn rgbd {10*ate[("corridor-dn", "rgbd")]:.2f} mm vs noise-free monocular {10*ate[("corridor", "sfm")]:.2f} mm (target: <=)')
 PY

@@ -1,6 +1,7 @@
 // The RGB-D variant: depth lifting, motion on synthetic RGB-D pairs with known motion, the pose
-// graph on a perturbed loop, the pipeline on the synthetic corridor (ATE, fused cloud on the
-// mesh), the external reset, and frames without depth.
+// graph on a perturbed loop, the keyframe bundle adjustment with depth residuals, the pipeline on
+// the synthetic corridor (ATE, fused cloud on the mesh, noisy depth), the external reset, and
+// frames without depth.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "pipelines/registry.h"
 #include "src/core/evaluate.h"
 #include "src/io/ply.h"
+#include "src/rgbd/keyframe_ba.h"
 #include "src/rgbd/rgbd_odometry.h"
 #include "tests/test_data.h"
 #include "tests/test_paths.h"
@@ -127,6 +129,70 @@ TEST(PoseGraph, RecoversAPerturbedLoop) {
 // keyframes (the previous K of each new keyframe, less the one the odometry just used, and R random
 // earlier ones once there are more than K), the edges found are a share of them, and they move the
 // trajectory the pose graph returns.
+// Four keyframes round a cloud of landmarks, keypoints with 0.3 px of noise and depth with the
+// noise model's (3 mm at 1 m, quadratic): the adjustment brings keyframes perturbed by centimetres
+// back to within millimetres, with the first one held. A wrong match (joining two landmarks), a
+// component with two features of one keyframe and a depth reading off an edge are left out and
+// counted, and do not pull the answer.
+TEST(KeyframeBa, DepthAndReprojectionRecoverPerturbedKeyframes) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const Intrinsics K{525, 525, 320, 240, 640, 480};
+  std::vector<Pose> truth;
+  for (int k = 0; k < 4; ++k) {
+    const double a = 0.12 * k;  // turning round the cloud, 0.3 m apart
+    truth.push_back(makePose(Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(), Vec3(0.3 * k, 0.02 * k, 0.05 * k)));
+  }
+  std::vector<Vec3> landmarks;
+  for (int i = 0; i < 300; ++i) landmarks.emplace_back(0.6 + 1.2 * U(rng), 0.8 * U(rng), 3.0 + U(rng));
+  const KeyframeBaOptions o;
+  std::vector<RgbdFrame> frames(4);
+  for (int k = 0; k < 4; ++k) {
+    const Pose c = inverseRigid(truth[static_cast<std::size_t>(k)]);
+    for (const Vec3& X : landmarks) {
+      const Vec3 p = c.block<3, 3>(0, 0) * X + c.block<3, 1>(0, 3);
+      SurfKeypoint kp;
+      kp.x = static_cast<float>(K.fx * p.x() / p.z() + K.cx + 0.3 * N(rng));
+      kp.y = static_cast<float>(K.fy * p.y() / p.z() + K.cy + 0.3 * N(rng));
+      frames[static_cast<std::size_t>(k)].features.keypoints.push_back(kp);
+      const double z = p.z() + o.depth_sigma * p.z() * p.z() * N(rng);
+      frames[static_cast<std::size_t>(k)].points.push_back(backProject(K, kp.x, kp.y, z));
+    }
+  }
+  frames[2].points[7].z() += 0.5;  // a reading off a depth edge
+  std::vector<KeyframeLink> links;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) {
+      KeyframeLink l{a, b, {}};
+      for (int i = 0; i < 300; ++i) l.matches.emplace_back(i, i);
+      links.push_back(l);
+    }
+  frames[3].features.keypoints[10].x += 40;  // a wrong match: keyframe 3's feature of landmark 10 is elsewhere
+  links[1].matches.emplace_back(20, 21);     // landmark 20 of keyframe 0 with 21 of keyframe 2, which also holds 20
+  std::vector<Pose> poses = truth;
+  for (std::size_t k = 1; k < 4; ++k)
+    poses[k] = poses[k] * makePose(Eigen::AngleAxisd(0.01, Vec3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix(), Vec3(0.02, -0.015, 0.01));
+  auto error = [&](const std::vector<Pose>& p) {
+    double e = 0;
+    for (std::size_t k = 0; k < 4; ++k) e = std::max(e, (p[k].block<3, 1>(0, 3) - truth[k].block<3, 1>(0, 3)).norm());
+    return e;
+  };
+  ASSERT_GT(error(poses), 0.02);
+  const KeyframeBaReport r = adjustKeyframes(poses, {&frames[0], &frames[1], &frames[2], &frames[3]}, links, {1, 0, 0, 0}, K, o);
+  EXPECT_LT(error(poses), 2e-3) << "metres, largest keyframe centre error";
+  EXPECT_EQ(r.ambiguous, 1) << "the component of 20 and 21 holds two features of keyframe 2";
+  EXPECT_EQ(r.landmarks, 298) << "300, less 20 + 21";
+  EXPECT_EQ(r.rejected, 1) << "the wrong match";
+  EXPECT_GE(r.rejected_depth, 1) << "the reading off the edge";
+  EXPECT_GT(r.depth_observations, 1100);
+  EXPECT_LT(r.final_rmse_px, 0.6);
+  EXPECT_GT(r.initial_rmse_px, 2.0);
+  // Without a held keyframe there is no gauge: nothing is adjusted.
+  std::vector<Pose> free = truth;
+  EXPECT_EQ(adjustKeyframes(free, {&frames[0], &frames[1], &frames[2], &frames[3]}, links, {0, 0, 0, 0}, K, o).observations, 0);
+}
+
 TEST(RgbdPipeline, LoopClosureOptionsAddTheirEdges) {
   const Dataset& d = corridor();
   auto run = [&](int k, int r, const std::string& name) {
@@ -196,6 +262,33 @@ TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
   }
   EXPECT_LT(sum / n, 0.01) << "mean distance of the fused cloud to the mesh planes";
   EXPECT_GE(out.extra["keyframes"].get<int>(), 3);
+}
+
+// Depth as a measurement with its noise model: on the corridor with noisy depth (5 mm at 1 m,
+// quadratic), the keyframe bundle adjustment (reprojection + weighted depth residuals) brings the
+// trajectory well below the pose graph's alone; its counts say what it adjusted.
+TEST(RgbdPipeline, KeyframeBundleAdjustmentMakesNoisyDepthHelp) {
+  SyntheticOptions so;
+  so.frames = 40;
+  so.depth_noise = 0.005;
+  const Dataset d = generatedCorridor("rgbd-corridor-depth-noise", so);
+  auto run = [&](bool ba) {
+    auto p = createPipeline("rgbd", Params(nlohmann::json{{"keyframe_ba", ba}, {"depth_sigma", 0.005}}, "params"));
+    RunContext ctx;
+    ctx.work_dir = scratchDir(std::string("rgbd-ba-") + (ba ? "on" : "off"));
+    PipelineOutput out;
+    p->run(d, ctx, out);
+    EXPECT_EQ(out.trajectory.size(), 40u);
+    return out;
+  };
+  const PipelineOutput on = run(true), off = run(false);
+  const double e_on = evaluate(d.groundTruth(), on.trajectory, EvalOptions()).ape_translation.rmse;
+  const double e_off = evaluate(d.groundTruth(), off.trajectory, EvalOptions()).ape_translation.rmse;
+  EXPECT_LT(e_on, 0.7 * e_off) << "ATE with the adjustment " << e_on << " m, without " << e_off << " m";
+  EXPECT_GT(on.extra["ba_landmarks"].get<int>(), 500);
+  EXPECT_GT(on.extra["ba_depth_observations"].get<int>(), on.extra["ba_observations"].get<int>() / 2);
+  EXPECT_LT(on.extra["ba_rmse_px"][1].get<double>(), on.extra["ba_rmse_px"][0].get<double>());
+  EXPECT_EQ(off.extra["ba_observations"].get<int>(), 0);
 }
 
 TEST(RgbdOdometry, ExternalResetReanchorsTheMap) {

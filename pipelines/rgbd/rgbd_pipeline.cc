@@ -50,6 +50,29 @@ const OptionTable<RgbdOptions>& RgbdOptions::table() {
           .integer(
               "optimise_every", [](O& o) -> int& { return o.odometry.optimise_every; }, 0, kMax,
               "new keyframes between pose-graph optimisations (0: only at the end)")
+          .boolean(
+              "keyframe_ba", [](O& o) -> bool& { return o.odometry.keyframe_ba; },
+              "after the last frame: bundle adjustment of the keyframes, reprojection plus depth residuals")
+          .number(
+              "depth_sigma", [](O& o) -> double& { return o.odometry.ba.depth_sigma; }, 0, kInf, false,
+              "keyframe_ba: depth noise at 1 m, growing with depth squared (0: no depth residuals)", "m")
+          .number(
+              "pixel_sigma", [](O& o) -> double& { return o.odometry.ba.pixel_sigma; }, 0, kInf, true, "keyframe_ba: keypoint localisation error",
+              "px")
+          .number(
+              "ba_huber", [](O& o) -> double& { return o.odometry.ba.huber; }, 0, kInf, true, "keyframe_ba: Huber scale of the residuals, in sigmas")
+          .number(
+              "ba_max_initial_px", [](O& o) -> double& { return o.odometry.ba.max_initial_px; }, 0, kInf, true,
+              "keyframe_ba: the first adjustment leaves out observations this far from their landmark's projection (or 3x the median error, if more)",
+              "px")
+          .number(
+              "ba_max_px", [](O& o) -> double& { return o.odometry.ba.max_px; }, 0, kInf, true,
+              "keyframe_ba: the second adjustment leaves out observations this far after the first", "px")
+          .number(
+              "ba_max_depth_sigmas", [](O& o) -> double& { return o.odometry.ba.max_depth_sigmas; }, 0, kInf, true,
+              "keyframe_ba: the second adjustment leaves out depth readings this many sigmas from their landmark after the first")
+          .integer(
+              "ba_iterations", [](O& o) -> int& { return o.odometry.ba.iterations; }, 1, kMax, "keyframe_ba: at most this many solver iterations")
           .number(
               "voxel", [](O& o) -> double& { return o.fusion.voxel; }, 0, kInf, true, "voxel size of the fused cloud", "m")
           .integer(
@@ -140,7 +163,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
     if (r.status != FrameStatus::Lost) registration.push_back(monotonicSeconds() - t_start);
     if (i % 10 == 0) ctx.progress(i + 1, data.frames.size());
   }
-  odo.optimise();
+  odo.finish();
   const double tracking_s = monotonicSeconds() - t_start;
   double t0 = monotonicSeconds();
   std::vector<Pose> kf_poses;
@@ -160,6 +183,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   out.addStage("motion", s.motion_s);
   out.addStage("loop_closures", s.loops_s);
   out.addStage("optimisation", s.optimisation_s);
+  out.addStage("bundle_adjustment", s.ba_s);
   out.addStage("fusion", fusion_s);
   out.extra = {{"frames", s.frames},
                {"lost", s.lost},
@@ -168,6 +192,11 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
                {"loop_attempts", s.loop_attempts},
                {"relocalised", s.relocalised},
                {"optimisations", s.optimisations},
+               {"ba_landmarks", s.ba.landmarks},
+               {"ba_observations", s.ba.observations},
+               {"ba_depth_observations", s.ba.depth_observations},
+               {"ba_ambiguous", s.ba.ambiguous},
+               {"ba_rmse_px", {s.ba.initial_rmse_px, s.ba.final_rmse_px}},
                {"tracking_fps", tracking_s > 0 ? static_cast<double>(data.frames.size()) / tracking_s : 0.0},
                {"map_points", out.cloud->size()},
                {"registration_s", registration}};

@@ -19,12 +19,14 @@ MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index,
   const std::vector<FeatureMatch> m = matchFeatures(ref.features, ref_index, cur.features, cur_index, o.match);
   std::vector<cv::Point3d> obj;
   std::vector<cv::Point2d> img;
+  std::vector<std::pair<int, int>> pairs;
   for (const FeatureMatch& x : m) {
     const Vec3& X = ref.points[static_cast<std::size_t>(x.a)];
     if (!std::isfinite(X.z())) continue;
     const SurfKeypoint& k = cur.features.keypoints[static_cast<std::size_t>(x.b)];
     obj.emplace_back(X.x(), X.y(), X.z());
     img.emplace_back(k.x, k.y);
+    pairs.emplace_back(x.a, x.b);
   }
   r.matches = static_cast<int>(obj.size());
   if (r.matches < o.min_inliers) {
@@ -38,6 +40,7 @@ MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index,
   }
   r.T_cur_ref = makePose(pnp.cam_from_world.R, pnp.cam_from_world.t);
   r.inliers = static_cast<int>(pnp.inliers.size());
+  for (int i : pnp.inliers) r.inlier_matches.push_back(pairs[static_cast<std::size_t>(i)]);
   r.ok = true;
   return r;
 }

@@ -18,6 +18,7 @@ struct MotionResult {
   bool ok = false;
   Pose T_cur_ref = Pose::Identity();  // maps reference-camera points into the current camera
   int matches = 0, inliers = 0;
+  std::vector<std::pair<int, int>> inlier_matches;  // (keypoint in ref, keypoint in cur) of each inlier
   std::string failure;
 };
 

@@ -1,5 +1,6 @@
 #include "src/rgbd/rgbd_odometry.h"
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 #include <stdexcept>
@@ -22,6 +23,7 @@ void RgbdOdometryOptions::validate() const {
   surf.validate();
   lift.validate();
   motion.validate();
+  ba.validate();
   if (loop_k < 0) throw std::invalid_argument("rgbd: loop_k must be >= 0");
   if (random_loops < 0) throw std::invalid_argument("rgbd: random_loops must be >= 0");
   if (keyframe_max_gap < 1) throw std::invalid_argument("rgbd: keyframe_max_gap must be at least 1");
@@ -73,6 +75,8 @@ const FrameRecord& RgbdOdometry::track(double stamp, std::shared_ptr<const Prepa
     rec.status = FrameStatus::Tracked;
     rec.inliers = m.inliers;
     edges_.push_back({last_, static_cast<int>(idx), T_prev_cur, static_cast<double>(m.inliers)});
+    pending_ = {-1, {}};
+    if (keyframes_.back().frame == static_cast<std::size_t>(last_)) pending_ = {static_cast<int>(keyframes_.size()) - 1, m.inlier_matches};
   } else if (!relocalise(idx, *cur, rec)) {
     rec.failure = "lost: " + m.failure;
     ++stats_.lost;
@@ -100,6 +104,7 @@ bool RgbdOdometry::relocalise(std::size_t idx, const Indexed& cur, FrameRecord& 
     rec.status = FrameStatus::Tracked;
     rec.inliers = m.inliers;
     edges_.push_back({static_cast<int>(it->frame), static_cast<int>(idx), T_kf_cur, static_cast<double>(m.inliers)});
+    pending_ = {static_cast<int>(keyframes_.rend() - it) - 1, m.inlier_matches};
     ++stats_.relocalised;
     stats_.loops_s += now() - t0;
     return true;
@@ -111,6 +116,9 @@ bool RgbdOdometry::relocalise(std::size_t idx, const Indexed& cur, FrameRecord& 
 void RgbdOdometry::addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f) {
   frames_[idx].keyframe = true;
   ++stats_.keyframes;
+  const int kf_index = static_cast<int>(keyframes_.size());
+  if (pending_.first >= 0) links_.push_back({pending_.first, kf_index, std::move(pending_.second)});
+  pending_ = {-1, {}};
   const double t0 = now();
   // Small loop closures: the previous K keyframes (the newest is usually the odometry's
   // reference already, so skipped when it is the previous frame) and a few random earlier ones.
@@ -132,6 +140,7 @@ void RgbdOdometry::addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f
     const MotionResult m = estimateMotion(kf.f->data, *kf.f->index, f->data, *f->index, K_, o_.motion, seed_ + static_cast<unsigned>(idx * 131 + j));
     if (!m.ok) continue;
     edges_.push_back({static_cast<int>(kf.frame), static_cast<int>(idx), inverseRigid(m.T_cur_ref), static_cast<double>(m.inliers)});
+    links_.push_back({static_cast<int>(j), kf_index, m.inlier_matches});
     ++stats_.loop_edges;
   }
   stats_.loops_s += now() - t0;
@@ -161,6 +170,35 @@ void RgbdOdometry::optimise() {
     if (frames_[i].status != FrameStatus::Lost) frames_[i].world_from_cam = poses[i];
   ++stats_.optimisations;
   stats_.optimisation_s += now() - t0;
+}
+
+void RgbdOdometry::finish() {
+  optimise();
+  if (!o_.keyframe_ba || keyframes_.size() < 2) return;
+  const double t0 = now();
+  std::vector<Pose> poses;
+  std::vector<const RgbdFrame*> frames;
+  std::vector<char> fixed;
+  for (const Keyframe& k : keyframes_) {
+    poses.push_back(frames_[k.frame].world_from_cam);
+    frames.push_back(&k.f->data);
+    fixed.push_back(std::find(anchors_.begin(), anchors_.end(), static_cast<int>(k.frame)) != anchors_.end() ? 1 : 0);
+  }
+  KeyframeBaOptions bo = o_.ba;
+  bo.threads = o_.graph.threads;
+  stats_.ba = adjustKeyframes(poses, frames, links_, fixed, K_, bo);
+  // The other frames follow their edges, with the keyframes held where the adjustment put them.
+  std::vector<Pose> all(frames_.size());
+  for (std::size_t i = 0; i < frames_.size(); ++i) all[i] = frames_[i].world_from_cam;
+  std::vector<int> held = anchors_;
+  for (std::size_t k = 0; k < keyframes_.size(); ++k) {
+    all[keyframes_[k].frame] = poses[k];
+    held.push_back(static_cast<int>(keyframes_[k].frame));
+  }
+  optimisePoseGraph(all, edges_, held, o_.graph);
+  for (std::size_t i = 0; i < frames_.size(); ++i)
+    if (frames_[i].status != FrameStatus::Lost) frames_[i].world_from_cam = all[i];
+  stats_.ba_s += now() - t0;
 }
 
 }  // namespace bench

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "src/rgbd/keyframe_ba.h"
 #include "src/rgbd/motion.h"
 #include "src/rgbd/pose_graph.h"
 #include "src/rgbd/rgbd_frame.h"
@@ -25,6 +26,8 @@ struct RgbdOdometryOptions {
   int keyframe_max_gap = 10;           // frames
   int optimise_every = 10;             // new keyframes between incremental optimisations (0: only at the end)
   PoseGraphOptions graph;
+  bool keyframe_ba = true;  // finish(): bundle adjustment of the keyframes with depth residuals
+  KeyframeBaOptions ba;
   RgbdOdometryOptions();
   void validate() const;
 };
@@ -42,7 +45,8 @@ struct FrameRecord {
 
 struct OdometryStats {
   int frames = 0, lost = 0, keyframes = 0, loop_edges = 0, loop_attempts = 0, relocalised = 0, resets = 0, optimisations = 0;
-  double features_s = 0, motion_s = 0, loops_s = 0, optimisation_s = 0;
+  double features_s = 0, motion_s = 0, loops_s = 0, optimisation_s = 0, ba_s = 0;
+  KeyframeBaReport ba;
 };
 
 // A frame's features lifted with its depth and indexed for matching: all the odometry needs of
@@ -68,6 +72,10 @@ class RgbdOdometry {
   void resetPose(const Pose& world_from_cam);
   // Optimises the whole pose graph and updates every tracked frame's pose.
   void optimise();
+  // After the last frame: the pose graph, then (keyframe_ba) the keyframes' bundle adjustment
+  // with depth residuals, and the other frames' poses by the pose graph on the adjusted
+  // keyframes.
+  void finish();
   const std::vector<FrameRecord>& frames() const { return frames_; }
   const OdometryStats& stats() const { return stats_; }
   // Index of the last frame with a pose, or -1.
@@ -90,6 +98,10 @@ class RgbdOdometry {
   std::vector<PoseEdge> edges_;
   std::vector<int> anchors_;
   std::vector<Keyframe> keyframes_;
+  std::vector<KeyframeLink> links_;  // matches between keyframes, for the bundle adjustment
+  // The inlier matches that connected the current frame to a keyframe (keyframe index, matches),
+  // kept as a link if the frame becomes a keyframe.
+  std::pair<int, std::vector<std::pair<int, int>>> pending_{-1, {}};
   std::shared_ptr<const Indexed> prev_;
   int last_ = -1;
   int since_opt_ = 0;

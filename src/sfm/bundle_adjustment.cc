@@ -25,6 +25,18 @@ struct Reprojection {
   double u, v, w;
 };
 
+struct DepthResidual {
+  DepthResidual(double z, double w) : z(z), w(w) {}
+  template <typename T>
+  bool operator()(const T* cam, const T* point, T* res) const {
+    T p[3];
+    ceres::AngleAxisRotatePoint(cam, point, p);
+    res[0] = (p[2] + cam[5] - T(z)) * T(w);
+    return true;
+  }
+  double z, w;
+};
+
 double rmse(const std::vector<CameraPose>& poses, const std::vector<Vec3>& points, const std::vector<BaObservation>& obs, const Intrinsics& K) {
   if (obs.empty()) return 0;
   double s = 0;
@@ -54,6 +66,10 @@ BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points,
     auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 6, 3, 4>(new Reprojection(ob.pixel.x(), ob.pixel.y(), 1.0 / ob.sigma));
     problem.AddResidualBlock(cost, new ceres::HuberLoss(o.huber_px), cams[static_cast<std::size_t>(ob.camera)].data(),
                              points[static_cast<std::size_t>(ob.point)].data(), k);
+    if (ob.depth_sigma > 0)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DepthResidual, 1, 6, 3>(new DepthResidual(ob.depth, 1.0 / ob.depth_sigma)),
+                               new ceres::HuberLoss(o.huber_depth), cams[static_cast<std::size_t>(ob.camera)].data(),
+                               points[static_cast<std::size_t>(ob.point)].data());
     used_cam[static_cast<std::size_t>(ob.camera)] = used_pt[static_cast<std::size_t>(ob.point)] = 1;
   }
   if (obs.empty()) return rep;

@@ -12,6 +12,9 @@ struct BaObservation {
   int point;   // index into points
   Eigen::Vector2d pixel;
   double sigma = 1.0;  // expected localisation error (pixels): residuals are divided by it
+  // A depth reading of the point in this camera (RGB-D), with its standard deviation: when
+  // depth_sigma > 0, also the residual (z of the point in the camera - depth) / depth_sigma.
+  double depth = 0, depth_sigma = 0;
 };
 
 struct BaOptions {
@@ -20,6 +23,7 @@ struct BaOptions {
   int gauge_camera = -1;            // a camera whose largest translation coordinate is held (scale gauge)
   bool refine_intrinsics = false;   // focal lengths and principal point (shared)
   double huber_px = 2.0;
+  double huber_depth = 2.0;  // Huber scale of the whitened depth residuals (in sigmas)
   int max_iterations = 50;
   int threads = 1;
 };

@@ -1,0 +1,51 @@
+#pragma once
+// Keyframe bundle adjustment for RGB-D: the keyframes' matched features are joined into
+// landmarks (a match component that holds two features of one keyframe is dropped), and poses
+// and landmarks are adjusted with a reprojection residual in every keyframe that sees a landmark
+// plus, where the feature has a depth reading, a depth residual weighted by the sensor's noise
+// model: sigma(z) = depth_sigma * z^2, as for structured-light and time-of-flight sensors. So
+// depth is a measurement with an error, not the truth. Numerics only.
+#include <utility>
+#include <vector>
+
+#include "src/core/camera.h"
+#include "src/core/geometry.h"
+#include "src/rgbd/rgbd_frame.h"
+
+namespace bench {
+
+struct KeyframeBaOptions {
+  double depth_sigma = 0.003;  // m at 1 m of depth, growing with depth squared (0: no depth residuals)
+  double pixel_sigma = 1.0;    // px, the keypoints' localisation error
+  double huber = 2.0;          // Huber scale of both residuals, in sigmas
+  double max_initial_px =
+      4;              // the first adjustment leaves out observations this far from their landmark's projection (or 3x the median error, if more)
+  double max_px = 4;  // after a first adjustment, observations this far are left out, and the rest adjusted again
+  double max_depth_sigmas = 4;  // after a first adjustment, depth readings this many sigmas from the landmark are left out
+  int iterations = 30;
+  int threads = 1;
+  void validate() const;
+};
+
+// Matches between two keyframes (indices into the keyframe list): (feature in a, feature in b).
+struct KeyframeLink {
+  int a = 0, b = 0;
+  std::vector<std::pair<int, int>> matches;
+};
+
+struct KeyframeBaReport {
+  int landmarks = 0, observations = 0, depth_observations = 0, ambiguous = 0;
+  int rejected = 0, rejected_depth = 0;  // observations, depth readings left out
+  double initial_rmse_px = 0, final_rmse_px = 0;
+};
+
+// Adjusts `world_from_cam` (one per keyframe, of `frames`) in place; keyframes with `fixed` set
+// stay (at least one must: depth fixes the scale, a fixed keyframe the rest of the gauge).
+// Landmarks start from the depth of their first observation that has one; landmarks without
+// any depth reading are left out. Two adjustments: the second without what the first shows to be
+// wrong (see the options).
+KeyframeBaReport adjustKeyframes(std::vector<Pose>& world_from_cam, const std::vector<const RgbdFrame*>& frames,
+                                 const std::vector<KeyframeLink>& links, const std::vector<char>& fixed, const Intrinsics& K,
+                                 const KeyframeBaOptions& o);
+
+}  // namespace bench
