@@ -129,8 +129,11 @@ KeyframeBaReport adjustKeyframes(std::vector<Pose>& world_from_cam, const std::v
   bo.huber_depth = o.huber;
   bo.max_iterations = o.iterations;
   bo.threads = o.threads;
+  bo.dense = n <= 300;  // the reduced camera system of a few hundred keyframes is small
   Intrinsics k = K;
+  bo.max_iterations = std::max(1, o.iterations / 3);  // only to tell the outliers
   const BaReport first = bundleAdjust(cams, points, obs, k, bo);
+  bo.max_iterations = o.iterations;
   rep.initial_rmse_px = first.initial_rmse;
   // Then every candidate observation is judged by the adjusted landmarks and poses, and the
   // ones kept adjusted again: left out are observations farther than max_px from their

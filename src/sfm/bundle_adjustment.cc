@@ -90,7 +90,7 @@ BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points,
     for (std::size_t i = 0; i < points.size(); ++i)
       if (used_pt[i] && o.fixed_points[i]) problem.SetParameterBlockConstant(points[i].data());
   ceres::Solver::Options so;
-  so.linear_solver_type = ceres::SPARSE_SCHUR;
+  so.linear_solver_type = o.dense ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
   so.max_num_iterations = o.max_iterations;
   so.num_threads = std::max(1, o.threads);
   so.minimizer_progress_to_stdout = false;

@@ -26,6 +26,7 @@ struct BaOptions {
   double huber_depth = 2.0;  // Huber scale of the whitened depth residuals (in sigmas)
   int max_iterations = 50;
   int threads = 1;
+  bool dense = false;  // dense Schur complement (faster for up to a few hundred cameras) instead of sparse
 };
 
 struct BaReport {
