@@ -15,6 +15,7 @@
 #                                      2 threads                    1 thread
 #   corridor       sfm                 1.29 ± 0.13 (1.10-1.43)      1.63 ± 0.37 (1.07-2.00)
 #   corridor       rgbd                1.92 ± 0.16 (1.73-2.11)      the same, to the digit
+#     (rgbd with its keyframe bundle adjustment, 2026-12-18, seeds 1-3 at 2 threads: 1.15 ± 0.03)
 #   corridor-slow  tracker-model-only  3.81 ± 0.00                  the same
 #   corridor-slow  tracker-model+vo    2.55 ± 0.01 (2.53-2.55)      the same
 #   castle-simu    sfm                 1.98 ± 0.41 (1.39-2.56)      2.02 ± 0.31 (1.73-2.56)
