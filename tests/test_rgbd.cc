@@ -161,10 +161,10 @@ TEST(KeyframeBa, DepthAndReprojectionRecoverPerturbedKeyframes) {
     }
   }
   frames[2].points[7].z() += 0.5;  // a reading off a depth edge
-  std::vector<KeyframeLink> links;
+  std::vector<VerifiedPair> links;
   for (int a = 0; a < 4; ++a)
     for (int b = a + 1; b < 4; ++b) {
-      KeyframeLink l{a, b, {}};
+      VerifiedPair l{a, b, {}};
       for (int i = 0; i < 300; ++i) l.matches.emplace_back(i, i);
       links.push_back(l);
     }

@@ -138,14 +138,13 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
     return l;
   };
   const auto policy = ctx.threads > 1 ? std::launch::async : std::launch::deferred;
-  const std::size_t ahead = static_cast<std::size_t>(std::max(1, ctx.threads));
+  const std::size_t ahead = policy == std::launch::async ? static_cast<std::size_t>(ctx.threads) : 0;  // frames beyond the current one
   std::deque<std::future<Loaded>> next;
   std::size_t requested = 0;
   std::vector<double> registration;  // seconds since the start, as each frame got its pose
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     double t0 = monotonicSeconds();
-    for (; requested < data.frames.size() && requested <= i + ahead - (policy == std::launch::deferred ? 1 : 0); ++requested)
-      next.push_back(std::async(policy, load, requested));
+    for (; requested < data.frames.size() && requested <= i + ahead; ++requested) next.push_back(std::async(policy, load, requested));
     Loaded cur = next.front().get();
     next.pop_front();
     // The time spent waiting for the frame (decoding, and features not hidden behind tracking),
@@ -196,10 +195,10 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
                {"ba_observations", s.ba.observations},
                {"ba_depth_observations", s.ba.depth_observations},
                {"ba_ambiguous", s.ba.ambiguous},
-               {"ba_rmse_px", {s.ba.initial_rmse_px, s.ba.final_rmse_px}},
                {"tracking_fps", tracking_s > 0 ? static_cast<double>(data.frames.size()) / tracking_s : 0.0},
                {"map_points", out.cloud->size()},
                {"registration_s", registration}};
+  if (s.ba.adjusted) out.extra["ba_rmse_px"] = {s.ba.initial_rmse_px, s.ba.final_rmse_px};  // only a figure that was computed
   ctx.progress(data.frames.size(), data.frames.size());
 }
 

@@ -11,6 +11,7 @@
 #include "src/core/camera.h"
 #include "src/core/geometry.h"
 #include "src/rgbd/rgbd_frame.h"
+#include "src/sfm/tracks.h"
 
 namespace bench {
 
@@ -27,25 +28,21 @@ struct KeyframeBaOptions {
   void validate() const;
 };
 
-// Matches between two keyframes (indices into the keyframe list): (feature in a, feature in b).
-struct KeyframeLink {
-  int a = 0, b = 0;
-  std::vector<std::pair<int, int>> matches;
-};
-
 struct KeyframeBaReport {
   int landmarks = 0, observations = 0, depth_observations = 0, ambiguous = 0;
-  int rejected = 0, rejected_depth = 0;  // observations, depth readings left out
-  double initial_rmse_px = 0, final_rmse_px = 0;
+  int rejected = 0, rejected_depth = 0;           // observations, depth readings left out
+  bool adjusted = false;                          // false: nothing to adjust (the figures below mean nothing)
+  double initial_rmse_px = 0, final_rmse_px = 0;  // reprojection, px, over the first and the second pass's observations
 };
 
-// Adjusts `world_from_cam` (one per keyframe, of `frames`) in place; keyframes with `fixed` set
+// `links`: the inlier matches between keyframes (indices into `frames`), as the SfM's verified
+// pairs. Adjusts `world_from_cam` (one per keyframe, of `frames`) in place; keyframes with `fixed` set
 // stay (at least one must: depth fixes the scale, a fixed keyframe the rest of the gauge).
 // Landmarks start from the depth of their first observation that has one; landmarks without
 // any depth reading are left out. Two adjustments: the second without what the first shows to be
 // wrong (see the options).
 KeyframeBaReport adjustKeyframes(std::vector<Pose>& world_from_cam, const std::vector<const RgbdFrame*>& frames,
-                                 const std::vector<KeyframeLink>& links, const std::vector<char>& fixed, const Intrinsics& K,
+                                 const std::vector<VerifiedPair>& links, const std::vector<char>& fixed, const Intrinsics& K,
                                  const KeyframeBaOptions& o);
 
 }  // namespace bench

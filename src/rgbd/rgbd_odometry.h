@@ -98,7 +98,7 @@ class RgbdOdometry {
   std::vector<PoseEdge> edges_;
   std::vector<int> anchors_;
   std::vector<Keyframe> keyframes_;
-  std::vector<KeyframeLink> links_;  // matches between keyframes, for the bundle adjustment
+  std::vector<VerifiedPair> links_;  // matches between keyframes, for the bundle adjustment
   // The inlier matches that connected the current frame to a keyframe (keyframe index, matches),
   // kept as a link if the frame becomes a keyframe.
   std::pair<int, std::vector<std::pair<int, int>>> pending_{-1, {}};
