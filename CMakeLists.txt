@@ -37,6 +37,7 @@ find_package(Threads REQUIRED)
 find_package(CURL REQUIRED)
 find_package(LibArchive REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(SQLite3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
 find_package(GeographicLib REQUIRED)
@@ -183,6 +184,7 @@ add_library(bench_pipelines STATIC
   pipelines/registry.cc
   pipelines/pipeline_types.cc
   pipelines/colmap/colmap_pipeline.cc
+  pipelines/colmap/colmap_database.cc
   pipelines/external/external_pipeline.cc
   pipelines/vsfm/vsfm_pipeline.cc
   pipelines/sfm/sfm_pipeline.cc
@@ -193,7 +195,7 @@ add_library(bench_pipelines STATIC
 target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_io bench_rgbd bench_sfm bench_tracker bench_util)
 # PCL only where the map is fused (one translation unit).
 target_include_directories(bench_pipelines PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES})
+target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES} SQLite::SQLite3)
 
 # --- data: the dataset catalogue, downloads, archives, checksums (libcurl, libarchive here) -----
 add_library(bench_data STATIC

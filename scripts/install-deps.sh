@@ -15,7 +15,7 @@ PACKAGES=(
   clang libclang-rt-14-dev clang-format lld
   chromium fonts-dejavu-core
   texlive-latex-base texlive-latex-extra
-  libcurl4-openssl-dev libarchive-dev libssl-dev
+  libcurl4-openssl-dev libarchive-dev libssl-dev libsqlite3-dev
 )
 
 missing=()

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <fstream>
 #include <sstream>
 
 #include <filesystem>
@@ -12,7 +13,10 @@
 #include <random>
 #include <set>
 
+#include <sqlite3.h>
+
 #include "datasets/loaders/registry.h"
+#include "pipelines/colmap/colmap_database.h"
 #include "datasets/synthetic/generator.h"
 #include "pipelines/registry.h"
 #include "src/core/evaluate.h"
@@ -20,6 +24,7 @@
 #include "src/sfm/incremental.h"
 #include "src/sfm/two_view.h"
 #include "src/io/colmap_model.h"
+#include "src/util/subprocess.h"
 #include "tests/test_data.h"
 #include "tests/test_paths.h"
 
@@ -418,6 +423,203 @@ TEST(SfmPipeline, StrechaFountainAtQuarterResolution) {
   EXPECT_EQ(out.trajectory.size(), 11u);
   const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
   EXPECT_LT(r.ape_translation.rmse, 0.03) << "ATE rmse " << r.ape_translation.rmse;  // at 768x512
+}
+
+// A database in COLMAP's schema (the tables and columns the reader uses), written here.
+struct TestDb {
+  sqlite3* db = nullptr;
+  explicit TestDb(const std::string& path) {
+    std::filesystem::remove(path);
+    EXPECT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    exec(
+        "CREATE TABLE images (image_id INTEGER PRIMARY KEY, name TEXT, camera_id INTEGER);"
+        "CREATE TABLE keypoints (image_id INTEGER PRIMARY KEY, rows INTEGER, cols INTEGER, data BLOB);"
+        "CREATE TABLE matches (pair_id INTEGER PRIMARY KEY, rows INTEGER, cols INTEGER, data BLOB);"
+        "CREATE TABLE two_view_geometries (pair_id INTEGER PRIMARY KEY, rows INTEGER, cols INTEGER, data BLOB, config INTEGER);");
+  }
+  ~TestDb() { sqlite3_close(db); }
+  void exec(const std::string& sql) { ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db); }
+  void blobRow(const std::string& sql, long long id, long long rows, long long cols, const void* data, int bytes, int config = -1) {
+    sqlite3_stmt* st = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int64(st, 2, rows);
+    sqlite3_bind_int64(st, 3, cols);
+    sqlite3_bind_blob(st, 4, data, bytes, SQLITE_TRANSIENT);
+    if (config >= 0) sqlite3_bind_int(st, 5, config);
+    EXPECT_EQ(sqlite3_step(st), SQLITE_DONE) << sqlite3_errmsg(db);
+    sqlite3_finalize(st);
+  }
+};
+
+long long pairId(long long a, long long b) { return 2147483647LL * a + b; }
+
+std::string errorOf(const std::string& path) {
+  try {
+    readColmapDatabase(path);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ColmapDatabase, KeypointsInTheHarnessConventionAndVerifiedPairs) {
+  const std::string path = scratchDir("colmap-db") + "/database.db";
+  {
+    TestDb t(path);
+    t.exec("INSERT INTO images VALUES (1, 'a.png', 1), (2, 'b.png', 1), (3, 'c.png', 1);");
+    // x y a11 a12 a21 a22: an affine shape of scale 2 (COLMAP's FeatureKeypoint::ComputeScale).
+    const float ka[3][6] = {{10.5f, 20.5f, 2, 0, 0, 2}, {0.5f, 0.5f, 0, -3, 3, 0}, {100.25f, 7.75f, 1, 0, 0, 1}};
+    const float kb[2][4] = {{30.5f, 40.5f, 4, 0.1f}, {1.5f, 2.5f, 1.5f, 0}};
+    t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 1, 3, 6, ka, sizeof ka);
+    t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 2, 2, 4, kb, sizeof kb);
+    t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 3, 0, 6, nullptr, 0);
+    const std::uint32_t m[2][2] = {{0, 1}, {2, 0}};
+    t.blobRow("INSERT INTO matches VALUES (?, ?, ?, ?)", pairId(1, 2), 2, 2, m, sizeof m);
+    t.blobRow("INSERT INTO matches VALUES (?, ?, ?, ?)", pairId(1, 3), 0, 2, nullptr, 0);
+    t.blobRow("INSERT INTO two_view_geometries VALUES (?, ?, ?, ?, ?)", pairId(1, 2), 2, 2, m, sizeof m, 2);
+    t.blobRow("INSERT INTO two_view_geometries VALUES (?, ?, ?, ?, ?)", pairId(1, 3), 0, 2, nullptr, 0, 1);  // degenerate: no inliers
+  }
+  const ColmapDatabase db = readColmapDatabase(path);
+  ASSERT_EQ(db.images.size(), 3u);
+  EXPECT_EQ(db.images[1].name, "b.png");
+  ASSERT_EQ(db.images[0].keypoints.size(), 3u);
+  // COLMAP's first pixel centre is (0.5, 0.5), the harness's (0, 0).
+  EXPECT_EQ(db.images[0].keypoints[0], Eigen::Vector2d(10, 20));
+  EXPECT_EQ(db.images[0].keypoints[1], Eigen::Vector2d(0, 0));
+  EXPECT_EQ(db.images[0].keypoints[2], Eigen::Vector2d(99.75, 7.25));
+  EXPECT_FLOAT_EQ(db.images[0].scales[0], 2);
+  EXPECT_FLOAT_EQ(db.images[0].scales[1], 3);
+  EXPECT_FLOAT_EQ(db.images[1].scales[0], 4);
+  EXPECT_TRUE(db.images[2].keypoints.empty());
+  EXPECT_EQ(db.matched_pairs, 1u);
+  ASSERT_EQ(db.pairs.size(), 1u);
+  EXPECT_EQ(db.pairs[0].image_a, 1);
+  EXPECT_EQ(db.pairs[0].image_b, 2);
+  EXPECT_EQ(db.pairs[0].config, 2);
+  EXPECT_EQ(db.pairs[0].inliers, (std::vector<std::pair<int, int>>{{0, 1}, {2, 0}}));
+
+  // A match into a keypoint image 2 does not have, and a blob shorter than its rows say.
+  {
+    TestDb t(path);
+    t.exec("INSERT INTO images VALUES (1, 'a.png', 1), (2, 'b.png', 1);");
+    const float k[6] = {1, 1, 1, 0, 0, 1};
+    t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 1, 1, 6, k, sizeof k);
+    t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 2, 1, 6, k, sizeof k);
+    const std::uint32_t m[2] = {0, 1};
+    t.blobRow("INSERT INTO two_view_geometries VALUES (?, ?, ?, ?, ?)", pairId(1, 2), 1, 2, m, sizeof m, 2);
+  }
+  EXPECT_NE(errorOf(path).find(path + ": two_view_geometries of images 1 and 2, row 0: a keypoint index out of range"), std::string::npos)
+      << errorOf(path);
+  {
+    TestDb t(path);
+    t.exec("INSERT INTO images VALUES (1, 'a.png', 1);");
+    const float k[6] = {1, 1, 1, 0, 0, 1};
+    t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 1, 2, 6, k, sizeof k);
+  }
+  EXPECT_NE(errorOf(path).find(path + ": keypoints of image_id 1: a blob of 24 bytes for 2 x 6 values"), std::string::npos) << errorOf(path);
+  std::filesystem::remove(path);
+  { std::ofstream(path) << "not a database\n"; }
+  EXPECT_NE(errorOf(path).find(path + ": "), std::string::npos) << errorOf(path);
+}
+
+// The mapper on COLMAP's front end: every frame registered, and the model's 2D points are
+// COLMAP's keypoints exactly (the pixel conventions meet).
+TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
+  if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed (scripts/install-deps.sh installs it)";
+  SyntheticOptions so;
+  so.frames = 16;
+  const Dataset data = generatedCorridor("sfm-colmap-front", so);
+  const std::string d = scratchDir("sfm-colmap-front-run");
+  const PipelineOutput out = runSfm(data, {{"detector", "colmap"}, {"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1500}}, d);
+  EXPECT_EQ(out.trajectory.size(), 16u);
+  const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
+  EXPECT_LT(r.ape_translation.rmse, 0.01) << "ATE rmse " << r.ape_translation.rmse;
+  std::vector<std::string> stages;
+  for (const auto& s : out.stages) stages.push_back(s.first);
+  for (const char* s : {"extraction", "matching", "verification", "mapping", "ba"})
+    EXPECT_NE(std::find(stages.begin(), stages.end(), s), stages.end()) << s;
+  const ColmapDatabase db = readColmapDatabase(d + "/work/colmap/database.db");
+  EXPECT_EQ(out.extra["pairs_verified"].get<std::size_t>() <= db.pairs.size(), true);
+  const ColmapModel m = readColmapModel(d + "/model");
+  ASSERT_EQ(m.images.size(), 16u);
+  for (const ColmapImage& im : m.images) {
+    // The model names frames by their files, COLMAP's database by their position (000003.png).
+    std::size_t frame = 0;
+    while (frame < data.frames.size() && std::filesystem::path(data.frames[frame].image).filename() != im.name) ++frame;
+    const auto it = std::find_if(db.images.begin(), db.images.end(), [&](const ColmapDatabaseImage& x) { return std::stoul(x.name) == frame; });
+    ASSERT_NE(it, db.images.end()) << im.name;
+    ASSERT_EQ(im.points2d.size(), it->keypoints.size());
+    for (std::size_t k = 0; k < im.points2d.size(); ++k) {
+      EXPECT_NEAR(im.points2d[k][0], it->keypoints[k].x() + 0.5, 1e-9);
+      EXPECT_NEAR(im.points2d[k][1], it->keypoints[k].y() + 0.5, 1e-9);
+    }
+  }
+  // The baseline's own matching options mean nothing there.
+  try {
+    createPipeline("sfm", Params(nlohmann::json{{"detector", "colmap"}, {"ratio", 0.8}}, "pipelines[0].params"));
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.ratio: ratio is an option of the baseline's own matching"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The other half: this front end's keypoints and verified matches in COLMAP's mapper, through a
+// database COLMAP created. The database holds them as written (read back exactly, in COLMAP's
+// pixel convention on disk), and COLMAP's model registers every view of a small courtyard.
+TEST(SfmPipeline, ColmapsMapperOnItsFrontEnd) {
+  if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed (scripts/install-deps.sh installs it)";
+  SyntheticOptions so;
+  so.scene = "courtyard";
+  so.frames = 30;
+  so.width = 480;
+  so.height = 320;
+  const Dataset data = generatedCorridor("sfm-colmap-mapper-data", so);  // the courtyard scene, loaded as TUM
+  const std::string d = scratchDir("sfm-colmap-mapper-run");
+  const PipelineOutput out = runSfm(data, {{"mapper", "colmap"}, {"pairs", "sequential"}, {"window", 4}, {"max_keypoints", 1000}}, d);
+  EXPECT_EQ(out.trajectory.size(), 30u);
+  const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
+  // The loop is about 7 m round; 5.4 cm here (the baseline's own mapper: 10 cm).
+  EXPECT_LT(r.ape_translation.rmse, 0.1) << "ATE rmse " << r.ape_translation.rmse;
+  std::vector<std::string> stages;
+  for (const auto& st : out.stages) stages.push_back(st.first);
+  for (const char* st : {"features", "matching", "verification", "database", "mapping", "convert"})
+    EXPECT_NE(std::find(stages.begin(), stages.end(), st), stages.end()) << st;
+  const ColmapDatabase db = readColmapDatabase(d + "/work/colmap/database.db");
+  ASSERT_EQ(db.images.size(), 30u);
+  EXPECT_EQ(db.pairs.size(), out.extra["pairs_verified"].get<std::size_t>());
+  EXPECT_GT(out.extra["points3d"].get<std::size_t>(), 1000u);
+  // COLMAP's model lists every keypoint of an image as it read it: the database's, +0.5.
+  std::string model;
+  for (const auto& e : std::filesystem::directory_iterator(d + "/work/colmap"))
+    if (e.path().filename().string().rfind("model_txt_", 0) == 0) model = e.path().string();
+  ASSERT_FALSE(model.empty());
+  const ColmapModel m = readColmapModel(model);
+  std::size_t checked = 0;
+  for (const ColmapImage& im : m.images) {
+    const auto it = std::find_if(db.images.begin(), db.images.end(), [&](const ColmapDatabaseImage& x) { return x.name == im.name; });
+    ASSERT_NE(it, db.images.end()) << im.name;
+    ASSERT_EQ(im.points2d.size(), it->keypoints.size());
+    for (std::size_t k = 0; k < im.points2d.size(); ++k, ++checked) {
+      EXPECT_NEAR(im.points2d[k][0], it->keypoints[k].x() + 0.5, 1e-4);
+      EXPECT_NEAR(im.points2d[k][1], it->keypoints[k].y() + 0.5, 1e-4);
+    }
+  }
+  EXPECT_GT(checked, 10000u);
+  try {
+    createPipeline("sfm", Params(nlohmann::json{{"mapper", "colmap"}, {"huber_px", 2}}, "pipelines[0].params"));
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.huber_px: huber_px is an option of the baseline's mapper"), std::string::npos)
+        << e.what();
+  }
+  try {
+    createPipeline("sfm", Params(nlohmann::json{{"mapper", "colmap"}, {"detector", "colmap"}}, "pipelines[0].params"));
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("use a pipeline of type colmap"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SfmPipeline, BadParametersAreNamed) {

@@ -77,21 +77,23 @@ std::string ColmapPipeline::unmetRequirement(const Dataset& data) const {
   return "";
 }
 
-template <>
-void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  if (!programAvailable(o_.binary))
-    throw Error("COLMAP is not installed: '" + o_.binary + "' is not on PATH (Debian package 'colmap'; scripts/install-deps.sh installs it)");
+ColmapWorkspace prepareColmapWorkspace(const Dataset& data, const RunContext& ctx, const std::string& binary, PipelineOutput& out) {
+  if (!programAvailable(binary))
+    throw Error("COLMAP is not installed: '" + binary + "' is not on PATH (Debian package 'colmap'; scripts/install-deps.sh installs it)");
   ::setenv("QT_QPA_PLATFORM", "offscreen", 1);
-  const fs::path work = fs::path(ctx.work_dir) / "work" / "colmap";
-  fs::remove_all(work);
-  const fs::path images = work / "images";
+  ColmapWorkspace ws;
+  ws.binary = binary;
+  ws.work = (fs::path(ctx.work_dir) / "work" / "colmap").string();
+  fs::remove_all(ws.work);
+  const fs::path images = fs::path(ws.work) / "images";
+  ws.images = images.string();
   fs::create_directories(images);
-  const std::string log = (work / "colmap.log").string();
+  ws.log = (fs::path(ws.work) / "colmap.log").string();
+  ws.database = (fs::path(ws.work) / "database.db").string();
 
   // Frames as images COLMAP can read, named by position; resized or undistorted copies when the
   // dataset is resized or its lens distorts (COLMAP is given the pinhole K).
   double t0 = monotonicSeconds();
-  std::map<std::string, std::size_t> frame_of;
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     const fs::path src(data.frames[i].image);
     std::string ext = src.extension().string();
@@ -105,107 +107,134 @@ void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOut
       name = frameName(i, ".png");
       if (!cv::imwrite((images / name).string(), loadImage(data, i))) throw Error("cannot write " + (images / name).string());
     }
-    frame_of[name] = i;
+    ws.frame_of[name] = i;
   }
   out.addStage("prepare", monotonicSeconds() - t0);
+  return ws;
+}
 
-  const std::string db = (work / "database.db").string();
+void runColmapFrontEnd(const ColmapWorkspace& ws, const Dataset& data, const RunContext& ctx, const ColmapOptions& o, PipelineOutput& out) {
   const std::string threads = std::to_string(std::max(1, ctx.threads));
   const std::string seed = std::to_string(ctx.seed);
   char params[256];
   // COLMAP puts the centre of the first pixel at (0.5, 0.5); the harness (like OpenCV) at (0, 0).
   std::snprintf(params, sizeof params, "%.10g,%.10g,%.10g,%.10g", data.K.fx, data.K.fy, data.K.cx + 0.5, data.K.cy + 0.5);
-  auto step = [&](const std::string& stage, std::vector<std::string> argv) {
-    const double s = monotonicSeconds();
-    const int rc = runCommand(argv, log);
-    out.addStage(stage, monotonicSeconds() - s);
-    if (rc != 0) throw Error("colmap " + argv[1] + " failed with exit code " + std::to_string(rc) + "; its log ends:\n" + tailOfFile(log, 15));
-  };
-  step("extraction", {o_.binary,
-                      "feature_extractor",
-                      "--database_path",
-                      db,
-                      "--image_path",
-                      images.string(),
-                      "--ImageReader.camera_model",
-                      "PINHOLE",
-                      "--ImageReader.single_camera",
-                      "1",
-                      "--ImageReader.camera_params",
-                      params,
-                      "--SiftExtraction.use_gpu",
-                      "0",
-                      "--SiftExtraction.num_threads",
-                      threads,
-                      "--SiftExtraction.max_image_size",
-                      std::to_string(o_.max_image_size),
-                      "--SiftExtraction.max_num_features",
-                      std::to_string(o_.max_features),
-                      "--random_seed",
-                      seed});
+  runColmapStep(ws, "extraction",
+                {ws.binary,
+                 "feature_extractor",
+                 "--database_path",
+                 ws.database,
+                 "--image_path",
+                 ws.images,
+                 "--ImageReader.camera_model",
+                 "PINHOLE",
+                 "--ImageReader.single_camera",
+                 "1",
+                 "--ImageReader.camera_params",
+                 params,
+                 "--SiftExtraction.use_gpu",
+                 "0",
+                 "--SiftExtraction.num_threads",
+                 threads,
+                 "--SiftExtraction.max_image_size",
+                 std::to_string(o.max_image_size),
+                 "--SiftExtraction.max_num_features",
+                 std::to_string(o.max_features),
+                 "--random_seed",
+                 seed},
+                out);
   ctx.progress(data.frames.size() / 3, data.frames.size());
-  if (o_.matching == "exhaustive") {
-    step("matching", {o_.binary, "exhaustive_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", threads,
-                      "--random_seed", seed});
+  if (o.matching == "exhaustive") {
+    runColmapStep(ws, "matching",
+                  {ws.binary, "exhaustive_matcher", "--database_path", ws.database, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads",
+                   threads, "--random_seed", seed},
+                  out);
   } else {
-    step("matching", {o_.binary, "sequential_matcher", "--database_path", db, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads", threads,
-                      "--SequentialMatching.overlap", std::to_string(o_.overlap), "--SequentialMatching.quadratic_overlap",
-                      o_.quadratic_overlap ? "1" : "0", "--SequentialMatching.loop_detection", "0", "--random_seed", seed});
+    runColmapStep(ws, "matching",
+                  {ws.binary, "sequential_matcher", "--database_path", ws.database, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads",
+                   threads, "--SequentialMatching.overlap", std::to_string(o.overlap), "--SequentialMatching.quadratic_overlap",
+                   o.quadratic_overlap ? "1" : "0", "--SequentialMatching.loop_detection", "0", "--random_seed", seed},
+                  out);
   }
   ctx.progress(2 * data.frames.size() / 3, data.frames.size());
-  const fs::path sparse = work / "sparse";
-  fs::create_directories(sparse);
-  const std::string refine = o_.refine_intrinsics ? "1" : "0";
-  step("mapping", {o_.binary,
-                   "mapper",
-                   "--database_path",
-                   db,
-                   "--image_path",
-                   images.string(),
-                   "--output_path",
-                   sparse.string(),
-                   "--Mapper.num_threads",
-                   threads,
-                   "--Mapper.ba_refine_focal_length",
-                   refine,
-                   "--Mapper.ba_refine_principal_point",
-                   refine,
-                   "--Mapper.ba_refine_extra_params",
-                   refine,
-                   "--Mapper.min_model_size",
-                   std::to_string(o_.min_model_size),
-                   "--random_seed",
-                   seed});
+}
 
-  // The largest model wins; COLMAP numbers them 0, 1, ...
-  t0 = monotonicSeconds();
+void runColmapStep(const ColmapWorkspace& ws, const std::string& stage, const std::vector<std::string>& argv, PipelineOutput& out) {
+  const double s = monotonicSeconds();
+  const int rc = runCommand(argv, ws.log);
+  out.addStage(stage, monotonicSeconds() - s);
+  if (rc != 0) throw Error("colmap " + argv[1] + " failed with exit code " + std::to_string(rc) + "; its log ends:\n" + tailOfFile(ws.log, 15));
+}
+
+void runColmapMapper(const ColmapWorkspace& ws, const RunContext& ctx, bool refine_intrinsics, int min_model_size, PipelineOutput& out) {
+  const fs::path sparse = fs::path(ws.work) / "sparse";
+  fs::create_directories(sparse);
+  const std::string refine = refine_intrinsics ? "1" : "0";
+  runColmapStep(ws, "mapping",
+                {ws.binary,
+                 "mapper",
+                 "--database_path",
+                 ws.database,
+                 "--image_path",
+                 ws.images,
+                 "--output_path",
+                 sparse.string(),
+                 "--Mapper.num_threads",
+                 std::to_string(std::max(1, ctx.threads)),
+                 "--Mapper.ba_refine_focal_length",
+                 refine,
+                 "--Mapper.ba_refine_principal_point",
+                 refine,
+                 "--Mapper.ba_refine_extra_params",
+                 refine,
+                 "--Mapper.min_model_size",
+                 std::to_string(min_model_size),
+                 "--random_seed",
+                 std::to_string(ctx.seed)},
+                out);
+}
+
+void setLargestColmapModel(const ColmapWorkspace& ws, const Dataset& data, PipelineOutput& out) {
+  // COLMAP numbers its models 0, 1, ...
+  const double t0 = monotonicSeconds();
   ColmapModel best;
   int models = 0;
-  for (const auto& e : fs::directory_iterator(sparse)) {
+  for (const auto& e : fs::directory_iterator(fs::path(ws.work) / "sparse")) {
     if (!e.is_directory()) continue;
-    const fs::path txt = work / ("model_txt_" + e.path().filename().string());
+    const fs::path txt = fs::path(ws.work) / ("model_txt_" + e.path().filename().string());
     fs::create_directories(txt);
     const int rc =
-        runCommand({o_.binary, "model_converter", "--input_path", e.path().string(), "--output_path", txt.string(), "--output_type", "TXT"}, log);
-    if (rc != 0) throw Error("colmap model_converter failed; its log ends:\n" + tailOfFile(log, 10));
+        runCommand({ws.binary, "model_converter", "--input_path", e.path().string(), "--output_path", txt.string(), "--output_type", "TXT"}, ws.log);
+    if (rc != 0) throw Error("colmap model_converter failed; its log ends:\n" + tailOfFile(ws.log, 10));
     ColmapModel m = readColmapModel(txt.string());
     ++models;
     if (m.images.size() > best.images.size()) best = std::move(m);
   }
-  if (best.images.empty()) throw Error("COLMAP registered no images (no model was reconstructed); its log ends:\n" + tailOfFile(log, 15));
+  if (best.images.empty()) throw Error("COLMAP registered no images (no model was reconstructed); its log ends:\n" + tailOfFile(ws.log, 15));
   std::vector<std::pair<std::size_t, Pose>> reg;
   for (const ColmapImage& im : best.images) {
-    const auto it = frame_of.find(im.name);
-    if (it != frame_of.end()) reg.emplace_back(it->second, inverseRigid(im.cam_from_world));
+    const auto it = ws.frame_of.find(im.name);
+    if (it != ws.frame_of.end()) reg.emplace_back(it->second, inverseRigid(im.cam_from_world));
   }
   setRegisteredFrames(data, std::move(reg), "COLMAP", out);
   out.cloud = colouredCloud(best.points);
   out.extra["models"] = models;
   out.extra["registered_images"] = best.images.size();
   out.extra["points3d"] = best.points.size();
+  std::size_t observations = 0;
+  for (const ColmapPoint& p : best.points) observations += p.track.size();
+  out.extra["observations"] = observations;
   out.addStage("convert", monotonicSeconds() - t0);
+  if (!std::getenv("BENCH_KEEP_WORK")) fs::remove_all(ws.images);
+}
+
+template <>
+void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const ColmapWorkspace ws = prepareColmapWorkspace(data, ctx, o_.binary, out);
+  runColmapFrontEnd(ws, data, ctx, o_, out);
+  runColmapMapper(ws, ctx, o_.refine_intrinsics, o_.min_model_size, out);
+  setLargestColmapModel(ws, data, out);
   ctx.progress(data.frames.size(), data.frames.size());
-  if (!std::getenv("BENCH_KEEP_WORK")) fs::remove_all(work / "images");
 }
 
 }  // namespace bench

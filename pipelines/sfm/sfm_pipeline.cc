@@ -4,10 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "pipelines/colmap/colmap_database.h"
+#include "pipelines/colmap/colmap_pipeline.h"
 #include "src/io/colmap_model.h"
 #include "src/util/error.h"
 #include "src/util/parallel.h"
@@ -44,8 +47,14 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
   static const OptionTable<O> t =
       OptionTable<O>()
           .choice(
-              "detector", [](O& o) -> std::string& { return o.detector; }, {"surf", "sift"},
-              "features: the in-house SURF, or OpenCV's SIFT (max_keypoints applies; an experiment: which share of the error is the features')")
+              "detector", [](O& o) -> std::string& { return o.detector; }, {"surf", "sift", "colmap"},
+              "features: the in-house SURF, or OpenCV's SIFT (max_keypoints applies), or COLMAP's whole front end (its SIFT, matching and "
+              "verification, read from its database; max_keypoints, pairs, window and min_inliers apply): experiments that tell the features' "
+              "and the front end's share of the error from the mapper's")
+          .choice(
+              "mapper", [](O& o) -> std::string& { return o.mapper; }, {"bench", "colmap"},
+              "the incremental mapper: this baseline's, or COLMAP's (`colmap mapper` on a database of this front end's keypoints and verified "
+              "matches; of the mapper's options only refine_intrinsics applies): an experiment, the mapper's share of the error")
           .include(SurfOptions::table(), std::function<SurfOptions&(O&)>([](O& o) -> SurfOptions& { return o.surf; }),
                    {"hessian_threshold", "max_keypoints", "octaves", "extended", "upright", "refine_location"})
           .include(MatchOptions::table(), std::function<MatchOptions&(O&)>([](O& o) -> MatchOptions& { return o.match; }),
@@ -151,10 +160,21 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
 SfmOptions SfmOptions::parse(Params& p) {
   SfmOptions o = defaults();
   table().read(p, o);
-  // SIFT has its own detector and no Laplacian sign: these would be read and mean nothing.
-  if (o.detector == "sift")
+  // SIFT has its own detector and no Laplacian sign; COLMAP's front end has its own matching and
+  // verification and no descriptors here: these would be read and mean nothing.
+  if (o.detector != "surf")
     for (const char* key : {"hessian_threshold", "octaves", "extended", "upright", "refine_location", "laplacian_gating"})
-      if (p.has(key)) p.fail(key, std::string(key) + " is an option of the SURF detector: with detector: sift it means nothing");
+      if (p.has(key)) p.fail(key, std::string(key) + " is an option of the SURF detector: with detector: " + o.detector + " it means nothing");
+  if (o.detector == "colmap")
+    for (const char* key : {"ratio", "mutual", "trees", "checks", "retrieval", "verify_px", "continue_tracks"})
+      if (p.has(key)) p.fail(key, std::string(key) + " is an option of the baseline's own matching: with detector: colmap it means nothing");
+  if (o.mapper == "colmap") {
+    if (o.detector == "colmap") p.fail("mapper", "detector: colmap with mapper: colmap is COLMAP itself: use a pipeline of type colmap");
+    // The table's rows from reproj_px on are the mapper's.
+    const std::vector<std::string> keys = table().keys();
+    for (auto k = std::find(keys.begin(), keys.end(), "reproj_px"); k != keys.end(); ++k)
+      if (*k != "refine_intrinsics" && p.has(*k)) p.fail(*k, *k + " is an option of the baseline's mapper: with mapper: colmap it means nothing");
+  }
   try {
     o.surf.validate();
     o.match.validate();
@@ -168,54 +188,78 @@ SfmOptions SfmOptions::parse(Params& p) {
 template <>
 std::string SfmPipeline::unmetRequirement(const Dataset& data) const {
   if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames: the SfM baseline needs at least two images";
+  if (o_.detector == "colmap" && data.perFrameIntrinsics())
+    return "dataset '" + data.name + "' has images with intrinsics of their own; detector: colmap passes one known camera to COLMAP";
   return "";
 }
 
-template <>
-void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+namespace {
+
+// What the mapper is given: keypoints (in the reference camera), the verified pairs, and what the
+// outputs need besides.
+struct FrontEnd {
+  std::vector<std::vector<Eigen::Vector2d>> kps;        // in the reference camera (the dataset's K)
+  std::vector<std::vector<Eigen::Vector2d>> kps_image;  // as detected, for the exported model
+  std::vector<std::vector<float>> scales;
+  std::vector<std::vector<cv::Vec3b>> colors;  // BGR at each keypoint
+  std::vector<cv::Mat> descriptors;            // one row a keypoint; empty when the front end has none
+  std::vector<VerifiedPair> verified;          // sorted by (a, b)
+  std::size_t pairs_matched = 0;
+};
+
+// Appends image i's keypoint (x, y) as detected: its colour, and its position in the reference
+// camera. An image with intrinsics of its own (another size or camera) has its keypoints mapped
+// through its own K^-1 and the reference K: the same rays, so one pinhole model serves every image.
+void addKeypoint(const Dataset& data, std::size_t i, const cv::Mat& color, double x, double y, float scale, FrontEnd& fe) {
+  const Intrinsics& Ki = data.intrinsics(i);
+  fe.kps_image[i].emplace_back(x, y);
+  fe.kps[i].emplace_back(data.K.fx * (x - Ki.cx) / Ki.fx + data.K.cx, data.K.fy * (y - Ki.cy) / Ki.fy + data.K.cy);
+  fe.scales[i].push_back(scale);
+  fe.colors[i].push_back(color.at<cv::Vec3b>(std::clamp(static_cast<int>(std::lround(y)), 0, color.rows - 1),
+                                             std::clamp(static_cast<int>(std::lround(x)), 0, color.cols - 1)));
+}
+
+void sizeFor(std::size_t n, FrontEnd& fe) {
+  fe.kps.resize(n);
+  fe.kps_image.resize(n);
+  fe.scales.resize(n);
+  fe.colors.resize(n);
+}
+
+// The baseline's own: SURF (or OpenCV's SIFT), FLANN matching, five-point MSAC verification.
+FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
-  SurfOptions so = o_.surf;
+  FrontEnd fe;
+  sizeFor(n, fe);
+  SurfOptions so = o.surf;
   so.threads = ctx.threads;
   // Features (SURF is parallel inside) and each keypoint's colour.
   double t0 = monotonicSeconds();
   std::vector<SurfFeatures> feats(n);
-  std::vector<std::vector<cv::Vec3b>> colors(n);
-  // kps: keypoints in the reference camera (the dataset's K). An image with intrinsics of its own
-  // (another size or camera) has its keypoints mapped through its own K^-1 and the reference K:
-  // the same rays, so one pinhole model serves every image. kps_image: as detected, for export.
-  std::vector<std::vector<Eigen::Vector2d>> kps(n), kps_image(n);
-  std::vector<std::vector<float>> scales(n);
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
     cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
-    feats[i] = o_.detector == "sift" ? detectSift(gray, so.max_keypoints) : detectSurf(gray, so);
-    const Intrinsics& Ki = data.intrinsics(i);
-    for (const SurfKeypoint& k : feats[i].keypoints) {
-      kps_image[i].emplace_back(k.x, k.y);
-      kps[i].emplace_back(data.K.fx * (k.x - Ki.cx) / Ki.fx + data.K.cx, data.K.fy * (k.y - Ki.cy) / Ki.fy + data.K.cy);
-      scales[i].push_back(k.scale);
-      colors[i].push_back(color.at<cv::Vec3b>(std::clamp(static_cast<int>(std::lround(k.y)), 0, color.rows - 1),
-                                              std::clamp(static_cast<int>(std::lround(k.x)), 0, color.cols - 1)));
-    }
+    feats[i] = o.detector == "sift" ? detectSift(gray, so.max_keypoints) : detectSurf(gray, so);
+    for (const SurfKeypoint& k : feats[i].keypoints) addKeypoint(data, i, color, k.x, k.y, k.scale, fe);
     ctx.progress((i + 1) / 3, n);
   }
   out.addStage("features", monotonicSeconds() - t0);
 
   // Pairs and FLANN matching.
   t0 = monotonicSeconds();
-  const bool exhaustive = o_.pairs == "exhaustive" || (o_.pairs == "auto" && static_cast<int>(n) <= o_.exhaustive_max);
-  const auto pairs = selectPairs(feats, exhaustive ? PairMode::Exhaustive : PairMode::Sequential, o_.window, o_.retrieval);
+  const bool exhaustive = o.pairs == "exhaustive" || (o.pairs == "auto" && static_cast<int>(n) <= o.exhaustive_max);
+  const auto pairs = selectPairs(feats, exhaustive ? PairMode::Exhaustive : PairMode::Sequential, o.window, o.retrieval);
   std::vector<std::unique_ptr<FeatureIndex>> index(n);
   parallelFor(n, ctx.threads, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) index[i] = std::make_unique<FeatureIndex>(feats[i], o_.match);
+    for (std::size_t i = b; i < e; ++i) index[i] = std::make_unique<FeatureIndex>(feats[i], o.match);
   });
   std::vector<std::vector<FeatureMatch>> raw(pairs.size());
   parallelFor(pairs.size(), ctx.threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       const auto [i, j] = pairs[k];
       raw[k] = matchFeatures(feats[static_cast<std::size_t>(i)], *index[static_cast<std::size_t>(i)], feats[static_cast<std::size_t>(j)],
-                             *index[static_cast<std::size_t>(j)], o_.match);
+                             *index[static_cast<std::size_t>(j)], o.match);
     }
   });
   out.addStage("matching", monotonicSeconds() - t0);
@@ -223,31 +267,121 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
 
   // Geometric verification.
   t0 = monotonicSeconds();
-  const Intrinsics K = data.K;
-  std::vector<VerifiedPair> verified;
   std::mutex mu;
   parallelFor(pairs.size(), ctx.threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
-      if (static_cast<int>(raw[k].size()) < o_.min_inliers) continue;
+      if (static_cast<int>(raw[k].size()) < o.min_inliers) continue;
       const auto [i, j] = pairs[k];
       std::vector<cv::Point2f> a, c;
       for (const FeatureMatch& m : raw[k]) {
-        const Eigen::Vector2d& p = kps[static_cast<std::size_t>(i)][static_cast<std::size_t>(m.a)];
-        const Eigen::Vector2d& q = kps[static_cast<std::size_t>(j)][static_cast<std::size_t>(m.b)];
+        const Eigen::Vector2d& p = fe.kps[static_cast<std::size_t>(i)][static_cast<std::size_t>(m.a)];
+        const Eigen::Vector2d& q = fe.kps[static_cast<std::size_t>(j)][static_cast<std::size_t>(m.b)];
         a.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
         c.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()));
       }
-      const TwoViewResult tv = verifyTwoView(a, c, K, o_.verify_px, ctx.seed + static_cast<unsigned>(k), false);
-      if (!tv.ok || static_cast<int>(tv.inliers.size()) < o_.min_inliers) continue;
+      const TwoViewResult tv = verifyTwoView(a, c, data.K, o.verify_px, ctx.seed + static_cast<unsigned>(k), false);
+      if (!tv.ok || static_cast<int>(tv.inliers.size()) < o.min_inliers) continue;
       VerifiedPair vp{i, j, {}};
       for (int idx : tv.inliers) vp.matches.emplace_back(raw[k][static_cast<std::size_t>(idx)].a, raw[k][static_cast<std::size_t>(idx)].b);
       std::lock_guard<std::mutex> lock(mu);
-      verified.push_back(std::move(vp));
+      fe.verified.push_back(std::move(vp));
     }
   });
-  std::sort(verified.begin(), verified.end(), [](const VerifiedPair& x, const VerifiedPair& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  std::sort(fe.verified.begin(), fe.verified.end(),
+            [](const VerifiedPair& x, const VerifiedPair& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
   out.addStage("verification", monotonicSeconds() - t0);
   ctx.progress(2 * n / 3, n);
+
+  fe.pairs_matched = pairs.size();
+  if (o.mapping.continue_tracks)
+    for (const SurfFeatures& f : feats) fe.descriptors.push_back(f.descriptors);
+  return fe;
+}
+
+// COLMAP's: its SIFT, matcher and geometric verification, read from its database.
+FrontEnd colmapFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  ColmapOptions co;
+  co.matching =
+      o.pairs == "sequential" || (o.pairs == "auto" && static_cast<int>(data.frames.size()) > o.exhaustive_max) ? "sequential" : "exhaustive";
+  co.overlap = o.window;
+  co.quadratic_overlap = false;
+  co.max_features = o.surf.max_keypoints;
+  const ColmapWorkspace run = prepareColmapWorkspace(data, ctx, co.binary, out);
+  runColmapFrontEnd(run, data, ctx, co, out);
+  const double t0 = monotonicSeconds();
+  const ColmapDatabase db = readColmapDatabase(run.database);
+  const std::size_t n = data.frames.size();
+  FrontEnd fe;
+  sizeFor(n, fe);
+  std::map<long, std::size_t> frame_of_id;
+  for (const ColmapDatabaseImage& im : db.images) {
+    const auto it = run.frame_of.find(im.name);
+    if (it == run.frame_of.end()) throw Error(run.database + ": image '" + im.name + "' is not a frame of the dataset");
+    const std::size_t i = it->second;
+    frame_of_id[im.id] = i;
+    const cv::Mat color = loadImage(data, i);
+    for (std::size_t k = 0; k < im.keypoints.size(); ++k) addKeypoint(data, i, color, im.keypoints[k].x(), im.keypoints[k].y(), im.scales[k], fe);
+  }
+  for (const ColmapDatabasePair& p : db.pairs) {
+    if (static_cast<int>(p.inliers.size()) < o.min_inliers) continue;
+    VerifiedPair vp{static_cast<int>(frame_of_id.at(p.image_a)), static_cast<int>(frame_of_id.at(p.image_b)), p.inliers};
+    if (vp.a > vp.b) {
+      std::swap(vp.a, vp.b);
+      for (auto& [x, y] : vp.matches) std::swap(x, y);
+    }
+    fe.verified.push_back(std::move(vp));
+  }
+  std::sort(fe.verified.begin(), fe.verified.end(),
+            [](const VerifiedPair& x, const VerifiedPair& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  fe.pairs_matched = db.matched_pairs;
+  out.addStage("verification", monotonicSeconds() - t0);  // reading COLMAP's verified pairs
+  return fe;
+}
+
+// COLMAP's mapper on the front end's keypoints (in the reference camera: one camera serves every
+// image) and verified matches; its largest model is the output.
+void colmapMapper(const SfmOptions& o, const FrontEnd& fe, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const ColmapWorkspace ws = prepareColmapWorkspace(data, ctx, "colmap", out);
+  const double t0 = monotonicSeconds();
+  runColmapStep(ws, "database", {ws.binary, "database_creator", "--database_path", ws.database}, out);
+  ColmapDatabaseInput in;
+  in.width = data.K.width;
+  in.height = data.K.height;
+  in.fx = data.K.fx;
+  in.fy = data.K.fy;
+  in.cx = data.K.cx;
+  in.cy = data.K.cy;
+  in.names.resize(data.frames.size());
+  for (const auto& [name, i] : ws.frame_of) in.names[i] = name;
+  in.keypoints = fe.kps;
+  in.scales = fe.scales;
+  for (const VerifiedPair& v : fe.verified) in.pairs.push_back({v.a, v.b, v.matches});
+  writeColmapDatabase(ws.database, in);
+  out.stages.back().second = monotonicSeconds() - t0;  // the "database" stage: created and written
+  runColmapMapper(ws, ctx, o.mapping.refine_intrinsics, 3, out);
+  setLargestColmapModel(ws, data, out);
+}
+
+}  // namespace
+
+template <>
+void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const std::size_t n = data.frames.size();
+  const FrontEnd fe = o_.detector == "colmap" ? colmapFrontEnd(o_, data, ctx, out) : ownFrontEnd(o_, data, ctx, out);
+  if (o_.mapper == "colmap") {
+    colmapMapper(o_, fe, data, ctx, out);
+    out.extra["pairs_matched"] = fe.pairs_matched;
+    out.extra["pairs_verified"] = fe.verified.size();
+    ctx.progress(n, n);
+    return;
+  }
+  const auto& kps = fe.kps;
+  const auto& kps_image = fe.kps_image;
+  const auto& colors = fe.colors;
+  const auto& verified = fe.verified;
+  const Intrinsics K = data.K;
+  double before_mapping = 0;  // the front end's stages
+  for (const auto& stage : out.stages) before_mapping += stage.second;
 
   // Incremental mapping with bundle adjustment.
   IncrementalOptions mo = o_.mapping;
@@ -255,11 +389,8 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   mo.seed = ctx.seed;
   std::size_t best_pair = 0;
   for (const auto& v : verified) best_pair = std::max(best_pair, v.matches.size());
-  std::fprintf(stderr, "sfm: %zu images, %zu pairs matched, %zu verified (largest %zu inliers)\n", n, pairs.size(), verified.size(), best_pair);
-  std::vector<cv::Mat> descriptors;
-  if (mo.continue_tracks)
-    for (const SurfFeatures& f : feats) descriptors.push_back(f.descriptors);
-  const Reconstruction rec = reconstructIncremental(kps, verified, K, mo, scales, descriptors);
+  std::fprintf(stderr, "sfm: %zu images, %zu pairs matched, %zu verified (largest %zu inliers)\n", n, fe.pairs_matched, verified.size(), best_pair);
+  const Reconstruction rec = reconstructIncremental(kps, verified, K, mo, fe.scales, fe.descriptors);
   if (std::none_of(rec.registered.begin(), rec.registered.end(), [](char r) { return r != 0; }))
     throw Error("no image registered: " + (rec.failure.empty() ? std::string("no images") : rec.failure.front()));
   out.addStage("mapping", rec.mapping_s);
@@ -317,9 +448,9 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   if (!out.trajectory.empty()) writeColmapModel((std::filesystem::path(ctx.work_dir) / "model").string(), model);
   out.cloud = std::move(cloud);
   std::size_t total_kp = 0;
-  for (const auto& f : feats) total_kp += f.keypoints.size();
+  for (const auto& k : kps) total_kp += k.size();
   out.extra["keypoints_mean"] = static_cast<double>(total_kp) / static_cast<double>(n);
-  out.extra["pairs_matched"] = pairs.size();
+  out.extra["pairs_matched"] = fe.pairs_matched;
   out.extra["pairs_verified"] = verified.size();
   out.extra["registered_images"] = out.trajectory.size();
   out.extra["points3d"] = rec.points.size();
@@ -332,12 +463,6 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   if (o_.mapping.continue_tracks) out.extra["continued_observations"] = rec.continued;
   if (o_.mapping.resolve_ambiguous) out.extra["resolved_points"] = rec.resolved_points;
   // Cumulative time per registered camera (the comparison paper's Figure 17), from the run's start.
-  const double before_mapping = [&] {
-    double s = 0;
-    for (const auto& [name, secs] : out.stages)
-      if (name == "features" || name == "matching" || name == "verification") s += secs;
-    return s;
-  }();
   nlohmann::json reg = nlohmann::json::array();
   for (double t : rec.registration_s) reg.push_back(before_mapping + t);
   out.extra["registration_s"] = reg;

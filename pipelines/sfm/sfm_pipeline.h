@@ -12,9 +12,13 @@
 namespace bench {
 
 struct SfmOptions {
-  // surf (the baseline's own) or sift (OpenCV's): an experiment that tells the features' share of
-  // the error from the mapper's; every other option is the same for both.
+  // surf (the baseline's own), sift (OpenCV's), or colmap (COLMAP's SIFT, matching and
+  // verification): experiments that tell the features' and the front end's share of the error
+  // from the mapper's; the mapper and its options are the same for all.
   std::string detector = "surf";
+  // bench (this incremental mapper) or colmap (COLMAP's, on a database of this front end's
+  // keypoints and verified matches): the other half of that experiment.
+  std::string mapper = "bench";
   SurfOptions surf;
   MatchOptions match;
   std::string pairs = "auto";  // auto | exhaustive | sequential
