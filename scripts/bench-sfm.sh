@@ -6,6 +6,8 @@
 #              on one loop, generated on first use; nothing to download
 #   strecha    the three Strecha sets at full resolution (configs/strecha.yaml); needs ../shared
 #              (or BENCH_SHARED_DIR), skipped with a message without it
+#   courtyard-2x2  the courtyard with the front end and the mapper swapped between the baseline
+#              and COLMAP (configs/courtyard-2x2.yaml): which half an accuracy gap is in
 # SETS="courtyard strecha" (default) picks them. Both pipelines are randomised (RANSAC): REPEATS=N
 # (default 1) runs every cell N times with seeds 1..N and prints mean ± std; differences below
 # the spread are not differences.
@@ -21,7 +23,7 @@ for set in ${SETS:-courtyard strecha}; do
     echo "== strecha: skipped (no ${BENCH_SHARED_DIR:-../shared}/datasets/strecha; set BENCH_SHARED_DIR)"
     continue
   fi
-  [ -f "configs/$set.yaml" ] || { echo "unknown set '$set' (courtyard, strecha)"; exit 2; }
+  [ -f "configs/$set.yaml" ] || { echo "unknown set '$set' (courtyard, strecha, courtyard-2x2)"; exit 2; }
   sed "s/^timeout: .*/&\nrepeats: $repeats/" "configs/$set.yaml" > "$cfg"
   build/bench run "$cfg" > "$out/bench-sfm-$set.log" 2>&1 || true   # failed cells still give a table
   echo "== $set (configs/$set.yaml; the run's log: $out/bench-sfm-$set.log)"
@@ -33,12 +35,17 @@ def get(r, k, what="mean"):
     return r["metrics"][k][what] if r and r["ok"] and k in r["metrics"] else float("nan")
 def ate(r):
     return f'{1000*get(r, "ate_rmse"):.2f} ± {1000*get(r, "ate_rmse", "std"):.2f}'
-print(f'mean ± std over {s["rows"][0]["runs"] if s["rows"] else 0} runs per cell')
-print(f'{"dataset":16} {"sfm ATE mm":>14} {"colmap ATE mm":>14} {"sfm reg":>8} {"colmap reg":>10} {"sfm s":>8} {"colmap s":>9} {"time ratio":>10}')
+print(f'mean ± std over {s["rows"][0]["runs"] if s["rows"] else 0} runs per cell; time ratio: the pipeline's wall time over colmap's')
+print(f'{"dataset":16} {"pipeline":20} {"ATE mm":>14} {"registered":>10} {"wall s":>8} {"time ratio":>10}')
 for d in s["datasets"]:
-    a, b = rows.get((d, "sfm")), rows.get((d, "colmap"))
-    ta, tb = get(a, "wall_time"), get(b, "wall_time")
-    print(f'{d:16} {ate(a):>14} {ate(b):>14} {get(a,"registered"):8.2f} {get(b,"registered"):10.2f} '
-          f'{ta:8.1f} {tb:9.1f} {ta/tb if tb == tb and tb > 0 else float("nan"):10.3f}')
+    ref = rows.get((d, "colmap"))
+    tb = get(ref, "wall_time")
+    for p in s["pipelines"]:
+        a = rows.get((d, p))
+        if a is None:
+            continue
+        ta = get(a, "wall_time")
+        ratio = ta / tb if tb == tb and tb > 0 else float("nan")
+        print(f'{d:16} {p:20} {ate(a):>14} {get(a,"registered"):10.2f} {ta:8.1f} {ratio:10.3f}')
 PY
 done

@@ -434,6 +434,7 @@ struct TestDb {
     exec(
         "CREATE TABLE images (image_id INTEGER PRIMARY KEY, name TEXT, camera_id INTEGER);"
         "CREATE TABLE keypoints (image_id INTEGER PRIMARY KEY, rows INTEGER, cols INTEGER, data BLOB);"
+        "CREATE TABLE descriptors (image_id INTEGER PRIMARY KEY, rows INTEGER, cols INTEGER, data BLOB);"
         "CREATE TABLE matches (pair_id INTEGER PRIMARY KEY, rows INTEGER, cols INTEGER, data BLOB);"
         "CREATE TABLE two_view_geometries (pair_id INTEGER PRIMARY KEY, rows INTEGER, cols INTEGER, data BLOB, config INTEGER);");
   }
@@ -474,6 +475,11 @@ TEST(ColmapDatabase, KeypointsInTheHarnessConventionAndVerifiedPairs) {
     t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 1, 3, 6, ka, sizeof ka);
     t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 2, 2, 4, kb, sizeof kb);
     t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 3, 0, 6, nullptr, 0);
+    std::vector<std::uint8_t> da(3 * 128), db2(2 * 128);
+    for (std::size_t k = 0; k < da.size(); ++k) da[k] = static_cast<std::uint8_t>(k % 251);
+    t.blobRow("INSERT INTO descriptors VALUES (?, ?, ?, ?)", 1, 3, 128, da.data(), static_cast<int>(da.size()));
+    t.blobRow("INSERT INTO descriptors VALUES (?, ?, ?, ?)", 2, 2, 128, db2.data(), static_cast<int>(db2.size()));
+    t.blobRow("INSERT INTO descriptors VALUES (?, ?, ?, ?)", 3, 0, 128, nullptr, 0);
     const std::uint32_t m[2][2] = {{0, 1}, {2, 0}};
     t.blobRow("INSERT INTO matches VALUES (?, ?, ?, ?)", pairId(1, 2), 2, 2, m, sizeof m);
     t.blobRow("INSERT INTO matches VALUES (?, ?, ?, ?)", pairId(1, 3), 0, 2, nullptr, 0);
@@ -498,6 +504,11 @@ TEST(ColmapDatabase, KeypointsInTheHarnessConventionAndVerifiedPairs) {
   EXPECT_EQ(db.pairs[0].image_b, 2);
   EXPECT_EQ(db.pairs[0].config, 2);
   EXPECT_EQ(db.pairs[0].inliers, (std::vector<std::pair<int, int>>{{0, 1}, {2, 0}}));
+  EXPECT_TRUE(db.images[0].descriptors.empty());  // read only when asked for
+  const ColmapDatabase with = readColmapDatabase(path, true);
+  ASSERT_EQ(with.images[0].descriptors.size(), 3u * 128u);
+  EXPECT_EQ(with.images[0].descriptors[300], 300 % 251);
+  EXPECT_EQ(with.images[1].descriptors.size(), 2u * 128u);
 
   // A match into a keypoint image 2 does not have, and a blob shorter than its rows say.
   {
@@ -511,6 +522,20 @@ TEST(ColmapDatabase, KeypointsInTheHarnessConventionAndVerifiedPairs) {
   }
   EXPECT_NE(errorOf(path).find(path + ": two_view_geometries of images 1 and 2, row 0: a keypoint index out of range"), std::string::npos)
       << errorOf(path);
+  {
+    TestDb t(path);
+    t.exec("INSERT INTO images VALUES (1, 'a.png', 1);");
+    const float k[6] = {1, 1, 1, 0, 0, 1};
+    t.blobRow("INSERT INTO keypoints VALUES (?, ?, ?, ?)", 1, 1, 6, k, sizeof k);
+    const std::vector<std::uint8_t> d(2 * 128, 7);
+    t.blobRow("INSERT INTO descriptors VALUES (?, ?, ?, ?)", 1, 2, 128, d.data(), static_cast<int>(d.size()));
+  }
+  try {
+    readColmapDatabase(path, true);
+    ADD_FAILURE() << "descriptors of another count were read";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": descriptors of image_id 1: 2 x 128 (1 x 128 expected)"), std::string::npos) << e.what();
+  }
   {
     TestDb t(path);
     t.exec("INSERT INTO images VALUES (1, 'a.png', 1);");
@@ -555,6 +580,17 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
       EXPECT_NEAR(im.points2d[k][1], it->keypoints[k].y() + 0.5, 1e-9);
     }
   }
+  // COLMAP's keypoints and descriptors with the baseline's matching and verification.
+  const PipelineOutput feat =
+      runSfm(data, {{"detector", "colmap-features"}, {"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1500}}, d + "-features");
+  EXPECT_EQ(feat.trajectory.size(), 16u);
+  const EvalResult rf = evaluate(data.groundTruth(), feat.trajectory, EvalOptions());
+  EXPECT_LT(rf.ape_translation.rmse, 0.01) << "ATE rmse " << rf.ape_translation.rmse;
+  const ColmapDatabase fdb = readColmapDatabase(d + "-features/work/colmap/database.db");
+  std::size_t keypoints = 0;
+  for (const ColmapDatabaseImage& im : fdb.images) keypoints += im.keypoints.size();
+  EXPECT_DOUBLE_EQ(feat.extra["keypoints_mean"].get<double>(), static_cast<double>(keypoints) / 16.0);
+  EXPECT_TRUE(fdb.pairs.empty());  // COLMAP matched nothing: the matches are the baseline's
   // The baseline's own matching options mean nothing there.
   try {
     createPipeline("sfm", Params(nlohmann::json{{"detector", "colmap"}, {"ratio", 0.8}}, "pipelines[0].params"));

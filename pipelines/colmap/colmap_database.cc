@@ -118,7 +118,7 @@ void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in)
   if (sqlite3_exec(db.db, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) db.fail("cannot write");
 }
 
-ColmapDatabase readColmapDatabase(const std::string& path) {
+ColmapDatabase readColmapDatabase(const std::string& path, bool descriptors) {
   Db db;
   db.path = path;
   if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) db.fail("cannot open");
@@ -156,6 +156,22 @@ ColmapDatabase readColmapDatabase(const std::string& path) {
         im.scales.push_back(scale);
       }
     }
+  }
+  if (descriptors) {
+    Statement st(db, "SELECT image_id, rows, cols, data FROM descriptors");
+    while (st.step(db)) {
+      const long id = sqlite3_column_int64(st.s, 0);
+      const long long rows = sqlite3_column_int64(st.s, 1), cols = sqlite3_column_int64(st.s, 2);
+      const std::string where = "descriptors of image_id " + std::to_string(id);
+      const auto it = slot.find(id);
+      if (it == slot.end()) db.fail(where + ": no such image");
+      ColmapDatabaseImage& im = out.images[it->second];
+      if (cols != 128 || rows != static_cast<long long>(im.keypoints.size()))
+        db.fail(where + ": " + std::to_string(rows) + " x " + std::to_string(cols) + " (" + std::to_string(im.keypoints.size()) + " x 128 expected)");
+      im.descriptors = blob<std::uint8_t>(db, st, 3, rows, cols, where);
+    }
+    for (const ColmapDatabaseImage& im : out.images)
+      if (im.descriptors.size() != 128 * im.keypoints.size()) db.fail("image_id " + std::to_string(im.id) + " has no descriptors");
   }
   {
     // Every geometry with inliers, watermarks too: COLMAP's mapper takes them all by default.

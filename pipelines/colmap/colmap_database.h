@@ -4,6 +4,7 @@
 // SfM baseline's mapper run on COLMAP's front end (sfm `detector: colmap`), which tells the front
 // end's share of an accuracy gap from the mapper's.
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,7 +17,8 @@ struct ColmapDatabaseImage {
   // In the harness's pixel convention (the centre of the first pixel at (0, 0); COLMAP's is at
   // (0.5, 0.5)).
   std::vector<Eigen::Vector2d> keypoints;
-  std::vector<float> scales;  // the keypoint's scale in pixels (from its affine shape)
+  std::vector<float> scales;              // the keypoint's scale in pixels (from its affine shape)
+  std::vector<std::uint8_t> descriptors;  // 128 a keypoint, as COLMAP stores them; read when asked for
 };
 
 struct ColmapDatabasePair {
@@ -52,6 +54,6 @@ void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in)
 
 // Throws bench::Error naming the file (and the table and row) when it cannot be read or holds a
 // blob whose size does not match its rows and columns, or a match index out of range.
-ColmapDatabase readColmapDatabase(const std::string& path);
+ColmapDatabase readColmapDatabase(const std::string& path, bool descriptors = false);
 
 }  // namespace bench

@@ -113,7 +113,7 @@ ColmapWorkspace prepareColmapWorkspace(const Dataset& data, const RunContext& ct
   return ws;
 }
 
-void runColmapFrontEnd(const ColmapWorkspace& ws, const Dataset& data, const RunContext& ctx, const ColmapOptions& o, PipelineOutput& out) {
+void runColmapExtraction(const ColmapWorkspace& ws, const Dataset& data, const RunContext& ctx, const ColmapOptions& o, PipelineOutput& out) {
   const std::string threads = std::to_string(std::max(1, ctx.threads));
   const std::string seed = std::to_string(ctx.seed);
   char params[256];
@@ -144,6 +144,11 @@ void runColmapFrontEnd(const ColmapWorkspace& ws, const Dataset& data, const Run
                  seed},
                 out);
   ctx.progress(data.frames.size() / 3, data.frames.size());
+}
+
+void runColmapMatching(const ColmapWorkspace& ws, const Dataset& data, const RunContext& ctx, const ColmapOptions& o, PipelineOutput& out) {
+  const std::string threads = std::to_string(std::max(1, ctx.threads));
+  const std::string seed = std::to_string(ctx.seed);
   if (o.matching == "exhaustive") {
     runColmapStep(ws, "matching",
                   {ws.binary, "exhaustive_matcher", "--database_path", ws.database, "--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads",
@@ -231,7 +236,8 @@ void setLargestColmapModel(const ColmapWorkspace& ws, const Dataset& data, Pipel
 template <>
 void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const ColmapWorkspace ws = prepareColmapWorkspace(data, ctx, o_.binary, out);
-  runColmapFrontEnd(ws, data, ctx, o_, out);
+  runColmapExtraction(ws, data, ctx, o_, out);
+  runColmapMatching(ws, data, ctx, o_, out);
   runColmapMapper(ws, ctx, o_.refine_intrinsics, o_.min_model_size, out);
   setLargestColmapModel(ws, data, out);
   ctx.progress(data.frames.size(), data.frames.size());

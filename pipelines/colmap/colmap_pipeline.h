@@ -40,10 +40,11 @@ struct ColmapWorkspace {
   std::map<std::string, std::size_t> frame_of;      // image name -> frame index
 };
 ColmapWorkspace prepareColmapWorkspace(const Dataset& data, const RunContext& ctx, const std::string& binary, PipelineOutput& out);
-// COLMAP's front end: its feature_extractor given the dataset's K (one PINHOLE camera), and its
-// exhaustive or sequential matcher (which verifies each pair's geometry). Stages "extraction"
-// and "matching".
-void runColmapFrontEnd(const ColmapWorkspace& ws, const Dataset& data, const RunContext& ctx, const ColmapOptions& o, PipelineOutput& out);
+// COLMAP's front end: its feature_extractor given the dataset's K (one PINHOLE camera; stage
+// "extraction"), then its exhaustive or sequential matcher, which verifies each pair's geometry
+// (stage "matching").
+void runColmapExtraction(const ColmapWorkspace& ws, const Dataset& data, const RunContext& ctx, const ColmapOptions& o, PipelineOutput& out);
+void runColmapMatching(const ColmapWorkspace& ws, const Dataset& data, const RunContext& ctx, const ColmapOptions& o, PipelineOutput& out);
 // COLMAP's incremental mapper on the workspace's database (stage "mapping"), intrinsics held
 // unless refine_intrinsics.
 void runColmapMapper(const ColmapWorkspace& ws, const RunContext& ctx, bool refine_intrinsics, int min_model_size, PipelineOutput& out);

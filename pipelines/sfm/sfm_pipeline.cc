@@ -47,10 +47,11 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
   static const OptionTable<O> t =
       OptionTable<O>()
           .choice(
-              "detector", [](O& o) -> std::string& { return o.detector; }, {"surf", "sift", "colmap"},
-              "features: the in-house SURF, or OpenCV's SIFT (max_keypoints applies), or COLMAP's whole front end (its SIFT, matching and "
-              "verification, read from its database; max_keypoints, pairs, window and min_inliers apply): experiments that tell the features' "
-              "and the front end's share of the error from the mapper's")
+              "detector", [](O& o) -> std::string& { return o.detector; }, {"surf", "sift", "colmap-features", "colmap"},
+              "features: the in-house SURF; or, as experiments that tell the features' and the front end's share of the error from the "
+              "mapper's: OpenCV's SIFT, COLMAP's SIFT (colmap-features: its keypoints and descriptors, then this matching and "
+              "verification), or COLMAP's whole front end (colmap: its SIFT, matching and verification, read from its database; "
+              "max_keypoints, pairs, window and min_inliers apply)")
           .choice(
               "mapper", [](O& o) -> std::string& { return o.mapper; }, {"bench", "colmap"},
               "the incremental mapper: this baseline's, or COLMAP's (`colmap mapper` on a database of this front end's keypoints and verified "
@@ -226,6 +227,31 @@ void sizeFor(std::size_t n, FrontEnd& fe) {
   fe.colors.resize(n);
 }
 
+// COLMAP's SIFT keypoints and descriptors (its feature_extractor, read from its database), in
+// the form the matcher takes: unit-length float descriptors (COLMAP's are RootSIFT), no
+// Laplacian sign.
+std::vector<SurfFeatures> colmapFeatures(const SfmOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  ColmapOptions co;
+  co.max_features = o.surf.max_keypoints;
+  const ColmapWorkspace ws = prepareColmapWorkspace(data, ctx, co.binary, out);
+  runColmapExtraction(ws, data, ctx, co, out);
+  const ColmapDatabase db = readColmapDatabase(ws.database, true);
+  std::vector<SurfFeatures> feats(data.frames.size());
+  for (const ColmapDatabaseImage& im : db.images) {
+    const auto it = ws.frame_of.find(im.name);
+    if (it == ws.frame_of.end()) throw Error(ws.database + ": image '" + im.name + "' is not a frame of the dataset");
+    SurfFeatures& f = feats[it->second];
+    f.descriptors.create(static_cast<int>(im.keypoints.size()), 128, CV_32F);
+    for (std::size_t k = 0; k < im.keypoints.size(); ++k) {
+      f.keypoints.push_back({static_cast<float>(im.keypoints[k].x()), static_cast<float>(im.keypoints[k].y()), im.scales[k], 0, 0, 0});
+      cv::Mat row = f.descriptors.row(static_cast<int>(k));
+      for (int c = 0; c < 128; ++c) row.at<float>(0, c) = im.descriptors[128 * k + static_cast<std::size_t>(c)];
+      cv::normalize(row, row);
+    }
+  }
+  return feats;
+}
+
 // The baseline's own: SURF (or OpenCV's SIFT), FLANN matching, five-point MSAC verification.
 FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
@@ -236,11 +262,13 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
   // Features (SURF is parallel inside) and each keypoint's colour.
   double t0 = monotonicSeconds();
   std::vector<SurfFeatures> feats(n);
+  if (o.detector == "colmap-features") feats = colmapFeatures(o, data, ctx, out);
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
     cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
-    feats[i] = o.detector == "sift" ? detectSift(gray, so.max_keypoints) : detectSurf(gray, so);
+    if (o.detector == "sift") feats[i] = detectSift(gray, so.max_keypoints);
+    if (o.detector == "surf") feats[i] = detectSurf(gray, so);
     for (const SurfKeypoint& k : feats[i].keypoints) addKeypoint(data, i, color, k.x, k.y, k.scale, fe);
     ctx.progress((i + 1) / 3, n);
   }
@@ -307,7 +335,8 @@ FrontEnd colmapFrontEnd(const SfmOptions& o, const Dataset& data, const RunConte
   co.quadratic_overlap = false;
   co.max_features = o.surf.max_keypoints;
   const ColmapWorkspace run = prepareColmapWorkspace(data, ctx, co.binary, out);
-  runColmapFrontEnd(run, data, ctx, co, out);
+  runColmapExtraction(run, data, ctx, co, out);
+  runColmapMatching(run, data, ctx, co, out);
   const double t0 = monotonicSeconds();
   const ColmapDatabase db = readColmapDatabase(run.database);
   const std::size_t n = data.frames.size();

@@ -1,0 +1,36 @@
+# The courtyard (configs/courtyard.yaml) with the two halves of an SfM swapped between the
+# baseline and COLMAP, to tell which half an accuracy gap is in (#18): the front end (features,
+# matching, verification) and the mapper (registration, triangulation, bundle adjustment).
+#                  front end   mapper
+#   sfm            baseline    baseline
+#   sfm-colmapfront COLMAP     baseline   (detector: colmap: COLMAP's database read by the baseline)
+#   sfm-colmapmapper baseline  COLMAP     (mapper: colmap: a database of the baseline's matches)
+#   colmap         COLMAP      COLMAP
+# scripts/bench-sfm.sh runs it with SETS=courtyard-2x2 (REPEATS=3 for seeds 1-3).
+name: courtyard-2x2
+output: results
+timeout: 3600
+
+datasets:
+  - name: courtyard
+    type: synthetic
+    synthetic: {scene: courtyard, seed: 1}
+
+pipelines:
+  - name: sfm
+    type: sfm
+    params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3, local_ba_iterations: 10}
+  - name: sfm-colmapfront
+    type: sfm
+    params: {detector: colmap, pairs: exhaustive, max_keypoints: 8192, local_ba_iterations: 10}
+  - name: sfm-colmapmapper
+    type: sfm
+    params: {mapper: colmap, pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3}
+  - name: colmap
+    type: colmap
+    params: {matching: exhaustive}
+
+evaluation:
+  alignment: sim3
+  association: evo
+  rpe: {delta: 1, unit: frames}
