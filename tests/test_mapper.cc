@@ -32,6 +32,15 @@ TEST(Tracks, MatchesChainIntoOneTrackPerComponent) {
   EXPECT_EQ(t.trackOf(2, 1), -1);
   EXPECT_EQ(t.features(), 9);
   EXPECT_EQ(t.featureId(2, 1), 7);
+
+  // min_length 3 (COLMAP's tri_ignore_two_view_tracks): the two-view tracks are not tracks.
+  const FeatureTracks three = buildTracks({3, 3, 3}, {pair(0, 1, {{0, 0}, {1, 1}}), pair(1, 2, {{0, 2}, {2, 0}})}, false, 3, 3);
+  ASSERT_EQ(three.tracks.size(), 1u);
+  EXPECT_EQ(three.tracks[0], (std::vector<Feature>{{0, 0}, {1, 0}, {2, 2}}));
+  EXPECT_EQ(three.trackOf(0, 0), 0);
+  EXPECT_EQ(three.trackOf(0, 1), -1);
+  EXPECT_EQ(three.trackOf(1, 2), -1);
+  EXPECT_EQ(buildTracks({3, 3, 3}, {pair(0, 1, {{0, 0}, {1, 1}}), pair(1, 2, {{0, 2}, {2, 0}})}, false, 3, 4).tracks.size(), 0u);
 }
 
 TEST(Tracks, TwoFeaturesOfOneImageDropOrFlagTheComponent) {

@@ -85,6 +85,10 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
               "min_angle_deg", [](O& o) -> double& { return o.mapping.min_angle_deg; }, 0, 180, false, "smallest triangulation angle of a new point",
               "deg")
           .integer(
+              "min_track_length", [](O& o) -> int& { return o.mapping.min_track_length; }, 2, 2147483647,
+              "tracks with fewer features (over all images) are not triangulated (3: what only two images see is left out, as COLMAP's "
+              "triangulator does)")
+          .integer(
               "min_pnp_inliers", [](O& o) -> int& { return o.mapping.min_pnp_inliers; }, 6, 2147483647,
               "an image is registered with at least this many PnP inliers")
           .integer(

@@ -31,7 +31,7 @@ class Mapper {
     rec_.failure.assign(n, "");
     filter_px_ = o.reproj_px;
     for (const auto& k : kps) counts_.push_back(static_cast<int>(k.size()));
-    tracks_ = buildTracks(counts_, pairs, o.resolve_ambiguous, o.ambiguous_max_per_image);
+    tracks_ = buildTracks(counts_, pairs, o.resolve_ambiguous, o.ambiguous_max_per_image, o.min_track_length);
     rec_.ambiguous_tracks = tracks_.ambiguous_components;
     track_points_.assign(tracks_.tracks.size(), {});
   }
@@ -535,6 +535,7 @@ void IncrementalOptions::validate() const {
   if (!(reproj_px > 0)) throw std::invalid_argument("sfm: reproj_px must be positive");
   if (!(final_reproj_px > 0)) throw std::invalid_argument("sfm: final_reproj_px must be positive");
   if (!(min_angle_deg >= 0)) throw std::invalid_argument("sfm: min_angle_deg must be >= 0");
+  if (min_track_length < 2) throw std::invalid_argument("sfm: min_track_length must be at least 2");
   if (min_pnp_inliers < 6) throw std::invalid_argument("sfm: min_pnp_inliers must be at least 6");
   if (global_ba_every < 1) throw std::invalid_argument("sfm: global_ba_every must be at least 1");
   if (local_ba_iterations < 1) throw std::invalid_argument("sfm: local_ba_iterations must be at least 1");

@@ -20,6 +20,7 @@ struct IncrementalOptions {
   double reproj_px = 4.0;        // triangulation, PnP and filtering threshold
   double final_reproj_px = 2.0;  // the last adjustments filter observations at this threshold
   double min_angle_deg = 1.5;    // triangulation angle of a new point
+  int min_track_length = 2;      // tracks of fewer features (in all images) are not triangulated
   int min_pnp_inliers = 20;
   InitialPairOptions init;
   double init_verify_px = 0;         // MSAC threshold of the initial pair's verification (0: a quarter of reproj_px)

@@ -21,7 +21,8 @@ struct UnionFind {
 
 }  // namespace
 
-FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<VerifiedPair>& pairs, bool keep_ambiguous, int max_per_image) {
+FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<VerifiedPair>& pairs, bool keep_ambiguous, int max_per_image,
+                          int min_length) {
   FeatureTracks out;
   const int images = static_cast<int>(keypoints.size());
   out.offset_.assign(keypoints.size() + 1, 0);
@@ -62,7 +63,7 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
   // image is a chain through repeated texture rather than a few tracks joined by one wrong match:
   // too many hypotheses, little to find in it (max_per_image).
   for (auto& t : components) {
-    if (t.size() < 2) continue;
+    if (t.size() < static_cast<std::size_t>(std::max(2, min_length))) continue;
     std::set<int> imgs;
     bool one_per_image = true;
     for (const auto& ob : t) one_per_image = imgs.insert(ob.first).second && one_per_image;

@@ -27,14 +27,17 @@ struct FeatureTracks {
   int features() const { return offset_.back(); }
 
  private:
-  friend FeatureTracks buildTracks(const std::vector<int>&, const std::vector<VerifiedPair>&, bool, int);
+  friend FeatureTracks buildTracks(const std::vector<int>&, const std::vector<VerifiedPair>&, bool, int, int);
   std::vector<int> offset_{0}, track_of_;
 };
 
 // `keypoints[i]`: the number of features of image i. With `keep_ambiguous`, a component with two
 // features of one image is kept (flagged) when it spans at least two images and holds at most
 // `max_per_image` features per image on average — more is a chain through repeated texture, not a
-// few tracks joined by a wrong match. Components of one feature are never tracks.
-FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<VerifiedPair>& pairs, bool keep_ambiguous, int max_per_image = 3);
+// few tracks joined by a wrong match. Components of fewer than `min_length` features (and never of
+// one) are not tracks: 3 leaves out what only two images see, as COLMAP's triangulator does
+// (tri_ignore_two_view_tracks).
+FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<VerifiedPair>& pairs, bool keep_ambiguous, int max_per_image = 3,
+                          int min_length = 2);
 
 }  // namespace bench
