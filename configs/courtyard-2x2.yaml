@@ -6,7 +6,9 @@
 #   sfm-colmapfront COLMAP     baseline   (detector: colmap: COLMAP's database read by the baseline)
 #   sfm-colmapmapper baseline  COLMAP     (mapper: colmap: a database of the baseline's matches)
 #   colmap         COLMAP      COLMAP
-# scripts/bench-sfm.sh runs it with SETS=courtyard-2x2 (REPEATS=3 for seeds 1-3).
+# scripts/bench-sfm.sh runs it with SETS=courtyard-2x2 (REPEATS=3 for seeds 1-3). Measured
+# 2026-12-18 (ATE mm, seeds 1-3): sfm 2.60 ± 0.29, sfm-colmapfront 1.24 ± 0.16, sfm-colmapmapper
+# 2.17 ± 0.21, colmap 0.94 ± 0.06: most of the gap is the front end's (docs/pipelines.md).
 name: courtyard-2x2
 output: results
 timeout: 3600

@@ -66,6 +66,23 @@ PipelineOutput runSfm(const Dataset& data, const nlohmann::json& params, const s
   return out;
 }
 
+// Every stage in `names` is among the run's.
+void expectStages(const PipelineOutput& out, const std::vector<std::string>& names) {
+  std::vector<std::string> stages;
+  for (const auto& st : out.stages) stages.push_back(st.first);
+  for (const std::string& n : names) EXPECT_NE(std::find(stages.begin(), stages.end(), n), stages.end()) << n;
+}
+
+// The error creating an sfm pipeline with `params` gives, or "" when it is created.
+std::string paramsError(const nlohmann::json& params) {
+  try {
+    createPipeline("sfm", Params(params, "pipelines[0].params"));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(SfmGeometry, FivePointMsacRecoversPoseWithOutliers) {
   const Scene s = makeScene(300, 2, 1);
   std::mt19937 rng(2);
@@ -324,10 +341,7 @@ TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
   EXPECT_GT(out.cloud->size(), 1000u);
   EXPECT_TRUE(std::filesystem::exists(d + "/model/images.txt"));
   EXPECT_TRUE(std::filesystem::exists(d + "/model/points3D.txt"));
-  std::vector<std::string> stages;
-  for (const auto& s : out.stages) stages.push_back(s.first);
-  for (const char* s : {"features", "matching", "verification", "mapping", "ba"})
-    EXPECT_NE(std::find(stages.begin(), stages.end(), s), stages.end()) << s;
+  expectStages(out, {"features", "matching", "verification", "mapping", "ba"});
 }
 
 TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
@@ -560,10 +574,7 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   EXPECT_EQ(out.trajectory.size(), 16u);
   const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
   EXPECT_LT(r.ape_translation.rmse, 0.01) << "ATE rmse " << r.ape_translation.rmse;
-  std::vector<std::string> stages;
-  for (const auto& s : out.stages) stages.push_back(s.first);
-  for (const char* s : {"extraction", "matching", "verification", "mapping", "ba"})
-    EXPECT_NE(std::find(stages.begin(), stages.end(), s), stages.end()) << s;
+  expectStages(out, {"extraction", "matching", "verification", "mapping", "ba"});
   const ColmapDatabase db = readColmapDatabase(d + "/work/colmap/database.db");
   EXPECT_EQ(out.extra["pairs_verified"].get<std::size_t>() <= db.pairs.size(), true);
   const ColmapModel m = readColmapModel(d + "/model");
@@ -592,13 +603,10 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   EXPECT_DOUBLE_EQ(feat.extra["keypoints_mean"].get<double>(), static_cast<double>(keypoints) / 16.0);
   EXPECT_TRUE(fdb.pairs.empty());  // COLMAP matched nothing: the matches are the baseline's
   // The baseline's own matching options mean nothing there.
-  try {
-    createPipeline("sfm", Params(nlohmann::json{{"detector", "colmap"}, {"ratio", 0.8}}, "pipelines[0].params"));
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.ratio: ratio is an option of the baseline's own matching"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_NE(paramsError(nlohmann::json{{"detector", "colmap"}, {"ratio", 0.8}})
+                .find("pipelines[0].params.ratio: ratio is an option of the baseline's own matching"),
+            std::string::npos)
+      << paramsError(nlohmann::json{{"detector", "colmap"}, {"ratio", 0.8}});
 }
 
 // The other half: this front end's keypoints and verified matches in COLMAP's mapper, through a
@@ -618,10 +626,7 @@ TEST(SfmPipeline, ColmapsMapperOnItsFrontEnd) {
   const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
   // The loop is about 7 m round; 5.4 cm here (the baseline's own mapper: 10 cm).
   EXPECT_LT(r.ape_translation.rmse, 0.1) << "ATE rmse " << r.ape_translation.rmse;
-  std::vector<std::string> stages;
-  for (const auto& st : out.stages) stages.push_back(st.first);
-  for (const char* st : {"features", "matching", "verification", "database", "mapping", "convert"})
-    EXPECT_NE(std::find(stages.begin(), stages.end(), st), stages.end()) << st;
+  expectStages(out, {"features", "matching", "verification", "database", "mapping", "convert"});
   const ColmapDatabase db = readColmapDatabase(d + "/work/colmap/database.db");
   ASSERT_EQ(db.images.size(), 30u);
   EXPECT_EQ(db.pairs.size(), out.extra["pairs_verified"].get<std::size_t>());
@@ -643,19 +648,12 @@ TEST(SfmPipeline, ColmapsMapperOnItsFrontEnd) {
     }
   }
   EXPECT_GT(checked, 10000u);
-  try {
-    createPipeline("sfm", Params(nlohmann::json{{"mapper", "colmap"}, {"huber_px", 2}}, "pipelines[0].params"));
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.huber_px: huber_px is an option of the baseline's mapper"), std::string::npos)
-        << e.what();
-  }
-  try {
-    createPipeline("sfm", Params(nlohmann::json{{"mapper", "colmap"}, {"detector", "colmap"}}, "pipelines[0].params"));
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("use a pipeline of type colmap"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(paramsError(nlohmann::json{{"mapper", "colmap"}, {"huber_px", 2}})
+                .find("pipelines[0].params.huber_px: huber_px is an option of the baseline's mapper"),
+            std::string::npos)
+      << paramsError(nlohmann::json{{"mapper", "colmap"}, {"huber_px", 2}});
+  EXPECT_NE(paramsError(nlohmann::json{{"mapper", "colmap"}, {"detector", "colmap"}}).find("use a pipeline of type colmap"), std::string::npos)
+      << paramsError(nlohmann::json{{"mapper", "colmap"}, {"detector", "colmap"}});
 }
 
 TEST(SfmPipeline, BadParametersAreNamed) {

@@ -135,41 +135,37 @@ ColmapDatabase readColmapDatabase(const std::string& path, bool descriptors) {
       out.images.push_back(std::move(im));
     }
   }
-  {
-    Statement st(db, "SELECT image_id, rows, cols, data FROM keypoints");
+  // Each row of a per-image table (keypoints, descriptors): its image, rows, columns and blob.
+  auto perImage = [&](const char* table, auto&& read) {
+    Statement st(db, (std::string("SELECT image_id, rows, cols, data FROM ") + table).c_str());
     while (st.step(db)) {
       const long id = sqlite3_column_int64(st.s, 0);
       const long long rows = sqlite3_column_int64(st.s, 1), cols = sqlite3_column_int64(st.s, 2);
-      const std::string where = "keypoints of image_id " + std::to_string(id);
+      const std::string where = std::string(table) + " of image_id " + std::to_string(id);
       const auto it = slot.find(id);
       if (it == slot.end()) db.fail(where + ": no such image");
-      if (rows > 0 && cols != 2 && cols != 4 && cols != 6) db.fail(where + ": " + std::to_string(cols) + " columns (2, 4 or 6 expected)");
-      const std::vector<float> v = blob<float>(db, st, 3, rows, cols, where);
-      ColmapDatabaseImage& im = out.images[it->second];
-      for (long long r = 0; r < rows; ++r) {
-        const float* k = &v[static_cast<std::size_t>(r * cols)];
-        if (!std::isfinite(k[0]) || !std::isfinite(k[1])) db.fail(where + ", row " + std::to_string(r) + ": a coordinate that is not a number");
-        im.keypoints.emplace_back(k[0] - 0.5, k[1] - 0.5);
-        float scale = 1;
-        if (cols == 4) scale = k[2];
-        if (cols == 6) scale = 0.5f * (std::hypot(k[2], k[4]) + std::hypot(k[3], k[5]));  // as FeatureKeypoint::ComputeScale
-        im.scales.push_back(scale);
-      }
+      read(st, out.images[it->second], rows, cols, where);
     }
-  }
+  };
+  perImage("keypoints", [&](const Statement& st, ColmapDatabaseImage& im, long long rows, long long cols, const std::string& where) {
+    if (rows > 0 && cols != 2 && cols != 4 && cols != 6) db.fail(where + ": " + std::to_string(cols) + " columns (2, 4 or 6 expected)");
+    const std::vector<float> v = blob<float>(db, st, 3, rows, cols, where);
+    for (long long r = 0; r < rows; ++r) {
+      const float* k = &v[static_cast<std::size_t>(r * cols)];
+      if (!std::isfinite(k[0]) || !std::isfinite(k[1])) db.fail(where + ", row " + std::to_string(r) + ": a coordinate that is not a number");
+      im.keypoints.emplace_back(k[0] - 0.5, k[1] - 0.5);
+      float scale = 1;
+      if (cols == 4) scale = k[2];
+      if (cols == 6) scale = 0.5f * (std::hypot(k[2], k[4]) + std::hypot(k[3], k[5]));  // as FeatureKeypoint::ComputeScale
+      im.scales.push_back(scale);
+    }
+  });
   if (descriptors) {
-    Statement st(db, "SELECT image_id, rows, cols, data FROM descriptors");
-    while (st.step(db)) {
-      const long id = sqlite3_column_int64(st.s, 0);
-      const long long rows = sqlite3_column_int64(st.s, 1), cols = sqlite3_column_int64(st.s, 2);
-      const std::string where = "descriptors of image_id " + std::to_string(id);
-      const auto it = slot.find(id);
-      if (it == slot.end()) db.fail(where + ": no such image");
-      ColmapDatabaseImage& im = out.images[it->second];
+    perImage("descriptors", [&](const Statement& st, ColmapDatabaseImage& im, long long rows, long long cols, const std::string& where) {
       if (cols != 128 || rows != static_cast<long long>(im.keypoints.size()))
         db.fail(where + ": " + std::to_string(rows) + " x " + std::to_string(cols) + " (" + std::to_string(im.keypoints.size()) + " x 128 expected)");
       im.descriptors = blob<std::uint8_t>(db, st, 3, rows, cols, where);
-    }
+    });
     for (const ColmapDatabaseImage& im : out.images)
       if (im.descriptors.size() != 128 * im.keypoints.size()) db.fail("image_id " + std::to_string(im.id) + " has no descriptors");
   }
