@@ -20,19 +20,21 @@ struct Db {
   sqlite3* db = nullptr;
   std::string path;
   ~Db() { sqlite3_close(db); }
-  [[noreturn]] void fail(const std::string& what) const { throw Error(path + ": " + what + (db ? std::string(": ") + sqlite3_errmsg(db) : "")); }
+  [[noreturn]] void fail(const std::string& what) const { throw Error(path + ": " + what); }
+  // An error SQLite reported, with its message.
+  [[noreturn]] void failSqlite(const std::string& what) const { fail(what + (db ? std::string(": ") + sqlite3_errmsg(db) : "")); }
 };
 
 struct Statement {
   sqlite3_stmt* s = nullptr;
   Statement(const Db& db, const char* sql) {
-    if (sqlite3_prepare_v2(db.db, sql, -1, &s, nullptr) != SQLITE_OK) db.fail(std::string("not a COLMAP database (") + sql + ")");
+    if (sqlite3_prepare_v2(db.db, sql, -1, &s, nullptr) != SQLITE_OK) db.failSqlite(std::string("not a COLMAP database (") + sql + ")");
   }
   ~Statement() { sqlite3_finalize(s); }
   bool step(const Db& db) const {
     const int rc = sqlite3_step(s);
     if (rc == SQLITE_ROW) return true;
-    if (rc != SQLITE_DONE) db.fail("cannot read");
+    if (rc != SQLITE_DONE) db.failSqlite("cannot read");
     return false;
   }
 };
@@ -69,7 +71,7 @@ struct Insert {
     return *this;
   }
   void run(const std::string& what) {
-    if (sqlite3_step(st.s) != SQLITE_DONE) db.fail("cannot write " + what);
+    if (sqlite3_step(st.s) != SQLITE_DONE) db.failSqlite("cannot write " + what);
     sqlite3_reset(st.s);
     sqlite3_clear_bindings(st.s);
   }
@@ -80,8 +82,8 @@ struct Insert {
 void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in) {
   Db db;
   db.path = path;
-  if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) db.fail("cannot open");
-  if (sqlite3_exec(db.db, "BEGIN", nullptr, nullptr, nullptr) != SQLITE_OK) db.fail("cannot write");
+  if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) db.failSqlite("cannot open");
+  if (sqlite3_exec(db.db, "BEGIN", nullptr, nullptr, nullptr) != SQLITE_OK) db.failSqlite("cannot write");
   const std::vector<double> params = {in.fx, in.fy, in.cx + 0.5, in.cy + 0.5};
   constexpr int kPinhole = 1;  // COLMAP's camera model id of PINHOLE
   Insert(db, "INSERT INTO cameras (camera_id, model, width, height, params, prior_focal_length) VALUES (1, ?, ?, ?, ?, 1)")
@@ -115,13 +117,13 @@ void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in)
     // The mapper estimates each pair's geometry again from its inliers; F, E, H are not read.
     geometry.integer(1, pair_id).integer(2, rows).data(3, m).data(4, zero).data(5, zero).data(6, zero).data(7, qvec).data(8, tvec).run(what);
   }
-  if (sqlite3_exec(db.db, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) db.fail("cannot write");
+  if (sqlite3_exec(db.db, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) db.failSqlite("cannot write");
 }
 
 ColmapDatabase readColmapDatabase(const std::string& path, bool descriptors) {
   Db db;
   db.path = path;
-  if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) db.fail("cannot open");
+  if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) db.failSqlite("cannot open");
   ColmapDatabase out;
   std::map<long, std::size_t> slot;
   {

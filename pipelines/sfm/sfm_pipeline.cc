@@ -193,8 +193,8 @@ SfmOptions SfmOptions::parse(Params& p) {
 template <>
 std::string SfmPipeline::unmetRequirement(const Dataset& data) const {
   if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames: the SfM baseline needs at least two images";
-  if (o_.detector == "colmap" && data.perFrameIntrinsics())
-    return "dataset '" + data.name + "' has images with intrinsics of their own; detector: colmap passes one known camera to COLMAP";
+  if ((o_.detector == "colmap" || o_.detector == "colmap-features") && data.perFrameIntrinsics())
+    return "dataset '" + data.name + "' has images with intrinsics of their own; detector: " + o_.detector + " passes one known camera to COLMAP";
   return "";
 }
 
