@@ -28,6 +28,11 @@ pipelines:
   - name: sfm-colmapmapper
     type: sfm
     params: {mapper: colmap, pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3}
+  # COLMAP's keypoints and descriptors with the baseline's matching: the features' share apart from
+  # the matching's (built and tested; not measured on this scene yet).
+  - name: sfm-colmapfeatures
+    type: sfm
+    params: {detector: colmap-features, pairs: exhaustive, max_keypoints: 8192, ratio: 0.75, verify_px: 3.0, local_ba_iterations: 10}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}
