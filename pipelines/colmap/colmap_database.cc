@@ -84,12 +84,12 @@ void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in)
   db.path = path;
   if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) db.failSqlite("cannot open");
   if (sqlite3_exec(db.db, "BEGIN", nullptr, nullptr, nullptr) != SQLITE_OK) db.failSqlite("cannot write");
-  const std::vector<double> params = {in.fx, in.fy, in.cx + 0.5, in.cy + 0.5};
+  const std::vector<double> params = {in.K.fx, in.K.fy, in.K.cx + 0.5, in.K.cy + 0.5};
   constexpr int kPinhole = 1;  // COLMAP's camera model id of PINHOLE
   Insert(db, "INSERT INTO cameras (camera_id, model, width, height, params, prior_focal_length) VALUES (1, ?, ?, ?, ?, 1)")
       .integer(1, kPinhole)
-      .integer(2, in.width)
-      .integer(3, in.height)
+      .integer(2, in.K.width)
+      .integer(3, in.K.height)
       .data(4, params)
       .run("the camera");
   Insert image(db, "INSERT INTO images (image_id, name, camera_id) VALUES (?, ?, 1)");
@@ -106,12 +106,12 @@ void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in)
   Insert geometry(db,
                   "INSERT INTO two_view_geometries (pair_id, rows, cols, data, config, F, E, H, qvec, tvec) VALUES (?, ?, 2, ?, 2, ?, ?, ?, ?, ?)");
   const std::vector<double> zero(9, 0.0), qvec = {1, 0, 0, 0}, tvec = {0, 0, 0};
-  for (const ColmapDatabaseInput::Pair& p : in.pairs) {
+  for (const VerifiedPair& p : in.pairs) {
     if (p.a >= p.b) throw Error(path + ": a pair of images " + std::to_string(p.a) + " and " + std::to_string(p.b) + " out of order");
     const long long pair_id = kMaxNumImages * (p.a + 1) + (p.b + 1);
     std::vector<std::uint32_t> m;
-    for (const auto& [x, y] : p.inliers) m.insert(m.end(), {static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)});
-    const long long rows = static_cast<long long>(p.inliers.size());
+    for (const auto& [x, y] : p.matches) m.insert(m.end(), {static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)});
+    const long long rows = static_cast<long long>(p.matches.size());
     const std::string what = "the matches of images " + std::to_string(p.a) + " and " + std::to_string(p.b);
     matches.integer(1, pair_id).integer(2, rows).data(3, m).run(what);
     // The mapper estimates each pair's geometry again from its inliers; F, E, H are not read.

@@ -9,6 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "src/core/camera.h"
+#include "src/sfm/tracks.h"
+
 namespace bench {
 
 struct ColmapDatabaseImage {
@@ -39,16 +42,11 @@ struct ColmapDatabase {
 // as its matches and as a calibrated two-view geometry. Image ids are positions + 1. Throws
 // bench::Error naming the file when it cannot be written.
 struct ColmapDatabaseInput {
-  int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
+  Intrinsics K;                                         // with its width and height
   std::vector<std::string> names;                       // per image
   std::vector<std::vector<Eigen::Vector2d>> keypoints;  // per image, the harness's convention
   std::vector<std::vector<float>> scales;               // per image and keypoint
-  struct Pair {
-    int a = 0, b = 0;  // positions, a < b
-    std::vector<std::pair<int, int>> inliers;
-  };
-  std::vector<Pair> pairs;
+  std::vector<VerifiedPair> pairs;                      // image positions, a < b
 };
 void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in);
 

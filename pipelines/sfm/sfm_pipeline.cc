@@ -224,6 +224,10 @@ void addKeypoint(const Dataset& data, std::size_t i, const cv::Mat& color, doubl
                                              std::clamp(static_cast<int>(std::lround(x)), 0, color.cols - 1)));
 }
 
+void sortByImages(std::vector<VerifiedPair>& pairs) {
+  std::sort(pairs.begin(), pairs.end(), [](const VerifiedPair& x, const VerifiedPair& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+}
+
 void sizeFor(std::size_t n, FrontEnd& fe) {
   fe.kps.resize(n);
   fe.kps_image.resize(n);
@@ -319,8 +323,7 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
       fe.verified.push_back(std::move(vp));
     }
   });
-  std::sort(fe.verified.begin(), fe.verified.end(),
-            [](const VerifiedPair& x, const VerifiedPair& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  sortByImages(fe.verified);
   out.addStage("verification", monotonicSeconds() - t0);
   ctx.progress(2 * n / 3, n);
 
@@ -364,8 +367,7 @@ FrontEnd colmapFrontEnd(const SfmOptions& o, const Dataset& data, const RunConte
     }
     fe.verified.push_back(std::move(vp));
   }
-  std::sort(fe.verified.begin(), fe.verified.end(),
-            [](const VerifiedPair& x, const VerifiedPair& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  sortByImages(fe.verified);
   fe.pairs_matched = db.matched_pairs;
   out.addStage("verification", monotonicSeconds() - t0);  // reading COLMAP's verified pairs
   return fe;
@@ -378,17 +380,12 @@ void colmapMapper(const SfmOptions& o, const FrontEnd& fe, const Dataset& data, 
   const double t0 = monotonicSeconds();
   runColmapStep(ws, "database", {ws.binary, "database_creator", "--database_path", ws.database}, out);
   ColmapDatabaseInput in;
-  in.width = data.K.width;
-  in.height = data.K.height;
-  in.fx = data.K.fx;
-  in.fy = data.K.fy;
-  in.cx = data.K.cx;
-  in.cy = data.K.cy;
+  in.K = data.K;
   in.names.resize(data.frames.size());
   for (const auto& [name, i] : ws.frame_of) in.names[i] = name;
   in.keypoints = fe.kps;
   in.scales = fe.scales;
-  for (const VerifiedPair& v : fe.verified) in.pairs.push_back({v.a, v.b, v.matches});
+  in.pairs = fe.verified;
   writeColmapDatabase(ws.database, in);
   out.stages.back().second = monotonicSeconds() - t0;  // the "database" stage: created and written
   runColmapMapper(ws, ctx, o.mapping.refine_intrinsics, 3, out);
