@@ -4,23 +4,28 @@
 #include <cstdint>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
+#include "src/core/enum_names.h"
 #include "src/util/parallel.h"
 
 namespace bench {
 
+namespace {
+const EnumName<C2MSign> kSigns[] = {{C2MSign::PseudoNormal, "pseudonormal"}, {C2MSign::Face, "face"}};
+}  // namespace
+
 C2MSign parseC2MSign(const std::string& s) {
-  if (s == "pseudonormal") return C2MSign::PseudoNormal;
-  if (s == "face") return C2MSign::Face;
+  if (const std::optional<C2MSign> v = enumValue(kSigns, s)) return *v;
   throw std::invalid_argument(
       "the sign must be pseudonormal (the side of the surface, right at edges and corners) or face (the nearest "
       "triangle's normal, as CloudCompare), not '" +
       s + "'");
 }
 
-const char* toString(C2MSign s) { return s == C2MSign::Face ? "face" : "pseudonormal"; }
+const char* toString(C2MSign s) { return enumName(kSigns, s); }
 
 void C2MOptions::validate() const {
   if (!(max_distance > 0)) throw std::invalid_argument("c2m: max_distance must be positive");

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
+#include "src/core/enum_names.h"
 #include "src/core/orientation.h"
 
 namespace bench {
@@ -65,35 +67,23 @@ void EvalOptions::validate() const {
         "(whose rotation is already a robust mean)");
 }
 
-const char* toString(Alignment a) {
-  switch (a) {
-    case Alignment::Sim3:
-      return "sim3";
-    case Alignment::Se3:
-      return "se3";
-    case Alignment::None:
-      return "none";
-    case Alignment::PosYaw:
-      return "posyaw";
-    case Alignment::PosYawScale:
-      return "posyaw_scale";
-  }
-  return "?";
-}
-const char* toString(AssociationMode m) {
-  switch (m) {
-    case AssociationMode::Evo:
-      return "evo";
-    case AssociationMode::Tum:
-      return "tum";
-    case AssociationMode::Index:
-      return "index";
-  }
-  return "?";
-}
+namespace {
+const EnumName<Alignment> kAlignments[] = {{Alignment::Sim3, "sim3"},
+                                           {Alignment::Se3, "se3"},
+                                           {Alignment::None, "none"},
+                                           {Alignment::PosYaw, "posyaw"},
+                                           {Alignment::PosYawScale, "posyaw_scale"}};
+const EnumName<AssociationMode> kAssociations[] = {{AssociationMode::Evo, "evo"}, {AssociationMode::Tum, "tum"}, {AssociationMode::Index, "index"}};
+const EnumName<RotationFit> kRotationFits[] = {{RotationFit::Positions, "positions"}, {RotationFit::Orientations, "orientations"}};
+const EnumName<RotationOffset> kRotationOffsets[] = {{RotationOffset::None, "none"}, {RotationOffset::Estimate, "estimate"}};
+
+}  // namespace
+
+const char* toString(Alignment a) { return enumName(kAlignments, a); }
+const char* toString(AssociationMode m) { return enumName(kAssociations, m); }
 const char* toString(DeltaUnit u) { return u == DeltaUnit::Frames ? "frames" : "m"; }
-const char* toString(RotationFit f) { return f == RotationFit::Positions ? "positions" : "orientations"; }
-const char* toString(RotationOffset o) { return o == RotationOffset::None ? "none" : "estimate"; }
+const char* toString(RotationFit f) { return enumName(kRotationFits, f); }
+const char* toString(RotationOffset o) { return enumName(kRotationOffsets, o); }
 void parseTimeOffset(const std::string& s, EvalOptions& o) {
   if (s == "none") {
     o.time_offset = EvalOptions::TimeOffset::None;
@@ -118,31 +108,10 @@ std::string timeOffsetText(const EvalOptions& o) {
   std::snprintf(b, sizeof b, "%.17g", o.time_offset_s);
   return b;
 }
-RotationFit parseRotationFit(const std::string& s) {
-  if (s == "positions") return RotationFit::Positions;
-  if (s == "orientations") return RotationFit::Orientations;
-  throw std::invalid_argument("align_rotation must be positions or orientations, not '" + s + "'");
-}
-RotationOffset parseRotationOffset(const std::string& s) {
-  if (s == "none") return RotationOffset::None;
-  if (s == "estimate") return RotationOffset::Estimate;
-  throw std::invalid_argument("rotation_offset must be none or estimate, not '" + s + "'");
-}
-
-Alignment parseAlignment(const std::string& s) {
-  if (s == "sim3") return Alignment::Sim3;
-  if (s == "se3") return Alignment::Se3;
-  if (s == "none") return Alignment::None;
-  if (s == "posyaw") return Alignment::PosYaw;
-  if (s == "posyaw_scale") return Alignment::PosYawScale;
-  throw std::invalid_argument("alignment must be sim3, se3, none, posyaw or posyaw_scale, not '" + s + "'");
-}
-AssociationMode parseAssociation(const std::string& s) {
-  if (s == "evo") return AssociationMode::Evo;
-  if (s == "tum") return AssociationMode::Tum;
-  if (s == "index") return AssociationMode::Index;
-  throw std::invalid_argument("association must be evo, tum or index, not '" + s + "'");
-}
+RotationFit parseRotationFit(const std::string& s) { return parseEnum(kRotationFits, s, "align_rotation"); }
+RotationOffset parseRotationOffset(const std::string& s) { return parseEnum(kRotationOffsets, s, "rotation_offset"); }
+Alignment parseAlignment(const std::string& s) { return parseEnum(kAlignments, s, "alignment"); }
+AssociationMode parseAssociation(const std::string& s) { return parseEnum(kAssociations, s, "association"); }
 DeltaUnit parseDeltaUnit(const std::string& s) {
   if (s == "frames" || s == "f") return DeltaUnit::Frames;
   if (s == "m" || s == "meters" || s == "metres") return DeltaUnit::Meters;

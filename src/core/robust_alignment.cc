@@ -6,9 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "src/core/enum_names.h"
+
 namespace bench {
 namespace {
 constexpr double kMadToSigma = 1.4826;
+const EnumName<RobustMethod> kRobustMethods[] = {{RobustMethod::None, "none"}, {RobustMethod::Ransac, "ransac"}, {RobustMethod::Huber, "huber"}};
 
 std::vector<double> residuals(const Sim3& T, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y) {
   std::vector<double> r(static_cast<std::size_t>(x.cols()));
@@ -28,23 +31,8 @@ Sim3 fitOn(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const std::vect
 }
 }  // namespace
 
-const char* toString(RobustMethod m) {
-  switch (m) {
-    case RobustMethod::None:
-      return "none";
-    case RobustMethod::Ransac:
-      return "ransac";
-    case RobustMethod::Huber:
-      return "huber";
-  }
-  return "?";
-}
-RobustMethod parseRobustMethod(const std::string& s) {
-  if (s == "none") return RobustMethod::None;
-  if (s == "ransac") return RobustMethod::Ransac;
-  if (s == "huber") return RobustMethod::Huber;
-  throw std::invalid_argument("alignment_robust must be none, ransac or huber, not '" + s + "'");
-}
+const char* toString(RobustMethod m) { return enumName(kRobustMethods, m); }
+RobustMethod parseRobustMethod(const std::string& s) { return parseEnum(kRobustMethods, s, "alignment_robust"); }
 
 Sim3 weightedUmeyama(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const std::vector<double>& w, bool with_scale) {
   if (x.cols() != y.cols() || static_cast<std::size_t>(x.cols()) != w.size()) throw std::invalid_argument("umeyama: point sets differ in size");

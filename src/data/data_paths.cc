@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "src/core/enum_names.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
@@ -60,17 +61,9 @@ long long treeBytes(const std::string& dir) {
 }
 
 const char* toString(DataState s) {
-  switch (s) {
-    case DataState::Missing:
-      return "missing";
-    case DataState::Partial:
-      return "partial";
-    case DataState::Fetched:
-      return "fetched";
-    case DataState::Mirror:
-      return "mirror";
-  }
-  return "?";
+  static const EnumName<DataState> names[] = {
+      {DataState::Missing, "missing"}, {DataState::Partial, "partial"}, {DataState::Fetched, "fetched"}, {DataState::Mirror, "mirror"}};
+  return enumName(names, s);
 }
 
 DataStore DataStore::fromEnvironment() {

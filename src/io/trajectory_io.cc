@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -14,6 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "src/core/enum_names.h"
 #include "src/io/atomic_file.h"
 #include "src/io/colmap_model.h"
 #include "src/io/nvm.h"
@@ -109,12 +111,10 @@ void check(const Trajectory& t, const std::vector<long>& lines, const std::strin
 }  // namespace
 
 TrajectoryFormat parseTrajectoryFormat(const std::string& s) {
-  if (s == "auto") return TrajectoryFormat::Auto;
-  if (s == "tum") return TrajectoryFormat::Tum;
-  if (s == "kitti") return TrajectoryFormat::Kitti;
-  if (s == "euroc") return TrajectoryFormat::Euroc;
-  if (s == "colmap") return TrajectoryFormat::Colmap;
-  if (s == "nvm") return TrajectoryFormat::Nvm;
+  static const EnumName<TrajectoryFormat> names[] = {{TrajectoryFormat::Auto, "auto"},     {TrajectoryFormat::Tum, "tum"},
+                                                     {TrajectoryFormat::Kitti, "kitti"},   {TrajectoryFormat::Euroc, "euroc"},
+                                                     {TrajectoryFormat::Colmap, "colmap"}, {TrajectoryFormat::Nvm, "nvm"}};
+  if (const std::optional<TrajectoryFormat> f = enumValue(names, s)) return *f;
   throw Error("unknown trajectory format '" + s + "' (tum, kitti, euroc, colmap, nvm)");
 }
 

@@ -1,42 +1,26 @@
 #include "src/tracker/model_aided.h"
 
 #include <chrono>
+#include <optional>
 
+#include "src/core/enum_names.h"
 #include "src/util/error.h"
 
 namespace bench {
 namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+const EnumName<TrackMode> kModes[] = {{TrackMode::ModelOnly, "model-only"}, {TrackMode::VoOnly, "vo-only"}, {TrackMode::ModelVo, "model+vo"}};
+const EnumName<TrackStatus> kStatuses[] = {{TrackStatus::Model, "model-tracked"}, {TrackStatus::Aided, "aided"}, {TrackStatus::Lost, "lost"}};
 }  // namespace
 
 TrackMode parseTrackMode(const std::string& s) {
-  if (s == "model-only") return TrackMode::ModelOnly;
-  if (s == "vo-only") return TrackMode::VoOnly;
-  if (s == "model+vo") return TrackMode::ModelVo;
-  throw Error("unknown tracking mode '" + s + "' (model-only, vo-only, model+vo)");
+  if (const std::optional<TrackMode> m = enumValue(kModes, s)) return *m;
+  throw Error("unknown tracking mode '" + s + "' (" + enumNamesText(kModes, ", ") + ")");
 }
 
-std::string toString(TrackMode m) {
-  switch (m) {
-    case TrackMode::ModelOnly:
-      return "model-only";
-    case TrackMode::VoOnly:
-      return "vo-only";
-    default:
-      return "model+vo";
-  }
-}
-
-std::string toString(TrackStatus s) {
-  switch (s) {
-    case TrackStatus::Model:
-      return "model-tracked";
-    case TrackStatus::Aided:
-      return "aided";
-    default:
-      return "lost";
-  }
-}
+std::string toString(TrackMode m) { return enumName(kModes, m); }
+std::string toString(TrackStatus s) { return enumName(kStatuses, s); }
 
 void LossThresholds::validate() const {
   if (!(max_projection_error_deg > 0 && max_projection_error_deg <= 90)) throw Error("max_projection_error_deg: must be in (0, 90]");
