@@ -53,42 +53,32 @@ std::size_t sizeOf(PlyType t) {
   }
 }
 
+// The value of type V at b (unaligned; the file is little-endian, as this machine).
+template <class V>
+double load(const unsigned char* b) {
+  V v;
+  std::memcpy(&v, b, sizeof v);
+  return static_cast<double>(v);
+}
+
 inline double decodeAs(const unsigned char* b, PlyType t) {
   switch (t) {
-    case PlyType::Float32: {
-      float v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
-    case PlyType::Float64: {
-      double v;
-      std::memcpy(&v, b, 8);
-      return v;
-    }
+    case PlyType::Float32:
+      return load<float>(b);
+    case PlyType::Float64:
+      return load<double>(b);
     case PlyType::UInt8:
       return b[0];
     case PlyType::Int8:
-      return static_cast<double>(static_cast<std::int8_t>(b[0]));
-    case PlyType::Int16: {
-      std::int16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
-    case PlyType::UInt16: {
-      std::uint16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
-    case PlyType::Int32: {
-      std::int32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
-    case PlyType::UInt32: {
-      std::uint32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return load<std::int8_t>(b);
+    case PlyType::Int16:
+      return load<std::int16_t>(b);
+    case PlyType::UInt16:
+      return load<std::uint16_t>(b);
+    case PlyType::Int32:
+      return load<std::int32_t>(b);
+    case PlyType::UInt32:
+      return load<std::uint32_t>(b);
     default:
       return 0;
   }

@@ -1,5 +1,6 @@
 #include "src/runner/slurm_accounting.h"
 
+#include <map>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -119,25 +120,16 @@ bool slurmStateActive(const std::string& s) {
 bool slurmStateFinished(const std::string& s) { return !s.empty() && !slurmStateActive(s); }
 
 std::string describeSlurmEnd(const SlurmTaskState& t) {
-  std::string why;
-  if (t.state == "TIMEOUT")
-    why = "the task ran into its time limit";
-  else if (t.state == "OUT_OF_MEMORY")
-    why = "the task ran out of its memory allocation";
-  else if (t.state == "NODE_FAIL")
-    why = "its node failed";
-  else if (t.state == "CANCELLED")
-    why = "the task was cancelled";
-  else if (t.state == "PREEMPTED")
-    why = "the task was preempted";
-  else if (t.state == "BOOT_FAIL")
-    why = "its node failed to boot";
-  else if (t.state == "DEADLINE")
-    why = "the task missed its deadline";
-  else if (t.state == "FAILED")
-    why = "the task failed";
-  else
-    why = "the task ended";
+  static const std::map<std::string, std::string> whys = {{"TIMEOUT", "the task ran into its time limit"},
+                                                          {"OUT_OF_MEMORY", "the task ran out of its memory allocation"},
+                                                          {"NODE_FAIL", "its node failed"},
+                                                          {"CANCELLED", "the task was cancelled"},
+                                                          {"PREEMPTED", "the task was preempted"},
+                                                          {"BOOT_FAIL", "its node failed to boot"},
+                                                          {"DEADLINE", "the task missed its deadline"},
+                                                          {"FAILED", "the task failed"}};
+  const auto w = whys.find(t.state);
+  const std::string why = w != whys.end() ? w->second : "the task ended";
   std::string s = "SLURM " + t.state + ": " + why;
   std::vector<std::string> details;
   if (!t.reason.empty() && t.reason != "None") details.push_back("reason " + t.reason);
