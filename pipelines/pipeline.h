@@ -49,17 +49,28 @@ class Pipeline {
   virtual nlohmann::json toolVersions() const { return nlohmann::json::object(); }
 };
 
-// Every pipeline is this class for its options struct (parsed by the struct's table): a pipeline's
-// header names it (`using SfmPipeline = PipelineOf<SfmOptions>;`) and declares the members it
-// defines in its .cc (`template <> void SfmPipeline::run(...);`): run always, unmetRequirement
-// and toolVersions when it has requirements or drives an external tool.
+// A pipeline's defaults: no requirement of the data, no external tool.
+template <class Options>
+std::string unmetRequirementOf(const Options&, const Dataset&) {
+  return "";
+}
+template <class Options>
+nlohmann::json toolVersionsOf(const Options&) {
+  return nlohmann::json::object();
+}
+
+// Every pipeline is this class for its options struct (parsed by the struct's table). A pipeline's
+// header declares, next to the struct, the functions its .cc defines for it: always
+// `void runPipeline(const SfmOptions&, const Dataset&, const RunContext&, PipelineOutput&)`, and
+// `unmetRequirementOf(const SfmOptions&, const Dataset&)` and `toolVersionsOf(const SfmOptions&)`
+// when it has requirements or drives an external tool (the templates above otherwise).
 template <class Options>
 class PipelineOf final : public Pipeline {
  public:
   explicit PipelineOf(Options o) : o_(std::move(o)) {}
-  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override;
-  std::string unmetRequirement(const Dataset& data) const override { return Pipeline::unmetRequirement(data); }
-  nlohmann::json toolVersions() const override { return Pipeline::toolVersions(); }
+  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override { runPipeline(o_, data, ctx, out); }
+  std::string unmetRequirement(const Dataset& data) const override { return unmetRequirementOf(o_, data); }
+  nlohmann::json toolVersions() const override { return toolVersionsOf(o_); }
 
  private:
   Options o_;

@@ -13,17 +13,17 @@ namespace bench {
 std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params) {
   std::unique_ptr<Pipeline> p;
   if (type == "colmap")
-    p = std::make_unique<ColmapPipeline>(ColmapOptions::parse(params));
+    p = std::make_unique<PipelineOf<ColmapOptions>>(ColmapOptions::parse(params));
   else if (type == "sfm")
-    p = std::make_unique<SfmPipeline>(SfmOptions::parse(params));
+    p = std::make_unique<PipelineOf<SfmOptions>>(SfmOptions::parse(params));
   else if (type == "rgbd")
-    p = std::make_unique<RgbdPipeline>(RgbdOptions::parse(params));
+    p = std::make_unique<PipelineOf<RgbdOptions>>(RgbdOptions::parse(params));
   else if (type == "tracker")
-    p = std::make_unique<TrackerPipeline>(TrackerOptions::parse(params));
+    p = std::make_unique<PipelineOf<TrackerOptions>>(TrackerOptions::parse(params));
   else if (type == "external")
-    p = std::make_unique<ExternalPipeline>(ExternalOptions::parse(params));
+    p = std::make_unique<PipelineOf<ExternalOptions>>(ExternalOptions::parse(params));
   else if (type == "vsfm")
-    p = std::make_unique<VsfmPipeline>(VsfmOptions::parse(params));
+    p = std::make_unique<PipelineOf<VsfmOptions>>(VsfmOptions::parse(params));
   else
     throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
   params.finish();

@@ -27,30 +27,19 @@ SyntheticOptions SyntheticOptions::defaultsFor(const std::string& scene) {
 
 const OptionTable<SyntheticOptions>& SyntheticOptions::table() {
   using O = SyntheticOptions;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   static const OptionTable<O> t =
       OptionTable<O>()
-          .choice(
-              "scene", [](O& o) -> std::string& { return o.scene; }, {"corridor", "courtyard"},
-              "corridor: a walk down a corridor with doors (RGB-D, door model); courtyard: one loop inside a yard of windowed facades "
-              "(30 views of 1920x1280 by default)")
-          .integer(
-              "frames", [](O& o) -> int& { return o.frames; }, 2, 100000, "images rendered along the scene's camera path")
-          .integer(
-              "width", [](O& o) -> int& { return o.width; }, 32, 8192, "image width", "px")
-          .integer(
-              "height", [](O& o) -> int& { return o.height; }, 32, 8192, "image height", "px")
-          .number(
-              "fps", [](O& o) -> double& { return o.fps; }, 0, kInf, true, "frame rate of the time stamps", "Hz")
-          .number(
-              "focal", [](O& o) -> double& { return o.focal; }, 0, kInf, true, "focal length for a 640-pixel-wide image (scaled with width)", "px")
-          .whole(
-              "seed", [](O& o) -> unsigned& { return o.seed; }, "the scene's materials and layout, and the noise")
-          .number(
-              "image_noise", [](O& o) -> double& { return o.image_noise; }, 0, kInf, false, "Gaussian image noise (sigma)", "grey levels")
-          .number(
-              "depth_noise", [](O& o) -> double& { return o.depth_noise; }, 0, kInf, false,
-              "Gaussian depth noise at 1 m (sigma; grows with depth squared)", "m");
+          .choice("scene", &O::scene, {"corridor", "courtyard"},
+                  "corridor: a walk down a corridor with doors (RGB-D, door model); courtyard: one loop inside a yard of windowed facades "
+                  "(30 views of 1920x1280 by default)")
+          .integer("frames", &O::frames, 2, 100000, "images rendered along the scene's camera path")
+          .integer("width", &O::width, 32, 8192, "image width", "px")
+          .integer("height", &O::height, 32, 8192, "image height", "px")
+          .number("fps", &O::fps, 0, kInf, true, "frame rate of the time stamps", "Hz")
+          .number("focal", &O::focal, 0, kInf, true, "focal length for a 640-pixel-wide image (scaled with width)", "px")
+          .whole("seed", &O::seed, "the scene's materials and layout, and the noise")
+          .number("image_noise", &O::image_noise, 0, kInf, false, "Gaussian image noise (sigma)", "grey levels")
+          .number("depth_noise", &O::depth_noise, 0, kInf, false, "Gaussian depth noise at 1 m (sigma; grows with depth squared)", "m");
   return t;
 }
 

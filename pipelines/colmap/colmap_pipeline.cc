@@ -27,33 +27,19 @@ const OptionTable<ColmapOptions>& ColmapOptions::table() {
   using O = ColmapOptions;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .text(
-              "binary", [](O& o) -> std::string& { return o.binary; }, "the colmap executable (a name on PATH or a path)")
-          .choice(
-              "matching", [](O& o) -> std::string& { return o.matching; }, {"exhaustive", "sequential"},
-              "COLMAP's exhaustive_matcher or sequential_matcher")
-          .integer(
-              "overlap", [](O& o) -> int& { return o.overlap; }, 1, 2147483647, "sequential matching: following images matched with each")
-          .boolean(
-              "quadratic_overlap", [](O& o) -> bool& { return o.quadratic_overlap; }, "sequential matching: also the images 2^k ahead")
-          .integer(
-              "max_image_size", [](O& o) -> int& { return o.max_image_size; }, 100, 2147483647,
-              "SIFT extraction: images are downscaled to at most this size", "px")
-          .integer(
-              "max_features", [](O& o) -> int& { return o.max_features; }, 100, 2147483647, "SIFT extraction: features per image")
-          .boolean(
-              "refine_intrinsics", [](O& o) -> bool& { return o.refine_intrinsics; },
-              "let the mapper refine focal length and principal point (off: the dataset's calibration is kept)")
-          .integer(
-              "min_model_size", [](O& o) -> int& { return o.min_model_size; }, 2, 2147483647, "the mapper's smallest model (registered images)");
+          .text("binary", &O::binary, "the colmap executable (a name on PATH or a path)")
+          .choice("matching", &O::matching, {"exhaustive", "sequential"}, "COLMAP's exhaustive_matcher or sequential_matcher")
+          .integer("overlap", &O::overlap, 1, kNoMax, "sequential matching: following images matched with each")
+          .boolean("quadratic_overlap", &O::quadratic_overlap, "sequential matching: also the images 2^k ahead")
+          .integer("max_image_size", &O::max_image_size, 100, kNoMax, "SIFT extraction: images are downscaled to at most this size", "px")
+          .integer("max_features", &O::max_features, 100, kNoMax, "SIFT extraction: features per image")
+          .boolean("refine_intrinsics", &O::refine_intrinsics,
+                   "let the mapper refine focal length and principal point (off: the dataset's calibration is kept)")
+          .integer("min_model_size", &O::min_model_size, 2, kNoMax, "the mapper's smallest model (registered images)");
   return t;
 }
 
-ColmapOptions ColmapOptions::parse(Params& p) {
-  ColmapOptions o;
-  table().read(p, o);
-  return o;
-}
+ColmapOptions ColmapOptions::parse(Params& p) { return table().parsed(p); }
 
 std::string colmapVersion(const std::string& binary) {
   const std::string out = captureCommand({binary, "-h"}, 4096);
@@ -62,13 +48,9 @@ std::string colmapVersion(const std::string& binary) {
   return "";
 }
 
-template <>
-nlohmann::json ColmapPipeline::toolVersions() const {
-  return {{"colmap", colmapVersion(o_.binary)}};
-}
+nlohmann::json toolVersionsOf(const ColmapOptions& opts) { return {{"colmap", colmapVersion(opts.binary)}}; }
 
-template <>
-std::string ColmapPipeline::unmetRequirement(const Dataset& data) const {
+std::string unmetRequirementOf(const ColmapOptions& opts, const Dataset& data) {
   if (data.perFrameIntrinsics())
     return "dataset '" + data.name +
            "' has images with intrinsics of their own; the colmap pipeline passes one known camera to COLMAP "
@@ -233,12 +215,11 @@ void setLargestColmapModel(const ColmapWorkspace& ws, const Dataset& data, Pipel
   if (!std::getenv("BENCH_KEEP_WORK")) fs::remove_all(ws.images);
 }
 
-template <>
-void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  const ColmapWorkspace ws = prepareColmapWorkspace(data, ctx, o_.binary, out);
-  runColmapExtraction(ws, data, ctx, o_, out);
-  runColmapMatching(ws, data, ctx, o_, out);
-  runColmapMapper(ws, ctx, o_.refine_intrinsics, o_.min_model_size, out);
+void runPipeline(const ColmapOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const ColmapWorkspace ws = prepareColmapWorkspace(data, ctx, opts.binary, out);
+  runColmapExtraction(ws, data, ctx, opts, out);
+  runColmapMatching(ws, data, ctx, opts, out);
+  runColmapMapper(ws, ctx, opts.refine_intrinsics, opts.min_model_size, out);
   setLargestColmapModel(ws, data, out);
   ctx.progress(data.frames.size(), data.frames.size());
 }

@@ -24,13 +24,9 @@ struct ColmapOptions {
   static ColmapOptions parse(Params& p);
 };
 
-using ColmapPipeline = PipelineOf<ColmapOptions>;
-template <>
-void ColmapPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-template <>
-std::string ColmapPipeline::unmetRequirement(const Dataset& data) const;
-template <>
-nlohmann::json ColmapPipeline::toolVersions() const;
+void runPipeline(const ColmapOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+std::string unmetRequirementOf(const ColmapOptions& opts, const Dataset& data);
+nlohmann::json toolVersionsOf(const ColmapOptions& opts);
 
 // A COLMAP workspace in ctx.work_dir/work/colmap: the frames as images COLMAP reads (named by
 // position: 000000.png, ...), its database and log files. Stage "prepare". Throws bench::Error

@@ -10,78 +10,70 @@
 
 namespace bench {
 
+namespace {
+// The rows of the odometry's and the fusion's parts, in the order of the pipeline's table.
+OptionTable<MotionOptions> motionTable() {
+  using M = MotionOptions;
+  return OptionTable<M>()
+      .number("pnp_px", &M::pnp_px, 0, kInf, true, "PnP RANSAC inlier threshold", "px")
+      .integer("min_inliers", &M::min_inliers, 6, kNoMax, "a frame's motion needs at least this many PnP inliers");
+}
+OptionTable<DepthLiftOptions> liftTable() {
+  using L = DepthLiftOptions;
+  return OptionTable<L>()
+      .number("min_depth", &L::min_depth, 0, kInf, false, "depth below this is not used (below max_depth)", "m")
+      .number("max_depth", &L::max_depth, 0, kInf, true, "depth beyond this is not used", "m")
+      .boolean("bilinear_depth", &L::bilinear, "interpolate depth at a keypoint from its four pixels when they agree");
+}
+OptionTable<KeyframeBaOptions> keyframeBaTable() {
+  using B = KeyframeBaOptions;
+  return OptionTable<B>()
+      .number("depth_sigma", &B::depth_sigma, 0, kInf, false, "keyframe_ba: depth noise at 1 m, growing with depth squared (0: no depth residuals)",
+              "m")
+      .number("pixel_sigma", &B::pixel_sigma, 0, kInf, true, "keyframe_ba: keypoint localisation error", "px")
+      .number("ba_huber", &B::huber, 0, kInf, true, "keyframe_ba: Huber scale of the residuals, in sigmas")
+      .number("ba_max_initial_px", &B::max_initial_px, 0, kInf, true,
+              "keyframe_ba: the first adjustment leaves out observations this far from their landmark's projection (or 3x the median error, if more)",
+              "px")
+      .number("ba_max_px", &B::max_px, 0, kInf, true, "keyframe_ba: the second adjustment leaves out observations this far after the first", "px")
+      .number("ba_max_depth_sigmas", &B::max_depth_sigmas, 0, kInf, true,
+              "keyframe_ba: the second adjustment leaves out depth readings this many sigmas from their landmark after the first")
+      .integer("ba_iterations", &B::iterations, 1, kNoMax, "keyframe_ba: at most this many solver iterations");
+}
+OptionTable<RgbdOdometryOptions> odometryTable() {
+  using D = RgbdOdometryOptions;
+  return OptionTable<D>()
+      .part(&D::motion, motionTable())
+      .part(&D::lift, liftTable())
+      .integer("loop_k", &D::loop_k, 0, kNoMax, "previous keyframes each new keyframe is matched with")
+      .integer("random_loops", &D::random_loops, 0, kNoMax, "extra random earlier keyframes each new keyframe is matched with")
+      .number("keyframe_translation", &D::keyframe_translation, 0, kInf, false, "a new keyframe after this much translation", "m")
+      .number("keyframe_rotation_deg", &D::keyframe_rotation_deg, 0, 360, false, "a new keyframe after this much rotation", "deg")
+      .integer("keyframe_max_gap", &D::keyframe_max_gap, 1, kNoMax, "a new keyframe after at most this many frames")
+      .integer("optimise_every", &D::optimise_every, 0, kNoMax, "new keyframes between pose-graph optimisations (0: only at the end)")
+      .boolean("keyframe_ba", &D::keyframe_ba, "after the last frame: bundle adjustment of the keyframes, reprojection plus depth residuals")
+      .part(&D::ba, keyframeBaTable());
+}
+OptionTable<FusionOptions> fusionTable() {
+  using F = FusionOptions;
+  return OptionTable<F>()
+      .number("voxel", &F::voxel, 0, kInf, true, "voxel size of the fused cloud", "m")
+      .integer("pixel_step", &F::pixel_step, 1, kNoMax, "fusion: every n-th pixel of a keyframe's depth", "px")
+      .boolean("outlier_removal", &F::outlier_removal, "fusion: statistical outlier removal of the fused cloud");
+}
+}  // namespace
+
 const OptionTable<RgbdOptions>& RgbdOptions::table() {
   using O = RgbdOptions;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  constexpr int kMax = 2147483647;
   static const OptionTable<O> t =
       OptionTable<O>()
           .include(SurfOptions::table(), std::function<SurfOptions&(O&)>([](O& o) -> SurfOptions& { return o.odometry.surf; }),
                    {"hessian_threshold", "max_keypoints", "octaves", "init_step", "upright"})
           .include(MatchOptions::table(), std::function<MatchOptions&(O&)>([](O& o) -> MatchOptions& { return o.odometry.motion.match; }), {"ratio"})
-          .choice(
-              "matcher", [](O& o) -> std::string& { return o.matcher; }, {"brute", "flann"}, "exact nearest neighbours (brute) or FLANN's kd-trees")
-          .number(
-              "pnp_px", [](O& o) -> double& { return o.odometry.motion.pnp_px; }, 0, kInf, true, "PnP RANSAC inlier threshold", "px")
-          .integer(
-              "min_inliers", [](O& o) -> int& { return o.odometry.motion.min_inliers; }, 6, kMax,
-              "a frame's motion needs at least this many PnP inliers")
-          .number(
-              "min_depth", [](O& o) -> double& { return o.odometry.lift.min_depth; }, 0, kInf, false,
-              "depth below this is not used (below max_depth)", "m")
-          .number(
-              "max_depth", [](O& o) -> double& { return o.odometry.lift.max_depth; }, 0, kInf, true, "depth beyond this is not used", "m")
-          .boolean(
-              "bilinear_depth", [](O& o) -> bool& { return o.odometry.lift.bilinear; },
-              "interpolate depth at a keypoint from its four pixels when they agree")
-          .integer(
-              "loop_k", [](O& o) -> int& { return o.odometry.loop_k; }, 0, kMax, "previous keyframes each new keyframe is matched with")
-          .integer(
-              "random_loops", [](O& o) -> int& { return o.odometry.random_loops; }, 0, kMax,
-              "extra random earlier keyframes each new keyframe is matched with")
-          .number(
-              "keyframe_translation", [](O& o) -> double& { return o.odometry.keyframe_translation; }, 0, kInf, false,
-              "a new keyframe after this much translation", "m")
-          .number(
-              "keyframe_rotation_deg", [](O& o) -> double& { return o.odometry.keyframe_rotation_deg; }, 0, 360, false,
-              "a new keyframe after this much rotation", "deg")
-          .integer(
-              "keyframe_max_gap", [](O& o) -> int& { return o.odometry.keyframe_max_gap; }, 1, kMax, "a new keyframe after at most this many frames")
-          .integer(
-              "optimise_every", [](O& o) -> int& { return o.odometry.optimise_every; }, 0, kMax,
-              "new keyframes between pose-graph optimisations (0: only at the end)")
-          .boolean(
-              "keyframe_ba", [](O& o) -> bool& { return o.odometry.keyframe_ba; },
-              "after the last frame: bundle adjustment of the keyframes, reprojection plus depth residuals")
-          .number(
-              "depth_sigma", [](O& o) -> double& { return o.odometry.ba.depth_sigma; }, 0, kInf, false,
-              "keyframe_ba: depth noise at 1 m, growing with depth squared (0: no depth residuals)", "m")
-          .number(
-              "pixel_sigma", [](O& o) -> double& { return o.odometry.ba.pixel_sigma; }, 0, kInf, true, "keyframe_ba: keypoint localisation error",
-              "px")
-          .number(
-              "ba_huber", [](O& o) -> double& { return o.odometry.ba.huber; }, 0, kInf, true, "keyframe_ba: Huber scale of the residuals, in sigmas")
-          .number(
-              "ba_max_initial_px", [](O& o) -> double& { return o.odometry.ba.max_initial_px; }, 0, kInf, true,
-              "keyframe_ba: the first adjustment leaves out observations this far from their landmark's projection (or 3x the median error, if more)",
-              "px")
-          .number(
-              "ba_max_px", [](O& o) -> double& { return o.odometry.ba.max_px; }, 0, kInf, true,
-              "keyframe_ba: the second adjustment leaves out observations this far after the first", "px")
-          .number(
-              "ba_max_depth_sigmas", [](O& o) -> double& { return o.odometry.ba.max_depth_sigmas; }, 0, kInf, true,
-              "keyframe_ba: the second adjustment leaves out depth readings this many sigmas from their landmark after the first")
-          .integer(
-              "ba_iterations", [](O& o) -> int& { return o.odometry.ba.iterations; }, 1, kMax, "keyframe_ba: at most this many solver iterations")
-          .number(
-              "voxel", [](O& o) -> double& { return o.fusion.voxel; }, 0, kInf, true, "voxel size of the fused cloud", "m")
-          .integer(
-              "pixel_step", [](O& o) -> int& { return o.fusion.pixel_step; }, 1, kMax, "fusion: every n-th pixel of a keyframe's depth", "px")
-          .boolean(
-              "outlier_removal", [](O& o) -> bool& { return o.fusion.outlier_removal; }, "fusion: statistical outlier removal of the fused cloud")
-          .number(
-              "map_max_depth", [](O& o) -> double& { return o.map_max_depth; }, 0, kInf, false,
-              "fusion: depth beyond this is not fused (0: max_depth, at most 6 m)", "m");
+          .choice("matcher", &O::matcher, {"brute", "flann"}, "exact nearest neighbours (brute) or FLANN's kd-trees")
+          .part(&O::odometry, odometryTable())
+          .part(&O::fusion, fusionTable())
+          .number("map_max_depth", &O::map_max_depth, 0, kInf, false, "fusion: depth beyond this is not fused (0: max_depth, at most 6 m)", "m");
   return t;
 }
 
@@ -101,18 +93,16 @@ RgbdOptions RgbdOptions::parse(Params& p) {
   return o;
 }
 
-template <>
-std::string RgbdPipeline::unmetRequirement(const Dataset& data) const {
+std::string unmetRequirementOf(const RgbdOptions& opts, const Dataset& data) {
   if (!data.hasDepth()) return "dataset '" + data.name + "' has no depth: the rgbd pipeline needs colour and depth frames";
   if (data.perFrameIntrinsics())
     return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
   return "";
 }
 
-template <>
-void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const Intrinsics K = data.K;
-  RgbdOdometryOptions oo = o_.odometry;
+  RgbdOdometryOptions oo = opts.odometry;
   oo.surf.threads = 1;
   oo.graph.threads = ctx.threads;
   RgbdOdometry odo(K, oo, ctx.seed);
@@ -155,7 +145,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
     const FrameRecord& r = odo.track(data.frames[i].stamp, cur.frame);
     if (r.keyframe) {
       t0 = monotonicSeconds();
-      samples.push_back(sampleKeyframe(color, depth, K, o_.fusion));
+      samples.push_back(sampleKeyframe(color, depth, K, opts.fusion));
       sample_frame.push_back(i);
       sample_s += monotonicSeconds() - t0;
     }
@@ -167,7 +157,7 @@ void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   double t0 = monotonicSeconds();
   std::vector<Pose> kf_poses;
   for (std::size_t f : sample_frame) kf_poses.push_back(odo.frames()[f].world_from_cam);
-  out.cloud = fuseMap(samples, kf_poses, o_.fusion);
+  out.cloud = fuseMap(samples, kf_poses, opts.fusion);
   const double fusion_s = monotonicSeconds() - t0 + sample_s;
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     const FrameRecord& r = odo.frames()[i];

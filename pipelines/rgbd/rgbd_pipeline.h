@@ -17,10 +17,7 @@ struct RgbdOptions {
   static RgbdOptions parse(Params& p);
 };
 
-using RgbdPipeline = PipelineOf<RgbdOptions>;
-template <>
-void RgbdPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-template <>
-std::string RgbdPipeline::unmetRequirement(const Dataset& data) const;
+void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+std::string unmetRequirementOf(const RgbdOptions& opts, const Dataset& data);
 
 }  // namespace bench

@@ -41,124 +41,84 @@ SfmOptions SfmOptions::defaults() {
   return o;
 }
 
+namespace {
+// The mapper's options (SfmOptions::mapping), in the order of the pipeline's table.
+OptionTable<IncrementalOptions> mappingTable() {
+  using M = IncrementalOptions;
+  return OptionTable<M>()
+      .number("reproj_px", &M::reproj_px, 0, kInf, true, "triangulation, PnP and filtering threshold of the reprojection error", "px")
+      .number("final_reproj_px", &M::final_reproj_px, 0, kInf, true, "the last adjustments filter observations at this reprojection error", "px")
+      .number("min_angle_deg", &M::min_angle_deg, 0, 180, false, "smallest triangulation angle of a new point", "deg")
+      .integer("min_track_length", &M::min_track_length, 2, kNoMax,
+               "tracks with fewer features (over all images) are not triangulated (3: what only two images see is left out, as COLMAP's "
+               "triangulator does)")
+      .integer("min_pnp_inliers", &M::min_pnp_inliers, 6, kNoMax, "an image is registered with at least this many PnP inliers")
+      .integer("global_ba_every", &M::global_ba_every, 1, kNoMax, "images registered between global bundle adjustments")
+      .integer("local_ba_neighbours", &M::local_ba_neighbours, 0, kNoMax, "images adjusted with each newly registered one (local bundle adjustment)")
+      .integer("local_ba_iterations", &M::local_ba_iterations, 1, kNoMax, "Levenberg-Marquardt iterations of a local adjustment")
+      .number("huber_px", &M::huber_px, 0, kInf, true, "bundle adjustment: scale of the Huber loss (residuals above it count linearly)", "px")
+      .boolean("refine_intrinsics", &M::refine_intrinsics, "adjust the focal length and principal point in bundle adjustment")
+      .boolean("scale_weighting", &M::scale_weighting, "weight observations by 1 / (keypoint scale / 1.2) in bundle adjustment")
+      .boolean("complete_tracks", &M::complete_tracks, "after each global adjustment, add back the track observations that fit their point")
+      .boolean("continue_tracks", &M::continue_tracks,
+               "after each global adjustment, look for each point in the registered images that lack it: an unmatched keypoint near its "
+               "projection with a close descriptor becomes an observation")
+      .number("continue_max_distance", &M::continue_max_distance, 0, 2, true, "continue_tracks: the largest descriptor distance accepted")
+      .boolean("resolve_ambiguous", &M::resolve_ambiguous,
+               "keep a match component with two features of one image and split it by geometry into points, instead of dropping it")
+      .integer("ambiguous_max_per_image", &M::ambiguous_max_per_image, 1, kNoMax,
+               "resolve_ambiguous: a component with more features per image than this (on average) is a chain through repeated texture: dropped")
+      .integer("ambiguous_hypotheses", &M::ambiguous_hypotheses, 1, kNoMax,
+               "resolve_ambiguous: two-view hypotheses drawn for each point of a component")
+      .number("continue_ratio", &M::continue_ratio, 0, 1, true,
+              "continue_tracks: the closest candidate's descriptor distance at most this share of the next closest's")
+      .integer(
+          "init_candidates", [](M& m) -> int& { return m.init.candidates; }, 1, kNoMax,
+          "initial pair: verified pairs tried at most, most matches first")
+      .integer(
+          "init_min_matches", [](M& m) -> int& { return m.init.min_matches; }, 0, kNoMax,
+          "initial pair: pairs with fewer verified matches are not tried")
+      .integer(
+          "init_min_inliers", [](M& m) -> int& { return m.init.min_inliers; }, 5, kNoMax,
+          "initial pair: inliers of its essential matrix, verified again at init_verify_px")
+      .number("init_verify_px", &M::init_verify_px, 0, kInf, false,
+              "initial pair: MSAC threshold of the second verification (0: a quarter of reproj_px)", "px")
+      .number(
+          "init_max_homography_ratio", [](M& m) -> double& { return m.init.max_homography_ratio; }, 0, kInf, true,
+          "initial pair: refused when a homography explains more than this share of the essential matrix's inliers (planar, or little "
+          "baseline)")
+      .integer(
+          "init_min_points", [](M& m) -> int& { return m.init.min_points; }, 1, kNoMax, "initial pair: points it must triangulate")
+      .integer("next_min_correspondences", &M::next_min_correspondences, 1, kNoMax,
+               "an image is tried for registration when it sees at least this many triangulated tracks")
+      .integer("pnp_iterations", &M::pnp_iterations, 1, kNoMax, "registration: RANSAC iterations of PnP")
+      .number("pnp_confidence", &M::pnp_confidence, 0, 1, true, "registration: RANSAC confidence of PnP")
+      .integer("global_ba_iterations", &M::global_ba_iterations, 1, kNoMax, "Levenberg-Marquardt iterations of a global adjustment");
+}
+}  // namespace
+
 const OptionTable<SfmOptions>& SfmOptions::table() {
   using O = SfmOptions;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   static const OptionTable<O> t =
       OptionTable<O>()
-          .choice(
-              "detector", [](O& o) -> std::string& { return o.detector; }, {"surf", "sift", "colmap-features", "colmap"},
-              "features: the in-house SURF; or, as experiments that tell the features' and the front end's share of the error from the "
-              "mapper's: OpenCV's SIFT, COLMAP's SIFT (colmap-features: its keypoints and descriptors, then this matching and "
-              "verification), or COLMAP's whole front end (colmap: its SIFT, matching and verification, read from its database; "
-              "max_keypoints, pairs, window and min_inliers apply)")
-          .choice(
-              "mapper", [](O& o) -> std::string& { return o.mapper; }, {"bench", "colmap"},
-              "the incremental mapper: this baseline's, or COLMAP's (`colmap mapper` on a database of this front end's keypoints and verified "
-              "matches; of the mapper's options only refine_intrinsics applies): an experiment, the mapper's share of the error")
-          .include(SurfOptions::table(), std::function<SurfOptions&(O&)>([](O& o) -> SurfOptions& { return o.surf; }),
-                   {"hessian_threshold", "max_keypoints", "octaves", "extended", "upright", "refine_location"})
-          .include(MatchOptions::table(), std::function<MatchOptions&(O&)>([](O& o) -> MatchOptions& { return o.match; }),
-                   {"ratio", "mutual", "laplacian_gating", "trees", "checks"})
-          .choice(
-              "pairs", [](O& o) -> std::string& { return o.pairs; }, {"auto", "exhaustive", "sequential"},
-              "image pairs matched: all, or each with its next `window` (auto: exhaustive up to `exhaustive_max` images)")
-          .integer(
-              "window", [](O& o) -> int& { return o.window; }, 1, 2147483647, "sequential: following images each image is matched with")
-          .integer(
-              "retrieval", [](O& o) -> int& { return o.retrieval; }, 0, 2147483647,
-              "sequential: extra pairs per image chosen by descriptor statistics (loops)")
-          .integer(
-              "exhaustive_max", [](O& o) -> int& { return o.exhaustive_max; }, 0, 2147483647, "auto: exhaustive matching up to this many images")
-          .number(
-              "verify_px", [](O& o) -> double& { return o.verify_px; }, 0, kInf, true,
-              "MSAC inlier threshold of the essential matrix in verification", "px")
-          .integer(
-              "min_inliers", [](O& o) -> int& { return o.min_inliers; }, 8, 2147483647, "a pair with fewer verified matches is dropped")
-          .number(
-              "reproj_px", [](O& o) -> double& { return o.mapping.reproj_px; }, 0, kInf, true,
-              "triangulation, PnP and filtering threshold of the reprojection error", "px")
-          .number(
-              "final_reproj_px", [](O& o) -> double& { return o.mapping.final_reproj_px; }, 0, kInf, true,
-              "the last adjustments filter observations at this reprojection error", "px")
-          .number(
-              "min_angle_deg", [](O& o) -> double& { return o.mapping.min_angle_deg; }, 0, 180, false, "smallest triangulation angle of a new point",
-              "deg")
-          .integer(
-              "min_track_length", [](O& o) -> int& { return o.mapping.min_track_length; }, 2, 2147483647,
-              "tracks with fewer features (over all images) are not triangulated (3: what only two images see is left out, as COLMAP's "
-              "triangulator does)")
-          .integer(
-              "min_pnp_inliers", [](O& o) -> int& { return o.mapping.min_pnp_inliers; }, 6, 2147483647,
-              "an image is registered with at least this many PnP inliers")
-          .integer(
-              "global_ba_every", [](O& o) -> int& { return o.mapping.global_ba_every; }, 1, 2147483647,
-              "images registered between global bundle adjustments")
-          .integer(
-              "local_ba_neighbours", [](O& o) -> int& { return o.mapping.local_ba_neighbours; }, 0, 2147483647,
-              "images adjusted with each newly registered one (local bundle adjustment)")
-          .integer(
-              "local_ba_iterations", [](O& o) -> int& { return o.mapping.local_ba_iterations; }, 1, 2147483647,
-              "Levenberg-Marquardt iterations of a local adjustment")
-          .number(
-              "huber_px", [](O& o) -> double& { return o.mapping.huber_px; }, 0, kInf, true,
-              "bundle adjustment: scale of the Huber loss (residuals above it count linearly)", "px")
-          .boolean(
-              "refine_intrinsics", [](O& o) -> bool& { return o.mapping.refine_intrinsics; },
-              "adjust the focal length and principal point in bundle adjustment")
-          .boolean(
-              "scale_weighting", [](O& o) -> bool& { return o.mapping.scale_weighting; },
-              "weight observations by 1 / (keypoint scale / 1.2) in bundle adjustment")
-          .boolean(
-              "complete_tracks", [](O& o) -> bool& { return o.mapping.complete_tracks; },
-              "after each global adjustment, add back the track observations that fit their point")
-          .boolean(
-              "continue_tracks", [](O& o) -> bool& { return o.mapping.continue_tracks; },
-              "after each global adjustment, look for each point in the registered images that lack it: an unmatched keypoint near its "
-              "projection with a close descriptor becomes an observation")
-          .number(
-              "continue_max_distance", [](O& o) -> double& { return o.mapping.continue_max_distance; }, 0, 2, true,
-              "continue_tracks: the largest descriptor distance accepted")
-          .boolean(
-              "resolve_ambiguous", [](O& o) -> bool& { return o.mapping.resolve_ambiguous; },
-              "keep a match component with two features of one image and split it by geometry into points, instead of dropping it")
-          .integer(
-              "ambiguous_max_per_image", [](O& o) -> int& { return o.mapping.ambiguous_max_per_image; }, 1, 2147483647,
-              "resolve_ambiguous: a component with more features per image than this (on average) is a chain through repeated texture: dropped")
-          .integer(
-              "ambiguous_hypotheses", [](O& o) -> int& { return o.mapping.ambiguous_hypotheses; }, 1, 2147483647,
-              "resolve_ambiguous: two-view hypotheses drawn for each point of a component")
-          .number(
-              "continue_ratio", [](O& o) -> double& { return o.mapping.continue_ratio; }, 0, 1, true,
-              "continue_tracks: the closest candidate's descriptor distance at most this share of the next closest's")
-          .integer(
-              "init_candidates", [](O& o) -> int& { return o.mapping.init.candidates; }, 1, 2147483647,
-              "initial pair: verified pairs tried at most, most matches first")
-          .integer(
-              "init_min_matches", [](O& o) -> int& { return o.mapping.init.min_matches; }, 0, 2147483647,
-              "initial pair: pairs with fewer verified matches are not tried")
-          .integer(
-              "init_min_inliers", [](O& o) -> int& { return o.mapping.init.min_inliers; }, 5, 2147483647,
-              "initial pair: inliers of its essential matrix, verified again at init_verify_px")
-          .number(
-              "init_verify_px", [](O& o) -> double& { return o.mapping.init_verify_px; }, 0, kInf, false,
-              "initial pair: MSAC threshold of the second verification (0: a quarter of reproj_px)", "px")
-          .number(
-              "init_max_homography_ratio", [](O& o) -> double& { return o.mapping.init.max_homography_ratio; }, 0, kInf, true,
-              "initial pair: refused when a homography explains more than this share of the essential matrix's inliers (planar, or little "
-              "baseline)")
-          .integer(
-              "init_min_points", [](O& o) -> int& { return o.mapping.init.min_points; }, 1, 2147483647, "initial pair: points it must triangulate")
-          .integer(
-              "next_min_correspondences", [](O& o) -> int& { return o.mapping.next_min_correspondences; }, 1, 2147483647,
-              "an image is tried for registration when it sees at least this many triangulated tracks")
-          .integer(
-              "pnp_iterations", [](O& o) -> int& { return o.mapping.pnp_iterations; }, 1, 2147483647, "registration: RANSAC iterations of PnP")
-          .number(
-              "pnp_confidence", [](O& o) -> double& { return o.mapping.pnp_confidence; }, 0, 1, true, "registration: RANSAC confidence of PnP")
-          .integer(
-              "global_ba_iterations", [](O& o) -> int& { return o.mapping.global_ba_iterations; }, 1, 2147483647,
-              "Levenberg-Marquardt iterations of a global adjustment");
+          .choice("detector", &O::detector, {"surf", "sift", "colmap-features", "colmap"},
+                  "features: the in-house SURF; or, as experiments that tell the features' and the front end's share of the error from the "
+                  "mapper's: OpenCV's SIFT, COLMAP's SIFT (colmap-features: its keypoints and descriptors, then this matching and "
+                  "verification), or COLMAP's whole front end (colmap: its SIFT, matching and verification, read from its database; "
+                  "max_keypoints, pairs, window and min_inliers apply)")
+          .choice("mapper", &O::mapper, {"bench", "colmap"},
+                  "the incremental mapper: this baseline's, or COLMAP's (`colmap mapper` on a database of this front end's keypoints and verified "
+                  "matches; of the mapper's options only refine_intrinsics applies): an experiment, the mapper's share of the error")
+          .include(SurfOptions::table(), &O::surf, {"hessian_threshold", "max_keypoints", "octaves", "extended", "upright", "refine_location"})
+          .include(MatchOptions::table(), &O::match, {"ratio", "mutual", "laplacian_gating", "trees", "checks"})
+          .choice("pairs", &O::pairs, {"auto", "exhaustive", "sequential"},
+                  "image pairs matched: all, or each with its next `window` (auto: exhaustive up to `exhaustive_max` images)")
+          .integer("window", &O::window, 1, kNoMax, "sequential: following images each image is matched with")
+          .integer("retrieval", &O::retrieval, 0, kNoMax, "sequential: extra pairs per image chosen by descriptor statistics (loops)")
+          .integer("exhaustive_max", &O::exhaustive_max, 0, kNoMax, "auto: exhaustive matching up to this many images")
+          .number("verify_px", &O::verify_px, 0, kInf, true, "MSAC inlier threshold of the essential matrix in verification", "px")
+          .integer("min_inliers", &O::min_inliers, 8, kNoMax, "a pair with fewer verified matches is dropped")
+          .part(&O::mapping, mappingTable());
   return t;
 }
 
@@ -190,11 +150,10 @@ SfmOptions SfmOptions::parse(Params& p) {
   return o;
 }
 
-template <>
-std::string SfmPipeline::unmetRequirement(const Dataset& data) const {
+std::string unmetRequirementOf(const SfmOptions& opts, const Dataset& data) {
   if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames: the SfM baseline needs at least two images";
-  if ((o_.detector == "colmap" || o_.detector == "colmap-features") && data.perFrameIntrinsics())
-    return "dataset '" + data.name + "' has images with intrinsics of their own; detector: " + o_.detector + " passes one known camera to COLMAP";
+  if ((opts.detector == "colmap" || opts.detector == "colmap-features") && data.perFrameIntrinsics())
+    return "dataset '" + data.name + "' has images with intrinsics of their own; detector: " + opts.detector + " passes one known camera to COLMAP";
   return "";
 }
 
@@ -394,12 +353,11 @@ void colmapMapper(const SfmOptions& o, const FrontEnd& fe, const Dataset& data, 
 
 }  // namespace
 
-template <>
-void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
-  const FrontEnd fe = o_.detector == "colmap" ? colmapFrontEnd(o_, data, ctx, out) : ownFrontEnd(o_, data, ctx, out);
-  if (o_.mapper == "colmap") {
-    colmapMapper(o_, fe, data, ctx, out);
+  const FrontEnd fe = opts.detector == "colmap" ? colmapFrontEnd(opts, data, ctx, out) : ownFrontEnd(opts, data, ctx, out);
+  if (opts.mapper == "colmap") {
+    colmapMapper(opts, fe, data, ctx, out);
     out.extra["pairs_matched"] = fe.pairs_matched;
     out.extra["pairs_verified"] = fe.verified.size();
     ctx.progress(n, n);
@@ -414,7 +372,7 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   for (const auto& stage : out.stages) before_mapping += stage.second;
 
   // Incremental mapping with bundle adjustment.
-  IncrementalOptions mo = o_.mapping;
+  IncrementalOptions mo = opts.mapping;
   mo.threads = ctx.threads;
   mo.seed = ctx.seed;
   std::size_t best_pair = 0;
@@ -490,8 +448,8 @@ void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput
   out.extra["retriangulated_tracks"] = rec.retriangulated;
   out.extra["completed_observations"] = rec.completed;
   out.extra["ambiguous_tracks"] = rec.ambiguous_tracks;
-  if (o_.mapping.continue_tracks) out.extra["continued_observations"] = rec.continued;
-  if (o_.mapping.resolve_ambiguous) out.extra["resolved_points"] = rec.resolved_points;
+  if (opts.mapping.continue_tracks) out.extra["continued_observations"] = rec.continued;
+  if (opts.mapping.resolve_ambiguous) out.extra["resolved_points"] = rec.resolved_points;
   // Cumulative time per registered camera (the comparison paper's Figure 17), from the run's start.
   nlohmann::json reg = nlohmann::json::array();
   for (double t : rec.registration_s) reg.push_back(before_mapping + t);

@@ -34,10 +34,7 @@ struct SfmOptions {
   static SfmOptions parse(Params& p);
 };
 
-using SfmPipeline = PipelineOf<SfmOptions>;
-template <>
-void SfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-template <>
-std::string SfmPipeline::unmetRequirement(const Dataset& data) const;
+void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+std::string unmetRequirementOf(const SfmOptions& opts, const Dataset& data);
 
 }  // namespace bench

@@ -16,74 +16,56 @@
 namespace bench {
 namespace fs = std::filesystem;
 
-const OptionTable<TrackerOptions>& TrackerOptions::table() {
+namespace {
+// The rows of the model tracker's and the loss test's options, in the order of the pipeline's table.
+OptionTable<ModelTrackerOptions> modelTrackerTable() {
+  using T = ModelTrackerOptions;
+  return OptionTable<T>()
+      .text("xml", &T::xml, "a ViSP tracker settings file, read after the options below")
+      .integer("me_mask_size", &T::me_mask_size, 3, kNoMax, "moving edges: mask size", "px")
+      .integer("me_mask_number", &T::me_mask_number, 1, kNoMax, "moving edges: mask orientations")
+      .integer("me_range", &T::me_range, 1, kNoMax, "moving edges: search range along the normal", "px")
+      .integer("me_sample_step", &T::me_sample_step, 1, kNoMax, "moving edges: sampling step along an edge", "px")
+      .number("me_threshold", &T::me_threshold, 0, kInf, false, "moving edges: likelihood threshold")
+      .integer("klt_max_features", &T::klt_max_features, 1, kNoMax, "KLT: points tracked")
+      .integer("depth_step", &T::depth_step, 1, kNoMax, "dense depth: sampling step", "px")
+      .number("near", &T::near, 0, kInf, true, "near clipping distance (below far)", "m")
+      .number("far", &T::far, 0, kInf, true, "far clipping distance", "m")
+      .boolean("fov_clipping", &T::fov_clipping, "clip the model to the field of view")
+      .boolean("scanline", &T::scanline, "scan-line visibility of the model's faces")
+      .number("angle_appear", &T::angle_appear_deg, 0, 90, true, "a face appears below this angle to the view (at most angle_disappear)", "deg")
+      .number("angle_disappear", &T::angle_disappear_deg, 0, 90, true, "a face disappears beyond this angle to the view", "deg");
+}
+OptionTable<LossThresholds> lossTable() {
+  using L = LossThresholds;
+  return OptionTable<L>()
+      .number("max_projection_error", &L::max_projection_error_deg, 0, 90, true, "the model is lost above this ViSP projection error", "deg")
+      .integer("min_features", &L::min_features, 0, kNoMax, "the model is lost with fewer valid features")
+      .number("max_residual", &L::max_residual, 0, kInf, false, "the model is lost above this rms residual of its pose (0: not checked)")
+      .number("max_jump", &L::max_jump_m, 0, kInf, false, "the model is lost when its pose jumps farther from the odometry's (0: not checked)", "m");
+}
+OptionTable<TrackerOptions> trackerTable() {
   using O = TrackerOptions;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  constexpr int kMax = 2147483647;
-  static const OptionTable<O> t =
-      OptionTable<O>()
-          .choice(
-              "mode", [](O& o) -> std::string& { return o.mode_name; }, {"model-only", "vo-only", "model+vo"},
+  return OptionTable<O>()
+      .choice("mode", &O::mode_name, {"model-only", "vo-only", "model+vo"},
               "the model tracker alone, the RGB-D odometry alone, or the tracker aided by the odometry")
-          .text(
-              "model", [](O& o) -> std::string& { return o.model; }, "CAO/WRL model (relative: to the dataset's folder); empty: the dataset's")
-          .choice(
-              "features", [](O& o) -> std::string& { return o.features; }, {"edge", "edge+klt", "edge+depth", "edge+klt+depth", "klt", "depth"},
+      .text("model", &O::model, "CAO/WRL model (relative: to the dataset's folder); empty: the dataset's")
+      .choice("features", &O::features, {"edge", "edge+klt", "edge+depth", "edge+klt+depth", "klt", "depth"},
               "what ViSP's model-based tracker follows: moving edges, KLT points, dense depth")
-          .text(
-              "xml", [](O& o) -> std::string& { return o.tracker.xml; }, "a ViSP tracker settings file, read after the options below")
-          .integer(
-              "me_mask_size", [](O& o) -> int& { return o.tracker.me_mask_size; }, 3, kMax, "moving edges: mask size", "px")
-          .integer(
-              "me_mask_number", [](O& o) -> int& { return o.tracker.me_mask_number; }, 1, kMax, "moving edges: mask orientations")
-          .integer(
-              "me_range", [](O& o) -> int& { return o.tracker.me_range; }, 1, kMax, "moving edges: search range along the normal", "px")
-          .integer(
-              "me_sample_step", [](O& o) -> int& { return o.tracker.me_sample_step; }, 1, kMax, "moving edges: sampling step along an edge", "px")
-          .number(
-              "me_threshold", [](O& o) -> double& { return o.tracker.me_threshold; }, 0, kInf, false, "moving edges: likelihood threshold")
-          .integer(
-              "klt_max_features", [](O& o) -> int& { return o.tracker.klt_max_features; }, 1, kMax, "KLT: points tracked")
-          .integer(
-              "depth_step", [](O& o) -> int& { return o.tracker.depth_step; }, 1, kMax, "dense depth: sampling step", "px")
-          .number(
-              "near", [](O& o) -> double& { return o.tracker.near; }, 0, kInf, true, "near clipping distance (below far)", "m")
-          .number(
-              "far", [](O& o) -> double& { return o.tracker.far; }, 0, kInf, true, "far clipping distance", "m")
-          .boolean(
-              "fov_clipping", [](O& o) -> bool& { return o.tracker.fov_clipping; }, "clip the model to the field of view")
-          .boolean(
-              "scanline", [](O& o) -> bool& { return o.tracker.scanline; }, "scan-line visibility of the model's faces")
-          .number(
-              "angle_appear", [](O& o) -> double& { return o.tracker.angle_appear_deg; }, 0, 90, true,
-              "a face appears below this angle to the view (at most angle_disappear)", "deg")
-          .number(
-              "angle_disappear", [](O& o) -> double& { return o.tracker.angle_disappear_deg; }, 0, 90, true,
-              "a face disappears beyond this angle to the view", "deg")
-          .number(
-              "max_projection_error", [](O& o) -> double& { return o.loss.max_projection_error_deg; }, 0, 90, true,
-              "the model is lost above this ViSP projection error", "deg")
-          .integer(
-              "min_features", [](O& o) -> int& { return o.loss.min_features; }, 0, kMax, "the model is lost with fewer valid features")
-          .number(
-              "max_residual", [](O& o) -> double& { return o.loss.max_residual; }, 0, kInf, false,
-              "the model is lost above this rms residual of its pose (0: not checked)")
-          .number(
-              "max_jump", [](O& o) -> double& { return o.loss.max_jump_m; }, 0, kInf, false,
-              "the model is lost when its pose jumps farther from the odometry's (0: not checked)", "m")
-          .choice(
-              "init", [](O& o) -> std::string& { return o.init; }, {"groundtruth", "pose", "pose_file", "points"},
+      .part(&O::tracker, modelTrackerTable())
+      .part(&O::loss, lossTable())
+      .choice("init", &O::init, {"groundtruth", "pose", "pose_file", "points"},
               "the first pose: the ground truth's, a given pose, ViSP's MODEL.0.pos, or 2D-3D points")
-          .text(
-              "init_pose", [](O& o) -> std::string& { return o.init_pose; }, "init: pose: \"tx ty tz qx qy qz qw\", camera to world")
-          .text(
-              "init_pose_file", [](O& o) -> std::string& { return o.init_pose_file; }, "init: pose_file: ViSP MODEL.0.pos (cMo)")
-          .text(
-              "init_points", [](O& o) -> std::string& { return o.init_points; }, "init: points: ViSP MODEL.init (3D points)")
-          .text(
-              "init_pixels", [](O& o) -> std::string& { return o.init_pixels; }, "init: points: their pixels in the first image (u v a line)")
-          .integer(
-              "map_every", [](O& o) -> int& { return o.map_every; }, 1, kMax, "model-only: every n-th frame with depth goes into the map");
+      .text("init_pose", &O::init_pose, "init: pose: \"tx ty tz qx qy qz qw\", camera to world")
+      .text("init_pose_file", &O::init_pose_file, "init: pose_file: ViSP MODEL.0.pos (cMo)")
+      .text("init_points", &O::init_points, "init: points: ViSP MODEL.init (3D points)")
+      .text("init_pixels", &O::init_pixels, "init: points: their pixels in the first image (u v a line)")
+      .integer("map_every", &O::map_every, 1, kNoMax, "model-only: every n-th frame with depth goes into the map");
+}
+}  // namespace
+
+const OptionTable<TrackerOptions>& TrackerOptions::table() {
+  static const OptionTable<TrackerOptions> t = trackerTable();
   return t;
 }
 
@@ -109,10 +91,7 @@ TrackerOptions TrackerOptions::parse(Params& p) {
   return o;
 }
 
-template <>
-nlohmann::json TrackerPipeline::toolVersions() const {
-  return {{"visp", vispVersion()}};
-}
+nlohmann::json toolVersionsOf(const TrackerOptions& opts) { return {{"visp", vispVersion()}}; }
 
 namespace {
 
@@ -146,45 +125,43 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const Intrinsics&
 
 }  // namespace
 
-template <>
-std::string TrackerPipeline::unmetRequirement(const Dataset& data) const {
+std::string unmetRequirementOf(const TrackerOptions& opts, const Dataset& data) {
   if (data.frames.empty()) return "dataset '" + data.name + "' has no frames";
-  const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
+  const bool use_model = opts.mode != TrackMode::VoOnly, use_vo = opts.mode != TrackMode::ModelOnly;
   if (use_vo && !data.hasDepth())
-    return "the " + toString(o_.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)";
+    return "the " + toString(opts.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)";
   if (data.perFrameIntrinsics())
     return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
-  const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
+  const std::string model_file = resolve(opts.model.empty() ? data.model : opts.model, data);
   if (use_model && model_file.empty())
     return "dataset '" + data.name + "' has no 3D model for the tracker: set the dataset's `model` or the pipeline's `model`";
   if (use_model && !fs::exists(model_file)) return model_file + ": model file not found";
   return "";
 }
 
-template <>
-void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  const bool use_model = o_.mode != TrackMode::VoOnly, use_vo = o_.mode != TrackMode::ModelOnly;
+void runPipeline(const TrackerOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const bool use_model = opts.mode != TrackMode::VoOnly, use_vo = opts.mode != TrackMode::ModelOnly;
   const Intrinsics K = data.K;
-  const std::string model_file = resolve(o_.model.empty() ? data.model : o_.model, data);
+  const std::string model_file = resolve(opts.model.empty() ? data.model : opts.model, data);
   // Our own reader checks the model first (unknown keywords, short or non-planar faces, bad
   // indices: file:line), so ViSP only ever sees a model that parses.
   if (use_model) readMesh(model_file);
-  const Pose init = initialPose(o_, data, K);
+  const Pose init = initialPose(opts, data, K);
 
   std::unique_ptr<VispModelTracker> model;
   if (use_model) {
-    ModelTrackerOptions mo = o_.tracker;
+    ModelTrackerOptions mo = opts.tracker;
     mo.xml = resolve(mo.xml, data);
     model = std::make_unique<VispModelTracker>(model_file, data.model_to_world, K, data.K.width, data.K.height, mo);
   }
   std::unique_ptr<RgbdOdometry> vo;
   if (use_vo) {
-    RgbdOdometryOptions oo = o_.vo.odometry;
+    RgbdOdometryOptions oo = opts.vo.odometry;
     oo.surf.threads = ctx.threads;
     oo.graph.threads = ctx.threads;
     vo = std::make_unique<RgbdOdometry>(K, oo, ctx.seed);
   }
-  ModelAidedTracker tracker(o_.mode, model.get(), vo.get(), o_.loss);
+  ModelAidedTracker tracker(opts.mode, model.get(), vo.get(), opts.loss);
 
   std::vector<KeyframeSamples> samples;
   std::vector<std::size_t> sample_frame;
@@ -202,10 +179,10 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
     if (f.status != TrackStatus::Lost) registration.push_back(monotonicSeconds() - t_start);
     // The map: the odometry's keyframes (model+vo, vo-only), or every n-th frame (model-only).
     const bool sample = !depth.empty() && f.status != TrackStatus::Lost &&
-                        (vo ? (!vo->frames().empty() && vo->frames().back().keyframe) : i % static_cast<std::size_t>(o_.map_every) == 0);
+                        (vo ? (!vo->frames().empty() && vo->frames().back().keyframe) : i % static_cast<std::size_t>(opts.map_every) == 0);
     if (sample) {
       t0 = monotonicSeconds();
-      samples.push_back(sampleKeyframe(color, depth, K, o_.vo.fusion));
+      samples.push_back(sampleKeyframe(color, depth, K, opts.vo.fusion));
       sample_frame.push_back(i);
       fusion_s += monotonicSeconds() - t0;
     }
@@ -218,7 +195,7 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
   if (!samples.empty()) {
     std::vector<Pose> poses;
     for (std::size_t f : sample_frame) poses.push_back(frames[f].world_from_cam);
-    out.cloud = fuseMap(samples, poses, o_.vo.fusion);
+    out.cloud = fuseMap(samples, poses, opts.vo.fusion);
   }
   fusion_s += monotonicSeconds() - t0;
 
@@ -242,7 +219,7 @@ void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOu
   out.addStage("odometry", s.vo_s);
   out.addStage("fusion", fusion_s);
   const double n = static_cast<double>(s.frames);
-  out.extra = {{"mode", toString(o_.mode)},
+  out.extra = {{"mode", toString(opts.mode)},
                {"frames", s.frames},
                {"model_tracked", s.model},
                {"aided", s.aided},

@@ -27,12 +27,8 @@ struct TrackerOptions {
   static TrackerOptions parse(Params& p);
 };
 
-using TrackerPipeline = PipelineOf<TrackerOptions>;
-template <>
-void TrackerPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-template <>
-std::string TrackerPipeline::unmetRequirement(const Dataset& data) const;
-template <>
-nlohmann::json TrackerPipeline::toolVersions() const;
+void runPipeline(const TrackerOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+std::string unmetRequirementOf(const TrackerOptions& opts, const Dataset& data);
+nlohmann::json toolVersionsOf(const TrackerOptions& opts);
 
 }  // namespace bench

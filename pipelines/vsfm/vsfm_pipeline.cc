@@ -20,21 +20,14 @@ const OptionTable<VsfmOptions>& VsfmOptions::table() {
   using O = VsfmOptions;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .text(
-              "binary", [](O& o) -> std::string& { return o.binary; }, "the VisualSFM executable (a path, or a name on PATH)", true)
-          .choice(
-              "calibration", [](O& o) -> std::string& { return o.calibration; }, {"fixed", "shared", "free"},
-              "fixed: the dataset's intrinsics (+k=fx,cx,fy,cy); shared: one calibration estimated for all images; free: per image")
-          .text(
-              "extra_args", [](O& o) -> std::string& { return o.extra_args; }, "appended to VisualSFM's command line (split at spaces)");
+          .text("binary", &O::binary, "the VisualSFM executable (a path, or a name on PATH)", true)
+          .choice("calibration", &O::calibration, {"fixed", "shared", "free"},
+                  "fixed: the dataset's intrinsics (+k=fx,cx,fy,cy); shared: one calibration estimated for all images; free: per image")
+          .text("extra_args", &O::extra_args, "appended to VisualSFM's command line (split at spaces)");
   return t;
 }
 
-VsfmOptions VsfmOptions::parse(Params& p) {
-  VsfmOptions o;
-  table().read(p, o);
-  return o;
-}
+VsfmOptions VsfmOptions::parse(Params& p) { return table().parsed(p); }
 
 std::string findExecutable(const std::string& binary) {
   if (binary.find('/') != std::string::npos) return ::access(binary.c_str(), X_OK) == 0 ? fs::absolute(binary).string() : "";
@@ -50,28 +43,25 @@ std::string findExecutable(const std::string& binary) {
   return "";
 }
 
-template <>
-nlohmann::json VsfmPipeline::toolVersions() const {
+nlohmann::json toolVersionsOf(const VsfmOptions& opts) {
   // VisualSFM prints no version; the executable is named (and its size) so a change shows.
-  const std::string exe = findExecutable(o_.binary);
+  const std::string exe = findExecutable(opts.binary);
   if (exe.empty()) return {{"visualsfm", ""}};
   std::error_code ec;
   return {{"visualsfm", exe + " (" + std::to_string(fs::file_size(exe, ec)) + " bytes)"}};
 }
 
-template <>
-std::string VsfmPipeline::unmetRequirement(const Dataset& data) const {
-  if (o_.calibration == "fixed" && data.perFrameIntrinsics())
+std::string unmetRequirementOf(const VsfmOptions& opts, const Dataset& data) {
+  if (opts.calibration == "fixed" && data.perFrameIntrinsics())
     return "dataset '" + data.name + "' has images with intrinsics of their own; calibration: fixed passes one camera (use calibration: free)";
   return "";
 }
 
-template <>
-void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+void runPipeline(const VsfmOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   // A program missing on this machine fails the run with the reason (the matrix goes on).
-  const std::string exe = findExecutable(o_.binary);
+  const std::string exe = findExecutable(opts.binary);
   if (exe.empty())
-    throw Error("VisualSFM not found ('" + o_.binary +
+    throw Error("VisualSFM not found ('" + opts.binary +
                 "' is not an executable path nor on PATH). It is not a Debian package: "
                 "get it from http://ccwu.me/vsfm/ (build it with SiftGPU and PBA as its instructions say), then put VisualSFM on "
                 "PATH or give the pipeline 'binary: /path/to/VisualSFM'");
@@ -98,8 +88,8 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   }
   writeFileAtomic((work / "images.txt").string(), list);
   std::string mode = "sfm";
-  if (o_.calibration == "shared") mode += "+shared";
-  if (o_.calibration == "fixed") {
+  if (opts.calibration == "shared") mode += "+shared";
+  if (opts.calibration == "fixed") {
     // The principal point from the corner of the first pixel, as COLMAP takes it: an assumption
     // for VisualSFM, whose documentation does not say (README, "vsfm").
     char k[160];
@@ -108,7 +98,7 @@ void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutpu
   }
   const std::string nvm = (work / "model.nvm").string(), log = (work / "vsfm.log").string();
   std::vector<std::string> argv = {exe, mode, (work / "images.txt").string(), nvm};
-  const std::vector<std::string> extra = splitFields(o_.extra_args);
+  const std::vector<std::string> extra = splitFields(opts.extra_args);
   argv.insert(argv.end(), extra.begin(), extra.end());
   ctx.progress(0, data.frames.size());
   const double t0 = monotonicSeconds();

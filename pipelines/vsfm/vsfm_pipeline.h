@@ -22,13 +22,9 @@ struct VsfmOptions {
   static VsfmOptions parse(Params& p);
 };
 
-using VsfmPipeline = PipelineOf<VsfmOptions>;
-template <>
-void VsfmPipeline::run(const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-template <>
-std::string VsfmPipeline::unmetRequirement(const Dataset& data) const;
-template <>
-nlohmann::json VsfmPipeline::toolVersions() const;
+void runPipeline(const VsfmOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
+std::string unmetRequirementOf(const VsfmOptions& opts, const Dataset& data);
+nlohmann::json toolVersionsOf(const VsfmOptions& opts);
 
 // The executable `binary` names (a path, or a name looked up on PATH), or "" when there is none.
 std::string findExecutable(const std::string& binary);

@@ -178,11 +178,8 @@ const OptionTable<ExecutorSpec>& ExecutorSpec::table() {
   using O = ExecutorSpec;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .text(
-              "type", [](O& o) -> std::string& { return o.type; },
-              "local or slurm: where the runs go, this machine or a SLURM cluster (one array job; docs/slurm.md)")
-          .integer(
-              "jobs", [](O& o) -> int& { return o.jobs; }, 1, 4096, "local: runs at once, each with its own threads (at most 4x the cores)");
+          .text("type", &O::type, "local or slurm: where the runs go, this machine or a SLURM cluster (one array job; docs/slurm.md)")
+          .integer("jobs", &O::jobs, 1, 4096, "local: runs at once, each with its own threads (at most 4x the cores)");
   return t;
 }
 

@@ -11,25 +11,14 @@ const OptionTable<SlurmOptions>& SlurmOptions::table() {
   using O = SlurmOptions;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .text(
-              "partition", [](O& o) -> std::string& { return o.partition; }, "sbatch --partition (empty: the cluster's default)")
-          .scalar(
-              "time", [](O& o) -> std::string& { return o.time; },
-              "sbatch --time per run: MM, MM:SS, HH:MM:SS or D-HH:MM:SS (empty: the runs' longest timeout + 10 min)")
-          .integer(
-              "cpus_per_task", [](O& o) -> int& { return o.cpus_per_task; }, 0, 4096,
-              "sbatch --cpus-per-task (0: the largest thread count a run declares, else 1)")
-          .scalar(
-              "mem", [](O& o) -> std::string& { return o.mem; }, "sbatch --mem per run, e.g. 8G or 4000 (empty: the cluster's default)")
-          .integer(
-              "max_parallel", [](O& o) -> int& { return o.max_parallel; }, 0, 1000000, "runs at once (the array's %N throttle; 0: no limit)")
-          .texts(
-              "sbatch", [](O& o) -> std::vector<std::string>& { return o.sbatch; },
-              "further sbatch options, each --name=value, e.g. [--account=lab, --qos=short]")
-          .text(
-              "job_name", [](O& o) -> std::string& { return o.job_name; }, "the job's name (empty: bench-NAME)")
-          .number(
-              "poll_seconds", [](O& o) -> double& { return o.poll_s; }, 0, 1e9, true, "seconds between squeue polls while following the job", "s");
+          .text("partition", &O::partition, "sbatch --partition (empty: the cluster's default)")
+          .scalar("time", &O::time, "sbatch --time per run: MM, MM:SS, HH:MM:SS or D-HH:MM:SS (empty: the runs' longest timeout + 10 min)")
+          .integer("cpus_per_task", &O::cpus_per_task, 0, 4096, "sbatch --cpus-per-task (0: the largest thread count a run declares, else 1)")
+          .scalar("mem", &O::mem, "sbatch --mem per run, e.g. 8G or 4000 (empty: the cluster's default)")
+          .integer("max_parallel", &O::max_parallel, 0, 1000000, "runs at once (the array's %N throttle; 0: no limit)")
+          .texts("sbatch", &O::sbatch, "further sbatch options, each --name=value, e.g. [--account=lab, --qos=short]")
+          .text("job_name", &O::job_name, "the job's name (empty: bench-NAME)")
+          .number("poll_seconds", &O::poll_s, 0, 1e9, true, "seconds between squeue polls while following the job", "s");
   return t;
 }
 

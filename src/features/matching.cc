@@ -15,17 +15,11 @@ const OptionTable<MatchOptions>& MatchOptions::table() {
   using O = MatchOptions;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .number(
-              "ratio", [](O& o) -> double& { return o.ratio; }, 0, 1, true, "matching: Lowe's ratio test, nearest / second nearest")
-          .boolean(
-              "mutual", [](O& o) -> bool& { return o.mutual; }, "matching: keep only matches that are each other's nearest")
-          .boolean(
-              "laplacian_gating", [](O& o) -> bool& { return o.laplacian_gating; },
-              "matching: compare only keypoints with the same sign of the Laplacian")
-          .integer(
-              "trees", [](O& o) -> int& { return o.trees; }, 1, 32, "matching: randomised kd-trees of the FLANN index")
-          .integer(
-              "checks", [](O& o) -> int& { return o.checks; }, 1, 2147483647, "matching: leaves FLANN visits per query");
+          .number("ratio", &O::ratio, 0, 1, true, "matching: Lowe's ratio test, nearest / second nearest")
+          .boolean("mutual", &O::mutual, "matching: keep only matches that are each other's nearest")
+          .boolean("laplacian_gating", &O::laplacian_gating, "matching: compare only keypoints with the same sign of the Laplacian")
+          .integer("trees", &O::trees, 1, 32, "matching: randomised kd-trees of the FLANN index")
+          .integer("checks", &O::checks, 1, kNoMax, "matching: leaves FLANN visits per query");
   return t;
 }
 

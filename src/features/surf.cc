@@ -240,23 +240,15 @@ const OptionTable<SurfOptions>& SurfOptions::table() {
   using O = SurfOptions;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .number(
-              "hessian_threshold", [](O& o) -> double& { return o.hessian_threshold; }, 0, std::numeric_limits<double>::infinity(), false,
-              "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
-          .integer(
-              "max_keypoints", [](O& o) -> int& { return o.max_keypoints; }, 0, 2147483647,
-              "SURF: the strongest keypoints kept per image, spread over an 8x8 grid (0: all)")
-          .integer(
-              "octaves", [](O& o) -> int& { return o.octaves; }, 1, 8, "SURF: scale octaves searched (each doubles the filter sizes)")
-          .integer(
-              "init_step", [](O& o) -> int& { return o.init_step; }, 1, 4, "SURF: sampling step of the first octave", "px")
-          .boolean(
-              "extended", [](O& o) -> bool& { return o.extended; }, "SURF: 128-dimensional descriptors instead of 64")
-          .boolean(
-              "upright", [](O& o) -> bool& { return o.upright; }, "SURF: no orientation (U-SURF), for cameras that do not roll")
-          .boolean(
-              "refine_location", [](O& o) -> bool& { return o.refine_location; },
-              "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample");
+          .number("hessian_threshold", &O::hessian_threshold, 0, std::numeric_limits<double>::infinity(), false,
+                  "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
+          .integer("max_keypoints", &O::max_keypoints, 0, kNoMax, "SURF: the strongest keypoints kept per image, spread over an 8x8 grid (0: all)")
+          .integer("octaves", &O::octaves, 1, 8, "SURF: scale octaves searched (each doubles the filter sizes)")
+          .integer("init_step", &O::init_step, 1, 4, "SURF: sampling step of the first octave", "px")
+          .boolean("extended", &O::extended, "SURF: 128-dimensional descriptors instead of 64")
+          .boolean("upright", &O::upright, "SURF: no orientation (U-SURF), for cameras that do not roll")
+          .boolean("refine_location", &O::refine_location,
+                   "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample");
   return t;
 }
 

@@ -132,9 +132,8 @@ std::vector<EvalOption> makeTable() {
     e.get = [](const O& o) { return J(timeOffsetText(o)); };
     t.push_back(std::move(e));
   }
-  t.push_back(numberOption(
-      "offset_range", "offset-range", [](O& o) -> double& { return o.offset_range; }, 0, true, "s",
-      "time_offset: estimate searches within ± this many seconds"));
+  t.push_back(
+      numberOption("offset_range", "offset-range", &O::offset_range, 0, true, "s", "time_offset: estimate searches within ± this many seconds"));
   {
     EvalOption e{"relative_lengths",
                  "lengths",
@@ -153,20 +152,13 @@ std::vector<EvalOption> makeTable() {
     e.get = [](const O& o) { return o.relative_lengths_auto ? J("auto") : J(o.relative_lengths); };
     t.push_back(std::move(e));
   }
-  t.push_back(booleanOption(
-      "pose_auc", "pose-auc", [](O& o) -> bool& { return o.pose_auc; }, "also COLMAP's pose AUC, absolute and relative over all frame pairs"));
-  t.push_back(listOption(
-      "pose_auc_thresholds_m", "pose-auc-thresholds-m", [](O& o) -> std::vector<double>& { return o.auc_thresholds_m; }, "m",
-      "the absolute pose AUC's thresholds"));
-  t.push_back(listOption(
-      "pose_auc_thresholds_deg", "pose-auc-thresholds-deg", [](O& o) -> std::vector<double>& { return o.auc_thresholds_deg; }, "deg",
-      "the relative pose AUC's thresholds"));
-  t.push_back(booleanOption(
-      "completeness", "completeness", [](O& o) -> bool& { return o.completeness; },
-      "also ETH3D's ATE with lost frames filled, and the share of all frames within coverage_thresholds_m"));
-  t.push_back(listOption(
-      "coverage_thresholds_m", "coverage-thresholds-m", [](O& o) -> std::vector<double>& { return o.coverage_thresholds_m; }, "m",
-      "completeness: the share of all frames within each of these position errors (a lost frame is never within)"));
+  t.push_back(booleanOption("pose_auc", "pose-auc", &O::pose_auc, "also COLMAP's pose AUC, absolute and relative over all frame pairs"));
+  t.push_back(listOption("pose_auc_thresholds_m", "pose-auc-thresholds-m", &O::auc_thresholds_m, "m", "the absolute pose AUC's thresholds"));
+  t.push_back(listOption("pose_auc_thresholds_deg", "pose-auc-thresholds-deg", &O::auc_thresholds_deg, "deg", "the relative pose AUC's thresholds"));
+  t.push_back(booleanOption("completeness", "completeness", &O::completeness,
+                            "also ETH3D's ATE with lost frames filled, and the share of all frames within coverage_thresholds_m"));
+  t.push_back(listOption("coverage_thresholds_m", "coverage-thresholds-m", &O::coverage_thresholds_m, "m",
+                         "completeness: the share of all frames within each of these position errors (a lost frame is never within)"));
   {
     EvalOption e{"n_to_align", "n-to-align", "integer", "-1 | >= 1", "", "align on the first N matched poses (-1: all)", true, {}, {}};
     e.set = [](O& o, const J& j) {
@@ -182,11 +174,8 @@ std::vector<EvalOption> makeTable() {
       "association", "association", {"evo", "tum", "index"},
       "how estimated poses find their ground truth: by stamp (evo, or TUM's associate.py) or by index", true,
       [](O& o, const std::string& s) { o.association = parseAssociation(s); }, [](const O& o) { return toString(o.association); }));
-  t.push_back(numberOption(
-      "max_diff", "max-diff", [](O& o) -> double& { return o.max_diff; }, 0, false, "s", "association tolerance of the stamps", true));
-  t.push_back(booleanOption(
-      "kitti_segments", "kitti-segments", [](O& o) -> bool& { return o.kitti_segments; }, "also the KITTI devkit's segment metric (100..800 m)",
-      true));
+  t.push_back(numberOption("max_diff", "max-diff", &O::max_diff, 0, false, "s", "association tolerance of the stamps", true));
+  t.push_back(booleanOption("kitti_segments", "kitti-segments", &O::kitti_segments, "also the KITTI devkit's segment metric (100..800 m)", true));
   t.push_back(numberOption(
       "rpe.delta", "delta", [](O& o) -> double& { return o.rpe.delta; }, 0, true, "", "the relative pose error's step, in rpe.unit (whole in frames)",
       true));

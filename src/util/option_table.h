@@ -6,6 +6,7 @@
 // several fields stay in the struct; everything about one field is here.
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,10 @@ std::string optionsText(const std::vector<OptionInfo>& options);
 std::string optionNumberText(double v);
 std::string optionRangeText(double lo, double hi, bool lo_open, bool whole);  // ">= 1", "> 0", "1 .. 8"
 std::string optionRangePhrase(double lo, double hi, bool lo_open);            // "at least 1", "above 0", "between 1 and 8"
+
+// A row's bounds when a value has no upper limit.
+inline constexpr long kNoMax = 2147483647;  // what an int option holds
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 template <class T>
 class OptionTable {
@@ -82,6 +87,17 @@ class OptionTable {
     return *this;
   }
 
+  // The same for a part that is a member of T (&SfmOptions::surf).
+  template <class S>
+  OptionTable& include(const OptionTable<S>& sub, S T::*member, const std::vector<std::string>& keys) {
+    return include(sub, std::function<S&(T&)>([member](T& o) -> S& { return o.*member; }), keys);
+  }
+  // Every row of `sub`, the table of one part of T (SfmOptions::mapping), in its order.
+  template <class S>
+  OptionTable& part(S T::*member, const OptionTable<S>& sub) {
+    return include(sub, member, sub.keys());
+  }
+
   // Reads the options present in p into o, which holds the defaults; a value of the wrong type,
   // out of range or not among the choices is an error naming file:line:key.
   void read(Params& p, T& o) const {
@@ -109,6 +125,12 @@ class OptionTable {
         v = p.texts(f.key, v);
       }
     }
+  }
+
+  // The options present in p over the defaults o (a struct's own by default).
+  T parsed(Params& p, T o = T()) const {
+    read(p, o);
+    return o;
   }
 
   // The first option of o that is out of range, not among its choices or required and empty:
