@@ -607,6 +607,11 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
                 .find("pipelines[0].params.ratio: ratio is an option of the baseline's own matching"),
             std::string::npos)
       << paramsError(nlohmann::json{{"detector", "colmap"}, {"ratio", 0.8}});
+  // Nor which keypoints a cap keeps: COLMAP's SIFT chooses (the largest) itself.
+  EXPECT_NE(paramsError(nlohmann::json{{"detector", "colmap-features"}, {"keep", "largest"}}).find("pipelines[0].params.keep: keep is an option"),
+            std::string::npos)
+      << paramsError(nlohmann::json{{"detector", "colmap-features"}, {"keep", "largest"}});
+  EXPECT_EQ(paramsError(nlohmann::json{{"detector", "sift"}, {"keep", "largest"}}), "");
 }
 
 // The other half: this front end's keypoints and verified matches in COLMAP's mapper, through a

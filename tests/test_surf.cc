@@ -151,6 +151,28 @@ TEST_F(SurfWarp, CapSpreadsKeypointsOverTheImage) {
   for (int c : cells) EXPECT_GT(c, 20);
 }
 
+TEST_F(SurfWarp, CapKeepsTheLargestWhenAsked) {
+  SurfOptions all = opts;
+  all.max_keypoints = 0;
+  std::vector<SurfKeypoint> every = detectSurf(img, all).keypoints;
+  ASSERT_GT(every.size(), 400u);
+  std::sort(every.begin(), every.end(), [](const SurfKeypoint& a, const SurfKeypoint& b) { return a.scale > b.scale; });
+  SurfOptions o = opts;
+  o.max_keypoints = 200;
+  o.keep = "largest";
+  const SurfFeatures f = detectSurf(img, o);
+  ASSERT_EQ(f.keypoints.size(), 200u);
+  ASSERT_EQ(f.descriptors.rows, 200);
+  // Exactly the 200 largest scales of all keypoints (equal scales at the boundary: either).
+  std::vector<float> kept;
+  for (const SurfKeypoint& k : f.keypoints) kept.push_back(k.scale);
+  std::sort(kept.rbegin(), kept.rend());
+  for (std::size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(kept[i], every[i].scale) << i;
+  EXPECT_GT(kept.back(), every.back().scale);  // the cap left out small ones
+  o.keep = "biggest";
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
 TEST(Surf, BlobIsFoundAtItsScaleAndCentre) {
   // A dark Gaussian blob on a bright background: one keypoint at its centre, laplacian +1
   // (trace of the Hessian positive at a dark blob), scale near the blob's sigma.

@@ -21,10 +21,23 @@ namespace {
 
 // OpenCV's SIFT in the form the matcher and the mapper take (sigma as the scale, descriptors of
 // unit length; no Laplacian sign, so laplacian_gating compares nothing).
-SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints) {
+// keep "largest": of all keypoints, the max_keypoints of the largest scale (COLMAP's choice);
+// otherwise OpenCV's own cap (the strongest).
+SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints, const std::string& keep) {
   std::vector<cv::KeyPoint> kp;
   cv::Mat desc;
-  cv::SIFT::create(max_keypoints)->detectAndCompute(gray, cv::noArray(), kp, desc);
+  if (keep == "largest" && max_keypoints > 0) {
+    const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
+    sift->detect(gray, kp);
+    if (static_cast<int>(kp.size()) > max_keypoints) {
+      std::sort(kp.begin(), kp.end(),
+                [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.size != b.size ? a.size > b.size : a.response > b.response; });
+      kp.resize(static_cast<std::size_t>(max_keypoints));
+    }
+    sift->compute(gray, kp, desc);
+  } else {
+    cv::SIFT::create(max_keypoints)->detectAndCompute(gray, cv::noArray(), kp, desc);
+  }
   SurfFeatures f;
   for (const cv::KeyPoint& k : kp) f.keypoints.push_back({k.pt.x, k.pt.y, k.size / 2.0f, static_cast<float>(k.angle * M_PI / 180.0), k.response, 0});
   desc.convertTo(f.descriptors, CV_32F);
@@ -109,7 +122,8 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
           .choice("mapper", &O::mapper, {"bench", "colmap"},
                   "the incremental mapper: this baseline's, or COLMAP's (`colmap mapper` on a database of this front end's keypoints and verified "
                   "matches; of the mapper's options only refine_intrinsics applies): an experiment, the mapper's share of the error")
-          .include(SurfOptions::table(), &O::surf, {"hessian_threshold", "max_keypoints", "octaves", "extended", "upright", "refine_location"})
+          .include(SurfOptions::table(), &O::surf,
+                   {"hessian_threshold", "max_keypoints", "keep", "octaves", "extended", "upright", "refine_location"})
           .include(MatchOptions::table(), &O::match, {"ratio", "mutual", "laplacian_gating", "trees", "checks"})
           .choice("pairs", &O::pairs, {"auto", "exhaustive", "sequential"},
                   "image pairs matched: all, or each with its next `window` (auto: exhaustive up to `exhaustive_max` images)")
@@ -130,6 +144,8 @@ SfmOptions SfmOptions::parse(Params& p) {
   if (o.detector != "surf")
     for (const char* key : {"hessian_threshold", "octaves", "extended", "upright", "refine_location", "laplacian_gating"})
       if (p.has(key)) p.fail(key, std::string(key) + " is an option of the SURF detector: with detector: " + o.detector + " it means nothing");
+  if ((o.detector == "colmap" || o.detector == "colmap-features") && p.has("keep"))
+    p.fail("keep", "keep is an option of the baseline's detectors: COLMAP's SIFT keeps its largest features itself");
   if (o.detector == "colmap")
     for (const char* key : {"ratio", "mutual", "trees", "checks", "retrieval", "verify_px", "continue_tracks"})
       if (p.has(key)) p.fail(key, std::string(key) + " is an option of the baseline's own matching: with detector: colmap it means nothing");
@@ -234,7 +250,7 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
     cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
-    if (o.detector == "sift") feats[i] = detectSift(gray, so.max_keypoints);
+    if (o.detector == "sift") feats[i] = detectSift(gray, so.max_keypoints, so.keep);
     if (o.detector == "surf") feats[i] = detectSurf(gray, so);
     for (const SurfKeypoint& k : feats[i].keypoints) addKeypoint(data, i, color, k.x, k.y, k.scale, fe);
     ctx.progress((i + 1) / 3, n);

@@ -205,8 +205,14 @@ void describe(const Integral& I, const SurfKeypoint& k, bool extended, float* ou
     for (int i = 0; i < 16 * dims; ++i) out[i] = static_cast<float>(out[i] / n);
 }
 
+std::vector<SurfKeypoint> capLargest(std::vector<SurfKeypoint> kps, int max_n) {
+  std::sort(kps.begin(), kps.end(),
+            [](const SurfKeypoint& a, const SurfKeypoint& b) { return a.scale != b.scale ? a.scale > b.scale : a.response > b.response; });
+  kps.resize(static_cast<std::size_t>(max_n));
+  return kps;
+}
+
 std::vector<SurfKeypoint> capSpread(std::vector<SurfKeypoint> kps, int max_n, int grid, int width, int height) {
-  if (max_n <= 0 || static_cast<int>(kps.size()) <= max_n) return kps;
   std::sort(kps.begin(), kps.end(), [](const SurfKeypoint& a, const SurfKeypoint& b) { return a.response > b.response; });
   const int cells = grid * grid;
   const int quota = std::max(1, max_n / cells);
@@ -243,6 +249,9 @@ const OptionTable<SurfOptions>& SurfOptions::table() {
           .number("hessian_threshold", &O::hessian_threshold, 0, std::numeric_limits<double>::infinity(), false,
                   "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
           .integer("max_keypoints", &O::max_keypoints, 0, kNoMax, "SURF: the strongest keypoints kept per image, spread over an 8x8 grid (0: all)")
+          .choice("keep", &O::keep, {"strongest", "largest"},
+                  "which keypoints max_keypoints keeps: the strongest, spread over an 8x8 grid; or the largest (coarsest scales first, as "
+                  "COLMAP's SIFT)")
           .integer("octaves", &O::octaves, 1, 8, "SURF: scale octaves searched (each doubles the filter sizes)")
           .integer("init_step", &O::init_step, 1, 4, "SURF: sampling step of the first octave", "px")
           .boolean("extended", &O::extended, "SURF: 128-dimensional descriptors instead of 64")
@@ -259,6 +268,7 @@ void SurfOptions::validate() const {
   if (init_step < 1 || init_step > 4) throw std::invalid_argument("surf: init_step must be 1..4");
   if (max_keypoints < 0) throw std::invalid_argument("surf: max_keypoints must be >= 0");
   if (grid < 1 || grid > 64) throw std::invalid_argument("surf: grid must be 1..64");
+  if (keep != "strongest" && keep != "largest") throw std::invalid_argument("surf: keep must be strongest or largest");
 }
 
 std::vector<cv::KeyPoint> SurfFeatures::toCv() const {
@@ -330,7 +340,9 @@ SurfFeatures detectSurf(const cv::Mat& gray, const SurfOptions& o) {
         }
     }
   }
-  found = capSpread(std::move(found), o.max_keypoints, o.grid, gray.cols, gray.rows);
+  if (o.max_keypoints > 0 && static_cast<int>(found.size()) > o.max_keypoints)
+    found = o.keep == "largest" ? capLargest(std::move(found), o.max_keypoints)
+                                : capSpread(std::move(found), o.max_keypoints, o.grid, gray.cols, gray.rows);
   SurfFeatures f;
   f.keypoints = std::move(found);
   const int dims = o.extended ? 128 : 64;

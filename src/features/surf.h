@@ -23,6 +23,9 @@ struct SurfOptions {
   bool upright = false;   // no orientation (U-SURF)
   int max_keypoints = 0;  // 0: no cap; else the strongest, spread over the image
   int grid = 8;           // cells per side for spreading the cap
+  // Which keypoints the cap keeps: the strongest, spread over the grid; or the largest (coarsest
+  // scale first, strongest among equal scales), as COLMAP's SIFT does.
+  std::string keep = "strongest";
   // Sub-pixel localisation: the quadratic fit is moved to the neighbouring sample while its offset
   // exceeds half a sample (up to 3 moves) and kept only within half a sample; off: one fit, kept
   // within one sample.
