@@ -562,6 +562,22 @@ TEST(ColmapDatabase, KeypointsInTheHarnessConventionAndVerifiedPairs) {
   EXPECT_NE(errorOf(path).find(path + ": "), std::string::npos) << errorOf(path);
 }
 
+// OpenCV's SIFT with the cap COLMAP's SIFT uses (the largest keypoints) and RootSIFT descriptors:
+// the corridor reconstructed, every frame registered; at most max_keypoints per image.
+TEST(SfmPipeline, SiftWithTheLargestKeypointsAndRootSift) {
+  SyntheticOptions so;
+  so.frames = 12;
+  const Dataset data = generatedCorridor("sfm-sift-largest", so);
+  const PipelineOutput out =
+      runSfm(data, {{"detector", "sift"}, {"keep", "largest"}, {"root_sift", true}, {"max_keypoints", 800}, {"pairs", "sequential"}, {"window", 4}},
+             scratchDir("sfm-sift-largest-run"));
+  EXPECT_EQ(out.trajectory.size(), 12u);
+  EXPECT_LE(out.extra["keypoints_mean"].get<double>(), 800.0);
+  EXPECT_GT(out.extra["keypoints_mean"].get<double>(), 700.0);
+  const EvalResult r = evaluate(data.groundTruth(), out.trajectory, EvalOptions());
+  EXPECT_LT(r.ape_translation.rmse, 0.01) << "ATE rmse " << r.ape_translation.rmse;
+}
+
 // The mapper on COLMAP's front end: every frame registered, and the model's 2D points are
 // COLMAP's keypoints exactly (the pixel conventions meet).
 TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
@@ -611,7 +627,9 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   EXPECT_NE(paramsError(nlohmann::json{{"detector", "colmap-features"}, {"keep", "largest"}}).find("pipelines[0].params.keep: keep is an option"),
             std::string::npos)
       << paramsError(nlohmann::json{{"detector", "colmap-features"}, {"keep", "largest"}});
-  EXPECT_EQ(paramsError(nlohmann::json{{"detector", "sift"}, {"keep", "largest"}}), "");
+  EXPECT_EQ(paramsError(nlohmann::json{{"detector", "sift"}, {"keep", "largest"}, {"root_sift", true}}), "");
+  EXPECT_NE(paramsError(nlohmann::json{{"root_sift", true}}).find("pipelines[0].params.root_sift: root_sift is an option of detector: sift"),
+            std::string::npos);
 }
 
 // The other half: this front end's keypoints and verified matches in COLMAP's mapper, through a

@@ -23,7 +23,7 @@ namespace {
 // unit length; no Laplacian sign, so laplacian_gating compares nothing).
 // keep "largest": of all keypoints, the max_keypoints of the largest scale (COLMAP's choice);
 // otherwise OpenCV's own cap (the strongest).
-SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints, const std::string& keep) {
+SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints, const std::string& keep, bool root) {
   std::vector<cv::KeyPoint> kp;
   cv::Mat desc;
   if (keep == "largest" && max_keypoints > 0) {
@@ -41,7 +41,14 @@ SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints, const std::strin
   SurfFeatures f;
   for (const cv::KeyPoint& k : kp) f.keypoints.push_back({k.pt.x, k.pt.y, k.size / 2.0f, static_cast<float>(k.angle * M_PI / 180.0), k.response, 0});
   desc.convertTo(f.descriptors, CV_32F);
-  for (int r = 0; r < f.descriptors.rows; ++r) cv::normalize(f.descriptors.row(r), f.descriptors.row(r));
+  for (int r = 0; r < f.descriptors.rows; ++r) {
+    cv::Mat d = f.descriptors.row(r);
+    if (root) {  // RootSIFT (Arandjelovic and Zisserman 2012): L2 of these is the Hellinger distance
+      cv::normalize(d, d, 1.0, 0.0, cv::NORM_L1);
+      cv::sqrt(d, d);
+    }
+    cv::normalize(d, d);
+  }
   return f;
 }
 
@@ -119,6 +126,9 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
                   "mapper's: OpenCV's SIFT, COLMAP's SIFT (colmap-features: its keypoints and descriptors, then this matching and "
                   "verification), or COLMAP's whole front end (colmap: its SIFT, matching and verification, read from its database; "
                   "max_keypoints, pairs, window and min_inliers apply)")
+          .boolean("root_sift", &O::root_sift,
+                   "detector: sift: RootSIFT descriptors (L1-normalised and square-rooted, so that their distance is the Hellinger "
+                   "distance; COLMAP's SIFT's)")
           .choice("mapper", &O::mapper, {"bench", "colmap"},
                   "the incremental mapper: this baseline's, or COLMAP's (`colmap mapper` on a database of this front end's keypoints and verified "
                   "matches; of the mapper's options only refine_intrinsics applies): an experiment, the mapper's share of the error")
@@ -144,6 +154,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   if (o.detector != "surf")
     for (const char* key : {"hessian_threshold", "octaves", "extended", "upright", "refine_location", "laplacian_gating"})
       if (p.has(key)) p.fail(key, std::string(key) + " is an option of the SURF detector: with detector: " + o.detector + " it means nothing");
+  if (o.detector != "sift" && p.has("root_sift")) p.fail("root_sift", "root_sift is an option of detector: sift (COLMAP's SIFT is RootSIFT already)");
   if ((o.detector == "colmap" || o.detector == "colmap-features") && p.has("keep"))
     p.fail("keep", "keep is an option of the baseline's detectors: COLMAP's SIFT keeps its largest features itself");
   if (o.detector == "colmap")
@@ -250,7 +261,7 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
     cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
-    if (o.detector == "sift") feats[i] = detectSift(gray, so.max_keypoints, so.keep);
+    if (o.detector == "sift") feats[i] = detectSift(gray, so.max_keypoints, so.keep, o.root_sift);
     if (o.detector == "surf") feats[i] = detectSurf(gray, so);
     for (const SurfKeypoint& k : feats[i].keypoints) addKeypoint(data, i, color, k.x, k.y, k.scale, fe);
     ctx.progress((i + 1) / 3, n);

@@ -16,6 +16,7 @@ struct SfmOptions {
   // verification): experiments that tell the features' and the front end's share of the error
   // from the mapper's; the mapper and its options are the same for all.
   std::string detector = "surf";
+  bool root_sift = false;  // detector sift: RootSIFT descriptors
   // bench (this incremental mapper) or colmap (COLMAP's, on a database of this front end's
   // keypoints and verified matches): the other half of that experiment.
   std::string mapper = "bench";
