@@ -8,7 +8,9 @@
 #   colmap         COLMAP      COLMAP
 # scripts/bench-sfm.sh runs it with SETS=courtyard-2x2 (REPEATS=3 for seeds 1-3). Measured
 # 2026-12-18 (ATE mm, seeds 1-3): sfm 2.60 ± 0.29, sfm-colmapfront 1.24 ± 0.16, sfm-colmapmapper
-# 2.17 ± 0.21, colmap 0.94 ± 0.06: most of the gap is the front end's (docs/pipelines.md).
+# 2.17 ± 0.21, colmap 0.94 ± 0.06: most of the gap is the front end's (docs/pipelines.md); and
+# sfm-colmapfeatures (COLMAP's SIFT, the baseline's matching and mapper) 1.28 ± 0.10: all of the
+# front end's share is in the features.
 name: courtyard-2x2
 output: results
 timeout: 3600
@@ -29,7 +31,7 @@ pipelines:
     type: sfm
     params: {mapper: colmap, pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3}
   # COLMAP's keypoints and descriptors with the baseline's matching: the features' share apart from
-  # the matching's (built and tested; not measured on this scene yet).
+  # the matching's (1.28 ± 0.10 mm, 2026-12-18).
   - name: sfm-colmapfeatures
     type: sfm
     params: {detector: colmap-features, pairs: exhaustive, max_keypoints: 8192, ratio: 0.75, verify_px: 3.0, local_ba_iterations: 10}
