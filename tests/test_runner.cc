@@ -129,7 +129,8 @@ TEST(Runner, InterruptKeepsFinishedRunsAndResumeSkipsThem) {
 // result shown clean. COLMAP 3.8 is not deterministic here: measured 2026-12-15, 4 of 12 runs on
 // Castle-simu start from an initial pair whose planar two-view ambiguity turns every camera by
 // ~90 deg (ATE 33-37 mm; the same database gives either outcome with another init_min_tri_angle).
-// Sound runs: ATE 1.4-12.9 mm, rotation 0.39-1.8 deg; the bounds below sit between the two.
+// Sound runs: ATE 1.4-25.6 mm (25.6 once in CI, 2026-12-18: COLMAP's threads make its runs differ),
+// rotation 0.39-1.8 deg; the bounds below sit between the two.
 TEST(Runner, ColmapPosesAreItsModelAndSoundOrFlagged) {
   if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed (scripts/install-deps.sh installs it)";
   const std::string castle = "/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu";
@@ -193,7 +194,7 @@ TEST(Runner, ColmapPosesAreItsModelAndSoundOrFlagged) {
       continue;
     }
     ++sound;
-    EXPECT_LT(ate, 0.02) << "a sound COLMAP run on Castle-simu";
+    EXPECT_LT(ate, 0.03) << "a sound COLMAP run on Castle-simu";
     EXPECT_LT(rot, 3.0);
   }
   std::printf("COLMAP on Castle-simu: %d of 2 runs sound\n", sound);
