@@ -630,7 +630,7 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   EXPECT_EQ(paramsError(nlohmann::json{{"detector", "sift"}, {"keep", "largest"}, {"root_sift", true}}), "");
   EXPECT_NE(paramsError(nlohmann::json{{"keep", "largest"}, {"max_keypoints", 0}}).find("pipelines[0].params.keep: keep chooses the keypoints"),
             std::string::npos);
-  EXPECT_NE(paramsError(nlohmann::json{{"root_sift", true}}).find("pipelines[0].params.root_sift: root_sift is an option of detector: sift"),
+  EXPECT_NE(paramsError(nlohmann::json{{"root_sift", true}}).find("pipelines[0].params.root_sift: root_sift: true is an option of detector: sift"),
             std::string::npos);
 }
 

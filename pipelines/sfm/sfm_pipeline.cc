@@ -154,7 +154,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   if (o.detector != "surf")
     for (const char* key : {"hessian_threshold", "octaves", "extended", "upright", "refine_location", "laplacian_gating"})
       if (p.has(key)) p.fail(key, std::string(key) + " is an option of the SURF detector: with detector: " + o.detector + " it means nothing");
-  if (o.detector != "sift" && p.has("root_sift")) p.fail("root_sift", "root_sift is an option of detector: sift (COLMAP's SIFT is RootSIFT already)");
+  if (o.detector != "sift" && o.root_sift) p.fail("root_sift", "root_sift: true is an option of detector: sift (COLMAP's SIFT is RootSIFT already)");
   if (p.has("keep") && o.surf.max_keypoints == 0)
     p.fail("keep", "keep chooses the keypoints max_keypoints keeps: with max_keypoints: 0 every keypoint is kept");
   if ((o.detector == "colmap" || o.detector == "colmap-features") && p.has("keep"))
