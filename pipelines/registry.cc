@@ -10,39 +10,52 @@
 
 namespace bench {
 
+namespace {
+// A pipeline type: its name (as pipelines/pipeline_types.cc lists it), how it is made from its
+// params, and its options with their defaults.
+struct PipelineType {
+  const char* name;
+  std::unique_ptr<Pipeline> (*create)(Params& params);
+  std::vector<OptionInfo> (*options)();
+};
+
+template <class Options>
+std::unique_ptr<Pipeline> create(Params& params) {
+  return std::make_unique<PipelineOf<Options>>(Options::parse(params));
+}
+template <class Options>
+std::vector<OptionInfo> optionsOf() {
+  return Options::table().describe(Options());
+}
+std::vector<OptionInfo> sfmOptions() { return SfmOptions::table().describe(SfmOptions::defaults()); }
+// The tracker's own options, then the odometry's (the rgbd pipeline's).
+std::vector<OptionInfo> trackerOptions() {
+  std::vector<OptionInfo> o = optionsOf<TrackerOptions>();
+  const std::vector<OptionInfo> vo = optionsOf<RgbdOptions>();
+  o.insert(o.end(), vo.begin(), vo.end());
+  return o;
+}
+
+const PipelineType kTypes[] = {{"colmap", create<ColmapOptions>, optionsOf<ColmapOptions>},
+                               {"sfm", create<SfmOptions>, sfmOptions},
+                               {"rgbd", create<RgbdOptions>, optionsOf<RgbdOptions>},
+                               {"tracker", create<TrackerOptions>, trackerOptions},
+                               {"external", create<ExternalOptions>, optionsOf<ExternalOptions>},
+                               {"vsfm", create<VsfmOptions>, optionsOf<VsfmOptions>}};
+
+const PipelineType& typeNamed(const std::string& type) {
+  for (const PipelineType& t : kTypes)
+    if (type == t.name) return t;
+  throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
+}
+}  // namespace
+
 std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params) {
-  std::unique_ptr<Pipeline> p;
-  if (type == "colmap")
-    p = std::make_unique<PipelineOf<ColmapOptions>>(ColmapOptions::parse(params));
-  else if (type == "sfm")
-    p = std::make_unique<PipelineOf<SfmOptions>>(SfmOptions::parse(params));
-  else if (type == "rgbd")
-    p = std::make_unique<PipelineOf<RgbdOptions>>(RgbdOptions::parse(params));
-  else if (type == "tracker")
-    p = std::make_unique<PipelineOf<TrackerOptions>>(TrackerOptions::parse(params));
-  else if (type == "external")
-    p = std::make_unique<PipelineOf<ExternalOptions>>(ExternalOptions::parse(params));
-  else if (type == "vsfm")
-    p = std::make_unique<PipelineOf<VsfmOptions>>(VsfmOptions::parse(params));
-  else
-    throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
+  std::unique_ptr<Pipeline> p = typeNamed(type).create(params);
   params.finish();
   return p;
 }
 
-std::vector<OptionInfo> pipelineOptions(const std::string& type) {
-  if (type == "colmap") return ColmapOptions::table().describe(ColmapOptions());
-  if (type == "sfm") return SfmOptions::table().describe(SfmOptions::defaults());
-  if (type == "rgbd") return RgbdOptions::table().describe(RgbdOptions());
-  if (type == "tracker") {  // its own options, then the odometry's (the rgbd pipeline's)
-    std::vector<OptionInfo> o = TrackerOptions::table().describe(TrackerOptions());
-    const std::vector<OptionInfo> vo = RgbdOptions::table().describe(RgbdOptions());
-    o.insert(o.end(), vo.begin(), vo.end());
-    return o;
-  }
-  if (type == "external") return ExternalOptions::table().describe(ExternalOptions());
-  if (type == "vsfm") return VsfmOptions::table().describe(VsfmOptions());
-  throw Error("unknown pipeline type '" + type + "' (" + knownPipelineTypes() + ")");
-}
+std::vector<OptionInfo> pipelineOptions(const std::string& type) { return typeNamed(type).options(); }
 
 }  // namespace bench
