@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "src/c2m/c2m.h"
@@ -82,6 +83,68 @@ TEST(C2M, MatchesBruteForceOnARandomMesh) {
       best = std::min(best, closestPointOnTriangle(pts[i].cast<double>(), m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]).distance2);
     EXPECT_NEAR(d[i], std::sqrt(best), 1e-6);
   }
+}
+
+// The tree's float bounds never prune the answer: the nearest triangle (the lowest index among
+// equally near ones) and its distance are brute force's to the bit, for a mesh far from the origin
+// (the float rounding is largest there), with exact ties (a height field of right triangles, its
+// vertices on a 1/8 grid), tiny and sliver triangles, points given as floats and as doubles that
+// no float represents, with any hint and with a cap.
+TEST(C2M, TreeEqualsBruteForceToTheBitFarFromTheOrigin) {
+  const V o(40000.0, -25000.0, 3000.0);
+  TriangleMesh m;
+  const int n = 24;
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) m.vertices.push_back(o + V(x * 0.125, y * 0.125, ((x * 7 + y * 3) % 5) * 0.125));
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 2, d = a + n + 1;
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (int i = 0; i < 400; ++i) {  // tiny, sliver and ordinary triangles above the field
+    const V c = o + V(U(rng) * 3, U(rng) * 3, 0.7 + U(rng));
+    const double s = i % 3 == 0 ? 1e-4 : i % 3 == 1 ? 0.3 : 0.05;
+    const int b = static_cast<int>(m.vertices.size());
+    m.vertices.push_back(c);
+    m.vertices.push_back(c + V(U(rng), U(rng), U(rng)) * s);
+    const V third = i % 3 == 1 ? V(c + (m.vertices[b + 1] - c) * 0.5 + V(0, 0, 1e-3)) : V(c + V(U(rng), U(rng), U(rng)) * s);
+    m.vertices.push_back(third);
+    m.triangles.push_back({b, b + 1, b + 2});
+  }
+  const AabbTree tree(m.vertices, m.triangles);
+  auto brute = [&](const V& p, double cap2) {
+    std::pair<double, int> best{cap2, -1};
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const auto& tr = m.triangles[t];
+      const double d2 = closestPointOnTriangle(p, m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]).distance2;
+      if (d2 < best.first || (d2 == best.first && best.second >= 0 && static_cast<int>(t) < best.second)) best = {d2, static_cast<int>(t)};
+    }
+    return best;
+  };
+  int ties = 0, doubles = 0;
+  for (int i = 0; i < 1500; ++i) {
+    V p = o + V(U(rng) * 3.5 - 0.25, U(rng) * 3.5 - 0.25, U(rng) * 2.5 - 0.5);
+    if (i % 4 == 0) p = o + V(std::round(U(rng) * 24) * 0.125, std::round(U(rng) * 24) * 0.125, -0.25);  // below vertices: ties
+    if (i % 2 == 1) p = p.cast<float>().cast<double>();                                                  // a cloud's float point
+    doubles += p != p.cast<float>().cast<double>();
+    const double cap = i % 5 == 0 ? 0.2 : std::numeric_limits<double>::infinity();
+    const auto [d2, t] = brute(p, std::isfinite(cap) ? cap * cap : cap);
+    const int hint = static_cast<int>(U(rng) * static_cast<double>(m.triangles.size()));
+    const NearestTriangle got = tree.nearest(p, cap, i % 3 == 0 ? -1 : hint);
+    ASSERT_EQ(got.triangle, t) << "point " << i << " got d2 " << got.distance * got.distance << " want " << d2 << " hint " << hint << " p-o "
+                               << (p - o).transpose() << " float? " << (p == p.cast<float>().cast<double>());
+    if (t >= 0) {
+      EXPECT_EQ(got.distance, std::sqrt(d2)) << "point " << i;
+      int equal = 0;
+      for (const auto& tr : m.triangles) equal += closestPointOnTriangle(p, m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]).distance2 == d2;
+      ties += equal > 1;
+    }
+  }
+  EXPECT_GT(ties, 100);     // the tie rule was exercised
+  EXPECT_GT(doubles, 300);  // and points off the float grid
 }
 
 // The answer is the same to the bit however the cloud is cut into chunks and threads (ties go to

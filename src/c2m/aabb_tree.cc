@@ -6,38 +6,77 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 namespace bench {
 namespace {
-constexpr int kLeaf = 4;
+constexpr int kW = AabbTree::kWidth;
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+
+// Four floats in one vector register (GCC/Clang vector extension: SSE on x86-64, NEON on ARM).
+typedef float F4 __attribute__((vector_size(16)));
+
+F4 load(const float* x) {
+  F4 v;
+  __builtin_memcpy(&v, x, sizeof v);
+  return v;
+}
+F4 splat(float x) { return F4{x, x, x, x}; }
+F4 max4(F4 a, F4 b) { return a > b ? a : b; }
+// Bit l set where x[l] <= limit.
+unsigned within(F4 x, float limit) {
+  const auto m = x <= splat(limit);  // lanes of all ones or zeros
+#if defined(__SSE__)
+  return static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
+#else
+  return (static_cast<unsigned>(m[0]) & 1u) | (static_cast<unsigned>(m[1]) & 2u) | (static_cast<unsigned>(m[2]) & 4u) |
+         (static_cast<unsigned>(m[3]) & 8u);
+#endif
+}
+
+// A square distance computed in floats exceeds the exact one by less than 6 roundings of 2^-24
+// each (three differences, their squares, two sums): scaled by this, it is a lower bound.
+constexpr float kShrink = 1.0f - 4e-6f;
 
 // The float nearest to x on the low (high) side: a float box contains the double box.
 float floatDown(double x) {
   float f = static_cast<float>(x);
-  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -kInfF);
   return f;
 }
 float floatUp(double x) {
   float f = static_cast<float>(x);
-  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  if (static_cast<double>(f) < x) f = std::nextafter(f, kInfF);
   return f;
 }
 
-double boxDistance2(const Eigen::Vector3d& p, const float* lo, const float* hi) {
-  double d = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double l = lo[k], h = hi[k];
-    const double v = p[k] < l ? l - p[k] : (p[k] > h ? p[k] - h : 0.0);
-    d += v * v;
-  }
-  return d;
+// Lower bounds of the square distances from (px, py, pz) to four boxes.
+F4 boxDistance2(F4 px, F4 py, F4 pz, const float (*lo)[kW], const float (*hi)[kW]) {
+  const F4 zero = splat(0.0f);
+  const F4 dx = max4(max4(load(lo[0]) - px, px - load(hi[0])), zero);
+  const F4 dy = max4(max4(load(lo[1]) - py, py - load(hi[1])), zero);
+  const F4 dz = max4(max4(load(lo[2]) - pz, pz - load(hi[2])), zero);
+  return (dx * dx + dy * dy + dz * dz) * splat(kShrink);
+}
+
+// The search threshold in float: a box or triangle whose bound from the float point exceeds it is
+// farther from p than the best. `slack`: |p - pf|, the rounding of the point to float (0 when the
+// point was a float, as a cloud's are).
+float threshold(double best2, double slack) {
+  if (slack == 0) return floatUp(best2);
+  const double r = std::sqrt(best2) + slack;
+  return floatUp(r * r);
 }
 }  // namespace
 
 AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t) {
-  // The topology is built top down on one small contiguous array of centroids (floats: they
-  // only choose the splits), permuted in place; the triangles are then stored once, in leaf
-  // order, and the boxes filled in bottom up.
+  // The topology is built top down as a binary tree on one small contiguous array of centroids
+  // (floats: they only choose the splits), permuted in place, each range split at a median rounded
+  // to a multiple of kW so that every leaf is one block; the triangles are then stored once, in
+  // leaf order, the binary boxes filled in bottom up, and the binary tree collapsed into kW-wide
+  // nodes (a node's children are its binary grandchildren).
   struct Item {
     float centroid[3];
     int tri;
@@ -55,17 +94,20 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     items.push_back({{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())}, static_cast<int>(i)});
   }
   const int n_tris = static_cast<int>(items.size());
-  if (n_tris <= kLeaf) {
-    root_count_ = n_tris;
-  } else {
-    // Each job splits the range of one inner node at the median of its centroids along their
-    // longest extent into the node's two children: a leaf range or a new inner node, whose own
-    // job follows.
+  slot_.assign(t.size(), -1);
+  if (n_tris == 0) return;
+
+  struct Binary {                // a binary node: its two children
+    int index[2]{}, count[2]{};  // count > 0: a leaf range (first triangle, count); else an inner node
+    float lo[2][3]{}, hi[2][3]{};
+  };
+  std::vector<Binary> bin;
+  if (n_tris > kW) {
     struct Job {
       int node, first, count;
     };
-    nodes_.reserve(static_cast<std::size_t>(2 * n_tris / kLeaf + 2));
-    nodes_.emplace_back();
+    bin.reserve(static_cast<std::size_t>(n_tris / 2 + 2));
+    bin.emplace_back();
     std::vector<Job> stack = {{0, 0, n_tris}};
     while (!stack.empty()) {
       const Job j = stack.back();
@@ -80,18 +122,19 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
       int axis = 0;
       for (int k = 1; k < 3; ++k)
         if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
-      const int mid = j.first + j.count / 2;
+      // The median, rounded up to a multiple of kW (j.first is one): both sides non-empty as count > kW.
+      const int mid = j.first + (j.count / 2 + kW - 1) / kW * kW;
       std::nth_element(begin, items.begin() + mid, end, [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
       const int range[2][2] = {{j.first, mid - j.first}, {mid, j.first + j.count - mid}};
       for (int c = 0; c < 2; ++c) {
-        if (range[c][1] <= kLeaf) {
-          nodes_[static_cast<std::size_t>(j.node)].index[c] = range[c][0];
-          nodes_[static_cast<std::size_t>(j.node)].count[c] = range[c][1];
+        if (range[c][1] <= kW) {
+          bin[static_cast<std::size_t>(j.node)].index[c] = range[c][0];
+          bin[static_cast<std::size_t>(j.node)].count[c] = range[c][1];
         } else {
-          const int child = static_cast<int>(nodes_.size());
-          nodes_[static_cast<std::size_t>(j.node)].index[c] = child;
-          nodes_[static_cast<std::size_t>(j.node)].count[c] = 0;
-          nodes_.emplace_back();
+          const int child = static_cast<int>(bin.size());
+          bin[static_cast<std::size_t>(j.node)].index[c] = child;
+          bin[static_cast<std::size_t>(j.node)].count[c] = 0;
+          bin.emplace_back();
           stack.push_back({child, range[c][0], range[c][1]});
         }
       }
@@ -100,26 +143,57 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   tris_.reserve(items.size());
   for (const Item& it : items) {
     const std::size_t i = static_cast<std::size_t>(it.tri);
-    tris_.push_back({corner(i, 0), corner(i, 1), corner(i, 2), faceNormal(i).normalized(), it.tri});
+    tris_.push_back({corner(i, 0), corner(i, 1), corner(i, 2), it.tri});
   }
   std::vector<Item>().swap(items);
-  // Boxes, bottom up: a child node always comes after its parent.
-  for (std::size_t i = nodes_.size(); i-- > 0;) {
-    Node& node = nodes_[i];
+  for (std::size_t k = 0; k < tris_.size(); ++k) slot_[static_cast<std::size_t>(tris_[k].id)] = static_cast<int>(k);
+
+  // The blocks: each triangle's box (rounded outward) and plane, as floats.
+  blocks_.resize((tris_.size() + kW - 1) / kW);
+  for (Block& b : blocks_) {
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < kW; ++l) {
+        b.lo[k][l] = kInfF;  // an empty lane: an empty box, never a candidate
+        b.hi[k][l] = -kInfF;
+        b.n[k][l] = 0;
+      }
+    for (int l = 0; l < kW; ++l) b.offset[l] = b.scale[l] = 0;
+  }
+  for (std::size_t k = 0; k < tris_.size(); ++k) {
+    const Tri& tr = tris_[k];
+    Block& b = blocks_[k / kW];
+    const std::size_t l = k % kW;
+    const Eigen::Vector3d lo = tr.a.cwiseMin(tr.b).cwiseMin(tr.c), hi = tr.a.cwiseMax(tr.b).cwiseMax(tr.c);
+    const Eigen::Vector3d n = normalOf(tr);
+    for (int c = 0; c < 3; ++c) {
+      b.lo[c][l] = floatDown(lo[c]);
+      b.hi[c][l] = floatUp(hi[c]);
+      b.n[c][l] = static_cast<float>(n[c]);
+    }
+    b.offset[l] = static_cast<float>(Eigen::Vector3d(b.n[0][l], b.n[1][l], b.n[2][l]).dot(tr.a));
+    b.scale[l] = floatUp(tr.a.lpNorm<1>());
+  }
+
+  // Binary boxes, bottom up (a child node always comes after its parent).
+  auto rangeBox = [&](int first, int count, float* lo, float* hi) {
+    Eigen::Vector3d l = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), h = -l;
+    for (int k = first; k < first + count; ++k) {
+      const Tri& tr = tris_[static_cast<std::size_t>(k)];
+      l = l.cwiseMin(tr.a).cwiseMin(tr.b).cwiseMin(tr.c);
+      h = h.cwiseMax(tr.a).cwiseMax(tr.b).cwiseMax(tr.c);
+    }
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = floatDown(l[k]);
+      hi[k] = floatUp(h[k]);
+    }
+  };
+  for (std::size_t i = bin.size(); i-- > 0;) {
+    Binary& node = bin[i];
     for (int c = 0; c < 2; ++c) {
       if (node.count[c] > 0) {
-        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-        for (int k = node.index[c]; k < node.index[c] + node.count[c]; ++k) {
-          const Tri& tr = tris_[static_cast<std::size_t>(k)];
-          lo = lo.cwiseMin(tr.a).cwiseMin(tr.b).cwiseMin(tr.c);
-          hi = hi.cwiseMax(tr.a).cwiseMax(tr.b).cwiseMax(tr.c);
-        }
-        for (int k = 0; k < 3; ++k) {
-          node.lo[c][k] = floatDown(lo[k]);
-          node.hi[c][k] = floatUp(hi[k]);
-        }
+        rangeBox(node.index[c], node.count[c], node.lo[c], node.hi[c]);
       } else {
-        const Node& child = nodes_[static_cast<std::size_t>(node.index[c])];
+        const Binary& child = bin[static_cast<std::size_t>(node.index[c])];
         for (int k = 0; k < 3; ++k) {  // already rounded outward
           node.lo[c][k] = std::min(child.lo[0][k], child.lo[1][k]);
           node.hi[c][k] = std::max(child.hi[0][k], child.hi[1][k]);
@@ -127,89 +201,213 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
       }
     }
   }
-  slot_.assign(t.size(), -1);
-  for (std::size_t k = 0; k < tris_.size(); ++k) slot_[static_cast<std::size_t>(tris_[k].id)] = static_cast<int>(k);
-}
 
-void AabbTree::testLeaf(const Eigen::Vector3d& p, int first, int count, int skip, double& best2, NearestTriangle& best) const {
-  double bound = std::sqrt(best2);
-  for (int k = first; k < first + count; ++k) {
-    if (k == skip) continue;  // the hint, tested already
-    const Tri& t = tris_[static_cast<std::size_t>(k)];
-    const Eigen::Vector3d pa = p - t.a;
-    // The plane's distance bounds the triangle's from below; skipped only when it is beyond the
-    // best by far more than the rounding of either (ties must still reach the exact test).
-    if (std::abs(t.n.dot(pa)) > bound + 1e-12 * pa.lpNorm<1>()) continue;
-    const ClosestPoint c = closestPointOnTriangle(p, t.a, t.b, t.c);
-    if (c.distance2 < best2 || (c.distance2 == best2 && best.triangle >= 0 && t.id < best.triangle)) {
-      best2 = c.distance2;
-      bound = std::sqrt(best2);
-      best.triangle = t.id;
-      best.point = c.point;
-      best.region = c.region;
+  // Collapsed into kW-wide nodes. A slot: a leaf (block, count) or a binary inner node, whose own
+  // wide node follows.
+  struct Slot {
+    const float *lo, *hi;
+    int index, count;
+  };
+  auto emptyNode = [] {
+    Node n;
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < kW; ++l) {
+        n.lo[k][l] = kInfF;
+        n.hi[k][l] = -kInfF;
+      }
+    for (int l = 0; l < kW; ++l) n.index[l] = n.count[l] = 0;
+    return n;
+  };
+  nodes_.push_back(emptyNode());
+  if (bin.empty()) {  // the whole mesh is one leaf
+    float lo[3], hi[3];
+    rangeBox(0, n_tris, lo, hi);
+    for (int k = 0; k < 3; ++k) {
+      nodes_[0].lo[k][0] = lo[k];
+      nodes_[0].hi[k][0] = hi[k];
+    }
+    nodes_[0].count[0] = n_tris;
+    return;
+  }
+  struct Job {
+    int binary, node;
+  };
+  std::vector<Job> stack = {{0, 0}};
+  while (!stack.empty()) {
+    const Job j = stack.back();
+    stack.pop_back();
+    Slot slots[kW];
+    int used = 0;
+    const Binary& b = bin[static_cast<std::size_t>(j.binary)];
+    for (int c = 0; c < 2; ++c) {
+      if (b.count[c] > 0) {
+        slots[used++] = {b.lo[c], b.hi[c], b.index[c], b.count[c]};
+        continue;
+      }
+      const Binary& g = bin[static_cast<std::size_t>(b.index[c])];
+      for (int cc = 0; cc < 2; ++cc) slots[used++] = {g.lo[cc], g.hi[cc], g.index[cc], g.count[cc]};
+    }
+    for (int s = 0; s < used; ++s) {
+      const Slot& sl = slots[s];
+      int index;
+      if (sl.count > 0) {
+        index = sl.index / kW;  // leaf ranges start at multiples of kW: one block each
+      } else {
+        index = static_cast<int>(nodes_.size());
+        nodes_.push_back(emptyNode());
+        stack.push_back({sl.index, index});
+      }
+      Node& n = nodes_[static_cast<std::size_t>(j.node)];
+      for (int k = 0; k < 3; ++k) {
+        n.lo[k][s] = sl.lo[k];
+        n.hi[k][s] = sl.hi[k];
+      }
+      n.index[s] = index;
+      n.count[s] = sl.count;
     }
   }
 }
+
+// One point's search: its best triangle so far and the float threshold that prunes against it.
+struct AabbTree::Query {
+  Query(const AabbTree& tree, const Eigen::Vector3d& point, double max_distance, int hint)
+      : t(tree),
+        p(point),
+        best2(std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity()),
+        fx(static_cast<float>(p.x())),
+        fy(static_cast<float>(p.y())),
+        fz(static_cast<float>(p.z())),
+        slack(std::hypot(p.x() - static_cast<double>(fx), p.y() - static_cast<double>(fy), p.z() - static_cast<double>(fz))),
+        pscale(std::abs(fx) + std::abs(fy) + std::abs(fz)) {
+    if (hint >= 0 && static_cast<std::size_t>(hint) < t.slot_.size() && t.slot_[static_cast<std::size_t>(hint)] >= 0) {
+      skip = t.slot_[static_cast<std::size_t>(hint)];
+      consider(skip);
+    }
+    limit = threshold(best2, slack);
+  }
+  // The exact distance to triangle k (in leaf order); ties go to the lower input index.
+  void consider(int k) {
+    const Tri& tr = t.tris_[static_cast<std::size_t>(k)];
+    const ClosestPoint c = closestPointOnTriangle(p, tr.a, tr.b, tr.c);
+    if (c.distance2 < best2 || (c.distance2 == best2 && best.triangle >= 0 && tr.id < best.triangle)) {
+      best2 = c.distance2;
+      best.triangle = tr.id;
+      best.point = c.point;
+      best.region = c.region;
+      limit = threshold(best2, slack);
+    }
+  }
+  // A leaf: lower bounds of the distances to its triangles (each one's box, and its plane less the
+  // plane computation's rounding), the exact distance where the bound does not exceed the best.
+  void testBlock(int block, int count) {
+    const Block& b = t.blocks_[static_cast<std::size_t>(block)];
+    const F4 px = splat(fx), py = splat(fy), pz = splat(fz);
+    const F4 box = boxDistance2(px, py, pz, b.lo, b.hi);
+    const F4 dot = load(b.n[0]) * px + load(b.n[1]) * py + load(b.n[2]) * pz - load(b.offset);
+    const F4 margin = (splat(pscale) + load(b.scale)) * splat(1e-6f) + splat(1e-30f);
+    F4 plane = max4(max4(dot, -dot) - margin, splat(0.0f));
+    plane = plane * plane * splat(kShrink);
+    const F4 bound = max4(box, plane);
+    const int first = block * kW;
+    for (unsigned mask = within(bound, limit) & ((1u << count) - 1); mask; mask &= mask - 1) {
+      const int k = first + __builtin_ctz(mask);
+      if (k != skip && bound[k - first] <= limit) consider(k);  // the limit may have shrunk meanwhile
+    }
+  }
+  NearestTriangle result() const {
+    NearestTriangle r = best;
+    if (r.triangle >= 0) r.distance = std::sqrt(best2);
+    return r;
+  }
+
+  const AabbTree& t;
+  const Eigen::Vector3d p;
+  double best2;
+  const float fx, fy, fz;
+  const double slack;  // |p - its float|: 0 for a point given as float, as a cloud's are
+  const float pscale;
+  float limit = 0;
+  int skip = -1;  // the hint, tested already
+  NearestTriangle best;
+};
+
+namespace {
+// Depth-first over the nodes, nearest child first: `distance(node)` gives the four children's
+// (lower bounds of) square distances, `leaf(block, count)` tests a leaf, `limit()` is the current
+// pruning threshold. The tree is balanced (median splits), so its depth is about log4(n / kW) and
+// 128 entries suffice.
+template <class Nodes, class Distance, class Leaf, class Limit>
+void traverse(const Nodes& nodes, Distance distance, Leaf leaf, Limit limit) {
+  struct Entry {
+    float d2;
+    int index, count;  // count > 0: a leaf's block; else an inner node
+  };
+  Entry stack[128];
+  int top = 0;
+  // The entry in hand is not pushed: most nodes have one child within the limit, taken at once.
+  int index = 0, count = 0;
+  for (;;) {
+    if (count > 0) {
+      leaf(index, count);
+    } else {
+      const auto& n = nodes[static_cast<std::size_t>(index)];
+      const F4 d = distance(n);
+      // The children within the limit (a bit mask, without a branch a child): the nearest next,
+      // the others pushed farthest first.
+      unsigned mask = within(d, limit());
+      if (mask != 0) {
+        int l = __builtin_ctz(mask);
+        mask &= mask - 1;
+        if (mask != 0) {
+          if (top + kW > 128) throw std::length_error("AabbTree: traversal stack exhausted");
+          Entry near[kW] = {{d[l], n.index[l], n.count[l]}};
+          int m = 1;
+          for (; mask; mask &= mask - 1) {
+            const int c = __builtin_ctz(mask);
+            const Entry x{d[c], n.index[c], n.count[c]};
+            int k = m++;
+            for (; k > 0 && near[k - 1].d2 < x.d2; --k) near[k] = near[k - 1];  // descending by distance
+            near[k] = x;
+          }
+          for (int k = 0; k < m - 1; ++k) stack[top++] = near[k];
+          index = near[m - 1].index;
+          count = near[m - 1].count;
+        } else {
+          index = n.index[l];
+          count = n.count[l];
+        }
+        continue;
+      }
+    }
+    // The next entry from the stack that is still within the limit.
+    for (;;) {
+      if (top == 0) return;
+      const Entry& e = stack[--top];
+      if (e.d2 <= limit()) {
+        index = e.index;
+        count = e.count;
+        break;
+      }
+    }
+  }
+}
+}  // namespace
 
 NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance, int hint) const {
-  NearestTriangle best;
-  if (tris_.empty()) return best;
-  double best2 = std::isfinite(max_distance) ? max_distance * max_distance : std::numeric_limits<double>::infinity();
-  int skip = -1;
-  if (hint >= 0 && static_cast<std::size_t>(hint) < slot_.size() && slot_[static_cast<std::size_t>(hint)] >= 0) {
-    skip = slot_[static_cast<std::size_t>(hint)];
-    const Tri& t = tris_[static_cast<std::size_t>(skip)];
-    const ClosestPoint c = closestPointOnTriangle(p, t.a, t.b, t.c);
-    if (c.distance2 <= best2) {
-      best2 = c.distance2;
-      best.triangle = t.id;
-      best.point = c.point;
-      best.region = c.region;
-    }
-  }
-  if (root_count_ > 0) {
-    testLeaf(p, 0, root_count_, skip, best2, best);
-  } else {
-    // Depth-first, nearer child first; an entry is skipped when its box is farther than the best.
-    // The tree is balanced (median splits), so its depth is about log2(n / 4): 128 entries suffice.
-    struct Entry {
-      double d2;
-      int index, count;  // count > 0: a leaf's triangles; else an inner node
-    };
-    Entry stack[128];
-    int top = 0;
-    Entry e{0.0, 0, 0};
-    for (;;) {
-      if (e.d2 <= best2) {
-        if (e.count > 0) {
-          testLeaf(p, e.index, e.count, skip, best2, best);
-        } else {
-          // Into the nearer child at once; the farther one waits on the stack.
-          const Node& n = nodes_[static_cast<std::size_t>(e.index)];
-          const double d0 = boxDistance2(p, n.lo[0], n.hi[0]), d1 = boxDistance2(p, n.lo[1], n.hi[1]);
-          const int near = d1 < d0 ? 1 : 0, far = 1 - near;
-          const double dn = near ? d1 : d0, df = near ? d0 : d1;
-          if (df <= best2) {
-            if (top == 128) throw std::length_error("AabbTree: traversal stack exhausted");
-            stack[top++] = {df, n.index[far], n.count[far]};
-          }
-          if (dn <= best2) {
-            e = {dn, n.index[near], n.count[near]};
-            continue;
-          }
-        }
-      }
-      if (top == 0) break;
-      e = stack[--top];
-    }
-  }
-  if (best.triangle >= 0) best.distance = std::sqrt(best2);
-  return best;
+  if (tris_.empty()) return {};
+  Query q(*this, p, max_distance, hint);
+  const F4 px = splat(q.fx), py = splat(q.fy), pz = splat(q.fz);
+  traverse(
+      nodes_, [&](const Node& n) { return boxDistance2(px, py, pz, n.lo, n.hi); }, [&](int block, int count) { q.testBlock(block, count); },
+      [&] { return q.limit; });
+  return q.result();
 }
+
+Eigen::Vector3d AabbTree::normalOf(const Tri& t) { return (t.b - t.a).cross(t.c - t.a).normalized(); }
 
 Eigen::Vector3d AabbTree::normal(int triangle) const {
   const int s = slot_.at(static_cast<std::size_t>(triangle));
-  return s >= 0 ? tris_[static_cast<std::size_t>(s)].n : Eigen::Vector3d::Zero();
+  return s >= 0 ? normalOf(tris_[static_cast<std::size_t>(s)]) : Eigen::Vector3d::Zero();
 }
 
 }  // namespace bench

@@ -3,11 +3,14 @@
 // triangle queries. Built and queried without recursion (explicit stacks), so large meshes do
 // not overflow the stack. Degenerate (zero-area) triangles are left out at build time.
 //
-// Layout, for queries that are mostly memory traffic: a node is one 64-byte cache line holding
-// both children's boxes (floats rounded outward, so a box distance is never larger than the exact
-// one and no triangle is pruned wrongly), the triangles are stored in leaf order next to their
-// plane, and a leaf's triangle is first tested against its plane (the distance to a triangle is
-// at least the distance to its plane) before the exact closest point is computed.
+// Layout, for queries that are mostly memory traffic and branches: a node has four children, their
+// boxes side by side as floats (rounded outward) so that one 4-wide vector computation gives all
+// four box distances; a leaf is a block of up to four triangles, with each triangle's box and
+// plane as floats, again four side by side, so that one vector computation gives a lower bound of
+// the distance to each of them. Only the triangles whose bound does not exceed the best distance
+// found so far get the exact (double) closest-point computation. Float bounds are made
+// conservative (boxes rounded outward, the rounding of the computation subtracted), so no
+// triangle is ever pruned wrongly and the answer is the exact one.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -37,21 +40,29 @@ class AabbTree {
   // Unit normal of a triangle (from its vertex order).
   Eigen::Vector3d normal(int triangle) const;
 
+  static constexpr int kWidth = 4;  // children of a node, triangles of a leaf
+
  private:
-  struct Node {                // 64 bytes: one cache line
-    float lo[2][3], hi[2][3];  // the two children's boxes
-    std::int32_t index[2];     // inner child: its node; leaf child: its first triangle
-    std::int32_t count[2];     // leaf child: its number of triangles; 0 for an inner child
+  struct alignas(16) Node {
+    float lo[3][kWidth], hi[3][kWidth];  // the children's boxes, by axis; an empty slot's box is empty (lo > hi)
+    std::int32_t index[kWidth];          // inner child: its node; leaf child: its block
+    std::int32_t count[kWidth];          // leaf child: its number of triangles; 0: inner child or empty slot
+  };
+  struct alignas(16) Block {             // the triangles tris_[kWidth * b, ...], side by side
+    float lo[3][kWidth], hi[3][kWidth];  // each triangle's box, rounded outward
+    float n[3][kWidth], offset[kWidth];  // its plane n.x = offset (n: unit normal, as float)
+    float scale[kWidth];                 // |x| + |y| + |z| of its first corner: the plane bound's rounding
   };
   struct Tri {
-    Eigen::Vector3d a, b, c, n;  // n: unit normal
+    Eigen::Vector3d a, b, c;
     int id;
   };
-  void testLeaf(const Eigen::Vector3d& p, int first, int count, int skip, double& best2, NearestTriangle& best) const;
-  std::vector<Tri> tris_;  // in leaf order
+  static Eigen::Vector3d normalOf(const Tri& t);
+  struct Query;            // unit normal, from the vertex order
+  std::vector<Tri> tris_;  // in leaf order, leaf b's triangles from kWidth * b
   std::vector<int> slot_;  // input triangle -> index in tris_ (-1: degenerate)
   std::vector<Node> nodes_;
-  int root_count_ = 0;  // > 0: the whole mesh is one leaf (nodes_ is empty)
+  std::vector<Block> blocks_;
   std::size_t degenerate_ = 0;
 };
 

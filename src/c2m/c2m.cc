@@ -109,6 +109,10 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
       int hint = -1;
       for (std::size_t k = b; k < e; ++k) {
         const std::size_t i = c0 + order[k].second;
+        if (k + 16 < e) {  // the points are visited out of input order: fetch ahead
+          __builtin_prefetch(&points[c0 + order[k + 16].second]);
+          __builtin_prefetch(&d[c0 + order[k + 16].second], 1);
+        }
         const Eigen::Vector3d p = points[i].cast<double>();
         const NearestTriangle n = tree.nearest(p, o.max_distance, hint);
         if (n.triangle < 0) continue;
