@@ -148,30 +148,34 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   std::vector<Item>().swap(items);
   for (std::size_t k = 0; k < tris_.size(); ++k) slot_[static_cast<std::size_t>(tris_[k].id)] = static_cast<int>(k);
 
-  // The blocks: each triangle's box (rounded outward) and plane, as floats.
+  // The blocks: each triangle's plane and edge side planes, as floats.
   blocks_.resize((tris_.size() + kW - 1) / kW);
-  for (Block& b : blocks_) {
-    for (int k = 0; k < 3; ++k)
-      for (int l = 0; l < kW; ++l) {
-        b.lo[k][l] = kInfF;  // an empty lane: an empty box, never a candidate
-        b.hi[k][l] = -kInfF;
+  for (Block& b : blocks_)
+    for (int l = 0; l < kW; ++l) {  // an empty lane: outside its side planes by infinity, never a candidate
+      for (int k = 0; k < 3; ++k) {
         b.n[k][l] = 0;
+        for (int e = 0; e < 3; ++e) b.m[e][k][l] = 0;
+        b.moff[k][l] = -kInfF;
       }
-    for (int l = 0; l < kW; ++l) b.offset[l] = b.scale[l] = 0;
-  }
+      b.offset[l] = b.scale[l] = 0;
+    }
   for (std::size_t k = 0; k < tris_.size(); ++k) {
     const Tri& tr = tris_[k];
     Block& b = blocks_[k / kW];
     const std::size_t l = k % kW;
-    const Eigen::Vector3d lo = tr.a.cwiseMin(tr.b).cwiseMin(tr.c), hi = tr.a.cwiseMax(tr.b).cwiseMax(tr.c);
     const Eigen::Vector3d n = normalOf(tr);
-    for (int c = 0; c < 3; ++c) {
-      b.lo[c][l] = floatDown(lo[c]);
-      b.hi[c][l] = floatUp(hi[c]);
-      b.n[c][l] = static_cast<float>(n[c]);
-    }
+    const Eigen::Vector3d* corner3[3] = {&tr.a, &tr.b, &tr.c};
+    for (int c = 0; c < 3; ++c) b.n[c][l] = static_cast<float>(n[c]);
     b.offset[l] = static_cast<float>(Eigen::Vector3d(b.n[0][l], b.n[1][l], b.n[2][l]).dot(tr.a));
-    b.scale[l] = floatUp(tr.a.lpNorm<1>());
+    double scale = 0;
+    for (int e = 0; e < 3; ++e) {
+      const Eigen::Vector3d& from = *corner3[e];
+      const Eigen::Vector3d m = (*corner3[(e + 1) % 3] - from).cross(n).normalized();  // outward for counter-clockwise corners about n
+      for (int c = 0; c < 3; ++c) b.m[e][c][l] = static_cast<float>(m[c]);
+      b.moff[e][l] = static_cast<float>(Eigen::Vector3d(b.m[e][0][l], b.m[e][1][l], b.m[e][2][l]).dot(from));
+      scale = std::max(scale, from.lpNorm<1>());
+    }
+    b.scale[l] = floatUp(scale);
   }
 
   // Binary boxes, bottom up (a child node always comes after its parent).
@@ -301,13 +305,15 @@ struct AabbTree::Query {
   // plane computation's rounding), the exact distance where the bound does not exceed the best.
   void testBlock(int block, int count) {
     const Block& b = t.blocks_[static_cast<std::size_t>(block)];
-    const F4 px = splat(fx), py = splat(fy), pz = splat(fz);
-    const F4 box = boxDistance2(px, py, pz, b.lo, b.hi);
+    const F4 px = splat(fx), py = splat(fy), pz = splat(fz), zero = splat(0.0f);
+    // Each plane's computed distance is within `margin` of the exact one's (float normals of unit
+    // length to 2^-24, the products and sums rounded: about 10 roundings of |p| + |corner|).
+    const F4 margin = (splat(pscale) + load(b.scale)) * splat(2e-6f) + splat(1e-30f);
     const F4 dot = load(b.n[0]) * px + load(b.n[1]) * py + load(b.n[2]) * pz - load(b.offset);
-    const F4 margin = (splat(pscale) + load(b.scale)) * splat(1e-6f) + splat(1e-30f);
-    F4 plane = max4(max4(dot, -dot) - margin, splat(0.0f));
-    plane = plane * plane * splat(kShrink);
-    const F4 bound = max4(box, plane);
+    const F4 plane = max4(max4(dot, -dot) - margin, zero);
+    F4 side = zero;
+    for (int e = 0; e < 3; ++e) side = max4(side, load(b.m[e][0]) * px + load(b.m[e][1]) * py + load(b.m[e][2]) * pz - load(b.moff[e]) - margin);
+    const F4 bound = (plane * plane + side * side) * splat(kShrink);
     const int first = block * kW;
     for (unsigned mask = within(bound, limit) & ((1u << count) - 1); mask; mask &= mask - 1) {
       const int k = first + __builtin_ctz(mask);

@@ -5,9 +5,11 @@
 //
 // Layout, for queries that are mostly memory traffic and branches: a node has four children, their
 // boxes side by side as floats (rounded outward) so that one 4-wide vector computation gives all
-// four box distances; a leaf is a block of up to four triangles, with each triangle's box and
-// plane as floats, again four side by side, so that one vector computation gives a lower bound of
-// the distance to each of them. Only the triangles whose bound does not exceed the best distance
+// four box distances; a leaf is a block of up to four triangles, with each triangle's plane and
+// the three side planes through its edges as floats, again four side by side, so that one vector
+// computation gives a lower bound of the distance to each of them (the square distance to the
+// plane plus the square of the largest distance outside a side plane: exact when the closest
+// point is inside the face or on an edge). Only the triangles whose bound does not exceed the best distance
 // found so far get the exact (double) closest-point computation. Float bounds are made
 // conservative (boxes rounded outward, the rounding of the computation subtracted), so no
 // triangle is ever pruned wrongly and the answer is the exact one.
@@ -48,10 +50,10 @@ class AabbTree {
     std::int32_t index[kWidth];          // inner child: its node; leaf child: its block
     std::int32_t count[kWidth];          // leaf child: its number of triangles; 0: inner child or empty slot
   };
-  struct alignas(16) Block {             // the triangles tris_[kWidth * b, ...], side by side
-    float lo[3][kWidth], hi[3][kWidth];  // each triangle's box, rounded outward
-    float n[3][kWidth], offset[kWidth];  // its plane n.x = offset (n: unit normal, as float)
-    float scale[kWidth];                 // |x| + |y| + |z| of its first corner: the plane bound's rounding
+  struct alignas(16) Block {                 // the triangles tris_[kWidth * b, ...], side by side
+    float n[3][kWidth], offset[kWidth];      // each one's plane n.x = offset (n: unit normal, as float)
+    float m[3][3][kWidth], moff[3][kWidth];  // its edges' side planes m.x = moff (m: unit, in the plane, outward)
+    float scale[kWidth];                     // the largest |x| + |y| + |z| of its corners: the bounds' rounding
   };
   struct Tri {
     Eigen::Vector3d a, b, c;

@@ -67,21 +67,24 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-  const Eigen::Vector3f ext = (hi - lo).cwiseMax(1e-12f);
-  auto spread = [](std::uint64_t x) {  // 21 bits -> every third bit
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffull;
-    x = (x | x << 16) & 0x1f0000ff0000ffull;
-    x = (x | x << 8) & 0x100f00f00f00f00full;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-    x = (x | x << 2) & 0x1249249249249249ull;
+  const Eigen::Vector3f ext = Eigen::Vector3f::Constant(std::max((hi - lo).maxCoeff(), 1e-12f));  // cubic cells
+  auto spread = [](std::uint32_t x) {                                                             // 10 bits -> every third bit
+    x &= 0x3ff;
+    x = (x | x << 16) & 0x30000ffu;
+    x = (x | x << 8) & 0x300f00fu;
+    x = (x | x << 4) & 0x30c30c3u;
+    x = (x | x << 2) & 0x9249249u;
     return x;
   };
   // In chunks of the input, so that memory beyond the cloud and its distances stays bounded
-  // (32 bytes a point of one chunk) however large the cloud; the answer does not depend on the
-  // order (ties go to the lower triangle index).
+  // (16 bytes a point of one chunk) however large the cloud; the answer does not depend on the
+  // order (ties go to the lower triangle index). The key: the point's cell of a 1024^3 grid over
+  // the cloud's box (finer than the queries' coherence needs), in Morton order.
   const std::size_t chunk = std::max<std::size_t>(o.chunk_points, 1);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order, tmp;
+  struct Keyed {
+    std::uint32_t key, index;
+  };
+  std::vector<Keyed> order, tmp;
   std::vector<std::size_t> count(65537);
   for (std::size_t c0 = 0; c0 < points.size(); c0 += chunk) {
     const std::size_t c1 = std::min(points.size(), c0 + chunk);
@@ -89,29 +92,29 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
     std::size_t valid = 0;
     for (std::size_t i = c0; i < c1; ++i) {
       if (!points[i].allFinite()) continue;
-      const Eigen::Vector3f q = ((points[i] - lo).cwiseQuotient(ext) * 2097151.0f).cwiseMax(0.0f).cwiseMin(2097151.0f);
-      const std::uint64_t key =
-          spread(static_cast<std::uint64_t>(q.x())) | spread(static_cast<std::uint64_t>(q.y())) << 1 | spread(static_cast<std::uint64_t>(q.z())) << 2;
+      const Eigen::Vector3f q = ((points[i] - lo).cwiseQuotient(ext) * 1023.0f).cwiseMax(0.0f).cwiseMin(1023.0f);
+      const std::uint32_t key =
+          spread(static_cast<std::uint32_t>(q.x())) | spread(static_cast<std::uint32_t>(q.y())) << 1 | spread(static_cast<std::uint32_t>(q.z())) << 2;
       order[valid++] = {key, static_cast<std::uint32_t>(i - c0)};
     }
     order.resize(valid);
-    // LSD radix sort on the 63-bit keys, 16 bits a pass (faster than a comparison sort here).
+    // LSD radix sort on the 30-bit keys, 16 bits a pass (faster than a comparison sort here).
     tmp.resize(valid);
-    for (int shift = 0; shift < 64; shift += 16) {
+    for (int shift = 0; shift < 32; shift += 16) {
       std::fill(count.begin(), count.end(), 0);
-      for (const auto& e : order) ++count[((e.first >> shift) & 0xffff) + 1];
+      for (const Keyed& e : order) ++count[((e.key >> shift) & 0xffff) + 1];
       for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
-      for (const auto& e : order) tmp[count[(e.first >> shift) & 0xffff]++] = e;
+      for (const Keyed& e : order) tmp[count[(e.key >> shift) & 0xffff]++] = e;
       order.swap(tmp);
     }
     // Blocks taken as the threads free up: outliers and edges make some regions slower.
     parallelForBlocks(valid, o.threads, 4096, [&](std::size_t b, std::size_t e) {
       int hint = -1;
       for (std::size_t k = b; k < e; ++k) {
-        const std::size_t i = c0 + order[k].second;
+        const std::size_t i = c0 + order[k].index;
         if (k + 16 < e) {  // the points are visited out of input order: fetch ahead
-          __builtin_prefetch(&points[c0 + order[k + 16].second]);
-          __builtin_prefetch(&d[c0 + order[k + 16].second], 1);
+          __builtin_prefetch(&points[c0 + order[k + 16].index]);
+          __builtin_prefetch(&d[c0 + order[k + 16].index], 1);
         }
         const Eigen::Vector3d p = points[i].cast<double>();
         const NearestTriangle n = tree.nearest(p, o.max_distance, hint);

@@ -30,9 +30,8 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
     int lo, hi, tri, slot;
     bool forward;  // lo -> hi in the face's order
   };
-  std::vector<HalfEdge> half;
-  half.reserve(3 * t.size());
   std::vector<int> faces_at(vertex_normal_.size(), 0), first_at(vertex_normal_.size(), -1);
+  std::vector<std::size_t> start(vertex_normal_.size() + 1, 0);  // directed edges by their lower vertex, counted first
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Eigen::Vector3d& a = v[static_cast<std::size_t>(t[i][0])];
     const Eigen::Vector3d& b = v[static_cast<std::size_t>(t[i][1])];
@@ -49,29 +48,34 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
       ++faces_at[static_cast<std::size_t>(w)];
       if (first_at[static_cast<std::size_t>(w)] < 0) first_at[static_cast<std::size_t>(w)] = static_cast<int>(i);
     }
-    for (int k = 0; k < 3; ++k) {
-      const int x = corner_[i][static_cast<std::size_t>(k)], y = corner_[i][static_cast<std::size_t>((k + 1) % 3)];
-      half.push_back({std::min(x, y), std::max(x, y), static_cast<int>(i), k, x < y});
-    }
+    for (int k = 0; k < 3; ++k)
+      ++start[static_cast<std::size_t>(std::min(corner_[i][static_cast<std::size_t>(k)], corner_[i][static_cast<std::size_t>((k + 1) % 3)])) + 1];
   }
   // Edges: the directed edges grouped by their two vertices. Closed: exactly two faces, one in
   // each direction (consistently oriented).
-  // Grouped by a counting sort on the lower vertex, then by the higher one within each (few)
-  // group: linear, where one comparison sort of all of them was the slowest step here. Stable,
-  // so a group keeps the faces' order.
+  // Grouped by a counting sort on the lower vertex (each record written once, straight to its
+  // group, in the faces' order), then by the higher one within each (few) group: linear, where
+  // one comparison sort of all of them was the slowest step here. Stable, so a group keeps the
+  // faces' order.
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<HalfEdge> half(start.back());
   {
-    std::vector<std::size_t> start(vertex_normal_.size() + 1, 0);
-    for (const HalfEdge& h : half) ++start[static_cast<std::size_t>(h.lo) + 1];
-    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    std::vector<HalfEdge> by_lo(half.size());
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (const HalfEdge& h : half) by_lo[fill[static_cast<std::size_t>(h.lo)]++] = h;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (corner_[i][0] < 0) continue;  // degenerate
+      for (int k = 0; k < 3; ++k) {
+        const int x = corner_[i][static_cast<std::size_t>(k)], y = corner_[i][static_cast<std::size_t>((k + 1) % 3)];
+        half[fill[static_cast<std::size_t>(std::min(x, y))]++] = {std::min(x, y), std::max(x, y), static_cast<int>(i), k, x < y};
+      }
+    }
     for (std::size_t w = 0; w + 1 < start.size(); ++w)  // insertion sort: a vertex has a handful of edges
       for (std::size_t i = start[w] + 1; i < start[w + 1]; ++i)
-        for (std::size_t j = i; j > start[w] && by_lo[j - 1].hi > by_lo[j].hi; --j) std::swap(by_lo[j - 1], by_lo[j]);
-    half.swap(by_lo);
+        for (std::size_t j = i; j > start[w] && half[j - 1].hi > half[j].hi; --j) std::swap(half[j - 1], half[j]);
   }
   std::vector<std::array<int, 2>> edge_tris;
+  edge_tris.reserve(half.size() / 2 + 1);  // a closed mesh has half as many edges as half-edges
+  edge_normal_.reserve(half.size() / 2 + 1);
+  edge_closed_.reserve(half.size() / 2 + 1);
   for (std::size_t k = 0; k < half.size();) {
     std::size_t e = k;
     while (e < half.size() && half[e].lo == half[k].lo && half[e].hi == half[k].hi) ++e;
