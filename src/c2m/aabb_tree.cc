@@ -140,10 +140,11 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
       }
     }
   }
+  verts_ = v;
   tris_.reserve(items.size());
   for (const Item& it : items) {
     const std::size_t i = static_cast<std::size_t>(it.tri);
-    tris_.push_back({corner(i, 0), corner(i, 1), corner(i, 2), it.tri});
+    tris_.push_back({{t[i][0], t[i][1], t[i][2]}, it.tri});
   }
   std::vector<Item>().swap(items);
   for (std::size_t k = 0; k < tris_.size(); ++k) slot_[static_cast<std::size_t>(tris_[k].id)] = static_cast<int>(k);
@@ -164,9 +165,9 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     Block& b = blocks_[k / kW];
     const std::size_t l = k % kW;
     const Eigen::Vector3d n = normalOf(tr);
-    const Eigen::Vector3d* corner3[3] = {&tr.a, &tr.b, &tr.c};
+    const Eigen::Vector3d* corner3[3] = {&vertex(tr, 0), &vertex(tr, 1), &vertex(tr, 2)};
     for (int c = 0; c < 3; ++c) b.n[c][l] = static_cast<float>(n[c]);
-    b.offset[l] = static_cast<float>(Eigen::Vector3d(b.n[0][l], b.n[1][l], b.n[2][l]).dot(tr.a));
+    b.offset[l] = static_cast<float>(Eigen::Vector3d(b.n[0][l], b.n[1][l], b.n[2][l]).dot(*corner3[0]));
     double scale = 0;
     for (int e = 0; e < 3; ++e) {
       const Eigen::Vector3d& from = *corner3[e];
@@ -183,8 +184,10 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     Eigen::Vector3d l = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), h = -l;
     for (int k = first; k < first + count; ++k) {
       const Tri& tr = tris_[static_cast<std::size_t>(k)];
-      l = l.cwiseMin(tr.a).cwiseMin(tr.b).cwiseMin(tr.c);
-      h = h.cwiseMax(tr.a).cwiseMax(tr.b).cwiseMax(tr.c);
+      for (int c = 0; c < 3; ++c) {
+        l = l.cwiseMin(vertex(tr, c));
+        h = h.cwiseMax(vertex(tr, c));
+      }
     }
     for (int k = 0; k < 3; ++k) {
       lo[k] = floatDown(l[k]);
@@ -292,7 +295,7 @@ struct AabbTree::Query {
   // The exact distance to triangle k (in leaf order); ties go to the lower input index.
   void consider(int k) {
     const Tri& tr = t.tris_[static_cast<std::size_t>(k)];
-    const ClosestPoint c = closestPointOnTriangle(p, tr.a, tr.b, tr.c);
+    const ClosestPoint c = closestPointOnTriangle(p, t.vertex(tr, 0), t.vertex(tr, 1), t.vertex(tr, 2));
     if (c.distance2 < best2 || (c.distance2 == best2 && best.triangle >= 0 && tr.id < best.triangle)) {
       best2 = c.distance2;
       best.triangle = tr.id;
@@ -409,7 +412,10 @@ NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance,
   return q.result();
 }
 
-Eigen::Vector3d AabbTree::normalOf(const Tri& t) { return (t.b - t.a).cross(t.c - t.a).normalized(); }
+Eigen::Vector3d AabbTree::normalOf(const Tri& t) const {
+  const Eigen::Vector3d &a = vertex(t, 0), &b = vertex(t, 1), &c = vertex(t, 2);
+  return (b - a).cross(c - a).normalized();
+}
 
 Eigen::Vector3d AabbTree::normal(int triangle) const {
   const int s = slot_.at(static_cast<std::size_t>(triangle));

@@ -45,7 +45,7 @@ class AabbTree {
   static constexpr int kWidth = 4;  // children of a node, triangles of a leaf
 
  private:
-  struct alignas(16) Node {
+  struct alignas(64) Node {
     float lo[3][kWidth], hi[3][kWidth];  // the children's boxes, by axis; an empty slot's box is empty (lo > hi)
     std::int32_t index[kWidth];          // inner child: its node; leaf child: its block
     std::int32_t count[kWidth];          // leaf child: its number of triangles; 0: inner child or empty slot
@@ -55,14 +55,15 @@ class AabbTree {
     float m[3][3][kWidth], moff[3][kWidth];  // its edges' side planes m.x = moff (m: unit, in the plane, outward)
     float scale[kWidth];                     // the largest |x| + |y| + |z| of its corners: the bounds' rounding
   };
-  struct Tri {
-    Eigen::Vector3d a, b, c;
-    int id;
+  struct Tri {                   // 16 bytes, where the corners themselves would be 80
+    std::int32_t corner[3], id;  // indices into verts_; into the input triangles
   };
-  static Eigen::Vector3d normalOf(const Tri& t);
-  struct Query;            // unit normal, from the vertex order
-  std::vector<Tri> tris_;  // in leaf order, leaf b's triangles from kWidth * b
-  std::vector<int> slot_;  // input triangle -> index in tris_ (-1: degenerate)
+  const Eigen::Vector3d& vertex(const Tri& t, int k) const { return verts_[static_cast<std::size_t>(t.corner[k])]; }
+  Eigen::Vector3d normalOf(const Tri& t) const;  // unit normal, from the vertex order
+  struct Query;
+  std::vector<Eigen::Vector3d> verts_;  // the mesh's vertices
+  std::vector<Tri> tris_;               // in leaf order, leaf b's triangles from kWidth * b
+  std::vector<int> slot_;               // input triangle -> index in tris_ (-1: degenerate)
   std::vector<Node> nodes_;
   std::vector<Block> blocks_;
   std::size_t degenerate_ = 0;
