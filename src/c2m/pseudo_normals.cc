@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <limits>
+#include <cstdint>
 
 namespace bench {
 
@@ -26,10 +29,15 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
 
   // Faces (the degenerate ones, which the tree leaves out too, take no part), their angles at
   // each corner, and one record per directed edge.
+  // A directed edge: its higher vertex, and which face and corner it starts from (its lower
+  // vertex is its group's); 8 bytes, so that a large mesh's edges stay small.
   struct HalfEdge {
-    int lo, hi, tri, slot;
-    bool forward;  // lo -> hi in the face's order
+    int hi;
+    std::uint32_t ref;  // 3 * face + corner
   };
+  if (t.size() > std::numeric_limits<std::uint32_t>::max() / 3) throw std::length_error("PseudoNormals: too many triangles");
+  auto triOf = [](const HalfEdge& h) { return static_cast<std::size_t>(h.ref / 3); };
+  auto slotOf = [](const HalfEdge& h) { return static_cast<std::size_t>(h.ref % 3); };
   std::vector<int> faces_at(vertex_normal_.size(), 0), first_at(vertex_normal_.size(), -1);
   std::vector<std::size_t> start(vertex_normal_.size() + 1, 0);  // directed edges by their lower vertex, counted first
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -65,7 +73,7 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
       if (corner_[i][0] < 0) continue;  // degenerate
       for (int k = 0; k < 3; ++k) {
         const int x = corner_[i][static_cast<std::size_t>(k)], y = corner_[i][static_cast<std::size_t>((k + 1) % 3)];
-        half[fill[static_cast<std::size_t>(std::min(x, y))]++] = {std::min(x, y), std::max(x, y), static_cast<int>(i), k, x < y};
+        half[fill[static_cast<std::size_t>(std::min(x, y))]++] = {std::max(x, y), static_cast<std::uint32_t>(3 * i + static_cast<std::size_t>(k))};
       }
     }
     for (std::size_t w = 0; w + 1 < start.size(); ++w)  // insertion sort: a vertex has a handful of edges
@@ -76,22 +84,25 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
   edge_tris.reserve(half.size() / 2 + 1);  // a closed mesh has half as many edges as half-edges
   edge_normal_.reserve(half.size() / 2 + 1);
   edge_closed_.reserve(half.size() / 2 + 1);
-  for (std::size_t k = 0; k < half.size();) {
-    std::size_t e = k;
-    while (e < half.size() && half[e].lo == half[k].lo && half[e].hi == half[k].hi) ++e;
-    const int id = static_cast<int>(edge_normal_.size());
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (std::size_t j = k; j < e; ++j) {
-      sum += face_normal_[static_cast<std::size_t>(half[j].tri)];
-      edge_[static_cast<std::size_t>(half[j].tri)][static_cast<std::size_t>(half[j].slot)] = id;
+  // Forward: from the lower vertex to the higher one in the face's order.
+  auto forward = [&](const HalfEdge& h) { return corner_[triOf(h)][slotOf(h)] < h.hi; };
+  for (std::size_t w = 0; w + 1 < start.size(); ++w)
+    for (std::size_t k = start[w]; k < start[w + 1];) {
+      std::size_t e = k;
+      while (e < start[w + 1] && half[e].hi == half[k].hi) ++e;
+      const int id = static_cast<int>(edge_normal_.size());
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t j = k; j < e; ++j) {
+        sum += face_normal_[triOf(half[j])];
+        edge_[triOf(half[j])][slotOf(half[j])] = id;
+      }
+      const bool closed = e - k == 2 && forward(half[k]) != forward(half[k + 1]);
+      edge_normal_.push_back(sum);
+      edge_closed_.push_back(closed);
+      edge_tris.push_back({static_cast<int>(triOf(half[k])), e - k >= 2 ? static_cast<int>(triOf(half[k + 1])) : -1});
+      open_edges_ += !closed;
+      k = e;
     }
-    const bool closed = e - k == 2 && half[k].forward != half[k + 1].forward;
-    edge_normal_.push_back(sum);
-    edge_closed_.push_back(closed);
-    edge_tris.push_back({half[k].tri, e - k >= 2 ? half[k + 1].tri : -1});
-    open_edges_ += !closed;
-    k = e;
-  }
   // Vertices: closed when every edge at it is closed and its faces form one fan (walking across
   // the edges at the vertex from one face comes back to it after visiting all of them).
   vertex_closed_.assign(vertex_normal_.size(), 0);
