@@ -28,7 +28,7 @@ struct C2MOptions {
   C2MSign sign = C2MSign::PseudoNormal;
   double max_distance = std::numeric_limits<double>::infinity();  // search cap: farther points get NaN
   int threads = 0;
-  std::size_t chunk_points = std::size_t{1} << 20;                    // measured at a time (32 bytes of working memory each)
+  std::size_t chunk_points = std::size_t{1} << 20;                    // measured at a time (16 bytes of working memory each)
   std::function<void(std::size_t done, std::size_t total)> progress;  // after each chunk, on the calling thread
   void validate() const;
 };
