@@ -11,7 +11,10 @@
 # For each: both times end to end and their ratio, the distance computation alone as each tool
 # reports it, both peak memories, the largest per-point difference of |d|, and on the cities the
 # points each tool signs against the truth (inside a box or the slab is negative), counted where
-# |d| > 1e-6 m.
+# |d| > 1e-6 m; on the two small scenes the issue's targets (#19: >= 3x end to end, >= 5x the
+# distances alone, memory <= CloudCompare's). Each tool runs REPS times (default 3; the 10 M case
+# REPS_LARGE, default 1), in turn, and the medians are compared: timings on this VM drift by tens
+# of percent from one run to the next, for both tools.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/bench ] || scripts/build.sh
@@ -142,22 +145,37 @@ PY
 scenes="terrain city"
 [ "${BENCH_C2M_LARGE:-1}" = 0 ] || scenes="$scenes city10m"
 for scene in $scenes; do
-  t0=$(date +%s.%N)
-  /usr/bin/time -f "%M" -o "$dir/$scene-ours.rss" build/bench c2m --cloud "$dir/$scene-cloud.ply" --mesh "$dir/$scene-mesh.ply" \
-    --out "$dir/$scene-ours.ply" > "$dir/$scene-ours.txt"
-  t1=$(date +%s.%N)
-  QT_QPA_PLATFORM=offscreen /usr/bin/time -f "%M" -o "$dir/$scene-cc.rss" CloudCompare -SILENT -AUTO_SAVE OFF -C_EXPORT_FMT PLY \
-    -PLY_EXPORT_FMT BINARY_LE -O "$dir/$scene-cloud.ply" -O "$dir/$scene-mesh.ply" -C2M_DIST -SAVE_CLOUDS FILE "$dir/$scene-cc.ply" \
-    > "$dir/$scene-cc.log" 2>&1
-  t2=$(date +%s.%N)
-  echo "== $scene"
-  grep -E "^(mesh|signed|time)" "$dir/$scene-ours.txt"
-  echo "distance computation: bench c2m $(sed -n 's/^time: .*distances \([0-9.]*\) s.*/\1/p' "$dir/$scene-ours.txt") s (tree, pseudo-normals and queries)," \
-    "CloudCompare $(grep -o 'Time: [0-9.]*' "$dir/$scene-cc.log" | awk '{s += $2} END {print s}') s (approximate + exact pass)"
-  echo "peak memory: bench c2m $(( $(tail -1 "$dir/$scene-ours.rss") / 1024 )) MB, CloudCompare $(( $(tail -1 "$dir/$scene-cc.rss") / 1024 )) MB"
-  /usr/bin/python3 - "$dir" "$scene" "$t0" "$t1" "$t2" <<'PY'
-import os, sys, numpy as np
-d, scene, t0, t1, t2 = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:])
+  # REPS runs of each tool, in turn (this VM's timings drift by tens of percent between runs);
+  # the medians are compared. The 10 M case runs once unless REPS_LARGE says otherwise.
+  reps=${REPS:-3}; [ "$scene" = city10m ] && reps=${REPS_LARGE:-1}
+  e2e_ours=(); e2e_cc=(); dist_ours=(); dist_cc=(); mb_ours=(); mb_cc=()
+  for rep in $(seq "$reps"); do
+    t0=$(date +%s.%N)
+    /usr/bin/time -f "%M" -o "$dir/$scene-ours.rss" build/bench c2m --cloud "$dir/$scene-cloud.ply" --mesh "$dir/$scene-mesh.ply" \
+      --out "$dir/$scene-ours.ply" > "$dir/$scene-ours.txt"
+    t1=$(date +%s.%N)
+    QT_QPA_PLATFORM=offscreen /usr/bin/time -f "%M" -o "$dir/$scene-cc.rss" CloudCompare -SILENT -AUTO_SAVE OFF -C_EXPORT_FMT PLY \
+      -PLY_EXPORT_FMT BINARY_LE -O "$dir/$scene-cloud.ply" -O "$dir/$scene-mesh.ply" -C2M_DIST -SAVE_CLOUDS FILE "$dir/$scene-cc.ply" \
+      > "$dir/$scene-cc.log" 2>&1
+    t2=$(date +%s.%N)
+    e2e_ours+=("$(awk "BEGIN {print $t1 - $t0}")"); e2e_cc+=("$(awk "BEGIN {print $t2 - $t1}")")
+    dist_ours+=("$(sed -n 's/^time: .*distances \([0-9.]*\) s.*/\1/p' "$dir/$scene-ours.txt")")
+    dist_cc+=("$(grep -o 'Time: [0-9.]*' "$dir/$scene-cc.log" | awk '{s += $2} END {print s}')")
+    mb_ours+=("$(( $(tail -1 "$dir/$scene-ours.rss") / 1024 ))"); mb_cc+=("$(( $(tail -1 "$dir/$scene-cc.rss") / 1024 ))")
+  done
+  echo "== $scene ($reps runs of each tool, medians compared)"
+  grep -E "^(mesh|signed)" "$dir/$scene-ours.txt"
+  join() { local IFS=,; echo "$*"; }
+  /usr/bin/python3 - "$dir" "$scene" "$(join "${e2e_ours[@]}")" "$(join "${e2e_cc[@]}")" "$(join "${dist_ours[@]}")" "$(join "${dist_cc[@]}")" \
+    "$(join "${mb_ours[@]}")" "$(join "${mb_cc[@]}")" <<'PY'
+import os, statistics, sys, numpy as np
+d, scene = sys.argv[1], sys.argv[2]
+e2e_ours, e2e_cc, dist_ours, dist_cc, mb_ours, mb_cc = ([float(x) for x in a.split(",")] for a in sys.argv[3:])
+med = statistics.median
+show = lambda v, f="{:.3f}": " / ".join(f.format(x) for x in v)
+print(f"end to end: bench c2m {show(e2e_ours, '{:.2f}')} s, CloudCompare {show(e2e_cc, '{:.2f}')} s")
+print(f"distance computation: bench c2m {show(dist_ours)} s (tree, pseudo-normals and queries), CloudCompare {show(dist_cc, '{:.2f}')} s (approximate + exact pass)")
+print(f"peak memory: bench c2m {max(mb_ours):.0f} MB, CloudCompare {max(mb_cc):.0f} MB")
 def scalar(path):
     with open(path, "rb") as f:
         head = b""
@@ -167,7 +185,13 @@ def scalar(path):
     return data[:, 3]
 a, b = scalar(f"{d}/{scene}-ours.ply"), scalar(f"{d}/{scene}-cc.ply")
 diff = np.abs(np.abs(a) - np.abs(b))
-print(f"bench c2m {t1-t0:.2f} s, CloudCompare {t2-t1:.2f} s, ratio CloudCompare/bench {(t2-t1)/(t1-t0):.2f}")
+e2e, dist = med(e2e_cc) / med(e2e_ours), med(dist_cc) / max(med(dist_ours), 0.0005)
+ours_mb, cc_mb = max(mb_ours), max(mb_cc)
+print(f"ratio CloudCompare/bench (medians): end to end {e2e:.2f}, distances alone {dist:.2f}")
+if scene != "city10m":  # the issue's targets (#19); the 10 M case is reported, not targeted
+    met = lambda ok: "met" if ok else "NOT met"
+    print(f"targets: end to end {e2e:.2f}x (>= 3x: {met(e2e >= 3)}), distances {dist:.2f}x (>= 5x: {met(dist >= 5)}), "
+          f"memory {ours_mb:.0f} / {cc_mb:.0f} MB (<= CloudCompare's: {met(ours_mb <= cc_mb)})")
 print(f"largest per-point difference of |d| {diff.max():.3g} m (mean {diff.mean():.3g}); signs differ on {int(((a < 0) != (b < 0)).sum())} points")
 truth = f"{d}/{scene}-inside.npy"
 if os.path.exists(truth):

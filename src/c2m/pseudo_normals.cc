@@ -80,9 +80,7 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
       for (std::size_t i = start[w] + 1; i < start[w + 1]; ++i)
         for (std::size_t j = i; j > start[w] && half[j - 1].hi > half[j].hi; --j) std::swap(half[j - 1], half[j]);
   }
-  std::vector<std::array<int, 2>> edge_tris;
-  edge_tris.reserve(half.size() / 2 + 1);  // a closed mesh has half as many edges as half-edges
-  edge_normal_.reserve(half.size() / 2 + 1);
+  edge_faces_.reserve(half.size() / 2 + 1);  // a closed mesh has half as many edges as half-edges
   edge_closed_.reserve(half.size() / 2 + 1);
   // Forward: from the lower vertex to the higher one in the face's order.
   auto forward = [&](const HalfEdge& h) { return corner_[triOf(h)][slotOf(h)] < h.hi; };
@@ -90,16 +88,11 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
     for (std::size_t k = start[w]; k < start[w + 1];) {
       std::size_t e = k;
       while (e < start[w + 1] && half[e].hi == half[k].hi) ++e;
-      const int id = static_cast<int>(edge_normal_.size());
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (std::size_t j = k; j < e; ++j) {
-        sum += face_normal_[triOf(half[j])];
-        edge_[triOf(half[j])][slotOf(half[j])] = id;
-      }
+      const int id = static_cast<int>(edge_faces_.size());
+      for (std::size_t j = k; j < e; ++j) edge_[triOf(half[j])][slotOf(half[j])] = id;
       const bool closed = e - k == 2 && forward(half[k]) != forward(half[k + 1]);
-      edge_normal_.push_back(sum);
       edge_closed_.push_back(closed);
-      edge_tris.push_back({static_cast<int>(triOf(half[k])), e - k >= 2 ? static_cast<int>(triOf(half[k + 1])) : -1});
+      edge_faces_.push_back({static_cast<int>(triOf(half[k])), e - k >= 2 ? static_cast<int>(triOf(half[k + 1])) : -1});
       open_edges_ += !closed;
       k = e;
     }
@@ -122,7 +115,7 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
         ok = false;
         break;
       }
-      const auto& two = edge_tris[static_cast<std::size_t>(out)];
+      const auto& two = edge_faces_[static_cast<std::size_t>(out)];
       tri = two[0] == tri ? two[1] : two[0];
       came = out;
       ++steps;
@@ -132,11 +125,13 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
   }
 }
 
-const Eigen::Vector3d& PseudoNormals::at(int triangle, TriangleRegion region) const {
+Eigen::Vector3d PseudoNormals::at(int triangle, TriangleRegion region) const {
   const std::size_t i = static_cast<std::size_t>(triangle);
-  auto edge = [&](int k) -> const Eigen::Vector3d& {
+  auto edge = [&](int k) -> Eigen::Vector3d {
     const int e = edge_[i][static_cast<std::size_t>(k)];
-    return e >= 0 && edge_closed_[static_cast<std::size_t>(e)] ? edge_normal_[static_cast<std::size_t>(e)] : face_normal_[i];
+    if (e < 0 || !edge_closed_[static_cast<std::size_t>(e)]) return face_normal_[i];
+    const auto& two = edge_faces_[static_cast<std::size_t>(e)];  // closed: exactly two faces
+    return face_normal_[static_cast<std::size_t>(two[0])] + face_normal_[static_cast<std::size_t>(two[1])];
   };
   auto vertex = [&](int k) -> const Eigen::Vector3d& {
     const int w = corner_[i][static_cast<std::size_t>(k)];

@@ -23,13 +23,13 @@ class PseudoNormals {
   PseudoNormals(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles);
   // The normal that decides the side of a point whose closest point on `triangle` is in `region`
   // (unit length not guaranteed; only its direction matters).
-  const Eigen::Vector3d& at(int triangle, TriangleRegion region) const;
+  Eigen::Vector3d at(int triangle, TriangleRegion region) const;
 
   // Edges (between welded vertices) that are not shared by exactly two faces of opposite
   // orientation; vertices whose faces do not form one closed fan. Zero for a closed mesh.
   std::size_t openEdges() const { return open_edges_; }
   std::size_t openVertices() const { return open_vertices_; }
-  std::size_t edges() const { return edge_normal_.size(); }
+  std::size_t edges() const { return edge_faces_.size(); }
   std::size_t vertices() const { return vertex_normal_.size(); }
   bool closed() const { return open_edges_ == 0 && open_vertices_ == 0; }
 
@@ -37,7 +37,10 @@ class PseudoNormals {
   std::vector<Eigen::Vector3d> face_normal_;  // per input triangle (zero: degenerate)
   std::vector<std::array<int, 3>> corner_;    // per input triangle: welded vertex of a, b, c
   std::vector<std::array<int, 3>> edge_;      // per input triangle: edge of ab, bc, ca
-  std::vector<Eigen::Vector3d> edge_normal_, vertex_normal_;
+  // Per edge: its first two faces (-1: none); a closed edge's pseudo-normal is the sum of their
+  // normals, formed when asked for (not stored: 24 bytes an edge).
+  std::vector<std::array<int, 2>> edge_faces_;
+  std::vector<Eigen::Vector3d> vertex_normal_;
   std::vector<char> edge_closed_, vertex_closed_;
   std::size_t open_edges_ = 0, open_vertices_ = 0;
 };

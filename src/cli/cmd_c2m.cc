@@ -88,7 +88,7 @@ int cmdC2M(int argc, char** argv) {
     else if (o.signed_distance)
       std::printf("signed by the nearest triangle's normal (--sign face)\n");
     std::fputs(c2mToText(st).c_str(), stdout);
-    std::printf("time: load %.2f s, distances %.2f s; peak memory %.0f MB\n", load_s, dist_s, ru.ru_maxrss / 1024.0);
+    std::printf("time: load %.3f s, distances %.3f s; peak memory %.0f MB\n", load_s, dist_s, ru.ru_maxrss / 1024.0);
   }
   return 0;
 }

@@ -369,10 +369,9 @@ TriangleMesh readPlyMesh(const std::string& path) {
   if (!in) throw fileError(path, 0, "cannot open PLY file");
   const Header h = readHeader(in, path);
   TriangleMesh m;
-  for (const Element& e : h.elements) {  // room for what the header declares (at most a byte each: the body is read later)
-    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, h.body_bytes));
-    if (e.name == "vertex") m.vertices.reserve(n);
-    if (e.name == "face") m.triangles.reserve(n);
+  for (const Element& e : h.elements) {  // room for what the header declares (readHeader checked that the file holds it)
+    if (e.name == "vertex") m.vertices.reserve(e.count);
+    if (e.name == "face") m.triangles.reserve(e.count);
   }
   readBody(in, h, path, [&](const Element& e, const std::vector<double>& v, const std::vector<std::vector<double>>& lists) {
     if (e.name == "vertex") {
