@@ -21,15 +21,16 @@ namespace {
 // errors; a C2M cloud more): on 4 KiB pages most of their time goes to page faults. glibc's
 // malloc puts large allocations on transparent huge pages when its hugetlb tunable is set at
 // start, so the command restarts itself once with it (scripts/bench-eval.sh measures the
-// difference), and with a top_pad of 64 MiB: the heap then grows in steps that huge pages can
-// back, not in the 128 KiB steps that fault in 4 KiB at a time (bench c2m on the benchmark's city
-// block: 15,000 page faults and 0.41 s of distances without it, 1,700 and 0.30 s with it; peak
-// memory +13 MB). A GLIBC_TUNABLES of the user's own is left alone; if the restart fails, the
-// command runs as it is.
-void restartOnHugePages(char** argv) {
+// difference). `bench c2m` also gets a top_pad of 64 MiB: its heap then grows in steps that huge
+// pages can back, not in the 128 KiB steps that fault in 4 KiB at a time (on the benchmark's
+// city block: 15,000 page faults and 0.41 s of distances without it, 1,700 and 0.30 s with it;
+// peak memory +13 MB); `bench eval` is slower with it (0.29-0.35 s against 0.32-0.39 s), so only
+// c2m has it. A GLIBC_TUNABLES of the user's own is left alone; if the restart fails, the command
+// runs as it is.
+void restartOnHugePages(char** argv, const char* tunables) {
   const char* off = std::getenv("BENCH_NO_HUGE_PAGES");
   if (std::getenv("GLIBC_TUNABLES") || (off && *off && std::string(off) != "0")) return;
-  if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864", 1) != 0) return;
+  if (::setenv("GLIBC_TUNABLES", tunables, 1) != 0) return;
   ::execv("/proc/self/exe", argv);
   ::unsetenv("GLIBC_TUNABLES");
 }
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
     const std::pair<const char*, bench::CommandFunction> lean[] = {{"eval", bench::cmdEval}, {"c2m", bench::cmdC2M}, {"model", bench::cmdModel}};
     for (const auto& [name, fn] : lean)
       if (cmd == name && !(cmd == "eval" && bench::evalOfARun(argc, argv))) {
-        restartOnHugePages(argv);
+        restartOnHugePages(argv, cmd == "c2m" ? "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864" : "glibc.malloc.hugetlb=1");
         return bench::runCommand(name, fn, argc, argv);
       }
   }
