@@ -25,6 +25,7 @@
 #include "src/sfm/two_view.h"
 #include "src/io/colmap_model.h"
 #include "src/util/subprocess.h"
+#include "tests/test_cli.h"
 #include "tests/test_data.h"
 #include "tests/test_paths.h"
 
@@ -618,6 +619,31 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   for (const ColmapDatabaseImage& im : fdb.images) keypoints += im.keypoints.size();
   EXPECT_DOUBLE_EQ(feat.extra["keypoints_mean"].get<double>(), static_cast<double>(keypoints) / 16.0);
   EXPECT_TRUE(fdb.pairs.empty());  // COLMAP matched nothing: the matches are the baseline's
+  // bench features-compare reads the same database (images by position): COLMAP's keypoints beside
+  // SURF's and OpenCV's SIFT, matched the same way and measured against the truth.
+  const CliRun fc = bench({"features-compare", "--type", "tum", "--path", data.root, "--pairs", "3", "--max-keypoints", "1500", "--colmap-database",
+                           d + "-features/work/colmap/database.db"},
+                          d + "-fc.log");
+  ASSERT_EQ(fc.code, 0) << fc.output;
+  std::size_t first4 = 0;
+  for (const ColmapDatabaseImage& im : fdb.images)
+    if (std::stoul(im.name) < 4) first4 += im.keypoints.size();
+  const auto row = fc.output.find("sift (colmap)");
+  ASSERT_NE(row, std::string::npos) << fc.output;
+  const std::vector<std::string> f = splitFields(fc.output.substr(row + 13, fc.output.find('\n', row) - row - 13));
+  ASSERT_EQ(f.size(), 4u) << fc.output;  // (database), keypoints, matches, verified
+  EXPECT_EQ(f[0], "(database)") << "no time of ours for keypoints read from the database";
+  EXPECT_NEAR(std::stod(f[1]), static_cast<double>(first4) / 4.0, 0.5) << fc.output;
+  EXPECT_GT(std::stod(f[3]), 50) << "verified matches per pair\n" << fc.output;
+  const auto truth = fc.output.find("sift (colmap)", fc.output.find("against the ground truth"));
+  ASSERT_NE(truth, std::string::npos) << fc.output;
+  const auto median = fc.output.find("median ", truth);
+  ASSERT_NE(median, std::string::npos) << fc.output;
+  EXPECT_LT(std::stod(fc.output.substr(median + 7)), 1.0) << "COLMAP's matches against the truth (px)\n" << fc.output;
+  EXPECT_NE(bench({"features-compare", "--type", "tum", "--path", data.root, "--pairs", "3", "--colmap-database", d + "/work/colmap/missing.db"},
+                  d + "-fc2.log")
+                .code,
+            0);
   // The baseline's own matching options mean nothing there.
   EXPECT_NE(paramsError(nlohmann::json{{"detector", "colmap"}, {"ratio", 0.8}})
                 .find("pipelines[0].params.ratio: ratio is an option of the baseline's own matching"),

@@ -1,5 +1,6 @@
-// bench features-compare: in-house SURF against OpenCV's SIFT on the same image pairs — time per
-// image, keypoints, ratio-test matches and matches that survive geometric verification.
+// bench features-compare: in-house SURF against OpenCV's SIFT (and COLMAP's, read from its
+// database) on the same image pairs — time per image, keypoints, ratio-test matches and matches
+// that survive geometric verification, and against the truth where there is one.
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -7,8 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "datasets/loaders/registry.h"
+#include "pipelines/colmap/colmap_database.h"
 #include "pipelines/pipeline.h"
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
@@ -96,11 +99,45 @@ int verifiedCount(const std::vector<cv::Point2f>& a, const std::vector<cv::Point
   return r.ok ? static_cast<int>(r.inliers.size()) : 0;
 }
 
+// One image's keypoints from a detector with float descriptors (OpenCV's SIFT, COLMAP's): position,
+// scale (sigma, px) and one descriptor row each.
+struct DescribedImage {
+  std::vector<cv::Point2f> points;
+  std::vector<double> sigmas;
+  cv::Mat descriptors;  // CV_32F
+};
+
+// The consecutive pair (a, b): ratio-test matches by FLANN, their verified count, and against the
+// truth (when there is depth) their error and the repeatability of the detector, by scale.
+void tallyPair(const DescribedImage& a, const DescribedImage& b, double ratio, const cv::Mat& depth, const Frame& fa, const Frame& fb,
+               const Intrinsics& K, Tally& tally, TruthTally& truth, TruthTally& near) {
+  cv::FlannBasedMatcher flann;
+  std::vector<std::vector<cv::DMatch>> knn;
+  if (!a.descriptors.empty() && !b.descriptors.empty()) flann.knnMatch(a.descriptors, b.descriptors, knn, 2);
+  std::vector<cv::Point2f> qa, qb;
+  std::vector<double> qsigma;
+  for (const auto& v : knn)
+    if (v.size() == 2 && v[0].distance < ratio * v[1].distance) {
+      qsigma.push_back(a.sigmas[static_cast<std::size_t>(v[0].queryIdx)]);
+      qa.push_back(a.points[static_cast<std::size_t>(v[0].queryIdx)]);
+      qb.push_back(b.points[static_cast<std::size_t>(v[0].trainIdx)]);
+    }
+  tally.matches += qa.size();
+  if (!depth.empty() && fa.gt && fb.gt)
+    for (std::size_t k = 0; k < qa.size(); ++k) {
+      cv::Point2d proj;
+      const double e = truthError(depth, *fa.gt, *fb.gt, K, qa[k], qb[k], &proj);
+      truth.add(e, qsigma[k]);
+      if (e >= 0) near.add(nearestOfScale(b.points, b.sigmas, proj, qsigma[k]), qsigma[k]);
+    }
+  tally.verified += static_cast<std::size_t>(verifiedCount(qa, qb, K));
+}
+
 }  // namespace
 
 int cmdFeatures(int argc, char** argv) {
   if (printHelp(argc, argv, "features-compare")) return 0;
-  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints", "surf-refine"});
+  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints", "surf-refine", "colmap-database"});
   DatasetSpec spec;
   spec.name = "features";
   spec.type = a.text("type", "strecha");
@@ -118,13 +155,11 @@ int cmdFeatures(int argc, char** argv) {
   so.refine_location = refine == "iterate";
   MatchOptions mo;
   auto sift = cv::SIFT::create(cap);
-  cv::FlannBasedMatcher flann;
-  Tally surf, sf;
-  TruthTally surf_truth, sift_truth, surf_near, sift_near;
+  Tally surf, sf, cm;
+  TruthTally surf_truth, sift_truth, surf_near, sift_near, colmap_truth, colmap_near;
   const bool truth = d.depth_format != DepthFormat::None && !d.frames.empty() && d.frames[0].gt;
   std::vector<SurfFeatures> sfeat;
-  std::vector<std::vector<cv::KeyPoint>> skp;
-  std::vector<cv::Mat> sdesc;
+  std::vector<DescribedImage> sift_img, colmap_img;
   for (int i = 0; i <= pairs; ++i) {
     const cv::Mat g = loadGray(d, static_cast<std::size_t>(i));
     double t = monotonicSeconds();
@@ -133,12 +168,42 @@ int cmdFeatures(int argc, char** argv) {
     surf.keypoints += sfeat.back().keypoints.size();
     t = monotonicSeconds();
     std::vector<cv::KeyPoint> k;
-    cv::Mat desc;
-    sift->detectAndCompute(g, cv::noArray(), k, desc);
+    DescribedImage img;
+    sift->detectAndCompute(g, cv::noArray(), k, img.descriptors);
     sf.seconds += monotonicSeconds() - t;
     sf.keypoints += k.size();
-    skp.push_back(k);
-    sdesc.push_back(desc);
+    for (const cv::KeyPoint& q : k) {
+      img.points.push_back(q.pt);
+      img.sigmas.push_back(q.size / 2.0);
+    }
+    sift_img.push_back(std::move(img));
+  }
+  // COLMAP's keypoints and descriptors of the same images, from its database (images by file name).
+  if (a.has("colmap-database")) {
+    const std::string path = a.text("colmap-database", "");
+    const ColmapDatabase db = readColmapDatabase(path, true);
+    for (int i = 0; i <= pairs; ++i) {
+      // The image by its file name, or by its position (the name the colmap pipeline's workspace gives it).
+      const std::filesystem::path file(d.frames[static_cast<std::size_t>(i)].image);
+      char position[32];
+      std::snprintf(position, sizeof position, "%06d", i);
+      const std::string name = file.filename().string(), by_position = position + file.extension().string();
+      const auto it = std::find_if(db.images.begin(), db.images.end(), [&](const ColmapDatabaseImage& im) {
+        const std::string n = std::filesystem::path(im.name).filename().string();
+        return n == name || n == by_position;
+      });
+      if (it == db.images.end())
+        throw Error(path + ": no image named " + name + " or " + by_position + " (the database must be of this dataset's images)");
+      DescribedImage img;
+      img.descriptors.create(static_cast<int>(it->keypoints.size()), 128, CV_32F);
+      for (std::size_t k = 0; k < it->keypoints.size(); ++k) {
+        img.points.emplace_back(static_cast<float>(it->keypoints[k].x()), static_cast<float>(it->keypoints[k].y()));
+        img.sigmas.push_back(it->scales[k]);
+        for (int c = 0; c < 128; ++c) img.descriptors.at<float>(static_cast<int>(k), c) = it->descriptors[128 * k + static_cast<std::size_t>(c)];
+      }
+      cm.keypoints += img.points.size();
+      colmap_img.push_back(std::move(img));
+    }
   }
   for (int i = 0; i < pairs; ++i) {
     FeatureIndex ia(sfeat[static_cast<std::size_t>(i)], mo), ib(sfeat[static_cast<std::size_t>(i + 1)], mo);
@@ -170,47 +235,32 @@ int cmdFeatures(int argc, char** argv) {
         }
       }
     surf.verified += static_cast<std::size_t>(verifiedCount(pa, pb, K));
-    std::vector<std::vector<cv::DMatch>> knn;
-    flann.knnMatch(sdesc[static_cast<std::size_t>(i)], sdesc[static_cast<std::size_t>(i + 1)], knn, 2);
-    std::vector<cv::Point2f> qa, qb;
-    std::vector<double> qsigma;
-    for (const auto& v : knn)
-      if (v.size() == 2 && v[0].distance < mo.ratio * v[1].distance) {
-        qsigma.push_back(skp[static_cast<std::size_t>(i)][static_cast<std::size_t>(v[0].queryIdx)].size / 2.0);
-        qa.push_back(skp[static_cast<std::size_t>(i)][static_cast<std::size_t>(v[0].queryIdx)].pt);
-        qb.push_back(skp[static_cast<std::size_t>(i + 1)][static_cast<std::size_t>(v[0].trainIdx)].pt);
-      }
-    sf.matches += qa.size();
-    if (truth && fa.gt && fb.gt)
-      for (std::size_t k = 0; k < qa.size(); ++k) {
-        cv::Point2d proj;
-        const double e = truthError(depth, *fa.gt, *fb.gt, d.K, qa[k], qb[k], &proj);
-        sift_truth.add(e, qsigma[k]);
-        if (e >= 0) {
-          std::vector<cv::Point2f> bp;
-          std::vector<double> bs;
-          for (const cv::KeyPoint& q : skp[static_cast<std::size_t>(i + 1)]) {
-            bp.push_back(q.pt);
-            bs.push_back(q.size / 2.0);
-          }
-          sift_near.add(nearestOfScale(bp, bs, proj, qsigma[k]), qsigma[k]);
-        }
-      }
-    sf.verified += static_cast<std::size_t>(verifiedCount(qa, qb, K));
+    tallyPair(sift_img[static_cast<std::size_t>(i)], sift_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, sf, sift_truth,
+              sift_near);
+    if (!colmap_img.empty())
+      tallyPair(colmap_img[static_cast<std::size_t>(i)], colmap_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, cm, colmap_truth,
+                colmap_near);
   }
   const double imgs = pairs + 1;
   std::printf("%d images %dx%d, %d consecutive pairs, keypoint cap %d\n", pairs + 1, d.K.width, d.K.height, pairs, cap);
   std::printf("%-14s %12s %12s %14s %16s\n", "detector", "s / image", "kp / image", "matches/pair", "verified/pair");
-  for (const auto& [name, t] : {std::pair<const char*, Tally>{"surf (ours)", surf}, {"sift (opencv)", sf}})
-    std::printf("%-14s %12.3f %12.0f %14.0f %16.0f\n", name, t.seconds / imgs, t.keypoints / imgs, static_cast<double>(t.matches) / pairs,
+  std::vector<std::pair<const char*, Tally>> rows = {{"surf (ours)", surf}, {"sift (opencv)", sf}};
+  if (!colmap_img.empty()) rows.push_back({"sift (colmap)", cm});
+  for (const auto& [name, t] : rows) {
+    char time[32] = "  (database)";  // COLMAP's keypoints are read, not detected here: no time of ours to show
+    if (&t != &rows.back().second || colmap_img.empty()) std::snprintf(time, sizeof time, "%12.3f", t.seconds / imgs);
+    std::printf("%-14s %s %12.0f %14.0f %16.0f\n", name, time, t.keypoints / imgs, static_cast<double>(t.matches) / pairs,
                 static_cast<double>(t.verified) / pairs);
+  }
   std::printf("ratio surf/sift: time %.2f, verified matches %.2f\n", surf.seconds / sf.seconds,
               static_cast<double>(surf.verified) / std::max<std::size_t>(1, sf.verified));
   if (truth) {
     std::printf("ratio-test matches against the ground truth (depth and poses), consecutive pairs:\n");
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_truth.text().c_str(), sift_truth.text().c_str());
+    if (!colmap_img.empty()) std::printf("sift (colmap)  %s", colmap_truth.text().c_str());
     std::printf("the nearest keypoint of b of a similar scale (repeatability) to the same matches:\n");
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_near.text().c_str(), sift_near.text().c_str());
+    if (!colmap_img.empty()) std::printf("sift (colmap)  %s", colmap_near.text().c_str());
   }
   return 0;
 }
