@@ -625,9 +625,16 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
                            d + "-features/work/colmap/database.db"},
                           d + "-fc.log");
   ASSERT_EQ(fc.code, 0) << fc.output;
-  std::size_t first4 = 0;
-  for (const ColmapDatabaseImage& im : fdb.images)
+  std::size_t first4 = 0, turned = 0;
+  for (const ColmapDatabaseImage& im : fdb.images) {
     if (std::stoul(im.name) < 4) first4 += im.keypoints.size();
+    ASSERT_EQ(im.orientations.size(), im.keypoints.size());
+    for (float a : im.orientations) {
+      EXPECT_LE(std::abs(a), M_PI + 1e-6);
+      turned += std::abs(a) > 0.1;
+    }
+  }
+  EXPECT_GT(turned, keypoints / 4) << "COLMAP's keypoints have orientations (from their affine shape)";
   const auto row = fc.output.find("sift (colmap)");
   ASSERT_NE(row, std::string::npos) << fc.output;
   const std::vector<std::string> f = splitFields(fc.output.substr(row + 13, fc.output.find('\n', row) - row - 13));
@@ -635,6 +642,11 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   EXPECT_EQ(f[0], "(database)") << "no time of ours for keypoints read from the database";
   EXPECT_NEAR(std::stod(f[1]), static_cast<double>(first4) / 4.0, 0.5) << fc.output;
   EXPECT_GT(std::stod(f[3]), 50) << "verified matches per pair\n" << fc.output;
+  const auto mixed = fc.output.find("opencv@colmap");  // OpenCV's descriptor at COLMAP's keypoints
+  ASSERT_NE(mixed, std::string::npos) << fc.output;
+  const std::vector<std::string> g = splitFields(fc.output.substr(mixed + 13, fc.output.find('\n', mixed) - mixed - 13));
+  ASSERT_EQ(g.size(), 4u) << fc.output;
+  EXPECT_GT(std::stod(g[3]), 50) << "verified matches per pair\n" << fc.output;
   const auto truth = fc.output.find("sift (colmap)", fc.output.find("against the ground truth"));
   ASSERT_NE(truth, std::string::npos) << fc.output;
   const auto median = fc.output.find("median ", truth);

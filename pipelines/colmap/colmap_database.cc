@@ -156,10 +156,17 @@ ColmapDatabase readColmapDatabase(const std::string& path, bool descriptors) {
       const float* k = &v[static_cast<std::size_t>(r * cols)];
       if (!std::isfinite(k[0]) || !std::isfinite(k[1])) db.fail(where + ", row " + std::to_string(r) + ": a coordinate that is not a number");
       im.keypoints.emplace_back(k[0] - 0.5, k[1] - 0.5);
-      float scale = 1;
-      if (cols == 4) scale = k[2];
-      if (cols == 6) scale = 0.5f * (std::hypot(k[2], k[4]) + std::hypot(k[3], k[5]));  // as FeatureKeypoint::ComputeScale
+      float scale = 1, orientation = 0;
+      if (cols == 4) {
+        scale = k[2];
+        orientation = k[3];
+      }
+      if (cols == 6) {
+        scale = 0.5f * (std::hypot(k[2], k[4]) + std::hypot(k[3], k[5]));  // as FeatureKeypoint::ComputeScale
+        orientation = std::atan2(k[4], k[2]);                              // and ComputeOrientation
+      }
       im.scales.push_back(scale);
+      im.orientations.push_back(orientation);
     }
   });
   if (descriptors) {

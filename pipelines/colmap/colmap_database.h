@@ -21,6 +21,7 @@ struct ColmapDatabaseImage {
   // (0.5, 0.5)).
   std::vector<Eigen::Vector2d> keypoints;
   std::vector<float> scales;              // the keypoint's scale in pixels (from its affine shape)
+  std::vector<float> orientations;        // its orientation in radians (from its affine shape; 0 without one)
   std::vector<std::uint8_t> descriptors;  // 128 a keypoint, as COLMAP stores them; read when asked for
 };
 

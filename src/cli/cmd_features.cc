@@ -155,11 +155,11 @@ int cmdFeatures(int argc, char** argv) {
   so.refine_location = refine == "iterate";
   MatchOptions mo;
   auto sift = cv::SIFT::create(cap);
-  Tally surf, sf, cm;
-  TruthTally surf_truth, sift_truth, surf_near, sift_near, colmap_truth, colmap_near;
+  Tally surf, sf, cm, mx;
+  TruthTally surf_truth, sift_truth, surf_near, sift_near, colmap_truth, colmap_near, mixed_truth, mixed_near;
   const bool truth = d.depth_format != DepthFormat::None && !d.frames.empty() && d.frames[0].gt;
   std::vector<SurfFeatures> sfeat;
-  std::vector<DescribedImage> sift_img, colmap_img;
+  std::vector<DescribedImage> sift_img, colmap_img, mixed_img;
   for (int i = 0; i <= pairs; ++i) {
     const cv::Mat g = loadGray(d, static_cast<std::size_t>(i));
     double t = monotonicSeconds();
@@ -202,6 +202,20 @@ int cmdFeatures(int argc, char** argv) {
         for (int c = 0; c < 128; ++c) img.descriptors.at<float>(static_cast<int>(k), c) = it->descriptors[128 * k + static_cast<std::size_t>(c)];
       }
       cm.keypoints += img.points.size();
+      // OpenCV's SIFT descriptor at COLMAP's keypoints (position, scale, orientation): which of
+      // the two, keypoints or descriptor, makes COLMAP's matches.
+      std::vector<cv::KeyPoint> kps;
+      for (std::size_t k = 0; k < it->keypoints.size(); ++k)
+        kps.emplace_back(img.points[k], static_cast<float>(2 * it->scales[k]),
+                         static_cast<float>(std::fmod(360.0 - it->orientations[k] * 180.0 / M_PI, 360.0)));
+      DescribedImage mixed;
+      sift->compute(loadGray(d, static_cast<std::size_t>(i)), kps, mixed.descriptors);
+      for (const cv::KeyPoint& q : kps) {  // compute() may drop keypoints it cannot describe
+        mixed.points.push_back(q.pt);
+        mixed.sigmas.push_back(q.size / 2.0);
+      }
+      mx.keypoints += mixed.points.size();
+      mixed_img.push_back(std::move(mixed));
       colmap_img.push_back(std::move(img));
     }
   }
@@ -237,18 +251,24 @@ int cmdFeatures(int argc, char** argv) {
     surf.verified += static_cast<std::size_t>(verifiedCount(pa, pb, K));
     tallyPair(sift_img[static_cast<std::size_t>(i)], sift_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, sf, sift_truth,
               sift_near);
-    if (!colmap_img.empty())
+    if (!colmap_img.empty()) {
       tallyPair(colmap_img[static_cast<std::size_t>(i)], colmap_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, cm, colmap_truth,
                 colmap_near);
+      tallyPair(mixed_img[static_cast<std::size_t>(i)], mixed_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, mx, mixed_truth,
+                mixed_near);
+    }
   }
   const double imgs = pairs + 1;
   std::printf("%d images %dx%d, %d consecutive pairs, keypoint cap %d\n", pairs + 1, d.K.width, d.K.height, pairs, cap);
   std::printf("%-14s %12s %12s %14s %16s\n", "detector", "s / image", "kp / image", "matches/pair", "verified/pair");
   std::vector<std::pair<const char*, Tally>> rows = {{"surf (ours)", surf}, {"sift (opencv)", sf}};
-  if (!colmap_img.empty()) rows.push_back({"sift (colmap)", cm});
+  if (!colmap_img.empty()) {
+    rows.push_back({"sift (colmap)", cm});
+    rows.push_back({"opencv@colmap", mx});
+  }
   for (const auto& [name, t] : rows) {
     char time[32] = "  (database)";  // COLMAP's keypoints are read, not detected here: no time of ours to show
-    if (&t != &rows.back().second || colmap_img.empty()) std::snprintf(time, sizeof time, "%12.3f", t.seconds / imgs);
+    if (rows.size() == 2 || &t == &rows[0].second || &t == &rows[1].second) std::snprintf(time, sizeof time, "%12.3f", t.seconds / imgs);
     std::printf("%-14s %s %12.0f %14.0f %16.0f\n", name, time, t.keypoints / imgs, static_cast<double>(t.matches) / pairs,
                 static_cast<double>(t.verified) / pairs);
   }
@@ -257,10 +277,10 @@ int cmdFeatures(int argc, char** argv) {
   if (truth) {
     std::printf("ratio-test matches against the ground truth (depth and poses), consecutive pairs:\n");
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_truth.text().c_str(), sift_truth.text().c_str());
-    if (!colmap_img.empty()) std::printf("sift (colmap)  %s", colmap_truth.text().c_str());
+    if (!colmap_img.empty()) std::printf("sift (colmap)  %sopencv@colmap  %s", colmap_truth.text().c_str(), mixed_truth.text().c_str());
     std::printf("the nearest keypoint of b of a similar scale (repeatability) to the same matches:\n");
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_near.text().c_str(), sift_near.text().c_str());
-    if (!colmap_img.empty()) std::printf("sift (colmap)  %s", colmap_near.text().c_str());
+    if (!colmap_img.empty()) std::printf("sift (colmap)  %sopencv@colmap  %s", colmap_near.text().c_str(), mixed_near.text().c_str());
   }
   return 0;
 }
