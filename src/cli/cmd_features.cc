@@ -66,13 +66,17 @@ double nearestOfScale(const std::vector<cv::Point2f>& pts, const std::vector<dou
 struct TruthTally {
   std::vector<double> err;
   std::vector<std::vector<double>> by_scale = std::vector<std::vector<double>>(4);
-  std::size_t checked = 0;
+  std::size_t checked = 0, wrong[4] = {0, 0, 0, 0};  // wrong: 3 px or more from the truth, by scale
   void add(double e, double sigma) {
     if (e < 0) return;
     ++checked;
-    if (e >= 3) return;
+    const int bin = sigma < 2 ? 0 : sigma < 4 ? 1 : sigma < 8 ? 2 : 3;
+    if (e >= 3) {
+      ++wrong[bin];
+      return;
+    }
     err.push_back(e);
-    by_scale[sigma < 2 ? 0 : sigma < 4 ? 1 : sigma < 8 ? 2 : 3].push_back(e);
+    by_scale[static_cast<std::size_t>(bin)].push_back(e);
   }
   static std::string summary(std::vector<double> v) {
     if (v.empty()) return "-";
@@ -88,8 +92,14 @@ struct TruthTally {
     if (err.empty()) return "no match with depth";
     std::string s = std::to_string(checked) + " with depth, within 3 px " + summary(err) + "\n";
     const char* bins[] = {"sigma < 2", "sigma 2-4", "sigma 4-8", "sigma >= 8"};
-    for (int i = 0; i < 4; ++i)
-      s += std::string("      ") + bins[i] + std::string(12 - std::strlen(bins[i]), ' ') + summary(by_scale[static_cast<std::size_t>(i)]) + "\n";
+    for (int i = 0; i < 4; ++i) {
+      const std::vector<double>& v = by_scale[static_cast<std::size_t>(i)];
+      char w[48] = "";
+      if (!v.empty() || wrong[i])
+        std::snprintf(w, sizeof w, "; %zu wrong (%.1f %%)", wrong[i],
+                      100.0 * static_cast<double>(wrong[i]) / static_cast<double>(v.size() + wrong[i]));
+      s += std::string("      ") + bins[i] + std::string(12 - std::strlen(bins[i]), ' ') + summary(v) + w + "\n";
+    }
     return s;
   }
 };
