@@ -145,6 +145,13 @@ TEST(C2M, TreeEqualsBruteForceToTheBitFarFromTheOrigin) {
   }
   EXPECT_GT(ties, 100);     // the tie rule was exercised
   EXPECT_GT(doubles, 300);  // and points off the float grid
+  // Beyond the float range no float bound holds: still brute force's answer, not a pruned one.
+  for (const V& far : {V(1e39, 0, 0), V(o.x(), -3e39, o.z()), V(o.x(), o.y(), 1e100)}) {
+    const auto [d2, t] = brute(far, std::numeric_limits<double>::infinity());
+    const NearestTriangle got = tree.nearest(far, std::numeric_limits<double>::infinity(), 5);
+    EXPECT_EQ(got.triangle, t) << far.transpose();
+    EXPECT_EQ(got.distance, std::sqrt(d2)) << far.transpose();
+  }
 }
 
 // The answer is the same to the bit however the cloud is cut into chunks and threads (ties go to

@@ -304,8 +304,9 @@ struct AabbTree::Query {
       limit = threshold(best2, slack);
     }
   }
-  // A leaf: lower bounds of the distances to its triangles (each one's box, and its plane less the
-  // plane computation's rounding), the exact distance where the bound does not exceed the best.
+  // A leaf: lower bounds of the distances to its triangles (from each one's plane and edge side
+  // planes, less the float computation's rounding), the exact distance where the bound does not
+  // exceed the best.
   void testBlock(int block, int count) {
     const Block& b = t.blocks_[static_cast<std::size_t>(block)];
     const F4 px = splat(fx), py = splat(fy), pz = splat(fz), zero = splat(0.0f);
@@ -321,6 +322,64 @@ struct AabbTree::Query {
     for (unsigned mask = within(bound, limit) & ((1u << count) - 1); mask; mask &= mask - 1) {
       const int k = first + __builtin_ctz(mask);
       if (k != skip && bound[k - first] <= limit) consider(k);  // the limit may have shrunk meanwhile
+    }
+  }
+  // Depth-first over the nodes, nearest child first; an entry is skipped when its box is farther
+  // than the best. The tree is balanced (median splits), so its depth is about log4(n / kW) and
+  // 128 stack entries suffice.
+  void walk() {
+    struct Entry {
+      float d2;
+      int index, count;  // count > 0: a leaf's block; else an inner node
+    };
+    Entry stack[128];
+    int top = 0;
+    const F4 px = splat(fx), py = splat(fy), pz = splat(fz);
+    // The entry in hand is not pushed: most nodes have one child within the limit, taken at once.
+    int index = 0, count = 0;
+    for (;;) {
+      if (count > 0) {
+        testBlock(index, count);
+      } else {
+        const Node& n = t.nodes_[static_cast<std::size_t>(index)];
+        const F4 d = boxDistance2(px, py, pz, n.lo, n.hi);
+        // The children within the limit (a bit mask, without a branch a child): the nearest next,
+        // the others pushed farthest first.
+        unsigned mask = within(d, limit);
+        if (mask != 0) {
+          const int l = __builtin_ctz(mask);
+          mask &= mask - 1;
+          if (mask != 0) {
+            if (top + kW > 128) throw std::length_error("AabbTree: traversal stack exhausted");
+            Entry near[kW] = {{d[l], n.index[l], n.count[l]}};
+            int m = 1;
+            for (; mask; mask &= mask - 1) {
+              const int c = __builtin_ctz(mask);
+              const Entry x{d[c], n.index[c], n.count[c]};
+              int k = m++;
+              for (; k > 0 && near[k - 1].d2 < x.d2; --k) near[k] = near[k - 1];  // descending by distance
+              near[k] = x;
+            }
+            for (int k = 0; k < m - 1; ++k) stack[top++] = near[k];
+            index = near[m - 1].index;
+            count = near[m - 1].count;
+          } else {
+            index = n.index[l];
+            count = n.count[l];
+          }
+          continue;
+        }
+      }
+      // The next entry from the stack that is still within the limit.
+      for (;;) {
+        if (top == 0) return;
+        const Entry& e = stack[--top];
+        if (e.d2 <= limit) {
+          index = e.index;
+          count = e.count;
+          break;
+        }
+      }
     }
   }
   NearestTriangle result() const {
@@ -340,75 +399,14 @@ struct AabbTree::Query {
   NearestTriangle best;
 };
 
-namespace {
-// Depth-first over the nodes, nearest child first: `distance(node)` gives the four children's
-// (lower bounds of) square distances, `leaf(block, count)` tests a leaf, `limit()` is the current
-// pruning threshold. The tree is balanced (median splits), so its depth is about log4(n / kW) and
-// 128 entries suffice.
-template <class Nodes, class Distance, class Leaf, class Limit>
-void traverse(const Nodes& nodes, Distance distance, Leaf leaf, Limit limit) {
-  struct Entry {
-    float d2;
-    int index, count;  // count > 0: a leaf's block; else an inner node
-  };
-  Entry stack[128];
-  int top = 0;
-  // The entry in hand is not pushed: most nodes have one child within the limit, taken at once.
-  int index = 0, count = 0;
-  for (;;) {
-    if (count > 0) {
-      leaf(index, count);
-    } else {
-      const auto& n = nodes[static_cast<std::size_t>(index)];
-      const F4 d = distance(n);
-      // The children within the limit (a bit mask, without a branch a child): the nearest next,
-      // the others pushed farthest first.
-      unsigned mask = within(d, limit());
-      if (mask != 0) {
-        int l = __builtin_ctz(mask);
-        mask &= mask - 1;
-        if (mask != 0) {
-          if (top + kW > 128) throw std::length_error("AabbTree: traversal stack exhausted");
-          Entry near[kW] = {{d[l], n.index[l], n.count[l]}};
-          int m = 1;
-          for (; mask; mask &= mask - 1) {
-            const int c = __builtin_ctz(mask);
-            const Entry x{d[c], n.index[c], n.count[c]};
-            int k = m++;
-            for (; k > 0 && near[k - 1].d2 < x.d2; --k) near[k] = near[k - 1];  // descending by distance
-            near[k] = x;
-          }
-          for (int k = 0; k < m - 1; ++k) stack[top++] = near[k];
-          index = near[m - 1].index;
-          count = near[m - 1].count;
-        } else {
-          index = n.index[l];
-          count = n.count[l];
-        }
-        continue;
-      }
-    }
-    // The next entry from the stack that is still within the limit.
-    for (;;) {
-      if (top == 0) return;
-      const Entry& e = stack[--top];
-      if (e.d2 <= limit()) {
-        index = e.index;
-        count = e.count;
-        break;
-      }
-    }
-  }
-}
-}  // namespace
-
 NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance, int hint) const {
   if (tris_.empty()) return {};
   Query q(*this, p, max_distance, hint);
-  const F4 px = splat(q.fx), py = splat(q.fy), pz = splat(q.fz);
-  traverse(
-      nodes_, [&](const Node& n) { return boxDistance2(px, py, pz, n.lo, n.hi); }, [&](int block, int count) { q.testBlock(block, count); },
-      [&] { return q.limit; });
+  if (std::isfinite(q.fx) && std::isfinite(q.fy) && std::isfinite(q.fz)) {
+    q.walk();
+  } else {  // beyond float range (or NaN): no float bound holds there; every triangle, exactly
+    for (int k = 0; k < static_cast<int>(tris_.size()); ++k) q.consider(k);
+  }
   return q.result();
 }
 
