@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "datasets/loaders/registry.h"
 #include "pipelines/colmap/colmap_database.h"
@@ -170,6 +171,10 @@ int cmdFeatures(int argc, char** argv) {
   const bool truth = d.depth_format != DepthFormat::None && !d.frames.empty() && d.frames[0].gt;
   std::vector<SurfFeatures> sfeat;
   std::vector<DescribedImage> sift_img, colmap_img, mixed_img;
+  // COLMAP's keypoints and descriptors of the same images, from its database.
+  std::optional<ColmapDatabase> db;
+  const std::string db_path = a.text("colmap-database", "");
+  if (a.has("colmap-database")) db = readColmapDatabase(db_path, true);
   for (int i = 0; i <= pairs; ++i) {
     const cv::Mat g = loadGray(d, static_cast<std::size_t>(i));
     double t = monotonicSeconds();
@@ -187,46 +192,42 @@ int cmdFeatures(int argc, char** argv) {
       img.sigmas.push_back(q.size / 2.0);
     }
     sift_img.push_back(std::move(img));
-  }
-  // COLMAP's keypoints and descriptors of the same images, from its database (images by file name).
-  if (a.has("colmap-database")) {
-    const std::string path = a.text("colmap-database", "");
-    const ColmapDatabase db = readColmapDatabase(path, true);
-    for (int i = 0; i <= pairs; ++i) {
+    if (db) {
       // The image by its file name, or by its position (the name the colmap pipeline's workspace gives it).
       const std::filesystem::path file(d.frames[static_cast<std::size_t>(i)].image);
       char position[32];
       std::snprintf(position, sizeof position, "%06d", i);
       const std::string name = file.filename().string(), by_position = position + file.extension().string();
-      const auto it = std::find_if(db.images.begin(), db.images.end(), [&](const ColmapDatabaseImage& im) {
+      const auto it = std::find_if(db->images.begin(), db->images.end(), [&](const ColmapDatabaseImage& im) {
         const std::string n = std::filesystem::path(im.name).filename().string();
         return n == name || n == by_position;
       });
-      if (it == db.images.end())
-        throw Error(path + ": no image named " + name + " or " + by_position + " (the database must be of this dataset's images)");
-      DescribedImage img;
-      img.descriptors.create(static_cast<int>(it->keypoints.size()), 128, CV_32F);
+      if (it == db->images.end())
+        throw Error(db_path + ": no image named " + name + " or " + by_position + " (the database must be of this dataset's images)");
+      DescribedImage colmap;
+      colmap.descriptors.create(static_cast<int>(it->keypoints.size()), 128, CV_32F);
       for (std::size_t k = 0; k < it->keypoints.size(); ++k) {
-        img.points.emplace_back(static_cast<float>(it->keypoints[k].x()), static_cast<float>(it->keypoints[k].y()));
-        img.sigmas.push_back(it->scales[k]);
-        for (int c = 0; c < 128; ++c) img.descriptors.at<float>(static_cast<int>(k), c) = it->descriptors[128 * k + static_cast<std::size_t>(c)];
+        colmap.points.emplace_back(static_cast<float>(it->keypoints[k].x()), static_cast<float>(it->keypoints[k].y()));
+        colmap.sigmas.push_back(it->scales[k]);
+        for (int c = 0; c < 128; ++c) colmap.descriptors.at<float>(static_cast<int>(k), c) = it->descriptors[128 * k + static_cast<std::size_t>(c)];
       }
-      cm.keypoints += img.points.size();
+      cm.keypoints += colmap.points.size();
       // OpenCV's SIFT descriptor at COLMAP's keypoints (position, scale, orientation): which of
-      // the two, keypoints or descriptor, makes COLMAP's matches.
+      // the two, keypoints or descriptor, makes COLMAP's matches. (OpenCV's angle runs the other
+      // way, in degrees; a mistaken convention would turn every descriptor alike in both images.)
       std::vector<cv::KeyPoint> kps;
       for (std::size_t k = 0; k < it->keypoints.size(); ++k)
-        kps.emplace_back(img.points[k], static_cast<float>(2 * it->scales[k]),
+        kps.emplace_back(colmap.points[k], static_cast<float>(2 * it->scales[k]),
                          static_cast<float>(std::fmod(360.0 - it->orientations[k] * 180.0 / M_PI, 360.0)));
       DescribedImage mixed;
-      sift->compute(loadGray(d, static_cast<std::size_t>(i)), kps, mixed.descriptors);
+      sift->compute(g, kps, mixed.descriptors);
       for (const cv::KeyPoint& q : kps) {  // compute() may drop keypoints it cannot describe
         mixed.points.push_back(q.pt);
         mixed.sigmas.push_back(q.size / 2.0);
       }
       mx.keypoints += mixed.points.size();
       mixed_img.push_back(std::move(mixed));
-      colmap_img.push_back(std::move(img));
+      colmap_img.push_back(std::move(colmap));
     }
   }
   for (int i = 0; i < pairs; ++i) {
