@@ -163,7 +163,7 @@ for scene in $scenes; do
     dist_cc+=("$(grep -o 'Time: [0-9.]*' "$dir/$scene-cc.log" | awk '{s += $2} END {print s}')")
     mb_ours+=("$(( $(tail -1 "$dir/$scene-ours.rss") / 1024 ))"); mb_cc+=("$(( $(tail -1 "$dir/$scene-cc.rss") / 1024 ))")
   done
-  echo "== $scene ($reps runs of each tool, medians compared)"
+  if [ "$reps" = 1 ]; then echo "== $scene (one run of each tool)"; else echo "== $scene ($reps runs of each tool, medians compared)"; fi
   grep -E "^(mesh|signed)" "$dir/$scene-ours.txt"
   join() { local IFS=,; echo "$*"; }
   /usr/bin/python3 - "$dir" "$scene" "$(join "${e2e_ours[@]}")" "$(join "${e2e_cc[@]}")" "$(join "${dist_ours[@]}")" "$(join "${dist_cc[@]}")" \
