@@ -67,8 +67,8 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-  const Eigen::Vector3f ext = Eigen::Vector3f::Constant(std::max((hi - lo).maxCoeff(), 1e-12f));  // cubic cells
-  auto spread = [](std::uint32_t x) {                                                             // 10 bits -> every third bit
+  const float ext = std::max((hi - lo).maxCoeff(), 1e-12f);  // the grid's side: its cells are cubes
+  auto spread = [](std::uint32_t x) {                        // 10 bits -> every third bit
     x &= 0x3ff;
     x = (x | x << 16) & 0x30000ffu;
     x = (x | x << 8) & 0x300f00fu;
@@ -92,7 +92,7 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
     std::size_t valid = 0;
     for (std::size_t i = c0; i < c1; ++i) {
       if (!points[i].allFinite()) continue;
-      const Eigen::Vector3f q = ((points[i] - lo).cwiseQuotient(ext) * 1023.0f).cwiseMax(0.0f).cwiseMin(1023.0f);
+      const Eigen::Vector3f q = ((points[i] - lo) / ext * 1023.0f).cwiseMax(0.0f).cwiseMin(1023.0f);
       const std::uint32_t key =
           spread(static_cast<std::uint32_t>(q.x())) | spread(static_cast<std::uint32_t>(q.y())) << 1 | spread(static_cast<std::uint32_t>(q.z())) << 2;
       order[valid++] = {key, static_cast<std::uint32_t>(i - c0)};
