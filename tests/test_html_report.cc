@@ -173,6 +173,11 @@ TEST(Gate, BenchCompareOnARealSummaryForEveryGatedMetricAndDirection) {
     if (r["pipeline"] == "rgbd") rgbd = &r;
   ASSERT_NE(rgbd, nullptr);
   (*rgbd)["metrics"]["model_tracked"] = {{"mean", 0.9}, {"std", 0.0}, {"n", 2}, {"values", {0.9, 0.9}}};  // a tracker's figure
+  // The gate ignores time changes under its absolute floor (CompareOptions::abs_time, 1 s: noise),
+  // and this fixture's run may take less than that: its time is set well above the floor here, and
+  // a doubling under the floor is checked to pass below.
+  const double run_wall = (*rgbd)["metrics"]["wall_time"]["mean"].get<double>();
+  (*rgbd)["metrics"]["wall_time"]["mean"] = 10.0;
   const std::string base_file = writeText(m.dir, "gate-base.json", base.dump());
   auto compare = [&](const nlohmann::json& cur, const std::vector<std::string>& extra, const std::string& name) {
     std::vector<std::string> args = {"compare", base_file, writeText(m.dir, name + ".json", cur.dump())};
@@ -203,6 +208,16 @@ TEST(Gate, BenchCompareOnARealSummaryForEveryGatedMetricAndDirection) {
   EXPECT_EQ(compare(changed("ate_rmse", 2.0), {"--tol-accuracy", "150%"}, "gate-tol").code, 0);
   EXPECT_EQ(compare(changed("ate_rmse", 2.0), {"--tol-accuracy", "50"}, "gate-tol-bare").code, 1);
   EXPECT_EQ(compare(changed("wall_time", 2.0), {"--tol-time", "150%"}, "gate-tol-time").code, 0);
+  // Under the absolute floor a doubled time is noise: 0.4 s -> 0.8 s passes.
+  nlohmann::json quick = base, slower = base;
+  for (auto* j : {&quick, &slower})
+    for (auto& r : (*j)["rows"])
+      if (r["pipeline"] == "rgbd") r["metrics"]["wall_time"]["mean"] = j == &quick ? 0.4 : 0.8;
+  EXPECT_EQ(bench({"compare", writeText(m.dir, "gate-quick.json", quick.dump()), writeText(m.dir, "gate-slower.json", slower.dump())},
+                  m.dir + "/gate-floor.log")
+                .code,
+            0);
+  EXPECT_GT(run_wall, 0) << "the fixture's run measured its time";
   for (const char* bad : {"abc", "nan", "-5%", "inf"}) {
     const CliRun r = compare(base, {"--tol-accuracy", bad}, "gate-tol-bad");
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
