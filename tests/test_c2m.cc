@@ -185,15 +185,23 @@ TEST(C2M, ChunksAndThreadsDoNotChangeTheAnswer) {
     std::vector<std::pair<std::size_t, std::size_t>> calls;
     c.progress = [&](std::size_t done, std::size_t total) { calls.emplace_back(done, total); };
     const std::vector<float> d = cloudToMeshDistances(pts, tree, c, &normals);
+    // From scratch (the mesh prepared while the first chunk is ordered): the same again, and its
+    // reference the same mesh's.
+    const C2MResult whole = cloudToMesh(pts, m.vertices, m.triangles, c);
+    ASSERT_TRUE(whole.reference.normals);
+    EXPECT_TRUE(whole.reference.normals->closed() == normals.closed() && whole.reference.tree.triangles() == tree.triangles());
     ASSERT_EQ(d.size(), ref.size());
+    ASSERT_EQ(whole.distances.size(), ref.size());
     for (std::size_t i = 0; i < d.size(); ++i) {
       if (std::isnan(ref[i])) {
-        EXPECT_TRUE(std::isnan(d[i])) << i;
+        EXPECT_TRUE(std::isnan(d[i]) && std::isnan(whole.distances[i])) << i;
       } else {
         EXPECT_EQ(d[i], ref[i]) << "point " << i << ", chunks of " << chunk << ", " << threads << " threads";
+        EXPECT_EQ(whole.distances[i], ref[i]) << "point " << i << ", from scratch, chunks of " << chunk << ", " << threads << " threads";
       }
     }
-    ASSERT_EQ(calls.size(), (pts.size() + chunk - 1) / chunk);
+    ASSERT_EQ(calls.size(), 2 * ((pts.size() + chunk - 1) / chunk));  // both calls'
+    calls.resize(calls.size() / 2);
     for (std::size_t k = 0; k < calls.size(); ++k) {
       EXPECT_EQ(calls[k].second, pts.size());
       if (k > 0) {

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -452,6 +453,17 @@ TEST(Faults, PlyThatParsesButMeansNothingIsAnError) {
                                       "property float z\nend_header\n2 1 2 3 4\n");
   EXPECT_NE(errorOf([&] { readPlyCloud(listx); }).find("vertex property 'x' is a list"), std::string::npos) << errorOf([&] { readPlyCloud(listx); });
   EXPECT_NE(errorOf([&] { readPlyMesh(listx); }).find("vertex property 'x' is a list"), std::string::npos);
+  // A vertex that is not a point (binary: no text parser stands in the way of an infinity).
+  std::string bin =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float corners[9] = {0, 0, 0, 1, 0, 0, std::numeric_limits<float>::infinity(), 1, 0};
+  bin.append(reinterpret_cast<const char*>(corners), sizeof corners);
+  const unsigned char three = 3;
+  const int face[3] = {0, 1, 2};
+  bin.append(reinterpret_cast<const char*>(&three), 1).append(reinterpret_cast<const char*>(face), sizeof face);
+  const std::string inf = writeText(d, "i.ply", bin);
+  EXPECT_NE(errorOf([&] { readPlyMesh(inf); }).find("i.ply: mesh vertex 2 is not finite"), std::string::npos) << errorOf([&] { readPlyMesh(inf); });
   // A count far beyond what the file holds is refused before anything is allocated for it.
   const std::string huge = writeText(d, "h.ply",
                                      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\nproperty float x\n"

@@ -124,7 +124,27 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
         if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
       // The median, rounded up to a multiple of kW (j.first is one): both sides non-empty as count > kW.
       const int mid = j.first + (j.count / 2 + kW - 1) / kW * kW;
-      std::nth_element(begin, items.begin() + mid, end, [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+      // Selected by bins first: a histogram of the centroids along the axis finds the bin the median
+      // falls in, one partition puts the bins below it first and those above it last, and only that
+      // bin's items are then ordered around the median (nth_element on all is twice as slow here).
+      if (j.count < 2048) {
+        std::nth_element(begin, items.begin() + mid, end, [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+      } else {
+        constexpr int kBins = 256;
+        const float base = clo[axis], width = chi[axis] - clo[axis];
+        const float inv = width > 0 ? kBins / width : 0.0f;
+        auto binOf = [&](const Item& x) {  // monotone in the centroid; never a cast out of range
+          const float f = (x.centroid[axis] - base) * inv;
+          return f >= kBins - 1 ? kBins - 1 : f > 0 ? static_cast<int>(f) : 0;
+        };
+        int hist[kBins] = {};
+        for (auto it = begin; it != end; ++it) ++hist[binOf(*it)];
+        int b = 0, below = 0;
+        while (below + hist[b] <= mid - j.first) below += hist[b++];
+        auto low = std::partition(begin, end, [&](const Item& x) { return binOf(x) < b; });
+        auto high = std::partition(low, end, [&](const Item& x) { return binOf(x) == b; });
+        std::nth_element(low, items.begin() + mid, high, [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+      }
       const int range[2][2] = {{j.first, mid - j.first}, {mid, j.first + j.count - mid}};
       for (int c = 0; c < 2; ++c) {
         if (range[c][1] <= kW) {

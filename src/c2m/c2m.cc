@@ -1,6 +1,7 @@
 #include "src/c2m/c2m.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cmath>
 #include <future>
@@ -27,88 +28,122 @@ C2MSign parseC2MSign(const std::string& s) {
 
 const char* toString(C2MSign s) { return enumName(kSigns, s); }
 
+namespace {
+std::size_t chunkOf(const C2MOptions& o) { return std::max<std::size_t>(o.chunk_points, 1); }
+}  // namespace
+
 void C2MOptions::validate() const {
   if (!(max_distance > 0)) throw std::invalid_argument("c2m: max_distance must be positive");
 }
 
 namespace {
-// The tree on this thread, the pseudo-normals (when asked for) on another meanwhile.
+// The tree on this thread, the pseudo-normals (when asked for) on another meanwhile; `meanwhile`
+// on whichever of the two is done first.
 AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo,
-                   std::optional<PseudoNormals>& normals) {
-  if (!pseudo) return AabbTree(v, t);
-  std::future<PseudoNormals> pending;
+                   std::optional<PseudoNormals>& normals, const std::function<void()>& meanwhile) {
+  if (!pseudo && !meanwhile) return AabbTree(v, t);
+  std::atomic<bool> claimed{!meanwhile};
+  auto claim = [&] {
+    if (!claimed.exchange(true)) meanwhile();
+  };
+  auto helper = [&] {
+    if (pseudo) normals.emplace(v, t);
+    claim();
+  };
+  std::future<void> pending;
   try {
-    pending = std::async(std::launch::async, [&] { return PseudoNormals(v, t); });
+    pending = std::async(std::launch::async, helper);
   } catch (const std::system_error&) {  // no thread to be had: one after the other
-    normals.emplace(v, t);
+    helper();
     return AabbTree(v, t);
   }
-  AabbTree tree(v, t);
-  normals.emplace(pending.get());
-  return tree;
+  std::optional<AabbTree> tree;
+  try {
+    tree.emplace(v, t);
+    claim();
+  } catch (...) {
+    pending.wait();  // the helper writes into the caller's objects: never leave it running
+    throw;
+  }
+  pending.get();
+  return std::move(*tree);
 }
-}  // namespace
 
-C2MReference::C2MReference(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo)
-    : tree(buildBoth(v, t, pseudo, normals)) {}
-
-std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o,
-                                        const PseudoNormals* normals) {
-  o.validate();
-  if (tree.triangles() == 0) throw std::invalid_argument("c2m: the mesh has no (non-degenerate) triangles");
-  const bool pseudo = o.signed_distance && o.sign == C2MSign::PseudoNormal;
-  if (pseudo && !normals) throw std::invalid_argument("c2m: signing by pseudo-normals needs the mesh's pseudo-normals");
-  std::vector<float> d(points.size(), std::numeric_limits<float>::quiet_NaN());
-  // Points are visited in Morton (Z-curve) order, so that consecutive queries are near each other
-  // and the previous point's triangle bounds the next search.
-  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
-  for (const auto& p : points)
-    if (p.allFinite()) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+// A cloud's points put in Morton (Z-curve) order chunk by chunk, so that consecutive queries are
+// near each other and the previous point's triangle bounds the next search. The key: the point's
+// cell of a 1024^3 grid of cubes over the whole cloud's box (finer than the queries' coherence
+// needs).
+class MortonOrder {
+ public:
+  struct Keyed {
+    std::uint32_t key, index;  // index: from the chunk's first point
+  };
+  explicit MortonOrder(const std::vector<Eigen::Vector3f>& points) : points_(points) {
+    for (const auto& p : points)
+      if (p.allFinite()) {
+        lo_ = lo_.cwiseMin(p);
+        hi_ = hi_.cwiseMax(p);
+      }
+    side_ = std::max((hi_ - lo_).maxCoeff(), 1e-12f);
+  }
+  // The finite points of [c0, c1), in order.
+  const std::vector<Keyed>& sort(std::size_t c0, std::size_t c1) {
+    order_.resize(c1 - c0);
+    std::size_t valid = 0;
+    for (std::size_t i = c0; i < c1; ++i) {
+      if (!points_[i].allFinite()) continue;
+      const Eigen::Vector3f q = ((points_[i] - lo_) / side_ * 1023.0f).cwiseMax(0.0f).cwiseMin(1023.0f);
+      const std::uint32_t key =
+          spread(static_cast<std::uint32_t>(q.x())) | spread(static_cast<std::uint32_t>(q.y())) << 1 | spread(static_cast<std::uint32_t>(q.z())) << 2;
+      order_[valid++] = {key, static_cast<std::uint32_t>(i - c0)};
     }
-  const float ext = std::max((hi - lo).maxCoeff(), 1e-12f);  // the grid's side: its cells are cubes
-  auto spread = [](std::uint32_t x) {                        // 10 bits -> every third bit
+    order_.resize(valid);
+    // LSD radix sort on the 30-bit keys, 16 bits a pass (faster than a comparison sort here).
+    tmp_.resize(valid);
+    count_.resize(65537);
+    for (int shift = 0; shift < 32; shift += 16) {
+      std::fill(count_.begin(), count_.end(), 0);
+      for (const Keyed& e : order_) ++count_[((e.key >> shift) & 0xffff) + 1];
+      for (std::size_t k = 1; k < count_.size(); ++k) count_[k] += count_[k - 1];
+      for (const Keyed& e : order_) tmp_[count_[(e.key >> shift) & 0xffff]++] = e;
+      order_.swap(tmp_);
+    }
+    return order_;
+  }
+  const std::vector<Keyed>& sorted() const { return order_; }
+
+ private:
+  static std::uint32_t spread(std::uint32_t x) {  // 10 bits -> every third bit
     x &= 0x3ff;
     x = (x | x << 16) & 0x30000ffu;
     x = (x | x << 8) & 0x300f00fu;
     x = (x | x << 4) & 0x30c30c3u;
     x = (x | x << 2) & 0x9249249u;
     return x;
-  };
-  // In chunks of the input, so that memory beyond the cloud and its distances stays bounded
-  // (16 bytes a point of one chunk) however large the cloud; the answer does not depend on the
-  // order (ties go to the lower triangle index). The key: the point's cell of a 1024^3 grid over
-  // the cloud's box (finer than the queries' coherence needs), in Morton order.
-  const std::size_t chunk = std::max<std::size_t>(o.chunk_points, 1);
-  struct Keyed {
-    std::uint32_t key, index;
-  };
-  std::vector<Keyed> order, tmp;
-  std::vector<std::size_t> count(65537);
+  }
+  const std::vector<Eigen::Vector3f>& points_;
+  Eigen::Vector3f lo_ = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi_ = -lo_;
+  float side_ = 1;
+  std::vector<Keyed> order_, tmp_;
+  std::vector<std::size_t> count_;
+};
+
+// The distances, chunk by chunk (memory beyond the cloud and its distances stays bounded: 16 bytes
+// a point of one chunk, however large the cloud). `first_sorted`: the first chunk is in order
+// already. The answer does not depend on the order (ties go to the lower triangle index).
+std::vector<float> measure(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o, const PseudoNormals* normals,
+                           MortonOrder& morton, bool first_sorted) {
+  o.validate();
+  if (tree.triangles() == 0) throw std::invalid_argument("c2m: the mesh has no (non-degenerate) triangles");
+  const bool pseudo = o.signed_distance && o.sign == C2MSign::PseudoNormal;
+  if (pseudo && !normals) throw std::invalid_argument("c2m: signing by pseudo-normals needs the mesh's pseudo-normals");
+  std::vector<float> d(points.size(), std::numeric_limits<float>::quiet_NaN());
+  const std::size_t chunk = chunkOf(o);
   for (std::size_t c0 = 0; c0 < points.size(); c0 += chunk) {
     const std::size_t c1 = std::min(points.size(), c0 + chunk);
-    order.resize(c1 - c0);
-    std::size_t valid = 0;
-    for (std::size_t i = c0; i < c1; ++i) {
-      if (!points[i].allFinite()) continue;
-      const Eigen::Vector3f q = ((points[i] - lo) / ext * 1023.0f).cwiseMax(0.0f).cwiseMin(1023.0f);
-      const std::uint32_t key =
-          spread(static_cast<std::uint32_t>(q.x())) | spread(static_cast<std::uint32_t>(q.y())) << 1 | spread(static_cast<std::uint32_t>(q.z())) << 2;
-      order[valid++] = {key, static_cast<std::uint32_t>(i - c0)};
-    }
-    order.resize(valid);
-    // LSD radix sort on the 30-bit keys, 16 bits a pass (faster than a comparison sort here).
-    tmp.resize(valid);
-    for (int shift = 0; shift < 32; shift += 16) {
-      std::fill(count.begin(), count.end(), 0);
-      for (const Keyed& e : order) ++count[((e.key >> shift) & 0xffff) + 1];
-      for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
-      for (const Keyed& e : order) tmp[count[(e.key >> shift) & 0xffff]++] = e;
-      order.swap(tmp);
-    }
+    const std::vector<MortonOrder::Keyed>& order = c0 == 0 && first_sorted ? morton.sorted() : morton.sort(c0, c1);
     // Blocks taken as the threads free up: outliers and edges make some regions slower.
-    parallelForBlocks(valid, o.threads, 4096, [&](std::size_t b, std::size_t e) {
+    parallelForBlocks(order.size(), o.threads, 4096, [&](std::size_t b, std::size_t e) {
       int hint = -1;
       for (std::size_t k = b; k < e; ++k) {
         const std::size_t i = c0 + order[k].index;
@@ -128,6 +163,30 @@ std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& poin
     if (o.progress) o.progress(c1, points.size());
   }
   return d;
+}
+}  // namespace
+
+C2MReference::C2MReference(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo,
+                           const std::function<void()>& meanwhile)
+    : tree(buildBoth(v, t, pseudo, normals, meanwhile)) {}
+
+std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o,
+                                        const PseudoNormals* normals) {
+  MortonOrder morton(points);
+  return measure(points, tree, o, normals, morton, false);
+}
+
+C2MResult cloudToMesh(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3d>& vertices,
+                      const std::vector<std::array<int, 3>>& triangles, const C2MOptions& o) {
+  o.validate();
+  std::optional<MortonOrder> morton;
+  // The first chunk's order by whichever thread is done first with the tree or the pseudo-normals.
+  C2MReference ref(vertices, triangles, o.signed_distance && o.sign == C2MSign::PseudoNormal, [&] {
+    morton.emplace(points);
+    morton->sort(0, std::min(points.size(), chunkOf(o)));
+  });
+  std::vector<float> d = measure(points, ref.tree, o, ref.normals ? &*ref.normals : nullptr, *morton, true);
+  return {std::move(ref), std::move(d)};
 }
 
 C2MStats c2mStatistics(const std::vector<float>& distances, const std::vector<double>& thresholds, int bins) {

@@ -34,9 +34,11 @@ struct C2MOptions {
 };
 
 // The reference mesh made ready for queries: its tree and, for C2MSign::PseudoNormal, its
-// pseudo-normals (built at the same time, on two threads).
+// pseudo-normals (built at the same time, on two threads; `meanwhile`, when given, runs on the
+// second thread after the pseudo-normals).
 struct C2MReference {
-  C2MReference(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles, bool pseudo_normals);
+  C2MReference(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles, bool pseudo_normals,
+               const std::function<void()>& meanwhile = {});
   std::optional<PseudoNormals> normals;  // declared first: the tree's construction fills it in
   AabbTree tree;
 };
@@ -45,6 +47,16 @@ struct C2MReference {
 // `normals`: the mesh's pseudo-normals, needed for signed distances with C2MSign::PseudoNormal.
 std::vector<float> cloudToMeshDistances(const std::vector<Eigen::Vector3f>& points, const AabbTree& tree, const C2MOptions& o,
                                         const PseudoNormals* normals = nullptr);
+
+// One cloud against one mesh from scratch: the mesh made ready (as C2MReference, pseudo-normals
+// when o signs by them) while the cloud's first chunk is put in order on the other thread; then
+// the distances, as cloudToMeshDistances.
+struct C2MResult {
+  C2MReference reference;  // its tree and pseudo-normals, for what a report says about the mesh
+  std::vector<float> distances;
+};
+C2MResult cloudToMesh(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3d>& vertices,
+                      const std::vector<std::array<int, 3>>& triangles, const C2MOptions& o);
 
 struct C2MThresholdStats {
   double threshold = 0, share = 0, mean = 0, std = 0;  // of |d| among the points within

@@ -38,9 +38,6 @@ int cmdC2M(int argc, char** argv) {
     throw Error(std::string("--sign: ") + e.what());
   }
   if (a.has("sign") && !o.signed_distance) throw Error("--sign goes with signed distances, not with --unsigned");
-  const C2MReference ref(mesh.vertices, mesh.triangles, o.signed_distance && o.sign == C2MSign::PseudoNormal);
-  const AabbTree& tree = ref.tree;
-  const std::optional<PseudoNormals>& normals = ref.normals;
   o.max_distance = a.number("max-dist", o.max_distance);
   o.threads = static_cast<int>(a.integer("threads", 0, 0, maxThreads()));
   // A progress line on stderr for clouds of more than one chunk, at most once a second.
@@ -52,7 +49,10 @@ int cmdC2M(int argc, char** argv) {
     std::fprintf(stderr, "c2m: %zu of %zu points (%.0f %%), %.1f s\n", done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total),
                  std::chrono::duration<double>(now - t1).count());
   };
-  const std::vector<float> d = cloudToMeshDistances(cloud.points, tree, o, normals ? &*normals : nullptr);
+  const C2MResult r = cloudToMesh(cloud.points, mesh.vertices, mesh.triangles, o);
+  const std::vector<float>& d = r.distances;
+  const AabbTree& tree = r.reference.tree;
+  const std::optional<PseudoNormals>& normals = r.reference.normals;
   const auto t2 = std::chrono::steady_clock::now();
   std::vector<double> th;
   for (const std::string& s : splitFields(a.text("thresholds", "0.1,0.2,0.5,1.0"), true)) {

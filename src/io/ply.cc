@@ -386,6 +386,8 @@ TriangleMesh readPlyMesh(const std::string& path) {
         }
       }
       if (found != 3) throw fileError(path, 0, "PLY vertices have no x, y, z properties");
+      if (!p.allFinite())
+        throw fileError(path, 0, "mesh vertex " + std::to_string(m.vertices.size()) + " is not finite (a vertex is a point in space)");
       m.vertices.push_back(p);
     } else if (e.name == "face") {
       for (std::size_t k = 0; k < e.props.size(); ++k) {

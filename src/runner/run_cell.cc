@@ -172,11 +172,11 @@ nlohmann::json measureCloud(const std::string& dir, const Dataset& data, const S
   PointCloud cloud = readPlyCloud(cloud_path.string());
   // The trajectory's alignment (estimate -> ground truth) applies to the map as well.
   for (auto& p : cloud.points) p = S.apply(Vec3(p.cast<double>())).cast<float>();
-  const C2MReference ref(mesh.vertices, mesh.triangles, true);
-  const PseudoNormals& normals = *ref.normals;
   C2MOptions o;
   o.threads = threads;
-  const std::vector<float> d = cloudToMeshDistances(cloud.points, ref.tree, o, &normals);
+  const C2MResult r = cloudToMesh(cloud.points, mesh.vertices, mesh.triangles, o);
+  const PseudoNormals& normals = *r.reference.normals;
+  const std::vector<float>& d = r.distances;
   const C2MStats st = c2mStatistics(d);
   if (st.measured == 0)
     throw Error("no point of the cloud's " + std::to_string(st.points) + " could be measured against " + data.reference_mesh +
