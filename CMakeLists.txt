@@ -102,6 +102,8 @@ add_library(bench_rgbd STATIC
   src/rgbd/pose_graph.cc
   src/rgbd/rgbd_odometry.cc
   src/rgbd/keyframe_ba.cc
+  src/rgbd/depth_registration.cc
+  src/rgbd/depth_offset_estimate.cc
 )
 target_link_libraries(bench_rgbd PUBLIC bench_core bench_features bench_sfm ${OpenCV_LIBS} Ceres::ceres)
 

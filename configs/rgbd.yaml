@@ -1,7 +1,7 @@
 # The RGB-D variant (with and without its keyframe bundle adjustment, and without loop closures)
 # beside the monocular SfM baseline and COLMAP (monocular, sequential matching), on the 600
-# 7-Scenes frames in ../shared/datasets and on the synthetic corridor, noise-free and with depth
-# noise. scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP leave those out, REPEATS=N).
+# 7-Scenes frames in ../shared/datasets and on the synthetic corridor, noise-free, with depth
+# noise and with depth not registered to colour (and the offset estimated from the data). scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP leave those out, REPEATS=N).
 # COLMAP takes over an hour on the full 600 frames on 2 cores (see ../shared/datasets/README.md):
 # it runs on every 4th frame (the 7scenes-stride4 entry), beside the others on the same 150 frames.
 name: rgbd
@@ -14,6 +14,9 @@ datasets:
   - name: corridor-dn     # depth noise 5 mm at 1 m, growing with depth squared
     type: synthetic
     synthetic: {depth_noise: 0.005}
+  - name: corridor-off    # depth from a camera 2.5 cm right of the colour one, not registered (as a Kinect's)
+    type: synthetic
+    synthetic: {depth_offset_x: 0.025}
   - name: 7scenes-redkitchen
     type: 7scenes
     path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
@@ -34,6 +37,10 @@ pipelines:
   - name: rgbd-k10        # the paper's experiment: the previous 10 (key)frames only
     type: rgbd
     params: {loop_k: 10, random_loops: 0}
+  - name: rgbd-offset     # the depth camera's offset estimated from the data, then the run with depth registered
+    type: rgbd
+    only: [corridor-off, 7scenes-redkitchen]
+    params: {estimate_depth_offset: true}
   - name: sfm             # the monocular baseline on the same frames (600 frames: about 15 min)
     type: sfm
     only: [corridor, 7scenes-redkitchen, 7scenes-stride4]

@@ -15,6 +15,7 @@
 #include "pipelines/registry.h"
 #include "src/core/evaluate.h"
 #include "src/io/ply.h"
+#include "src/rgbd/depth_registration.h"
 #include "src/rgbd/keyframe_ba.h"
 #include "src/rgbd/rgbd_odometry.h"
 #include "tests/test_data.h"
@@ -78,6 +79,68 @@ TEST(DepthLift, DatasetDepthScaleOnSynthetic) {
     cv::minMaxLoc(truth.depth, &mn, &mx);
     EXPECT_GT(mx, 3.0) << "the view goes down the corridor: the comparison spans metres";
   }
+}
+
+// Depth not registered to colour: the synthetic corridor rendered with its depth camera 2.5 cm to
+// the right (synthetic.depth_offset_x) holds that camera's depth, not the colour camera's; moved
+// into the colour camera's pixels (registerDepth) it is the colour camera's depth again.
+TEST(DepthRegistration, UnregisteredSyntheticDepthRegisteredBack) {
+  SyntheticOptions so;
+  so.frames = 3;
+  so.depth_offset_x = 0.025;
+  const Dataset d = generatedCorridor("rgbd-corridor-offset", so);
+  const CorridorScene scene = makeCorridor(so.seed);
+  const RenderedView colour_view = renderView(scene, d.K, *d.frames[1].gt);
+  Pose cam_from_depth = Pose::Identity();
+  cam_from_depth(0, 3) = 0.025;
+  const RenderedView depth_view = renderView(scene, d.K, *d.frames[1].gt * cam_from_depth);
+  const cv::Mat raw = loadDepth(d, 1);
+  DepthRegistration r;
+  r.offset = Vec3(0.025, 0, 0);
+  const cv::Mat registered = registerDepth(raw, d.K, r);
+  // The share of pixels within 2 mm of a camera's true depth, and the median difference.
+  auto agreement = [](const cv::Mat& a, const cv::Mat& truth) {
+    std::vector<double> diff;
+    int near = 0;
+    for (int y = 0; y < a.rows; y += 2)
+      for (int x = 0; x < a.cols; x += 2)
+        if (a.at<float>(y, x) > 0 && truth.at<float>(y, x) > 0) {
+          diff.push_back(std::abs(a.at<float>(y, x) - truth.at<float>(y, x)));
+          near += diff.back() < 2e-3 ? 1 : 0;
+        }
+    std::sort(diff.begin(), diff.end());
+    return std::make_pair(static_cast<double>(near) / static_cast<double>(diff.size()), diff[diff.size() / 2]);
+  };
+  EXPECT_GT(agreement(raw, depth_view.depth).first, 0.99) << "the files hold the depth camera's view";
+  const auto [raw_share, raw_median] = agreement(raw, colour_view.depth);
+  const auto [reg_share, reg_median] = agreement(registered, colour_view.depth);
+  EXPECT_LT(raw_share, 0.8) << "unregistered depth is not the colour camera's (the corridor's walls are slanted)";
+  EXPECT_GT(reg_share, 0.97) << "registered: the colour camera's depth";
+  EXPECT_LT(reg_median, 5e-4);
+  EXPECT_GT(raw_median, 2 * reg_median);
+  int holes = 0, valid = 0;
+  for (int y = 0; y < registered.rows; ++y)
+    for (int x = 40; x < registered.cols; ++x) {  // the left border is what the depth camera does not see
+      valid += colour_view.depth.at<float>(y, x) > 0 ? 1 : 0;
+      holes += colour_view.depth.at<float>(y, x) > 0 && !(registered.at<float>(y, x) > 0) ? 1 : 0;
+    }
+  EXPECT_LT(holes, valid / 50) << "readings land on (nearly) every pixel";
+  // The identity is a copy; a linear error of the readings is taken out; nonsense is refused.
+  const cv::Mat same = registerDepth(raw, d.K, DepthRegistration());
+  EXPECT_EQ(cv::norm(same, raw, cv::NORM_INF), 0.0);
+  DepthRegistration lin;
+  lin.scale = 0.5;
+  lin.shift = 0.1;
+  const cv::Mat scaled = registerDepth(raw, d.K, lin);
+  EXPECT_NEAR(scaled.at<float>(240, 320), 0.5 * raw.at<float>(240, 320) + 0.1, 1e-6);
+  DepthRegistration bad;
+  bad.scale = 0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = DepthRegistration();
+  bad.offset = Vec3(2, 0, 0);
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  cv::Mat u16(4, 4, CV_16U, cv::Scalar(1));
+  EXPECT_THROW(registerDepth(u16, d.K, r), std::invalid_argument);
 }
 
 TEST(RgbdMotion, RecoversKnownMotionOnSyntheticPair) {
@@ -289,6 +352,42 @@ TEST(RgbdPipeline, KeyframeBundleAdjustmentMakesNoisyDepthHelp) {
   EXPECT_GT(on.extra["ba_depth_observations"].get<int>(), on.extra["ba_observations"].get<int>() / 2);
   EXPECT_LT(on.extra["ba_rmse_px"][1].get<double>(), on.extra["ba_rmse_px"][0].get<double>());
   EXPECT_EQ(off.extra["ba_observations"].get<int>(), 0);
+}
+
+// Depth from a camera 2.5 cm beside the colour camera, not registered: read as if it were, it
+// costs the trajectory several times its error; told the offset, the pipeline registers it; asked
+// to estimate it, the pipeline finds it from the data (within 2 mm) and gets the accuracy of the
+// known offset. The estimate, its passes and its residuals are reported.
+TEST(RgbdPipeline, DepthCameraOffsetGivenOrEstimatedFromTheData) {
+  SyntheticOptions so;
+  so.frames = 60;
+  so.depth_offset_x = 0.025;
+  const Dataset d = generatedCorridor("rgbd-corridor-offset60", so);
+  auto run = [&](const nlohmann::json& params) {
+    auto p = createPipeline("rgbd", Params(params, "params"));
+    RunContext ctx;
+    ctx.work_dir = scratchDir("rgbd-offset");
+    PipelineOutput out;
+    p->run(d, ctx, out);
+    EXPECT_EQ(out.trajectory.size(), 60u);
+    return std::make_pair(evaluate(d.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse, out);
+  };
+  const auto [e_raw, raw] = run(nlohmann::json::object());
+  const auto [e_known, known] = run({{"depth_offset_x", 0.025}});
+  const auto [e_est, est] = run({{"estimate_depth_offset", true}});
+  EXPECT_LT(e_known, 0.4 * e_raw) << "ATE with the offset known " << e_known << " m, read as registered " << e_raw << " m";
+  EXPECT_LT(e_est, 1.3 * e_known) << "ATE with the offset estimated " << e_est << " m, known " << e_known << " m";
+  ASSERT_TRUE(est.extra.contains("depth_offset_m")) << est.extra.dump();
+  EXPECT_NEAR(est.extra["depth_offset_m"][0].get<double>(), 0.025, 0.002) << est.extra.dump();
+  EXPECT_NEAR(est.extra["depth_offset_m"][1].get<double>(), 0.0, 0.002);
+  EXPECT_GE(est.extra["depth_offset_passes"].get<int>(), 2);
+  EXPECT_LT(est.extra["depth_offset_rmse_sigmas"][1].get<double>(), est.extra["depth_offset_rmse_sigmas"][0].get<double>() + 1e-12);
+  EXPECT_GT(est.extra["depth_offset_readings"].get<int>(), 1000);
+  EXPECT_TRUE(
+      std::any_of(est.notes.begin(), est.notes.end(), [](const std::string& n) { return n.find("depth offset estimated") != std::string::npos; }));
+  EXPECT_EQ(known.extra["depth_offset_m"][0].get<double>(), 0.025);
+  EXPECT_FALSE(raw.extra.contains("depth_offset_m"));
+  EXPECT_THROW(createPipeline("rgbd", Params(nlohmann::json{{"depth_offset_resolution", 0.2}}, "params")), Error);
 }
 
 TEST(RgbdOdometry, ExternalResetReanchorsTheMap) {

@@ -182,6 +182,13 @@ TEST(Synthetic, SceneDefaultsAndIdentity) {
   const SyntheticOptions back = SyntheticOptions::fromJson(j);
   EXPECT_EQ(back.scene, "courtyard");
   EXPECT_EQ(back.toJson(), j);
+  // Options added since keep a default scene's identity; set, they are part of it and read back.
+  for (const char* k : {"depth_offset_x", "depth_offset_y", "depth_offset_z"}) EXPECT_FALSE(SyntheticOptions().toJson().contains(k)) << k;
+  SyntheticOptions off;
+  off.depth_offset_y = -0.015;
+  EXPECT_EQ(off.toJson().at("depth_offset_y"), -0.015);
+  EXPECT_EQ(SyntheticOptions::fromJson(off.toJson()).depth_offset_y, -0.015);
+  EXPECT_NE(off.toJson(), SyntheticOptions().toJson());
 }
 
 TEST(Synthetic, TexturedEnoughForFeatures) {

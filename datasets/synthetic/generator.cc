@@ -102,6 +102,7 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
     scene = corridor;
   }
   const Intrinsics K = intrinsicsFor(o);
+  const Vec3 depth_offset(o.depth_offset_x, o.depth_offset_y, o.depth_offset_z);
 
   std::atomic<int> next{0};
   std::exception_ptr failure;
@@ -109,7 +110,13 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
   auto worker = [&]() {
     for (int i = next++; i < o.frames; i = next++) {
       try {
-        RenderedView v = renderView(scene, K, gt.poses[static_cast<std::size_t>(i)]);
+        const Pose& world_from_cam = gt.poses[static_cast<std::size_t>(i)];
+        RenderedView v = renderView(scene, K, world_from_cam);
+        if (depth_offset != Vec3::Zero()) {  // depth as the depth camera sees it
+          Pose cam_from_depth = Pose::Identity();
+          cam_from_depth.block<3, 1>(0, 3) = depth_offset;
+          v.depth = renderView(scene, K, world_from_cam * cam_from_depth).depth;
+        }
         std::mt19937 rng(o.seed * 7919u + static_cast<unsigned>(i));
         if (o.image_noise > 0) {
           cv::Mat noise(v.color.size(), CV_32FC3);

@@ -39,7 +39,14 @@ const OptionTable<SyntheticOptions>& SyntheticOptions::table() {
           .number("focal", &O::focal, 0, kInf, true, "focal length for a 640-pixel-wide image (scaled with width)", "px")
           .whole("seed", &O::seed, "the scene's materials and layout, and the noise")
           .number("image_noise", &O::image_noise, 0, kInf, false, "Gaussian image noise (sigma)", "grey levels")
-          .number("depth_noise", &O::depth_noise, 0, kInf, false, "Gaussian depth noise at 1 m (sigma; grows with depth squared)", "m");
+          .number("depth_noise", &O::depth_noise, 0, kInf, false, "Gaussian depth noise at 1 m (sigma; grows with depth squared)", "m")
+          .number("depth_offset_x", &O::depth_offset_x, -1, 1, false,
+                  "the depth camera's position right of the colour camera (same orientation and intrinsics): depth is rendered from "
+                  "there and not registered to colour, as a Kinect's (0: registered)",
+                  "m")
+          .number("depth_offset_y", &O::depth_offset_y, -1, 1, false, "the depth camera's position below the colour camera (see depth_offset_x)", "m")
+          .number("depth_offset_z", &O::depth_offset_z, -1, 1, false, "the depth camera's position ahead of the colour camera (see depth_offset_x)",
+                  "m");
   return t;
 }
 
@@ -59,6 +66,9 @@ nlohmann::json SyntheticOptions::toJson() const {
   j["generator_version"] = kGeneratorVersion;
   // The corridor's JSON (its datasets' identity and generation marker) stays what it was before
   // there were other scenes: its data is not regenerated, nor its results rerun.
+  // Nor does an option added since change it while it is at its default.
+  for (const char* k : {"depth_offset_x", "depth_offset_y", "depth_offset_z"})
+    if (j.value(k, 0.0) == 0.0) j.erase(k);
   if (scene == "corridor")
     j.erase("scene");
   else

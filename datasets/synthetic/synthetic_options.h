@@ -21,6 +21,10 @@ struct SyntheticOptions {
   unsigned seed = 1;
   double image_noise = 0.0;  // Gaussian, grey levels (sigma)
   double depth_noise = 0.0;  // Gaussian, metres at 1 m depth (grows with depth squared)
+  // Where the depth camera sits in the colour camera's frame (metres; same orientation and
+  // intrinsics): depth is rendered from there and stored as that camera sees it, not registered to
+  // colour (as 7-Scenes' Kinect depth). Zero: depth registered to colour.
+  double depth_offset_x = 0.0, depth_offset_y = 0.0, depth_offset_z = 0.0;
 
   // The defaults of a scene: the corridor's are the members' own; the courtyard's 30 views of
   // 1920x1280 (fx 1575). Throws bench::Error for an unknown scene.

@@ -4,6 +4,8 @@
 #include <deque>
 #include <future>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 
 #include "src/util/error.h"
@@ -54,6 +56,24 @@ OptionTable<RgbdOdometryOptions> odometryTable() {
       .boolean("keyframe_ba", &D::keyframe_ba, "after the last frame: bundle adjustment of the keyframes, reprojection plus depth residuals")
       .part(&D::ba, keyframeBaTable());
 }
+OptionTable<DepthRegistration> registrationTable() {
+  using R = DepthRegistration;
+  const char* see = " (see depth_offset_x)";
+  return OptionTable<R>()
+      .number(
+          "depth_offset_x", [](R& r) -> double& { return r.offset.x(); }, -1, 1, false,
+          "depth not registered to colour: the depth camera's position right of the colour camera (same orientation and intrinsics); "
+          "depth is moved into the colour camera's pixels as it is loaded",
+          "m")
+      .number(
+          "depth_offset_y", [](R& r) -> double& { return r.offset.y(); }, -1, 1, false,
+          std::string("the depth camera's position below the colour camera") + see, "m")
+      .number(
+          "depth_offset_z", [](R& r) -> double& { return r.offset.z(); }, -1, 1, false,
+          std::string("the depth camera's position ahead of the colour camera") + see, "m")
+      .number("depth_scale", &R::scale, 0, kInf, true, "raw depth readings are taken as depth_scale * reading + depth_shift")
+      .number("depth_shift", &R::shift, -kInf, kInf, false, "see depth_scale", "m");
+}
 OptionTable<FusionOptions> fusionTable() {
   using F = FusionOptions;
   return OptionTable<F>()
@@ -73,6 +93,16 @@ const OptionTable<RgbdOptions>& RgbdOptions::table() {
           .choice("matcher", &O::matcher, {"brute", "flann"}, "exact nearest neighbours (brute) or FLANN's kd-trees")
           .part(&O::odometry, odometryTable())
           .part(&O::fusion, fusionTable())
+          .part(&O::registration, registrationTable())
+          .boolean("estimate_depth_offset", &O::estimate_depth_offset,
+                   "estimate the depth camera's offset (right, down) from the data: a first pass over the frames, then the offset "
+                   "whose registered depth makes the keyframes most consistent (from depth_offset_x/y), then the run with it")
+          .number(
+              "depth_offset_range", [](O& o) -> double& { return o.depth_offset_search.range; }, 0, 0.5, true,
+              "estimate_depth_offset: searched within this of depth_offset_x/y", "m")
+          .number(
+              "depth_offset_resolution", [](O& o) -> double& { return o.depth_offset_search.resolution; }, 0, kInf, true,
+              "estimate_depth_offset: the search's finest step", "m")
           .number("map_max_depth", &O::map_max_depth, 0, kInf, false, "fusion: depth beyond this is not fused (0: max_depth, at most 6 m)", "m");
   return t;
 }
@@ -87,6 +117,8 @@ RgbdOptions RgbdOptions::parse(Params& p) {
   try {
     d.validate();
     o.fusion.validate();
+    o.registration.validate();
+    o.depth_offset_search.validate();
   } catch (const std::exception& e) {
     p.failCheck(e.what());
   }
@@ -100,28 +132,43 @@ std::string unmetRequirementOf(const RgbdOptions& opts, const Dataset& data) {
   return "";
 }
 
-void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+namespace {
+// One pass over every frame: tracking (frames prepared ahead), the keyframes' map samples, finish().
+struct Pass {
+  std::unique_ptr<RgbdOdometry> odo;
+  std::vector<KeyframeSamples> samples;
+  std::vector<std::size_t> sample_frame;
+  std::vector<cv::Mat> keyframe_depth;  // raw, as loaded (when asked for)
+  std::vector<double> registration;     // seconds since the run's start, as each frame got its pose
+  double load_s = 0, sample_s = 0, tracking_s = 0;
+};
+
+// `reg`: how depth is registered to colour as it is loaded; `keep_depth`: keep the keyframes' raw
+// depth; progress reported as frames [first, first + n) of `total`.
+Pass trackAll(const RgbdOptions& opts, const DepthRegistration& reg, bool keep_depth, const Dataset& data, const RunContext& ctx, double t_start,
+              std::size_t first, std::size_t total) {
   const Intrinsics K = data.K;
   RgbdOdometryOptions oo = opts.odometry;
   oo.surf.threads = 1;
   oo.graph.threads = ctx.threads;
-  RgbdOdometry odo(K, oo, ctx.seed);
-  std::vector<KeyframeSamples> samples;
-  std::vector<std::size_t> sample_frame;
-  double load_s = 0, sample_s = 0;
-  const double t_start = monotonicSeconds();
+  Pass pass;
+  pass.odo = std::make_unique<RgbdOdometry>(K, oo, ctx.seed);
+  RgbdOdometry& odo = *pass.odo;
+  const double t_begin = monotonicSeconds();
   // Frames are decoded, and their features found, ahead of tracking on other threads: as many
   // frames at once as the run has threads (each frame on one thread: SURF's own threads would
   // only compete with them); with one thread, each frame is prepared when it is needed. So the
   // features stage runs beside the others: the stages add up to more than the wall time.
   struct Loaded {
-    cv::Mat color, depth;
+    cv::Mat color, depth, raw_depth;
     std::shared_ptr<const PreparedFrame> frame;
   };
-  auto load = [&data, &odo](std::size_t i) {
+  auto load = [&data, &odo, &reg, keep_depth](std::size_t i) {
     Loaded l;
     l.color = loadImage(data, i);
     l.depth = loadDepth(data, i);
+    if (keep_depth) l.raw_depth = l.depth;
+    if (!l.depth.empty() && !reg.identity()) l.depth = registerDepth(l.depth, data.K, reg);
     cv::Mat gray;
     cv::cvtColor(l.color, gray, cv::COLOR_BGR2GRAY);
     l.frame = odo.prepare(gray, l.depth.empty() ? cv::Mat(gray.size(), CV_32F, cv::Scalar(0)) : l.depth);
@@ -131,7 +178,6 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
   const std::size_t ahead = policy == std::launch::async ? static_cast<std::size_t>(ctx.threads) : 0;  // frames beyond the current one
   std::deque<std::future<Loaded>> next;
   std::size_t requested = 0;
-  std::vector<double> registration;  // seconds since the start, as each frame got its pose
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     double t0 = monotonicSeconds();
     for (; requested < data.frames.size() && requested <= i + ahead; ++requested) next.push_back(std::async(policy, load, requested));
@@ -139,26 +185,68 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
     next.pop_front();
     // The time spent waiting for the frame (decoding, and features not hidden behind tracking),
     // less the features' own time when they ran here.
-    load_s += std::max(0.0, monotonicSeconds() - t0 - (policy == std::launch::deferred ? cur.frame->seconds : 0.0));
-    const cv::Mat& color = cur.color;
-    const cv::Mat& depth = cur.depth;
+    pass.load_s += std::max(0.0, monotonicSeconds() - t0 - (policy == std::launch::deferred ? cur.frame->seconds : 0.0));
     const FrameRecord& r = odo.track(data.frames[i].stamp, cur.frame);
     if (r.keyframe) {
       t0 = monotonicSeconds();
-      samples.push_back(sampleKeyframe(color, depth, K, opts.fusion));
-      sample_frame.push_back(i);
-      sample_s += monotonicSeconds() - t0;
+      pass.samples.push_back(sampleKeyframe(cur.color, cur.depth, K, opts.fusion));
+      pass.sample_frame.push_back(i);
+      pass.sample_s += monotonicSeconds() - t0;
+      if (keep_depth) pass.keyframe_depth.push_back(cur.raw_depth.empty() ? cv::Mat(cur.color.size(), CV_32F, cv::Scalar(0)) : cur.raw_depth);
     }
-    if (r.status != FrameStatus::Lost) registration.push_back(monotonicSeconds() - t_start);
-    if (i % 10 == 0) ctx.progress(i + 1, data.frames.size());
+    if (r.status != FrameStatus::Lost) pass.registration.push_back(monotonicSeconds() - t_start);
+    if (i % 10 == 0) ctx.progress(first + i + 1, total);
   }
   odo.finish();
-  const double tracking_s = monotonicSeconds() - t_start;
+  pass.tracking_s = monotonicSeconds() - t_begin;
+  return pass;
+}
+}  // namespace
+
+void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
+  const Intrinsics K = data.K;
+  const double t_start = monotonicSeconds();
+  const std::size_t n = data.frames.size();
+  DepthRegistration reg = opts.registration;
+  std::optional<DepthOffsetEstimate> estimate;
+  double estimate_s = 0;
+  int passes = 1;
+  bool settled = true;
+  Pass pass;
+  if (!opts.estimate_depth_offset) {
+    pass = trackAll(opts, reg, false, data, ctx, t_start, 0, n);
+  } else {
+    // A pass with the given registration, the offset estimated from its keyframes, a pass with
+    // that, and again from there in a small neighbourhood until it stays put: a pass's keyframes and
+    // matches lean on the depth it was run with, so the first estimate falls short of the truth.
+    constexpr int kMaxPasses = 4;
+    DepthOffsetSearch search = opts.depth_offset_search;
+    pass = trackAll(opts, reg, true, data, ctx, t_start, 0, kMaxPasses * n);
+    for (;;) {
+      estimate = pass.odo->estimateDepthOffset(pass.keyframe_depth, reg, search);
+      if (!estimate->estimated) break;
+      const double moved = (estimate->registration.offset - reg.offset).norm();
+      if (moved < search.resolution) break;  // the last pass ran (about) at the estimate
+      if (passes == kMaxPasses) {
+        settled = false;
+        break;
+      }
+      reg = estimate->registration;
+      pass = trackAll(opts, reg, true, data, ctx, t_start, static_cast<std::size_t>(passes) * n, kMaxPasses * n);
+      ++passes;
+      search.range = std::max(4 * search.resolution, moved);
+    }
+    estimate_s = monotonicSeconds() - t_start - pass.tracking_s;
+  }
+  const RgbdOdometry& odo = *pass.odo;
+  const double tracking_s = pass.tracking_s;
   double t0 = monotonicSeconds();
   std::vector<Pose> kf_poses;
-  for (std::size_t f : sample_frame) kf_poses.push_back(odo.frames()[f].world_from_cam);
-  out.cloud = fuseMap(samples, kf_poses, opts.fusion);
-  const double fusion_s = monotonicSeconds() - t0 + sample_s;
+  for (std::size_t f : pass.sample_frame) kf_poses.push_back(odo.frames()[f].world_from_cam);
+  out.cloud = fuseMap(pass.samples, kf_poses, opts.fusion);
+  const double fusion_s = monotonicSeconds() - t0 + pass.sample_s;
+  const double load_s = pass.load_s;
+  const std::vector<double>& registration = pass.registration;
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     const FrameRecord& r = odo.frames()[i];
     if (r.status == FrameStatus::Lost)
@@ -189,6 +277,30 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
                {"map_points", out.cloud->size()},
                {"registration_s", registration}};
   if (s.ba.adjusted) out.extra["ba_rmse_px"] = {s.ba.initial_rmse_px, s.ba.final_rmse_px};  // only a figure that was computed
+  if (!reg.identity() || estimate) {
+    out.extra["depth_offset_m"] = {reg.offset.x(), reg.offset.y(), reg.offset.z()};
+    out.extra["depth_scale_shift"] = {reg.scale, reg.shift};
+  }
+  if (estimate) {
+    out.addStage("depth_offset_estimate", estimate_s);  // the passes before the last and the estimates
+    out.extra["depth_offset_passes"] = passes;
+    char b[400];
+    if (estimate->estimated) {
+      out.extra["depth_offset_estimate_m"] = {estimate->registration.offset.x(), estimate->registration.offset.y(),
+                                              estimate->registration.offset.z()};
+      out.extra["depth_offset_rmse_sigmas"] = {estimate->rmse_depth_sigmas_start, estimate->rmse_depth_sigmas};
+      out.extra["depth_offset_readings"] = estimate->depth_observations;
+      std::snprintf(b, sizeof b,
+                    "depth offset estimated from the data: the depth camera %.1f mm right of and %.1f mm below the colour camera "
+                    "(%d passes; the last pass's %d readings of %d landmarks: rms %.3f sigmas as registered, %.3f at its estimate %.1f, %.1f mm%s)",
+                    1000 * reg.offset.x(), 1000 * reg.offset.y(), passes, estimate->depth_observations, estimate->landmarks,
+                    estimate->rmse_depth_sigmas_start, estimate->rmse_depth_sigmas, 1000 * estimate->registration.offset.x(),
+                    1000 * estimate->registration.offset.y(), settled ? "" : "; it had not settled: the run used the one before");
+    } else {
+      std::snprintf(b, sizeof b, "depth offset: not estimated (%s); depth registered as given", estimate->failure.c_str());
+    }
+    out.notes.push_back(b);
+  }
   ctx.progress(data.frames.size(), data.frames.size());
 }
 

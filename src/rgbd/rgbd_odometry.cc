@@ -172,21 +172,25 @@ void RgbdOdometry::optimise() {
   stats_.optimisation_s += now() - t0;
 }
 
+RgbdOdometry::KeyframeProblem RgbdOdometry::keyframeProblem() const {
+  KeyframeProblem p;
+  for (const Keyframe& k : keyframes_) {
+    p.poses.push_back(frames_[k.frame].world_from_cam);
+    p.frames.push_back(&k.f->data);
+    p.fixed.push_back(std::find(anchors_.begin(), anchors_.end(), static_cast<int>(k.frame)) != anchors_.end() ? 1 : 0);
+  }
+  p.options = o_.ba;
+  p.options.threads = o_.graph.threads;
+  return p;
+}
+
 void RgbdOdometry::finish() {
   optimise();
   if (!o_.keyframe_ba || keyframes_.size() < 2) return;
   const double t0 = now();
-  std::vector<Pose> poses;
-  std::vector<const RgbdFrame*> frames;
-  std::vector<char> fixed;
-  for (const Keyframe& k : keyframes_) {
-    poses.push_back(frames_[k.frame].world_from_cam);
-    frames.push_back(&k.f->data);
-    fixed.push_back(std::find(anchors_.begin(), anchors_.end(), static_cast<int>(k.frame)) != anchors_.end() ? 1 : 0);
-  }
-  KeyframeBaOptions bo = o_.ba;
-  bo.threads = o_.graph.threads;
-  stats_.ba = adjustKeyframes(poses, frames, links_, fixed, K_, bo);
+  KeyframeProblem p = keyframeProblem();
+  std::vector<Pose>& poses = p.poses;
+  stats_.ba = adjustKeyframes(poses, p.frames, links_, p.fixed, K_, p.options);
   // The other frames follow their edges, with the keyframes held where the adjustment put them.
   std::vector<Pose> all(frames_.size());
   for (std::size_t i = 0; i < frames_.size(); ++i) all[i] = frames_[i].world_from_cam;
@@ -199,6 +203,15 @@ void RgbdOdometry::finish() {
   for (std::size_t i = 0; i < frames_.size(); ++i)
     if (frames_[i].status != FrameStatus::Lost) frames_[i].world_from_cam = all[i];
   stats_.ba_s += now() - t0;
+}
+
+DepthOffsetEstimate RgbdOdometry::estimateDepthOffset(const std::vector<cv::Mat>& raw_depth, const DepthRegistration& start,
+                                                      const DepthOffsetSearch& s) const {
+  if (raw_depth.size() != keyframes_.size())
+    throw std::invalid_argument("estimateDepthOffset: " + std::to_string(raw_depth.size()) + " depth maps for " + std::to_string(keyframes_.size()) +
+                                " keyframes");
+  KeyframeProblem p = keyframeProblem();
+  return bench::estimateDepthOffset(p.poses, p.frames, raw_depth, links_, p.fixed, K_, p.options, o_.lift, start, s);
 }
 
 }  // namespace bench

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "src/rgbd/depth_offset_estimate.h"
 #include "src/rgbd/keyframe_ba.h"
 #include "src/rgbd/motion.h"
 #include "src/rgbd/pose_graph.h"
@@ -76,6 +77,10 @@ class RgbdOdometry {
   // with depth residuals, and the other frames' poses by the pose graph on the adjusted
   // keyframes.
   void finish();
+  // After finish(): the depth camera's offset estimated from the keyframes (depth_offset_estimate.h),
+  // from their poses now. `raw_depth`: each keyframe's depth as loaded, in keyframe order (the
+  // frames whose record says keyframe); `start`: the registration their lifted points were made with.
+  DepthOffsetEstimate estimateDepthOffset(const std::vector<cv::Mat>& raw_depth, const DepthRegistration& start, const DepthOffsetSearch& s) const;
   const std::vector<FrameRecord>& frames() const { return frames_; }
   const OdometryStats& stats() const { return stats_; }
   // Index of the last frame with a pose, or -1.
@@ -88,6 +93,13 @@ class RgbdOdometry {
     std::size_t frame;
     std::shared_ptr<const Indexed> f;
   };
+  struct KeyframeProblem {  // the keyframes as adjustKeyframes takes them, with their poses now
+    std::vector<Pose> poses;
+    std::vector<const RgbdFrame*> frames;
+    std::vector<char> fixed;
+    KeyframeBaOptions options;
+  };
+  KeyframeProblem keyframeProblem() const;
   bool relocalise(std::size_t idx, const Indexed& cur, FrameRecord& rec);
   void addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f);
 
