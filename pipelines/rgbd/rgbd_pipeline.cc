@@ -95,14 +95,14 @@ const OptionTable<RgbdOptions>& RgbdOptions::table() {
           .part(&O::fusion, fusionTable())
           .part(&O::registration, registrationTable())
           .boolean("estimate_depth_offset", &O::estimate_depth_offset,
-                   "estimate the depth camera's offset (right, down) from the data: a first pass over the frames, then the offset "
-                   "whose registered depth makes the keyframes most consistent (from depth_offset_x/y), then the run with it")
+                   "estimate the depth camera's offset (right, down) from the data, starting from depth_offset_x/y: a pass over the "
+                   "frames, the offset adjusted with the keyframes' landmarks and poses, a pass with it, until it stays put")
           .number(
               "depth_offset_range", [](O& o) -> double& { return o.depth_offset_search.range; }, 0, 0.5, true,
-              "estimate_depth_offset: searched within this of depth_offset_x/y", "m")
+              "estimate_depth_offset: an estimate farther than this (right or down) from the offset its pass used is refused", "m")
           .number(
               "depth_offset_resolution", [](O& o) -> double& { return o.depth_offset_search.resolution; }, 0, kInf, true,
-              "estimate_depth_offset: the search's finest step", "m")
+              "estimate_depth_offset: the passes stop when the estimate moves less than this", "m")
           .number("map_max_depth", &O::map_max_depth, 0, kInf, false, "fusion: depth beyond this is not fused (0: max_depth, at most 6 m)", "m");
   return t;
 }
@@ -139,7 +139,7 @@ struct Pass {
   std::vector<KeyframeSamples> samples;
   std::vector<std::size_t> sample_frame;
   std::vector<cv::Mat> keyframe_depth;  // raw, as loaded (when asked for)
-  std::vector<double> registration;     // seconds since the run's start, as each frame got its pose
+  std::vector<double> posed_at;         // seconds since the run's start, as each frame got its pose
   double load_s = 0, sample_s = 0, tracking_s = 0;
 };
 
@@ -194,7 +194,7 @@ Pass trackAll(const RgbdOptions& opts, const DepthRegistration& reg, bool keep_d
       pass.sample_s += monotonicSeconds() - t0;
       if (keep_depth) pass.keyframe_depth.push_back(cur.raw_depth.empty() ? cv::Mat(cur.color.size(), CV_32F, cv::Scalar(0)) : cur.raw_depth);
     }
-    if (r.status != FrameStatus::Lost) pass.registration.push_back(monotonicSeconds() - t_start);
+    if (r.status != FrameStatus::Lost) pass.posed_at.push_back(monotonicSeconds() - t_start);
     if (i % 10 == 0) ctx.progress(first + i + 1, total);
   }
   odo.finish();
@@ -220,7 +220,7 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
     // that, and again from there in a small neighbourhood until it stays put: a pass's keyframes and
     // matches lean on the depth it was run with, so the first estimate falls short of the truth.
     constexpr int kMaxPasses = 4;
-    DepthOffsetSearch search = opts.depth_offset_search;
+    const DepthOffsetSearch& search = opts.depth_offset_search;
     pass = trackAll(opts, reg, true, data, ctx, t_start, 0, kMaxPasses * n);
     for (;;) {
       estimate = pass.odo->estimateDepthOffset(pass.keyframe_depth, reg, search);
@@ -234,7 +234,6 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
       reg = estimate->registration;
       pass = trackAll(opts, reg, true, data, ctx, t_start, static_cast<std::size_t>(passes) * n, kMaxPasses * n);
       ++passes;
-      search.range = std::max(4 * search.resolution, moved);
     }
     estimate_s = monotonicSeconds() - t_start - pass.tracking_s;
   }
@@ -246,7 +245,7 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
   out.cloud = fuseMap(pass.samples, kf_poses, opts.fusion);
   const double fusion_s = monotonicSeconds() - t0 + pass.sample_s;
   const double load_s = pass.load_s;
-  const std::vector<double>& registration = pass.registration;
+  const std::vector<double>& registration = pass.posed_at;
   for (std::size_t i = 0; i < data.frames.size(); ++i) {
     const FrameRecord& r = odo.frames()[i];
     if (r.status == FrameStatus::Lost)

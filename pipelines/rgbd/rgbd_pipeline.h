@@ -4,6 +4,7 @@
 // coloured point cloud.
 #include "pipelines/pipeline.h"
 #include "pipelines/rgbd/map_fusion.h"
+#include "src/rgbd/depth_offset_estimate.h"
 #include "src/rgbd/depth_registration.h"
 #include "src/rgbd/rgbd_odometry.h"
 
