@@ -335,6 +335,26 @@ TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
     EXPECT_GT(within, checked / 2) << l;
     EXPECT_LT(median, 1.0) << l;
   }
+  // --sift-keep largest: the cap keeps OpenCV's largest keypoints (COLMAP's choice), so fewer of its
+  // matches are of the smallest scales than with the strongest; anything else is refused.
+  auto smallest = [](const std::string& out) {  // sift's matches below sigma 2
+    const auto at = out.find("sigma < 2", out.find("sift (opencv)", out.find("ratio-test matches against the ground truth")));
+    if (at == std::string::npos) return -1L;
+    const std::string count = splitFields(out.substr(at + 9, out.find('\n', at) - at - 9)).front();
+    return count.empty() || count[0] == '-' ? 0L : std::stol(count);  // "-": none
+  };
+  const CliRun strongest =
+      bench({"features-compare", "--type", "tum", "--path", d + "/data", "--pairs", "2", "--max-keypoints", "150"}, d + "/fs.log");
+  const CliRun largest =
+      bench({"features-compare", "--type", "tum", "--path", d + "/data", "--pairs", "2", "--max-keypoints", "150", "--sift-keep", "largest"},
+            d + "/fl.log");
+  ASSERT_EQ(largest.code, 0) << largest.output;
+  EXPECT_NE(largest.output.find("sift (opencv)"), std::string::npos);
+  EXPECT_GE(smallest(strongest.output), 0) << strongest.output;
+  EXPECT_LT(smallest(largest.output), smallest(strongest.output)) << largest.output << strongest.output;
+  const CliRun bad = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--sift-keep", "best"}, d + "/fb.log");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("--sift-keep: strongest or largest"), std::string::npos) << bad.output;
 }
 
 }  // namespace

@@ -148,7 +148,7 @@ void tallyPair(const DescribedImage& a, const DescribedImage& b, double ratio, c
 
 int cmdFeatures(int argc, char** argv) {
   if (printHelp(argc, argv, "features-compare")) return 0;
-  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints", "surf-refine", "colmap-database"});
+  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints", "surf-refine", "colmap-database", "sift-keep"});
   DatasetSpec spec;
   spec.name = "features";
   spec.type = a.text("type", "strecha");
@@ -165,7 +165,11 @@ int cmdFeatures(int argc, char** argv) {
   if (refine != "none" && refine != "iterate") throw Error("--surf-refine: none or iterate, not '" + refine + "'");
   so.refine_location = refine == "iterate";
   MatchOptions mo;
-  auto sift = cv::SIFT::create(cap);
+  // Which of OpenCV's SIFT keypoints the cap keeps: its strongest (OpenCV's own cap), or the largest
+  // (COLMAP's choice; the sfm pipeline's keep: largest).
+  const std::string keep = a.text("sift-keep", "strongest");
+  if (keep != "strongest" && keep != "largest") throw Error("--sift-keep: strongest or largest, not '" + keep + "'");
+  auto sift = cv::SIFT::create(keep == "largest" ? 0 : cap);
   Tally surf, sf, cm, mx;
   TruthTally surf_truth, sift_truth, surf_near, sift_near, colmap_truth, colmap_near, mixed_truth, mixed_near;
   const bool truth = d.depth_format != DepthFormat::None && !d.frames.empty() && d.frames[0].gt;
@@ -184,7 +188,15 @@ int cmdFeatures(int argc, char** argv) {
     t = monotonicSeconds();
     std::vector<cv::KeyPoint> k;
     DescribedImage img;
-    sift->detectAndCompute(g, cv::noArray(), k, img.descriptors);
+    if (keep == "largest") {
+      sift->detect(g, k);
+      std::sort(k.begin(), k.end(),
+                [](const cv::KeyPoint& x, const cv::KeyPoint& y) { return x.size != y.size ? x.size > y.size : x.response > y.response; });
+      if (static_cast<int>(k.size()) > cap) k.resize(static_cast<std::size_t>(cap));
+      sift->compute(g, k, img.descriptors);
+    } else {
+      sift->detectAndCompute(g, cv::noArray(), k, img.descriptors);
+    }
     sf.seconds += monotonicSeconds() - t;
     sf.keypoints += k.size();
     for (const cv::KeyPoint& q : k) {
