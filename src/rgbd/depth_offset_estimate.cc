@@ -194,9 +194,10 @@ DepthOffsetEstimate estimateDepthOffset(const std::vector<Pose>& world_from_cam,
     }
   }
   double offset[3] = {start.offset.x(), start.offset.y(), start.offset.z()};
-  // Which observations go in (reprojection within `px`, the depth reading where the landmark
-  // projects smooth and within `sigmas`), then offset and landmarks adjusted; twice, the second
-  // time with the gates of the second adjustment. The rms of the depth residuals in sigmas.
+  // Which observations go in (reprojection within the pixel gate, the depth reading where the
+  // landmark projects smooth and within the depth gate), then offset, landmarks and the keyframes'
+  // poses adjusted; twice, the second time with the second adjustment's gates. And the rms of the
+  // depth residuals in sigmas, for the report.
   auto depthCamera = [&](const Obs& o) {
     const CameraPose c = camOf(o.camera);
     return Vec3(c.toCamera(points[static_cast<std::size_t>(o.point)]) - Vec3(offset[0], offset[1], offset[2]));
