@@ -80,6 +80,7 @@ target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
 add_library(bench_features STATIC
   src/features/surf.cc
   src/features/matching.cc
+  src/features/opencv_sift.cc
 )
 target_link_libraries(bench_features PUBLIC bench_util ${OpenCV_LIBS})
 

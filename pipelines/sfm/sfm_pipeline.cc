@@ -12,6 +12,7 @@
 #include "pipelines/colmap/colmap_database.h"
 #include "pipelines/colmap/colmap_pipeline.h"
 #include "src/io/colmap_model.h"
+#include "src/features/opencv_sift.h"
 #include "src/util/error.h"
 #include "src/util/parallel.h"
 
@@ -24,20 +25,8 @@ namespace {
 // keep "largest": of all keypoints, the max_keypoints of the largest scale (COLMAP's choice);
 // otherwise OpenCV's own cap (the strongest).
 SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints, const std::string& keep, bool root) {
-  std::vector<cv::KeyPoint> kp;
   cv::Mat desc;
-  if (keep == "largest" && max_keypoints > 0) {
-    const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
-    sift->detect(gray, kp);
-    if (static_cast<int>(kp.size()) > max_keypoints) {
-      std::sort(kp.begin(), kp.end(),
-                [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.size != b.size ? a.size > b.size : a.response > b.response; });
-      kp.resize(static_cast<std::size_t>(max_keypoints));
-    }
-    sift->compute(gray, kp, desc);
-  } else {
-    cv::SIFT::create(max_keypoints)->detectAndCompute(gray, cv::noArray(), kp, desc);
-  }
+  const std::vector<cv::KeyPoint> kp = detectOpenCvSift(gray, max_keypoints, keep == "largest", desc);
   SurfFeatures f;
   for (const cv::KeyPoint& k : kp) f.keypoints.push_back({k.pt.x, k.pt.y, k.size / 2.0f, static_cast<float>(k.angle * M_PI / 180.0), k.response, 0});
   desc.convertTo(f.descriptors, CV_32F);

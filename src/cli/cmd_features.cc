@@ -18,6 +18,7 @@
 #include "src/cli/commands.h"
 #include "src/cli/help.h"
 #include "src/features/matching.h"
+#include "src/features/opencv_sift.h"
 #include "src/features/surf.h"
 #include "src/sfm/two_view.h"
 
@@ -169,7 +170,7 @@ int cmdFeatures(int argc, char** argv) {
   // (COLMAP's choice; the sfm pipeline's keep: largest).
   const std::string keep = a.text("sift-keep", "strongest");
   if (keep != "strongest" && keep != "largest") throw Error("--sift-keep: strongest or largest, not '" + keep + "'");
-  auto sift = cv::SIFT::create(keep == "largest" ? 0 : cap);
+  auto sift = cv::SIFT::create();  // to describe COLMAP's keypoints
   Tally surf, sf, cm, mx;
   TruthTally surf_truth, sift_truth, surf_near, sift_near, colmap_truth, colmap_near, mixed_truth, mixed_near;
   const bool truth = d.depth_format != DepthFormat::None && !d.frames.empty() && d.frames[0].gt;
@@ -188,15 +189,7 @@ int cmdFeatures(int argc, char** argv) {
     t = monotonicSeconds();
     std::vector<cv::KeyPoint> k;
     DescribedImage img;
-    if (keep == "largest") {
-      sift->detect(g, k);
-      std::sort(k.begin(), k.end(),
-                [](const cv::KeyPoint& x, const cv::KeyPoint& y) { return x.size != y.size ? x.size > y.size : x.response > y.response; });
-      if (static_cast<int>(k.size()) > cap) k.resize(static_cast<std::size_t>(cap));
-      sift->compute(g, k, img.descriptors);
-    } else {
-      sift->detectAndCompute(g, cv::noArray(), k, img.descriptors);
-    }
+    k = detectOpenCvSift(g, cap, keep == "largest", img.descriptors);
     sf.seconds += monotonicSeconds() - t;
     sf.keypoints += k.size();
     for (const cv::KeyPoint& q : k) {

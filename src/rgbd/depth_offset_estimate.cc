@@ -134,8 +134,7 @@ DepthOffsetEstimate estimateDepthOffset(const std::vector<Pose>& world_from_cam,
     est.failure = "depth_sigma is 0: depth has no noise model";
     return est;
   }
-  // The depth camera's readings (scale and shift applied), as interpolators; and the colour
-  // camera's depth as registered at the start, for the landmarks' first positions.
+  // The depth camera's readings (scale and shift applied), as interpolators.
   std::vector<cv::Mat> depth(n);
   std::vector<std::unique_ptr<ceres::Grid2D<float, 1>>> grids(n);
   std::vector<std::unique_ptr<Interpolator>> interpolators(n);
@@ -169,28 +168,20 @@ DepthOffsetEstimate estimateDepthOffset(const std::vector<Pose>& world_from_cam,
   };
   std::vector<Vec3> points;
   std::vector<Obs> obs;
-  {
-    std::vector<cv::Mat> registered(n);
-    for (std::size_t k = 0; k < n; ++k) registered[k] = registerDepth(raw_depth[k], K, start);
-    for (const std::vector<Feature>& track : tracks.tracks) {
-      if (track.size() < 2) continue;
-      Vec3 X = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-      for (const auto& [k, f] : track) {  // from the first keyframe with a reading
-        const SurfKeypoint& kp = frames[static_cast<std::size_t>(k)]->features.keypoints[static_cast<std::size_t>(f)];
-        const double z = depthAt(registered[static_cast<std::size_t>(k)], kp.x, kp.y, lift);
-        if (z > 0) {
-          const Pose& T = world_from_cam[static_cast<std::size_t>(k)];
-          X = T.block<3, 3>(0, 0) * backProject(K, kp.x, kp.y, z) + T.block<3, 1>(0, 3);
-          break;
-        }
-      }
-      if (!X.allFinite()) continue;
-      const int id = static_cast<int>(points.size());
-      points.push_back(X);
-      for (const auto& [k, f] : track) {
-        const SurfKeypoint& kp = frames[static_cast<std::size_t>(k)]->features.keypoints[static_cast<std::size_t>(f)];
-        obs.push_back({k, id, Eigen::Vector2d(kp.x, kp.y)});
-      }
+  for (const std::vector<Feature>& track : tracks.tracks) {
+    if (track.size() < 2) continue;
+    // From the first keyframe whose feature has a 3D point (lifted with `start`'s registration).
+    const auto first = std::find_if(track.begin(), track.end(), [&](const Feature& f) {
+      return frames[static_cast<std::size_t>(f.first)]->points[static_cast<std::size_t>(f.second)].allFinite();
+    });
+    if (first == track.end()) continue;
+    const Pose& T = world_from_cam[static_cast<std::size_t>(first->first)];
+    const int id = static_cast<int>(points.size());
+    points.push_back(T.block<3, 3>(0, 0) * frames[static_cast<std::size_t>(first->first)]->points[static_cast<std::size_t>(first->second)] +
+                     T.block<3, 1>(0, 3));
+    for (const auto& [k, f] : track) {
+      const SurfKeypoint& kp = frames[static_cast<std::size_t>(k)]->features.keypoints[static_cast<std::size_t>(f)];
+      obs.push_back({k, id, Eigen::Vector2d(kp.x, kp.y)});
     }
   }
   double offset[3] = {start.offset.x(), start.offset.y(), start.offset.z()};
@@ -237,6 +228,7 @@ DepthOffsetEstimate estimateDepthOffset(const std::vector<Pose>& world_from_cam,
     ceres::HuberLoss huber(ba.huber);
     std::vector<int> per_point(points.size(), 0), with_depth(points.size(), 0);
     std::vector<char> reprojects(obs.size(), 0), reads(obs.size(), 0);
+    std::vector<double> sigmas(obs.size(), 0);
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const Obs& o = obs[i];
       const CameraPose c = camOf(o.camera);
@@ -244,7 +236,7 @@ DepthOffsetEstimate estimateDepthOffset(const std::vector<Pose>& world_from_cam,
       if (!(c.toCamera(X).z() > 0) || reprojectionError(c, K, X, o.pixel) > px_gate) continue;
       reprojects[i] = 1;
       ++per_point[static_cast<std::size_t>(o.point)];
-      double sigma;
+      double& sigma = sigmas[i];
       const double r = depthResidual(o, sigma);
       if (std::isfinite(r) && std::abs(r) <= depth_gate * sigma) {
         reads[i] = 1;
@@ -260,10 +252,8 @@ DepthOffsetEstimate estimateDepthOffset(const std::vector<Pose>& world_from_cam,
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Reprojection, 2, 6, 3>(new Reprojection(K, o.pixel, 1.0 / ba.pixel_sigma)), &huber,
                                cam, points[p].data());
       if (!reads[i]) continue;
-      double sigma;
-      depthResidual(o, sigma);
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DepthReading, 1, 6, 3, 3>(
-                                   new DepthReading(K, *interpolators[static_cast<std::size_t>(o.camera)], 1.0 / sigma)),
+                                   new DepthReading(K, *interpolators[static_cast<std::size_t>(o.camera)], 1.0 / sigmas[i])),
                                &huber, cam, points[p].data(), offset);
       ++est.depth_observations;
     }

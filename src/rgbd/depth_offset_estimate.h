@@ -33,8 +33,9 @@ struct DepthOffsetEstimate {
   double rmse_depth_sigmas_start = 0, rmse_depth_sigmas = 0;  // the depth residuals, in sigmas, at the start and at the estimate
 };
 
-// `world_from_cam`, `frames`, `links`, `fixed`: the keyframes' poses, features, matches and held
-// ones, as adjustKeyframes takes them; `raw_depth`: each keyframe's depth as loaded (metres, CV_32F, before
+// `world_from_cam`, `frames`, `links`, `fixed`: the keyframes' poses, features (their points
+// lifted with `start`'s registration: the landmarks start from them), matches and held ones, as
+// adjustKeyframes takes them; `raw_depth`: each keyframe's depth as loaded (metres, CV_32F, before
 // any registration); `start`: the registration to start from (its scale and shift are kept).
 // `ba`: the noise model (pixel_sigma, depth_sigma, huber) and the gates (max_initial_px, max_px,
 // max_depth_sigmas, iterations).
