@@ -14,7 +14,8 @@ std::vector<cv::KeyPoint> detectOpenCvSift(const cv::Mat& gray, int max_keypoint
   const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
   sift->detect(gray, kp);
   if (static_cast<int>(kp.size()) > max_keypoints) {
-    std::sort(kp.begin(), kp.end(), [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.size != b.size ? a.size > b.size : a.response > b.response; });
+    std::sort(kp.begin(), kp.end(),
+              [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.size != b.size ? a.size > b.size : a.response > b.response; });
     kp.resize(static_cast<std::size_t>(max_keypoints));
   }
   sift->compute(gray, kp, descriptors);
