@@ -388,6 +388,17 @@ TEST(RgbdPipeline, DepthCameraOffsetGivenOrEstimatedFromTheData) {
   EXPECT_EQ(known.extra["depth_offset_m"][0].get<double>(), 0.025);
   EXPECT_FALSE(raw.extra.contains("depth_offset_m"));
   EXPECT_THROW(createPipeline("rgbd", Params(nlohmann::json{{"depth_offset_resolution", 0.2}}, "params")), Error);
+  EXPECT_THROW(createPipeline("rgbd", Params(nlohmann::json{{"estimate_depth_offset", true}, {"depth_sigma", 0.0}}, "params")), Error);
+  // An estimate beyond the trust range is refused, not used: the run keeps the given registration and says so.
+  const auto [e_refused, refused] = run({{"estimate_depth_offset", true}, {"depth_offset_range", 0.002}, {"depth_offset_resolution", 0.001}});
+  EXPECT_EQ(refused.extra["depth_offset_m"][0].get<double>(), 0.0) << refused.extra.dump();
+  EXPECT_EQ(refused.extra["depth_offset_passes"].get<int>(), 1);
+  EXPECT_FALSE(refused.extra.contains("depth_offset_estimate_m"));
+  EXPECT_TRUE(std::any_of(refused.notes.begin(), refused.notes.end(), [](const std::string& n) {
+    return n.find("not estimated from pass 1") != std::string::npos && n.find("beyond depth_offset_range") != std::string::npos &&
+           n.find("as given") != std::string::npos;
+  })) << ::testing::PrintToString(refused.notes);
+  EXPECT_NEAR(e_refused, e_raw, 1e-9) << "the same run as reading depth as registered";
 }
 
 TEST(RgbdOdometry, ExternalResetReanchorsTheMap) {

@@ -110,6 +110,8 @@ const OptionTable<RgbdOptions>& RgbdOptions::table() {
 RgbdOptions RgbdOptions::parse(Params& p) {
   RgbdOptions o;
   table().read(p, o);
+  if (o.estimate_depth_offset && !(o.odometry.ba.depth_sigma > 0))
+    p.fail("estimate_depth_offset", "estimate_depth_offset: true needs depth residuals (depth_sigma above 0): the offset is found from them");
   RgbdOdometryOptions& d = o.odometry;
   d.motion.match.brute_force = o.matcher == "brute";
   o.fusion.min_depth = d.lift.min_depth;
@@ -204,7 +206,6 @@ Pass trackAll(const RgbdOptions& opts, const DepthRegistration& reg, bool keep_d
 }  // namespace
 
 void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  const Intrinsics K = data.K;
   const double t_start = monotonicSeconds();
   const std::size_t n = data.frames.size();
   DepthRegistration reg = opts.registration;
@@ -217,8 +218,8 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
     pass = trackAll(opts, reg, false, data, ctx, t_start, 0, n);
   } else {
     // A pass with the given registration, the offset estimated from its keyframes, a pass with
-    // that, and again from there in a small neighbourhood until it stays put: a pass's keyframes and
-    // matches lean on the depth it was run with, so the first estimate falls short of the truth.
+    // that, and again from there until it stays put: a pass's keyframes and matches lean on the
+    // depth it was run with, so the first estimate falls short of the truth.
     constexpr int kMaxPasses = 4;
     const DepthOffsetSearch& search = opts.depth_offset_search;
     pass = trackAll(opts, reg, true, data, ctx, t_start, 0, kMaxPasses * n);
@@ -296,7 +297,11 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
                     estimate->rmse_depth_sigmas_start, estimate->rmse_depth_sigmas, 1000 * estimate->registration.offset.x(),
                     1000 * estimate->registration.offset.y(), settled ? "" : "; it had not settled: the run used the one before");
     } else {
-      std::snprintf(b, sizeof b, "depth offset: not estimated (%s); depth registered as given", estimate->failure.c_str());
+      // The run used the last estimate that could be made, or the given registration.
+      std::snprintf(
+          b, sizeof b,
+          "depth offset: not estimated from pass %d (%s); depth registered with the depth camera %.1f mm right of and %.1f mm below the colour camera (%s)",
+          passes, estimate->failure.c_str(), 1000 * reg.offset.x(), 1000 * reg.offset.y(), passes == 1 ? "as given" : "the previous pass's estimate");
     }
     out.notes.push_back(b);
   }

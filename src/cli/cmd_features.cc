@@ -277,16 +277,21 @@ int cmdFeatures(int argc, char** argv) {
   const double imgs = pairs + 1;
   std::printf("%d images %dx%d, %d consecutive pairs, keypoint cap %d\n", pairs + 1, d.K.width, d.K.height, pairs, cap);
   std::printf("%-14s %12s %12s %14s %16s\n", "detector", "s / image", "kp / image", "matches/pair", "verified/pair");
-  std::vector<std::pair<const char*, Tally>> rows = {{"surf (ours)", surf}, {"sift (opencv)", sf}};
+  struct Row {
+    const char* name;
+    const Tally& tally;
+    bool detected_here;  // false: COLMAP's keypoints, read from its database: no time of ours to show
+  };
+  std::vector<Row> rows = {{"surf (ours)", surf, true}, {"sift (opencv)", sf, true}};
   if (!colmap_img.empty()) {
-    rows.push_back({"sift (colmap)", cm});
-    rows.push_back({"opencv@colmap", mx});
+    rows.push_back({"sift (colmap)", cm, false});
+    rows.push_back({"opencv@colmap", mx, false});
   }
-  for (const auto& [name, t] : rows) {
-    char time[32] = "  (database)";  // COLMAP's keypoints are read, not detected here: no time of ours to show
-    if (rows.size() == 2 || &t == &rows[0].second || &t == &rows[1].second) std::snprintf(time, sizeof time, "%12.3f", t.seconds / imgs);
-    std::printf("%-14s %s %12.0f %14.0f %16.0f\n", name, time, t.keypoints / imgs, static_cast<double>(t.matches) / pairs,
-                static_cast<double>(t.verified) / pairs);
+  for (const Row& r : rows) {
+    char time[32] = "  (database)";
+    if (r.detected_here) std::snprintf(time, sizeof time, "%12.3f", r.tally.seconds / imgs);
+    std::printf("%-14s %s %12.0f %14.0f %16.0f\n", r.name, time, r.tally.keypoints / imgs, static_cast<double>(r.tally.matches) / pairs,
+                static_cast<double>(r.tally.verified) / pairs);
   }
   std::printf("ratio surf/sift: time %.2f, verified matches %.2f\n", surf.seconds / sf.seconds,
               static_cast<double>(surf.verified) / std::max<std::size_t>(1, sf.verified));

@@ -12,6 +12,7 @@
 // be, so the caller repeats: a pass with the estimate, an estimate from that pass (see the rgbd
 // pipeline's estimate_depth_offset). Numerics only.
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "src/rgbd/depth_registration.h"
