@@ -17,6 +17,9 @@ datasets:
   - name: corridor-off    # depth from a camera 2.5 cm right of the colour one, not registered (as a Kinect's)
     type: synthetic
     synthetic: {depth_offset_x: 0.025}
+  - name: corridor-offdn  # the same with depth noise 5 mm at 1 m
+    type: synthetic
+    synthetic: {depth_offset_x: 0.025, depth_noise: 0.005}
   - name: 7scenes-redkitchen
     type: 7scenes
     path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
@@ -39,7 +42,7 @@ pipelines:
     params: {loop_k: 10, random_loops: 0}
   - name: rgbd-offset     # the depth camera's offset estimated from the data, then the run with depth registered
     type: rgbd
-    only: [corridor-off, 7scenes-redkitchen]
+    only: [corridor-off, corridor-offdn, 7scenes-redkitchen]
     params: {estimate_depth_offset: true}
   - name: sfm             # the monocular baseline on the same frames (600 frames: about 15 min)
     type: sfm

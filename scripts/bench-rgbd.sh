@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark: the RGB-D variant on the 600 7-Scenes frames and on the synthetic corridor
-# (noise-free, with depth noise, and with depth from a camera 25 mm beside the colour one: read as
-# if registered and with the offset estimated from the data), with and without its keyframe bundle adjustment and with
+# (noise-free, with depth noise, and with depth from a camera 25 mm beside the colour one, without
+# and with noise: read as if registered and with the offset estimated from the data), with and without its keyframe bundle adjustment and with
 # K = 0 / 10 previous keyframes, beside the monocular SfM baseline and COLMAP on the same frames
 # (configs/rgbd.yaml; COLMAP on every 4th 7-Scenes frame). Prints ATE rmse after Sim(3) (mean ±
 # std over the repeats), frames per second end to end, the per-stage split, and the two targets
@@ -55,11 +55,12 @@ for r in s["rows"]:
 for d in ("7scenes-redkitchen", "7scenes-stride4", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "sfm") in ate:
         print(f'{d}: rgbd / sfm ATE = {ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')
-if ("corridor-off", "rgbd") in ate and ("corridor-off", "rgbd-offset") in ate:
-    e = [json.load(open(f))["extra"].get("depth_offset_m") for f in sorted(glob.glob(f"{run}/runs/corridor-off/rgbd-offset/rep-*/metrics.json"))]
-    e = ", ".join(f"({1000*v[0]:.1f}, {1000*v[1]:.1f})" for v in e if v)
-    print(f'corridor-off (depth camera 25 mm right, not registered): rgbd {10*ate[("corridor-off", "rgbd")]:.2f} mm as if registered, '
-          f'{10*ate[("corridor-off", "rgbd-offset")]:.2f} mm with the offset estimated: {e} mm (truth (25.0, 0.0))')
+for d, what in (("corridor-off", ""), ("corridor-offdn", ", depth noise 5 mm at 1 m")):
+    if (d, "rgbd") in ate and (d, "rgbd-offset") in ate:
+        e = [json.load(open(f))["extra"].get("depth_offset_m") for f in sorted(glob.glob(f"{run}/runs/{d}/rgbd-offset/rep-*/metrics.json"))]
+        e = ", ".join(f"({1000*v[0]:.1f}, {1000*v[1]:.1f})" for v in e if v)
+        print(f'{d} (depth camera 25 mm right, not registered{what}): rgbd {10*ate[(d, "rgbd")]:.2f} mm as if registered, '
+              f'{10*ate[(d, "rgbd-offset")]:.2f} mm with the offset estimated: {e} mm (truth (25.0, 0.0))')
 if ("corridor-dn", "rgbd") in ate and ("corridor", "sfm") in ate:
     print(f'corridor-dn rgbd {10*ate[("corridor-dn", "rgbd")]:.2f} mm vs noise-free monocular {10*ate[("corridor", "sfm")]:.2f} mm (target: <=)')
 PY

@@ -354,6 +354,38 @@ TEST(RgbdPipeline, KeyframeBundleAdjustmentMakesNoisyDepthHelp) {
   EXPECT_EQ(off.extra["ba_observations"].get<int>(), 0);
 }
 
+// The noise model measured from the data: on the corridor with depth noise of 10 mm at 1 m, told
+// 2 mm (and 1 px), the adjustment weighted by what it was told trusts depth five times too much;
+// measuring both sigmas from its first pass's residuals it finds the depth noise (within 40 %: 0.7
+// of the truth here, the first pass's Huber loss having fitted many readings too closely)
+// and the keypoints' (well under a pixel on rendered images), reports them, and the trajectory is
+// better for it. Without the measurement the reported sigmas are the given ones.
+TEST(RgbdPipeline, KeyframeAdjustmentMeasuresItsNoiseModel) {
+  SyntheticOptions so;
+  so.frames = 40;
+  so.depth_noise = 0.01;
+  const Dataset d = generatedCorridor("rgbd-corridor-depth-noise10", so);
+  auto run = [&](bool estimate) {
+    auto p = createPipeline("rgbd", Params(nlohmann::json{{"ba_estimate_noise", estimate}, {"depth_sigma", 0.002}}, "params"));
+    RunContext ctx;
+    ctx.work_dir = scratchDir(std::string("rgbd-noise-") + (estimate ? "estimated" : "given"));
+    PipelineOutput out;
+    p->run(d, ctx, out);
+    EXPECT_EQ(out.trajectory.size(), 40u);
+    return std::make_pair(evaluate(d.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse, out);
+  };
+  const auto [e_given, given] = run(false);
+  const auto [e_est, est] = run(true);
+  EXPECT_DOUBLE_EQ(given.extra["ba_sigmas"][0].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(given.extra["ba_sigmas"][1].get<double>(), 0.002);
+  const double px = est.extra["ba_sigmas"][0].get<double>(), dz = est.extra["ba_sigmas"][1].get<double>();
+  EXPECT_GT(px, 0.1);
+  EXPECT_LT(px, 0.8);
+  EXPECT_GT(dz, 0.006) << "depth noise measured " << dz << " m at 1 m, the truth 0.01";
+  EXPECT_LT(dz, 0.014) << "depth noise measured " << dz << " m at 1 m, the truth 0.01";
+  EXPECT_LT(e_est, 0.8 * e_given) << "ATE with the noise measured " << e_est << " m, with the given one " << e_given << " m";
+}
+
 // Depth from a camera 2.5 cm beside the colour camera, not registered: read as if it were, it
 // costs the trajectory several times its error; told the offset, the pipeline registers it; asked
 // to estimate it, the pipeline finds it from the data (within 2 mm) and gets the accuracy of the

@@ -40,6 +40,8 @@ OptionTable<KeyframeBaOptions> keyframeBaTable() {
       .number("ba_max_px", &B::max_px, 0, kInf, true, "keyframe_ba: the second adjustment leaves out observations this far after the first", "px")
       .number("ba_max_depth_sigmas", &B::max_depth_sigmas, 0, kInf, true,
               "keyframe_ba: the second adjustment leaves out depth readings this many sigmas from their landmark after the first")
+      .boolean("ba_estimate_noise", &B::estimate_noise,
+               "keyframe_ba: pixel_sigma and depth_sigma measured from the first adjustment's residuals, the second adjustment weighted by them")
       .integer("ba_iterations", &B::iterations, 1, kNoMax, "keyframe_ba: at most this many solver iterations");
 }
 OptionTable<RgbdOdometryOptions> odometryTable() {
@@ -276,7 +278,10 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
                {"tracking_fps", tracking_s > 0 ? static_cast<double>(data.frames.size()) / tracking_s : 0.0},
                {"map_points", out.cloud->size()},
                {"registration_s", registration}};
-  if (s.ba.adjusted) out.extra["ba_rmse_px"] = {s.ba.initial_rmse_px, s.ba.final_rmse_px};  // only a figure that was computed
+  if (s.ba.adjusted) {  // only figures that were computed
+    out.extra["ba_rmse_px"] = {s.ba.initial_rmse_px, s.ba.final_rmse_px};
+    out.extra["ba_sigmas"] = {s.ba.pixel_sigma, s.ba.depth_sigma};
+  }
   if (!reg.identity() || estimate) {
     out.extra["depth_offset_m"] = {reg.offset.x(), reg.offset.y(), reg.offset.z()};
     out.extra["depth_scale_shift"] = {reg.scale, reg.shift};

@@ -16,6 +16,42 @@ void KeyframeBaOptions::validate() const {
   if (iterations < 1) throw std::invalid_argument("rgbd: ba_iterations must be at least 1");
 }
 
+namespace {
+// The noise of the first adjustment's residuals, robustly (medians: a wrong match does not move
+// them), and scaled up for the unknowns they absorb (a landmark's 3 coordinates, a free keyframe's
+// 6), spread over all residuals alike: sqrt(residuals / (residuals - unknowns)). A pixel error's
+// length has the median sigma * sqrt(2 ln 2) (Rayleigh), a depth error's absolute value 0.6745
+// sigma. Depth errors are divided by z^2 (the noise model's growth), so the figure is the noise at
+// 1 m. Left as given when there are too few residuals to tell (or no depth readings).
+void estimateNoise(const std::vector<CameraPose>& cams, const std::vector<Vec3>& points, const std::vector<BaObservation>& obs, const Intrinsics& K,
+                   const std::vector<char>& fixed, double& pixel_sigma, double& depth_sigma) {
+  constexpr std::size_t kMinResiduals = 50;
+  std::vector<double> px, dz;
+  std::vector<char> point_used(points.size(), 0), cam_used(cams.size(), 0);
+  for (const BaObservation& ob : obs) {
+    const std::size_t c = static_cast<std::size_t>(ob.camera);
+    const Vec3& X = points[static_cast<std::size_t>(ob.point)];
+    px.push_back(reprojectionError(cams[c], K, X, ob.pixel));
+    if (ob.depth_sigma > 0) dz.push_back(std::abs(cams[c].toCamera(X).z() - ob.depth) / (ob.depth * ob.depth));
+    point_used[static_cast<std::size_t>(ob.point)] = 1;
+    cam_used[c] = 1;
+  }
+  double unknowns = 0;
+  for (char u : point_used) unknowns += u ? 3 : 0;
+  for (std::size_t c = 0; c < cams.size(); ++c) unknowns += cam_used[c] && !fixed[c] ? 6 : 0;
+  const double residuals = 2.0 * static_cast<double>(px.size()) + static_cast<double>(dz.size());
+  if (px.size() < kMinResiduals || !(residuals > 2 * unknowns)) return;
+  const double inflate = std::sqrt(residuals / (residuals - unknowns));
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  constexpr double kMinPixelSigma = 0.02, kMinDepthSigma = 1e-5;  // floors: exact synthetic data
+  pixel_sigma = std::max(kMinPixelSigma, inflate * median(px) / std::sqrt(2 * std::log(2.0)));
+  if (dz.size() >= kMinResiduals && depth_sigma > 0) depth_sigma = std::max(kMinDepthSigma, inflate * median(dz) / 0.6745);
+}
+}  // namespace
+
 KeyframeBaReport adjustKeyframes(std::vector<Pose>& world_from_cam, const std::vector<const RgbdFrame*>& frames,
                                  const std::vector<VerifiedPair>& links, const std::vector<char>& fixed, const Intrinsics& K,
                                  const KeyframeBaOptions& o) {
@@ -91,6 +127,9 @@ KeyframeBaReport adjustKeyframes(std::vector<Pose>& world_from_cam, const std::v
   const BaReport first = bundleAdjust(cams, points, obs, k, bo);
   bo.max_iterations = o.iterations;
   rep.initial_rmse_px = first.initial_rmse;
+  rep.pixel_sigma = o.pixel_sigma;
+  rep.depth_sigma = o.depth_sigma;
+  if (o.estimate_noise) estimateNoise(cams, points, obs, K, fixed, rep.pixel_sigma, rep.depth_sigma);
   // Then every candidate observation is judged by the adjusted landmarks and poses, and the
   // ones kept adjusted again: left out are observations farther than max_px from their
   // projection, and depth readings farther than max_depth_sigmas from the landmark (depth
@@ -98,6 +137,8 @@ KeyframeBaReport adjustKeyframes(std::vector<Pose>& world_from_cam, const std::v
   std::vector<BaObservation> kept;
   std::vector<int> per_point(points.size(), 0);
   for (BaObservation ob : candidates) {
+    ob.sigma = rep.pixel_sigma;
+    if (ob.depth_sigma > 0) ob.depth_sigma = rep.depth_sigma * ob.depth * ob.depth;
     const std::size_t c = static_cast<std::size_t>(ob.camera);
     const Vec3& X = points[static_cast<std::size_t>(ob.point)];
     const double z = cams[c].toCamera(X).z();

@@ -23,6 +23,9 @@ struct KeyframeBaOptions {
       4;              // the first adjustment leaves out observations this far from their landmark's projection (or 3x the median error, if more)
   double max_px = 4;  // after a first adjustment, observations this far are left out, and the rest adjusted again
   double max_depth_sigmas = 4;  // after a first adjustment, depth readings this many sigmas from the landmark are left out
+  // After the first adjustment, pixel_sigma and depth_sigma measured from its residuals (robustly,
+  // corrected for the unknowns the residuals absorb) and the second adjustment weighted by them.
+  bool estimate_noise = true;
   int iterations = 30;
   int threads = 1;
   void validate() const;
@@ -33,6 +36,7 @@ struct KeyframeBaReport {
   int rejected = 0, rejected_depth = 0;           // observations, depth readings left out
   bool adjusted = false;                          // false: nothing to adjust (the figures below mean nothing)
   double initial_rmse_px = 0, final_rmse_px = 0;  // reprojection, px, over the first and the second pass's observations
+  double pixel_sigma = 0, depth_sigma = 0;        // the second pass's noise model: as given, or estimated (estimate_noise)
 };
 
 // `links`: the inlier matches between keyframes (indices into `frames`), as the SfM's verified

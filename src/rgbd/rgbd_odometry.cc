@@ -211,6 +211,10 @@ DepthOffsetEstimate RgbdOdometry::estimateDepthOffset(const std::vector<cv::Mat>
     throw std::invalid_argument("estimateDepthOffset: " + std::to_string(raw_depth.size()) + " depth maps for " + std::to_string(keyframes_.size()) +
                                 " keyframes");
   KeyframeProblem p = keyframeProblem();
+  if (stats_.ba.adjusted && o_.ba.estimate_noise) {  // the noise the pass's adjustment measured
+    p.options.pixel_sigma = stats_.ba.pixel_sigma;
+    p.options.depth_sigma = stats_.ba.depth_sigma;
+  }
   return bench::estimateDepthOffset(p.poses, p.frames, raw_depth, links_, p.fixed, K_, p.options, o_.lift, start, s);
 }
 
