@@ -327,6 +327,19 @@ TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
   EXPECT_GE(out.extra["keyframes"].get<int>(), 3);
 }
 
+// The rgbd pipeline with `params` on `d` (its work folder `scratch`): every frame has a pose; the
+// ATE after Sim(3) and the output.
+std::pair<double, PipelineOutput> runRgbd(const Dataset& d, const nlohmann::json& params, const std::string& scratch) {
+  auto p = createPipeline("rgbd", Params(params, "params"));
+  RunContext ctx;
+  ctx.work_dir = scratchDir(scratch);
+  PipelineOutput out;
+  p->run(d, ctx, out);
+  EXPECT_EQ(out.trajectory.size(), d.frames.size()) << scratch;
+  const double ate = evaluate(d.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse;
+  return {ate, std::move(out)};
+}
+
 // Depth as a measurement with its noise model: on the corridor with noisy depth (5 mm at 1 m,
 // quadratic), the keyframe bundle adjustment (reprojection + weighted depth residuals) brings the
 // trajectory well below the pose graph's alone; its counts say what it adjusted.
@@ -335,18 +348,8 @@ TEST(RgbdPipeline, KeyframeBundleAdjustmentMakesNoisyDepthHelp) {
   so.frames = 40;
   so.depth_noise = 0.005;
   const Dataset d = generatedCorridor("rgbd-corridor-depth-noise", so);
-  auto run = [&](bool ba) {
-    auto p = createPipeline("rgbd", Params(nlohmann::json{{"keyframe_ba", ba}, {"depth_sigma", 0.005}}, "params"));
-    RunContext ctx;
-    ctx.work_dir = scratchDir(std::string("rgbd-ba-") + (ba ? "on" : "off"));
-    PipelineOutput out;
-    p->run(d, ctx, out);
-    EXPECT_EQ(out.trajectory.size(), 40u);
-    return out;
-  };
-  const PipelineOutput on = run(true), off = run(false);
-  const double e_on = evaluate(d.groundTruth(), on.trajectory, EvalOptions()).ape_translation.rmse;
-  const double e_off = evaluate(d.groundTruth(), off.trajectory, EvalOptions()).ape_translation.rmse;
+  const auto [e_on, on] = runRgbd(d, {{"keyframe_ba", true}, {"depth_sigma", 0.005}}, "rgbd-ba-on");
+  const auto [e_off, off] = runRgbd(d, {{"keyframe_ba", false}, {"depth_sigma", 0.005}}, "rgbd-ba-off");
   EXPECT_LT(e_on, 0.7 * e_off) << "ATE with the adjustment " << e_on << " m, without " << e_off << " m";
   EXPECT_GT(on.extra["ba_landmarks"].get<int>(), 500);
   EXPECT_GT(on.extra["ba_depth_observations"].get<int>(), on.extra["ba_observations"].get<int>() / 2);
@@ -365,17 +368,8 @@ TEST(RgbdPipeline, KeyframeAdjustmentMeasuresItsNoiseModel) {
   so.frames = 40;
   so.depth_noise = 0.01;
   const Dataset d = generatedCorridor("rgbd-corridor-depth-noise10", so);
-  auto run = [&](bool estimate) {
-    auto p = createPipeline("rgbd", Params(nlohmann::json{{"ba_estimate_noise", estimate}, {"depth_sigma", 0.002}}, "params"));
-    RunContext ctx;
-    ctx.work_dir = scratchDir(std::string("rgbd-noise-") + (estimate ? "estimated" : "given"));
-    PipelineOutput out;
-    p->run(d, ctx, out);
-    EXPECT_EQ(out.trajectory.size(), 40u);
-    return std::make_pair(evaluate(d.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse, out);
-  };
-  const auto [e_given, given] = run(false);
-  const auto [e_est, est] = run(true);
+  const auto [e_given, given] = runRgbd(d, {{"ba_estimate_noise", false}, {"depth_sigma", 0.002}}, "rgbd-noise-given");
+  const auto [e_est, est] = runRgbd(d, {{"ba_estimate_noise", true}, {"depth_sigma", 0.002}}, "rgbd-noise-estimated");
   EXPECT_DOUBLE_EQ(given.extra["ba_sigmas"][0].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(given.extra["ba_sigmas"][1].get<double>(), 0.002);
   const double px = est.extra["ba_sigmas"][0].get<double>(), dz = est.extra["ba_sigmas"][1].get<double>();
@@ -395,15 +389,7 @@ TEST(RgbdPipeline, DepthCameraOffsetGivenOrEstimatedFromTheData) {
   so.frames = 60;
   so.depth_offset_x = 0.025;
   const Dataset d = generatedCorridor("rgbd-corridor-offset60", so);
-  auto run = [&](const nlohmann::json& params) {
-    auto p = createPipeline("rgbd", Params(params, "params"));
-    RunContext ctx;
-    ctx.work_dir = scratchDir("rgbd-offset");
-    PipelineOutput out;
-    p->run(d, ctx, out);
-    EXPECT_EQ(out.trajectory.size(), 60u);
-    return std::make_pair(evaluate(d.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse, out);
-  };
+  auto run = [&](const nlohmann::json& params) { return runRgbd(d, params, "rgbd-offset"); };
   const auto [e_raw, raw] = run(nlohmann::json::object());
   const auto [e_known, known] = run({{"depth_offset_x", 0.025}});
   const auto [e_est, est] = run({{"estimate_depth_offset", true}});

@@ -326,6 +326,59 @@ TEST(SfmGeometry, TracksContinueByProjection) {
     }
 }
 
+// Six views of 600 points, every pair matched; half the keypoints found at scale 1.2 with 0.2 px
+// of noise, half at scale 6 with 0.8 px. measure_scale_noise finds the two bands' noise in that
+// ratio (4, within a third) and reports it; weighted by it, the cameras come out closer to the
+// truth than with every observation weighted alike (measured: ratio 3.9, 0.4x the error).
+TEST(SfmGeometry, ScaleBandNoiseIsMeasuredAndWeighs) {
+  const Scene s = makeScene(600, 6, 21);
+  std::mt19937 rng(22);
+  std::normal_distribution<double> N(0, 1);
+  std::vector<std::vector<Eigen::Vector2d>> kps(6);
+  std::vector<std::vector<float>> scales(6);
+  for (int c = 0; c < 6; ++c)
+    for (std::size_t p = 0; p < s.points.size(); ++p) {
+      const double noise = p % 2 ? 0.8 : 0.2;
+      kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], s.points[p]) + noise * Eigen::Vector2d(N(rng), N(rng)));
+      scales[static_cast<std::size_t>(c)].push_back(p % 2 ? 6.0f : 1.2f);
+    }
+  std::vector<VerifiedPair> pairs;
+  for (int a = 0; a < 6; ++a)
+    for (int b = a + 1; b < 6; ++b) {
+      VerifiedPair vp{a, b, {}};
+      for (int p = 0; p < 600; ++p) vp.matches.emplace_back(p, p);
+      pairs.push_back(vp);
+    }
+  auto centreError = [&](const Reconstruction& r) {
+    Eigen::Matrix3Xd est(3, 6), truth(3, 6);
+    for (int c = 0; c < 6; ++c) {
+      est.col(c) = r.cam_from_world[static_cast<std::size_t>(c)].centre();
+      truth.col(c) = s.cams[static_cast<std::size_t>(c)].centre();
+    }
+    const Sim3 a = umeyamaAlignment(est, truth, true);
+    double sum = 0;
+    for (int c = 0; c < 6; ++c) sum += (a.apply(Vec3(est.col(c))) - Vec3(truth.col(c))).squaredNorm();
+    return std::sqrt(sum / 6);
+  };
+  IncrementalOptions o;
+  o.min_angle_deg = 1.0;
+  o.global_ba_every = 2;
+  const Reconstruction plain = reconstructIncremental(kps, pairs, kK, o, scales);
+  ASSERT_EQ(std::count(plain.registered.begin(), plain.registered.end(), 1), 6);
+  EXPECT_TRUE(plain.scale_band_sigma.empty());
+  o.measure_scale_noise = true;
+  const Reconstruction r = reconstructIncremental(kps, pairs, kK, o, scales);
+  ASSERT_EQ(std::count(r.registered.begin(), r.registered.end(), 1), 6);
+  ASSERT_EQ(r.scale_band_sigma.size(), 8u);
+  const double small = r.scale_band_sigma[0], large = r.scale_band_sigma[4];  // scale 6: 2 log2(5) = 4.6 half octaves
+  EXPECT_GT(large / small, 4.0 / 1.33) << small << " " << large;
+  EXPECT_LT(large / small, 4.0 * 1.33) << small << " " << large;
+  EXPECT_DOUBLE_EQ(r.scale_band_sigma[1], small);  // no keypoints there: the nearest measured band below
+  EXPECT_DOUBLE_EQ(r.scale_band_sigma[7], large);
+  const double e_plain = centreError(plain), e_weighted = centreError(r);
+  EXPECT_LT(e_weighted, 0.8 * e_plain) << "camera centres " << e_weighted << " weighted by the measured noise, " << e_plain << " alike";
+}
+
 TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
   SyntheticOptions so;
   so.frames = 40;

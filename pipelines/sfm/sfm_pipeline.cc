@@ -68,6 +68,9 @@ OptionTable<IncrementalOptions> mappingTable() {
       .number("huber_px", &M::huber_px, 0, kInf, true, "bundle adjustment: scale of the Huber loss (residuals above it count linearly)", "px")
       .boolean("refine_intrinsics", &M::refine_intrinsics, "adjust the focal length and principal point in bundle adjustment")
       .boolean("scale_weighting", &M::scale_weighting, "weight observations by 1 / (keypoint scale / 1.2) in bundle adjustment")
+      .boolean(
+          "measure_scale_noise", &M::measure_scale_noise,
+          "weight observations by their keypoint scale band's reprojection noise, measured after each global adjustment (instead of scale_weighting)")
       .boolean("complete_tracks", &M::complete_tracks, "after each global adjustment, add back the track observations that fit their point")
       .boolean("continue_tracks", &M::continue_tracks,
                "after each global adjustment, look for each point in the registered images that lack it: an unmatched keypoint near its "
@@ -465,6 +468,7 @@ void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& 
   out.extra["global_bundle_adjustments"] = rec.global_bas;
   out.extra["retriangulated_tracks"] = rec.retriangulated;
   out.extra["completed_observations"] = rec.completed;
+  if (!rec.scale_band_sigma.empty()) out.extra["scale_band_sigma"] = rec.scale_band_sigma;
   out.extra["ambiguous_tracks"] = rec.ambiguous_tracks;
   if (opts.mapping.continue_tracks) out.extra["continued_observations"] = rec.continued;
   if (opts.mapping.resolve_ambiguous) out.extra["resolved_points"] = rec.resolved_points;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
@@ -331,9 +332,7 @@ class Mapper {
       for (const auto& ob : rec_.point_obs[p]) touches = touches || free_cams[static_cast<std::size_t>(ob.first)];
       if (!touches) continue;
       for (const auto& ob : rec_.point_obs[p]) {
-        const double sigma = (o_.scale_weighting && !scales_.empty())
-                                 ? std::max(1.0, scales_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)] / 1.2)
-                                 : 1.0;
+        const double sigma = sigmaOf(ob.first, ob.second);
         obs.push_back({ob.first, static_cast<int>(p), kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)], sigma});
         cam_used[static_cast<std::size_t>(ob.first)] = 1;
       }
@@ -372,9 +371,52 @@ class Mapper {
     adjust(free_cams, o_.local_ba_iterations);
   }
 
+  // An observation's expected localisation error: its scale band's measured noise
+  // (measure_scale_noise, once measured), proportional to its scale (scale_weighting), or 1 px.
+  double sigmaOf(int img, int kp) const {
+    if (scales_.empty()) return 1.0;
+    const float s = scales_[static_cast<std::size_t>(img)][static_cast<std::size_t>(kp)];
+    if (!band_sigma_.empty()) return band_sigma_[static_cast<std::size_t>(bandOf(s))];
+    return o_.scale_weighting ? std::max(1.0, s / 1.2) : 1.0;
+  }
+  static constexpr int kBands = 8;  // half octaves of keypoint scale above 1.2 (the last: all beyond)
+  static int bandOf(float scale) { return std::clamp(static_cast<int>(std::floor(2 * std::log2(std::max(1.0f, scale / 1.2f)))), 0, kBands - 1); }
+  // measure_scale_noise: each scale band's median reprojection error over the points' observations
+  // now, relative to all observations'.
+  void measureScaleNoise() {
+    constexpr std::size_t kMinBand = 50;
+    std::vector<std::vector<double>> err(kBands);
+    std::vector<double> all;
+    for (std::size_t p = 0; p < rec_.points.size(); ++p)
+      for (const auto& ob : rec_.point_obs[p]) {
+        const double e = reprojectionError(rec_.cam_from_world[static_cast<std::size_t>(ob.first)], rec_.K, rec_.points[p],
+                                           kps_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]);
+        err[static_cast<std::size_t>(bandOf(scales_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]))].push_back(e);
+        all.push_back(e);
+      }
+    auto median = [](std::vector<double>& v) {
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    if (all.size() < 2 * kMinBand) return;
+    const double pooled = median(all);
+    if (!(pooled > 0)) return;
+    band_sigma_.assign(kBands, 0.0);
+    for (std::size_t b = 0; b < err.size(); ++b)
+      if (err[b].size() >= kMinBand) band_sigma_[b] = std::max(0.25, median(err[b]) / pooled);
+    // A band with too few observations takes the nearest measured one below it (or above).
+    for (std::size_t b = 1; b < band_sigma_.size(); ++b)
+      if (band_sigma_[b] == 0) band_sigma_[b] = band_sigma_[b - 1];
+    for (std::size_t b = band_sigma_.size() - 1; b-- > 0;)
+      if (band_sigma_[b] == 0) band_sigma_[b] = band_sigma_[b + 1];
+    if (band_sigma_.front() == 0) band_sigma_.assign(kBands, 1.0);  // none measured
+    rec_.scale_band_sigma = band_sigma_;
+  }
+
   void globalAdjust() {
     std::vector<char> free_cams(rec_.registered.begin(), rec_.registered.end());
     adjust(free_cams, o_.global_ba_iterations);
+    if (o_.measure_scale_noise && !scales_.empty()) measureScaleNoise();
     ++rec_.global_bas;
     // Re-triangulation of the tracks that failed before the cameras were adjusted.
     const double angle = o_.min_angle_deg * M_PI / 180.0;
@@ -518,6 +560,7 @@ class Mapper {
   IncrementalOptions o_;
   const std::vector<std::vector<float>>& scales_;
   const std::vector<cv::Mat>& desc_;
+  std::vector<double> band_sigma_;                                       // measure_scale_noise: per scale band, once measured
   std::vector<std::map<std::pair<long, long>, std::vector<int>>> grid_;  // per image: cell -> keypoints in no track (continue_tracks)
   Reconstruction rec_;
   std::vector<int> counts_;  // keypoints per image

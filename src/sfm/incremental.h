@@ -34,6 +34,10 @@ struct IncrementalOptions {
   double huber_px = 1.0;         // bundle adjustment: the Huber loss's scale (quadratic below it)
   bool refine_intrinsics = false;
   bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
+  // After each global adjustment, each keypoint scale band's (half octaves) reprojection noise
+  // measured from the points' observations, relative to all; later adjustments weight by it
+  // (instead of scale_weighting's model).
+  bool measure_scale_noise = false;
   bool complete_tracks = false;  // add back track observations that fit the point after each global adjustment (measured neutral on Strecha)
   // Keep a match component that holds two features of one image and find its points by their
   // geometry (the largest subsets, one feature per image, that one 3D point explains) instead of
@@ -69,7 +73,8 @@ struct Reconstruction {
   // Of the final points: their observations, and the features of their tracks in registered
   // images (what the observations could have been).
   long observations = 0, track_features = 0;
-  int continued = 0;  // observations added by continue_tracks
+  int continued = 0;                     // observations added by continue_tracks
+  std::vector<double> scale_band_sigma;  // measure_scale_noise: the last measured noise per half octave (empty: not measured)
 };
 
 // `keypoints[i]`: pixel positions of image i's features; `scales[i]` (optional, may be empty):
