@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "src/core/stats.h"
 #include "src/sfm/bundle_adjustment.h"
 
 namespace bench {
@@ -42,13 +43,9 @@ void estimateNoise(const std::vector<CameraPose>& cams, const std::vector<Vec3>&
   const double residuals = 2.0 * static_cast<double>(px.size()) + static_cast<double>(dz.size());
   if (px.size() < kMinResiduals || !(residuals > 2 * unknowns)) return;
   const double inflate = std::sqrt(residuals / (residuals - unknowns));
-  auto median = [](std::vector<double>& v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
   constexpr double kMinPixelSigma = 0.02, kMinDepthSigma = 1e-5;  // floors: exact synthetic data
-  pixel_sigma = std::max(kMinPixelSigma, inflate * median(px) / std::sqrt(2 * std::log(2.0)));
-  if (dz.size() >= kMinResiduals && depth_sigma > 0) depth_sigma = std::max(kMinDepthSigma, inflate * median(dz) / 0.6745);
+  pixel_sigma = std::max(kMinPixelSigma, inflate * percentile(std::move(px), 50) / std::sqrt(2 * std::log(2.0)));
+  if (dz.size() >= kMinResiduals && depth_sigma > 0) depth_sigma = std::max(kMinDepthSigma, inflate * percentile(std::move(dz), 50) / 0.6745);
 }
 }  // namespace
 

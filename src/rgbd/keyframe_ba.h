@@ -4,7 +4,8 @@
 // and landmarks are adjusted with a reprojection residual in every keyframe that sees a landmark
 // plus, where the feature has a depth reading, a depth residual weighted by the sensor's noise
 // model: sigma(z) = depth_sigma * z^2, as for structured-light and time-of-flight sensors. So
-// depth is a measurement with an error, not the truth. Numerics only.
+// depth is a measurement with an error, not the truth; the error (and the keypoints') is measured
+// from the first adjustment's residuals (estimate_noise). Numerics only.
 #include <utility>
 #include <vector>
 

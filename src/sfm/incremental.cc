@@ -1,5 +1,6 @@
 #include "src/sfm/incremental.h"
 
+#include "src/core/stats.h"
 #include "src/sfm/next_image.h"
 #include "src/sfm/triangulation.h"
 
@@ -382,7 +383,7 @@ class Mapper {
   static constexpr int kBands = 8;  // half octaves of keypoint scale above 1.2 (the last: all beyond)
   static int bandOf(float scale) { return std::clamp(static_cast<int>(std::floor(2 * std::log2(std::max(1.0f, scale / 1.2f)))), 0, kBands - 1); }
   // measure_scale_noise: each scale band's median reprojection error over the points' observations
-  // now, relative to all observations'.
+  // now, relative to all observations' (at least a quarter of it).
   void measureScaleNoise() {
     constexpr std::size_t kMinBand = 50;
     std::vector<std::vector<double>> err(kBands);
@@ -394,16 +395,13 @@ class Mapper {
         err[static_cast<std::size_t>(bandOf(scales_[static_cast<std::size_t>(ob.first)][static_cast<std::size_t>(ob.second)]))].push_back(e);
         all.push_back(e);
       }
-    auto median = [](std::vector<double>& v) {
-      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-      return v[v.size() / 2];
-    };
     if (all.size() < 2 * kMinBand) return;
-    const double pooled = median(all);
+    const double pooled = percentile(std::move(all), 50);
     if (!(pooled > 0)) return;
+    constexpr double kMinSigma = 0.25;  // no band weighs more than 16 times the typical observation
     band_sigma_.assign(kBands, 0.0);
     for (std::size_t b = 0; b < err.size(); ++b)
-      if (err[b].size() >= kMinBand) band_sigma_[b] = std::max(0.25, median(err[b]) / pooled);
+      if (err[b].size() >= kMinBand) band_sigma_[b] = std::max(kMinSigma, percentile(std::move(err[b]), 50) / pooled);
     // A band with too few observations takes the nearest measured one below it (or above).
     for (std::size_t b = 1; b < band_sigma_.size(); ++b)
       if (band_sigma_[b] == 0) band_sigma_[b] = band_sigma_[b - 1];
