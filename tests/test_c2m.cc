@@ -124,7 +124,7 @@ TEST(C2M, TreeEqualsBruteForceToTheBitFarFromTheOrigin) {
     }
     return best;
   };
-  int ties = 0, doubles = 0;
+  int ties = 0, doubles = 0, within = 0, beyond = 0, outside = 0, root = 0;
   for (int i = 0; i < 1500; ++i) {
     V p = o + V(U(rng) * 3.5 - 0.25, U(rng) * 3.5 - 0.25, U(rng) * 2.5 - 0.5);
     if (i % 4 == 0) p = o + V(std::round(U(rng) * 24) * 0.125, std::round(U(rng) * 24) * 0.125, -0.25);  // below vertices: ties
@@ -136,6 +136,25 @@ TEST(C2M, TreeEqualsBruteForceToTheBitFarFromTheOrigin) {
     const NearestTriangle got = tree.nearest(p, cap, i % 3 == 0 ? -1 : hint);
     ASSERT_EQ(got.triangle, t) << "point " << i << " got d2 " << got.distance * got.distance << " want " << d2 << " hint " << hint << " p-o "
                                << (p - o).transpose() << " float? " << (p == p.cast<float>().cast<double>());
+    // From a start (AabbTree::Start) over a box near p — p inside it or not, the nearest triangle
+    // within the box's room about p or beyond it, the box small or the whole mesh: the same answer.
+    const V c = p + V(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5) * 0.3;
+    const double h = i % 50 == 0 ? 10.0 : 0.02 + U(rng) * 0.4;
+    const AabbTree::Start start = tree.start(c.array() - h, c.array() + h);
+    const NearestTriangle from = tree.nearest(p, cap, i % 3 == 0 ? -1 : hint, &start);
+    ASSERT_EQ(from.triangle, t) << "point " << i << " from a start, half side " << h;
+    if (t >= 0) {
+      EXPECT_EQ(from.distance, std::sqrt(d2)) << "point " << i << " from a start";
+    }
+    double room = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) room = std::min({room, p[k] - (c[k] - h), c[k] + h - p[k]});
+    if (!start.useful) {
+      ++root;
+    } else if (!(room > 0)) {
+      ++outside;
+    } else {
+      ++(d2 < room * room ? within : beyond);
+    }
     if (t >= 0) {
       EXPECT_EQ(got.distance, std::sqrt(d2)) << "point " << i;
       int equal = 0;
@@ -145,6 +164,12 @@ TEST(C2M, TreeEqualsBruteForceToTheBitFarFromTheOrigin) {
   }
   EXPECT_GT(ties, 100);     // the tie rule was exercised
   EXPECT_GT(doubles, 300);  // and points off the float grid
+  // and every way a start is taken: the answer within its box, beyond it (the root then), p
+  // outside the box, a box no deeper than the root
+  EXPECT_GT(within, 100);
+  EXPECT_GT(beyond, 100);
+  EXPECT_GT(outside, 100);
+  EXPECT_GT(root, 5);
   // Beyond the float range no float bound holds: still brute force's answer, not a pruned one.
   for (const V& far : {V(1e39, 0, 0), V(o.x(), -3e39, o.z()), V(o.x(), o.y(), 1e100)}) {
     const auto [d2, t] = brute(far, std::numeric_limits<double>::infinity());

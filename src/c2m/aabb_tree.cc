@@ -14,6 +14,8 @@ namespace bench {
 namespace {
 constexpr int kW = AabbTree::kWidth;
 constexpr float kInfF = std::numeric_limits<float>::infinity();
+// A node's child that is a node of the query's start (AabbTree::Start::nodes), not of the tree.
+constexpr int kLocalNode = -1;
 
 // Four floats in one vector register (GCC/Clang vector extension: SSE on x86-64, NEON on ARM).
 typedef float F4 __attribute__((vector_size(16)));
@@ -52,6 +54,46 @@ float floatUp(double x) {
   return f;
 }
 
+// [first, last) reordered so that the elements for which `pred` holds come first; returns the end
+// of those. Without a branch an element: on centroids the predicate is a coin flip, which a branch
+// would mispredict half the time (the tree's build spent most of its time there).
+template <class T, class Pred>
+T* partitionFlat(T* first, T* last, Pred pred) {
+  T* i = first;
+  for (T* j = first; j < last; ++j) {
+    const T x = *j;
+    const bool s = pred(x);
+    *j = *i;
+    *i = x;
+    i += s;
+  }
+  return i;
+}
+
+// As std::nth_element by key(x) (a float), with partitionFlat: the pivot a median of three, the
+// elements equal to it set apart (exact ties are common: lattice meshes). After twice log2(n)
+// rounds (an unlucky pivot sequence) or on a key that does not compare, std::nth_element finishes.
+template <class T, class Key>
+void selectNth(T* first, T* nth, T* last, Key key) {
+  auto less = [&](const T& x, const T& y) { return key(x) < key(y); };
+  for (int rounds = 2 * (64 - __builtin_clzll(static_cast<unsigned long long>(last - first) | 1)); last - first > 16; --rounds) {
+    if (rounds == 0) return std::nth_element(first, nth, last, less);
+    const float a = key(*first), b = key(first[(last - first) / 2]), c = key(last[-1]);
+    const float pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));
+    T* lt = partitionFlat(first, last, [&](const T& x) { return key(x) < pivot; });
+    if (nth < lt) {
+      last = lt;
+      continue;
+    }
+    T* le = partitionFlat(lt, last, [&](const T& x) { return key(x) <= pivot; });
+    if (le == lt) return std::nth_element(first, nth, last, less);  // nothing equals the pivot: NaN
+    if (nth < le) return;
+    first = le;
+  }
+  for (T* i = first + 1; i < last; ++i)  // insertion sort of the last few
+    for (T* j = i; j > first && key(j[0]) < key(j[-1]); --j) std::swap(j[0], j[-1]);
+}
+
 // Lower bounds of the square distances from (px, py, pz) to four boxes.
 F4 boxDistance2(F4 px, F4 py, F4 pz, const float (*lo)[kW], const float (*hi)[kW]) {
   const F4 zero = splat(0.0f);
@@ -85,17 +127,21 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   auto faceNormal = [&](std::size_t i) { return Eigen::Vector3d((corner(i, 1) - corner(i, 0)).cross(corner(i, 2) - corner(i, 0))); };
   std::vector<Item> items;
   items.reserve(t.size());
+  double area2 = 0;  // twice the mesh's area
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (!(faceNormal(i).norm() > 1e-14)) {  // zero-area (or NaN) triangles have no normal and no surface
+    const double a2 = faceNormal(i).norm();
+    if (!(a2 > 1e-14)) {  // zero-area (or NaN) triangles have no normal and no surface
       ++degenerate_;
       continue;
     }
+    area2 += a2;
     const Eigen::Vector3d c = (corner(i, 0) + corner(i, 1) + corner(i, 2)) / 3.0;
     items.push_back({{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())}, static_cast<int>(i)});
   }
   const int n_tris = static_cast<int>(items.size());
   slot_.assign(t.size(), -1);
   if (n_tris == 0) return;
+  typical_edge_ = std::sqrt(area2 / n_tris);
 
   struct Binary {                // a binary node: its two children
     int index[2]{}, count[2]{};  // count > 0: a leaf range (first triangle, count); else an inner node
@@ -127,8 +173,11 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
       // Selected by bins first: a histogram of the centroids along the axis finds the bin the median
       // falls in, one partition puts the bins below it first and those above it last, and only that
       // bin's items are then ordered around the median (nth_element on all is twice as slow here).
+      auto key = [axis](const Item& x) { return x.centroid[axis]; };
+      Item* const b0 = &*begin;
+      Item* const nth = items.data() + mid;
       if (j.count < 2048) {
-        std::nth_element(begin, items.begin() + mid, end, [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+        selectNth(b0, nth, b0 + j.count, key);
       } else {
         constexpr int kBins = 256;
         const float base = clo[axis], width = chi[axis] - clo[axis];
@@ -141,9 +190,9 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
         for (auto it = begin; it != end; ++it) ++hist[binOf(*it)];
         int b = 0, below = 0;
         while (below + hist[b] <= mid - j.first) below += hist[b++];
-        auto low = std::partition(begin, end, [&](const Item& x) { return binOf(x) < b; });
-        auto high = std::partition(low, end, [&](const Item& x) { return binOf(x) == b; });
-        std::nth_element(low, items.begin() + mid, high, [axis](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+        Item* low = partitionFlat(b0, b0 + j.count, [&](const Item& x) { return binOf(x) < b; });
+        Item* high = partitionFlat(low, b0 + j.count, [&](const Item& x) { return binOf(x) == b; });
+        selectNth(low, nth, high, key);
       }
       const int range[2][2] = {{j.first, mid - j.first}, {mid, j.first + j.count - mid}};
       for (int c = 0; c < 2; ++c) {
@@ -295,6 +344,83 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   }
 }
 
+AabbTree::Start AabbTree::start(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+  Start s;
+  for (int k = 0; k < 3; ++k) {
+    s.lo[k] = lo[k];
+    s.hi[k] = hi[k];
+  }
+  if (nodes_.empty()) return s;
+  float blo[3], bhi[3];  // rounded outward: every float box that meets the region meets this
+  for (int k = 0; k < 3; ++k) {
+    blo[k] = floatDown(lo[k]);
+    bhi[k] = floatUp(hi[k]);
+  }
+  struct Entry {
+    float lo[3], hi[3];
+    int index, count;
+  };
+  constexpr int kS = kStartWidth;
+  Entry cut[kS], grown[kS + kW];
+  // The children of node `nd` whose boxes meet the region, into `out` while they fit (-1: more).
+  const F4 lo4[3] = {splat(blo[0]), splat(blo[1]), splat(blo[2])}, hi4[3] = {splat(bhi[0]), splat(bhi[1]), splat(bhi[2])};
+  auto meeting = [&](const Node& nd, Entry* out, int room) {
+    const auto meets = (load(nd.lo[0]) <= hi4[0]) & (load(nd.hi[0]) >= lo4[0]) & (load(nd.lo[1]) <= hi4[1]) & (load(nd.hi[1]) >= lo4[1]) &
+                       (load(nd.lo[2]) <= hi4[2]) & (load(nd.hi[2]) >= lo4[2]);
+    int m = 0;
+    for (int l = 0; l < kW; ++l) {
+      if (!meets[l]) continue;
+      if (m == room) return -1;
+      out[m++] = {{nd.lo[0][l], nd.lo[1][l], nd.lo[2][l]}, {nd.hi[0][l], nd.hi[1][l], nd.hi[2][l]}, nd.index[l], nd.count[l]};
+    }
+    return m;
+  };
+  int n_cut = meeting(nodes_[0], cut, kW);
+  // Deeper while the subtrees that meet the region still fit: an inner entry replaced, in its
+  // place, by its children that meet the region (siblings stay side by side), which are looked at
+  // next; an entry that cannot be replaced stays.
+  for (int e = 0; e < n_cut;) {
+    const int m = cut[e].count > 0 ? -1 : meeting(nodes_[static_cast<std::size_t>(cut[e].index)], grown, std::min(kW, kS - n_cut + 1));
+    if (m < 0) {
+      ++e;
+      continue;
+    }
+    std::copy(cut + e + 1, cut + n_cut, grown + m);  // the entries after it, after its children
+    std::copy(grown, grown + m + (n_cut - e - 1), cut + e);
+    n_cut += m - 1;
+    s.useful = true;
+  }
+  // nodes[0]'s children: groups of kW consecutive subtrees (one group: nodes[0] holds them).
+  auto clear = [](Node& n) {
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < kW; ++l) {
+        n.lo[k][l] = kInfF;
+        n.hi[k][l] = -kInfF;
+      }
+    for (int l = 0; l < kW; ++l) n.index[l] = n.count[l] = 0;
+  };
+  auto put = [](Node& n, int l, const float* lo, const float* hi, int index, int count) {
+    for (int k = 0; k < 3; ++k) {
+      n.lo[k][l] = std::min(n.lo[k][l], lo[k]);
+      n.hi[k][l] = std::max(n.hi[k][l], hi[k]);
+    }
+    n.index[l] = index;
+    n.count[l] = count;
+  };
+  clear(s.nodes[0]);
+  if (n_cut <= kW) {
+    for (int e = 0; e < n_cut; ++e) put(s.nodes[0], e, cut[e].lo, cut[e].hi, cut[e].index, cut[e].count);
+    return s;
+  }
+  for (int e = 0; e < n_cut; ++e) {
+    const int g = e / kW, l = e % kW;
+    if (l == 0) clear(s.nodes[1 + g]);
+    put(s.nodes[1 + g], l, cut[e].lo, cut[e].hi, cut[e].index, cut[e].count);
+    put(s.nodes[0], g, cut[e].lo, cut[e].hi, 1 + g, kLocalNode);  // the group's box: its subtrees' union
+  }
+  return s;
+}
+
 // One point's search: its best triangle so far and the float threshold that prunes against it.
 struct AabbTree::Query {
   Query(const AabbTree& tree, const Eigen::Vector3d& point, double max_distance, int hint)
@@ -347,7 +473,9 @@ struct AabbTree::Query {
   // Depth-first over the nodes, nearest child first; an entry is skipped when its box is farther
   // than the best. The tree is balanced (median splits), so its depth is about log4(n / kW) and
   // 128 stack entries suffice.
-  void walk() {
+  // `local`: the start's nodes (children marked kLocalNode), the walk beginning at local[0]; null:
+  // from the root.
+  void walk(const Node* local) {
     struct Entry {
       float d2;
       int index, count;  // count > 0: a leaf's block; else an inner node
@@ -356,12 +484,12 @@ struct AabbTree::Query {
     int top = 0;
     const F4 px = splat(fx), py = splat(fy), pz = splat(fz);
     // The entry in hand is not pushed: most nodes have one child within the limit, taken at once.
-    int index = 0, count = 0;
+    int index = 0, count = local ? kLocalNode : 0;
     for (;;) {
       if (count > 0) {
         testBlock(index, count);
       } else {
-        const Node& n = t.nodes_[static_cast<std::size_t>(index)];
+        const Node& n = count == kLocalNode ? local[index] : t.nodes_[static_cast<std::size_t>(index)];
         const F4 d = boxDistance2(px, py, pz, n.lo, n.hi);
         // The children within the limit (a bit mask, without a branch a child): the nearest next,
         // the others pushed farthest first.
@@ -402,6 +530,10 @@ struct AabbTree::Query {
       }
     }
   }
+  void setBest2(double b2) {
+    best2 = b2;
+    limit = threshold(best2, slack);
+  }
   NearestTriangle result() const {
     NearestTriangle r = best;
     if (r.triangle >= 0) r.distance = std::sqrt(best2);
@@ -419,11 +551,35 @@ struct AabbTree::Query {
   NearestTriangle best;
 };
 
-NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance, int hint) const {
+NearestTriangle AabbTree::nearest(const Eigen::Vector3d& p, double max_distance, int hint, const Start* from) const {
   if (tris_.empty()) return {};
   Query q(*this, p, max_distance, hint);
   if (std::isfinite(q.fx) && std::isfinite(q.fy) && std::isfinite(q.fz)) {
-    q.walk();
+    // The largest radius about p inside the start's region (a hair less: the sums' rounding).
+    double room = 0;
+    if (from && from->useful) {
+      room = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) room = std::min({room, p[k] - from->lo[k], from->hi[k] - p[k]});
+      room *= 1 - 1e-9;
+    }
+    if (!(room > 0)) {
+      q.walk(nullptr);
+    } else if (q.best2 <= room * room) {
+      q.walk(from->nodes);
+    } else {
+      // The best so far reaches out of the region (a poor hint, or none): the nearest within the
+      // region first, from the start; only if there is none, the search from the root.
+      const NearestTriangle far = q.best;
+      const double far2 = q.best2;
+      q.best = NearestTriangle();
+      q.setBest2(room * room);
+      q.walk(from->nodes);
+      if (q.best.triangle < 0) {
+        q.best = far;
+        q.setBest2(far2);
+        q.walk(nullptr);
+      }
+    }
   } else {  // beyond float range (or NaN): no float bound holds there; every triangle, exactly
     for (int k = 0; k < static_cast<int>(tris_.size()); ++k) q.consider(k);
   }

@@ -12,7 +12,8 @@
 // point is inside the face or on an edge). Only the triangles whose bound does not exceed the best distance
 // found so far get the exact (double) closest-point computation. Float bounds are made
 // conservative (boxes rounded outward, the rounding of the computation subtracted), so no
-// triangle is ever pruned wrongly and the answer is the exact one.
+// triangle is ever pruned wrongly and the answer is the exact one. A run of queries near each
+// other can share a start below the top levels (Start), which does not change the answer either.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -25,23 +26,12 @@ namespace bench {
 struct NearestTriangle {
   int triangle = -1;  // index into the mesh's triangles; -1 when none within the search cap
   double distance = 0;
-  Eigen::Vector3d point;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
   TriangleRegion region = TriangleRegion::Face;
 };
 
 class AabbTree {
  public:
-  AabbTree(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles);
-  // Nearest triangle to p, considering only triangles closer than max_distance (infinite: all).
-  // `hint`: a triangle likely to be near (e.g. the previous point's), tried first to bound the search.
-  // Ties (equal squared distance) go to the lower triangle index, so the answer never depends on
-  // the hint or the traversal order.
-  NearestTriangle nearest(const Eigen::Vector3d& p, double max_distance, int hint = -1) const;
-  std::size_t triangles() const { return tris_.size(); }
-  std::size_t degenerate() const { return degenerate_; }
-  // Unit normal of a triangle (from its vertex order).
-  Eigen::Vector3d normal(int triangle) const;
-
   static constexpr int kWidth = 4;  // children of a node, triangles of a leaf
 
  private:
@@ -50,6 +40,36 @@ class AabbTree {
     std::int32_t index[kWidth];          // inner child: its node; leaf child: its block
     std::int32_t count[kWidth];          // leaf child: its number of triangles; 0: inner child or empty slot
   };
+
+ public:
+  AabbTree(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles);
+  // A region's start: the subtrees (at most kStartWidth) whose boxes meet the box lo..hi, found as
+  // deep in the tree as that many allow. Every triangle that meets the box is in them, so the
+  // nearest triangle to a point whose candidates (the ball of its best distance so far) lie in the
+  // box is found from there. Meant for a run of queries near each other, the box their cell grown
+  // by a margin.
+  static constexpr int kStartWidth = kWidth * kWidth;
+  struct Start {
+    Node nodes[1 + kWidth];  // the subtrees as the grandchildren of nodes[0] (its children: nodes[1...])
+    double lo[3], hi[3];     // the region
+    bool useful = false;     // false: no deeper than the root
+  };
+  Start start(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
+  // Nearest triangle to p, considering only triangles closer than max_distance (infinite: all).
+  // `hint`: a triangle likely to be near (e.g. the previous point's), tried first to bound the search.
+  // Ties (equal squared distance) go to the lower triangle index, so the answer never depends on
+  // the hint or the traversal order.
+  // `from`: a start (above) for points in its region, searched from there when their candidates
+  // all lie in it — the same answer, the tree's top levels skipped.
+  NearestTriangle nearest(const Eigen::Vector3d& p, double max_distance, int hint = -1, const Start* from = nullptr) const;
+  // The square root of the mean of twice the triangles' areas: a typical edge length.
+  double typicalEdge() const { return typical_edge_; }
+  std::size_t triangles() const { return tris_.size(); }
+  std::size_t degenerate() const { return degenerate_; }
+  // Unit normal of a triangle (from its vertex order).
+  Eigen::Vector3d normal(int triangle) const;
+
+ private:
   struct alignas(16) Block {                 // the triangles tris_[kWidth * b, ...], side by side
     float n[3][kWidth], offset[kWidth];      // each one's plane n.x = offset (n: unit normal, as float)
     float m[3][3][kWidth], moff[3][kWidth];  // its edges' side planes m.x = moff (m: unit, in the plane, outward)
@@ -67,6 +87,7 @@ class AabbTree {
   std::vector<Node> nodes_;
   std::vector<Block> blocks_;
   std::size_t degenerate_ = 0;
+  double typical_edge_ = 0;
 };
 
 }  // namespace bench

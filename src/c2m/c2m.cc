@@ -29,6 +29,11 @@ C2MSign parseC2MSign(const std::string& s) {
 const char* toString(C2MSign s) { return enumName(kSigns, s); }
 
 namespace {
+// The queries' starts (AabbTree::Start): cubes of about this many typical triangle edges on a side,
+// grown by this share of their side.
+// (Measured on the benchmark's city block and height field: 1-4 edges and 0.1-0.25 within 5 %.)
+constexpr double kStartCube = 2.0;
+constexpr double kStartMargin = 0.15;
 std::size_t chunkOf(const C2MOptions& o) { return std::max<std::size_t>(o.chunk_points, 1); }
 }  // namespace
 
@@ -111,6 +116,21 @@ class MortonOrder {
     return order_;
   }
   const std::vector<Keyed>& sorted() const { return order_; }
+  // The level whose cubes (2^level cells on a side) come nearest to `side` long.
+  int level(double side) const {
+    const double cells = side / cellSide();
+    if (!(cells > 1)) return 0;
+    return std::min(10, static_cast<int>(std::lround(std::log2(cells))));
+  }
+  // The box of the cube of 2^level cells a key is in.
+  void cube(std::uint32_t key, int level, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
+    const double w = cellSide();
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t c = compact(key >> k) >> level;
+      lo[k] = static_cast<double>(lo_[k]) + static_cast<double>(c << level) * w;
+      hi[k] = static_cast<double>(lo_[k]) + static_cast<double>((c + 1) << level) * w;
+    }
+  }
 
  private:
   static std::uint32_t spread(std::uint32_t x) {  // 10 bits -> every third bit
@@ -121,6 +141,15 @@ class MortonOrder {
     x = (x | x << 2) & 0x9249249u;
     return x;
   }
+  static std::uint32_t compact(std::uint32_t x) {  // every third bit -> 10 bits
+    x &= 0x9249249u;
+    x = (x | x >> 2) & 0x30c30c3u;
+    x = (x | x >> 4) & 0x300f00fu;
+    x = (x | x >> 8) & 0x30000ffu;
+    x = (x | x >> 16) & 0x3ffu;
+    return x;
+  }
+  double cellSide() const { return static_cast<double>(side_) / 1023.0; }
   const std::vector<Eigen::Vector3f>& points_;
   Eigen::Vector3f lo_ = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi_ = -lo_;
   float side_ = 1;
@@ -139,20 +168,31 @@ std::vector<float> measure(const std::vector<Eigen::Vector3f>& points, const Aab
   if (pseudo && !normals) throw std::invalid_argument("c2m: signing by pseudo-normals needs the mesh's pseudo-normals");
   std::vector<float> d(points.size(), std::numeric_limits<float>::quiet_NaN());
   const std::size_t chunk = chunkOf(o);
+  // Consecutive points share a start in the tree: their Morton cube's, grown by a margin.
+  const int level = morton.level(kStartCube * tree.typicalEdge());
   for (std::size_t c0 = 0; c0 < points.size(); c0 += chunk) {
     const std::size_t c1 = std::min(points.size(), c0 + chunk);
     const std::vector<MortonOrder::Keyed>& order = c0 == 0 && first_sorted ? morton.sorted() : morton.sort(c0, c1);
     // Blocks taken as the threads free up: outliers and edges make some regions slower.
     parallelForBlocks(order.size(), o.threads, 4096, [&](std::size_t b, std::size_t e) {
       int hint = -1;
+      std::uint32_t cube = ~0u;  // the Morton cube of the points at hand, and its start
+      AabbTree::Start start;
       for (std::size_t k = b; k < e; ++k) {
         const std::size_t i = c0 + order[k].index;
+        if (order[k].key >> (3 * level) != cube) {
+          cube = order[k].key >> (3 * level);
+          Eigen::Vector3d lo, hi;
+          morton.cube(order[k].key, level, lo, hi);
+          const double margin = kStartMargin * (hi - lo).maxCoeff();
+          start = tree.start(lo.array() - margin, hi.array() + margin);
+        }
         if (k + 16 < e) {  // the points are visited out of input order: fetch ahead
           __builtin_prefetch(&points[c0 + order[k + 16].index]);
           __builtin_prefetch(&d[c0 + order[k + 16].index], 1);
         }
         const Eigen::Vector3d p = points[i].cast<double>();
-        const NearestTriangle n = tree.nearest(p, o.max_distance, hint);
+        const NearestTriangle n = tree.nearest(p, o.max_distance, hint, &start);
         if (n.triangle < 0) continue;
         hint = n.triangle;
         double v = n.distance;
