@@ -76,7 +76,7 @@ T* partitionFlat(T* first, T* last, Pred pred) {
 template <class T, class Key>
 void selectNth(T* first, T* nth, T* last, Key key) {
   auto less = [&](const T& x, const T& y) { return key(x) < key(y); };
-  for (int rounds = 2 * (64 - __builtin_clzll(static_cast<unsigned long long>(last - first) | 1)); last - first > 16; --rounds) {
+  for (int rounds = 2 * (64 - __builtin_clzll(static_cast<unsigned long long>(last - first) | 1)); last - first > 4; --rounds) {
     if (rounds == 0) return std::nth_element(first, nth, last, less);
     const float a = key(*first), b = key(first[(last - first) / 2]), c = key(last[-1]);
     const float pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));
@@ -159,12 +159,19 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
       const Job j = stack.back();
       stack.pop_back();
       const auto begin = items.begin() + j.first, end = begin + j.count;
-      float clo[3] = {begin->centroid[0], begin->centroid[1], begin->centroid[2]}, chi[3] = {clo[0], clo[1], clo[2]};
-      for (auto it = begin; it != end; ++it)
-        for (int k = 0; k < 3; ++k) {
-          clo[k] = std::min(clo[k], it->centroid[k]);
-          chi[k] = std::max(chi[k], it->centroid[k]);
-        }
+      auto centroid4 = [](const Item& x) {  // an item is one vector (its last lane the index, unused)
+        F4 c;
+        static_assert(sizeof(Item) == sizeof(F4), "an item is one vector");
+        __builtin_memcpy(&c, &x, sizeof c);
+        return c;
+      };
+      F4 lo4 = centroid4(*begin), hi4 = lo4;
+      for (auto it = begin + 1; it != end; ++it) {
+        const F4 c = centroid4(*it);
+        lo4 = c < lo4 ? c : lo4;
+        hi4 = max4(hi4, c);
+      }
+      const float clo[3] = {lo4[0], lo4[1], lo4[2]}, chi[3] = {hi4[0], hi4[1], hi4[2]};
       int axis = 0;
       for (int k = 1; k < 3; ++k)
         if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;

@@ -25,10 +25,12 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
     if (k > 0 && v[static_cast<std::size_t>(order[k])] != v[static_cast<std::size_t>(order[k - 1])]) ++ids;
     weld[static_cast<std::size_t>(order[k])] = ids;
   }
-  vertex_normal_.assign(order.empty() ? 0 : static_cast<std::size_t>(ids + 1), Eigen::Vector3d::Zero());
+  position_.resize(order.empty() ? 0 : static_cast<std::size_t>(ids + 1));
+  for (std::size_t k = 0; k < order.size(); ++k)
+    position_[static_cast<std::size_t>(weld[static_cast<std::size_t>(order[k])])] = v[static_cast<std::size_t>(order[k])];
 
-  // Faces (the degenerate ones, which the tree leaves out too, take no part), their angles at
-  // each corner, and one record per directed edge.
+  // Faces (the degenerate ones, which the tree leaves out too, take no part) and one record per
+  // directed edge.
   // A directed edge: its higher vertex, and which face and corner it starts from (its lower
   // vertex is its group's); 8 bytes, so that a large mesh's edges stay small.
   struct HalfEdge {
@@ -38,8 +40,8 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
   if (t.size() > std::numeric_limits<std::uint32_t>::max() / 3) throw std::length_error("PseudoNormals: too many triangles");
   auto triOf = [](const HalfEdge& h) { return static_cast<std::size_t>(h.ref / 3); };
   auto slotOf = [](const HalfEdge& h) { return static_cast<std::size_t>(h.ref % 3); };
-  std::vector<int> faces_at(vertex_normal_.size(), 0), first_at(vertex_normal_.size(), -1);
-  std::vector<std::size_t> start(vertex_normal_.size() + 1, 0);  // directed edges by their lower vertex, counted first
+  std::vector<int> faces_at(position_.size(), 0), first_at(position_.size(), -1);
+  std::vector<std::size_t> start(position_.size() + 1, 0);  // directed edges by their lower vertex, counted first
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Eigen::Vector3d& a = v[static_cast<std::size_t>(t[i][0])];
     const Eigen::Vector3d& b = v[static_cast<std::size_t>(t[i][1])];
@@ -47,12 +49,9 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
     const Eigen::Vector3d n = (b - a).cross(c - a);
     if (!(n.norm() > 1e-14)) continue;
     face_normal_[i] = n.normalized();
-    const Eigen::Vector3d* p[3] = {&a, &b, &c};
     for (int k = 0; k < 3; ++k) {
       const int w = weld[static_cast<std::size_t>(t[i][static_cast<std::size_t>(k)])];
       corner_[i][static_cast<std::size_t>(k)] = w;
-      const Eigen::Vector3d u = (*p[(k + 1) % 3] - *p[k]).normalized(), s = (*p[(k + 2) % 3] - *p[k]).normalized();
-      vertex_normal_[static_cast<std::size_t>(w)] += std::acos(std::clamp(u.dot(s), -1.0, 1.0)) * face_normal_[i];
       ++faces_at[static_cast<std::size_t>(w)];
       if (first_at[static_cast<std::size_t>(w)] < 0) first_at[static_cast<std::size_t>(w)] = static_cast<int>(i);
     }
@@ -98,8 +97,8 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
     }
   // Vertices: closed when every edge at it is closed and its faces form one fan (walking across
   // the edges at the vertex from one face comes back to it after visiting all of them).
-  vertex_closed_.assign(vertex_normal_.size(), 0);
-  for (std::size_t w = 0; w < vertex_normal_.size(); ++w) {
+  vertex_closed_.assign(position_.size(), 0);
+  for (std::size_t w = 0; w < position_.size(); ++w) {
     if (first_at[w] < 0) continue;  // no face: never the closest point
     const int start = first_at[w];
     int tri = start, came = -1, steps = 0;
@@ -125,6 +124,49 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
   }
 }
 
+// The fan walked from `triangle` (a closed vertex's: every face at it, once), its faces in
+// ascending order (the sum's order, so that it does not depend on where the walk began), each one's
+// normal weighted by its angle at the vertex.
+Eigen::Vector3d PseudoNormals::vertexNormal(int triangle, int w) const {
+  int small[32];
+  std::vector<int> large;
+  int n = 0;
+  auto add = [&](int f) {
+    if (n < 32) {
+      small[n++] = f;
+      return;
+    }
+    if (large.empty()) large.assign(small, small + 32);
+    large.push_back(f);
+    ++n;
+  };
+  int tri = triangle, came = -1;
+  do {
+    add(tri);
+    const auto& c = corner_[static_cast<std::size_t>(tri)];
+    const int k = c[0] == w ? 0 : c[1] == w ? 1 : 2;
+    const int e1 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>(k)],
+              e2 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>((k + 2) % 3)];
+    const int out = e1 != came ? e1 : e2;
+    const auto& two = edge_faces_[static_cast<std::size_t>(out)];
+    tri = two[0] == tri ? two[1] : two[0];
+    came = out;
+  } while (tri != triangle);
+  int* faces = n <= 32 ? small : large.data();
+  std::sort(faces, faces + n);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int j = 0; j < n; ++j) {
+    const std::size_t f = static_cast<std::size_t>(faces[j]);
+    const auto& c = corner_[f];
+    const int k = c[0] == w ? 0 : c[1] == w ? 1 : 2;
+    const Eigen::Vector3d& at = position_[static_cast<std::size_t>(c[static_cast<std::size_t>(k)])];
+    const Eigen::Vector3d u = (position_[static_cast<std::size_t>(c[static_cast<std::size_t>((k + 1) % 3)])] - at).normalized(),
+                          s = (position_[static_cast<std::size_t>(c[static_cast<std::size_t>((k + 2) % 3)])] - at).normalized();
+    sum += std::acos(std::clamp(u.dot(s), -1.0, 1.0)) * face_normal_[f];
+  }
+  return sum;
+}
+
 Eigen::Vector3d PseudoNormals::at(int triangle, TriangleRegion region) const {
   const std::size_t i = static_cast<std::size_t>(triangle);
   auto edge = [&](int k) -> Eigen::Vector3d {
@@ -133,9 +175,9 @@ Eigen::Vector3d PseudoNormals::at(int triangle, TriangleRegion region) const {
     const auto& two = edge_faces_[static_cast<std::size_t>(e)];  // closed: exactly two faces
     return face_normal_[static_cast<std::size_t>(two[0])] + face_normal_[static_cast<std::size_t>(two[1])];
   };
-  auto vertex = [&](int k) -> const Eigen::Vector3d& {
+  auto vertex = [&](int k) -> Eigen::Vector3d {
     const int w = corner_[i][static_cast<std::size_t>(k)];
-    return w >= 0 && vertex_closed_[static_cast<std::size_t>(w)] ? vertex_normal_[static_cast<std::size_t>(w)] : face_normal_[i];
+    return w >= 0 && vertex_closed_[static_cast<std::size_t>(w)] ? vertexNormal(triangle, w) : face_normal_[i];
   };
   switch (region) {
     case TriangleRegion::Face:

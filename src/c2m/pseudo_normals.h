@@ -30,7 +30,7 @@ class PseudoNormals {
   std::size_t openEdges() const { return open_edges_; }
   std::size_t openVertices() const { return open_vertices_; }
   std::size_t edges() const { return edge_faces_.size(); }
-  std::size_t vertices() const { return vertex_normal_.size(); }
+  std::size_t vertices() const { return position_.size(); }
   bool closed() const { return open_edges_ == 0 && open_vertices_ == 0; }
 
  private:
@@ -40,7 +40,10 @@ class PseudoNormals {
   // Per edge: its first two faces (-1: none); a closed edge's pseudo-normal is the sum of their
   // normals, formed when asked for (not stored: 24 bytes an edge).
   std::vector<std::array<int, 2>> edge_faces_;
-  std::vector<Eigen::Vector3d> vertex_normal_;
+  // Per welded vertex: its position. A closed vertex's pseudo-normal is formed when asked for
+  // (points nearest to a vertex are few; the angles at every corner were 40 % of the build).
+  std::vector<Eigen::Vector3d> position_;
+  Eigen::Vector3d vertexNormal(int triangle, int vertex) const;
   std::vector<char> edge_closed_, vertex_closed_;
   std::size_t open_edges_ = 0, open_vertices_ = 0;
 };
