@@ -42,8 +42,12 @@ void C2MOptions::validate() const {
 }
 
 namespace {
-// The tree on this thread, the pseudo-normals (when asked for) on another meanwhile; `meanwhile`
-// on whichever of the two is done first.
+// The tree on another thread, the pseudo-normals (when asked for) on this one meanwhile;
+// `meanwhile` on whichever of the two is done first. (This way round, not the other: the tree's
+// 30 MB then come mostly from memory the mesh's reading thread freed — a new thread takes over its
+// malloc arena — and not from fresh pages, which on this VM are slow to back after another
+// program's exit: city block distances 0.203 -> 0.187 s back to back, 0.218 -> 0.205 s each right
+// after a CloudCompare run, means of 7-20 runs.)
 AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo,
                    std::optional<PseudoNormals>& normals, const std::function<void()>& meanwhile) {
   if (!pseudo && !meanwhile) return AabbTree(v, t);
@@ -51,8 +55,9 @@ AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   auto claim = [&] {
     if (!claimed.exchange(true)) meanwhile();
   };
+  std::optional<AabbTree> tree;
   auto helper = [&] {
-    if (pseudo) normals.emplace(v, t);
+    tree.emplace(v, t);
     claim();
   };
   std::future<void> pending;
@@ -60,11 +65,11 @@ AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     pending = std::async(std::launch::async, helper);
   } catch (const std::system_error&) {  // no thread to be had: one after the other
     helper();
-    return AabbTree(v, t);
+    if (pseudo) normals.emplace(v, t);
+    return std::move(*tree);
   }
-  std::optional<AabbTree> tree;
   try {
-    tree.emplace(v, t);
+    if (pseudo) normals.emplace(v, t);
     claim();
   } catch (...) {
     pending.wait();  // the helper writes into the caller's objects: never leave it running

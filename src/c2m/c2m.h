@@ -34,8 +34,8 @@ struct C2MOptions {
 };
 
 // The reference mesh made ready for queries: its tree and, for C2MSign::PseudoNormal, its
-// pseudo-normals (built at the same time, on two threads; `meanwhile`, when given, runs on the
-// second thread after the pseudo-normals).
+// pseudo-normals (built at the same time, on two threads; `meanwhile`, when given, runs on
+// whichever of the two is done first).
 struct C2MReference {
   C2MReference(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles, bool pseudo_normals,
                const std::function<void()>& meanwhile = {});
