@@ -43,11 +43,11 @@ void C2MOptions::validate() const {
 
 namespace {
 // The tree on another thread, the pseudo-normals (when asked for) on this one meanwhile;
-// `meanwhile` on whichever of the two is done first. (This way round, not the other: the tree's
-// 30 MB then come mostly from memory the mesh's reading thread freed — a new thread takes over its
-// malloc arena — and not from fresh pages, which on this VM are slow to back after another
-// program's exit: city block distances 0.203 -> 0.187 s back to back, 0.218 -> 0.205 s each right
-// after a CloudCompare run, means of 7-20 runs.)
+// `meanwhile` on whichever of the two is done first. (This way round, not the other, measured:
+// city block distances 0.203 -> 0.187 s back to back, 0.218 -> 0.205 s each right after a
+// CloudCompare run, means of 7-20 runs. The tree's 30 MB then come from a thread's malloc arena,
+// not the main heap; in slow runs the time goes to first touches of fresh pages, which this VM
+// backs slowly after another program's exit — which source is faster there was not measured alone.)
 AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo,
                    std::optional<PseudoNormals>& normals, const std::function<void()>& meanwhile) {
   if (!pseudo && !meanwhile) return AabbTree(v, t);
