@@ -188,6 +188,8 @@ diff = np.abs(np.abs(a) - np.abs(b))
 e2e, dist = med(e2e_cc) / med(e2e_ours), med(dist_cc) / max(med(dist_ours), 0.0005)
 ours_mb, cc_mb = max(mb_ours), max(mb_cc)
 print(f"ratio CloudCompare/bench (medians): end to end {e2e:.2f}, distances alone {dist:.2f}")
+if len(dist_ours) > 1:  # the fastest run of each: this VM's noise only ever adds time (reported; the targets use the medians)
+    print(f"ratio of the fastest runs: end to end {min(e2e_cc) / min(e2e_ours):.2f}, distances alone {min(dist_cc) / max(min(dist_ours), 0.0005):.2f}")
 if scene != "city10m":  # the targets (#19); the 10 M case is reported, not targeted
     met = lambda ok: "met" if ok else "NOT met"
     print(f"targets: end to end {e2e:.2f}x (>= 3x: {met(e2e >= 3)}), distances {dist:.2f}x (>= 5x: {met(dist >= 5)}), "
