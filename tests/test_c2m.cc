@@ -333,6 +333,43 @@ TEST(PseudoNormals, ClosedOpenWeldedAndMisorientedMeshes) {
   EXPECT_EQ(bowtie.openVertices(), 1u);
 }
 
+// A vertex's pseudo-normal is formed when asked for, by walking its fan: a cone over a 48-gon
+// (48 faces at the apex and at the base's centre, more than the walk keeps without a heap): the
+// angle-weighted sum of the faces' normals, to the bit, from whichever face the walk starts, and
+// the points just above and below the apex signed right.
+TEST(PseudoNormals, VertexNormalsFromTheirFans) {
+  TriangleMesh m;
+  const int n = 48;
+  m.vertices.emplace_back(0, 0, 1);  // the apex
+  m.vertices.emplace_back(0, 0, 0);  // the base's centre
+  for (int i = 0; i < n; ++i) m.vertices.emplace_back(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0);
+  for (int i = 0; i < n; ++i) {
+    const int a = 2 + i, b = 2 + (i + 1) % n;
+    m.triangles.push_back({0, a, b});  // the side: the apex is corner A
+    m.triangles.push_back({1, b, a});  // the base, facing down
+  }
+  const PseudoNormals normals(m.vertices, m.triangles);
+  ASSERT_TRUE(normals.closed());
+  V want = V::Zero();  // faces in ascending order, as the constructor once summed them
+  for (std::size_t f = 0; f < m.triangles.size(); f += 2) {
+    const V &p = m.vertices[0], &a = m.vertices[static_cast<std::size_t>(m.triangles[f][1])],
+            &b = m.vertices[static_cast<std::size_t>(m.triangles[f][2])];
+    const V u = (a - p).normalized(), w = (b - p).normalized();
+    want += std::acos(std::clamp(u.dot(w), -1.0, 1.0)) * (a - p).cross(b - p).normalized();
+  }
+  for (int f : {0, 2, 40, 94}) EXPECT_EQ(normals.at(f, TriangleRegion::VertexA), want) << "from face " << f;
+  EXPECT_GT(want.z(), 0);
+  EXPECT_NEAR(want.x(), 0, 1e-12);
+  EXPECT_LT(normals.at(1, TriangleRegion::VertexA).z(), 0);  // the base's centre: straight down
+  const std::vector<Eigen::Vector3f> pts = {{0, 0, 1.001f}, {0, 0, 0.999f}, {0, 0, -0.001f}, {0, 0, 0.001f}};
+  const AabbTree tree(m.vertices, m.triangles);
+  const std::vector<float> d = cloudToMeshDistances(pts, tree, C2MOptions(), &normals);
+  EXPECT_GT(d[0], 0);  // above the apex: outside
+  EXPECT_LT(d[1], 0);  // just below it: inside
+  EXPECT_GT(d[2], 0);  // below the base
+  EXPECT_LT(d[3], 0);  // just above the base's centre: inside
+}
+
 // Points just outside sharp convex edges and corners and just inside sharp concave ones, in the
 // directions where the nearest triangle's normal can point the wrong way: the pseudo-normal signs
 // every one right, the face normal does not.
