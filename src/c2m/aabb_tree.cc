@@ -301,6 +301,7 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     for (int l = 0; l < kW; ++l) n.index[l] = n.count[l] = 0;
     return n;
   };
+  nodes_.reserve(bin.size() + 1);  // a wide node per binary inner node at most: never regrown
   nodes_.push_back(emptyNode());
   if (bin.empty()) {  // the whole mesh is one leaf
     float lo[3], hi[3];

@@ -42,12 +42,8 @@ void C2MOptions::validate() const {
 }
 
 namespace {
-// The tree on another thread, the pseudo-normals (when asked for) on this one meanwhile;
-// `meanwhile` on whichever of the two is done first. (This way round, not the other, measured:
-// city block distances 0.203 -> 0.187 s back to back, 0.218 -> 0.205 s each right after a
-// CloudCompare run, means of 7-20 runs. The tree's 30 MB then come from a thread's malloc arena,
-// not the main heap; in slow runs the time goes to first touches of fresh pages, which this VM
-// backs slowly after another program's exit — which source is faster there was not measured alone.)
+// The tree on this thread, the pseudo-normals (when asked for) on another meanwhile; `meanwhile`
+// on whichever of the two is done first.
 AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std::array<int, 3>>& t, bool pseudo,
                    std::optional<PseudoNormals>& normals, const std::function<void()>& meanwhile) {
   if (!pseudo && !meanwhile) return AabbTree(v, t);
@@ -55,9 +51,8 @@ AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   auto claim = [&] {
     if (!claimed.exchange(true)) meanwhile();
   };
-  std::optional<AabbTree> tree;
   auto helper = [&] {
-    tree.emplace(v, t);
+    if (pseudo) normals.emplace(v, t);
     claim();
   };
   std::future<void> pending;
@@ -65,11 +60,11 @@ AabbTree buildBoth(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     pending = std::async(std::launch::async, helper);
   } catch (const std::system_error&) {  // no thread to be had: one after the other
     helper();
-    if (pseudo) normals.emplace(v, t);
-    return std::move(*tree);
+    return AabbTree(v, t);
   }
+  std::optional<AabbTree> tree;
   try {
-    if (pseudo) normals.emplace(v, t);
+    tree.emplace(v, t);
     claim();
   } catch (...) {
     pending.wait();  // the helper writes into the caller's objects: never leave it running
