@@ -6,6 +6,8 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+
+#include "src/util/parallel.h"
 #if defined(__SSE__)
 #include <xmmintrin.h>
 #endif
@@ -225,35 +227,42 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   std::vector<Item>().swap(items);
   for (std::size_t k = 0; k < tris_.size(); ++k) slot_[static_cast<std::size_t>(tris_[k].id)] = static_cast<int>(k);
 
-  // The blocks: each triangle's plane and edge side planes, as floats.
-  blocks_.resize((tris_.size() + kW - 1) / kW);
-  for (Block& b : blocks_)
-    for (int l = 0; l < kW; ++l) {  // an empty lane: outside its side planes by infinity, never a candidate
-      for (int k = 0; k < 3; ++k) {
-        b.n[k][l] = 0;
-        for (int e = 0; e < 3; ++e) b.m[e][k][l] = 0;
-        b.moff[k][l] = -kInfF;
+  // The blocks: each triangle's plane and edge side planes, as floats. Formed on two threads (the
+  // array left uninitialised, so that each thread also takes the first touch of its pages), each
+  // block in place and written once; an empty lane (the last block's) outside its side planes by
+  // infinity, never a candidate.
+  n_blocks_ = (tris_.size() + kW - 1) / kW;
+  blocks_.reset(new Block[n_blocks_]);
+  parallelForBlocks(n_blocks_, 2, 1024, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t bi = b0; bi < b1; ++bi) {
+      Block b;
+      for (int l = 0; l < kW; ++l) {
+        for (int k = 0; k < 3; ++k) {
+          b.n[k][l] = 0;
+          for (int e = 0; e < 3; ++e) b.m[e][k][l] = 0;
+          b.moff[k][l] = -kInfF;
+        }
+        b.offset[l] = b.scale[l] = 0;
       }
-      b.offset[l] = b.scale[l] = 0;
+      for (std::size_t l = 0; l < static_cast<std::size_t>(kW) && kW * bi + l < tris_.size(); ++l) {
+        const Tri& tr = tris_[kW * bi + l];
+        const Eigen::Vector3d n = normalOf(tr);
+        const Eigen::Vector3d* corner3[3] = {&vertex(tr, 0), &vertex(tr, 1), &vertex(tr, 2)};
+        for (int c = 0; c < 3; ++c) b.n[c][l] = static_cast<float>(n[c]);
+        b.offset[l] = static_cast<float>(Eigen::Vector3d(b.n[0][l], b.n[1][l], b.n[2][l]).dot(*corner3[0]));
+        double scale = 0;
+        for (int e = 0; e < 3; ++e) {
+          const Eigen::Vector3d& from = *corner3[e];
+          const Eigen::Vector3d m = (*corner3[(e + 1) % 3] - from).cross(n).normalized();  // outward for counter-clockwise corners about n
+          for (int c = 0; c < 3; ++c) b.m[e][c][l] = static_cast<float>(m[c]);
+          b.moff[e][l] = static_cast<float>(Eigen::Vector3d(b.m[e][0][l], b.m[e][1][l], b.m[e][2][l]).dot(from));
+          scale = std::max(scale, from.lpNorm<1>());
+        }
+        b.scale[l] = floatUp(scale);
+      }
+      blocks_[bi] = b;
     }
-  for (std::size_t k = 0; k < tris_.size(); ++k) {
-    const Tri& tr = tris_[k];
-    Block& b = blocks_[k / kW];
-    const std::size_t l = k % kW;
-    const Eigen::Vector3d n = normalOf(tr);
-    const Eigen::Vector3d* corner3[3] = {&vertex(tr, 0), &vertex(tr, 1), &vertex(tr, 2)};
-    for (int c = 0; c < 3; ++c) b.n[c][l] = static_cast<float>(n[c]);
-    b.offset[l] = static_cast<float>(Eigen::Vector3d(b.n[0][l], b.n[1][l], b.n[2][l]).dot(*corner3[0]));
-    double scale = 0;
-    for (int e = 0; e < 3; ++e) {
-      const Eigen::Vector3d& from = *corner3[e];
-      const Eigen::Vector3d m = (*corner3[(e + 1) % 3] - from).cross(n).normalized();  // outward for counter-clockwise corners about n
-      for (int c = 0; c < 3; ++c) b.m[e][c][l] = static_cast<float>(m[c]);
-      b.moff[e][l] = static_cast<float>(Eigen::Vector3d(b.m[e][0][l], b.m[e][1][l], b.m[e][2][l]).dot(from));
-      scale = std::max(scale, from.lpNorm<1>());
-    }
-    b.scale[l] = floatUp(scale);
-  }
+  });
 
   // Binary boxes, bottom up (a child node always comes after its parent).
   auto rangeBox = [&](int first, int count, float* lo, float* hi) {

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "src/c2m/point_triangle.h"
@@ -85,7 +86,8 @@ class AabbTree {
   std::vector<Tri> tris_;               // in leaf order, leaf b's triangles from kWidth * b
   std::vector<int> slot_;               // input triangle -> index in tris_ (-1: degenerate)
   std::vector<Node> nodes_;
-  std::vector<Block> blocks_;
+  std::unique_ptr<Block[]> blocks_;  // n_blocks_ of them
+  std::size_t n_blocks_ = 0;
   std::size_t degenerate_ = 0;
   double typical_edge_ = 0;
 };
