@@ -104,24 +104,36 @@ PseudoNormals::PseudoNormals(const std::vector<Eigen::Vector3d>& v, const std::v
     int tri = start, came = -1, steps = 0;
     bool ok = true;
     do {
-      const auto& c = corner_[static_cast<std::size_t>(tri)];
-      const int k = c[0] == static_cast<int>(w) ? 0 : c[1] == static_cast<int>(w) ? 1 : 2;
-      // The two edges of this face at w: from corner k, and into corner k.
-      const int e1 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>(k)],
-                e2 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>((k + 2) % 3)];
-      const int out = e1 != came ? e1 : e2;
+      const int out = leaving(tri, static_cast<int>(w), came);
       if (!edge_closed_[static_cast<std::size_t>(out)]) {
         ok = false;
         break;
       }
-      const auto& two = edge_faces_[static_cast<std::size_t>(out)];
-      tri = two[0] == tri ? two[1] : two[0];
+      tri = across(out, tri);
       came = out;
       ++steps;
     } while (tri != start && steps <= faces_at[w]);
     vertex_closed_[w] = ok && tri == start && steps == faces_at[w];
     open_vertices_ += !vertex_closed_[w];
   }
+}
+
+int PseudoNormals::cornerOf(int tri, int w) const {
+  const auto& c = corner_[static_cast<std::size_t>(tri)];
+  return c[0] == w ? 0 : c[1] == w ? 1 : 2;
+}
+
+int PseudoNormals::leaving(int tri, int w, int came) const {
+  // The two edges of this face at w: from its corner at w, and into it.
+  const int k = cornerOf(tri, w);
+  const int e1 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>(k)],
+            e2 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>((k + 2) % 3)];
+  return e1 != came ? e1 : e2;
+}
+
+int PseudoNormals::across(int edge, int tri) const {
+  const auto& two = edge_faces_[static_cast<std::size_t>(edge)];
+  return two[0] == tri ? two[1] : two[0];
 }
 
 // The fan walked from `triangle` (a closed vertex's: every face at it, once), its faces in
@@ -143,14 +155,8 @@ Eigen::Vector3d PseudoNormals::vertexNormal(int triangle, int w) const {
   int tri = triangle, came = -1;
   do {
     add(tri);
-    const auto& c = corner_[static_cast<std::size_t>(tri)];
-    const int k = c[0] == w ? 0 : c[1] == w ? 1 : 2;
-    const int e1 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>(k)],
-              e2 = edge_[static_cast<std::size_t>(tri)][static_cast<std::size_t>((k + 2) % 3)];
-    const int out = e1 != came ? e1 : e2;
-    const auto& two = edge_faces_[static_cast<std::size_t>(out)];
-    tri = two[0] == tri ? two[1] : two[0];
-    came = out;
+    came = leaving(tri, w, came);
+    tri = across(came, tri);
   } while (tri != triangle);
   int* faces = n <= 32 ? small : large.data();
   std::sort(faces, faces + n);
@@ -158,7 +164,7 @@ Eigen::Vector3d PseudoNormals::vertexNormal(int triangle, int w) const {
   for (int j = 0; j < n; ++j) {
     const std::size_t f = static_cast<std::size_t>(faces[j]);
     const auto& c = corner_[f];
-    const int k = c[0] == w ? 0 : c[1] == w ? 1 : 2;
+    const int k = cornerOf(faces[j], w);
     const Eigen::Vector3d& at = position_[static_cast<std::size_t>(c[static_cast<std::size_t>(k)])];
     const Eigen::Vector3d u = (position_[static_cast<std::size_t>(c[static_cast<std::size_t>((k + 1) % 3)])] - at).normalized(),
                           s = (position_[static_cast<std::size_t>(c[static_cast<std::size_t>((k + 2) % 3)])] - at).normalized();

@@ -44,6 +44,11 @@ class PseudoNormals {
   // (points nearest to a vertex are few; the angles at every corner were 40 % of the build).
   std::vector<Eigen::Vector3d> position_;
   Eigen::Vector3d vertexNormal(int triangle, int vertex) const;
+  // The walk around a vertex w: which of tri's corners is w; the edge at w by which the walk
+  // leaves tri (the one it did not come by); the face across an edge from tri.
+  int cornerOf(int tri, int w) const;
+  int leaving(int tri, int w, int came) const;
+  int across(int edge, int tri) const;
   std::vector<char> edge_closed_, vertex_closed_;
   std::size_t open_edges_ = 0, open_vertices_ = 0;
 };
