@@ -300,16 +300,6 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
     const float *lo, *hi;
     int index, count;
   };
-  auto emptyNode = [] {
-    Node n;
-    for (int k = 0; k < 3; ++k)
-      for (int l = 0; l < kW; ++l) {
-        n.lo[k][l] = kInfF;
-        n.hi[k][l] = -kInfF;
-      }
-    for (int l = 0; l < kW; ++l) n.index[l] = n.count[l] = 0;
-    return n;
-  };
   nodes_.reserve(bin.size() + 1);  // a wide node per binary inner node at most: never regrown
   nodes_.push_back(emptyNode());
   if (bin.empty()) {  // the whole mesh is one leaf
@@ -361,6 +351,17 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& v, const std::vector<std:
   }
 }
 
+AabbTree::Node AabbTree::emptyNode() {
+  Node n;
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < kW; ++l) {
+      n.lo[k][l] = kInfF;
+      n.hi[k][l] = -kInfF;
+    }
+  for (int l = 0; l < kW; ++l) n.index[l] = n.count[l] = 0;
+  return n;
+}
+
 AabbTree::Start AabbTree::start(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
   Start s;
   for (int k = 0; k < 3; ++k) {
@@ -408,14 +409,6 @@ AabbTree::Start AabbTree::start(const Eigen::Vector3d& lo, const Eigen::Vector3d
     s.useful = true;
   }
   // nodes[0]'s children: groups of kW consecutive subtrees (one group: nodes[0] holds them).
-  auto clear = [](Node& n) {
-    for (int k = 0; k < 3; ++k)
-      for (int l = 0; l < kW; ++l) {
-        n.lo[k][l] = kInfF;
-        n.hi[k][l] = -kInfF;
-      }
-    for (int l = 0; l < kW; ++l) n.index[l] = n.count[l] = 0;
-  };
   auto put = [](Node& n, int l, const float* lo, const float* hi, int index, int count) {
     for (int k = 0; k < 3; ++k) {
       n.lo[k][l] = std::min(n.lo[k][l], lo[k]);
@@ -424,14 +417,14 @@ AabbTree::Start AabbTree::start(const Eigen::Vector3d& lo, const Eigen::Vector3d
     n.index[l] = index;
     n.count[l] = count;
   };
-  clear(s.nodes[0]);
+  s.nodes[0] = emptyNode();
   if (n_cut <= kW) {
     for (int e = 0; e < n_cut; ++e) put(s.nodes[0], e, cut[e].lo, cut[e].hi, cut[e].index, cut[e].count);
     return s;
   }
   for (int e = 0; e < n_cut; ++e) {
     const int g = e / kW, l = e % kW;
-    if (l == 0) clear(s.nodes[1 + g]);
+    if (l == 0) s.nodes[1 + g] = emptyNode();
     put(s.nodes[1 + g], l, cut[e].lo, cut[e].hi, cut[e].index, cut[e].count);
     put(s.nodes[0], g, cut[e].lo, cut[e].hi, 1 + g, kLocalNode);  // the group's box: its subtrees' union
   }

@@ -41,6 +41,7 @@ class AabbTree {
     std::int32_t index[kWidth];          // inner child: its node; leaf child: its block
     std::int32_t count[kWidth];          // leaf child: its number of triangles; 0: inner child or empty slot
   };
+  static Node emptyNode();  // every slot empty
 
  public:
   AabbTree(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles);
