@@ -302,7 +302,7 @@ TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
   ASSERT_EQ(bench({"synth", d + "/data", "--frames", "4", "--width", "320", "--height", "240"}, d + "/synth.log").code, 0);
   const CliRun r = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--pairs", "2"}, d + "/f.log");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("2 consecutive pairs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 pairs (i, i + 1)"), std::string::npos) << r.output;
   double v[2][4] = {};
   for (int k = 0; k < 2; ++k) {
     const std::string name = k == 0 ? "surf (ours)" : "sift (opencv)";
@@ -352,6 +352,22 @@ TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
   EXPECT_NE(largest.output.find("sift (opencv)"), std::string::npos);
   EXPECT_GE(smallest(strongest.output), 0) << strongest.output;
   EXPECT_LT(smallest(largest.output), smallest(strongest.output)) << largest.output << strongest.output;
+  // --gap: pairs (i, i + 2), a wider baseline: fewer of each detector's matches verified than
+  // between consecutive images; a gap the dataset cannot hold is refused.
+  const CliRun wide = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--pairs", "2", "--gap", "2"}, d + "/fg.log");
+  ASSERT_EQ(wide.code, 0) << wide.output;
+  EXPECT_NE(wide.output.find("2 pairs (i, i + 2)"), std::string::npos) << wide.output;
+  for (int k = 0; k < 2; ++k) {
+    const std::string name = k == 0 ? "surf (ours)" : "sift (opencv)";
+    const auto at = wide.output.find(name);
+    ASSERT_NE(at, std::string::npos) << wide.output;
+    const std::vector<std::string> f = splitFields(wide.output.substr(at + name.size(), wide.output.find('\n', at) - at - name.size()));
+    ASSERT_EQ(f.size(), 4u) << wide.output;
+    EXPECT_LT(std::stod(f[3]), v[k][3]) << name << ": verified matches per pair, gap 2 against gap 1\n" << wide.output;
+  }
+  const CliRun too_wide = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--gap", "4"}, d + "/fw.log");
+  EXPECT_NE(too_wide.code, 0);
+  EXPECT_NE(too_wide.output.find("--gap 4: the dataset has 4 images"), std::string::npos) << too_wide.output;
   const CliRun bad = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--sift-keep", "best"}, d + "/fb.log");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.output.find("--sift-keep: strongest or largest"), std::string::npos) << bad.output;

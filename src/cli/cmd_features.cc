@@ -149,14 +149,18 @@ void tallyPair(const DescribedImage& a, const DescribedImage& b, double ratio, c
 
 int cmdFeatures(int argc, char** argv) {
   if (printHelp(argc, argv, "features-compare")) return 0;
-  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "max-keypoints", "surf-refine", "colmap-database", "sift-keep"});
+  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "gap", "max-keypoints", "surf-refine", "colmap-database", "sift-keep"});
   DatasetSpec spec;
   spec.name = "features";
   spec.type = a.text("type", "strecha");
   spec.path = a.text("path", "");
   spec.resize = a.number("resize", 1.0);
   const Dataset d = loadDataset(spec);
-  const int pairs = std::min(static_cast<int>(a.integer("pairs", 5, 1, 100000)), static_cast<int>(d.frames.size()) - 1);
+  // Pairs (i, i + gap): gap 1, consecutive images; wider gaps, wider baselines (a loop's views).
+  const int gap = static_cast<int>(a.integer("gap", 1, 1, 100000));
+  if (static_cast<int>(d.frames.size()) <= gap)
+    throw Error("--gap " + std::to_string(gap) + ": the dataset has " + std::to_string(d.frames.size()) + " images");
+  const int pairs = std::min(static_cast<int>(a.integer("pairs", 5, 1, 100000)), static_cast<int>(d.frames.size()) - gap);
   const int cap = static_cast<int>(a.integer("max-keypoints", 4000, 1, 10000000));
   const Intrinsics K = d.K;
   SurfOptions so;
@@ -180,7 +184,8 @@ int cmdFeatures(int argc, char** argv) {
   std::optional<ColmapDatabase> db;
   const std::string db_path = a.text("colmap-database", "");
   if (a.has("colmap-database")) db = readColmapDatabase(db_path, true);
-  for (int i = 0; i <= pairs; ++i) {
+  const int images = pairs + gap;
+  for (int i = 0; i < images; ++i) {
     const cv::Mat g = loadGray(d, static_cast<std::size_t>(i));
     double t = monotonicSeconds();
     sfeat.push_back(detectSurf(g, so));
@@ -236,18 +241,18 @@ int cmdFeatures(int argc, char** argv) {
     }
   }
   for (int i = 0; i < pairs; ++i) {
-    FeatureIndex ia(sfeat[static_cast<std::size_t>(i)], mo), ib(sfeat[static_cast<std::size_t>(i + 1)], mo);
-    const auto m = matchFeatures(sfeat[static_cast<std::size_t>(i)], ia, sfeat[static_cast<std::size_t>(i + 1)], ib, mo);
+    FeatureIndex ia(sfeat[static_cast<std::size_t>(i)], mo), ib(sfeat[static_cast<std::size_t>(i + gap)], mo);
+    const auto m = matchFeatures(sfeat[static_cast<std::size_t>(i)], ia, sfeat[static_cast<std::size_t>(i + gap)], ib, mo);
     std::vector<cv::Point2f> pa, pb;
     for (const auto& x : m) {
       pa.emplace_back(sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(x.a)].x,
                       sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(x.a)].y);
-      pb.emplace_back(sfeat[static_cast<std::size_t>(i + 1)].keypoints[static_cast<std::size_t>(x.b)].x,
-                      sfeat[static_cast<std::size_t>(i + 1)].keypoints[static_cast<std::size_t>(x.b)].y);
+      pb.emplace_back(sfeat[static_cast<std::size_t>(i + gap)].keypoints[static_cast<std::size_t>(x.b)].x,
+                      sfeat[static_cast<std::size_t>(i + gap)].keypoints[static_cast<std::size_t>(x.b)].y);
     }
     surf.matches += m.size();
     const cv::Mat depth = truth ? loadDepth(d, static_cast<std::size_t>(i)) : cv::Mat();
-    const Frame &fa = d.frames[static_cast<std::size_t>(i)], &fb = d.frames[static_cast<std::size_t>(i + 1)];
+    const Frame &fa = d.frames[static_cast<std::size_t>(i)], &fb = d.frames[static_cast<std::size_t>(i + gap)];
     if (truth && fa.gt && fb.gt)
       for (std::size_t k = 0; k < pa.size(); ++k) {
         cv::Point2d proj;
@@ -257,7 +262,7 @@ int cmdFeatures(int argc, char** argv) {
         if (e >= 0) {
           std::vector<cv::Point2f> bp;
           std::vector<double> bs;
-          for (const SurfKeypoint& q : sfeat[static_cast<std::size_t>(i + 1)].keypoints) {
+          for (const SurfKeypoint& q : sfeat[static_cast<std::size_t>(i + gap)].keypoints) {
             bp.emplace_back(q.x, q.y);
             bs.push_back(q.scale);
           }
@@ -265,17 +270,17 @@ int cmdFeatures(int argc, char** argv) {
         }
       }
     surf.verified += static_cast<std::size_t>(verifiedCount(pa, pb, K));
-    tallyPair(sift_img[static_cast<std::size_t>(i)], sift_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, sf, sift_truth,
+    tallyPair(sift_img[static_cast<std::size_t>(i)], sift_img[static_cast<std::size_t>(i + gap)], mo.ratio, depth, fa, fb, d.K, sf, sift_truth,
               sift_near);
     if (!colmap_img.empty()) {
-      tallyPair(colmap_img[static_cast<std::size_t>(i)], colmap_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, cm, colmap_truth,
-                colmap_near);
-      tallyPair(mixed_img[static_cast<std::size_t>(i)], mixed_img[static_cast<std::size_t>(i + 1)], mo.ratio, depth, fa, fb, d.K, mx, mixed_truth,
+      tallyPair(colmap_img[static_cast<std::size_t>(i)], colmap_img[static_cast<std::size_t>(i + gap)], mo.ratio, depth, fa, fb, d.K, cm,
+                colmap_truth, colmap_near);
+      tallyPair(mixed_img[static_cast<std::size_t>(i)], mixed_img[static_cast<std::size_t>(i + gap)], mo.ratio, depth, fa, fb, d.K, mx, mixed_truth,
                 mixed_near);
     }
   }
-  const double imgs = pairs + 1;
-  std::printf("%d images %dx%d, %d consecutive pairs, keypoint cap %d\n", pairs + 1, d.K.width, d.K.height, pairs, cap);
+  const double imgs = images;
+  std::printf("%d images %dx%d, %d pairs (i, i + %d), keypoint cap %d\n", images, d.K.width, d.K.height, pairs, gap, cap);
   std::printf("%-14s %12s %12s %14s %16s\n", "detector", "s / image", "kp / image", "matches/pair", "verified/pair");
   struct Row {
     const char* name;
@@ -296,7 +301,7 @@ int cmdFeatures(int argc, char** argv) {
   std::printf("ratio surf/sift: time %.2f, verified matches %.2f\n", surf.seconds / sf.seconds,
               static_cast<double>(surf.verified) / std::max<std::size_t>(1, sf.verified));
   if (truth) {
-    std::printf("ratio-test matches against the ground truth (depth and poses), consecutive pairs:\n");
+    std::printf("ratio-test matches against the ground truth (depth and poses), pairs (i, i + %d):\n", gap);
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_truth.text().c_str(), sift_truth.text().c_str());
     if (!colmap_img.empty()) std::printf("sift (colmap)  %sopencv@colmap  %s", colmap_truth.text().c_str(), mixed_truth.text().c_str());
     std::printf("the nearest keypoint of b of a similar scale (repeatability) to the same matches:\n");
