@@ -81,6 +81,7 @@ add_library(bench_features STATIC
   src/features/surf.cc
   src/features/matching.cc
   src/features/opencv_sift.cc
+  src/features/patch_refine.cc
 )
 target_link_libraries(bench_features PUBLIC bench_util ${OpenCV_LIBS})
 
@@ -190,6 +191,7 @@ add_library(bench_pipelines STATIC
   pipelines/colmap/colmap_database.cc
   pipelines/external/external_pipeline.cc
   pipelines/vsfm/vsfm_pipeline.cc
+  pipelines/sfm/keypoint_refinement.cc
   pipelines/sfm/sfm_pipeline.cc
   pipelines/rgbd/rgbd_pipeline.cc
   pipelines/rgbd/map_fusion.cc

@@ -11,6 +11,7 @@
 
 #include "pipelines/colmap/colmap_database.h"
 #include "pipelines/colmap/colmap_pipeline.h"
+#include "pipelines/sfm/keypoint_refinement.h"
 #include "src/io/colmap_model.h"
 #include "src/features/opencv_sift.h"
 #include "src/util/error.h"
@@ -134,6 +135,10 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
           .integer("exhaustive_max", &O::exhaustive_max, 0, kNoMax, "auto: exhaustive matching up to this many images")
           .number("verify_px", &O::verify_px, 0, kInf, true, "MSAC inlier threshold of the essential matrix in verification", "px")
           .integer("min_inliers", &O::min_inliers, 8, kNoMax, "a pair with fewer verified matches is dropped")
+          .boolean("refine_keypoints", &O::refine_keypoints,
+                   "after verification, move every keypoint of a track to where the image around it aligns with the image around the "
+                   "track's reference keypoint (affine Lucas-Kanade with gain and bias on an image pyramid; a keypoint that does not "
+                   "align stays as detected)")
           .part(&O::mapping, mappingTable());
   return t;
 }
@@ -152,7 +157,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   if ((o.detector == "colmap" || o.detector == "colmap-features") && p.has("keep"))
     p.fail("keep", "keep is an option of the baseline's detectors: COLMAP's SIFT keeps its largest features itself");
   if (o.detector == "colmap")
-    for (const char* key : {"ratio", "mutual", "trees", "checks", "retrieval", "verify_px", "continue_tracks"})
+    for (const char* key : {"ratio", "mutual", "trees", "checks", "retrieval", "verify_px", "continue_tracks", "refine_keypoints"})
       if (p.has(key)) p.fail(key, std::string(key) + " is an option of the baseline's own matching: with detector: colmap it means nothing");
   if (o.mapper == "colmap") {
     if (o.detector == "colmap") p.fail("mapper", "detector: colmap with mapper: colmap is COLMAP itself: use a pipeline of type colmap");
@@ -195,10 +200,14 @@ struct FrontEnd {
 // Appends image i's keypoint (x, y) as detected: its colour, and its position in the reference
 // camera. An image with intrinsics of its own (another size or camera) has its keypoints mapped
 // through its own K^-1 and the reference K: the same rays, so one pinhole model serves every image.
-void addKeypoint(const Dataset& data, std::size_t i, const cv::Mat& color, double x, double y, float scale, FrontEnd& fe) {
+Eigen::Vector2d inReferenceCamera(const Dataset& data, std::size_t i, double x, double y) {
   const Intrinsics& Ki = data.intrinsics(i);
+  return {data.K.fx * (x - Ki.cx) / Ki.fx + data.K.cx, data.K.fy * (y - Ki.cy) / Ki.fy + data.K.cy};
+}
+
+void addKeypoint(const Dataset& data, std::size_t i, const cv::Mat& color, double x, double y, float scale, FrontEnd& fe) {
   fe.kps_image[i].emplace_back(x, y);
-  fe.kps[i].emplace_back(data.K.fx * (x - Ki.cx) / Ki.fx + data.K.cx, data.K.fy * (y - Ki.cy) / Ki.fy + data.K.cy);
+  fe.kps[i].push_back(inReferenceCamera(data, i, x, y));
   fe.scales[i].push_back(scale);
   fe.colors[i].push_back(color.at<cv::Vec3b>(std::clamp(static_cast<int>(std::lround(y)), 0, color.rows - 1),
                                              std::clamp(static_cast<int>(std::lround(x)), 0, color.cols - 1)));
@@ -240,6 +249,30 @@ std::vector<SurfFeatures> colmapFeatures(const SfmOptions& o, const Dataset& dat
   return feats;
 }
 
+// refine_keypoints: the tracks' keypoints aligned by their pixels (pipelines/sfm/keypoint_refinement.h);
+// the moved positions replace the detected ones for the mapper and the exported model.
+void refineKeypoints(const Dataset& data, const std::vector<cv::Mat>& grays, const std::vector<SurfFeatures>& feats, const RunContext& ctx,
+                     FrontEnd& fe, PipelineOutput& out) {
+  const double t0 = monotonicSeconds();
+  std::vector<std::vector<PatchKeypoint>> kp(feats.size());
+  for (std::size_t i = 0; i < feats.size(); ++i)
+    for (const SurfKeypoint& k : feats[i].keypoints) kp[i].push_back({k.x, k.y, k.scale, k.angle});
+  const KeypointRefinementStats st = refineTrackKeypoints(grays, kp, fe.verified, PatchRefineOptions(), ctx.threads);
+  for (std::size_t i = 0; i < kp.size(); ++i)
+    for (std::size_t k = 0; k < kp[i].size(); ++k) {
+      fe.kps_image[i][k] = {kp[i][k].x, kp[i][k].y};
+      fe.kps[i][k] = inReferenceCamera(data, i, kp[i][k].x, kp[i][k].y);
+    }
+  out.addStage("keypoint_refinement", monotonicSeconds() - t0);
+  const char* why[] = {"ok", "outside", "flat", "diverged", "not_converged", "uncorrelated", "too_far", "warped"};
+  nlohmann::json failed;
+  for (int w = 1; w < 8; ++w) failed[why[w]] = st.why[w];
+  out.extra["keypoint_refinement"] = {
+      {"tracks", st.tracks}, {"features", st.features}, {"aligned", st.aligned}, {"median_shift_px", st.median_shift_px}, {"not_aligned", failed}};
+  std::fprintf(stderr, "sfm: %zu of %zu track keypoints aligned to their track's reference (median shift %.2f px)\n", st.aligned, st.features,
+               st.median_shift_px);
+}
+
 // The baseline's own: SURF (or OpenCV's SIFT), FLANN matching, five-point MSAC verification.
 FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
@@ -250,11 +283,13 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
   // Features (SURF is parallel inside) and each keypoint's colour.
   double t0 = monotonicSeconds();
   std::vector<SurfFeatures> feats(n);
+  std::vector<cv::Mat> grays(o.refine_keypoints ? n : 0);  // kept for the refinement
   if (o.detector == "colmap-features") feats = colmapFeatures(o, data, ctx, out);
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Mat color = loadImage(data, i);
     cv::Mat gray;
     cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
+    if (o.refine_keypoints) grays[i] = gray;
     if (o.detector == "sift") feats[i] = detectSift(gray, so.max_keypoints, so.keep, o.root_sift);
     if (o.detector == "surf") feats[i] = detectSurf(gray, so);
     for (const SurfKeypoint& k : feats[i].keypoints) addKeypoint(data, i, color, k.x, k.y, k.scale, fe);
@@ -306,6 +341,8 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
   sortByImages(fe.verified);
   out.addStage("verification", monotonicSeconds() - t0);
   ctx.progress(2 * n / 3, n);
+
+  if (o.refine_keypoints) refineKeypoints(data, grays, feats, ctx, fe, out);
 
   fe.pairs_matched = pairs.size();
   if (o.mapping.continue_tracks)

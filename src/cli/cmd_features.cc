@@ -19,6 +19,7 @@
 #include "src/cli/help.h"
 #include "src/features/matching.h"
 #include "src/features/opencv_sift.h"
+#include "src/features/patch_refine.h"
 #include "src/features/surf.h"
 #include "src/sfm/two_view.h"
 
@@ -149,7 +150,9 @@ void tallyPair(const DescribedImage& a, const DescribedImage& b, double ratio, c
 
 int cmdFeatures(int argc, char** argv) {
   if (printHelp(argc, argv, "features-compare")) return 0;
-  const Args a(argc, argv, 2, {}, {"type", "path", "resize", "pairs", "gap", "max-keypoints", "surf-refine", "colmap-database", "sift-keep"});
+  const Args a(argc, argv, 2, {"patch-refine"},
+               {"type", "path", "resize", "pairs", "gap", "max-keypoints", "surf-refine", "colmap-database", "sift-keep", "patch-half",
+                "patch-extent", "patch-ncc", "patch-tol"});
   DatasetSpec spec;
   spec.name = "features";
   spec.type = a.text("type", "strecha");
@@ -174,6 +177,17 @@ int cmdFeatures(int argc, char** argv) {
   // (COLMAP's choice; the sfm pipeline's keep: largest).
   const std::string keep = a.text("sift-keep", "strongest");
   if (keep != "strongest" && keep != "largest") throw Error("--sift-keep: strongest or largest, not '" + keep + "'");
+  // --patch-refine: each SURF match's keypoint in b also aligned to its partner in a by its pixels
+  // (the sfm pipeline's refine_keypoints), and the aligned matches measured against the truth.
+  const bool patch = a.flag("patch-refine");
+  PatchRefineOptions po;
+  po.half = static_cast<int>(a.integer("patch-half", po.half, 1, 50));
+  po.extent = a.number("patch-extent", po.extent);
+  po.min_ncc = a.number("patch-ncc", po.min_ncc);
+  po.tolerance = a.number("patch-tol", po.tolerance);
+  std::vector<ImagePyramid> pyramids;
+  TruthTally patch_truth, patch_before;
+  std::size_t patch_tried = 0, patch_ok = 0, patch_why[8] = {};
   auto sift = cv::SIFT::create();  // to describe COLMAP's keypoints
   Tally surf, sf, cm, mx;
   TruthTally surf_truth, sift_truth, surf_near, sift_near, colmap_truth, colmap_near, mixed_truth, mixed_near;
@@ -190,6 +204,7 @@ int cmdFeatures(int argc, char** argv) {
     double t = monotonicSeconds();
     sfeat.push_back(detectSurf(g, so));
     surf.seconds += monotonicSeconds() - t;
+    if (patch) pyramids.push_back(buildImagePyramid(g, 6));
     surf.keypoints += sfeat.back().keypoints.size();
     t = monotonicSeconds();
     std::vector<cv::KeyPoint> k;
@@ -259,6 +274,19 @@ int cmdFeatures(int argc, char** argv) {
         const double sigma = sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(m[k].a)].scale;
         const double e = truthError(depth, *fa.gt, *fb.gt, d.K, pa[k], pb[k], &proj);
         surf_truth.add(e, sigma);
+        if (patch && e >= 0) {
+          const SurfKeypoint &ka = sfeat[static_cast<std::size_t>(i)].keypoints[static_cast<std::size_t>(m[k].a)],
+                             &kb = sfeat[static_cast<std::size_t>(i + gap)].keypoints[static_cast<std::size_t>(m[k].b)];
+          ++patch_tried;
+          const PatchRefineResult r = refineToReference(pyramids[static_cast<std::size_t>(i)], {ka.x, ka.y, ka.scale, ka.angle},
+                                                        pyramids[static_cast<std::size_t>(i + gap)], {kb.x, kb.y, kb.scale, kb.angle}, po);
+          ++patch_why[static_cast<int>(r.why)];
+          if (r.ok) {
+            ++patch_ok;
+            patch_before.add(e, sigma);
+            patch_truth.add(truthError(depth, *fa.gt, *fb.gt, d.K, pa[k], cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y))), sigma);
+          }
+        }
         if (e >= 0) {
           std::vector<cv::Point2f> bp;
           std::vector<double> bs;
@@ -304,6 +332,13 @@ int cmdFeatures(int argc, char** argv) {
     std::printf("ratio-test matches against the ground truth (depth and poses), pairs (i, i + %d):\n", gap);
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_truth.text().c_str(), sift_truth.text().c_str());
     if (!colmap_img.empty()) std::printf("sift (colmap)  %sopencv@colmap  %s", colmap_truth.text().c_str(), mixed_truth.text().c_str());
+    if (patch)
+      std::printf("surf matches aligned by their pixels (%zu of %zu: %.1f %%), before %safter         %s", patch_ok, patch_tried,
+                  100.0 * static_cast<double>(patch_ok) / static_cast<double>(std::max<std::size_t>(1, patch_tried)), patch_before.text().c_str(),
+                  patch_truth.text().c_str());
+    if (patch)
+      std::printf("not aligned: outside %zu, flat %zu, diverged %zu, not converged %zu, uncorrelated %zu, too far %zu, warped %zu\n", patch_why[1],
+                  patch_why[2], patch_why[3], patch_why[4], patch_why[5], patch_why[6], patch_why[7]);
     std::printf("the nearest keypoint of b of a similar scale (repeatability) to the same matches:\n");
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_near.text().c_str(), sift_near.text().c_str());
     if (!colmap_img.empty()) std::printf("sift (colmap)  %sopencv@colmap  %s", colmap_near.text().c_str(), mixed_near.text().c_str());
