@@ -368,6 +368,16 @@ TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
   const CliRun too_wide = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--gap", "4"}, d + "/fw.log");
   EXPECT_NE(too_wide.code, 0);
   EXPECT_NE(too_wide.output.find("--gap 4: the dataset has 4 images"), std::string::npos) << too_wide.output;
+  // --patch-refine: SURF's matches aligned by their pixels lie nearer the truth than as detected.
+  const CliRun patch = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--pairs", "2", "--patch-refine"}, d + "/fp.log");
+  ASSERT_EQ(patch.code, 0) << patch.output;
+  const auto aligned = patch.output.find("surf matches aligned by their pixels (");
+  ASSERT_NE(aligned, std::string::npos) << patch.output;
+  EXPECT_GT(std::stoul(patch.output.substr(aligned + 38)), 20u) << patch.output;
+  const auto before = patch.output.find("median ", aligned), after = patch.output.find("median ", patch.output.find("\nafter", aligned));
+  ASSERT_NE(after, std::string::npos) << patch.output;
+  EXPECT_LT(std::stod(patch.output.substr(after + 7)), 0.8 * std::stod(patch.output.substr(before + 7))) << patch.output;
+  EXPECT_NE(patch.output.find("not aligned: outside "), std::string::npos) << patch.output;
   const CliRun bad = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--sift-keep", "best"}, d + "/fb.log");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.output.find("--sift-keep: strongest or largest"), std::string::npos) << bad.output;

@@ -427,6 +427,47 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   EXPECT_LE(completed[1], 40) << "only the observations the adjusted cameras reproject within the threshold";
 }
 
+// refine_keypoints: the tracks' keypoints aligned by their pixels before mapping. On a small
+// courtyard most track keypoints align, they move by a fraction of a pixel, and the trajectory is
+// more accurate than from the keypoints as detected.
+TEST(SfmPipeline, KeypointsAlignedByTheirPixels) {
+  SyntheticOptions so;
+  so.scene = "courtyard";
+  so.frames = 24;
+  so.width = 720;
+  so.height = 480;
+  const Dataset data = generatedCorridor("sfm-refine-data", so);  // the courtyard scene, loaded as TUM
+  double ate[2];
+  for (int on = 0; on < 2; ++on) {
+    const std::string d = scratchDir(on ? "sfm-refine-on" : "sfm-refine-off");
+    const PipelineOutput out = runSfm(
+        data, {{"pairs", "sequential"}, {"window", 4}, {"max_keypoints", 3000}, {"ratio", 0.75}, {"verify_px", 3.0}, {"refine_keypoints", on == 1}},
+        d);
+    ASSERT_EQ(out.trajectory.size(), 24u);
+    ate[on] = evaluate(data.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse;
+    if (!on) {
+      EXPECT_FALSE(out.extra.contains("keypoint_refinement"));
+      continue;
+    }
+    expectStages(out, {"features", "matching", "verification", "keypoint_refinement", "mapping", "ba"});
+    const nlohmann::json& k = out.extra.at("keypoint_refinement");
+    EXPECT_GT(k.at("features").get<double>(), 1000) << k.dump();
+    EXPECT_GT(k.at("aligned").get<double>(), 0.6 * k.at("features").get<double>()) << k.dump();
+    EXPECT_GT(k.at("median_shift_px").get<double>(), 0.05) << k.dump();
+    EXPECT_LT(k.at("median_shift_px").get<double>(), 1.5) << k.dump();
+  }
+  std::printf("keypoints aligned: ATE %.3f mm, as detected %.3f mm\n", ate[1] * 1e3, ate[0] * 1e3);
+  // Measured: 26.7 mm aligned against 34.4 mm as detected (14,010 of 17,538 track keypoints aligned,
+  // median shift 0.45 px).
+  EXPECT_LT(ate[1], 0.9 * ate[0]) << "aligned keypoints must make the trajectory more accurate";
+  // Its options mean nothing without it.
+  EXPECT_NE(
+      paramsError(nlohmann::json{{"refine_extent", 2}}).find("pipelines[0].params.refine_extent: refine_extent is an option of refine_keypoints"),
+      std::string::npos)
+      << paramsError(nlohmann::json{{"refine_extent", 2}});
+  EXPECT_EQ(paramsError(nlohmann::json{{"refine_keypoints", true}, {"refine_min_ncc", 0.9}}), "");
+}
+
 TEST(SfmPipeline, ImagesOfDifferentSizes) {
   // A Strecha-layout set made from the corridor in which every other image is 3/4 the size
   // (with its own camera file), written as EXIF-less JPEGs, one of them grey: every image loads

@@ -139,6 +139,15 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
                    "after verification, move every keypoint of a track to where the image around it aligns with the image around the "
                    "track's reference keypoint (affine Lucas-Kanade with gain and bias on an image pyramid; a keypoint that does not "
                    "align stays as detected)")
+          .number(
+              "refine_extent", [](O& o) -> double& { return o.refine.extent; }, 0.5, 20, false,
+              "refine_keypoints: the patch's half-width in the reference keypoint's scales (sigma)")
+          .number(
+              "refine_min_ncc", [](O& o) -> double& { return o.refine.min_ncc; }, -1, 1, false,
+              "refine_keypoints: the normalised cross-correlation an aligned patch must reach with the reference's")
+          .number(
+              "refine_max_shift", [](O& o) -> double& { return o.refine.max_shift; }, 0, 10, false,
+              "refine_keypoints: the farthest a keypoint may move, in its scales (at least 1.5 px)")
           .part(&O::mapping, mappingTable());
   return t;
 }
@@ -159,6 +168,9 @@ SfmOptions SfmOptions::parse(Params& p) {
   if (o.detector == "colmap")
     for (const char* key : {"ratio", "mutual", "trees", "checks", "retrieval", "verify_px", "continue_tracks", "refine_keypoints"})
       if (p.has(key)) p.fail(key, std::string(key) + " is an option of the baseline's own matching: with detector: colmap it means nothing");
+  if (!o.refine_keypoints)
+    for (const char* key : {"refine_extent", "refine_min_ncc", "refine_max_shift"})
+      if (p.has(key)) p.fail(key, std::string(key) + " is an option of refine_keypoints: without refine_keypoints: true it means nothing");
   if (o.mapper == "colmap") {
     if (o.detector == "colmap") p.fail("mapper", "detector: colmap with mapper: colmap is COLMAP itself: use a pipeline of type colmap");
     // The table's rows from reproj_px on are the mapper's.
@@ -251,13 +263,13 @@ std::vector<SurfFeatures> colmapFeatures(const SfmOptions& o, const Dataset& dat
 
 // refine_keypoints: the tracks' keypoints aligned by their pixels (pipelines/sfm/keypoint_refinement.h);
 // the moved positions replace the detected ones for the mapper and the exported model.
-void refineKeypoints(const Dataset& data, const std::vector<cv::Mat>& grays, const std::vector<SurfFeatures>& feats, const RunContext& ctx,
-                     FrontEnd& fe, PipelineOutput& out) {
+void refineKeypoints(const SfmOptions& o, const Dataset& data, const std::vector<cv::Mat>& grays, const std::vector<SurfFeatures>& feats,
+                     const RunContext& ctx, FrontEnd& fe, PipelineOutput& out) {
   const double t0 = monotonicSeconds();
   std::vector<std::vector<PatchKeypoint>> kp(feats.size());
   for (std::size_t i = 0; i < feats.size(); ++i)
     for (const SurfKeypoint& k : feats[i].keypoints) kp[i].push_back({k.x, k.y, k.scale, k.angle});
-  const KeypointRefinementStats st = refineTrackKeypoints(grays, kp, fe.verified, PatchRefineOptions(), ctx.threads);
+  const KeypointRefinementStats st = refineTrackKeypoints(grays, kp, fe.verified, o.refine, ctx.threads);
   for (std::size_t i = 0; i < kp.size(); ++i)
     for (std::size_t k = 0; k < kp[i].size(); ++k) {
       fe.kps_image[i][k] = {kp[i][k].x, kp[i][k].y};
@@ -342,7 +354,7 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
   out.addStage("verification", monotonicSeconds() - t0);
   ctx.progress(2 * n / 3, n);
 
-  if (o.refine_keypoints) refineKeypoints(data, grays, feats, ctx, fe, out);
+  if (o.refine_keypoints) refineKeypoints(o, data, grays, feats, ctx, fe, out);
 
   fe.pairs_matched = pairs.size();
   if (o.mapping.continue_tracks)

@@ -5,6 +5,7 @@
 // format (work/model/) so it opens in COLMAP's GUI.
 #include "pipelines/pipeline.h"
 #include "src/features/matching.h"
+#include "src/features/patch_refine.h"
 #include "src/features/surf.h"
 #include "src/sfm/incremental.h"
 #include "src/util/option_table.h"
@@ -29,6 +30,7 @@ struct SfmOptions {
   double verify_px = 1.0;         // MSAC inlier threshold of the essential matrix (pixels)
   int min_inliers = 30;           // a pair with fewer verified matches is dropped
   bool refine_keypoints = false;  // align each track's keypoints by their pixels before mapping
+  PatchRefineOptions refine;      // how (its extent, correlation and shift limits)
   IncrementalOptions mapping;
 
   static SfmOptions defaults();  // the pipeline's own (the detector's threshold and cap differ from SurfOptions')
