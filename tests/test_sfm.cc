@@ -75,6 +75,16 @@ void expectStages(const PipelineOutput& out, const std::vector<std::string>& nam
 }
 
 // The error creating an sfm pipeline with `params` gives, or "" when it is created.
+// The courtyard scene with fewer, smaller views, generated once under `name` and loaded as TUM.
+Dataset smallCourtyard(const std::string& name, int frames, int width, int height) {
+  SyntheticOptions so;
+  so.scene = "courtyard";
+  so.frames = frames;
+  so.width = width;
+  so.height = height;
+  return generatedCorridor(name, so);
+}
+
 std::string paramsError(const nlohmann::json& params) {
   try {
     createPipeline("sfm", Params(params, "pipelines[0].params"));
@@ -431,12 +441,7 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
 // courtyard most track keypoints align, they move by a fraction of a pixel, and the trajectory is
 // more accurate than from the keypoints as detected.
 TEST(SfmPipeline, KeypointsAlignedByTheirPixels) {
-  SyntheticOptions so;
-  so.scene = "courtyard";
-  so.frames = 24;
-  so.width = 720;
-  so.height = 480;
-  const Dataset data = generatedCorridor("sfm-refine-data", so);  // the courtyard scene, loaded as TUM
+  const Dataset data = smallCourtyard("sfm-refine-data", 24, 720, 480);
   double ate[2];
   for (int on = 0; on < 2; ++on) {
     const std::string d = scratchDir(on ? "sfm-refine-on" : "sfm-refine-off");
@@ -771,12 +776,7 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
 // pixel convention on disk), and COLMAP's model registers every view of a small courtyard.
 TEST(SfmPipeline, ColmapsMapperOnItsFrontEnd) {
   if (!programAvailable("colmap")) GTEST_SKIP() << "colmap is not installed (scripts/install-deps.sh installs it)";
-  SyntheticOptions so;
-  so.scene = "courtyard";
-  so.frames = 30;
-  so.width = 480;
-  so.height = 320;
-  const Dataset data = generatedCorridor("sfm-colmap-mapper-data", so);  // the courtyard scene, loaded as TUM
+  const Dataset data = smallCourtyard("sfm-colmap-mapper-data", 30, 480, 320);
   const std::string d = scratchDir("sfm-colmap-mapper-run");
   const PipelineOutput out = runSfm(data, {{"mapper", "colmap"}, {"pairs", "sequential"}, {"window", 4}, {"max_keypoints", 1000}}, d);
   EXPECT_EQ(out.trajectory.size(), 30u);
