@@ -87,6 +87,9 @@ TEST(Config, EveryDescribedOptionIsReadAndRangeErrorsNameTheKey) {
                                                                                   : o.default_value;
       EXPECT_FALSE(o.doc.empty()) << type << "." << o.key;
     }
+    // Options that belong to a step mean something only with the step on (the sfm pipeline refuses
+    // refine_extent without refine_keypoints): every one of them at once, so the step is on.
+    if (type == "sfm") all["refine_keypoints"] = true;
     EXPECT_NO_THROW(createPipeline(type, Params(all, "pipelines[0].params"))) << type << ": " << all.dump();
   }
   const std::string sfm =
