@@ -24,7 +24,7 @@ for set in ${SETS:-courtyard strecha}; do
     continue
   fi
   [ -f "configs/$set.yaml" ] || { echo "unknown set '$set' (courtyard, strecha, courtyard-2x2)"; exit 2; }
-  sed "s/^timeout: .*/&\nrepeats: $repeats/" "configs/$set.yaml" > "$cfg"
+  sed -e "s/^timeout: .*/&\nrepeats: $repeats/" -e "s|^output: .*|output: $out|" "configs/$set.yaml" > "$cfg"
   build/bench run "$cfg" > "$out/bench-sfm-$set.log" 2>&1 || true   # failed cells still give a table
   echo "== $set (configs/$set.yaml; the run's log: $out/bench-sfm-$set.log)"
   /usr/bin/python3 - "$out/$set/summary.json" <<'PY'
@@ -35,7 +35,8 @@ def get(r, k, what="mean"):
     return r["metrics"][k][what] if r and r["ok"] and k in r["metrics"] else float("nan")
 def ate(r):
     return f'{1000*get(r, "ate_rmse"):.2f} ± {1000*get(r, "ate_rmse", "std"):.2f}'
-print(f'mean ± std over {s["rows"][0]["runs"] if s["rows"] else 0} runs per cell; time ratio: the pipeline's wall time over colmap's')
+runs = s["rows"][0]["runs"] if s["rows"] else 0
+print(f"mean ± std over {runs} runs per cell; time ratio: the pipeline's wall time over colmap's")
 print(f'{"dataset":16} {"pipeline":20} {"ATE mm":>14} {"registered":>10} {"wall s":>8} {"time ratio":>10}')
 for d in s["datasets"]:
     ref = rows.get((d, "colmap"))

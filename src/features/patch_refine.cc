@@ -130,7 +130,7 @@ PatchRefineResult refineToPatch(const ReferencePatch& reference, const ImagePyra
   }
 
   // The warp u -> t + A u (level-0 pixels of the target), the target's gain and bias.
-  const double dth = o.use_orientation ? target.angle - reference.angle : 0.0;
+  const double dth = target.angle - reference.angle;
   double a11 = ratio * std::cos(dth), a12 = -ratio * std::sin(dth), a21 = ratio * std::sin(dth), a22 = ratio * std::cos(dth);
   double tx = target.x, ty = target.y, g = 1, b = 0;
   const cv::Mat &L = tgt.levels[static_cast<std::size_t>(lt)], &Gx = tgt.gx[static_cast<std::size_t>(lt)], &Gy = tgt.gy[static_cast<std::size_t>(lt)];

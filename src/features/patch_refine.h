@@ -24,13 +24,12 @@ struct PatchKeypoint {
 };
 
 struct PatchRefineOptions {
-  int half = 7;                 // the patch: (2 half + 1)^2 samples
-  double extent = 3.0;          // its half-width in the reference keypoint's sigmas
-  int iterations = 20;          // Gauss-Newton steps at most
-  double tolerance = 0.01;      // converged: a step that moves no sample more than this (px)
-  double min_ncc = 0.85;        // normalised cross-correlation the aligned patches must reach
-  double max_shift = 0.5;       // in the target keypoint's sigmas (at least 1.5 px): farther is another point
-  bool use_orientation = true;  // start from the keypoints' orientation difference (else none)
+  int half = 7;             // the patch: (2 half + 1)^2 samples
+  double extent = 3.0;      // its half-width in the reference keypoint's sigmas
+  int iterations = 20;      // Gauss-Newton steps at most
+  double tolerance = 0.01;  // converged: a step that moves no sample more than this (px)
+  double min_ncc = 0.85;    // normalised cross-correlation the aligned patches must reach
+  double max_shift = 0.5;   // in the target keypoint's sigmas (at least 1.5 px): farther is another point
 };
 
 struct PatchRefineResult {
@@ -53,7 +52,7 @@ struct ReferencePatch {
 ReferencePatch sampleReference(const ImagePyramid& ref, const PatchKeypoint& reference, const PatchRefineOptions& o);
 
 // Where `target` (a keypoint of `tgt`) sees what the reference patch shows: the warp starts from
-// the keypoints' scale ratio (and orientation difference) and is refined; not ok when it leaves
+// the keypoints' scale ratio and orientation difference and is refined; not ok when it leaves
 // the image, does not converge, moves too far or the patches do not correlate.
 PatchRefineResult refineToPatch(const ReferencePatch& reference, const ImagePyramid& tgt, const PatchKeypoint& target, const PatchRefineOptions& o);
 
