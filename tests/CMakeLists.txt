@@ -47,4 +47,4 @@ set_tests_properties(slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 CO
 
 # Folders are libraries and every include follows the links (scripts/check-layers.py).
 add_test(NAME layers COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layers.py)
-bench_test(test_patch_refine bench_features bench_pipelines bench_util)
+bench_test(test_patch_refine bench_core bench_features bench_pipelines bench_util)

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "pipelines/sfm/keypoint_refinement.h"
+#include "src/core/stats.h"
 #include "src/features/patch_refine.h"
 
 namespace bench {
@@ -48,10 +49,7 @@ Warped warpOf(const cv::Mat& img, double scale, double angle, double shear) {
   return w;
 }
 
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
+double median(const std::vector<double>& v) { return percentile(v, 50); }
 
 TEST(PatchRefine, MovesKeypointsOntoAKnownAffineWarp) {
   const cv::Mat a = texture(480, 400, 7);
@@ -148,6 +146,15 @@ TEST(KeypointRefinement, TracksAlignedToTheirReference) {
                              kp[2][static_cast<std::size_t>(k)].y - truth_c[static_cast<std::size_t>(k)].y));
   }
   EXPECT_LT(median(err), 0.05);
+  // Another texture in the second and third views: nothing aligns, and no shift is made up.
+  std::vector<cv::Mat> other = {a, texture(480, 400, 22), texture(480, 400, 23)};
+  std::vector<std::vector<PatchKeypoint>> kq = detected;
+  const KeypointRefinementStats none = refineTrackKeypoints(other, kq, verified, PatchRefineOptions(), 2);
+  EXPECT_EQ(none.features, static_cast<std::size_t>(2 * n));
+  EXPECT_EQ(none.aligned, 0u);
+  for (int i = 1; i < 3; ++i)
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(kq[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].x, detected[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].x);
 }
 
 }  // namespace

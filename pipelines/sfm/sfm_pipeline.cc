@@ -279,10 +279,10 @@ void refineKeypoints(const SfmOptions& o, const Dataset& data, const std::vector
   const char* why[] = {"ok", "outside", "flat", "diverged", "not_converged", "uncorrelated", "too_far", "warped"};
   nlohmann::json failed;
   for (int w = 1; w < 8; ++w) failed[why[w]] = st.why[w];
-  out.extra["keypoint_refinement"] = {
-      {"tracks", st.tracks}, {"features", st.features}, {"aligned", st.aligned}, {"median_shift_px", st.median_shift_px}, {"not_aligned", failed}};
-  std::fprintf(stderr, "sfm: %zu of %zu track keypoints aligned to their track's reference (median shift %.2f px)\n", st.aligned, st.features,
-               st.median_shift_px);
+  nlohmann::json k = {{"tracks", st.tracks}, {"features", st.features}, {"aligned", st.aligned}, {"not_aligned", failed}};
+  if (st.aligned > 0) k["median_shift_px"] = st.median_shift_px;  // a median of nothing is not 0
+  out.extra["keypoint_refinement"] = k;
+  std::fprintf(stderr, "sfm: %zu of %zu track keypoints aligned to their track's reference\n", st.aligned, st.features);
 }
 
 // The baseline's own: SURF (or OpenCV's SIFT), FLANN matching, five-point MSAC verification.
