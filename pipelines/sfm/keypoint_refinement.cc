@@ -64,7 +64,7 @@ KeypointRefinementStats refineTrackKeypoints(const std::vector<cv::Mat>& gray, s
   parallelForBlocks(n, threads, 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       std::vector<std::pair<int, PatchRefineResult>> moved;
-      std::size_t tried = 0, why[8] = {};
+      std::size_t tried = 0, why[PatchRefineResult::kWhys] = {};
       const ImagePyramid pyr = buildImagePyramid(gray[i], kLevels);
       for (int k = 0; k < counts[i]; ++k) {
         const int t = tracks.trackOf(static_cast<int>(i), k);
@@ -77,7 +77,7 @@ KeypointRefinementStats refineTrackKeypoints(const std::vector<cv::Mat>& gray, s
       std::lock_guard<std::mutex> lock(mu);
       st.features += tried;
       st.aligned += moved.size();
-      for (int w = 0; w < 8; ++w) st.why[w] += why[w];
+      for (int w = 0; w < PatchRefineResult::kWhys; ++w) st.why[w] += why[w];
       for (const auto& [k, r] : moved) {
         PatchKeypoint& kp = keypoints[i][static_cast<std::size_t>(k)];
         shifts.push_back(std::hypot(r.x - kp.x, r.y - kp.y));

@@ -14,11 +14,11 @@
 namespace bench {
 
 struct KeypointRefinementStats {
-  std::size_t tracks = 0;      // tracks aligned (components without two features of one image)
-  std::size_t features = 0;    // their features other than the references
-  std::size_t aligned = 0;     // of those, moved to where their patch aligns
-  double median_shift_px = 0;  // of the aligned (none aligned: not a figure)
-  std::size_t why[8] = {};     // by PatchRefineResult::Why
+  std::size_t tracks = 0;                          // tracks aligned (components without two features of one image)
+  std::size_t features = 0;                        // their features other than the references
+  std::size_t aligned = 0;                         // of those, moved to where their patch aligns
+  double median_shift_px = 0;                      // of the aligned (none aligned: not a figure)
+  std::size_t why[PatchRefineResult::kWhys] = {};  // by PatchRefineResult::Why
 };
 
 // `gray[i]`: image i (8-bit); `keypoints[i]`: its keypoints as detected (image pixels), moved in

@@ -276,9 +276,8 @@ void refineKeypoints(const SfmOptions& o, const Dataset& data, const std::vector
       fe.kps[i][k] = inReferenceCamera(data, i, kp[i][k].x, kp[i][k].y);
     }
   out.addStage("keypoint_refinement", monotonicSeconds() - t0);
-  const char* why[] = {"ok", "outside", "flat", "diverged", "not_converged", "uncorrelated", "too_far", "warped"};
   nlohmann::json failed;
-  for (int w = 1; w < 8; ++w) failed[why[w]] = st.why[w];
+  for (int w = 1; w < PatchRefineResult::kWhys; ++w) failed[PatchRefineResult::name(static_cast<PatchRefineResult::Why>(w))] = st.why[w];
   nlohmann::json k = {{"tracks", st.tracks}, {"features", st.features}, {"aligned", st.aligned}, {"not_aligned", failed}};
   if (st.aligned > 0) k["median_shift_px"] = st.median_shift_px;  // a median of nothing is not 0
   out.extra["keypoint_refinement"] = k;

@@ -187,7 +187,7 @@ int cmdFeatures(int argc, char** argv) {
   po.tolerance = a.number("patch-tol", po.tolerance);
   std::vector<ImagePyramid> pyramids;
   TruthTally patch_truth, patch_before;
-  std::size_t patch_tried = 0, patch_ok = 0, patch_why[8] = {};
+  std::size_t patch_tried = 0, patch_ok = 0, patch_why[PatchRefineResult::kWhys] = {};
   auto sift = cv::SIFT::create();  // to describe COLMAP's keypoints
   Tally surf, sf, cm, mx;
   TruthTally surf_truth, sift_truth, surf_near, sift_near, colmap_truth, colmap_near, mixed_truth, mixed_near;
@@ -336,9 +336,12 @@ int cmdFeatures(int argc, char** argv) {
       std::printf("surf matches aligned by their pixels (%zu of %zu: %.1f %%), before %safter         %s", patch_ok, patch_tried,
                   100.0 * static_cast<double>(patch_ok) / static_cast<double>(std::max<std::size_t>(1, patch_tried)), patch_before.text().c_str(),
                   patch_truth.text().c_str());
-    if (patch)
-      std::printf("not aligned: outside %zu, flat %zu, diverged %zu, not converged %zu, uncorrelated %zu, too far %zu, warped %zu\n", patch_why[1],
-                  patch_why[2], patch_why[3], patch_why[4], patch_why[5], patch_why[6], patch_why[7]);
+    if (patch) {
+      std::printf("not aligned:");
+      for (int w = 1; w < PatchRefineResult::kWhys; ++w)
+        std::printf("%s %s %zu", w > 1 ? "," : "", PatchRefineResult::name(static_cast<PatchRefineResult::Why>(w)), patch_why[w]);
+      std::printf("\n");
+    }
     std::printf("the nearest keypoint of b of a similar scale (repeatability) to the same matches:\n");
     std::printf("surf (ours)    %ssift (opencv)  %s", surf_near.text().c_str(), sift_near.text().c_str());
     if (!colmap_img.empty()) std::printf("sift (colmap)  %sopencv@colmap  %s", colmap_near.text().c_str(), mixed_near.text().c_str());

@@ -44,6 +44,11 @@ struct Grid {
 
 }  // namespace
 
+const char* PatchRefineResult::name(Why w) {
+  static const char* const names[kWhys] = {"ok", "outside", "flat", "diverged", "not_converged", "uncorrelated", "too_far", "warped"};
+  return names[static_cast<int>(w)];
+}
+
 ImagePyramid buildImagePyramid(const cv::Mat& gray, int levels) {
   ImagePyramid p;
   cv::Mat f;

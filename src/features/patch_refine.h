@@ -34,6 +34,9 @@ struct PatchRefineOptions {
 
 struct PatchRefineResult {
   enum class Why { Ok, Outside, Flat, Diverged, NotConverged, Uncorrelated, TooFar, Warped };
+  static constexpr int kWhys = 8;
+  // "ok", "outside", "flat", "diverged", "not_converged", "uncorrelated", "too_far", "warped"
+  static const char* name(Why w);
   bool ok = false;
   Why why = Why::Ok;    // what it failed on
   double x = 0, y = 0;  // the target's refined position (level-0 pixels)
