@@ -326,3 +326,64 @@ TEST(Matching, BruteForceMatchesAreTheExactRatioMutualAndGatedMatches) {
       }
   }
 }
+
+// The kd-tree matcher searches each Laplacian sign's features of one image in one call (and the
+// ratio test's survivors back in another): its matches must be exactly those of searching every
+// feature alone with knn2, forward and back, in the same indices — also where one image has a
+// single feature of a sign (no index of its own) and with the gating off.
+TEST(Matching, KdTreeMatchesAreThoseOfOneSearchPerFeature) {
+  std::mt19937 rng(11);
+  int mutual_rejects = 0;
+  for (int lone : {0, 1}) {
+    bench::SurfFeatures a = randomFeatures(400, 64, rng);
+    const bench::SurfFeatures b = randomFeatures(380, 64, rng, &a);
+    // Decoys: rougher copies of b's features that a already holds a close copy of, which pass
+    // the ratio test towards b but are not what their match's nearest in a is (the mutual check).
+    std::normal_distribution<float> N(0, 1);
+    for (int i = 0; i < 150; ++i) {
+      if (i % 3 == 2) continue;
+      cv::Mat row = b.descriptors.row(i).clone();
+      for (int k = 0; k < row.cols; ++k) row.at<float>(k) += 0.5f * N(rng) / 8.0f;
+      cv::normalize(row, row);
+      a.descriptors.push_back(row);
+      a.keypoints.push_back(b.keypoints[static_cast<std::size_t>(i)]);
+    }
+    if (lone)  // a single feature of a has the sign +1
+      for (std::size_t i = 0; i < a.keypoints.size(); ++i) a.keypoints[i].laplacian = i == 5 ? 1 : -1;
+    for (bool mutual : {true, false})
+      for (bool gating : {true, false}) {
+        bench::MatchOptions o;
+        o.mutual = mutual;
+        o.laplacian_gating = gating;
+        o.ratio = 0.8;
+        o.checks = 32;  // approximate: the answer depends on the search, which must be the same
+        const bench::FeatureIndex ia(a, o), ib(b, o);
+        const std::vector<bench::FeatureMatch> got = bench::matchFeatures(a, ia, b, ib, o);
+        std::vector<bench::FeatureMatch> want;
+        for (int i = 0; i < a.descriptors.rows; ++i) {
+          int j[2];
+          float d[2];
+          ib.knn2(a.descriptors.ptr<float>(i), a.keypoints[static_cast<std::size_t>(i)].laplacian, j, d);
+          if (j[0] < 0 || j[1] < 0 || d[0] >= o.ratio * d[1]) continue;
+          if (mutual) {
+            int back[2];
+            float bd[2];
+            ia.knn2(b.descriptors.ptr<float>(j[0]), b.keypoints[static_cast<std::size_t>(j[0])].laplacian, back, bd);
+            if (back[0] != i) {
+              ++mutual_rejects;
+              continue;
+            }
+          }
+          want.push_back({i, j[0], d[0]});
+        }
+        ASSERT_GT(want.size(), 50u) << "lone " << lone << " mutual " << mutual << " gating " << gating;
+        ASSERT_EQ(got.size(), want.size()) << "lone " << lone << " mutual " << mutual << " gating " << gating;
+        for (std::size_t k = 0; k < got.size(); ++k) {
+          EXPECT_EQ(got[k].a, want[k].a);
+          EXPECT_EQ(got[k].b, want[k].b);
+          EXPECT_EQ(got[k].distance, want[k].distance);
+        }
+      }
+  }
+  EXPECT_GT(mutual_rejects, 40) << "the decoys must exercise the mutual check";
+}

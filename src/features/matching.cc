@@ -33,11 +33,29 @@ struct FeatureIndex::Impl {
   // Per Laplacian sign (index 0: -1, 1: +1), or a single index in slot 0 without gating.
   cv::Mat desc[2];
   std::vector<int> ids[2];
-  cv::flann::Index index[2];
+  mutable cv::flann::Index index[2];  // knnSearch is not const in OpenCV but changes nothing
   bool built[2] = {false, false};
   bool gating = true;
   bool brute = false;
   int checks = 64;
+  // The two nearest of every row of `queries` in slot's index, in one call: FLANN searches each
+  // row as it would alone (the same leaves visited, the same answer), without the per-call setup.
+  void search(int slot, const cv::Mat& queries, cv::Mat& idx, cv::Mat& dist) const {
+    idx.create(queries.rows, 2, CV_32S);
+    dist.create(queries.rows, 2, CV_32F);
+    index[slot].knnSearch(queries, idx, dist, 2, cv::flann::SearchParams(checks));
+  }
+  // Row r of a search's answer as feature ids and L2 distances (-1 where FLANN found none).
+  void neighbours(int slot, const cv::Mat& idx, const cv::Mat& dist, int r, int out_idx[2], float out_dist[2]) const {
+    for (int k = 0; k < 2; ++k) {
+      out_idx[k] = -1;
+      out_dist[k] = 0;
+      const int j = idx.at<int>(r, k);
+      if (j < 0 || j >= static_cast<int>(ids[slot].size())) continue;
+      out_idx[k] = ids[slot][static_cast<std::size_t>(j)];
+      out_dist[k] = std::sqrt(std::max(0.0f, dist.at<float>(r, k)));  // FLANN returns squared L2
+    }
+  }
 };
 
 FeatureIndex::FeatureIndex(const SurfFeatures& f, const MatchOptions& o) : impl_(new Impl) {
@@ -88,14 +106,9 @@ void FeatureIndex::knn2(const float* desc, int laplacian, int out_idx[2], float 
       }
     return;
   }
-  cv::Mat idx(1, 2, CV_32S), dist(1, 2, CV_32F);
-  impl_->index[slot].knnSearch(q, idx, dist, 2, cv::flann::SearchParams(impl_->checks));
-  for (int k = 0; k < 2; ++k) {
-    const int j = idx.at<int>(0, k);
-    if (j < 0 || j >= static_cast<int>(impl_->ids[slot].size())) continue;
-    out_idx[k] = impl_->ids[slot][static_cast<std::size_t>(j)];
-    out_dist[k] = std::sqrt(std::max(0.0f, dist.at<float>(0, k)));  // FLANN returns squared L2
-  }
+  cv::Mat idx, dist;
+  impl_->search(slot, q, idx, dist);
+  impl_->neighbours(slot, idx, dist, 0, out_idx, out_dist);
 }
 
 namespace {
@@ -183,7 +196,43 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
     std::sort(out.begin(), out.end(), [](const FeatureMatch& x, const FeatureMatch& y) { return x.a < y.a; });
     return out;
   }
+  if (!A.brute && !B.brute && A.gating == B.gating) {
+    // Each slot's features of a searched in b's index of the same slot in one call, and the
+    // ratio test's survivors searched back in a's in another: the matches of the loop below.
+    for (int s = 0; s < 2; ++s) {
+      if (!A.built[s] || !B.built[s]) continue;  // fewer than two of a sign on a side: the loop below
+      cv::Mat idx, dist;
+      B.search(s, A.desc[s], idx, dist);
+      std::vector<FeatureMatch> cand;
+      for (int r = 0; r < idx.rows; ++r) {
+        int j[2];
+        float d[2];
+        B.neighbours(s, idx, dist, r, j, d);
+        if (j[0] < 0 || j[1] < 0 || d[0] >= o.ratio * d[1]) continue;
+        cand.push_back({A.ids[s][static_cast<std::size_t>(r)], j[0], d[0]});
+      }
+      if (o.mutual && !cand.empty()) {
+        cv::Mat back(static_cast<int>(cand.size()), fb.descriptors.cols, CV_32F);
+        for (std::size_t k = 0; k < cand.size(); ++k) fb.descriptors.row(cand[k].b).copyTo(back.row(static_cast<int>(k)));
+        cv::Mat bidx, bdist;
+        A.search(s, back, bidx, bdist);
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < cand.size(); ++k) {
+          int j[2];
+          float d[2];
+          A.neighbours(s, bidx, bdist, static_cast<int>(k), j, d);
+          if (j[0] == cand[k].a) cand[kept++] = cand[k];
+        }
+        cand.resize(kept);
+      }
+      out.insert(out.end(), cand.begin(), cand.end());
+    }
+  }
   for (int i = 0; i < static_cast<int>(fa.keypoints.size()); ++i) {
+    if (!A.brute && !B.brute && A.gating == B.gating) {
+      const int s = A.gating ? (fa.keypoints[static_cast<std::size_t>(i)].laplacian > 0 ? 1 : 0) : 0;
+      if (A.built[s] && B.built[s]) continue;  // searched above
+    }
     int idx[2];
     float d[2];
     ib.knn2(fa.descriptors.ptr<float>(i), fa.keypoints[static_cast<std::size_t>(i)].laplacian, idx, d);
@@ -196,6 +245,7 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
     }
     out.push_back({i, idx[0], d[0]});
   }
+  std::sort(out.begin(), out.end(), [](const FeatureMatch& x, const FeatureMatch& y) { return x.a < y.a; });
   return out;
 }
 
