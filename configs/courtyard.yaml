@@ -17,12 +17,15 @@ pipelines:
     # The Strecha settings (configs/strecha.yaml): images of the same size and kind.
     params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3, local_ba_iterations: 10}
   # The most accurate variant of the baseline measured so far (docs/pipelines.md): COLMAP-like
-  # matching, tracks of three images or more, keypoints aligned by their pixels. Not the default:
-  # it costs entry-P10 (Strecha) 0.3 mm.
+  # matching, tracks of three images or more, keypoints aligned by their pixels, and a bundle
+  # adjustment whose robust loss turns linear at 0.25 px instead of 1 (the aligned keypoints lie
+  # 0.14 px from the truth, median, against 0.43 as detected: at 1 px the loss treated a wrong
+  # observation as noise). Not the default: on the Strecha sets the alignment costs entry-P10
+  # 0.3 mm and the smaller loss scale HJ and entry 0.2-0.3 mm.
   - name: sfm-aligned
     type: sfm
     params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.8, mutual: true, verify_px: 4.0, min_inliers: 15, min_track_length: 3,
-             octaves: 3, local_ba_iterations: 10, refine_keypoints: true}
+             octaves: 3, local_ba_iterations: 10, refine_keypoints: true, huber_px: 0.25}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}
