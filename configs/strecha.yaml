@@ -30,6 +30,12 @@ pipelines:
     # 7.1, too few matches). Local adjustments stop after 10 iterations (the global ones after 50):
     # the same accuracy, a third less adjustment time.
     params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.75, verify_px: 3.0, octaves: 3, local_ba_iterations: 10}
+  # The courtyard's most accurate variant (configs/courtyard.yaml), beside: on these real images
+  # its alignment and its smaller loss scale cost entry-P10 and Herz-Jesus (docs/pipelines.md).
+  - name: sfm-aligned
+    type: sfm
+    params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.8, mutual: true, verify_px: 4.0, min_inliers: 15, min_track_length: 3,
+             octaves: 3, local_ba_iterations: 10, refine_keypoints: true, huber_px: 0.25}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}
