@@ -3,7 +3,7 @@
 # as a run would (every key, range and combination of options, the sweeps expanded) and plans its
 # runs without running one. A config whose datasets are in ../shared (BENCH_SHARED_DIR) is skipped
 # with a message when that folder is absent; configs/nightly.yaml names catalogue entries that must
-# be fetched first and is planned by test_fetch (FetchEndToEnd) instead.
+# be fetched first and is planned by test_fetch (Fetch.NightlyDatasetsThroughAnHttpMirror) instead.
 #   tests/test_configs.sh BENCH_EXE
 set -euo pipefail
 bench=${1:?usage: $0 BENCH_EXE}

@@ -196,7 +196,8 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
     std::sort(out.begin(), out.end(), [](const FeatureMatch& x, const FeatureMatch& y) { return x.a < y.a; });
     return out;
   }
-  if (!A.brute && !B.brute && A.gating == B.gating) {
+  const bool batched = !A.brute && !B.brute && A.gating == B.gating;
+  if (batched) {
     // Each slot's features of a searched in b's index of the same slot in one call, and the
     // ratio test's survivors searched back in a's in another: the matches of the loop below.
     for (int s = 0; s < 2; ++s) {
@@ -229,7 +230,7 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
     }
   }
   for (int i = 0; i < static_cast<int>(fa.keypoints.size()); ++i) {
-    if (!A.brute && !B.brute && A.gating == B.gating) {
+    if (batched) {
       const int s = A.gating ? (fa.keypoints[static_cast<std::size_t>(i)].laplacian > 0 ? 1 : 0) : 0;
       if (A.built[s] && B.built[s]) continue;  // searched above
     }
