@@ -20,8 +20,8 @@ pipelines:
   # matching, tracks of three images or more, keypoints aligned by their pixels, and a bundle
   # adjustment whose robust loss turns linear at 0.25 px instead of 1 (the aligned keypoints lie
   # 0.14 px from the truth, median, against 0.43 as detected: at 1 px the loss treated a wrong
-  # observation as noise). Not the default: on the Strecha sets the alignment costs entry-P10
-  # 0.3 mm and the smaller loss scale HJ and entry 0.2-0.3 mm.
+  # observation as noise). Not the default: on the Strecha sets this setting costs Herz-Jesus
+  # 0.35 mm and entry-P10 0.7 mm against their own (configs/strecha.yaml, docs/pipelines.md).
   - name: sfm-aligned
     type: sfm
     params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.8, mutual: true, verify_px: 4.0, min_inliers: 15, min_track_length: 3,
