@@ -136,7 +136,8 @@ TEST(KeypointRefinement, TracksAlignedToTheirReference) {
   EXPECT_EQ(st.tracks, static_cast<std::size_t>(n));
   EXPECT_EQ(st.features, static_cast<std::size_t>(2 * n));
   EXPECT_GT(st.aligned, static_cast<std::size_t>(1.8 * n));
-  EXPECT_GT(st.median_shift_px, 0.3);
+  ASSERT_TRUE(st.median_shift_px.has_value());
+  EXPECT_GT(*st.median_shift_px, 0.3);
   std::vector<double> err;
   for (int k = 0; k < n; ++k) {
     EXPECT_EQ(kp[0][static_cast<std::size_t>(k)].x, detected[0][static_cast<std::size_t>(k)].x);
@@ -152,6 +153,7 @@ TEST(KeypointRefinement, TracksAlignedToTheirReference) {
   const KeypointRefinementStats none = refineTrackKeypoints(other, kq, verified, PatchRefineOptions(), 2);
   EXPECT_EQ(none.features, static_cast<std::size_t>(2 * n));
   EXPECT_EQ(none.aligned, 0u);
+  EXPECT_FALSE(none.median_shift_px.has_value());
   for (int i = 1; i < 3; ++i)
     for (int k = 0; k < n; ++k)
       EXPECT_EQ(kq[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].x, detected[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].x);

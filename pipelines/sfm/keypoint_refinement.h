@@ -6,6 +6,7 @@
 // mapper forms them; the reference is the track's feature with the most verified matches in it.
 #include <opencv2/core.hpp>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "src/features/patch_refine.h"
@@ -17,7 +18,7 @@ struct KeypointRefinementStats {
   std::size_t tracks = 0;                          // tracks aligned (components without two features of one image)
   std::size_t features = 0;                        // their features other than the references
   std::size_t aligned = 0;                         // of those, moved to where their patch aligns
-  double median_shift_px = 0;                      // of the aligned (none aligned: not a figure)
+  std::optional<double> median_shift_px;           // of the aligned (none when nothing aligned)
   std::size_t why[PatchRefineResult::kWhys] = {};  // by PatchRefineResult::Why
 };
 

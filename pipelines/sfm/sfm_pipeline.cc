@@ -279,7 +279,7 @@ void refineKeypoints(const SfmOptions& o, const Dataset& data, const std::vector
   nlohmann::json failed;
   for (int w = 1; w < PatchRefineResult::kWhys; ++w) failed[PatchRefineResult::name(static_cast<PatchRefineResult::Why>(w))] = st.why[w];
   nlohmann::json k = {{"tracks", st.tracks}, {"features", st.features}, {"aligned", st.aligned}, {"not_aligned", failed}};
-  if (st.aligned > 0) k["median_shift_px"] = st.median_shift_px;  // a median of nothing is not 0
+  if (st.median_shift_px) k["median_shift_px"] = *st.median_shift_px;  // a median of nothing is not 0
   out.extra["keypoint_refinement"] = k;
   std::fprintf(stderr, "sfm: %zu of %zu track keypoints aligned to their track's reference\n", st.aligned, st.features);
 }

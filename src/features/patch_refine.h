@@ -34,7 +34,7 @@ struct PatchRefineOptions {
 
 struct PatchRefineResult {
   enum class Why { Ok, Outside, Flat, Diverged, NotConverged, Uncorrelated, TooFar, Warped };
-  static constexpr int kWhys = 8;
+  static constexpr int kWhys = static_cast<int>(Why::Warped) + 1;  // Warped stays the last
   // "ok", "outside", "flat", "diverged", "not_converged", "uncorrelated", "too_far", "warped"
   static const char* name(Why w);
   bool ok = false;
