@@ -44,14 +44,15 @@ find_package(GeographicLib REQUIRED)
 # ViSP: only the modules the model tracker uses.
 find_package(VISP REQUIRED COMPONENTS visp_core visp_mbt)
 
-# Harness revision, recorded in every run folder.
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE BENCH_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT BENCH_GIT_REVISION)
-  set(BENCH_GIT_REVISION "unknown")
-endif()
+# Harness revision, recorded in every run folder: generated/build_revision.h, written at every
+# build by cmake/git_revision.cmake when the revision changed (a commit, an edit: "-dirty"), so a
+# binary never claims the revision of an earlier configure. Only its few includers recompile.
 configure_file(src/util/build_info.h.in ${CMAKE_BINARY_DIR}/generated/build_info.h @ONLY)
+add_custom_target(bench_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/build_revision.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_revision.h
+  COMMENT "" VERBATIM)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -241,6 +242,7 @@ add_library(bench_runner STATIC
   src/runner/run_cell.cc
   src/runner/versions.cc
 )
+add_dependencies(bench_runner bench_revision)
 target_link_libraries(bench_runner PUBLIC bench_c2m bench_config bench_datasets bench_geo bench_io bench_pipelines bench_util ${OpenCV_LIBS})
 
 # --- report: tables, statistics, comparisons, the HTML report (reads run folders) ------------
@@ -290,6 +292,7 @@ add_executable(bench-full
   src/cli/cmd_model.cc
   src/cli/cmd_data.cc
 )
+add_dependencies(bench-full bench_revision)
 target_link_libraries(bench-full PRIVATE bench_cli_common bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
 add_executable(bench
   src/cli/main_lean.cc

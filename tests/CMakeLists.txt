@@ -48,6 +48,9 @@ set_tests_properties(slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 CO
 # Every shipped config (configs/*.yaml) loads, checks and plans its runs (bench run --dry-run).
 add_test(NAME shipped_configs COMMAND ${CMAKE_SOURCE_DIR}/tests/test_configs.sh $<TARGET_FILE:bench>)
 
+# The revision a build records is its tree's at build time (cmake/git_revision.cmake).
+add_test(NAME build_revision COMMAND ${CMAKE_SOURCE_DIR}/tests/test_revision.sh $<TARGET_FILE:bench>)
+
 # Folders are libraries and every include follows the links (scripts/check-layers.py).
 add_test(NAME layers COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layers.py)
 bench_test(test_patch_refine bench_core bench_features bench_pipelines bench_util)

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "build_info.h"
+#include "build_revision.h"
 #include "src/cli/commands.h"
 #include "src/cli/eval_flags.h"
 #include "src/cli/run_command.h"

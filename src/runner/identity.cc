@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "build_info.h"
+#include "build_revision.h"
 #include "datasets/loaders/registry.h"
 #include "src/io/trajectory_io.h"
 

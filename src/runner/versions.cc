@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "build_info.h"
+#include "build_revision.h"
 #include "src/util/subprocess.h"
 
 namespace bench {
