@@ -8,21 +8,41 @@
 namespace bench {
 namespace {
 
+// The reprojection residual of one observation, weighted: k is fx, fy, cx, cy, adjusted (a
+// parameter block of Jets) or held (doubles: no derivatives carried for them).
+template <typename T, typename KT>
+void reprojectionResidual(const T* cam, const T* point, const KT* k, double u, double v, double w, T* res) {
+  T p[3];
+  ceres::AngleAxisRotatePoint(cam, point, p);
+  p[0] += cam[3];
+  p[1] += cam[4];
+  p[2] += cam[5];
+  if (p[2] <= T(1e-9)) p[2] = T(1e-9);
+  res[0] = (k[0] * p[0] / p[2] + k[2] - T(u)) * T(w);
+  res[1] = (k[1] * p[1] / p[2] + k[3] - T(v)) * T(w);
+}
+
 struct Reprojection {
   Reprojection(double u, double v, double w) : u(u), v(v), w(w) {}
   template <typename T>
   bool operator()(const T* cam, const T* point, const T* k, T* res) const {
-    T p[3];
-    ceres::AngleAxisRotatePoint(cam, point, p);
-    p[0] += cam[3];
-    p[1] += cam[4];
-    p[2] += cam[5];
-    if (p[2] <= T(1e-9)) p[2] = T(1e-9);
-    res[0] = (k[0] * p[0] / p[2] + k[2] - T(u)) * T(w);
-    res[1] = (k[1] * p[1] / p[2] + k[3] - T(v)) * T(w);
+    reprojectionResidual(cam, point, k, u, v, w, res);
     return true;
   }
   double u, v, w;
+};
+
+// With the intrinsics held: the same residual with 9 derivatives a Jet instead of 13, and no
+// parameter block every residual shares.
+struct ReprojectionHeldK {
+  ReprojectionHeldK(double u, double v, double w, const double* k) : u(u), v(v), w(w), k{k[0], k[1], k[2], k[3]} {}
+  template <typename T>
+  bool operator()(const T* cam, const T* point, T* res) const {
+    reprojectionResidual(cam, point, k, u, v, w, res);
+    return true;
+  }
+  double u, v, w;
+  double k[4];
 };
 
 struct DepthResidual {
@@ -63,17 +83,22 @@ BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points,
   ceres::Problem problem;
   std::vector<char> used_cam(poses.size(), 0), used_pt(points.size(), 0);
   for (const auto& ob : obs) {
-    auto* cost = new ceres::AutoDiffCostFunction<Reprojection, 2, 6, 3, 4>(new Reprojection(ob.pixel.x(), ob.pixel.y(), 1.0 / ob.sigma));
-    problem.AddResidualBlock(cost, new ceres::HuberLoss(o.huber_px), cams[static_cast<std::size_t>(ob.camera)].data(),
-                             points[static_cast<std::size_t>(ob.point)].data(), k);
+    double* cam = cams[static_cast<std::size_t>(ob.camera)].data();
+    double* point = points[static_cast<std::size_t>(ob.point)].data();
+    if (o.refine_intrinsics)
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<Reprojection, 2, 6, 3, 4>(new Reprojection(ob.pixel.x(), ob.pixel.y(), 1.0 / ob.sigma)),
+          new ceres::HuberLoss(o.huber_px), cam, point, k);
+    else
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<ReprojectionHeldK, 2, 6, 3>(new ReprojectionHeldK(ob.pixel.x(), ob.pixel.y(), 1.0 / ob.sigma, k)),
+          new ceres::HuberLoss(o.huber_px), cam, point);
     if (ob.depth_sigma > 0)
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DepthResidual, 1, 6, 3>(new DepthResidual(ob.depth, 1.0 / ob.depth_sigma)),
-                               new ceres::HuberLoss(o.huber_depth), cams[static_cast<std::size_t>(ob.camera)].data(),
-                               points[static_cast<std::size_t>(ob.point)].data());
+                               new ceres::HuberLoss(o.huber_depth), cam, point);
     used_cam[static_cast<std::size_t>(ob.camera)] = used_pt[static_cast<std::size_t>(ob.point)] = 1;
   }
   if (obs.empty()) return rep;
-  if (!o.refine_intrinsics) problem.SetParameterBlockConstant(k);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (!used_cam[i]) continue;
     const bool fixed = !o.fixed_cameras.empty() && o.fixed_cameras[i];
