@@ -26,6 +26,12 @@ pipelines:
     type: sfm
     params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.8, mutual: true, verify_px: 4.0, min_inliers: 15, min_track_length: 3,
              octaves: 3, local_ba_iterations: 10, refine_keypoints: true, huber_px: 0.25}
+  # The same with FLANN visiting 32 leaves per query instead of 64: the matching 50 -> 30 s a run for
+  # 0.13 mm (docs/pipelines.md), within a quarter of COLMAP's time.
+  - name: sfm-aligned-fast
+    type: sfm
+    params: {pairs: exhaustive, max_keypoints: 12000, ratio: 0.8, mutual: true, verify_px: 4.0, min_inliers: 15, min_track_length: 3,
+             octaves: 3, local_ba_iterations: 10, refine_keypoints: true, huber_px: 0.25, checks: 32}
   - name: colmap
     type: colmap
     params: {matching: exhaustive}

@@ -181,6 +181,40 @@ TEST(SfmGeometry, BundleAdjustmentRecoversPerturbedScene) {
   for (std::size_t p = 0; p < pts.size(); p += 17) EXPECT_LT((pts[p] - s.points[p]).norm(), 1e-3);
 }
 
+// The intrinsics adjusted with the scene (refine_intrinsics) come back from a wrong start; held, they
+// stay exactly as given and the scene absorbs what it can (its error stays above the adjusted one's).
+TEST(SfmGeometry, BundleAdjustmentRefinesOrHoldsTheIntrinsics) {
+  const Scene s = makeScene(200, 5, 4);
+  std::vector<BaObservation> obs;
+  for (int c = 0; c < 5; ++c)
+    for (int p = 0; p < 200; ++p) obs.push_back({c, p, pix(s.cams[static_cast<std::size_t>(c)], s.points[static_cast<std::size_t>(p)])});
+  const Intrinsics wrong{kK.fx * 1.02, kK.fy * 0.985, kK.cx + 3.0, kK.cy - 2.0};
+  BaOptions o;
+  o.fixed_cameras = {1, 1, 0, 0, 0};
+  for (const bool refine : {true, false}) {
+    SCOPED_TRACE(refine ? "refined" : "held");
+    std::vector<CameraPose> cams = s.cams;
+    std::vector<Vec3> pts = s.points;
+    Intrinsics K = wrong;
+    o.refine_intrinsics = refine;
+    const BaReport r = bundleAdjust(cams, pts, obs, K, o);
+    EXPECT_GT(r.initial_rmse, 1.0);
+    if (refine) {
+      EXPECT_LT(r.final_rmse, 1e-3);
+      EXPECT_NEAR(K.fx, kK.fx, 1e-3 * kK.fx);
+      EXPECT_NEAR(K.fy, kK.fy, 1e-3 * kK.fy);
+      EXPECT_NEAR(K.cx, kK.cx, 0.05);
+      EXPECT_NEAR(K.cy, kK.cy, 0.05);
+    } else {
+      EXPECT_EQ(K.fx, wrong.fx);
+      EXPECT_EQ(K.fy, wrong.fy);
+      EXPECT_EQ(K.cx, wrong.cx);
+      EXPECT_EQ(K.cy, wrong.cy);
+      EXPECT_GT(r.final_rmse, 0.05);
+    }
+  }
+}
+
 // Four views of 300 points, every pair matched; pair (2, 3) also carries 40 wrong matches
 // (point p in view 2 to point p + 1 in view 3, p even and < 80), each of which joins the tracks
 // of p and p + 1 into one component with two features of views 2 and 3.
