@@ -38,6 +38,8 @@ struct FeatureIndex::Impl {
   bool gating = true;
   bool brute = false;
   int checks = 64;
+  // The index slot a feature of this Laplacian sign is in.
+  int slotOf(int laplacian) const { return gating ? (laplacian > 0 ? 1 : 0) : 0; }
   // The two nearest of every row of `queries` in slot's index, in one call: FLANN searches each
   // row as it would alone (the same leaves visited, the same answer), without the per-call setup.
   void search(int slot, const cv::Mat& queries, cv::Mat& idx, cv::Mat& dist) const {
@@ -63,7 +65,7 @@ FeatureIndex::FeatureIndex(const SurfFeatures& f, const MatchOptions& o) : impl_
   impl_->brute = o.brute_force;
   impl_->checks = o.checks;
   for (int i = 0; i < static_cast<int>(f.keypoints.size()); ++i) {
-    const int slot = o.laplacian_gating ? (f.keypoints[static_cast<std::size_t>(i)].laplacian > 0 ? 1 : 0) : 0;
+    const int slot = impl_->slotOf(f.keypoints[static_cast<std::size_t>(i)].laplacian);
     impl_->ids[slot].push_back(i);
   }
   for (int s = 0; s < 2; ++s) {
@@ -80,7 +82,7 @@ FeatureIndex::~FeatureIndex() { delete impl_; }
 void FeatureIndex::knn2(const float* desc, int laplacian, int out_idx[2], float out_dist[2]) const {
   out_idx[0] = out_idx[1] = -1;
   out_dist[0] = out_dist[1] = 0;
-  const int slot = impl_->gating ? (laplacian > 0 ? 1 : 0) : 0;
+  const int slot = impl_->slotOf(laplacian);
   if (!impl_->built[slot]) return;
   cv::Mat q(1, impl_->desc[slot].cols, CV_32F, const_cast<float*>(desc));
   if (impl_->brute) {
@@ -112,6 +114,12 @@ void FeatureIndex::knn2(const float* desc, int laplacian, int out_idx[2], float 
 }
 
 namespace {
+// Lowe's ratio test on two nearest neighbours (either missing: no match).
+bool passesRatio(const int idx[2], const float d[2], double ratio) { return idx[0] >= 0 && idx[1] >= 0 && d[0] < ratio * d[1]; }
+
+void sortByFirstImage(std::vector<FeatureMatch>& m) {
+  std::sort(m.begin(), m.end(), [](const FeatureMatch& x, const FeatureMatch& y) { return x.a < y.a; });
+}
 
 // Squared L2 distance of every row of A (na x dim) to every row of B (nb x dim), row-major into
 // out (na x nb). Eight partial sums a pair, so the compiler vectorises the loop without
@@ -157,7 +165,7 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
         int idx[2];
         float d[2];
         ib.knn2(fa.descriptors.ptr<float>(i), fa.keypoints[static_cast<std::size_t>(i)].laplacian, idx, d);
-        if (idx[0] >= 0 && idx[1] >= 0 && d[0] < o.ratio * d[1]) out.push_back({i, idx[0], d[0]});
+        if (passesRatio(idx, d, o.ratio)) out.push_back({i, idx[0], d[0]});
         continue;
       }
       const int na = static_cast<int>(A.ids[s].size()), nb = static_cast<int>(B.ids[s].size());
@@ -193,7 +201,7 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
         out.push_back({A.ids[s][static_cast<std::size_t>(i)], B.ids[s][static_cast<std::size_t>(bj)], d0});
       }
     }
-    std::sort(out.begin(), out.end(), [](const FeatureMatch& x, const FeatureMatch& y) { return x.a < y.a; });
+    sortByFirstImage(out);
     return out;
   }
   const bool batched = !A.brute && !B.brute && A.gating == B.gating;
@@ -209,7 +217,7 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
         int j[2];
         float d[2];
         B.neighbours(s, idx, dist, r, j, d);
-        if (j[0] < 0 || j[1] < 0 || d[0] >= o.ratio * d[1]) continue;
+        if (!passesRatio(j, d, o.ratio)) continue;
         cand.push_back({A.ids[s][static_cast<std::size_t>(r)], j[0], d[0]});
       }
       if (o.mutual && !cand.empty()) {
@@ -231,13 +239,13 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
   }
   for (int i = 0; i < static_cast<int>(fa.keypoints.size()); ++i) {
     if (batched) {
-      const int s = A.gating ? (fa.keypoints[static_cast<std::size_t>(i)].laplacian > 0 ? 1 : 0) : 0;
+      const int s = A.slotOf(fa.keypoints[static_cast<std::size_t>(i)].laplacian);
       if (A.built[s] && B.built[s]) continue;  // searched above
     }
     int idx[2];
     float d[2];
     ib.knn2(fa.descriptors.ptr<float>(i), fa.keypoints[static_cast<std::size_t>(i)].laplacian, idx, d);
-    if (idx[0] < 0 || idx[1] < 0 || d[0] >= o.ratio * d[1]) continue;
+    if (!passesRatio(idx, d, o.ratio)) continue;
     if (o.mutual) {
       int back[2];
       float bd[2];
@@ -246,7 +254,7 @@ std::vector<FeatureMatch> matchFeatures(const SurfFeatures& fa, const FeatureInd
     }
     out.push_back({i, idx[0], d[0]});
   }
-  std::sort(out.begin(), out.end(), [](const FeatureMatch& x, const FeatureMatch& y) { return x.a < y.a; });
+  sortByFirstImage(out);
   return out;
 }
 
