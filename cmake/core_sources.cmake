@@ -13,4 +13,5 @@ set(BENCH_CORE_SOURCES
   src/core/time_offset.cc
   src/core/pose_auc.cc
   src/core/completeness.cc
+  src/core/alignment_support.cc
 )

@@ -2,6 +2,7 @@
 // lets changes within tolerance pass.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "src/report/compare.h"
@@ -40,7 +41,8 @@ TEST(Compare, CatchesAccuracyTimeAndNewFailures) {
   EXPECT_NE(md.find("fixed: succeeds now"), std::string::npos);
   const CompareResult failing = compareSummaries(base, summary({row("a", "sfm", 0, 0, false)}), CompareOptions());
   EXPECT_EQ(failing.regressions, 3);  // a now fails, b and c are missing
-  EXPECT_NE(compareMarkdown(failing, CompareOptions()).find("now failing: killed by signal 11"), std::string::npos);
+  EXPECT_NE(compareMarkdown(failing, CompareOptions()).find("now failing: 0 of 1 repeats succeed (baseline: 1 of 1): killed by signal 11"),
+            std::string::npos);
 }
 
 TEST(Compare, AGatedFigureThatVanishesIsARegression) {
@@ -59,6 +61,45 @@ TEST(Compare, AForeignSummaryIsAnErrorNamingTheRow) {
   std::ofstream(d + "/summary.json") << s.dump();
   const std::string e = errorOf([&] { loadSummary(d); });
   EXPECT_NE(e.find("summary.json: rows[1]: metric 'ate_rmse' needs numbers mean, std and n"), std::string::npos) << e;
+}
+
+// #41: the gate sees what a cell lost — a repeat that newly fails (1 of 3) and a registered
+// share that falls from 1.0 to 0.8 — with the figures, while an ATE that improved meanwhile hides neither.
+TEST(Compare, ALostRepeatOrALostShareOfTheFramesIsARegression) {
+  auto three = [](int ok, double share, double ate) {
+    nlohmann::json r = row("ring", "sfm", ate, 10);
+    r["runs"] = 3;
+    r["ok"] = ok;
+    r["metrics"]["registered"]["mean"] = share;
+    const long n = std::lround(share * 16);
+    r["frames"] = {{"expected", 16}, {"registered", std::vector<long>(static_cast<std::size_t>(ok), n)}};
+    for (int k = ok; k < 3; ++k) r["failures"].push_back({{"repeat", k}, {"error", "only 2 matched poses"}});
+    return r;
+  };
+  const auto base = summary({three(3, 1.0, 0.010)});
+  const CompareResult lost_repeat = compareSummaries(base, summary({three(2, 1.0, 0.005)}), CompareOptions());
+  EXPECT_EQ(lost_repeat.regressions, 1);
+  EXPECT_NE(compareMarkdown(lost_repeat, CompareOptions()).find("now failing: 2 of 3 repeats succeed (baseline: 3 of 3): only 2 matched poses"),
+            std::string::npos)
+      << compareMarkdown(lost_repeat, CompareOptions());
+  const CompareResult lost_share = compareSummaries(base, summary({three(3, 0.8125, 0.005)}), CompareOptions());
+  EXPECT_EQ(lost_share.regressions, 1);
+  EXPECT_NE(
+      compareMarkdown(lost_share, CompareOptions())
+          .find("| ring | sfm | registered | 1 | 0.8125 | -18.8 % | **REGRESSION**: registered share fell 1.000 -> 0.812 (16/16 -> 13/16 frames) |"),
+      std::string::npos)
+      << compareMarkdown(lost_share, CompareOptions());
+  // Within the tolerance (one frame of 600 is 0.0017 < 0.01) it passes; a share that rose passes.
+  auto seq = [](double share) {
+    nlohmann::json r = row("seq", "rgbd", 0.01, 10);
+    r["metrics"]["registered"]["mean"] = share;
+    return r;
+  };
+  EXPECT_EQ(compareSummaries(summary({seq(1.0)}), summary({seq(599.0 / 600)}), CompareOptions()).regressions, 0);
+  EXPECT_EQ(compareSummaries(summary({seq(0.9)}), summary({seq(1.0)}), CompareOptions()).regressions, 0);
+  CompareOptions loose;
+  loose.tol_registered = 0.25;
+  EXPECT_EQ(compareSummaries(base, summary({three(3, 0.8125, 0.005)}), loose).regressions, 0);
 }
 
 TEST(Compare, TinyAbsoluteChangesNeverCount) {

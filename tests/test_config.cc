@@ -317,7 +317,8 @@ TEST(EvalOptionTable, JsonIsTheRunsIdentityAndEveryOptionRoundTrips) {
   o.time_offset_s = -0.25;
   o.offset_range = 2;
   o.relative_lengths = {1, 2.5};
-  o.pose_auc = o.completeness = o.kitti_segments = o.rpe.all_pairs = true;
+  o.pose_auc = o.kitti_segments = o.rpe.all_pairs = true;
+  o.completeness = false;  // on by default
   o.auc_thresholds_m = {0.1};
   o.auc_thresholds_deg = {3, 6};
   o.coverage_thresholds_m = {0.02};
@@ -329,7 +330,7 @@ TEST(EvalOptionTable, JsonIsTheRunsIdentityAndEveryOptionRoundTrips) {
   o.rpe.rel_tol = 0.3;
   const nlohmann::json j = evalOptionsToJson(o);
   EXPECT_EQ(j.dump(),
-            R"({"align_rotation":"orientations","alignment":"se3","association":"tum","completeness":true,"coverage_thresholds_m":[0.02],)"
+            R"({"align_rotation":"orientations","alignment":"se3","association":"tum","completeness":false,"coverage_thresholds_m":[0.02],)"
             R"("kitti_segments":true,"max_diff":0.02,"n_to_align":7,"offset_range":2.0,"pose_auc":true,"pose_auc_thresholds_deg":[3.0,6.0],)"
             R"("pose_auc_thresholds_m":[0.1],"relative_lengths":[1.0,2.5],"robust_threshold":0.2,"rotation_offset":"estimate",)"
             R"("rpe":{"all_pairs":true,"delta":2.0,"rel_tol":0.3,"unit":"m"},"time_offset":"-0.25"})");

@@ -571,7 +571,7 @@ TEST(Faults, ABrokenButConsistentResultIsMarkedDiverged) {
   EXPECT_NE(m.value("diverged", "").find("orientation error"), std::string::npos) << m.dump(2);
   EXPECT_FALSE(metrics(d + "/results/t/runs/tiny/perfect/rep-0").contains("diverged"));
   const std::string md = readFile(d + "/results/t/summary.md");
-  EXPECT_NE(md.find("| tiny | flipped | 1/1 | 1.000 (DIVERGED)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| tiny | flipped | 1/1 | 12/12 (1.000) (DIVERGED)"), std::string::npos) << md;
   EXPECT_NE(md.find("## Diverged runs"), std::string::npos) << md;
   EXPECT_NE(readFile(d + "/results/t/tables.md").find("(DIVERGED)"), std::string::npos);
   EXPECT_EQ(md.find("| tiny | perfect | 1/1 | 1.000 (DIVERGED)"), std::string::npos) << md;

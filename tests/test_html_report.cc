@@ -203,7 +203,7 @@ TEST(Gate, BenchCompareOnARealSummaryForEveryGatedMetricAndDirection) {
     const CliRun b = compare(changed(d.key, better), {}, "gate-better-" + d.key);
     EXPECT_EQ(b.code, 0) << d.key << "\n" << b.output;
   }
-  EXPECT_EQ(gated, 9);
+  EXPECT_EQ(gated, 10);
   // Tolerances: 150 % lets a doubled ATE pass; a tolerance that is not a percentage is an error.
   EXPECT_EQ(compare(changed("ate_rmse", 2.0), {"--tol-accuracy", "150%"}, "gate-tol").code, 0);
   EXPECT_EQ(compare(changed("ate_rmse", 2.0), {"--tol-accuracy", "50"}, "gate-tol-bare").code, 1);

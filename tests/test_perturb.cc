@@ -225,7 +225,7 @@ nlohmann::json familySummary() {
 }
 
 TEST(Perturb, APipelineBreaksAtTheFirstLevelThatFailsOrRegistersTooLittle) {
-  const ReportModel m = buildReport(familySummary(), "", 1);
+  const ReportModel m = buildReport(familySummary());
   ASSERT_EQ(m.robustness.size(), 1u);
   ASSERT_EQ(m.robustness[0].curves.size(), 1u);
   const RobustnessCurve& c = m.robustness[0].curves[0];
@@ -233,7 +233,9 @@ TEST(Perturb, APipelineBreaksAtTheFirstLevelThatFailsOrRegistersTooLittle) {
   EXPECT_EQ(c.breaks, (std::vector<int>{2, 2}));  // a: registered 0.5 < 0.8; b: failed
   EXPECT_NE(c.why[0].find("registered 0.5 < 0.8"), std::string::npos) << c.why[0];
   EXPECT_EQ(c.why[1], "failed");
-  const ReportModel strict = buildReport(familySummary(), "", 1, paperTableKeys(), 0.95);
+  ModelOptions strict_options;
+  strict_options.break_fraction = 0.95;
+  const ReportModel strict = buildReport(familySummary(), strict_options);
   EXPECT_EQ(strict.robustness[0].curves[0].breaks[0], 1);  // 0.9 < 0.95
 }
 

@@ -118,7 +118,7 @@ nlohmann::json fixture() {
 
 TEST(Report, MarkdownTablesRelativeTableAndFailures) {
   ReportOptions o;
-  o.reference = "colmap";
+  o.model.reference = "colmap";
   const std::string md = renderReport(fixture(), o);
   EXPECT_NE(md.find("## ATE rmse (m)"), std::string::npos) << md;
   EXPECT_NE(md.find("| A | **0.0105 ± 0.0007 [0.0100, 0.0110]** | 0.0210 ± 0.0014 [0.0200, 0.0220] |"), std::string::npos) << md;
@@ -138,7 +138,7 @@ TEST(Report, LatexUsesBooktabsAndMarksTheBest) {
   EXPECT_NE(tex.find("\\bottomrule"), std::string::npos);
   EXPECT_NE(tex.find("A & \\textbf{0.0105 $\\pm$ 0.0007} & 0.0210 $\\pm$ 0.0014 \\\\"), std::string::npos) << tex;
   EXPECT_NE(tex.find("\\textit{failed}"), std::string::npos);
-  const nlohmann::json j = nlohmann::json::parse(renderReport(fixture(), ReportOptions{ReportFormat::Json, "", 1}));
+  const nlohmann::json j = nlohmann::json::parse(renderReport(fixture(), ReportOptions{ReportFormat::Json, {}}));
   EXPECT_EQ(j["tables"][0]["rows"][1]["cells"]["colmap"], "failed");
   EXPECT_TRUE(j["tables"][0]["rows"][0]["cells"]["sfm"].contains("ci95"));
 }
@@ -153,19 +153,24 @@ TEST(Report, DivergedCellsAreMarkedEverywhereAndNeverBest) {
   }
   ReportOptions o;
   const std::string md = renderReport(s, o);
-  EXPECT_NE(md.find("| A | 0.0105 ± 0.0007 [0.0100, 0.0110] (DIVERGED) | **0.0210 ± 0.0014 [0.0200, 0.0220]** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| A | 0.0105 ± 0.0007 [0.0100, 0.0110] (DIVERGED) ‡ | **0.0210 ± 0.0014 [0.0200, 0.0220]** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- A / sfm: diverged"), std::string::npos) << md;  // the unranked cell says why
   EXPECT_NE(md.find("- A / sfm diverged #1: the orientation error (rmse 61 deg) is above 30 deg"), std::string::npos) << md;
   EXPECT_NE(md.find("- B / colmap failed #0: exited with code 3"), std::string::npos) << md;
   EXPECT_EQ(md.find("## Last-pose yaw error"), std::string::npos) << "a table without a figure";
   o.format = ReportFormat::Latex;
   const std::string tex = renderReport(s, o);
-  EXPECT_NE(tex.find("A & 0.0105 $\\pm$ 0.0007$^\\dagger$ & \\textbf{0.0210 $\\pm$ 0.0014} \\\\"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("A & 0.0105 $\\pm$ 0.0007$^\\dagger$$^\\ddagger$ & \\textbf{0.0210 $\\pm$ 0.0014} \\\\"), std::string::npos) << tex;
   EXPECT_NE(tex.find("$^\\dagger$ diverged"), std::string::npos);
   o.format = ReportFormat::Csv;
   const std::string csv = renderReport(s, o);
-  EXPECT_NE(csv.find("dataset,sfm,sfm_std,sfm_status,colmap,colmap_std,colmap_status"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("A,0.0105,0.000707107,diverged,0.021,0.00141421,ok"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("B,0.0315,0.00212132,ok,,,failed"), std::string::npos) << csv;
+  EXPECT_NE(
+      csv.find("dataset,sfm,sfm_std,sfm_status,sfm_n,sfm_ok,sfm_runs,sfm_registered,sfm_frames_registered,sfm_frames_expected,sfm_ranked,sfm_why,"
+               "colmap,colmap_std,colmap_status"),
+      std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("A,0.0105,0.000707107,diverged,2,2,2,,,,no,diverged,0.021,0.00141421,ok,2,2,2,,,,yes,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("B,0.0315,0.00212132,ok,2,2,2,,,,yes,,,,failed,,0,"), std::string::npos) << csv;
   o.format = ReportFormat::Json;
   const nlohmann::json j = nlohmann::json::parse(renderReport(s, o));
   EXPECT_FALSE(j["tables"][0]["rows"][0]["cells"]["sfm"]["best"].get<bool>());

@@ -81,7 +81,7 @@ TEST(Runner, CrashAndHangAreFailedRunsAndTheMatrixGoesOn) {
     EXPECT_TRUE(fs::exists(runs + "perfect/rep-0/" + f)) << f;
   const std::string md = readFile(d + "/results/t/summary.md");
   EXPECT_NE(md.find("| tiny | crash | 0/1 | FAILED"), std::string::npos) << md;
-  EXPECT_NE(md.find("| tiny | perfect | 1/1 | 1.000 | 0.0000"), std::string::npos) << md;
+  EXPECT_NE(md.find("| tiny | perfect | 1/1 | 20/20 (1.000) | 0.0000"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(d + "/results/t/tables.md"));
   EXPECT_TRUE(fs::exists(d + "/results/t/summary.csv"));
   const auto manifest = nlohmann::json::parse(readFile(d + "/results/t/manifest.json"));

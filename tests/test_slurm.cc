@@ -316,7 +316,7 @@ TEST(SlurmExecutor, CollectAfterTheFollowerStopped) {
       EXPECT_NEAR(ate, want.ape_translation.rmse, 1e-9);
   }
   EXPECT_GT(want.ape_translation.rmse, 0.005);
-  EXPECT_NE(readFile(f.dir + "/results/s/summary.md").find("| tiny | b | 1/1 | 1.000 |"), std::string::npos);
+  EXPECT_NE(readFile(f.dir + "/results/s/summary.md").find("| tiny | b | 1/1 | 8/8 (1.000) |"), std::string::npos);
   const auto report = nlohmann::json::parse(readFile(f.dir + "/results/s/slurm/submission-1/report.json"));
   EXPECT_EQ(report["ok"], 2);
   EXPECT_EQ(report["failed"], 0);

@@ -18,14 +18,17 @@ namespace bench {
 
 int cmdReport(int argc, char** argv) {
   if (printHelp(argc, argv, "report")) return 0;
-  const Args a(argc, argv, 2, {}, {"format", "reference", "seed", "figures", "break-fraction"});
+  const Args a(argc, argv, 2, {}, {"format", "reference", "seed", "figures", "break-fraction", "registered-margin"});
   if (a.positional().size() != 1) throw Error("usage: bench report RESULTS_DIR (bench report --help)");
   ReportOptions o;
   o.format = parseReportFormat(a.text("format", "md"));
-  o.reference = a.text("reference", "");
-  o.seed = static_cast<std::uint64_t>(a.integer("seed", 1, 0, 4294967295LL));
-  o.break_fraction = a.number("break-fraction", kDefaultBreakFraction);
-  if (!(o.break_fraction >= 0 && o.break_fraction <= 1)) throw Error("--break-fraction must be a share of the frames, in [0, 1]");
+  o.model.reference = a.text("reference", "");
+  o.model.seed = static_cast<std::uint64_t>(a.integer("seed", 1, 0, 4294967295LL));
+  o.model.break_fraction = a.number("break-fraction", kDefaultBreakFraction);
+  if (!(o.model.break_fraction >= 0 && o.model.break_fraction <= 1)) throw Error("--break-fraction must be a share of the frames, in [0, 1]");
+  o.model.registered_margin = a.number("registered-margin", kDefaultRegisteredMargin);
+  if (!(o.model.registered_margin >= 0 && o.model.registered_margin <= 1))
+    throw Error("--registered-margin must be a share of the frames, in [0, 1]");
   const std::string dir = a.positional()[0];
   const nlohmann::json s = std::filesystem::is_directory(std::filesystem::path(dir) / "runs") ? collectSummary(dir) : loadSummary(dir);
   if (o.format == ReportFormat::Html) {
@@ -33,7 +36,7 @@ int cmdReport(int argc, char** argv) {
       throw Error(dir + ": the HTML report needs the results folder (with runs/), not a summary file");
     // Links to the run files are absolute: the page is written wherever stdout goes.
     const std::string prefix = std::filesystem::absolute(dir).lexically_normal().string() + "/";
-    std::fputs(htmlReportOf(dir, s, prefix, o.reference, o.seed, o.break_fraction).c_str(), stdout);
+    std::fputs(htmlReportOf(dir, s, prefix, o.model).c_str(), stdout);
   } else {
     std::fputs(renderReport(s, o).c_str(), stdout);
   }

@@ -15,7 +15,10 @@ Args evalArgs(int argc, char** argv) {
   std::set<std::string> switches = {"json"};
   std::set<std::string> valued = {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "expected-frames", "run", "out"};
   for (const EvalOption& e : evalOptionTable())
-    if (!e.flag.empty()) (e.type == "boolean" ? switches : valued).insert(e.flag);
+    if (!e.flag.empty()) {
+      (e.type == "boolean" ? switches : valued).insert(e.flag);
+      if (e.type == "boolean") switches.insert("no-" + e.flag);  // a switch can be turned either way (some are on by default)
+    }
   return Args(argc, argv, 2, switches, valued);
 }
 
@@ -30,7 +33,9 @@ void applyEvalFlags(const Args& a, EvalOptions& o) {
     if (e.flag.empty()) continue;
     try {
       if (e.type == "boolean") {
+        if (a.flag(e.flag) && a.flag("no-" + e.flag)) throw Error("--" + e.flag + " and --no-" + e.flag + " contradict each other");
         if (a.flag(e.flag)) e.set(o, true);
+        if (a.flag("no-" + e.flag)) e.set(o, false);
       } else if (a.has(e.flag)) {
         e.set(o, flagValue(a.text(e.flag, "")));
       }
@@ -48,10 +53,11 @@ std::string evalFlagsHelp() {
     std::string value = e.type == "choice" || e.type == "text" ? e.range : e.type == "list" ? "A,B,..." : "X";
     if (e.type == "list" && e.range.rfind("auto", 0) == 0) value = "auto|" + value;
     for (std::size_t at; (at = value.find(" | ")) != std::string::npos;) value.replace(at, 3, "|");
-    std::string line = "  --" + e.flag + (e.type == "boolean" ? "" : " " + value);
+    std::string line = "  --" + e.flag + (e.type == "boolean" ? ", --no-" + e.flag : " " + value);
     line += line.size() < kColumn ? std::string(kColumn - line.size(), ' ') : "\n" + std::string(kColumn, ' ');
     const std::string doc =
-        e.doc + (e.unit.empty() ? "" : " [" + e.unit + "]") + (e.type == "boolean" ? "" : " (default " + evalOptionDefault(e) + ")");
+        e.doc + (e.unit.empty() ? "" : " [" + e.unit + "]") +
+        (e.type == "boolean" ? (e.get(EvalOptions()).get<bool>() ? " (default on)" : " (default off)") : " (default " + evalOptionDefault(e) + ")");
     // The doc wrapped at word boundaries under its column.
     std::size_t col = line.size() - line.rfind('\n') - 1;
     for (std::size_t i = 0; i < doc.size();) {

@@ -80,6 +80,21 @@ const EnumName<RotationOffset> kRotationOffsets[] = {{RotationOffset::None, "non
 }  // namespace
 
 const char* toString(Alignment a) { return enumName(kAlignments, a); }
+int alignmentDof(Alignment a) {
+  switch (a) {
+    case Alignment::Sim3:
+      return 7;
+    case Alignment::Se3:
+      return 6;
+    case Alignment::PosYaw:
+      return 4;
+    case Alignment::PosYawScale:
+      return 5;
+    case Alignment::None:
+      break;
+  }
+  return 0;
+}
 const char* toString(AssociationMode m) { return enumName(kAssociations, m); }
 const char* toString(DeltaUnit u) { return u == DeltaUnit::Frames ? "frames" : "m"; }
 const char* toString(RotationFit f) { return enumName(kRotationFits, f); }
@@ -220,6 +235,19 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       }
     }
     for (Pose& p : est_m.poses) p = r.alignment.apply(p);
+    // How well the poses it was fitted to (the robust fit's inliers) determine it.
+    std::vector<Eigen::Index> used;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (align_inlier_mask.empty() || align_inlier_mask[static_cast<std::size_t>(i)]) used.push_back(i);
+    Eigen::Matrix3Xd fitted(3, static_cast<Eigen::Index>(used.size())), target(3, static_cast<Eigen::Index>(used.size()));
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      fitted.col(static_cast<Eigen::Index>(k)) = r.alignment.apply(Vec3(x.col(used[k])));
+      target.col(static_cast<Eigen::Index>(k)) = y.col(used[k]);
+    }
+    const RotationFrom from = opts.alignment == Alignment::PosYaw || opts.alignment == Alignment::PosYawScale ? RotationFrom::PositionsAboutZ
+                              : opts.rotation_fit == RotationFit::Orientations                                ? RotationFrom::NotPositions
+                                                                                                              : RotationFrom::Positions;
+    r.support = alignmentSupport(fitted, target, alignmentDof(opts.alignment), scale, toString(opts.alignment), from, r.collinear_axis);
   }
   // What is constant in the orientation errors, on every matched pose (docs/metrics.md).
   {
@@ -270,15 +298,24 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
   }
   if (r.rpe_rotation_deg && r.ape_rotation_deg.mean >= kRotationWarningMinDeg &&
       r.ape_rotation_deg.mean >= kRotationWarningRatio * r.rpe_rotation_deg->mean) {
-    char b[512];
-    std::snprintf(b, sizeof b,
-                  "absolute rotation errors (mean %.3g deg) are %.0fx the relative ones (%.3g deg): they measure something slow or "
-                  "constant, not the error from pose to pose; %.3g deg remain without a constant camera-side rotation (%.3g deg%s), "
-                  "%.3g deg without constant rotations on both sides (docs/metrics.md, \"Rotation offsets\": align_rotation, rotation_offset)",
-                  r.ape_rotation_deg.mean, r.ape_rotation_deg.mean / std::max(r.rpe_rotation_deg->mean, 1e-12), r.rpe_rotation_deg->mean,
-                  r.orientation.mean_without_camera_offset_deg, r.orientation.camera_offset_deg, r.orientation.removed ? ", removed" : "",
-                  r.orientation.mean_without_both_offsets_deg);
+    char b[1024];
+    const std::string loose = !r.support.partial_reason.empty() ? r.support.partial_reason : r.support.rotation_warning;
+    if (!loose.empty())  // not the estimate's: the alignment is free to turn
+      std::snprintf(b, sizeof b,
+                    "absolute rotation errors (mean %.3g deg) are %.0fx the relative ones (%.3g deg): the alignment is not determined by "
+                    "the poses it was fitted to (%s), so they measure its freedom, not the estimate's orientation",
+                    r.ape_rotation_deg.mean, r.ape_rotation_deg.mean / std::max(r.rpe_rotation_deg->mean, 1e-12), r.rpe_rotation_deg->mean,
+                    loose.c_str());
+    else
+      std::snprintf(b, sizeof b,
+                    "absolute rotation errors (mean %.3g deg) are %.0fx the relative ones (%.3g deg): they measure something slow or "
+                    "constant, not the error from pose to pose; %.3g deg remain without a constant camera-side rotation (%.3g deg%s), "
+                    "%.3g deg without constant rotations on both sides (docs/metrics.md, \"Rotation offsets\": align_rotation, rotation_offset)",
+                    r.ape_rotation_deg.mean, r.ape_rotation_deg.mean / std::max(r.rpe_rotation_deg->mean, 1e-12), r.rpe_rotation_deg->mean,
+                    r.orientation.mean_without_camera_offset_deg, r.orientation.camera_offset_deg, r.orientation.removed ? ", removed" : "",
+                    r.orientation.mean_without_both_offsets_deg);
     r.rotation_warning = b;
+    if (loose == r.support.rotation_warning) r.support.rotation_warning.clear();  // said once, in this warning
   }
   {
     const std::vector<double> lengths = opts.relative_lengths_auto ? defaultSubtrajectoryLengths(r.gt_matched) : opts.relative_lengths;
@@ -298,8 +335,12 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
       r.relative_lengths.push_back(le);
     }
   }
-  if (opts.completeness) {
-    if (!gt.hasStamps() || !est.hasStamps()) throw std::invalid_argument("completeness needs stamps on both trajectories");
+  if (opts.completeness && (!gt.hasStamps() || !est.hasStamps())) {
+    r.completeness_left_out = "the ETH3D completeness interpolates the estimate in time: it needs stamps on both trajectories";
+  } else if (opts.completeness && opts.association == AssociationMode::Index) {
+    r.completeness_left_out =
+        "the ETH3D completeness interpolates the estimate in time: not with association: index (the stamps need not share a clock)";
+  } else if (opts.completeness) {
     // The ground truth of every frame asked for (not only the matched ones), the estimate filled.
     r.complete = eth3dCompleteness(gt, est, opts.alignment != Alignment::None,
                                    opts.alignment == Alignment::Sim3 || opts.alignment == Alignment::PosYawScale, opts.max_diff);

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "src/core/alignment_support.h"
 #include "src/core/completeness.h"
 #include "src/core/metrics.h"
 #include "src/core/pose_auc.h"
@@ -48,9 +49,10 @@ struct EvalOptions {
   // COLMAP-style pose AUC (pose_auc): absolute, at these thresholds in metres, and relative over
   // all frame pairs, at these in degrees. Off by default.
   bool pose_auc = false;
-  // Scores that do not reward losing track (completeness: true): ETH3D's ATE with lost frames
-  // filled, and the share of all frames within coverage_thresholds_m (docs/metrics.md).
-  bool completeness = false;
+  // Scores that do not reward losing track (completeness, on by default: the headline beside the
+  // ATE): ETH3D's ATE with lost frames filled, and the share of all frames within
+  // coverage_thresholds_m (docs/metrics.md). Left out, with the reason, without stamps.
+  bool completeness = true;
   std::vector<double> coverage_thresholds_m = {0.01, 0.05, 0.1, 0.5};
   std::vector<double> auc_thresholds_m = defaultAbsThresholds();
   std::vector<double> auc_thresholds_deg = defaultRelThresholds();
@@ -92,6 +94,9 @@ struct EvalResult {
   // Robust alignment: the points within the threshold (all of them without it), and the APE of
   // those (the plain APE below keeps every pose).
   std::size_t align_inliers = 0, align_points = 0;
+  // How well the poses the alignment was fitted to determine it; a partial_reason marks the run
+  // `partial` (docs/metrics.md, "Partial runs"): numbers kept, never the best of a table.
+  AlignmentSupport support;
   double robust_threshold = 0;
   std::optional<Stats> ape_translation_inliers;
   double turn_about_axis_deg = 0;
@@ -132,7 +137,8 @@ struct EvalResult {
   std::vector<LengthErrors> relative_lengths;
   std::optional<PoseAuc> pose_auc;
   std::optional<Completeness> complete;
-  std::vector<double> coverage;  // per coverage threshold: share of the expected frames within it
+  std::vector<double> coverage;       // per coverage threshold: share of the expected frames within it
+  std::string completeness_left_out;  // why completeness was asked for and not computed
   // Plausibility (docs/metrics.md, "Diverged runs"): a result whose aligned trajectory is clearly
   // broken keeps its numbers but is marked. Only for aligned evaluations (sim3, se3).
   double extent_m = 0;          // diagonal of the matched ground truth's bounding box
@@ -151,6 +157,9 @@ constexpr double kDegenerateScale = 1e4;            // Sim(3) scale outside [1e-
 constexpr double kRotationWarningMinDeg = 1.0;
 constexpr double kRotationWarningRatio = 5.0;
 constexpr double kDivergedC2MShareOfScene = 0.10;  // C2M median above 10 % of the mesh's extent
+
+// The alignment's degrees of freedom (sim3 7, se3 6, posyaw 4, posyaw_scale 5, none 0).
+int alignmentDof(Alignment a);
 
 // Throws std::invalid_argument (empty trajectory, no overlap in time, too few matches, ...).
 EvalResult evaluate(const Trajectory& gt, const Trajectory& est, const EvalOptions& opts);

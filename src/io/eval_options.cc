@@ -155,8 +155,9 @@ std::vector<EvalOption> makeTable() {
   t.push_back(booleanOption("pose_auc", "pose-auc", &O::pose_auc, "also COLMAP's pose AUC, absolute and relative over all frame pairs"));
   t.push_back(listOption("pose_auc_thresholds_m", "pose-auc-thresholds-m", &O::auc_thresholds_m, "m", "the absolute pose AUC's thresholds"));
   t.push_back(listOption("pose_auc_thresholds_deg", "pose-auc-thresholds-deg", &O::auc_thresholds_deg, "deg", "the relative pose AUC's thresholds"));
-  t.push_back(booleanOption("completeness", "completeness", &O::completeness,
-                            "also ETH3D's ATE with lost frames filled, and the share of all frames within coverage_thresholds_m"));
+  t.push_back(booleanOption(
+      "completeness", "completeness", &O::completeness,
+      "ETH3D's ATE with lost frames filled, and the share of all frames within coverage_thresholds_m: the scores that count lost frames (on by default; left out, with the reason, without stamps)"));
   t.push_back(listOption("coverage_thresholds_m", "coverage-thresholds-m", &O::coverage_thresholds_m, "m",
                          "completeness: the share of all frames within each of these position errors (a lost frame is never within)"));
   {

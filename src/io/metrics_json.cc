@@ -1,5 +1,6 @@
 #include "src/io/metrics_json.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace bench {
@@ -46,6 +47,14 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
       j["time_offset"]["curve"] = curve;
     }
   }
+  if (o.alignment != Alignment::None) {
+    nlohmann::json sup = {{"poses", r.support.poses}, {"dof", r.support.dof}, {"partial", !r.support.partial_reason.empty()}};
+    if (r.support.rotation_sd_deg)
+      sup["rotation_sd_deg"] = std::isfinite(*r.support.rotation_sd_deg) ? nlohmann::json(*r.support.rotation_sd_deg) : nlohmann::json("infinite");
+    if (r.support.scale_dilution) sup["scale_dilution"] = *r.support.scale_dilution;
+    if (!r.support.partial_reason.empty()) sup["reason"] = r.support.partial_reason;
+    j["alignment"]["support"] = sup;
+  }
   if (o.robust.method != RobustMethod::None)
     j["alignment"]["robust"] = {{"method", toString(o.robust.method)},
                                 {"threshold_m", r.robust_threshold},
@@ -70,6 +79,7 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
     j["warnings"] = nlohmann::json::array();
     if (!r.rotation_warning.empty()) j["warnings"].push_back(r.rotation_warning);
     if (!r.offset_warning.empty()) j["warnings"].push_back(r.offset_warning);
+    if (!r.support.rotation_warning.empty()) j["warnings"].push_back(r.support.rotation_warning);
   }
   j["ape"] = {{"translation_m", statsToJson(r.ape_translation)}, {"rotation_deg", statsToJson(r.ape_rotation_deg)}};
   if (r.ape_translation_inliers) j["ape"]["translation_m_inliers"] = statsToJson(*r.ape_translation_inliers);
@@ -88,7 +98,11 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   if (r.rpe_rotation_deg) rpe["rotation_deg"] = statsToJson(*r.rpe_rotation_deg);
   j["rpe"] = rpe;
   if (o.alignment != Alignment::None)
-    j["plausibility"] = {{"extent_m", r.extent_m}, {"diverged", !r.diverged_reason.empty()}, {"reason", r.diverged_reason}};
+    j["plausibility"] = {{"extent_m", r.extent_m},
+                         {"diverged", !r.diverged_reason.empty()},
+                         {"reason", r.diverged_reason},
+                         {"partial", !r.support.partial_reason.empty()},
+                         {"partial_reason", r.support.partial_reason}};
   if (!r.relative_lengths.empty()) {
     nlohmann::json lens = nlohmann::json::array();
     for (const auto& l : r.relative_lengths) {
@@ -121,6 +135,7 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
                          {"coverage", r.coverage},
                          {"coverage_at", byThreshold(o.coverage_thresholds_m, r.coverage)}};
   }
+  if (!r.completeness_left_out.empty()) j["completeness"] = {{"left_out", r.completeness_left_out}};
   if (r.pose_auc) {
     const PoseAuc& a = *r.pose_auc;
     j["pose_auc"] = {{"frames", a.frames},
@@ -226,6 +241,7 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
     }
     out += " of all frames\n";
   }
+  if (!r.completeness_left_out.empty()) out += "  complete (ETH3D): left out: " + r.completeness_left_out + "\n";
   if (r.pose_auc) {
     const PoseAuc& a = *r.pose_auc;
     out += "  pose AUC (absolute, " + std::to_string(a.registered) + " of " + std::to_string(a.frames) + " frames):";
@@ -251,7 +267,9 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   out += b;
   if (!r.rotation_warning.empty()) out += "\nWARNING      " + r.rotation_warning + "\n";
   if (!r.offset_warning.empty()) out += "\nWARNING      " + r.offset_warning + "\n";
+  if (!r.support.rotation_warning.empty()) out += "\nWARNING      " + r.support.rotation_warning + "\n";
   if (!r.diverged_reason.empty()) out += "\nDIVERGED     " + r.diverged_reason + " (the figures above are of a broken result)\n";
+  if (!r.support.partial_reason.empty()) out += "\nPARTIAL      " + r.support.partial_reason + " (docs/metrics.md, \"Partial runs\")\n";
   if (r.kitti) {
     std::snprintf(b, sizeof b, "KITTI segments  %zu: translation %.4f %%, rotation %.6f deg/m\n", r.kitti->segments, r.kitti->translation * 100.0,
                   r.kitti->rotation * 180.0 / M_PI);

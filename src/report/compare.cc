@@ -16,6 +16,13 @@ namespace {
 
 bool ok(const nlohmann::json& r) { return r.value("ok", 0) > 0 && r.value("ok", 0) == r.value("runs", 0); }
 
+std::string repeats(const nlohmann::json& r) { return std::to_string(r.value("ok", 0)) + " of " + std::to_string(r.value("runs", 0)); }
+
+std::size_t marked(const nlohmann::json& r, const char* list) {
+  const nlohmann::json l = r.value(list, nlohmann::json::array());
+  return l.is_array() ? l.size() : 0;
+}
+
 }  // namespace
 
 nlohmann::json loadSummary(const std::string& path) {
@@ -62,9 +69,18 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
     if (ok(b) && !ok(*c)) {
       std::string err;
       for (const auto& f : c->at("failures")) err = f.value("error", "");
-      res.rows.push_back({d, p, "-", 0, 0, true, "now failing: " + err});
+      res.rows.push_back({d, p, "-", 0, 0, true,
+                          "now failing: " + repeats(*c) + " repeats succeed (baseline: " + repeats(b) + ")" + (err.empty() ? "" : ": " + err)});
       ++res.regressions;
       continue;
+    }
+    if (marked(*c, "partial") > marked(b, "partial")) {  // too little to align now: not a result the baseline's was
+      std::string why;
+      for (const auto& f : c->at("partial")) why = f.value("reason", "");
+      res.rows.push_back({d, p, "-", 0, 0, true,
+                          "now partial: " + std::to_string(marked(*c, "partial")) + " of " + std::to_string(c->value("runs", 0)) +
+                              " repeats (baseline: " + std::to_string(marked(b, "partial")) + "): " + why});
+      ++res.regressions;
     }
     // A figure neither side's bench knows (renamed, or from another version) is never skipped.
     for (const auto* side : {&b, c})
@@ -82,12 +98,26 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
       const std::string& key = g.key;
       if (!b.at("metrics").contains(key)) continue;
       if (!c->at("metrics").contains(key)) {  // a gated figure that vanished is not a pass
-        res.rows.push_back({d, p, key, b["metrics"][key]["mean"], 0, true, "no longer measured"});
+        res.rows.push_back({d, p, key, b["metrics"][key]["mean"], 0, true, "no longer measured", false});
         ++res.regressions;
         continue;
       }
       const double vb = b["metrics"][key]["mean"], vc = (*c)["metrics"][key]["mean"];
       const double worse = g.higher_is_better ? vb - vc : vc - vb;
+      if (g.gate == Gate::Completeness) {  // an absolute share: a lost view is a regression however good the rest
+        const bool regressed = worse > o.tol_registered + 1e-12;
+        std::string note;
+        if (regressed) {
+          const CellCompleteness fb = completenessOf(b), fc = completenessOf(*c);
+          char t[160];
+          std::snprintf(t, sizeof t, "registered share fell %.3f -> %.3f", vb, vc);
+          note = t;
+          if (fb.expected > 0 && fc.expected > 0) note += " (" + completenessText(fb) + " -> " + completenessText(fc) + " frames)";
+        }
+        res.rows.push_back({d, p, key, vb, vc, regressed, note});
+        if (regressed) ++res.regressions;
+        continue;
+      }
       const bool time = g.gate == Gate::Time;
       const double tol = time ? o.tol_time : o.tol_accuracy;
       const double floor = time ? o.abs_time : o.abs_accuracy;
@@ -105,12 +135,19 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
 std::string compareMarkdown(const CompareResult& r, const CompareOptions& o) {
   std::ostringstream s;
   char b[512];
-  std::snprintf(b, sizeof b, "# Regression gate\n\nTolerances: accuracy %.0f %%, time %.0f %%. %d regression(s).\n\n", o.tol_accuracy * 100,
-                o.tol_time * 100, r.regressions);
+  std::snprintf(b, sizeof b, "# Regression gate\n\nTolerances: accuracy %.0f %%, time %.0f %%, registered share %.2f. %d regression(s).\n\n",
+                o.tol_accuracy * 100, o.tol_time * 100, o.tol_registered, r.regressions);
   s << b << "| dataset | pipeline | metric | baseline | new | change | status |\n|---|---|---|---:|---:|---:|---|\n";
   for (const auto& row : r.rows) {
     if (row.metric == "-") {
       s << "| " << row.dataset << " | " << row.pipeline << " | | | | | " << (row.regressed ? "**REGRESSION**: " : "") << row.note << " |\n";
+      continue;
+    }
+    if (!row.note.empty() && row.measured) {  // a figure with its new value and what it means
+      const double change = row.baseline != 0 ? (row.current - row.baseline) / std::abs(row.baseline) * 100 : 0;
+      std::snprintf(b, sizeof b, "| %s | %s | %s | %.6g | %.6g | %+.1f %% | **REGRESSION**: %s |\n", row.dataset.c_str(), row.pipeline.c_str(),
+                    row.metric.c_str(), row.baseline, row.current, change, row.note.c_str());
+      s << b;
       continue;
     }
     if (!row.note.empty()) {  // a figure without a new value

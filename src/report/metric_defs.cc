@@ -5,7 +5,7 @@ namespace bench {
 const std::vector<MetricDef>& summaryMetrics() {
   const bool hi = true;
   static const std::vector<MetricDef> m = {
-      {"registered", "Registered fraction", "", "/eval/registered/fraction", 3, hi, Gate::Accuracy},
+      {"registered", "Registered fraction", "", "/eval/registered/fraction", 3, hi, Gate::Completeness},
       {"last_translation", "Last-pose translation error", "m", "/eval/last_pose/translation_m", 4, !hi, Gate::Accuracy},
       {"last_rotation", "Last-pose rotation error", "deg", "/eval/last_pose/rotation_deg", 3},
       {"last_yaw", "Last-pose yaw error", "deg", "/eval/last_pose/yaw_deg", 3},
@@ -26,7 +26,7 @@ const std::vector<MetricDef>& summaryMetrics() {
       {"ate_inliers", "ATE rmse of the robust alignment's inliers", "m", "/eval/ape/translation_m_inliers/rmse", 4, !hi},
       {"time_offset", "Estimated time offset", "s", "/eval/time_offset/offset_s", 4},
       {"rpe_lengths", "Relative error over the sub-trajectory lengths", "%", "/eval/relative_lengths_mean_percent", 3, !hi},
-      {"ate_complete", "ATE rmse, lost frames filled (ETH3D)", "m", "/eval/completeness/ate_rmse_m", 4, !hi},
+      {"ate_complete", "ATE rmse, lost frames filled (ETH3D)", "m", "/eval/completeness/ate_rmse_m", 4, !hi, Gate::Accuracy},
       {"coverage_0.05", "Share of all frames within 5 cm", "", "/eval/completeness/coverage_at/0.05", 3, hi},
       {"pose_auc_5cm", "Pose AUC at 5 cm (absolute)", "%", "/eval/pose_auc/absolute/auc_at/0.05", 2, hi},
       {"pose_auc_5deg", "Pose AUC at 5 deg (relative)", "%", "/eval/pose_auc/relative/auc_at/5", 2, hi},
@@ -51,11 +51,12 @@ const MetricDef* findMetric(const std::string& key) {
 
 const std::vector<std::string>& paperTableKeys() {
   static const std::vector<std::string> k = {"last_translation", "last_yaw", "last_pitch", "last_roll", "pairwise_translation", "pairwise_yaw",
-                                             "pairwise_pitch", "pairwise_roll", "wall_time", "ate_rmse", "rpe_translation", "rpe_rotation",
-                                             "registered", "c2m_within_0.1", "c2m_mean", "model_tracked", "losses", "corrections", "ms_per_frame",
+                                             "pairwise_pitch", "pairwise_roll", "wall_time", "ate_rmse",
+                                             // the score that counts lost frames, beside the ATE (docs/metrics.md, "Completeness")
+                                             "ate_complete", "rpe_translation", "rpe_rotation", "registered", "coverage_0.05", "c2m_within_0.1",
+                                             "c2m_mean", "model_tracked", "losses", "corrections", "ms_per_frame",
                                              // opt-in evaluation figures: a table only where a run has them
-                                             "ate_inliers", "time_offset", "rpe_lengths", "ate_complete", "coverage_0.05", "pose_auc_5cm",
-                                             "pose_auc_5deg"};
+                                             "ate_inliers", "time_offset", "rpe_lengths", "pose_auc_5cm", "pose_auc_5deg"};
   return k;
 }
 

@@ -7,7 +7,9 @@
 
 namespace bench {
 
-enum class Gate { None, Accuracy, Time };  // which tolerance of `bench compare` applies
+// Which tolerance of `bench compare` applies: relative for accuracy and time, absolute (a share
+// of the frames) for completeness.
+enum class Gate { None, Accuracy, Time, Completeness };
 
 struct MetricDef {
   std::string key, title, unit, pointer;  // pointer: JSON pointer into metrics.json

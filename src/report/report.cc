@@ -17,7 +17,7 @@ ReportFormat parseReportFormat(const std::string& s) {
 
 std::string renderReport(const nlohmann::json& summary, const ReportOptions& o) {
   if (!summary.contains("pipelines") || summary["pipelines"].empty()) throw Error("the results folder has no runs to report");
-  const ReportModel m = buildReport(summary, o.reference, o.seed, paperTableKeys(), o.break_fraction);
+  const ReportModel m = buildReport(summary, o.model);
   switch (o.format) {
     case ReportFormat::Markdown:
       return reportMarkdown(m);

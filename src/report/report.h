@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "src/report/report_model.h"
+
 namespace bench {
 
 enum class ReportFormat { Markdown, Csv, Latex, Json, Html };
@@ -14,9 +16,7 @@ ReportFormat parseReportFormat(const std::string& s);  // md | csv | latex | jso
 
 struct ReportOptions {
   ReportFormat format = ReportFormat::Markdown;
-  std::string reference;        // pipeline for the relative table (empty: the first one)
-  std::uint64_t seed = 1;       // bootstrap
-  double break_fraction = 0.8;  // robustness: registered below this is broken (report_model.h)
+  ModelOptions model;  // reference, bootstrap seed, break fraction, registered margin (report_model.h)
 };
 
 // Every format but HTML (which needs the run folders: html_report.h).

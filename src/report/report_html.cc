@@ -36,12 +36,15 @@ std::string number(double v) {
 std::string stateClass(const ReportCell& c) {
   if (c.state == CellState::Failed) return "failed";
   if (c.state != CellState::Value) return "na";
-  return std::string(c.diverged ? "diverged" : "") + (c.best ? " best" : "");
+  std::string cls = std::string(c.diverged ? "diverged" : c.partial ? "partial" : "") + (c.best ? " best" : "") + (c.ranked ? "" : " unranked");
+  return trim(cls);
 }
 
 void paperCell(std::ostream& o, const ReportCell& c, const MetricDef& m) {
   o << "<td class=\"" << stateClass(c) << "\"";
-  if (!c.reason.empty()) o << " title=\"" << esc(c.reason) << "\"";
+  std::string title = c.reason;
+  if (c.state == CellState::Value && !c.ranked) title = "not ranked: " + c.unranked + (title.empty() ? "" : "; " + title);
+  if (!title.empty()) o << " title=\"" << esc(title) << "\"";
   if (c.state == CellState::Value) o << " data-v=\"" << number(c.mean) << "\"";
   o << ">";
   if (c.state == CellState::Failed)
@@ -54,7 +57,11 @@ void paperCell(std::ostream& o, const ReportCell& c, const MetricDef& m) {
     const std::string v = esc(valueText(c, m, " ± "));
     o << (c.best ? "<strong>" + v + "</strong>" : v);
     if (c.n > 1) o << " <small class=\"ci\">[" << fixed(c.ci.lo, m.precision) << ", " << fixed(c.ci.hi, m.precision) << "]</small>";
+    const std::string note = completenessNote(c);
+    if (!note.empty()) o << " <small class=\"frames\">(" << esc(note) << ")</small>";
+    if (c.partial) o << " <span class=\"tag\">PARTIAL</span>";
     if (c.diverged) o << " <span class=\"tag\">DIVERGED</span>";
+    if (!c.ranked) o << " <span class=\"unranked-mark\" aria-label=\"not ranked\">&Dagger;</span>";
   }
   o << "</td>";
 }
@@ -65,16 +72,18 @@ const nlohmann::json* metricOf(const nlohmann::json& row, const char* key) {
 
 void overview(std::ostream& o, const nlohmann::json& s) {
   o << "<section id=\"overview\"><h2>Overview</h2>\n<table class=\"sortable\" id=\"overview-table\"><thead><tr><th>dataset</th><th>pipeline</th>"
-       "<th>ok/runs</th><th>ATE rmse (m)</th><th>registered</th><th>wall time (s)</th><th>status</th></tr></thead><tbody>\n";
+       "<th>ok/runs</th><th>ATE rmse (m)</th><th>ATE, lost frames filled (m)</th><th>registered</th><th>wall time (s)</th><th>status</th></tr>"
+       "</thead><tbody>\n";
   for (const auto& row : s["rows"]) {
     const int ok = row.value("ok", 0), runs = row.value("runs", 0);
     const std::string status = cellStatus(row);
     std::string why;
     for (const auto& f : row.value("failures", nlohmann::json::array())) why += (why.empty() ? "" : "; ") + f.value("error", std::string());
-    for (const auto& d : row.value("diverged", nlohmann::json::array())) why += (why.empty() ? "" : "; ") + d.value("reason", std::string());
+    for (const char* list : {"partial", "diverged"})
+      for (const auto& d : row.value(list, nlohmann::json::array())) why += (why.empty() ? "" : "; ") + d.value("reason", std::string());
     o << "<tr><td>" << esc(row.value("dataset", "")) << "</td><td>" << esc(row.value("pipeline", "")) << "</td><td data-v=\"" << ok << "\">" << ok
       << "/" << runs << "</td>";
-    for (const char* key : {"ate_rmse", "registered", "wall_time"}) {
+    for (const char* key : {"ate_rmse", "ate_complete", "registered", "wall_time"}) {
       const nlohmann::json* m = ok > 0 ? metricOf(row, key) : nullptr;
       if (!m) {
         if (ok == 0)
@@ -84,9 +93,15 @@ void overview(std::ostream& o, const nlohmann::json& s) {
         continue;
       }
       const MetricDef* def = findMetric(key);
-      o << "<td data-v=\"" << number((*m)["mean"].get<double>()) << "\">" << fixed((*m)["mean"].get<double>(), def->precision) << "</td>";
+      const CellCompleteness c = completenessOf(row);
+      const std::string frames =
+          std::string(key) == "registered" && c.expected > 0 ? " <small class=\"frames\">(" + esc(completenessText(c)) + ")</small>" : "";
+      o << "<td data-v=\"" << number((*m)["mean"].get<double>()) << "\">" << fixed((*m)["mean"].get<double>(), def->precision) << frames << "</td>";
     }
-    const std::string cls = status == "ok" ? "" : status.find("FAILED") != std::string::npos ? "failed" : "diverged";
+    const std::string cls = status == "ok"                                 ? ""
+                            : status.find("FAILED") != std::string::npos   ? "failed"
+                            : status.find("DIVERGED") != std::string::npos ? "diverged"
+                                                                           : "partial";
     o << "<td class=\"" << cls << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">" << status << "</td></tr>\n";
   }
   o << "</tbody></table></section>\n";
@@ -94,7 +109,10 @@ void overview(std::ostream& o, const nlohmann::json& s) {
 
 void paperTables(std::ostream& o, const ReportModel& r) {
   o << "<section id=\"tables\"><h2>Tables</h2>\n<p class=\"note\">Mean &plusmn; sample std over the successful repeats, bootstrap 95&nbsp;% CI "
-       "in brackets, the best of each row in bold (diverged cells excluded). Hover a FAILED or DIVERGED cell for the reason; click a "
+       "in brackets, then the frames registered of those asked for (and the repeats that succeeded, when some failed). The best of each "
+       "row in bold, among the ranked cells: every repeat succeeded, none partial or diverged, registered within "
+    << fixed(r.registered_margin, 2)
+    << " of the row's best share (&Dagger;: not ranked). Hover a FAILED, PARTIAL, DIVERGED or &Dagger; cell for the reason; click a "
        "column heading to sort.</p>\n";
   for (const ReportTable& t : r.tables) {
     o << "<h3 id=\"t-" << esc(t.metric->key) << "\">" << esc(t.metric->heading()) << (t.metric->higher_is_better ? " &uarr;" : " &darr;")
@@ -114,7 +132,11 @@ void paperTables(std::ostream& o, const ReportModel& r) {
     for (std::size_t i = 0; i < t.datasets.size(); ++i) {
       o << "<tr><td>" << esc(t.datasets[i]) << "</td>";
       for (const RelativeCell& c : t.cells[i]) {
-        if (c.value)
+        if (c.value && !c.comparable)
+          o << "<td class=\"unranked\" data-v=\"" << number(*c.value)
+            << "\" title=\"not comparable (left out of the mean and the Wilcoxon test): " << esc(c.reason) << "\">" << fixed(*c.value, 4)
+            << " <span class=\"unranked-mark\">&Dagger;</span></td>";
+        else if (c.value)
           o << "<td data-v=\"" << number(*c.value) << "\">" << fixed(*c.value, 4) << "</td>";
         else if (c.failed)
           o << "<td class=\"failed\" title=\"" << esc(c.reason) << "\">FAILED</td>";
@@ -127,6 +149,11 @@ void paperTables(std::ostream& o, const ReportModel& r) {
     for (const auto& m : t.means) o << "<td>" << (m ? fixed(*m, 4) : "n/a") << "</td>";
     o << "</tr></tfoot></table>\n";
     if (t.wilcoxon) o << "<p class=\"note\">" << esc(wilcoxonLine(t)) << "</p>\n";
+    if (!t.wilcoxon_left_out.empty()) {
+      std::string left;
+      for (const auto& l : t.wilcoxon_left_out) left += (left.empty() ? "" : "; ") + l;
+      o << "<p class=\"note\">Left out of the mean and the test: " << esc(left) << "</p>\n";
+    }
   }
   o << "</section>\n";
 }
@@ -270,21 +297,23 @@ void runsTable(std::ostream& o, const nlohmann::json& runs) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const nlohmann::json& r = runs[i];
     const std::string status = r.value("status", "unknown");
-    const bool diverged = r.contains("diverged");
+    const bool diverged = r.contains("diverged"), partial = r.contains("partial");
     std::string ate = "n/a", wall = "n/a";
     for (const auto& f : r.value("figures", nlohmann::json::array())) {  // [key, heading, text]
       if (f[0] == "ate_rmse") ate = f[2];
       if (f[0] == "wall_time") wall = f[2];
     }
-    const std::string why = diverged ? r["diverged"].get<std::string>() : r.value("error", std::string());
+    const std::string why = diverged ? r["diverged"].get<std::string>() : partial ? r["partial"].get<std::string>() : r.value("error", std::string());
     o << "<tr class=\"run\" data-run=\"" << i << "\" tabindex=\"0\"><td>" << esc(r.value("dataset", "")) << "</td><td>"
       << esc(r.value("pipeline", "")) << "</td><td data-v=\"" << r.value("repeat", -1) << "\">" << r.value("repeat", -1) << "</td><td class=\""
       << (status != "ok" ? "failed"
           : diverged     ? "diverged"
+          : partial      ? "partial"
                          : "")
       << "\"" << (why.empty() ? "" : " title=\"" + esc(why) + "\"") << ">"
       << esc(status != "ok" ? status
              : diverged     ? "diverged"
+             : partial      ? "partial"
                             : "ok")
       << "</td>";
     for (const std::string& v : {ate, wall}) o << (v == "n/a" ? "<td class=\"na\">n/a" : "<td data-v=\"" + v + "\">" + v) << "</td>";
@@ -351,8 +380,7 @@ std::string reportHtml(const ReportModel& r, const nlohmann::json& s, const Html
   return o.str();
 }
 
-std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const std::string& reference,
-                         std::uint64_t seed, double break_fraction) {
+std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const ModelOptions& o) {
   namespace fs = std::filesystem;
   HtmlPage page;
   page.link_prefix = link_prefix;
@@ -364,7 +392,7 @@ std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summa
   if (!page.manifest.is_object()) page.manifest = nlohmann::json::object();  // a damaged manifest: the summary says so
   page.title = "bench: " + page.manifest.value("name", fs::path(run_dir).filename().string());
   if (fs::is_directory(fs::path(run_dir) / "runs")) page.runs = collectRunDetails(run_dir, page.manifest);
-  return reportHtml(buildReport(summary, reference, seed, paperTableKeys(), break_fraction), summary, page);
+  return reportHtml(buildReport(summary, o), summary, page);
 }
 
 void writeHtmlReport(const std::string& run_dir, const nlohmann::json& summary) {

@@ -21,8 +21,7 @@ struct HtmlPage {
 std::string reportHtml(const ReportModel& m, const nlohmann::json& summary, const HtmlPage& page);
 
 // The page of a results folder: its summary, manifest and run folders. `link_prefix` as above.
-std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const std::string& reference = "",
-                         std::uint64_t seed = 1, double break_fraction = kDefaultBreakFraction);
+std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const ModelOptions& o = {});
 // Writes RUN_DIR/index.html (atomically) from its summary.
 void writeHtmlReport(const std::string& run_dir, const nlohmann::json& summary);
 

@@ -28,6 +28,10 @@ th[aria-sort=descending]::after{content:" \25BC"!important;color:var(--fg)!impor
 td.best strong{color:var(--good)}
 td.failed{color:var(--bad);font-weight:600;cursor:help}
 td.diverged{background:#fff4dc;cursor:help}
+td.partial{background:#eef2ff;cursor:help}
+td.unranked{cursor:help}
+.unranked-mark{color:#666;font-size:.85em}
+small.frames{color:#555}
 td.na{color:var(--muted)}
 .tag{font-size:.75em;font-weight:700;color:var(--warn);border:1px solid var(--warn);border-radius:3px;padding:0 .25em}
 small.ci{color:var(--muted)}
@@ -209,9 +213,10 @@ const char* reportScript() {
     if (row) row.classList.add('selected');
     box.textContent = '';
     box.hidden = false;
-    add(box, 'h3', r.dataset + ' / ' + r.pipeline + ' / repeat ' + r.repeat + ' \u2014 ' + r.status + (r.diverged ? ' (diverged)' : ''));
+    add(box, 'h3', r.dataset + ' / ' + r.pipeline + ' / repeat ' + r.repeat + ' \u2014 ' + r.status + (r.diverged ? ' (diverged)' : '') + (r.partial ? ' (partial)' : ''));
     if (r.error) add(box, 'p', r.error, 'failed');
     if (r.diverged) add(box, 'p', 'Diverged: ' + r.diverged, 'diverged');
+    if (r.partial) add(box, 'p', 'Partial: ' + r.partial, 'partial');
     if (r.plot_error) add(box, 'p', 'No plots: ' + r.plot_error, 'note');
     var plots = add(box, 'div', undefined, 'plots');
     if (r.top) {

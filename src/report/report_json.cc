@@ -15,8 +15,16 @@ std::string reportJson(const ReportModel& r) {
         const ReportCell& c = t.cells[i][k];
         if (c.state == CellState::Failed) row["cells"][r.pipelines[k]] = "failed";
         if (c.state != CellState::Value) continue;
-        nlohmann::json v = {{"mean", c.mean}, {"std", c.std}, {"n", c.n}, {"ci95", {c.ci.lo, c.ci.hi}}, {"best", c.best}};
+        nlohmann::json v = {{"mean", c.mean}, {"std", c.std},   {"n", c.n},           {"ci95", {c.ci.lo, c.ci.hi}},         {"best", c.best},
+                            {"ok", c.ok},     {"runs", c.runs}, {"ranked", c.ranked}, {"completeness", completenessNote(c)}};
+        if (c.completeness.hasShare()) v["registered"] = c.completeness.share;
+        if (c.completeness.expected > 0)
+          v["frames"] = {{"registered_min", c.completeness.registered_min},
+                         {"registered_max", c.completeness.registered_max},
+                         {"expected", c.completeness.expected}};
+        if (!c.ranked) v["not_ranked"] = c.unranked;
         if (c.diverged) v["diverged"] = c.reason;
+        if (c.partial) v["partial"] = c.reason;
         row["cells"][r.pipelines[k]] = v;
       }
       table["rows"].push_back(row);
@@ -29,6 +37,8 @@ std::string reportJson(const ReportModel& r) {
       nlohmann::json row = {{"dataset", t.datasets[i]}};
       for (std::size_t k = 0; k < relativeKeys().size(); ++k)
         if (t.cells[i][k].value) row[relativeKeys()[k]] = *t.cells[i][k].value;
+      row["comparable"] = t.cells[i].empty() || t.cells[i][0].comparable;
+      if (!row["comparable"].get<bool>()) row["not_comparable"] = t.cells[i][0].reason;
       jr["rows"].push_back(row);
     }
     if (t.wilcoxon) {
@@ -36,6 +46,7 @@ std::string reportJson(const ReportModel& r) {
       jr["wilcoxon_ate"] = {{"pairs", t.wilcoxon_pairs}, {"n", w.n},           {"w_plus", w.w_plus}, {"w_minus", w.w_minus},
                             {"p_value", w.p_value},      {"effect", w.effect}, {"exact", w.exact}};
     }
+    jr["wilcoxon_left_out"] = t.wilcoxon_left_out;
     j["relative"].push_back(jr);
   }
   j["sweeps"] = nlohmann::json::array();
@@ -51,7 +62,15 @@ std::string reportJson(const ReportModel& r) {
         const ReportCell& x = v.cells[i][k];
         if (x.state == CellState::Failed) c["cells"][v.datasets[i]] = "failed";
         if (x.state == CellState::Value)
-          c["cells"][v.datasets[i]] = {{"mean", x.mean}, {"std", x.std}, {"n", x.n}, {"ci95", {x.ci.lo, x.ci.hi}}, {"sound", v.sound[i][k] != 0}};
+          c["cells"][v.datasets[i]] = {{"mean", x.mean},
+                                       {"std", x.std},
+                                       {"n", x.n},
+                                       {"ci95", {x.ci.lo, x.ci.hi}},
+                                       {"sound", v.sound[i][k] != 0},
+                                       {"ok", x.ok},
+                                       {"runs", x.runs},
+                                       {"completeness", completenessNote(x)},
+                                       {"not_ranked", x.ranked ? std::string() : x.unranked}};
       }
       sv["combinations"].push_back(c);
     }
@@ -63,7 +82,15 @@ std::string reportJson(const ReportModel& r) {
   auto cellJson = [](const ReportCell& x) -> nlohmann::json {
     if (x.state == CellState::Failed) return "failed";
     if (x.state != CellState::Value) return nullptr;
-    return {{"mean", x.mean}, {"std", x.std}, {"n", x.n}, {"ci95", {x.ci.lo, x.ci.hi}}, {"ok", x.ok}, {"runs", x.runs}, {"diverged", x.diverged}};
+    return {{"mean", x.mean},
+            {"std", x.std},
+            {"n", x.n},
+            {"ci95", {x.ci.lo, x.ci.hi}},
+            {"ok", x.ok},
+            {"runs", x.runs},
+            {"diverged", x.diverged},
+            {"partial", x.partial},
+            {"completeness", completenessNote(x)}};
   };
   for (const RobustnessView& v : r.robustness) {
     nlohmann::json rv = {{"base", v.base}, {"break_fraction", r.break_fraction}, {"pipelines", v.pipelines}, {"axes", nlohmann::json::array()}};
@@ -85,8 +112,14 @@ std::string reportJson(const ReportModel& r) {
   }
   nlohmann::json notes = nlohmann::json::array();
   for (const CellNote& n : r.notes)
-    notes.push_back({{"dataset", n.dataset}, {"pipeline", n.pipeline}, {"failed", n.failed}, {"diverged", n.diverged}, {"warnings", n.warnings}});
+    notes.push_back({{"dataset", n.dataset},
+                     {"pipeline", n.pipeline},
+                     {"failed", n.failed},
+                     {"diverged", n.diverged},
+                     {"partial", n.partial},
+                     {"warnings", n.warnings}});
   j["notes"] = notes;
+  j["registered_margin"] = r.registered_margin;
   return j.dump(2) + "\n";
 }
 

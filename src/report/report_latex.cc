@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <sstream>
 
 #include "src/report/report_writers.h"
@@ -23,7 +24,9 @@ std::string esc(const std::string& x) {
   return r;
 }
 
-std::string relativeText(const RelativeCell& c) { return c.value ? fixed(*c.value, 4) : (c.failed ? "FAILED" : "n/a"); }
+std::string relativeText(const RelativeCell& c) {
+  return c.value ? fixed(*c.value, 4) + (c.comparable ? "" : "$^\\ddagger$") : (c.failed ? "FAILED" : "n/a");
+}
 
 }  // namespace
 
@@ -36,7 +39,7 @@ std::string reportLatex(const ReportModel& r) {
         << std::string(r.pipelines.size(), 'r') << "}\n\\toprule\nDataset";
     for (const auto& p : r.pipelines) out << " & " << esc(p);
     out << " \\\\\n\\midrule\n";
-    bool diverged = false;
+    bool diverged = false, partial = false, unranked = false;
     for (std::size_t i = 0; i < t.datasets.size(); ++i) {
       out << esc(t.datasets[i]);
       for (const ReportCell& c : t.cells[i]) {
@@ -44,15 +47,26 @@ std::string reportLatex(const ReportModel& r) {
         if (c.state == CellState::Value) {
           text = valueText(c, *t.metric, " $\\pm$ ");
           if (c.best) text = "\\textbf{" + text + "}";
+          const std::string note = completenessNote(c);
+          if (!note.empty()) text += " {\\scriptsize (" + esc(note) + ")}";
+          if (c.partial) text += "$^\\S$";
           if (c.diverged) text += "$^\\dagger$";
+          if (!c.ranked) text += "$^\\ddagger$";
           diverged = diverged || c.diverged;
+          partial = partial || c.partial;
+          unranked = unranked || !c.ranked;
         }
         out << " & " << text;
       }
       out << " \\\\\n";
     }
-    out << "\\bottomrule\n\\end{tabular}\n";
+    out << "\\bottomrule\n\\end{tabular}\n\\par\\footnotesize In brackets: frames registered of those asked for (and the repeats "
+           "that succeeded, when some failed).\n";
+    if (partial) out << "\\par\\footnotesize $^\\S$ partial: too little to align, numbers kept (rule in docs/metrics.md)\n";
     if (diverged) out << "\\par\\footnotesize $^\\dagger$ diverged: numbers kept, the run is clearly broken (rule in docs/metrics.md)\n";
+    if (unranked)
+      out << "\\par\\footnotesize $^\\ddagger$ not ranked: a repeat failed, was partial or diverged, or it registered more than "
+          << fixed(r.registered_margin, 2) << " below the row's best share\n";
     out << "\\end{table}\n";
   }
   for (const RelativeTable& t : r.relative) {
@@ -65,7 +79,11 @@ std::string reportLatex(const ReportModel& r) {
     }
     out << "\\midrule\nMean";
     for (const auto& m : t.means) out << " & " << (m ? fixed(*m, 4) : "n/a");
-    out << " \\\\\n\\bottomrule\n\\end{tabular}\n\\end{table}\n";
+    out << " \\\\\n\\bottomrule\n\\end{tabular}\n";
+    if (std::any_of(t.cells.begin(), t.cells.end(), [](const auto& row) { return !row.empty() && row[0].value && !row[0].comparable; }))
+      out << "\\par\\footnotesize $^\\ddagger$ not comparable (a repeat failed, partial, diverged, or registered shares more than "
+          << fixed(r.registered_margin, 2) << " apart): left out of the mean and the Wilcoxon test\n";
+    out << "\\end{table}\n";
     if (t.wilcoxon) out << "\n% " << wilcoxonLine(t) << "\n";
   }
   return out.str();

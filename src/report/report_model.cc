@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -9,6 +10,7 @@
 #include "datasets/perturbation.h"
 #include "src/report/summary.h"
 #include "src/util/error.h"
+#include "src/util/text.h"
 
 namespace bench {
 namespace {
@@ -31,9 +33,11 @@ ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::stri
   if (!row) return c;  // NotRun
   c.ok = row->value("ok", 0);
   c.runs = row->value("runs", 0);
+  c.completeness = completenessOf(*row);
   const nlohmann::json none = nlohmann::json::array();
   const nlohmann::json& failures = row->contains("failures") ? (*row)["failures"] : none;
   const nlohmann::json& diverged = row->contains("diverged") && (*row)["diverged"].is_array() ? (*row)["diverged"] : none;
+  const nlohmann::json& partial = row->contains("partial") && (*row)["partial"].is_array() ? (*row)["partial"] : none;
   if (c.ok == 0) {
     c.state = CellState::Failed;
     c.reason = joinedReasons(failures, "error");
@@ -53,9 +57,61 @@ ReportCell cellOf(const nlohmann::json& s, const std::string& d, const std::stri
   else
     c.ci = {c.mean, c.mean};
   c.diverged = !diverged.empty();
+  c.partial = !partial.empty();
   if (c.diverged) c.reason = "diverged " + joinedReasons(diverged, "reason");
+  if (c.partial) c.reason += (c.reason.empty() ? "" : "; ") + std::string("partial ") + joinedReasons(partial, "reason");
   if (!failures.empty()) c.reason += (c.reason.empty() ? "" : "; ") + std::string("failed ") + joinedReasons(failures, "error");
   return c;
+}
+
+std::string shareText(const CellCompleteness& c) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3f", c.share);
+  return c.expected > 0 ? completenessText(CellCompleteness{c.ok, c.ok, c.expected, c.registered_min, c.registered_max, c.share}) + " (" + b + ")"
+                        : std::string(b);
+}
+
+// Why a cell with figures may not be the best of anything ("" when it may): a failed, partial
+// or diverged repeat, or a registered share more than `margin` below `best_share`.
+std::string unrankedWhy(const ReportCell& c, double best_share, double margin) {
+  if (c.ok < c.runs) return std::to_string(c.runs - c.ok) + " of " + std::to_string(c.runs) + " repeats failed";
+  if (c.partial) return "partial (too little to align)";
+  if (c.diverged) return "diverged";
+  if (c.completeness.hasShare() && best_share >= 0 && c.completeness.share < best_share - margin - 1e-12) {
+    char b[160];
+    std::snprintf(b, sizeof b, " against the best %.3f (margin %.2f)", best_share, margin);
+    return "registered " + shareText(c.completeness) + b;
+  }
+  return "";
+}
+
+// Ranks the cells of one row (a dataset across pipelines, or across a sweep's combinations):
+// which may be its best, and why the others may not.
+void rankRow(std::vector<ReportCell>& row, double margin) {
+  double best_share = -1;
+  for (const ReportCell& c : row)
+    if (c.ok > 0 && c.completeness.hasShare()) best_share = std::max(best_share, c.completeness.share);
+  for (ReportCell& c : row) {
+    if (c.state != CellState::Value && c.state != CellState::NotMeasured) continue;
+    c.unranked = unrankedWhy(c, best_share, margin);
+    c.ranked = c.unranked.empty();
+  }
+}
+
+// Why two cells' figures may not be compared in a relative table or a paired test ("" when they
+// may): either side failed a repeat, was partial or diverged, or their registered shares differ
+// by more than `margin`.
+std::string incomparableWhy(const ReportCell& a, const std::string& pa, const ReportCell& b, const std::string& pb, double margin) {
+  for (const auto& [c, name] : {std::pair<const ReportCell*, const std::string*>{&a, &pa}, {&b, &pb}}) {
+    const std::string why = unrankedWhy(*c, -1, margin);
+    if (!why.empty()) return *name + ": " + why;
+  }
+  if (a.completeness.hasShare() && b.completeness.hasShare() && std::abs(a.completeness.share - b.completeness.share) > margin + 1e-12) {
+    char b2[64];
+    std::snprintf(b2, sizeof b2, " (margin %.2f)", margin);
+    return pa + " registered " + shareText(a.completeness) + ", " + pb + " " + shareText(b.completeness) + b2;
+  }
+  return "";
 }
 
 // How far a level is from doing nothing: factors (identity 1) by their log, others by distance.
@@ -129,6 +185,8 @@ std::vector<RobustnessView> robustnessViews(const nlohmann::json& s, const std::
             why = a.ok == 0 ? "failed" : std::to_string(a.runs - a.ok) + " of " + std::to_string(a.runs) + " repeats failed";
           } else if (a.diverged) {
             why = "diverged";
+          } else if (a.partial) {
+            why = "partial";
           } else if (r.state == CellState::Value && r.mean < break_fraction) {
             std::snprintf(b, sizeof b, "registered %.3g < %.3g", r.mean, break_fraction);
             why = b;
@@ -156,10 +214,13 @@ const std::vector<std::string>& relativeKeys() {
   return k;
 }
 
-ReportModel buildReport(const nlohmann::json& s, const std::string& reference, std::uint64_t seed, const std::vector<std::string>& keys,
-                        double break_fraction) {
+ReportModel buildReport(const nlohmann::json& s, const ModelOptions& o) {
+  const std::uint64_t seed = o.seed;
+  const double break_fraction = o.break_fraction, margin = o.registered_margin;
+  const std::string& reference = o.reference;
   ReportModel r;
   r.break_fraction = break_fraction;
+  r.registered_margin = margin;
   r.run_dir = s.value("run_dir", std::string());
   r.datasets = s.at("datasets").get<std::vector<std::string>>();
   r.pipelines = s.at("pipelines").get<std::vector<std::string>>();
@@ -169,25 +230,29 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
     throw Error("--reference: no pipeline '" + ref + "' in the results");
 
   for (const auto& row : s.at("rows")) {
-    CellNote n{row.value("dataset", ""), row.value("pipeline", ""), "", "", ""};
+    CellNote n{row.value("dataset", ""), row.value("pipeline", ""), "", "", "", ""};
     if (row.contains("failures")) n.failed = joinedReasons(row["failures"], "error");
     if (row.contains("diverged") && row["diverged"].is_array()) n.diverged = joinedReasons(row["diverged"], "reason");
+    if (row.contains("partial") && row["partial"].is_array()) n.partial = joinedReasons(row["partial"], "reason");
     if (row.contains("warnings") && row["warnings"].is_array()) n.warnings = joinedReasons(row["warnings"], "warning");
-    if (!n.failed.empty() || !n.diverged.empty() || !n.warnings.empty()) r.notes.push_back(n);
+    if (!n.failed.empty() || !n.diverged.empty() || !n.partial.empty() || !n.warnings.empty()) r.notes.push_back(n);
   }
-  for (const std::string& key : keys) {
+  for (const std::string& key : o.keys) {
     ReportTable t;
     t.metric = findMetric(key);
     if (!t.metric) continue;
     bool any = false;
     for (const auto& d : r.datasets) {
       std::vector<ReportCell> row;
-      int best = -1;
       for (std::size_t k = 0; k < r.pipelines.size(); ++k) {
         row.push_back(cellOf(s, d, r.pipelines[k], key, seed));
-        const ReportCell& c = row.back();
-        any = any || c.state == CellState::Value;
-        if (c.state != CellState::Value || c.diverged) continue;
+        any = any || row.back().state == CellState::Value;
+      }
+      rankRow(row, margin);
+      int best = -1;
+      for (std::size_t k = 0; k < row.size(); ++k) {
+        const ReportCell& c = row[k];
+        if (c.state != CellState::Value || !c.ranked) continue;
         const double bm = best < 0 ? 0 : row[static_cast<std::size_t>(best)].mean;
         if (best < 0 || (t.metric->higher_is_better ? c.mean > bm : c.mean < bm)) best = static_cast<int>(k);
       }
@@ -224,12 +289,17 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
       std::vector<ReportCell> row;
       std::vector<char> sound;
       int best = -1;
+      for (std::size_t k = 0; k < v.pipelines.size(); ++k) row.push_back(cellOf(s, d, v.pipelines[k], "ate_rmse", seed));
+      rankRow(row, margin);  // among the combinations: every repeat, and registered near the best of them
       for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
-        row.push_back(cellOf(s, d, v.pipelines[k], "ate_rmse", seed));
-        const ReportCell& c = row.back();
+        ReportCell& c = row[k];
         // The best setting is one that tracked: a low ATE over a fifth of the frames is not better.
         const ReportCell reg = cellOf(s, d, v.pipelines[k], "registered");
-        sound.push_back(c.state == CellState::Value && !c.diverged && !(reg.state == CellState::Value && reg.mean < break_fraction));
+        if (c.ranked && reg.state == CellState::Value && reg.mean < break_fraction) {
+          c.ranked = false;
+          c.unranked = "registered " + shareText(c.completeness) + " below " + fixed(break_fraction, 2);
+        }
+        sound.push_back(c.state == CellState::Value && c.ranked);
         if (!sound.back()) continue;
         if (best < 0 ||
             (ate->higher_is_better ? c.mean > row[static_cast<std::size_t>(best)].mean : c.mean < row[static_cast<std::size_t>(best)].mean))
@@ -260,8 +330,12 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
         RelativeCell rc;
         if (a.state == CellState::Value && b.state == CellState::Value && b.mean != 0) {
           rc.value = (a.mean - b.mean) / b.mean;
-          sums[k] += *rc.value;
-          ++counts[k];
+          rc.reason = incomparableWhy(a, p, b, ref, margin);
+          rc.comparable = rc.reason.empty();
+          if (rc.comparable) {
+            sums[k] += *rc.value;
+            ++counts[k];
+          }
         } else {
           rc.failed = a.state == CellState::Failed || b.state == CellState::Failed;
           if (a.state == CellState::Failed) rc.reason = p + " failed " + a.reason;
@@ -276,10 +350,14 @@ ReportModel buildReport(const nlohmann::json& s, const std::string& reference, s
     std::vector<double> x, y;
     for (const auto& d : r.datasets) {
       const ReportCell a = cellOf(s, d, p, "ate_rmse"), b = cellOf(s, d, ref, "ate_rmse");
-      if (a.state == CellState::Value && b.state == CellState::Value) {
-        x.push_back(a.mean);
-        y.push_back(b.mean);
+      if (a.state != CellState::Value || b.state != CellState::Value) continue;
+      const std::string why = incomparableWhy(a, p, b, ref, margin);
+      if (!why.empty()) {
+        rt.wilcoxon_left_out.push_back(d + ": " + why);
+        continue;
       }
+      x.push_back(a.mean);
+      y.push_back(b.mean);
     }
     rt.wilcoxon_pairs = x.size();
     if (!x.empty()) rt.wilcoxon = wilcoxonSignedRank(x, y);

@@ -11,6 +11,7 @@
 
 #include "src/report/metric_defs.h"
 #include "src/report/statistics.h"
+#include "src/report/summary.h"
 
 namespace bench {
 
@@ -19,12 +20,18 @@ enum class CellState { Value, Failed, NotMeasured, NotRun };
 struct ReportCell {
   CellState state = CellState::NotRun;
   double mean = 0, std = 0;
-  int n = 0;
+  int n = 0;  // the successful repeats the statistics are over
   Interval ci;
-  bool best = false;      // best of its row (among cells that did not diverge)
-  bool diverged = false;  // some repeat was flagged (docs/metrics.md); the numbers are kept
-  int ok = 0, runs = 0;   // successful and planned repeats
-  std::string reason;     // why it failed, or which rule flagged it as diverged
+  bool best = false;              // best of its row, among the ranked cells
+  bool diverged = false;          // some repeat was flagged (docs/metrics.md); the numbers are kept
+  bool partial = false;           // some repeat had too little to align (docs/metrics.md, "Partial runs"); numbers kept
+  int ok = 0, runs = 0;           // successful and planned repeats
+  CellCompleteness completeness;  // what it reconstructed: shown next to every error
+  // May be the best of its row: every repeat succeeded, none diverged or partial, and it
+  // registered within the margin of the row's best share; else `unranked` says why.
+  bool ranked = false;
+  std::string unranked;
+  std::string reason;  // why it failed, or which rule flagged it as diverged or partial
 };
 
 struct ReportTable {
@@ -38,20 +45,25 @@ struct ReportTable {
 struct RelativeCell {
   std::optional<double> value;
   bool failed = false;  // no value because a side failed (else: not measured)
-  std::string reason;   // which side failed and why
+  // Both sides succeeded in every repeat, neither diverged or was partial, and they registered
+  // within the margin of each other's share: else the value is kept but left out of the mean and
+  // the Wilcoxon test, and `reason` says why.
+  bool comparable = true;
+  std::string reason;  // which side failed and why, or why the two are not comparable
 };
 struct RelativeTable {
   std::string pipeline, reference;
   std::vector<std::string> datasets;
   std::vector<std::vector<RelativeCell>> cells;  // [dataset][k] for relativeKeys()
   std::vector<std::optional<double>> means;      // [k]
-  std::size_t wilcoxon_pairs = 0;
+  std::size_t wilcoxon_pairs = 0;                // datasets where the two are comparable (RelativeCell::comparable)
+  std::vector<std::string> wilcoxon_left_out;    // "dataset: why" for the datasets left out of the test
   std::optional<WilcoxonResult> wilcoxon;
 };
 
 // A cell with failed, diverged or warned-of repeats: the reasons, per repeat ("#K: reason; ...").
 struct CellNote {
-  std::string dataset, pipeline, failed, diverged, warnings;
+  std::string dataset, pipeline, failed, diverged, partial, warnings;
 };
 
 // A parameter sweep (src/config/sweep.h): one entry's combinations side by side per dataset on
@@ -95,17 +107,28 @@ struct ReportModel {
   std::vector<SweepView> sweeps;           // in the order of their first combination
   std::vector<RobustnessView> robustness;  // in the order of their first dataset
   double break_fraction = 0;
+  double registered_margin = 0;
   std::vector<std::string> problems;
 };
 
 // The metric keys of the relative table's columns: time, last pose, pairwise.
 const std::vector<std::string>& relativeKeys();
 
-// `reference`: the pipeline of the relative tables (empty: the first); `keys`: the metric tables,
-// in order. Throws Error on an unknown reference.
-// `break_fraction`: the registered fraction below which a pipeline counts as broken (robustness).
+// The registered fraction below which a pipeline counts as broken (robustness).
 constexpr double kDefaultBreakFraction = 0.8;
-ReportModel buildReport(const nlohmann::json& summary, const std::string& reference, std::uint64_t seed,
-                        const std::vector<std::string>& keys = paperTableKeys(), double break_fraction = kDefaultBreakFraction);
+// How far below the best registered share of its row (a dataset) a cell may be and still be
+// ranked (bold, sweeps' best, relative tables' means, Wilcoxon pairs): 0.05, one view in twenty.
+constexpr double kDefaultRegisteredMargin = 0.05;
+
+struct ModelOptions {
+  std::string reference;                             // the pipeline of the relative tables (empty: the first)
+  std::uint64_t seed = 1;                            // bootstrap
+  std::vector<std::string> keys = paperTableKeys();  // the metric tables, in order
+  double break_fraction = kDefaultBreakFraction;
+  double registered_margin = kDefaultRegisteredMargin;
+};
+
+// Throws Error on an unknown reference.
+ReportModel buildReport(const nlohmann::json& summary, const ModelOptions& o = {});
 
 }  // namespace bench

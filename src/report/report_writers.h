@@ -2,6 +2,7 @@
 // One small writer per format of the report model (report_model.h). Each only lays out what the
 // model says: values, spreads, CIs, the best of a row, failures and divergence.
 #include <string>
+#include <vector>
 
 #include "src/report/report_model.h"
 
@@ -16,6 +17,13 @@ std::string reportJson(const ReportModel& m);
 
 // The text of a value cell: "mean" or "mean ± std" (`pm` between them) with the metric's decimals.
 std::string valueText(const ReportCell& c, const MetricDef& m, const std::string& pm);
+// What the cell reconstructed, as every table shows it beside the figure: "13/16",
+// "13/16; 2 of 3 repeats" ("" when nothing succeeded). The same text in every format.
+std::string completenessNote(const ReportCell& c);
+// The marks of a value cell's repeats, in the words of the tables: " (PARTIAL)", " (DIVERGED)".
+std::string repeatMarks(const ReportCell& c);
+// The cells of a table that may not be its best, one line each: "dataset / pipeline: why".
+std::vector<std::string> unrankedLines(const ReportModel& m, const ReportTable& t);
 // The Wilcoxon line of a relative table ("" when there were no pairs).
 std::string wilcoxonLine(const RelativeTable& t);
 // Where pipeline k breaks on a robustness curve: "blur=3 (registered 0.42 < 0.8)", or

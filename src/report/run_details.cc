@@ -106,6 +106,7 @@ nlohmann::json detailOf(const std::string& run_dir, const std::string& rel, cons
   d["status"] = m.value("status", "unknown");
   if (m.contains("error")) d["error"] = clip(m["error"].is_string() ? m["error"].get<std::string>() : m["error"].dump(), 2000);
   if (m.contains("diverged") && m["diverged"].is_string()) d["diverged"] = m["diverged"];
+  if (m.contains("partial") && m["partial"].is_string()) d["partial"] = m["partial"];
   nlohmann::json figures = nlohmann::json::array();
   for (const MetricDef& def : summaryMetrics()) {
     const nlohmann::json::json_pointer p(def.pointer);

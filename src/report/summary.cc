@@ -46,7 +46,10 @@ std::string cellText(const nlohmann::json& row, const MetricDef& m) {
   const auto& s = row["metrics"][m.key];
   std::string t = fmt(s["mean"], m.precision);
   if (s["n"].get<int>() > 1) t += " ± " + fmt(s["std"], m.precision);
-  // A diverged run keeps its numbers, marked (docs/metrics.md): never a clean-looking figure.
+  // The registered share with its frames: 13/16 (0.812).
+  if (m.key == "registered" && completenessOf(row).expected > 0) t = completenessText(completenessOf(row)) + " (" + t + ")";
+  // A diverged or partial run keeps its numbers, marked (docs/metrics.md): never a clean-looking figure.
+  if (row.contains("partial") && !row["partial"].empty()) t += " (PARTIAL)";
   if (row.contains("diverged") && !row["diverged"].empty()) t += " (DIVERGED)";
   return t;
 }
@@ -147,6 +150,8 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       nlohmann::json row = {{"dataset", ds}, {"pipeline", pl}, {"runs", it->second.runs.size()}};
       int ok = 0, missing = 0;
       nlohmann::json failures = nlohmann::json::array(), diverged = nlohmann::json::array(), warnings = nlohmann::json::array();
+      nlohmann::json partial = nlohmann::json::array(), registered_frames = nlohmann::json::array();
+      long expected_frames = 0;
       std::map<std::string, std::vector<double>> values;
       for (const auto& r : it->second.runs) {
         for (const char* k : {"sweep", "perturbation"})
@@ -164,6 +169,13 @@ nlohmann::json collectSummary(const std::string& run_dir) {
         }
         ++ok;
         if (r.contains("diverged") && r["diverged"].is_string()) diverged.push_back({{"repeat", r.value("repeat", -1)}, {"reason", r["diverged"]}});
+        if (r.contains("partial") && r["partial"].is_string()) partial.push_back({{"repeat", r.value("repeat", -1)}, {"reason", r["partial"]}});
+        // The frames it registered of those asked for: shown next to every error of the cell.
+        static const nlohmann::json::json_pointer kMatched("/eval/registered/matched_frames"), kExpected("/eval/registered/expected_frames");
+        if (r.contains(kMatched) && r[kMatched].is_number_integer() && r.contains(kExpected) && r[kExpected].is_number_integer()) {
+          registered_frames.push_back(r[kMatched]);
+          expected_frames = std::max(expected_frames, r[kExpected].get<long>());
+        }
         // What the evaluator warns of (rotation errors that are mostly a constant): kept with the row.
         static const nlohmann::json::json_pointer kWarnings("/eval/warnings");
         if (r.contains(kWarnings) && r[kWarnings].is_array())
@@ -178,7 +190,9 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       row["missing"] = missing;
       row["failures"] = failures;
       row["diverged"] = diverged;
+      row["partial"] = partial;
       row["warnings"] = warnings;
+      if (!registered_frames.empty()) row["frames"] = {{"expected", expected_frames}, {"registered", registered_frames}};
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& [key, v] : values) {
         double mean = 0;
@@ -226,9 +240,42 @@ std::string cellStatus(const nlohmann::json& row) {
   const int ok = row.value("ok", 0), runs = row.value("runs", 0);
   if (ok == 0) return "FAILED";
   std::string status = ok < runs ? std::to_string(runs - ok) + " FAILED" : "";
-  const nlohmann::json diverged = row.value("diverged", nlohmann::json::array());
-  if (diverged.is_array() && !diverged.empty()) status += (status.empty() ? "" : ", ") + std::to_string(diverged.size()) + " DIVERGED";
+  for (const auto& [list, word] : {std::pair<const char*, const char*>{"partial", " PARTIAL"}, {"diverged", " DIVERGED"}}) {
+    const nlohmann::json marked = row.value(list, nlohmann::json::array());
+    if (marked.is_array() && !marked.empty()) status += (status.empty() ? "" : ", ") + std::to_string(marked.size()) + word;
+  }
   return status.empty() ? "ok" : status;
+}
+
+CellCompleteness completenessOf(const nlohmann::json& row) {
+  CellCompleteness c;
+  c.ok = row.value("ok", 0);
+  c.runs = row.value("runs", 0);
+  if (c.ok == 0) return c;
+  static const nlohmann::json::json_pointer kShare("/metrics/registered/mean"), kFrames("/frames/registered"), kExpected("/frames/expected");
+  if (row.contains(kShare) && row[kShare].is_number()) c.share = row[kShare].get<double>();
+  if (row.contains(kFrames) && row[kFrames].is_array() && !row[kFrames].empty() && row.contains(kExpected) && row[kExpected].is_number_integer()) {
+    c.expected = row[kExpected].get<long>();
+    c.registered_min = c.registered_max = row[kFrames][0].get<long>();
+    for (const auto& n : row[kFrames]) {
+      c.registered_min = std::min(c.registered_min, n.get<long>());
+      c.registered_max = std::max(c.registered_max, n.get<long>());
+    }
+  }
+  return c;
+}
+
+std::string completenessText(const CellCompleteness& c) {
+  if (c.ok == 0) return "";
+  std::string t;
+  if (c.expected > 0)
+    t = (c.registered_min == c.registered_max ? std::to_string(c.registered_min)
+                                              : std::to_string(c.registered_min) + "-" + std::to_string(c.registered_max)) +
+        "/" + std::to_string(c.expected);
+  else if (c.hasShare())
+    t = "registered " + fmt(c.share, 3);
+  if (c.ok < c.runs) t += (t.empty() ? "" : "; ") + std::to_string(c.ok) + " of " + std::to_string(c.runs) + " repeats";
+  return t;
 }
 
 std::string summaryMarkdown(const nlohmann::json& s) {
@@ -264,6 +311,7 @@ std::string summaryMarkdown(const nlohmann::json& s) {
       }
   };
   notes("failures", "error", "Failed runs");
+  notes("partial", "reason", "Partial runs (too little to align: numbers kept, marked PARTIAL, never the best)");
   notes("diverged", "reason", "Diverged runs (numbers kept, marked DIVERGED)");
   notes("warnings", "warning", "Warnings (numbers kept; read them with the warning)");
   for (const auto& p : s["problems"]) o << "\n- problem: " << p.get<std::string>() << "\n";
@@ -272,12 +320,18 @@ std::string summaryMarkdown(const nlohmann::json& s) {
 
 std::string summaryCsv(const nlohmann::json& s) {
   std::ostringstream o;
-  o << "dataset,pipeline,runs,ok";
+  o << "dataset,pipeline,runs,ok,partial,diverged,frames_expected,frames_registered_min,frames_registered_max";
   for (const MetricDef& m : summaryMetrics()) o << "," << m.key << "," << m.key << "_std";
   o << "\n";
   for (const auto& row : s["rows"]) {
+    const CellCompleteness c = completenessOf(row);
     o << row["dataset"].get<std::string>() << "," << row["pipeline"].get<std::string>() << "," << row["runs"].get<int>() << ","
-      << row["ok"].get<int>();
+      << row["ok"].get<int>() << "," << row.value("partial", nlohmann::json::array()).size() << ","
+      << row.value("diverged", nlohmann::json::array()).size() << ",";
+    if (c.expected > 0)
+      o << c.expected << "," << c.registered_min << "," << c.registered_max;
+    else
+      o << ",,";  // not recorded: empty, never zero
     for (const MetricDef& m : summaryMetrics()) {
       if (row["metrics"].contains(m.key)) {
         char b[64];
@@ -295,7 +349,9 @@ std::string summaryCsv(const nlohmann::json& s) {
 std::string paperTablesMarkdown(const nlohmann::json& s) {
   std::vector<std::string> keys;
   for (const MetricDef& m : summaryMetrics()) keys.push_back(m.key);
-  return metricTablesMarkdown(buildReport(s, "", 1, keys));
+  ModelOptions o;
+  o.keys = keys;
+  return metricTablesMarkdown(buildReport(s, o));
 }
 
 nlohmann::json writeSummary(const std::string& run_dir) {

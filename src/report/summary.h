@@ -21,8 +21,22 @@ nlohmann::json writeSummary(const std::string& run_dir);
 const nlohmann::json* summaryRow(const nlohmann::json& summary, const std::string& dataset, const std::string& pipeline);
 
 // The status of a row, as every table shows it: "ok", "FAILED" (no repeat succeeded), or the
-// counts of failed and diverged repeats ("1 FAILED", "2 DIVERGED", "1 FAILED, 1 DIVERGED").
+// counts of failed, partial and diverged repeats ("1 FAILED", "2 PARTIAL", "1 FAILED, 1 DIVERGED").
 std::string cellStatus(const nlohmann::json& row);
+
+// What a cell reconstructed, shown next to each of its errors (docs/metrics.md, "Completeness in
+// every comparison"): its successful and planned repeats and the frames they registered.
+struct CellCompleteness {
+  int ok = 0, runs = 0;
+  long expected = 0;                            // frames asked for (0: not recorded)
+  long registered_min = 0, registered_max = 0;  // over the successful repeats
+  double share = -1;                            // mean registered fraction of the successful repeats (< 0: unknown)
+  bool hasShare() const { return share >= 0; }
+};
+CellCompleteness completenessOf(const nlohmann::json& row);
+// "13/16" (or "12-13/16" when the repeats differ, "registered 0.812" when the frame counts were
+// not recorded), then "; 1 of 3 repeats" when some failed; "" when nothing succeeded.
+std::string completenessText(const CellCompleteness& c);
 
 std::string summaryMarkdown(const nlohmann::json& summary);
 std::string summaryCsv(const nlohmann::json& summary);

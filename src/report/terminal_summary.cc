@@ -29,7 +29,7 @@ std::size_t width(const std::string& s) {  // characters on screen (UTF-8 contin
 }  // namespace
 
 std::string terminalSummary(const nlohmann::json& s) {
-  std::vector<std::vector<std::string>> lines = {{"dataset", "pipeline", "runs", "ATE", "registered", "wall", "status"}};
+  std::vector<std::vector<std::string>> lines = {{"dataset", "pipeline", "runs", "ATE", "ATE filled", "registered", "wall", "status"}};
   std::vector<std::string> notes;
   for (const auto& row : s.value("rows", nlohmann::json::array())) {
     const int ok = row.value("ok", 0), runs = row.value("runs", 0);
@@ -39,8 +39,19 @@ std::string terminalSummary(const nlohmann::json& s) {
       notes.push_back("  " + cell + " #" + std::to_string(f.value("repeat", -1)) + " failed: " + clip(f.value("error", std::string()), 160));
     for (const auto& d : diverged)
       notes.push_back("  " + cell + " #" + std::to_string(d.value("repeat", -1)) + " diverged: " + clip(d.value("reason", std::string()), 160));
+    for (const auto& d : row.value("partial", nlohmann::json::array()))
+      notes.push_back("  " + cell + " #" + std::to_string(d.value("repeat", -1)) + " partial: " + clip(d.value("reason", std::string()), 200));
+    // The registered share as frames (13/16) next to the errors: a cell that reconstructed less
+    // never reads like one that reconstructed all.
+    const CellCompleteness c = completenessOf(row);
+    const std::string registered =
+        c.expected > 0 ? (c.registered_min == c.registered_max ? std::to_string(c.registered_min)
+                                                               : std::to_string(c.registered_min) + "-" + std::to_string(c.registered_max)) +
+                             "/" + std::to_string(c.expected)
+                       : figure(row, "registered", "");
     lines.push_back({row.value("dataset", ""), row.value("pipeline", ""), std::to_string(ok) + "/" + std::to_string(runs),
-                     figure(row, "ate_rmse", " m"), figure(row, "registered", ""), figure(row, "wall_time", " s"), cellStatus(row)});
+                     figure(row, "ate_rmse", " m"), figure(row, "ate_complete", " m"), ok == 0 ? "FAILED" : registered,
+                     figure(row, "wall_time", " s"), cellStatus(row)});
   }
   std::vector<std::size_t> w(lines.front().size(), 0);
   for (const auto& l : lines)
@@ -50,7 +61,7 @@ std::string terminalSummary(const nlohmann::json& s) {
     std::string line;
     for (std::size_t k = 0; k < l.size(); ++k) {
       const std::string pad(w[k] - width(l[k]), ' ');
-      const bool right = k >= 2 && k <= 5;  // numbers right-aligned
+      const bool right = k >= 2 && k <= 6;  // numbers right-aligned
       line += (k ? "  " : "") + (right ? pad + l[k] : l[k] + (k + 1 < l.size() ? pad : ""));
     }
     o << line << "\n";

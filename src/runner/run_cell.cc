@@ -368,6 +368,9 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
           m["diverged"] = why;
         else if (!c2m.is_null() && c2m.contains("diverged"))
           m["diverged"] = c2m["diverged"];
+        // Partial: too little to align (docs/metrics.md, "Partial runs"): numbers kept, marked, never best.
+        const std::string thin = m["eval"].value("/plausibility/partial_reason"_json_pointer, std::string());
+        if (!thin.empty()) m["partial"] = thin;
       } catch (const std::exception& e) {
         // The trajectory's figures stay in metrics.json, but a cell whose cloud was asked to be
         // measured and could not be is not a success.
