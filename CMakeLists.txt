@@ -81,10 +81,11 @@ target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
 add_library(bench_features STATIC
   src/features/surf.cc
   src/features/matching.cc
+  src/features/guided_matching.cc
   src/features/opencv_sift.cc
   src/features/patch_refine.cc
 )
-target_link_libraries(bench_features PUBLIC bench_util ${OpenCV_LIBS})
+target_link_libraries(bench_features PUBLIC bench_util ${OpenCV_LIBS} Eigen3::Eigen)
 
 # --- sfm: two-view geometry, bundle adjustment, incremental reconstruction (numerics) --------
 add_library(bench_sfm STATIC
@@ -167,6 +168,7 @@ add_library(bench_datasets STATIC
   datasets/synthetic/quad_scene.cc
   datasets/synthetic/corridor_scene.cc
   datasets/synthetic/courtyard_scene.cc
+  datasets/synthetic/ring_scene.cc
   datasets/synthetic/renderer.cc
   datasets/synthetic/generator.cc
   datasets/synthetic/synthetic_options.cc

@@ -23,12 +23,16 @@ std::string write(const std::string& path, const std::string& text) {
 // The ground truth with 2 mm of deterministic zig-zag (all 16 views), its first `keep` poses
 // exact (a pipeline that stopped early), or exact except on seed `fail_seed` (which fails).
 std::string pipelines(const std::string& gt, int keep) {
-  const std::string zig = "awk -v OFMT=%.9f -v CONVFMT=%.9f '/^#/ {print; next} {n++; $2 = $2 + (n % 2 ? 1 : -1) * 0.002; $3 = $3 + (n % 3 - 1) * 0.002; print}' " + gt;
+  const std::string zig =
+      "awk -v OFMT=%.9f -v CONVFMT=%.9f '/^#/ {print; next} {n++; $2 = $2 + (n % 2 ? 1 : -1) * 0.002; $3 = $3 + (n % 3 - 1) * 0.002; print}' " + gt;
   const std::string first = "awk '/^#/ {next} {n++; if (n <= " + std::to_string(keep) + ") print}' " + gt;
-  return "  - name: full\n    type: external\n    params: {command: \"" + zig + " > $BENCH_TRAJECTORY\"}\n"
-         "  - name: three\n    type: external\n    params: {command: \"" + first + " > $BENCH_TRAJECTORY\"}\n"
-         "  - name: flaky\n    type: external\n    params: {command: \"if [ $BENCH_SEED = 2 ]; then echo lost >&2; exit 3; fi; cp " + gt +
-         " $BENCH_TRAJECTORY\"}\n";
+  return "  - name: full\n    type: external\n    params: {command: \"" + zig +
+         " > $BENCH_TRAJECTORY\"}\n"
+         "  - name: three\n    type: external\n    params: {command: \"" +
+         first +
+         " > $BENCH_TRAJECTORY\"}\n"
+         "  - name: flaky\n    type: external\n    params: {command: \"if [ $BENCH_SEED = 2 ]; then echo lost >&2; exit 3; fi; cp " +
+         gt + " $BENCH_TRAJECTORY\"}\n";
 }
 
 struct Matrix {
@@ -41,7 +45,8 @@ const Matrix& matrix() {
     Matrix x;
     x.dir = scratchDir("fair-comparison");
     const std::string data = generatedCorridorFolder("fair-comparison-data", 16, 320, 240);
-    const std::string cfg = write(x.dir + "/config.yaml", tinyConfig(x.dir + "/results", data, pipelines(data + "/groundtruth.txt", 3), "repeats: 3\nseed: 1\n"));
+    const std::string cfg =
+        write(x.dir + "/config.yaml", tinyConfig(x.dir + "/results", data, pipelines(data + "/groundtruth.txt", 3), "repeats: 3\nseed: 1\n"));
     x.run = bench({"run", cfg}, x.dir + "/run.log");
     x.results = x.dir + "/results/t";
     return x;
@@ -89,15 +94,15 @@ TEST(FairComparison, NeitherThePartialNorTheFlakyCellIsTheBestOfAnyTable) {
   ASSERT_NE(at, std::string::npos) << md.output;
   const std::string ate = md.output.substr(at, md.output.find("\n## ", at + 1) - at);
   EXPECT_NE(ate.find("| tiny | **0.00"), std::string::npos) << ate;
-  EXPECT_NE(ate.find("(16/16)** | 0.0000 ± 0.0000 [0.0000, 0.0000] (3/16) (PARTIAL) ‡ | 0.0000 ± 0.0000 [0.0000, 0.0000] (16/16; 2 of 3 repeats) ‡ |"),
-            std::string::npos)
+  EXPECT_NE(
+      ate.find("(16/16)** | 0.0000 ± 0.0000 [0.0000, 0.0000] (3/16) (PARTIAL) ‡ | 0.0000 ± 0.0000 [0.0000, 0.0000] (16/16; 2 of 3 repeats) ‡ |"),
+      std::string::npos)
       << ate;
   EXPECT_NE(md.output.find("- tiny / three: partial (too little to align)"), std::string::npos) << md.output;
   EXPECT_NE(md.output.find("- tiny / flaky: 1 of 3 repeats failed"), std::string::npos) << md.output;
   // The relative tables and the Wilcoxon test leave both out, saying why.
   EXPECT_NE(md.output.find("## Relative to full: three"), std::string::npos);
-  EXPECT_NE(md.output.find("‡ not comparable (left out of the mean and the Wilcoxon test):\n- tiny: three: partial"), std::string::npos)
-      << md.output;
+  EXPECT_NE(md.output.find("‡ not comparable (left out of the mean and the Wilcoxon test):\n- tiny: three: partial"), std::string::npos) << md.output;
   EXPECT_NE(md.output.find("- tiny: flaky: 1 of 3 repeats failed"), std::string::npos) << md.output;
   EXPECT_EQ(md.output.find("Wilcoxon signed-rank"), std::string::npos) << "no comparable pair: no test";
   // The headline that counts lost frames is a table of its own by default, and the partial cell is far off there.
@@ -166,7 +171,8 @@ TEST(FairComparison, TheGateFlagsALostViewAndANewlyFailingRepeat) {
   EXPECT_EQ(g.code, 1) << g.output;
   EXPECT_NE(g.output.find("| tiny | flaky | | | | | **REGRESSION**: now failing: 2 of 3 repeats succeed (baseline: 3 of 3)"), std::string::npos)
       << g.output;
-  EXPECT_NE(g.output.find("| tiny | three | registered | 1 | 0.1875 | -81.2 % | **REGRESSION**: registered share fell 1.000 -> 0.188 (16/16 -> 3/16 frames)"),
+  EXPECT_NE(g.output.find(
+                "| tiny | three | registered | 1 | 0.1875 | -81.2 % | **REGRESSION**: registered share fell 1.000 -> 0.188 (16/16 -> 3/16 frames)"),
             std::string::npos)
       << g.output;
   EXPECT_NE(g.output.find("now partial: 3 of 3 repeats (baseline: 0)"), std::string::npos) << g.output;

@@ -2,10 +2,14 @@
 // and checks, the choice of the next image (src/sfm/tracks.h, initial_pair.h, next_image.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
+#include "src/sfm/incremental.h"
 #include "src/sfm/initial_pair.h"
 #include "src/sfm/next_image.h"
 #include "src/sfm/tracks.h"
@@ -175,6 +179,41 @@ TEST(Triangulation, APointKeepsTheObservationsWithinTheThresholdOrIsDropped) {
   EXPECT_TRUE(observationsToKeep(v.X, v.cams, v.px, v.K, 2.0, 0.75 * deg).empty());  // one left: dropped
   v = Views();
   EXPECT_TRUE(observationsToKeep(v.X, v.cams, v.px, v.K, 2.0, 20 * deg).empty());  // the rays meet at too small an angle
+}
+
+// A pair with fewer matches than the initial pair's thresholds ask for starts the model once
+// they are halved, as COLMAP's mapper relaxes them (weak texture, small images); the thresholds
+// never go below 15, so 12 matches still start nothing.
+TEST(Incremental, TheInitialPairsThresholdsAreRelaxedWhenNoPairMeetsThem) {
+  auto scene = [](int points) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> U(-1, 1);
+    const Intrinsics K{500, 500, 320, 240, 640, 480};
+    std::vector<std::vector<Eigen::Vector2d>> kps(3);
+    for (int p = 0; p < points; ++p) {
+      const Vec3 X(2 * U(rng), 1.5 * U(rng), 6 + U(rng));
+      for (int c = 0; c < 3; ++c) {
+        const Vec3 x = X - Vec3(0.6 * c, 0, 0);  // cameras 0.6 m apart along x, looking along z
+        kps[static_cast<std::size_t>(c)].emplace_back(K.fx * x.x() / x.z() + K.cx, K.fy * x.y() / x.z() + K.cy);
+      }
+    }
+    std::vector<std::pair<int, int>> m;
+    for (int p = 0; p < points; ++p) m.emplace_back(p, p);
+    return std::make_tuple(kps, std::vector<VerifiedPair>{pair(0, 1, m), pair(0, 2, m), pair(1, 2, m)}, K);
+  };
+  const auto [kps, pairs, K] = scene(40);
+  IncrementalOptions o;  // init: 60 matches, 50 inliers, 30 points
+  const Reconstruction r = reconstructIncremental(kps, pairs, K, o);
+  EXPECT_EQ(r.init_relaxations, 1) << "60/50/30 -> 30/25/15";
+  EXPECT_EQ(std::count(r.registered.begin(), r.registered.end(), 1), 3);
+  const auto [few, few_pairs, K2] = scene(12);
+  const Reconstruction none = reconstructIncremental(few, few_pairs, K2, o);
+  EXPECT_EQ(none.init_relaxations, 2);
+  EXPECT_EQ(std::count(none.registered.begin(), none.registered.end(), 1), 0);
+  EXPECT_NE(none.failure[0].find("no image pair has 60 verified matches (init_min_matches); nor with its thresholds halved 2 times (15 matches, 15 "
+                                 "inliers, 15 points): no image pair has 15 verified matches"),
+            std::string::npos)
+      << none.failure[0];
 }
 
 }  // namespace

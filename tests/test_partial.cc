@@ -38,7 +38,8 @@ Trajectory noisy(const Trajectory& gt, double sigma_m, double turn_deg, unsigned
   for (std::size_t i = 0; i < gt.size(); ++i) {
     Pose p = gt.poses[i];
     p.block<3, 1>(0, 3) += sigma_m * Vec3(N(rng), N(rng), N(rng));
-    p.block<3, 3>(0, 0) = p.block<3, 3>(0, 0) * Eigen::AngleAxisd(turn_deg * M_PI / 180, Vec3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix();
+    p.block<3, 3>(0, 0) =
+        p.block<3, 3>(0, 0) * Eigen::AngleAxisd(turn_deg * M_PI / 180, Vec3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix();
     e.push(gt.stamps[i], S.apply(p));
   }
   return e;

@@ -5,11 +5,14 @@
 
 #include <filesystem>
 #include <random>
+#include <set>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "datasets/synthetic/generator.h"
+#include "datasets/loaders/registry.h"
+#include "src/features/guided_matching.h"
 #include "src/features/matching.h"
 #include "src/features/surf.h"
 #include "tests/test_paths.h"
@@ -195,6 +198,54 @@ TEST(Surf, BlobIsFoundAtItsScaleAndCentre) {
   EXPECT_LT(best.scale, 6.0 * 1.6);
 }
 
+// upsample: the same blobs found on the doubled image are given in the image's own pixels and
+// scales (the doubled image's centres are not the image's: x = x2 / 2 - 1/4), and blobs below
+// the smallest scale the filters sample are found only that way.
+TEST(Surf, UpsampledDetectionKeepsTheImagesCoordinatesAndFindsSmallerBlobs) {
+  auto blobs = [](double sigma) {
+    cv::Mat img(240, 240, CV_8UC1, cv::Scalar(200));
+    for (int y = 0; y < 240; ++y)
+      for (int x = 0; x < 240; ++x) {
+        double v = 200;
+        for (const auto& [cx, cy] : {std::pair<double, double>{60.3, 70.6}, {170.8, 150.2}})
+          v -= 150 * std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (2 * sigma * sigma));
+        img.at<uchar>(y, x) = static_cast<uchar>(std::lround(v));
+      }
+    return img;
+  };
+  auto strongest = [](const SurfFeatures& f, double cx, double cy) {
+    const SurfKeypoint* best = nullptr;
+    for (const SurfKeypoint& k : f.keypoints)
+      if (std::hypot(k.x - cx, k.y - cy) < 3 && (!best || k.response > best->response)) best = &k;
+    return best;
+  };
+  SurfOptions o;
+  o.hessian_threshold = 50;
+  SurfOptions up = o;
+  up.upsample = true;
+  const cv::Mat big = blobs(5.0);
+  const SurfFeatures a = detectSurf(big, o), b = detectSurf(big, up);
+  for (const auto& [cx, cy] : {std::pair<double, double>{60.3, 70.6}, {170.8, 150.2}}) {
+    const SurfKeypoint *ka = strongest(a, cx, cy), *kb = strongest(b, cx, cy);
+    ASSERT_TRUE(ka && kb) << cx;
+    // Measured: within 0.015 px of the centre (60.294, 70.587 for 60.3, 70.6); a doubled image's
+    // coordinates taken as the image's without the quarter-pixel shift would be 0.25 px off.
+    EXPECT_NEAR(kb->x, cx, 0.08) << "upsampled, in the image's pixels";
+    EXPECT_NEAR(kb->y, cy, 0.08);
+    EXPECT_NEAR(kb->scale / ka->scale, 1.0, 0.25) << "the same blob at the same scale";
+    EXPECT_EQ(kb->laplacian, ka->laplacian);
+  }
+  // Blobs of sigma 1.1 px: below the smallest scale searched for maxima (the first octave's second
+  // filter, sigma 2), found on the doubled image.
+  const cv::Mat small = blobs(1.1);
+  EXPECT_FALSE(strongest(detectSurf(small, o), 60.3, 70.6)) << "not found without upsampling";
+  const SurfFeatures fs = detectSurf(small, up);
+  const SurfKeypoint* ks = strongest(fs, 60.3, 70.6);
+  ASSERT_TRUE(ks);
+  EXPECT_LT(ks->scale, 2.0);
+  EXPECT_NEAR(ks->x, 60.3, 0.1);
+}
+
 TEST(Surf, RefinedLocationOfLargeBlobs) {
   // Large blobs are found at coarse octaves (sampling step 2-4 px): re-fitting at the neighbouring
   // sample while the offset exceeds half a sample keeps their centres within a fraction of a step.
@@ -237,6 +288,76 @@ TEST(Surf, RejectsBadInput) {
   EXPECT_THROW(detectSurf(cv::Mat(10, 10, CV_32F), o), std::invalid_argument);
   o.octaves = 0;
   EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+// Guided matching (#42) on two views of the synthetic ring 22.5 degrees apart, with the pair's
+// true epipolar geometry: every match lies near its epipolar lines in both images, no keypoint is
+// used twice, and it finds more true matches than the whole-image ratio test with no larger
+// share of wrong ones; with a wrong geometry it finds next to none.
+TEST(Matching, GuidedMatchingFindsTheTrueMatchesAlongTheEpipolarLines) {
+  SyntheticOptions so = SyntheticOptions::defaultsFor("ring");
+  so.frames = 16;
+  const std::string dir = scratchDir("surf-guided");
+  generateSynthetic(dir, so);
+  DatasetSpec spec;
+  spec.name = "ring";
+  spec.type = "tum";
+  spec.path = dir;
+  const Dataset d = loadDataset(spec);
+  SurfOptions o;
+  o.hessian_threshold = 10;
+  o.max_keypoints = 4000;
+  const SurfFeatures fa = detectSurf(loadGray(d, 0), o), fb = detectSurf(loadGray(d, 1), o);
+  std::vector<Eigen::Vector2d> pa, pb;
+  for (const SurfKeypoint& k : fa.keypoints) pa.emplace_back(k.x, k.y);
+  for (const SurfKeypoint& k : fb.keypoints) pb.emplace_back(k.x, k.y);
+  // The true geometry: b_from_a = inverse(world_from_b) * world_from_a; F = K^-T [t]x R K^-1.
+  const Pose ba = inverseRigid(*d.frames[1].gt) * *d.frames[0].gt;
+  const Mat3 R = ba.block<3, 3>(0, 0);
+  const Vec3 t = ba.block<3, 1>(0, 3);
+  Mat3 tx, Ki;
+  tx << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  Ki << 1 / d.K.fx, 0, -d.K.cx / d.K.fx, 0, 1 / d.K.fy, -d.K.cy / d.K.fy, 0, 0, 1;
+  const Mat3 F = Ki.transpose() * tx * R * Ki;
+  const cv::Mat depth = loadDepth(d, 0);
+  // Correct: keypoint a's surface point, seen from b, within 3 px of keypoint b.
+  auto correct = [&](const FeatureMatch& m) {
+    const Eigen::Vector2d& x = pa[static_cast<std::size_t>(m.a)];
+    const float z = depth.at<float>(static_cast<int>(std::lround(x.y())), static_cast<int>(std::lround(x.x())));
+    if (!(z > 0)) return false;
+    const Vec3 q = R * Vec3((x.x() - d.K.cx) / d.K.fx * z, (x.y() - d.K.cy) / d.K.fy * z, z) + t;
+    return (Eigen::Vector2d(d.K.fx * q.x() / q.z() + d.K.cx, d.K.fy * q.y() / q.z() + d.K.cy) - pb[static_cast<std::size_t>(m.b)]).norm() < 3;
+  };
+  MatchOptions mo;
+  const FeatureIndex ia(fa, mo), ib(fb, mo);
+  const std::vector<FeatureMatch> plain = matchFeatures(fa, ia, fb, ib, mo);
+  const std::vector<FeatureMatch> guided = guidedMatches(fa, pa, fb, pb, F, 3.0, mo);
+  auto tally = [&](const std::vector<FeatureMatch>& ms) {
+    int ok = 0;
+    for (const FeatureMatch& m : ms) ok += correct(m);
+    return ok;
+  };
+  const int plain_ok = tally(plain), guided_ok = tally(guided);
+  std::printf("ring pair 0-1: plain %zu matches, %d true; guided %zu, %d true\n", plain.size(), plain_ok, guided.size(), guided_ok);
+  EXPECT_GT(guided_ok, 1.5 * plain_ok);
+  EXPECT_GE(static_cast<double>(guided_ok) / guided.size(), static_cast<double>(plain_ok) / plain.size());
+  std::set<int> used_a, used_b;
+  for (const FeatureMatch& m : guided) {
+    EXPECT_TRUE(used_a.insert(m.a).second && used_b.insert(m.b).second) << "one match per keypoint";
+    const Eigen::Vector3d xa(pa[static_cast<std::size_t>(m.a)].x(), pa[static_cast<std::size_t>(m.a)].y(), 1),
+        xb(pb[static_cast<std::size_t>(m.b)].x(), pb[static_cast<std::size_t>(m.b)].y(), 1);
+    const Eigen::Vector3d lb = F * xa, la = F.transpose() * xb;
+    EXPECT_LE(std::abs(lb.dot(xb)) / std::hypot(lb.x(), lb.y()), 3.0 + 1e-9);
+    EXPECT_LE(std::abs(la.dot(xa)) / std::hypot(la.x(), la.y()), 3.0 + 1e-9);
+    EXPECT_EQ(fa.keypoints[static_cast<std::size_t>(m.a)].laplacian, fb.keypoints[static_cast<std::size_t>(m.b)].laplacian);
+  }
+  // The geometry of another pair (a quarter turn away): the lines miss the true matches.
+  const Pose far = inverseRigid(*d.frames[4].gt) * *d.frames[0].gt;
+  Mat3 tf;
+  const Vec3 t4 = far.block<3, 1>(0, 3);
+  tf << 0, -t4.z(), t4.y(), t4.z(), 0, -t4.x(), -t4.y(), t4.x(), 0;
+  const std::vector<FeatureMatch> wrong = guidedMatches(fa, pa, fb, pb, Ki.transpose() * tf * Mat3(far.block<3, 3>(0, 0)) * Ki, 3.0, mo);
+  EXPECT_LT(tally(wrong), guided_ok / 10);
 }
 
 }  // namespace

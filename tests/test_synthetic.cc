@@ -10,6 +10,7 @@
 #include "datasets/synthetic/corridor_scene.h"
 #include "datasets/synthetic/courtyard_scene.h"
 #include "datasets/synthetic/renderer.h"
+#include "datasets/synthetic/ring_scene.h"
 #include "datasets/synthetic/generator.h"
 #include "src/io/ply.h"
 #include "src/util/error.h"
@@ -65,11 +66,11 @@ TEST(Synthetic, DeterministicForASeed) {
 
 // Pixels of frame a (every 11th) lie on the mesh, and where frame b sees them unoccluded it sees
 // them at the same depth: the share of those that agree, and how many frame b sees. `open_sky`:
-// pixels that see nothing (depth 0, the sky) are allowed, but not most of them.
+// pixels that see nothing (depth 0, the sky) are allowed, but not more than `max_sky` of them.
 struct Agreement {
   int checked = 0, consistent = 0;
 };
-Agreement depthAgrees(const Dataset& d, std::size_t a, std::size_t b, bool open_sky = false) {
+Agreement depthAgrees(const Dataset& d, std::size_t a, std::size_t b, bool open_sky = false, double max_sky = 0.5) {
   const TriangleMesh mesh = readPlyMesh(d.reference_mesh);
   std::vector<std::pair<Vec3, double>> planes;  // of the mesh triangles
   for (const auto& t : mesh.triangles) {
@@ -103,7 +104,7 @@ Agreement depthAgrees(const Dataset& d, std::size_t a, std::size_t b, bool open_
       ++r.checked;
       if (std::abs(depth_b.at<float>(v, u) - q.z()) < 0.02 * q.z()) ++r.consistent;
     }
-  EXPECT_LT(sky, pixels / 2) << "frame " << a << " sees mostly sky";
+  EXPECT_LT(sky, max_sky * pixels) << "frame " << a << " sees mostly sky";
   return r;
 }
 
@@ -168,6 +169,81 @@ TEST(Synthetic, CourtyardRendersTheSameWithoutCulling) {
     EXPECT_EQ(cv::norm(a.depth, b.depth, cv::NORM_INF), 0.0) << s;
     EXPECT_GT(cv::countNonZero(a.depth > 0), 0.75 * 360 * 240) << "most pixels see a wall or the ground";
   }
+}
+
+// The ring (#42): an object on a turntable seen from a circle of views, each the same distance
+// from it, a fixed step apart in azimuth, all looking at it; the geometry (prism sides and
+// triangle caps) consistent between neighbours; the texture option sets the contrast.
+TEST(Synthetic, RingCirclesItsObject) {
+  SyntheticOptions o = SyntheticOptions::defaultsFor("ring");
+  EXPECT_EQ(o.frames, 16);
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.focal, 1500);
+  o.width = 320;
+  o.height = 240;
+  const Dataset d = generated("synth-ring", o);
+  ASSERT_EQ(d.frames.size(), 16u);
+  EXPECT_TRUE(d.model.empty());
+  const RingScene scene = makeRing(o.seed, o.ring_object_size, o.ring_texture, 2 * M_PI / 16, o.focal * o.width / 640.0, o.height);
+  for (std::size_t i = 0; i < d.frames.size(); ++i) {  // (the ground truth file has nine decimals)
+    const Pose& T = *d.frames[i].gt;
+    const Vec3 c = T.block<3, 1>(0, 3), z = T.block<3, 1>(0, 2);
+    EXPECT_NEAR((c - scene.target).norm(), scene.distance, 1e-6) << i;
+    EXPECT_LT((c + (scene.target - c).norm() * z - scene.target).norm(), 1e-6) << i << ": looks at the object";
+    const Vec3 next = d.frames[(i + 1) % 16].gt->block<3, 1>(0, 3);
+    const double step = std::atan2(c.x() * next.y() - c.y() * next.x(), c.x() * next.x() + c.y() * next.y());
+    EXPECT_NEAR(step, 2 * M_PI / 16, 1e-6) << i;
+    const Vec3 right = T.block<3, 1>(0, 0);
+    EXPECT_NEAR(right.z(), 0.0, 1e-6) << i << ": no roll (the image's rows are level)";
+  }
+  for (const auto& [a, b] : {std::pair<std::size_t, std::size_t>{0, 1}, {5, 4}, {15, 0}}) {
+    const Agreement r = depthAgrees(d, a, b, true, 0.85);
+    EXPECT_GT(r.checked, 60) << a << " -> " << b;
+    // (Less than the corridor's 0.9: 22.5 degrees round, the columns hide some of what the other view saw.)
+    EXPECT_GT(r.consistent, 0.75 * r.checked) << a << " -> " << b;
+  }
+  // The object fills much of the view, the background is black (nothing there), every face and
+  // cap lies on the mesh (checked above).
+  const cv::Mat depth = loadDepth(d, 3);
+  EXPECT_GT(cv::countNonZero(depth > 0), 0.2 * depth.total());
+  EXPECT_LT(cv::countNonZero(depth > 0), 0.8 * depth.total());
+  // A wider spacing; a weak texture has a fraction of the contrast on the object.
+  SyntheticOptions w = o;
+  w.frames = 4;
+  w.ring_spacing = 30;
+  w.ring_texture = 0.1;
+  const Dataset weak = generated("synth-ring-weak", w);
+  const Vec3 c0 = weak.frames[0].gt->block<3, 1>(0, 3), c3 = weak.frames[3].gt->block<3, 1>(0, 3);
+  EXPECT_NEAR(std::atan2(c3.y(), c3.x()), M_PI / 2, 1e-6) << "three 30-degree steps";
+  EXPECT_NEAR(std::atan2(c0.y(), c0.x()), 0.0, 1e-6);
+  auto contrast = [](const Dataset& x, std::size_t i) {
+    cv::Mat g = loadGray(x, i), m = loadDepth(x, i) > 0, mean, sd;
+    cv::meanStdDev(g, mean, sd, m);
+    return sd.at<double>(0);
+  };
+  // (Not a ninth: the parts' own colours differ whatever the texture.)
+  EXPECT_LT(contrast(weak, 0), 0.5 * contrast(d, 0)) << contrast(weak, 0) << " against " << contrast(d, 0);
+}
+
+TEST(Synthetic, RingOptionsBelongToTheRing) {
+  SyntheticOptions o;  // the corridor
+  o.ring_texture = 0.2;
+  EXPECT_THROW(o.validate(""), Error);
+  try {
+    o.validate("");
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("synthetic.ring_texture: only for scene: ring"), std::string::npos) << e.what();
+  }
+  // The corridor's and the courtyard's identity keep no ring keys; a ring's has them and reads back.
+  for (const char* scene : {"corridor", "courtyard"})
+    for (const char* k : {"ring_object_size", "ring_texture", "ring_spacing"})
+      EXPECT_FALSE(SyntheticOptions::defaultsFor(scene).toJson().contains(k)) << scene << " " << k;
+  SyntheticOptions r = SyntheticOptions::defaultsFor("ring");
+  r.ring_spacing = 25;
+  const nlohmann::json j = r.toJson();
+  EXPECT_EQ(j.at("scene"), "ring");
+  EXPECT_EQ(j.at("ring_spacing"), 25.0);
+  EXPECT_EQ(SyntheticOptions::fromJson(j).toJson(), j);
 }
 
 TEST(Synthetic, SceneDefaultsAndIdentity) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <mutex>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "datasets/synthetic/corridor_scene.h"
 #include "datasets/synthetic/courtyard_scene.h"
 #include "datasets/synthetic/renderer.h"
+#include "datasets/synthetic/ring_scene.h"
 #include "src/core/trajectory.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
@@ -44,6 +46,13 @@ void writeMesh(const std::string& path, const QuadScene& s) {
   TriangleMesh m;
   for (const Quad& q : s.quads) {
     const int b = static_cast<int>(m.vertices.size());
+    if (q.triangle) {
+      m.vertices.push_back(q.origin);
+      m.vertices.push_back(q.origin + q.axis_u);
+      m.vertices.push_back(q.origin + q.axis_v);
+      m.triangles.push_back({b, b + 1, b + 2});
+      continue;
+    }
     m.vertices.push_back(q.origin);
     m.vertices.push_back(q.origin + q.axis_u);
     m.vertices.push_back(q.origin + q.axis_u + q.axis_v);
@@ -96,6 +105,11 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
     const CourtyardScene yard = makeCourtyard(o.seed);
     for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, courtyardCameraPose(yard, static_cast<double>(i) / o.frames));
     scene = yard;
+  } else if (o.scene == "ring") {
+    const double spacing = (o.ring_spacing > 0 ? o.ring_spacing : 360.0 / o.frames) * M_PI / 180.0;
+    const RingScene ring = makeRing(o.seed, o.ring_object_size, o.ring_texture, spacing, o.focal * o.width / 640.0, o.height);
+    for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, ringCameraPose(ring, i));
+    scene = ring;
   } else {
     const CorridorScene corridor = makeCorridor(o.seed);
     for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, corridorCameraPose(corridor, static_cast<double>(i) / (o.frames - 1)));

@@ -11,10 +11,13 @@ namespace bench {
 
 struct Quad {
   Vec3 origin;   // one corner
-  Vec3 axis_u;   // edge from the corner (full length)
+  Vec3 axis_u;   // edge from the corner (full length; at right angles to axis_v unless a triangle)
   Vec3 axis_v;   // the other edge (full length)
   int material;  // index into the scene's materials
   bool door;     // part of a door (leaf or jamb): goes into the door model
+  // The triangle (origin, origin + axis_u, origin + axis_v) instead of the rectangle: the caps of
+  // polygonal prisms (the ring's object); its edges may meet at any angle.
+  bool triangle = false;
   Vec3 normal() const { return axis_u.cross(axis_v).normalized(); }
 };
 

@@ -15,6 +15,10 @@ RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose&
     Vec3 o, n, eu, ev;
     double lu, lv;
     std::size_t index;  // in scene.quads
+    // A triangle: its edges and their Gram matrix's inverse, for the coordinates of a hit.
+    bool triangle = false;
+    Vec3 u = Vec3::Zero(), v = Vec3::Zero();
+    double inv_uu = 0, inv_uv = 0, inv_vv = 0;
   };
   // Only the quads some pixel's ray can hit: a quad wholly behind one of the view's four side
   // planes (a pixel's margin outside the image) or behind the camera is left out, and so, in a
@@ -38,7 +42,18 @@ RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose&
       out[4] = out[4] && p.z() <= 1e-6;
     }
     if (out[0] || out[1] || out[2] || out[3] || out[4]) continue;
-    qs.push_back({q.origin, n, q.axis_u.normalized(), q.axis_v.normalized(), q.axis_u.norm(), q.axis_v.norm(), k});
+    qs.push_back(
+        {q.origin, n, q.axis_u.normalized(), q.axis_v.normalized(), q.axis_u.norm(), q.axis_v.norm(), k, false, Vec3::Zero(), Vec3::Zero(), 0, 0, 0});
+    if (q.triangle) {
+      Prepared& t = qs.back();
+      t.triangle = true;
+      t.u = q.axis_u;
+      t.v = q.axis_v;
+      const double uu = q.axis_u.dot(q.axis_u), uv = q.axis_u.dot(q.axis_v), vv = q.axis_v.dot(q.axis_v), det = uu * vv - uv * uv;
+      t.inv_uu = vv / det;
+      t.inv_uv = -uv / det;
+      t.inv_vv = uu / det;
+    }
   }
   const double fmean = 0.5 * (K.fx + K.fy);
   for (int y = 0; y < K.height; ++y) {
@@ -58,8 +73,13 @@ RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose&
         const double t = q.n.dot(q.o - c) / den;
         if (t <= 1e-6 || t >= best) continue;
         const Vec3 p = c + t * d - q.o;
+        if (q.triangle) {  // p = a u + b v with a, b >= 0 and a + b <= 1
+          const double pu = p.dot(q.u), pv = p.dot(q.v);
+          const double a = q.inv_uu * pu + q.inv_uv * pv, b = q.inv_uv * pu + q.inv_vv * pv;
+          if (a < 0 || b < 0 || a + b > 1) continue;
+        }
         const double u = p.dot(q.eu), w = p.dot(q.ev);
-        if (u < 0 || u > q.lu || w < 0 || w > q.lv) continue;
+        if (!q.triangle && (u < 0 || u > q.lu || w < 0 || w > q.lv)) continue;
         best = t;
         hit = static_cast<int>(k);
         hu = u;
@@ -75,7 +95,10 @@ RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose&
       const double footprint = best * dc.norm() / fmean / cosang;
       const Quad& q = scene.quads[qs[static_cast<std::size_t>(hit)].index];
       // Texture coordinates anchored in the world so adjacent quads of a wall continue.
-      const Vec3 pw = q.origin + hu * qs[static_cast<std::size_t>(hit)].eu + hv * qs[static_cast<std::size_t>(hit)].ev;
+      // (A triangle's edges need not meet at right angles: its hit point is the ray's.)
+      const Vec3 pw = qs[static_cast<std::size_t>(hit)].triangle
+                          ? Vec3(c + best * d)
+                          : Vec3(q.origin + hu * qs[static_cast<std::size_t>(hit)].eu + hv * qs[static_cast<std::size_t>(hit)].ev);
       const Vec3& n = qs[static_cast<std::size_t>(hit)].n;
       double tu, tv;
       if (std::abs(n.z()) > 0.5) {

@@ -10,6 +10,8 @@ constexpr int kGeneratorVersion = 4;
 // Bumped whenever the courtyard's geometry, texture or camera path changes: its datasets made
 // before then are not taken for the same data (the corridor's is kGeneratorVersion).
 constexpr int kCourtyardVersion = 1;
+constexpr int kRingVersion = 1;  // the ring's, likewise
+const char* const kRingKeys[] = {"ring_object_size", "ring_texture", "ring_spacing"};
 }  // namespace
 
 SyntheticOptions SyntheticOptions::defaultsFor(const std::string& scene) {
@@ -19,8 +21,13 @@ SyntheticOptions SyntheticOptions::defaultsFor(const std::string& scene) {
     o.frames = 30;
     o.width = 1920;
     o.height = 1280;
+  } else if (scene == "ring") {
+    o.frames = 16;
+    o.width = 640;
+    o.height = 480;
+    o.focal = 1500;
   } else if (scene != "corridor") {
-    throw Error("'synthetic.scene' must be corridor or courtyard, not '" + scene + "'");
+    throw Error("'synthetic.scene' must be corridor, courtyard or ring, not '" + scene + "'");
   }
   return o;
 }
@@ -29,9 +36,10 @@ const OptionTable<SyntheticOptions>& SyntheticOptions::table() {
   using O = SyntheticOptions;
   static const OptionTable<O> t =
       OptionTable<O>()
-          .choice("scene", &O::scene, {"corridor", "courtyard"},
+          .choice("scene", &O::scene, {"corridor", "courtyard", "ring"},
                   "corridor: a walk down a corridor with doors (RGB-D, door model); courtyard: one loop inside a yard of windowed facades "
-                  "(30 views of 1920x1280 by default)")
+                  "(30 views of 1920x1280 by default); ring: an object on a turntable, views on a circle around it (16 of 640x480, "
+                  "focal 1500 by default)")
           .integer("frames", &O::frames, 2, 100000, "images rendered along the scene's camera path")
           .integer("width", &O::width, 32, 8192, "image width", "px")
           .integer("height", &O::height, 32, 8192, "image height", "px")
@@ -46,12 +54,18 @@ const OptionTable<SyntheticOptions>& SyntheticOptions::table() {
                   "m")
           .number("depth_offset_y", &O::depth_offset_y, -1, 1, false, "the depth camera's position below the colour camera (see depth_offset_x)", "m")
           .number("depth_offset_z", &O::depth_offset_z, -1, 1, false, "the depth camera's position ahead of the colour camera (see depth_offset_x)",
-                  "m");
+                  "m")
+          .number("ring_object_size", &O::ring_object_size, 0.01, 100, false,
+                  "ring: the object's width (the cameras stand where it fills about 80 % of the image's height)", "m")
+          .number("ring_texture", &O::ring_texture, 0, 1, false,
+                  "ring: the object's texture contrast (0.9 as the other scenes; 0.1: weakly textured)")
+          .number("ring_spacing", &O::ring_spacing, 0, 120, false, "ring: the angle between neighbouring views (0: a full circle, 360 / frames)",
+                  "deg");
   return t;
 }
 
 SyntheticOptions SyntheticOptions::read(Params& p) {
-  SyntheticOptions o = defaultsFor(p.choice("scene", "corridor", {"corridor", "courtyard"}));
+  SyntheticOptions o = defaultsFor(p.choice("scene", "corridor", {"corridor", "courtyard", "ring"}));
   table().read(p, o);
   return o;
 }
@@ -59,6 +73,11 @@ SyntheticOptions SyntheticOptions::read(Params& p) {
 void SyntheticOptions::validate(const std::string& where) const {
   const std::string problem = table().problem(*this);
   if (!problem.empty()) throw Error(where + "synthetic." + problem);
+  if (scene != "ring") {  // an option of another scene is a mistake, not silently ignored
+    const nlohmann::json j = table().toJson(*this), d = table().toJson(SyntheticOptions());
+    for (const char* k : kRingKeys)
+      if (j[k] != d[k]) throw Error(where + "synthetic." + k + ": only for scene: ring (this one is " + scene + ")");
+  }
 }
 
 nlohmann::json SyntheticOptions::toJson() const {
@@ -69,10 +88,12 @@ nlohmann::json SyntheticOptions::toJson() const {
   // Nor does an option added since change it while it is at its default.
   for (const char* k : {"depth_offset_x", "depth_offset_y", "depth_offset_z"})
     if (j.value(k, 0.0) == 0.0) j.erase(k);
+  if (scene != "ring")
+    for (const char* k : kRingKeys) j.erase(k);
   if (scene == "corridor")
     j.erase("scene");
   else
-    j["scene_version"] = kCourtyardVersion;
+    j["scene_version"] = scene == "ring" ? kRingVersion : kCourtyardVersion;
   return j;
 }
 

@@ -11,7 +11,8 @@ namespace bench {
 struct SyntheticOptions {
   // corridor: the embedded default (a walk down a corridor with doors, RGB-D, a door model);
   // courtyard: the loop-heavy SfM scene (one loop inside a yard of windowed facades, few wide-
-  // baseline high-resolution views; defaults of its own: courtyard()).
+  // baseline high-resolution views; defaults of its own); ring: an object on a turntable seen
+  // from a circle of wide-baseline small images (16 views of 640x480, focal 1500).
   std::string scene = "corridor";
   int frames = 120;
   int width = 640;
@@ -25,6 +26,12 @@ struct SyntheticOptions {
   // intrinsics): depth is rendered from there and stored as that camera sees it, not registered to
   // colour (as 7-Scenes' Kinect depth). Zero: depth registered to colour.
   double depth_offset_x = 0.0, depth_offset_y = 0.0, depth_offset_z = 0.0;
+  // The ring (an object on a turntable): its width, its materials' contrast (the other scenes'
+  // 0.9; a weakly textured object 0.1) and the angle between neighbouring views (0: a full
+  // circle, 360 / frames). Only for scene: ring.
+  double ring_object_size = 1.5;
+  double ring_texture = 0.9;
+  double ring_spacing = 0.0;
 
   // The defaults of a scene: the corridor's are the members' own; the courtyard's 30 views of
   // 1920x1280 (fx 1575). Throws bench::Error for an unknown scene.

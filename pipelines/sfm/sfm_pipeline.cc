@@ -126,7 +126,7 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
                   "the incremental mapper: this baseline's, or COLMAP's (`colmap mapper` on a database of this front end's keypoints and verified "
                   "matches; of the mapper's options only refine_intrinsics applies): an experiment, the mapper's share of the error")
           .include(SurfOptions::table(), &O::surf,
-                   {"hessian_threshold", "max_keypoints", "keep", "octaves", "extended", "upright", "refine_location"})
+                   {"hessian_threshold", "max_keypoints", "keep", "octaves", "extended", "upright", "refine_location", "upsample"})
           .include(MatchOptions::table(), &O::match, {"ratio", "mutual", "laplacian_gating", "trees", "checks"})
           .choice("pairs", &O::pairs, {"auto", "exhaustive", "sequential"},
                   "image pairs matched: all, or each with its next `window` (auto: exhaustive up to `exhaustive_max` images)")
@@ -135,6 +135,9 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
           .integer("exhaustive_max", &O::exhaustive_max, 0, kNoMax, "auto: exhaustive matching up to this many images")
           .number("verify_px", &O::verify_px, 0, kInf, true, "MSAC inlier threshold of the essential matrix in verification", "px")
           .integer("min_inliers", &O::min_inliers, 8, kNoMax, "a pair with fewer verified matches is dropped")
+          .boolean("guided_matching", &O::guided_matching,
+                   "after a pair's verification, match its keypoints again among those within verify_px of their epipolar lines (ratio "
+                   "test and mutual check among them; in front of both cameras): the true matches a whole-image ratio test lost")
           .boolean("refine_keypoints", &O::refine_keypoints,
                    "after verification, move every keypoint of a track to where the image around it aligns with the image around the "
                    "track's reference keypoint (affine Lucas-Kanade with gain and bias on an image pyramid; a keypoint that does not "
@@ -158,7 +161,7 @@ SfmOptions SfmOptions::parse(Params& p) {
   // SIFT has its own detector and no Laplacian sign; COLMAP's front end has its own matching and
   // verification and no descriptors here: these would be read and mean nothing.
   if (o.detector != "surf")
-    for (const char* key : {"hessian_threshold", "octaves", "extended", "upright", "refine_location", "laplacian_gating"})
+    for (const char* key : {"hessian_threshold", "octaves", "extended", "upright", "refine_location", "upsample", "laplacian_gating"})
       if (p.has(key)) p.fail(key, std::string(key) + " is an option of the SURF detector: with detector: " + o.detector + " it means nothing");
   if (o.detector != "sift" && o.root_sift) p.fail("root_sift", "root_sift: true is an option of detector: sift (COLMAP's SIFT is RootSIFT already)");
   if (p.has("keep") && o.surf.max_keypoints == 0)
@@ -284,6 +287,27 @@ void refineKeypoints(const SfmOptions& o, const Dataset& data, const std::vector
   std::fprintf(stderr, "sfm: %zu of %zu track keypoints aligned to their track's reference\n", st.aligned, st.features);
 }
 
+// guided_matching: a verified pair's keypoints matched again near their epipolar lines; the new
+// matches in front of both cameras join the pair (one match per keypoint, the verified first).
+void addGuidedMatches(const std::vector<SurfFeatures>& feats, const FrontEnd& fe, const Intrinsics& K, const TwoViewResult& tv,
+                      const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const SfmOptions& o, VerifiedPair& vp) {
+  const std::size_t i = static_cast<std::size_t>(vp.a), j = static_cast<std::size_t>(vp.b);
+  std::vector<cv::Point2f> ia, ib;  // the verified inliers: they choose the pose's decomposition
+  for (int idx : tv.inliers) {
+    ia.push_back(a[static_cast<std::size_t>(idx)]);
+    ib.push_back(b[static_cast<std::size_t>(idx)]);
+  }
+  const CameraPose second = poseOfEssential(tv.essential, ia, ib, K);
+  std::vector<char> used_a(fe.kps[i].size(), 0), used_b(fe.kps[j].size(), 0);
+  for (const auto& [x, y] : vp.matches) used_a[static_cast<std::size_t>(x)] = used_b[static_cast<std::size_t>(y)] = 1;
+  for (const FeatureMatch& m : guidedMatches(feats[i], fe.kps[i], feats[j], fe.kps[j], fundamentalOf(tv.essential, K), o.verify_px, o.match)) {
+    const std::size_t x = static_cast<std::size_t>(m.a), y = static_cast<std::size_t>(m.b);
+    if (used_a[x] || used_b[y] || !inFrontOfBoth(second, K, fe.kps[i][x], fe.kps[j][y])) continue;
+    used_a[x] = used_b[y] = 1;
+    vp.matches.emplace_back(m.a, m.b);
+  }
+}
+
 // The baseline's own: SURF (or OpenCV's SIFT), FLANN matching, five-point MSAC verification.
 FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
@@ -345,6 +369,7 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
       if (!tv.ok || static_cast<int>(tv.inliers.size()) < o.min_inliers) continue;
       VerifiedPair vp{i, j, {}};
       for (int idx : tv.inliers) vp.matches.emplace_back(raw[k][static_cast<std::size_t>(idx)].a, raw[k][static_cast<std::size_t>(idx)].b);
+      if (o.guided_matching) addGuidedMatches(feats, fe, data.K, tv, a, c, o, vp);
       std::lock_guard<std::mutex> lock(mu);
       fe.verified.push_back(std::move(vp));
     }
@@ -515,6 +540,7 @@ void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& 
   out.extra["track_features"] = rec.track_features;
   out.extra["global_bundle_adjustments"] = rec.global_bas;
   out.extra["retriangulated_tracks"] = rec.retriangulated;
+  out.extra["initial_pair_relaxations"] = rec.init_relaxations;
   out.extra["completed_observations"] = rec.completed;
   if (!rec.scale_band_sigma.empty()) out.extra["scale_band_sigma"] = rec.scale_band_sigma;
   out.extra["ambiguous_tracks"] = rec.ambiguous_tracks;

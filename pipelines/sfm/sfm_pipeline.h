@@ -4,6 +4,7 @@
 // adjustment. Outputs the trajectory, a sparse coloured cloud and the model in COLMAP text
 // format (work/model/) so it opens in COLMAP's GUI.
 #include "pipelines/pipeline.h"
+#include "src/features/guided_matching.h"
 #include "src/features/matching.h"
 #include "src/features/patch_refine.h"
 #include "src/features/surf.h"
@@ -29,6 +30,7 @@ struct SfmOptions {
   int exhaustive_max = 40;        // auto: exhaustive up to this many images
   double verify_px = 1.0;         // MSAC inlier threshold of the essential matrix (pixels)
   int min_inliers = 30;           // a pair with fewer verified matches is dropped
+  bool guided_matching = false;   // after verification, match again along the pair's epipolar lines
   bool refine_keypoints = false;  // align each track's keypoints by their pixels before mapping
   PatchRefineOptions refine;      // how (its extent, correlation and shift limits)
   IncrementalOptions mapping;

@@ -22,6 +22,7 @@
 #include "src/features/patch_refine.h"
 #include "src/features/surf.h"
 #include "src/sfm/two_view.h"
+#include "src/util/params.h"
 
 namespace bench {
 namespace {
@@ -152,7 +153,7 @@ int cmdFeatures(int argc, char** argv) {
   if (printHelp(argc, argv, "features-compare")) return 0;
   const Args a(argc, argv, 2, {"patch-refine"},
                {"type", "path", "resize", "pairs", "gap", "max-keypoints", "surf-refine", "colmap-database", "sift-keep", "patch-half",
-                "patch-extent", "patch-ncc", "patch-tol"});
+                "patch-extent", "patch-ncc", "patch-tol", "surf"});
   DatasetSpec spec;
   spec.name = "features";
   spec.type = a.text("type", "strecha");
@@ -172,6 +173,26 @@ int cmdFeatures(int argc, char** argv) {
   const std::string refine = a.text("surf-refine", "none");
   if (refine != "none" && refine != "iterate") throw Error("--surf-refine: none or iterate, not '" + refine + "'");
   so.refine_location = refine == "iterate";
+  // --surf KEY=VALUE,...: any of the detector's options (its table, as a config's sfm params).
+  if (a.has("surf")) {
+    nlohmann::json given = nlohmann::json::object();
+    for (const std::string& kv : splitFields(a.text("surf", ""), true)) {
+      const std::size_t eq = kv.find('=');
+      if (eq == std::string::npos) throw Error("--surf takes KEY=VALUE,..., not '" + clip(kv) + "'");
+      const std::string v = kv.substr(eq + 1);
+      long long i = 0;
+      double x = 0;
+      given[kv.substr(0, eq)] = v == "true"         ? nlohmann::json(true)
+                                : v == "false"      ? nlohmann::json(false)
+                                : parseLong(v, i)   ? nlohmann::json(i)
+                                : parseDouble(v, x) ? nlohmann::json(x)
+                                                    : nlohmann::json(v);
+    }
+    Params p(given, "--surf");
+    SurfOptions::table().read(p, so);
+    p.finish();
+    so.validate();
+  }
   MatchOptions mo;
   // Which of OpenCV's SIFT keypoints the cap keeps: its strongest (OpenCV's own cap), or the largest
   // (COLMAP's choice; the sfm pipeline's keep: largest).

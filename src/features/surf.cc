@@ -257,7 +257,9 @@ const OptionTable<SurfOptions>& SurfOptions::table() {
           .boolean("extended", &O::extended, "SURF: 128-dimensional descriptors instead of 64")
           .boolean("upright", &O::upright, "SURF: no orientation (U-SURF), for cameras that do not roll")
           .boolean("refine_location", &O::refine_location,
-                   "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample");
+                   "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample")
+          .boolean("upsample", &O::upsample,
+                   "SURF: detect on the image doubled in size, as SIFT's first octave (keypoints at half the smallest scale, one octave more)");
   return t;
 }
 
@@ -286,9 +288,26 @@ cv::Mat integralImage(const cv::Mat& gray) {
   return ii;
 }
 
-SurfFeatures detectSurf(const cv::Mat& gray, const SurfOptions& o) {
-  o.validate();
-  if (gray.empty() || gray.type() != CV_8UC1) throw std::invalid_argument("detectSurf: expects a non-empty 8-bit grey image");
+SurfFeatures detectSurf(const cv::Mat& gray_in, const SurfOptions& o_in) {
+  o_in.validate();
+  if (gray_in.empty() || gray_in.type() != CV_8UC1) throw std::invalid_argument("detectSurf: expects a non-empty 8-bit grey image");
+  if (o_in.upsample) {
+    // The doubled image: pixel x2 covers the image's (x2 + 0.5) / 2 - 0.5 (cv::resize's centres).
+    cv::Mat big;
+    cv::resize(gray_in, big, cv::Size(2 * gray_in.cols, 2 * gray_in.rows), 0, 0, cv::INTER_LINEAR);
+    SurfOptions o = o_in;
+    o.upsample = false;
+    o.octaves = std::min(8, o_in.octaves + 1);
+    SurfFeatures f = detectSurf(big, o);
+    for (SurfKeypoint& k : f.keypoints) {
+      k.x = k.x / 2 - 0.25f;
+      k.y = k.y / 2 - 0.25f;
+      k.scale /= 2;
+    }
+    return f;
+  }
+  const cv::Mat& gray = gray_in;
+  const SurfOptions& o = o_in;
   const cv::Mat ii = integralImage(gray);
   const Integral I(ii);
   std::vector<SurfKeypoint> found;

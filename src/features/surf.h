@@ -30,6 +30,10 @@ struct SurfOptions {
   // exceeds half a sample (up to 3 moves) and kept only within half a sample; off: one fit, kept
   // within one sample.
   bool refine_location = false;
+  // Detect on the image doubled in size (bilinear), as SIFT's first octave does: keypoints at half
+  // the smallest scale the filters sample, with positions to half the pixel; an octave is added,
+  // so the coarsest scale stays. Keypoints and scales are given in the image's own pixels.
+  bool upsample = false;
   int threads = 0;        // 0: all cores
   void validate() const;  // throws std::invalid_argument naming the option
   // The options a config may set, each declared once (pipelines include the rows they expose).

@@ -41,7 +41,24 @@ class Mapper {
   Reconstruction run() {
     const double t0 = now();
     t_init_ = t0;
-    const std::string no_init = initialise();
+    std::string no_init = initialise();
+    const std::string first_reason = no_init;
+    // As COLMAP's mapper does when no pair can start a model: the pair's thresholds halved, at
+    // most kInitRelaxations times and not below kInitFloor (weak texture, small images).
+    while (!no_init.empty() && rec_.init_relaxations < kInitRelaxations) {
+      InitialPairOptions& i = o_.init;
+      const InitialPairOptions before = i;
+      i.min_matches = std::max(kInitFloor, i.min_matches / 2);
+      i.min_inliers = std::max(kInitFloor, i.min_inliers / 2);
+      i.min_points = std::max(kInitFloor, i.min_points / 2);
+      if (i.min_matches == before.min_matches && i.min_inliers == before.min_inliers && i.min_points == before.min_points) break;
+      ++rec_.init_relaxations;
+      no_init = initialise();
+    }
+    if (!no_init.empty() && rec_.init_relaxations > 0)
+      no_init = first_reason + "; nor with its thresholds halved " + std::to_string(rec_.init_relaxations) + " times (" +
+                std::to_string(o_.init.min_matches) + " matches, " + std::to_string(o_.init.min_inliers) + " inliers, " +
+                std::to_string(o_.init.min_points) + " points): " + no_init;
     if (!no_init.empty()) {
       for (auto& f : rec_.failure)
         if (f.empty()) f = "no initial pair: " + no_init;
@@ -552,6 +569,9 @@ class Mapper {
     rec_.points = std::move(pts);
     rec_.point_obs = std::move(obs);
   }
+
+  static constexpr int kInitRelaxations = 2;  // 60 / 50 / 30 -> 30 / 25 / 15 -> 15 / 15 / 15
+  static constexpr int kInitFloor = 15;       // matches, inliers and points: fewer hardly determine a pair
 
   const std::vector<std::vector<Eigen::Vector2d>>& kps_;
   const std::vector<VerifiedPair>& pairs_;

@@ -1,6 +1,7 @@
 #include "src/sfm/two_view.h"
 
 #include <Eigen/SVD>
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -28,6 +29,7 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
   up.threshold = threshold_px;
   cv::Mat E = cv::findEssentialMat(a, b, Km, Km, cv::noArray(), cv::noArray(), mask, up);
   if (E.empty() || E.rows != 3) return r;
+  cv::cv2eigen(E, r.essential);
   if (with_pose) {
     cv::Mat R, t, pose_mask = mask.clone();
     const int good = cv::recoverPose(E, a, b, Km, R, t, pose_mask);
@@ -47,6 +49,36 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
     if (mask.at<uchar>(i)) r.inliers.push_back(i);
   r.ok = true;
   return r;
+}
+
+Mat3 fundamentalOf(const Mat3& essential, const Intrinsics& K) {
+  Mat3 Ki;
+  Ki << 1 / K.fx, 0, -K.cx / K.fx, 0, 1 / K.fy, -K.cy / K.fy, 0, 0, 1;
+  return Ki.transpose() * essential * Ki;
+}
+
+CameraPose poseOfEssential(const Mat3& essential, const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K) {
+  const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+  cv::Mat E, R, t;
+  cv::eigen2cv(essential, E);
+  cv::recoverPose(E, a, b, Km, R, t);
+  CameraPose p;
+  cv::cv2eigen(R, p.R);
+  cv::cv2eigen(t, p.t);
+  return p;
+}
+
+bool inFrontOfBoth(const CameraPose& second, const Intrinsics& K, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  // Rays d1 from the first centre (0) and d2 from the second's (c2): the closest points
+  // s d1 ~ c2 + u d2 must have s > 0 and u > 0.
+  const Vec3 d1((a.x() - K.cx) / K.fx, (a.y() - K.cy) / K.fy, 1.0);
+  const Vec3 d2 = second.R.transpose() * Vec3((b.x() - K.cx) / K.fx, (b.y() - K.cy) / K.fy, 1.0);
+  const Vec3 c2 = second.centre();
+  const double aa = d1.dot(d1), ab = d1.dot(d2), bb = d2.dot(d2), ac = d1.dot(c2), bc = d2.dot(c2);
+  const double den = aa * bb - ab * ab;
+  if (!(std::abs(den) > 1e-12)) return false;  // parallel rays: no point
+  const double s = (ac * bb - ab * bc) / den, u = (ab * ac - aa * bc) / den;
+  return s > 0 && u > 0;
 }
 
 PnpResult solvePnpRobust(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image, const Intrinsics& K, double threshold_px,

@@ -23,8 +23,9 @@ struct CameraPose {
 
 struct TwoViewResult {
   bool ok = false;
-  std::vector<int> inliers;      // indices into the input correspondences
-  CameraPose second_from_first;  // the second camera, the first at identity; |t| = 1
+  std::vector<int> inliers;       // indices into the input correspondences
+  Mat3 essential = Mat3::Zero();  // x_b^T K^-T E K^-1 x_a = 0 (pixels)
+  CameraPose second_from_first;   // the second camera, the first at identity; |t| = 1
   int homography_inliers = 0;
 };
 
@@ -32,6 +33,15 @@ struct TwoViewResult {
 // pixels; then the pose with the most points in front of both cameras.
 TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K, double threshold_px,
                             unsigned seed, bool with_pose);
+
+// The fundamental matrix of a verified pair (pixels: x_b^T F x_a = 0).
+Mat3 fundamentalOf(const Mat3& essential, const Intrinsics& K);
+// The second camera of an essential matrix (the first at identity, |t| = 1): of its four
+// decompositions, the one with the most of the correspondences in front of both cameras.
+CameraPose poseOfEssential(const Mat3& essential, const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K);
+// Whether the ray pair of a correspondence meets in front of both cameras (midpoint
+// triangulation; `second` as poseOfEssential gives it).
+bool inFrontOfBoth(const CameraPose& second, const Intrinsics& K, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
 struct PnpResult {
   bool ok = false;
