@@ -65,6 +65,7 @@ cv::Mat undistorted(const cv::Mat& m, const Dataset& d, std::size_t i) {
 }
 
 cv::Mat readVispBin(const std::string& path) {
+  requireReadableFile(path, "depth file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(path, 0, "cannot open depth file");
   std::uint32_t h = 0, w = 0;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <chrono>
 #include <thread>
 
 #include "datasets/loaders/registry.h"
@@ -356,6 +357,166 @@ TEST(Fetch, WrongChecksumOrCorruptArchiveLeavesNothing) {
   EXPECT_FALSE(fs::exists(e.cache + "/euroc/tiny"));
   EXPECT_TRUE(fs::is_empty(e.cache + "/_tmp"));
   EXPECT_EQ(bench({"data", "path", "euroc/tiny"}, e.dir + "/path.log", e.vars()).code, 1);
+}
+
+// #44: downloads that are not what they claim. An HTML page served with 200 is no archive; a
+// mirror's garbage copy (other bytes every time) fails its archive's own check; neither stays in
+// the cache for the next fetch, nor is pinned; --force downloads again.
+TEST(Fetch, ErrorPagesAndGarbageCopiesAreNeverKeptNorPinned) {
+  Env e = setUp("fetch-garbage");
+  Server s(e.served);
+  e.catalog = writeText(e.dir, "catalog.yaml", catalogue(s));
+  s.behave(R"({"/tum/tiny.tgz": {"html": true}})");
+  const CliRun h = bench({"data", "fetch", "tum/tiny"}, e.dir + "/html.log", e.vars());
+  EXPECT_EQ(h.code, 2) << h.output;
+  EXPECT_NE(h.output.find("answered with an HTML page (Content-Type text/html"), std::string::npos) << h.output;
+  EXPECT_FALSE(fs::exists(e.cache + "/tum/tiny"));
+  for (const auto& d : fs::directory_iterator(e.cache + "/_downloads")) ADD_FAILURE() << "left behind: " << d.path();
+  const CliRun pin = bench({"data", "pin", "tum/tiny"}, e.dir + "/pin.log", e.vars());
+  EXPECT_EQ(pin.code, 2) << pin.output;
+  EXPECT_NE(pin.output.find("nothing to pin"), std::string::npos) << pin.output;
+  // Garbage (the archive's bytes changed): the gzip check fails, nothing is kept, the next
+  // fetch downloads again (not the cached garbage) and succeeds once the server is sound.
+  s.behave(R"({"/tum/tiny.tgz": {"changing": true}})");
+  const CliRun g = bench({"data", "fetch", "tum/tiny"}, e.dir + "/garbage.log", e.vars());
+  EXPECT_EQ(g.code, 2) << g.output;
+  EXPECT_NE(g.output.find("cannot extract"), std::string::npos) << g.output;
+  for (const auto& d : fs::directory_iterator(e.cache + "/_downloads")) ADD_FAILURE() << "left behind: " << d.path();
+  s.behave("{}");
+  const std::size_t before = count(s.requests(), "GET /tum/tiny.tgz");
+  ASSERT_EQ(bench({"data", "fetch", "tum/tiny"}, e.dir + "/good.log", e.vars()).code, 0);
+  EXPECT_EQ(count(s.requests(), "GET /tum/tiny.tgz"), before + 1);
+  ASSERT_EQ(bench({"data", "pin", "tum/tiny"}, e.dir + "/pin2.log", e.vars()).code, 0);
+  EXPECT_EQ(loadCatalog(e.catalog).at("tum/tiny").files[0].sha256, sha256File(e.served + "/tum/tiny.tgz"));
+  // --force fetches from the publisher again, never from the cached copy.
+  ASSERT_EQ(bench({"data", "fetch", "--force", "tum/tiny"}, e.dir + "/force.log", e.vars()).code, 0);
+  EXPECT_EQ(count(s.requests(), "GET /tum/tiny.tgz"), before + 2);
+}
+
+// Zip members that do not check out: a CRC-32 that does not match, a header that declares more
+// than the member holds (a 12-byte member declaring 4 GB would become a 4 GB file); links are
+// never written and are named.
+TEST(Fetch, ZipMembersAreCheckedAndSkippedOnesNamed) {
+  Env e = setUp("fetch-zip-members");
+  const std::string stage = e.dir + "/stage-bad";
+  fs::create_directories(stage + "/mav0");
+  // Two forged zips, by hand: stored (not compressed) members, so the bytes are where we say.
+  const std::string py =
+      "import zipfile, struct, sys\n"
+      "def make(path, data, patch):\n"
+      "    with zipfile.ZipFile(path, 'w', zipfile.ZIP_STORED) as z:\n"
+      "        z.writestr('mav0/readme.txt', data)\n"
+      "    b = bytearray(open(path, 'rb').read())\n"
+      "    patch(b)\n"
+      "    open(path, 'wb').write(bytes(b))\n"
+      "def flip(b):\n"
+      "    b[30 + len('mav0/readme.txt') + 3] ^= 0xFF\n"
+      "make(sys.argv[1] + '/crc.zip', b'twelve bytes', flip)\n";
+  writeText(e.dir, "forge.py", py);
+  fs::create_directories(e.served + "/bad");
+  ASSERT_EQ(sh("python3 " + e.dir + "/forge.py " + e.served + "/bad"), 0);
+  // A deflated 12-byte member whose sizes (local header and central directory) say 4 GB.
+  writeText(e.dir, "forge2.py",
+            "import zipfile, struct, sys\n"
+            "p = sys.argv[1] + '/big.zip'\n"
+            "with zipfile.ZipFile(p, 'w', zipfile.ZIP_DEFLATED) as z:\n"
+            "    z.writestr('mav0/readme.txt', b'twelve bytes')\n"
+            "b = bytearray(open(p, 'rb').read())\n"
+            "struct.pack_into('<I', b, 22, 0xFFFFFFF0)\n"
+            "cd = b.find(b'PK\\x01\\x02')\n"
+            "struct.pack_into('<I', b, cd + 24, 0xFFFFFFF0)\n"
+            "open(p, 'wb').write(bytes(b))\n");
+  ASSERT_EQ(sh("python3 " + e.dir + "/forge2.py " + e.served + "/bad"), 0);
+  // A tar with a symbolic link beside the data.
+  ASSERT_EQ(sh("cd " + stage + " && echo data > mav0/data.txt && ln -s /etc/passwd mav0/link && tar czf " + e.served + "/bad/link.tgz mav0"), 0);
+  Server s(e.served);
+  e.catalog =
+      writeText(e.dir, "catalog.yaml",
+                catalogue(s, "      - name: bad/crc\n        loader: euroc\n        url: " + s.url("bad/crc.zip") +
+                                 "\n        folder: mav0\n      - name: bad/big\n        loader: euroc\n        url: " + s.url("bad/big.zip") +
+                                 "\n        folder: mav0\n      - name: bad/link\n        loader: euroc\n        url: " + s.url("bad/link.tgz") +
+                                 "\n        folder: mav0\n"));
+  const CliRun crc = bench({"data", "fetch", "bad/crc"}, e.dir + "/crc.log", e.vars());
+  EXPECT_EQ(crc.code, 2) << crc.output;
+  EXPECT_NE(crc.output.find("cannot extract"), std::string::npos) << crc.output;
+  EXPECT_NE(crc.output.find("mav0/readme.txt"), std::string::npos) << crc.output;
+  EXPECT_FALSE(fs::exists(e.cache + "/bad/crc"));
+  const CliRun big = bench({"data", "fetch", "bad/big"}, e.dir + "/big.log", e.vars());
+  EXPECT_EQ(big.code, 2) << big.output;
+  // (libarchive's zip reader says so itself as a warning, which is an error here; a reader that does
+  // not is caught by the harness's own count of the member's bytes.)
+  EXPECT_TRUE(big.output.find("declares 4294967280 bytes but holds 12") != std::string::npos ||
+              big.output.find("uncompressed data is wrong size (read 12, expected 4294967280)") != std::string::npos)
+      << big.output;
+  EXPECT_FALSE(fs::exists(e.cache + "/bad/big"));
+  EXPECT_TRUE(fs::is_empty(e.cache + "/_tmp"));
+  const CliRun link = bench({"data", "fetch", "bad/link"}, e.dir + "/link.log", e.vars());
+  EXPECT_EQ(link.code, 0) << link.output;
+  EXPECT_NE(link.output.find("1 member(s) not extracted (links and devices are never written): mav0/link (symbolic link)"), std::string::npos)
+      << link.output;
+  EXPECT_TRUE(fs::exists(e.cache + "/bad/link/mav0/data.txt"));
+  EXPECT_FALSE(fs::exists(fs::symlink_status(e.cache + "/bad/link/mav0/link")));
+}
+
+// A server that trickles (2 bytes a second) never stalls by the old rule (nothing for 60 s); it
+// is cut by the least rate, and a download that goes on at an acceptable rate by the total time.
+TEST(Fetch, TricklingAndEndlessServersAreCut) {
+  Env e = setUp("fetch-trickle");
+  Server s(e.served);
+  e.catalog = writeText(e.dir, "catalog.yaml", catalogue(s));
+  s.behave(R"({"/tum/tiny.tgz": {"trickle": 2}})");
+  std::vector<std::string> env = e.vars();
+  env.insert(env.end(), {"BENCH_DATA_MIN_RATE=100", "BENCH_DATA_STALL=2", "BENCH_DATA_RETRIES=0"});
+  const auto t0 = std::chrono::steady_clock::now();
+  const CliRun t = bench({"data", "fetch", "tum/tiny"}, e.dir + "/trickle.log", env);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+  EXPECT_EQ(t.code, 2) << t.output;
+  EXPECT_NE(t.output.find("slower than 100 B/s for 2 s"), std::string::npos) << t.output;
+  // 5 kB/s is above the least rate, but the archive needs longer than the 2 s allowed.
+  s.behave(R"({"/tum/tiny.tgz": {"rate": 5000}})");
+  env.back() = "BENCH_DATA_RETRIES=3";
+  env.push_back("BENCH_DATA_TIMEOUT=2");
+  const CliRun l = bench({"data", "fetch", "tum/tiny"}, e.dir + "/long.log", env);
+  EXPECT_EQ(l.code, 2) << l.output;
+  EXPECT_NE(l.output.find("not done after 2 s (BENCH_DATA_TIMEOUT)"), std::string::npos) << l.output;
+  EXPECT_FALSE(fs::exists(e.cache + "/tum/tiny"));
+  // Bad settings are errors naming the variable.
+  env.back() = "BENCH_DATA_TIMEOUT=soon";
+  const CliRun bad = bench({"data", "fetch", "tum/tiny"}, e.dir + "/bad.log", env);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("BENCH_DATA_TIMEOUT: seconds"), std::string::npos) << bad.output;
+}
+
+// #44: results, the cache and datasets never nest, in any order, and bench data rm removes only
+// what the cache wrote: a results folder put inside an entry's folder survives it.
+TEST(Fetch, ResultsAndTheCacheNeverNestAndRmDeletesOnlyWhatItWrote) {
+  Env e = setUp("fetch-nest");
+  Server s(e.served);
+  e.catalog = writeText(e.dir, "catalog.yaml", catalogue(s));
+  ASSERT_EQ(bench({"data", "fetch", "tum/tiny"}, e.dir + "/fetch.log", e.vars()).code, 0);
+  auto cfg = [&](const std::string& output) {
+    return writeText(e.dir, "nest.yaml",
+                     "name: t\noutput: " + output +
+                         "\ntimeout: 600\ndatasets:\n  - name: tiny\n    source: tum/tiny\n"
+                         "pipelines:\n  - name: rgbd\n    type: rgbd\n");
+  };
+  // Inside the entry's folder (beside the dataset's root, which the old check compared with).
+  const CliRun in = bench({"run", cfg(e.cache + "/tum/tiny/results")}, e.dir + "/in.log", e.vars());
+  EXPECT_EQ(in.code, 2) << in.output;
+  EXPECT_NE(in.output.find("the results would be written into the dataset cache"), std::string::npos) << in.output;
+  // The cache inside the results folder (RESULTS/t is what bench writes).
+  const CliRun outer =
+      bench({"run", cfg(e.dir + "/res")}, e.dir + "/outer.log", {"BENCH_DATA_DIR=" + e.dir + "/res/t/cache", "BENCH_CATALOG=" + e.catalog});
+  EXPECT_EQ(outer.code, 2) << outer.output;
+  EXPECT_NE(outer.output.find("the dataset cache (" + e.dir + "/res/t/cache, BENCH_DATA_DIR) lies inside the results folder"), std::string::npos)
+      << outer.output;
+  // A user's file put into the entry's folder survives bench data rm, and is named.
+  writeText(e.cache + "/tum/tiny", "my-notes.txt", "mine\n");
+  const CliRun rm = bench({"data", "rm", "tum/tiny"}, e.dir + "/rm.log", e.vars());
+  EXPECT_EQ(rm.code, 0) << rm.output;
+  EXPECT_NE(rm.output.find("kept 1 file(s)"), std::string::npos) << rm.output;
+  EXPECT_EQ(readFile(e.cache + "/tum/tiny/my-notes.txt"), "mine\n");
+  EXPECT_FALSE(fs::exists(e.cache + "/tum/tiny/rgbd_dataset_tiny"));
 }
 
 TEST(Fetch, TwoFetchesOfOneDatasetAtOnce) {

@@ -21,6 +21,7 @@ double xmlNumber(const std::string& xml, const std::string& tag, double fallback
 }
 
 std::vector<double> readNumbers(const std::string& path, std::size_t count) {
+  requireReadableFile(path, "file");
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open file");
   std::vector<double> v;

@@ -22,6 +22,7 @@ struct Entry {
 };
 
 std::vector<Entry> readList(const std::string& file, const std::string& root) {
+  requireReadableFile(file, "file list");
   std::ifstream in(file);
   if (!in) throw fileError(file, 0, "cannot open file list");
   std::vector<Entry> out;

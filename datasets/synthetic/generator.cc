@@ -180,7 +180,7 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
   writeMesh((fs::path(dir) / "mesh.ply").string(), scene);
   if (std::any_of(scene.quads.begin(), scene.quads.end(), [](const Quad& q) { return q.door; }))
     writeDoorModel((fs::path(dir) / "doors.cao").string(), scene);  // a model for the tracker, where the scene has doors
-  writeFileAtomic((fs::path(dir) / "synthetic.json").string(), o.toJson().dump(2) + "\n");
+  writeJsonFile((fs::path(dir) / "synthetic.json").string(), o.toJson(), 2);
 }
 
 // Renders into a sibling folder of its own, then moves it into place: an interrupted generation

@@ -15,7 +15,7 @@ void addPrism(QuadScene& s, const Vec3& centre, double radius, double height, in
   for (int k = 0; k < sides; ++k) {
     const double a0 = turn + 2 * M_PI * k / sides, a1 = turn + 2 * M_PI * (k + 1) / sides;
     const Vec3 p0 = centre + radius * Vec3(std::cos(a0), std::sin(a0), 0), p1 = centre + radius * Vec3(std::cos(a1), std::sin(a1), 0);
-    s.quads.push_back({p0, p1 - p0, up, material, false});                             // side, normal outwards
+    s.quads.push_back({p0, p1 - p0, up, material, false});                              // side, normal outwards
     s.quads.push_back({centre + up, p0 - centre, p1 - centre, material, false, true});  // top, normal up
     s.quads.push_back({centre, p1 - centre, p0 - centre, material, false, true});       // bottom, normal down
   }

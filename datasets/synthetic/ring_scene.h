@@ -12,10 +12,10 @@
 namespace bench {
 
 struct RingScene : QuadScene {
-  double size = 1.5;      // the object's width (its height about 0.8 x)
-  double distance = 1.0;  // from the cameras to the object's centre
-  double elevation = 0.44;  // radians above the horizon (25 deg)
-  double spacing = 0.39;    // radians between neighbouring views
+  double size = 1.5;           // the object's width (its height about 0.8 x)
+  double distance = 1.0;       // from the cameras to the object's centre
+  double elevation = 0.44;     // radians above the horizon (25 deg)
+  double spacing = 0.39;       // radians between neighbouring views
   Vec3 target = Vec3::Zero();  // where every camera looks
 };
 

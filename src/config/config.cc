@@ -219,10 +219,18 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
       if (!names.insert(d.name).second) ds.item(i).fail("name", "dataset '" + d.name + "' is listed twice");
       c.datasets.push_back(std::move(d));
     }
-  // Results never go into a user's data.
+  // Results, the dataset cache and a user's data never nest in each other, in any order: a
+  // delete of one (bench data rm, a user's rm -r of a results folder) must not take the others.
+  const std::string cache = DataStore::fromEnvironment().root;
+  refuseInside(c.runDir(), cache,
+               r.where("output") + ": output: the results would be written into the dataset cache (" + cache +
+                   ", BENCH_DATA_DIR), which bench data rm deletes from");
+  refuseInside(cache, c.runDir(), r.where("output") + ": output: the dataset cache (" + cache + ", BENCH_DATA_DIR) lies inside the results folder");
   for (const DatasetSpec& d : c.datasets)
-    if (d.type != "synthetic")
+    if (d.type != "synthetic") {
       refuseInside(c.runDir(), d.path, r.where("output") + ": output: the results would be written into dataset '" + d.name + "'");
+      refuseInside(d.path, c.runDir(), r.where("output") + ": output: dataset '" + d.name + "' lies inside the results folder");
+    }
   names.clear();
   const YamlReader ps = r.child("pipelines");
   std::vector<std::size_t> entry;  // [pipeline] its entry in the config (a sweep's combinations share one)

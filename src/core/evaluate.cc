@@ -175,8 +175,19 @@ EvalResult evaluate(const Trajectory& gt, const Trajectory& est_given, const Eva
   }
   if (opts.alignment != Alignment::None && a.size() < 3)
     throw std::invalid_argument("only " + std::to_string(a.size()) + " matched poses: at least 3 are needed to align");
-  // Registered frames: distinct estimated poses that found a ground-truth partner.
-  r.registered_fraction = std::min(1.0, static_cast<double>(a.size()) / static_cast<double>(r.expected_frames));
+  // Registered frames: distinct ground-truth frames that an estimated pose found (evo's
+  // association is not one-to-one: two poses of one frame register it once). More than were
+  // asked for cannot be: an error, never a fraction clipped to 1.
+  {
+    std::vector<std::size_t> frames(a.ref.begin(), a.ref.end());
+    std::sort(frames.begin(), frames.end());
+    const std::size_t distinct = static_cast<std::size_t>(std::unique(frames.begin(), frames.end()) - frames.begin());
+    if (distinct > r.expected_frames)
+      throw std::invalid_argument(std::to_string(distinct) + " ground-truth frames were matched but only " + std::to_string(r.expected_frames) +
+                                  " were expected (--expected-frames, or the run's frame count): the count cannot be");
+    r.registered_frames = distinct;
+    r.registered_fraction = static_cast<double>(distinct) / static_cast<double>(r.expected_frames);
+  }
 
   r.gt_matched = gt.subset(a.ref);
   Trajectory est_m = est.subset(a.est);

@@ -81,6 +81,7 @@ DeltaUnit parseDeltaUnit(const std::string& s);          // frames | m
 struct EvalResult {
   // association
   std::size_t gt_poses = 0, est_poses = 0, matched = 0, expected_frames = 0;
+  std::size_t registered_frames = 0;  // distinct ground-truth frames matched (<= expected_frames)
   double registered_fraction = 0;
   // alignment
   Sim3 alignment;

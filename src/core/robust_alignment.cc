@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -123,7 +124,14 @@ RobustAlignment robustAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3X
   }
   const double sigma = kMadToSigma * best_med;
   out.threshold = o.threshold > 0 ? o.threshold : (o.method == RobustMethod::Ransac ? 3.0 : 1.345) * sigma;
-  if (!(out.threshold > 0)) out.threshold = 1e-12;  // an exact majority: only exact points are inliers
+  if (o.threshold <= 0) {
+    // A threshold from the data is never below what the coordinates resolve: residuals of an exact
+    // majority are rounding (1e-16 of the coordinates), and a threshold of a few of them would call
+    // half of a perfect estimate outliers. 1e-9 of the ground truth's extent: nine decimals of a
+    // metre-sized trajectory, more than any file holds.
+    const Vec3 lo = y.rowwise().minCoeff(), hi = y.rowwise().maxCoeff();
+    out.threshold = std::max(out.threshold, kRobustThresholdFloor * std::max((hi - lo).norm(), 1e-300));
+  }
   if (o.method == RobustMethod::Ransac) {
     // Refit on the inliers until they no longer change.
     Sim3 T = best;
@@ -155,6 +163,16 @@ RobustAlignment robustAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3X
   const std::vector<double> r = residuals(out.transform, x, y);
   out.inliers.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.n_inliers += (out.inliers[i] = r[i] <= out.threshold);
+  // No consensus is no result: a fit that fewer than 3 poses (the least a similarity needs) agree
+  // with is the least-median hypothesis, not an alignment of the trajectory.
+  if (out.n_inliers < 3) {
+    char b[300];
+    std::snprintf(b, sizeof b,
+                  "alignment_robust: %s found no consensus: %zu of %zu poses lie within its threshold of %.6g m (set robust_threshold, "
+                  "or the trajectory has no majority that one alignment explains)",
+                  toString(o.method), out.n_inliers, n, out.threshold);
+    throw std::invalid_argument(b);
+  }
   return out;
 }
 

@@ -11,6 +11,10 @@ namespace bench {
 
 enum class RobustMethod { None, Ransac, Huber };
 
+// The smallest threshold taken from the data, relative to the ground truth's extent (the
+// coordinates' resolution; robust_alignment.cc says why).
+constexpr double kRobustThresholdFloor = 1e-9;
+
 struct RobustOptions {
   RobustMethod method = RobustMethod::None;
   // Inlier threshold (RANSAC) or Huber's k, in metres of the ground truth; 0: from the data,
@@ -33,7 +37,8 @@ struct RobustAlignment {
 Sim3 weightedUmeyama(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, const std::vector<double>& w, bool with_scale);
 
 // x (estimate) onto y (ground truth). Needs at least 3 points; method None is plain Umeyama with
-// every point an inlier.
+// every point an inlier. Throws std::invalid_argument when fewer than 3 points are inliers (no
+// consensus: never a result).
 RobustAlignment robustAlignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y, bool with_scale, const RobustOptions& o);
 
 const char* toString(RobustMethod m);

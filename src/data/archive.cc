@@ -3,6 +3,7 @@
 #include <archive.h>
 #include <archive_entry.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -54,7 +55,8 @@ struct WriteCloser {
 }
 }  // namespace
 
-std::size_t extractArchive(const std::string& archive, const std::string& dest, const std::vector<std::string>& prefixes) {
+std::size_t extractArchive(const std::string& archive, const std::string& dest, const std::vector<std::string>& prefixes,
+                           std::vector<std::string>* skipped) {
   std::unique_ptr<struct archive, ReadCloser> in(archive_read_new());
   archive_read_support_filter_all(in.get());
   archive_read_support_format_all(in.get());
@@ -76,8 +78,14 @@ std::size_t extractArchive(const std::string& archive, const std::string& dest, 
       throw Error("'" + archive + "' has a member with an unsafe path '" + clip(raw ? raw : "") + "' (absolute or with ..): refused");
     }
     const mode_t type = archive_entry_filetype(e);
-    if ((type != AE_IFREG && type != AE_IFDIR) || archive_entry_hardlink(e)) continue;  // links, devices
     if (!selected(name, prefixes)) continue;
+    if ((type != AE_IFREG && type != AE_IFDIR) || archive_entry_hardlink(e)) {  // links, devices: never written, always said
+      if (skipped)
+        skipped->push_back(clip(name) + (archive_entry_hardlink(e) ? " (hard link)"
+                                         : type == AE_IFLNK        ? " (symbolic link)"
+                                                                   : " (device or special file)"));
+      continue;
+    }
     archive_entry_set_pathname(e, (fs::path(dest) / name).string().c_str());
     archive_entry_set_perm(e, type == AE_IFDIR ? 0755 : 0644);
     if (archive_write_header(out.get(), e) < ARCHIVE_WARN) fail(archive, out.get(), "writing " + name);
@@ -85,13 +93,22 @@ std::size_t extractArchive(const std::string& archive, const std::string& dest, 
       const void* buf;
       size_t size;
       la_int64_t offset;
+      la_int64_t extent = 0;  // the data the member really holds (its last block's end)
       for (;;) {
         const int d = archive_read_data_block(in.get(), &buf, &size, &offset);
         if (d == ARCHIVE_EOF) break;
-        if (d < ARCHIVE_WARN) fail(archive, in.get(), "reading " + name);
+        // A warning of the reader is a member that does not check out (a zip's CRC-32 mismatch):
+        // never a file written as if it did.
+        if (d != ARCHIVE_OK) fail(archive, in.get(), "reading " + name);
         // A warning here is a short write (a full disk): never a file silently cut short.
         if (archive_write_data_block(out.get(), buf, size, offset) != ARCHIVE_OK) fail(archive, out.get(), "writing " + name);
+        extent = std::max<la_int64_t>(extent, offset + static_cast<la_int64_t>(size));
       }
+      // A header that declares more than the member holds would be padded to it by the writer (a
+      // 12-byte member declaring 4 GB becomes a 4 GB file): refused before that.
+      if (archive_entry_size_is_set(e) && extent != archive_entry_size(e))
+        throw Error("cannot extract '" + archive + "': member " + name + " declares " + std::to_string(archive_entry_size(e)) + " bytes but holds " +
+                    std::to_string(extent) + " (a damaged or forged archive)");
       ++files;
     }
     if (archive_write_finish_entry(out.get()) != ARCHIVE_OK) fail(archive, out.get(), "writing " + name);
@@ -107,13 +124,13 @@ std::size_t extractArchive(const std::string& archive, const std::string& dest, 
   return files;
 }
 
-std::size_t extractNestedZips(const std::string& dir) {
+std::size_t extractNestedZips(const std::string& dir, std::vector<std::string>* skipped) {
   std::vector<fs::path> zips;
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file() && endsWith(e.path().filename().string(), ".zip")) zips.push_back(e.path());
   std::size_t files = 0;
   for (const fs::path& z : zips) {
-    files += extractArchive(z.string(), z.parent_path().string(), {});
+    files += extractArchive(z.string(), z.parent_path().string(), {}, skipped);
     fs::remove(z);
   }
   return files;

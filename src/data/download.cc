@@ -3,6 +3,7 @@
 #include <curl/curl.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "src/data/data_paths.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
@@ -119,7 +121,14 @@ long long download(const std::string& url, const std::string& dest, const Downlo
   const std::string part = dest + ".part";
   fs::create_directories(fs::path(dest).parent_path());
   std::string last_problem;
+  const auto deadline = Clock::now() + std::chrono::seconds(o.max_seconds);
+  const std::string name = urlFileName(url);
+  const bool html_expected = endsWith(name, ".html") || endsWith(name, ".htm");
   for (int attempt = 0; attempt <= o.retries; ++attempt) {
+    const long left = static_cast<long>(std::chrono::duration_cast<std::chrono::seconds>(deadline - Clock::now()).count());
+    if (left <= 0)
+      throw Error("GET " + url + ": not done after " + std::to_string(o.max_seconds) + " s (BENCH_DATA_TIMEOUT): " + last_problem +
+                  "; the partial file is kept and the next fetch resumes it");
     if (attempt > 0) {
       const double wait = std::min(60.0, o.backoff_seconds * std::pow(2.0, attempt - 1));
       if (!o.quiet)
@@ -150,8 +159,11 @@ long long download(const std::string& url, const std::string& dest, const Downlo
     curl_easy_setopt(c, CURLOPT_NOPROGRESS, 0L);
     curl_easy_setopt(c, CURLOPT_XFERINFOFUNCTION, onProgress);
     curl_easy_setopt(c, CURLOPT_XFERINFODATA, &t);
-    curl_easy_setopt(c, CURLOPT_LOW_SPEED_LIMIT, 1L);
+    // Slower than min_rate for stall_seconds: a stalled or trickling server, retried; and never
+    // longer than what is left of the file's total time.
+    curl_easy_setopt(c, CURLOPT_LOW_SPEED_LIMIT, std::max(1L, o.min_rate));
     curl_easy_setopt(c, CURLOPT_LOW_SPEED_TIME, o.stall_seconds);
+    curl_easy_setopt(c, CURLOPT_TIMEOUT, std::max(1L, left));
     curl_easy_setopt(c, CURLOPT_CONNECTTIMEOUT, 30L);
     curl_easy_setopt(c, CURLOPT_USERAGENT, "slam-bench (bench data fetch)");
     if (have > 0) curl_easy_setopt(c, CURLOPT_RESUME_FROM_LARGE, static_cast<curl_off_t>(have));
@@ -159,6 +171,11 @@ long long download(const std::string& url, const std::string& dest, const Downlo
     long status = 0;
     curl_easy_getinfo(c, CURLINFO_RESPONSE_CODE, &status);
     const bool is_http = startsWith(url, "http://") || startsWith(url, "https://");
+    const char* ctype = nullptr;
+    curl_easy_getinfo(c, CURLINFO_CONTENT_TYPE, &ctype);
+    std::string type = ctype ? ctype : "";
+    for (char& ch : type) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    const bool html = is_http && startsWith(type, "text/html");
     curl_easy_cleanup(c);
     std::fclose(t.out);
     if (t.drew) std::fprintf(stderr, "\n");
@@ -186,6 +203,13 @@ long long download(const std::string& url, const std::string& dest, const Downlo
       if (status == 404 || status == 410) throw NotFound("GET " + url + ": HTTP " + std::to_string(status) + " (not found)");
       throw Error("GET " + url + ": HTTP " + std::to_string(status));
     }
+    if (rc == CURLE_OK && html && !html_expected) {
+      // A web page where a data file was asked for: an error, a login or a "moved" page served
+      // with 200. Nothing of it is kept (the whole part file goes: it cannot be trusted either).
+      fs::remove(part, ec);
+      throw Error("GET " + url + ": the server answered with an HTML page (Content-Type " + clip(type) + ", HTTP " + std::to_string(status) +
+                  "), not the file: an error or login page? nothing was kept");
+    }
     if (rc == CURLE_RANGE_ERROR) {
       // The server does not resume (it would send the whole file again): start from zero.
       fs::remove(part, ec);
@@ -198,6 +222,9 @@ long long download(const std::string& url, const std::string& dest, const Downlo
     }
     if (rc != CURLE_OK) {
       last_problem = std::string(err[0] ? err : curl_easy_strerror(rc));
+      if (rc == CURLE_OPERATION_TIMEDOUT)
+        last_problem += " (slower than " + std::to_string(o.min_rate) + " B/s for " + std::to_string(o.stall_seconds) +
+                        " s, BENCH_DATA_MIN_RATE, or past the total time)";
       if (retryable(rc) || rc == CURLE_WRITE_ERROR) continue;
       throw Error("GET " + url + ": " + last_problem);
     }

@@ -12,7 +12,9 @@ namespace bench {
 struct DownloadOptions {
   int retries = 5;             // attempts after the first, on network errors and HTTP 5xx/429
   double backoff_seconds = 1;  // the wait before retry k is backoff * 2^(k-1), at most 60 s
-  long stall_seconds = 60;     // a transfer that moves no byte for this long is retried
+  long stall_seconds = 60;     // a transfer slower than min_rate for this long is retried
+  long min_rate = 1000;        // bytes per second (BENCH_DATA_MIN_RATE): a server that trickles is cut
+  long max_seconds = 43200;    // one file's download, all attempts together (BENCH_DATA_TIMEOUT): 12 h
   bool terminal = false;       // a progress bar (\r) instead of plain lines
   bool quiet = false;
   std::string label;  // what the progress lines name
@@ -25,7 +27,8 @@ struct NotFound : Error {
 
 // Downloads url to dest (atomically: dest appears only when complete). Returns the size.
 // Errors (bench::Error) name the URL and the HTTP status or the network or disk problem; a disk
-// that fills up removes the partial file.
+// that fills up removes the partial file; an HTML page answered for a file that is not one (an
+// error or login page served with 200) is an error, and nothing of it is kept.
 long long download(const std::string& url, const std::string& dest, const DownloadOptions& o);
 
 // "12.3 MB".

@@ -12,6 +12,7 @@
 #include "src/data/archive.h"
 #include "src/data/sha256.h"
 #include "src/io/atomic_file.h"
+#include "src/io/json_file.h"
 #include "src/io/folder_lock.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -49,6 +50,10 @@ json obtain(const DataStore& store, const CatalogEntry& e, const CatalogFile& f,
   const std::string dest = store.downloadPath(f);
   const FolderLock lock((fs::path(store.root) / "_locks" / ("dl-" + fs::path(dest).filename().string())).string(), "downloading " + f.url, true);
   std::string from = "cache";
+  if (o.force && fs::exists(dest)) {  // --force: the publisher's file again, never the cached copy
+    std::error_code ec;
+    for (const std::string& p : {dest, dest + ".sha256", dest + ".part"}) fs::remove(p, ec);
+  }
   if (fs::exists(dest)) {
     const auto [sha, bytes] = recorded(dest);
     const std::string actual = sha.empty() || o.force ? sha256File(dest) : sha;
@@ -126,6 +131,23 @@ FetchOptions FetchOptions::fromEnvironment() {
     if (!parseDouble(b, v) || !(v >= 0 && v <= 600)) throw Error("BENCH_DATA_BACKOFF: seconds in [0, 600], not '" + clip(b) + "'");
     o.download.backoff_seconds = v;
   }
+  // The slowest rate a download may keep up (bytes/s, over DownloadOptions::stall_seconds) and one
+  // file's total time (seconds, all attempts): a trickling or endless server is cut.
+  if (const char* r = std::getenv("BENCH_DATA_MIN_RATE"); r && *r) {
+    long long v;
+    if (!parseLong(r, v) || v < 1 || v > 1000000000) throw Error("BENCH_DATA_MIN_RATE: bytes per second, a whole number >= 1, not '" + clip(r) + "'");
+    o.download.min_rate = static_cast<long>(v);
+  }
+  if (const char* t = std::getenv("BENCH_DATA_TIMEOUT"); t && *t) {
+    long long v;
+    if (!parseLong(t, v) || v < 1 || v > 31536000) throw Error("BENCH_DATA_TIMEOUT: seconds, a whole number >= 1, not '" + clip(t) + "'");
+    o.download.max_seconds = static_cast<long>(v);
+  }
+  if (const char* st = std::getenv("BENCH_DATA_STALL"); st && *st) {
+    long long v;
+    if (!parseLong(st, v) || v < 1 || v > 86400) throw Error("BENCH_DATA_STALL: seconds, a whole number >= 1, not '" + clip(st) + "'");
+    o.download.stall_seconds = static_cast<long>(v);
+  }
   o.download.terminal = ::isatty(2);
   return o;
 }
@@ -147,6 +169,7 @@ std::string fetchDataset(const DataStore& store, const CatalogEntry& e, const Fe
   const fs::path tmp = fs::path(store.root) / "_tmp" / (flat(e.name) + "." + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(tmp, ec);
+  std::vector<std::string> skipped;
   try {
     std::size_t n = 0;
     for (std::size_t i = 0; i < e.files.size(); ++i) {
@@ -160,17 +183,23 @@ std::string fetchDataset(const DataStore& store, const CatalogEntry& e, const Fe
       }
       std::vector<std::string> prefixes = f.extract;
       if (prefixes.empty() && !e.folder.empty()) prefixes.push_back(e.folder + "/");
-      const std::size_t k = extractArchive(archive, tmp.string(), prefixes);
+      const std::size_t k = extractArchive(archive, tmp.string(), prefixes, &skipped);
       if (k == 0)
         throw Error(e.name + ": " + urlFileName(f.url) + " has no file under " + (prefixes.empty() ? std::string("its root") : prefixes[0]) +
                     " (the publisher changed its layout? the catalogue's folder/extract need an update)");
       n += k;
     }
-    if (e.nested) n += extractNestedZips(tmp.string());
+    if (e.nested) n += extractNestedZips(tmp.string(), &skipped);
+    if (!skipped.empty() && !o.download.quiet) {
+      std::string list;
+      for (std::size_t k = 0; k < skipped.size() && k < 5; ++k) list += (k ? ", " : "") + skipped[k];
+      std::fprintf(stderr, "  %s: %zu member(s) not extracted (links and devices are never written): %s%s\n", e.name.c_str(), skipped.size(),
+                   list.c_str(), skipped.size() > 5 ? ", ..." : "");
+    }
     if (!fs::is_directory(tmp / e.folder)) throw Error(e.name + ": the archive has no folder '" + e.folder + "' (the publisher changed its layout?)");
     const json meta = {{"name", e.name},      {"folder", e.folder}, {"loader", e.loader},
                        {"fetched", nowIso()}, {"files", files},     {"manifest", manifestOf(tmp.string())}};
-    writeFileAtomic((tmp / kFetchMeta).string(), meta.dump(1) + "\n");
+    writeJsonFile((tmp / kFetchMeta).string(), meta, 1);
     if (fs::exists(dir)) fs::remove_all(dir);
     fs::create_directories(fs::path(dir).parent_path());
     fs::rename(tmp, dir);
@@ -183,6 +212,13 @@ std::string fetchDataset(const DataStore& store, const CatalogEntry& e, const Fe
     const auto* fe = dynamic_cast<const fs::filesystem_error*>(&x);
     const bool full = (fe && fe->code() == std::errc::no_space_on_device) || w.find("No space left") != std::string::npos ||
                       w.find("disk full") != std::string::npos;
+    // An archive that did not extract (for another reason than the disk) is not kept for the next
+    // fetch, nor pinned: unless the catalogue's checksum vouches for it, it may be an error page or
+    // a mirror's garbage copy.
+    if (!full)
+      for (const CatalogFile& f : e.files)
+        if (f.sha256.empty())
+          for (const std::string& p : {store.downloadPath(f), store.downloadPath(f) + ".sha256"}) fs::remove(p, ec);
     if (full)
       throw Error(e.name + ": disk full while extracting into " + store.root + " (" + w + "); nothing was left half-extracted, the " +
                   "downloaded archives are kept: free some space and fetch again");
@@ -232,8 +268,35 @@ long long removeDataset(const DataStore& store, const Catalog& c, const CatalogE
   long long freed = 0;
   const std::string dir = store.entryDir(e);
   if (fs::exists(dir)) {
-    freed += treeBytes(dir);
-    fs::remove_all(dir);
+    // Only what the fetch wrote (its manifest, and the metadata): anything else in the folder
+    // (a user's file, a results folder put there) stays, and is named.
+    const json meta = fetchMeta(dir);
+    std::vector<std::string> kept;
+    if (meta.is_object() && meta.contains("manifest") && meta["manifest"].is_object()) {
+      for (auto it = meta["manifest"].begin(); it != meta["manifest"].end(); ++it) {
+        const fs::path f = fs::path(dir) / it.key();
+        std::error_code ec;
+        if (!fs::is_regular_file(fs::symlink_status(f, ec))) continue;
+        freed += static_cast<long long>(fs::file_size(f, ec));
+        fs::remove(f, ec);
+      }
+      std::error_code ec;
+      fs::remove(fs::path(dir) / kFetchMeta, ec);
+    }
+    // Folders left empty go, deepest first; a folder still holding something is kept.
+    std::vector<fs::path> dirs;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      if (it->is_directory(ec))
+        dirs.push_back(it->path());
+      else
+        kept.push_back(fs::relative(it->path(), dir).string());
+    std::sort(dirs.rbegin(), dirs.rend());
+    for (const fs::path& d : dirs) fs::remove(d, ec);  // fails (and keeps it) when not empty
+    fs::remove(dir, ec);
+    if (!kept.empty())
+      std::fprintf(stderr, "%s: kept %zu file(s) in %s that the cache did not write (e.g. %s)\n", e.name.c_str(), kept.size(), dir.c_str(),
+                   clip(kept.front()).c_str());
   }
   for (const CatalogFile& f : e.files) {
     bool shared = false;  // another fetched entry keeps using this archive
@@ -261,13 +324,13 @@ int pinDataset(const DataStore& store, const Catalog& c, const CatalogEntry& e) 
     if (!f.sha256.empty()) continue;
     std::string sha;
     long long bytes = 0;
+    // Only what a fetch downloaded and extracted: a download that did not extract pins nothing.
     if (meta.is_object() && i < meta.value("files", json::array()).size()) {
       sha = meta["files"][i].value("sha256", "");
       bytes = meta["files"][i].value("bytes", 0LL);
-    } else {
-      std::tie(sha, bytes) = recorded(store.downloadPath(f));
     }
-    if (sha.empty()) throw Error(e.name + ": nothing recorded to pin for " + f.url + " ('bench data fetch " + e.name + "' first)");
+    if (sha.empty())
+      throw Error(e.name + ": nothing to pin for " + f.url + ": it was not fetched and extracted ('bench data fetch " + e.name + "' first)");
     const std::string indent(static_cast<std::size_t>(f.url_column), ' ');
     std::string text = indent + "sha256: " + sha + "\n";
     if (f.bytes == 0) text += indent + "bytes: " + std::to_string(bytes) + "\n";

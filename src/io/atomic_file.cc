@@ -18,23 +18,28 @@ void writeFileAtomic(const std::string& path, const std::function<void(std::ostr
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   // The system's reason (ENOSPC: "No space left on device") is named in the error.
   auto reason = [](int e) { return std::string(e ? std::strerror(e) : "write failed"); };
+  auto failure = [&](int e, const std::string& what) {
+    const Error x = fileError(path, 0, what + " (" + reason(e) + ")");
+    if (isDiskErrno(e)) throw DiskError(x.what());
+    throw x;
+  };
   {
     errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw fileError(path, 0, "cannot write file (" + reason(errno) + ")");
+    if (!out) failure(errno, "cannot write file");
     fill(out);
     out.flush();
     if (out) out.close();
     if (!out) {
       const int e = errno;
       std::remove(tmp.c_str());
-      throw fileError(path, 0, "cannot write file (" + reason(e) + ")");
+      failure(e, "cannot write file");
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int e = errno;
     std::remove(tmp.c_str());
-    throw fileError(path, 0, "cannot rename temporary file into place (" + reason(e) + ")");
+    failure(e, "cannot rename temporary file into place");
   }
 }
 

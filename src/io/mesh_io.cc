@@ -163,6 +163,7 @@ PolygonModel readCao(const std::string& path) {
 }
 
 PolygonModel readWrl(const std::string& path) {
+  requireReadableFile(path, "VRML file");
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open VRML file");
   // Tokens with their line numbers; brackets, braces and commas split tokens.
@@ -295,8 +296,31 @@ TriangleMesh triangulate(const PolygonModel& m, const std::string& source, doubl
     auto cross2 = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& q) {
       return (b - a).x() * (q - a).y() - (b - a).y() * (q - a).x();
     };
-    int guard = 0;
-    while (idx.size() > 3 && guard++ < 10000) {
+    if (v.size() > kMaxEarClipVertices) {
+      // Bounded work on any input: ear clipping is quadratic or worse in a face's size, so a face
+      // this large must be convex (checked in one pass: every turn the same way, one turn in all)
+      // and is fanned from its first vertex.
+      double turning = 0;
+      bool convex = true;
+      for (std::size_t i = 0; i < p.size() && convex; ++i) {
+        const Eigen::Vector2d &a = p[i], &b = p[(i + 1) % p.size()], &d = p[(i + 2) % p.size()];
+        const Eigen::Vector2d e1 = b - a, e2 = d - b;
+        const double cr = e1.x() * e2.y() - e1.y() * e2.x();
+        // A vertex may lie inwards of its neighbours' line by a file's rounding (1e-6 of the face's
+        // size: a finely sampled circle written with six decimals is convex; fanning it overlaps
+        // by no more than that).
+        convex = cr >= -1e-6 * size * (e1.norm() + e2.norm());
+        turning += std::atan2(cr, e1.dot(e2));
+      }
+      if (!convex || std::abs(turning - 2 * M_PI) > 1e-6)
+        throw fileError(source, 0,
+                        "face " + std::to_string(fi) + (m.faces[fi].name.empty() ? "" : " (" + m.faces[fi].name + ")") + " has " +
+                            std::to_string(v.size()) + " vertices and is not convex: a face of more than " + std::to_string(kMaxEarClipVertices) +
+                            " vertices must be convex (split it into smaller faces)");
+      for (std::size_t i = 1; i + 1 < v.size(); ++i) out.triangles.push_back({v[0], v[i], v[i + 1]});
+      continue;
+    }
+    while (idx.size() > 3) {
       bool clipped = false;
       for (std::size_t i = 0; i < idx.size(); ++i) {
         const int a = idx[(i + idx.size() - 1) % idx.size()], b = idx[i], d = idx[(i + 1) % idx.size()];

@@ -27,8 +27,10 @@ PolygonModel readCao(const std::string& path);
 PolygonModel readWrl(const std::string& path);
 PolygonModel readObj(const std::string& path);
 
-// Triangulates a model's faces. A face farther than planarity_tol (relative to its size) from
-// its best-fit plane is an error naming it.
+// Triangulates a model's faces: ear clipping up to kMaxEarClipVertices vertices a face; a larger
+// face must be convex and is fanned (work linear in its size on any input). A face farther than
+// planarity_tol (relative to its size) from its best-fit plane is an error naming it.
+constexpr std::size_t kMaxEarClipVertices = 512;
 TriangleMesh triangulate(const PolygonModel& m, const std::string& source, double planarity_tol = 0.05);
 
 // Any supported file as a triangle mesh, transformed by `model_to_world`.

@@ -27,7 +27,7 @@ nlohmann::json evalToJson(const EvalResult& r, const EvalOptions& o) {
   nlohmann::json j;
   j["association"] = {
       {"mode", toString(o.association)}, {"max_diff", o.max_diff}, {"gt_poses", r.gt_poses}, {"est_poses", r.est_poses}, {"matched", r.matched}};
-  j["registered"] = {{"expected_frames", r.expected_frames}, {"matched_frames", r.matched}, {"fraction", r.registered_fraction}};
+  j["registered"] = {{"expected_frames", r.expected_frames}, {"matched_frames", r.registered_frames}, {"fraction", r.registered_fraction}};
   nlohmann::json R = nlohmann::json::array();
   for (int i = 0; i < 3; ++i) R.push_back({r.alignment.R(i, 0), r.alignment.R(i, 1), r.alignment.R(i, 2)});
   j["alignment"] = {{"type", toString(o.alignment)},
@@ -176,7 +176,7 @@ std::string evalToText(const EvalResult& r, const EvalOptions& o) {
   std::snprintf(b, sizeof b, "association  %s, max_diff %g s: %zu matched of %zu estimated / %zu ground-truth poses\n", toString(o.association),
                 o.max_diff, r.matched, r.est_poses, r.gt_poses);
   out += b;
-  std::snprintf(b, sizeof b, "registered   %.4f (%zu of %zu expected frames)\n", r.registered_fraction, r.matched, r.expected_frames);
+  std::snprintf(b, sizeof b, "registered   %.4f (%zu of %zu expected frames)\n", r.registered_fraction, r.registered_frames, r.expected_frames);
   out += b;
   if (o.time_offset != EvalOptions::TimeOffset::None) {
     if (r.offset_search)

@@ -314,6 +314,7 @@ void writePly(const std::string& path, const TriangleMesh& m) {
 }
 
 PointCloud readPlyCloud(const std::string& path) {
+  requireReadableFile(path, "PLY file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(path, 0, "cannot open PLY file");
   const Header h = readHeader(in, path);
@@ -365,6 +366,7 @@ PointCloud readPlyCloud(const std::string& path) {
 }
 
 TriangleMesh readPlyMesh(const std::string& path) {
+  requireReadableFile(path, "PLY file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(path, 0, "cannot open PLY file");
   const Header h = readHeader(in, path);

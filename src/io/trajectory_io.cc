@@ -30,6 +30,7 @@ namespace {
 class FileText {
  public:
   explicit FileText(const std::string& path) {
+    requireReadableFile(path, "trajectory file");
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw fileError(path, 0, "cannot open trajectory file");
     struct stat st {};
@@ -123,6 +124,7 @@ TrajectoryFormat detectTrajectoryFormat(const std::string& path) {
   if (name == "images.txt") return TrajectoryFormat::Colmap;
   if (endsWith(name, ".csv")) return TrajectoryFormat::Euroc;
   if (endsWith(name, ".nvm")) return TrajectoryFormat::Nvm;
+  requireReadableFile(path, "trajectory file");
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open trajectory file");
   std::string line;

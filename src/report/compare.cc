@@ -52,7 +52,7 @@ nlohmann::json loadSummary(const std::string& path) {
     }
     return j;
   } catch (const nlohmann::json::exception& e) {
-    throw Error(file + ": unreadable summary: " + e.what());
+    throw Error(file + ": unreadable summary: " + jsonProblem(e));
   }
 }
 

@@ -13,6 +13,37 @@ std::string valueText(const ReportCell& c, const MetricDef& m, const std::string
   return t;
 }
 
+std::string mdText(const std::string& s) {
+  std::string r;
+  r.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '|':
+      case '\\':
+      case '`':
+        r += '\\';
+        r += c;
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '&':
+        r += "&amp;";
+        break;
+      case '\n':
+      case '\r':
+        r += ' ';
+        break;
+      default:
+        r += c;
+    }
+  }
+  return r;
+}
+
 std::string completenessNote(const ReportCell& c) { return completenessText(c.completeness); }
 
 std::string repeatMarks(const ReportCell& c) { return std::string(c.partial ? " (PARTIAL)" : "") + (c.diverged ? " (DIVERGED)" : ""); }
@@ -65,7 +96,7 @@ std::string reportCellText(const ReportCell& c, const MetricDef& m, bool with_ci
 void unrankedList(std::ostream& o, const std::vector<std::string>& lines) {
   if (lines.empty()) return;
   o << "\n‡ not ranked (never the best of its row):\n";
-  for (const auto& l : lines) o << "- " << l << "\n";
+  for (const auto& l : lines) o << "- " << mdText(l) << "\n";
 }
 
 // "## heading" and the head of a datasets x pipelines table.
@@ -115,7 +146,7 @@ std::string reportMarkdown(const ReportModel& r) {
       if (!t.cells[i].empty() && t.cells[i][0].value && !t.cells[i][0].comparable) apart.push_back(t.datasets[i] + ": " + t.cells[i][0].reason);
     if (!apart.empty()) {
       out << "\n‡ not comparable (left out of the mean and the Wilcoxon test):\n";
-      for (const auto& l : apart) out << "- " << l << "\n";
+      for (const auto& l : apart) out << "- " << mdText(l) << "\n";
     }
     if (t.wilcoxon) out << "\n" << wilcoxonLine(t) << "\n";
   }
@@ -129,7 +160,8 @@ std::string reportMarkdown(const ReportModel& r) {
     out << "\n";
     for (std::size_t k = 0; k < v.pipelines.size(); ++k) {
       out << "|";
-      for (const auto& p : v.params) out << " " << (v.values[k][p].is_string() ? v.values[k][p].get<std::string>() : v.values[k][p].dump()) << " |";
+      for (const auto& p : v.params)
+        out << " " << mdText(v.values[k][p].is_string() ? v.values[k][p].get<std::string>() : v.values[k][p].dump()) << " |";
       for (std::size_t i = 0; i < v.datasets.size(); ++i) out << " " << reportCellText(v.cells[i][k], m, true) << " |";
       out << "\n";
     }
@@ -173,12 +205,12 @@ std::string reportMarkdown(const ReportModel& r) {
   }
   if (!r.notes.empty()) out << "\n## Failed, partial, diverged and warned-of runs\n\n";
   for (const CellNote& n : r.notes) {
-    if (!n.failed.empty()) out << "- " << n.dataset << " / " << n.pipeline << " failed " << n.failed << "\n";
-    if (!n.diverged.empty()) out << "- " << n.dataset << " / " << n.pipeline << " diverged " << n.diverged << "\n";
-    if (!n.partial.empty()) out << "- " << n.dataset << " / " << n.pipeline << " partial " << n.partial << "\n";
-    if (!n.warnings.empty()) out << "- " << n.dataset << " / " << n.pipeline << " warning " << n.warnings << "\n";
+    if (!n.failed.empty()) out << "- " << n.dataset << " / " << n.pipeline << " failed " << mdText(n.failed) << "\n";
+    if (!n.diverged.empty()) out << "- " << n.dataset << " / " << n.pipeline << " diverged " << mdText(n.diverged) << "\n";
+    if (!n.partial.empty()) out << "- " << n.dataset << " / " << n.pipeline << " partial " << mdText(n.partial) << "\n";
+    if (!n.warnings.empty()) out << "- " << n.dataset << " / " << n.pipeline << " warning " << mdText(n.warnings) << "\n";
   }
-  for (const auto& p : r.problems) out << "\n- problem: " << p << "\n";
+  for (const auto& p : r.problems) out << "\n- problem: " << mdText(p) << "\n";
   return out.str();
 }
 
@@ -207,7 +239,7 @@ std::string metricTablesMarkdown(const ReportModel& r) {
     if (n.warnings.empty()) continue;
     if (!warned) o << "\n## Warnings (numbers kept; read them with the warning)\n\n";
     warned = true;
-    o << "- " << n.dataset << " / " << n.pipeline << ": " << n.warnings << "\n";
+    o << "- " << n.dataset << " / " << n.pipeline << ": " << mdText(n.warnings) << "\n";
   }
   return o.str();
 }

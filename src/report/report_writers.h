@@ -17,6 +17,11 @@ std::string reportJson(const ReportModel& m);
 
 // The text of a value cell: "mean" or "mean ± std" (`pm` between them) with the metric's decimals.
 std::string valueText(const ReportCell& c, const MetricDef& m, const std::string& pm);
+// Text from outside (a program's error, a config's string) in a Markdown line or table cell:
+// `|`, `\`, backticks and the HTML characters escaped, line breaks as spaces, so that nothing a
+// pipeline prints can break a table or run in a viewer (the other writers: latex esc, html
+// xmlEscape, csv field quoting).
+std::string mdText(const std::string& s);
 // What the cell reconstructed, as every table shows it beside the figure: "13/16",
 // "13/16; 2 of 3 repeats" ("" when nothing succeeded). The same text in every format.
 std::string completenessNote(const ReportCell& c);

@@ -304,8 +304,7 @@ std::string summaryMarkdown(const nlohmann::json& s) {
       for (const auto& n : row.value(list, nlohmann::json::array())) {
         if (!any) o << "\n## " << heading << "\n\n";
         any = true;
-        std::string t = n.value(text, std::string());
-        std::replace(t.begin(), t.end(), '\n', ' ');
+        const std::string t = mdText(n.value(text, std::string()));
         o << "- " << row["dataset"].get<std::string>() << " / " << row["pipeline"].get<std::string>() << " #" << n.value("repeat", -1) << ": " << t
           << "\n";
       }
@@ -314,7 +313,7 @@ std::string summaryMarkdown(const nlohmann::json& s) {
   notes("partial", "reason", "Partial runs (too little to align: numbers kept, marked PARTIAL, never the best)");
   notes("diverged", "reason", "Diverged runs (numbers kept, marked DIVERGED)");
   notes("warnings", "warning", "Warnings (numbers kept; read them with the warning)");
-  for (const auto& p : s["problems"]) o << "\n- problem: " << p.get<std::string>() << "\n";
+  for (const auto& p : s["problems"]) o << "\n- problem: " << mdText(p.get<std::string>()) << "\n";
   return o.str();
 }
 
@@ -356,7 +355,7 @@ std::string paperTablesMarkdown(const nlohmann::json& s) {
 
 nlohmann::json writeSummary(const std::string& run_dir) {
   const nlohmann::json s = collectSummary(run_dir);
-  writeFileAtomic((fs::path(run_dir) / "summary.json").string(), s.dump(2) + "\n");
+  writeJsonFile((fs::path(run_dir) / "summary.json").string(), s, 2);
   writeFileAtomic((fs::path(run_dir) / "summary.csv").string(), summaryCsv(s));
   writeFileAtomic((fs::path(run_dir) / "summary.md").string(), summaryMarkdown(s));
   writeFileAtomic((fs::path(run_dir) / "tables.md").string(), paperTablesMarkdown(s));

@@ -93,7 +93,7 @@ int cellWork(const std::string& spec_path) {
                                  {"notes", out.notes},
                                  {"extra", out.extra},
                                  {"tool_versions", p->toolVersions()}};
-    writeFileAtomic((dir / "pipeline.json").string(), info.dump(2) + "\n");
+    writeJsonFile((dir / "pipeline.json").string(), info, 2);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -129,7 +129,7 @@ void keepEvalInputs(const std::string& dir, const Dataset& data) {
     in["frame_stamps"] = stamps;                                    // a re-evaluation with other association options recounts from them
     in["frames_with_ground_truth"] = data.framesWithGroundTruth();  // when the stamps are out of order
   }
-  writeFileAtomic((fs::path(dir) / "eval_input.json").string(), in.dump(2) + "\n");
+  writeJsonFile((fs::path(dir) / "eval_input.json").string(), in, 2);
 }
 
 nlohmann::json evaluateRun(const std::string& dir, const DatasetSpec& ds, const EvalOptions& eval, const std::string& out_dir, Sim3* alignment) {
@@ -283,8 +283,8 @@ void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const st
   m["status"] = "failed";
   m["error"] = error;
   m["stderr_tail"] = log_tail;
-  writeFileAtomic((partial / "spec.json").string(), spec.toJson().dump(2) + "\n");
-  writeFileAtomic((partial / "metrics.json").string(), m.dump(2) + "\n");
+  writeJsonFile((partial / "spec.json").string(), spec.toJson(), 2);
+  writeJsonFile((partial / "metrics.json").string(), m, 2);
   publish(partial, final_dir);
 }
 
@@ -296,7 +296,7 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
   const fs::path partial = newPartialDir(final_dir);
   try {
     fs::create_directories(partial);
-    writeFileAtomic((partial / "spec.json").string(), spec.toJson().dump(2) + "\n");
+    writeJsonFile((partial / "spec.json").string(), spec.toJson(), 2);
     writeFileAtomic((partial / "config.yaml").string(), config_text);
   } catch (const std::exception& e) {
     std::error_code ec;
@@ -384,20 +384,23 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
     m["stderr_tail"] = joinTail(tail);
   }
   try {
-    writeFileAtomic((partial / "timing.json").string(), timing.dump(2) + "\n");
-    writeFileAtomic((partial / "versions.json").string(), vers.dump(2) + "\n");
-    writeFileAtomic((partial / "metrics.json").string(), m.dump(2) + "\n");
+    writeJsonFile((partial / "timing.json").string(), timing, 2);
+    writeJsonFile((partial / "versions.json").string(), vers, 2);
+    writeJsonFile((partial / "metrics.json").string(), m, 2);
     publish(partial, final_dir);
   } catch (const std::exception& e) {
-    // Nothing half-written is published: the partial folder goes, the run counts as failed and
-    // the matrix stops starting runs (a full disk fails every run after it too).
+    // Nothing half-written is published: the partial folder goes and the run counts as failed.
+    // A disk that is full, over quota or read-only fails every run after it too: the matrix
+    // stops starting runs; so it does when not even the failure can be written. Any other
+    // reason stays this run's: the matrix goes on.
     std::error_code ec;
     fs::remove_all(partial, ec);
-    out.error = std::string("cannot record the run: ") + e.what();
-    out.fatal = true;
+    out.error = std::string("cannot record the run: ") + clip(e.what(), 500);
+    out.fatal = dynamic_cast<const DiskError*>(&e) != nullptr || dynamic_cast<const std::filesystem::filesystem_error*>(&e) != nullptr;
     try {  // with the partial folder gone there may be room for the failure itself
       writeFailedRun(spec, final_dir, out.error, joinTail(tail), {{"timing", timing}});
     } catch (const std::exception&) {
+      out.fatal = true;
     }
     return out;
   }

@@ -182,7 +182,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   ctx.versions = matrixVersions(cfg);
   nlohmann::json manifest = matrixManifest(cfg, ctx.versions, runs);
   manifest["executor"] = {{"type", exec->name()}};
-  writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
+  writeJsonFile((fs::path(run_dir) / "manifest.json").string(), manifest, 2);
 
   const ExecOutcome out = exec->execute(todo, ctx);
   res.ran = out.ran;
@@ -193,7 +193,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   res.aborted = out.aborted;
   manifest["executor"] = out.info;
   try {
-    writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
+    writeJsonFile((fs::path(run_dir) / "manifest.json").string(), manifest, 2);
     if (out.complete) write_tables(run_dir);
   } catch (const std::exception& e) {
     res.tables_error = std::string("the tables could not be written: ") + e.what();
@@ -223,7 +223,7 @@ MatrixResult collectRun(const std::string& run_dir, bool progress, const TableWr
     try {
       st = finalizeSubmission(s, progress);
     } catch (const nlohmann::json::exception& e) {
-      throw Error(s + ": the submission's files (submission.json, tasks.json) are damaged: " + clip(e.what()));
+      throw Error(s + ": the submission's files (submission.json, tasks.json) are damaged: " + jsonProblem(e));
     }
     res.ran += st.ok + st.failed;
     res.failed += st.failed;
@@ -240,7 +240,7 @@ MatrixResult collectRun(const std::string& run_dir, bool progress, const TableWr
   }
   if (!subs.empty()) {
     manifest["executor"] = {{"type", "slurm"}, {"jobs", jobs}};
-    writeFileAtomic((fs::path(run_dir) / "manifest.json").string(), manifest.dump(2) + "\n");
+    writeJsonFile((fs::path(run_dir) / "manifest.json").string(), manifest, 2);
   }
   try {
     write_tables(run_dir);

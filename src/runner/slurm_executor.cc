@@ -128,7 +128,7 @@ ExecOutcome SlurmExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
   nlohmann::json tasks = {{"run_dir", fs::absolute(ctx.cfg->runDir()).lexically_normal().string()}, {"versions", ctx.versions}};
   for (const PlannedRun& r : todo)
     tasks["tasks"].push_back({{"dir", fs::absolute(r.dir).lexically_normal().string()}, {"label", r.spec.label()}, {"spec", r.spec.toJson()}});
-  writeFileAtomic((partial / "tasks.json").string(), tasks.dump(2) + "\n");
+  writeJsonFile((partial / "tasks.json").string(), tasks, 2);
   writeFileAtomic((partial / "job.sh").string(), slurmJobScript(o_, job));
   fs::rename(partial, sub);
   const double submitted_at = epochSeconds();
@@ -140,11 +140,9 @@ ExecOutcome SlurmExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
     throw Error("sbatch rejected the job (exit code " + std::to_string(sb.exit_code) + "): " + trimmed(sb.err + sb.out) +
                 "; nothing was submitted, runs on disk are kept");
   }
-  writeFileAtomic(
+  writeJsonFile(
       sub + "/submission.json",
-      nlohmann::json({{"job_id", job_id}, {"submitted_at", submitted_at}, {"tasks", job.tasks}, {"cpus_per_task", job.cpus}, {"time", job.time}})
-              .dump(2) +
-          "\n");
+      nlohmann::json({{"job_id", job_id}, {"submitted_at", submitted_at}, {"tasks", job.tasks}, {"cpus_per_task", job.cpus}, {"time", job.time}}));
   res.info["job_id"] = job_id;
   res.info["submission"] = sub;
   if (ctx.progress) std::fprintf(stderr, "slurm: submitted job %s, %d array tasks (%s)\n", job_id.c_str(), job.tasks, sub.c_str());
@@ -262,7 +260,7 @@ SubmissionState finalizeSubmission(const std::string& dir, bool progress) {
       std::fprintf(stderr, "slurm job %s: submission to start %.2f s mean, %.2f s max over %zu tasks\n", st.job_id.c_str(), sum / waits.size(), mx,
                    waits.size());
   }
-  writeFileAtomic((d / "report.json").string(), st.report.dump(2) + "\n");
+  writeJsonFile((d / "report.json").string(), st.report, 2);
   return st;
 }
 
@@ -281,7 +279,7 @@ int slurmTaskMain(const std::string& tasks_file, int index) {
   ::gethostname(host, sizeof host - 1);
   const char* job = std::getenv("SLURM_JOB_ID");
   nlohmann::json status = {{"start", epochSeconds()}, {"host", host}, {"slurm_job_id", job ? job : ""}};
-  writeFileAtomic(status_path.string(), status.dump(2) + "\n");
+  writeJsonFile(status_path.string(), status, 2);
 
   // SLURM signals the task (SIGTERM) at its time limit or on scancel: the run's process group is
   // stopped and its partial folder removed; the submitting side records the reason.
@@ -305,7 +303,7 @@ int slurmTaskMain(const std::string& tasks_file, int index) {
   status["end"] = epochSeconds();
   status["ok"] = o.ok;
   if (!o.ok) status["error"] = o.error;
-  writeFileAtomic(status_path.string(), status.dump(2) + "\n");
+  writeJsonFile(status_path.string(), status, 2);
   std::fprintf(stdout, "bench task %d: %s\n", index, o.ok ? "ok" : ("FAILED: " + o.error).c_str());
   return o.ok ? 0 : 1;
 }

@@ -82,6 +82,7 @@ bool startsWith(const std::string& s, const std::string& p) { return s.size() >=
 bool endsWith(const std::string& s, const std::string& p) { return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0; }
 
 std::vector<std::pair<long, std::string>> readLines(const std::string& path, const std::string& what, bool inline_comments, bool keep_empty) {
+  requireReadableFile(path, what);
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open " + what);
   std::vector<std::pair<long, std::string>> out;
@@ -106,6 +107,52 @@ std::string fixed(double x, int decimals) {
   return b;
 }
 
+std::size_t utf8Length(std::string_view s, std::size_t i) {
+  // RFC 3629 / Unicode table 3-7: the lead byte says the length and the range of the second byte
+  // (no overlong forms such as C0 AF, no surrogates, nothing above U+10FFFF).
+  if (i >= s.size()) return 0;
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  if (c < 0x80) return 1;
+  std::size_t len = 0;
+  unsigned char lo = 0x80, hi = 0xBF;
+  if (c >= 0xC2 && c <= 0xDF) {
+    len = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    len = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    len = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + len > s.size()) return 0;
+  const unsigned char second = static_cast<unsigned char>(s[i + 1]);
+  if (second < lo || second > hi) return 0;
+  for (std::size_t k = 2; k < len; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+  return len;
+}
+
+std::string validText(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t len = utf8Length(s, i);
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (len == 0 || (len == 1 && c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+      out += "\xEF\xBF\xBD";  // U+FFFD, the replacement character
+      ++i;
+      continue;
+    }
+    out.append(s.substr(i, len));
+    i += len;
+  }
+  return out;
+}
+
 std::string clip(const std::string& s, std::size_t max) {
   std::string out;
   out.reserve(std::min(s.size(), max) + 32);
@@ -113,9 +160,8 @@ std::string clip(const std::string& s, std::size_t max) {
   while (i < s.size() && out.size() < max) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     // A well-formed UTF-8 sequence is kept whole; any other byte outside printable ASCII is '?'.
-    const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-    bool ok = len > 0 && i + len <= s.size();
-    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
+    const std::size_t len = utf8Length(s, i);
+    bool ok = len > 0;
     if (len == 1) ok = (c >= 0x20 && c < 0x7f) || c == '\t';
     if (ok) {
       out.append(s, i, len);
@@ -138,6 +184,7 @@ std::string hashText(const std::string& s) {
 }
 
 std::string readFile(const std::string& path) {
+  requireReadableFile(path, "file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw fileError(path, 0, "cannot open file");
   std::ostringstream ss;

@@ -27,6 +27,13 @@ std::vector<std::pair<long, std::string>> readLines(const std::string& path, con
 // At most `max` bytes of `s` for a message: bytes that are not printable text become '?', and a
 // longer text ends with "... (N more bytes)". Messages never echo unbounded or binary input.
 std::string clip(const std::string& s, std::size_t max = 200);
+// The length of the well-formed UTF-8 sequence at s[i] (RFC 3629: no overlong forms, no
+// surrogates, at most U+10FFFF), 0 when there is none.
+std::size_t utf8Length(std::string_view s, std::size_t i);
+// Text from outside (a program's output, a file name) as valid UTF-8 of the same length in
+// characters: every byte that is not part of a well-formed sequence, and every control byte but
+// a line break or a tab, becomes U+FFFD. The one place such text is made safe to record.
+std::string validText(std::string_view s);
 // FNV-1a, 64 bits, as 16 hex digits (identities and fingerprints, not security).
 std::string hashText(const std::string& s);
 // `x` with `decimals` digits after the point ("%.*f").

@@ -6,7 +6,10 @@ asks for in ROOT/.behaviour.json, per path:
               "fail_first": 2,      # the first 2 GETs answer 503
               "status": 404,        # every GET answers this status
               "no_range": true,     # Range is ignored (the whole file, 200)
-              "rate": 1000000}}     # bytes per second at most
+              "rate": 1000000,      # bytes per second at most
+              "trickle": 2,         # bytes per second, one byte at a time (a server that never quite stalls)
+              "html": true,         # 200 with an HTML page (Content-Type text/html) instead of the file
+              "changing": true}}    # every GET serves other bytes (the file with its last 64 bytes changed)
 Every request is appended to ROOT/.requests.log as "METHOD PATH RANGE". Prints the port on the
 first line of stdout once it listens (port 0: any free port)."""
 import http.server
@@ -74,6 +77,14 @@ class Handler(http.server.BaseHTTPRequestHandler):
             return self.answer(int(b["status"]), b"error page\n")
         if n <= int(b.get("fail_first", 0)):
             return self.answer(503, b"busy\n")
+        if b.get("html"):
+            body = b"<!DOCTYPE html><html><body><h1>Please log in</h1></body></html>\n"
+            self.send_response(200)
+            self.send_header("Content-Type", "text/html; charset=utf-8")
+            self.send_header("Content-Length", str(len(body)))
+            self.end_headers()
+            self.wfile.write(body)
+            return
         p = self.target()
         if p is None:
             return self.answer(404, b"not found\n")
@@ -97,11 +108,19 @@ class Handler(http.server.BaseHTTPRequestHandler):
         self.end_headers()
         drop = int(b.get("drop_after", -1)) if n == 1 else -1
         rate = float(b.get("rate", 0))
-        with open(p, "rb") as f:
+        trickle = float(b.get("trickle", 0))
+        data = open(p, "rb").read()
+        if b.get("changing"):  # other bytes every time, the same length
+            tail = bytes((x + n) % 256 for x in data[-64:])
+            data = data[:-64] + tail
+        import io
+        with io.BytesIO(data) as f:
             f.seek(start)
             sent = 0
             while True:
-                chunk = f.read(4096)
+                chunk = f.read(1 if trickle > 0 else 4096)
+                if trickle > 0:
+                    time.sleep(1.0 / trickle)
                 if not chunk:
                     break
                 if drop >= 0 and sent + len(chunk) > drop:

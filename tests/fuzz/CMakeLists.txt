@@ -1,5 +1,6 @@
 # Fuzz targets (clang's libFuzzer, under ASan + UBSan) for the parsers of untrusted files:
-# trajectories (TUM, KITTI, EuRoC, COLMAP images.txt), meshes (PLY, OBJ, CAO, WRL), the whole
+# trajectories (TUM, KITTI, EuRoC, COLMAP images.txt), meshes (PLY, OBJ, CAO, WRL; OBJ and the
+# polygon triangulation on their own), downloaded archives (zip, tar, gz), the whole
 # config (parseConfigWith: datasets, pipelines, evaluation, executor), its YAML layer,
 # config reader, the dataset catalogue, and the dataset layouts' number files (intrinsics, 4x4 poses, cameras, XML). A project of its own, built by
 # scripts/fuzz.sh with clang: only the I/O and numerics sources, no OpenCV/PCL/ViSP.
@@ -14,6 +15,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(LibArchive REQUIRED)
 
 set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 include(${ROOT}/cmake/core_sources.cmake)
@@ -48,15 +50,17 @@ add_library(fuzz_parsers STATIC
   # the dataset catalogue (`source:` in a config resolves through it)
   ${ROOT}/src/data/catalog.cc
   ${ROOT}/src/data/data_paths.cc
+  # downloaded archives (zip, tar, gz: member names, sizes, CRCs)
+  ${ROOT}/src/data/archive.cc
 )
 set_source_files_properties(${ROOT}/src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS BENCH_DEFAULT_CATALOG="${ROOT}/datasets/catalog.yaml")
 target_include_directories(fuzz_parsers PUBLIC ${ROOT})
 target_compile_options(fuzz_parsers PUBLIC ${SAN} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_parsers PUBLIC -fsanitize=address,undefined)
 target_include_directories(fuzz_parsers PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES})
+target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES} LibArchive::LibArchive)
 
-foreach(t fuzz_trajectory fuzz_mesh fuzz_yaml fuzz_dataset_files fuzz_config fuzz_catalog)
+foreach(t fuzz_trajectory fuzz_mesh fuzz_obj fuzz_archive fuzz_yaml fuzz_dataset_files fuzz_config fuzz_catalog)
   add_executable(${t} ${t}.cc)
   target_link_libraries(${t} PRIVATE fuzz_parsers)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
