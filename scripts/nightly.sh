@@ -25,5 +25,10 @@ if [ ! -f results/baseline/summary.json ]; then
   echo "no baseline yet: wrote results/baseline/summary.json (review and commit it)"
   exit 0
 fi
+status=0
 build/bench compare results/baseline/summary.json results/nightly --tol-accuracy "${TOL_ACCURACY:-15%}" --tol-time "${TOL_TIME:-50%}" \
-  | tee results/nightly/gate.md
+  | tee results/nightly/gate.md || status=1
+# The tests must catch a wrong published figure: every mutation of tests/mutations.txt killed
+# (docs/reliability.md, "Mutation check"); a survivor fails the night.
+scripts/mutate.sh | tee results/nightly/mutations.txt || status=1
+exit $status

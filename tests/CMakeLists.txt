@@ -51,6 +51,10 @@ set_tests_properties(slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 CO
 # Every shipped config (configs/*.yaml) loads, checks and plans its runs (bench run --dry-run).
 add_test(NAME shipped_configs COMMAND ${CMAKE_SOURCE_DIR}/tests/test_configs.sh $<TARGET_FILE:bench>)
 
+# bench eval against an independent evaluator (tests/reference/evaluator.py, numpy) on generated
+# trajectory pairs: the reference check that runs on every clone (#45).
+add_test(NAME reference_figures COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/reference/check_eval.py $<TARGET_FILE:bench>)
+
 # The revision a build records is its tree's at build time (cmake/git_revision.cmake).
 add_test(NAME build_revision COMMAND ${CMAKE_SOURCE_DIR}/tests/test_revision.sh $<TARGET_FILE:bench>)
 

@@ -238,6 +238,19 @@ TEST(C2M, ChunksAndThreadsDoNotChangeTheAnswer) {
   EXPECT_TRUE(std::isnan(ref[17]));
 }
 
+// Table 1's share within a distance is of all points: a point without a distance (NaN, beyond the
+// cap) is never within, so a cloud with a fifth of its points invalid has at most 80 % within.
+TEST(C2M, TheShareWithinIsOfAllPoints) {
+  const std::vector<float> d = {0.01f, -0.02f, 0.03f, 0.04f, std::nanf("")};
+  const C2MStats s = c2mStatistics(d, {0.05, 0.025});
+  EXPECT_EQ(s.points, 5u);
+  EXPECT_EQ(s.measured, 4u);
+  EXPECT_DOUBLE_EQ(s.within[0].share, 0.8);
+  EXPECT_DOUBLE_EQ(s.within[1].share, 0.4);
+  EXPECT_EQ(s.within[1].count, 2u);
+  EXPECT_NEAR(s.within[1].mean, 0.015, 1e-9);
+}
+
 // The median and the percentiles by selection are the sorted array's, exactly.
 TEST(C2M, StatisticsBySelectionEqualTheSortedOnes) {
   std::mt19937 rng(9);

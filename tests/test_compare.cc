@@ -102,6 +102,16 @@ TEST(Compare, ALostRepeatOrALostShareOfTheFramesIsARegression) {
   EXPECT_EQ(compareSummaries(base, summary({three(3, 0.8125, 0.005)}), loose).regressions, 0);
 }
 
+// The default tolerances are what the docs say, at their bounds: accuracy 10 % (+9 % passes,
+// +11 % and +15 % regress), time 25 % (+24 % passes, +26 % regresses).
+TEST(Compare, TheDefaultTolerancesAreTenAndTwentyFivePercent) {
+  const auto base = summary({row("a", "sfm", 0.100, 100)});
+  for (const auto& [factor, regressed] : std::vector<std::pair<double, int>>{{1.09, 0}, {1.11, 1}, {1.15, 1}})
+    EXPECT_EQ(compareSummaries(base, summary({row("a", "sfm", 0.100 * factor, 100)}), CompareOptions()).regressions, regressed) << factor;
+  for (const auto& [factor, regressed] : std::vector<std::pair<double, int>>{{1.24, 0}, {1.26, 1}, {1.4, 1}})
+    EXPECT_EQ(compareSummaries(base, summary({row("a", "sfm", 0.100, 100 * factor)}), CompareOptions()).regressions, regressed) << factor;
+}
+
 TEST(Compare, TinyAbsoluteChangesNeverCount) {
   const auto base = summary({row("a", "sfm", 0.00001, 0.2)});
   const auto cur = summary({row("a", "sfm", 0.00004, 0.9)});  // +300 % but below 0.1 mm and 1 s

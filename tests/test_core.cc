@@ -43,6 +43,22 @@ TEST(Geometry, UmeyamaRecoversSimilarity) {
   EXPECT_DOUBLE_EQ(r.s, 1.0);
 }
 
+// A mirror image of the truth: the best orthogonal map is a reflection, but an alignment is a
+// rotation (det +1): Umeyama's sign correction keeps it one, and the mirrored estimate keeps its error.
+TEST(Geometry, UmeyamaNeverReturnsAReflection) {
+  const Trajectory gt = randomWalk(60, 5);
+  Eigen::Matrix3Xd x = gt.positions(), y = gt.positions();
+  for (int i = 0; i < x.cols(); ++i) x(0, i) = -x(0, i);  // mirrored in the y-z plane
+  for (bool scale : {true, false}) {
+    const Sim3 f = umeyamaAlignment(x, y, scale);
+    EXPECT_NEAR(f.R.determinant(), 1.0, 1e-12) << scale;
+    EXPECT_LT((f.R.transpose() * f.R - Mat3::Identity()).norm(), 1e-12);
+    double sse = 0;
+    for (int i = 0; i < x.cols(); ++i) sse += (f.apply(Vec3(x.col(i))) - y.col(i)).squaredNorm();
+    EXPECT_GT(sse, 1e-3) << "a rotation cannot undo a mirror";
+  }
+}
+
 TEST(Geometry, UmeyamaRejectsDegenerateInput) {
   Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, 5);
   EXPECT_THROW(umeyamaAlignment(x, x, true), std::invalid_argument);
@@ -504,6 +520,44 @@ TEST(Metrics, KnownOffsetGivesKnownErrors) {
   EXPECT_NEAR(r.pairwise_translation, 0.5 / 100, 1e-12);
   EXPECT_NEAR(r.pairwise_yaw_deg, 0.1 * 180 / M_PI, 1e-9);
   EXPECT_NEAR(r.ape_rotation_deg.mean, 0.1 * 180 / M_PI, 1e-9);
+}
+
+// The divergence rule (docs/metrics.md) fires exactly above its bound: ATE rmse over a tenth of the
+// trajectory's extent, on both sides of it.
+TEST(Metrics, TheDivergenceRuleFiresAtItsBound) {
+  const Trajectory gt = randomWalk(80, 3);
+  int diverged = 0, sound = 0;
+  for (double share : {0.05, 0.08, 0.095, 0.105, 0.12, 0.15}) {
+    Trajectory est = gt;
+    EvalOptions o;
+    o.alignment = Alignment::Se3;
+    const EvalResult clean = evaluate(gt, gt, o);
+    // A zig-zag across the path that no rigid fit can take out: the ATE is its amplitude.
+    for (std::size_t i = 0; i < est.size(); ++i) est.poses[i](2, 3) += (i % 2 ? 1.0 : -1.0) * share * clean.extent_m;
+    const EvalResult r = evaluate(gt, est, o);
+    const bool above = r.ape_translation.rmse > 0.10 * r.extent_m;  // the bound docs/metrics.md states
+    EXPECT_EQ(!r.diverged_reason.empty(), above) << share << ": ATE " << r.ape_translation.rmse << " extent " << r.extent_m;
+    (above ? diverged : sound) += 1;
+  }
+  EXPECT_GE(diverged, 2);
+  EXPECT_GE(sound, 2);
+}
+
+// A frame whose error is exactly a coverage threshold is within it (<=): 0.5 m offsets, exact in
+// binary, with no alignment to round them.
+TEST(Metrics, CoverageCountsAFrameAtItsThreshold) {
+  Trajectory gt, est;
+  for (int i = 0; i < 8; ++i) {
+    gt.push(i, makePose(Mat3::Identity(), Vec3(i, 0, 0)));
+    est.push(i, makePose(Mat3::Identity(), Vec3(i + (i < 4 ? 0.5 : 0.25), 0, 0)));
+  }
+  EvalOptions o;
+  o.alignment = Alignment::None;
+  o.coverage_thresholds_m = {0.25, 0.5};
+  const EvalResult r = evaluate(gt, est, o);
+  ASSERT_EQ(r.coverage.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.coverage[0], 0.5);  // the four at exactly 0.25
+  EXPECT_DOUBLE_EQ(r.coverage[1], 1.0);  // all eight within 0.5
 }
 
 TEST(Metrics, RegisteredFractionCountsMissingFrames) {

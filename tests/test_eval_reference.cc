@@ -14,8 +14,12 @@ namespace {
 
 std::string ref(const std::string& name) { return sharedDir() + "/eval-reference/" + name; }
 
-#define SKIP_WITHOUT_REFERENCE() \
-  if (!std::filesystem::exists(ref("README.md"))) GTEST_SKIP() << "../shared/eval-reference is absent: reference figures cannot be checked here";
+// Without ../shared the real tools' figures cannot be checked: the skip says what and how to get
+// it (the independent evaluator, ctest reference_figures, checks every figure on generated pairs).
+#define SKIP_WITHOUT_REFERENCE()                                                                                                             \
+  if (!std::filesystem::exists(ref("README.md")))                                                                                            \
+  GTEST_SKIP() << "../shared/eval-reference (real pairs with the figures evo, TUM's evaluate_ate.py and the KITTI devkit print) is absent: " \
+                  "set BENCH_SHARED_DIR to a copy of it; reference_figures checked the independent evaluator's instead"
 
 // Printed figures carry a limited number of digits: the tolerance is the larger of 1e-6
 // relative and half a unit of the last printed digit. Of the 79 figures below, 55 are held to

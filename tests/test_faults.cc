@@ -139,6 +139,26 @@ TEST(Faults, ResumeAfterAConfigChangeNeverAveragesStaleRuns) {
   for (const char* k : {"dataset", "data", "pipeline", "evaluation", "seed", "revision", "hash"}) EXPECT_TRUE(m["identity"].contains(k)) << k;
 }
 
+// #45: a change of the evaluation options alone makes --resume evaluate the runs again (their
+// identity's evaluation hash), and the new figures are the new options' (se3: no scale).
+TEST(Faults, ResumeAfterAnEvaluationChangeRunsAgain) {
+  const std::string d = scratchDir("faults-stale-eval");
+  const std::string scaled = "  - name: p\n    type: external\n    params: {command: \"awk '/^#/ {next} {$2 *= 2; $3 *= 2; $4 *= 2; print}' " +
+                             gtFile() + " > $BENCH_TRAJECTORY\"}\n";  // the truth at twice its size
+  const std::string cfg = writeConfig(d, config(d + "/results", scaled));
+  ASSERT_EQ(bench({"run", "--quiet", cfg}, d + "/1.log").code, 0) << readFile(d + "/1.log");
+  const std::string run = d + "/results/t/runs/tiny/p/rep-0";
+  EXPECT_LT(metrics(run)["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 1e-4);  // sim3 takes the scale out (awk prints 6 digits)
+  writeConfig(d, config(d + "/results", scaled, "evaluation: {alignment: se3}\n"));
+  const CliRun r = bench({"run", "--resume", cfg}, d + "/2.log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("tiny / p #0: made with other settings (changed: evaluation)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 ran"), std::string::npos) << r.output;
+  const auto m = metrics(run);
+  EXPECT_EQ(m["eval"]["alignment"]["type"], "se3");
+  EXPECT_GT(m["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 0.01) << "a twice-too-large estimate without scale";
+}
+
 TEST(Faults, ReEvaluationNeverChangesTheRunAndUsesItsOwnGroundTruth) {
   const std::string d = scratchDir("faults-reeval");
   // A dataset of our own that we then change under the finished run.

@@ -28,14 +28,19 @@ TEST(Integrity, OnlyWellFormedUtf8IsKeptAsIs) {
   // continuation byte, a truncated sequence, a control byte (ESC): each a replacement character.
   const std::string bad = std::string("a\xC0\xAF") + "b\xED\xA0\x80" + "c\xF4\x90\x80\x80" + "d\x80" + "e\xE2\x82" + "f\x1b[31m";
   const std::string v = validText(bad);
-  EXPECT_EQ(v, "a\xEF\xBF\xBD\xEF\xBF\xBD" "b\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD" "c\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD"
-            "d\xEF\xBF\xBD" "e\xEF\xBF\xBD\xEF\xBF\xBD" "f\xEF\xBF\xBD[31m");
+  EXPECT_EQ(v,
+            "a\xEF\xBF\xBD\xEF\xBF\xBD"
+            "b\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD"
+            "c\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD"
+            "d\xEF\xBF\xBD"
+            "e\xEF\xBF\xBD\xEF\xBF\xBD"
+            "f\xEF\xBF\xBD[31m");
   // Well-formed text of every length stays, line breaks and tabs too.
   const std::string good = "\xC3\xA9\xE2\x82\xAC\xF0\x9F\x99\x82 line\nnext\ttab \xED\x9F\xBF \xF4\x8F\xBF\xBF";
   EXPECT_EQ(validText(good), good);
   EXPECT_NO_THROW(nlohmann::json::parse(nlohmann::json(v).dump()));
   EXPECT_THROW(nlohmann::json(bad).dump(), nlohmann::json::exception);  // why it matters: the library refuses it
-  EXPECT_NO_THROW(jsonText(nlohmann::json{{"stderr", bad}}));            // the harness's writer does not
+  EXPECT_NO_THROW(jsonText(nlohmann::json{{"stderr", bad}}));           // the harness's writer does not
   EXPECT_EQ(clip(std::string("x\xC0\xAFy")), "x??y");                   // messages: one '?' a bad byte
 }
 

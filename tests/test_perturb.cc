@@ -4,6 +4,9 @@
 // and figures, and the dry run's matrix size and time estimate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
@@ -310,6 +313,28 @@ TEST(Perturb, SweepTimesPerturbationRunsWithItsReportFiguresAndDryRunEstimate) {
   EXPECT_NE(dry2.output.find("2 repeats: 48 runs, 24 to run"), std::string::npos) << dry2.output;
   EXPECT_NE(dry2.output.find("with 2 at once"), std::string::npos) << dry2.output;
   EXPECT_NE(dry2.output.find("from earlier runs of 24 of the 24"), std::string::npos) << dry2.output;
+  // #45: the estimate's value, not only its words: each new repeat takes what its cell's first
+  // took (timing.wall_s), summed, and spread over the two slots longest first.
+  std::vector<double> took;
+  for (const auto& e : fs::recursive_directory_iterator(d + "/results/t/runs"))
+    if (e.path().filename() == "metrics.json") took.push_back(nlohmann::json::parse(readFile(e.path().string()))["timing"]["wall_s"].get<double>());
+  ASSERT_EQ(took.size(), 24u);
+  double total = 0;
+  for (double t : took) total += t;
+  std::sort(took.rbegin(), took.rend());
+  double slot[2] = {0, 0};
+  for (double t : took) *std::min_element(slot, slot + 2) += t;
+  auto words = [](double sec) {
+    char b[64];
+    if (sec < 90)
+      std::snprintf(b, sizeof b, "%.0f s", sec);
+    else
+      std::snprintf(b, sizeof b, "%.0f min", sec / 60);
+    return std::string(b);
+  };
+  EXPECT_NE(dry2.output.find("# estimated time: " + words(std::max(slot[0], slot[1])) + " with 2 at once (" + words(total) + " of run time)"),
+            std::string::npos)
+      << dry2.output << "\nwant " << words(std::max(slot[0], slot[1])) << " / " << words(total);
 }
 
 TEST(Perturb, AHundredCellSweepIsCountedAndGoesToSlurmAsOneArray) {

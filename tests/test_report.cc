@@ -6,6 +6,7 @@
 #include <random>
 
 #include "src/report/report.h"
+#include "src/util/text.h"
 #include "src/report/statistics.h"
 #include "src/report/summary.h"
 
@@ -175,6 +176,108 @@ TEST(Report, DivergedCellsAreMarkedEverywhereAndNeverBest) {
   const nlohmann::json j = nlohmann::json::parse(renderReport(s, o));
   EXPECT_FALSE(j["tables"][0]["rows"][0]["cells"]["sfm"]["best"].get<bool>());
   EXPECT_NE(j["tables"][0]["rows"][0]["cells"]["sfm"]["diverged"].get<std::string>().find("61 deg"), std::string::npos);
+}
+
+// #45: the interval a report prints for a cell of several repeats is the bootstrap interval of
+// its values (seed 1), strictly inside their range once there are three or more (a 2-value cell's
+// percentile interval is always [min, max], which would not tell a right quantile from a wrong one).
+TEST(Report, ConfidenceIntervalsOfThreeOrMoreRepeats) {
+  nlohmann::json s = fixture();
+  const std::vector<double> v = {0.010, 0.013, 0.011, 0.016};
+  s["rows"][0]["metrics"]["ate_rmse"] = metric(v);
+  s["rows"][0]["runs"] = s["rows"][0]["ok"] = 4;
+  const Interval ci = bootstrapMeanCI(v, 1);
+  EXPECT_GT(ci.lo, 0.010);
+  EXPECT_LT(ci.hi, 0.016);
+  EXPECT_LT(ci.lo, 0.0125);
+  EXPECT_GT(ci.hi, 0.0125);
+  const nlohmann::json j = nlohmann::json::parse(renderReport(s, ReportOptions{ReportFormat::Json, {}}));
+  for (const auto& t : j["tables"])
+    if (t["metric"] == "ate_rmse") {
+      EXPECT_DOUBLE_EQ(t["rows"][0]["cells"]["sfm"]["ci95"][0].get<double>(), ci.lo);
+      EXPECT_DOUBLE_EQ(t["rows"][0]["cells"]["sfm"]["ci95"][1].get<double>(), ci.hi);
+      EXPECT_EQ(t["rows"][0]["cells"]["sfm"]["n"], 4);
+    }
+  const std::string md = renderReport(s, ReportOptions{});
+  EXPECT_NE(md.find("[" + fixed(ci.lo, 4) + ", " + fixed(ci.hi, 4) + "]"), std::string::npos) << md;
+}
+
+// #45: a sweep's best is a combination that tracked: when every combination registered less than
+// the break fraction (all within the margin of each other), none is the best of that dataset.
+TEST(Report, ASweepsBestTrackedMostOfTheFrames) {
+  nlohmann::json s = {{"run_dir", "sw"}, {"datasets", {"A"}}, {"pipelines", {"p[k=1]", "p[k=2]"}}, {"rows", nlohmann::json::array()}};
+  for (int k = 1; k <= 2; ++k) {
+    nlohmann::json r = {
+        {"dataset", "A"}, {"pipeline", "p[k=" + std::to_string(k) + "]"}, {"runs", 1}, {"ok", 1}, {"failures", nlohmann::json::array()}};
+    r["metrics"] = {{"ate_rmse", metric({0.01 * k})}, {"registered", metric({0.60 + 0.02 * k})}};
+    r["sweep"] = {{"base", "p"}, {"params", {{"k", k}}}};
+    s["rows"].push_back(r);
+  }
+  nlohmann::json j = nlohmann::json::parse(renderReport(s, ReportOptions{ReportFormat::Json, {}}));
+  EXPECT_EQ(j["sweeps"][0]["best"]["A"], "none succeeded") << j["sweeps"].dump(1);
+  // Above the break fraction, the lower ATE is the best.
+  for (auto& r : s["rows"]) r["metrics"]["registered"] = metric({0.95});
+  j = nlohmann::json::parse(renderReport(s, ReportOptions{ReportFormat::Json, {}}));
+  EXPECT_EQ(j["sweeps"][0]["best"]["A"], "p[k=1]");
+}
+
+// #41/#45: a cell that registered far less than the best of its row is never the best, however
+// low its error, and says why; within the margin it competes as before.
+TEST(Report, ACellThatRegisteredLessIsNeverTheBest) {
+  nlohmann::json s = fixture();
+  auto share = [&](std::size_t row, double f, long expected) {
+    s["rows"][row]["metrics"]["registered"] = metric({f, f});
+    s["rows"][row]["frames"] = {{"expected", expected}, {"registered", {std::lround(f * expected), std::lround(f * expected)}}};
+  };
+  share(0, 3.0 / 16, 16);   // A / sfm: the lower ATE, 3 of 16 views
+  share(1, 13.0 / 16, 16);  // A / colmap: 13 of 16
+  const nlohmann::json j = nlohmann::json::parse(renderReport(s, ReportOptions{ReportFormat::Json, {}}));
+  for (const auto& t : j["tables"]) {
+    if (t["metric"] != "ate_rmse") continue;
+    const auto& a = t["rows"][0]["cells"];
+    EXPECT_FALSE(a["sfm"]["best"].get<bool>());
+    EXPECT_FALSE(a["sfm"]["ranked"].get<bool>());
+    EXPECT_NE(a["sfm"]["not_ranked"].get<std::string>().find("registered 3/16 (0.188) against the best 0.812 (margin 0.05)"), std::string::npos)
+        << a["sfm"];
+    EXPECT_TRUE(a["colmap"]["best"].get<bool>());
+    EXPECT_EQ(a["colmap"]["completeness"], "13/16");
+  }
+  // 15 of 16 against 16 of 16: a view less, within 0.0625 > 0.05: still left out; a margin of 0.1 takes it in.
+  share(0, 15.0 / 16, 16);
+  share(1, 1.0, 16);
+  ReportOptions o{ReportFormat::Json, {}};
+  EXPECT_FALSE(nlohmann::json::parse(renderReport(s, o))["tables"][0]["rows"][0]["cells"]["sfm"]["ranked"].get<bool>());
+  o.model.registered_margin = 0.1;
+  const nlohmann::json wide = nlohmann::json::parse(renderReport(s, o));
+  EXPECT_TRUE(wide["tables"][0]["rows"][0]["cells"]["sfm"]["ranked"].get<bool>());
+  EXPECT_TRUE(wide["tables"][0]["rows"][0]["cells"]["sfm"]["best"].get<bool>());  // last_translation: sfm 0.02 < 0.04
+}
+
+// #45: the relative table's Wilcoxon test pairs each dataset's pipeline with the reference (not
+// with itself): its W+ and W- are those of the two pipelines' ATEs on the comparable datasets.
+TEST(Report, TheWilcoxonTestPairsThePipelineWithTheReference) {
+  nlohmann::json s = {{"run_dir", "w"}, {"datasets", {"A", "B", "C", "D"}}, {"pipelines", {"ref", "new"}}, {"rows", nlohmann::json::array()}};
+  const std::vector<double> ref_ate = {0.010, 0.020, 0.030, 0.040}, new_ate = {0.012, 0.019, 0.036, 0.047};
+  const char* names[] = {"A", "B", "C", "D"};
+  for (int i = 0; i < 4; ++i)
+    for (const auto& [p, v] :
+         {std::pair<const char*, double>{"ref", ref_ate[static_cast<std::size_t>(i)]}, {"new", new_ate[static_cast<std::size_t>(i)]}}) {
+      nlohmann::json r = {{"dataset", names[i]}, {"pipeline", p}, {"runs", 1}, {"ok", 1}, {"failures", nlohmann::json::array()}};
+      r["metrics"] = {
+          {"ate_rmse", metric({v})}, {"wall_time", metric({1.0})}, {"last_translation", metric({v})}, {"pairwise_translation", metric({v})}};
+      s["rows"].push_back(r);
+    }
+  ReportOptions o{ReportFormat::Json, {}};
+  o.model.reference = "ref";
+  const nlohmann::json j = nlohmann::json::parse(renderReport(s, o));
+  const auto& w = j["relative"][0]["wilcoxon_ate"];
+  const WilcoxonResult want = wilcoxonSignedRank(new_ate, ref_ate);
+  EXPECT_EQ(w["pairs"], 4);
+  EXPECT_DOUBLE_EQ(w["w_plus"].get<double>(), want.w_plus);
+  EXPECT_DOUBLE_EQ(w["w_minus"].get<double>(), want.w_minus);
+  EXPECT_DOUBLE_EQ(w["w_plus"].get<double>(), 9.0);  // three worse (ranks 2, 3, 4), one better (rank 1)
+  EXPECT_DOUBLE_EQ(w["w_minus"].get<double>(), 1.0);
+  EXPECT_EQ(w["n"], 4);
 }
 
 // One status for a cell in every table: a partial failure is never hidden by a divergence.

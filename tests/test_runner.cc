@@ -188,16 +188,120 @@ TEST(Runner, ColmapPosesAreItsModelAndSoundOrFlagged) {
       ++checked;
     }
     EXPECT_EQ(checked, data.frames.size());
-    const double ate = m["eval"]["ape"]["translation_m"]["rmse"], rot = m["eval"]["ape"]["rotation_deg"]["mean"];
-    if (m.contains("diverged")) {
-      EXPECT_TRUE(ate > 0.01 || rot > 5) << "flagged without a reason in its figures: " << m.dump(2);
-      continue;
-    }
-    ++sound;
-    EXPECT_LT(ate, 0.03) << "a sound COLMAP run on Castle-simu";
-    EXPECT_LT(rot, 3.0);
+    // What holds for every COLMAP run (#45: COLMAP's geometric verification is not deterministic,
+    // so its accuracy is not the harness's to assert: a run with a 3.07 deg rotation error, sound
+    // by every rule, once failed a 3 deg bound here): the trajectory is its model exactly (above),
+    // a run flagged DIVERGED has the figures its rule names, and one not flagged has none of them.
+    const double ate = m["eval"]["ape"]["translation_m"]["rmse"], rot = m["eval"]["ape"]["rotation_deg"]["rmse"];
+    const double extent = m["eval"]["plausibility"]["extent_m"];
+    const double scale = m["eval"]["alignment"]["scale"];
+    const bool broken =
+        ate > kDivergedAteShareOfExtent * extent || rot > kDivergedRotationDeg || scale < 1 / kDegenerateScale || scale > kDegenerateScale;
+    EXPECT_EQ(m.contains("diverged"), broken) << "the divergence rule and the figures agree: " << m.dump(2);
+    sound += m.contains("diverged") ? 0 : 1;
   }
   std::printf("COLMAP on Castle-simu: %d of 2 runs sound\n", sound);
+}
+
+// #45: every column of the tables is the runs' own figure — summary.json, summary.md, tables.md
+// and the terminal summary against each run's metrics.json, the mean over the repeats — for the
+// figures of the comparison paper and the RPE (its rmse, not its mean).
+TEST(Runner, TheTablesColumnsAreTheRunsFigures) {
+  const std::string d = scratchDir("runner-columns");
+  // A zig-zag of seed x 1 mm on x and 2 mm on z: every figure differs from run to run and from
+  // each other (rmse != mean for a pattern of unequal errors).
+  const std::string zig =
+      "awk -v OFMT=%.9f -v CONVFMT=%.9f -v s=$BENCH_SEED '/^#/ {print; next} {n++; $2 = $2 + (n % 2 ? 1 : -1) * s * 0.001; "
+      "$4 = $4 + (n % 3 == 0 ? 2 : -1) * s * 0.002; print}' " +
+      tinyDataset() + "/groundtruth.txt > $BENCH_TRAJECTORY";
+  const std::string pipes = "  - name: zig\n    type: external\n    params: {command: \"" + zig + "\"}\n";
+  const CliRun r = bench({"run", writeConfig(d, config(d + "/results", pipes, "repeats: 3\nseed: 1\n"))}, d + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<nlohmann::json> m;
+  for (int k = 0; k < 3; ++k) m.push_back(metrics(d + "/results/t/runs/tiny/zig/rep-" + std::to_string(k)));
+  auto mean = [&](const char* pointer) {
+    double s = 0;
+    for (const auto& x : m) s += x[nlohmann::json::json_pointer(pointer)].get<double>();
+    return s / 3;
+  };
+  const nlohmann::json summary = nlohmann::json::parse(readFile(d + "/results/t/summary.json"));
+  const nlohmann::json& row = *summaryRow(summary, "tiny", "zig");
+  const std::vector<std::pair<const char*, const char*>> cols = {{"ate_rmse", "/eval/ape/translation_m/rmse"},
+                                                                 {"rpe_translation", "/eval/rpe/translation_m/rmse"},
+                                                                 {"rpe_rotation", "/eval/rpe/rotation_deg/rmse"},
+                                                                 {"last_translation", "/eval/last_pose/translation_m"},
+                                                                 {"pairwise_translation", "/eval/pairwise/translation_m"},
+                                                                 {"last_yaw", "/eval/last_pose/yaw_deg"},
+                                                                 {"ate_complete", "/eval/completeness/ate_rmse_m"}};
+  for (const auto& [key, pointer] : cols) {
+    ASSERT_TRUE(row["metrics"].contains(key)) << key;
+    EXPECT_NEAR(row["metrics"][key]["mean"].get<double>(), mean(pointer), 1e-12) << key;
+  }
+  // The RPE's rmse and mean differ here, so reading the wrong one is seen.
+  EXPECT_GT(std::abs(mean("/eval/rpe/translation_m/rmse") - mean("/eval/rpe/translation_m/mean")), 1e-5);
+  // The text tables print the same numbers at their decimals.
+  const std::string md = readFile(d + "/results/t/summary.md"), tables = readFile(d + "/results/t/tables.md");
+  EXPECT_NE(md.find(fixed(mean("/eval/rpe/translation_m/rmse"), 4) + " ± "), std::string::npos) << md;
+  EXPECT_NE(tables.find(fixed(mean("/eval/ape/translation_m/rmse"), 4) + " ± "), std::string::npos) << tables;
+  EXPECT_NE(tables.find(fixed(mean("/eval/pairwise/translation_m"), 4) + " ± "), std::string::npos) << tables;
+  // The terminal: ATE, the ATE with lost frames filled, and the frames, as metrics.json has them.
+  EXPECT_NE(r.output.find(fixed(mean("/eval/ape/translation_m/rmse"), 4) + " ± "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("20/20"), std::string::npos) << r.output;
+}
+
+// #45: a cloud a tenth of the scene away from its reference mesh is DIVERGED with C2M's reason,
+// however perfect its trajectory; the same cloud on the mesh is not.
+TEST(Runner, ACloudFarFromItsMeshIsDiverged) {
+  const std::string d = scratchDir("runner-c2m-diverged");
+  const TriangleMesh mesh = readPlyMesh(tinyDataset() + "/mesh.ply");
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  for (const Vec3& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double extent = (hi - lo).norm();
+  PointCloud on, off;
+  for (const Vec3& v : mesh.vertices) {
+    on.points.emplace_back(v.cast<float>());
+    off.points.emplace_back((v + Vec3(0, 0, 0.2 * extent)).cast<float>());  // a fifth of the scene above
+  }
+  writePly(d + "/on.ply", on);
+  writePly(d + "/off.ply", off);
+  std::string pipes;
+  for (const char* c : {"on", "off"})
+    pipes += std::string("  - name: ") + c + "\n    type: external\n    params: {command: 'cp " + tinyDataset() +
+             "/groundtruth.txt $BENCH_TRAJECTORY; cp " + d + "/" + c + ".ply $BENCH_CLOUD'}\n";
+  const std::string cfg = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: tiny\n    type: tum\n    path: " + tinyDataset() +
+                          "\n    reference_mesh: " + tinyDataset() + "/mesh.ply\npipelines:\n" + pipes;
+  ASSERT_EQ(bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt").code, 0);
+  const auto a = metrics(d + "/results/t/runs/tiny/on/rep-0"), b = metrics(d + "/results/t/runs/tiny/off/rep-0");
+  EXPECT_FALSE(a.contains("diverged")) << a["diverged"];
+  ASSERT_TRUE(b.contains("diverged")) << b.dump(1);
+  EXPECT_NE(b["diverged"].get<std::string>().find("the C2M median"), std::string::npos) << b["diverged"];
+  EXPECT_LT(b["eval"]["ape"]["translation_m"]["rmse"].get<double>(), 1e-6);  // the trajectory is perfect
+}
+
+// #45: an external program is given images that match the intrinsics it is given — converted
+// copies at the resized size when the dataset is resized, never the originals with a resized K.
+TEST(Runner, ExternalProgramsGetTheImagesTheirIntrinsicsDescribe) {
+  const std::string d = scratchDir("runner-external-resize");
+  // The program writes the first image's size (from its PNG header) and the K it was given.
+  const std::string probe = writeText(d, "probe.py",
+                                      "import os, struct\n"
+                                      "frames = [l.split() for l in open(os.environ['BENCH_FRAMES'])]\n"
+                                      "with open(frames[0][1], 'rb') as f: w, h = struct.unpack('>II', f.read(24)[16:24])\n"
+                                      "k = open(os.environ['BENCH_INTRINSICS']).read().split()\n"
+                                      "open(os.environ['BENCH_OUT'] + '/sizes.txt', 'w').write('%d %d %s %s\\n' % (w, h, k[4], k[5]))\n");
+  const std::string pipes = "  - name: probe\n    type: external\n    params: {command: '/usr/bin/python3 " + probe + "; cp " + tinyDataset() +
+                            "/groundtruth.txt $BENCH_TRAJECTORY'}\n";
+  const std::string cfg = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: tiny\n    type: tum\n    path: " + tinyDataset() +
+                          "\n    resize: 0.5\npipelines:\n" + pipes;
+  ASSERT_EQ(bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt").code, 0) << readFile(d + "/log.txt");
+  const std::vector<std::string> f = splitFields(readFile(d + "/results/t/runs/tiny/probe/rep-0/sizes.txt"));
+  ASSERT_EQ(f.size(), 4u);
+  EXPECT_EQ(f[0], f[2]) << "the image's width is the K's";
+  EXPECT_EQ(f[1], f[3]) << "the image's height is the K's";
+  EXPECT_EQ(f[0], "160") << "half of the corridor's 320";
 }
 
 TEST(Runner, CloudsAreMeasuredAgainstTheReferenceMesh) {

@@ -296,6 +296,26 @@ TEST(Synthetic, NoiseOptionsChangeImagesButNotGroundTruth) {
   EXPECT_GT(cv::mean(diff)[0], 1.0);
   EXPECT_LT(cv::mean(diff)[0], 8.0);
   EXPECT_LT((*clean.frames[1].gt - *noisy.frames[1].gt).norm(), 1e-9);
+  // #45: depth noise is what it says: Gaussian, sigma depth_noise at 1 m, growing with depth
+  // squared (the difference at depth z has a spread of 0.003 z^2), zero-mean; holes stay holes.
+  const cv::Mat za = loadDepth(clean, 1), zb = loadDepth(noisy, 1);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int y = 0; y < za.rows; ++y)
+    for (int x = 0; x < za.cols; ++x) {
+      const float z = za.at<float>(y, x);
+      if (!(z > 0)) {
+        EXPECT_EQ(zb.at<float>(y, x), 0.0f);
+        continue;
+      }
+      const double u = (zb.at<float>(y, x) - z) / (0.003 * z * z);  // a unit normal, if the model holds
+      sum += u;
+      sum2 += u * u;
+      ++n;
+    }
+  ASSERT_GT(n, 10000);
+  EXPECT_NEAR(sum / n, 0.0, 0.05);
+  EXPECT_NEAR(std::sqrt(sum2 / n), 1.0, 0.1);  // (the depth files quantise to 0.2 mm, small beside the noise)
 }
 
 }  // namespace

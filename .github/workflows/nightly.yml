@@ -31,5 +31,6 @@ jobs:
             results/nightly/tables.md
             results/nightly/report.*
             results/nightly/gate.md
+            results/nightly/mutations.txt
             results/nightly/figures/
             results/nightly/manifest.json
