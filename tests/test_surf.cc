@@ -222,7 +222,7 @@ TEST(Surf, UpsampledDetectionKeepsTheImagesCoordinatesAndFindsSmallerBlobs) {
   SurfOptions o;
   o.hessian_threshold = 50;
   SurfOptions up = o;
-  up.upsample = true;
+  up.upsample = "on";
   const cv::Mat big = blobs(5.0);
   const SurfFeatures a = detectSurf(big, o), b = detectSurf(big, up);
   for (const auto& [cx, cy] : {std::pair<double, double>{60.3, 70.6}, {170.8, 150.2}}) {
@@ -239,6 +239,18 @@ TEST(Surf, UpsampledDetectionKeepsTheImagesCoordinatesAndFindsSmallerBlobs) {
   // filter, sigma 2), found on the doubled image.
   const cv::Mat small = blobs(1.1);
   EXPECT_FALSE(strongest(detectSurf(small, o), 60.3, 70.6)) << "not found without upsampling";
+  // auto: doubled when the image at its own size gives fewer keypoints than the cap (two blobs
+  // here), at its own size when it fills the cap.
+  SurfOptions aut = o;
+  aut.upsample = "auto";
+  aut.max_keypoints = 1000;
+  EXPECT_EQ(detectSurf(small, aut).keypoints.size(), detectSurf(small, up).keypoints.size());
+  EXPECT_GT(detectSurf(small, aut).keypoints.size(), 0u) << "none at its own size: doubled";
+  SurfOptions off = o;
+  off.max_keypoints = aut.max_keypoints = static_cast<int>(a.keypoints.size());  // the large blobs fill exactly this cap at 1x
+  const SurfFeatures fa = detectSurf(big, aut), fo = detectSurf(big, off);
+  ASSERT_EQ(fa.keypoints.size(), fo.keypoints.size());
+  for (std::size_t k = 0; k < fa.keypoints.size(); ++k) EXPECT_EQ(fa.keypoints[k].x, fo.keypoints[k].x) << "filled at its own size: not doubled";
   const SurfFeatures fs = detectSurf(small, up);
   const SurfKeypoint* ks = strongest(fs, 60.3, 70.6);
   ASSERT_TRUE(ks);

@@ -258,8 +258,9 @@ const OptionTable<SurfOptions>& SurfOptions::table() {
           .boolean("upright", &O::upright, "SURF: no orientation (U-SURF), for cameras that do not roll")
           .boolean("refine_location", &O::refine_location,
                    "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample")
-          .boolean("upsample", &O::upsample,
-                   "SURF: detect on the image doubled in size, as SIFT's first octave (keypoints at half the smallest scale, one octave more)");
+          .choice("upsample", &O::upsample, {"off", "on", "auto"},
+                  "SURF: detect on the image doubled in size, as SIFT's first octave (keypoints at half the smallest scale, one octave more); "
+                  "auto: when the image at its own size gives fewer keypoints than max_keypoints");
   return t;
 }
 
@@ -271,6 +272,7 @@ void SurfOptions::validate() const {
   if (max_keypoints < 0) throw std::invalid_argument("surf: max_keypoints must be >= 0");
   if (grid < 1 || grid > 64) throw std::invalid_argument("surf: grid must be 1..64");
   if (keep != "strongest" && keep != "largest") throw std::invalid_argument("surf: keep must be strongest or largest");
+  if (upsample != "off" && upsample != "on" && upsample != "auto") throw std::invalid_argument("surf: upsample must be off, on or auto");
 }
 
 std::vector<cv::KeyPoint> SurfFeatures::toCv() const {
@@ -288,28 +290,9 @@ cv::Mat integralImage(const cv::Mat& gray) {
   return ii;
 }
 
-SurfFeatures detectSurf(const cv::Mat& gray_in, const SurfOptions& o_in) {
-  o_in.validate();
-  if (gray_in.empty() || gray_in.type() != CV_8UC1) throw std::invalid_argument("detectSurf: expects a non-empty 8-bit grey image");
-  if (o_in.upsample) {
-    // The doubled image: pixel x2 covers the image's (x2 + 0.5) / 2 - 0.5 (cv::resize's centres).
-    cv::Mat big;
-    cv::resize(gray_in, big, cv::Size(2 * gray_in.cols, 2 * gray_in.rows), 0, 0, cv::INTER_LINEAR);
-    SurfOptions o = o_in;
-    o.upsample = false;
-    o.octaves = std::min(8, o_in.octaves + 1);
-    SurfFeatures f = detectSurf(big, o);
-    for (SurfKeypoint& k : f.keypoints) {
-      k.x = k.x / 2 - 0.25f;
-      k.y = k.y / 2 - 0.25f;
-      k.scale /= 2;
-    }
-    return f;
-  }
-  const cv::Mat& gray = gray_in;
-  const SurfOptions& o = o_in;
-  const cv::Mat ii = integralImage(gray);
-  const Integral I(ii);
+namespace {
+// The keypoints of one image at its own size, before the cap.
+std::vector<SurfKeypoint> findKeypoints(const cv::Mat& gray, const Integral& I, const SurfOptions& o) {
   std::vector<SurfKeypoint> found;
   for (int oc = 0; oc < o.octaves; ++oc) {
     const int step = o.init_step << oc;
@@ -359,6 +342,34 @@ SurfFeatures detectSurf(const cv::Mat& gray_in, const SurfOptions& o_in) {
         }
     }
   }
+  return found;
+}
+
+// The doubled image: pixel x2 covers the image's (x2 + 0.5) / 2 - 0.5 (cv::resize's centres).
+SurfFeatures detectUpsampled(const cv::Mat& gray, const SurfOptions& o_in) {
+  cv::Mat big;
+  cv::resize(gray, big, cv::Size(2 * gray.cols, 2 * gray.rows), 0, 0, cv::INTER_LINEAR);
+  SurfOptions o = o_in;
+  o.upsample = "off";
+  o.octaves = std::min(8, o_in.octaves + 1);
+  SurfFeatures f = detectSurf(big, o);
+  for (SurfKeypoint& k : f.keypoints) {
+    k.x = k.x / 2 - 0.25f;
+    k.y = k.y / 2 - 0.25f;
+    k.scale /= 2;
+  }
+  return f;
+}
+}  // namespace
+
+SurfFeatures detectSurf(const cv::Mat& gray, const SurfOptions& o) {
+  o.validate();
+  if (gray.empty() || gray.type() != CV_8UC1) throw std::invalid_argument("detectSurf: expects a non-empty 8-bit grey image");
+  if (o.upsample == "on") return detectUpsampled(gray, o);
+  const cv::Mat ii = integralImage(gray);
+  const Integral I(ii);
+  std::vector<SurfKeypoint> found = findKeypoints(gray, I, o);
+  if (o.upsample == "auto" && o.max_keypoints > 0 && static_cast<int>(found.size()) < o.max_keypoints) return detectUpsampled(gray, o);
   if (o.max_keypoints > 0 && static_cast<int>(found.size()) > o.max_keypoints)
     found = o.keep == "largest" ? capLargest(std::move(found), o.max_keypoints)
                                 : capSpread(std::move(found), o.max_keypoints, o.grid, gray.cols, gray.rows);

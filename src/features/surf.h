@@ -33,7 +33,10 @@ struct SurfOptions {
   // Detect on the image doubled in size (bilinear), as SIFT's first octave does: keypoints at half
   // the smallest scale the filters sample, with positions to half the pixel; an octave is added,
   // so the coarsest scale stays. Keypoints and scales are given in the image's own pixels.
-  bool upsample = false;
+  // off | on | auto: doubled when the image at its own size gives fewer keypoints than
+  // max_keypoints (small or weakly textured images; a large image that fills the budget is
+  // not doubled, at four times the cost, for features the cap would drop).
+  std::string upsample = "off";
   int threads = 0;        // 0: all cores
   void validate() const;  // throws std::invalid_argument naming the option
   // The options a config may set, each declared once (pipelines include the rows they expose).
