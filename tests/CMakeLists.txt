@@ -20,7 +20,7 @@ bench_test(test_loaders bench_core bench_datasets bench_io bench_pipelines bench
 bench_test(test_synthetic bench_datasets bench_io bench_util)
 bench_test(test_config bench_config bench_features bench_pipelines bench_util)
 bench_test(test_runner bench_core bench_datasets bench_io bench_report bench_util)
-bench_test(test_surf bench_datasets bench_features bench_util)
+bench_test(test_surf bench_datasets bench_features bench_sfm bench_util)
 bench_test(test_mapper bench_sfm)
 bench_test(test_sfm bench_core bench_datasets bench_io bench_pipelines bench_sfm bench_util SQLite::SQLite3)
 bench_test(test_rgbd bench_core bench_datasets bench_io bench_pipelines bench_rgbd bench_util)

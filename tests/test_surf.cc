@@ -15,6 +15,7 @@
 #include "src/features/guided_matching.h"
 #include "src/features/matching.h"
 #include "src/features/surf.h"
+#include "src/sfm/two_view.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -370,6 +371,47 @@ TEST(Matching, GuidedMatchingFindsTheTrueMatchesAlongTheEpipolarLines) {
   tf << 0, -t4.z(), t4.y(), t4.z(), 0, -t4.x(), -t4.y(), t4.x(), 0;
   const std::vector<FeatureMatch> wrong = guidedMatches(fa, pa, fb, pb, Ki.transpose() * tf * Mat3(far.block<3, 3>(0, 0)) * Ki, 3.0, mo);
   EXPECT_LT(tally(wrong), guided_ok / 10);
+
+  // A quarter turn apart the views share next to nothing: the whole-image matches verified as the
+  // pipeline does (five-point MSAC, 4 px) hold fewer wrong inliers than a pair needs (15), on
+  // every such pair of the ring. (When the faces of one material turned a quarter apart showed
+  // one window of its texture, such pairs verified with up to 64 wrong inliers: a consistent but
+  // false geometry that tied views on opposite sides of the object.)
+  SurfOptions po;  // the pipeline's keypoints
+  po.max_keypoints = 12000;
+  po.octaves = 3;
+  po.upsample = "on";
+  MatchOptions pm;
+  pm.ratio = 0.8;
+  pm.mutual = true;
+  std::vector<SurfFeatures> all;
+  for (std::size_t i = 0; i < d.frames.size(); ++i) all.push_back(detectSurf(loadGray(d, i), po));
+  int worst = 0;
+  for (std::size_t i = 0; i < d.frames.size(); ++i) {
+    const std::size_t j = (i + 4) % d.frames.size();
+    const FeatureIndex ii(all[i], pm), ij(all[j], pm);
+    std::vector<cv::Point2f> qa, qb;
+    for (const FeatureMatch& m : matchFeatures(all[i], ii, all[j], ij, pm)) {
+      qa.emplace_back(all[i].keypoints[static_cast<std::size_t>(m.a)].x, all[i].keypoints[static_cast<std::size_t>(m.a)].y);
+      qb.emplace_back(all[j].keypoints[static_cast<std::size_t>(m.b)].x, all[j].keypoints[static_cast<std::size_t>(m.b)].y);
+    }
+    const Pose q = inverseRigid(*d.frames[j].gt) * *d.frames[i].gt;
+    const Vec3 tq = q.block<3, 1>(0, 3);
+    Mat3 txq;
+    txq << 0, -tq.z(), tq.y(), tq.z(), 0, -tq.x(), -tq.y(), tq.x(), 0;
+    const Mat3 Fq = Ki.transpose() * txq * Mat3(q.block<3, 3>(0, 0)) * Ki;
+    const TwoViewResult quarter = verifyTwoView(qa, qb, d.K, 4.0, 1, false);
+    int false_inliers = 0;
+    for (int idx : quarter.inliers) {
+      const Eigen::Vector3d xa(qa[static_cast<std::size_t>(idx)].x, qa[static_cast<std::size_t>(idx)].y, 1),
+          xb(qb[static_cast<std::size_t>(idx)].x, qb[static_cast<std::size_t>(idx)].y, 1);
+      const Eigen::Vector3d l = Fq * xa;
+      false_inliers += std::abs(l.dot(xb)) / std::hypot(l.x(), l.y()) > 4.0;
+    }
+    std::printf("ring pair %zu-%zu: %zu matches, %zu verified, %d of them false\n", i, j, qa.size(), quarter.inliers.size(), false_inliers);
+    worst = std::max(worst, false_inliers);
+  }
+  EXPECT_LT(worst, 15);
 }
 
 }  // namespace

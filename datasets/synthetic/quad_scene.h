@@ -18,6 +18,10 @@ struct Quad {
   // The triangle (origin, origin + axis_u, origin + axis_v) instead of the rectangle: the caps of
   // polygonal prisms (the ring's object); its edges may meet at any angle.
   bool triangle = false;
+  // Added to the texture's coordinates (metres): faces of one material at one distance from the
+  // origin, turned a quarter apart, are otherwise given the same window of the texture (its
+  // coordinates are world axes chosen by the normal), copies no real object has.
+  double texture_u = 0, texture_v = 0;
   Vec3 normal() const { return axis_u.cross(axis_v).normalized(); }
 };
 

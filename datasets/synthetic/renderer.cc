@@ -114,8 +114,8 @@ RenderedView renderView(const QuadScene& scene, const Intrinsics& K, const Pose&
       // Parallel planes of one material (the jambs of different doors) must not look alike:
       // shift the texture by the plane's offset along its normal.
       const double plane = n.dot(q.origin);
-      tu += 7.31 * plane;
-      tv += 3.17 * plane;
+      tu += 7.31 * plane + q.texture_u;
+      tv += 3.17 * plane + q.texture_v;
       const Vec3 col = shade(scene.materials[static_cast<std::size_t>(q.material)], tu, tv, footprint);
       crow[x] = cv::Vec3b(static_cast<uchar>(std::lround(col[2] * 255)), static_cast<uchar>(std::lround(col[1] * 255)),
                           static_cast<uchar>(std::lround(col[0] * 255)));

@@ -10,7 +10,7 @@ constexpr int kGeneratorVersion = 4;
 // Bumped whenever the courtyard's geometry, texture or camera path changes: its datasets made
 // before then are not taken for the same data (the corridor's is kGeneratorVersion).
 constexpr int kCourtyardVersion = 1;
-constexpr int kRingVersion = 1;  // the ring's, likewise
+constexpr int kRingVersion = 2;  // the ring's, likewise (2: each side its own texture window)
 const char* const kRingKeys[] = {"ring_object_size", "ring_texture", "ring_spacing"};
 }  // namespace
 
