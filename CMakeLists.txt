@@ -245,27 +245,32 @@ add_library(bench_runner STATIC
   src/runner/versions.cc
 )
 add_dependencies(bench_runner bench_revision)
-target_link_libraries(bench_runner PUBLIC bench_c2m bench_config bench_datasets bench_geo bench_io bench_pipelines bench_util ${OpenCV_LIBS})
+target_link_libraries(bench_runner PUBLIC bench_c2m bench_config bench_datasets bench_geo bench_io bench_pipelines bench_results bench_util ${OpenCV_LIBS})
+
+# --- results: a results folder as written (run folders, run states, the figures' table) --------
+add_library(bench_results STATIC src/results/run_folder.cc src/results/metric_defs.cc)
+target_link_libraries(bench_results PUBLIC bench_io bench_util)
+
+# --- html: what every HTML page shares (stylesheet, script, inline SVG plots) -----------------
+add_library(bench_html STATIC src/html/page_assets.cc src/html/svg_plot.cc)
+target_link_libraries(bench_html PUBLIC bench_util)
 
 # --- report: tables, statistics, comparisons, the HTML report (reads run folders) ------------
 add_library(bench_report STATIC
-  src/report/metric_defs.cc
   src/report/summary.cc
   src/report/compare.cc
   src/report/report.cc
   src/report/report_model.cc
-  src/report/report_svg.cc
   src/report/report_markdown.cc
   src/report/report_csv.cc
   src/report/report_latex.cc
   src/report/report_json.cc
   src/report/report_html.cc
-  src/report/report_html_assets.cc
   src/report/run_details.cc
   src/report/terminal_summary.cc
   src/report/statistics.cc
 )
-target_link_libraries(bench_report PUBLIC bench_datasets bench_io bench_runner bench_util)
+target_link_libraries(bench_report PUBLIC bench_datasets bench_html bench_io bench_results bench_util)
 
 # --- the CLI: thin ----------------------------------------------------------------------------
 # Two executables. bench-full has every command and links the pipelines' libraries (OpenCV,

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "src/io/json_file.h"
-#include "src/report/metric_defs.h"
+#include "src/results/metric_defs.h"
 #include "src/report/summary.h"
 #include "src/util/error.h"
 #include "src/util/text.h"

@@ -7,7 +7,7 @@
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/report/report_writers.h"
-#include "src/report/report_svg.h"
+#include "src/html/svg_plot.h"
 #include "src/report/run_details.h"
 #include "src/report/summary.h"
 #include "src/util/text.h"

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "src/html/page_assets.h"
 #include "src/report/report_model.h"
 
 namespace bench {
@@ -24,9 +25,5 @@ std::string reportHtml(const ReportModel& m, const nlohmann::json& summary, cons
 std::string htmlReportOf(const std::string& run_dir, const nlohmann::json& summary, const std::string& link_prefix, const ModelOptions& o = {});
 // Writes RUN_DIR/index.html (atomically) from its summary.
 void writeHtmlReport(const std::string& run_dir, const nlohmann::json& summary);
-
-// The page's stylesheet and script (report_html_assets.cc).
-const char* reportCss();
-const char* reportScript();
 
 }  // namespace bench

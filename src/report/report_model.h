@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "src/report/metric_defs.h"
+#include "src/results/metric_defs.h"
 #include "src/report/statistics.h"
 #include "src/report/summary.h"
 

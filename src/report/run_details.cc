@@ -7,8 +7,8 @@
 
 #include "src/io/json_file.h"
 #include "src/io/trajectory_io.h"
-#include "src/report/metric_defs.h"
-#include "src/runner/plan.h"
+#include "src/results/metric_defs.h"
+#include "src/results/run_folder.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 

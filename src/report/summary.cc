@@ -13,7 +13,7 @@
 #include "src/report/report_html.h"
 #include "src/report/report_model.h"
 #include "src/report/report_writers.h"
-#include "src/runner/plan.h"
+#include "src/results/run_folder.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 

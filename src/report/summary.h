@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "src/report/metric_defs.h"
+#include "src/results/metric_defs.h"
 
 namespace bench {
 

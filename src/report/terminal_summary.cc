@@ -4,7 +4,7 @@
 #include <sstream>
 #include <vector>
 
-#include "src/report/metric_defs.h"
+#include "src/results/metric_defs.h"
 #include "src/report/summary.h"
 #include "src/util/text.h"
 

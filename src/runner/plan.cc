@@ -17,24 +17,6 @@ std::string cellDir(const RunConfig& c, const std::string& dataset, const std::s
   return (fs::path(c.runDir()) / "runs" / dataset / pipeline / ("rep-" + std::to_string(repeat))).string();
 }
 
-std::vector<RunFolder> listRunFolders(const std::string& run_dir) {
-  std::vector<RunFolder> out;
-  const fs::path runs = fs::path(run_dir) / "runs";
-  if (!fs::is_directory(runs)) return out;
-  for (const auto& d : fs::directory_iterator(runs)) {
-    if (!d.is_directory()) continue;
-    for (const auto& p : fs::directory_iterator(d.path())) {
-      if (!p.is_directory()) continue;
-      for (const auto& r : fs::directory_iterator(p.path())) {
-        const std::string name = r.path().filename().string();
-        if (!r.is_directory() || !startsWith(name, "rep-") || name.find(".partial") != std::string::npos) continue;
-        out.push_back({d.path().filename().string(), p.path().filename().string(), name, r.path().string()});
-      }
-    }
-  }
-  return out;
-}
-
 std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints) {
   std::vector<PlannedRun> runs;
   for (int rep = 0; rep < cfg.repeats; ++rep)
@@ -57,23 +39,6 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, cons
       }
   return runs;
 }
-
-RunState runState(const std::string& dir) {
-  RunState s;
-  s.exists = fs::exists(dir);
-  const fs::path m = fs::path(dir) / "metrics.json";
-  if (!s.exists || !fs::exists(m)) return s;
-  try {
-    const nlohmann::json j = readJsonFile(m.string());
-    s.readable = j.is_object();
-    s.ok = s.readable && j.value("status", "") == "ok";
-    if (s.readable && j.contains("identity")) s.identity = j["identity"];
-  } catch (const std::exception&) {
-  }
-  return s;
-}
-
-bool runSucceeded(const std::string& dir) { return runState(dir).ok; }
 
 nlohmann::json matrixVersions(const RunConfig& cfg) {
   nlohmann::json versions = harnessVersions();

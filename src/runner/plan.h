@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "src/config/config.h"
+#include "src/results/run_folder.h"
 #include "src/runner/run_cell.h"
 
 namespace bench {
@@ -20,25 +21,9 @@ struct PlannedRun {
 // Folder of one run: OUTPUT/NAME/runs/DATASET/PIPELINE/rep-K.
 std::string cellDir(const RunConfig& c, const std::string& dataset, const std::string& pipeline, int repeat);
 
-// The run folders found under RUN_DIR/runs (finished or failed; partial folders left out).
-struct RunFolder {
-  std::string dataset, pipeline, name, path;  // name: rep-K
-};
-std::vector<RunFolder> listRunFolders(const std::string& run_dir);
-
 // `default_threads`: the thread count of a run whose pipeline and config declare none;
 // `fingerprints`: datasetFingerprint of each dataset by name (part of each run's identity).
 std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints = {});
-
-// What a run folder holds: nothing, a readable metrics.json (ok or failed, with its identity),
-// or a metrics.json that cannot be read.
-struct RunState {
-  bool exists = false, readable = false, ok = false;
-  nlohmann::json identity;  // null when not recorded
-};
-RunState runState(const std::string& dir);
-// True when the run folder holds a metrics.json with status "ok".
-bool runSucceeded(const std::string& dir);
 
 // Versions of the harness and of the tools the matrix uses (COLMAP when a pipeline is COLMAP).
 nlohmann::json matrixVersions(const RunConfig& cfg);

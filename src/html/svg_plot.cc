@@ -1,4 +1,4 @@
-#include "src/report/report_svg.h"
+#include "src/html/svg_plot.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-// The HTML report's stylesheet and script, inline in every page (it works offline, from any
+// The HTML pages' stylesheet and script, inline in every page (they work offline, from any
 // folder). The script sorts tables, draws the trajectory overview and opens a run's detail; it
 // uses nothing but the DOM.
-#include "src/report/report_html.h"
+#include "src/html/page_assets.h"
 
 namespace bench {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Line plots as inline SVG for the HTML report (drawn on the server: the page needs no script to
+// Line plots as inline SVG for the HTML pages (drawn on the server: the page needs no script to
 // show them): one line per series with its 95 % CI band, points that failed marked with a red x
 // on the axis (never drawn as zero), and a ring at the level where a series breaks.
 #include <string>

@@ -1,4 +1,4 @@
-#include "src/report/metric_defs.h"
+#include "src/results/metric_defs.h"
 
 namespace bench {
 
