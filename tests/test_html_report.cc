@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "src/report/metric_defs.h"
+#include "src/results/metric_defs.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
