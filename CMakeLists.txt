@@ -251,6 +251,14 @@ target_link_libraries(bench_runner PUBLIC bench_c2m bench_config bench_datasets 
 add_library(bench_results STATIC src/results/run_folder.cc src/results/metric_defs.cc)
 target_link_libraries(bench_results PUBLIC bench_io bench_util)
 
+# --- db: the results database (SQLite here only): runs and figures over sessions ---------------
+add_library(bench_db STATIC src/db/sqlite.cc src/db/schema.cc src/db/results_db.cc src/db/queries.cc)
+target_link_libraries(bench_db PUBLIC bench_results bench_io bench_util PRIVATE SQLite::SQLite3)
+
+# --- history: a cell over its sessions (steps, what changed), the gate's noise, history.html -----
+add_library(bench_history STATIC src/history/identity_diff.cc src/history/history_model.cc src/history/history_views.cc src/history/noise_gate.cc)
+target_link_libraries(bench_history PUBLIC bench_core bench_db bench_html bench_results bench_util)
+
 # --- html: what every HTML page shares (stylesheet, script, inline SVG plots) -----------------
 add_library(bench_html STATIC src/html/page_assets.cc src/html/svg_plot.cc)
 target_link_libraries(bench_html PUBLIC bench_util)
@@ -298,16 +306,20 @@ add_executable(bench-full
   src/cli/cmd_report.cc
   src/cli/cmd_model.cc
   src/cli/cmd_data.cc
+  src/cli/cmd_db.cc
+  src/cli/cmd_history.cc
 )
 add_dependencies(bench-full bench_revision)
-target_link_libraries(bench-full PRIVATE bench_cli_common bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
+target_link_libraries(bench-full PRIVATE bench_cli_common bench_db bench_history bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
 add_executable(bench
   src/cli/main_lean.cc
   src/cli/cmd_eval.cc
   src/cli/cmd_c2m.cc
   src/cli/cmd_model.cc
+  src/cli/cmd_db.cc
+  src/cli/cmd_history.cc
 )
-target_link_libraries(bench PRIVATE bench_cli_common bench_io bench_model bench_c2m bench_core)
+target_link_libraries(bench PRIVATE bench_cli_common bench_db bench_history bench_io bench_model bench_c2m bench_core)
 add_dependencies(bench bench-full)
 
 # --- tests ----------------------------------------------------------------------------------

@@ -14,4 +14,5 @@ set(BENCH_CORE_SOURCES
   src/core/pose_auc.cc
   src/core/completeness.cc
   src/core/alignment_support.cc
+  src/core/noise_model.cc
 )

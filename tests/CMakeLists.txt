@@ -26,6 +26,8 @@ bench_test(test_sfm bench_core bench_datasets bench_io bench_pipelines bench_sfm
 bench_test(test_rgbd bench_core bench_datasets bench_io bench_pipelines bench_rgbd bench_util)
 bench_test(test_c2m bench_c2m bench_io bench_util)
 bench_test(test_compare bench_report bench_util)
+bench_test(test_results_db bench_db bench_io bench_util)
+bench_test(test_history bench_history bench_report bench_db bench_data bench_io bench_util)
 bench_test(test_fair_comparison bench_datasets bench_report bench_util)
 bench_test(test_report bench_report)
 bench_test(test_html_report bench_datasets bench_report bench_util)

@@ -10,6 +10,7 @@
 #include "src/cli/help.h"
 #include "src/config/config.h"
 #include "src/config/config_sources.h"
+#include "src/db/results_db.h"
 #include "src/report/compare.h"
 #include "src/report/summary.h"
 #include "src/report/terminal_summary.h"
@@ -29,7 +30,28 @@ std::string selfExe() {
 
 void writeTables(const std::string& run_dir) { writeSummary(run_dir); }
 
-int finish(const std::string& name, const std::string& dir, const MatrixResult& r, bool quiet) {
+// Records the folder's finished runs in the results database (docs/history.md). The run folders
+// are the record: a database that cannot be written is said, and `bench db import` adds the runs
+// later; it never fails the run.
+std::string recordRuns(const std::string& db_path, const std::string& dir) {
+  if (db_path.empty() || !std::filesystem::exists(std::filesystem::path(dir) / "manifest.json")) return "";
+  try {
+    const ImportResult r = ResultsDb::openForWriting(db_path)->importFolder(dir);
+    std::string s = "  database: " + db_path + " (" + std::to_string(r.added) + " runs recorded)\n";
+    for (const std::string& k : r.skipped) s += "  database: not recorded: " + k + "\n";
+    return s;
+  } catch (const std::exception& e) {
+    return std::string("  database: NOT RECORDED: ") + e.what() + " (the runs are in their folders; bench db import " + dir + " records them)\n";
+  }
+}
+
+std::string databaseOption(const Args& a, const std::string& output_root) {
+  if (a.flag("no-db")) return "";
+  return a.text("db", defaultDatabasePath(output_root));
+}
+
+int finish(const std::string& name, const std::string& dir, const MatrixResult& r, bool quiet, const std::string& db_path) {
+  const std::string recorded = r.complete || r.interrupted ? recordRuns(db_path, dir) : "";
   const bool tables = r.tables_error.empty() && (r.complete || r.interrupted) && std::filesystem::exists(std::filesystem::path(dir) / "summary.json");
   if (tables && !quiet) {
     try {
@@ -48,6 +70,7 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
     std::fprintf(stderr, "\n  tables: %s/summary.md\n  report: %s/index.html\n", dir.c_str(), dir.c_str());
   else
     std::fprintf(stderr, "; NOT COMPLETE: %s\n", r.message.c_str());
+  if (!recorded.empty()) std::fputs(recorded.c_str(), stderr);
   if (r.interrupted) return 130;
   if (!r.complete) return 3;
   if (r.aborted || !r.tables_error.empty()) return 2;
@@ -57,7 +80,7 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
 
 int cmdRun(int argc, char** argv) {
   if (printHelp(argc, argv, "run")) return 0;
-  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait", "fetch"}, {"jobs", "executor"});
+  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait", "fetch", "no-db"}, {"jobs", "executor", "db"});
   if (a.positional().size() != 1) throw Error("bench run takes one config file (bench run --help)");
   RunConfig cfg = loadConfig(a.positional()[0]);
   FetchOptions fetch = FetchOptions::fromEnvironment();
@@ -79,18 +102,19 @@ int cmdRun(int argc, char** argv) {
     std::fputs(r.dry_run.c_str(), stdout);
     return 0;
   }
-  return finish(cfg.name, cfg.runDir(), r, a.flag("quiet"));
+  return finish(cfg.name, cfg.runDir(), r, a.flag("quiet"), databaseOption(a, cfg.output));
 }
 
 int cmdCollect(int argc, char** argv) {
   if (printHelp(argc, argv, "collect")) return 0;
-  if (argc != 3) {
+  const Args a(argc, argv, 2, {"no-db"}, {"db"});
+  if (a.positional().size() != 1) {
     std::fputs(commandHelp("collect").c_str(), stdout);
     return 2;
   }
-  const std::string dir = argv[2];
+  const std::string dir = a.positional()[0];
   const MatrixResult r = collectRun(dir, true, writeTables);
-  return finish(dir, dir, r, false);
+  return finish(dir, dir, r, false, databaseOption(a, std::filesystem::path(dir).lexically_normal().parent_path().string()));
 }
 
 int cmdCell(int argc, char** argv) {

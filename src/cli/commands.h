@@ -16,4 +16,6 @@ int cmdReport(int argc, char** argv);
 int cmdModel(int argc, char** argv);
 int cmdData(int argc, char** argv);
 int cmdParams(int argc, char** argv);
+int cmdDb(int argc, char** argv);
+int cmdHistory(int argc, char** argv);
 }  // namespace bench

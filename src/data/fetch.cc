@@ -38,12 +38,7 @@ std::pair<std::string, long long> recorded(const std::string& download) {
   return {"", 0};
 }
 
-std::string nowIso() {
-  char b[32];
-  const std::time_t t = std::time(nullptr);
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return b;
-}
+std::string nowIso() { return utcTimestamp(std::time(nullptr)); }
 
 // Gets one file into the download cache, checked; returns {sha256, bytes, where it came from}.
 json obtain(const DataStore& store, const CatalogEntry& e, const CatalogFile& f, const FetchOptions& o) {

@@ -27,6 +27,9 @@ th[aria-sort=ascending]::after{content:" \25B2"!important;color:var(--fg)!import
 th[aria-sort=descending]::after{content:" \25BC"!important;color:var(--fg)!important}
 td.best strong{color:var(--good)}
 td.failed{color:var(--bad);font-weight:600;cursor:help}
+tr.step td{background:#fdecea}
+p.unstable{color:var(--warn)}
+td.changes{text-align:left;white-space:normal;max-width:40em;color:var(--muted)}
 td.diverged{background:#fff4dc;cursor:help}
 td.partial{background:#eef2ff;cursor:help}
 td.unranked{cursor:help}
@@ -59,7 +62,8 @@ const char* reportScript() {
   return R"JS(
 (function () {
   'use strict';
-  var data = JSON.parse(document.getElementById('bench-data').textContent);
+  var holder = document.getElementById('bench-data');  // the report's runs; other pages have none
+  var data = holder ? JSON.parse(holder.textContent) : { runs: [], link_prefix: '' };
   var NS = 'http://www.w3.org/2000/svg';
   var COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22'];
 

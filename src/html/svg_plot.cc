@@ -37,7 +37,7 @@ const char* colour(std::size_t i) {
 
 std::string svgLinePlot(const SvgPlot& p) {
   // The legend goes under the plot, a line per series.
-  const double W = 480, L = 58, R = 12, T = 22, B = 40, legend = 13.0 * static_cast<double>(p.series.size());
+  const double W = p.width, L = 58, R = 12, T = 22, B = 40, legend = 13.0 * static_cast<double>(p.series.size());
   const double H = 260 + legend;
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const SvgSeries& s : p.series) {
@@ -83,13 +83,16 @@ std::string svgLinePlot(const SvgPlot& p) {
     std::sort(xs.begin(), xs.end());
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   }
-  for (std::size_t i = 0; i < xs.size() && i < 24; ++i)
+  for (std::size_t i = 0; i < xs.size() && i < static_cast<std::size_t>(W / 20); ++i)
     o << "<text x=\"" << num(X(xs[i])) << "\" y=\"" << num(T + ph + 13) << "\" font-size=\"10\" text-anchor=\"middle\">"
       << esc(p.xticks.empty() ? tick(xs[i]) : p.xticks[i]) << "</text>";
   o << "<text x=\"" << num(L + pw / 2) << "\" y=\"" << num(T + ph + 30) << "\" font-size=\"11\" text-anchor=\"middle\">" << esc(p.xlabel)
     << "</text>";
   o << "<text x=\"12\" y=\"" << num(T + ph / 2) << "\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 12 " << num(T + ph / 2)
     << ")\">" << esc(p.ylabel) << "</text>";
+  for (const auto& [mx, why] : p.marks)
+    o << "<line class=\"step-mark\" x1=\"" << num(X(mx)) << "\" y1=\"" << T << "\" x2=\"" << num(X(mx)) << "\" y2=\"" << num(T + ph)
+      << "\" stroke=\"#b3261e\" stroke-dasharray=\"4 3\" stroke-width=\"1.2\"><title>" << esc(why) << "</title></line>";
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const SvgSeries& s = p.series[k];
     const char* c = colour(k);

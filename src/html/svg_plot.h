@@ -3,6 +3,7 @@
 // show them): one line per series with its 95 % CI band, points that failed marked with a red x
 // on the axis (never drawn as zero), and a ring at the level where a series breaks.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bench {
@@ -21,6 +22,9 @@ struct SvgPlot {
   std::vector<std::string> xticks;  // categorical axis: x are 0..n-1 and these their labels
   std::vector<SvgSeries> series;
   bool y_from_zero = false;
+  // Vertical dashed lines at these x (a history's steps), each with its tooltip.
+  std::vector<std::pair<double, std::string>> marks;
+  double width = 480;
 };
 
 std::string svgLinePlot(const SvgPlot& p);

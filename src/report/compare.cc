@@ -66,6 +66,17 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
       if (ok(b)) ++res.regressions;
       continue;
     }
+    const CellNoise* status_noise = nullptr;
+    if (o.noise) {
+      const auto it = o.noise->find(d + "/" + p + "/status");
+      if (it != o.noise->end() && !it->second.unstable.empty()) status_noise = &it->second;
+    }
+    if (ok(b) && !ok(*c) && status_noise) {  // a cell that fails now and then: its failing now is not news
+      res.rows.push_back({d, p, "-", 0, 0, false, "unstable: " + status_noise->unstable + "; fails now: " + repeats(*c) + " repeats succeed"});
+      res.rows.back().unstable = true;
+      ++res.unstable;
+      continue;
+    }
     if (ok(b) && !ok(*c)) {
       std::string err;
       for (const auto& f : c->at("failures")) err = f.value("error", "");
@@ -121,9 +132,30 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
       const bool time = g.gate == Gate::Time;
       const double tol = time ? o.tol_time : o.tol_accuracy;
       const double floor = time ? o.abs_time : o.abs_accuracy;
-      const bool regressed = worse > floor && worse > tol * std::abs(vb);
-      res.rows.push_back({d, p, key, vb, vc, regressed, ""});
-      if (regressed) ++res.regressions;
+      bool regressed = worse > floor && worse > tol * std::abs(vb);
+      std::string note;
+      bool unstable = false;
+      if (o.noise) {
+        const auto it = o.noise->find(d + "/" + p + "/" + key);
+        if (it != o.noise->end() && !it->second.unstable.empty()) {
+          unstable = true;
+          note = "unstable: " + it->second.unstable;
+        } else if (it != o.noise->end() && it->second.model.points >= kMinNoiseHistory && regressed) {
+          // Beyond the floor: a regression only when beyond the noise as well (docs/metrics.md).
+          const double z = noiseZ(worse, it->second.model);
+          char t[160];
+          std::snprintf(t, sizeof t, "%s the noise of its last %d sessions (z %s %.1f)", z > kNoiseZ ? "beyond" : "within", it->second.model.points,
+                        z > kNoiseZ ? ">" : "=", std::isfinite(z) ? z : 1e9);
+          if (!std::isfinite(z))
+            std::snprintf(t, sizeof t, "beyond the noise: the cell was the same in each of its last %d sessions", it->second.model.points);
+          note = t;
+          regressed = z > kNoiseZ;
+        }
+      }
+      res.rows.push_back({d, p, key, vb, vc, regressed && !unstable, note});
+      res.rows.back().unstable = unstable;
+      if (unstable) ++res.unstable;
+      if (regressed && !unstable) ++res.regressions;
     }
   }
   for (const auto& c : cur.at("rows"))
@@ -135,18 +167,28 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
 std::string compareMarkdown(const CompareResult& r, const CompareOptions& o) {
   std::ostringstream s;
   char b[512];
-  std::snprintf(b, sizeof b, "# Regression gate\n\nTolerances: accuracy %.0f %%, time %.0f %%, registered share %.2f. %d regression(s).\n\n",
+  std::snprintf(b, sizeof b, "# Regression gate\n\nTolerances: accuracy %.0f %%, time %.0f %%, registered share %.2f. %d regression(s)",
                 o.tol_accuracy * 100, o.tol_time * 100, o.tol_registered, r.regressions);
-  s << b << "| dataset | pipeline | metric | baseline | new | change | status |\n|---|---|---|---:|---:|---:|---|\n";
+  s << b;
+  if (o.noise)
+    s << ", " << r.unstable << " unstable figure(s). A change beyond a tolerance is a regression only when it is also beyond the cell's noise "
+      << "over its last sessions in the results database (a modified z-score above 3.5; docs/metrics.md, \"The gate and noise\")";
+  s << ".\n\n"
+    << "| dataset | pipeline | metric | baseline | new | change | status |\n|---|---|---|---:|---:|---:|---|\n";
   for (const auto& row : r.rows) {
     if (row.metric == "-") {
-      s << "| " << row.dataset << " | " << row.pipeline << " | | | | | " << (row.regressed ? "**REGRESSION**: " : "") << row.note << " |\n";
+      s << "| " << row.dataset << " | " << row.pipeline << " | | | | | "
+        << (row.regressed  ? "**REGRESSION**: "
+            : row.unstable ? "**UNSTABLE** (not gated): "
+                           : "")
+        << row.note << " |\n";
       continue;
     }
     if (!row.note.empty() && row.measured) {  // a figure with its new value and what it means
       const double change = row.baseline != 0 ? (row.current - row.baseline) / std::abs(row.baseline) * 100 : 0;
-      std::snprintf(b, sizeof b, "| %s | %s | %s | %.6g | %.6g | %+.1f %% | **REGRESSION**: %s |\n", row.dataset.c_str(), row.pipeline.c_str(),
-                    row.metric.c_str(), row.baseline, row.current, change, row.note.c_str());
+      const char* status = row.regressed ? "**REGRESSION**: " : row.unstable ? "**UNSTABLE** (not gated): " : "ok: ";
+      std::snprintf(b, sizeof b, "| %s | %s | %s | %.6g | %.6g | %+.1f %% | %s%s |\n", row.dataset.c_str(), row.pipeline.c_str(), row.metric.c_str(),
+                    row.baseline, row.current, change, status, row.note.c_str());
       s << b;
       continue;
     }

@@ -61,6 +61,7 @@ nlohmann::json matrixVersions(const RunConfig& cfg) {
 
 nlohmann::json matrixManifest(const RunConfig& cfg, const nlohmann::json& versions, const std::vector<PlannedRun>& runs) {
   nlohmann::json m = {{"name", cfg.name},
+                      {"started_utc", utcTimestamp(std::time(nullptr))},
                       {"config_file", cfg.file},
                       {"config_hash", hashText(cfg.text)},
                       {"versions", versions},

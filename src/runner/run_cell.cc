@@ -283,6 +283,7 @@ void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const st
   m["status"] = "failed";
   m["error"] = error;
   m["stderr_tail"] = log_tail;
+  m["finished_utc"] = utcTimestamp(std::time(nullptr));
   writeJsonFile((partial / "spec.json").string(), spec.toJson(), 2);
   writeJsonFile((partial / "metrics.json").string(), m, 2);
   publish(partial, final_dir);
@@ -379,6 +380,7 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
     }
   }
   m["status"] = error.empty() ? "ok" : "failed";
+  m["finished_utc"] = utcTimestamp(std::time(nullptr));
   if (!error.empty()) {
     m["error"] = error;
     m["stderr_tail"] = joinTail(tail);

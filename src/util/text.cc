@@ -226,4 +226,12 @@ bool isSafeName(const std::string& s) {
   return true;
 }
 
+std::string utcTimestamp(std::time_t t) {
+  char b[32];
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return b;
+}
+
 }  // namespace bench

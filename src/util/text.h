@@ -1,5 +1,6 @@
 #pragma once
 // Small text helpers for the line-oriented file formats.
+#include <ctime>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -49,6 +50,8 @@ std::string joinNames(const Names& names, const std::string& separator = ", ") {
 std::string xmlEscape(const std::string& s);
 // Reads a whole file; throws bench::Error naming the file when it cannot.
 std::string readFile(const std::string& path);
+// A time as ISO 8601 in UTC, to the second: 2026-12-24T09:15:14Z.
+std::string utcTimestamp(std::time_t t);
 
 // A name that is also a folder name: 1-200 letters, digits and _ . + -, not "." or "..".
 bool isSafeName(const std::string& s);
