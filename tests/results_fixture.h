@@ -23,7 +23,7 @@ struct Cell {
 
 // A results folder as bench run writes it: manifest.json and runs/D/P/rep-K/{metrics,spec,versions}.json.
 inline std::string makeFolder(const std::string& root, const std::string& name, const std::string& started, const std::string& revision,
-                       const std::vector<Cell>& cells, const nlohmann::json& params = {{"ratio", 0.8}}) {
+                              const std::vector<Cell>& cells, const nlohmann::json& params = {{"ratio", 0.8}}) {
   const fs::path dir = fs::path(root) / name;
   fs::create_directories(dir);
   writeJsonFile((dir / "manifest.json").string(), {{"name", name},

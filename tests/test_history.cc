@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "src/core/noise_model.h"
 #include "src/db/results_db.h"
@@ -16,6 +17,7 @@
 #include "src/history/noise_gate.h"
 #include "src/report/compare.h"
 #include "src/report/summary.h"
+#include "src/util/subprocess.h"
 #include "tests/results_fixture.h"
 #include "tests/test_cli.h"
 #include "tests/test_data.h"
@@ -23,6 +25,7 @@
 
 namespace bench {
 namespace {
+namespace fs = std::filesystem;
 
 using testing_results::Cell;
 using testing_results::makeFolder;
@@ -225,6 +228,53 @@ TEST(History, TheStepIsMarkedWhereTheParamsChangedAndSaysWhat) {
   }
 }
 
+// The "done when" of #43: a generated 12-commit history opens in headless Chromium with the step
+// drawn and marked, and at the step what changed in the cell's identity; a bimodal cell says so,
+// a failed session says why on hover.
+TEST(History, ATwelveCommitHistoryOpensInChromiumWithItsStep) {
+  const std::string root = scratchDir("history-page");
+  const auto db = ResultsDb::openForWriting(defaultDatabasePath(root));
+  for (int k = 0; k < 12; ++k) {
+    const bool changed = k >= 8;  // ratio 0.8 -> 0.75 at commit 8: ATE +30 %
+    const double x = 0.010 * (1 + kSmall[k % 8]) * (changed ? 1.3 : 1.0);
+    std::vector<double> tracker = three(0.03 * (1 + kSmall[(k + 3) % 8]));
+    if (k == 5) tracker = {NAN, NAN, NAN};
+    db->importFolder(makeFolder(root, "night-" + std::to_string(k), night(k), "commit" + std::to_string(k),
+                                {{"ring", "sfm", three(x)}, {"ring", "colmap", three(k % 2 ? 0.020 : 0.010)}, {"ring", "tracker", tracker}},
+                                {{"ratio", changed ? 0.75 : 0.8}}));
+  }
+  const std::vector<CellHistory> cells = cellHistories(*db, HistoryOptions());
+  ASSERT_EQ(cells.size(), 3u);
+  for (const CellHistory& h : cells) {
+    int steps = 0;
+    for (const HistoryPoint& p : h.points) steps += p.step;
+    EXPECT_EQ(steps, h.pipeline == "sfm" ? 1 : 0) << h.pipeline << ": " << historyText({h});
+  }
+  const std::string page = root + "/history.html";
+  writeText(root, "history.html", historyHtml(cells, "History: every cell", defaultDatabasePath(root)));
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "Debian's chromium is part of the test set-up: run scripts/install-deps.sh";
+  const std::string out = (fs::current_path() / "test-output" / "history-page").string();
+  fs::create_directories(out);
+  const int rc = runCommand({"/usr/bin/python3", std::string(BENCH_SOURCE_DIR) + "/tests/browser/check_history.py", page, out}, out + "/check.json");
+  std::string report = readFile(out + "/check.json");
+  report = report.substr(report.find('\n') + 1);  // after the command line runCommand writes first
+  ASSERT_EQ(rc, 0) << report;
+  const nlohmann::json j = nlohmann::json::parse(report);
+  EXPECT_EQ(j["checks"]["cells"], 3) << report;
+  EXPECT_EQ(j["checks"]["step_marks"], 1) << report;
+  EXPECT_EQ(j["checks"]["step_rows"], 1) << report;
+  ASSERT_EQ(j["checks"]["step_changes"].size(), 1u) << report;
+  EXPECT_NE(j["checks"]["step_changes"][0].get<std::string>().find("pipeline params: ratio 0.8 -> 0.75"), std::string::npos) << report;
+  EXPECT_NE(j["checks"]["step_mark_titles"][0].get<std::string>().find("ratio 0.8 -> 0.75"), std::string::npos) << report;
+  ASSERT_EQ(j["checks"]["unstable"].size(), 1u) << report;
+  EXPECT_NE(j["checks"]["unstable"][0].get<std::string>().find("bimodal over its last 10 sessions"), std::string::npos) << report;
+  EXPECT_EQ(j["checks"]["failed_cells"], 1) << report;
+  EXPECT_EQ(j["checks"]["failed_cells_with_reason"], 1) << report;
+  const std::string png = readFile(out + "/history.png");
+  ASSERT_GT(png.size(), 10000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
 // The nightly with a memory end to end: each `bench run` records its runs in OUTPUT/bench.db;
 // `bench history` shows the cell over its nights; `bench compare --db` fails a +15 % night of a
 // cell whose nights agree and passes an ordinary one. The pipeline's error comes from the
@@ -232,8 +282,9 @@ TEST(History, TheStepIsMarkedWhereTheParamsChangedAndSaysWhat) {
 TEST(HistoryCommand, RunsAreRecordedAndTheGateReadsThem) {
   const std::string d = scratchDir("history-cli");
   const std::string data = generatedCorridorFolder("history-cli-data", 12, 160, 120);
-  const std::string pipeline = "  - name: p\n    type: external\n    params: {command: \"awk '/^#/ {next} {$2 += (NR % 2 ? 1 : -1) * ENVIRON[\\\"OFFSET\\\"]; print}' " +
-                               data + "/groundtruth.txt > $BENCH_TRAJECTORY\"}\n";
+  const std::string pipeline =
+      "  - name: p\n    type: external\n    params: {command: \"awk '/^#/ {next} {$2 += (NR % 2 ? 1 : -1) * ENVIRON[\\\"OFFSET\\\"]; print}' " +
+      data + "/groundtruth.txt > $BENCH_TRAJECTORY\"}\n";
   auto night = [&](int k, double offset) {
     std::string cfg = tinyConfig(d + "/results", data, pipeline);
     cfg.replace(cfg.find("name: t\n"), 8, "name: night-" + std::to_string(k) + "\n");

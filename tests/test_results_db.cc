@@ -31,8 +31,8 @@ long long count(const ResultsDb& db, const std::string& sql) { return std::stoll
 
 TEST(ResultsDb, AFolderImportedTwiceIsRecordedOnce) {
   const std::string root = scratchDir("db-twice");
-  const std::string f = makeFolder(root, "nightly", "2026-12-01T02:00:00Z", "abc1234",
-                                   {{"ring", "sfm", {0.010, 0.012, NAN}}, {"ring", "colmap", {0.02}}});
+  const std::string f =
+      makeFolder(root, "nightly", "2026-12-01T02:00:00Z", "abc1234", {{"ring", "sfm", {0.010, 0.012, NAN}}, {"ring", "colmap", {0.02}}});
   const auto db = ResultsDb::openForWriting(defaultDatabasePath(root));
   ImportResult r = db->importFolder(f);
   EXPECT_EQ(r.added, 4);
@@ -60,12 +60,13 @@ TEST(ResultsDb, AFolderImportedTwiceIsRecordedOnce) {
   EXPECT_EQ(runs[0].versions["colmap"], "3.8");
   // Every number by its pointer, arrays not: rmse, mean, registered fraction and count, seed,
   // repeat, the identity's seed, wall, cpu, rss.
-  EXPECT_EQ(count(*db, "SELECT count(*) FROM figures f JOIN runs r ON r.id = f.run_id WHERE r.dataset = 'ring' AND r.pipeline = 'sfm' AND r.repeat = 0"),
-            10);
+  EXPECT_EQ(
+      count(*db, "SELECT count(*) FROM figures f JOIN runs r ON r.id = f.run_id WHERE r.dataset = 'ring' AND r.pipeline = 'sfm' AND r.repeat = 0"),
+      10);
   EXPECT_EQ(count(*db, "SELECT count(*) FROM figures WHERE pointer LIKE '/eval/alignment%'"), 0);
-  EXPECT_DOUBLE_EQ(std::stod(runQuery(db->sql(), "SELECT value FROM figures WHERE pointer = '/eval/ape/translation_m/mean' ORDER BY value LIMIT 1")
-                                 .rows[0][0]),
-                   0.9 * 0.010);
+  EXPECT_DOUBLE_EQ(
+      std::stod(runQuery(db->sql(), "SELECT value FROM figures WHERE pointer = '/eval/ape/translation_m/mean' ORDER BY value LIMIT 1").rows[0][0]),
+      0.9 * 0.010);
 
   // A rerun in the same folder (another metrics.json) is a new record; the first stays.
   makeFolder(root, "nightly", "2026-12-02T02:00:00Z", "def5678", {{"ring", "sfm", {0.011}}});
@@ -157,8 +158,9 @@ TEST(ResultsDb, AWriterKilledMidImportLeavesWholeRunsOnly) {
     EXPECT_GE(runs, 1);
     EXPECT_LT(runs, 800) << "killed mid-import";
     // Every recorded run has all its figures (10 + the 150 extra), never some of them.
-    EXPECT_EQ(count(*db, "SELECT count(*) FROM (SELECT r.id, count(f.pointer) AS n FROM runs r LEFT JOIN figures f ON f.run_id = r.id "
-                         "GROUP BY r.id HAVING n != 160)"),
+    EXPECT_EQ(count(*db,
+                    "SELECT count(*) FROM (SELECT r.id, count(f.pointer) AS n FROM runs r LEFT JOIN figures f ON f.run_id = r.id "
+                    "GROUP BY r.id HAVING n != 160)"),
               0);
   }
   // The next import records the rest.
@@ -204,7 +206,9 @@ TEST(ResultsDb, ANewerSchemaIsRefusedAnOlderOneMigrated) {
     SqliteDb s(newer, SqliteDb::Mode::ReadWrite);
     s.exec("PRAGMA user_version = 99");
   }
-  EXPECT_NE(errorOf([&] { ResultsDb::openForWriting(newer); }).find("made by a newer bench (this one knows up to " + std::to_string(currentSchemaVersion())),
+  EXPECT_NE(errorOf([&] {
+              ResultsDb::openForWriting(newer);
+            }).find("made by a newer bench (this one knows up to " + std::to_string(currentSchemaVersion())),
             std::string::npos);
 
   // A database of schema 1 (before the metric keys): its runs stay and are read by key after.
@@ -214,11 +218,12 @@ TEST(ResultsDb, ANewerSchemaIsRefusedAnOlderOneMigrated) {
     for (const std::string& sql : schemaMigrations()[0]) s.exec(sql);
     s.exec("PRAGMA user_version = 1");
     s.exec("INSERT INTO sessions VALUES(1, '/r/n', 'n', '2026-11-30T02:00:00Z', 'old1', 'vm', 'h', '{}')");
-    s.exec("INSERT INTO runs(id, session_id, results_folder, run_dir, dataset, pipeline, dataset_type, pipeline_type, repeat, seed, identity, "
-           "id_dataset, id_data, id_pipeline, id_evaluation, revision, cell_identity, status, reason, diverged, partial, finished_utc, "
-           "content_hash, metrics, spec, versions, recorded_utc) VALUES(1, 1, '/r/n', 'runs/ring/sfm/rep-0', 'ring', 'sfm', 'synthetic', 'sfm', "
-           "0, 1, 'h', 'd', 'f', 'p', 'e', 'old1', 'c', 'ok', '', '', '', '2026-11-30T02:10:00Z', 'x', '{}', '{}', '{}', "
-           "'2026-11-30T02:10:00Z')");
+    s.exec(
+        "INSERT INTO runs(id, session_id, results_folder, run_dir, dataset, pipeline, dataset_type, pipeline_type, repeat, seed, identity, "
+        "id_dataset, id_data, id_pipeline, id_evaluation, revision, cell_identity, status, reason, diverged, partial, finished_utc, "
+        "content_hash, metrics, spec, versions, recorded_utc) VALUES(1, 1, '/r/n', 'runs/ring/sfm/rep-0', 'ring', 'sfm', 'synthetic', 'sfm', "
+        "0, 1, 'h', 'd', 'f', 'p', 'e', 'old1', 'c', 'ok', '', '', '', '2026-11-30T02:10:00Z', 'x', '{}', '{}', '{}', "
+        "'2026-11-30T02:10:00Z')");
     s.exec("INSERT INTO figures VALUES(1, '/eval/ape/translation_m/rmse', 0.05)");
   }
   EXPECT_NE(errorOf([&] { ResultsDb::openForReading(old); }).find("schema 1 (this bench reads " + std::to_string(currentSchemaVersion())),

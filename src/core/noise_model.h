@@ -16,12 +16,12 @@
 namespace bench {
 
 struct NoiseModel {
-  int points = 0;      // history values used
-  double centre = 0;   // their median (of the latest group after a step)
-  double sigma = 0;    // 1.4826 MAD (within the groups after a step); 0: the cell is deterministic
+  int points = 0;     // history values used
+  double centre = 0;  // their median (of the latest group after a step)
+  double sigma = 0;   // 1.4826 MAD (within the groups after a step); 0: the cell is deterministic
   bool bimodal = false;
-  bool step = false;   // two groups one after the other
-  int step_at = -1;    // the index of the first value of the later group
+  bool step = false;  // two groups one after the other
+  int step_at = -1;   // the index of the first value of the later group
   // The two groups (bimodal or step): their medians and sizes, low first.
   double low = 0, high = 0;
   int low_n = 0, high_n = 0;

@@ -24,9 +24,12 @@ QueryTable runQuery(const SqliteDb& db, const std::string& sql, const std::vecto
 
 const std::vector<NamedQuery>& namedQueries() {
   static const std::vector<NamedQuery> q = {
-      {"cells", "", "every cell (dataset, pipeline): its sessions, and in the latest one its repeats, how many succeeded, its mean ATE, registered share and wall time"},
-      {"history", "--cell DATASET/PIPELINE [--metric KEY]", "one cell over its sessions: when, revision, repeats, succeeded, mean, min and max of the figure (ate_rmse unless --metric)"},
-      {"revision", "--revision REV", "every run of a harness revision (a prefix, as git describe prints it): cell, repeat, status, reason, ATE, wall time, folder"},
+      {"cells", "",
+       "every cell (dataset, pipeline): its sessions, and in the latest one its repeats, how many succeeded, its mean ATE, registered share and wall time"},
+      {"history", "--cell DATASET/PIPELINE [--metric KEY]",
+       "one cell over its sessions: when, revision, repeats, succeeded, mean, min and max of the figure (ate_rmse unless --metric)"},
+      {"revision", "--revision REV",
+       "every run of a harness revision (a prefix, as git describe prints it): cell, repeat, status, reason, ATE, wall time, folder"},
       {"figures", "--cell DATASET/PIPELINE", "every figure of a cell's runs by its key, one row per run and key"},
   };
   return q;

@@ -20,8 +20,8 @@ namespace {
 
 std::string fileTimeUtc(const fs::path& p) {
   const auto ft = fs::last_write_time(p);
-  const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(ft - fs::file_time_type::clock::now() +
-                                                                                      std::chrono::system_clock::now());
+  const auto sys =
+      std::chrono::time_point_cast<std::chrono::system_clock::duration>(ft - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
   return utcTimestamp(std::chrono::system_clock::to_time_t(sys));
 }
 
@@ -49,7 +49,8 @@ std::string machineText(const nlohmann::json& m) {
   if (!m.is_object()) return "";
   std::string s = text(m, "host");
   const std::string cpu = text(m, "cpu");
-  if (!cpu.empty()) s += " (" + cpu + (m.contains("cores") && m["cores"].is_number() ? ", " + std::to_string(m["cores"].get<int>()) + " cores" : "") + ")";
+  if (!cpu.empty())
+    s += " (" + cpu + (m.contains("cores") && m["cores"].is_number() ? ", " + std::to_string(m["cores"].get<int>()) + " cores" : "") + ")";
   return s;
 }
 
@@ -67,8 +68,7 @@ nlohmann::json readOptional(const fs::path& p) {
 ResultsDb::ResultsDb(const std::string& path, SqliteDb::Mode mode) : db_(path, mode) {}
 
 std::unique_ptr<ResultsDb> ResultsDb::openForWriting(const std::string& path) {
-  if (!fs::path(path).parent_path().empty() && !fs::is_directory(fs::path(path).parent_path()))
-    fs::create_directories(fs::path(path).parent_path());
+  if (!fs::path(path).parent_path().empty() && !fs::is_directory(fs::path(path).parent_path())) fs::create_directories(fs::path(path).parent_path());
   std::unique_ptr<ResultsDb> r(new ResultsDb(path, SqliteDb::Mode::ReadWrite));
   requireWritableSchema(r->db_);  // before anything is changed in a file that may not be ours
   r->db_.useWriteAheadLog();
@@ -245,8 +245,7 @@ std::vector<StoredRun> ResultsDb::runs(const std::string& dataset, const std::st
     out.push_back(std::move(r));
   }
   // The summary's figures of those runs, by key.
-  std::string fsql =
-      "SELECT f.run_id, k.key, f.value FROM figures f JOIN metric_keys k ON k.pointer = f.pointer JOIN runs r ON r.id = f.run_id";
+  std::string fsql = "SELECT f.run_id, k.key, f.value FROM figures f JOIN metric_keys k ON k.pointer = f.pointer JOIN runs r ON r.id = f.run_id";
   if (!dataset.empty() || !pipeline.empty()) fsql += " WHERE r.dataset = ?1 AND r.pipeline = ?2";
   Statement fq(db_, fsql);
   if (!dataset.empty() || !pipeline.empty()) fq.bind(1, dataset).bind(2, pipeline);

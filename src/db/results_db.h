@@ -20,8 +20,8 @@ namespace bench {
 std::string defaultDatabasePath(const std::string& output_root);
 
 struct ImportResult {
-  int added = 0;    // runs recorded now
-  int already = 0;  // runs the database had (same folder, same metrics.json)
+  int added = 0;                     // runs recorded now
+  int already = 0;                   // runs the database had (same folder, same metrics.json)
   std::vector<std::string> skipped;  // "runs/D/P/rep-K: why" (an unreadable metrics.json)
 };
 

@@ -26,8 +26,8 @@ std::string figure(double v) {
 
 std::string instability(const NoiseModel& noise, const std::vector<double>& latest_repeats, int latest_diverged, int latest_ok, double floor) {
   if (noise.bimodal)
-    return "bimodal over its last " + std::to_string(noise.points) + " sessions: " + figure(noise.low) + " in " + std::to_string(noise.low_n) +
-           ", " + figure(noise.high) + " in " + std::to_string(noise.high_n) + ", alternating";
+    return "bimodal over its last " + std::to_string(noise.points) + " sessions: " + figure(noise.low) + " in " + std::to_string(noise.low_n) + ", " +
+           figure(noise.high) + " in " + std::to_string(noise.high_n) + ", alternating";
   if (repeatsDisagree(latest_repeats, floor)) {
     const auto [lo, hi] = std::minmax_element(latest_repeats.begin(), latest_repeats.end());
     return "its repeats disagree: " + figure(*lo) + " to " + figure(*hi) + " in one session";
@@ -97,7 +97,8 @@ std::vector<CellHistory> cellHistories(const ResultsDb& db, const HistoryOptions
         const std::vector<double> prior(series.begin() + static_cast<long>(from), series.end());
         const NoiseModel before = fitNoise(prior);
         const double delta = *p.mean - before.centre;
-        if (!before.bimodal && std::abs(delta) > floorFor(*def, before.centre, o) && noiseZ(delta, before) > kNoiseZ) {
+        if (prior.size() >= static_cast<std::size_t>(kMinNoiseHistory) && !before.bimodal && std::abs(delta) > floorFor(*def, before.centre, o) &&
+            noiseZ(delta, before) > kNoiseZ) {
           p.step = true;
           p.change = before.centre != 0 ? delta / std::abs(before.centre) : 0;
           level = series.size();
@@ -107,6 +108,11 @@ std::vector<CellHistory> cellHistories(const ResultsDb& db, const HistoryOptions
     }
     const std::vector<double> recent(series.end() - std::min<long>(o.window, static_cast<long>(series.size())), series.end());
     h.noise = fitNoise(recent);
+    if (h.noise.bimodal) {  // its moves inside the window are its two results alternating, not steps
+      std::size_t with_mean = 0;
+      for (HistoryPoint& p : h.points)
+        if (p.mean && with_mean++ >= series.size() - recent.size()) p.step = false;
+    }
     if (!h.points.empty()) {
       const HistoryPoint& last = h.points.back();
       h.unstable_why = instability(h.noise, last.values, last.diverged, last.ok, floorFor(*def, h.noise.centre, o));

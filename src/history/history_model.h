@@ -21,10 +21,10 @@ struct HistoryPoint {
   std::vector<double> values;  // the figure of each successful repeat
   std::optional<double> mean;  // none when no repeat has the figure (all failed)
   double min = 0, max = 0;
-  std::string failure;                // a failed repeat's reason
-  std::vector<std::string> changes;   // what changed since the session before (empty for the first)
-  bool step = false;                  // moved beyond the noise of the sessions before it
-  double change = 0;                  // relative to the median of the sessions before (when step)
+  std::string failure;               // a failed repeat's reason
+  std::vector<std::string> changes;  // what changed since the session before (empty for the first)
+  bool step = false;                 // moved beyond the noise of the sessions before it
+  double change = 0;                 // relative to the median of the sessions before (when step)
 };
 
 struct CellHistory {
@@ -39,10 +39,10 @@ struct CellHistory {
 struct HistoryOptions {
   std::string dataset, pipeline;  // empty: every cell
   std::string metric = "ate_rmse";
-  double tol = 0.10;           // the gate's accuracy floor: a smaller move is never a step
-  double abs_floor = 1e-4;     // nor one smaller than this (metres, degrees, shares)
+  double tol = 0.10;                         // the gate's accuracy floor: a smaller move is never a step
+  double abs_floor = 1e-4;                   // nor one smaller than this (metres, degrees, shares)
   double time_tol = 0.25, time_floor = 1.0;  // for the wall time
-  int window = 10;             // sessions before a point its noise is measured on
+  int window = 10;                           // sessions before a point its noise is measured on
 };
 
 // Every selected cell's history (cells in name order); an unknown metric key is an error naming
@@ -55,7 +55,6 @@ double floorFor(const MetricDef& m, double reference, const HistoryOptions& o);
 // "unstable: ..." for a series of session means and the latest session's repeats ("" when
 // stable): bimodal over its sessions, or repeats that disagree, or some repeats diverged and
 // others not.
-std::string instability(const NoiseModel& noise, const std::vector<double>& latest_repeats, int latest_diverged, int latest_ok,
-                        double floor);
+std::string instability(const NoiseModel& noise, const std::vector<double>& latest_repeats, int latest_diverged, int latest_ok, double floor);
 
 }  // namespace bench

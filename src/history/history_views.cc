@@ -72,8 +72,8 @@ std::string historyHtml(const std::vector<CellHistory>& cells, const std::string
     unstable += h.unstable;
     for (const HistoryPoint& p : h.points) steps += p.step;
   }
-  o << "<p class=\"note\">From " << esc(database) << ": " << cells.size() << " cell" << (cells.size() == 1 ? "" : "s") << ", " << steps
-    << " step" << (steps == 1 ? "" : "s") << " beyond the noise, " << unstable << " unstable. A step is a session whose figure moved beyond "
+  o << "<p class=\"note\">From " << esc(database) << ": " << cells.size() << " cell" << (cells.size() == 1 ? "" : "s") << ", " << steps << " step"
+    << (steps == 1 ? "" : "s") << " beyond the noise, " << unstable << " unstable. A step is a session whose figure moved beyond "
     << "both the gate's floor and 3.5 robust standard deviations of the sessions before it (docs/metrics.md, \"The gate and noise\"); "
     << "the band is each session's range over its repeats; &#215; a session in which no repeat succeeded.</p>\n";
   o << "<section id=\"cells\">\n";
@@ -114,9 +114,11 @@ std::string historyHtml(const std::vector<CellHistory>& cells, const std::string
     for (const HistoryPoint& p : h.points) {
       std::string changes;
       for (std::size_t i = 0; i < p.changes.size(); ++i) changes += (i ? "<br>" : "") + esc(p.changes[i]);
-      o << "<tr" << (p.step ? " class=\"step\"" : "") << "><td>" << esc(p.started_utc) << "</td><td>" << esc(shortRevision(p.revision))
-        << "</td><td>" << esc(repeatsText(p)) << "</td><td" << (p.mean ? "" : " class=\"failed\"") << ">" << esc(figureText(h, p)) << "</td><td>"
-        << (p.step ? "<strong>" + esc(percent(p.change)) + "</strong>" : "") << "</td><td class=\"changes\">" << changes << "</td></tr>\n";
+      o << "<tr" << (p.step ? " class=\"step\"" : "") << "><td>" << esc(p.started_utc) << "</td><td>" << esc(shortRevision(p.revision)) << "</td><td>"
+        << esc(repeatsText(p)) << "</td><td"
+        << (p.mean ? " data-v=\"" + value(h.metric, *p.mean) + "\"" : " class=\"failed\" title=\"" + esc(p.failure) + "\"") << ">"
+        << esc(figureText(h, p)) << "</td><td>" << (p.step ? "<strong>" + esc(percent(p.change)) + "</strong>" : "") << "</td><td class=\"changes\">"
+        << changes << "</td></tr>\n";
     }
     o << "</tbody></table></section>\n";
   }
