@@ -132,6 +132,7 @@ add_library(bench_io STATIC
   src/io/ply.cc
   src/io/metrics_json.cc
   src/io/eval_options.cc
+  src/io/evaluate_files.cc
   src/io/colmap_model.cc
   src/io/nvm.cc
   src/io/mesh_io.cc
@@ -321,6 +322,32 @@ add_executable(bench
 )
 target_link_libraries(bench PRIVATE bench_cli_common bench_db bench_history bench_io bench_model bench_c2m bench_core)
 add_dependencies(bench bench-full)
+
+# --- python: the slam_bench package (pure Python) with its compiled part _bench (pybind11) -------
+# build/python/slam_bench is the package: its .py files copied from python/slam_bench and the
+# module built beside them (PYTHONPATH=build/python; docs/python.md).
+# Debian's interpreter (its python3-dev, pandas and pytest), never another one first on PATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  # NO_EXTRAS: no LTO (GCC LTO objects do not link with lld, which the build prefers), no strip
+  pybind11_add_module(_bench MODULE NO_EXTRAS python/bindings/bench_module.cc)
+  target_link_libraries(_bench PRIVATE bench_io bench_results bench_util)
+  set_target_properties(_bench PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/slam_bench)
+  file(GLOB BENCH_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/slam_bench/*.py)
+  foreach(f ${BENCH_PY_SOURCES})
+    get_filename_component(n ${f} NAME)
+    configure_file(${f} ${CMAKE_BINARY_DIR}/python/slam_bench/${n} COPYONLY)
+  endforeach()
+else()
+  message(FATAL_ERROR "pybind11 and Python 3 headers not found (Debian pybind11-dev, python3-dev: scripts/install-deps.sh); the Python module slam_bench._bench is part of the build")
+endif()
 
 # --- tests ----------------------------------------------------------------------------------
 option(BENCH_BUILD_TESTS "Build the test suite" ON)

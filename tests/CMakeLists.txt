@@ -63,3 +63,8 @@ add_test(NAME build_revision COMMAND ${CMAKE_SOURCE_DIR}/tests/test_revision.sh 
 # Folders are libraries and every include follows the links (scripts/check-layers.py).
 add_test(NAME layers COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layers.py)
 bench_test(test_patch_refine bench_core bench_features bench_pipelines bench_util)
+
+# The Python package slam_bench (python/): its evaluator equals bench eval, its loaders read a
+# real bench run's database and folders (python3 -m pytest, Debian's python3-pytest).
+add_test(NAME python_package COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
+set_tests_properties(python_package PROPERTIES ENVIRONMENT "BENCH_EXE=$<TARGET_FILE:bench>;BENCH_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")

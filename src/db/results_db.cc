@@ -88,7 +88,7 @@ void ResultsDb::refreshMetricKeys() {
   db_.exec("DELETE FROM metric_keys");
   Statement ins(db_, "INSERT INTO metric_keys(key, pointer, title, unit, higher_is_better, gate) VALUES(?, ?, ?, ?, ?, ?)");
   for (const MetricDef& m : summaryMetrics()) {
-    const char* gate = m.gate == Gate::Accuracy ? "accuracy" : m.gate == Gate::Time ? "time" : m.gate == Gate::Completeness ? "completeness" : "";
+    const char* gate = gateName(m.gate);
     ins.bind(1, m.key).bind(2, m.pointer).bind(3, m.title).bind(4, m.unit).bind(5, m.higher_is_better ? 1 : 0).bind(6, std::string(gate));
     ins.step();
     ins.reset();

@@ -60,4 +60,18 @@ const std::vector<std::string>& paperTableKeys() {
   return k;
 }
 
+const char* gateName(Gate g) {
+  switch (g) {
+    case Gate::Accuracy:
+      return "accuracy";
+    case Gate::Time:
+      return "time";
+    case Gate::Completeness:
+      return "completeness";
+    case Gate::None:
+      break;
+  }
+  return "";
+}
+
 }  // namespace bench

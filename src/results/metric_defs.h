@@ -21,6 +21,9 @@ struct MetricDef {
 };
 
 const std::vector<MetricDef>& summaryMetrics();
+// "accuracy", "time", "completeness" or "" (none): the gate's name in the results database and
+// the Python module.
+const char* gateName(Gate g);
 // The metric with this key, or null.
 const MetricDef* findMetric(const std::string& key);
 // The keys of the comparison paper's tables, in its order, then the harness's own blocks.
