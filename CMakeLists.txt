@@ -260,6 +260,10 @@ target_link_libraries(bench_db PUBLIC bench_results bench_io bench_util PRIVATE 
 add_library(bench_history STATIC src/history/identity_diff.cc src/history/history_model.cc src/history/history_views.cc src/history/noise_gate.cc)
 target_link_libraries(bench_history PUBLIC bench_core bench_db bench_html bench_results bench_util)
 
+# --- bisect: the first commit at which a cell got worse beyond its noise (git worktrees) ---------
+add_library(bench_bisect STATIC src/bisect/bisect.cc)
+target_link_libraries(bench_bisect PUBLIC bench_history bench_io bench_results bench_core bench_util)
+
 # --- html: what every HTML page shares (stylesheet, script, inline SVG plots) -----------------
 add_library(bench_html STATIC src/html/page_assets.cc src/html/svg_plot.cc)
 target_link_libraries(bench_html PUBLIC bench_util)
@@ -309,9 +313,10 @@ add_executable(bench-full
   src/cli/cmd_data.cc
   src/cli/cmd_db.cc
   src/cli/cmd_history.cc
+  src/cli/cmd_bisect.cc
 )
 add_dependencies(bench-full bench_revision)
-target_link_libraries(bench-full PRIVATE bench_cli_common bench_db bench_history bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
+target_link_libraries(bench-full PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
 add_executable(bench
   src/cli/main_lean.cc
   src/cli/cmd_eval.cc
@@ -319,8 +324,9 @@ add_executable(bench
   src/cli/cmd_model.cc
   src/cli/cmd_db.cc
   src/cli/cmd_history.cc
+  src/cli/cmd_bisect.cc
 )
-target_link_libraries(bench PRIVATE bench_cli_common bench_db bench_history bench_io bench_model bench_c2m bench_core)
+target_link_libraries(bench PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_io bench_model bench_c2m bench_core)
 add_dependencies(bench bench-full)
 
 # --- python: the slam_bench package (pure Python) with its compiled part _bench (pybind11) -------

@@ -18,4 +18,5 @@ int cmdData(int argc, char** argv);
 int cmdParams(int argc, char** argv);
 int cmdDb(int argc, char** argv);
 int cmdHistory(int argc, char** argv);
+int cmdBisect(int argc, char** argv);
 }  // namespace bench

@@ -30,6 +30,7 @@ void usage() {
                "  compare BASELINE NEW [--tol-...]       regression gate between two results (exit 1 on regression)\n"
                "  db import|query|info                   the results database: every run over sessions and commits\n"
                "  history [--cell D/P] [--html FILE]     each cell's figure over its sessions: steps, and what changed at each\n"
+               "  bisect --good R --bad R --config C --cell D/P   the first commit at which a cell got worse beyond its noise\n"
                "  report RESULTS_DIR [--format ...]      the paper's tables (md, csv, latex, json), relative table, Wilcoxon\n"
                "  model tin2poly IN OUT.cao              triangulated model to polygon faces (ViSP CAO / WRL)\n"
                "  features-compare --type T --path P     in-house SURF against OpenCV SIFT on image pairs\n\n"
@@ -51,7 +52,8 @@ int main(int argc, char** argv) {
                                                                      {"data", bench::cmdData},       {"features-compare", bench::cmdFeatures},
                                                                      {"collect", bench::cmdCollect}, {"params", bench::cmdParams},
                                                                      {"db", bench::cmdDb},           {"history", bench::cmdHistory},
-                                                                     {"_cell", bench::cmdCell},      {"_task", bench::cmdTask}};
+                                                                     {"bisect", bench::cmdBisect},   {"_cell", bench::cmdCell},
+                                                                     {"_task", bench::cmdTask}};
   for (const auto& [name, fn] : commands)
     if (cmd == name) return bench::runCommand(name, cmd == "eval" && bench::evalOfARun(argc, argv) ? bench::cmdEvalRun : fn, argc, argv);
   if (cmd == "--version") {

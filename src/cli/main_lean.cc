@@ -40,11 +40,12 @@ void restartOnHugePages(char** argv, const char* tunables) {
 int main(int argc, char** argv) {
   if (argc >= 2) {
     const std::string cmd = argv[1];
-    const std::pair<const char*, bench::CommandFunction> lean[] = {
-        {"eval", bench::cmdEval}, {"c2m", bench::cmdC2M}, {"model", bench::cmdModel}, {"db", bench::cmdDb}, {"history", bench::cmdHistory}};
+    const std::pair<const char*, bench::CommandFunction> lean[] = {{"eval", bench::cmdEval},       {"c2m", bench::cmdC2M},
+                                                                   {"model", bench::cmdModel},     {"db", bench::cmdDb},
+                                                                   {"history", bench::cmdHistory}, {"bisect", bench::cmdBisect}};
     for (const auto& [name, fn] : lean)
       if (cmd == name && !(cmd == "eval" && bench::evalOfARun(argc, argv))) {
-        if (cmd == "db" || cmd == "history") return bench::runCommand(name, fn, argc, argv);
+        if (cmd == "db" || cmd == "history" || cmd == "bisect") return bench::runCommand(name, fn, argc, argv);
         restartOnHugePages(argv, cmd == "c2m" ? "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864" : "glibc.malloc.hugetlb=1");
         return bench::runCommand(name, fn, argc, argv);
       }
