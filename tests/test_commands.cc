@@ -119,7 +119,7 @@ TEST(HelpCommand, EveryCommandsHelpIsItsSectionOfTheDocs) {
   int sections = 0;
   for (std::size_t at = md.find("\n## `bench "); at != std::string::npos; at = md.find("\n## `bench ", at + 1)) ++sections;
   const std::vector<std::string> commands = {"run",  "collect",          "eval",   "synth", "summary", "report", "compare", "c2m", "model",
-                                             "data", "features-compare", "params", "db",    "history"};
+                                             "data", "features-compare", "params", "db",    "history", "bisect"};
   EXPECT_EQ(sections, static_cast<int>(commands.size()));
   for (const std::string& c : commands) {
     const CliRun r = bench({c, "--help"}, d + "/" + c + ".log");
