@@ -253,7 +253,7 @@ add_library(bench_results STATIC src/results/run_folder.cc src/results/metric_de
 target_link_libraries(bench_results PUBLIC bench_io bench_util)
 
 # --- db: the results database (SQLite here only): runs and figures over sessions ---------------
-add_library(bench_db STATIC src/db/sqlite.cc src/db/schema.cc src/db/results_db.cc src/db/queries.cc)
+add_library(bench_db STATIC src/db/sqlite.cc src/db/schema.cc src/db/results_db.cc src/db/queries.cc src/db/reuse.cc)
 target_link_libraries(bench_db PUBLIC bench_results bench_io bench_util PRIVATE SQLite::SQLite3)
 
 # --- history: a cell over its sessions (steps, what changed), the gate's noise, history.html -----

@@ -319,5 +319,59 @@ TEST(HistoryCommand, RunsAreRecordedAndTheGateReadsThem) {
   EXPECT_EQ(bad.code, 2) << bad.output;
 }
 
+// Reuse by identity (#43 item 4): a reference pipeline with `reuse: true` whose identity and
+// tools are unchanged is put back from the database, not run again (its program's output here
+// would differ: OFFSET changed), says where it came from, is recorded once, survives --resume,
+// and the gate does not judge it; a change of its params makes it run.
+TEST(HistoryCommand, AReferencePipelineIsReusedByIdentity) {
+  const std::string d = scratchDir("history-reuse");
+  const std::string data = generatedCorridorFolder("history-reuse-data", 12, 160, 120);
+  auto pipeline = [&](const std::string& name, const std::string& extra) {
+    return "  - name: " + name + "\n    type: external\n" + extra +
+           "    params: {command: \"awk '/^#/ {next} {$2 += (NR % 2 ? 1 : -1) * ENVIRON[\\\"OFFSET\\\"]; print}' " + data +
+           "/groundtruth.txt > $BENCH_TRAJECTORY\"}\n";
+  };
+  auto night = [&](const std::string& name, double offset, const std::string& ref_extra, const std::vector<std::string>& flags = {}) {
+    std::string cfg = tinyConfig(d + "/results", data, pipeline("ref", "    reuse: true\n" + ref_extra) + pipeline("p", ""));
+    cfg.replace(cfg.find("name: t\n"), 8, "name: " + name + "\n");
+    const std::string file = writeText(d, name + ".yaml", cfg);
+    std::vector<std::string> args = {"run", file};
+    args.insert(args.end(), flags.begin(), flags.end());
+    return bench(args, d + "/" + name + ".log", {"OFFSET=" + std::to_string(offset)});
+  };
+  const CliRun first = night("night-0", 0.02, "");
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_NE(first.output.find("(2 runs recorded)"), std::string::npos) << first.output;
+  const CliRun second = night("night-1", 0.03, "");
+  ASSERT_EQ(second.code, 0) << second.output;
+  EXPECT_NE(second.output.find("tiny / ref #0: reused runs/tiny/ref/rep-0 of " + d + "/results/night-0"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("2 runs, 1 ran, 0 skipped, 0 failed, 1 reused"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("(1 runs recorded, 1 reused (recorded before))"), std::string::npos) << second.output;
+  const std::string r0 = d + "/results/night-0/runs/tiny/ref/rep-0", r1 = d + "/results/night-1/runs/tiny/ref/rep-0";
+  const nlohmann::json m0 = metrics(r0), m1 = metrics(r1);
+  EXPECT_EQ(m1["eval"]["ape"]["translation_m"]["rmse"], m0["eval"]["ape"]["translation_m"]["rmse"]) << "the recorded figures, not a new run's";
+  EXPECT_EQ(m1["reused"]["results_folder"], d + "/results/night-0");
+  EXPECT_EQ(readFile(r1 + "/trajectory.txt"), readFile(r0 + "/trajectory.txt")) << "the original folder's files come with it";
+  EXPECT_GT(metrics(d + "/results/night-1/runs/tiny/p/rep-0")["eval"]["ape"]["translation_m"]["rmse"].get<double>(),
+            1.3 * m0["eval"]["ape"]["translation_m"]["rmse"].get<double>())
+      << "the pipeline without reuse ran with the new offset";
+  EXPECT_NE(readFile(d + "/results/night-1/summary.md").find("## Reused runs"), std::string::npos);
+  // The gate does not judge a cell whose every repeat is reused; the other cell is judged.
+  const CliRun gate = bench({"compare", d + "/results/night-0", d + "/results/night-1"}, d + "/gate.log");
+  EXPECT_EQ(gate.code, 1) << gate.output;
+  EXPECT_NE(gate.output.find("| tiny | ref | | | | | reused: every repeat is a recorded run of the same identity and tools (not gated) |"),
+            std::string::npos)
+      << gate.output;
+  EXPECT_NE(gate.output.find("| tiny | p | ate_rmse |"), std::string::npos) << gate.output;
+  // --resume keeps the reused run (its identity is the planned one's).
+  const CliRun resumed = night("night-1", 0.03, "", {"--resume"});
+  EXPECT_NE(resumed.output.find("2 runs, 0 ran, 2 skipped"), std::string::npos) << resumed.output;
+  // Other params: another identity, so it runs.
+  const CliRun changed = night("night-2", 0.03, "    timeout: 300\n");
+  ASSERT_EQ(changed.code, 0) << changed.output;
+  EXPECT_EQ(changed.output.find(": reused "), std::string::npos) << changed.output;
+  EXPECT_NE(changed.output.find("2 runs, 2 ran"), std::string::npos) << changed.output;
+}
+
 }  // namespace
 }  // namespace bench

@@ -35,7 +35,8 @@ int cmdBisect(int argc, char** argv) {
     const bool percent = endsWith(tol, "%");
     if (percent) tol.pop_back();
     double v = 0;
-    if (!parseDouble(tol, v) || !(v >= 0)) throw Error("--tol-accuracy takes a share or a percentage, not '" + clip(a.text("tol-accuracy", "")) + "'");
+    if (!parseDouble(tol, v) || !(v >= 0))
+      throw Error("--tol-accuracy takes a share or a percentage, not '" + clip(a.text("tol-accuracy", "")) + "'");
     o.tolerance.tol = percent ? v / 100 : v;
   }
   const BisectResult r = bisect(o, [](const std::string& line) {

@@ -3,7 +3,10 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
@@ -11,6 +14,7 @@
 #include "src/config/config.h"
 #include "src/config/config_sources.h"
 #include "src/db/results_db.h"
+#include "src/db/reuse.h"
 #include "src/report/compare.h"
 #include "src/report/summary.h"
 #include "src/report/terminal_summary.h"
@@ -37,7 +41,8 @@ std::string recordRuns(const std::string& db_path, const std::string& dir) {
   if (db_path.empty() || !std::filesystem::exists(std::filesystem::path(dir) / "manifest.json")) return "";
   try {
     const ImportResult r = ResultsDb::openForWriting(db_path)->importFolder(dir);
-    std::string s = "  database: " + db_path + " (" + std::to_string(r.added) + " runs recorded)\n";
+    std::string s = "  database: " + db_path + " (" + std::to_string(r.added) + " runs recorded" +
+                    (r.reused ? ", " + std::to_string(r.reused) + " reused (recorded before)" : std::string()) + ")\n";
     for (const std::string& k : r.skipped) s += "  database: not recorded: " + k + "\n";
     return s;
   } catch (const std::exception& e) {
@@ -61,7 +66,8 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
       std::fprintf(stderr, "(no summary on the terminal: %s)\n", e.what());
     }
   }
-  std::fprintf(stderr, "%s: %d runs, %d ran, %d skipped, %d failed%s", name.c_str(), r.total, r.ran, r.skipped, r.failed,
+  std::fprintf(stderr, "%s: %d runs, %d ran, %d skipped, %d failed%s%s", name.c_str(), r.total, r.ran, r.skipped, r.failed,
+               r.reused ? (", " + std::to_string(r.reused) + " reused").c_str() : "",
                r.interrupted ? ", INTERRUPTED (finished runs kept; --resume continues)" : "");
   if (r.aborted) std::fprintf(stderr, ", STOPPED: %s (no more runs were started; --resume continues)", r.message.c_str());
   if (!r.tables_error.empty())
@@ -97,12 +103,25 @@ int cmdRun(int argc, char** argv) {
     throw Error("--executor: unknown executor '" + opt.executor.type + "' (local, slurm)");
   opt.executor.jobs = static_cast<int>(a.integer("jobs", cfg.executor.jobs, 1, maxThreads()));
   opt.exe = selfExe();
+  const std::string db_path = databaseOption(a, cfg.output);
+  // reuse: true puts recorded runs back from the database (docs/history.md, "Reuse"); without
+  // one (a first night, --no-db) they run.
+  std::unique_ptr<ResultsDb> reuse_db;
+  const bool reuse = std::any_of(cfg.pipelines.begin(), cfg.pipelines.end(), [](const PipelineSpec& p) { return p.reuse; });
+  if (reuse && !db_path.empty() && std::filesystem::exists(db_path)) {
+    reuse_db = ResultsDb::openForReading(db_path);
+    opt.reuse = [&](const std::string& dir, const nlohmann::json& identity, const nlohmann::json& versions) {
+      const std::optional<ReusedRun> r = reuseRecordedRun(*reuse_db, identity, versions, dir);
+      return r ? r->from + (r->files ? "" : "; its files are gone, the figures only") : std::string();
+    };
+  }
   const MatrixResult r = runMatrix(cfg, opt, writeTables);
+  reuse_db.reset();
   if (opt.dry_run) {
     std::fputs(r.dry_run.c_str(), stdout);
     return 0;
   }
-  return finish(cfg.name, cfg.runDir(), r, a.flag("quiet"), databaseOption(a, cfg.output));
+  return finish(cfg.name, cfg.runDir(), r, a.flag("quiet"), db_path);
 }
 
 int cmdCollect(int argc, char** argv) {

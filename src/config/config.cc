@@ -83,7 +83,7 @@ std::vector<DatasetSpec> parseDatasets(const YamlReader& r, const RunConfig& cfg
 
 // One pipeline entry; with sweep: or zip:, one pipeline per combination of parameters.
 std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& check) {
-  r.allowKeys({"name", "type", "params", "threads", "timeout", "only", "sweep", "zip"});
+  r.allowKeys({"name", "type", "params", "threads", "timeout", "only", "sweep", "zip", "reuse"});
   PipelineSpec p;
   p.name = r.requiredText("name");
   if (!isSafeName(p.name)) r.fail("name", "may hold only letters, digits and _ . + -");
@@ -93,6 +93,7 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& 
   p.timeout = r.number("timeout", 0);
   if (p.timeout < 0 || p.timeout > kMaxTimeout)
     r.fail("timeout", "must be positive seconds, at most " + std::to_string(static_cast<long>(kMaxTimeout)));
+  p.reuse = r.boolean("reuse", false);
   if (r.has("only")) {
     const YamlReader o = r.child("only");
     if (!o.isSequence()) r.fail("only", "must be a list of dataset names");

@@ -21,6 +21,10 @@ struct PipelineSpec {
   int threads = 0;                // 0: the run's default
   double timeout = 0;             // seconds; 0: the run's default
   std::vector<std::string> only;  // datasets this pipeline runs on; empty: all
+  // Reuse a recorded run of the same identity (dataset, data, params, evaluation, seed) and tool
+  // versions from the results database instead of running it again (a reference pipeline whose
+  // program did not change: docs/history.md, "Reuse"). Not part of the identity.
+  bool reuse = false;
   // One combination of a sweep (src/config/sweep.h): the entry's name and its swept parameters.
   std::string sweep_base;
   nlohmann::json sweep = nlohmann::json::object();

@@ -136,6 +136,10 @@ ImportResult ResultsDb::importFolder(const std::string& results_folder) {
       ++res.already;
       continue;
     }
+    if (m.contains("reused")) {  // a recorded run put back (bench run, reuse: true): recorded once, as the run it is
+      ++res.reused;
+      continue;
+    }
     const nlohmann::json id = m.contains("identity") && m["identity"].is_object() ? m["identity"] : nlohmann::json::object();
     const nlohmann::json timing = m.contains("timing") && m["timing"].is_object() ? m["timing"] : nlohmann::json::object();
     std::vector<std::pair<std::string, double>> figures;

@@ -22,6 +22,7 @@ std::string defaultDatabasePath(const std::string& output_root);
 struct ImportResult {
   int added = 0;                     // runs recorded now
   int already = 0;                   // runs the database had (same folder, same metrics.json)
+  int reused = 0;                    // recorded runs put back by `reuse: true` (recorded as the run they are)
   std::vector<std::string> skipped;  // "runs/D/P/rep-K: why" (an unreadable metrics.json)
 };
 

@@ -71,6 +71,13 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
       const auto it = o.noise->find(d + "/" + p + "/status");
       if (it != o.noise->end() && !it->second.unstable.empty()) status_noise = &it->second;
     }
+    // Every repeat a recorded run put back (reuse: true, the same identity and tools): nothing it
+    // depends on changed, so it cannot have regressed; its figures are a past night's.
+    const std::size_t reused = marked(*c, "reused");
+    if (reused > 0 && reused == static_cast<std::size_t>(c->value("runs", 0))) {
+      res.rows.push_back({d, p, "-", 0, 0, false, "reused: every repeat is a recorded run of the same identity and tools (not gated)"});
+      continue;
+    }
     if (ok(b) && !ok(*c) && status_noise) {  // a cell that fails now and then: its failing now is not news
       res.rows.push_back({d, p, "-", 0, 0, false, "unstable: " + status_noise->unstable + "; fails now: " + repeats(*c) + " repeats succeed"});
       res.rows.back().unstable = true;

@@ -150,12 +150,17 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       nlohmann::json row = {{"dataset", ds}, {"pipeline", pl}, {"runs", it->second.runs.size()}};
       int ok = 0, missing = 0;
       nlohmann::json failures = nlohmann::json::array(), diverged = nlohmann::json::array(), warnings = nlohmann::json::array();
-      nlohmann::json partial = nlohmann::json::array(), registered_frames = nlohmann::json::array();
+      nlohmann::json partial = nlohmann::json::array(), registered_frames = nlohmann::json::array(), reused = nlohmann::json::array();
       long expected_frames = 0;
       std::map<std::string, std::vector<double>> values;
       for (const auto& r : it->second.runs) {
         for (const char* k : {"sweep", "perturbation"})
           if (!row.contains(k) && r.contains(k) && r[k].is_object()) row[k] = r[k];
+        if (r.contains("reused") && r["reused"].is_object())  // a recorded run put back (reuse: true): said with the row
+          reused.push_back({{"repeat", r.value("repeat", -1)},
+                            {"from", r["reused"].value("run_dir", std::string()) + " of " + r["reused"].value("results_folder", std::string()) +
+                                         " (" + r["reused"].value("session_started_utc", std::string()) + ", revision " +
+                                         r["reused"].value("revision", std::string()) + ")"}});
         if (r.value("status", "") != "ok") {
           std::string error = r.value("error", "unknown");
           // The last words of the program itself say more than its exit code.
@@ -192,6 +197,7 @@ nlohmann::json collectSummary(const std::string& run_dir) {
       row["diverged"] = diverged;
       row["partial"] = partial;
       row["warnings"] = warnings;
+      row["reused"] = reused;
       if (!registered_frames.empty()) row["frames"] = {{"expected", expected_frames}, {"registered", registered_frames}};
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& [key, v] : values) {
@@ -313,6 +319,7 @@ std::string summaryMarkdown(const nlohmann::json& s) {
   notes("partial", "reason", "Partial runs (too little to align: numbers kept, marked PARTIAL, never the best)");
   notes("diverged", "reason", "Diverged runs (numbers kept, marked DIVERGED)");
   notes("warnings", "warning", "Warnings (numbers kept; read them with the warning)");
+  notes("reused", "from", "Reused runs (reuse: true: a recorded run of the same identity and tools, not run again)");
   for (const auto& p : s["problems"]) o << "\n- problem: " << mdText(p.get<std::string>()) << "\n";
   return o.str();
 }

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <ctime>
@@ -180,6 +181,21 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
                  strays == 1 ? "" : "s", stale.root().c_str());
 
   ctx.versions = matrixVersions(cfg);
+  if (opt.reuse) {  // reference pipelines whose identity is unchanged: their recorded runs, put back
+    std::vector<PlannedRun> run_now;
+    for (const PlannedRun& r : todo) {
+      const auto p = std::find_if(cfg.pipelines.begin(), cfg.pipelines.end(), [&](const PipelineSpec& s) { return s.name == r.spec.pipeline.name; });
+      const std::string from = p != cfg.pipelines.end() && p->reuse && !fs::exists(r.dir) ? opt.reuse(r.dir, runIdentity(r.spec), ctx.versions) : "";
+      if (from.empty()) {
+        run_now.push_back(r);
+        continue;
+      }
+      ++res.reused;
+      if (opt.progress)
+        std::fprintf(stderr, "[%d/%d] %s: reused %s (same identity and tools)\n", r.index, res.total, r.spec.label().c_str(), from.c_str());
+    }
+    todo.swap(run_now);
+  }
   nlohmann::json manifest = matrixManifest(cfg, ctx.versions, runs);
   manifest["executor"] = {{"type", exec->name()}};
   writeJsonFile((fs::path(run_dir) / "manifest.json").string(), manifest, 2);

@@ -15,10 +15,14 @@ struct RunOptions {
   bool dry_run = false;   // print what would run (the SLURM job script), write nothing
   ExecutorSpec executor;  // from the config, with the command line's overrides
   bool wait = false;      // wait for another bench that holds the results folder, instead of refusing
+  // For a run of a pipeline with `reuse: true` whose folder is not there: puts a recorded run of
+  // the same identity back in `dir` and says where it came from, or returns "" (then it runs).
+  // The CLI passes the results database's (src/db/reuse.h); none: every run runs.
+  std::function<std::string(const std::string& dir, const nlohmann::json& identity, const nlohmann::json& versions)> reuse;
 };
 
 struct MatrixResult {
-  int total = 0, ran = 0, skipped = 0, failed = 0;
+  int total = 0, ran = 0, skipped = 0, failed = 0, reused = 0;
   bool interrupted = false;
   bool aborted = false;      // a run could not be recorded (disk full): no more runs were started
   std::string tables_error;  // why the tables could not be written ("" when they were)
