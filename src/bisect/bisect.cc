@@ -42,7 +42,6 @@ std::string git(const std::string& repo, const std::vector<std::string>& args, i
   return trim(out.out);
 }
 
-
 double medianOf(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -73,7 +72,8 @@ std::string cutConfig(const std::string& file, const BisectOptions& o, const std
         if (nm == wanted) keep.push_back(n);
       }
     if (keep.size() != 1)
-      throw Error(file + " at " + rev + ": no " + std::string(list).substr(0, std::string(list).size() - 1) + " '" + wanted + "' (" + joinNames(names) + ")");
+      throw Error(file + " at " + rev + ": no " + std::string(list).substr(0, std::string(list).size() - 1) + " '" + wanted + "' (" +
+                  joinNames(names) + ")");
     root[list] = keep;
   };
   pick("datasets", o.dataset);
@@ -163,10 +163,10 @@ BisectResult bisect(const BisectOptions& o, const std::function<void(const std::
     writeFileAtomic(cut.string(), cutConfig(config_file, o, name, (work / "runs").string(), tag));
     const std::string exe = o.bench.empty() ? (tree / "build" / "bench").string() : o.bench;
     const std::string log = (work / "logs" / (tag + "-run.log")).string();
-    const int rc = runCommand({"/bin/sh", "-c",
-                               "cd " + quote(top) + " && BENCH_BISECT_TREE=" + quote(tree.string()) + " exec " + quote(exe) + " run --quiet " +
-                                   quote(cut.string())},
-                              log);
+    const int rc = runCommand(
+        {"/bin/sh", "-c",
+         "cd " + quote(top) + " && BENCH_BISECT_TREE=" + quote(tree.string()) + " exec " + quote(exe) + " run --quiet " + quote(cut.string())},
+        log);
     if (rc != 0 && rc != 1) throw Error("bench run failed at " + tag + " (exit " + std::to_string(rc) + "): " + log + "\n" + tailOfFile(log, 15));
     const fs::path cell = work / "runs" / name / "runs" / o.dataset / o.pipeline;
     for (int k = 0; k < o.repeats; ++k) {
@@ -200,7 +200,8 @@ BisectResult bisect(const BisectOptions& o, const std::function<void(const std::
   if (r.good.values.empty()) throw Error("the good revision " + o.good + " has no " + m->key + ": " + r.good.failure);
   r.bad = measure(bad, "bad");
   r.bad.bad = worseBeyondNoise(*m, r.good.values, r.bad, o.tolerance, &r.bad.why);
-  if (!r.bad.bad) throw Error("--bad " + o.bad + " is not worse than --good " + o.good + " beyond the floor and the noise (" + r.bad.why + "): nothing to bisect");
+  if (!r.bad.bad)
+    throw Error("--bad " + o.bad + " is not worse than --good " + o.good + " beyond the floor and the noise (" + r.bad.why + "): nothing to bisect");
   long lo = -1, hi = static_cast<long>(revs.size()) - 1;  // revs[hi] is bad; before lo+1 all good
   while (hi - lo > 1) {
     const long mid = (lo + hi) / 2;

@@ -14,33 +14,33 @@
 namespace bench {
 
 struct BisectOptions {
-  std::string repo = ".";       // the git repository (its top level is found)
-  std::string good, bad;        // revisions (anything git rev-parse takes)
-  std::string config;           // a path inside the repository is read from each candidate's tree
+  std::string repo = ".";  // the git repository (its top level is found)
+  std::string good, bad;   // revisions (anything git rev-parse takes)
+  std::string config;      // a path inside the repository is read from each candidate's tree
   std::string dataset, pipeline;
   std::string metric = "ate_rmse";
   int repeats = 3;
   std::string build = "scripts/build.sh";  // run with /bin/sh in the worktree
-  std::string bench;            // the bench to run ("" : WORKTREE/build/bench)
-  std::string work;             // worktrees, runs and logs (must not exist yet or be empty)
-  HistoryOptions tolerance;     // the floor (tol, abs_floor, time_tol, time_floor)
+  std::string bench;                       // the bench to run ("" : WORKTREE/build/bench)
+  std::string work;                        // worktrees, runs and logs (must not exist yet or be empty)
+  HistoryOptions tolerance;                // the floor (tol, abs_floor, time_tol, time_floor)
 };
 
 struct BisectStep {
   std::string revision, subject;
   std::vector<double> values;  // the figure of each successful repeat
   int repeats = 0, ok = 0;
-  std::string failure;         // a failed repeat's reason
+  std::string failure;  // a failed repeat's reason
   bool bad = false;
-  std::string why;             // "+15.0 % (z > 3.5)", "within the floor", "no repeat succeeded: ..."
+  std::string why;  // "+15.0 % (z > 3.5)", "within the floor", "no repeat succeeded: ..."
 };
 
 struct BisectResult {
-  BisectStep good, bad;             // the two ends as measured
-  std::vector<BisectStep> steps;    // the candidates measured, in the order they were
-  std::string first_bad;            // the first bad commit
+  BisectStep good, bad;           // the two ends as measured
+  std::vector<BisectStep> steps;  // the candidates measured, in the order they were
+  std::string first_bad;          // the first bad commit
   std::string first_bad_subject;
-  int candidates = 0;               // commits between good (excluded) and bad (included)
+  int candidates = 0;  // commits between good (excluded) and bad (included)
 };
 
 // Whether `candidate`'s figure is worse than `reference`'s beyond both the floor tolerance and
