@@ -72,7 +72,17 @@ FeatureIndex::FeatureIndex(const SurfFeatures& f, const MatchOptions& o) : impl_
     if (impl_->ids[s].size() < 2) continue;
     impl_->desc[s].create(static_cast<int>(impl_->ids[s].size()), f.descriptors.cols, CV_32F);
     for (std::size_t k = 0; k < impl_->ids[s].size(); ++k) f.descriptors.row(impl_->ids[s][k]).copyTo(impl_->desc[s].row(static_cast<int>(k)));
-    if (!o.brute_force) impl_->index[s].build(impl_->desc[s], cv::flann::KDTreeIndexParams(o.trees), cvflann::FLANN_DIST_L2);
+    if (!o.brute_force) {
+      // FLANN's randomised kd-trees draw their split dimensions from cv::theRNG(), a state per
+      // thread: trees built in the worker threads of a parallel loop depended on which thread
+      // built which index after which, and the matches (and the reconstruction) differed at 1
+      // and 2 threads. Each tree is built from the same seed, so it depends on its descriptors
+      // only; the thread's own sequence is left as it was.
+      const cv::RNG kept = cv::theRNG();
+      cv::theRNG() = cv::RNG(0x5eed + static_cast<unsigned>(s));
+      impl_->index[s].build(impl_->desc[s], cv::flann::KDTreeIndexParams(o.trees), cvflann::FLANN_DIST_L2);
+      cv::theRNG() = kept;
+    }
     impl_->built[s] = true;
   }
 }
