@@ -138,6 +138,11 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
           .boolean("guided_matching", &O::guided_matching,
                    "after a pair's verification, match its keypoints again among those within verify_px of their epipolar lines (ratio "
                    "test and mutual check among them; in front of both cameras): the true matches a whole-image ratio test lost")
+          .number("guided_min_ratio", &O::guided_min_ratio, 0, 1, false,
+                  "guided matching only for a pair whose verified geometry explains at least this share of its ratio-test matches: "
+                  "guided along a chance geometry (a pair that shares nothing, a tenth or so of its matches fitting by chance) it "
+                  "would add a wrong match for every keypoint near a wrong line (measured on the ring: true pairs 0.4-0.65, pairs "
+                  "that share nothing 0.1-0.2)")
           .boolean("refine_keypoints", &O::refine_keypoints,
                    "after verification, move every keypoint of a track to where the image around it aligns with the image around the "
                    "track's reference keypoint (affine Lucas-Kanade with gain and bias on an image pyramid; a keypoint that does not "
@@ -369,7 +374,8 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
       if (!tv.ok || static_cast<int>(tv.inliers.size()) < o.min_inliers) continue;
       VerifiedPair vp{i, j, {}};
       for (int idx : tv.inliers) vp.matches.emplace_back(raw[k][static_cast<std::size_t>(idx)].a, raw[k][static_cast<std::size_t>(idx)].b);
-      if (o.guided_matching) addGuidedMatches(feats, fe, data.K, tv, a, c, o, vp);
+      if (o.guided_matching && static_cast<double>(tv.inliers.size()) >= o.guided_min_ratio * static_cast<double>(raw[k].size()))
+        addGuidedMatches(feats, fe, data.K, tv, a, c, o, vp);
       std::lock_guard<std::mutex> lock(mu);
       fe.verified.push_back(std::move(vp));
     }
