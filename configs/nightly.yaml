@@ -40,6 +40,7 @@ pipelines:
     only: [corridor, corridor-s3, castle-simu, 7scenes-redkitchen, 7scenes-stride4]
   - name: colmap
     type: colmap
+    reuse: true   # COLMAP's verification is not deterministic: its recorded runs are reused while nothing they depend on changes
     only: [corridor-s3, castle-simu, fountain-P11, Herz-Jesus-P8, entry-P10, 7scenes-stride4]
     params: {matching: sequential, overlap: 8, max_features: 4096}
   # The model-aided tracker (configs/tracker.yaml has the three modes side by side).

@@ -19,6 +19,15 @@ jobs:
           path: ~/.cache/slam-bench
           key: datasets-${{ hashFiles('datasets/catalog.yaml', 'configs/nightly.yaml') }}
           restore-keys: datasets-
+      # The results database, kept between nights: the history, the gate's noise and the reused
+      # reference runs come from it (docs/history.md). A new key every night, restored from the
+      # latest: each night adds to the database it found.
+      - name: Results database
+        uses: actions/cache@v4
+        with:
+          path: results/db
+          key: bench-db-${{ github.run_id }}
+          restore-keys: bench-db-
       - name: Full matrix and regression gate
         run: scripts/nightly.sh
       - name: Tables and figures
@@ -31,6 +40,8 @@ jobs:
             results/nightly/tables.md
             results/nightly/report.*
             results/nightly/gate.md
+            results/nightly/history.*
+            results/nightly/bisect.txt
             results/nightly/mutations.txt
             results/nightly/figures/
             results/nightly/manifest.json

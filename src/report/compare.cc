@@ -151,8 +151,8 @@ CompareResult compareSummaries(const nlohmann::json& base, const nlohmann::json&
           // Beyond the floor: a regression only when beyond the noise as well (docs/metrics.md).
           const double z = noiseZ(worse, it->second.model);
           char t[160];
-          std::snprintf(t, sizeof t, "%s the noise of its last %d sessions (z %s %.1f)", z > kNoiseZ ? "beyond" : "within", it->second.model.points,
-                        z > kNoiseZ ? ">" : "=", std::isfinite(z) ? z : 1e9);
+          std::snprintf(t, sizeof t, "%s the noise of its last %d sessions (z = %.1f %s 3.5)", z > kNoiseZ ? "beyond" : "within",
+                        it->second.model.points, std::isfinite(z) ? z : 1e9, z > kNoiseZ ? ">" : "<=");
           if (!std::isfinite(z))
             std::snprintf(t, sizeof t, "beyond the noise: the cell was the same in each of its last %d sessions", it->second.model.points);
           note = t;
