@@ -255,6 +255,7 @@ TEST(History, ATwelveCommitHistoryOpensInChromiumWithItsStep) {
   ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "Debian's chromium is part of the test set-up: run scripts/install-deps.sh";
   const std::string out = (fs::current_path() / "test-output" / "history-page").string();
   fs::create_directories(out);
+  fs::remove(out + "/check.json");  // runCommand appends
   const int rc = runCommand({"/usr/bin/python3", std::string(BENCH_SOURCE_DIR) + "/tests/browser/check_history.py", page, out}, out + "/check.json");
   std::string report = readFile(out + "/check.json");
   report = report.substr(report.find('\n') + 1);  // after the command line runCommand writes first

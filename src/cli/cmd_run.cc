@@ -110,8 +110,9 @@ int cmdRun(int argc, char** argv) {
   const bool reuse = std::any_of(cfg.pipelines.begin(), cfg.pipelines.end(), [](const PipelineSpec& p) { return p.reuse; });
   if (reuse && !db_path.empty() && std::filesystem::exists(db_path)) {
     reuse_db = ResultsDb::openForReading(db_path);
-    opt.reuse = [&](const std::string& dir, const nlohmann::json& identity, const nlohmann::json& versions) {
-      const std::optional<ReusedRun> r = reuseRecordedRun(*reuse_db, identity, versions, dir);
+    opt.reuse = [&](const std::string& dataset, const std::string& pipeline, const std::string& dir, const nlohmann::json& identity,
+                    const nlohmann::json& versions) {
+      const std::optional<ReusedRun> r = reuseRecordedRun(*reuse_db, dataset, pipeline, identity, versions, dir);
       return r ? r->from + (r->files ? "" : "; its files are gone, the figures only") : std::string();
     };
   }

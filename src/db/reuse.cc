@@ -27,14 +27,16 @@ bool sameTools(const nlohmann::json& recorded, const nlohmann::json& now) {
 }
 }  // namespace
 
-std::optional<ReusedRun> reuseRecordedRun(const ResultsDb& db, const nlohmann::json& identity, const nlohmann::json& versions, const std::string& dir) {
+std::optional<ReusedRun> reuseRecordedRun(const ResultsDb& db, const std::string& dataset, const std::string& pipeline,
+                                          const nlohmann::json& identity, const nlohmann::json& versions, const std::string& dir) {
   if (fs::exists(dir)) throw Error(dir + ": a run folder is there already; a recorded run is put back only where none is");
   Statement q(db.sql(),
               "SELECT r.results_folder, r.run_dir, s.started_utc, r.revision, r.metrics, r.spec, r.versions FROM runs r JOIN sessions s ON "
               "s.id = r.session_id WHERE r.id_dataset = ? AND r.id_data = ? AND r.id_pipeline = ? AND r.id_evaluation = ? AND r.seed = ? "
+              "AND r.dataset = ? AND r.pipeline = ? "
               "ORDER BY s.started_utc DESC, r.finished_utc DESC, r.id DESC");
   q.bind(1, field(identity, "dataset")).bind(2, field(identity, "data")).bind(3, field(identity, "pipeline")).bind(4, field(identity, "evaluation"));
-  q.bind(5, static_cast<long long>(identity.value("seed", 0LL)));
+  q.bind(5, static_cast<long long>(identity.value("seed", 0LL))).bind(6, dataset).bind(7, pipeline);
   while (q.step()) {
     const nlohmann::json recorded_versions = nlohmann::json::parse(q.text(6), nullptr, false);
     if (!sameTools(recorded_versions, versions)) continue;  // another program made it: not this run

@@ -16,13 +16,16 @@
 namespace bench {
 
 struct ReusedRun {
-  std::string from;     // "runs/D/P/rep-K of RESULTS/NAME (2026-12-20T02:00:00Z, revision abc1234)"
-  bool files = false;   // the original folder's other files were copied (else the figures only)
+  std::string from;    // "runs/D/P/rep-K of RESULTS/NAME (2026-12-20T02:00:00Z, revision abc1234)"
+  bool files = false;  // the original folder's other files were copied (else the figures only)
 };
 
 // Writes the run folder `dir` (which must not exist) from the database, or returns nothing when
 // no recorded run matches. `identity`: the planned run's; `versions`: the tool versions the run
 // would record now (every recorded key but git_revision must have the same value there).
-std::optional<ReusedRun> reuseRecordedRun(const ResultsDb& db, const nlohmann::json& identity, const nlohmann::json& versions, const std::string& dir);
+// Only a run of the same cell (dataset and pipeline names) is taken: two entries with the same
+// params have one identity but are two cells.
+std::optional<ReusedRun> reuseRecordedRun(const ResultsDb& db, const std::string& dataset, const std::string& pipeline,
+                                          const nlohmann::json& identity, const nlohmann::json& versions, const std::string& dir);
 
 }  // namespace bench

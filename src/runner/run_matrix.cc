@@ -185,7 +185,9 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
     std::vector<PlannedRun> run_now;
     for (const PlannedRun& r : todo) {
       const auto p = std::find_if(cfg.pipelines.begin(), cfg.pipelines.end(), [&](const PipelineSpec& s) { return s.name == r.spec.pipeline.name; });
-      const std::string from = p != cfg.pipelines.end() && p->reuse && !fs::exists(r.dir) ? opt.reuse(r.dir, runIdentity(r.spec), ctx.versions) : "";
+      const std::string from = p != cfg.pipelines.end() && p->reuse && !fs::exists(r.dir)
+                                   ? opt.reuse(r.spec.dataset.name, r.spec.pipeline.name, r.dir, runIdentity(r.spec), ctx.versions)
+                                   : "";
       if (from.empty()) {
         run_now.push_back(r);
         continue;

@@ -18,7 +18,9 @@ struct RunOptions {
   // For a run of a pipeline with `reuse: true` whose folder is not there: puts a recorded run of
   // the same identity back in `dir` and says where it came from, or returns "" (then it runs).
   // The CLI passes the results database's (src/db/reuse.h); none: every run runs.
-  std::function<std::string(const std::string& dir, const nlohmann::json& identity, const nlohmann::json& versions)> reuse;
+  std::function<std::string(const std::string& dataset, const std::string& pipeline, const std::string& dir, const nlohmann::json& identity,
+                            const nlohmann::json& versions)>
+      reuse;
 };
 
 struct MatrixResult {
