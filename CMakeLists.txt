@@ -199,6 +199,7 @@ add_library(bench_pipelines STATIC
   pipelines/sfm/sfm_pipeline.cc
   pipelines/rgbd/rgbd_pipeline.cc
   pipelines/rgbd/map_fusion.cc
+  pipelines/open3d/open3d_pipeline.cc
   pipelines/tracker/tracker_pipeline.cc
 )
 target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_io bench_rgbd bench_sfm bench_tracker bench_util)
@@ -315,7 +316,7 @@ add_executable(bench-full
   src/cli/cmd_history.cc
   src/cli/cmd_bisect.cc
 )
-add_dependencies(bench-full bench_revision)
+add_dependencies(bench-full bench_revision bench-open3d)
 target_link_libraries(bench-full PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
 add_executable(bench
   src/cli/main_lean.cc
@@ -328,6 +329,12 @@ add_executable(bench
 )
 target_link_libraries(bench PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_io bench_model bench_c2m bench_core)
 add_dependencies(bench bench-full)
+
+# --- bench-open3d: Open3D's RGB-D odometry and TSDF fusion in an executable of its own --------
+# (the open3d pipeline runs it; Open3D and its GL libraries are loaded by it alone).
+find_package(Open3D REQUIRED HINTS /usr/lib/x86_64-linux-gnu/cmake/Open3D)
+add_executable(bench-open3d pipelines/open3d/open3d_tool.cc)
+target_link_libraries(bench-open3d PRIVATE Open3D::Open3D nlohmann_json::nlohmann_json)
 
 # --- python: the slam_bench package (pure Python) with its compiled part _bench (pybind11) -------
 # build/python/slam_bench is the package: its .py files copied from python/slam_bench and the

@@ -38,6 +38,9 @@ pipelines:
   - name: rgbd
     type: rgbd
     only: [corridor, corridor-s3, castle-simu, 7scenes-redkitchen, 7scenes-stride4]
+  - name: open3d   # the RGB-D peer: Open3D 0.16, frame-to-frame hybrid odometry, its TSDF cloud
+    type: open3d
+    only: [corridor, 7scenes-redkitchen]
   - name: colmap
     type: colmap
     reuse: true   # COLMAP's verification is not deterministic: its recorded runs are reused while nothing they depend on changes

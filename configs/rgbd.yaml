@@ -1,7 +1,8 @@
 # The RGB-D variant (with and without its keyframe bundle adjustment, and without loop closures)
-# beside the monocular SfM baseline and COLMAP (monocular, sequential matching), on the 600
+# beside its RGB-D peer Open3D (frame-to-frame odometry), the monocular SfM baseline and COLMAP
+# (monocular, sequential matching), on the 600
 # 7-Scenes frames in ../shared/datasets and on the synthetic corridor, noise-free, with depth
-# noise and with depth not registered to colour (and the offset estimated from the data). scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP leave those out, REPEATS=N).
+# noise and with depth not registered to colour (and the offset estimated from the data). scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP / SKIP_OPEN3D leave those out, REPEATS=N).
 # COLMAP takes over an hour on the full 600 frames on 2 cores (see ../shared/datasets/README.md):
 # it runs on every 4th frame (the 7scenes-stride4 entry), beside the others on the same 150 frames.
 name: rgbd
@@ -44,6 +45,9 @@ pipelines:
     type: rgbd
     only: [corridor-off, corridor-offdn, 7scenes-redkitchen]
     params: {estimate_depth_offset: true}
+  - name: open3d          # the RGB-D peer: Open3D 0.16's hybrid RGB-D odometry, frame to frame, and its TSDF cloud (no loops)
+    type: open3d
+    only: [corridor, corridor-dn, 7scenes-redkitchen]
   - name: sfm             # the monocular baseline on the same frames (600 frames: about 15 min)
     type: sfm
     only: [corridor, 7scenes-redkitchen, 7scenes-stride4]

@@ -8,7 +8,7 @@
 namespace bench {
 namespace {
 // Every pipeline type, once (created by pipelines/registry.cc).
-const char* const kTypes[] = {"sfm", "rgbd", "tracker", "colmap", "vsfm", "external"};
+const char* const kTypes[] = {"sfm", "rgbd", "open3d", "tracker", "colmap", "vsfm", "external"};
 }  // namespace
 
 bool isKnownPipelineType(const std::string& t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); }

@@ -2,6 +2,7 @@
 
 #include "pipelines/colmap/colmap_pipeline.h"
 #include "pipelines/external/external_pipeline.h"
+#include "pipelines/open3d/open3d_pipeline.h"
 #include "pipelines/rgbd/rgbd_pipeline.h"
 #include "pipelines/sfm/sfm_pipeline.h"
 #include "pipelines/tracker/tracker_pipeline.h"
@@ -36,12 +37,11 @@ std::vector<OptionInfo> trackerOptions() {
   return o;
 }
 
-const PipelineType kTypes[] = {{"colmap", create<ColmapOptions>, optionsOf<ColmapOptions>},
-                               {"sfm", create<SfmOptions>, sfmOptions},
-                               {"rgbd", create<RgbdOptions>, optionsOf<RgbdOptions>},
-                               {"tracker", create<TrackerOptions>, trackerOptions},
-                               {"external", create<ExternalOptions>, optionsOf<ExternalOptions>},
-                               {"vsfm", create<VsfmOptions>, optionsOf<VsfmOptions>}};
+const PipelineType kTypes[] = {
+    {"colmap", create<ColmapOptions>, optionsOf<ColmapOptions>}, {"sfm", create<SfmOptions>, sfmOptions},
+    {"rgbd", create<RgbdOptions>, optionsOf<RgbdOptions>},       {"open3d", create<Open3dOptions>, optionsOf<Open3dOptions>},
+    {"tracker", create<TrackerOptions>, trackerOptions},         {"external", create<ExternalOptions>, optionsOf<ExternalOptions>},
+    {"vsfm", create<VsfmOptions>, optionsOf<VsfmOptions>}};
 
 const PipelineType& typeNamed(const std::string& type) {
   for (const PipelineType& t : kTypes)

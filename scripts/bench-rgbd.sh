@@ -2,11 +2,11 @@
 # Benchmark: the RGB-D variant on the 600 7-Scenes frames and on the synthetic corridor
 # (noise-free, with depth noise, and with depth from a camera 25 mm beside the colour one, without
 # and with noise: read as if registered and with the offset estimated from the data), with and without its keyframe bundle adjustment and with
-# K = 0 / 10 previous keyframes, beside the monocular SfM baseline and COLMAP on the same frames
+# K = 0 / 10 previous keyframes, beside Open3D's RGB-D odometry, the monocular SfM baseline and COLMAP on the same frames
 # (configs/rgbd.yaml; COLMAP on every 4th 7-Scenes frame). Prints ATE rmse after Sim(3) (mean ±
 # std over the repeats), frames per second end to end, the per-stage split, and the two targets
 # of #18: RGB-D ATE <= 0.8x the monocular one on the same 7-Scenes frames, >= 45 frames/s.
-# SKIP_COLMAP=1 / SKIP_SFM=1 leave those out; REPEATS=N (default 1) runs seeds 1..N. Needs
+# SKIP_COLMAP=1 / SKIP_SFM=1 / SKIP_OPEN3D=1 leave those out; REPEATS=N (default 1) runs seeds 1..N. Needs
 # ../shared (or BENCH_SHARED_DIR) for 7-Scenes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,14 +14,14 @@ cd "$(dirname "$0")/.."
 out=${BENCH_RESULTS:-results}
 cfg=$(mktemp --suffix=.yaml)
 trap 'rm -f "$cfg"' EXIT
-/usr/bin/python3 - configs/rgbd.yaml "$cfg" "${REPEATS:-1}" "${SKIP_COLMAP:-0}" "${SKIP_SFM:-0}" "$out" <<'PY'
+/usr/bin/python3 - configs/rgbd.yaml "$cfg" "${REPEATS:-1}" "${SKIP_COLMAP:-0}" "${SKIP_SFM:-0}" "$out" "${SKIP_OPEN3D:-0}" <<'PY'
 import sys
-src, dst, repeats, skip_colmap, skip_sfm, out = sys.argv[1:]
+src, dst, repeats, skip_colmap, skip_sfm, out, skip_open3d = sys.argv[1:]
 text = open(src).read().replace("output: results", f"output: {out}").replace("timeout: 7200", f"timeout: 7200\nrepeats: {repeats}")
 blocks, keep = text.split("\n  - name: "), []
 for b in blocks:
     name = b.split("\n", 1)[0].split()[0]
-    if (name == "colmap" and skip_colmap == "1") or (name == "sfm" and skip_sfm == "1"):
+    if (name == "colmap" and skip_colmap == "1") or (name == "sfm" and skip_sfm == "1") or (name == "open3d" and skip_open3d == "1"):
         b = b[b.index("\nevaluation:"):] if "\nevaluation:" in b else ""
         if keep and b: keep[-1] += b
         continue
@@ -52,6 +52,14 @@ for r in s["rows"]:
     n = ok[0]["frames"]["total"]
     split = " ".join(f"{k} {1000*v/n:.1f}" for k, v in ok[0]["timing"].get("stages_s", {}).items())
     print(f'{d:20} {p:10} {len(ok):4d} {a[0]:7.2f} ± {a[1]:4.2f} {f[0]:6.1f} ± {f[1]:3.1f}  {split}')
+def rpe(d, p):
+    v = [json.load(open(f)) for f in sorted(glob.glob(f"{run}/runs/{d}/{p}/rep-*/metrics.json"))]
+    v = [m["eval"]["rpe"]["translation_m"]["rmse"] for m in v if m["status"] == "ok"]
+    return statistics.mean(v) if v else None
+for d in ("7scenes-redkitchen", "corridor", "corridor-dn"):
+    if (d, "rgbd") in ate and (d, "open3d") in ate:
+        a, b = rpe(d, "rgbd"), rpe(d, "open3d")
+        print(f'{d}: rgbd / open3d ATE = {ate[(d, "rgbd")] / ate[(d, "open3d")]:.2f}, RPE per frame {1000*a:.2f} / {1000*b:.2f} mm = {a / b:.2f} (target <= 1)')
 for d in ("7scenes-redkitchen", "7scenes-stride4", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "sfm") in ate:
         print(f'{d}: rgbd / sfm ATE = {ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')

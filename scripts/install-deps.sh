@@ -12,6 +12,7 @@ PACKAGES=(
   colmap cloudcompare
   slurmctld slurmd slurm-client munge
   python3 python3-matplotlib python3-numpy python3-dev python3-pandas python3-pytest pybind11-dev
+  libopen3d-dev
   clang libclang-rt-14-dev clang-format lld
   chromium fonts-dejavu-core
   texlive-latex-base texlive-latex-extra
