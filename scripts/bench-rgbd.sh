@@ -36,8 +36,8 @@ run = sys.argv[1]
 s = json.load(open(f"{run}/summary.json"))
 def ms(v):
     return (statistics.mean(v), statistics.stdev(v) if len(v) > 1 else 0.0) if v else (float("nan"), 0.0)
-print(f'{"dataset":20} {"pipeline":10} {"runs":>4} {"ATE sim3 cm":>14} {"fps":>12}  stages of rep-0 (ms/frame)')
-ate = {}
+print(f'{"dataset":20} {"pipeline":10} {"runs":>4} {"frames":>7} {"ATE sim3 cm":>14} {"fps":>12}  stages of rep-0 (ms/frame)')
+ate, frames = {}, {}
 for r in s["rows"]:
     d, p = r["dataset"], r["pipeline"]
     reps = sorted(glob.glob(f"{run}/runs/{d}/{p}/rep-*/metrics.json"))
@@ -50,8 +50,9 @@ for r in s["rows"]:
     f = ms([m["frames"]["total"] / m["timing"]["wall_s"] for m in ok])
     ate[(d, p)] = a[0]
     n = ok[0]["frames"]["total"]
+    frames[(d, p)] = n  # the frames this cell ran on: a comparison names them (every 4th frame is another cell)
     split = " ".join(f"{k} {1000*v/n:.1f}" for k, v in ok[0]["timing"].get("stages_s", {}).items())
-    print(f'{d:20} {p:10} {len(ok):4d} {a[0]:7.2f} ± {a[1]:4.2f} {f[0]:6.1f} ± {f[1]:3.1f}  {split}')
+    print(f'{d:20} {p:10} {len(ok):4d} {n:7d} {a[0]:7.2f} ± {a[1]:4.2f} {f[0]:6.1f} ± {f[1]:3.1f}  {split}')
 def rpe(d, p):
     v = [json.load(open(f)) for f in sorted(glob.glob(f"{run}/runs/{d}/{p}/rep-*/metrics.json"))]
     v = [m["eval"]["rpe"]["translation_m"]["rmse"] for m in v if m["status"] == "ok"]
@@ -59,10 +60,12 @@ def rpe(d, p):
 for d in ("7scenes-redkitchen", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "open3d") in ate:
         a, b = rpe(d, "rgbd"), rpe(d, "open3d")
-        print(f'{d}: rgbd / open3d ATE = {ate[(d, "rgbd")] / ate[(d, "open3d")]:.2f}, RPE per frame {1000*a:.2f} / {1000*b:.2f} mm = {a / b:.2f} (target <= 1)')
+        print(f'{d} ({frames[(d, "rgbd")]} frames): rgbd / open3d ATE = {ate[(d, "rgbd")] / ate[(d, "open3d")]:.2f}, '
+              f'RPE per frame {1000*a:.2f} / {1000*b:.2f} mm = {a / b:.2f} (target <= 1)')
 for d in ("7scenes-redkitchen", "7scenes-stride4", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "sfm") in ate:
-        print(f'{d}: rgbd / sfm ATE = {ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')
+        print(f'{d} (rgbd on {frames[(d, "rgbd")]} frames, sfm on {frames[(d, "sfm")]}): rgbd / sfm ATE = '
+              f'{ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')
 for d, what in (("corridor-off", ""), ("corridor-offdn", ", depth noise 5 mm at 1 m")):
     if (d, "rgbd") in ate and (d, "rgbd-offset") in ate:
         e = [json.load(open(f))["extra"].get("depth_offset_m") for f in sorted(glob.glob(f"{run}/runs/{d}/rgbd-offset/rep-*/metrics.json"))]
