@@ -18,11 +18,12 @@ namespace fs = std::filesystem;
 
 TEST(Open3dPipeline, OdometryAndFusionOnTheCorridor) {
   const std::string d = scratchDir("open3d");
-  const std::string cfg = writeText(d, "config.yaml",
-                                    "name: o3d\noutput: " + d +
-                                        "/results\ntimeout: 900\ndatasets:\n  - {name: corridor, type: synthetic, synthetic: {frames: 120, width: 320, "
-                                        "height: 240}}\npipelines:\n  - {name: open3d, type: open3d, params: {voxel: 0.02, sdf_trunc: 0.08}}\n"
-                                        "  - {name: open3d-icp, type: open3d, params: {odometry: icp, fuse: false}}\n");
+  const std::string cfg =
+      writeText(d, "config.yaml",
+                "name: o3d\noutput: " + d +
+                    "/results\ntimeout: 900\ndatasets:\n  - {name: corridor, type: synthetic, synthetic: {frames: 120, width: 320, "
+                    "height: 240}}\npipelines:\n  - {name: open3d, type: open3d, params: {voxel: 0.02, sdf_trunc: 0.08}}\n"
+                    "  - {name: open3d-icp, type: open3d, params: {odometry: icp, fuse: false}}\n");
   const CliRun r = bench({"run", "--quiet", "--no-db", "--jobs", "2", cfg}, d + "/run.log");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string runs = d + "/results/o3d/runs/corridor/";
@@ -46,13 +47,18 @@ TEST(Open3dPipeline, OdometryAndFusionOnTheCorridor) {
   const std::string data = d + "/colour-only";
   fs::create_directories(data);
   for (const auto& e : fs::directory_iterator(d + "/results/_data"))
-    for (const char* f : {"rgb", "rgb.txt", "groundtruth.txt", "intrinsics.txt"}) fs::copy(e.path() / f, fs::path(data) / f, fs::copy_options::recursive);
+    for (const char* f : {"rgb", "rgb.txt", "groundtruth.txt", "intrinsics.txt"})
+      fs::copy(e.path() / f, fs::path(data) / f, fs::copy_options::recursive);
   const std::string colour = writeText(d, "colour.yaml",
                                        "name: colour\noutput: " + d + "/results\ndatasets:\n  - {name: colour, type: tum, path: " + data +
                                            "}\npipelines:\n  - {name: open3d, type: open3d}\n");
   const CliRun refused = bench({"run", "--quiet", "--no-db", colour}, d + "/colour.log");
   EXPECT_EQ(refused.code, 2) << refused.output;
   EXPECT_NE(refused.output.find("dataset 'colour' / pipeline 'open3d': dataset 'colour' has no depth"), std::string::npos) << refused.output;
+  // --dry-run checks the same (#47: a plan that cannot run is an error before it is printed).
+  const CliRun dry = bench({"run", "--dry-run", colour}, d + "/colour-dry.log");
+  EXPECT_EQ(dry.code, 2) << dry.output;
+  EXPECT_NE(dry.output.find("dataset 'colour' / pipeline 'open3d': dataset 'colour' has no depth"), std::string::npos) << dry.output;
 }
 
 }  // namespace

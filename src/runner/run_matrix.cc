@@ -95,6 +95,27 @@ int moveStrays(const std::string& run_dir, const std::vector<PlannedRun>& planne
   for (const std::string& s : strays) stale.keep(s);
   return static_cast<int>(strays.size());
 }
+// Every (dataset, pipeline) pair whose pipeline needs what the dataset lacks, in one error; a
+// dataset that does not load (or is not made yet: a synthetic one in a dry run) is left to its
+// runs, which fail with the loader's reason.
+void checkRequirements(const RunConfig& cfg) {
+  std::string unmet;
+  for (const auto& d : cfg.datasets) {
+    Dataset data;
+    try {
+      data = loadDataset(d);
+    } catch (const std::exception&) {
+      continue;
+    }
+    for (const auto& p : cfg.pipelines) {
+      if (!p.runsOn(d.name)) continue;
+      const std::string why = createPipeline(p.type, Params(p.params, "pipeline.params"))->unmetRequirement(data);
+      if (!why.empty()) unmet += "\n  dataset '" + d.name + "' / pipeline '" + p.name + "': " + why;
+    }
+  }
+  if (!unmet.empty())
+    throw Error(cfg.file + ": some pipelines cannot run on some datasets (leave the pair out with the pipeline's only: [datasets]):" + unmet);
+}
 }  // namespace
 
 MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableWriter& write_tables) {
@@ -105,7 +126,8 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   ctx.exe = opt.exe;
   ctx.progress = opt.progress;
   ctx.interrupt = &g_interrupt;
-  if (opt.dry_run) {  // writes nothing, so no data is prepared and identities are not compared
+  if (opt.dry_run) {         // writes nothing, so no data is prepared and identities are not compared
+    checkRequirements(cfg);  // of the datasets there are already (a synthetic one is made by the run)
     std::vector<PlannedRun> todo;
     const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg));
     for (const PlannedRun& r : runs)
@@ -135,22 +157,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   }
   // What each pipeline needs of each dataset (depth, one camera, a model, its program), for every
   // pair, before any run starts: one message naming them all.
-  std::string unmet;
-  for (const auto& d : cfg.datasets) {
-    Dataset data;
-    try {
-      data = loadDataset(d);
-    } catch (const std::exception&) {
-      continue;  // a dataset that does not load: each of its runs fails with the loader's reason
-    }
-    for (const auto& p : cfg.pipelines) {
-      if (!p.runsOn(d.name)) continue;
-      const std::string why = createPipeline(p.type, Params(p.params, "pipeline.params"))->unmetRequirement(data);
-      if (!why.empty()) unmet += "\n  dataset '" + d.name + "' / pipeline '" + p.name + "': " + why;
-    }
-  }
-  if (!unmet.empty())
-    throw Error(cfg.file + ": some pipelines cannot run on some datasets (leave the pair out with the pipeline's only: [datasets]):" + unmet);
+  checkRequirements(cfg);
   const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg), fingerprints);
   res.total = static_cast<int>(runs.size());
   ctx.total = res.total;
