@@ -26,8 +26,10 @@ TEST(Determinism, InHousePipelinesGiveTheSameTrajectoryAtOneAndThreeThreads) {
     pipelines += "  - {name: tracker-" + threads + ", type: tracker, threads: " + threads + "}\n";
   }
   const std::string cfg = writeText(d, "config.yaml",
-                                    "name: det\noutput: " + d + "/results\ntimeout: 900\ndatasets:\n  - {name: corridor, type: synthetic, synthetic: "
-                                    "{frames: 24, width: 320, height: 240}}\npipelines:\n" + pipelines);
+                                    "name: det\noutput: " + d +
+                                        "/results\ntimeout: 900\ndatasets:\n  - {name: corridor, type: synthetic, synthetic: "
+                                        "{frames: 24, width: 320, height: 240}}\npipelines:\n" +
+                                        pipelines);
   const CliRun r = bench({"run", "--quiet", "--no-db", "--jobs", "2", cfg}, d + "/run.log");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string runs = d + "/results/det/runs/corridor/";

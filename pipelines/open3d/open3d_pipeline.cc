@@ -72,7 +72,8 @@ std::string unmetRequirementOf(const Open3dOptions&, const Dataset& data) {
 
 void runPipeline(const Open3dOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::string tool = toolPath(o);
-  if (!programAvailable(tool)) throw Error("bench-open3d not found at " + tool + " (built with the project when Debian's libopen3d-dev is installed)");
+  if (!programAvailable(tool))
+    throw Error("bench-open3d not found at " + tool + " (built with the project when Debian's libopen3d-dev is installed)");
   const fs::path work = fs::path(ctx.work_dir) / "work" / "open3d";
   fs::create_directories(work);
   // Open3D reads the files itself: the dataset's own when they are what K describes and the
@@ -147,7 +148,9 @@ void runPipeline(const Open3dOptions& o, const Dataset& data, const RunContext& 
   int failed = 0;
   for (const auto& i : rep.value("failed", nlohmann::json::array())) {
     ++failed;
-    if (failed <= 20) out.notes.push_back("frame " + std::to_string(data.frames.at(i.get<std::size_t>()).id) + ": Open3D's odometry failed, kept at the previous pose");
+    if (failed <= 20)
+      out.notes.push_back("frame " + std::to_string(data.frames.at(i.get<std::size_t>()).id) +
+                          ": Open3D's odometry failed, kept at the previous pose");
   }
   out.extra["odometry_failed_frames"] = failed;
   out.extra["odometry"] = o.odometry;

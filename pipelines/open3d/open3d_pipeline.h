@@ -16,13 +16,13 @@ struct Open3dOptions {
   double depth_min = 0;             // m: Open3D's OdometryOption defaults
   double depth_max = 4;
   double depth_diff_max = 0.03;
-  double icp_voxel = 0.02;          // icp: the clouds' voxel size
-  double icp_distance = 0.05;       // icp: the correspondence distance
-  bool fuse = true;                 // the TSDF cloud
-  double voxel = 0.01;              // TSDF voxel size
-  double sdf_trunc = 0.04;          // TSDF truncation distance
-  int fuse_every = 1;               // integrate every n-th frame
-  std::string binary;               // bench-open3d ("" : the one beside the running bench)
+  double icp_voxel = 0.02;     // icp: the clouds' voxel size
+  double icp_distance = 0.05;  // icp: the correspondence distance
+  bool fuse = true;            // the TSDF cloud
+  double voxel = 0.01;         // TSDF voxel size
+  double sdf_trunc = 0.04;     // TSDF truncation distance
+  int fuse_every = 1;          // integrate every n-th frame
+  std::string binary;          // bench-open3d ("" : the one beside the running bench)
   static const OptionTable<Open3dOptions>& table();
   static Open3dOptions parse(Params& p);
 };

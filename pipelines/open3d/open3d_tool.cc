@@ -64,17 +64,17 @@ std::shared_ptr<RGBDImage> rgbd(const Job& job, std::size_t i, bool intensity) {
 std::tuple<bool, Eigen::Matrix4d> icp(const RGBDImage& source, const RGBDImage& target, const Job& job, const Eigen::Matrix4d& init) {
   const double voxel = job.o.at("icp_voxel").get<double>(), dist = job.o.at("icp_distance").get<double>();
   auto cloud = [&](const RGBDImage& im) {
-    auto pc = open3d::geometry::PointCloud::CreateFromDepthImage(im.depth_, job.K, Eigen::Matrix4d::Identity(), 1.0,
-                                                                 job.o.at("depth_max").get<double>());
+    auto pc =
+        open3d::geometry::PointCloud::CreateFromDepthImage(im.depth_, job.K, Eigen::Matrix4d::Identity(), 1.0, job.o.at("depth_max").get<double>());
     pc = pc->VoxelDownSample(voxel);
     pc->EstimateNormals(open3d::geometry::KDTreeSearchParamHybrid(2.5 * voxel, 30));
     return pc;
   };
   const auto s = cloud(source), t = cloud(target);
   if (s->points_.size() < 50 || t->points_.size() < 50) return {false, Eigen::Matrix4d::Identity()};
-  const auto r = open3d::pipelines::registration::RegistrationICP(*s, *t, dist, init,
-                                                                  open3d::pipelines::registration::TransformationEstimationPointToPlane(),
-                                                                  open3d::pipelines::registration::ICPConvergenceCriteria(1e-6, 1e-6, 30));
+  const auto r =
+      open3d::pipelines::registration::RegistrationICP(*s, *t, dist, init, open3d::pipelines::registration::TransformationEstimationPointToPlane(),
+                                                       open3d::pipelines::registration::ICPConvergenceCriteria(1e-6, 1e-6, 30));
   return {r.fitness_ > 0.3, r.transformation_};
 }
 
@@ -144,7 +144,7 @@ int run(const std::string& job_file) {
   if (job.o.at("fuse").get<bool>()) {
     t0 = seconds();
     open3d::pipelines::integration::ScalableTSDFVolume volume(job.o.at("voxel").get<double>(), job.o.at("sdf_trunc").get<double>(),
-                                                               open3d::pipelines::integration::TSDFVolumeColorType::RGB8);
+                                                              open3d::pipelines::integration::TSDFVolumeColorType::RGB8);
     const std::size_t every = std::max(1, job.o.at("fuse_every").get<int>());
     for (std::size_t i = 0; i < n; i += every) volume.Integrate(*rgbd(job, i, false), job.K, pose[i].inverse());
     const auto cloud = volume.ExtractPointCloud();
