@@ -8,58 +8,36 @@ Prints one JSON object; exit 0 when every check passed.
 
   check_history.py HISTORY.html OUT_DIR [--chromium PATH] [--timeout S]
 """
-import argparse
-import json
-import pathlib
 import sys
 
-from devtools import Browser, Page, default_chromium
+from devtools import check_page
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("html")
-    ap.add_argument("out")
-    ap.add_argument("--chromium", default=default_chromium())
-    ap.add_argument("--timeout", type=float, default=60)
-    a = ap.parse_args()
-    page = pathlib.Path(a.html).resolve()
-    out = pathlib.Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    result = {"page": str(page), "errors": [], "checks": {}}
+def inspect(pg, out, result):
+    js, c = pg.js, result["checks"]
+    c["ready"] = js("document.body.getAttribute('data-ready') === '1'")
+    c["cells"] = js("document.querySelectorAll('section.cell').length")
+    c["plots"] = js("document.querySelectorAll('section.cell svg').length")
+    c["plot_lines"] = js("document.querySelectorAll('section.cell svg polyline').length")
+    c["step_marks"] = js("document.querySelectorAll('section.cell svg line[stroke-dasharray]').length")
+    c["step_mark_titles"] = js("Array.from(document.querySelectorAll('section.cell svg line[stroke-dasharray] title')).map(t => t.textContent)")
+    c["step_rows"] = js("document.querySelectorAll('tr.step').length")
+    c["step_changes"] = js("Array.from(document.querySelectorAll('tr.step td.changes')).map(td => td.innerText)")
+    c["unstable"] = js("Array.from(document.querySelectorAll('p.unstable')).map(p => p.innerText)")
+    c["failed_cells"] = js("document.querySelectorAll('td.failed').length")
+    c["failed_cells_with_reason"] = js("Array.from(document.querySelectorAll('td.failed')).filter(td => (td.title || '').length > 0).length")
+    # Sorting the first table by its figure (4th column), descending after two clicks.
+    col = "Array.from(document.querySelectorAll('table.history')[0].tBodies[0].rows).map(r => r.cells[3].getAttribute('data-v'))"
+    pg.click("table.history thead th:nth-child(4)")
+    pg.click("table.history thead th:nth-child(4)")
+    desc = [float(v) for v in js(col) if v is not None]
+    c["sort_descending"] = len(desc) > 1 and desc == sorted(desc, reverse=True)
+    js("window.scrollTo(0, 0)")
+    result["screenshot"] = pg.screenshot(out / "history.png")
+
+
+def judge(c):
     failures = []
-    b = Browser(a.chromium, a.timeout)
-    try:
-        pg = Page(b, page, a.timeout)
-        js = pg.js
-        c = result["checks"]
-        c["ready"] = js("document.body.getAttribute('data-ready') === '1'")
-        c["cells"] = js("document.querySelectorAll('section.cell').length")
-        c["plots"] = js("document.querySelectorAll('section.cell svg').length")
-        c["plot_lines"] = js("document.querySelectorAll('section.cell svg polyline').length")
-        c["step_marks"] = js("document.querySelectorAll('section.cell svg line[stroke-dasharray]').length")
-        c["step_mark_titles"] = js("Array.from(document.querySelectorAll('section.cell svg line[stroke-dasharray] title')).map(t => t.textContent)")
-        c["step_rows"] = js("document.querySelectorAll('tr.step').length")
-        c["step_changes"] = js("Array.from(document.querySelectorAll('tr.step td.changes')).map(td => td.innerText)")
-        c["unstable"] = js("Array.from(document.querySelectorAll('p.unstable')).map(p => p.innerText)")
-        c["failed_cells"] = js("document.querySelectorAll('td.failed').length")
-        c["failed_cells_with_reason"] = js("Array.from(document.querySelectorAll('td.failed')).filter(td => (td.title || '').length > 0).length")
-        # Sorting the first table by its figure (4th column), descending after two clicks.
-        col = "Array.from(document.querySelectorAll('table.history')[0].tBodies[0].rows).map(r => r.cells[3].getAttribute('data-v'))"
-        pg.click("table.history thead th:nth-child(4)")
-        pg.click("table.history thead th:nth-child(4)")
-        desc = [float(v) for v in js(col) if v is not None]
-        c["sort_descending"] = len(desc) > 1 and desc == sorted(desc, reverse=True)
-        js("window.scrollTo(0, 0)")
-        result["screenshot"] = pg.screenshot(out / "history.png")
-        result["errors"] = pg.errors()
-    except Exception as e:  # the report of a failed check is the result
-        failures.append("driver: %s" % e)
-    finally:
-        b.close()
-    c = result["checks"]
-    if result["errors"]:
-        failures.append("%d error(s) in the page" % len(result["errors"]))
     for key in ("ready", "sort_descending"):
         if c.get(key) is not True:
             failures.append("check %s: %r" % (key, c.get(key)))
@@ -69,10 +47,8 @@ def main():
         failures.append("each step row drawn on its plot: %r rows, %r marks" % (c.get("step_rows"), c.get("step_marks")))
     if c.get("failed_cells_with_reason") != c.get("failed_cells"):
         failures.append("a failed session without its reason")
-    result["failures"] = failures
-    print(json.dumps(result, indent=2))
-    return 1 if failures else 0
+    return failures
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(check_page(inspect, judge))

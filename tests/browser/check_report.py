@@ -9,83 +9,56 @@ the load time and saves a screenshot. Prints one JSON object; exit 0 when every 
 
   check_report.py REPORT.html OUT_DIR [--chromium PATH] [--timeout S]
 """
-import argparse
-import json
-import pathlib
 import sys
 
-from devtools import Browser, Page, default_chromium
+from devtools import check_page
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("html")
-    ap.add_argument("out")
-    ap.add_argument("--chromium", default=default_chromium())
-    ap.add_argument("--timeout", type=float, default=60)
-    a = ap.parse_args()
-    page = pathlib.Path(a.html).resolve()
-    out = pathlib.Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    result = {"page": str(page), "errors": [], "checks": {}}
+def inspect(pg, out, result):
+    js, click = pg.js, pg.click
+    result["timing_ms"] = js("""(() => { const n = performance.getEntriesByType('navigation')[0];
+        return {dom_content_loaded: n.domContentLoadedEventEnd, load: n.loadEventEnd}; })()""")
+    result["checks"]["ready"] = js("document.body.getAttribute('data-ready') === '1'")
+    result["checks"]["paper_tables"] = js("document.querySelectorAll('table.paper').length")
+    result["checks"]["overview_rows"] = js("document.querySelectorAll('#overview-table tbody tr').length")
+    result["checks"]["run_rows"] = js("document.querySelectorAll('#runs-table tbody tr').length")
+    result["checks"]["failed_cells_with_reason"] = js(
+        "Array.from(document.querySelectorAll('td.failed')).filter(td => (td.title || '').length > 0).length")
+    result["checks"]["failed_cells"] = js("document.querySelectorAll('td.failed').length")
+    result["checks"]["diverged_cells_with_reason"] = js(
+        "Array.from(document.querySelectorAll('td.diverged')).filter(td => (td.title || '').length > 0).length")
+    result["checks"]["trajectory_plots"] = js("document.querySelectorAll('#trajectories svg polyline').length")
+    result["failed_reasons"] = js("Array.from(document.querySelectorAll('td.failed')).map(td => td.title).slice(0, 5)")
+
+    # Sorting: the runs table by its ATE column (5th), ascending then descending.
+    col_values = "Array.from(document.querySelectorAll('#runs-table tbody tr')).map(r => r.cells[4].getAttribute('data-v'))"
+    before = js(col_values)
+    click("#runs-table thead th:nth-child(5)")
+    asc = js(col_values)
+    click("#runs-table thead th:nth-child(5)")
+    desc = js(col_values)
+    nums = lambda v: [float(x) for x in v if x is not None]
+    result["checks"]["sort_ascending"] = nums(asc) == sorted(nums(asc)) and asc[:len(nums(asc))] == [x for x in asc if x is not None]
+    result["checks"]["sort_descending"] = nums(desc) == sorted(nums(desc), reverse=True)
+    result["checks"]["sort_reordered"] = asc != before or desc != before
+    result["checks"]["aria_sort"] = js("document.querySelector('#runs-table thead th:nth-child(5)').getAttribute('aria-sort')")
+
+    # A run's detail: the first successful run with a trajectory.
+    idx = js("(() => { const d = JSON.parse(document.getElementById('bench-data').textContent);"
+             " return d.runs.findIndex(r => r.top); })()")
+    if idx is not None and idx >= 0:
+        click('tr.run[data-run="%d"]' % idx)
+        result["checks"]["detail_open"] = js("!document.getElementById('run-detail').hidden")
+        result["checks"]["detail_plots"] = js("document.querySelectorAll('#run-detail svg').length")
+        result["checks"]["detail_links"] = js("document.querySelectorAll('#run-detail a[href]').length")
+        js("document.getElementById('run-detail').scrollIntoView({block: 'start'})")
+        pg.screenshot(out / "report-detail.png")
+    js("window.scrollTo(0, 0)")
+    result["screenshot"] = pg.screenshot(out / "report.png")
+
+
+def judge(c):
     failures = []
-
-    b = Browser(a.chromium, a.timeout)
-    try:
-        pg = Page(b, page, a.timeout)
-        result["load_wall_ms"] = pg.load_wall_ms
-        js, click = pg.js, pg.click
-
-        result["timing_ms"] = js("""(() => { const n = performance.getEntriesByType('navigation')[0];
-            return {dom_content_loaded: n.domContentLoadedEventEnd, load: n.loadEventEnd}; })()""")
-        result["checks"]["ready"] = js("document.body.getAttribute('data-ready') === '1'")
-        result["checks"]["paper_tables"] = js("document.querySelectorAll('table.paper').length")
-        result["checks"]["overview_rows"] = js("document.querySelectorAll('#overview-table tbody tr').length")
-        result["checks"]["run_rows"] = js("document.querySelectorAll('#runs-table tbody tr').length")
-        result["checks"]["failed_cells_with_reason"] = js(
-            "Array.from(document.querySelectorAll('td.failed')).filter(td => (td.title || '').length > 0).length")
-        result["checks"]["failed_cells"] = js("document.querySelectorAll('td.failed').length")
-        result["checks"]["diverged_cells_with_reason"] = js(
-            "Array.from(document.querySelectorAll('td.diverged')).filter(td => (td.title || '').length > 0).length")
-        result["checks"]["trajectory_plots"] = js("document.querySelectorAll('#trajectories svg polyline').length")
-        result["failed_reasons"] = js("Array.from(document.querySelectorAll('td.failed')).map(td => td.title).slice(0, 5)")
-
-        # Sorting: the runs table by its ATE column (5th), ascending then descending.
-        col_values = "Array.from(document.querySelectorAll('#runs-table tbody tr')).map(r => r.cells[4].getAttribute('data-v'))"
-        before = js(col_values)
-        click("#runs-table thead th:nth-child(5)")
-        asc = js(col_values)
-        click("#runs-table thead th:nth-child(5)")
-        desc = js(col_values)
-        nums = lambda v: [float(x) for x in v if x is not None]
-        result["checks"]["sort_ascending"] = nums(asc) == sorted(nums(asc)) and asc[:len(nums(asc))] == [x for x in asc if x is not None]
-        result["checks"]["sort_descending"] = nums(desc) == sorted(nums(desc), reverse=True)
-        result["checks"]["sort_reordered"] = asc != before or desc != before
-        result["checks"]["aria_sort"] = js("document.querySelector('#runs-table thead th:nth-child(5)').getAttribute('aria-sort')")
-
-        # A run's detail: the first successful run with a trajectory.
-        idx = js("(() => { const d = JSON.parse(document.getElementById('bench-data').textContent);"
-                 " return d.runs.findIndex(r => r.top); })()")
-        if idx is not None and idx >= 0:
-            click('tr.run[data-run="%d"]' % idx)
-            result["checks"]["detail_open"] = js("!document.getElementById('run-detail').hidden")
-            result["checks"]["detail_plots"] = js("document.querySelectorAll('#run-detail svg').length")
-            result["checks"]["detail_links"] = js("document.querySelectorAll('#run-detail a[href]').length")
-            js("document.getElementById('run-detail').scrollIntoView({block: 'start'})")
-            pg.screenshot(out / "report-detail.png")
-        js("window.scrollTo(0, 0)")
-        result["screenshot"] = pg.screenshot(out / "report.png")
-
-        # Everything the page said or asked for while it was open.
-        result["errors"] = pg.errors()
-    except Exception as e:  # the report of a failed check is the result
-        failures.append("driver: %s" % e)
-    finally:
-        b.close()
-
-    c = result["checks"]
-    if result["errors"]:
-        failures.append("%d error(s) in the page" % len(result["errors"]))
     for key in ("ready", "sort_ascending", "sort_descending", "sort_reordered", "detail_open"):
         if c.get(key) is not True:
             failures.append("check %s: %r" % (key, c.get(key)))
@@ -96,10 +69,8 @@ def main():
             failures.append("check %s: %r" % (key, c.get(key)))
     if c.get("failed_cells_with_reason") != c.get("failed_cells"):
         failures.append("a FAILED cell without its reason")
-    result["failures"] = failures
-    print(json.dumps(result, indent=2))
-    return 1 if failures else 0
+    return failures
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(check_page(inspect, judge))

@@ -4,9 +4,11 @@ index.html, check_history.py for history.html).
 
 --remote-debugging-pipe: requests on fd 3, replies on fd 4, NUL-terminated JSON.
 """
+import argparse
 import base64
 import json
 import os
+import pathlib
 import select
 import shutil
 import subprocess
@@ -147,3 +149,37 @@ class Page:
 
 def default_chromium():
     return shutil.which("chromium") or "/usr/bin/chromium"
+
+
+def check_page(inspect, judge):
+    """The command line every page check shares: PAGE.html OUT_DIR [--chromium PATH] [--timeout S].
+    Opens the page, calls inspect(page, out_dir, checks) to fill the dict of what it saw, collects
+    what went wrong in the page, and judge(checks) -> the failed checks; prints one JSON object and
+    returns the exit code (0 when every check passed)."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("html")
+    ap.add_argument("out")
+    ap.add_argument("--chromium", default=default_chromium())
+    ap.add_argument("--timeout", type=float, default=60)
+    a = ap.parse_args()
+    page = pathlib.Path(a.html).resolve()
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    result = {"page": str(page), "errors": [], "checks": {}}
+    failures = []
+    b = Browser(a.chromium, a.timeout)
+    try:
+        pg = Page(b, page, a.timeout)
+        result["load_wall_ms"] = pg.load_wall_ms
+        inspect(pg, out, result)
+        result["errors"] = pg.errors()
+    except Exception as e:  # the report of a failed check is the result
+        failures.append("driver: %s" % e)
+    finally:
+        b.close()
+    if result["errors"]:
+        failures.append("%d error(s) in the page" % len(result["errors"]))
+    failures += judge(result["checks"])
+    result["failures"] = failures
+    print(json.dumps(result, indent=2))
+    return 1 if failures else 0
