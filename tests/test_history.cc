@@ -309,14 +309,18 @@ TEST(HistoryCommand, RunsAreRecordedAndTheGateReadsThem) {
   EXPECT_NE(readFile(d + "/history.html").find("<svg"), std::string::npos);
   EXPECT_NE(bench({"history", "--db", db, "--cell", "tiny/q"}, d + "/none.log").output.find("no runs of tiny/q"), std::string::npos);
 
-  const CliRun step = bench({"compare", d + "/results/night-0", d + "/results/night-4", "--db", db}, d + "/step.log");
+  const CliRun step = bench({"compare", d + "/results/night-0", d + "/results/night-4", "--db", db, "--tol-time", "10000%"}, d + "/step.log");
   EXPECT_EQ(step.code, 1) << step.output;
   EXPECT_NE(step.output.find("beyond the noise of its last 4 sessions"), std::string::npos) << step.output;
-  const CliRun quiet = bench({"compare", d + "/results/night-0", d + "/results/night-5", "--db", db}, d + "/quiet.log");
+  // The wall time of a 0.3 s run is the machine's load, not the cell's (a loaded test machine once
+  // made night 5 take 1.5 s): only the accuracy is judged here.
+  const CliRun quiet = bench({"compare", d + "/results/night-0", d + "/results/night-5", "--db", db, "--tol-time", "10000%"}, d + "/quiet.log");
   EXPECT_EQ(quiet.code, 0) << quiet.output;
+  EXPECT_NE(quiet.output.find("| tiny | p | ate_rmse |"), std::string::npos) << quiet.output;
   // A database that is not one is an error, and the run is still recorded in its folder.
   writeText(d, "not.db", "not a database");
-  const CliRun bad = bench({"compare", d + "/results/night-0", d + "/results/night-5", "--db", d + "/not.db"}, d + "/bad.log");
+  const CliRun bad =
+      bench({"compare", d + "/results/night-0", d + "/results/night-5", "--db", d + "/not.db", "--tol-time", "10000%"}, d + "/bad.log");
   EXPECT_EQ(bad.code, 2) << bad.output;
 }
 
