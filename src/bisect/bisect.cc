@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "src/core/noise_model.h"
+#include "src/core/stats.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/results/metric_defs.h"
@@ -42,11 +43,7 @@ std::string git(const std::string& repo, const std::vector<std::string>& args, i
   return trim(out.out);
 }
 
-double medianOf(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+double medianOf(const std::vector<double>& v) { return percentile(v, 50); }
 
 std::string figure(double v) {
   char b[32];
@@ -102,7 +99,7 @@ bool worseBeyondNoise(const MetricDef& m, const std::vector<double>& reference, 
   for (double v : c.values) dev.push_back(v - cur);
   NoiseModel noise;
   noise.points = static_cast<int>(dev.size());
-  noise.sigma = 1.4826 * medianAbsoluteDeviation(dev);
+  noise.sigma = robustSigma(dev);
   const double z = noiseZ(worse, noise);
   const double floor = floorFor(m, ref, o);
   char b[200];

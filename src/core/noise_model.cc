@@ -25,6 +25,8 @@ double medianAbsoluteDeviation(const std::vector<double>& v) {
   return med(d);
 }
 
+double robustSigma(const std::vector<double>& v) { return kMadToSigma * medianAbsoluteDeviation(v); }
+
 NoiseModel fitNoise(const std::vector<double>& history) {
   NoiseModel m;
   m.points = static_cast<int>(history.size());
@@ -32,7 +34,7 @@ NoiseModel fitNoise(const std::vector<double>& history) {
   for (double x : history)
     if (!std::isfinite(x)) throw std::invalid_argument("fitNoise: a value is not finite");
   m.centre = med(history);
-  m.sigma = kMadToSigma * medianAbsoluteDeviation(history);
+  m.sigma = robustSigma(history);
   if (history.size() < 4) return m;
 
   // Two groups: the widest gap in the sorted values, each side at least two values, the gap

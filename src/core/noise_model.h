@@ -42,6 +42,8 @@ bool repeatsDisagree(const std::vector<double>& repeats, double floor);
 
 // The median absolute deviation from the median (not scaled).
 double medianAbsoluteDeviation(const std::vector<double>& v);
+// 1.4826 x the MAD: the robust standard deviation every noise rule here uses.
+double robustSigma(const std::vector<double>& v);
 
 // What a results database knows of a cell figure's noise (src/history/noise_gate.h fills it from
 // the sessions before a new one; the regression gate reads it): with it, a change beyond the
