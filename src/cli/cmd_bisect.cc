@@ -20,10 +20,7 @@ int cmdBisect(int argc, char** argv) {
   o.bad = a.text("bad", "");
   o.config = a.text("config", "");
   const std::string cell = a.text("cell", "");
-  const std::size_t slash = cell.find('/');
-  if (slash == std::string::npos || slash == 0 || slash + 1 == cell.size()) throw Error("--cell takes DATASET/PIPELINE, not '" + clip(cell) + "'");
-  o.dataset = cell.substr(0, slash);
-  o.pipeline = cell.substr(slash + 1);
+  if (!splitCellName(cell, o.dataset, o.pipeline)) throw Error("--cell takes DATASET/PIPELINE, not '" + clip(cell) + "'");
   o.metric = a.text("metric", o.metric);
   o.repeats = static_cast<int>(a.integer("repeats", o.repeats, 1, 100));
   o.build = a.text("build", o.build);

@@ -9,6 +9,7 @@
 #include "src/history/history_model.h"
 #include "src/history/history_views.h"
 #include "src/io/atomic_file.h"
+#include "src/util/text.h"
 
 namespace bench {
 
@@ -18,12 +19,7 @@ int cmdHistory(int argc, char** argv) {
   if (!a.positional().empty()) throw Error("bench history takes no positional arguments (bench history --help)");
   HistoryOptions o;
   const std::string cell = a.text("cell", "");
-  if (!cell.empty()) {
-    const std::size_t slash = cell.find('/');
-    if (slash == std::string::npos || slash == 0 || slash + 1 == cell.size()) throw Error("--cell takes DATASET/PIPELINE, not '" + clip(cell) + "'");
-    o.dataset = cell.substr(0, slash);
-    o.pipeline = cell.substr(slash + 1);
-  }
+  if (!cell.empty() && !splitCellName(cell, o.dataset, o.pipeline)) throw Error("--cell takes DATASET/PIPELINE, not '" + clip(cell) + "'");
   o.metric = a.text("metric", o.metric);
   o.window = static_cast<int>(a.integer("window", o.window, 3, 1000));
   const std::string path = a.text("db", defaultDatabasePath("results"));

@@ -37,10 +37,9 @@ const std::vector<NamedQuery>& namedQueries() {
 
 namespace {
 std::pair<std::string, std::string> splitCell(const std::string& cell, const std::string& query) {
-  const std::size_t slash = cell.find('/');
-  if (cell.empty() || slash == std::string::npos || slash == 0 || slash + 1 == cell.size())
-    throw Error("bench db query " + query + ": needs --cell DATASET/PIPELINE");
-  return {cell.substr(0, slash), cell.substr(slash + 1)};
+  std::string d, p;
+  if (!splitCellName(cell, d, p)) throw Error("bench db query " + query + ": needs --cell DATASET/PIPELINE");
+  return {d, p};
 }
 }  // namespace
 

@@ -234,4 +234,12 @@ std::string utcTimestamp(std::time_t t) {
   return b;
 }
 
+bool splitCellName(const std::string& cell, std::string& dataset, std::string& pipeline) {
+  const std::size_t slash = cell.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == cell.size()) return false;
+  dataset = cell.substr(0, slash);
+  pipeline = cell.substr(slash + 1);
+  return true;
+}
+
 }  // namespace bench

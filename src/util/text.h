@@ -55,5 +55,7 @@ std::string utcTimestamp(std::time_t t);
 
 // A name that is also a folder name: 1-200 letters, digits and _ . + -, not "." or "..".
 bool isSafeName(const std::string& s);
+// A cell's name "DATASET/PIPELINE" split at its first slash; false when a side is empty.
+bool splitCellName(const std::string& cell, std::string& dataset, std::string& pipeline);
 
 }  // namespace bench
