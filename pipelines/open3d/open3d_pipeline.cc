@@ -141,17 +141,25 @@ void runPipeline(const Open3dOptions& o, const Dataset& data, const RunContext& 
   out.addStage("odometry", rep.value("odometry_s", 0.0));
   if (o.fuse) out.addStage("fusion", rep.value("fusion_s", 0.0));
   (void)t0;
-  out.trajectory = readTum(trajectory);
-  if (out.trajectory.size() != data.frames.size())
-    throw Error("bench-open3d wrote " + std::to_string(out.trajectory.size()) + " poses for " + std::to_string(data.frames.size()) + " frames");
-  // Open3D keeps a frame whose odometry failed at the pose before it: counted, and said per frame.
+  const Trajectory all = readTum(trajectory);
+  if (all.size() != data.frames.size())
+    throw Error("bench-open3d wrote " + std::to_string(all.size()) + " poses for " + std::to_string(data.frames.size()) + " frames");
+  // Open3D keeps a frame whose odometry failed at the pose before it (its identity fallback), so
+  // the frames after it go on from there; that pose is a guess, not an estimate: the frame is left
+  // out of the trajectory (it counts as not registered) and named.
+  std::vector<bool> guessed(all.size(), false);
   int failed = 0;
   for (const auto& i : rep.value("failed", nlohmann::json::array())) {
-    ++failed;
-    if (failed <= 20)
-      out.notes.push_back("frame " + std::to_string(data.frames.at(i.get<std::size_t>()).id) +
-                          ": Open3D's odometry failed, kept at the previous pose");
+    const std::size_t k = i.get<std::size_t>();
+    if (k >= all.size()) throw Error("bench-open3d reported frame " + std::to_string(k) + " of " + std::to_string(all.size()));
+    guessed[k] = true;
+    if (++failed <= 20) out.notes.push_back("frame " + std::to_string(data.frames[k].id) + ": Open3D's odometry failed (not registered)");
   }
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (!guessed[k]) {
+      out.trajectory.stamps.push_back(all.stamps[k]);
+      out.trajectory.poses.push_back(all.poses[k]);
+    }
   out.extra["odometry_failed_frames"] = failed;
   out.extra["odometry"] = o.odometry;
   if (o.fuse) {
