@@ -120,3 +120,22 @@ TEST(Compare, TinyAbsoluteChangesNeverCount) {
 
 }  // namespace
 }  // namespace bench
+
+namespace bench {
+namespace {
+// A cell is left ungated only when every repeat is a reused recorded run (#43): one reused
+// repeat beside new ones is judged as any cell.
+TEST(Compare, OnlyAWhollyReusedCellIsNotGated) {
+  nlohmann::json worse = row("ring", "colmap", 0.020, 10);
+  worse["runs"] = 3;
+  worse["reused"] = nlohmann::json::array({{{"repeat", 0}, {"from", "runs/ring/colmap/rep-0 of night-0"}}});
+  const nlohmann::json base = summary({row("ring", "colmap", 0.010, 10)});
+  EXPECT_EQ(compareSummaries(base, summary({worse}), CompareOptions()).regressions, 1) << "one reused repeat of three";
+  worse["reused"].push_back({{"repeat", 1}, {"from", "x"}});
+  worse["reused"].push_back({{"repeat", 2}, {"from", "y"}});
+  const CompareResult all = compareSummaries(base, summary({worse}), CompareOptions());
+  EXPECT_EQ(all.regressions, 0);
+  EXPECT_NE(compareMarkdown(all, CompareOptions()).find("reused: every repeat is a recorded run"), std::string::npos);
+}
+}  // namespace
+}  // namespace bench
