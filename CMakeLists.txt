@@ -149,10 +149,17 @@ add_library(bench_model STATIC src/model/tin2poly.cc)
 target_link_libraries(bench_model PUBLIC bench_io bench_util)
 
 # --- datasets: loaders of the public layouts and the synthetic generator ----------------------
-add_library(bench_datasets STATIC
-  datasets/dataset.cc
+# Its light base: what a config says of a dataset (its spec, the perturbation axes, the synthetic
+# scenes' options), for the commands that read results and must not load OpenCV's imgcodecs
+# (140 shared libraries through GDAL).
+add_library(bench_dataset_spec STATIC
   datasets/dataset_spec.cc
   datasets/perturbation.cc
+  datasets/synthetic/synthetic_options.cc
+)
+target_link_libraries(bench_dataset_spec PUBLIC bench_util nlohmann_json::nlohmann_json)
+add_library(bench_datasets STATIC
+  datasets/dataset.cc
   datasets/perturb_images.cc
   datasets/loaders/tum.cc
   datasets/loaders/strecha.cc
@@ -172,9 +179,8 @@ add_library(bench_datasets STATIC
   datasets/synthetic/ring_scene.cc
   datasets/synthetic/renderer.cc
   datasets/synthetic/generator.cc
-  datasets/synthetic/synthetic_options.cc
 )
-target_link_libraries(bench_datasets PUBLIC bench_io bench_util bench_core ${OpenCV_LIBS})
+target_link_libraries(bench_datasets PUBLIC bench_dataset_spec bench_io bench_util bench_core ${OpenCV_LIBS})
 
 # --- tracker: ViSP model-based tracking (ViSP headers in visp_model_tracker.cc only) ----------
 add_library(bench_tracker STATIC
@@ -284,7 +290,7 @@ add_library(bench_report STATIC
   src/report/terminal_summary.cc
   src/report/statistics.cc
 )
-target_link_libraries(bench_report PUBLIC bench_datasets bench_html bench_io bench_results bench_util)
+target_link_libraries(bench_report PUBLIC bench_dataset_spec bench_html bench_io bench_results bench_util)
 
 # --- the CLI: thin ----------------------------------------------------------------------------
 # Two executables. bench-full has every command and links the pipelines' libraries (OpenCV,
@@ -326,8 +332,11 @@ add_executable(bench
   src/cli/cmd_db.cc
   src/cli/cmd_history.cc
   src/cli/cmd_bisect.cc
+  src/cli/cmd_summary.cc
+  src/cli/cmd_report.cc
+  src/cli/cmd_compare.cc
 )
-target_link_libraries(bench PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_io bench_model bench_c2m bench_core)
+target_link_libraries(bench PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_report bench_io bench_model bench_c2m bench_core)
 add_dependencies(bench bench-full)
 
 # --- bench-open3d: Open3D's RGB-D odometry and TSDF fusion in an executable of its own --------

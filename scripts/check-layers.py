@@ -3,16 +3,19 @@
 
 Reads the library targets of the top-level CMakeLists.txt (`add_library(bench_X STATIC files)` and
 `target_link_libraries(bench_X ...)`), and fails when
-  - a folder's sources are spread over two libraries, or a library holds two folders;
-  - a file includes a header of a folder whose library its own library does not link (directly
-    or through what it links), e.g. src/runner including src/report.
+  - a library holds two folders, or a folder's sources are spread over libraries that do not all
+    link one of them (a folder may have a light base, e.g. its options, and bodies above it that
+    link it: each file then belongs to the library that builds it, a header to the library of its
+    .cc, a header without a .cc to the folder's base);
+  - a file includes a header of a library its own library does not link (directly or through what
+    it links), e.g. src/runner including src/report, or a folder's base including its body.
 The CLI (src/cli) and tests may include anything. Exit 0 when clean, 1 with one line per finding.
 """
 import os
 import re
 import sys
 
-ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+ROOT = os.environ.get("BENCH_SOURCE_ROOT") or os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 TOP_FOLDERS = ("src", "datasets", "pipelines")  # src/<name> is a folder; datasets/ and pipelines/ are one each
 FREE = ("src/cli",)  # may include every library
 
@@ -42,16 +45,6 @@ def read_cmake(path):
 def main():
     libs, links = read_cmake(os.path.join(ROOT, "CMakeLists.txt"))
     problems = []
-    lib_of_folder = {}
-    for lib, files in sorted(libs.items()):
-        folders = {folder_of(f) for f in files}
-        folders.discard(None)
-        if len(folders) > 1:
-            problems.append("%s holds sources of %s: one folder per library" % (lib, ", ".join(sorted(folders))))
-        for f in folders:
-            if f in lib_of_folder and lib_of_folder[f] != lib:
-                problems.append("%s is built into %s and %s: one library per folder" % (f, lib_of_folder[f], lib))
-            lib_of_folder[f] = lib
 
     def closure(lib, seen=None):
         seen = set() if seen is None else seen
@@ -62,6 +55,33 @@ def main():
         return seen
 
     reach = {lib: closure(lib) | {lib} for lib in libs}
+    lib_of_file, libs_of_folder = {}, {}
+    for lib, files in sorted(libs.items()):
+        folders = {folder_of(f) for f in files}
+        folders.discard(None)
+        if len(folders) > 1:
+            problems.append("%s holds sources of %s: one folder per library" % (lib, ", ".join(sorted(folders))))
+        for f in files:
+            lib_of_file[f] = lib
+        for f in folders:
+            libs_of_folder.setdefault(f, set()).add(lib)
+    base_of_folder = {}
+    for folder, owners in sorted(libs_of_folder.items()):
+        bases = [b for b in owners if all(b in reach[o] for o in owners)]
+        if not bases:
+            problems.append("%s is built into %s, and none of them is linked by the others: one library per folder, "
+                            "or a base the others link" % (folder, ", ".join(sorted(owners))))
+            continue
+        base_of_folder[folder] = bases[0]
+
+    def lib_of(rel):
+        if rel in lib_of_file:
+            return lib_of_file[rel]
+        stem = os.path.splitext(rel)[0] + ".cc"
+        if stem in lib_of_file:
+            return lib_of_file[stem]
+        return base_of_folder.get(folder_of(rel))
+
     include = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
     for top in TOP_FOLDERS:
         for dirpath, _, names in os.walk(os.path.join(ROOT, top)):
@@ -72,26 +92,29 @@ def main():
                 here = folder_of(rel)
                 if here is None or here in FREE:
                     continue
-                if here not in lib_of_folder:
-                    if name.endswith(".cc"):
+                own = lib_of(rel)
+                if own is None:
+                    if name.endswith(".cc") and here not in libs_of_folder:
                         problems.append("%s: its folder %s is in no library" % (rel, here))
                     continue
-                own = lib_of_folder[here]
                 for lineno, line in enumerate(open(os.path.join(ROOT, rel)), 1):
                     m = include.match(line)
                     if not m:
                         continue
                     there = folder_of(m.group(1))
-                    if there is None or there == here or there not in lib_of_folder:
+                    if there is None or there not in libs_of_folder:
                         continue
-                    if lib_of_folder[there] not in reach[own]:
+                    target = lib_of(m.group(1))
+                    if target is not None and target not in reach[own]:
                         problems.append("%s:%d: includes %s, but %s (%s) does not link %s (%s)" %
-                                        (rel, lineno, m.group(1), own, here, lib_of_folder[there], there))
+                                        (rel, lineno, m.group(1), own, here, target, there))
     for p in problems:
         print("check-layers: " + p)
     if problems:
         return 1
-    print("check-layers: %d libraries, one folder each; every include follows the links" % len(lib_of_folder))
+    split = sum(1 for owners in libs_of_folder.values() if len(owners) > 1)
+    print("check-layers: %d libraries over %d folders (%d with a light base); every include follows the links" %
+          (len(libs), len(libs_of_folder), split))
     return 0
 
 

@@ -63,8 +63,10 @@ add_test(NAME reference_figures COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tes
 # The revision a build records is its tree's at build time (cmake/git_revision.cmake).
 add_test(NAME build_revision COMMAND ${CMAKE_SOURCE_DIR}/tests/test_revision.sh $<TARGET_FILE:bench>)
 
-# Folders are libraries and every include follows the links (scripts/check-layers.py).
-add_test(NAME layers COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layers.py)
+# Folders are libraries and every include follows the links (scripts/check-layers.py), the
+# architecture picture is the one CMakeLists.txt draws and bench is light (scripts/architecture.py);
+# both checks refuse a planted violation on a scratch copy.
+add_test(NAME layers COMMAND ${CMAKE_SOURCE_DIR}/tests/test_layers.sh)
 bench_test(test_patch_refine bench_core bench_features bench_pipelines bench_util)
 
 # The Python package slam_bench (python/): its evaluator equals bench eval, its loaders read a

@@ -1,7 +1,8 @@
 // bench: the command users call. The commands that need only the harness's own light libraries
-// (evaluating trajectories, cloud-to-mesh distances, model conversion) run here, so they start
+// (evaluating trajectories, cloud-to-mesh distances, model conversion, the results database and
+// history, and what reads a results folder: summary, report, compare) run here, so they start
 // in milliseconds and hold no memory for libraries they do not use; every other command (run,
-// synth, report, data, ...) is handed, with its arguments unchanged, to bench-full in the same
+// synth, data, features, ...) is handed, with its arguments unchanged, to bench-full in the same
 // folder (exec: same process, same signals and exit code), which links the pipelines' libraries.
 #include <cerrno>
 #include <cstdio>
@@ -40,12 +41,14 @@ void restartOnHugePages(char** argv, const char* tunables) {
 int main(int argc, char** argv) {
   if (argc >= 2) {
     const std::string cmd = argv[1];
-    const std::pair<const char*, bench::CommandFunction> lean[] = {{"eval", bench::cmdEval},       {"c2m", bench::cmdC2M},
-                                                                   {"model", bench::cmdModel},     {"db", bench::cmdDb},
-                                                                   {"history", bench::cmdHistory}, {"bisect", bench::cmdBisect}};
+    const std::pair<const char*, bench::CommandFunction> lean[] = {
+        {"eval", bench::cmdEval},       {"c2m", bench::cmdC2M},         {"model", bench::cmdModel},
+        {"db", bench::cmdDb},           {"history", bench::cmdHistory}, {"bisect", bench::cmdBisect},
+        {"summary", bench::cmdSummary}, {"report", bench::cmdReport},   {"compare", bench::cmdCompare}};
     for (const auto& [name, fn] : lean)
       if (cmd == name && !(cmd == "eval" && bench::evalOfARun(argc, argv))) {
-        if (cmd == "db" || cmd == "history" || cmd == "bisect") return bench::runCommand(name, fn, argc, argv);
+        // Only the commands that hold large arrays (trajectories, clouds) restart on huge pages.
+        if (cmd != "eval" && cmd != "c2m" && cmd != "model") return bench::runCommand(name, fn, argc, argv);
         restartOnHugePages(argv, cmd == "c2m" ? "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864" : "glibc.malloc.hugetlb=1");
         return bench::runCommand(name, fn, argc, argv);
       }

@@ -1,0 +1,145 @@
+#!/usr/bin/env python3
+"""Draws the library layers of docs/architecture.md from the CMake targets, so the picture cannot drift.
+
+Reads every `add_library(bench_X STATIC ...)` and its `target_link_libraries` in the top-level
+CMakeLists.txt (as scripts/check-layers.py does) and prints one line per library, from the bottom:
+its folder(s), the bench libraries it links directly (those reached through another of them left
+out), the outside libraries it links (private ones marked), and "light" when nothing it reaches
+links OpenCV, Ceres, PCL, ViSP or Open3D; then the two executables, `bench` (which must be light,
+docs/architecture.md "Two executables") and `bench-full`. With --check FILE, compares the block
+between `<!-- libraries: scripts/architecture.py -->` and `<!-- end libraries -->` in FILE with the
+drawing and exits 1 naming the first line that differs (the ctest test `layers`); with
+--write FILE, replaces that block.
+"""
+import os
+import re
+import sys
+
+ROOT = os.environ.get("BENCH_SOURCE_ROOT") or os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+BEGIN, END = "<!-- libraries: scripts/architecture.py -->", "<!-- end libraries -->"
+OUTSIDE = {  # how a CMake target or variable is called in the picture
+    "${OpenCV_LIBS}": "OpenCV", "Ceres::ceres": "Ceres", "Eigen3::Eigen": "Eigen", "${PCL_LIBRARIES}": "PCL",
+    "${VISP_LIBRARIES}": "ViSP", "${GeographicLib_LIBRARIES}": "GeographicLib", "CURL::libcurl": "libcurl",
+    "LibArchive::LibArchive": "libarchive", "OpenSSL::Crypto": "OpenSSL", "SQLite::SQLite3": "SQLite",
+    "yaml-cpp": "yaml-cpp", "nlohmann_json::nlohmann_json": "nlohmann-json", "Threads::Threads": None,
+}
+
+
+EXECUTABLES = ["bench", "bench-full"]
+
+
+def folder_of(path):
+    parts = path.split("/")
+    if parts[0] == "src" and len(parts) > 2:
+        return "src/" + parts[1]
+    return parts[0] + "/" if parts[0] in ("datasets", "pipelines") else None
+
+
+def read_targets(path):
+    text = re.sub(r"#[^\n]*", "", open(path).read())
+    for name in re.findall(r"include\(\$\{CMAKE_SOURCE_DIR\}/(cmake/[\w.]+)\)", text):
+        sub = re.sub(r"#[^\n]*", "", open(os.path.join(ROOT, name)).read())
+        for var, body in re.findall(r"set\((\w+)\s+([^)]*)\)", sub):
+            text = text.replace("${%s}" % var, body)
+    libs, links, outside = [], {}, {}
+    files = {}
+    for m in re.finditer(r"add_library\(\s*(bench_\w+)\s+STATIC\s+([^)]*)\)", text):
+        libs.append(m.group(1))
+        files[m.group(1)] = m.group(2).split()
+    for m in re.finditer(r"add_executable\(\s*(bench|bench-full)\s+([^)]*)\)", text):
+        files[m.group(1)] = m.group(2).split()
+    for m in re.finditer(r"target_link_libraries\(\s*(bench_\w+|bench|bench-full)\s+([^)]*)\)", text):
+        lib, private = m.group(1), False
+        for t in m.group(2).split():
+            if t in ("PUBLIC", "INTERFACE"):
+                private = False
+            elif t == "PRIVATE":
+                private = True
+            elif t.startswith("bench_"):
+                links.setdefault(lib, set()).add(t)
+            elif t in OUTSIDE:
+                if OUTSIDE[t]:
+                    outside.setdefault(lib, {})[OUTSIDE[t]] = private
+            else:
+                raise SystemExit("architecture.py: %s links %s, which has no name in OUTSIDE" % (lib, t))
+    return libs, links, outside, files
+
+
+def drawing():
+    libs, links, outside, files = read_targets(os.path.join(ROOT, "CMakeLists.txt"))
+
+    def reach(lib, seen=None):
+        seen = set() if seen is None else seen
+        for d in links.get(lib, ()):
+            if d not in seen:
+                seen.add(d)
+                reach(d, seen)
+        return seen
+
+    closure = {lib: reach(lib) for lib in libs + EXECUTABLES}
+    heavy_outside = {"OpenCV", "Ceres", "PCL", "ViSP", "Open3D"}
+
+    def light(lib):
+        return not any(heavy_outside & set(outside.get(x, {})) for x in closure[lib] | {lib})
+
+    # From the bottom: a library after everything it links (ties in CMakeLists.txt's order).
+    order, placed = [], set()
+    while len(order) < len(libs):
+        for lib in libs:
+            if lib not in placed and closure[lib] <= placed:
+                order.append(lib)
+                placed.add(lib)
+                break
+        else:
+            raise SystemExit("architecture.py: the links form a loop")
+    width = max(len(lib) for lib in libs + [e + " (exe)" for e in EXECUTABLES]) + 1
+    fwidth = max(len(", ".join(sorted({folder_of(f) for f in files[lib]} - {None}))) for lib in libs) + 1
+    lines = []
+    for lib in order + EXECUTABLES:
+        direct = links.get(lib, set())
+        shown = sorted(d for d in direct if not any(d in closure[o] for o in direct if o != d))
+        folders = ", ".join(sorted({folder_of(f) for f in files[lib]} - {None}))
+        out = ", ".join(n + (" (private)" if p else "") for n, p in sorted(outside.get(lib, {}).items()))
+        name = lib if lib in libs else lib + " (exe)"
+        line = " %s %s %s" % (name.ljust(width), folders.ljust(fwidth), " ".join(shown))
+        if out:
+            line += "  [" + out + "]"
+        if light(lib):
+            line += "  light"
+        lines.append(line.rstrip())
+    return ["```"] + lines + ["```"]
+
+
+def block_of(path):
+    text = open(path).read().split("\n")
+    try:
+        b, e = text.index(BEGIN), text.index(END)
+    except ValueError:
+        raise SystemExit("architecture.py: %s has no %s ... %s block" % (path, BEGIN, END))
+    return text, b, e
+
+
+def main(argv):
+    draw = drawing()
+    if not [l for l in draw if l.startswith(" bench (exe)") and l.endswith("light")]:
+        print("architecture.py: the bench executable links a heavy library (OpenCV, Ceres, PCL, ViSP, Open3D)")
+        return 1
+    if len(argv) == 3 and argv[1] in ("--check", "--write"):
+        text, b, e = block_of(argv[2])
+        if argv[1] == "--write":
+            open(argv[2], "w").write("\n".join(text[:b + 1] + draw + text[e:]))
+            return 0
+        have = text[b + 1:e]
+        for i, (x, y) in enumerate(zip(have + [""] * len(draw), draw + [""] * len(have))):
+            if x != y:
+                print("architecture.py: %s:%d says\n  %s\nbut CMakeLists.txt draws\n  %s\n(scripts/architecture.py --write %s)" %
+                      (argv[2], b + 2 + i, x, y, argv[2]))
+                return 1
+        print("architecture.py: %s draws the %d libraries CMakeLists.txt builds" % (argv[2], len(draw) - 2))
+        return 0
+    print("\n".join(draw))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
