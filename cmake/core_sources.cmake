@@ -8,6 +8,7 @@ set(BENCH_CORE_SOURCES
   src/core/stats.cc
   src/core/metrics.cc
   src/core/evaluate.cc
+  src/core/evaluate_steps.cc
   src/core/orientation.cc
   src/core/robust_alignment.cc
   src/core/time_offset.cc
