@@ -15,7 +15,9 @@ import os
 import re
 import sys
 
-ROOT = os.environ.get("BENCH_SOURCE_ROOT") or os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from cmake_targets import closure as reach_of, read_targets, source_root
+
+ROOT = source_root(__file__)
 BEGIN, END = "<!-- libraries: scripts/architecture.py -->", "<!-- end libraries -->"
 OUTSIDE = {  # how a CMake target or variable is called in the picture
     "${OpenCV_LIBS}": "OpenCV", "Ceres::ceres": "Ceres", "Eigen3::Eigen": "Eigen", "${PCL_LIBRARIES}": "PCL",
@@ -35,48 +37,17 @@ def folder_of(path):
     return parts[0] + "/" if parts[0] in ("datasets", "pipelines") else None
 
 
-def read_targets(path):
-    text = re.sub(r"#[^\n]*", "", open(path).read())
-    for name in re.findall(r"include\(\$\{CMAKE_SOURCE_DIR\}/(cmake/[\w.]+)\)", text):
-        sub = re.sub(r"#[^\n]*", "", open(os.path.join(ROOT, name)).read())
-        for var, body in re.findall(r"set\((\w+)\s+([^)]*)\)", sub):
-            text = text.replace("${%s}" % var, body)
-    libs, links, outside = [], {}, {}
-    files = {}
-    for m in re.finditer(r"add_library\(\s*(bench_\w+)\s+STATIC\s+([^)]*)\)", text):
-        libs.append(m.group(1))
-        files[m.group(1)] = m.group(2).split()
-    for m in re.finditer(r"add_executable\(\s*(bench|bench-full)\s+([^)]*)\)", text):
-        files[m.group(1)] = m.group(2).split()
-    for m in re.finditer(r"target_link_libraries\(\s*(bench_\w+|bench|bench-full)\s+([^)]*)\)", text):
-        lib, private = m.group(1), False
-        for t in m.group(2).split():
-            if t in ("PUBLIC", "INTERFACE"):
-                private = False
-            elif t == "PRIVATE":
-                private = True
-            elif t.startswith("bench_"):
-                links.setdefault(lib, set()).add(t)
-            elif t in OUTSIDE:
-                if OUTSIDE[t]:
-                    outside.setdefault(lib, {})[OUTSIDE[t]] = private
-            else:
-                raise SystemExit("architecture.py: %s links %s, which has no name in OUTSIDE" % (lib, t))
-    return libs, links, outside, files
-
-
 def drawing():
-    libs, links, outside, files = read_targets(os.path.join(ROOT, "CMakeLists.txt"))
-
-    def reach(lib, seen=None):
-        seen = set() if seen is None else seen
-        for d in links.get(lib, ()):
-            if d not in seen:
-                seen.add(d)
-                reach(d, seen)
-        return seen
-
-    closure = {lib: reach(lib) for lib in libs + EXECUTABLES}
+    files, links, cmake_outside = read_targets(ROOT)
+    libs = [name for name in files if name.startswith("bench_")]
+    outside = {}
+    for lib, deps in cmake_outside.items():
+        for t, private in deps.items():
+            if t not in OUTSIDE:
+                raise SystemExit("architecture.py: %s links %s, which has no name in OUTSIDE" % (lib, t))
+            if OUTSIDE[t]:
+                outside.setdefault(lib, {})[OUTSIDE[t]] = private
+    closure = {lib: reach_of(links, lib) for lib in libs + EXECUTABLES}
     heavy_outside = {"OpenCV", "Ceres", "PCL", "ViSP", "Open3D"}
 
     def light(lib):

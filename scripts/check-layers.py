@@ -15,7 +15,9 @@ import os
 import re
 import sys
 
-ROOT = os.environ.get("BENCH_SOURCE_ROOT") or os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from cmake_targets import closure, read_targets, source_root
+
+ROOT = source_root(__file__)
 TOP_FOLDERS = ("src", "datasets", "pipelines")  # src/<name> is a folder; datasets/ and pipelines/ are one each
 FREE = ("src/cli",)  # may include every library
 
@@ -27,34 +29,11 @@ def folder_of(path):
     return parts[0] if parts[0] in TOP_FOLDERS else None
 
 
-def read_cmake(path):
-    text = re.sub(r"#[^\n]*", "", open(path).read())
-    # Lists set in included files (cmake/core_sources.cmake): substituted where they are used.
-    for name in re.findall(r"include\(\$\{CMAKE_SOURCE_DIR\}/(cmake/[\w.]+)\)", text):
-        sub = re.sub(r"#[^\n]*", "", open(os.path.join(ROOT, name)).read())
-        for var, body in re.findall(r"set\((\w+)\s+([^)]*)\)", sub):
-            text = text.replace("${%s}" % var, body)
-    libs, links = {}, {}
-    for m in re.finditer(r"add_library\(\s*(bench_\w+)\s+STATIC\s+([^)]*)\)", text):
-        libs[m.group(1)] = m.group(2).split()
-    for m in re.finditer(r"target_link_libraries\(\s*(bench_\w+)\s+([^)]*)\)", text):
-        links.setdefault(m.group(1), set()).update(t for t in m.group(2).split() if t.startswith("bench_"))
-    return libs, links
-
-
 def main():
-    libs, links = read_cmake(os.path.join(ROOT, "CMakeLists.txt"))
+    targets, links, _ = read_targets(ROOT)
+    libs = {name: files for name, files in targets.items() if name.startswith("bench_")}
     problems = []
-
-    def closure(lib, seen=None):
-        seen = set() if seen is None else seen
-        for dep in links.get(lib, ()):
-            if dep not in seen:
-                seen.add(dep)
-                closure(dep, seen)
-        return seen
-
-    reach = {lib: closure(lib) | {lib} for lib in libs}
+    reach = {lib: closure(links, lib) | {lib} for lib in libs}
     lib_of_file, libs_of_folder = {}, {}
     for lib, files in sorted(libs.items()):
         folders = {folder_of(f) for f in files}

@@ -4,7 +4,12 @@ what it touches rebuilt (bench, bench-full and the test executables it names), t
 the source restored. A mutation is killed when one of its tests fails, survived when all pass;
 a mutation whose text is not in its file exactly once, or whose build fails, is an error of the
 list (it would pass for killed otherwise). Prints one line each and a summary; exit 1 on a
-survivor or an error. Restores every file even when interrupted."""
+survivor or an error. Restores every file even when interrupted.
+
+--check: only the list, without building (the ctest test `mutation_list`, so a file moved or a
+line rewritten breaks the list in the suite, not in the nightly): every file exists and holds
+its `from` text exactly once, `to` differs from it, every test executable is a target of
+tests/CMakeLists.txt, and every name is given once."""
 import os
 import re
 import signal
@@ -38,6 +43,30 @@ def parse(path):
     return blocks
 
 
+def list_problems(blocks):
+    problems, seen = [], set()
+    targets = set(re.findall(r"bench_test\((\w+)", open(os.path.join(ROOT, "tests", "CMakeLists.txt")).read()))
+    for b in blocks:
+        where = "tests/mutations.txt:%d: [%s]" % (b["line"], b["name"])
+        if b["name"] in seen:
+            problems.append("%s is given twice" % where)
+        seen.add(b["name"])
+        path = os.path.join(ROOT, b["file"])
+        if not os.path.isfile(path):
+            problems.append("%s: %s does not exist" % (where, b["file"]))
+        else:
+            n = open(path).read().count(b["from"])
+            if n != 1:
+                problems.append("%s: its text occurs %d times in %s (must be once)" % (where, n, b["file"]))
+        if b["from"] == b["to"]:
+            problems.append("%s: to: is the same as from:" % where)
+        for t in b["tests"].split():
+            exe = t.split(":")[0]
+            if not t.startswith("ctest:") and exe not in targets:
+                problems.append("%s: %s is not a test executable of tests/CMakeLists.txt" % (where, exe))
+    return problems
+
+
 def run(cmd, log, timeout):
     with open(log, "w") as f:
         try:
@@ -48,7 +77,14 @@ def run(cmd, log, timeout):
 
 def main():
     names = sys.argv[1:]
-    blocks = parse(os.path.join(ROOT, "tests", "mutations.txt"))
+    blocks = parse(os.environ.get("BENCH_MUTATIONS") or os.path.join(ROOT, "tests", "mutations.txt"))
+    if names == ["--check"]:
+        problems = list_problems(blocks)
+        for p in problems:
+            print("mutate: " + p)
+        if not problems:
+            print("mutate: the list's %d mutations name existing text and tests" % len(blocks))
+        return 1 if problems else 0
     if names:
         blocks = [b for b in blocks if b["name"] in names]
     logs = os.path.join(BUILD, "mutate")
@@ -67,6 +103,10 @@ def main():
     t_all = time.time()
     for b in blocks:
         path = os.path.join(ROOT, b["file"])
+        if not os.path.isfile(path):
+            errors.append(b["name"])
+            print("ERROR     %-30s %s does not exist" % (b["name"], b["file"]), flush=True)
+            continue
         text = open(path).read()
         if text.count(b["from"]) != 1:
             errors.append(b["name"])

@@ -61,6 +61,9 @@ add_test(NAME shipped_configs COMMAND ${CMAKE_SOURCE_DIR}/tests/test_configs.sh 
 # trajectory pairs: the reference check that runs on every clone (#45).
 add_test(NAME reference_figures COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/reference/check_eval.py $<TARGET_FILE:bench>)
 
+# tests/mutations.txt names files, lines and tests that exist (scripts/mutate.py --check).
+add_test(NAME mutation_list COMMAND ${CMAKE_SOURCE_DIR}/tests/test_mutation_list.sh)
+
 # The revision a build records is its tree's at build time (cmake/git_revision.cmake).
 add_test(NAME build_revision COMMAND ${CMAKE_SOURCE_DIR}/tests/test_revision.sh $<TARGET_FILE:bench>)
 

@@ -8,23 +8,10 @@
 
 #include "src/core/evaluate.h"
 #include "src/core/geometry.h"
+#include "tests/random_walk.h"
 
 namespace bench {
 namespace {
-
-Trajectory randomWalk(std::size_t n, unsigned seed, double dt = 0.1) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> N(0, 1);
-  Trajectory t;
-  Vec3 p = Vec3::Zero();
-  Mat3 R = Mat3::Identity();
-  for (std::size_t i = 0; i < n; ++i) {
-    p += Vec3(N(rng), N(rng), 0.3 * N(rng)) * 0.1;
-    R = R * Eigen::AngleAxisd(0.05 * N(rng), Vec3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix();
-    t.push(static_cast<double>(i) * dt, makePose(R, p));
-  }
-  return t;
-}
 
 TEST(Geometry, UmeyamaRecoversSimilarity) {
   const Trajectory gt = randomWalk(50, 1);

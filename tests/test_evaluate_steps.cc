@@ -7,24 +7,12 @@
 
 #include "src/core/evaluate_steps.h"
 #include "src/core/geometry.h"
+#include "tests/random_walk.h"
 
 namespace bench {
 namespace {
 using namespace eval_steps;
 
-Trajectory walk(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> N(0, 1);
-  Trajectory t;
-  Vec3 p = Vec3::Zero();
-  Mat3 R = Mat3::Identity();
-  for (std::size_t i = 0; i < n; ++i) {
-    p += Vec3(N(rng), N(rng), 0.3 * N(rng)) * 0.1;
-    R = R * Eigen::AngleAxisd(0.05 * N(rng), Vec3(N(rng), N(rng), N(rng)).normalized()).toRotationMatrix();
-    t.push(0.1 * static_cast<double>(i), makePose(R, p));
-  }
-  return t;
-}
 Sim3 someSimilarity() {
   Sim3 S;
   S.R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
@@ -44,7 +32,7 @@ Trajectory inverseOf(const Trajectory& gt, const Sim3& S) {
 }
 
 TEST(EvaluateSteps, ClockAddsAGivenOffsetToTheEstimatesStamps) {
-  const Trajectory gt = walk(20, 1);
+  const Trajectory gt = randomWalk(20, 1);
   EvalOptions o;
   o.time_offset = EvalOptions::TimeOffset::Given;
   o.time_offset_s = 0.25;
@@ -58,7 +46,7 @@ TEST(EvaluateSteps, ClockAddsAGivenOffsetToTheEstimatesStamps) {
 }
 
 TEST(EvaluateSteps, ClockFindsAnOffsetAndWarnsAtTheEdgeOfItsRange) {
-  const Trajectory gt = walk(200, 2);
+  const Trajectory gt = randomWalk(200, 2);
   Trajectory late = gt;
   for (double& t : late.stamps) t -= 0.3;  // the estimate's clock is 0.3 s behind
   EvalOptions o;
@@ -75,7 +63,7 @@ TEST(EvaluateSteps, ClockFindsAnOffsetAndWarnsAtTheEdgeOfItsRange) {
 }
 
 TEST(EvaluateSteps, AssociationCountsAFrameFoundTwiceOnceAndRefusesMoreThanExpected) {
-  const Trajectory gt = walk(10, 3);
+  const Trajectory gt = randomWalk(10, 3);
   Trajectory est;  // frames 0-5, with two poses each of frames 4 and 5
   for (std::size_t i = 0; i < 6; ++i) {
     est.push(gt.stamps[i], gt.poses[i]);
@@ -107,7 +95,7 @@ TEST(EvaluateSteps, AssociationCountsAFrameFoundTwiceOnceAndRefusesMoreThanExpec
 }
 
 TEST(EvaluateSteps, AlignmentRecoversTheSimilarityFromTheFirstNToAlignPoses) {
-  const Trajectory gt = walk(40, 4);
+  const Trajectory gt = randomWalk(40, 4);
   const Sim3 S = someSimilarity();
   Trajectory est = inverseOf(gt, S);
   for (std::size_t i = 10; i < est.size(); ++i) est.poses[i](0, 3) += 5.0;  // wrong after pose 10
@@ -148,7 +136,7 @@ TEST(EvaluateSteps, AlignmentFitsTheTurnAboutACollinearGroundTruthOnItsOrientati
 }
 
 TEST(EvaluateSteps, RotationOffsetsFindAConstantCameraSideRotationAndRemoveItWhenAsked) {
-  const Trajectory gt = walk(50, 5);
+  const Trajectory gt = randomWalk(50, 5);
   const Mat3 X = Eigen::AngleAxisd(0.2, Vec3(0, 1, 1).normalized()).toRotationMatrix();
   Trajectory est = gt;
   for (Pose& p : est.poses) p.block<3, 3>(0, 0) = p.block<3, 3>(0, 0) * X.transpose();  // gt_i = est_i X
@@ -170,7 +158,7 @@ TEST(EvaluateSteps, RotationOffsetsFindAConstantCameraSideRotationAndRemoveItWhe
 
 TEST(EvaluateSteps, AbsoluteErrorsGiveTheLastPoseAndThePairwiseMean) {
   EvalResult r;
-  r.gt_matched = walk(5, 6);
+  r.gt_matched = randomWalk(5, 6);
   r.est_aligned = r.gt_matched;
   const double off[] = {0.1, 0.0, 0.3, 0.2, 0.4};
   for (std::size_t i = 0; i < 5; ++i) r.est_aligned.poses[i](1, 3) += off[i];
@@ -183,7 +171,7 @@ TEST(EvaluateSteps, AbsoluteErrorsGiveTheLastPoseAndThePairwiseMean) {
 
 TEST(EvaluateSteps, RelativeErrorsPairConsecutiveFramesByDefault) {
   EvalResult r;
-  r.gt_matched = walk(30, 7);
+  r.gt_matched = randomWalk(30, 7);
   r.est_aligned = r.gt_matched;
   r.est_aligned.poses[15](2, 3) += 0.05;  // one pose off: the two pairs it is in are off by 5 cm
   absoluteErrors({}, EvalOptions(), r);
@@ -195,7 +183,7 @@ TEST(EvaluateSteps, RelativeErrorsPairConsecutiveFramesByDefault) {
 }
 
 TEST(EvaluateSteps, CompletenessIsLeftOutWithItsReasonUnderIndexAssociation) {
-  const Trajectory gt = walk(20, 8);
+  const Trajectory gt = randomWalk(20, 8);
   EvalOptions o;
   o.association = AssociationMode::Index;
   EvalResult r;
@@ -214,7 +202,7 @@ TEST(EvaluateSteps, CompletenessIsLeftOutWithItsReasonUnderIndexAssociation) {
 
 TEST(EvaluateSteps, PlausibilityMarksABrokenAlignedResultAndRefusesNonFiniteFigures) {
   EvalResult r;
-  r.gt_matched = walk(30, 9);
+  r.gt_matched = randomWalk(30, 9);
   r.est_aligned = r.gt_matched;
   for (Pose& p : r.est_aligned.poses) p(0, 3) += 10.0;  // 10 m off on a walk of a few metres
   absoluteErrors({}, EvalOptions(), r);
