@@ -14,31 +14,20 @@ std::string valueText(const ReportCell& c, const MetricDef& m, const std::string
 }
 
 std::string mdText(const std::string& s) {
+  // A table cell on one line: the characters Markdown would read escaped, the ones HTML would
+  // read as markup as entities (xmlEscape), line breaks as spaces.
   std::string r;
   r.reserve(s.size());
   for (char c : s) {
-    switch (c) {
-      case '|':
-      case '\\':
-      case '`':
-        r += '\\';
-        r += c;
-        break;
-      case '<':
-        r += "&lt;";
-        break;
-      case '>':
-        r += "&gt;";
-        break;
-      case '&':
-        r += "&amp;";
-        break;
-      case '\n':
-      case '\r':
-        r += ' ';
-        break;
-      default:
-        r += c;
+    if (c == '|' || c == '\\' || c == '`') {
+      r += '\\';
+      r += c;
+    } else if (c == '\n' || c == '\r') {
+      r += ' ';
+    } else if (c == '<' || c == '>' || c == '&') {
+      r += xmlEscape(std::string(1, c));
+    } else {
+      r += c;
     }
   }
   return r;
