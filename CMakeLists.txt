@@ -177,6 +177,8 @@ add_library(bench_datasets STATIC
   datasets/synthetic/corridor_scene.cc
   datasets/synthetic/courtyard_scene.cc
   datasets/synthetic/ring_scene.cc
+  datasets/synthetic/room_scene.cc
+  datasets/synthetic/kinect_depth.cc
   datasets/synthetic/renderer.cc
   datasets/synthetic/generator.cc
 )

@@ -72,6 +72,31 @@ TEST(Tracks, TwoFeaturesOfOneImageDropOrFlagTheComponent) {
   EXPECT_EQ(chain.ambiguous, (std::vector<char>{0}));
 }
 
+// Guided matching's links are weak (VerifiedPair::weak_from): they join two tracks only when the
+// two have no image in common. The same matches as strong links make the loop of the test above.
+TEST(Tracks, AWeakLinkExtendsATrackButNeverJoinsTwoFeaturesOfOneImage) {
+  std::vector<VerifiedPair> pairs = {pair(0, 1, {{0, 0}, {2, 2}}), pair(1, 2, {{0, 0}}), pair(2, 0, {{0, 1}, {1, 2}})};
+  pairs[2].weak_from = 0;  // both links of (2, 0) are weak
+  const FeatureTracks t = buildTracks({3, 3, 3}, pairs, false);
+  EXPECT_EQ(t.ambiguous_components, 0);
+  ASSERT_EQ(t.tracks.size(), 2u);
+  // (2,0)-(0,1) would bring (0,1) into the track of (0,0): refused, the track stays as it was.
+  EXPECT_EQ(t.tracks[0], (std::vector<Feature>{{0, 0}, {1, 0}, {2, 0}}));
+  EXPECT_EQ(t.trackOf(0, 1), -1);
+  // (2,1)-(0,2) extends (0,2)-(1,2) to a third image.
+  EXPECT_EQ(t.tracks[1], (std::vector<Feature>{{0, 2}, {1, 2}, {2, 1}}));
+  // Strong, the same links make the component ambiguous (and it is dropped).
+  pairs[2].weak_from = static_cast<std::size_t>(-1);
+  EXPECT_EQ(buildTracks({3, 3, 3}, pairs, false).ambiguous_components, 1);
+  // A weak link between two weakly joined components: checked against what it has joined so far.
+  std::vector<VerifiedPair> chain = {pair(0, 1, {{0, 0}}), pair(1, 2, {{0, 0}}), pair(2, 0, {{0, 1}})};
+  for (VerifiedPair& p : chain) p.weak_from = 0;
+  const FeatureTracks c = buildTracks({3, 3, 3}, chain, false);
+  EXPECT_EQ(c.ambiguous_components, 0);
+  ASSERT_EQ(c.tracks.size(), 1u);
+  EXPECT_EQ(c.tracks[0], (std::vector<Feature>{{0, 0}, {1, 0}, {2, 0}}));
+}
+
 TEST(Tracks, PairsThatNameMissingImagesOrKeypointsAreErrors) {
   EXPECT_THROW(buildTracks({3, 3}, {pair(0, 2, {{0, 0}})}, false), std::invalid_argument);
   EXPECT_THROW(buildTracks({3, 3}, {pair(1, 1, {{0, 1}})}, false), std::invalid_argument);

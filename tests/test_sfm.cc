@@ -471,6 +471,28 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   EXPECT_LE(completed[1], 40) << "only the observations the adjusted cameras reproject within the threshold";
 }
 
+// Guided matching's matches are weak links (VerifiedPair::weak_from): on a dense sequential
+// window (every frame paired with its 6 neighbours, as 7-Scenes is) they extend tracks and never
+// make one ambiguous, so the ambiguous components are exactly those of the verified matches
+// alone, and there are more track features. As strong links they chained tracks into ambiguous
+// components that were dropped: on 7-Scenes (every 4th of 600 frames, 3 seeds) 56-98 of 150
+// frames registered instead of all 150 (docs/pipelines.md).
+TEST(SfmPipeline, GuidedMatchesExtendTracksWithoutMakingThemAmbiguous) {
+  SyntheticOptions so;
+  so.frames = 20;
+  so.width = 320;
+  so.height = 240;
+  const Dataset data = generatedCorridor("sfm-guided-weak", so);
+  const std::string d = data.root;
+  nlohmann::json params = {{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}};
+  const PipelineOutput plain = runSfm(data, params, d);
+  params["guided_matching"] = true;
+  const PipelineOutput guided = runSfm(data, params, d);
+  EXPECT_EQ(guided.extra.at("ambiguous_tracks"), plain.extra.at("ambiguous_tracks"));
+  EXPECT_GT(guided.extra.at("track_features").get<int>(), plain.extra.at("track_features").get<int>());
+  EXPECT_EQ(guided.trajectory.size(), 20u);
+}
+
 // refine_keypoints: the tracks' keypoints aligned by their pixels before mapping. On a small
 // courtyard most track keypoints align, they move by a fraction of a pixel, and the trajectory is
 // more accurate than from the keypoints as detected.

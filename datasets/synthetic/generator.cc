@@ -16,8 +16,10 @@
 
 #include "datasets/synthetic/corridor_scene.h"
 #include "datasets/synthetic/courtyard_scene.h"
+#include "datasets/synthetic/kinect_depth.h"
 #include "datasets/synthetic/renderer.h"
 #include "datasets/synthetic/ring_scene.h"
+#include "datasets/synthetic/room_scene.h"
 #include "src/core/trajectory.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
@@ -110,6 +112,10 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
     const RingScene ring = makeRing(o.seed, o.ring_object_size, o.ring_texture, spacing, o.focal * o.width / 640.0, o.height);
     for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, ringCameraPose(ring, i));
     scene = ring;
+  } else if (o.scene == "room") {
+    const RoomScene room = makeRoom(o.seed);
+    for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, roomCameraPose(room, i / o.fps));
+    scene = room;
   } else {
     const CorridorScene corridor = makeCorridor(o.seed);
     for (int i = 0; i < o.frames; ++i) gt.push(1000.0 + i / o.fps, corridorCameraPose(corridor, static_cast<double>(i) / (o.frames - 1)));
@@ -126,12 +132,20 @@ void writeSyntheticInto(const std::string& dir, const SyntheticOptions& o) {
       try {
         const Pose& world_from_cam = gt.poses[static_cast<std::size_t>(i)];
         RenderedView v = renderView(scene, K, world_from_cam);
-        if (depth_offset != Vec3::Zero()) {  // depth as the depth camera sees it
-          Pose cam_from_depth = Pose::Identity();
-          cam_from_depth.block<3, 1>(0, 3) = depth_offset;
-          v.depth = renderView(scene, K, world_from_cam * cam_from_depth).depth;
-        }
+        Pose cam_from_depth = Pose::Identity();
+        cam_from_depth.block<3, 1>(0, 3) = depth_offset;
+        const Pose world_from_depth = world_from_cam * cam_from_depth;
+        // What the depth camera sees (its reflectance too, for the Kinect model).
+        const RenderedView ir = depth_offset != Vec3::Zero() ? renderView(scene, K, world_from_depth) : v;
+        v.depth = ir.depth;
         std::mt19937 rng(o.seed * 7919u + static_cast<unsigned>(i));
+        if (o.depth_model == "kinect") {
+          const KinectModel km;
+          Pose depth_from_projector = Pose::Identity();
+          depth_from_projector(0, 3) = km.baseline_m;
+          const cv::Mat projector = renderView(scene, K, world_from_depth * depth_from_projector).depth;
+          v.depth = kinectDepth(ir.depth, projector, ir.color, K, km, static_cast<std::uint64_t>(o.seed) * 1000003u + static_cast<std::uint64_t>(i));
+        }
         if (o.image_noise > 0) {
           cv::Mat noise(v.color.size(), CV_32FC3);
           cv::theRNG().state = static_cast<std::uint64_t>(rng()) | 1u;  // per-thread RNG, seeded per frame

@@ -12,7 +12,8 @@ struct SyntheticOptions {
   // corridor: the embedded default (a walk down a corridor with doors, RGB-D, a door model);
   // courtyard: the loop-heavy SfM scene (one loop inside a yard of windowed facades, few wide-
   // baseline high-resolution views; defaults of its own); ring: an object on a turntable seen
-  // from a circle of wide-baseline small images (16 views of 640x480, focal 1500).
+  // from a circle of wide-baseline small images (16 views of 640x480, focal 1500); room: a
+  // furnished room walked around twice, hand-held, with Kinect-like depth (RGB-D, loops).
   std::string scene = "corridor";
   int frames = 120;
   int width = 640;
@@ -22,6 +23,10 @@ struct SyntheticOptions {
   unsigned seed = 1;
   double image_noise = 0.0;  // Gaussian, grey levels (sigma)
   double depth_noise = 0.0;  // Gaussian, metres at 1 m depth (grows with depth squared)
+  // gaussian: depth_noise alone; kinect: a structured-light sensor's depth
+  // (datasets/synthetic/kinect_depth.h: disparity noise and steps, projector shadows, holes at
+  // grazing angles and on dark surfaces, flicker at edges). The room's default is kinect.
+  std::string depth_model = "gaussian";
   // Where the depth camera sits in the colour camera's frame (metres; same orientation and
   // intrinsics): depth is rendered from there and stored as that camera sees it, not registered to
   // colour (as 7-Scenes' Kinect depth). Zero: depth registered to colour.

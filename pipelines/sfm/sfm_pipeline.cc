@@ -293,7 +293,8 @@ void refineKeypoints(const SfmOptions& o, const Dataset& data, const std::vector
 }
 
 // guided_matching: a verified pair's keypoints matched again near their epipolar lines; the new
-// matches in front of both cameras join the pair (one match per keypoint, the verified first).
+// matches in front of both cameras join the pair (one match per keypoint, the verified first) as
+// its weak links (VerifiedPair::weak_from): they extend tracks, never join two of one image.
 void addGuidedMatches(const std::vector<SurfFeatures>& feats, const FrontEnd& fe, const Intrinsics& K, const TwoViewResult& tv,
                       const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const SfmOptions& o, VerifiedPair& vp) {
   const std::size_t i = static_cast<std::size_t>(vp.a), j = static_cast<std::size_t>(vp.b);
@@ -303,6 +304,7 @@ void addGuidedMatches(const std::vector<SurfFeatures>& feats, const FrontEnd& fe
     ib.push_back(b[static_cast<std::size_t>(idx)]);
   }
   const CameraPose second = poseOfEssential(tv.essential, ia, ib, K);
+  vp.weak_from = vp.matches.size();
   std::vector<char> used_a(fe.kps[i].size(), 0), used_b(fe.kps[j].size(), 0);
   for (const auto& [x, y] : vp.matches) used_a[static_cast<std::size_t>(x)] = used_b[static_cast<std::size_t>(y)] = 1;
   for (const FeatureMatch& m : guidedMatches(feats[i], fe.kps[i], feats[j], fe.kps[j], fundamentalOf(tv.essential, K), o.verify_px, o.match)) {

@@ -1,8 +1,11 @@
 #include "src/sfm/tracks.h"
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +32,7 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
   for (std::size_t i = 0; i < keypoints.size(); ++i) out.offset_[i + 1] = out.offset_[i] + keypoints[i];
   auto id = [&](int img, int kp) { return out.offset_[static_cast<std::size_t>(img)] + kp; };
   UnionFind uf(out.offset_.back());
+  const auto strongEnd = [](const VerifiedPair& p) { return std::min(p.weak_from, p.matches.size()); };
   for (const auto& p : pairs) {
     if (p.a < 0 || p.a >= images || p.b < 0 || p.b >= images || p.a == p.b)
       throw std::invalid_argument("tracks: pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") is not two of the " +
@@ -37,8 +41,32 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
       if (m.first < 0 || m.first >= keypoints[static_cast<std::size_t>(p.a)] || m.second < 0 || m.second >= keypoints[static_cast<std::size_t>(p.b)])
         throw std::invalid_argument("tracks: a match of pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) +
                                     ") names a keypoint the image does not have");
-      uf.unite(id(p.a, m.first), id(p.b, m.second));
     }
+    for (std::size_t k = 0; k < strongEnd(p); ++k) uf.unite(id(p.a, p.matches[k].first), id(p.b, p.matches[k].second));
+  }
+  // The weak links, in pair order: a link joins two components only when they share no image.
+  if (std::any_of(pairs.begin(), pairs.end(), [&](const VerifiedPair& p) { return strongEnd(p) < p.matches.size(); })) {
+    std::unordered_map<int, std::vector<int>> images_of;  // root -> the images of its component, ascending
+    images_of.reserve(static_cast<std::size_t>(out.offset_.back()));
+    for (int img = 0; img < images; ++img)
+      for (int k = 0; k < keypoints[static_cast<std::size_t>(img)]; ++k) {
+        std::vector<int>& v = images_of[uf.find(id(img, k))];
+        if (v.empty() || v.back() != img) v.push_back(img);
+      }
+    for (const auto& p : pairs)
+      for (std::size_t k = strongEnd(p); k < p.matches.size(); ++k) {
+        const int ra = uf.find(id(p.a, p.matches[k].first)), rb = uf.find(id(p.b, p.matches[k].second));
+        if (ra == rb) continue;
+        std::vector<int>&ia = images_of[ra], &ib = images_of[rb];
+        std::vector<int> both;
+        std::set_intersection(ia.begin(), ia.end(), ib.begin(), ib.end(), std::back_inserter(both));
+        if (!both.empty()) continue;  // it would put two features of one image into one track
+        std::vector<int> merged;
+        std::merge(ia.begin(), ia.end(), ib.begin(), ib.end(), std::back_inserter(merged));
+        uf.p[static_cast<std::size_t>(ra)] = rb;
+        images_of[rb] = std::move(merged);
+        images_of.erase(ra);
+      }
   }
   // Components in order of their first feature (image, then keypoint).
   std::map<int, int> component_of_root;

@@ -1,6 +1,7 @@
 #pragma once
 // Feature tracks: the connected components of the verified matches over all images (union-find
-// over every feature), each a list of (image, keypoint). A component that holds two features of
+// over every feature; a pair's weak links afterwards, each only where it joins no two features of
+// one image), each a list of (image, keypoint). A component that holds two features of
 // one image has a wrong match somewhere and which one is unknown: it is dropped, or kept and
 // flagged ambiguous (its points are then split out by geometry, IncrementalOptions::
 // resolve_ambiguous). Numerics only.
@@ -12,6 +13,10 @@ namespace bench {
 struct VerifiedPair {
   int a, b;                                  // image indices
   std::vector<std::pair<int, int>> matches;  // keypoint indices (in a, in b), geometric inliers
+  // matches[weak_from..] are weaker links (guided matching's, found along the pair's epipolar
+  // lines rather than by the whole-image ratio test): they join two tracks only when the two have
+  // no image in common, so they extend tracks but never make one ambiguous.
+  std::size_t weak_from = static_cast<std::size_t>(-1);
 };
 
 using Feature = std::pair<int, int>;  // (image, keypoint)
