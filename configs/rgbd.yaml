@@ -1,8 +1,9 @@
 # The RGB-D variant (with and without its keyframe bundle adjustment, and without loop closures)
 # beside its RGB-D peer Open3D (frame-to-frame odometry), the monocular SfM baseline and COLMAP
 # (monocular, sequential matching), on the 600
-# 7-Scenes frames in ../shared/datasets and on the synthetic corridor, noise-free, with depth
-# noise and with depth not registered to colour (and the offset estimated from the data). scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP / SKIP_OPEN3D leave those out, REPEATS=N).
+# 7-Scenes frames in ../shared/datasets, on the synthetic room (Kinect depth, loops) and on the
+# synthetic corridor, noise-free, with depth noise and with depth not registered to colour (and the
+# offset estimated from the data). scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP / SKIP_OPEN3D leave those out, REPEATS=N).
 # COLMAP takes over an hour on the full 600 frames on 2 cores (see ../shared/datasets/README.md):
 # it runs on every 4th frame (the 7scenes-stride4 entry), beside the others on the same 150 frames.
 name: rgbd
@@ -21,6 +22,9 @@ datasets:
   - name: corridor-offdn  # the same with depth noise 5 mm at 1 m
     type: synthetic
     synthetic: {depth_offset_x: 0.025, depth_noise: 0.005}
+  - name: room            # the synthetic room: 600 frames of a hand-held walk around it twice, Kinect depth from an IR camera 2.5 cm right (exact ground truth)
+    type: synthetic
+    synthetic: {scene: room}
   - name: 7scenes-redkitchen
     type: 7scenes
     path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
@@ -43,14 +47,14 @@ pipelines:
     params: {loop_k: 10, random_loops: 0}
   - name: rgbd-offset     # the depth camera's offset estimated from the data, then the run with depth registered
     type: rgbd
-    only: [corridor-off, corridor-offdn, 7scenes-redkitchen]
+    only: [corridor-off, corridor-offdn, room, 7scenes-redkitchen]
     params: {estimate_depth_offset: true}
   - name: open3d          # the RGB-D peer: Open3D 0.16's hybrid RGB-D odometry, frame to frame, and its TSDF cloud (no loops)
     type: open3d
-    only: [corridor, corridor-dn, 7scenes-redkitchen]
+    only: [corridor, corridor-dn, room, 7scenes-redkitchen]
   - name: sfm             # the monocular baseline on the same frames (600 frames: about 15 min)
     type: sfm
-    only: [corridor, 7scenes-redkitchen, 7scenes-stride4]
+    only: [corridor, room, 7scenes-redkitchen, 7scenes-stride4]
     params: {max_keypoints: 6000}
   - name: colmap
     type: colmap

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Benchmark: the RGB-D variant on the 600 7-Scenes frames and on the synthetic corridor
+# Benchmark: the RGB-D variant on the 600 7-Scenes frames, on the synthetic room (600 frames of a
+# hand-held walk with loops, Kinect-like depth: bench synth --scene room) and on the synthetic corridor
 # (noise-free, with depth noise, and with depth from a camera 25 mm beside the colour one, without
 # and with noise: read as if registered and with the offset estimated from the data), with and without its keyframe bundle adjustment and with
 # K = 0 / 10 previous keyframes, beside Open3D's RGB-D odometry, the monocular SfM baseline and COLMAP on the same frames
@@ -57,12 +58,12 @@ def rpe(d, p):
     v = [json.load(open(f)) for f in sorted(glob.glob(f"{run}/runs/{d}/{p}/rep-*/metrics.json"))]
     v = [m["eval"]["rpe"]["translation_m"]["rmse"] for m in v if m["status"] == "ok"]
     return statistics.mean(v) if v else None
-for d in ("7scenes-redkitchen", "corridor", "corridor-dn"):
+for d in ("7scenes-redkitchen", "room", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "open3d") in ate:
         a, b = rpe(d, "rgbd"), rpe(d, "open3d")
         print(f'{d} ({frames[(d, "rgbd")]} frames): rgbd / open3d ATE = {ate[(d, "rgbd")] / ate[(d, "open3d")]:.2f}, '
               f'RPE per frame {1000*a:.2f} / {1000*b:.2f} mm = {a / b:.2f} (target <= 1)')
-for d in ("7scenes-redkitchen", "7scenes-stride4", "corridor", "corridor-dn"):
+for d in ("7scenes-redkitchen", "7scenes-stride4", "room", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "sfm") in ate:
         print(f'{d} (rgbd on {frames[(d, "rgbd")]} frames, sfm on {frames[(d, "sfm")]}): rgbd / sfm ATE = '
               f'{ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')

@@ -426,8 +426,9 @@ TEST(Runner, MissingColmapIsAClearFailure) {
 }
 
 // What a pipeline needs of a dataset is checked for every pair before any run: rgbd and the
-// tracker's model+vo on data without depth, named together, and nothing runs; with `only:` the
-// rest of the matrix runs.
+// tracker's model+vo on data without depth, named together, and nothing runs — nor is anything
+// locked, written or generated (the synthetic dataset of the failing config is not made); with
+// `only:` the rest of the matrix runs.
 TEST(Runner, PipelineRequirementsAreCheckedForEveryPairBeforeAnyRun) {
   const std::string d = scratchDir("runner-requirements");
   layouts::writeEuroc(d + "/mav", 6);  // monocular: no depth
@@ -436,8 +437,11 @@ TEST(Runner, PipelineRequirementsAreCheckedForEveryPairBeforeAnyRun) {
                            "  - name: tiny\n    type: tum\n    path: " +
                            generatedCorridorFolder("runner-requirements-data", 16, 320, 240) + "\npipelines:\n";
   const std::string pipes = "  - name: rgbd\n    type: rgbd\n  - name: vo\n    type: tracker\n    params: {mode: vo-only}\n";
-  const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", head + pipes)}, d + "/log.txt");
+  const std::string synthetic = "  - name: made\n    type: synthetic\n    synthetic: {frames: 8, width: 160, height: 120}\n";
+  const std::string failing = head.substr(0, head.find("pipelines:\n")) + synthetic + "pipelines:\n";
+  const CliRun r = bench({"run", "--quiet", writeText(d, "c.yaml", failing + pipes)}, d + "/log.txt");
   EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(d + "/results")) << "nothing locked, written or generated before the requirements are checked";
   EXPECT_NE(r.output.find("dataset 'mav' / pipeline 'rgbd': dataset 'mav' has no depth"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("dataset 'mav' / pipeline 'vo': the vo-only mode needs depth"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("dataset 'tiny' /"), std::string::npos) << r.output;

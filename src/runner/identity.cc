@@ -33,19 +33,22 @@ std::string identityChange(const nlohmann::json& before, const nlohmann::json& n
 
 std::string datasetFingerprint(const DatasetSpec& spec) {
   try {
-    const Dataset d = loadDataset(spec);
-    std::ostringstream s;
-    s.precision(17);
-    s << d.K.fx << " " << d.K.fy << " " << d.K.cx << " " << d.K.cy << " " << d.K.width << " " << d.K.height << "\n";
-    for (double k : d.distortion) s << k << " ";  // nothing when there is none: fingerprints stay as they were
-    if (!d.distortion.empty()) s << "\n";
-    if (d.flip_vertical) s << "flipped\n";
-    for (const Frame& f : d.frames) s << f.stamp << " " << f.image << " " << f.depth << "\n";
-    s << formatTum(d.groundTruth()) << d.reference_mesh << "\n" << d.model << "\n";
-    return hashText(s.str());
+    return datasetFingerprint(loadDataset(spec));
   } catch (const std::exception& e) {
     return std::string("unloadable: ") + e.what();
   }
+}
+
+std::string datasetFingerprint(const Dataset& d) {
+  std::ostringstream s;
+  s.precision(17);
+  s << d.K.fx << " " << d.K.fy << " " << d.K.cx << " " << d.K.cy << " " << d.K.width << " " << d.K.height << "\n";
+  for (double k : d.distortion) s << k << " ";  // nothing when there is none: fingerprints stay as they were
+  if (!d.distortion.empty()) s << "\n";
+  if (d.flip_vertical) s << "flipped\n";
+  for (const Frame& f : d.frames) s << f.stamp << " " << f.image << " " << f.depth << "\n";
+  s << formatTum(d.groundTruth()) << d.reference_mesh << "\n" << d.model << "\n";
+  return hashText(s.str());
 }
 
 }  // namespace bench

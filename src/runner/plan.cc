@@ -40,7 +40,13 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, cons
   return runs;
 }
 
-nlohmann::json matrixVersions(const RunConfig& cfg) {
+MatrixPipelines createPipelines(const RunConfig& cfg) {
+  MatrixPipelines made;
+  for (const auto& p : cfg.pipelines) made[p.name] = createPipeline(p.type, Params(p.params, "pipeline.params"));
+  return made;
+}
+
+nlohmann::json matrixVersions(const RunConfig& cfg, const MatrixPipelines& made) {
   nlohmann::json versions = harnessVersions();
   // The tools each pipeline drives, as the pipeline itself names them (once per type and binary:
   // a sweep of one program asks it once). Two binaries of one tool are both named.
@@ -48,7 +54,7 @@ nlohmann::json matrixVersions(const RunConfig& cfg) {
   for (const auto& p : cfg.pipelines) {
     const std::string key = p.type + "\n" + p.params.value("binary", std::string());
     if (!asked.insert(key).second) continue;
-    const nlohmann::json tools = createPipeline(p.type, Params(p.params, "pipeline.params"))->toolVersions();
+    const nlohmann::json tools = made.at(p.name)->toolVersions();
     for (const auto& [tool, version] : tools.items()) {
       if (!versions.contains(tool))
         versions[tool] = version;

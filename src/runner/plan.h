@@ -2,10 +2,12 @@
 // The benchmark matrix as a list of runs: every pipeline on every dataset it runs on, every
 // repeat, in config order (repeat, dataset, pipeline), each with its own folder and seed.
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "pipelines/pipeline.h"
 #include "src/config/config.h"
 #include "src/results/run_folder.h"
 #include "src/runner/run_cell.h"
@@ -25,8 +27,12 @@ std::string cellDir(const RunConfig& c, const std::string& dataset, const std::s
 // `fingerprints`: datasetFingerprint of each dataset by name (part of each run's identity).
 std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints = {});
 
+// Each pipeline of the config, made once from its spec, by pipeline name.
+using MatrixPipelines = std::map<std::string, std::unique_ptr<Pipeline>>;
+MatrixPipelines createPipelines(const RunConfig& cfg);
+
 // Versions of the harness and of the tools the matrix uses (COLMAP when a pipeline is COLMAP).
-nlohmann::json matrixVersions(const RunConfig& cfg);
+nlohmann::json matrixVersions(const RunConfig& cfg, const MatrixPipelines& made);
 
 // manifest.json: config hash, seeds, versions, packages, machine, order of datasets/pipelines,
 // and the planned runs with their folder and identity ("runs": what the tables are made of).

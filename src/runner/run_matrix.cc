@@ -95,21 +95,27 @@ int moveStrays(const std::string& run_dir, const std::vector<PlannedRun>& planne
   for (const std::string& s : strays) stale.keep(s);
   return static_cast<int>(strays.size());
 }
-// Every (dataset, pipeline) pair whose pipeline needs what the dataset lacks, in one error; a
-// dataset that does not load (or is not made yet: a synthetic one in a dry run) is left to its
-// runs, which fail with the loader's reason.
-void checkRequirements(const RunConfig& cfg) {
+// Each dataset read once (`loaded`; one that does not load, or is not made yet — a synthetic one
+// before its preparation — is left out, and its runs fail with the loader's reason).
+void loadDatasets(const RunConfig& cfg, bool synthetic, std::map<std::string, Dataset>& loaded) {
+  for (const auto& d : cfg.datasets) {
+    if ((d.type == "synthetic") != synthetic) continue;
+    try {
+      loaded[d.name] = loadDataset(d);
+    } catch (const std::exception&) {
+    }
+  }
+}
+// Every (dataset, pipeline) pair whose pipeline needs what the dataset lacks, in one error, for
+// the datasets of `loaded` whose type is synthetic or not as `synthetic` says.
+void checkRequirements(const RunConfig& cfg, const std::map<std::string, Dataset>& loaded, const MatrixPipelines& made, bool synthetic) {
   std::string unmet;
   for (const auto& d : cfg.datasets) {
-    Dataset data;
-    try {
-      data = loadDataset(d);
-    } catch (const std::exception&) {
-      continue;
-    }
+    const auto data = loaded.find(d.name);
+    if ((d.type == "synthetic") != synthetic || data == loaded.end()) continue;
     for (const auto& p : cfg.pipelines) {
       if (!p.runsOn(d.name)) continue;
-      const std::string why = createPipeline(p.type, Params(p.params, "pipeline.params"))->unmetRequirement(data);
+      const std::string why = made.at(p.name)->unmetRequirement(data->second);
       if (!why.empty()) unmet += "\n  dataset '" + d.name + "' / pipeline '" + p.name + "': " + why;
     }
   }
@@ -126,8 +132,15 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   ctx.exe = opt.exe;
   ctx.progress = opt.progress;
   ctx.interrupt = &g_interrupt;
-  if (opt.dry_run) {         // writes nothing, so no data is prepared and identities are not compared
-    checkRequirements(cfg);  // of the datasets there are already (a synthetic one is made by the run)
+  // Each pipeline made once; each dataset read once. What the pipelines need of the datasets there
+  // are already is checked before anything is locked, written or generated.
+  const MatrixPipelines made = createPipelines(cfg);
+  std::map<std::string, Dataset> loaded;
+  loadDatasets(cfg, false, loaded);
+  checkRequirements(cfg, loaded, made, false);
+  if (opt.dry_run) {  // writes nothing, so no data is prepared and identities are not compared
+    loadDatasets(cfg, true, loaded);  // a synthetic dataset made before (else the run makes it)
+    checkRequirements(cfg, loaded, made, true);
     std::vector<PlannedRun> todo;
     const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg));
     for (const PlannedRun& r : runs)
@@ -147,17 +160,20 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
 
   // Datasets that have to be made (the synthetic one) are made once, before any run; then what
   // every dataset loads is fingerprinted, as part of each run's identity.
-  std::map<std::string, std::string> fingerprints;
-  for (const auto& d : cfg.datasets) {
+  for (const auto& d : cfg.datasets)
     if (d.type == "synthetic") {
       if (opt.progress) std::fprintf(stderr, "preparing synthetic dataset '%s' in %s\n", d.name.c_str(), d.path.c_str());
       prepareDataset(d);
     }
-    fingerprints[d.name] = datasetFingerprint(d);
+  loadDatasets(cfg, true, loaded);
+  // What each pipeline needs of the generated datasets too (depth, one camera, a model), before
+  // any run starts: one message naming every pair.
+  checkRequirements(cfg, loaded, made, true);
+  std::map<std::string, std::string> fingerprints;
+  for (const auto& d : cfg.datasets) {
+    const auto data = loaded.find(d.name);
+    fingerprints[d.name] = data != loaded.end() ? datasetFingerprint(data->second) : datasetFingerprint(d);  // the latter: its reason
   }
-  // What each pipeline needs of each dataset (depth, one camera, a model, its program), for every
-  // pair, before any run starts: one message naming them all.
-  checkRequirements(cfg);
   const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg), fingerprints);
   res.total = static_cast<int>(runs.size());
   ctx.total = res.total;
@@ -187,7 +203,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
     std::fprintf(stderr, "%d run folder%s not in this config (fewer repeats, or a dataset or pipeline taken out): moved to %s\n", strays,
                  strays == 1 ? "" : "s", stale.root().c_str());
 
-  ctx.versions = matrixVersions(cfg);
+  ctx.versions = matrixVersions(cfg, made);
   if (opt.reuse) {  // reference pipelines whose identity is unchanged: their recorded runs, put back
     std::vector<PlannedRun> run_now;
     for (const PlannedRun& r : todo) {
