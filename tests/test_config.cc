@@ -66,7 +66,8 @@ TEST(Config, SyntheticSceneDefaultsAndErrors) {
   EXPECT_EQ(c.datasets[0].synthetic.width, 1920);  // the courtyard's own default
   EXPECT_NE(c.datasets[0].path, parseConfig(kGood, "c.yaml").datasets[0].path);
   y.replace(y.find("courtyard"), 9, "courtyrd");
-  EXPECT_NE(errorOf(y).find("c.yaml:7: datasets[0].synthetic.scene: must be one of corridor, courtyard, ring, room, not 'courtyrd'"), std::string::npos)
+  EXPECT_NE(errorOf(y).find("c.yaml:7: datasets[0].synthetic.scene: must be one of corridor, courtyard, ring, room, not 'courtyrd'"),
+            std::string::npos)
       << errorOf(y);
 }
 

@@ -138,7 +138,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   std::map<std::string, Dataset> loaded;
   loadDatasets(cfg, false, loaded);
   checkRequirements(cfg, loaded, made, false);
-  if (opt.dry_run) {  // writes nothing, so no data is prepared and identities are not compared
+  if (opt.dry_run) {                  // writes nothing, so no data is prepared and identities are not compared
     loadDatasets(cfg, true, loaded);  // a synthetic dataset made before (else the run makes it)
     checkRequirements(cfg, loaded, made, true);
     std::vector<PlannedRun> todo;
