@@ -96,8 +96,9 @@ add_library(bench_sfm STATIC
   src/sfm/next_image.cc
   src/sfm/triangulation.cc
   src/sfm/incremental.cc
+  src/sfm/incremental_options.cc
 )
-target_link_libraries(bench_sfm PUBLIC bench_core ${OpenCV_LIBS} Ceres::ceres)
+target_link_libraries(bench_sfm PUBLIC bench_core bench_util ${OpenCV_LIBS} Ceres::ceres)
 
 # --- rgbd: frames with depth, motion from depth, pose graph, RGB-D odometry (numerics) --------
 add_library(bench_rgbd STATIC

@@ -8,6 +8,7 @@
 #include "src/config/dataset_options.h"
 #include "src/features/matching.h"
 #include "src/features/surf.h"
+#include "src/sfm/incremental.h"
 #include "src/util/option_table.h"
 #include "src/util/error.h"
 
@@ -191,6 +192,36 @@ TEST(OptionTableInclude, SharedRowsAreDeclaredOnce) {
   Params p(nlohmann::json{{"octaves", 2}}, "params");
   t.read(p, h);
   EXPECT_EQ(h.surf.octaves, 2);
+}
+
+// A numerics struct's validate() is its table's check (plus the rules across fields): a value out
+// of range throws OptionError naming the option, and Params::failCheck gives that option's
+// file:line, not the longest option name it finds in the message.
+TEST(OptionTableCheck, ValidateNamesTheOptionItsTableRefuses) {
+  IncrementalOptions m;
+  m.local_ba_iterations = 0;
+  try {
+    m.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.key(), "local_ba_iterations");
+    EXPECT_STREQ(e.what(), "sfm: local_ba_iterations must be at least 1, not 0");
+  }
+  MatchOptions mo;
+  mo.ratio = 0;  // the table says (0, 1]
+  EXPECT_THROW(mo.validate(), OptionError);
+  SurfOptions so;
+  so.keep = "largest-ish";
+  EXPECT_THROW(so.validate(), OptionError);
+  EXPECT_NO_THROW(IncrementalOptions().validate());
+  // A message that names a longer option than the one refused: the key decides, not the text.
+  const Params p(nlohmann::json{{"min_track_length", 3}, {"min_track_length_extra", 1}}, "pipelines[0].params",
+                 {{"min_track_length", "c.yaml:7"}, {"min_track_length_extra", "c.yaml:8"}});
+  try {
+    p.failCheck(OptionError("min_track_length", "sfm: min_track_length must be at least 2 (see min_track_length_extra)"));
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("c.yaml:7: pipelines[0].params.min_track_length: ", 0), 0u) << e.what();
+  }
 }
 
 // A dataset entry is read by its table (src/config/dataset_options.cc): every key a row, each

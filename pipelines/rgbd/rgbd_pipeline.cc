@@ -124,7 +124,7 @@ RgbdOptions RgbdOptions::parse(Params& p) {
     o.registration.validate();
     o.depth_offset_search.validate();
   } catch (const std::exception& e) {
-    p.failCheck(e.what());
+    p.failCheck(e);
   }
   return o;
 }

@@ -82,7 +82,7 @@ TrackerOptions TrackerOptions::parse(Params& p) {
     t.validate();
     o.loss.validate();
   } catch (const std::exception& e) {
-    p.failCheck(e.what());
+    p.failCheck(e);
   }
   if (o.init == "pose" && o.init_pose.empty()) p.fail("init_pose", "is required with init: pose (\"tx ty tz qx qy qz qw\")");
   if (o.init == "pose_file" && o.init_pose_file.empty()) p.fail("init_pose_file", "is required with init: pose_file (ViSP MODEL.0.pos)");

@@ -23,11 +23,7 @@ const OptionTable<MatchOptions>& MatchOptions::table() {
   return t;
 }
 
-void MatchOptions::validate() const {
-  if (!(ratio > 0 && ratio <= 1)) throw std::invalid_argument("matching: ratio must be in (0, 1]");
-  if (trees < 1 || trees > 32) throw std::invalid_argument("matching: trees must be 1..32");
-  if (checks < 1) throw std::invalid_argument("matching: checks must be positive");
-}
+void MatchOptions::validate() const { table().check(*this, "matching: "); }
 
 struct FeatureIndex::Impl {
   // Per Laplacian sign (index 0: -1, 1: +1), or a single index in slot 0 without gating.

@@ -265,14 +265,10 @@ const OptionTable<SurfOptions>& SurfOptions::table() {
 }
 
 void SurfOptions::validate() const {
-  if (!(hessian_threshold >= 0)) throw std::invalid_argument("surf: hessian_threshold must be >= 0");
-  if (octaves < 1 || octaves > 8) throw std::invalid_argument("surf: octaves must be 1..8");
+  table().check(*this, "surf: ");
+  // Members that are not options (no config sets them): their own ranges.
   if (intervals < 3 || intervals > 8) throw std::invalid_argument("surf: intervals must be 3..8");
-  if (init_step < 1 || init_step > 4) throw std::invalid_argument("surf: init_step must be 1..4");
-  if (max_keypoints < 0) throw std::invalid_argument("surf: max_keypoints must be >= 0");
   if (grid < 1 || grid > 64) throw std::invalid_argument("surf: grid must be 1..64");
-  if (keep != "strongest" && keep != "largest") throw std::invalid_argument("surf: keep must be strongest or largest");
-  if (upsample != "off" && upsample != "on" && upsample != "auto") throw std::invalid_argument("surf: upsample must be off, on or auto");
 }
 
 std::vector<cv::KeyPoint> SurfFeatures::toCv() const {

@@ -592,29 +592,6 @@ class Mapper {
 
 }  // namespace
 
-void IncrementalOptions::validate() const {
-  if (!(reproj_px > 0)) throw std::invalid_argument("sfm: reproj_px must be positive");
-  if (!(final_reproj_px > 0)) throw std::invalid_argument("sfm: final_reproj_px must be positive");
-  if (!(min_angle_deg >= 0)) throw std::invalid_argument("sfm: min_angle_deg must be >= 0");
-  if (min_track_length < 2) throw std::invalid_argument("sfm: min_track_length must be at least 2");
-  if (min_pnp_inliers < 6) throw std::invalid_argument("sfm: min_pnp_inliers must be at least 6");
-  if (global_ba_every < 1) throw std::invalid_argument("sfm: global_ba_every must be at least 1");
-  if (local_ba_iterations < 1) throw std::invalid_argument("sfm: local_ba_iterations must be at least 1");
-  if (!(huber_px > 0)) throw std::invalid_argument("sfm: huber_px must be positive");
-  if (init.candidates < 1) throw std::invalid_argument("sfm: init_candidates must be at least 1");
-  if (init.min_inliers < 5) throw std::invalid_argument("sfm: init_min_inliers must be at least 5");
-  if (!(init.max_homography_ratio > 0)) throw std::invalid_argument("sfm: init_max_homography_ratio must be positive");
-  if (init.min_points < 1) throw std::invalid_argument("sfm: init_min_points must be at least 1");
-  if (!(init_verify_px >= 0)) throw std::invalid_argument("sfm: init_verify_px must be >= 0");
-  if (next_min_correspondences < 1) throw std::invalid_argument("sfm: next_min_correspondences must be at least 1");
-  if (pnp_iterations < 1) throw std::invalid_argument("sfm: pnp_iterations must be at least 1");
-  if (!(pnp_confidence > 0 && pnp_confidence <= 1)) throw std::invalid_argument("sfm: pnp_confidence must be in (0, 1]");
-  if (global_ba_iterations < 1) throw std::invalid_argument("sfm: global_ba_iterations must be at least 1");
-  if (ambiguous_max_per_image < 1) throw std::invalid_argument("sfm: ambiguous_max_per_image must be at least 1");
-  if (ambiguous_hypotheses < 1) throw std::invalid_argument("sfm: ambiguous_hypotheses must be at least 1");
-  if (!(continue_ratio > 0 && continue_ratio <= 1)) throw std::invalid_argument("sfm: continue_ratio must be in (0, 1]");
-}
-
 Reconstruction reconstructIncremental(const std::vector<std::vector<Eigen::Vector2d>>& keypoints, const std::vector<VerifiedPair>& pairs,
                                       const Intrinsics& K, const IncrementalOptions& o, const std::vector<std::vector<float>>& scales,
                                       const std::vector<cv::Mat>& descriptors) {

@@ -13,6 +13,7 @@
 #include "src/sfm/initial_pair.h"
 #include "src/sfm/tracks.h"
 #include "src/sfm/two_view.h"
+#include "src/util/option_table.h"
 
 namespace bench {
 
@@ -55,6 +56,9 @@ struct IncrementalOptions {
   double continue_ratio = 0.8;         // the closest candidate's distance at most this share of the next one's
   int threads = 1;
   unsigned seed = 1;
+  // Every option, once (key, range, doc: the sfm pipeline's `params:` include them whole), in
+  // src/sfm/incremental_options.cc; validate() is its check (OptionError naming the key).
+  static const OptionTable<IncrementalOptions>& table();
   void validate() const;
 };
 

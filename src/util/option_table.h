@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -30,6 +31,17 @@ std::string optionsText(const std::vector<OptionInfo>& options);
 std::string optionNumberText(double v);
 std::string optionRangeText(double lo, double hi, bool lo_open, bool whole);  // ">= 1", "> 0", "1 .. 8"
 std::string optionRangePhrase(double lo, double hi, bool lo_open);            // "at least 1", "above 0", "between 1 and 8"
+
+// An option of a struct out of its table's range (or not among its choices), thrown by the
+// struct's validate(): names the option, so that Params::failCheck gives its file:line:key.
+class OptionError : public std::invalid_argument {
+ public:
+  OptionError(std::string key, const std::string& what) : std::invalid_argument(what), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
 
 // A row's bounds when a value has no upper limit.
 inline constexpr long kNoMax = 2147483647;  // what an int option holds
@@ -135,7 +147,17 @@ class OptionTable {
 
   // The first option of o that is out of range, not among its choices or required and empty:
   // "frames must be between 2 and 100000, not 1"; "" when every option is valid.
-  std::string problem(const T& o) const {
+  std::string problem(const T& o) const { return firstProblem(o).second; }
+
+  // What a struct's validate() does first: throws OptionError(key, prefix + problem) for the
+  // first option problem() finds.
+  void check(const T& o, const std::string& prefix) const {
+    const auto [key, message] = firstProblem(o);
+    if (!message.empty()) throw OptionError(key, prefix + message);
+  }
+
+ private:
+  std::pair<std::string, std::string> firstProblem(const T& o) const {
     T& m = const_cast<T&>(o);
     for (const Field& f : fields_) {
       double v = 0;
@@ -147,20 +169,21 @@ class OptionTable {
       else
         numeric = false;
       if (numeric && (!(v >= f.lo && v <= f.hi) || (f.lo_open && v == f.lo)))
-        return f.key + " must be " + optionRangePhrase(f.lo, f.hi, f.lo_open) + ", not " + optionNumberText(v);
+        return {f.key, f.key + " must be " + optionRangePhrase(f.lo, f.hi, f.lo_open) + ", not " + optionNumberText(v)};
       if (auto* s = std::get_if<std::function<std::string&(T&)>>(&f.get)) {
         const std::string& v = (*s)(m);
-        if (f.required && v.empty()) return f.key + " is required: " + f.doc;
+        if (f.required && v.empty()) return {f.key, f.key + " is required: " + f.doc};
         if (!f.choices.empty() && std::find(f.choices.begin(), f.choices.end(), v) == f.choices.end()) {
           std::string all;
           for (const std::string& c : f.choices) all += (all.empty() ? "" : ", ") + c;
-          return f.key + " must be one of " + all + ", not '" + v + "'";
+          return {f.key, f.key + " must be one of " + all + ", not '" + v + "'"};
         }
       }
     }
-    return "";
+    return {"", ""};
   }
 
+ public:
   std::vector<std::string> keys() const {
     std::vector<std::string> k;
     for (const Field& f : fields_) k.push_back(f.key);

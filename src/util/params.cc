@@ -1,5 +1,7 @@
 #include "src/util/params.h"
 
+#include "src/util/option_table.h"
+
 #include <cctype>
 #include <cmath>
 
@@ -45,7 +47,9 @@ long Params::integer(const std::string& key, long fallback, long lo, long hi) {
   return x;
 }
 
-void Params::failCheck(const std::string& message) const {
+void Params::failCheck(const std::exception& e) const {
+  const std::string message = e.what();
+  if (const auto* o = dynamic_cast<const OptionError*>(&e)) fail(o->key(), message);
   std::string best;
   for (const std::string& k : used_) {
     const std::size_t at = message.find(k);

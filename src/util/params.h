@@ -4,6 +4,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,10 @@ class Params {
   void finish() const;
   // An error naming the key: "file:line: where.key: message".
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
-  // An options struct's own check failed with `message` ("sfm: window must be at least 1"): the
-  // error names the option the message is about (the longest option name in it), with its line.
-  [[noreturn]] void failCheck(const std::string& message) const;
+  // An options struct's own check failed with `e`: the error names its option, with its line —
+  // the OptionError's key (a table's range check), else the longest option name in the message
+  // (a check across options: "sfm: window must be at least 1").
+  [[noreturn]] void failCheck(const std::exception& e) const;
   const nlohmann::json& values() const { return values_; }
 
  private:
