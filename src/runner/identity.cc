@@ -35,9 +35,11 @@ std::string datasetFingerprint(const DatasetSpec& spec) {
   try {
     return datasetFingerprint(loadDataset(spec));
   } catch (const std::exception& e) {
-    return std::string("unloadable: ") + e.what();
+    return unloadableFingerprint(e.what());
   }
 }
+
+std::string unloadableFingerprint(const std::string& reason) { return "unloadable: " + reason; }
 
 std::string datasetFingerprint(const Dataset& d) {
   std::ostringstream s;

@@ -21,7 +21,8 @@ std::string identityChange(const nlohmann::json& before, const nlohmann::json& n
 // A fingerprint of what a dataset spec loads: frame stamps and files, intrinsics, ground truth.
 // A dataset that cannot be loaded gets "unloadable: <reason>" (its runs fail with that reason).
 std::string datasetFingerprint(const DatasetSpec& spec);
-// The same of a dataset already loaded from its spec.
+// The same of a dataset already loaded from its spec, and of one whose loader refused it.
 std::string datasetFingerprint(const Dataset& d);
+std::string unloadableFingerprint(const std::string& reason);
 
 }  // namespace bench

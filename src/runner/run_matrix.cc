@@ -95,14 +95,16 @@ int moveStrays(const std::string& run_dir, const std::vector<PlannedRun>& planne
   for (const std::string& s : strays) stale.keep(s);
   return static_cast<int>(strays.size());
 }
-// Each dataset read once (`loaded`; one that does not load, or is not made yet — a synthetic one
-// before its preparation — is left out, and its runs fail with the loader's reason).
-void loadDatasets(const RunConfig& cfg, bool synthetic, std::map<std::string, Dataset>& loaded) {
+// Each dataset read once: into `loaded`, or its loader's reason into `unloadable` (one not made
+// yet — a synthetic one before its preparation — included); its runs then fail with that reason.
+void loadDatasets(const RunConfig& cfg, bool synthetic, std::map<std::string, Dataset>& loaded, std::map<std::string, std::string>& unloadable) {
   for (const auto& d : cfg.datasets) {
     if ((d.type == "synthetic") != synthetic) continue;
     try {
       loaded[d.name] = loadDataset(d);
-    } catch (const std::exception&) {
+      unloadable.erase(d.name);
+    } catch (const std::exception& e) {
+      unloadable[d.name] = e.what();
     }
   }
 }
@@ -136,10 +138,11 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   // are already is checked before anything is locked, written or generated.
   const MatrixPipelines made = createPipelines(cfg);
   std::map<std::string, Dataset> loaded;
-  loadDatasets(cfg, false, loaded);
+  std::map<std::string, std::string> unloadable;
+  loadDatasets(cfg, false, loaded, unloadable);
   checkRequirements(cfg, loaded, made, false);
-  if (opt.dry_run) {                  // writes nothing, so no data is prepared and identities are not compared
-    loadDatasets(cfg, true, loaded);  // a synthetic dataset made before (else the run makes it)
+  if (opt.dry_run) {                              // writes nothing, so no data is prepared and identities are not compared
+    loadDatasets(cfg, true, loaded, unloadable);  // a synthetic dataset made before (else the run makes it)
     checkRequirements(cfg, loaded, made, true);
     std::vector<PlannedRun> todo;
     const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg));
@@ -165,14 +168,14 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
       if (opt.progress) std::fprintf(stderr, "preparing synthetic dataset '%s' in %s\n", d.name.c_str(), d.path.c_str());
       prepareDataset(d);
     }
-  loadDatasets(cfg, true, loaded);
+  loadDatasets(cfg, true, loaded, unloadable);
   // What each pipeline needs of the generated datasets too (depth, one camera, a model), before
   // any run starts: one message naming every pair.
   checkRequirements(cfg, loaded, made, true);
   std::map<std::string, std::string> fingerprints;
   for (const auto& d : cfg.datasets) {
     const auto data = loaded.find(d.name);
-    fingerprints[d.name] = data != loaded.end() ? datasetFingerprint(data->second) : datasetFingerprint(d);  // the latter: its reason
+    fingerprints[d.name] = data != loaded.end() ? datasetFingerprint(data->second) : unloadableFingerprint(unloadable.at(d.name));
   }
   const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg), fingerprints);
   res.total = static_cast<int>(runs.size());

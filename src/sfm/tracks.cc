@@ -22,6 +22,15 @@ struct UnionFind {
   void unite(int a, int b) { p[static_cast<std::size_t>(find(a))] = find(b); }
 };
 
+// Whether two ascending image lists have an image in common (without building the intersection).
+bool shareAnImage(const std::vector<int>& a, const std::vector<int>& b) {
+  for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+    if (a[i] == b[j]) return true;
+    a[i] < b[j] ? ++i : ++j;
+  }
+  return false;
+}
+
 }  // namespace
 
 FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<VerifiedPair>& pairs, bool keep_ambiguous, int max_per_image,
@@ -58,9 +67,7 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
         const int ra = uf.find(id(p.a, p.matches[k].first)), rb = uf.find(id(p.b, p.matches[k].second));
         if (ra == rb) continue;
         std::vector<int>&ia = images_of[ra], &ib = images_of[rb];
-        std::vector<int> both;
-        std::set_intersection(ia.begin(), ia.end(), ib.begin(), ib.end(), std::back_inserter(both));
-        if (!both.empty()) continue;  // it would put two features of one image into one track
+        if (shareAnImage(ia, ib)) continue;  // it would put two features of one image into one track
         std::vector<int> merged;
         std::merge(ia.begin(), ia.end(), ib.begin(), ib.end(), std::back_inserter(merged));
         uf.p[static_cast<std::size_t>(ra)] = rb;
