@@ -2,7 +2,7 @@
 # N views of 640x480 on a circle around it, the kind of "sparse ring" set on which the baseline
 # once registered 3 of 16 views where COLMAP registered 13. Textured, weakly textured, with fewer
 # and more widely spaced views, and a second object (seed 2). The SURF SfM baseline with its
-# defaults beside the measured default candidate and COLMAP, as scripts/bench-sfm.sh runs it
+# defaults (v9) beside its causes (without guided matching; the defaults before #42) and COLMAP, as scripts/bench-sfm.sh runs it
 # (SETS=rings). Nothing to download.
 name: rings
 output: results
@@ -23,13 +23,18 @@ datasets:
     synthetic: {scene: ring, seed: 2}
 
 pipelines:
+  # The default (v9 in docs/pipelines.md, "One default for every scene kind").
   - name: sfm
     type: sfm
-  # v8a + guided matching as weak track links (docs/pipelines.md, "One default for every scene kind").
-  - name: sfm-guided
+  # The causes, one at a time: the default without guided matching (v8a: the wide baseline's
+  # ratio test loses true matches), and the defaults before #42 (v0, rev f07ad55).
+  - name: sfm-unguided
     type: sfm
-    params: {max_keypoints: 12000, ratio: 0.8, mutual: true, verify_px: 4.0, min_inliers: 15, min_track_length: 3, octaves: 3,
-             local_ba_iterations: 10, refine_keypoints: true, huber_px: 0.25, checks: 32, guided_matching: true, upsample: auto}
+    params: {guided_matching: false}
+  - name: sfm-v0
+    type: sfm
+    params: {max_keypoints: 4000, octaves: 4, upsample: "off", checks: 64, verify_px: 1.0, min_inliers: 30, guided_matching: false,
+             refine_keypoints: false, min_track_length: 2, local_ba_iterations: 50, huber_px: 1.0}
   - name: colmap
     type: colmap
 

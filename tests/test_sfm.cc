@@ -442,9 +442,22 @@ TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
   expectStages(out, {"features", "matching", "verification", "mapping", "ba"});
 }
 
+// The sfm defaults before #42 (rev f07ad55; docs/pipelines.md "One default for every scene kind"):
+// the setting a test measured its bounds in when its subject is a mapper option, not the default.
+nlohmann::json v0Front() {
+  return {{"max_keypoints", 4000},    {"octaves", 4},
+          {"upsample", "off"},        {"checks", 64},
+          {"verify_px", 1.0},         {"min_inliers", 30},
+          {"guided_matching", false}, {"refine_keypoints", false},
+          {"min_track_length", 2},    {"local_ba_iterations", 50},
+          {"huber_px", 1.0}};
+}
+
 TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   // With looser registration thresholds some true observations are rejected while the cameras are
-  // rough; track completion adds them back once the adjusted cameras reproject them well.
+  // rough; track completion adds them back once the adjusted cameras reproject them well. Measured
+  // with the defaults before #42 (v0Front); with today's (v9), 85 observations are added and the
+  // ATE is 5.9 mm with, 5.2 mm without: complete_tracks is not a default.
   SyntheticOptions so;
   so.frames = 16;
   so.width = 480;
@@ -455,7 +468,9 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   double ate[2];
   int completed[2];
   for (int on = 0; on < 2; ++on) {
-    const PipelineOutput out = runSfm(data, {{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1200}, {"complete_tracks", on == 1}}, d);
+    nlohmann::json params = v0Front();
+    params.update({{"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1200}, {"complete_tracks", on == 1}});
+    const PipelineOutput out = runSfm(data, params, d);
     ASSERT_EQ(out.trajectory.size(), 16u);
     ate[on] = evaluate(data.groundTruth(), out.trajectory, EvalOptions()).ape_translation.rmse;
     completed[on] = out.extra.value("completed_observations", -1);
@@ -464,7 +479,7 @@ TEST(SfmPipeline, TrackCompletionAddsObservationsBack) {
   EXPECT_EQ(completed[0], 0);
   EXPECT_GT(completed[1], 0);
   EXPECT_LT(ate[1], 0.01) << "with track completion";
-  // Measured (deterministic): 21 observations added, 7.906 mm with against 8.204 mm without. A
+  // Measured (deterministic): 22 observations added, 4.382 mm with against 4.658 mm without. A
   // completion that ignored the reprojection threshold adds 105 (tried; the ATE does not show it
   // here, the tracks of this synthetic scene being mostly right).
   EXPECT_LE(ate[1], ate[0]) << "track completion must not make the reconstruction worse";
@@ -484,7 +499,7 @@ TEST(SfmPipeline, GuidedMatchesExtendTracksWithoutMakingThemAmbiguous) {
   so.height = 240;
   const Dataset data = generatedCorridor("sfm-guided-weak", so);
   const std::string d = data.root;
-  nlohmann::json params = {{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}};
+  nlohmann::json params = {{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}, {"guided_matching", false}};
   const PipelineOutput plain = runSfm(data, params, d);
   params["guided_matching"] = true;
   const PipelineOutput guided = runSfm(data, params, d);
@@ -522,10 +537,10 @@ TEST(SfmPipeline, KeypointsAlignedByTheirPixels) {
   // median shift 0.45 px).
   EXPECT_LT(ate[1], 0.9 * ate[0]) << "aligned keypoints must make the trajectory more accurate";
   // Its options mean nothing without it.
-  EXPECT_NE(
-      paramsError(nlohmann::json{{"refine_extent", 2}}).find("pipelines[0].params.refine_extent: refine_extent is an option of refine_keypoints"),
-      std::string::npos)
-      << paramsError(nlohmann::json{{"refine_extent", 2}});
+  EXPECT_NE(paramsError(nlohmann::json{{"refine_keypoints", false}, {"refine_extent", 2}})
+                .find("pipelines[0].params.refine_extent: refine_extent is an option of refine_keypoints"),
+            std::string::npos)
+      << paramsError(nlohmann::json{{"refine_keypoints", false}, {"refine_extent", 2}});
   EXPECT_EQ(paramsError(nlohmann::json{{"refine_keypoints", true}, {"refine_min_ncc", 0.9}}), "");
 }
 

@@ -44,10 +44,26 @@ SurfFeatures detectSift(const cv::Mat& gray, int max_keypoints, const std::strin
 
 }  // namespace
 
+// The measured best across the scene kinds (docs/pipelines.md, "One default for every scene kind":
+// v9 over 3 seeds on the rings, the corridor, the courtyard, 7-Scenes and Herz-Jesus, the only
+// setting that registered every view of every kind in every seed). The structs' own defaults are
+// the numerics' neutral values; these are the pipeline's.
 SfmOptions SfmOptions::defaults() {
   SfmOptions o;
   o.surf.hessian_threshold = 10.0;
-  o.surf.max_keypoints = 4000;
+  o.surf.max_keypoints = 12000;
+  o.surf.octaves = 3;
+  o.surf.upsample = "auto";
+  o.match.ratio = 0.8;
+  o.match.mutual = true;
+  o.match.checks = 32;
+  o.verify_px = 4.0;
+  o.min_inliers = 15;
+  o.guided_matching = true;
+  o.refine_keypoints = true;
+  o.mapping.min_track_length = 3;
+  o.mapping.local_ba_iterations = 10;
+  o.mapping.huber_px = 0.25;
   return o;
 }
 
@@ -387,7 +403,14 @@ void colmapMapper(const SfmOptions& o, const FrontEnd& fe, const Dataset& data, 
   for (const auto& [name, i] : ws.frame_of) in.names[i] = name;
   in.keypoints = fe.kps;
   in.scales = fe.scales;
+  // COLMAP's matches have no weak links: a guided match there chains tracks as a verified one
+  // would, which is what made them weak here (tracks.h). Only the verified matches go in (with
+  // them, the small courtyard of tests/test_sfm.cc: ATE 11.3 cm instead of 5.4).
   in.pairs = fe.verified;
+  for (VerifiedPair& p : in.pairs) {
+    if (p.weak_from < p.matches.size()) p.matches.resize(p.weak_from);
+    p.weak_from = static_cast<std::size_t>(-1);
+  }
   writeColmapDatabase(ws.database, in);
   out.stages.back().second = monotonicSeconds() - t0;  // the "database" stage: created and written
   runColmapMapper(ws, ctx, o.mapping.refine_intrinsics, 3, out);
