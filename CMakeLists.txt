@@ -95,7 +95,7 @@ add_library(bench_sfm STATIC
   src/sfm/initial_pair.cc
   src/sfm/next_image.cc
   src/sfm/triangulation.cc
-  src/sfm/incremental.cc
+  src/sfm/mapper.cc
   src/sfm/incremental_options.cc
 )
 target_link_libraries(bench_sfm PUBLIC bench_core bench_util ${OpenCV_LIBS} Ceres::ceres)

@@ -1,5 +1,6 @@
 // The incremental mapper's units, each on its own: feature tracks, the initial pair's candidates
-// and checks, the choice of the next image (src/sfm/tracks.h, initial_pair.h, next_image.h).
+// and checks, the choice of the next image (src/sfm/tracks.h, initial_pair.h, next_image.h), and
+// the mapper's steps one by one (src/sfm/mapper.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "src/sfm/incremental.h"
 #include "src/sfm/initial_pair.h"
+#include "src/sfm/mapper.h"
 #include "src/sfm/next_image.h"
 #include "src/sfm/tracks.h"
 #include "src/sfm/triangulation.h"
@@ -239,6 +241,187 @@ TEST(Incremental, TheInitialPairsThresholdsAreRelaxedWhenNoPairMeetsThem) {
                                  "inliers, 15 points): no image pair has 15 verified matches"),
             std::string::npos)
       << none.failure[0];
+}
+
+// Six cameras on an arc 6 m from the origin (10 deg apart), looking at it, and 400 points in a
+// 2 m cube seen by overlapping runs of them: A (200 points) by images 0-3, C (100) by 2-5, B
+// (100) by 3-5. Keypoints are the exact projections plus `noise_px`; every pair of images is
+// "verified" with the matches of the points both see. A seventh image (6) has 30 keypoints at
+// random pixels, matched to image 0's first 30: it cannot register.
+struct ArcScene {
+  Intrinsics K{500, 500, 320, 240, 640, 480};
+  std::vector<CameraPose> cams;
+  std::vector<Vec3> points;
+  std::vector<std::vector<Eigen::Vector2d>> kps;
+  std::vector<VerifiedPair> pairs;
+  explicit ArcScene(double noise_px) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-1, 1);
+    std::normal_distribution<double> N(0, noise_px);
+    for (int i = 0; i < 6; ++i) {
+      const double a = (i - 2.5) * 10 * M_PI / 180;
+      const Vec3 c(6 * std::sin(a), 0.3 * U(rng), -6 * std::cos(a));
+      const Vec3 z = -c.normalized(), x = Vec3(0, 1, 0).cross(z).normalized(), y = z.cross(x);
+      CameraPose cam;
+      cam.R.row(0) = x.transpose();
+      cam.R.row(1) = y.transpose();
+      cam.R.row(2) = z.transpose();
+      cam.t = -cam.R * c;
+      cams.push_back(cam);
+    }
+    auto sees = [](int p, int i) { return p < 200 ? i <= 3 : p < 300 ? i >= 2 : i >= 3; };
+    kps.resize(7);
+    std::vector<std::vector<int>> kp_of(400, std::vector<int>(6, -1));
+    for (int p = 0; p < 400; ++p) {
+      points.emplace_back(U(rng), U(rng), U(rng));
+      for (int i = 0; i < 6; ++i)
+        if (sees(p, i)) {
+          kp_of[static_cast<std::size_t>(p)][static_cast<std::size_t>(i)] = static_cast<int>(kps[static_cast<std::size_t>(i)].size());
+          kps[static_cast<std::size_t>(i)].push_back(K.project(cams[static_cast<std::size_t>(i)].toCamera(points.back())) +
+                                                     Eigen::Vector2d(N(rng), N(rng)));
+        }
+    }
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j) {
+        VerifiedPair vp{i, j, {}};
+        for (const auto& k : kp_of)
+          if (k[static_cast<std::size_t>(i)] >= 0 && k[static_cast<std::size_t>(j)] >= 0)
+            vp.matches.emplace_back(k[static_cast<std::size_t>(i)], k[static_cast<std::size_t>(j)]);
+        if (!vp.matches.empty()) pairs.push_back(vp);
+      }
+    VerifiedPair wrong{0, 6, {}};
+    for (int k = 0; k < 30; ++k) {
+      kps[6].emplace_back(320 + 300 * U(rng), 240 + 220 * U(rng));
+      wrong.matches.emplace_back(k, k);
+    }
+    pairs.push_back(wrong);
+  }
+  // The rotation of camera b relative to camera a: the same in any similarity frame.
+  static Mat3 relative(const CameraPose& a, const CameraPose& b) { return b.R * a.R.transpose(); }
+};
+
+double angleDeg(const Mat3& R) { return std::acos(std::clamp((R.trace() - 1) / 2, -1.0, 1.0)) * 180 / M_PI; }
+
+// The model's reprojection RMS over every observation, and the largest error.
+std::pair<double, double> reprojection(const Reconstruction& m, const ArcScene& s) {
+  double sum = 0, worst = 0;
+  long n = 0;
+  for (std::size_t p = 0; p < m.points.size(); ++p)
+    for (const auto& [img, kp] : m.point_obs[p]) {
+      const Vec3 xc = m.cam_from_world[static_cast<std::size_t>(img)].toCamera(m.points[p]);
+      const double e = (m.K.project(xc) - s.kps[static_cast<std::size_t>(img)][static_cast<std::size_t>(kp)]).norm();
+      sum += e * e;
+      worst = std::max(worst, e);
+      ++n;
+    }
+  return {n ? std::sqrt(sum / static_cast<double>(n)) : 0.0, worst};
+}
+
+// The steps one by one, as run() orders them: initialise starts a model from a pair, nextImage
+// chooses an image that sees triangulated tracks, registerImage places it (its rotation relative
+// to the first image's as the truth's), triangulateNew makes the points its registration makes
+// triangulable, an image with no true correspondences is refused with its reason, and nextImage
+// offers nothing once every other image is registered or rejected.
+TEST(IncrementalMapper, StepsOneByOneRegisterTheSceneAndRefuseTheImageThatCannot) {
+  const ArcScene s(0.0);
+  IncrementalOptions o;
+  IncrementalMapper m(s.kps, s.pairs, s.K, o, {}, {});
+  EXPECT_EQ(std::count(m.model().registered.begin(), m.model().registered.end(), 1), 0);
+  ASSERT_EQ(m.initialise(), "");
+  EXPECT_EQ(std::count(m.model().registered.begin(), m.model().registered.end(), 1), 2);
+  std::size_t points = m.model().points.size();
+  EXPECT_GE(points, 100u);
+  std::set<int> rejected;
+  int new_points = 0;
+  std::vector<int> order;
+  for (int next = m.nextImage(rejected); next >= 0; next = m.nextImage(rejected)) {
+    EXPECT_FALSE(m.model().registered[static_cast<std::size_t>(next)]) << "an image registered already is offered again";
+    if (!m.registerImage(next)) {
+      rejected.insert(next);
+      continue;
+    }
+    order.push_back(next);
+    const int made = m.triangulateNew(next);
+    EXPECT_EQ(m.model().points.size(), points + static_cast<std::size_t>(made)) << "triangulateNew returns the points it made";
+    new_points += made;
+    points = m.model().points.size();
+  }
+  // Images 0-5 registered, 6 refused with its reason; the points of C and B came with later images.
+  EXPECT_EQ(std::count(m.model().registered.begin(), m.model().registered.end(), 1), 6);
+  EXPECT_FALSE(m.model().registered[6]);
+  EXPECT_EQ(rejected, std::set<int>{6});
+  EXPECT_FALSE(m.model().failure[6].empty());
+  EXPECT_GE(new_points, 100) << "B: the tracks only later images see";
+  EXPECT_EQ(m.model().points.size(), 400u) << "every point, once";
+  EXPECT_EQ(order.size(), 4u);
+  int first = -1;
+  for (int i = 0; i < 6; ++i)
+    if (m.model().registered[static_cast<std::size_t>(i)] && first < 0) first = i;
+  for (int i = 0; i < 6; ++i)
+    EXPECT_LT(angleDeg(ArcScene::relative(m.model().cam_from_world[static_cast<std::size_t>(first)],
+                                          m.model().cam_from_world[static_cast<std::size_t>(i)]) *
+                       ArcScene::relative(s.cams[static_cast<std::size_t>(first)], s.cams[static_cast<std::size_t>(i)]).transpose()),
+              1e-3)
+        << "image " << i;
+  // Every image but 6 registered: nothing left to offer (6 was refused since the last change).
+  EXPECT_EQ(m.nextImage(rejected), -1);
+}
+
+// Adjustment and filtering on noisy keypoints (0.7 px): cameras registered by PnP and points by
+// DLT alone are not the least-squares model; a local adjustment lowers the reprojection error, a
+// global one lowers it further, and filterOutliers leaves no observation beyond its threshold
+// (removing some at a threshold below the noise).
+TEST(IncrementalMapper, AdjustmentsLowerTheErrorAndTheFilterKeepsObservationsWithinItsThreshold) {
+  const ArcScene s(0.7);
+  IncrementalOptions o;
+  IncrementalMapper m(s.kps, s.pairs, s.K, o, {}, {});
+  ASSERT_EQ(m.initialise(), "");
+  std::set<int> rejected;
+  int last = -1;
+  for (int next = m.nextImage(rejected); next >= 0; next = m.nextImage(rejected)) {
+    if (!m.registerImage(next)) {
+      rejected.insert(next);
+      continue;
+    }
+    m.triangulateNew(next);
+    last = next;
+  }
+  ASSERT_GE(last, 0);
+  const double unadjusted = reprojection(m.model(), s).first;
+  m.localAdjust(last);
+  const double local = reprojection(m.model(), s).first;
+  m.globalAdjust();
+  const double global = reprojection(m.model(), s).first;
+  std::printf("reprojection rms: %.3f px registered, %.3f after a local adjustment, %.3f after a global one\n", unadjusted, local, global);
+  EXPECT_LT(local, unadjusted);
+  EXPECT_LT(global, local);
+  EXPECT_LT(global, 1.0) << "about the keypoints' noise (0.7 px a coordinate)";
+  long before = 0;
+  for (const auto& obs : m.model().point_obs) before += static_cast<long>(obs.size());
+  m.setOutlierThreshold(0.8);
+  m.filterOutliers();
+  long after = 0;
+  for (const auto& obs : m.model().point_obs) after += static_cast<long>(obs.size());
+  EXPECT_LT(after, before) << "errors above 0.8 px are common at 0.7 px of noise";
+  EXPECT_GT(after, before / 4);
+  EXPECT_LT(reprojection(m.model(), s).second, 0.8) << "an observation beyond the threshold was kept";
+}
+
+// run() is those steps in order and ends with the final refinement: the same six images, the
+// seventh refused with "not registered" or its registration's reason.
+TEST(IncrementalMapper, RunIsTheStepsInOrder) {
+  const ArcScene s(0.7);
+  IncrementalOptions o;
+  IncrementalMapper m(s.kps, s.pairs, s.K, o, {}, {});
+  const Reconstruction r = m.run();
+  EXPECT_EQ(std::count(r.registered.begin(), r.registered.end(), 1), 6);
+  EXPECT_FALSE(r.registered[6]);
+  EXPECT_FALSE(r.failure[6].empty());
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(r.failure[static_cast<std::size_t>(i)].empty()) << r.failure[static_cast<std::size_t>(i)];
+  EXPECT_LT(reprojection(r, s).second, o.final_reproj_px) << "the final filter's threshold";
+  const Reconstruction via = reconstructIncremental(s.kps, s.pairs, s.K, o);
+  EXPECT_EQ(via.registered, r.registered);
+  EXPECT_EQ(via.points.size(), r.points.size());
 }
 
 }  // namespace
