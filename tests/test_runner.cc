@@ -357,12 +357,21 @@ TEST(Runner, JobsRunIndependentRunsAtOnce) {
              "\n    type: external\n    threads: 1\n    params: {command: 'date +%s.%N > $BENCH_OUT/start; sleep 1; "
              "cp " +
              gt + " $BENCH_TRAJECTORY; date +%s.%N > $BENCH_OUT/end'}\n";
-  const CliRun r = bench({"run", "--jobs", "2", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt");
+  const CliRun r = bench({"run", "--jobs", "2", writeConfig(d, config(d + "/results", pipes))}, d + "/log.txt", {"BENCH_TRACE_LOADS=1"});
   ASSERT_EQ(r.code, 0) << r.output;
+  // The dataset is read once by `bench run` (not again by each run's parent for its evaluation),
+  // and once by each run's own process.
+  const auto reads = [](const std::string& log) {
+    int n = 0;
+    for (std::size_t at = log.find("bench: dataset 'tiny' read"); at != std::string::npos; at = log.find("bench: dataset 'tiny' read", at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(reads(r.output), 1) << r.output;
   std::vector<std::pair<double, double>> spans;
   for (int i = 0; i < 4; ++i) {
     const std::string run = d + "/results/t/runs/tiny/p" + std::to_string(i) + "/rep-0";
     EXPECT_EQ(metrics(run)["status"], "ok");
+    EXPECT_EQ(reads(readFile(run + "/log.txt")), 1) << "the run's own process";
     spans.emplace_back(std::stod(readFile(run + "/start")), std::stod(readFile(run + "/end")));
   }
   // Two single-threaded runs overlapped in time; never more than two at once.

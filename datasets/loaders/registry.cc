@@ -1,5 +1,7 @@
 #include "datasets/loaders/registry.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <vector>
 
@@ -44,6 +46,8 @@ std::string prepareDataset(const DatasetSpec& spec) {
 }
 
 Dataset loadDataset(const DatasetSpec& spec) {
+  // BENCH_TRACE_LOADS=1: each read said on stderr (how tests see that a run reads a dataset once).
+  if (const char* trace = std::getenv("BENCH_TRACE_LOADS"); trace && *trace) std::fprintf(stderr, "bench: dataset '%s' read\n", spec.name.c_str());
   spec.validate();
   if (spec.type != "castle" && spec.type != "synthetic" && !fs::exists(spec.path))
     throw Error("dataset '" + spec.name + "': path '" + spec.path + "' does not exist");

@@ -3,12 +3,14 @@
 // array job. Either way every run writes its folder exactly as runCell does; the matrix runner
 // builds the tables from the folders afterwards.
 #include <atomic>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "datasets/dataset.h"
 #include "src/config/config.h"
 #include "src/runner/plan.h"
 
@@ -21,6 +23,9 @@ struct ExecContext {
   bool progress = true;
   int total = 0;  // runs in the matrix (for "[k/total]")
   const std::atomic<bool>* interrupt = nullptr;
+  // The datasets as the matrix runner read them, by name: a run's parent evaluates with these
+  // instead of reading its dataset again (a SLURM task, another process, reads its own).
+  const std::map<std::string, Dataset>* datasets = nullptr;
 };
 
 struct ExecOutcome {

@@ -56,7 +56,10 @@ ExecOutcome LocalExecutor::execute(const std::vector<PlannedRun>& todo, const Ex
       std::lock_guard<std::mutex> lock(mu);
       std::fprintf(stderr, "[%d/%d] %s: running\n", c.index, ctx.total, spec.label().c_str());
     }
-    const CellOutcome o = runCell(spec, c.dir, ctx.exe, ctx.cfg->text, ctx.versions, ctx.interrupt, progress);
+    const Dataset* data = nullptr;
+    if (ctx.datasets)
+      if (const auto it = ctx.datasets->find(spec.dataset.name); it != ctx.datasets->end()) data = &it->second;
+    const CellOutcome o = runCell(spec, c.dir, ctx.exe, ctx.cfg->text, ctx.versions, ctx.interrupt, progress, data);
     if (interrupted()) return;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::lock_guard<std::mutex> lock(mu);

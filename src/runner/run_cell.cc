@@ -290,8 +290,8 @@ void writeFailedRun(const CellSpec& spec, const std::string& final_dir, const st
 }
 
 CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const std::string& exe, const std::string& config_text,
-                    const nlohmann::json& versions, const std::atomic<bool>* interrupt,
-                    const std::function<void(std::size_t, std::size_t)>& progress) {
+                    const nlohmann::json& versions, const std::atomic<bool>* interrupt, const std::function<void(std::size_t, std::size_t)>& progress,
+                    const Dataset* preloaded) {
   CellOutcome out;
   removeDeadPartials(final_dir);
   const fs::path partial = newPartialDir(final_dir);
@@ -350,10 +350,11 @@ CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const st
   if (!pr.ok()) {
     error = pr.describe() + (child_error.empty() ? "" : ": " + child_error);
   } else {
-    std::optional<Dataset> data;  // loaded once, for the trajectory and for the cloud
+    std::optional<Dataset> own;  // read here only when the matrix runner has not: for the trajectory and for the cloud
+    const Dataset* data = preloaded;
     Sim3 alignment;
     try {
-      data = loadDataset(spec.dataset);
+      if (!data) data = &own.emplace(loadDataset(spec.dataset));
       keepEvalInputs(partial.string(), *data);
       m["eval"] = evaluateRun(partial.string(), spec.dataset, spec.eval, partial.string(), &alignment);
     } catch (const std::exception& e) {

@@ -40,10 +40,11 @@ struct CellOutcome {
 // The parent side: runs the cell in `final_dir` (built in final_dir.partial, renamed when
 // complete; the partial folder's name is unique to this attempt, so an orphan of a killed
 // earlier attempt cannot write into it). `exe` is the bench binary. Returns the outcome; metrics.json holds it too. When
-// interrupted, the partial folder is removed and nothing is recorded.
+// interrupted, the partial folder is removed and nothing is recorded. `preloaded`: the cell's
+// dataset as the matrix runner read it (else it is read here, for the evaluation and the cloud).
 CellOutcome runCell(const CellSpec& spec, const std::string& final_dir, const std::string& exe, const std::string& config_text,
-                    const nlohmann::json& versions, const std::atomic<bool>* interrupt,
-                    const std::function<void(std::size_t, std::size_t)>& progress);
+                    const nlohmann::json& versions, const std::atomic<bool>* interrupt, const std::function<void(std::size_t, std::size_t)>& progress,
+                    const Dataset* preloaded = nullptr);
 
 // Records a run that could not run to its end (e.g. SLURM killed its task): a run folder with a
 // failed metrics.json naming the error, the log's tail and `extra` fields. Replaces the folder.

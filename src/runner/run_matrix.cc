@@ -228,6 +228,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   manifest["executor"] = {{"type", exec->name()}};
   writeJsonFile((fs::path(run_dir) / "manifest.json").string(), manifest, 2);
 
+  ctx.datasets = &loaded;  // each run's parent evaluates with these: read once, not again per run
   const ExecOutcome out = exec->execute(todo, ctx);
   res.ran = out.ran;
   res.failed = out.failed;
