@@ -189,6 +189,7 @@ target_link_libraries(bench_datasets PUBLIC bench_dataset_spec bench_io bench_ut
 add_library(bench_tracker STATIC
   src/tracker/visp_model_tracker.cc
   src/tracker/model_aided.cc
+  src/tracker/tracker_options.cc
   src/tracker/initial_pose.cc
 )
 target_link_libraries(bench_tracker PUBLIC bench_core bench_rgbd bench_sfm bench_util ${OpenCV_LIBS})

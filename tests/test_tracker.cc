@@ -267,6 +267,22 @@ TEST(TrackerPipeline, BadInputIsAClearError) {
   EXPECT_NE(configError("  - {name: x, type: tracker, params: {mode: model-and-vo}}\n").find("c.yaml:6: pipelines[0].params.mode"),
             std::string::npos);
   EXPECT_NE(configError("  - {name: x, type: tracker, params: {init: points}}\n").find("init_points"), std::string::npos);
+  // A rule across options names the option in the user's words, with its line.
+  EXPECT_NE(
+      configError("  - {name: x, type: tracker, params: {near: 2, far: 1}}\n").find("c.yaml:6: pipelines[0].params.far: far must be beyond near"),
+      std::string::npos)
+      << configError("  - {name: x, type: tracker, params: {near: 2, far: 1}}\n");
+  // The structs check themselves by their tables: the key is the option's (max_projection_error,
+  // not the field's max_projection_error_deg).
+  LossThresholds loss;
+  loss.max_projection_error_deg = 95;
+  try {
+    loss.validate();
+    ADD_FAILURE() << "a projection error limit of 95 deg passed";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.key(), "max_projection_error");
+    EXPECT_NE(std::string(e.what()).find("max_projection_error must be"), std::string::npos) << e.what();
+  }
   // A model with an unknown keyword: the run fails naming the file and line, before ViSP sees it.
   writeText(d, "bad.cao", "V1\n# points\n3\n0 0 0\n1 0 0\n0 1 0\ncylinders 2\n");
   {

@@ -22,12 +22,7 @@ TrackMode parseTrackMode(const std::string& s) {
 std::string toString(TrackMode m) { return enumName(kModes, m); }
 std::string toString(TrackStatus s) { return enumName(kStatuses, s); }
 
-void LossThresholds::validate() const {
-  if (!(max_projection_error_deg > 0 && max_projection_error_deg <= 90)) throw Error("max_projection_error_deg: must be in (0, 90]");
-  if (min_features < 0) throw Error("min_features: must be 0 or more");
-  if (max_residual < 0) throw Error("max_residual: must be 0 (not checked) or more");
-  if (max_jump_m < 0) throw Error("max_jump: must be 0 (not checked) or more");
-}
+void LossThresholds::validate() const { table().check(*this, "tracker: "); }
 
 ModelAidedTracker::ModelAidedTracker(TrackMode mode, FrameModelTracker* model, RgbdOdometry* vo, LossThresholds t)
     : mode_(mode), model_(model), vo_(vo), t_(t) {

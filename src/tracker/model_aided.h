@@ -10,6 +10,7 @@
 
 #include "src/rgbd/rgbd_odometry.h"
 #include "src/tracker/model_tracker.h"
+#include "src/util/option_table.h"
 
 namespace bench {
 
@@ -27,7 +28,8 @@ struct LossThresholds {
   double max_residual = 0.5;             // rms residual of the pose estimate (0: not checked)
   // A pose that jumps this far from the prediction (odometry) is not trusted (0: not checked).
   double max_jump_m = 0.05;
-  void validate() const;
+  static const OptionTable<LossThresholds>& table();  // src/tracker/tracker_options.cc
+  void validate() const;                              // the table's check
 };
 
 struct TrackedFrame {

@@ -9,6 +9,7 @@
 
 #include "src/core/geometry.h"
 #include "src/sfm/two_view.h"
+#include "src/util/option_table.h"
 
 namespace bench {
 
@@ -28,7 +29,8 @@ struct ModelTrackerOptions {
   double near = 0.05, far = 100;
   bool fov_clipping = true, scanline = false;
   double angle_appear_deg = 70, angle_disappear_deg = 80;
-  void validate() const;
+  static const OptionTable<ModelTrackerOptions>& table();  // src/tracker/tracker_options.cc
+  void validate() const;                                   // the table's check, then: a feature type, near < far, appear <= disappear
 };
 
 struct ModelTrackResult {

@@ -18,12 +18,10 @@
 namespace bench {
 
 void ModelTrackerOptions::validate() const {
-  if (!edges && !klt && !depth) throw Error("features: at least one of edge, klt, depth");
-  if (me_mask_size < 3 || me_range < 1 || me_sample_step < 1 || me_mask_number < 1) throw Error("moving-edge settings must be positive");
-  if (!(near > 0) || !(far > near)) throw Error("near/far clipping: need 0 < near < far");
-  if (!(angle_appear_deg > 0 && angle_appear_deg <= 90 && angle_disappear_deg >= angle_appear_deg && angle_disappear_deg <= 90))
-    throw Error("angle_appear/angle_disappear: need 0 < appear <= disappear <= 90 degrees");
-  if (depth_step < 1) throw Error("depth_step must be at least 1");
+  table().check(*this, "tracker: ");
+  if (!edges && !klt && !depth) throw OptionError("features", "features: at least one of edge, klt, depth");
+  if (!(far > near)) throw OptionError("far", "far must be beyond near (" + std::to_string(near) + " m)");
+  if (angle_disappear_deg < angle_appear_deg) throw OptionError("angle_disappear", "angle_disappear must be at least angle_appear");
 }
 
 namespace {
