@@ -106,6 +106,7 @@ add_library(bench_rgbd STATIC
   src/rgbd/motion.cc
   src/rgbd/pose_graph.cc
   src/rgbd/rgbd_odometry.cc
+  src/rgbd/rgbd_options.cc
   src/rgbd/keyframe_ba.cc
   src/rgbd/depth_registration.cc
   src/rgbd/depth_offset_estimate.cc

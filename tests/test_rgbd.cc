@@ -18,6 +18,7 @@
 #include "src/rgbd/depth_registration.h"
 #include "src/rgbd/keyframe_ba.h"
 #include "src/rgbd/rgbd_odometry.h"
+#include "tests/option_errors.h"
 #include "tests/test_data.h"
 #include "tests/test_paths.h"
 
@@ -34,6 +35,30 @@ const Dataset& corridor() {
 }
 
 Intrinsics kOf(const Dataset& d) { return d.K; }
+
+// The odometry's structs check themselves by their tables (src/rgbd/rgbd_options.cc): a value out
+// of a row's range and a rule across options both name the option, in the user's words.
+TEST(RgbdOptions, ChecksNameTheOption) {
+  auto error = [](const nlohmann::json& params) {
+    try {
+      createPipeline("rgbd", Params(params, "pipelines[0].params"));
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({{"min_depth", 3.0}, {"max_depth", 2.0}}).find("pipelines[0].params.max_depth: rgbd: max_depth must be beyond min_depth"),
+            std::string::npos)
+      << error({{"min_depth", 3.0}, {"max_depth", 2.0}});
+  EXPECT_NE(
+      error({{"depth_offset_resolution", 0.2}}).find("pipelines[0].params.depth_offset_resolution: rgbd: depth_offset_resolution must be at most"),
+      std::string::npos)
+      << error({{"depth_offset_resolution", 0.2}});
+  EXPECT_EQ(error({{"min_depth", 0.5}, {"max_depth", 4.0}, {"depth_offset_resolution", 0.01}}), "");
+  KeyframeBaOptions ba;
+  ba.iterations = 0;
+  EXPECT_EQ(optionError(ba).first, "ba_iterations") << optionError(ba).second;
+}
 
 TEST(DepthLift, NearestValidBilinearAndRange) {
   cv::Mat d(4, 4, CV_32F, cv::Scalar(0));

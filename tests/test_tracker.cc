@@ -14,6 +14,7 @@
 #include "src/tracker/model_aided.h"
 #include "src/util/subprocess.h"
 #include "src/util/text.h"
+#include "tests/option_errors.h"
 #include "tests/test_cli.h"
 #include "tests/test_data.h"
 #include "tests/test_paths.h"
@@ -276,13 +277,9 @@ TEST(TrackerPipeline, BadInputIsAClearError) {
   // not the field's max_projection_error_deg).
   LossThresholds loss;
   loss.max_projection_error_deg = 95;
-  try {
-    loss.validate();
-    ADD_FAILURE() << "a projection error limit of 95 deg passed";
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.key(), "max_projection_error");
-    EXPECT_NE(std::string(e.what()).find("max_projection_error must be"), std::string::npos) << e.what();
-  }
+  const auto [key, message] = optionError(loss);
+  EXPECT_EQ(key, "max_projection_error");
+  EXPECT_NE(message.find("max_projection_error must be"), std::string::npos) << message;
   // A model with an unknown keyword: the run fails naming the file and line, before ViSP sees it.
   writeText(d, "bad.cao", "V1\n# points\n3\n0 0 0\n1 0 0\n0 1 0\ncylinders 2\n");
   {

@@ -17,7 +17,8 @@ struct FusionOptions {
   int sor_neighbours = 20;
   double sor_stddev = 2.0;
   double min_depth = 0.2, max_depth = 6.0;
-  void validate() const;
+  static const OptionTable<FusionOptions>& table();  // its rows of the rgbd pipeline's table
+  void validate() const;                             // the table's check, then what the pipeline sets (sor_neighbours, the depth range)
 };
 
 // Sparse samples of one keyframe, in its camera frame.

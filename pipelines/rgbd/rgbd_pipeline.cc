@@ -12,79 +12,6 @@
 
 namespace bench {
 
-namespace {
-// The rows of the odometry's and the fusion's parts, in the order of the pipeline's table.
-OptionTable<MotionOptions> motionTable() {
-  using M = MotionOptions;
-  return OptionTable<M>()
-      .number("pnp_px", &M::pnp_px, 0, kInf, true, "PnP RANSAC inlier threshold", "px")
-      .integer("min_inliers", &M::min_inliers, 6, kNoMax, "a frame's motion needs at least this many PnP inliers");
-}
-OptionTable<DepthLiftOptions> liftTable() {
-  using L = DepthLiftOptions;
-  return OptionTable<L>()
-      .number("min_depth", &L::min_depth, 0, kInf, false, "depth below this is not used (below max_depth)", "m")
-      .number("max_depth", &L::max_depth, 0, kInf, true, "depth beyond this is not used", "m")
-      .boolean("bilinear_depth", &L::bilinear, "interpolate depth at a keypoint from its four pixels when they agree");
-}
-OptionTable<KeyframeBaOptions> keyframeBaTable() {
-  using B = KeyframeBaOptions;
-  return OptionTable<B>()
-      .number("depth_sigma", &B::depth_sigma, 0, kInf, false, "keyframe_ba: depth noise at 1 m, growing with depth squared (0: no depth residuals)",
-              "m")
-      .number("pixel_sigma", &B::pixel_sigma, 0, kInf, true, "keyframe_ba: keypoint localisation error", "px")
-      .number("ba_huber", &B::huber, 0, kInf, true, "keyframe_ba: Huber scale of the residuals, in sigmas")
-      .number("ba_max_initial_px", &B::max_initial_px, 0, kInf, true,
-              "keyframe_ba: the first adjustment leaves out observations this far from their landmark's projection (or 3x the median error, if more)",
-              "px")
-      .number("ba_max_px", &B::max_px, 0, kInf, true, "keyframe_ba: the second adjustment leaves out observations this far after the first", "px")
-      .number("ba_max_depth_sigmas", &B::max_depth_sigmas, 0, kInf, true,
-              "keyframe_ba: the second adjustment leaves out depth readings this many sigmas from their landmark after the first")
-      .boolean("ba_estimate_noise", &B::estimate_noise,
-               "keyframe_ba: pixel_sigma and depth_sigma measured from the first adjustment's residuals, the second adjustment weighted by them")
-      .integer("ba_iterations", &B::iterations, 1, kNoMax, "keyframe_ba: at most this many solver iterations");
-}
-OptionTable<RgbdOdometryOptions> odometryTable() {
-  using D = RgbdOdometryOptions;
-  return OptionTable<D>()
-      .part(&D::motion, motionTable())
-      .part(&D::lift, liftTable())
-      .integer("loop_k", &D::loop_k, 0, kNoMax, "previous keyframes each new keyframe is matched with")
-      .integer("random_loops", &D::random_loops, 0, kNoMax, "extra random earlier keyframes each new keyframe is matched with")
-      .number("keyframe_translation", &D::keyframe_translation, 0, kInf, false, "a new keyframe after this much translation", "m")
-      .number("keyframe_rotation_deg", &D::keyframe_rotation_deg, 0, 360, false, "a new keyframe after this much rotation", "deg")
-      .integer("keyframe_max_gap", &D::keyframe_max_gap, 1, kNoMax, "a new keyframe after at most this many frames")
-      .integer("optimise_every", &D::optimise_every, 0, kNoMax, "new keyframes between pose-graph optimisations (0: only at the end)")
-      .boolean("keyframe_ba", &D::keyframe_ba, "after the last frame: bundle adjustment of the keyframes, reprojection plus depth residuals")
-      .part(&D::ba, keyframeBaTable());
-}
-OptionTable<DepthRegistration> registrationTable() {
-  using R = DepthRegistration;
-  const char* see = " (see depth_offset_x)";
-  return OptionTable<R>()
-      .number(
-          "depth_offset_x", [](R& r) -> double& { return r.offset.x(); }, -1, 1, false,
-          "depth not registered to colour: the depth camera's position right of the colour camera (same orientation and intrinsics); "
-          "depth is moved into the colour camera's pixels as it is loaded",
-          "m")
-      .number(
-          "depth_offset_y", [](R& r) -> double& { return r.offset.y(); }, -1, 1, false,
-          std::string("the depth camera's position below the colour camera") + see, "m")
-      .number(
-          "depth_offset_z", [](R& r) -> double& { return r.offset.z(); }, -1, 1, false,
-          std::string("the depth camera's position ahead of the colour camera") + see, "m")
-      .number("depth_scale", &R::scale, 0, kInf, true, "raw depth readings are taken as depth_scale * reading + depth_shift")
-      .number("depth_shift", &R::shift, -kInf, kInf, false, "see depth_scale", "m");
-}
-OptionTable<FusionOptions> fusionTable() {
-  using F = FusionOptions;
-  return OptionTable<F>()
-      .number("voxel", &F::voxel, 0, kInf, true, "voxel size of the fused cloud", "m")
-      .integer("pixel_step", &F::pixel_step, 1, kNoMax, "fusion: every n-th pixel of a keyframe's depth", "px")
-      .boolean("outlier_removal", &F::outlier_removal, "fusion: statistical outlier removal of the fused cloud");
-}
-}  // namespace
-
 const OptionTable<RgbdOptions>& RgbdOptions::table() {
   using O = RgbdOptions;
   static const OptionTable<O> t =
@@ -93,18 +20,13 @@ const OptionTable<RgbdOptions>& RgbdOptions::table() {
                    {"hessian_threshold", "max_keypoints", "octaves", "init_step", "upright"})
           .include(MatchOptions::table(), std::function<MatchOptions&(O&)>([](O& o) -> MatchOptions& { return o.odometry.motion.match; }), {"ratio"})
           .choice("matcher", &O::matcher, {"brute", "flann"}, "exact nearest neighbours (brute) or FLANN's kd-trees")
-          .part(&O::odometry, odometryTable())
-          .part(&O::fusion, fusionTable())
-          .part(&O::registration, registrationTable())
+          .part(&O::odometry, RgbdOdometryOptions::table())
+          .part(&O::fusion, FusionOptions::table())
+          .part(&O::registration, DepthRegistration::table())
           .boolean("estimate_depth_offset", &O::estimate_depth_offset,
                    "estimate the depth camera's offset (right, down) from the data, starting from depth_offset_x/y: a pass over the "
                    "frames, the offset adjusted with the keyframes' landmarks and poses, a pass with it, until it stays put")
-          .number(
-              "depth_offset_range", [](O& o) -> double& { return o.depth_offset_search.range; }, 0, 0.5, true,
-              "estimate_depth_offset: an estimate farther than this (right or down) from the offset its pass used is refused", "m")
-          .number(
-              "depth_offset_resolution", [](O& o) -> double& { return o.depth_offset_search.resolution; }, 0, kInf, true,
-              "estimate_depth_offset: the passes stop when the estimate moves less than this", "m")
+          .part(&O::depth_offset_search, DepthOffsetSearch::table())
           .number("map_max_depth", &O::map_max_depth, 0, kInf, false, "fusion: depth beyond this is not fused (0: max_depth, at most 6 m)", "m");
   return t;
 }

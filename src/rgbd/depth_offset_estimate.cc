@@ -19,8 +19,8 @@
 namespace bench {
 
 void DepthOffsetSearch::validate() const {
-  if (!(range > 0 && range <= 0.5)) throw std::invalid_argument("rgbd: depth_offset_range must be above 0 and at most 0.5 m");
-  if (!(resolution > 0 && resolution <= range)) throw std::invalid_argument("rgbd: depth_offset_resolution must be above 0 and at most the range");
+  table().check(*this, "rgbd: ");
+  if (!(resolution <= range)) throw OptionError("depth_offset_resolution", "rgbd: depth_offset_resolution must be at most depth_offset_range");
 }
 
 namespace {

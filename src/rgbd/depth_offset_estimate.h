@@ -21,9 +21,10 @@
 namespace bench {
 
 struct DepthOffsetSearch {
-  double range = 0.05;        // m: an estimate farther than this from the start (right or down) is refused
-  double resolution = 0.001;  // m: passes stop when the estimate moves less than this
-  void validate() const;      // throws std::invalid_argument
+  double range = 0.05;                                   // m: an estimate farther than this from the start (right or down) is refused
+  double resolution = 0.001;                             // m: passes stop when the estimate moves less than this
+  static const OptionTable<DepthOffsetSearch>& table();  // src/rgbd/rgbd_options.cc
+  void validate() const;                                 // the table's check, then resolution <= range (OptionError)
 };
 
 struct DepthOffsetEstimate {

@@ -8,9 +8,11 @@
 namespace bench {
 
 void DepthRegistration::validate() const {
-  if (!offset.allFinite() || offset.norm() > 1) throw std::invalid_argument("depth registration: the depth camera's offset must be within 1 m");
-  if (!(scale > 0 && std::isfinite(scale))) throw std::invalid_argument("depth registration: depth_scale must be above 0");
-  if (!std::isfinite(shift)) throw std::invalid_argument("depth registration: depth_shift must be a number");
+  table().check(*this, "depth registration: ");
+  if (!offset.allFinite() || offset.norm() > 1)
+    throw OptionError("depth_offset_x", "depth registration: the depth camera's offset must be within 1 m (depth_offset_x, _y, _z)");
+  if (!std::isfinite(scale)) throw OptionError("depth_scale", "depth registration: depth_scale must be a number");
+  if (!std::isfinite(shift)) throw OptionError("depth_shift", "depth registration: depth_shift must be a number");
 }
 
 cv::Mat registerDepth(const cv::Mat& depth, const Intrinsics& K, const DepthRegistration& r) {

@@ -10,6 +10,7 @@
 
 #include "src/core/camera.h"
 #include "src/core/geometry.h"
+#include "src/util/option_table.h"
 
 namespace bench {
 
@@ -17,7 +18,8 @@ struct DepthRegistration {
   Vec3 offset = Vec3::Zero();   // the depth camera's centre in the colour camera's frame, metres
   double scale = 1, shift = 0;  // z = scale * raw + shift
   bool identity() const { return offset == Vec3::Zero() && scale == 1 && shift == 0; }
-  void validate() const;  // throws std::invalid_argument
+  static const OptionTable<DepthRegistration>& table();  // src/rgbd/rgbd_options.cc
+  void validate() const;                                 // the table's check, then the offset within 1 m (OptionError)
 };
 
 // `depth`: CV_32F metres in the depth camera's pixels (0: no reading). The result: CV_32F metres

@@ -10,12 +10,7 @@
 
 namespace bench {
 
-void KeyframeBaOptions::validate() const {
-  if (!(depth_sigma >= 0)) throw std::invalid_argument("rgbd: depth_sigma must be at least 0");
-  if (!(pixel_sigma > 0)) throw std::invalid_argument("rgbd: pixel_sigma must be above 0");
-  if (!(huber > 0)) throw std::invalid_argument("rgbd: ba_huber must be above 0");
-  if (iterations < 1) throw std::invalid_argument("rgbd: ba_iterations must be at least 1");
-}
+void KeyframeBaOptions::validate() const { table().check(*this, "rgbd: "); }
 
 namespace {
 // The noise of the first adjustment's residuals, robustly (medians: a wrong match does not move

@@ -29,7 +29,8 @@ struct KeyframeBaOptions {
   bool estimate_noise = true;
   int iterations = 30;
   int threads = 1;
-  void validate() const;
+  static const OptionTable<KeyframeBaOptions>& table();  // src/rgbd/rgbd_options.cc
+  void validate() const;                                 // the table's check
 };
 
 struct KeyframeBaReport {

@@ -8,8 +8,8 @@ namespace bench {
 
 void MotionOptions::validate() const {
   match.validate();
-  if (!(pnp_px > 0)) throw std::invalid_argument("rgbd: pnp_px must be positive");
-  if (min_inliers < 6) throw std::invalid_argument("rgbd: min_inliers must be at least 6");
+  table().check(*this, "rgbd: ");
+  // Not an option (no config sets it): its own range.
   if (iterations < 10) throw std::invalid_argument("rgbd: iterations must be at least 10");
 }
 

@@ -11,7 +11,8 @@ struct MotionOptions {
   double pnp_px = 3.0;
   int min_inliers = 20;
   int iterations = 200;
-  void validate() const;
+  static const OptionTable<MotionOptions>& table();  // src/rgbd/rgbd_options.cc
+  void validate() const;                             // the table's check (and the matching's, and iterations')
 };
 
 struct MotionResult {

@@ -7,7 +7,8 @@
 namespace bench {
 
 void DepthLiftOptions::validate() const {
-  if (!(min_depth >= 0 && max_depth > min_depth)) throw std::invalid_argument("depth range must satisfy 0 <= min_depth < max_depth");
+  table().check(*this, "rgbd: ");
+  if (!(max_depth > min_depth)) throw OptionError("max_depth", "rgbd: max_depth must be beyond min_depth (" + std::to_string(min_depth) + " m)");
 }
 
 double depthAt(const cv::Mat& d, double x, double y, const DepthLiftOptions& o) {

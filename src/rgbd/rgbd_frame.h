@@ -6,13 +6,15 @@
 
 #include "src/features/surf.h"
 #include "src/sfm/two_view.h"
+#include "src/util/option_table.h"
 
 namespace bench {
 
 struct DepthLiftOptions {
-  double min_depth = 0.2, max_depth = 8.0;  // metres; readings outside are invalid
-  bool bilinear = false;                    // bilinear over the 4 neighbours when all are valid and close
-  void validate() const;
+  double min_depth = 0.2, max_depth = 8.0;              // metres; readings outside are invalid
+  bool bilinear = false;                                // bilinear over the 4 neighbours when all are valid and close
+  static const OptionTable<DepthLiftOptions>& table();  // src/rgbd/rgbd_options.cc
+  void validate() const;                                // the table's check, then min_depth < max_depth
 };
 
 // Depth (metres) at a sub-pixel position: the nearest valid reading within a 3x3 neighbourhood

@@ -24,10 +24,7 @@ void RgbdOdometryOptions::validate() const {
   lift.validate();
   motion.validate();
   ba.validate();
-  if (loop_k < 0) throw std::invalid_argument("rgbd: loop_k must be >= 0");
-  if (random_loops < 0) throw std::invalid_argument("rgbd: random_loops must be >= 0");
-  if (keyframe_max_gap < 1) throw std::invalid_argument("rgbd: keyframe_max_gap must be at least 1");
-  if (optimise_every < 0) throw std::invalid_argument("rgbd: optimise_every must be >= 0");
+  table().check(*this, "rgbd: ");
 }
 
 RgbdOdometry::RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed) : K_(K), o_(std::move(o)), seed_(seed) { o_.validate(); }

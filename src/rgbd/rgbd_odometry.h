@@ -30,7 +30,8 @@ struct RgbdOdometryOptions {
   bool keyframe_ba = true;  // finish(): bundle adjustment of the keyframes with depth residuals
   KeyframeBaOptions ba;
   RgbdOdometryOptions();
-  void validate() const;
+  static const OptionTable<RgbdOdometryOptions>& table();  // src/rgbd/rgbd_options.cc (surf's rows are the pipeline's choice)
+  void validate() const;                                   // each part's, and the table's check
 };
 
 enum class FrameStatus { Tracked, Lost, Anchored };
