@@ -44,7 +44,7 @@ def views(r):
     # the views each repeat registered, F for a failed repeat
     failed = {f["repeat"] for f in r["failures"]}
     got = iter(r["frames"].get("registered", [])) if "frames" in r else iter(())
-    return ",".join("F" if k in failed else str(next(got, "?")) for k in range(r["runs"])) + f' of {expected.get(r["dataset"], "?")}'
+    return ",".join("F" if k in failed else str(next(got, "not in the summary")) for k in range(r["runs"])) + f' of {expected.get(r["dataset"], "an unknown number (no repeat ran)")}'
 expected = {r["dataset"]: r["frames"]["expected"] for r in s["rows"] if "frames" in r}  # a cell whose every repeat failed has none
 runs = s["rows"][0]["runs"] if s["rows"] else 0
 print(f"mean ± std over the successful of {runs} runs per cell (ok: how many); time ratio: the pipeline's wall time over colmap's")
@@ -84,7 +84,9 @@ def ate_of(gt, est, stamps, tmp):
             f.writelines(src[t] for t in stamps)
         files.append(path)
     r = subprocess.run(["build/bench", "eval", "--gt", files[0], "--est", files[1], "--align", "sim3", "--json"], capture_output=True, text=True)
-    return json.loads(r.stdout)["ape"]["translation_m"]["rmse"] if r.returncode == 0 else float("nan")
+    if r.returncode != 0:  # FAILED with bench eval's reason, never a number
+        return "FAILED (" + (r.stderr.strip().splitlines() or ["bench eval exited " + str(r.returncode)])[-1][:120] + ")"
+    return f'{1000 * json.loads(r.stdout)["ape"]["translation_m"]["rmse"]:.2f}'
 lines = []
 with tempfile.TemporaryDirectory() as tmp:
     for d in s["datasets"]:
@@ -99,10 +101,10 @@ with tempfile.TemporaryDirectory() as tmp:
                 gt, ea, eb = (poses(os.path.join(a, "groundtruth.txt")), poses(os.path.join(a, "trajectory.txt")), poses(os.path.join(b, "trajectory.txt")))
                 common = sorted(t for t in ea if t in eb and t in gt)  # stamps to 0.1 ms (each file writes its own digits)
                 if len(common) < 3:
-                    cells.append(f"seed {k + 1}: {len(common)} common views")
+                    cells.append(f"seed {k + 1}: FAILED ({len(common)} common views: at least 3 are needed to align)")
                     continue
                 few = " (fewer than 7: sim3 fits them)" if len(common) < 7 else ""
-                cells.append(f"seed {k + 1}: {1000 * ate_of(gt, ea, common, tmp):.2f} vs {1000 * ate_of(gt, eb, common, tmp):.2f} mm on {len(common)}{few}")
+                cells.append(f"seed {k + 1}: {ate_of(gt, ea, common, tmp)} vs {ate_of(gt, eb, common, tmp)} mm on {len(common)}{few}")
             if cells:
                 lines.append(f"{d:16} {p:20} " + "; ".join(cells))
 if lines:

@@ -408,7 +408,7 @@ void colmapMapper(const SfmOptions& o, const FrontEnd& fe, const Dataset& data, 
   // them, the small courtyard of tests/test_sfm.cc: ATE 11.3 cm instead of 5.4).
   in.pairs = fe.verified;
   for (VerifiedPair& p : in.pairs) {
-    if (p.weak_from < p.matches.size()) p.matches.resize(p.weak_from);
+    p.matches.resize(p.strongCount());
     p.weak_from = static_cast<std::size_t>(-1);
   }
   writeColmapDatabase(ws.database, in);

@@ -8,7 +8,9 @@ namespace bench {
 
 void DepthLiftOptions::validate() const {
   table().check(*this, "rgbd: ");
-  if (!(max_depth > min_depth)) throw OptionError("max_depth", "rgbd: max_depth must be beyond min_depth (" + std::to_string(min_depth) + " m)");
+  if (!(max_depth > min_depth))
+    throw OptionError("max_depth",
+                      "rgbd: max_depth must be beyond min_depth (" + optionNumberText(min_depth) + " m), not " + optionNumberText(max_depth));
 }
 
 double depthAt(const cv::Mat& d, double x, double y, const DepthLiftOptions& o) {

@@ -41,7 +41,6 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
   for (std::size_t i = 0; i < keypoints.size(); ++i) out.offset_[i + 1] = out.offset_[i] + keypoints[i];
   auto id = [&](int img, int kp) { return out.offset_[static_cast<std::size_t>(img)] + kp; };
   UnionFind uf(out.offset_.back());
-  const auto strongEnd = [](const VerifiedPair& p) { return std::min(p.weak_from, p.matches.size()); };
   for (const auto& p : pairs) {
     if (p.a < 0 || p.a >= images || p.b < 0 || p.b >= images || p.a == p.b)
       throw std::invalid_argument("tracks: pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) + ") is not two of the " +
@@ -51,10 +50,10 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
         throw std::invalid_argument("tracks: a match of pair (" + std::to_string(p.a) + ", " + std::to_string(p.b) +
                                     ") names a keypoint the image does not have");
     }
-    for (std::size_t k = 0; k < strongEnd(p); ++k) uf.unite(id(p.a, p.matches[k].first), id(p.b, p.matches[k].second));
+    for (std::size_t k = 0; k < p.strongCount(); ++k) uf.unite(id(p.a, p.matches[k].first), id(p.b, p.matches[k].second));
   }
   // The weak links, in pair order: a link joins two components only when they share no image.
-  if (std::any_of(pairs.begin(), pairs.end(), [&](const VerifiedPair& p) { return strongEnd(p) < p.matches.size(); })) {
+  if (std::any_of(pairs.begin(), pairs.end(), [&](const VerifiedPair& p) { return p.strongCount() < p.matches.size(); })) {
     std::unordered_map<int, std::vector<int>> images_of;  // root -> the images of its component, ascending
     images_of.reserve(static_cast<std::size_t>(out.offset_.back()));
     for (int img = 0; img < images; ++img)
@@ -63,7 +62,7 @@ FeatureTracks buildTracks(const std::vector<int>& keypoints, const std::vector<V
         if (v.empty() || v.back() != img) v.push_back(img);
       }
     for (const auto& p : pairs)
-      for (std::size_t k = strongEnd(p); k < p.matches.size(); ++k) {
+      for (std::size_t k = p.strongCount(); k < p.matches.size(); ++k) {
         const int ra = uf.find(id(p.a, p.matches[k].first)), rb = uf.find(id(p.b, p.matches[k].second));
         if (ra == rb) continue;
         std::vector<int>&ia = images_of[ra], &ib = images_of[rb];

@@ -5,6 +5,7 @@
 // one image has a wrong match somewhere and which one is unknown: it is dropped, or kept and
 // flagged ambiguous (its points are then split out by geometry, IncrementalOptions::
 // resolve_ambiguous). Numerics only.
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct VerifiedPair {
   // lines rather than by the whole-image ratio test): they join two tracks only when the two have
   // no image in common, so they extend tracks but never make one ambiguous.
   std::size_t weak_from = static_cast<std::size_t>(-1);
+  // How many of the matches are verified ones (the rest, from weak_from on, are weak links).
+  std::size_t strongCount() const { return std::min(weak_from, matches.size()); }
 };
 
 using Feature = std::pair<int, int>;  // (image, keypoint)

@@ -20,7 +20,7 @@ namespace bench {
 void ModelTrackerOptions::validate() const {
   table().check(*this, "tracker: ");
   if (!edges && !klt && !depth) throw OptionError("features", "features: at least one of edge, klt, depth");
-  if (!(far > near)) throw OptionError("far", "far must be beyond near (" + std::to_string(near) + " m)");
+  if (!(far > near)) throw OptionError("far", "far must be beyond near (" + optionNumberText(near) + " m), not " + optionNumberText(far));
   if (angle_disappear_deg < angle_appear_deg) throw OptionError("angle_disappear", "angle_disappear must be at least angle_appear");
 }
 
