@@ -1,7 +1,8 @@
 # The RGB-D variant (with and without its keyframe bundle adjustment, and without loop closures)
 # beside its RGB-D peer Open3D (frame-to-frame odometry), the monocular SfM baseline and COLMAP
 # (monocular, sequential matching), on the 600
-# 7-Scenes frames in ../shared/datasets, on the synthetic room (Kinect depth, loops) and on the
+# 7-Scenes frames in ../shared/datasets (the RGB-D pipelines on all 600, everything on each half
+# of 300: settings are chosen on one half and reported on the other), on the synthetic room (Kinect depth, loops) and on the
 # synthetic corridor, noise-free, with depth noise and with depth not registered to colour (and the
 # offset estimated from the data). scripts/bench-rgbd.sh runs it (SKIP_SFM / SKIP_COLMAP / SKIP_OPEN3D leave those out, REPEATS=N).
 # COLMAP takes over an hour on the full 600 frames on 2 cores (see ../shared/datasets/README.md):
@@ -28,6 +29,14 @@ datasets:
   - name: 7scenes-redkitchen
     type: 7scenes
     path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
+  - name: 7scenes-a       # the halves (#46): settings chosen on one are reported on the other, both ways round
+    type: 7scenes
+    path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
+    frames: [0, 299]
+  - name: 7scenes-b
+    type: 7scenes
+    path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
+    frames: [300, 599]
   - name: 7scenes-stride4
     type: 7scenes
     path: ${BENCH_SHARED_DIR:-../shared}/datasets/7scenes-redkitchen
@@ -51,10 +60,10 @@ pipelines:
     params: {estimate_depth_offset: true}
   - name: open3d          # the RGB-D peer: Open3D 0.16's hybrid RGB-D odometry, frame to frame, and its TSDF cloud (no loops)
     type: open3d
-    only: [corridor, corridor-dn, room, 7scenes-redkitchen]
-  - name: sfm             # the monocular baseline on the same frames (600 frames: about 15 min)
+    only: [corridor, corridor-dn, room, 7scenes-redkitchen, 7scenes-a, 7scenes-b]
+  - name: sfm             # the monocular baseline on the same frames (300 frames: about 5 min; the room's 600: about 15)
     type: sfm
-    only: [corridor, room, 7scenes-redkitchen, 7scenes-stride4]
+    only: [corridor, room, 7scenes-a, 7scenes-b, 7scenes-stride4]
     params: {max_keypoints: 6000}
   - name: colmap
     type: colmap

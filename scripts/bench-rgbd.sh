@@ -6,7 +6,9 @@
 # K = 0 / 10 previous keyframes, beside Open3D's RGB-D odometry, the monocular SfM baseline and COLMAP on the same frames
 # (configs/rgbd.yaml; COLMAP on every 4th 7-Scenes frame). Prints ATE rmse after Sim(3) (mean ±
 # std over the repeats), frames per second end to end, the per-stage split, and the two targets
-# of #18: RGB-D ATE <= 0.8x the monocular one on the same 7-Scenes frames, >= 45 frames/s.
+# of #18: RGB-D ATE <= 0.8x the monocular one on the same 7-Scenes frames, >= 45 frames/s; and #46's
+# halves: the RGB-D setting chosen on one half of the 7-Scenes frames, reported on the other, both
+# ways round (ATE <= 0.8x the monocular, RPE <= Open3D's, >= 60 frames/s).
 # SKIP_COLMAP=1 / SKIP_SFM=1 / SKIP_OPEN3D=1 leave those out; REPEATS=N (default 1) runs seeds 1..N. Needs
 # ../shared (or BENCH_SHARED_DIR) for 7-Scenes.
 set -euo pipefail
@@ -38,7 +40,7 @@ s = json.load(open(f"{run}/summary.json"))
 def ms(v):
     return (statistics.mean(v), statistics.stdev(v) if len(v) > 1 else 0.0) if v else (float("nan"), 0.0)
 print(f'{"dataset":20} {"pipeline":10} {"runs":>4} {"frames":>7} {"ATE sim3 cm":>14} {"fps":>12}  stages of rep-0 (ms/frame)')
-ate, frames = {}, {}
+ate, frames, fps = {}, {}, {}
 for r in s["rows"]:
     d, p = r["dataset"], r["pipeline"]
     reps = sorted(glob.glob(f"{run}/runs/{d}/{p}/rep-*/metrics.json"))
@@ -50,6 +52,7 @@ for r in s["rows"]:
     a = ms([100 * m["eval"]["ape"]["translation_m"]["rmse"] for m in ok])
     f = ms([m["frames"]["total"] / m["timing"]["wall_s"] for m in ok])
     ate[(d, p)] = a[0]
+    fps[(d, p)] = f[0]
     n = ok[0]["frames"]["total"]
     frames[(d, p)] = n  # the frames this cell ran on: a comparison names them (every 4th frame is another cell)
     split = " ".join(f"{k} {1000*v/n:.1f}" for k, v in ok[0]["timing"].get("stages_s", {}).items())
@@ -58,15 +61,41 @@ def rpe(d, p):
     v = [json.load(open(f)) for f in sorted(glob.glob(f"{run}/runs/{d}/{p}/rep-*/metrics.json"))]
     v = [m["eval"]["rpe"]["translation_m"]["rmse"] for m in v if m["status"] == "ok"]
     return statistics.mean(v) if v else None
-for d in ("7scenes-redkitchen", "room", "corridor", "corridor-dn"):
+for d in ("7scenes-redkitchen", "7scenes-a", "7scenes-b", "room", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "open3d") in ate:
         a, b = rpe(d, "rgbd"), rpe(d, "open3d")
         print(f'{d} ({frames[(d, "rgbd")]} frames): rgbd / open3d ATE = {ate[(d, "rgbd")] / ate[(d, "open3d")]:.2f}, '
               f'RPE per frame {1000*a:.2f} / {1000*b:.2f} mm = {a / b:.2f} (target <= 1)')
-for d in ("7scenes-redkitchen", "7scenes-stride4", "room", "corridor", "corridor-dn"):
+for d in ("7scenes-redkitchen", "7scenes-a", "7scenes-b", "7scenes-stride4", "room", "corridor", "corridor-dn"):
     if (d, "rgbd") in ate and (d, "sfm") in ate:
         print(f'{d} (rgbd on {frames[(d, "rgbd")]} frames, sfm on {frames[(d, "sfm")]}): rgbd / sfm ATE = '
               f'{ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')
+# The halves (#46 item 2): the RGB-D setting chosen on one half of the 7-Scenes frames (the rgbd*
+# cell with the lowest ATE there, among those at >= 60 frames/s) is reported on the other half,
+# both ways round, against the targets: ATE <= 0.8x the monocular baseline's, RPE <= Open3D's.
+def against(d, p):
+    out = [f'ATE {ate[(d, p)]:.2f} cm']
+    out.append(f'{ate[(d, p)] / ate[(d, "sfm")]:.2f}x sfm (target <= 0.8)' if (d, "sfm") in ate else "sfm FAILED or not run: no ratio")
+    a, b = rpe(d, p), rpe(d, "open3d") if (d, "open3d") in ate else None
+    out.append(f'RPE {1000*a:.2f} mm, {a / b:.2f}x open3d (target <= 1)' if b else "open3d FAILED or not run: no RPE ratio")
+    out.append(f'{fps[(d, p)]:.1f} frames/s (target >= 60)')
+    return ", ".join(out)
+halves = ("7scenes-a", "7scenes-b")
+variants = sorted({p for (d, p) in ate if d in halves and p.startswith("rgbd")})
+for chosen_on, reported_on in (halves, halves[::-1]):
+    if chosen_on not in {d for d, _ in frames}:
+        continue
+    fast = [p for p in variants if (chosen_on, p) in ate and (reported_on, p) in ate and fps[(chosen_on, p)] >= 60]
+    if not fast:
+        print(f'halves: chosen on {chosen_on}: FAILED (no rgbd setting ran on both halves at >= 60 frames/s: '
+              + ", ".join(f"{p} {fps[(chosen_on, p)]:.1f}" for p in variants if (chosen_on, p) in fps) + ")")
+        continue
+    best = min(fast, key=lambda p: ate[(chosen_on, p)])
+    print(f'halves: chosen on {chosen_on} ({ate[(chosen_on, best)]:.2f} cm there, of {len(fast)}): {best}; '
+          f'on {reported_on} ({frames[(reported_on, best)]} frames): {against(reported_on, best)}')
+for d in halves:
+    if (d, "rgbd") in ate:
+        print(f'halves: the default (rgbd) on {d} ({frames[(d, "rgbd")]} frames): {against(d, "rgbd")}')
 for d, what in (("corridor-off", ""), ("corridor-offdn", ", depth noise 5 mm at 1 m")):
     if (d, "rgbd") in ate and (d, "rgbd-offset") in ate:
         e = [json.load(open(f))["extra"].get("depth_offset_m") for f in sorted(glob.glob(f"{run}/runs/{d}/rgbd-offset/rep-*/metrics.json"))]

@@ -113,17 +113,59 @@ std::vector<VerifiedPair> pairsWithMatches(const std::vector<int>& counts) {
   return out;
 }
 
-TEST(InitialPair, CandidatesByMatchesCappedAndCutAtTheMinimum) {
+TEST(InitialPair, CandidatesByMatchesCutAtTheMinimum) {
   const std::vector<VerifiedPair> pairs = pairsWithMatches({10, 80, 70, 200, 61, 59});
-  InitialPairOptions o;  // at least 60 matches, 300 candidates
+  InitialPairOptions o;  // at least 60 matches
   EXPECT_EQ(initialPairCandidates(pairs, o), (std::vector<std::size_t>{3, 1, 2, 4}));
-  o.candidates = 2;
-  EXPECT_EQ(initialPairCandidates(pairs, o), (std::vector<std::size_t>{3, 1}));
-  o.candidates = 300;
+  o.candidates = 2;  // the pairs verified at most (by the mapper): all candidates are listed
+  EXPECT_EQ(initialPairCandidates(pairs, o), (std::vector<std::size_t>{3, 1, 2, 4}));
+  EXPECT_TRUE(homographyExplains(71, 100, o));  // more than 0.7 of the matches: refused whatever the essential matrix
+  EXPECT_FALSE(homographyExplains(70, 100, o));
   o.min_matches = 75;
   EXPECT_EQ(initialPairCandidates(pairs, o), (std::vector<std::size_t>{3, 1}));
   o.min_matches = 201;
   EXPECT_TRUE(initialPairCandidates(pairs, o).empty());
+}
+
+// A video: ten frames 3 cm apart along x, 200 points 2.5-3.5 m ahead; the nearer two frames
+// are, the more points they share. The pairs with the most matches are the neighbours, whose
+// parallax a homography explains: they cannot start the model, and must not use up the
+// candidates (3 here) before a pair with baseline is tried.
+TEST(InitialPair, PairsAHomographyExplainsDoNotUseUpTheCandidates) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::normal_distribution<double> N(0, 0.2);
+  const Intrinsics K{500, 500, 320, 240, 640, 480};
+  const int n = 10, points = 200;
+  std::vector<Vec3> X;
+  for (int p = 0; p < points; ++p) X.emplace_back(U(rng), 0.8 * U(rng), 3 + 0.5 * U(rng));
+  std::vector<std::vector<Eigen::Vector2d>> kps(n);
+  for (int c = 0; c < n; ++c)
+    for (const Vec3& x : X) {
+      const Vec3 y = x - Vec3(0.03 * c, 0, 0);
+      kps[static_cast<std::size_t>(c)].emplace_back(K.fx * y.x() / y.z() + K.cx + N(rng), K.fy * y.y() / y.z() + K.cy + N(rng));
+    }
+  std::vector<VerifiedPair> pairs;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      std::vector<std::pair<int, int>> m;
+      for (int p = 0; p < points - 12 * (b - a - 1); ++p) m.emplace_back(p, p);
+      pairs.push_back(pair(a, b, m));
+    }
+  IncrementalOptions o;
+  o.init.candidates = 3;
+  const Reconstruction r = reconstructIncremental(kps, pairs, K, o);
+  EXPECT_EQ(std::count(r.registered.begin(), r.registered.end(), 1), n) << r.failure[0];
+  EXPECT_EQ(r.init_relaxations, 0);
+  // A homography explains every pair when it may be off by 12 px: the failure says so.
+  IncrementalOptions loose = o;
+  loose.init_verify_px = 12;
+  const Reconstruction none = reconstructIncremental(kps, pairs, K, loose);
+  EXPECT_EQ(std::count(none.registered.begin(), none.registered.end(), 1), 0);
+  EXPECT_NE(none.failure[0].find(
+                "of the 45 pairs with 60 verified matches or more, 45 pairs skipped: a homography explains more than 70 % of their matches"),
+            std::string::npos)
+      << none.failure[0];
 }
 
 TEST(InitialPair, RejectionsSayWhy) {

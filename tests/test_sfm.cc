@@ -278,7 +278,10 @@ TEST(SfmGeometry, TheMappersThresholdsAreItsOptions) {
   // The failure says why: no candidate at all, or why the pair with the most matches was refused.
   EXPECT_NE(registered(no_init).second.find("no image pair has 100000 verified matches (init_min_matches)"), std::string::npos)
       << registered(no_init).second;
-  EXPECT_NE(registered(few_points).second.find("(the pair with the most matches, of "), std::string::npos) << registered(few_points).second;
+  EXPECT_NE(
+      registered(few_points).second.find(" pairs tried, most matches first; 0 pairs skipped: a homography explains more than 70 % of their matches"),
+      std::string::npos)
+      << registered(few_points).second;
   EXPECT_NE(registered(few_points).second.find("points triangulated (fewer than 100000)"), std::string::npos) << registered(few_points).second;
   IncrementalOptions no_next = o;
   no_next.next_min_correspondences = 100000;

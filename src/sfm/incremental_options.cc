@@ -40,7 +40,9 @@ const OptionTable<IncrementalOptions>& IncrementalOptions::table() {
                   "continue_tracks: the closest candidate's descriptor distance at most this share of the next closest's")
           .integer(
               "init_candidates", [](M& m) -> int& { return m.init.candidates; }, 1, kNoMax,
-              "initial pair: verified pairs tried at most, most matches first")
+              "initial pair: verified pairs tried at most, most matches first; a pair a homography explains (init_max_homography_ratio of its "
+              "matches), or refused for too little baseline (its rays meeting at less than min_angle_deg), is not counted: a video's "
+              "nearest frames have the most matches and the least baseline")
           .integer(
               "init_min_matches", [](M& m) -> int& { return m.init.min_matches; }, 0, kNoMax,
               "initial pair: pairs with fewer verified matches are not tried")

@@ -103,7 +103,9 @@ std::string IncrementalMapper::initialise() {
   const std::vector<std::size_t> candidates = initialPairCandidates(pairs_, o_.init);
   if (candidates.empty()) return "no image pair has " + std::to_string(o_.init.min_matches) + " verified matches (init_min_matches)";
   std::string first_reason;
+  int tried = 0, planar = 0, narrow = 0;
   for (std::size_t c : candidates) {
+    if (tried >= o_.init.candidates) break;
     const VerifiedPair& p = pairs_[c];
     std::vector<cv::Point2f> a, b;
     for (const auto& m : p.matches) {
@@ -112,12 +114,22 @@ std::string IncrementalMapper::initialise() {
       a.emplace_back(static_cast<float>(x.x()), static_cast<float>(x.y()));
       b.emplace_back(static_cast<float>(y.x()), static_cast<float>(y.y()));
     }
+    cv::theRNG().state = o_.seed + static_cast<unsigned>(c) + 1u;
+    if (homographyExplains(homographyInliers(a, b, verify_px), a.size(), o_.init)) {
+      ++planar;  // refused whatever its essential matrix: not counted as tried
+      continue;
+    }
+    ++tried;
     const TwoViewResult tv = verifyTwoView(a, b, rec_.K, verify_px, o_.seed, true);
-    // Why the first candidate (the most matches) failed: what the failure says.
+    // Why the first candidate (the most matches) failed: what the failure says. A pair refused
+    // whose rays meet at less than min_angle_deg (the median of its inliers) lacked baseline, as
+    // a video's near frames do: not counted as tried either.
     auto refused = [&](const std::string& why) {
-      if (first_reason.empty())
-        first_reason = "images " + std::to_string(p.a) + " and " + std::to_string(p.b) + " (the pair with the most matches, of " +
-                       std::to_string(candidates.size()) + " tried): " + why;
+      if (first_reason.empty()) first_reason = "images " + std::to_string(p.a) + " and " + std::to_string(p.b) + ": " + why;
+      if (lacksBaseline(tv, a, b, rec_.K, o_.min_angle_deg)) {
+        --tried;
+        ++narrow;
+      }
     };
     const std::string why = initialPairRejection(tv, o_.init);
     if (!why.empty()) {
@@ -139,7 +151,14 @@ std::string IncrementalMapper::initialise() {
     rec_.registration_s = {now() - t_init_, now() - t_init_};  // the initial pair
     return "";
   }
-  return first_reason;
+  const std::string skipped = std::to_string(planar) + " pairs skipped: a homography explains more than " +
+                              optionNumberText(100 * o_.init.max_homography_ratio) + " % of their matches (too little baseline, or a plane); " +
+                              std::to_string(narrow) + " more refused, their rays meeting at less than min_angle_deg (" +
+                              optionNumberText(o_.min_angle_deg) + " deg), not counted";
+  if (first_reason.empty())
+    return "of the " + std::to_string(candidates.size()) + " pairs with " + std::to_string(o_.init.min_matches) + " verified matches or more, " +
+           skipped;
+  return first_reason + " (the first of " + std::to_string(tried) + " pairs tried, most matches first; " + skipped + ")";
 }
 
 void IncrementalMapper::resetModel() {

@@ -33,22 +33,28 @@ TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector
   if (with_pose) {
     cv::Mat R, t, pose_mask = mask.clone();
     const int good = cv::recoverPose(E, a, b, Km, R, t, pose_mask);
-    if (good < 5) return r;
-    mask = pose_mask;
     Eigen::Matrix3d Re;
     Eigen::Vector3d te;
     cv::cv2eigen(R, Re);
     cv::cv2eigen(t, te);
     r.second_from_first.R = Re;
     r.second_from_first.t = te;
-    cv::Mat hmask;
-    const cv::Mat H = cv::findHomography(a, b, cv::RANSAC, threshold_px, hmask, 1000, 0.999);
-    r.homography_inliers = H.empty() ? 0 : cv::countNonZero(hmask);
+    r.has_pose = true;
+    if (good < 5) return r;
+    mask = pose_mask;
+    r.homography_inliers = homographyInliers(a, b, threshold_px);
   }
   for (int i = 0; i < mask.rows; ++i)
     if (mask.at<uchar>(i)) r.inliers.push_back(i);
   r.ok = true;
   return r;
+}
+
+int homographyInliers(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, double threshold_px) {
+  if (a.size() < 4) return 0;
+  cv::Mat hmask;
+  const cv::Mat H = cv::findHomography(a, b, cv::RANSAC, threshold_px, hmask, 1000, 0.999);
+  return H.empty() ? 0 : cv::countNonZero(hmask);
 }
 
 Mat3 fundamentalOf(const Mat3& essential, const Intrinsics& K) {

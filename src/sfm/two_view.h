@@ -27,12 +27,20 @@ struct TwoViewResult {
   Mat3 essential = Mat3::Zero();  // x_b^T K^-T E K^-1 x_a = 0 (pixels)
   CameraPose second_from_first;   // the second camera, the first at identity; |t| = 1
   int homography_inliers = 0;
+  // with_pose: an essential matrix was found. Without `ok`, fewer than 5 of its inliers lie in
+  // front of both cameras within 50 baselines: too little baseline.
+  bool has_pose = false;
 };
 
 // Essential matrix by the five-point algorithm inside MSAC (OpenCV's USAC_MSAC), threshold in
 // pixels; then the pose with the most points in front of both cameras.
 TwoViewResult verifyTwoView(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K, double threshold_px,
                             unsigned seed, bool with_pose);
+
+// How many of the correspondences one homography explains within threshold_px (RANSAC on
+// OpenCV's thread-local generator, cv::theRNG()): a pair it explains has too little baseline,
+// or sees a plane.
+int homographyInliers(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, double threshold_px);
 
 // The fundamental matrix of a verified pair (pixels: x_b^T F x_a = 0).
 Mat3 fundamentalOf(const Mat3& essential, const Intrinsics& K);
