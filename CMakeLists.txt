@@ -104,6 +104,7 @@ target_link_libraries(bench_sfm PUBLIC bench_core bench_util ${OpenCV_LIBS} Cere
 add_library(bench_rgbd STATIC
   src/rgbd/rgbd_frame.cc
   src/rgbd/motion.cc
+  src/rgbd/depth_alignment.cc
   src/rgbd/pose_graph.cc
   src/rgbd/rgbd_odometry.cc
   src/rgbd/rgbd_options.cc

@@ -43,8 +43,11 @@ datasets:
     stride: 4
 
 pipelines:
-  - name: rgbd            # the default: K = 10 previous keyframes and 3 random earlier ones, keyframe BA
+  - name: rgbd            # the default: each motion aligned with both frames' depth, K = 10 previous keyframes and 3 random earlier ones, keyframe BA
     type: rgbd
+  - name: rgbd-noalign    # the same without the motion's depth alignment (keypoints' PnP only)
+    type: rgbd
+    params: {depth_align: false}
   - name: rgbd-noba       # the same without the keyframe bundle adjustment (pose graph only)
     type: rgbd
     params: {keyframe_ba: false}

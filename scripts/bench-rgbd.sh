@@ -9,7 +9,8 @@
 # of #18: RGB-D ATE <= 0.8x the monocular one on the same 7-Scenes frames, >= 45 frames/s; and #46's
 # halves: the RGB-D setting chosen on one half of the 7-Scenes frames, reported on the other, both
 # ways round (ATE <= 0.8x the monocular, RPE <= Open3D's, >= 60 frames/s).
-# SKIP_COLMAP=1 / SKIP_SFM=1 / SKIP_OPEN3D=1 leave those out; REPEATS=N (default 1) runs seeds 1..N. Needs
+# SKIP_COLMAP=1 / SKIP_SFM=1 / SKIP_OPEN3D=1 leave those out; DATASETS=7scenes-a,7scenes-b runs those datasets
+# only; REPEATS=N (default 1) runs seeds 1..N. Needs
 # ../shared (or BENCH_SHARED_DIR) for 7-Scenes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,19 +18,26 @@ cd "$(dirname "$0")/.."
 out=${BENCH_RESULTS:-results}
 cfg=$(mktemp --suffix=.yaml)
 trap 'rm -f "$cfg"' EXIT
-/usr/bin/python3 - configs/rgbd.yaml "$cfg" "${REPEATS:-1}" "${SKIP_COLMAP:-0}" "${SKIP_SFM:-0}" "$out" "${SKIP_OPEN3D:-0}" <<'PY'
-import sys
-src, dst, repeats, skip_colmap, skip_sfm, out, skip_open3d = sys.argv[1:]
-text = open(src).read().replace("output: results", f"output: {out}").replace("timeout: 7200", f"timeout: 7200\nrepeats: {repeats}")
-blocks, keep = text.split("\n  - name: "), []
-for b in blocks:
-    name = b.split("\n", 1)[0].split()[0]
-    if (name == "colmap" and skip_colmap == "1") or (name == "sfm" and skip_sfm == "1") or (name == "open3d" and skip_open3d == "1"):
-        b = b[b.index("\nevaluation:"):] if "\nevaluation:" in b else ""
-        if keep and b: keep[-1] += b
-        continue
-    keep.append(b)
-open(dst, "w").write("\n  - name: ".join(keep))
+/usr/bin/python3 - configs/rgbd.yaml "$cfg" "${REPEATS:-1}" "${SKIP_COLMAP:-0}" "${SKIP_SFM:-0}" "$out" "${SKIP_OPEN3D:-0}" "${DATASETS:-}" <<'PY'
+import sys, yaml
+src, dst, repeats, skip_colmap, skip_sfm, out, skip_open3d, datasets = sys.argv[1:]
+c = yaml.safe_load(open(src))
+c["output"], c["repeats"] = out, int(repeats)
+skip = {n for n, s in (("colmap", skip_colmap), ("sfm", skip_sfm), ("open3d", skip_open3d)) if s == "1"}
+if datasets:  # DATASETS=a,b: those datasets only (a pipeline limited to others is left out)
+    wanted = datasets.split(",")
+    unknown = [d for d in wanted if d not in [x["name"] for x in c["datasets"]]]
+    if unknown: sys.exit(f"bench-rgbd.sh: DATASETS names {', '.join(unknown)}: not in configs/rgbd.yaml")
+    c["datasets"] = [x for x in c["datasets"] if x["name"] in wanted]
+kept = []
+for p in c["pipelines"]:
+    if p["name"] in skip: continue
+    if "only" in p:
+        p["only"] = [d for d in p["only"] if d in [x["name"] for x in c["datasets"]]]
+        if not p["only"]: continue
+    kept.append(p)
+c["pipelines"] = kept
+yaml.safe_dump(c, open(dst, "w"), sort_keys=False)
 PY
 build/bench run "$cfg" > "$out/bench-rgbd.log" 2>&1 || true   # failed cells still give a table
 echo "== configs/rgbd.yaml (the run's log: $out/bench-rgbd.log)"

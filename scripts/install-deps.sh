@@ -11,7 +11,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   colmap cloudcompare
   slurmctld slurmd slurm-client munge
-  python3 python3-matplotlib python3-numpy python3-dev python3-pandas python3-pytest pybind11-dev
+  python3 python3-matplotlib python3-numpy python3-dev python3-pandas python3-pytest python3-yaml pybind11-dev
   libopen3d-dev
   clang libclang-rt-14-dev clang-format lld
   chromium fonts-dejavu-core

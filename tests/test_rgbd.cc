@@ -186,6 +186,52 @@ TEST(RgbdMotion, RecoversKnownMotionOnSyntheticPair) {
   EXPECT_GT(m.inliers, 100);
 }
 
+// The motion's depth alignment (depth_alignment.h) on the same pair: from the keypoints' pose,
+// and from the true one moved by 1 cm and 0.5 deg with no keypoint at all, the depth of both
+// frames brings the motion closer to the truth.
+TEST(DepthAlignment, BothFramesDepthBringsTheMotionCloser) {
+  const Dataset& d = corridor();
+  const Intrinsics K = kOf(d);
+  RgbdOdometryOptions o;
+  auto frame = [&](std::size_t i) {
+    const cv::Mat depth = loadDepth(d, i);
+    RgbdFrame f = makeRgbdFrame(loadGray(d, i), depth, K, o.surf, o.lift);
+    f.surface = makeDepthSurface(depth, K, o.lift.min_depth, o.lift.max_depth, o.motion.align);
+    return f;
+  };
+  const RgbdFrame a = frame(0), b = frame(4);
+  ASSERT_FALSE(a.surface.empty());
+  EXPECT_GT(a.surface.samples.size(), 5000u);
+  const Pose truth = relativePose(*d.frames[4].gt, *d.frames[0].gt);
+  auto errors = [&](const Pose& T) {
+    return std::make_pair((T.block<3, 1>(0, 3) - truth.block<3, 1>(0, 3)).norm(),
+                          rotationAngle(T.block<3, 3>(0, 0).transpose() * truth.block<3, 3>(0, 0)) * 180 / M_PI);
+  };
+  FeatureIndex ia(a.features, o.motion.match), ib(b.features, o.motion.match);
+  MotionOptions plain = o.motion;
+  plain.align.enabled = false;
+  const MotionResult p = estimateMotion(a, ia, b, ib, K, plain, 1), m = estimateMotion(a, ia, b, ib, K, o.motion, 1);
+  ASSERT_TRUE(p.ok && m.ok);
+  const auto [pt, pr] = errors(p.T_cur_ref);
+  const auto [mt, mr] = errors(m.T_cur_ref);
+  std::printf("keypoints: %.3f mm %.4f deg; with depth: %.3f mm %.4f deg\n", 1000 * pt, pr, 1000 * mt, mr);
+  EXPECT_LT(mt, 0.5 * pt);
+  EXPECT_LT(mr, pr);
+  Pose start = truth;
+  start.block<3, 3>(0, 0) = Eigen::AngleAxisd(0.5 * M_PI / 180, Vec3(0, 1, 0)).toRotationMatrix() * truth.block<3, 3>(0, 0);
+  start.block<3, 1>(0, 3) += Vec3(0.01, 0, 0);
+  const DepthAlignResult r = alignWithDepth(a.surface, b.surface, K, start, {}, {}, o.motion.align);
+  ASSERT_TRUE(r.ok);
+  const auto [rt, rr] = errors(r.T_cur_ref);
+  std::printf("from 10 mm, 0.5 deg off, depth alone: %.3f mm %.4f deg (%d associations, %d steps)\n", 1000 * rt, rr, r.associations, r.iterations);
+  EXPECT_LT(rt, 0.002);
+  EXPECT_LT(rr, 0.1);
+  // Off, or without depth, the frame has no surface and the motion is the keypoints'.
+  MotionOptions off = o.motion;
+  off.align.enabled = false;
+  EXPECT_TRUE(makeDepthSurface(loadDepth(d, 0), K, o.lift.min_depth, o.lift.max_depth, off.align).empty());
+}
+
 TEST(PoseGraph, RecoversAPerturbedLoop) {
   // A square loop of 40 poses; odometry edges with a small bias, and a loop closure edge.
   std::vector<Pose> truth;

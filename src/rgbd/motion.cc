@@ -8,6 +8,7 @@ namespace bench {
 
 void MotionOptions::validate() const {
   match.validate();
+  align.validate();
   table().check(*this, "rgbd: ");
   // Not an option (no config sets it): its own range.
   if (iterations < 10) throw std::invalid_argument("rgbd: iterations must be at least 10");
@@ -39,6 +40,17 @@ MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index,
     return r;
   }
   r.T_cur_ref = makePose(pnp.cam_from_world.R, pnp.cam_from_world.t);
+  if (o.align.enabled) {
+    std::vector<Vec3> X;
+    std::vector<Eigen::Vector2d> x;
+    for (int i : pnp.inliers) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      X.emplace_back(obj[k].x, obj[k].y, obj[k].z);
+      x.emplace_back(img[k].x, img[k].y);
+    }
+    const DepthAlignResult a = alignWithDepth(ref.surface, cur.surface, K, r.T_cur_ref, X, x, o.align);
+    if (a.ok) r.T_cur_ref = a.T_cur_ref;
+  }
   r.inliers = static_cast<int>(pnp.inliers.size());
   for (int i : pnp.inliers) r.inlier_matches.push_back(pairs[static_cast<std::size_t>(i)]);
   r.ok = true;

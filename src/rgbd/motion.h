@@ -1,7 +1,9 @@
 #pragma once
 // Relative motion between two RGB-D frames: SURF matches (FLANN), 3D points of the reference
-// frame against 2D keypoints of the current one by PnP RANSAC, refined on the inliers.
+// frame against 2D keypoints of the current one by PnP RANSAC, refined on the inliers, then
+// (align.enabled) with both frames' depth (depth_alignment.h).
 #include "src/features/matching.h"
+#include "src/rgbd/depth_alignment.h"
 #include "src/rgbd/rgbd_frame.h"
 
 namespace bench {
@@ -11,6 +13,7 @@ struct MotionOptions {
   double pnp_px = 3.0;
   int min_inliers = 20;
   int iterations = 200;
+  DepthAlignOptions align;                           // the PnP pose refined with both frames' depth
   static const OptionTable<MotionOptions>& table();  // src/rgbd/rgbd_options.cc
   void validate() const;                             // the table's check (and the matching's, and iterations')
 };

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "src/features/surf.h"
+#include "src/rgbd/depth_alignment.h"
 #include "src/sfm/two_view.h"
 #include "src/util/option_table.h"
 
@@ -29,6 +30,7 @@ struct RgbdFrame {
   SurfFeatures features;
   std::vector<Vec3> points;  // camera frame; NaN where the keypoint has no valid depth
   int valid = 0;             // keypoints with a 3D point
+  DepthSurface surface;      // for the motion's depth alignment (made by RgbdOdometry::prepare when it is on)
 };
 
 RgbdFrame makeRgbdFrame(const cv::Mat& gray, const cv::Mat& depth_m, const Intrinsics& K, const SurfOptions& so, const DepthLiftOptions& lo);

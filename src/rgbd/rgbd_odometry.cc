@@ -34,6 +34,7 @@ std::shared_ptr<const PreparedFrame> RgbdOdometry::prepare(const cv::Mat& gray, 
   const double t0 = now();
   auto f = std::make_shared<PreparedFrame>();
   f->data = makeRgbdFrame(gray, depth, K_, o_.surf, o_.lift);
+  f->data.surface = makeDepthSurface(depth, K_, o_.lift.min_depth, o_.lift.max_depth, o_.motion.align);
   f->index = std::make_unique<FeatureIndex>(f->data.features, o_.motion.match);
   f->seconds = now() - t0;
   return f;

@@ -2,6 +2,7 @@
 // (src/rgbd: motion.h, rgbd_frame.h, keyframe_ba.h, rgbd_odometry.h, depth_registration.h,
 // depth_offset_estimate.h); the rgbd pipeline's table takes them whole, and each struct's
 // validate() is its table's check plus the rules across options.
+#include "src/rgbd/depth_alignment.h"
 #include "src/rgbd/depth_offset_estimate.h"
 #include "src/rgbd/depth_registration.h"
 #include "src/rgbd/keyframe_ba.h"
@@ -15,7 +16,21 @@ const OptionTable<MotionOptions>& MotionOptions::table() {
   using M = MotionOptions;
   static const OptionTable<M> t = OptionTable<M>()
                                       .number("pnp_px", &M::pnp_px, 0, kInf, true, "PnP RANSAC inlier threshold", "px")
-                                      .integer("min_inliers", &M::min_inliers, 6, kNoMax, "a frame's motion needs at least this many PnP inliers");
+                                      .integer("min_inliers", &M::min_inliers, 6, kNoMax, "a frame's motion needs at least this many PnP inliers")
+                                      .part(&M::align, DepthAlignOptions::table());
+  return t;
+}
+const OptionTable<DepthAlignOptions>& DepthAlignOptions::table() {
+  using A = DepthAlignOptions;
+  static const OptionTable<A> t =
+      OptionTable<A>()
+          .boolean("depth_align", &A::enabled,
+                   "each motion's PnP pose refined with both frames' depth: point-to-plane distances of the reference's depth samples to the "
+                   "current frame's surface, with the keypoints' reprojection errors (Gauss-Newton, Huber)")
+          .integer("depth_align_step", &A::step, 1, 64, "depth_align: every n-th pixel of the half-resolution depth is a sample")
+          .integer("depth_align_iterations", &A::iterations, 1, 100, "depth_align: Gauss-Newton steps at most")
+          .number("depth_align_max_diff", &A::max_diff, 0, 1, true, "depth_align: a sample farther than this from the surface is not used", "m")
+          .number("depth_align_sigma", &A::depth_sigma, 0, 1, true, "depth_align: a sample's depth noise at 1 m, growing with depth squared", "m");
   return t;
 }
 const OptionTable<DepthLiftOptions>& DepthLiftOptions::table() {
