@@ -79,8 +79,8 @@ for d in ("7scenes-redkitchen", "7scenes-a", "7scenes-b", "7scenes-stride4", "ro
         print(f'{d} (rgbd on {frames[(d, "rgbd")]} frames, sfm on {frames[(d, "sfm")]}): rgbd / sfm ATE = '
               f'{ate[(d, "rgbd")] / ate[(d, "sfm")]:.2f} (target <= 0.8 on 7-Scenes)')
 # The halves (#46 item 2): the RGB-D setting chosen on one half of the 7-Scenes frames (the rgbd*
-# cell with the lowest ATE there, among those at >= 60 frames/s) is reported on the other half,
-# both ways round, against the targets: ATE <= 0.8x the monocular baseline's, RPE <= Open3D's.
+# cell with the lowest ATE there) is reported on the other half, both ways round, against the
+# targets: ATE <= 0.8x the monocular baseline's, RPE <= Open3D's, >= 60 frames/s.
 def against(d, p):
     out = [f'ATE {ate[(d, p)]:.2f} cm']
     out.append(f'{ate[(d, p)] / ate[(d, "sfm")]:.2f}x sfm (target <= 0.8)' if (d, "sfm") in ate else "sfm FAILED or not run: no ratio")
@@ -93,13 +93,12 @@ variants = sorted({p for (d, p) in ate if d in halves and p.startswith("rgbd")})
 for chosen_on, reported_on in (halves, halves[::-1]):
     if chosen_on not in {d for d, _ in frames}:
         continue
-    fast = [p for p in variants if (chosen_on, p) in ate and (reported_on, p) in ate and fps[(chosen_on, p)] >= 60]
-    if not fast:
-        print(f'halves: chosen on {chosen_on}: FAILED (no rgbd setting ran on both halves at >= 60 frames/s: '
-              + ", ".join(f"{p} {fps[(chosen_on, p)]:.1f}" for p in variants if (chosen_on, p) in fps) + ")")
+    both = [p for p in variants if (chosen_on, p) in ate and (reported_on, p) in ate]
+    if not both:
+        print(f'halves: chosen on {chosen_on}: FAILED (no rgbd setting ran on both halves)')
         continue
-    best = min(fast, key=lambda p: ate[(chosen_on, p)])
-    print(f'halves: chosen on {chosen_on} ({ate[(chosen_on, best)]:.2f} cm there, of {len(fast)}): {best}; '
+    best = min(both, key=lambda p: ate[(chosen_on, p)])
+    print(f'halves: chosen on {chosen_on} ({ate[(chosen_on, best)]:.2f} cm there, of {len(both)}): {best}; '
           f'on {reported_on} ({frames[(reported_on, best)]} frames): {against(reported_on, best)}')
 for d in halves:
     if (d, "rgbd") in ate:

@@ -65,28 +65,44 @@ DepthAlignResult alignWithDepth(const DepthSurface& ref, const DepthSurface& cur
   Mat3 R = T0.block<3, 3>(0, 0);
   Vec3 t = T0.block<3, 1>(0, 3);
   for (int it = 0; it < o.iterations; ++it) {
-    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    // The depth samples' normal equations, upper triangle by hand (the inner loop of the run:
+    // about 17,000 samples a step on a 7-Scenes frame), geometry in float, sums in double.
+    double Hs[21] = {}, gs[6] = {};
     int n = 0;
     const Eigen::Matrix3f Rf = R.cast<float>();
     const Eigen::Vector3f tf = t.cast<float>();
+    const float fx = static_cast<float>(hfx), fy = static_cast<float>(hfy);
+    const float cx = static_cast<float>(hcx) + 0.5f, cy = static_cast<float>(hcy) + 0.5f;  // + 0.5: the nearest pixel by truncation
+    const float max_diff = static_cast<float>(o.max_diff), depth_sigma = static_cast<float>(o.depth_sigma), huber = static_cast<float>(k);
     for (const Eigen::Vector3f& s : ref.samples) {
       const Eigen::Vector3f P = Rf * s + tf;
       if (P.z() <= 0) continue;
-      const int u = static_cast<int>(std::lround(hfx * P.x() / P.z() + hcx)), v = static_cast<int>(std::lround(hfy * P.y() / P.z() + hcy));
-      if (u < 0 || v < 0 || u >= cur.cols || v >= cur.rows) continue;
+      const float iz = 1.0f / P.z(), fu = fx * P.x() * iz + cx, fv = fy * P.y() * iz + cy;
+      if (!(fu >= 0 && fv >= 0)) continue;
+      const int u = static_cast<int>(fu), v = static_cast<int>(fv);
+      if (u >= cur.cols || v >= cur.rows) continue;
       const std::size_t c = static_cast<std::size_t>(v * cur.cols + u);
       const Eigen::Vector3f& nrm = cur.normals[c];
       if (!nrm.allFinite()) continue;
-      const double r = nrm.dot(P - cur.points[c]);
-      if (std::abs(r) > o.max_diff || std::abs(cur.points[c].z() - P.z()) > o.max_diff) continue;
-      const double sigma = std::max(1e-4, o.depth_sigma * P.z() * P.z());
-      const double w = huberWeight(r / sigma, k) / (sigma * sigma);
-      Eigen::Matrix<double, 6, 1> J;
-      J << nrm.cast<double>(), P.cross(nrm).cast<double>();
-      H.selfadjointView<Eigen::Upper>().rankUpdate(J, w);
-      g += (w * r) * J;
+      const Eigen::Vector3f& Q = cur.points[c];
+      const float r = nrm.dot(P - Q);
+      if (std::abs(r) > max_diff || std::abs(Q.z() - P.z()) > max_diff) continue;
+      const float sigma = std::max(1e-4f, depth_sigma * P.z() * P.z()), a = std::abs(r) / sigma;
+      const double w = (a <= huber ? 1.0f : huber / a) / (sigma * sigma);
+      const Eigen::Vector3f m = P.cross(nrm);
+      const double J[6] = {nrm.x(), nrm.y(), nrm.z(), m.x(), m.y(), m.z()};
+      for (int i = 0, q = 0; i < 6; ++i) {
+        const double wi = w * J[i];
+        gs[i] += wi * r;
+        for (int j = i; j < 6; ++j) Hs[q++] += wi * J[j];
+      }
       ++n;
+    }
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> g;
+    for (int i = 0, q = 0; i < 6; ++i) {
+      g(i) = gs[i];
+      for (int j = i; j < 6; ++j) H(i, j) = Hs[q++];
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Vec3 P = R * points[i] + t;
