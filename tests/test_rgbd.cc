@@ -230,6 +230,15 @@ TEST(DepthAlignment, BothFramesDepthBringsTheMotionCloser) {
   MotionOptions off = o.motion;
   off.align.enabled = false;
   EXPECT_TRUE(makeDepthSurface(loadDepth(d, 0), K, o.lift.min_depth, o.lift.max_depth, off.align).empty());
+  // Tracked, a frame keeps only what a reference needs: its samples, not the grids (1.8 MB a VGA
+  // frame; a keyframe is kept to the end of the run).
+  RgbdOdometry odo(K, o, 1);
+  const std::shared_ptr<PreparedFrame> f = odo.prepare(loadGray(d, 0), loadDepth(d, 0));
+  ASSERT_GT(f->data.surface.points.capacity(), 0u);
+  odo.track(0, f);
+  EXPECT_EQ(f->data.surface.points.capacity(), 0u);
+  EXPECT_EQ(f->data.surface.normals.capacity(), 0u);
+  EXPECT_EQ(f->data.surface.samples.size(), a.surface.samples.size());
 }
 
 TEST(PoseGraph, RecoversAPerturbedLoop) {

@@ -87,7 +87,7 @@ Pass trackAll(const RgbdOptions& opts, const DepthRegistration& reg, bool keep_d
   // features stage runs beside the others: the stages add up to more than the wall time.
   struct Loaded {
     cv::Mat color, depth, raw_depth;
-    std::shared_ptr<const PreparedFrame> frame;
+    std::shared_ptr<PreparedFrame> frame;
   };
   auto load = [&data, &odo, &reg, keep_depth](std::size_t i) {
     Loaded l;

@@ -59,7 +59,7 @@ DepthAlignResult alignWithDepth(const DepthSurface& ref, const DepthSurface& cur
                                 const std::vector<Vec3>& points, const std::vector<Eigen::Vector2d>& pixels, const DepthAlignOptions& o) {
   DepthAlignResult res;
   res.T_cur_ref = T0;
-  if (ref.empty() || cur.empty()) return res;
+  if (ref.samples.empty() || cur.points.empty()) return res;
   const double hfx = K.fx / 2, hfy = K.fy / 2, hcx = K.cx / 2, hcy = K.cy / 2;  // pixel (u, v) of the half map is (2u, 2v)
   const double k = 2.0;                                                         // Huber scale, in sigmas
   Mat3 R = T0.block<3, 3>(0, 0);

@@ -35,6 +35,12 @@ struct DepthSurface {
   std::vector<Eigen::Vector3f> points, normals;  // rows x cols, camera frame; NaN where not valid
   std::vector<Eigen::Vector3f> samples;
   bool empty() const { return cols == 0; }
+  // What a frame needs once it is only a reference: its samples (the grids are a current
+  // frame's: 1.8 MB at VGA, where the samples are 0.2 MB).
+  void keepSamplesOnly() {  // (swapped out: assigning {} would keep the capacity)
+    std::vector<Eigen::Vector3f>().swap(points);
+    std::vector<Eigen::Vector3f>().swap(normals);
+  }
 };
 DepthSurface makeDepthSurface(const cv::Mat& depth_m, const Intrinsics& K, double min_depth, double max_depth, const DepthAlignOptions& o);
 

@@ -30,7 +30,7 @@ void RgbdOdometryOptions::validate() const {
 RgbdOdometry::RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed) : K_(K), o_(std::move(o)), seed_(seed) { o_.validate(); }
 RgbdOdometry::~RgbdOdometry() = default;
 
-std::shared_ptr<const PreparedFrame> RgbdOdometry::prepare(const cv::Mat& gray, const cv::Mat& depth) const {
+std::shared_ptr<PreparedFrame> RgbdOdometry::prepare(const cv::Mat& gray, const cv::Mat& depth) const {
   const double t0 = now();
   auto f = std::make_shared<PreparedFrame>();
   f->data = makeRgbdFrame(gray, depth, K_, o_.surf, o_.lift);
@@ -40,8 +40,14 @@ std::shared_ptr<const PreparedFrame> RgbdOdometry::prepare(const cv::Mat& gray, 
   return f;
 }
 
-const FrameRecord& RgbdOdometry::track(double stamp, std::shared_ptr<const PreparedFrame> cur) {
+const FrameRecord& RgbdOdometry::track(double stamp, std::shared_ptr<PreparedFrame> cur) {
   if (!cur || !cur->index) throw std::invalid_argument("RgbdOdometry::track: a frame from prepare() is needed");
+  const FrameRecord& rec = trackFrame(stamp, cur);
+  cur->data.surface.keepSamplesOnly();  // from now on at most a reference (a keyframe's: 1.8 MB less a VGA frame)
+  return rec;
+}
+
+const FrameRecord& RgbdOdometry::trackFrame(double stamp, const std::shared_ptr<const PreparedFrame>& cur) {
   const std::size_t idx = frames_.size();
   frames_.emplace_back();
   FrameRecord& rec = frames_.back();

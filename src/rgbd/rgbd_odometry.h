@@ -65,9 +65,10 @@ class RgbdOdometry {
   RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed);
   ~RgbdOdometry();
   // `depth` in metres (CV_32F). Safe to call from any thread, beside track().
-  std::shared_ptr<const PreparedFrame> prepare(const cv::Mat& gray, const cv::Mat& depth) const;
-  // Tracks the next frame. Returns its record.
-  const FrameRecord& track(double stamp, std::shared_ptr<const PreparedFrame> frame);
+  std::shared_ptr<PreparedFrame> prepare(const cv::Mat& gray, const cv::Mat& depth) const;
+  // Tracks the next frame. Returns its record. Afterwards the frame keeps only what it needs as
+  // a reference (its depth surface's samples, not its grids: DepthSurface::keepSamplesOnly).
+  const FrameRecord& track(double stamp, std::shared_ptr<PreparedFrame> frame);
   const FrameRecord& track(double stamp, const cv::Mat& gray, const cv::Mat& depth) { return track(stamp, prepare(gray, depth)); }
   // External re-anchoring: the last tracked frame is at `world_from_cam`; the map continues in
   // that frame and the next optimisation keeps this pose fixed.
@@ -101,6 +102,7 @@ class RgbdOdometry {
     KeyframeBaOptions options;
   };
   KeyframeProblem keyframeProblem() const;
+  const FrameRecord& trackFrame(double stamp, const std::shared_ptr<const PreparedFrame>& frame);
   bool relocalise(std::size_t idx, const Indexed& cur, FrameRecord& rec);
   void addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f);
 
