@@ -202,7 +202,9 @@ TEST(TrackerPipeline, ThreeModesOnAShortCorridor) {
   EXPECT_GE(mv["extra"]["model_tracked"].get<int>(), 110);
   EXPECT_EQ(vo["extra"]["aided"], 120);
   EXPECT_GT(mo["extra"]["losses"].get<int>(), 0) << mo["extra"].dump();  // the model alone is lost in the corridor
-  EXPECT_LE(ate(mv), 0.5 * ate(vo)) << "model+vo " << ate(mv) << " vo-only " << ate(vo);
+  // The model's aiding: 2.99 against 7.32 mm with the keypoint odometry; 3.25 against 6.07 since
+  // the odometry's motions are aligned with depth (depth_align, the rgbd default: #46).
+  EXPECT_LE(ate(mv), 0.6 * ate(vo)) << "model+vo " << ate(mv) << " vo-only " << ate(vo);
   EXPECT_LT(ate(mv), ate(mo));
   // The per-frame times add up: the model's share of a frame is part of the whole frame.
   EXPECT_GT(mv["extra"]["model_ms_per_frame"].get<double>(), 0.0);
