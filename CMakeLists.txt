@@ -69,6 +69,7 @@ add_library(bench_util STATIC
   src/util/option_table.cc
   src/util/grid.cc
   src/util/subprocess.cc
+  src/util/allocator.cc
 )
 target_link_libraries(bench_util PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 

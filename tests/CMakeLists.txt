@@ -13,6 +13,7 @@ endfunction()
 
 bench_test(test_eval_reference bench_core bench_io bench_util)
 bench_test(test_core bench_core)
+bench_test(test_allocator bench_util)
 bench_test(test_evaluate_steps bench_core)
 bench_test(test_partial bench_core)
 bench_test(test_orientation bench_core)

@@ -14,6 +14,7 @@
 
 #include "datasets/loaders/registry.h"
 #include "pipelines/registry.h"
+#include "src/util/allocator.h"
 #include "src/c2m/c2m.h"
 #include "src/geo/georef.h"
 #include "src/io/atomic_file.h"
@@ -64,6 +65,8 @@ int cellWork(const std::string& spec_path) {
     const CellSpec spec = CellSpec::fromJson(readJsonFile(spec_path));
     const fs::path dir = fs::path(spec_path).parent_path();
     cv::setNumThreads(spec.threads);  // OpenCV's own thread pool keeps to the run's share as well
+    if (!keepFreedMemory())
+      std::fprintf(stderr, "warning: glibc refused the allocator's settings (src/util/allocator.h): the run is slower, its figures the same\n");
     const Dataset data = loadDataset(spec.dataset);
     std::unique_ptr<Pipeline> p = createPipeline(spec.pipeline.type, Params(spec.pipeline.params, "pipeline.params"));
     const std::string unmet = p->unmetRequirement(data);
