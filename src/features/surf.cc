@@ -39,6 +39,23 @@ struct Integral {
   // Haar wavelet responses of side 2*half centred at (y, x): right minus left, bottom minus top.
   inline double haarX(int y, int x, int half) const { return box(y - half, x, y + half, x + half) - box(y - half, x - half, y + half, x); }
   inline double haarY(int y, int x, int half) const { return box(y, x - half, y + half, x + half) - box(y - half, x - half, y, x + half); }
+  // Both at once: the same values (whole numbers, exact in a double), from the eight integral
+  // values around (y, x) when the wavelet lies inside the image, else from the clipped boxes.
+  inline void haarXY(int y, int x, int half, double& hx, double& hy) const {
+    if (y - half < 0 || x - half < 0 || y + half > h || x + half > w) {
+      hx = haarX(y, x, half);
+      hy = haarY(y, x, half);
+      return;
+    }
+    const int* t = I.ptr<int>(y - half);
+    const int* m = I.ptr<int>(y);
+    const int* b = I.ptr<int>(y + half);
+    const int l = x - half, r = x + half;
+    const long long right = static_cast<long long>(b[r]) - b[x] - t[r] + t[x], left = static_cast<long long>(b[x]) - b[l] - t[x] + t[l];
+    const long long bottom = static_cast<long long>(b[r]) - b[l] - m[r] + m[l], top = static_cast<long long>(m[r]) - m[l] - t[r] + t[l];
+    hx = static_cast<double>(right - left);
+    hy = static_cast<double>(bottom - top);
+  }
 };
 
 struct Layer {
@@ -142,7 +159,9 @@ float orientation(const Integral& I, const SurfKeypoint& k) {
       if (i * i + j * j >= 36) continue;
       const int x = static_cast<int>(std::lround(k.x + i * s)), y = static_cast<int>(std::lround(k.y + j * s));
       const double g = W.ori[i + 6][j + 6];
-      const double dx = g * I.haarX(y, x, half), dy = g * I.haarY(y, x, half);
+      double hx, hy;
+      I.haarXY(y, x, half, hx, hy);
+      const double dx = g * hx, dy = g * hy;
       if (dx == 0 && dy == 0) continue;
       double a = std::atan2(dy, dx);
       if (a < 0) a += 2 * M_PI;
@@ -181,7 +200,8 @@ void describe(const Integral& I, const SurfKeypoint& k, bool extended, float* ou
       const int x = static_cast<int>(std::lround(k.x + co * u - si * v));
       const int y = static_cast<int>(std::lround(k.y + si * u + co * v));
       const double g = W.desc[a][b];
-      const double hx = I.haarX(y, x, half), hy = I.haarY(y, x, half);
+      double hx, hy;
+      I.haarXY(y, x, half, hx, hy);
       const double dx = g * (co * hx + si * hy);   // along the orientation
       const double dy = g * (-si * hx + co * hy);  // across it
       float* cell = out + ((b / 5) * 4 + (a / 5)) * dims;
