@@ -103,6 +103,31 @@ for chosen_on, reported_on in (halves, halves[::-1]):
 for d in halves:
     if (d, "rgbd") in ate:
         print(f'halves: the default (rgbd) on {d} ({frames[(d, "rgbd")]} frames): {against(d, "rgbd")}')
+# The error two different pipelines share on a dataset (each trajectory's position errors after its
+# own alignment, frame by frame: the root of the mean of their dot products): what is left when each
+# pipeline's own errors, independent of the other's, average out — the ground truth's own error (or
+# the camera's, which every pipeline shares). An ATE near it cannot be told apart from another near
+# it; a target below it cannot be met by any method whose errors are its own.
+def errors(d, p):
+    f = f"{run}/runs/{d}/{p}/rep-0"
+    try:
+        est, gt = (open(f"{f}/{n}").read().split("\n") for n in ("trajectory_aligned.txt", "groundtruth_matched.txt"))
+    except OSError:
+        return None
+    rows = lambda lines: [list(map(float, l.split())) for l in lines if l.strip() and not l.startswith("#")]
+    return {round(a[0], 6): [a[i] - b[i] for i in (1, 2, 3)] for a, b in zip(rows(est), rows(gt))}
+for d in ("7scenes-a", "7scenes-b", "room"):
+    pairs = [(a, b) for a, b in (("rgbd", "sfm"), ("rgbd", "open3d"), ("sfm", "open3d")) if (d, a) in ate and (d, b) in ate]
+    shared = []
+    for a, b in pairs:
+        ea, eb = errors(d, a), errors(d, b)
+        common = sorted(set(ea or {}) & set(eb or {}))
+        if not common:
+            continue
+        dot = statistics.mean(sum(x * y for x, y in zip(ea[k], eb[k])) for k in common)
+        shared.append(f'{a}/{b} {1000 * dot ** 0.5:.1f} mm' if dot > 0 else f'{a}/{b} none')
+    if shared:
+        print(f'{d}: the error pipelines share (rep-0, on the frames both estimated): {", ".join(shared)}')
 for d, what in (("corridor-off", ""), ("corridor-offdn", ", depth noise 5 mm at 1 m")):
     if (d, "rgbd") in ate and (d, "rgbd-offset") in ate:
         e = [json.load(open(f))["extra"].get("depth_offset_m") for f in sorted(glob.glob(f"{run}/runs/{d}/rgbd-offset/rep-*/metrics.json"))]
