@@ -212,6 +212,14 @@ TEST(DepthAlignment, BothFramesDepthBringsTheMotionCloser) {
   plain.align.enabled = false;
   const MotionResult p = estimateMotion(a, ia, b, ib, K, plain, 1), m = estimateMotion(a, ia, b, ib, K, o.motion, 1);
   ASSERT_TRUE(p.ok && m.ok);
+  EXPECT_FALSE(p.depth_aligned);
+  EXPECT_TRUE(m.depth_aligned);
+  RgbdFrame bare = b;  // the current frame without its surface: refused, the keypoints' pose stands
+  bare.surface = DepthSurface();
+  const MotionResult refused = estimateMotion(a, ia, bare, ib, K, o.motion, 1);
+  ASSERT_TRUE(refused.ok);
+  EXPECT_FALSE(refused.depth_aligned);
+  EXPECT_TRUE(refused.T_cur_ref.isApprox(p.T_cur_ref, 1e-12));
   const auto [pt, pr] = errors(p.T_cur_ref);
   const auto [mt, mr] = errors(m.T_cur_ref);
   std::printf("keypoints: %.3f mm %.4f deg; with depth: %.3f mm %.4f deg\n", 1000 * pt, pr, 1000 * mt, mr);
@@ -405,6 +413,16 @@ TEST(RgbdPipeline, SyntheticCorridorAccurateWithCloudOnTheMesh) {
   }
   EXPECT_LT(sum / n, 0.01) << "mean distance of the fused cloud to the mesh planes";
   EXPECT_GE(out.extra["keyframes"].get<int>(), 3);
+  // The motions it used, and how many the depth alignment refined: most (on this walk some loop
+  // closures see too little common surface: 368 of 389); without the alignment none.
+  const int motions = out.extra["motions"], aligned = out.extra["depth_aligned_motions"];
+  EXPECT_EQ(motions, 39 + out.extra["loop_edges"].get<int>()) << "one a frame after the first (none lost), and the loop edges";
+  EXPECT_GE(aligned, 0.9 * motions);
+  EXPECT_LE(aligned, motions);
+  PipelineOutput plain;
+  createPipeline("rgbd", Params(nlohmann::json{{"depth_align", false}}, "params"))->run(d, ctx, plain);
+  EXPECT_EQ(plain.extra["depth_aligned_motions"].get<int>(), 0);
+  EXPECT_GE(plain.extra["motions"].get<int>(), 39);
 }
 
 // The rgbd pipeline with `params` on `d` (its work folder `scratch`): every frame has a pose; the

@@ -192,6 +192,8 @@ void runPipeline(const RgbdOptions& opts, const Dataset& data, const RunContext&
                {"loop_edges", s.loop_edges},
                {"loop_attempts", s.loop_attempts},
                {"relocalised", s.relocalised},
+               {"motions", s.motions},
+               {"depth_aligned_motions", s.depth_aligned},
                {"optimisations", s.optimisations},
                {"ba_landmarks", s.ba.landmarks},
                {"ba_observations", s.ba.observations},

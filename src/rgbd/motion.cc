@@ -50,6 +50,7 @@ MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index,
     }
     const DepthAlignResult a = alignWithDepth(ref.surface, cur.surface, K, r.T_cur_ref, X, x, o.align);
     if (a.ok) r.T_cur_ref = a.T_cur_ref;
+    r.depth_aligned = a.ok;
   }
   r.inliers = static_cast<int>(pnp.inliers.size());
   for (int i : pnp.inliers) r.inlier_matches.push_back(pairs[static_cast<std::size_t>(i)]);

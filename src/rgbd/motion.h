@@ -22,6 +22,7 @@ struct MotionResult {
   bool ok = false;
   Pose T_cur_ref = Pose::Identity();  // maps reference-camera points into the current camera
   int matches = 0, inliers = 0;
+  bool depth_aligned = false;                       // the PnP pose was refined with both frames' depth (else it stands: align off, or refused)
   std::vector<std::pair<int, int>> inlier_matches;  // (keypoint in ref, keypoint in cur) of each inlier
   std::string failure;
 };

@@ -74,6 +74,7 @@ const FrameRecord& RgbdOdometry::trackFrame(double stamp, const std::shared_ptr<
   const MotionResult m = estimateMotion(prev_->data, *prev_->index, cur->data, *cur->index, K_, o_.motion, seed_ + static_cast<unsigned>(idx));
   stats_.motion_s += now() - t0;
   if (m.ok) {
+    countMotion(m);
     const Pose T_prev_cur = inverseRigid(m.T_cur_ref);
     rec.world_from_cam = frames_[static_cast<std::size_t>(last_)].world_from_cam * T_prev_cur;
     rec.status = FrameStatus::Tracked;
@@ -103,6 +104,7 @@ bool RgbdOdometry::relocalise(std::size_t idx, const Indexed& cur, FrameRecord& 
   for (auto it = keyframes_.rbegin(); it != keyframes_.rend() && it - keyframes_.rbegin() < std::max(1, o_.loop_k); ++it) {
     const MotionResult m = estimateMotion(it->f->data, *it->f->index, cur.data, *cur.index, K_, o_.motion, seed_ + static_cast<unsigned>(idx) * 31u);
     if (!m.ok) continue;
+    countMotion(m);
     const Pose T_kf_cur = inverseRigid(m.T_cur_ref);
     rec.world_from_cam = frames_[it->frame].world_from_cam * T_kf_cur;
     rec.status = FrameStatus::Tracked;
@@ -143,6 +145,7 @@ void RgbdOdometry::addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f
     const Keyframe& kf = keyframes_[j];
     const MotionResult m = estimateMotion(kf.f->data, *kf.f->index, f->data, *f->index, K_, o_.motion, seed_ + static_cast<unsigned>(idx * 131 + j));
     if (!m.ok) continue;
+    countMotion(m);
     edges_.push_back({static_cast<int>(kf.frame), static_cast<int>(idx), inverseRigid(m.T_cur_ref), static_cast<double>(m.inliers)});
     links_.push_back({static_cast<int>(j), kf_index, m.inlier_matches});
     ++stats_.loop_edges;

@@ -47,6 +47,9 @@ struct FrameRecord {
 
 struct OdometryStats {
   int frames = 0, lost = 0, keyframes = 0, loop_edges = 0, loop_attempts = 0, relocalised = 0, resets = 0, optimisations = 0;
+  // The motions the trajectory uses (frame to frame, relocalisations, loop edges) and how many of
+  // them the depth alignment refined (the others are the keypoints' PnP poses).
+  int motions = 0, depth_aligned = 0;
   double features_s = 0, motion_s = 0, loops_s = 0, optimisation_s = 0, ba_s = 0;
   KeyframeBaReport ba;
 };
@@ -105,6 +108,10 @@ class RgbdOdometry {
   const FrameRecord& trackFrame(double stamp, const std::shared_ptr<const PreparedFrame>& frame);
   bool relocalise(std::size_t idx, const Indexed& cur, FrameRecord& rec);
   void addKeyframe(std::size_t idx, std::shared_ptr<const Indexed> f);
+  void countMotion(const MotionResult& m) {  // a motion the trajectory uses
+    ++stats_.motions;
+    if (m.depth_aligned) ++stats_.depth_aligned;
+  }
 
   Intrinsics K_;
   RgbdOdometryOptions o_;
