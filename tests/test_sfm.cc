@@ -509,6 +509,20 @@ TEST(SfmPipeline, GuidedMatchesExtendTracksWithoutMakingThemAmbiguous) {
   EXPECT_EQ(guided.extra.at("ambiguous_tracks"), plain.extra.at("ambiguous_tracks"));
   EXPECT_GT(guided.extra.at("track_features").get<int>(), plain.extra.at("track_features").get<int>());
   EXPECT_EQ(guided.trajectory.size(), 20u);
+  // guided_skip_planar: the pairs a homography explains (on this corridor's short baselines) are
+  // not matched again; the others are, and the counts add up to the pairs guided before.
+  const int all_guided = guided.extra.at("pairs_guided");
+  EXPECT_GT(all_guided, 0);
+  EXPECT_FALSE(guided.extra.contains("pairs_planar_unguided"));
+  params["guided_skip_planar"] = true;
+  const PipelineOutput skipped = runSfm(data, params, d);
+  const int planar = skipped.extra.at("pairs_planar_unguided");
+  std::printf("pairs guided %d; with guided_skip_planar %d, %d left out as planar\n", all_guided, skipped.extra.at("pairs_guided").get<int>(),
+              planar);
+  EXPECT_GT(planar, 0);
+  EXPECT_EQ(skipped.extra.at("pairs_guided").get<int>() + planar, all_guided);
+  EXPECT_LT(skipped.extra.at("track_features").get<int>(), guided.extra.at("track_features").get<int>());
+  EXPECT_EQ(skipped.trajectory.size(), 20u);
 }
 
 // refine_keypoints: the tracks' keypoints aligned by their pixels before mapping. On a small

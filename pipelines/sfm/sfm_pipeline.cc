@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <atomic>
 #include <mutex>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -100,6 +101,10 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
                   "guided along a chance geometry (a pair that shares nothing, a tenth or so of its matches fitting by chance) it "
                   "would add a wrong match for every keypoint near a wrong line (measured on the ring: true pairs 0.4-0.65, pairs "
                   "that share nothing 0.1-0.2)")
+          .boolean("guided_skip_planar", &O::guided_skip_planar,
+                   "no guided matching for a pair a homography explains (more than init_max_homography_ratio of its verified matches): "
+                   "too little baseline (or one plane) for its epipolar lines to be known; on Castle-simu half the guided matches "
+                   "lay over 2 px from the true lines (docs/pipelines.md)")
           .boolean("refine_keypoints", &O::refine_keypoints,
                    "after verification, move every keypoint of a track to where the image around it aligns with the image around the "
                    "track's reference keypoint (affine Lucas-Kanade with gain and bias on an image pyramid; a keypoint that does not "
@@ -172,6 +177,7 @@ struct FrontEnd {
   std::vector<cv::Mat> descriptors;            // one row a keypoint; empty when the front end has none
   std::vector<VerifiedPair> verified;          // sorted by (a, b)
   std::size_t pairs_matched = 0;
+  int guided_pairs = 0, planar_pairs = 0;  // pairs matched again along their lines; left out as planar (guided_skip_planar)
 };
 
 // Appends image i's keypoint (x, y) as detected: its colour, and its position in the reference
@@ -272,6 +278,17 @@ void addGuidedMatches(const std::vector<SurfFeatures>& feats, const FrontEnd& fe
   }
 }
 
+// guided_skip_planar: a homography explains the pair's verified matches (as the initial pair's
+// rule: more than init_max_homography_ratio of them), so its essential matrix's lines are not known.
+bool planarPair(const TwoViewResult& tv, const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const SfmOptions& o) {
+  std::vector<cv::Point2f> ia, ib;
+  for (int idx : tv.inliers) {
+    ia.push_back(a[static_cast<std::size_t>(idx)]);
+    ib.push_back(b[static_cast<std::size_t>(idx)]);
+  }
+  return homographyExplains(homographyInliers(ia, ib, o.verify_px), ia.size(), o.mapping.init);
+}
+
 // The baseline's own: SURF (or OpenCV's SIFT), FLANN matching, five-point MSAC verification.
 FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const std::size_t n = data.frames.size();
@@ -318,6 +335,7 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
   // Geometric verification.
   t0 = monotonicSeconds();
   std::mutex mu;
+  std::atomic<int> guided_pairs{0}, planar_pairs{0};
   parallelFor(pairs.size(), ctx.threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
       if (static_cast<int>(raw[k].size()) < o.min_inliers) continue;
@@ -333,13 +351,18 @@ FrontEnd ownFrontEnd(const SfmOptions& o, const Dataset& data, const RunContext&
       if (!tv.ok || static_cast<int>(tv.inliers.size()) < o.min_inliers) continue;
       VerifiedPair vp{i, j, {}};
       for (int idx : tv.inliers) vp.matches.emplace_back(raw[k][static_cast<std::size_t>(idx)].a, raw[k][static_cast<std::size_t>(idx)].b);
-      if (o.guided_matching && static_cast<double>(tv.inliers.size()) >= o.guided_min_ratio * static_cast<double>(raw[k].size()))
-        addGuidedMatches(feats, fe, data.K, tv, a, c, o, vp);
+      const bool guide = o.guided_matching && static_cast<double>(tv.inliers.size()) >= o.guided_min_ratio * static_cast<double>(raw[k].size());
+      const bool planar = guide && o.guided_skip_planar && planarPair(tv, a, c, o);
+      if (guide && !planar) addGuidedMatches(feats, fe, data.K, tv, a, c, o, vp);
+      guided_pairs += guide && !planar;
+      planar_pairs += planar;
       std::lock_guard<std::mutex> lock(mu);
       fe.verified.push_back(std::move(vp));
     }
   });
   sortByImages(fe.verified);
+  fe.guided_pairs = guided_pairs;
+  fe.planar_pairs = planar_pairs;
   out.addStage("verification", monotonicSeconds() - t0);
   ctx.progress(2 * n / 3, n);
 
@@ -506,6 +529,8 @@ void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& 
   out.extra["keypoints_mean"] = static_cast<double>(total_kp) / static_cast<double>(n);
   out.extra["pairs_matched"] = fe.pairs_matched;
   out.extra["pairs_verified"] = verified.size();
+  if (opts.guided_matching) out.extra["pairs_guided"] = fe.guided_pairs;
+  if (opts.guided_matching && opts.guided_skip_planar) out.extra["pairs_planar_unguided"] = fe.planar_pairs;
   out.extra["registered_images"] = out.trajectory.size();
   out.extra["points3d"] = rec.points.size();
   out.extra["observations"] = rec.observations;

@@ -24,16 +24,17 @@ struct SfmOptions {
   std::string mapper = "bench";
   SurfOptions surf;
   MatchOptions match;
-  std::string pairs = "auto";      // auto | exhaustive | sequential
-  int window = 10;                 // sequential: neighbours matched
-  int retrieval = 0;               // sequential: extra pairs by descriptor statistics
-  int exhaustive_max = 40;         // auto: exhaustive up to this many images
-  double verify_px = 1.0;          // MSAC inlier threshold of the essential matrix (pixels)
-  int min_inliers = 30;            // a pair with fewer verified matches is dropped
-  bool guided_matching = false;    // after verification, match again along the pair's epipolar lines
-  double guided_min_ratio = 0.25;  // ... only for a pair whose geometry explains this share of its ratio-test matches
-  bool refine_keypoints = false;   // align each track's keypoints by their pixels before mapping
-  PatchRefineOptions refine;       // how (its extent, correlation and shift limits)
+  std::string pairs = "auto";       // auto | exhaustive | sequential
+  int window = 10;                  // sequential: neighbours matched
+  int retrieval = 0;                // sequential: extra pairs by descriptor statistics
+  int exhaustive_max = 40;          // auto: exhaustive up to this many images
+  double verify_px = 1.0;           // MSAC inlier threshold of the essential matrix (pixels)
+  int min_inliers = 30;             // a pair with fewer verified matches is dropped
+  bool guided_matching = false;     // after verification, match again along the pair's epipolar lines
+  double guided_min_ratio = 0.25;   // ... only for a pair whose geometry explains this share of its ratio-test matches
+  bool guided_skip_planar = false;  // ... and not for a pair a homography explains (too little baseline for its lines)
+  bool refine_keypoints = false;    // align each track's keypoints by their pixels before mapping
+  PatchRefineOptions refine;        // how (its extent, correlation and shift limits)
   IncrementalOptions mapping;
 
   static SfmOptions defaults();  // the pipeline's own (the detector's threshold and cap differ from SurfOptions')
