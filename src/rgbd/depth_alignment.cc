@@ -14,9 +14,11 @@ Mat3 skew(const Vec3& v) {
   return S;
 }
 
-double huberWeight(double r_over_sigma, double k) {
-  const double a = std::abs(r_over_sigma);
-  return a <= k ? 1.0 : k / a;
+// In the scalar of the caller: float in the depth samples' inner loop, double for the keypoints.
+template <class T>
+T huberWeight(T r_over_sigma, T k) {
+  const T a = std::abs(r_over_sigma);
+  return a <= k ? T(1) : k / a;
 }
 
 }  // namespace
@@ -87,8 +89,8 @@ DepthAlignResult alignWithDepth(const DepthSurface& ref, const DepthSurface& cur
       const Eigen::Vector3f& Q = cur.points[c];
       const float r = nrm.dot(P - Q);
       if (std::abs(r) > max_diff || std::abs(Q.z() - P.z()) > max_diff) continue;
-      const float sigma = std::max(1e-4f, depth_sigma * P.z() * P.z()), a = std::abs(r) / sigma;
-      const double w = (a <= huber ? 1.0f : huber / a) / (sigma * sigma);
+      const float sigma = std::max(1e-4f, depth_sigma * P.z() * P.z());
+      const double w = huberWeight(r / sigma, huber) / (sigma * sigma);
       const Eigen::Vector3f m = P.cross(nrm);
       const double J[6] = {nrm.x(), nrm.y(), nrm.z(), m.x(), m.y(), m.z()};
       for (int i = 0, q = 0; i < 6; ++i) {
