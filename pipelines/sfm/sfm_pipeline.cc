@@ -255,17 +255,24 @@ void refineKeypoints(const SfmOptions& o, const Dataset& data, const std::vector
   std::fprintf(stderr, "sfm: %zu of %zu track keypoints aligned to their track's reference\n", st.aligned, st.features);
 }
 
+// The pair's verified inliers among its correspondences (a[k], b[k]).
+std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> inlierPoints(const TwoViewResult& tv, const std::vector<cv::Point2f>& a,
+                                                                           const std::vector<cv::Point2f>& b) {
+  std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> in;
+  for (int idx : tv.inliers) {
+    in.first.push_back(a[static_cast<std::size_t>(idx)]);
+    in.second.push_back(b[static_cast<std::size_t>(idx)]);
+  }
+  return in;
+}
+
 // guided_matching: a verified pair's keypoints matched again near their epipolar lines; the new
 // matches in front of both cameras join the pair (one match per keypoint, the verified first) as
 // its weak links (VerifiedPair::weak_from): they extend tracks, never join two of one image.
 void addGuidedMatches(const std::vector<SurfFeatures>& feats, const FrontEnd& fe, const Intrinsics& K, const TwoViewResult& tv,
                       const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const SfmOptions& o, VerifiedPair& vp) {
   const std::size_t i = static_cast<std::size_t>(vp.a), j = static_cast<std::size_t>(vp.b);
-  std::vector<cv::Point2f> ia, ib;  // the verified inliers: they choose the pose's decomposition
-  for (int idx : tv.inliers) {
-    ia.push_back(a[static_cast<std::size_t>(idx)]);
-    ib.push_back(b[static_cast<std::size_t>(idx)]);
-  }
+  const auto [ia, ib] = inlierPoints(tv, a, b);  // the verified inliers: they choose the pose's decomposition
   const CameraPose second = poseOfEssential(tv.essential, ia, ib, K);
   vp.weak_from = vp.matches.size();
   std::vector<char> used_a(fe.kps[i].size(), 0), used_b(fe.kps[j].size(), 0);
@@ -281,11 +288,7 @@ void addGuidedMatches(const std::vector<SurfFeatures>& feats, const FrontEnd& fe
 // guided_skip_planar: a homography explains the pair's verified matches (as the initial pair's
 // rule: more than init_max_homography_ratio of them), so its essential matrix's lines are not known.
 bool planarPair(const TwoViewResult& tv, const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const SfmOptions& o) {
-  std::vector<cv::Point2f> ia, ib;
-  for (int idx : tv.inliers) {
-    ia.push_back(a[static_cast<std::size_t>(idx)]);
-    ib.push_back(b[static_cast<std::size_t>(idx)]);
-  }
+  const auto [ia, ib] = inlierPoints(tv, a, b);
   return homographyExplains(homographyInliers(ia, ib, o.verify_px), ia.size(), o.mapping.init);
 }
 
