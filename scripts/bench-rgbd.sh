@@ -121,8 +121,12 @@ for d in ("7scenes-a", "7scenes-b", "room"):
     shared = []
     for a, b in pairs:
         ea, eb = errors(d, a), errors(d, b)
-        common = sorted(set(ea or {}) & set(eb or {}))
+        if ea is None or eb is None:
+            shared.append(f'{a}/{b} FAILED (no aligned trajectory of rep-0 for {a if ea is None else b})')
+            continue
+        common = sorted(set(ea) & set(eb))
         if not common:
+            shared.append(f'{a}/{b} FAILED (no frame both estimated)')
             continue
         dot = statistics.mean(sum(x * y for x, y in zip(ea[k], eb[k])) for k in common)
         shared.append(f'{a}/{b} {1000 * dot ** 0.5:.1f} mm' if dot > 0 else f'{a}/{b} none')
