@@ -38,6 +38,7 @@ find_package(CURL REQUIRED)
 find_package(LibArchive REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common filters)
 find_package(GeographicLib REQUIRED)
@@ -79,6 +80,9 @@ add_library(bench_core STATIC ${BENCH_CORE_SOURCES})
 target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
 
 # --- features: in-house SURF and matching (numerics on images; no I/O) ----------------------
+# Its light base: the options a config may set (no OpenCV), for config checks and planning.
+add_library(bench_feature_options STATIC src/features/feature_options.cc)
+target_link_libraries(bench_feature_options PUBLIC bench_util)
 add_library(bench_features STATIC
   src/features/surf.cc
   src/features/matching.cc
@@ -86,9 +90,12 @@ add_library(bench_features STATIC
   src/features/opencv_sift.cc
   src/features/patch_refine.cc
 )
-target_link_libraries(bench_features PUBLIC bench_util ${OpenCV_LIBS} Eigen3::Eigen)
+target_link_libraries(bench_features PUBLIC bench_feature_options bench_util ${OpenCV_LIBS} Eigen3::Eigen)
 
 # --- sfm: two-view geometry, bundle adjustment, incremental reconstruction (numerics) --------
+# Its light base: the mapper's options (no OpenCV, no Ceres).
+add_library(bench_sfm_options STATIC src/sfm/incremental_options.cc)
+target_link_libraries(bench_sfm_options PUBLIC bench_util)
 add_library(bench_sfm STATIC
   src/sfm/two_view.cc
   src/sfm/bundle_adjustment.cc
@@ -97,23 +104,24 @@ add_library(bench_sfm STATIC
   src/sfm/next_image.cc
   src/sfm/triangulation.cc
   src/sfm/mapper.cc
-  src/sfm/incremental_options.cc
 )
-target_link_libraries(bench_sfm PUBLIC bench_core bench_util ${OpenCV_LIBS} Ceres::ceres)
+target_link_libraries(bench_sfm PUBLIC bench_sfm_options bench_core bench_util ${OpenCV_LIBS} Ceres::ceres)
 
 # --- rgbd: frames with depth, motion from depth, pose graph, RGB-D odometry (numerics) --------
+# Its light base: the odometry's options (no OpenCV, no Ceres).
+add_library(bench_rgbd_options STATIC src/rgbd/rgbd_options.cc)
+target_link_libraries(bench_rgbd_options PUBLIC bench_feature_options bench_core bench_util)
 add_library(bench_rgbd STATIC
   src/rgbd/rgbd_frame.cc
   src/rgbd/motion.cc
   src/rgbd/depth_alignment.cc
   src/rgbd/pose_graph.cc
   src/rgbd/rgbd_odometry.cc
-  src/rgbd/rgbd_options.cc
   src/rgbd/keyframe_ba.cc
   src/rgbd/depth_registration.cc
   src/rgbd/depth_offset_estimate.cc
 )
-target_link_libraries(bench_rgbd PUBLIC bench_core bench_features bench_sfm ${OpenCV_LIBS} Ceres::ceres)
+target_link_libraries(bench_rgbd PUBLIC bench_rgbd_options bench_core bench_features bench_sfm ${OpenCV_LIBS} Ceres::ceres)
 
 # --- c2m: cloud-to-mesh distances (AABB tree, exact point-triangle distance; numerics) --------
 add_library(bench_c2m STATIC
@@ -145,8 +153,9 @@ add_library(bench_io STATIC
   src/io/yaml_reader.cc
   src/io/folder_lock.cc
   src/io/output_path.cc
+  src/io/image_file.cc
 )
-target_link_libraries(bench_io PUBLIC bench_core bench_util bench_c2m nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(bench_io PUBLIC bench_core bench_util bench_c2m nlohmann_json::nlohmann_json yaml-cpp PRIVATE ZLIB::ZLIB)
 
 # --- model: CAD models for the tracker from survey data (tin2poly) ----------------------------
 add_library(bench_model STATIC src/model/tin2poly.cc)
@@ -162,9 +171,10 @@ add_library(bench_dataset_spec STATIC
   datasets/synthetic/synthetic_options.cc
 )
 target_link_libraries(bench_dataset_spec PUBLIC bench_util nlohmann_json::nlohmann_json)
-add_library(bench_datasets STATIC
+# The loaders: what a dataset's files say (frames, stamps, intrinsics, ground truth, image sizes
+# from their headers), light as well, so that planning a matrix reads the datasets without OpenCV.
+add_library(bench_dataset_loaders STATIC
   datasets/dataset.cc
-  datasets/perturb_images.cc
   datasets/loaders/tum.cc
   datasets/loaders/strecha.cc
   datasets/loaders/seven_scenes.cc
@@ -177,6 +187,12 @@ add_library(bench_datasets STATIC
   datasets/loaders/registry.cc
   datasets/loaders/loader_util.cc
   datasets/loaders/number_files.cc
+)
+target_link_libraries(bench_dataset_loaders PUBLIC bench_dataset_spec bench_io bench_core bench_util)
+# The pixels: images and depth as the dataset says, perturbed; the synthetic generator.
+add_library(bench_datasets STATIC
+  datasets/images.cc
+  datasets/perturb_images.cc
   datasets/synthetic/quad_scene.cc
   datasets/synthetic/corridor_scene.cc
   datasets/synthetic/courtyard_scene.cc
@@ -186,24 +202,40 @@ add_library(bench_datasets STATIC
   datasets/synthetic/renderer.cc
   datasets/synthetic/generator.cc
 )
-target_link_libraries(bench_datasets PUBLIC bench_dataset_spec bench_io bench_util bench_core ${OpenCV_LIBS})
+target_link_libraries(bench_datasets PUBLIC bench_dataset_loaders bench_dataset_spec bench_io bench_util bench_core ${OpenCV_LIBS})
 
 # --- tracker: ViSP model-based tracking (ViSP headers in visp_model_tracker.cc only) ----------
+# Its light base: the tracker's options and ViSP's version (no ViSP, no OpenCV).
+add_library(bench_tracker_options STATIC src/tracker/tracker_options.cc)
+target_link_libraries(bench_tracker_options PUBLIC bench_core bench_util)
+target_compile_definitions(bench_tracker_options PRIVATE BENCH_VISP_VERSION="${VISP_VERSION_MAJOR}.${VISP_VERSION_MINOR}.${VISP_VERSION_PATCH}")
 add_library(bench_tracker STATIC
   src/tracker/visp_model_tracker.cc
   src/tracker/model_aided.cc
-  src/tracker/tracker_options.cc
   src/tracker/initial_pose.cc
 )
-target_link_libraries(bench_tracker PUBLIC bench_core bench_rgbd bench_sfm bench_util ${OpenCV_LIBS})
+target_link_libraries(bench_tracker PUBLIC bench_tracker_options bench_core bench_rgbd bench_sfm bench_util ${OpenCV_LIBS})
 target_include_directories(bench_tracker PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(bench_tracker PRIVATE ${VISP_LIBRARIES})
 
 # --- pipelines: one folder per pipeline behind one interface ----------------------------------
+# Its light base: every type's options, checks, requirements and tool versions
+# (pipelines/<type>/<type>_options.cc), for config checks, planning and `bench params`.
+add_library(bench_pipeline_options STATIC
+  pipelines/pipeline_types.cc
+  pipelines/colmap/colmap_options.cc
+  pipelines/external/external_options.cc
+  pipelines/vsfm/vsfm_options.cc
+  pipelines/sfm/sfm_options.cc
+  pipelines/rgbd/rgbd_options.cc
+  pipelines/open3d/open3d_options.cc
+  pipelines/tracker/tracker_options.cc
+)
+target_link_libraries(bench_pipeline_options PUBLIC bench_dataset_loaders bench_feature_options bench_sfm_options bench_rgbd_options bench_tracker_options bench_util)
+# The pipelines themselves, run in a cell's process (bench-full _cell).
 add_library(bench_pipelines STATIC
   pipelines/pipeline.cc
   pipelines/registry.cc
-  pipelines/pipeline_types.cc
   pipelines/colmap/colmap_pipeline.cc
   pipelines/colmap/colmap_database.cc
   pipelines/external/external_pipeline.cc
@@ -215,21 +247,22 @@ add_library(bench_pipelines STATIC
   pipelines/open3d/open3d_pipeline.cc
   pipelines/tracker/tracker_pipeline.cc
 )
-target_link_libraries(bench_pipelines PUBLIC bench_datasets bench_features bench_io bench_rgbd bench_sfm bench_tracker bench_util)
+target_link_libraries(bench_pipelines PUBLIC bench_pipeline_options bench_datasets bench_features bench_io bench_rgbd bench_sfm bench_tracker bench_util)
 # PCL only where the map is fused (one translation unit).
 target_include_directories(bench_pipelines PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(bench_pipelines PRIVATE ${PCL_LIBRARIES} SQLite::SQLite3)
 
 # --- data: the dataset catalogue, downloads, archives, checksums (libcurl, libarchive here) -----
+# Its light base: the catalogue and where its datasets live (config checks and planning read them).
+add_library(bench_catalog STATIC src/data/catalog.cc src/data/data_paths.cc)
+target_link_libraries(bench_catalog PUBLIC bench_dataset_spec bench_io bench_util)
 add_library(bench_data STATIC
-  src/data/catalog.cc
-  src/data/data_paths.cc
   src/data/download.cc
   src/data/archive.cc
   src/data/sha256.cc
   src/data/fetch.cc
 )
-target_link_libraries(bench_data PUBLIC bench_datasets bench_io bench_util PRIVATE CURL::libcurl LibArchive::LibArchive OpenSSL::Crypto)
+target_link_libraries(bench_data PUBLIC bench_catalog bench_datasets bench_io bench_util PRIVATE CURL::libcurl LibArchive::LibArchive OpenSSL::Crypto)
 # The catalogue the data commands and `source:` read unless BENCH_CATALOG names another.
 set_source_files_properties(src/data/catalog.cc PROPERTIES COMPILE_DEFINITIONS BENCH_DEFAULT_CATALOG="${CMAKE_SOURCE_DIR}/datasets/catalog.yaml")
 
@@ -242,25 +275,38 @@ add_library(bench_config STATIC
   src/config/slurm_options.cc
   src/config/config_sources.cc
 )
-target_link_libraries(bench_config PUBLIC bench_core bench_data bench_datasets bench_geo bench_io bench_pipelines bench_util yaml-cpp)
+target_link_libraries(bench_config PUBLIC bench_core bench_catalog bench_dataset_spec bench_geo bench_io bench_pipeline_options bench_util yaml-cpp)
 
 # --- runner: the matrix of isolated runs, local or on SLURM ------------------------------------
-add_library(bench_runner STATIC
+# Light: planning, the executors and each run's parent side (it runs `bench-full _cell`, reads what
+# the cell wrote, evaluates, measures the cloud), so that `bench run --dry-run` needs no pipeline.
+add_library(bench_runner_base STATIC
+  src/runner/cell_spec.cc
   src/runner/process.cc
   src/runner/supervise.cc
   src/runner/identity.cc
   src/runner/plan.cc
   src/runner/estimate.cc
+  src/runner/requirements.cc
+  src/runner/dry_run.cc
+  src/runner/executor.cc
   src/runner/local_executor.cc
   src/runner/slurm_script.cc
   src/runner/slurm_accounting.cc
   src/runner/slurm_executor.cc
-  src/runner/run_matrix.cc
   src/runner/run_cell.cc
   src/runner/versions.cc
 )
-add_dependencies(bench_runner bench_revision)
-target_link_libraries(bench_runner PUBLIC bench_c2m bench_config bench_datasets bench_geo bench_io bench_pipelines bench_results bench_util ${OpenCV_LIBS})
+add_dependencies(bench_runner_base bench_revision)
+# OpenCV's version header only (versions.cc names the OpenCV the harness was built with).
+target_include_directories(bench_runner_base PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bench_runner_base PUBLIC bench_c2m bench_config bench_dataset_loaders bench_geo bench_io bench_pipeline_options bench_results bench_util)
+# The matrix run (it makes the synthetic datasets) and the cell's process (it runs the pipeline).
+add_library(bench_runner STATIC
+  src/runner/run_matrix.cc
+  src/runner/cell_main.cc
+)
+target_link_libraries(bench_runner PUBLIC bench_runner_base bench_datasets bench_pipelines bench_util ${OpenCV_LIBS})
 
 # --- results: a results folder as written (run folders, run states, the figures' table) --------
 add_library(bench_results STATIC src/results/run_folder.cc src/results/metric_defs.cc)
@@ -314,6 +360,7 @@ target_link_libraries(bench_cli_common PUBLIC bench_io)
 add_executable(bench-full
   src/cli/main.cc
   src/cli/cmd_run.cc
+  src/cli/run_request.cc
   src/cli/cmd_eval.cc
   src/cli/cmd_eval_run.cc
   src/cli/cmd_synth.cc
@@ -333,6 +380,8 @@ add_dependencies(bench-full bench_revision bench-open3d)
 target_link_libraries(bench-full PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_report bench_runner bench_config bench_data bench_model bench_pipelines)
 add_executable(bench
   src/cli/main_lean.cc
+  src/cli/run_request.cc
+  src/cli/cmd_params.cc
   src/cli/cmd_eval.cc
   src/cli/cmd_c2m.cc
   src/cli/cmd_model.cc
@@ -343,7 +392,7 @@ add_executable(bench
   src/cli/cmd_report.cc
   src/cli/cmd_compare.cc
 )
-target_link_libraries(bench PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_report bench_io bench_model bench_c2m bench_core)
+target_link_libraries(bench PRIVATE bench_cli_common bench_bisect bench_db bench_history bench_report bench_runner_base bench_io bench_model bench_c2m bench_core)
 add_dependencies(bench bench-full)
 
 # --- bench-open3d: Open3D's RGB-D odometry and TSDF fusion in an executable of its own --------

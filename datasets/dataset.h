@@ -1,8 +1,8 @@
 #pragma once
 // One interface for every dataset: frames with timestamp, colour image, optional depth,
 // intrinsics, optional ground-truth pose; optional reference mesh and 3D model.
-// Images and depth are read on demand; a Dataset itself is small and cheap to copy.
-#include <opencv2/core.hpp>
+// Images and depth are read on demand (datasets/images.h); a Dataset itself is small and cheap
+// to copy, and light: what its loaders read is text and image headers, never pixels.
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,13 +64,5 @@ struct Dataset {
   // True when some frame has intrinsics of its own (pipelines that need one camera refuse it).
   bool perFrameIntrinsics() const;
 };
-
-// Colour image (BGR 8-bit, grey images converted), resized. Throws bench::Error naming the file
-// when the image is missing or unreadable.
-cv::Mat loadImage(const Dataset& d, std::size_t i);
-// Grey 8-bit image, resized.
-cv::Mat loadGray(const Dataset& d, std::size_t i);
-// Depth in metres (CV_32F, 0 = no reading), resized with nearest neighbour.
-cv::Mat loadDepth(const Dataset& d, std::size_t i);
 
 }  // namespace bench

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "datasets/dataset.h"
+#include "pipelines/pipeline_config.h"
 #include "src/io/ply.h"
 #include "src/util/option_table.h"
 
@@ -32,38 +33,16 @@ struct PipelineOutput {
   void addStage(const std::string& name, double seconds) { stages.emplace_back(name, seconds); }
 };
 
-class Pipeline {
+// A pipeline that runs: its config (requirements, tool versions) and its body.
+class Pipeline : public PipelineConfig {
  public:
-  virtual ~Pipeline() = default;
   // Throws on failure (the runner records the run as failed with the message).
   virtual void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) = 0;
-  // What `data` lacks for this pipeline (depth, one camera for all images, a model, enough
-  // frames), or "" when nothing is missing. Checked for every (dataset, pipeline) pair before a
-  // matrix starts any run (a config error), and by each run before it starts. A program missing
-  // on this machine is not a requirement of the data: its runs fail with the reason.
-  virtual std::string unmetRequirement(const Dataset& data) const {
-    (void)data;
-    return "";
-  }
-  // Versions of external tools it drives, for the run record (e.g. {"colmap": "3.8"}).
-  virtual nlohmann::json toolVersions() const { return nlohmann::json::object(); }
 };
 
-// A pipeline's defaults: no requirement of the data, no external tool.
-template <class Options>
-std::string unmetRequirementOf(const Options&, const Dataset&) {
-  return "";
-}
-template <class Options>
-nlohmann::json toolVersionsOf(const Options&) {
-  return nlohmann::json::object();
-}
-
-// Every pipeline is this class for its options struct (parsed by the struct's table). A pipeline's
-// header declares, next to the struct, the functions its .cc defines for it: always
-// `void runPipeline(const SfmOptions&, const Dataset&, const RunContext&, PipelineOutput&)`, and
-// `unmetRequirementOf(const SfmOptions&, const Dataset&)` and `toolVersionsOf(const SfmOptions&)`
-// when it has requirements or drives an external tool (the templates above otherwise).
+// Every pipeline is this class for its options struct. A pipeline's header declares, next to its
+// options header, the function its .cc defines for it:
+// `void runPipeline(const SfmOptions&, const Dataset&, const RunContext&, PipelineOutput&)`.
 template <class Options>
 class PipelineOf final : public Pipeline {
  public:

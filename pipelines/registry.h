@@ -1,9 +1,8 @@
 #pragma once
-// Pipeline types by name. Creating a pipeline validates its parameters (unknown options and
-// wrong types are errors), so a config is checked before anything runs.
+// The pipelines themselves by type name, for the cell's process that runs one. Creating a
+// pipeline checks its parameters as checkPipeline does (pipelines/pipeline_types.h).
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "pipelines/pipeline.h"
 #include "pipelines/pipeline_types.h"
@@ -11,8 +10,5 @@
 namespace bench {
 
 std::unique_ptr<Pipeline> createPipeline(const std::string& type, Params params);
-
-// A pipeline type's `params:` options, from its option table, with their defaults (`bench params`).
-std::vector<OptionInfo> pipelineOptions(const std::string& type);
 
 }  // namespace bench

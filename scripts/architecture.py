@@ -23,7 +23,7 @@ OUTSIDE = {  # how a CMake target or variable is called in the picture
     "${OpenCV_LIBS}": "OpenCV", "Ceres::ceres": "Ceres", "Eigen3::Eigen": "Eigen", "${PCL_LIBRARIES}": "PCL",
     "${VISP_LIBRARIES}": "ViSP", "${GeographicLib_LIBRARIES}": "GeographicLib", "CURL::libcurl": "libcurl",
     "LibArchive::LibArchive": "libarchive", "OpenSSL::Crypto": "OpenSSL", "SQLite::SQLite3": "SQLite",
-    "yaml-cpp": "yaml-cpp", "nlohmann_json::nlohmann_json": "nlohmann-json", "Threads::Threads": None,
+    "yaml-cpp": "yaml-cpp", "nlohmann_json::nlohmann_json": "nlohmann-json", "Threads::Threads": None, "ZLIB::ZLIB": "zlib",
 }
 
 

@@ -53,15 +53,36 @@ def main():
             continue
         base_of_folder[folder] = bases[0]
 
-    def lib_of(rel):
+    include = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
+
+    def includes_of(rel):
+        path = os.path.join(ROOT, rel)
+        if not os.path.exists(path):
+            return []
+        return [m.group(1) for m in (include.match(line) for line in open(path)) if m]
+
+    header_owner = {}
+
+    def lib_of(rel, seen=()):
         if rel in lib_of_file:
             return lib_of_file[rel]
         stem = os.path.splitext(rel)[0] + ".cc"
         if stem in lib_of_file:
             return lib_of_file[stem]
-        return base_of_folder.get(folder_of(rel))
+        folder = folder_of(rel)
+        if folder not in libs_of_folder:
+            return None
+        # A header without a .cc: the lowest of its folder's libraries that links what it includes
+        # (the base unless it needs the body, e.g. a body's interface header).
+        if rel not in header_owner:
+            if rel in seen:
+                return base_of_folder.get(folder)
+            needed = {lib_of(h, seen + (rel,)) for h in includes_of(rel) if folder_of(h) in libs_of_folder}
+            needed.discard(None)
+            owners = sorted(libs_of_folder[folder], key=lambda lib: len(reach[lib]))
+            header_owner[rel] = next((lib for lib in owners if needed <= reach[lib]), owners[-1])
+        return header_owner[rel]
 
-    include = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
     for top in TOP_FOLDERS:
         for dirpath, _, names in os.walk(os.path.join(ROOT, top)):
             for name in sorted(names):

@@ -17,6 +17,7 @@
 #include "src/io/trajectory_io.h"
 #include "src/util/text.h"
 #include "tests/test_cli.h"
+#include "tests/test_layouts.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -87,6 +88,50 @@ TEST(LeanBench, LightCommandsHereTheOthersInBenchFull) {
   EXPECT_NE(unknown.output.find("unknown command 'frobnicate'"), std::string::npos) << unknown.output;
   const CliRun synth = bench({"synth", "--help"}, d + "/synth.log");  // a bench-full command
   EXPECT_EQ(synth.code, 0) << synth.output;
+}
+
+// bench plans a matrix itself (#47): a copy of bench with no bench-full beside it checks a
+// config, reads its datasets (image sizes from their headers), checks what each pipeline needs of
+// them and prints the plan, as bench-full does; it lists the option tables (`bench params`); what
+// needs the pipelines (a run, data to generate) it cannot do without bench-full, and says so.
+TEST(LeanBench, PlansAMatrixAndListsTheOptionsWithoutBenchFull) {
+  const std::string d = scratchDir("lean-alone");
+  fs::create_directories(d + "/bin");
+  fs::copy_file(BENCH_EXE, d + "/bin/bench");
+  layouts::writeKitti(d + "/kitti", "00", 4);
+  const std::string base = "name: t\noutput: " + d + "/results\ndatasets:\n  - name: k\n    type: kitti\n    path: " + d +
+                           "/kitti/dataset/sequences/00\npipelines:\n  - name: sfm\n    type: sfm\n    params: {max_keypoints: 500}\n";
+  const std::string cfg = writeText(d, "plan.yaml", base), full = fs::path(BENCH_EXE).parent_path().string() + "/bench-full";
+  auto run = [&](const std::string& exe, const std::vector<std::string>& args, const std::string& name) {
+    std::vector<std::string> argv = {exe};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const int code = runCommand(argv, d + "/" + name + ".log");
+    const std::string out = readFile(d + "/" + name + ".log");
+    return CliRun{code, out.substr(out.find('\n') + 1)};  // after the "$ command" line
+  };
+  const CliRun alone = run(d + "/bin/bench", {"run", "--dry-run", cfg}, "alone");
+  const CliRun reference = run(full, {"run", "--dry-run", cfg}, "full");
+  ASSERT_EQ(alone.code, 0) << alone.output;
+  EXPECT_NE(alone.output.find("# matrix: 1 dataset x 1 pipeline = 1 cell, 1 repeat: 1 run, 1 to run"), std::string::npos) << alone.output;
+  // The same plan, to the letter.
+  EXPECT_EQ(alone.output, reference.output);
+  // What a pipeline needs of the data, checked from the data's files alone.
+  const std::string rgbd = writeText(d, "rgbd.yaml", base + "  - name: rgbd\n    type: rgbd\n");
+  const CliRun unmet = run(d + "/bin/bench", {"run", "--dry-run", rgbd}, "unmet");
+  EXPECT_EQ(unmet.code, 2);
+  EXPECT_NE(unmet.output.find("dataset 'k' / pipeline 'rgbd': dataset 'k' has no depth"), std::string::npos) << unmet.output;
+  // A wrong option is an error naming the file, line and key, as ever.
+  const std::string bad = writeText(d, "bad.yaml", base + "  - name: sfm2\n    type: sfm\n    params: {octaves: 0}\n");
+  const CliRun wrong = run(d + "/bin/bench", {"run", "--dry-run", bad}, "wrong");
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.output.find("bad.yaml:"), std::string::npos) << wrong.output;
+  EXPECT_NE(wrong.output.find("octaves"), std::string::npos) << wrong.output;
+  const CliRun params = run(d + "/bin/bench", {"params", "rgbd"}, "params");
+  EXPECT_EQ(params.code, 0) << params.output;
+  EXPECT_NE(params.output.find("depth_offset_x"), std::string::npos) << params.output;
+  const CliRun real = run(d + "/bin/bench", {"run", cfg}, "real");
+  EXPECT_EQ(real.code, 2);
+  EXPECT_NE(real.output.find("cannot start " + d + "/bin/bench-full"), std::string::npos) << real.output;
 }
 
 // docs/params.md is what `bench params --markdown` prints from the option tables: editing an

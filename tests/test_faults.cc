@@ -23,6 +23,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "datasets/images.h"
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
 #include "src/core/evaluate.h"

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <thread>
 
+#include "datasets/images.h"
 #include "datasets/loaders/registry.h"
 #include "src/data/catalog.h"
 #include "src/data/download.h"

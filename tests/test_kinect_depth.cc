@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "datasets/images.h"
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
 #include "datasets/synthetic/kinect_depth.h"

@@ -1,6 +1,7 @@
 // Dataset loaders on small fixtures written here, and on the real data when it is present.
 #include <gtest/gtest.h>
 
+#include "datasets/images.h"
 #include "pipelines/registry.h"
 #include "src/util/text.h"
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
+#include "datasets/images.h"
 #include "datasets/perturbation.h"
 #include "src/config/config.h"
 #include "src/report/report_model.h"

@@ -8,6 +8,7 @@
 #include <random>
 #include <tuple>
 
+#include "datasets/images.h"
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/corridor_scene.h"
 #include "datasets/synthetic/generator.h"

@@ -15,6 +15,7 @@
 
 #include <sqlite3.h>
 
+#include "datasets/images.h"
 #include "datasets/loaders/registry.h"
 #include "pipelines/colmap/colmap_database.h"
 #include "datasets/synthetic/generator.h"

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "datasets/images.h"
 #include "datasets/synthetic/generator.h"
 #include "datasets/loaders/registry.h"
 #include "src/features/guided_matching.h"

@@ -6,6 +6,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "datasets/images.h"
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/corridor_scene.h"
 #include "datasets/synthetic/courtyard_scene.h"

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <random>
 
+#include "datasets/images.h"
 #include "datasets/dataset.h"
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"

@@ -14,6 +14,7 @@
 
 #include "datasets/loaders/loader_util.h"
 #include "datasets/loaders/registry.h"
+#include "src/io/image_file.h"
 #include "src/io/trajectory_io.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -43,24 +44,46 @@ std::string findGroundTruth(const std::string& root, const std::string& path) {
   return "";
 }
 
+// Frame i's depth in metres (0: no reading) as loadDepth gives it before anything is applied on
+// load: read here from the 16-bit PNG, as the loader reads text and headers only.
+struct Depth {
+  GreyImage16 raw;
+  double scale;
+  int cols() const { return raw.width; }
+  int rows() const { return raw.height; }
+  float at(int x, int y) const {
+    const std::uint16_t v = raw.at(x, y);
+    return v == 65535 ? 0.0f : static_cast<float>(v) * static_cast<float>(scale);  // saturated: no reading, as loadDepth
+  }
+};
+Depth depthOf(const Dataset& d, std::size_t i) {
+  Depth z{readGreyPng16(d.frames[i].depth), d.depth_scale};
+  if (z.cols() != d.K.width || z.rows() != d.K.height)
+    throw fileError(d.frames[i].depth, 0,
+                    "depth image is " + std::to_string(z.cols()) + "x" + std::to_string(z.rows()) + " but the colour image is " +
+                        std::to_string(d.K.width) + "x" + std::to_string(d.K.height) +
+                        ": depth must be registered to the colour camera, pixel for pixel");
+  return z;
+}
+
 // The share of depth samples of frame i that land on frame j's depth (within 3 %) when the
 // image rows run with (sign +1) or against (-1) the camera's y axis; -1 when too few land in view.
 double agreement(const Dataset& d, std::size_t i, std::size_t j, int sign) {
-  const cv::Mat a = loadDepth(d, i), b = loadDepth(d, j);
+  const Depth a = depthOf(d, i), b = depthOf(d, j);
   const Pose T = inverseRigid(*d.frames[j].gt) * *d.frames[i].gt;
   const Intrinsics& K = d.K;
   long seen = 0, agree = 0;
-  for (int v = 4; v < a.rows; v += 8)
-    for (int u = 4; u < a.cols; u += 8) {
-      const float z = a.at<float>(v, u);
+  for (int v = 4; v < a.rows(); v += 8)
+    for (int u = 4; u < a.cols(); u += 8) {
+      const float z = a.at(u, v);
       if (!(z > 0)) continue;
       const Vec3 p(z * (u - K.cx) / K.fx, sign * z * (v - K.cy) / K.fy, z);
       const Vec3 q = T.block<3, 3>(0, 0) * p + T.block<3, 1>(0, 3);
       if (!(q.z() > 0.05)) continue;
       const double uj = K.fx * q.x() / q.z() + K.cx, vj = sign * K.fy * q.y() / q.z() + K.cy;
       const int x = static_cast<int>(std::lround(uj)), y = static_cast<int>(std::lround(vj));
-      if (x < 0 || y < 0 || x >= b.cols || y >= b.rows) continue;
-      const float zb = b.at<float>(y, x);
+      if (x < 0 || y < 0 || x >= b.cols() || y >= b.rows()) continue;
+      const float zb = b.at(x, y);
       if (!(zb > 0)) continue;
       ++seen;
       agree += std::abs(zb - q.z()) < 0.03 * q.z();

@@ -4,24 +4,17 @@
 #include <filesystem>
 #include <cmath>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 
+#include "src/io/image_file.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
 namespace bench {
 
-void imageSize(const std::string& path, int& width, int& height) {
-  const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw fileError(path, 0, "missing or unreadable image");
-  width = m.cols;
-  height = m.rows;
-}
-
 void fillImageSize(Dataset& d) {
   if (d.K.width > 0 && d.K.height > 0) return;
   if (d.frames.empty()) return;
-  imageSize(d.frames.front().image, d.K.width, d.K.height);
+  imageFileSize(d.frames.front().image, d.K.width, d.K.height);
 }
 
 std::vector<std::string> listFiles(const std::string& dir, const std::string& suffix) {

@@ -8,9 +8,7 @@
 
 namespace bench {
 
-// Width and height of an image file (reads the header through OpenCV); throws naming the file.
-void imageSize(const std::string& path, int& width, int& height);
-// Fills K.width/K.height from the first frame's image when unknown.
+// Fills K.width/K.height from the first frame's image header when unknown (src/io/image_file.h).
 void fillImageSize(Dataset& d);
 // Files in `dir` whose names end with `suffix`, sorted by name.
 std::vector<std::string> listFiles(const std::string& dir, const std::string& suffix);

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <vector>
 
-#include "datasets/synthetic/generator.h"
 #include "src/util/error.h"
 
 namespace bench {
@@ -37,12 +36,6 @@ bool hasDatasetLoader(const std::string& type) {
   for (const DatasetType& t : datasetTypes())
     if (type == t.name) return true;
   return false;
-}
-
-std::string prepareDataset(const DatasetSpec& spec) {
-  if (spec.type != "synthetic") return spec.path;
-  generateSyntheticIfNeeded(spec.path, spec.synthetic);
-  return spec.path;
 }
 
 Dataset loadDataset(const DatasetSpec& spec) {

@@ -11,11 +11,8 @@ namespace bench {
 // True when `type` has a loader (every type of knownDatasetTypes() must).
 bool hasDatasetLoader(const std::string& type);
 // Reads the dataset's frame list and ground truth (not the images). For `synthetic`, the
-// dataset must have been generated first (prepareDataset).
+// dataset must have been generated first (prepareDataset, datasets/synthetic/generator.h).
 Dataset loadDataset(const DatasetSpec& spec);
-// Generates a synthetic dataset when it is missing or was made with other options; no-op for
-// the other types. Returns the path the dataset lives at.
-std::string prepareDataset(const DatasetSpec& spec);
 
 // The individual loaders, on an unselected frame list; loadDataset applies range, stride, resize.
 Dataset loadTum(const DatasetSpec& spec);

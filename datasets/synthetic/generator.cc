@@ -250,4 +250,10 @@ void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o
                 "); another config's data is never regenerated: give this dataset another path");
 }
 
+std::string prepareDataset(const DatasetSpec& spec) {
+  if (spec.type != "synthetic") return spec.path;
+  generateSyntheticIfNeeded(spec.path, spec.synthetic);
+  return spec.path;
+}
+
 }  // namespace bench

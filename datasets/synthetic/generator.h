@@ -4,6 +4,7 @@
 // scene mesh (mesh.ply) and the door-frame model (doors.cao, ViSP CAO format).
 #include <string>
 
+#include "datasets/dataset_spec.h"
 #include "datasets/synthetic/synthetic_options.h"
 
 namespace bench {
@@ -15,5 +16,9 @@ void generateSynthetic(const std::string& dir, const SyntheticOptions& o);
 // For a config's `type: synthetic`: generates into an empty (or missing) `dir`; reuses a dataset
 // made with the same options; a folder with other options, or not made by bench, is an error.
 void generateSyntheticIfNeeded(const std::string& dir, const SyntheticOptions& o);
+
+// Generates a synthetic dataset when it is missing or was made with other options; no-op for
+// the other types. Returns the path the dataset lives at.
+std::string prepareDataset(const DatasetSpec& spec);
 
 }  // namespace bench

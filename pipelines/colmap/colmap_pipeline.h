@@ -7,26 +7,11 @@
 #include <vector>
 
 #include "pipelines/pipeline.h"
+#include "pipelines/colmap/colmap_options.h"
 
 namespace bench {
 
-struct ColmapOptions {
-  std::string binary = "colmap";
-  std::string matching = "exhaustive";  // exhaustive | sequential
-  int overlap = 10;                     // sequential matching: neighbours per image
-  bool quadratic_overlap = true;        // sequential matching: also neighbours at 2^k
-  int max_image_size = 3200;
-  int max_features = 8192;
-  bool refine_intrinsics = false;
-  int min_model_size = 3;
-
-  static const OptionTable<ColmapOptions>& table();
-  static ColmapOptions parse(Params& p);
-};
-
 void runPipeline(const ColmapOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-std::string unmetRequirementOf(const ColmapOptions& opts, const Dataset& data);
-nlohmann::json toolVersionsOf(const ColmapOptions& opts);
 
 // A COLMAP workspace in ctx.work_dir/work/colmap: the frames as images COLMAP reads (named by
 // position: 000000.png, ...), its database and log files. Stage "prepare". Throws bench::Error
@@ -50,8 +35,5 @@ void setLargestColmapModel(const ColmapWorkspace& ws, const Dataset& data, Pipel
 // One more COLMAP step (argv[0] the binary, argv[1] the command) logged to ws.log, timed as
 // `stage`; throws with the end of the log when it fails.
 void runColmapStep(const ColmapWorkspace& ws, const std::string& stage, const std::vector<std::string>& argv, PipelineOutput& out);
-
-// "3.8" from `colmap -h`, or "" when COLMAP is not installed.
-std::string colmapVersion(const std::string& binary = "colmap");
 
 }  // namespace bench

@@ -6,6 +6,7 @@
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 
+#include "datasets/images.h"
 #include "src/io/json_file.h"
 #include "src/io/ply.h"
 #include "src/io/trajectory_io.h"
@@ -16,62 +17,8 @@
 namespace bench {
 namespace fs = std::filesystem;
 
-const OptionTable<Open3dOptions>& Open3dOptions::table() {
-  using O = Open3dOptions;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  static const OptionTable<O> t =
-      OptionTable<O>()
-          .choice("odometry", &O::odometry, {"hybrid", "color", "icp"},
-                  "Open3D's frame-to-frame odometry: hybrid (photometric and geometric terms, Open3D's default), color (photometric "
-                  "only) or icp (point-to-plane ICP of the frames' clouds)")
-          .number("depth_min", &O::depth_min, 0, kInf, false, "depth below this is not used (Open3D's OdometryOption default)", "m")
-          .number("depth_max", &O::depth_max, 0, kInf, true, "depth beyond this is not used, in odometry and fusion (Open3D's default)", "m")
-          .number("depth_diff_max", &O::depth_diff_max, 0, kInf, true,
-                  "odometry: correspondences whose depths differ by more than this are not used (Open3D's default)", "m")
-          .number("icp_voxel", &O::icp_voxel, 0, kInf, true, "icp: voxel size the frames' clouds are downsampled to", "m")
-          .number("icp_distance", &O::icp_distance, 0, kInf, true, "icp: the largest correspondence distance", "m")
-          .boolean("fuse", &O::fuse, "fuse every frame's depth and colour into a TSDF volume; its surface points are the run's cloud (C2M)")
-          .number("voxel", &O::voxel, 0, kInf, true, "fuse: the TSDF voxel size", "m")
-          .number("sdf_trunc", &O::sdf_trunc, 0, kInf, true, "fuse: the TSDF truncation distance", "m")
-          .integer("fuse_every", &O::fuse_every, 1, 1000, "fuse: integrate every n-th frame")
-          .text("binary", &O::binary, "the bench-open3d executable (default: the one beside the running bench)");
-  return t;
-}
-
-Open3dOptions Open3dOptions::parse(Params& p) {
-  Open3dOptions o = table().parsed(p);
-  if (o.depth_min >= o.depth_max) p.fail("depth_min", "depth_min must be below depth_max");
-  if (o.sdf_trunc < o.voxel) p.fail("sdf_trunc", "sdf_trunc must be at least the voxel size");
-  return o;
-}
-
-namespace {
-std::string toolPath(const Open3dOptions& o) {
-  if (!o.binary.empty()) return o.binary;
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) return "bench-open3d";
-  self[n] = 0;
-  return (fs::path(self).parent_path() / "bench-open3d").string();
-}
-}  // namespace
-
-nlohmann::json toolVersionsOf(const Open3dOptions& o) {
-  const std::string tool = toolPath(o);
-  if (!programAvailable(tool)) return {{"open3d", ""}};
-  return {{"open3d", trim(captureCommand({tool, "--version"}, 256))}};
-}
-
-std::string unmetRequirementOf(const Open3dOptions&, const Dataset& data) {
-  if (!data.hasDepth()) return "dataset '" + data.name + "' has no depth: the open3d pipeline needs colour and depth frames";
-  if (data.perFrameIntrinsics())
-    return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
-  if (data.frames.size() < 2) return "dataset '" + data.name + "' has fewer than two frames";
-  return "";
-}
-
 void runPipeline(const Open3dOptions& o, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
-  const std::string tool = toolPath(o);
+  const std::string tool = open3dToolPath(o);
   if (!programAvailable(tool))
     throw Error("bench-open3d not found at " + tool + " (built with the project when Debian's libopen3d-dev is installed)");
   const fs::path work = fs::path(ctx.work_dir) / "work" / "open3d";

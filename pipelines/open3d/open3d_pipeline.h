@@ -8,27 +8,10 @@
 #include <string>
 
 #include "pipelines/pipeline.h"
+#include "pipelines/open3d/open3d_options.h"
 
 namespace bench {
 
-struct Open3dOptions {
-  std::string odometry = "hybrid";  // hybrid | color | icp
-  double depth_min = 0;             // m: Open3D's OdometryOption defaults
-  double depth_max = 4;
-  double depth_diff_max = 0.03;
-  double icp_voxel = 0.02;     // icp: the clouds' voxel size
-  double icp_distance = 0.05;  // icp: the correspondence distance
-  bool fuse = true;            // the TSDF cloud
-  double voxel = 0.01;         // TSDF voxel size
-  double sdf_trunc = 0.04;     // TSDF truncation distance
-  int fuse_every = 1;          // integrate every n-th frame
-  std::string binary;          // bench-open3d ("" : the one beside the running bench)
-  static const OptionTable<Open3dOptions>& table();
-  static Open3dOptions parse(Params& p);
-};
-
 void runPipeline(const Open3dOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-std::string unmetRequirementOf(const Open3dOptions& opts, const Dataset& data);
-nlohmann::json toolVersionsOf(const Open3dOptions& opts);
 
 }  // namespace bench

@@ -9,22 +9,6 @@
 
 namespace bench {
 
-const OptionTable<FusionOptions>& FusionOptions::table() {
-  using F = FusionOptions;
-  static const OptionTable<F> t = OptionTable<F>()
-                                      .number("voxel", &F::voxel, 0, kInf, true, "voxel size of the fused cloud", "m")
-                                      .integer("pixel_step", &F::pixel_step, 1, kNoMax, "fusion: every n-th pixel of a keyframe's depth", "px")
-                                      .boolean("outlier_removal", &F::outlier_removal, "fusion: statistical outlier removal of the fused cloud");
-  return t;
-}
-
-void FusionOptions::validate() const {
-  table().check(*this, "map: ");
-  // Not options (the pipeline sets them): their own ranges.
-  if (sor_neighbours < 2) throw std::invalid_argument("map: sor_neighbours must be at least 2");
-  if (!(max_depth > min_depth)) throw std::invalid_argument("map: max_depth must exceed min_depth");
-}
-
 KeyframeSamples sampleKeyframe(const cv::Mat& color, const cv::Mat& depth, const Intrinsics& K, const FusionOptions& o) {
   KeyframeSamples s;
   if (depth.empty()) return s;

@@ -5,21 +5,11 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "pipelines/rgbd/rgbd_options.h"
 #include "src/io/ply.h"
 #include "src/rgbd/rgbd_frame.h"
 
 namespace bench {
-
-struct FusionOptions {
-  double voxel = 0.02;  // leaf size, metres
-  int pixel_step = 4;   // back-project every n-th pixel of a keyframe
-  bool outlier_removal = false;
-  int sor_neighbours = 20;
-  double sor_stddev = 2.0;
-  double min_depth = 0.2, max_depth = 6.0;
-  static const OptionTable<FusionOptions>& table();  // its rows of the rgbd pipeline's table
-  void validate() const;                             // the table's check, then what the pipeline sets (sor_neighbours, the depth range)
-};
 
 // Sparse samples of one keyframe, in its camera frame.
 struct KeyframeSamples {

@@ -4,6 +4,7 @@
 // adjustment. Outputs the trajectory, a sparse coloured cloud and the model in COLMAP text
 // format (work/model/) so it opens in COLMAP's GUI.
 #include "pipelines/pipeline.h"
+#include "pipelines/sfm/sfm_options.h"
 #include "src/features/guided_matching.h"
 #include "src/features/matching.h"
 #include "src/features/patch_refine.h"
@@ -13,36 +14,6 @@
 
 namespace bench {
 
-struct SfmOptions {
-  // surf (the baseline's own), sift (OpenCV's), or colmap (COLMAP's SIFT, matching and
-  // verification): experiments that tell the features' and the front end's share of the error
-  // from the mapper's; the mapper and its options are the same for all.
-  std::string detector = "surf";
-  bool root_sift = false;  // detector sift: RootSIFT descriptors
-  // bench (this incremental mapper) or colmap (COLMAP's, on a database of this front end's
-  // keypoints and verified matches): the other half of that experiment.
-  std::string mapper = "bench";
-  SurfOptions surf;
-  MatchOptions match;
-  std::string pairs = "auto";       // auto | exhaustive | sequential
-  int window = 10;                  // sequential: neighbours matched
-  int retrieval = 0;                // sequential: extra pairs by descriptor statistics
-  int exhaustive_max = 40;          // auto: exhaustive up to this many images
-  double verify_px = 1.0;           // MSAC inlier threshold of the essential matrix (pixels)
-  int min_inliers = 30;             // a pair with fewer verified matches is dropped
-  bool guided_matching = false;     // after verification, match again along the pair's epipolar lines
-  double guided_min_ratio = 0.25;   // ... only for a pair whose geometry explains this share of its ratio-test matches
-  bool guided_skip_planar = false;  // ... and not for a pair a homography explains (too little baseline for its lines)
-  bool refine_keypoints = false;    // align each track's keypoints by their pixels before mapping
-  PatchRefineOptions refine;        // how (its extent, correlation and shift limits)
-  IncrementalOptions mapping;
-
-  static SfmOptions defaults();  // the pipeline's own (the detector's threshold and cap differ from SurfOptions')
-  static const OptionTable<SfmOptions>& table();
-  static SfmOptions parse(Params& p);
-};
-
 void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-std::string unmetRequirementOf(const SfmOptions& opts, const Dataset& data);
 
 }  // namespace bench

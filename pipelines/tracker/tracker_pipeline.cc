@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "datasets/images.h"
 #include "pipelines/rgbd/map_fusion.h"
 #include "src/io/atomic_file.h"
 #include "src/io/mesh_io.h"
@@ -17,63 +18,6 @@ namespace bench {
 namespace fs = std::filesystem;
 
 namespace {
-OptionTable<TrackerOptions> trackerTable() {
-  using O = TrackerOptions;
-  return OptionTable<O>()
-      .choice("mode", &O::mode_name, {"model-only", "vo-only", "model+vo"},
-              "the model tracker alone, the RGB-D odometry alone, or the tracker aided by the odometry")
-      .text("model", &O::model, "CAO/WRL model (relative: to the dataset's folder); empty: the dataset's")
-      .choice("features", &O::features, {"edge", "edge+klt", "edge+depth", "edge+klt+depth", "klt", "depth"},
-              "what ViSP's model-based tracker follows: moving edges, KLT points, dense depth")
-      .part(&O::tracker, ModelTrackerOptions::table())
-      .part(&O::loss, LossThresholds::table())
-      .choice("init", &O::init, {"groundtruth", "pose", "pose_file", "points"},
-              "the first pose: the ground truth's, a given pose, ViSP's MODEL.0.pos, or 2D-3D points")
-      .text("init_pose", &O::init_pose, "init: pose: \"tx ty tz qx qy qz qw\", camera to world")
-      .text("init_pose_file", &O::init_pose_file, "init: pose_file: ViSP MODEL.0.pos (cMo)")
-      .text("init_points", &O::init_points, "init: points: ViSP MODEL.init (3D points)")
-      .text("init_pixels", &O::init_pixels, "init: points: their pixels in the first image (u v a line)")
-      .integer("map_every", &O::map_every, 1, kNoMax, "model-only: every n-th frame with depth goes into the map");
-}
-}  // namespace
-
-const OptionTable<TrackerOptions>& TrackerOptions::table() {
-  static const OptionTable<TrackerOptions> t = trackerTable();
-  return t;
-}
-
-TrackerOptions TrackerOptions::parse(Params& p) {
-  TrackerOptions o;
-  o.vo = RgbdOptions::parse(p);  // the odometry's own keys (max_keypoints, loop_k, voxel, ...)
-  table().read(p, o);
-  o.mode = parseTrackMode(o.mode_name);
-  ModelTrackerOptions& t = o.tracker;
-  t.edges = o.features.find("edge") != std::string::npos;
-  t.klt = o.features.find("klt") != std::string::npos;
-  t.depth = o.features.find("depth") != std::string::npos;
-  try {
-    t.validate();
-    o.loss.validate();
-  } catch (const std::exception& e) {
-    p.failCheck(e);
-  }
-  if (o.init == "pose" && o.init_pose.empty()) p.fail("init_pose", "is required with init: pose (\"tx ty tz qx qy qz qw\")");
-  if (o.init == "pose_file" && o.init_pose_file.empty()) p.fail("init_pose_file", "is required with init: pose_file (ViSP MODEL.0.pos)");
-  if (o.init == "points" && (o.init_points.empty() || o.init_pixels.empty()))
-    p.fail("init_points", "init: points needs init_points (ViSP MODEL.init) and init_pixels (u v per point)");
-  return o;
-}
-
-nlohmann::json toolVersionsOf(const TrackerOptions& opts) { return {{"visp", vispVersion()}}; }
-
-namespace {
-
-// A file named in the params: as given, else relative to the dataset's folder.
-std::string resolve(const std::string& path, const Dataset& data) {
-  if (path.empty() || fs::exists(path) || fs::path(path).is_absolute()) return path;
-  const fs::path in_data = fs::path(data.root) / path;
-  return fs::exists(in_data) ? in_data.string() : path;
-}
 
 Pose initialPose(const TrackerOptions& o, const Dataset& data, const Intrinsics& K) {
   if (o.init == "groundtruth") {
@@ -89,8 +33,8 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const Intrinsics&
     if (!q.empty()) throw Error("init_pose: " + q);
     return poseFromQuaternion(Vec3(v[0], v[1], v[2]), v[3], v[4], v[5], v[6]);
   }
-  if (o.init == "pose_file") return data.model_to_world * readVispPosePose(resolve(o.init_pose_file, data));
-  const std::string pts = resolve(o.init_points, data), px = resolve(o.init_pixels, data);
+  if (o.init == "pose_file") return data.model_to_world * readVispPosePose(resolveDataFile(o.init_pose_file, data));
+  const std::string pts = resolveDataFile(o.init_points, data), px = resolveDataFile(o.init_pixels, data);
   std::vector<Vec3> world = readVispInitPoints(pts);
   for (Vec3& p : world) p = data.model_to_world.block<3, 3>(0, 0) * p + data.model_to_world.block<3, 1>(0, 3);
   return solveInitialPose(world, readPixelPoints(px), K, pts + " / " + px).world_from_cam;
@@ -98,24 +42,10 @@ Pose initialPose(const TrackerOptions& o, const Dataset& data, const Intrinsics&
 
 }  // namespace
 
-std::string unmetRequirementOf(const TrackerOptions& opts, const Dataset& data) {
-  if (data.frames.empty()) return "dataset '" + data.name + "' has no frames";
-  const bool use_model = opts.mode != TrackMode::VoOnly, use_vo = opts.mode != TrackMode::ModelOnly;
-  if (use_vo && !data.hasDepth())
-    return "the " + toString(opts.mode) + " mode needs depth; dataset '" + data.name + "' has none (use mode: model-only)";
-  if (data.perFrameIntrinsics())
-    return "dataset '" + data.name + "' has images with intrinsics of their own (different sizes or cameras); this pipeline needs one camera";
-  const std::string model_file = resolve(opts.model.empty() ? data.model : opts.model, data);
-  if (use_model && model_file.empty())
-    return "dataset '" + data.name + "' has no 3D model for the tracker: set the dataset's `model` or the pipeline's `model`";
-  if (use_model && !fs::exists(model_file)) return model_file + ": model file not found";
-  return "";
-}
-
 void runPipeline(const TrackerOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out) {
   const bool use_model = opts.mode != TrackMode::VoOnly, use_vo = opts.mode != TrackMode::ModelOnly;
   const Intrinsics K = data.K;
-  const std::string model_file = resolve(opts.model.empty() ? data.model : opts.model, data);
+  const std::string model_file = resolveDataFile(opts.model.empty() ? data.model : opts.model, data);
   // Our own reader checks the model first (unknown keywords, short or non-planar faces, bad
   // indices: file:line), so ViSP only ever sees a model that parses.
   if (use_model) readMesh(model_file);
@@ -124,7 +54,7 @@ void runPipeline(const TrackerOptions& opts, const Dataset& data, const RunConte
   std::unique_ptr<VispModelTracker> model;
   if (use_model) {
     ModelTrackerOptions mo = opts.tracker;
-    mo.xml = resolve(mo.xml, data);
+    mo.xml = resolveDataFile(mo.xml, data);
     model = std::make_unique<VispModelTracker>(model_file, data.model_to_world, K, data.K.width, data.K.height, mo);
   }
   std::unique_ptr<RgbdOdometry> vo;

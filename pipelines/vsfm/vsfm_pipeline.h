@@ -9,24 +9,10 @@
 #include <vector>
 
 #include "pipelines/pipeline.h"
+#include "pipelines/vsfm/vsfm_options.h"
 
 namespace bench {
 
-struct VsfmOptions {
-  std::string binary = "VisualSFM";
-  // fixed: the dataset's intrinsics (+k=fx,cx,fy,cy); shared: one calibration estimated for all
-  // images (+shared); free: VisualSFM's own per-image estimate.
-  std::string calibration = "fixed";
-  std::string extra_args;  // appended to the command line, split at spaces
-  static const OptionTable<VsfmOptions>& table();
-  static VsfmOptions parse(Params& p);
-};
-
 void runPipeline(const VsfmOptions& opts, const Dataset& data, const RunContext& ctx, PipelineOutput& out);
-std::string unmetRequirementOf(const VsfmOptions& opts, const Dataset& data);
-nlohmann::json toolVersionsOf(const VsfmOptions& opts);
-
-// The executable `binary` names (a path, or a name looked up on PATH), or "" when there is none.
-std::string findExecutable(const std::string& binary);
 
 }  // namespace bench

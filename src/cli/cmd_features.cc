@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "datasets/images.h"
 #include "datasets/loaders/registry.h"
 #include "pipelines/colmap/colmap_database.h"
 #include "pipelines/pipeline.h"

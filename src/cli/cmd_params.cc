@@ -6,7 +6,6 @@
 
 #include "datasets/synthetic/synthetic_options.h"
 #include "pipelines/pipeline_types.h"
-#include "pipelines/registry.h"
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/cli/help.h"

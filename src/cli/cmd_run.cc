@@ -11,13 +11,17 @@
 #include "src/cli/args.h"
 #include "src/cli/commands.h"
 #include "src/cli/help.h"
+#include "src/cli/run_request.h"
 #include "src/config/config.h"
 #include "src/config/config_sources.h"
+#include "src/data/catalog.h"
+#include "src/data/fetch.h"
 #include "src/db/results_db.h"
 #include "src/db/reuse.h"
 #include "src/report/compare.h"
 #include "src/report/summary.h"
 #include "src/report/terminal_summary.h"
+#include "src/runner/cell_main.h"
 #include "src/runner/run_cell.h"
 #include "src/runner/run_matrix.h"
 #include "src/runner/slurm_executor.h"
@@ -25,13 +29,6 @@
 
 namespace bench {
 namespace {
-std::string selfExe() {
-  char exe[PATH_MAX] = {0};
-  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n <= 0) throw Error("cannot find the bench executable (/proc/self/exe)");
-  return exe;
-}
-
 void writeTables(const std::string& run_dir) { writeSummary(run_dir); }
 
 // Records the folder's finished runs in the results database (docs/history.md). The run folders
@@ -86,23 +83,18 @@ int finish(const std::string& name, const std::string& dir, const MatrixResult& 
 
 int cmdRun(int argc, char** argv) {
   if (printHelp(argc, argv, "run")) return 0;
-  const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait", "fetch", "no-db"}, {"jobs", "executor", "db"});
-  if (a.positional().size() != 1) throw Error("bench run takes one config file (bench run --help)");
-  RunConfig cfg = loadConfig(a.positional()[0]);
-  FetchOptions fetch = FetchOptions::fromEnvironment();
-  fetch.download.quiet = a.flag("quiet");
-  ensureSources(cfg, a.flag("fetch"), DataStore::fromEnvironment(), fetch);
-  RunOptions opt;
-  opt.resume = a.flag("resume");
-  opt.progress = !a.flag("quiet");
-  opt.dry_run = a.flag("dry-run");
-  opt.wait = a.flag("wait");
-  opt.executor = cfg.executor;
-  opt.executor.type = a.text("executor", cfg.executor.type);
-  if (opt.executor.type != "local" && opt.executor.type != "slurm")
-    throw Error("--executor: unknown executor '" + opt.executor.type + "' (local, slurm)");
-  opt.executor.jobs = static_cast<int>(a.integer("jobs", cfg.executor.jobs, 1, maxThreads()));
-  opt.exe = selfExe();
+  RunRequest q = readRunRequest(argc, argv);
+  const Args& a = q.args;
+  RunConfig& cfg = q.cfg;
+  RunOptions& opt = q.opt;
+  const DataStore store = DataStore::fromEnvironment();
+  if (a.flag("fetch")) {
+    FetchOptions fetch = FetchOptions::fromEnvironment();
+    fetch.download.quiet = a.flag("quiet");
+    for (const std::string& name : missingSources(cfg, store)) fetchDataset(store, defaultCatalog().at(name), fetch);
+  }
+  useSources(cfg, store);
+  if (a.flag("dry-run")) return printDryRun(cfg, opt);
   const std::string db_path = databaseOption(a, cfg.output);
   // reuse: true puts recorded runs back from the database (docs/history.md, "Reuse"); without
   // one (a first night, --no-db) they run.
@@ -118,10 +110,6 @@ int cmdRun(int argc, char** argv) {
   }
   const MatrixResult r = runMatrix(cfg, opt, writeTables);
   reuse_db.reset();
-  if (opt.dry_run) {
-    std::fputs(r.dry_run.c_str(), stdout);
-    return 0;
-  }
   return finish(cfg.name, cfg.runDir(), r, a.flag("quiet"), db_path);
 }
 

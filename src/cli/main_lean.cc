@@ -1,6 +1,7 @@
 // bench: the command users call. The commands that need only the harness's own light libraries
 // (evaluating trajectories, cloud-to-mesh distances, model conversion, the results database and
-// history, and what reads a results folder: summary, report, compare) run here, so they start
+// history, what reads a results folder: summary, report, compare; the option tables: params; and
+// planning a matrix: run --dry-run) run here, so they start
 // in milliseconds and hold no memory for libraries they do not use; every other command (run,
 // synth, data, features, ...) is handed, with its arguments unchanged, to bench-full in the same
 // folder (exec: same process, same signals and exit code), which links the pipelines' libraries.
@@ -15,6 +16,7 @@
 #include "src/cli/commands.h"
 #include "src/cli/eval_flags.h"
 #include "src/cli/run_command.h"
+#include "src/cli/run_request.h"
 
 namespace {
 
@@ -42,9 +44,11 @@ int main(int argc, char** argv) {
   if (argc >= 2) {
     const std::string cmd = argv[1];
     const std::pair<const char*, bench::CommandFunction> lean[] = {
-        {"eval", bench::cmdEval},       {"c2m", bench::cmdC2M},         {"model", bench::cmdModel},
-        {"db", bench::cmdDb},           {"history", bench::cmdHistory}, {"bisect", bench::cmdBisect},
-        {"summary", bench::cmdSummary}, {"report", bench::cmdReport},   {"compare", bench::cmdCompare}};
+        {"eval", bench::cmdEval},       {"c2m", bench::cmdC2M},       {"model", bench::cmdModel},     {"db", bench::cmdDb},
+        {"history", bench::cmdHistory}, {"bisect", bench::cmdBisect}, {"summary", bench::cmdSummary}, {"report", bench::cmdReport},
+        {"compare", bench::cmdCompare}, {"params", bench::cmdParams}};
+    // A dry run plans the matrix without making a pipeline or reading a pixel; fetching is bench-full's.
+    if (cmd == "run" && bench::isPlainDryRun(argc, argv)) return bench::runCommand("run", bench::cmdRunDry, argc, argv);
     for (const auto& [name, fn] : lean)
       if (cmd == name && !(cmd == "eval" && bench::evalOfARun(argc, argv))) {
         // Only the commands that hold large arrays (trajectories, clouds) restart on huge pages.

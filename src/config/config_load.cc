@@ -1,8 +1,8 @@
-// The config as `bench` reads it: pipeline parameters are validated by creating each pipeline
-// once (unknown options, wrong types and ranges fail with their line).
+// The config as `bench` reads it: pipeline parameters are checked by their type's table
+// (unknown options, wrong types and ranges fail with their line).
 #include <filesystem>
 
-#include "pipelines/registry.h"
+#include "pipelines/pipeline_types.h"
 #include "src/config/config.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -10,7 +10,7 @@
 namespace bench {
 
 RunConfig parseConfig(const std::string& text, const std::string& file) {
-  return parseConfigWith(text, file, [](const std::string& type, Params params) { createPipeline(type, std::move(params)); });
+  return parseConfigWith(text, file, [](const std::string& type, Params params) { checkPipeline(type, std::move(params)); });
 }
 
 RunConfig loadConfig(const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "src/data/catalog.h"
 #include "src/util/error.h"
 
 namespace bench {
@@ -13,24 +14,25 @@ std::vector<std::string> configSources(const RunConfig& cfg) {
   return out;
 }
 
-void ensureSources(RunConfig& cfg, bool fetch, const DataStore& store, const FetchOptions& o) {
+std::vector<std::string> missingSources(const RunConfig& cfg, const DataStore& store) {
   const Catalog& catalog = defaultCatalog();
   std::vector<std::string> missing;
   for (const std::string& name : configSources(cfg)) {
-    const CatalogEntry& e = catalog.at(name);
-    const DataState s = dataStatus(store, e).state;
-    if (s == DataState::Fetched || s == DataState::Mirror) continue;
-    if (fetch)
-      fetchDataset(store, e, o);
-    else
-      missing.push_back(name);
+    const DataState s = dataStatus(store, catalog.at(name)).state;
+    if (s != DataState::Fetched && s != DataState::Mirror) missing.push_back(name);
   }
+  return missing;
+}
+
+void useSources(RunConfig& cfg, const DataStore& store) {
+  const std::vector<std::string> missing = missingSources(cfg, store);
   if (!missing.empty()) {
     std::string names;
     for (const std::string& m : missing) names += " " + m;
     throw Error(cfg.file + ": " + std::to_string(missing.size()) + " dataset(s) of the config are not fetched:" + names + "; run 'bench data fetch" +
                 names + "' (or 'bench run --fetch " + cfg.file + "'); the cache is " + store.root);
   }
+  const Catalog& catalog = defaultCatalog();
   for (DatasetSpec& d : cfg.datasets)
     if (!d.source.empty()) d.path = datasetPath(store, catalog.at(d.source));
 }

@@ -11,20 +11,6 @@
 
 namespace bench {
 
-const OptionTable<MatchOptions>& MatchOptions::table() {
-  using O = MatchOptions;
-  static const OptionTable<O> t =
-      OptionTable<O>()
-          .number("ratio", &O::ratio, 0, 1, true, "matching: Lowe's ratio test, nearest / second nearest")
-          .boolean("mutual", &O::mutual, "matching: keep only matches that are each other's nearest")
-          .boolean("laplacian_gating", &O::laplacian_gating, "matching: compare only keypoints with the same sign of the Laplacian")
-          .integer("trees", &O::trees, 1, 32, "matching: randomised kd-trees of the FLANN index")
-          .integer("checks", &O::checks, 1, kNoMax, "matching: leaves FLANN visits per query");
-  return t;
-}
-
-void MatchOptions::validate() const { table().check(*this, "matching: "); }
-
 struct FeatureIndex::Impl {
   // Per Laplacian sign (index 0: -1, 1: +1), or a single index in slot 0 without gating.
   cv::Mat desc[2];

@@ -11,21 +11,6 @@
 
 namespace bench {
 
-template <class T>
-class OptionTable;
-
-struct MatchOptions {
-  bool brute_force = false;  // exact nearest neighbours instead of the kd-tree (faster for a few hundred features)
-  double ratio = 0.8;
-  bool mutual = true;
-  bool laplacian_gating = true;
-  int trees = 4;
-  int checks = 64;
-  void validate() const;
-  // The options a config may set, each declared once (pipelines include the rows they expose).
-  static const OptionTable<MatchOptions>& table();
-};
-
 struct FeatureMatch {
   int a, b;  // keypoint indices in the first and the second image
   float distance;

@@ -9,6 +9,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "src/features/feature_options.h"
+
 namespace bench {
 
 // Gaussian pyramid of a grey image as float (level 0: the image), with each level's gradients.
@@ -21,15 +23,6 @@ struct PatchKeypoint {
   double x = 0, y = 0;  // pixels of level 0
   double scale = 1;     // sigma, px
   double angle = 0;     // radians, atan2(dy, dx) in image coordinates (y down)
-};
-
-struct PatchRefineOptions {
-  int half = 7;             // the patch: (2 half + 1)^2 samples
-  double extent = 3.0;      // its half-width in the reference keypoint's sigmas
-  int iterations = 20;      // Gauss-Newton steps at most
-  double tolerance = 0.01;  // converged: a step that moves no sample more than this (px)
-  double min_ncc = 0.85;    // normalised cross-correlation the aligned patches must reach
-  double max_shift = 0.5;   // in the target keypoint's sigmas (at least 1.5 px): farther is another point
 };
 
 struct PatchRefineResult {

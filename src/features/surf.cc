@@ -262,35 +262,6 @@ std::vector<SurfKeypoint> capSpread(std::vector<SurfKeypoint> kps, int max_n, in
 
 }  // namespace
 
-const OptionTable<SurfOptions>& SurfOptions::table() {
-  using O = SurfOptions;
-  static const OptionTable<O> t =
-      OptionTable<O>()
-          .number("hessian_threshold", &O::hessian_threshold, 0, std::numeric_limits<double>::infinity(), false,
-                  "SURF: blob response threshold on det(H) of the area-normalised filters (intensities 0..255)")
-          .integer("max_keypoints", &O::max_keypoints, 0, kNoMax, "SURF: the strongest keypoints kept per image, spread over an 8x8 grid (0: all)")
-          .choice("keep", &O::keep, {"strongest", "largest"},
-                  "which keypoints max_keypoints keeps: the strongest, spread over an 8x8 grid; or the largest (coarsest scales first, as "
-                  "COLMAP's SIFT)")
-          .integer("octaves", &O::octaves, 1, 8, "SURF: scale octaves searched (each doubles the filter sizes)")
-          .integer("init_step", &O::init_step, 1, 4, "SURF: sampling step of the first octave", "px")
-          .boolean("extended", &O::extended, "SURF: 128-dimensional descriptors instead of 64")
-          .boolean("upright", &O::upright, "SURF: no orientation (U-SURF), for cameras that do not roll")
-          .boolean("refine_location", &O::refine_location,
-                   "SURF: iterate the sub-pixel fit to the neighbouring sample while its offset is above half a sample")
-          .choice("upsample", &O::upsample, {"off", "on", "auto"},
-                  "SURF: detect on the image doubled in size, as SIFT's first octave (keypoints at half the smallest scale, one octave more); "
-                  "auto: when the image at its own size gives fewer keypoints than max_keypoints");
-  return t;
-}
-
-void SurfOptions::validate() const {
-  table().check(*this, "surf: ");
-  // Members that are not options (no config sets them): their own ranges.
-  if (intervals < 3 || intervals > 8) throw std::invalid_argument("surf: intervals must be 3..8");
-  if (grid < 1 || grid > 64) throw std::invalid_argument("surf: grid must be 1..64");
-}
-
 std::vector<cv::KeyPoint> SurfFeatures::toCv() const {
   std::vector<cv::KeyPoint> out;
   out.reserve(keypoints.size());

@@ -23,8 +23,6 @@ T huberWeight(T r_over_sigma, T k) {
 
 }  // namespace
 
-void DepthAlignOptions::validate() const { table().check(*this, "rgbd: "); }
-
 DepthSurface makeDepthSurface(const cv::Mat& d, const Intrinsics& K, double min_depth, double max_depth, const DepthAlignOptions& o) {
   DepthSurface s;
   if (d.empty() || !o.enabled) return s;

@@ -12,19 +12,9 @@
 #include "src/core/camera.h"
 #include "src/core/geometry.h"
 #include "src/util/option_table.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
-
-struct DepthAlignOptions {
-  bool enabled = true;
-  int step = 2;                                          // reference samples: every step-th pixel of the half-resolution depth
-  int iterations = 6;                                    // Gauss-Newton steps at most
-  double max_diff = 0.05;                                // m: a sample is associated when the surface is this close to it
-  double depth_sigma = 0.003;                            // m at 1 m, growing with z^2: a depth sample's noise
-  double pixel_sigma = 1.0;                              // px: a keypoint's
-  static const OptionTable<DepthAlignOptions>& table();  // src/rgbd/rgbd_options.cc
-  void validate() const;                                 // the table's check
-};
 
 // A frame's depth as the alignment uses it, made once per frame (in the frame's preparation):
 // at half resolution (pixel (u, v) of it is pixel (2u, 2v) of the full map), each valid pixel's

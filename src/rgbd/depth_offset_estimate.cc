@@ -18,11 +18,6 @@
 
 namespace bench {
 
-void DepthOffsetSearch::validate() const {
-  table().check(*this, "rgbd: ");
-  if (!(resolution <= range)) throw OptionError("depth_offset_resolution", "rgbd: depth_offset_resolution must be at most depth_offset_range");
-}
-
 namespace {
 using Interpolator = ceres::BiCubicInterpolator<ceres::Grid2D<float, 1>>;
 

@@ -17,15 +17,9 @@
 
 #include "src/rgbd/depth_registration.h"
 #include "src/rgbd/keyframe_ba.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
-
-struct DepthOffsetSearch {
-  double range = 0.05;                                   // m: an estimate farther than this from the start (right or down) is refused
-  double resolution = 0.001;                             // m: passes stop when the estimate moves less than this
-  static const OptionTable<DepthOffsetSearch>& table();  // src/rgbd/rgbd_options.cc
-  void validate() const;                                 // the table's check, then resolution <= range (OptionError)
-};
 
 struct DepthOffsetEstimate {
   bool estimated = false;  // false: too few landmarks with depth, or beyond the range (`failure` says)

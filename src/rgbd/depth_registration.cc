@@ -7,14 +7,6 @@
 
 namespace bench {
 
-void DepthRegistration::validate() const {
-  table().check(*this, "depth registration: ");
-  if (!offset.allFinite() || offset.norm() > 1)
-    throw OptionError("depth_offset_x", "depth registration: the depth camera's offset must be within 1 m (depth_offset_x, _y, _z)");
-  if (!std::isfinite(scale)) throw OptionError("depth_scale", "depth registration: depth_scale must be a number");
-  if (!std::isfinite(shift)) throw OptionError("depth_shift", "depth registration: depth_shift must be a number");
-}
-
 cv::Mat registerDepth(const cv::Mat& depth, const Intrinsics& K, const DepthRegistration& r) {
   if (depth.type() != CV_32F) throw std::invalid_argument("registerDepth: depth must be CV_32F metres");
   if (r.identity()) return depth.clone();

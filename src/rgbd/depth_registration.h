@@ -11,16 +11,9 @@
 #include "src/core/camera.h"
 #include "src/core/geometry.h"
 #include "src/util/option_table.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
-
-struct DepthRegistration {
-  Vec3 offset = Vec3::Zero();   // the depth camera's centre in the colour camera's frame, metres
-  double scale = 1, shift = 0;  // z = scale * raw + shift
-  bool identity() const { return offset == Vec3::Zero() && scale == 1 && shift == 0; }
-  static const OptionTable<DepthRegistration>& table();  // src/rgbd/rgbd_options.cc
-  void validate() const;                                 // the table's check, then the offset within 1 m (OptionError)
-};
 
 // `depth`: CV_32F metres in the depth camera's pixels (0: no reading). The result: CV_32F metres
 // along the colour camera's axis, in its pixels (0 where no reading lands). Identity: a copy.

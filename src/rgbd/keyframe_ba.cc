@@ -10,8 +10,6 @@
 
 namespace bench {
 
-void KeyframeBaOptions::validate() const { table().check(*this, "rgbd: "); }
-
 namespace {
 // The noise of the first adjustment's residuals, robustly (medians: a wrong match does not move
 // them), and scaled up for the unknowns they absorb (a landmark's 3 coordinates, a free keyframe's

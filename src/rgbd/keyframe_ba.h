@@ -13,25 +13,9 @@
 #include "src/core/geometry.h"
 #include "src/rgbd/rgbd_frame.h"
 #include "src/sfm/tracks.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
-
-struct KeyframeBaOptions {
-  double depth_sigma = 0.003;  // m at 1 m of depth, growing with depth squared (0: no depth residuals)
-  double pixel_sigma = 1.0;    // px, the keypoints' localisation error
-  double huber = 2.0;          // Huber scale of both residuals, in sigmas
-  double max_initial_px =
-      4;              // the first adjustment leaves out observations this far from their landmark's projection (or 3x the median error, if more)
-  double max_px = 4;  // after a first adjustment, observations this far are left out, and the rest adjusted again
-  double max_depth_sigmas = 4;  // after a first adjustment, depth readings this many sigmas from the landmark are left out
-  // After the first adjustment, pixel_sigma and depth_sigma measured from its residuals (robustly,
-  // corrected for the unknowns the residuals absorb) and the second adjustment weighted by them.
-  bool estimate_noise = true;
-  int iterations = 30;
-  int threads = 1;
-  static const OptionTable<KeyframeBaOptions>& table();  // src/rgbd/rgbd_options.cc
-  void validate() const;                                 // the table's check
-};
 
 struct KeyframeBaReport {
   int landmarks = 0, observations = 0, depth_observations = 0, ambiguous = 0;

@@ -6,14 +6,6 @@
 
 namespace bench {
 
-void MotionOptions::validate() const {
-  match.validate();
-  align.validate();
-  table().check(*this, "rgbd: ");
-  // Not an option (no config sets it): its own range.
-  if (iterations < 10) throw std::invalid_argument("rgbd: iterations must be at least 10");
-}
-
 MotionResult estimateMotion(const RgbdFrame& ref, const FeatureIndex& ref_index, const RgbdFrame& cur, const FeatureIndex& cur_index,
                             const Intrinsics& K, const MotionOptions& o, unsigned seed) {
   MotionResult r;

@@ -5,18 +5,9 @@
 #include "src/features/matching.h"
 #include "src/rgbd/depth_alignment.h"
 #include "src/rgbd/rgbd_frame.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
-
-struct MotionOptions {
-  MatchOptions match;
-  double pnp_px = 3.0;
-  int min_inliers = 20;
-  int iterations = 200;
-  DepthAlignOptions align;                           // the PnP pose refined with both frames' depth
-  static const OptionTable<MotionOptions>& table();  // src/rgbd/rgbd_options.cc
-  void validate() const;                             // the table's check (and the matching's, and iterations')
-};
 
 struct MotionResult {
   bool ok = false;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "src/core/geometry.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
 
@@ -11,13 +12,6 @@ struct PoseEdge {
   int from, to;
   Pose T_from_to;  // pose of `to` in the frame of `from`: T_w_from^-1 T_w_to
   double weight;   // information scale (e.g. inlier count)
-};
-
-struct PoseGraphOptions {
-  double rotation_weight = 10.0;  // relative weight of rotation residuals (rad) to translation (m)
-  double huber = 1.0;             // robust loss scale on the whitened residual
-  int max_iterations = 50;
-  int threads = 1;
 };
 
 // Optimises `poses` in place; nodes in `fixed` (or node 0 when empty) stay. Returns the final cost.

@@ -6,13 +6,6 @@
 
 namespace bench {
 
-void DepthLiftOptions::validate() const {
-  table().check(*this, "rgbd: ");
-  if (!(max_depth > min_depth))
-    throw OptionError("max_depth",
-                      "rgbd: max_depth must be beyond min_depth (" + optionNumberText(min_depth) + " m), not " + optionNumberText(max_depth));
-}
-
 double depthAt(const cv::Mat& d, double x, double y, const DepthLiftOptions& o) {
   if (d.empty()) return 0;
   auto valid = [&](int r, int c) {

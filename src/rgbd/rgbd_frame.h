@@ -8,15 +8,9 @@
 #include "src/rgbd/depth_alignment.h"
 #include "src/sfm/two_view.h"
 #include "src/util/option_table.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
-
-struct DepthLiftOptions {
-  double min_depth = 0.2, max_depth = 8.0;              // metres; readings outside are invalid
-  bool bilinear = false;                                // bilinear over the 4 neighbours when all are valid and close
-  static const OptionTable<DepthLiftOptions>& table();  // src/rgbd/rgbd_options.cc
-  void validate() const;                                // the table's check, then min_depth < max_depth
-};
 
 // Depth (metres) at a sub-pixel position: the nearest valid reading within a 3x3 neighbourhood
 // (or bilinear), 0 when none is valid.

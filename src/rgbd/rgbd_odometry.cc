@@ -10,23 +10,6 @@ namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
-RgbdOdometryOptions::RgbdOdometryOptions() {
-  surf.hessian_threshold = 10;
-  surf.octaves = 3;
-  surf.init_step = 2;
-  surf.upright = true;  // video from a hand-held or robot camera: little roll between frames
-  surf.max_keypoints = 600;
-  motion.match.brute_force = true;  // a few hundred features per frame: exact search is faster
-}
-
-void RgbdOdometryOptions::validate() const {
-  surf.validate();
-  lift.validate();
-  motion.validate();
-  ba.validate();
-  table().check(*this, "rgbd: ");
-}
-
 RgbdOdometry::RgbdOdometry(const Intrinsics& K, RgbdOdometryOptions o, unsigned seed) : K_(K), o_(std::move(o)), seed_(seed) { o_.validate(); }
 RgbdOdometry::~RgbdOdometry() = default;
 

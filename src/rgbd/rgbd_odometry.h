@@ -13,26 +13,9 @@
 #include "src/rgbd/motion.h"
 #include "src/rgbd/pose_graph.h"
 #include "src/rgbd/rgbd_frame.h"
+#include "src/rgbd/rgbd_options.h"
 
 namespace bench {
-
-struct RgbdOdometryOptions {
-  SurfOptions surf;
-  DepthLiftOptions lift;
-  MotionOptions motion;
-  int loop_k = 10;                     // previous keyframes each new keyframe is matched against
-  int random_loops = 3;                // extra random earlier keyframes per new keyframe
-  double keyframe_translation = 0.08;  // metres since the last keyframe
-  double keyframe_rotation_deg = 8;    // degrees since the last keyframe
-  int keyframe_max_gap = 10;           // frames
-  int optimise_every = 10;             // new keyframes between incremental optimisations (0: only at the end)
-  PoseGraphOptions graph;
-  bool keyframe_ba = true;  // finish(): bundle adjustment of the keyframes with depth residuals
-  KeyframeBaOptions ba;
-  RgbdOdometryOptions();
-  static const OptionTable<RgbdOdometryOptions>& table();  // src/rgbd/rgbd_options.cc (surf's rows are the pipeline's choice)
-  void validate() const;                                   // each part's, and the table's check
-};
 
 enum class FrameStatus { Tracked, Lost, Anchored };
 

@@ -1,14 +1,12 @@
 // The RGB-D odometry's options, one row each (key, range, unit, doc), beside their structs
-// (src/rgbd: motion.h, rgbd_frame.h, keyframe_ba.h, rgbd_odometry.h, depth_registration.h,
-// depth_offset_estimate.h); the rgbd pipeline's table takes them whole, and each struct's
+// (src/rgbd/rgbd_options.h), light; the rgbd pipeline's table takes them whole, and each struct's
 // validate() is its table's check plus the rules across options.
-#include "src/rgbd/depth_alignment.h"
-#include "src/rgbd/depth_offset_estimate.h"
-#include "src/rgbd/depth_registration.h"
-#include "src/rgbd/keyframe_ba.h"
-#include "src/rgbd/motion.h"
-#include "src/rgbd/rgbd_frame.h"
-#include "src/rgbd/rgbd_odometry.h"
+#include "src/rgbd/rgbd_options.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "src/util/option_table.h"
 
 namespace bench {
 
@@ -108,6 +106,55 @@ const OptionTable<DepthOffsetSearch>& DepthOffsetSearch::table() {
           .number("depth_offset_resolution", &S::resolution, 0, kInf, true,
                   "estimate_depth_offset: the passes stop when the estimate moves less than this", "m");
   return t;
+}
+
+void DepthAlignOptions::validate() const { table().check(*this, "rgbd: "); }
+
+void DepthLiftOptions::validate() const {
+  table().check(*this, "rgbd: ");
+  if (!(max_depth > min_depth))
+    throw OptionError("max_depth",
+                      "rgbd: max_depth must be beyond min_depth (" + optionNumberText(min_depth) + " m), not " + optionNumberText(max_depth));
+}
+
+void MotionOptions::validate() const {
+  match.validate();
+  align.validate();
+  table().check(*this, "rgbd: ");
+  // Not an option (no config sets it): its own range.
+  if (iterations < 10) throw std::invalid_argument("rgbd: iterations must be at least 10");
+}
+
+void KeyframeBaOptions::validate() const { table().check(*this, "rgbd: "); }
+
+RgbdOdometryOptions::RgbdOdometryOptions() {
+  surf.hessian_threshold = 10;
+  surf.octaves = 3;
+  surf.init_step = 2;
+  surf.upright = true;  // video from a hand-held or robot camera: little roll between frames
+  surf.max_keypoints = 600;
+  motion.match.brute_force = true;  // a few hundred features per frame: exact search is faster
+}
+
+void RgbdOdometryOptions::validate() const {
+  surf.validate();
+  lift.validate();
+  motion.validate();
+  ba.validate();
+  table().check(*this, "rgbd: ");
+}
+
+void DepthRegistration::validate() const {
+  table().check(*this, "depth registration: ");
+  if (!offset.allFinite() || offset.norm() > 1)
+    throw OptionError("depth_offset_x", "depth registration: the depth camera's offset must be within 1 m (depth_offset_x, _y, _z)");
+  if (!std::isfinite(scale)) throw OptionError("depth_scale", "depth registration: depth_scale must be a number");
+  if (!std::isfinite(shift)) throw OptionError("depth_shift", "depth registration: depth_shift must be a number");
+}
+
+void DepthOffsetSearch::validate() const {
+  table().check(*this, "rgbd: ");
+  if (!(resolution <= range)) throw OptionError("depth_offset_resolution", "rgbd: depth_offset_resolution must be at most depth_offset_range");
 }
 
 }  // namespace bench

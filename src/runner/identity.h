@@ -6,7 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "src/runner/run_cell.h"
+#include "datasets/dataset.h"
+#include "src/runner/cell_spec.h"
 #include "src/util/text.h"
 
 namespace bench {

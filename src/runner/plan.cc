@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <set>
 
-#include "pipelines/registry.h"
+#include "pipelines/pipeline_types.h"
 #include "src/io/json_file.h"
 #include "src/runner/identity.h"
 #include "src/runner/versions.h"
@@ -42,7 +42,7 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, cons
 
 MatrixPipelines createPipelines(const RunConfig& cfg) {
   MatrixPipelines made;
-  for (const auto& p : cfg.pipelines) made[p.name] = createPipeline(p.type, Params(p.params, "pipeline.params"));
+  for (const auto& p : cfg.pipelines) made[p.name] = checkPipeline(p.type, Params(p.params, "pipeline.params"));
   return made;
 }
 

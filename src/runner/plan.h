@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pipelines/pipeline.h"
+#include "pipelines/pipeline_config.h"
 #include "src/config/config.h"
 #include "src/results/run_folder.h"
 #include "src/runner/run_cell.h"
@@ -27,8 +27,9 @@ std::string cellDir(const RunConfig& c, const std::string& dataset, const std::s
 // `fingerprints`: datasetFingerprint of each dataset by name (part of each run's identity).
 std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints = {});
 
-// Each pipeline of the config, made once from its spec, by pipeline name.
-using MatrixPipelines = std::map<std::string, std::unique_ptr<Pipeline>>;
+// Each pipeline of the config, checked once from its spec (its requirements and tools), by
+// pipeline name.
+using MatrixPipelines = std::map<std::string, std::unique_ptr<PipelineConfig>>;
 MatrixPipelines createPipelines(const RunConfig& cfg);
 
 // Versions of the harness and of the tools the matrix uses (COLMAP when a pipeline is COLMAP).

@@ -1,7 +1,5 @@
 #include "src/runner/run_cell.h"
 
-#include <opencv2/core.hpp>
-
 #include <unistd.h>
 
 #include <cctype>
@@ -13,8 +11,6 @@
 #include <filesystem>
 
 #include "datasets/loaders/registry.h"
-#include "pipelines/registry.h"
-#include "src/util/allocator.h"
 #include "src/c2m/c2m.h"
 #include "src/geo/georef.h"
 #include "src/io/atomic_file.h"
@@ -32,78 +28,7 @@
 namespace bench {
 namespace fs = std::filesystem;
 
-nlohmann::json CellSpec::toJson() const {
-  return {{"dataset", dataset.toJson()},
-          {"pipeline", pipeline.toJson()},
-          {"repeat", repeat},
-          {"seed", seed},
-          {"threads", threads},
-          {"timeout", timeout},
-          {"evaluation", evalOptionsToJson(eval)},
-          {"data_fingerprint", data_fingerprint}};
-}
-
-CellSpec CellSpec::fromJson(const nlohmann::json& j) {
-  CellSpec c;
-  c.dataset = DatasetSpec::fromJson(j.at("dataset"));
-  c.pipeline = PipelineSpec::fromJson(j.at("pipeline"));
-  c.repeat = j.at("repeat");
-  c.seed = j.at("seed");
-  c.threads = j.at("threads");
-  c.timeout = j.at("timeout");
-  c.eval = evalOptionsFromJson(j.at("evaluation"));
-  c.data_fingerprint = j.value("data_fingerprint", "");
-  return c;
-}
-
-std::string CellSpec::label() const { return dataset.name + " / " + pipeline.name + " #" + std::to_string(repeat); }
-
 namespace {
-// The child side's work, in the supervised worker process.
-int cellWork(const std::string& spec_path) {
-  try {
-    const CellSpec spec = CellSpec::fromJson(readJsonFile(spec_path));
-    const fs::path dir = fs::path(spec_path).parent_path();
-    cv::setNumThreads(spec.threads);  // OpenCV's own thread pool keeps to the run's share as well
-    if (!keepFreedMemory())
-      std::fprintf(stderr, "warning: glibc refused the allocator's settings (src/util/allocator.h): the run is slower, its figures the same\n");
-    const Dataset data = loadDataset(spec.dataset);
-    std::unique_ptr<Pipeline> p = createPipeline(spec.pipeline.type, Params(spec.pipeline.params, "pipeline.params"));
-    const std::string unmet = p->unmetRequirement(data);
-    if (!unmet.empty()) throw Error(unmet);
-    RunContext ctx;
-    ctx.work_dir = dir.string();
-    ctx.seed = spec.seed;
-    ctx.threads = spec.threads;
-    ctx.progress = [](std::size_t done, std::size_t total) {
-      std::fprintf(stderr, "@progress %zu %zu\n", done, total);
-      std::fflush(stderr);
-    };
-    PipelineOutput out;
-    const double t0 = monotonicSeconds();
-    p->run(data, ctx, out);  // an external pipeline does not come back
-    const double total = monotonicSeconds() - t0;
-    if (out.trajectory.empty()) throw Error("the pipeline estimated no pose");
-    writeTum((dir / "trajectory.txt").string(), out.trajectory);
-    if (out.cloud && out.cloud->size() > 0) writePly((dir / "cloud.ply").string(), *out.cloud);
-    nlohmann::json stages = nlohmann::json::object();
-    for (const auto& [name, s] : out.stages) stages[name] = s;
-    const nlohmann::json info = {{"stages_s", stages},
-                                 {"pipeline_s", total},
-                                 {"frames", data.frames.size()},
-                                 {"estimated", out.trajectory.size()},
-                                 {"fps", total > 0 ? static_cast<double>(data.frames.size()) / total : 0.0},
-                                 {"notes", out.notes},
-                                 {"extra", out.extra},
-                                 {"tool_versions", p->toolVersions()}};
-    writeJsonFile((dir / "pipeline.json").string(), info, 2);
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
-}
-
 // Frames (by their stamps) that have a ground-truth partner under the evaluation's association:
 // what a fully tracked run registers (a sparse ground truth does not lower it). `fallback` for
 // stamps out of order, which no association by time can take.
@@ -114,10 +39,6 @@ std::size_t framesWithPartner(const std::vector<double>& stamps, const Trajector
   return associate(gt, frames, eval.association, eval.max_diff).size();
 }
 }  // namespace
-
-int cellMain(const std::string& spec_path) {
-  superviseTree([&] { return cellWork(spec_path); });
-}
 
 void keepEvalInputs(const std::string& dir, const Dataset& data) {
   const Trajectory gt = data.groundTruth();

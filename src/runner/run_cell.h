@@ -1,6 +1,7 @@
 #pragma once
 // One cell of the matrix: (dataset, pipeline, repeat). The parent side runs it as a child
-// process and records the outcome; the child side (`bench _cell SPEC`) runs the pipeline.
+// process and records the outcome; the child side (`bench-full _cell SPEC`, cell_main.h) runs
+// the pipeline.
 #include <atomic>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -9,26 +10,9 @@
 #include "datasets/dataset.h"
 #include "datasets/dataset_spec.h"
 #include "src/config/config.h"
+#include "src/runner/cell_spec.h"
 
 namespace bench {
-
-struct CellSpec {
-  DatasetSpec dataset;
-  PipelineSpec pipeline;
-  int repeat = 0;
-  unsigned seed = 1;
-  int threads = 1;
-  double timeout = 3600;
-  EvalOptions eval;
-  std::string data_fingerprint;  // what the dataset spec loaded when the matrix was planned (identity.h)
-  nlohmann::json toJson() const;
-  static CellSpec fromJson(const nlohmann::json& j);
-  std::string label() const;  // "dataset / pipeline #repeat"
-};
-
-// The child side: loads the dataset, runs the pipeline, writes trajectory.txt, cloud.ply and
-// pipeline.json into `dir`. Returns the process exit code.
-int cellMain(const std::string& spec_path);
 
 struct CellOutcome {
   bool ok = false;

@@ -11,14 +11,14 @@
 #include <filesystem>
 
 #include "datasets/loaders/registry.h"
+#include "datasets/synthetic/generator.h"
 #include "pipelines/registry.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
-#include "src/runner/estimate.h"
 #include "src/runner/executor.h"
 #include "src/io/folder_lock.h"
 #include "src/runner/identity.h"
-#include "src/runner/local_executor.h"
+#include "src/runner/requirements.h"
 #include "src/runner/slurm_executor.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -47,16 +47,6 @@ struct SignalGuard {  // SIGINT/SIGTERM set g_interrupt while the matrix runs
   }
 };
 }  // namespace
-
-std::unique_ptr<Executor> makeExecutor(const ExecutorSpec& spec) {
-  if (spec.type == "local") return std::make_unique<LocalExecutor>(spec.jobs);
-  if (spec.type == "slurm") {
-    const std::string problem = spec.slurm.problem();
-    if (!problem.empty()) throw Error("executor.slurm." + problem);
-    return std::make_unique<SlurmExecutor>(spec.slurm);
-  }
-  throw Error("unknown executor '" + spec.type + "' (local, slurm)");
-}
 
 namespace {
 // RUN_DIR/stale/STAMP: where runs that no longer belong to the matrix go (never deleted).
@@ -95,35 +85,6 @@ int moveStrays(const std::string& run_dir, const std::vector<PlannedRun>& planne
   for (const std::string& s : strays) stale.keep(s);
   return static_cast<int>(strays.size());
 }
-// Each dataset read once: into `loaded`, or its loader's reason into `unloadable` (one not made
-// yet — a synthetic one before its preparation — included); its runs then fail with that reason.
-void loadDatasets(const RunConfig& cfg, bool synthetic, std::map<std::string, Dataset>& loaded, std::map<std::string, std::string>& unloadable) {
-  for (const auto& d : cfg.datasets) {
-    if ((d.type == "synthetic") != synthetic) continue;
-    try {
-      loaded[d.name] = loadDataset(d);
-      unloadable.erase(d.name);
-    } catch (const std::exception& e) {
-      unloadable[d.name] = e.what();
-    }
-  }
-}
-// Every (dataset, pipeline) pair whose pipeline needs what the dataset lacks, in one error, for
-// the datasets of `loaded` whose type is synthetic or not as `synthetic` says.
-void checkRequirements(const RunConfig& cfg, const std::map<std::string, Dataset>& loaded, const MatrixPipelines& made, bool synthetic) {
-  std::string unmet;
-  for (const auto& d : cfg.datasets) {
-    const auto data = loaded.find(d.name);
-    if ((d.type == "synthetic") != synthetic || data == loaded.end()) continue;
-    for (const auto& p : cfg.pipelines) {
-      if (!p.runsOn(d.name)) continue;
-      const std::string why = made.at(p.name)->unmetRequirement(data->second);
-      if (!why.empty()) unmet += "\n  dataset '" + d.name + "' / pipeline '" + p.name + "': " + why;
-    }
-  }
-  if (!unmet.empty())
-    throw Error(cfg.file + ": some pipelines cannot run on some datasets (leave the pair out with the pipeline's only: [datasets]):" + unmet);
-}
 }  // namespace
 
 MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableWriter& write_tables) {
@@ -139,21 +100,8 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   const MatrixPipelines made = createPipelines(cfg);
   std::map<std::string, Dataset> loaded;
   std::map<std::string, std::string> unloadable;
-  loadDatasets(cfg, false, loaded, unloadable);
+  readDatasets(cfg, false, loaded, unloadable);
   checkRequirements(cfg, loaded, made, false);
-  if (opt.dry_run) {                              // writes nothing, so no data is prepared and identities are not compared
-    loadDatasets(cfg, true, loaded, unloadable);  // a synthetic dataset made before (else the run makes it)
-    checkRequirements(cfg, loaded, made, true);
-    std::vector<PlannedRun> todo;
-    const std::vector<PlannedRun> runs = planRuns(cfg, exec->defaultThreads(cfg));
-    for (const PlannedRun& r : runs)
-      if (!(opt.resume && runSucceeded(r.dir))) todo.push_back(r);
-    ctx.total = static_cast<int>(runs.size());
-    res.total = ctx.total;
-    const int parallel = opt.executor.type == "local" ? opt.executor.jobs : opt.executor.slurm.max_parallel;
-    res.dry_run = estimateText(estimateMatrix(runs, todo, parallel), cfg.repeats) + exec->dryRun(todo, ctx);
-    return res;
-  }
   exec->preflight();  // before anything is written
 
   const std::string run_dir = cfg.runDir();
@@ -168,7 +116,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
       if (opt.progress) std::fprintf(stderr, "preparing synthetic dataset '%s' in %s\n", d.name.c_str(), d.path.c_str());
       prepareDataset(d);
     }
-  loadDatasets(cfg, true, loaded, unloadable);
+  readDatasets(cfg, true, loaded, unloadable);
   // What each pipeline needs of the generated datasets too (depth, one camera, a model), before
   // any run starts: one message naming every pair.
   checkRequirements(cfg, loaded, made, true);

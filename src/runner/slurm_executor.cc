@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <thread>
 
-#include "pipelines/pipeline.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/runner/run_cell.h"

@@ -1,6 +1,8 @@
-// The incremental mapper's options (IncrementalOptions, src/sfm/incremental.h): one row per option,
+// The incremental mapper's options (src/sfm/incremental_options.h): one row per option,
 // in the order of the sfm pipeline's table, which takes them whole; validate() is the table's check.
-#include "src/sfm/incremental.h"
+#include "src/sfm/incremental_options.h"
+
+#include "src/util/option_table.h"
 
 namespace bench {
 

@@ -6,18 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "src/sfm/incremental_options.h"
 #include "src/sfm/tracks.h"
 #include "src/sfm/two_view.h"
 
 namespace bench {
-
-struct InitialPairOptions {
-  int candidates = 300;               // pairs verified again at most, most matches first (those a homography explains are skipped)
-  int min_matches = 60;               // pairs with fewer verified matches are not tried
-  int min_inliers = 50;               // inliers of the pair's essential matrix, verified again
-  double max_homography_ratio = 0.7;  // homography inliers / essential inliers above it: too planar, or too little baseline
-  int min_points = 30;                // points the pair must triangulate
-};
 
 // Indices into `pairs` in the order they are tried: by matches, most first, none with fewer
 // than `o.min_matches`. (The mapper verifies at most `o.candidates` of them again, and skips

@@ -10,19 +10,10 @@ namespace bench {
 namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-const EnumName<TrackMode> kModes[] = {{TrackMode::ModelOnly, "model-only"}, {TrackMode::VoOnly, "vo-only"}, {TrackMode::ModelVo, "model+vo"}};
 const EnumName<TrackStatus> kStatuses[] = {{TrackStatus::Model, "model-tracked"}, {TrackStatus::Aided, "aided"}, {TrackStatus::Lost, "lost"}};
 }  // namespace
 
-TrackMode parseTrackMode(const std::string& s) {
-  if (const std::optional<TrackMode> m = enumValue(kModes, s)) return *m;
-  throw Error("unknown tracking mode '" + s + "' (" + enumNamesText(kModes, ", ") + ")");
-}
-
-std::string toString(TrackMode m) { return enumName(kModes, m); }
 std::string toString(TrackStatus s) { return enumName(kStatuses, s); }
-
-void LossThresholds::validate() const { table().check(*this, "tracker: "); }
 
 ModelAidedTracker::ModelAidedTracker(TrackMode mode, FrameModelTracker* model, RgbdOdometry* vo, LossThresholds t)
     : mode_(mode), model_(model), vo_(vo), t_(t) {

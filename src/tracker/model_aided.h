@@ -11,26 +11,12 @@
 #include "src/rgbd/rgbd_odometry.h"
 #include "src/tracker/model_tracker.h"
 #include "src/util/option_table.h"
+#include "src/tracker/tracker_options.h"
 
 namespace bench {
 
-enum class TrackMode { ModelOnly, VoOnly, ModelVo };
-TrackMode parseTrackMode(const std::string& s);  // "model-only", "vo-only", "model+vo"
-std::string toString(TrackMode m);
-
 enum class TrackStatus { Model, Aided, Lost };  // "model-tracked", "aided", "lost"
 std::string toString(TrackStatus s);
-
-// When a model-tracker result is not trusted.
-struct LossThresholds {
-  double max_projection_error_deg = 30;  // ViSP's projection error
-  int min_features = 20;                 // valid features
-  double max_residual = 0.5;             // rms residual of the pose estimate (0: not checked)
-  // A pose that jumps this far from the prediction (odometry) is not trusted (0: not checked).
-  double max_jump_m = 0.05;
-  static const OptionTable<LossThresholds>& table();  // src/tracker/tracker_options.cc
-  void validate() const;                              // the table's check
-};
 
 struct TrackedFrame {
   double stamp = 0;

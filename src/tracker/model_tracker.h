@@ -10,28 +10,9 @@
 #include "src/core/geometry.h"
 #include "src/sfm/two_view.h"
 #include "src/util/option_table.h"
+#include "src/tracker/tracker_options.h"
 
 namespace bench {
-
-struct ModelTrackerOptions {
-  bool edges = true, klt = false, depth = false;  // feature types
-  std::string xml;                                // a ViSP XML settings file, loaded first (the options below then override it)
-  // Moving edges.
-  int me_mask_size = 5, me_mask_number = 180, me_range = 8, me_sample_step = 4;
-  double me_threshold = 10000, me_mu1 = 0.5, me_mu2 = 0.5;
-  // KLT points.
-  int klt_max_features = 300, klt_window = 5, klt_block = 3, klt_pyramid = 3, klt_mask_border = 5;
-  double klt_quality = 0.01, klt_min_distance = 5, klt_harris = 0.01;
-  // Dense depth.
-  int depth_step = 4;
-  // Visibility: faces are clipped by the near/far planes and the field of view, so model parts
-  // behind the camera are never projected; a face appears/disappears at these angles to the view.
-  double near = 0.05, far = 100;
-  bool fov_clipping = true, scanline = false;
-  double angle_appear_deg = 70, angle_disappear_deg = 80;
-  static const OptionTable<ModelTrackerOptions>& table();  // src/tracker/tracker_options.cc
-  void validate() const;                                   // the table's check, then: a feature type, near < far, appear <= disappear
-};
 
 struct ModelTrackResult {
   bool ok = false;  // the tracker ran without an exception
@@ -66,8 +47,5 @@ class VispModelTracker : public FrameModelTracker {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// ViSP's version, for versions.json.
-std::string vispVersion();
 
 }  // namespace bench

@@ -1,10 +1,26 @@
 // The model tracker's and the loss test's options, one row each (key, range, unit, doc), beside
-// their structs (src/tracker/model_tracker.h, model_aided.h); the tracker pipeline's table takes
+// their structs (src/tracker/tracker_options.h), light; the tracker pipeline's table takes
 // them whole, and each struct's validate() is its table's check plus the rules across options.
-#include "src/tracker/model_aided.h"
-#include "src/tracker/model_tracker.h"
+#include "src/tracker/tracker_options.h"
+
+#include <optional>
+
+#include "src/core/enum_names.h"
+#include "src/util/error.h"
+#include "src/util/option_table.h"
 
 namespace bench {
+
+namespace {
+const EnumName<TrackMode> kModes[] = {{TrackMode::ModelOnly, "model-only"}, {TrackMode::VoOnly, "vo-only"}, {TrackMode::ModelVo, "model+vo"}};
+}  // namespace
+
+TrackMode parseTrackMode(const std::string& s) {
+  if (const std::optional<TrackMode> m = enumValue(kModes, s)) return *m;
+  throw Error("unknown tracking mode '" + s + "' (" + enumNamesText(kModes, ", ") + ")");
+}
+
+std::string toString(TrackMode m) { return enumName(kModes, m); }
 
 const OptionTable<ModelTrackerOptions>& ModelTrackerOptions::table() {
   using T = ModelTrackerOptions;
@@ -37,5 +53,16 @@ const OptionTable<LossThresholds>& LossThresholds::table() {
                   "m");
   return t;
 }
+
+void ModelTrackerOptions::validate() const {
+  table().check(*this, "tracker: ");
+  if (!edges && !klt && !depth) throw OptionError("features", "features: at least one of edge, klt, depth");
+  if (!(far > near)) throw OptionError("far", "far must be beyond near (" + optionNumberText(near) + " m), not " + optionNumberText(far));
+  if (angle_disappear_deg < angle_appear_deg) throw OptionError("angle_disappear", "angle_disappear must be at least angle_appear");
+}
+
+void LossThresholds::validate() const { table().check(*this, "tracker: "); }
+
+std::string vispVersion() { return BENCH_VISP_VERSION; }
 
 }  // namespace bench

@@ -17,13 +17,6 @@
 
 namespace bench {
 
-void ModelTrackerOptions::validate() const {
-  table().check(*this, "tracker: ");
-  if (!edges && !klt && !depth) throw OptionError("features", "features: at least one of edge, klt, depth");
-  if (!(far > near)) throw OptionError("far", "far must be beyond near (" + optionNumberText(near) + " m), not " + optionNumberText(far));
-  if (angle_disappear_deg < angle_appear_deg) throw OptionError("angle_disappear", "angle_disappear must be at least angle_appear");
-}
-
 namespace {
 
 vpHomogeneousMatrix toVisp(const Pose& T) {
@@ -180,10 +173,6 @@ ModelTrackResult VispModelTracker::track(const cv::Mat& gray, const cv::Mat& dep
     r.failure = e.what();
   }
   return r;
-}
-
-std::string vispVersion() {
-  return std::to_string(VISP_VERSION_MAJOR) + "." + std::to_string(VISP_VERSION_MINOR) + "." + std::to_string(VISP_VERSION_PATCH);
 }
 
 }  // namespace bench
