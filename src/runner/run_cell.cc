@@ -21,7 +21,6 @@
 #include "src/io/trajectory_io.h"
 #include "src/runner/identity.h"
 #include "src/runner/process.h"
-#include "src/runner/supervise.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
