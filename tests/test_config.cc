@@ -6,6 +6,7 @@
 #include "pipelines/registry.h"
 #include "src/config/config.h"
 #include "src/config/dataset_options.h"
+#include "src/runner/plan.h"
 #include "src/features/matching.h"
 #include "src/features/surf.h"
 #include "src/sfm/incremental.h"
@@ -55,6 +56,23 @@ TEST(Config, ParsesAGoodConfig) {
   EXPECT_EQ(c.eval.alignment, Alignment::Se3);
   EXPECT_EQ(c.eval.rpe.unit, DeltaUnit::Meters);
   EXPECT_TRUE(c.eval.rpe.all_pairs);
+}
+
+// Each pipeline is checked once, when the config is read (#47 item 4): the matrix takes that
+// check (requirements, tool versions) instead of making it again; a spec read back from JSON (a
+// cell's) has none, and the matrix checks it then.
+TEST(Config, EachPipelineIsCheckedOnceAndTheMatrixTakesThatCheck) {
+  const RunConfig c = parseConfig(kGood, "c.yaml");
+  ASSERT_FALSE(c.pipelines.empty());
+  for (const PipelineSpec& p : c.pipelines) ASSERT_TRUE(p.checked) << p.name;
+  const MatrixPipelines made = createPipelines(c);
+  for (const PipelineSpec& p : c.pipelines) EXPECT_EQ(made.at(p.name).get(), p.checked.get()) << p.name;
+  RunConfig back = c;
+  for (PipelineSpec& p : back.pipelines) p = PipelineSpec::fromJson(p.toJson());
+  EXPECT_FALSE(back.pipelines[0].checked);
+  const MatrixPipelines again = createPipelines(back);
+  ASSERT_TRUE(again.at(back.pipelines[0].name));
+  EXPECT_NE(again.at(back.pipelines[0].name).get(), c.pipelines[0].checked.get());
 }
 
 // A synthetic dataset's scene sets the defaults of the other keys; an unknown scene names its line.

@@ -85,7 +85,7 @@ TEST(ImageFile, Grey16PngDecodesAsOpenCvDoes) {
   for (const auto& [w, h] : std::vector<std::pair<int, int>>{{640, 480}, {1, 9}, {37, 5}})
     for (int level : {0, 1, 6, 9})
       for (int strategy : {cv::IMWRITE_PNG_STRATEGY_DEFAULT, cv::IMWRITE_PNG_STRATEGY_FILTERED, cv::IMWRITE_PNG_STRATEGY_RLE})
-        for (const cv::Mat& m : {depthLike(w, h, 10 + n), randomImage(w, h, CV_16U, 20 + n)}) {
+        for (const cv::Mat& m : {depthLike(w, h, 10 + n), randomImage(w, h, CV_16U, 20 + n), cv::Mat(cv::Mat::zeros(h, w, CV_16U))}) {
           const std::string p =
               write(d + "/" + std::to_string(n++) + ".png", m, {cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY, strategy});
           const cv::Mat ref = cv::imread(p, cv::IMREAD_ANYDEPTH);
@@ -123,6 +123,13 @@ TEST(ImageFile, DamagedOrOtherFilesAreErrorsNamingTheFile) {
   const std::string cut = d + "/cut.png";
   std::ofstream(cut, std::ios::binary) << whole.substr(0, whole.size() / 2);
   const std::string why = errorOf([&] { readGreyPng16(cut); });
+  // A header that claims more pixels than its data could ever hold (deflate's 1032:1): refused
+  // before their memory is taken (the fuzzer's 8 GB find).
+  std::string huge = whole;
+  for (const std::size_t at : {std::size_t(16), std::size_t(20)}) huge.replace(at, 4, std::string("\x00\x00\xff\xff", 4));
+  const std::string claims = d + "/claims.png";
+  std::ofstream(claims, std::ios::binary) << huge;
+  EXPECT_NE(errorOf([&] { readGreyPng16(claims); }).find("PNG image data cut short"), std::string::npos);
   EXPECT_TRUE(why.find("cut.png") != std::string::npos && (why.find("cut short") != std::string::npos || why.find("runs past") != std::string::npos))
       << why;
 }

@@ -82,7 +82,7 @@ std::vector<DatasetSpec> parseDatasets(const YamlReader& r, const RunConfig& cfg
 }
 
 // One pipeline entry; with sweep: or zip:, one pipeline per combination of parameters.
-std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& check) {
+std::vector<PipelineSpec> parsePipeline(const YamlReader& r) {
   r.allowKeys({"name", "type", "params", "threads", "timeout", "only", "sweep", "zip", "reuse"});
   PipelineSpec p;
   p.name = r.requiredText("name");
@@ -107,8 +107,8 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& 
     lines = pr.keyLines();
   }
   if (!r.has("sweep") && !r.has("zip")) {
-    // Validation by construction: unknown options and wrong types fail here, with lines.
-    check(p.type, Params(p.params, r.keyPath("params"), lines));
+    // Checked by the type's table: unknown options, wrong types and ranges fail here, with lines.
+    p.checked = checkPipeline(p.type, Params(p.params, r.keyPath("params"), lines));
     return {p};
   }
   nlohmann::json grid = nlohmann::json::object(), zip = nlohmann::json::object();
@@ -135,7 +135,7 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r, const ParamsCheck& 
     q.sweep_base = p.name;
     q.sweep = c;
     for (const auto& [k, v] : c.items()) q.params[k] = v;
-    check(q.type, Params(q.params, r.keyPath("params") + " of " + q.name, lines));
+    q.checked = checkPipeline(q.type, Params(q.params, r.keyPath("params") + " of " + q.name, lines));
     out.push_back(std::move(q));
   }
   return out;
@@ -186,7 +186,7 @@ const OptionTable<ExecutorSpec>& ExecutorSpec::table() {
 
 std::string RunConfig::runDir() const { return (fs::path(output) / name).string(); }
 
-RunConfig parseConfigWith(const std::string& text, const std::string& file, const ParamsCheck& check) {
+RunConfig parseConfig(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -236,7 +236,7 @@ RunConfig parseConfigWith(const std::string& text, const std::string& file, cons
   const YamlReader ps = r.child("pipelines");
   std::vector<std::size_t> entry;  // [pipeline] its entry in the config (a sweep's combinations share one)
   for (std::size_t i = 0; i < ps.size(); ++i)
-    for (PipelineSpec& p : parsePipeline(ps.item(i), check)) {
+    for (PipelineSpec& p : parsePipeline(ps.item(i))) {
       if (!names.insert(p.name).second) ps.item(i).fail("name", "pipeline '" + p.name + "' is listed twice");
       c.pipelines.push_back(std::move(p));
       entry.push_back(i);

@@ -3,11 +3,13 @@
 // options, repeats, timeouts. Every key is checked: unknown keys, wrong types and missing paths
 // are errors naming the key and the line.
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "datasets/dataset_spec.h"
+#include "pipelines/pipeline_config.h"
 #include "src/core/evaluate.h"
 #include "src/io/eval_options.h"
 #include "src/config/slurm_options.h"
@@ -28,6 +30,9 @@ struct PipelineSpec {
   // One combination of a sweep (src/config/sweep.h): the entry's name and its swept parameters.
   std::string sweep_base;
   nlohmann::json sweep = nlohmann::json::object();
+  // Its params as the type's table read them (requirements, tool versions): made once, when the
+  // config is read; not in the JSON (a spec read back from JSON has none).
+  std::shared_ptr<const PipelineConfig> checked;
   bool runsOn(const std::string& dataset) const;
   nlohmann::json toJson() const;
   static PipelineSpec fromJson(const nlohmann::json& j);
@@ -58,13 +63,9 @@ struct RunConfig {
   std::string runDir() const;  // output/name
 };
 
-// Parses and validates; pipeline parameters are validated by creating each pipeline once
-// (src/config/config_load.cc).
-RunConfig loadConfig(const std::string& path);
+// Parses and validates; each pipeline's parameters are checked once by its type's table
+// (pipelines/pipeline_types.h), the result kept in its PipelineSpec::checked.
+RunConfig loadConfig(const std::string& path);  // src/config/config_load.cc
 RunConfig parseConfig(const std::string& yaml_text, const std::string& file_name);
-// The same with another check of each pipeline's parameters (the config fuzz target checks
-// them without building pipelines).
-using ParamsCheck = std::function<void(const std::string& type, Params params)>;
-RunConfig parseConfigWith(const std::string& yaml_text, const std::string& file_name, const ParamsCheck& check);
 
 }  // namespace bench

@@ -1,17 +1,11 @@
-// The config as `bench` reads it: pipeline parameters are checked by their type's table
-// (unknown options, wrong types and ranges fail with their line).
+// A config file read from disk (parseConfig, config.cc, checks what it says).
 #include <filesystem>
 
-#include "pipelines/pipeline_types.h"
 #include "src/config/config.h"
 #include "src/util/error.h"
 #include "src/util/text.h"
 
 namespace bench {
-
-RunConfig parseConfig(const std::string& text, const std::string& file) {
-  return parseConfigWith(text, file, [](const std::string& type, Params params) { checkPipeline(type, std::move(params)); });
-}
 
 RunConfig loadConfig(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": config file not found");

@@ -136,7 +136,14 @@ GreyImage16 readGreyPng16(const std::string& path) {
     i += 12 + len;
   }
   const std::size_t stride = static_cast<std::size_t>(img.width) * 2;
-  std::vector<unsigned char> raw((stride + 1) * static_cast<std::size_t>(img.height));
+  const std::size_t raw_size = (stride + 1) * static_cast<std::size_t>(img.height);
+  // Deflate makes at most 1032 bytes of one (a run of zeros): a header that claims more pixels
+  // than its data can hold is refused before their memory is taken.
+  if (raw_size / 1032 > data.size() + 64)
+    throw fileError(path, 0,
+                    "PNG image data cut short (" + std::to_string(data.size()) + " bytes for " + std::to_string(img.width) + "x" +
+                        std::to_string(img.height) + ")");
+  std::vector<unsigned char> raw(raw_size);
   uLongf got = static_cast<uLongf>(raw.size());
   if (uncompress(raw.data(), &got, reinterpret_cast<const Bytef*>(data.data()), static_cast<uLong>(data.size())) != Z_OK || got != raw.size())
     throw fileError(path, 0, "PNG image data damaged or cut short");

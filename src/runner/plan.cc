@@ -42,7 +42,7 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, cons
 
 MatrixPipelines createPipelines(const RunConfig& cfg) {
   MatrixPipelines made;
-  for (const auto& p : cfg.pipelines) made[p.name] = checkPipeline(p.type, Params(p.params, "pipeline.params"));
+  for (const auto& p : cfg.pipelines) made[p.name] = p.checked ? p.checked : checkPipeline(p.type, Params(p.params, "pipeline.params"));
   return made;
 }
 

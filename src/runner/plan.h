@@ -27,9 +27,9 @@ std::string cellDir(const RunConfig& c, const std::string& dataset, const std::s
 // `fingerprints`: datasetFingerprint of each dataset by name (part of each run's identity).
 std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, const std::map<std::string, std::string>& fingerprints = {});
 
-// Each pipeline of the config, checked once from its spec (its requirements and tools), by
-// pipeline name.
-using MatrixPipelines = std::map<std::string, std::unique_ptr<PipelineConfig>>;
+// Each pipeline of the config as checked when the config was read (its requirements and tools;
+// checked here for a spec that was not, e.g. one read back from JSON), by pipeline name.
+using MatrixPipelines = std::map<std::string, std::shared_ptr<const PipelineConfig>>;
 MatrixPipelines createPipelines(const RunConfig& cfg);
 
 // Versions of the harness and of the tools the matrix uses (COLMAP when a pipeline is COLMAP).
