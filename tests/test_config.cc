@@ -65,12 +65,12 @@ TEST(Config, EachPipelineIsCheckedOnceAndTheMatrixTakesThatCheck) {
   const RunConfig c = parseConfig(kGood, "c.yaml");
   ASSERT_FALSE(c.pipelines.empty());
   for (const PipelineSpec& p : c.pipelines) ASSERT_TRUE(p.checked) << p.name;
-  const MatrixPipelines made = createPipelines(c);
+  const MatrixPipelines made = matrixPipelines(c);
   for (const PipelineSpec& p : c.pipelines) EXPECT_EQ(made.at(p.name).get(), p.checked.get()) << p.name;
   RunConfig back = c;
   for (PipelineSpec& p : back.pipelines) p = PipelineSpec::fromJson(p.toJson());
   EXPECT_FALSE(back.pipelines[0].checked);
-  const MatrixPipelines again = createPipelines(back);
+  const MatrixPipelines again = matrixPipelines(back);
   ASSERT_TRUE(again.at(back.pipelines[0].name));
   EXPECT_NE(again.at(back.pipelines[0].name).get(), c.pipelines[0].checked.get());
 }

@@ -3,6 +3,7 @@
 // decodes from the same files.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
@@ -97,6 +98,7 @@ TEST(ImageFile, Grey16PngDecodesAsOpenCvDoes) {
           for (int y = 0; y < ref.rows; ++y)
             for (int x = 0; x < ref.cols; ++x) differ += img.at(x, y) != ref.at<std::uint16_t>(y, x);
           EXPECT_EQ(differ, 0) << p << ": level " << level << ", strategy " << strategy;
+          if (differ == 0) std::remove(p.c_str());  // 200 files of up to 0.6 MB: only a failing one is kept
         }
 }
 

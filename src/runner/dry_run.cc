@@ -12,7 +12,7 @@ namespace bench {
 
 std::string dryRunMatrix(const RunConfig& cfg, const RunOptions& opt) {
   const std::unique_ptr<Executor> exec = makeExecutor(opt.executor);
-  const MatrixPipelines made = createPipelines(cfg);
+  const MatrixPipelines made = matrixPipelines(cfg);
   std::map<std::string, Dataset> loaded;
   std::map<std::string, std::string> unloadable;
   // Writes nothing, so no data is prepared and identities are not compared: a synthetic dataset

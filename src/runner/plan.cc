@@ -40,7 +40,7 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, cons
   return runs;
 }
 
-MatrixPipelines createPipelines(const RunConfig& cfg) {
+MatrixPipelines matrixPipelines(const RunConfig& cfg) {
   MatrixPipelines made;
   for (const auto& p : cfg.pipelines) made[p.name] = p.checked ? p.checked : checkPipeline(p.type, Params(p.params, "pipeline.params"));
   return made;

@@ -30,7 +30,7 @@ std::vector<PlannedRun> planRuns(const RunConfig& cfg, int default_threads, cons
 // Each pipeline of the config as checked when the config was read (its requirements and tools;
 // checked here for a spec that was not, e.g. one read back from JSON), by pipeline name.
 using MatrixPipelines = std::map<std::string, std::shared_ptr<const PipelineConfig>>;
-MatrixPipelines createPipelines(const RunConfig& cfg);
+MatrixPipelines matrixPipelines(const RunConfig& cfg);
 
 // Versions of the harness and of the tools the matrix uses (COLMAP when a pipeline is COLMAP).
 nlohmann::json matrixVersions(const RunConfig& cfg, const MatrixPipelines& made);

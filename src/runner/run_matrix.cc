@@ -97,7 +97,7 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   ctx.interrupt = &g_interrupt;
   // Each pipeline made once; each dataset read once. What the pipelines need of the datasets there
   // are already is checked before anything is locked, written or generated.
-  const MatrixPipelines made = createPipelines(cfg);
+  const MatrixPipelines made = matrixPipelines(cfg);
   std::map<std::string, Dataset> loaded;
   std::map<std::string, std::string> unloadable;
   readDatasets(cfg, false, loaded, unloadable);
