@@ -56,6 +56,11 @@ TEST(RgbdOptions, ChecksNameTheOption) {
       std::string::npos)
       << error({{"depth_offset_resolution", 0.2}});
   EXPECT_EQ(error({{"min_depth", 0.5}, {"max_depth", 4.0}, {"depth_offset_resolution", 0.01}}), "");
+  // The map's depth range comes from other options: the error names the one to change.
+  EXPECT_NE(error({{"min_depth", 7.0}}).find("pipelines[0].params.min_depth: the map's depth range is empty"), std::string::npos)
+      << error({{"min_depth", 7.0}});
+  EXPECT_NE(error({{"map_max_depth", 0.1}}).find("pipelines[0].params.map_max_depth: the map's depth range is empty"), std::string::npos)
+      << error({{"map_max_depth", 0.1}});
   KeyframeBaOptions ba;
   ba.iterations = 0;
   EXPECT_EQ(optionError(ba).first, "ba_iterations") << optionError(ba).second;

@@ -54,6 +54,16 @@ RgbdOptions RgbdOptions::parse(Params& p) {
   o.fusion.max_depth = o.map_max_depth > 0 ? o.map_max_depth : std::min(d.lift.max_depth, 6.0);
   try {
     d.validate();
+  } catch (const std::exception& e) {
+    p.failCheck(e);
+  }
+  // The map's depth range is made of other options (max_depth itself is the lift's, checked
+  // above): the error names map_max_depth when it set the far end, else min_depth.
+  if (!(o.fusion.max_depth > o.fusion.min_depth))
+    p.fail(o.map_max_depth > 0 ? "map_max_depth" : "min_depth",
+           "the map's depth range is empty: its far end (map_max_depth, else max_depth but at most 6 m: " + optionNumberText(o.fusion.max_depth) +
+               " m) must be beyond min_depth (" + optionNumberText(o.fusion.min_depth) + " m)");
+  try {
     o.fusion.validate();
     o.registration.validate();
     o.depth_offset_search.validate();

@@ -48,16 +48,8 @@ long Params::integer(const std::string& key, long fallback, long lo, long hi) {
 }
 
 void Params::failCheck(const std::exception& e) const {
-  const std::string message = e.what();
-  if (const auto* o = dynamic_cast<const OptionError*>(&e)) fail(o->key(), message);
-  std::string best;
-  for (const std::string& k : used_) {
-    const std::size_t at = message.find(k);
-    if (at == std::string::npos || k.size() <= best.size()) continue;
-    auto word = [&](std::size_t i) { return i < message.size() && (std::isalnum(static_cast<unsigned char>(message[i])) || message[i] == '_'); };
-    if ((at == 0 || !word(at - 1)) && !word(at + k.size())) best = k;
-  }
-  fail(best, message);
+  if (const auto* o = dynamic_cast<const OptionError*>(&e)) fail(o->key(), e.what());
+  fail("", e.what());  // a member no config sets (its own range): no key to name
 }
 
 bool Params::boolean(const std::string& key, bool fallback) {

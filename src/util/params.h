@@ -31,9 +31,9 @@ class Params {
   void finish() const;
   // An error naming the key: "file:line: where.key: message".
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
-  // An options struct's own check failed with `e`: the error names its option, with its line —
-  // the OptionError's key (a table's range check), else the longest option name in the message
-  // (a check across options: "sfm: window must be at least 1").
+  // An options struct's own check failed with `e`: the error names the option an OptionError
+  // carries (a table's range check, a rule across options), with its line; any other exception is
+  // about a member no config sets, and names the block.
   [[noreturn]] void failCheck(const std::exception& e) const;
   const nlohmann::json& values() const { return values_; }
 
