@@ -12,7 +12,6 @@
 
 #include "datasets/loaders/registry.h"
 #include "datasets/synthetic/generator.h"
-#include "pipelines/registry.h"
 #include "src/io/atomic_file.h"
 #include "src/io/json_file.h"
 #include "src/runner/executor.h"
@@ -95,8 +94,8 @@ MatrixResult runMatrix(const RunConfig& cfg, const RunOptions& opt, const TableW
   ctx.exe = opt.exe;
   ctx.progress = opt.progress;
   ctx.interrupt = &g_interrupt;
-  // Each pipeline made once; each dataset read once. What the pipelines need of the datasets there
-  // are already is checked before anything is locked, written or generated.
+  // Each pipeline as the config's check made it; each dataset read once. What the pipelines need
+  // of the datasets there are already is checked before anything is locked, written or generated.
   const MatrixPipelines made = matrixPipelines(cfg);
   std::map<std::string, Dataset> loaded;
   std::map<std::string, std::string> unloadable;
