@@ -118,6 +118,10 @@ TEST(ImageFile, DamagedOrOtherFilesAreErrorsNamingTheFile) {
   std::ofstream(text) << "not an image\n";
   EXPECT_NE(errorOf([&] { imageFileSize(text, w, h); }).find(text + ": not an image"), std::string::npos);
   EXPECT_NE(errorOf([&] { imageFileSize(d + "/missing.png", w, h); }).find("missing.png"), std::string::npos);
+  // A width past any image's is a damaged header, never a size read from its first digits.
+  const std::string wide = d + "/wide.pgm";
+  std::ofstream(wide, std::ios::binary) << "P5 123456789012 3 255\n";
+  EXPECT_NE(errorOf([&] { imageFileSize(wide, w, h); }).find("image header gives a size of 1000000000x3"), std::string::npos);
   const std::string grey8 = write(d + "/grey8.png", randomImage(8, 8, CV_8UC1, 1));
   EXPECT_NE(errorOf([&] { readGreyPng16(grey8); }).find("expected a non-interlaced 16-bit grey PNG (bit depth 8"), std::string::npos);
   // Cut short inside its image data: an error, never a depth map of zeros.

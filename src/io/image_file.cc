@@ -83,8 +83,8 @@ bool pnmSize(const std::string& s, int& w, int& h) {
       break;
     }
     if (i >= s.size() || !std::isdigit(static_cast<unsigned char>(s[i]))) return false;
-    x = 0;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])) && x < 1000000) x = 10 * x + (s[i++] - '0');
+    x = 0;  // every digit read; a number past 10^9 stays there (refused as a size below)
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) x = std::min(10 * x + (s[i++] - '0'), 1000000000L);
   }
   w = static_cast<int>(v[0]);
   h = static_cast<int>(v[1]);
@@ -110,7 +110,9 @@ void imageFileSize(const std::string& path, int& width, int& height) {
   int w = 0, h = 0;
   if (!(pngSize(s, w, h) || jpegSize(s, w, h) || pnmSize(s, w, h) || bmpSize(s, w, h)))
     throw fileError(path, 0, "not an image this harness reads the size of (PNG, JPEG, PNM, BMP), or its header is cut short");
-  if (w <= 0 || h <= 0) throw fileError(path, 0, "image header gives a size of " + std::to_string(w) + "x" + std::to_string(h));
+  // No image a loader reads is a million pixels wide: such a header is damaged, not a size.
+  if (w <= 0 || h <= 0 || w > 1000000 || h > 1000000)
+    throw fileError(path, 0, "image header gives a size of " + std::to_string(w) + "x" + std::to_string(h));
   width = w;
   height = h;
 }
