@@ -40,5 +40,25 @@ TEST(Determinism, InHousePipelinesGiveTheSameTrajectoryAtOneAndThreeThreads) {
   }
 }
 
+// The same on a scene large enough for the bundle adjustment's threads to show (Castle-simu, 40
+// views): at 2 threads the sfm pipeline ran to a different trajectory each time (1e-9 m, and on
+// one seed 3.91 against 4.38 mm of ATE) while Ceres solved with 2 threads; it solves with one.
+TEST(Determinism, SfmTwiceAtTwoThreadsOnCastleSimuIsTheSame) {
+  if (!std::filesystem::exists("/usr/share/visp-images-data/ViSP-images/mbt-depth/Castle-simu/Images"))
+    GTEST_SKIP() << "visp-images-data is not installed (scripts/install-deps.sh installs it)";
+  const std::string d = scratchDir("determinism-castle");
+  const std::string cfg = writeText(d, "config.yaml",
+                                    "name: det\noutput: " + d +
+                                        "/results\ntimeout: 900\ndatasets:\n  - {name: castle, type: castle}\npipelines:\n"
+                                        "  - {name: a, type: sfm, threads: 2, params: {pairs: sequential, window: 8, max_keypoints: 2000}}\n"
+                                        "  - {name: b, type: sfm, threads: 2, params: {pairs: sequential, window: 8, max_keypoints: 2000}}\n");
+  const CliRun r = bench({"run", "--quiet", "--no-db", cfg}, d + "/run.log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string runs = d + "/results/det/runs/castle/";
+  const std::string a = readFile(runs + "a/rep-0/trajectory.txt"), b = readFile(runs + "b/rep-0/trajectory.txt");
+  EXPECT_GT(a.size(), 2000u);
+  EXPECT_EQ(a, b) << "the same run twice gave two trajectories";
+}
+
 }  // namespace
 }  // namespace bench

@@ -117,7 +117,10 @@ BaReport bundleAdjust(std::vector<CameraPose>& poses, std::vector<Vec3>& points,
   ceres::Solver::Options so;
   so.linear_solver_type = o.dense ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
   so.max_num_iterations = o.max_iterations;
-  so.num_threads = std::max(1, o.threads);
+  // One thread: Ceres' threaded evaluation and Schur elimination sum in another order each run,
+  // so a run would not be reproducible from its seed (Castle-simu at 2 threads: trajectories
+  // differing by 1e-9 m run to run). Measured in docs/pipelines.md ("Reproducible runs").
+  so.num_threads = 1;
   so.minimizer_progress_to_stdout = false;
   so.logging_type = ceres::SILENT;
   so.function_tolerance = 1e-6;
