@@ -44,15 +44,10 @@ class Pipeline : public PipelineConfig {
 // options header, the function its .cc defines for it:
 // `void runPipeline(const SfmOptions&, const Dataset&, const RunContext&, PipelineOutput&)`.
 template <class Options>
-class PipelineOf final : public Pipeline {
+class PipelineOf final : public PipelineConfigOf<Options, Pipeline> {
  public:
-  explicit PipelineOf(Options o) : o_(std::move(o)) {}
-  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override { runPipeline(o_, data, ctx, out); }
-  std::string unmetRequirement(const Dataset& data) const override { return unmetRequirementOf(o_, data); }
-  nlohmann::json toolVersions() const override { return toolVersionsOf(o_); }
-
- private:
-  Options o_;
+  using PipelineConfigOf<Options, Pipeline>::PipelineConfigOf;
+  void run(const Dataset& data, const RunContext& ctx, PipelineOutput& out) override { runPipeline(this->o_, data, ctx, out); }
 };
 
 // Seconds since an arbitrary start, monotonic.

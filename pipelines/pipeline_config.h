@@ -38,14 +38,15 @@ nlohmann::json toolVersionsOf(const Options&) {
 // A pipeline's options header (pipelines/<type>/<type>_options.h) declares, next to the struct,
 // `unmetRequirementOf(const SfmOptions&, const Dataset&)` and `toolVersionsOf(const SfmOptions&)`
 // when it has requirements or drives an external tool (the templates above otherwise).
-template <class Options>
-class PipelineConfigOf final : public PipelineConfig {
+// (`Base`: PipelineConfig, or Pipeline for PipelineOf, which adds the body.)
+template <class Options, class Base = PipelineConfig>
+class PipelineConfigOf : public Base {
  public:
   explicit PipelineConfigOf(Options o) : o_(std::move(o)) {}
   std::string unmetRequirement(const Dataset& data) const override { return unmetRequirementOf(o_, data); }
   nlohmann::json toolVersions() const override { return toolVersionsOf(o_); }
 
- private:
+ protected:
   Options o_;
 };
 

@@ -3,6 +3,7 @@
 
 #include <set>
 
+#include "pipelines/pipeline_types.h"
 #include "pipelines/registry.h"
 #include "src/config/config.h"
 #include "src/config/dataset_options.h"
@@ -73,6 +74,17 @@ TEST(Config, EachPipelineIsCheckedOnceAndTheMatrixTakesThatCheck) {
   const MatrixPipelines again = matrixPipelines(back);
   ASSERT_TRUE(again.at(back.pipelines[0].name));
   EXPECT_NE(again.at(back.pipelines[0].name).get(), c.pipelines[0].checked.get());
+}
+
+// An external pipeline without its command means nothing: an error naming the key.
+TEST(Config, AnExternalPipelineNeedsItsCommand) {
+  try {
+    checkPipeline("external", Params(nlohmann::json::object(), "pipelines[0].params"));
+    FAIL() << "an external pipeline without a command was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.command: is required: the shell command"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(checkPipeline("external", Params(nlohmann::json{{"command", "true"}}, "pipelines[0].params")));
 }
 
 // A synthetic dataset's scene sets the defaults of the other keys; an unknown scene names its line.

@@ -66,10 +66,9 @@ Depth depthOf(const Dataset& d, std::size_t i) {
   return z;
 }
 
-// The share of depth samples of frame i that land on frame j's depth (within 3 %) when the
+// The share of depth samples of frame i (depth a) that land on frame j's (b) (within 3 %) when the
 // image rows run with (sign +1) or against (-1) the camera's y axis; -1 when too few land in view.
-double agreement(const Dataset& d, std::size_t i, std::size_t j, int sign) {
-  const Depth a = depthOf(d, i), b = depthOf(d, j);
+double agreement(const Dataset& d, std::size_t i, std::size_t j, const Depth& a, const Depth& b, int sign) {
   const Pose T = inverseRigid(*d.frames[j].gt) * *d.frames[i].gt;
   const Intrinsics& K = d.K;
   long seen = 0, agree = 0;
@@ -147,7 +146,8 @@ Dataset loadIclNuim(const DatasetSpec& spec) {
   double up = 0, flipped = 0;
   int counted = 0;
   for (const auto& [i, j] : pairs) {
-    const double a = agreement(d, i, j, 1), b = agreement(d, i, j, -1);
+    const Depth zi = depthOf(d, i), zj = depthOf(d, j);  // decoded once for both conventions
+    const double a = agreement(d, i, j, zi, zj, 1), b = agreement(d, i, j, zi, zj, -1);
     if (a < 0 || b < 0) continue;
     up += a;
     flipped += b;

@@ -1,7 +1,5 @@
 #include "pipelines/open3d/open3d_options.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <limits>
 
@@ -9,7 +7,6 @@
 #include "src/util/text.h"
 
 namespace bench {
-namespace fs = std::filesystem;
 
 const OptionTable<Open3dOptions>& Open3dOptions::table() {
   using O = Open3dOptions;
@@ -42,11 +39,8 @@ Open3dOptions Open3dOptions::parse(Params& p) {
 
 std::string open3dToolPath(const Open3dOptions& o) {
   if (!o.binary.empty()) return o.binary;
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) return "bench-open3d";
-  self[n] = 0;
-  return (fs::path(self).parent_path() / "bench-open3d").string();
+  const std::string beside = besideSelf("bench-open3d");
+  return beside.empty() ? "bench-open3d" : beside;
 }
 
 nlohmann::json toolVersionsOf(const Open3dOptions& o) {

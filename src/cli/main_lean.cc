@@ -17,6 +17,7 @@
 #include "src/cli/eval_flags.h"
 #include "src/cli/run_command.h"
 #include "src/cli/run_request.h"
+#include "src/util/subprocess.h"
 
 namespace {
 
@@ -57,15 +58,11 @@ int main(int argc, char** argv) {
         return bench::runCommand(name, fn, argc, argv);
       }
   }
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) {
+  const std::string full = bench::besideSelf("bench-full");
+  if (full.empty()) {
     std::fprintf(stderr, "bench: error: cannot find the bench executable (/proc/self/exe)\n");
     return 2;
   }
-  self[n] = '\0';
-  std::string full(self);
-  full = full.substr(0, full.rfind('/') + 1) + "bench-full";
   ::execv(full.c_str(), argv);
   std::fprintf(stderr, "bench: error: cannot start %s (%s); it is built beside bench (cmake --build build)\n", full.c_str(), std::strerror(errno));
   return 2;

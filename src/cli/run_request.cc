@@ -1,8 +1,5 @@
 #include "src/cli/run_request.h"
 
-#include <unistd.h>
-
-#include <climits>
 #include <cstdio>
 #include <string>
 
@@ -10,19 +7,9 @@
 #include "src/config/config_sources.h"
 #include "src/runner/dry_run.h"
 #include "src/util/parallel.h"
+#include "src/util/subprocess.h"
 
 namespace bench {
-
-namespace {
-// Runs are `bench-full _cell SPEC`: the bench-full beside this executable (itself, in bench-full).
-std::string benchFullExe() {
-  char exe[PATH_MAX] = {0};
-  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n <= 0) throw Error("cannot find the bench executable (/proc/self/exe)");
-  const std::string self(exe);
-  return self.substr(0, self.rfind('/') + 1) + "bench-full";
-}
-}  // namespace
 
 RunRequest readRunRequest(int argc, char** argv) {
   const Args a(argc, argv, 2, {"resume", "quiet", "dry-run", "wait", "fetch", "no-db"}, {"jobs", "executor", "db"});
@@ -37,7 +24,8 @@ RunRequest readRunRequest(int argc, char** argv) {
   if (opt.executor.type != "local" && opt.executor.type != "slurm")
     throw Error("--executor: unknown executor '" + opt.executor.type + "' (local, slurm)");
   opt.executor.jobs = static_cast<int>(a.integer("jobs", r.cfg.executor.jobs, 1, maxThreads()));
-  opt.exe = benchFullExe();
+  opt.exe = besideSelf("bench-full");  // runs are `bench-full _cell SPEC` (itself, in bench-full)
+  if (opt.exe.empty()) throw Error("cannot find the bench executable (/proc/self/exe)");
   return r;
 }
 

@@ -15,6 +15,15 @@
 #include "src/util/error.h"
 
 namespace bench {
+
+std::string besideSelf(const std::string& name) {
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return "";
+  self[n] = '\0';
+  const std::string path(self);
+  return path.substr(0, path.rfind('/') + 1) + name;
+}
 namespace {
 
 std::vector<char*> cargs(const std::vector<std::string>& argv) {

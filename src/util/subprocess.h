@@ -5,6 +5,10 @@
 
 namespace bench {
 
+// The executable `name` in the running executable's folder (bench-full beside bench, bench-open3d
+// beside either); "" when /proc/self/exe cannot be read.
+std::string besideSelf(const std::string& name);
+
 // True when `program` is found on PATH (or is an executable path).
 bool programAvailable(const std::string& program);
 
