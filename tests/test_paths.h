@@ -1,12 +1,18 @@
 #pragma once
 // Where the tests find ../shared (the project's sibling folder) and write scratch files.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
 
 #include "build_info.h"
 #include "src/util/error.h"
@@ -18,11 +24,41 @@ inline std::string sharedDir() {
   return (std::filesystem::path(BENCH_SOURCE_DIR) / ".." / "shared").lexically_normal().string();
 }
 
-// A fresh scratch folder, private to this test process (ctest runs test processes in parallel).
+// The scratch folders this test process made. They are removed when it ends (a full test run
+// writes gigabytes), except after a failed test, when they are kept for a look and named on
+// stderr, or when BENCH_KEEP_SCRATCH is set. A forked child that exits removes only the folders
+// it made itself, never its parent's.
+class ScratchFolders {
+ public:
+  void add(const std::filesystem::path& p) { folders_.push_back({::getpid(), p}); }
+  ScratchFolders() = default;
+  ScratchFolders(const ScratchFolders&) = delete;
+  ScratchFolders& operator=(const ScratchFolders&) = delete;
+  ~ScratchFolders() {
+    const bool keep = std::getenv("BENCH_KEEP_SCRATCH") != nullptr || ::testing::UnitTest::GetInstance()->Failed();
+    for (const auto& [maker, p] : folders_) {
+      if (maker != ::getpid()) continue;
+      std::error_code ec;
+      if (keep) {
+        std::fprintf(stderr, "scratch folder kept: %s\n", p.c_str());
+      } else if (std::filesystem::remove_all(p, ec) == static_cast<std::uintmax_t>(-1) || ec) {
+        std::fprintf(stderr, "scratch folder not removed: %s (%s)\n", p.c_str(), ec.message().c_str());
+      }
+    }
+  }
+
+ private:
+  std::vector<std::pair<pid_t, std::filesystem::path>> folders_;
+};
+
+// A fresh scratch folder, private to this test process (ctest runs test processes in parallel),
+// removed when the process ends (see ScratchFolders).
 inline std::string scratchDir(const std::string& name) {
+  static ScratchFolders made;
   const std::filesystem::path p = std::filesystem::temp_directory_path() / ("bench-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  made.add(p);
   return p.string();
 }
 

@@ -798,11 +798,11 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   }
   // COLMAP's keypoints and descriptors with the baseline's matching and verification.
   const PipelineOutput feat =
-      runSfm(data, {{"detector", "colmap-features"}, {"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1500}}, d + "-features");
+      runSfm(data, {{"detector", "colmap-features"}, {"pairs", "sequential"}, {"window", 5}, {"max_keypoints", 1500}}, d + "/features");
   EXPECT_EQ(feat.trajectory.size(), 16u);
   const EvalResult rf = evaluate(data.groundTruth(), feat.trajectory, EvalOptions());
   EXPECT_LT(rf.ape_translation.rmse, 0.01) << "ATE rmse " << rf.ape_translation.rmse;
-  const ColmapDatabase fdb = readColmapDatabase(d + "-features/work/colmap/database.db");
+  const ColmapDatabase fdb = readColmapDatabase(d + "/features/work/colmap/database.db");
   std::size_t keypoints = 0;
   for (const ColmapDatabaseImage& im : fdb.images) keypoints += im.keypoints.size();
   EXPECT_DOUBLE_EQ(feat.extra["keypoints_mean"].get<double>(), static_cast<double>(keypoints) / 16.0);
@@ -810,8 +810,8 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   // bench features-compare reads the same database (images by position): COLMAP's keypoints beside
   // SURF's and OpenCV's SIFT, matched the same way and measured against the truth.
   const CliRun fc = bench({"features-compare", "--type", "tum", "--path", data.root, "--pairs", "3", "--max-keypoints", "1500", "--colmap-database",
-                           d + "-features/work/colmap/database.db"},
-                          d + "-fc.log");
+                           d + "/features/work/colmap/database.db"},
+                          d + "/fc.log");
   ASSERT_EQ(fc.code, 0) << fc.output;
   std::size_t first4 = 0, turned = 0;
   for (const ColmapDatabaseImage& im : fdb.images) {
@@ -841,7 +841,7 @@ TEST(SfmPipeline, RunsItsMapperOnColmapsFrontEnd) {
   ASSERT_NE(median, std::string::npos) << fc.output;
   EXPECT_LT(std::stod(fc.output.substr(median + 7)), 1.0) << "COLMAP's matches against the truth (px)\n" << fc.output;
   EXPECT_NE(bench({"features-compare", "--type", "tum", "--path", data.root, "--pairs", "3", "--colmap-database", d + "/work/colmap/missing.db"},
-                  d + "-fc2.log")
+                  d + "/fc2.log")
                 .code,
             0);
   // The baseline's own matching options mean nothing there.
