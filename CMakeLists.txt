@@ -77,7 +77,7 @@ target_link_libraries(bench_util PUBLIC nlohmann_json::nlohmann_json Threads::Th
 # --- core: numerics only (trajectory, sync, geometry, metrics); no I/O ------------------------
 include(${CMAKE_SOURCE_DIR}/cmake/core_sources.cmake)
 add_library(bench_core STATIC ${BENCH_CORE_SOURCES})
-target_link_libraries(bench_core PUBLIC Eigen3::Eigen)
+target_link_libraries(bench_core PUBLIC Eigen3::Eigen bench_util)  # util: OptionError, the key of a refused option
 
 # --- features: in-house SURF and matching (numerics on images; no I/O) ----------------------
 # Its light base: the options a config may set (no OpenCV), for config checks and planning.

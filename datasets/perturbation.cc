@@ -1,12 +1,13 @@
 #include "datasets/perturbation.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <stdexcept>
 
 #include "src/util/grid.h"
+#include "src/util/option_error.h"
 #include "src/util/text.h"
 
 namespace bench {
@@ -99,16 +100,17 @@ std::vector<nlohmann::json> perturbationLevels(const nlohmann::json& axes, bool 
   nlohmann::json identity = nlohmann::json::object();
   for (const auto& [k, v] : axes.items()) {
     const PerturbAxis* a = findPerturbAxis(k);
-    if (!a) throw std::invalid_argument(k + ": unknown perturbation (" + perturbAxisNames() + ")");
-    if (!v.is_array() || v.empty()) throw std::invalid_argument(k + ": must be a non-empty list of levels");
-    if (v.size() > 1000) throw std::invalid_argument(k + ": at most 1000 levels");
+    // The axis's own problems name it (its line in a config).
+    if (!a) throw OptionError(k, k + ": unknown perturbation (" + perturbAxisNames() + ")");
+    if (!v.is_array() || v.empty()) throw OptionError(k, k + ": must be a non-empty list of levels");
+    if (v.size() > 1000) throw OptionError(k, k + ": at most 1000 levels");
     for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_number()) throw std::invalid_argument(k + ": levels must be numbers");
+      if (!v[i].is_number()) throw OptionError(k, k + ": levels must be numbers");
       Perturbation p;
       const std::string why = p.set(k, v[i].get<double>());
-      if (!why.empty()) throw std::invalid_argument(k + ": " + why);
+      if (!why.empty()) throw OptionError(k, k + ": " + why);
       for (std::size_t j = 0; j < i; ++j)
-        if (v[j].get<double>() == v[i].get<double>()) throw std::invalid_argument(k + ": level " + v[i].dump() + " is listed twice");
+        if (v[j].get<double>() == v[i].get<double>()) throw OptionError(k, k + ": level " + v[i].dump() + " is listed twice");
     }
     identity[k] = a->identity;
   }

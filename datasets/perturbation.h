@@ -51,7 +51,7 @@ std::vector<std::size_t> keptFrames(std::size_t n, const Perturbation& p);
 // A dataset's perturbed copies: `axes` maps axis -> [levels]. `grid`: every combination; else
 // each axis alone, the others at their identity (the robustness curves). Each result lists every
 // axis of `axes` with its level; a level list that holds an axis' identity gives the unperturbed
-// dataset once. Throws std::invalid_argument "AXIS: ..." for an unknown axis or a bad level.
+// dataset once. Throws OptionError(AXIS, "AXIS: ...") for an unknown axis or a bad level.
 std::vector<nlohmann::json> perturbationLevels(const nlohmann::json& axes, bool grid);
 // The copy's name: `base` when every level is the identity, else base[axis=level,...] with the
 // perturbed axes in name order.

@@ -1,6 +1,7 @@
 // Config parsing: every error names the key and the line.
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <set>
 
 #include "pipelines/pipeline_types.h"
@@ -246,7 +247,7 @@ TEST(OptionTableCheck, ValidateNamesTheOptionItsTableRefuses) {
   EXPECT_NO_THROW(IncrementalOptions().validate());
   // A message that names a longer option than the one refused: the key decides, not the text.
   const Params p(nlohmann::json{{"min_track_length", 3}, {"min_track_length_extra", 1}}, "pipelines[0].params",
-                 {{"min_track_length", "c.yaml:7"}, {"min_track_length_extra", "c.yaml:8"}});
+                 {{"min_track_length", {"c.yaml", 7}}, {"min_track_length_extra", {"c.yaml", 8}}});
   try {
     p.failCheck(OptionError("min_track_length", "sfm: min_track_length must be at least 2 (see min_track_length_extra)"));
   } catch (const Error& e) {
@@ -398,14 +399,12 @@ TEST(EvalOptionTable, JsonIsTheRunsIdentityAndEveryOptionRoundTrips) {
             R"("rpe":{"all_pairs":true,"delta":2.0,"rel_tol":0.3,"unit":"m"},"time_offset":"-0.25"})");
   EXPECT_EQ(evalOptionsToJson(evalOptionsFromJson(j)), j);
   // Each option on its own, read back from the JSON, changes that option only.
-  for (const EvalOption& e : evalOptionTable()) {
-    nlohmann::json one = evalOptionsToJson(EvalOptions());
-    const nlohmann::json v = e.get(o);
-    if (e.key.rfind("rpe.", 0) == 0)
-      one["rpe"][e.key.substr(4)] = v;
-    else
-      one[e.key] = v;
-    EXPECT_EQ(e.get(evalOptionsFromJson(one)), v) << e.key;
+  const nlohmann::json all = evalOptionTable().toJson(o);
+  for (const OptionInfo& e : evalOptionTable().describe(EvalOptions())) {
+    const nlohmann::json::json_pointer at("/" + std::regex_replace(e.key, std::regex("\\."), "/"));
+    nlohmann::json one = evalOptionsToJson(EvalOptions()), want = evalOptionTable().toJson(EvalOptions());
+    one[at] = want[at] = all[at];
+    EXPECT_EQ(evalOptionTable().toJson(evalOptionsFromJson(one)), want) << e.key;
   }
   nlohmann::json a = evalOptionsToJson(EvalOptions());
   a["relative_lengths"] = "auto";

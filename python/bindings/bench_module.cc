@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "src/io/eval_options.h"
 #include "src/io/evaluate_files.h"
@@ -25,10 +27,15 @@ std::string pythonName(std::string s) {
 
 // The option a keyword names: its config key first (alignment, rpe_delta), else its flag (align,
 // delta_unit).
-const bench::EvalOption* optionNamed(const std::string& name) {
-  for (const bench::EvalOption& e : bench::evalOptionTable())
+const std::vector<bench::OptionInfo>& evalOptions() {
+  static const std::vector<bench::OptionInfo> options = bench::evalOptionTable().describe(bench::EvalOptions());
+  return options;
+}
+
+const bench::OptionInfo* optionNamed(const std::string& name) {
+  for (const bench::OptionInfo& e : evalOptions())
     if (pythonName(e.key) == name) return &e;
-  for (const bench::EvalOption& e : bench::evalOptionTable())
+  for (const bench::OptionInfo& e : evalOptions())
     if (!e.flag.empty() && pythonName(e.flag) == name) return &e;
   return nullptr;
 }
@@ -39,13 +46,13 @@ nlohmann::json toJson(const py::handle& v) { return nlohmann::json::parse(py::mo
 
 py::dict evaluate(const std::string& gt, const std::string& est, const std::string& gt_format, const std::string& est_format,
                   const std::string& gt_times, const std::string& est_times, long long expected_frames, const py::kwargs& options) {
-  std::vector<std::pair<const bench::EvalOption*, nlohmann::json>> set;
+  std::vector<std::pair<const bench::OptionInfo*, nlohmann::json>> set;
   for (const auto& [k, v] : options) {
     const std::string name = py::str(k);
-    const bench::EvalOption* e = optionNamed(name);
+    const bench::OptionInfo* e = optionNamed(name);
     if (!e) {
       std::string known;
-      for (const bench::EvalOption& o : bench::evalOptionTable()) known += (known.empty() ? "" : ", ") + pythonName(o.key);
+      for (const bench::OptionInfo& o : evalOptions()) known += (known.empty() ? "" : ", ") + pythonName(o.key);
       throw py::type_error("evaluate() has no option '" + name + "' (" + known + ")");
     }
     set.emplace_back(e, toJson(v));
@@ -57,9 +64,9 @@ py::dict evaluate(const std::string& gt, const std::string& est, const std::stri
     r = bench::evaluateFiles({gt, gt_format, gt_times}, {est, est_format, est_times}, [&](bench::EvalOptions& o) {
       for (const auto& [e, value] : set) {
         try {
-          e->set(o, value);
-        } catch (const std::invalid_argument& x) {
-          throw bench::Error(pythonName(e->key) + ": " + x.what());
+          bench::evalOptionTable().set(o, e->key, value);
+        } catch (const bench::InputError& x) {
+          throw bench::InputError({}, pythonName(e->key), x.message());
         }
       }
       o.expected_frames = static_cast<std::size_t>(expected_frames);

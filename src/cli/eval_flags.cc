@@ -14,7 +14,7 @@ namespace bench {
 Args evalArgs(int argc, char** argv) {
   std::set<std::string> switches = {"json"};
   std::set<std::string> valued = {"gt", "est", "gt-format", "est-format", "gt-times", "est-times", "expected-frames", "run", "out"};
-  for (const EvalOption& e : evalOptionTable())
+  for (const OptionInfo& e : evalOptionTable().describe(EvalOptions()))
     if (!e.flag.empty()) {
       (e.type == "boolean" ? switches : valued).insert(e.flag);
       if (e.type == "boolean") switches.insert("no-" + e.flag);  // a switch can be turned either way (some are on by default)
@@ -29,18 +29,20 @@ bool evalOfARun(int argc, char** argv) {
 }
 
 void applyEvalFlags(const Args& a, EvalOptions& o) {
-  for (const EvalOption& e : evalOptionTable()) {
+  const OptionTable<EvalOptions>& table = evalOptionTable();
+  for (const OptionInfo& e : table.describe(EvalOptions())) {
     if (e.flag.empty()) continue;
+    if (e.type == "boolean" && a.flag(e.flag) && a.flag("no-" + e.flag))
+      throw InputError({}, "", "--" + e.flag + " and --no-" + e.flag + " contradict each other");
     try {
       if (e.type == "boolean") {
-        if (a.flag(e.flag) && a.flag("no-" + e.flag)) throw Error("--" + e.flag + " and --no-" + e.flag + " contradict each other");
-        if (a.flag(e.flag)) e.set(o, true);
-        if (a.flag("no-" + e.flag)) e.set(o, false);
+        if (a.flag(e.flag)) table.set(o, e.key, true);
+        if (a.flag("no-" + e.flag)) table.set(o, e.key, false);
       } else if (a.has(e.flag)) {
-        e.set(o, flagValue(a.text(e.flag, "")));
+        table.set(o, e.key, flagValue(a.text(e.flag, "")));
       }
-    } catch (const std::invalid_argument& x) {
-      throw Error("--" + e.flag + ": " + x.what());
+    } catch (const InputError& x) {
+      throw InputError({}, "--" + e.flag, x.message());
     }
   }
 }
@@ -48,7 +50,7 @@ void applyEvalFlags(const Args& a, EvalOptions& o) {
 std::string evalFlagsHelp() {
   constexpr std::size_t kColumn = 36, kWidth = 118;
   std::string s;
-  for (const EvalOption& e : evalOptionTable()) {
+  for (const OptionInfo& e : evalOptionTable().describe(EvalOptions())) {
     if (e.flag.empty()) continue;
     std::string value = e.type == "choice" || e.type == "text" ? e.range : e.type == "list" ? "A,B,..." : "X";
     if (e.type == "list" && e.range.rfind("auto", 0) == 0) value = "auto|" + value;
@@ -57,7 +59,7 @@ std::string evalFlagsHelp() {
     line += line.size() < kColumn ? std::string(kColumn - line.size(), ' ') : "\n" + std::string(kColumn, ' ');
     const std::string doc =
         e.doc + (e.unit.empty() ? "" : " [" + e.unit + "]") +
-        (e.type == "boolean" ? (e.get(EvalOptions()).get<bool>() ? " (default on)" : " (default off)") : " (default " + evalOptionDefault(e) + ")");
+        (e.type == "boolean" ? (e.default_value == "true" ? " (default on)" : " (default off)") : " (default " + e.default_value + ")");
     // The doc wrapped at word boundaries under its column.
     std::size_t col = line.size() - line.rfind('\n') - 1;
     for (std::size_t i = 0; i < doc.size();) {

@@ -57,11 +57,10 @@ std::vector<DatasetSpec> parseDatasets(const YamlReader& r, const RunConfig& cfg
   std::vector<nlohmann::json> levels;
   try {
     levels = perturbationLevels(pr.toJson(), mode == "grid");
+  } catch (const OptionError& e) {
+    pr.fail(e.key(), e.what());
   } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const std::string axis = what.substr(0, what.find(':'));
-    if (pr.has(axis)) pr.fail(axis, what.substr(what.find(':') + 2));
-    r.fail("perturb", what);
+    r.fail("perturb", e.what());
   }
   std::vector<DatasetSpec> out;
   for (const nlohmann::json& l : levels) {
@@ -99,7 +98,7 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r) {
     if (!o.isSequence()) r.fail("only", "must be a list of dataset names");
     p.only = r.texts("only");
   }
-  std::map<std::string, std::string> lines;
+  std::map<std::string, SourceLine> lines;
   if (r.has("params")) {
     const YamlReader pr = r.child("params");
     if (!pr.isMap()) r.fail("params", "must be a mapping of option: value");
@@ -108,7 +107,7 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r) {
   }
   if (!r.has("sweep") && !r.has("zip")) {
     // Checked by the type's table: unknown options, wrong types and ranges fail here, with lines.
-    p.checked = checkPipeline(p.type, Params(p.params, r.keyPath("params"), lines));
+    p.checked = checkPipeline(p.type, Params(p.params, r.keyPath("params"), lines, r.line("params")));
     return {p};
   }
   nlohmann::json grid = nlohmann::json::object(), zip = nlohmann::json::object();
@@ -135,7 +134,7 @@ std::vector<PipelineSpec> parsePipeline(const YamlReader& r) {
     q.sweep_base = p.name;
     q.sweep = c;
     for (const auto& [k, v] : c.items()) q.params[k] = v;
-    q.checked = checkPipeline(q.type, Params(q.params, r.keyPath("params") + " of " + q.name, lines));
+    q.checked = checkPipeline(q.type, Params(q.params, r.keyPath("params") + " of " + q.name, lines, r.line("params")));
     out.push_back(std::move(q));
   }
   return out;
@@ -148,7 +147,7 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
   ExecutorSpec e;
   nlohmann::json top = r.toJson();
   top.erase("slurm");
-  Params p(top, r.path(), r.keyLines());
+  Params p(top, r.path(), r.keyLines(), r.line(""));
   ExecutorSpec::table().read(p, e);
   if (e.type != "local" && e.type != "slurm") p.fail("type", "unknown executor '" + e.type + "' (local, slurm)");
   if (e.jobs > maxThreads())
@@ -157,12 +156,12 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
     const YamlReader s = r.child("slurm");
     if (!s.isMap()) r.fail("slurm", "must be a mapping (partition, time, cpus_per_task, mem, ...)");
     s.allowKeys(SlurmOptions::table().keys());
-    Params q(s.toJson(), s.path(), s.keyLines());
+    Params q = s.params();
     SlurmOptions::table().read(q, e.slurm);
-    const std::string problem = e.slurm.problem();
-    if (!problem.empty()) {
-      const std::string key = problem.substr(0, problem.find(':'));
-      s.fail(key, problem.substr(problem.find(':') + 2));
+    try {
+      e.slurm.validate();
+    } catch (const std::invalid_argument& x) {
+      q.failCheck(x);
     }
   }
   return e;
@@ -170,7 +169,8 @@ ExecutorSpec parseExecutor(const YamlReader& r) {
 
 EvalOptions parseEvaluation(const YamlReader& r) {
   if (!r.isMap() && !r.toJson().is_null()) r.fail("", "must be a mapping of key: value");
-  return readEvalOptions(r.toJson(), r.path(), r.keyLines(), r.has("rpe") ? r.child("rpe").keyLines() : std::map<std::string, std::string>());
+  Params p = r.params();
+  return readEvalOptions(p);
 }
 
 }  // namespace
@@ -191,11 +191,11 @@ RunConfig parseConfig(const std::string& text, const std::string& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + clip(e.msg));
+    throw fileError(file, e.mark.line + 1, "YAML syntax error: " + clip(e.msg));
   }
   checkYamlDocument(root, file);
   const YamlReader r(root, file, "");
-  if (!root.IsMap()) throw Error(file + ": the config must be a YAML mapping (name, datasets, pipelines, ...)");
+  if (!root.IsMap()) throw fileError(file, 0, "the config must be a YAML mapping (name, datasets, pipelines, ...)");
   r.allowKeys({"name", "output", "repeats", "seed", "timeout", "threads", "datasets", "pipelines", "evaluation", "executor"});
   RunConfig c;
   c.file = file;

@@ -6,7 +6,6 @@
 // (source before type before path). What needs every key (the synthetic data's folder, the
 // spec's own validate) follows the table; `perturb:` expands one entry into several datasets
 // (parseDatasets in config.cc).
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,15 +15,8 @@
 
 namespace bench {
 
-struct DatasetKey {
-  std::string key, type, default_value, range, unit, doc;
-  // Reads the key into the spec when the entry has it (not called when it does not); null: read
-  // by parseDatasets (perturb, perturb_mode).
-  std::function<void(const YamlReader& entry, DatasetSpec& d)> read;
-  bool always = false;  // read is called also when the key is absent (required keys, defaults that depend on others)
-};
-
-const std::vector<DatasetKey>& datasetKeys();
+// The table: one custom row per key, read through the entry's Params (its keys' lines).
+const OptionTable<DatasetSpec>& datasetTable();
 
 // Reads one dataset entry by the table (perturbation levels not applied).
 DatasetSpec readDatasetEntry(const YamlReader& r);

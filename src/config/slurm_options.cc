@@ -22,7 +22,8 @@ const OptionTable<SlurmOptions>& SlurmOptions::table() {
   return t;
 }
 
-std::string SlurmOptions::problem() const {
+void SlurmOptions::validate() const {
+  auto refuse = [](const char* key, const std::string& why) { throw OptionError(key, why); };
   // SLURM's time formats: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS.
   static const std::regex time_re(R"(^(\d+|\d+:\d{1,2}|\d+:\d{1,2}:\d{1,2}|\d+-\d+(:\d{1,2}){0,2})$)");
   static const std::regex mem_re(R"(^\d+[KMGT]?$)");
@@ -30,19 +31,27 @@ std::string SlurmOptions::problem() const {
   // std::regex recurses per character: long values are refused before any regex sees them.
   for (const auto& [key, v] :
        {std::pair<const char*, const std::string*>{"partition", &partition}, {"time", &time}, {"mem", &mem}, {"job_name", &job_name}})
-    if (v->size() > 200) return std::string(key) + ": a value of " + std::to_string(v->size()) + " characters is too long";
-  if (!partition.empty() && !std::regex_match(partition, word_re)) return "partition: '" + clip(partition) + "' is not a partition name";
-  if (!time.empty() && !std::regex_match(time, time_re)) return "time: '" + clip(time) + "' is not a SLURM time (MM, MM:SS, HH:MM:SS, D-HH:MM:SS)";
-  if (cpus_per_task < 0) return "cpus_per_task: must be 0 (from the runs' threads) or more";
-  if (!mem.empty() && !std::regex_match(mem, mem_re)) return "mem: '" + clip(mem) + "' is not a SLURM memory size (e.g. 4000, 8G)";
-  if (max_parallel < 0) return "max_parallel: must be 0 (no limit) or more";
-  if (!job_name.empty() && !std::regex_match(job_name, word_re)) return "job_name: may hold only letters, digits and _ . , + -";
-  if (!(poll_s > 0)) return "poll_seconds: must be positive";
+    if (v->size() > 200) refuse(key, "a value of " + std::to_string(v->size()) + " characters is too long");
+  if (!partition.empty() && !std::regex_match(partition, word_re)) refuse("partition", "'" + clip(partition) + "' is not a partition name");
+  if (!time.empty() && !std::regex_match(time, time_re)) refuse("time", "'" + clip(time) + "' is not a SLURM time (MM, MM:SS, HH:MM:SS, D-HH:MM:SS)");
+  if (cpus_per_task < 0) refuse("cpus_per_task", "must be 0 (from the runs' threads) or more");
+  if (!mem.empty() && !std::regex_match(mem, mem_re)) refuse("mem", "'" + clip(mem) + "' is not a SLURM memory size (e.g. 4000, 8G)");
+  if (max_parallel < 0) refuse("max_parallel", "must be 0 (no limit) or more");
+  if (!job_name.empty() && !std::regex_match(job_name, word_re)) refuse("job_name", "may hold only letters, digits and _ . , + -");
+  if (!(poll_s > 0)) refuse("poll_seconds", "must be positive");
   for (const std::string& s : sbatch) {
-    if (s.size() < 2 || s[0] != '-') return "sbatch: '" + clip(s) + "' is not an sbatch option (write it as --name=value)";
-    if (s.find_first_of("\n\r") != std::string::npos) return "sbatch: an option may not span lines";
+    if (s.size() < 2 || s[0] != '-') refuse("sbatch", "'" + clip(s) + "' is not an sbatch option (write it as --name=value)");
+    if (s.find_first_of("\n\r") != std::string::npos) refuse("sbatch", "an option may not span lines");
     if (s.rfind("--array", 0) == 0 || s.rfind("--output", 0) == 0 || s.rfind("--error", 0) == 0 || s.rfind("-a", 0) == 0)
-      return "sbatch: '" + clip(s) + "' is set by bench itself (array and log files)";
+      refuse("sbatch", "'" + clip(s) + "' is set by bench itself (array and log files)");
+  }
+}
+
+std::string SlurmOptions::problem() const {
+  try {
+    validate();
+  } catch (const OptionError& e) {
+    return e.key() + ": " + e.what();
   }
   return "";
 }

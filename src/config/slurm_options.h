@@ -18,7 +18,9 @@ struct SlurmOptions {
   std::string job_name;             // empty: bench-NAME
   double poll_s = 5;                // seconds between squeue polls while following the job
 
-  // The first problem found, as "key: message" (empty when the options are valid).
+  // Throws OptionError(key, message) for the first problem found.
+  void validate() const;
+  // The same problem as "key: message" (empty when the options are valid).
   std::string problem() const;
   // Key, default, range and doc of each option (`executor.slurm:`); problem() checks the values.
   static const OptionTable<SlurmOptions>& table();

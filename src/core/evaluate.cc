@@ -6,39 +6,49 @@
 #include <cstdlib>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "src/core/enum_names.h"
 #include "src/core/evaluate_steps.h"
+#include "src/util/option_error.h"
 
 namespace bench {
 
+// Each check throws OptionError naming the option it is about (the one that means nothing, when
+// two options clash), so that a config's error points at that key's line.
 void EvalOptions::validate() const {
-  if (n_to_align == 0 || n_to_align < -1) throw std::invalid_argument("n_to_align must be -1 (all) or a positive count");
-  if (association != AssociationMode::Index && !(max_diff > 0)) throw std::invalid_argument("max_diff must be a positive number of seconds");
-  if (!(rpe.delta > 0)) throw std::invalid_argument("rpe.delta must be positive");
-  if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta) throw std::invalid_argument("rpe.delta in frames must be a whole number");
-  if (!(rpe.rel_tol >= 0)) throw std::invalid_argument("rpe.rel_tol must be non-negative");
-  for (const auto* list : {&auc_thresholds_m, &auc_thresholds_deg, &coverage_thresholds_m})
+  auto refuse = [](const char* key, const std::string& why) { throw OptionError(key, why); };
+  if (n_to_align == 0 || n_to_align < -1) refuse("n_to_align", "n_to_align must be -1 (all) or a positive count");
+  if (association != AssociationMode::Index && !(max_diff > 0)) refuse("max_diff", "max_diff must be a positive number of seconds");
+  if (!(rpe.delta > 0)) refuse("rpe.delta", "rpe.delta must be positive");
+  if (rpe.unit == DeltaUnit::Frames && std::floor(rpe.delta) != rpe.delta) refuse("rpe.delta", "rpe.delta in frames must be a whole number");
+  if (!(rpe.rel_tol >= 0)) refuse("rpe.rel_tol", "rpe.rel_tol must be non-negative");
+  for (const auto& [key, list] : {std::pair<const char*, const std::vector<double>*>{"pose_auc_thresholds_m", &auc_thresholds_m},
+                                  {"pose_auc_thresholds_deg", &auc_thresholds_deg},
+                                  {"coverage_thresholds_m", &coverage_thresholds_m}})
     for (double t : *list)
-      if (!(t > 0) || !std::isfinite(t)) throw std::invalid_argument("pose AUC thresholds must be positive numbers");
+      if (!(t > 0) || !std::isfinite(t)) refuse(key, std::string(key) + " must be positive numbers");
   for (double L : relative_lengths)
-    if (!(L > 0) || !std::isfinite(L)) throw std::invalid_argument("relative_lengths must be positive lengths in metres (or auto)");
-  if (!std::isfinite(time_offset_s)) throw std::invalid_argument("time_offset must be a number of seconds, none or estimate");
-  if (!(offset_range > 0) || !std::isfinite(offset_range)) throw std::invalid_argument("offset_range must be a positive number of seconds");
+    if (!(L > 0) || !std::isfinite(L)) refuse("relative_lengths", "relative_lengths must be positive lengths in metres (or auto)");
+  if (!std::isfinite(time_offset_s)) refuse("time_offset", "time_offset must be a number of seconds, none or estimate");
+  if (!(offset_range > 0) || !std::isfinite(offset_range)) refuse("offset_range", "offset_range must be a positive number of seconds");
   if (!(robust.threshold >= 0) || !std::isfinite(robust.threshold))
-    throw std::invalid_argument("robust_threshold must be a non-negative number of metres (0: from the data)");
+    refuse("robust_threshold", "robust_threshold must be a non-negative number of metres (0: from the data)");
   // Options that shape an alignment mean nothing without one: an error, not silently ignored.
   if (alignment == Alignment::None && robust.method != RobustMethod::None)
-    throw std::invalid_argument("alignment_robust needs an alignment (sim3, se3, posyaw): with alignment none there is nothing to fit");
+    refuse("alignment_robust", "alignment_robust needs an alignment (sim3, se3, posyaw): with alignment none there is nothing to fit");
   if (alignment == Alignment::None && rotation_fit == RotationFit::Orientations)
-    throw std::invalid_argument("align_rotation: orientations needs an alignment (sim3 or se3): with alignment none there is nothing to fit");
+    refuse("align_rotation", "align_rotation: orientations needs an alignment (sim3 or se3): with alignment none there is nothing to fit");
   if ((alignment == Alignment::PosYaw || alignment == Alignment::PosYawScale) &&
       (robust.method != RobustMethod::None || rotation_fit == RotationFit::Orientations))
-    throw std::invalid_argument("posyaw fits a turn about gravity on the positions: not with alignment_robust or align_rotation: orientations");
+    refuse(robust.method != RobustMethod::None ? "alignment_robust" : "align_rotation",
+           "posyaw fits a turn about gravity on the positions: not with alignment_robust or align_rotation: orientations");
   if (robust.method != RobustMethod::None && rotation_fit == RotationFit::Orientations)
-    throw std::invalid_argument(
-        "alignment_robust fits the rotation on positions: it cannot go with align_rotation: orientations "
-        "(whose rotation is already a robust mean)");
+    refuse("alignment_robust",
+           "alignment_robust fits the rotation on positions: it cannot go with align_rotation: orientations "
+           "(whose rotation is already a robust mean)");
 }
 
 namespace {

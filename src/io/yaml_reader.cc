@@ -1,5 +1,6 @@
 #include "src/io/yaml_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -104,12 +105,11 @@ void checkYamlDocument(const YAML::Node& root, const std::string& file, std::siz
       std::map<std::string, int> seen;
       for (const auto& kv : n) {
         const int line = kv.first.Mark().line + 1;
-        if (!kv.first.IsScalar()) throw Error(file + ":" + std::to_string(line) + ": a mapping key must be text, not a list or mapping");
+        if (!kv.first.IsScalar()) throw fileError(file, line, "a mapping key must be text, not a list or mapping");
         const std::string k = kv.first.Scalar();
         const auto [it, fresh] = seen.emplace(k, line);
         if (!fresh)
-          throw Error(file + ":" + std::to_string(line) + ": key '" + clip(k) + "' is given twice in one mapping (first at line " +
-                      std::to_string(it->second) + ")");
+          throw fileError(file, line, "key '" + clip(k) + "' is given twice in one mapping (first at line " + std::to_string(it->second) + ")");
         stack.push_back(kv.second);
       }
     } else if (n.IsSequence()) {
@@ -126,18 +126,19 @@ YAML::Mark YamlReader::mark(const std::string& key) const {
   return m;
 }
 
-std::string YamlReader::where(const std::string& key) const {
+SourceLine YamlReader::line(const std::string& key) const {
   const YAML::Mark m = mark(key);
-  if (m.line < 0) return file_;
-  return file_ + ":" + std::to_string(m.line + 1);
+  return {file_, m.line < 0 ? 0 : m.line + 1};
 }
 
-void YamlReader::fail(const std::string& key, const std::string& message) const { throw Error(where(key) + ": " + keyPath(key) + ": " + message); }
+std::string YamlReader::where(const std::string& key) const { return line(key).text(); }
+
+void YamlReader::fail(const std::string& key, const std::string& message) const { throw InputError(line(key), keyPath(key), message); }
 
 void YamlReader::allowKeys(const std::vector<std::string>& known) const {
   if (!node_.IsMap()) {
     if (node_.IsNull() || !node_.IsDefined()) return;
-    throw Error(where("") + ": " + (path_.empty() ? std::string("the config") : path_) + ": must be a mapping of key: value");
+    throw InputError(line(""), path_.empty() ? std::string("the config") : path_, "must be a mapping of key: value");
   }
   for (const auto& kv : node_) {
     const std::string k = kv.first.Scalar();
@@ -146,7 +147,7 @@ void YamlReader::allowKeys(const std::vector<std::string>& known) const {
     if (!ok) {
       std::string list;
       for (const std::string& c : known) list += (list.empty() ? "" : ", ") + c;
-      throw Error(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + keyPath(k) + ": unknown key (known: " + list + ")");
+      throw InputError({file_, kv.first.Mark().line + 1}, keyPath(k), "unknown key (known: " + list + ")");
     }
   }
 }
@@ -242,15 +243,36 @@ nlohmann::json YamlReader::toJson() const {
   try {
     return nodeToJson(node_);
   } catch (const Error& e) {
-    throw Error(where("") + ": " + (path_.empty() ? std::string("config") : path_) + ": " + e.what());
+    throw InputError(line(""), path_.empty() ? std::string("config") : path_, e.what());
   }
 }
 
-std::map<std::string, std::string> YamlReader::keyLines() const {
-  std::map<std::string, std::string> m;
-  if (node_.IsMap())
-    for (const auto& kv : node_) m[kv.first.Scalar()] = file_ + ":" + std::to_string(kv.first.Mark().line + 1);
+namespace {
+void addKeyLines(const YAML::Node& n, const std::string& file, const std::string& prefix, std::map<std::string, SourceLine>& m) {
+  if (!n.IsMap()) return;
+  for (const auto& kv : n) {
+    const std::string k = prefix + kv.first.Scalar();
+    m[k] = {file, kv.first.Mark().line + 1};
+    addKeyLines(kv.second, file, k + ".", m);
+  }
+}
+}  // namespace
+
+std::map<std::string, SourceLine> YamlReader::keyLines() const {
+  std::map<std::string, SourceLine> m;
+  addKeyLines(node_, file_, "", m);
   return m;
+}
+
+Params YamlReader::params(const std::vector<std::string>& text_keys) const {
+  if (!node_.IsMap()) return Params(toJson(), path_, {}, line(""));
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    const bool text_key = std::find(text_keys.begin(), text_keys.end(), k) != text_keys.end();
+    j[k] = text_key && kv.second.IsScalar() ? nlohmann::json(text(k, "")) : child(k).toJson();  // errors at the key's line
+  }
+  return Params(std::move(j), path_, keyLines(), line(""));
 }
 
 }  // namespace bench

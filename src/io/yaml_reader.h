@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "src/util/error.h"
+#include "src/util/params.h"
+
 namespace bench {
 
 class YamlReader {
@@ -32,11 +35,15 @@ class YamlReader {
   std::vector<long long> integers(const std::string& key, long long lo, long long hi) const;
   std::vector<std::string> texts(const std::string& key) const;  // a sequence of strings
 
-  // The node as JSON, and "file:line" of each direct key (for Params error messages).
+  // The node as JSON, and the line of each key (those of nested mappings as "block.key").
   nlohmann::json toJson() const;
-  std::map<std::string, std::string> keyLines() const;
+  std::map<std::string, SourceLine> keyLines() const;
+  // The mapping as a block of options with its lines. A scalar of `text_keys` stays text as
+  // written (a name `2024` or `01` is not the number 2024 or 1).
+  Params params(const std::vector<std::string>& text_keys = {}) const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  SourceLine line(const std::string& key) const;    // of the key (of the node, when the key is absent)
   std::string where(const std::string& key) const;  // "file:line"
   YAML::Mark mark(const std::string& key) const;    // of the key (0-based line and column)
   std::string keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }

@@ -5,13 +5,28 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 namespace bench {
 
-Error fileError(const std::string& file, long line, const std::string& message) {
-  if (line > 0) return Error(file + ":" + std::to_string(line) + ": " + message);
-  return Error(file + ": " + message);
+std::string SourceLine::text() const {
+  if (file.empty()) return "";
+  return line > 0 ? file + ":" + std::to_string(line) : file;
 }
+
+namespace {
+std::string inputErrorText(const SourceLine& at, const std::string& key, const std::string& message) {
+  std::string s;
+  for (const std::string& part : {at.text(), key})
+    if (!part.empty()) s += part + ": ";
+  return s + message;
+}
+}  // namespace
+
+InputError::InputError(SourceLine at, std::string key, std::string message)
+    : Error(inputErrorText(at, key, message)), at_(std::move(at)), key_(std::move(key)), message_(std::move(message)) {}
+
+InputError fileError(const std::string& file, long line, const std::string& message) { return InputError({file, line}, "", message); }
 
 bool isDiskErrno(int e) { return e == ENOSPC || e == EDQUOT || e == EROFS; }
 

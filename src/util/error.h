@@ -10,6 +10,30 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
+// A place in the user's input: a file and a line in it (0: the whole file, or not known).
+struct SourceLine {
+  std::string file;
+  long line = 0;
+  std::string text() const;  // "file:line", "file", or "" when nothing is known
+};
+
+// Input that parses but cannot be used, with where it is: the file and line, the key path
+// ("pipelines[1].params.max_keypoints", "--delta"; "" when a line is the place) and what is
+// wrong. what() is "file:line: key: message", of the parts known. The one error for a place in
+// the user's input (config keys, data files' lines, bench eval's flags): a caller reads the
+// parts, never the text.
+class InputError : public Error {
+ public:
+  InputError(SourceLine at, std::string key, std::string message);
+  const SourceLine& at() const { return at_; }
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  SourceLine at_;
+  std::string key_, message_;
+};
+
 // A write that failed because of the disk itself (full, over quota, read-only): every write after
 // it would fail alike, so a matrix stops starting runs (src/runner/run_cell.cc).
 class DiskError : public Error {
@@ -20,7 +44,7 @@ class DiskError : public Error {
 bool isDiskErrno(int e);
 
 // "file:line: message" (line omitted when <= 0).
-Error fileError(const std::string& file, long line, const std::string& message);
+InputError fileError(const std::string& file, long line, const std::string& message);
 
 // Why `path` cannot be read as a file, in words ("" when it can): it does not exist, it is a
 // folder, this user may not read it. One place, so that no reader calls a folder "empty" or

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <map>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -14,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "src/util/option_error.h"
 #include "src/util/params.h"
 
 namespace bench {
@@ -21,6 +24,14 @@ namespace bench {
 // One option as `bench params` and the docs show it: independent of the struct it belongs to.
 struct OptionInfo {
   std::string key, type, default_value, range, unit, doc;
+  std::string flag = "";  // its command-line flag (bench eval --FLAG), when it has one
+};
+
+// How `bench params` shows an option of its own shape (OptionTable::custom): its type
+// ("choice", "list", "[first, last]"), its default ("": written from the struct's own value) and
+// its range.
+struct OptionShape {
+  std::string type, default_value, range;
 };
 
 // `bench params` output: a block's options as a Markdown table, or as aligned text.
@@ -31,17 +42,6 @@ std::string optionsText(const std::vector<OptionInfo>& options);
 std::string optionNumberText(double v);
 std::string optionRangeText(double lo, double hi, bool lo_open, bool whole);  // ">= 1", "> 0", "1 .. 8"
 std::string optionRangePhrase(double lo, double hi, bool lo_open);            // "at least 1", "above 0", "between 1 and 8"
-
-// An option of a struct out of its table's range (or not among its choices), thrown by the
-// struct's validate(): names the option, so that Params::failCheck gives its file:line:key.
-class OptionError : public std::invalid_argument {
- public:
-  OptionError(std::string key, const std::string& what) : std::invalid_argument(what), key_(std::move(key)) {}
-  const std::string& key() const { return key_; }
-
- private:
-  std::string key_;
-};
 
 // A row's bounds when a value has no upper limit.
 inline constexpr long kNoMax = 2147483647;  // what an int option holds
@@ -79,6 +79,38 @@ class OptionTable {
   OptionTable& choice(std::string key, std::function<std::string&(T&)> get, std::vector<std::string> choices, std::string doc) {
     return add({std::move(key), std::move(doc), "", std::move(get), 0, 0, false, std::move(choices)});
   }
+
+  using Shape = OptionShape;
+  // Reads a custom option from block p under `key` into T; the std::invalid_argument it throws is
+  // the option's error, at its line (p.fail names it too).
+  using CustomRead = std::function<void(Params& p, const std::string& key, T&)>;
+  using CustomWrite = std::function<nlohmann::json(const T&)>;
+  // An option of its own shape (an enum given by its name, a time offset that is "estimate" or
+  // seconds, [first, last], a nested mapping): `read` is called when the block gives the key (not
+  // null), `write` (optional) gives its JSON.
+  OptionTable& custom(std::string key, Shape shape, CustomRead read, CustomWrite write, std::string doc, std::string unit = "") {
+    Field f{std::move(key), std::move(doc), std::move(unit), std::monostate(), 0, 0, false, {}};
+    f.read = std::move(read);
+    f.write = std::move(write);
+    f.shape = std::move(shape);
+    return add(std::move(f));
+  }
+  // Attributes of the row added last. flag: its command-line flag (bench eval --NAME).
+  OptionTable& flag(std::string name) {
+    fields_.back().flag = std::move(name);
+    return *this;
+  }
+  // Written by jsonOmittingDefaults even at its default (a run's identity was made with it).
+  OptionTable& alwaysWritten() {
+    fields_.back().always_written = true;
+    return *this;
+  }
+  // A custom option read also when the block lacks it (a required key, a default that depends on
+  // the rows above).
+  OptionTable& readWhenAbsent() {
+    fields_.back().read_absent = true;
+    return *this;
+  }
   // The rows `keys` of a part's own table (a pipeline's SURF options: SurfOptions::table()), in
   // that order, reaching the part through `part`: one declaration of each option for every
   // struct that holds the part. A key the part's table does not have is a programming error.
@@ -88,10 +120,20 @@ class OptionTable {
       const auto it = std::find_if(sub.fields_.begin(), sub.fields_.end(), [&](const auto& f) { return f.key == k; });
       if (it == sub.fields_.end()) throw std::logic_error("OptionTable::include: no option " + k);
       Field f{it->key, it->doc, it->unit, {}, it->lo, it->hi, it->lo_open, it->choices, it->required, it->scalar};
+      f.flag = it->flag;
+      f.always_written = it->always_written;
+      f.read_absent = it->read_absent;
+      f.shape = it->shape;
       std::visit(
           [&](const auto& g) {
-            using Ref = decltype(g(std::declval<S&>()));
-            f.get = std::function<Ref(T&)>([g, part](T& o) -> Ref { return g(part(o)); });
+            if constexpr (std::is_same_v<std::decay_t<decltype(g)>, std::monostate>) {
+              f.get = std::monostate();
+              if (it->read) f.read = [r = it->read, part](Params& p, const std::string& k, T& o) { r(p, k, part(o)); };
+              if (it->write) f.write = [w = it->write, part](const T& o) { return w(part(const_cast<T&>(o))); };
+            } else {
+              using Ref = decltype(g(std::declval<S&>()));
+              f.get = std::function<Ref(T&)>([g, part](T& o) -> Ref { return g(part(o)); });
+            }
           },
           it->get);
       add(std::move(f));
@@ -111,32 +153,44 @@ class OptionTable {
   }
 
   // Reads the options present in p into o, which holds the defaults; a value of the wrong type,
-  // out of range or not among the choices is an error naming file:line:key.
+  // out of range or not among the choices is an error naming file:line:key. A key "block.name"
+  // is `name` in the mapping `block` (evaluation.rpe.delta), whose other keys are errors.
   void read(Params& p, T& o) const {
+    std::map<std::string, Params> blocks;
     for (const Field& f : fields_) {
-      if (auto* g = std::get_if<std::function<int&(T&)>>(&f.get)) {
-        int& v = (*g)(o);
-        v = static_cast<int>(p.integer(f.key, v));  // what an int holds
-        check(p, f, v);
-      } else if (auto* u = std::get_if<std::function<unsigned&(T&)>>(&f.get)) {
-        unsigned& v = (*u)(o);
-        v = static_cast<unsigned>(p.integer(f.key, v, 0, 4294967295L));
-      } else if (auto* d = std::get_if<std::function<double&(T&)>>(&f.get)) {
-        double& v = (*d)(o);
-        v = p.number(f.key, v);
-        check(p, f, v);
-      } else if (auto* b = std::get_if<std::function<bool&(T&)>>(&f.get)) {
-        bool& v = (*b)(o);
-        v = p.boolean(f.key, v);
-      } else if (auto* s = std::get_if<std::function<std::string&(T&)>>(&f.get)) {
-        std::string& v = (*s)(o);
-        v = !f.choices.empty() ? p.choice(f.key, v, f.choices) : f.scalar ? p.scalarText(f.key, v) : p.text(f.key, v);
-        if (f.required && v.empty()) p.fail(f.key, "is required: " + f.doc);
-      } else if (auto* l = std::get_if<std::function<std::vector<std::string>&(T&)>>(&f.get)) {
-        std::vector<std::string>& v = (*l)(o);
-        v = p.texts(f.key, v);
+      const std::size_t dot = f.key.find('.');
+      if (dot == std::string::npos) {
+        readField(p, f.key, f, o);
+        continue;
       }
+      const std::string block = f.key.substr(0, dot);
+      auto it = blocks.find(block);
+      if (it == blocks.end()) {
+        it = blocks.emplace(block, p.child(block)).first;
+        it->second.allowKeys(namesIn(block));
+      }
+      readField(it->second, f.key.substr(dot + 1), f, o);
     }
+  }
+
+  // One option given by its JSON value (a command-line flag's), checked as in a config block:
+  // errors are InputErrors whose message says what the value must be.
+  void set(T& o, const std::string& key, const nlohmann::json& value) const {
+    nlohmann::json j = nlohmann::json::object();
+    const std::size_t dot = key.find('.');
+    (dot == std::string::npos ? j[key] : j[key.substr(0, dot)][key.substr(dot + 1)]) = value;
+    Params p(j, "");
+    read(p, o);
+  }
+
+  // The keys of the block itself: its own options and the names of its nested blocks.
+  std::vector<std::string> blockKeys() const { return namesIn(""); }
+  // The keys whose YAML scalars are text as written (text, choice and custom text rows).
+  std::vector<std::string> textKeys() const {
+    std::vector<std::string> k;
+    for (const Field& f : fields_)
+      if (std::holds_alternative<std::function<std::string&(T&)>>(f.get) || f.shape.type == "text" || f.shape.type == "choice") k.push_back(f.key);
+    return k;
   }
 
   // The options present in p over the defaults o (a struct's own by default).
@@ -190,12 +244,10 @@ class OptionTable {
     return k;
   }
 
-  nlohmann::json toJson(const T& o) const {
-    T& m = const_cast<T&>(o);  // the getters give references; nothing is written
-    nlohmann::json j = nlohmann::json::object();
-    for (const Field& f : fields_) std::visit([&](const auto& get) { j[f.key] = get(m); }, f.get);
-    return j;
-  }
+  nlohmann::json toJson(const T& o) const { return json(o, false); }
+  // Only the options that differ from T's defaults, and those marked alwaysWritten: the JSON a
+  // run keeps, so that runs made before an option existed keep their identity.
+  nlohmann::json jsonOmittingDefaults(const T& o) const { return json(o, true); }
 
   std::vector<OptionInfo> describe(const T& defaults) const {
     T& m = const_cast<T&>(defaults);
@@ -225,7 +277,12 @@ class OptionTable {
         i.type = "list of text";
         for (const std::string& x : (*l)(m)) i.default_value += (i.default_value.empty() ? "" : ", ") + x;
         if (i.default_value.empty()) i.default_value = "[]";
+      } else {
+        i.type = f.shape.type;
+        i.range = f.shape.range;
+        i.default_value = !f.shape.default_value.empty() ? f.shape.default_value : f.write ? jsonText(f.write(defaults)) : "";
       }
+      i.flag = f.flag;
       out.push_back(std::move(i));
     }
     return out;
@@ -235,7 +292,7 @@ class OptionTable {
   template <class U>
   friend class OptionTable;
   using Getter = std::variant<std::function<int&(T&)>, std::function<unsigned&(T&)>, std::function<double&(T&)>, std::function<bool&(T&)>,
-                              std::function<std::string&(T&)>, std::function<std::vector<std::string>&(T&)>>;
+                              std::function<std::string&(T&)>, std::function<std::vector<std::string>&(T&)>, std::monostate>;
   struct Field {
     std::string key, doc, unit;
     Getter get;
@@ -244,10 +301,100 @@ class OptionTable {
     std::vector<std::string> choices;
     bool required = false;
     bool scalar = false;  // text: a whole number is taken as written
+    std::string flag;
+    bool always_written = false, read_absent = false;
+    CustomRead read;  // a custom row (get holds std::monostate)
+    CustomWrite write;
+    Shape shape;
   };
-  static void check(const Params& p, const Field& f, double v) {
+  // A custom row's JSON as `bench params` shows it: text as it is, a list of numbers "1, 2".
+  static std::string jsonText(const nlohmann::json& v) {
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_number()) return optionNumberText(v.get<double>());
+    if (!v.is_array()) return v.dump();
+    std::string s;
+    for (const nlohmann::json& x : v) s += (s.empty() ? "" : ", ") + (x.is_number() ? optionNumberText(x.get<double>()) : x.dump());
+    return s.empty() ? "(none)" : s;
+  }
+  // The names in `block` ("": the top level, where a nested block is one name).
+  std::vector<std::string> namesIn(const std::string& block) const {
+    std::vector<std::string> names;
+    for (const Field& f : fields_) {
+      const std::size_t dot = f.key.find('.');
+      const std::string b = dot == std::string::npos ? "" : f.key.substr(0, dot);
+      const std::string name = block.empty() ? f.key.substr(0, dot) : f.key.substr(dot + 1);
+      if (b == block || block.empty())
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+    return names;
+  }
+  nlohmann::json json(const T& o, bool omit_defaults) const {
+    T& m = const_cast<T&>(o);  // the getters give references; nothing is written
+    const T defaults{};
+    nlohmann::json j = nlohmann::json::object();
+    for (const Field& f : fields_) {
+      nlohmann::json v;
+      if (f.write)
+        v = f.write(o);
+      else if (!std::holds_alternative<std::monostate>(f.get))
+        std::visit(
+            [&](const auto& get) {
+              if constexpr (!std::is_same_v<std::decay_t<decltype(get)>, std::monostate>) v = get(m);
+            },
+            f.get);
+      else
+        continue;  // a custom row read only (a dataset's source)
+      if (omit_defaults && !f.always_written && v == json1(f, defaults)) continue;
+      const std::size_t dot = f.key.find('.');
+      (dot == std::string::npos ? j[f.key] : j[f.key.substr(0, dot)][f.key.substr(dot + 1)]) = std::move(v);
+    }
+    return j;
+  }
+  static nlohmann::json json1(const Field& f, const T& o) {
+    if (f.write) return f.write(o);
+    nlohmann::json v;
+    std::visit(
+        [&](const auto& get) {
+          if constexpr (!std::is_same_v<std::decay_t<decltype(get)>, std::monostate>) v = get(const_cast<T&>(o));
+        },
+        f.get);
+    return v;
+  }
+  // One row from block p, where it is called `name`.
+  static void readField(Params& p, const std::string& name, const Field& f, T& o) {
+    if (std::holds_alternative<std::monostate>(f.get)) {
+      if (p.value(name).is_null() && !f.read_absent) return;
+      try {
+        f.read(p, name, o);
+      } catch (const std::invalid_argument& e) {
+        p.fail(name, e.what());
+      }
+    } else if (auto* g = std::get_if<std::function<int&(T&)>>(&f.get)) {
+      int& v = (*g)(o);
+      v = static_cast<int>(p.integer(name, v));  // what an int holds
+      check(p, name, f, v);
+    } else if (auto* u = std::get_if<std::function<unsigned&(T&)>>(&f.get)) {
+      unsigned& v = (*u)(o);
+      v = static_cast<unsigned>(p.integer(name, v, 0, 4294967295L));
+    } else if (auto* d = std::get_if<std::function<double&(T&)>>(&f.get)) {
+      double& v = (*d)(o);
+      v = p.number(name, v);
+      check(p, name, f, v);
+    } else if (auto* b = std::get_if<std::function<bool&(T&)>>(&f.get)) {
+      bool& v = (*b)(o);
+      v = p.boolean(name, v);
+    } else if (auto* s = std::get_if<std::function<std::string&(T&)>>(&f.get)) {
+      std::string& v = (*s)(o);
+      v = !f.choices.empty() ? p.choice(name, v, f.choices) : f.scalar ? p.scalarText(name, v) : p.text(name, v);
+      if (f.required && v.empty()) p.fail(name, "is required: " + f.doc);
+    } else if (auto* l = std::get_if<std::function<std::vector<std::string>&(T&)>>(&f.get)) {
+      std::vector<std::string>& v = (*l)(o);
+      v = p.texts(name, v);
+    }
+  }
+  static void check(const Params& p, const std::string& name, const Field& f, double v) {
     if (v < f.lo || v > f.hi || (f.lo_open && v == f.lo))
-      p.fail(f.key, f.key + " must be " + optionRangePhrase(f.lo, f.hi, f.lo_open) + ", not " + optionNumberText(v));
+      p.fail(name, f.key + " must be " + optionRangePhrase(f.lo, f.hi, f.lo_open) + ", not " + optionNumberText(v));
   }
   OptionTable& add(Field f) {
     fields_.push_back(std::move(f));

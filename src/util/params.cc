@@ -2,6 +2,7 @@
 
 #include "src/util/option_table.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -10,15 +11,64 @@
 
 namespace bench {
 
-Params::Params(nlohmann::json values, std::string where, std::map<std::string, std::string> lines)
-    : values_(values.is_null() ? nlohmann::json::object() : std::move(values)), where_(std::move(where)), lines_(std::move(lines)) {
-  if (!values_.is_object()) throw Error(where_ + ": must be a mapping of option: value");
+Params::Params(nlohmann::json values, std::string where, std::map<std::string, SourceLine> lines, SourceLine at)
+    : values_(values.is_null() ? nlohmann::json::object() : std::move(values)),
+      where_(std::move(where)),
+      lines_(std::move(lines)),
+      at_(std::move(at)) {
+  if (!values_.is_object()) throw InputError(at_, where_, "must be a mapping of option: value");
 }
+
+std::string Params::path(const std::string& key) const { return key.empty() ? where_ : where_.empty() ? key : where_ + "." + key; }
 
 void Params::fail(const std::string& key, const std::string& message) const {
   const auto it = lines_.find(key);
-  const std::string loc = it != lines_.end() ? it->second + ": " : std::string();
-  throw Error(loc + where_ + (key.empty() ? "" : "." + key) + ": " + message);
+  throw InputError(it != lines_.end() ? it->second : at_, path(key), message);
+}
+
+const nlohmann::json& Params::value(const std::string& key) {
+  static const nlohmann::json null;
+  const nlohmann::json* v = find(key);
+  return v ? *v : null;
+}
+
+Params Params::child(const std::string& key) {
+  const nlohmann::json& v = value(key);
+  if (!v.is_null() && !v.is_object()) fail(key, "must be a mapping of key: value");
+  std::map<std::string, SourceLine> lines;
+  const std::string prefix = key + ".";
+  for (const auto& [k, l] : lines_)
+    if (k.rfind(prefix, 0) == 0) lines[k.substr(prefix.size())] = l;
+  const auto it = lines_.find(key);
+  return Params(v, path(key), std::move(lines), it != lines_.end() ? it->second : at_);
+}
+
+std::vector<double> Params::numbers(const std::string& key) {
+  const nlohmann::json& v = value(key);
+  std::vector<double> out;
+  if (v.is_null()) return out;
+  if (!v.is_array()) fail(key, "must be a list of numbers");
+  for (const nlohmann::json& e : v) {
+    if (!e.is_number()) fail(key, "must be a list of numbers, not with " + clip(e.dump()));
+    if (!std::isfinite(e.get<double>())) fail(key, "must be a list of finite numbers, not with " + clip(e.dump()));
+    out.push_back(e.get<double>());
+  }
+  return out;
+}
+
+std::vector<long long> Params::integers(const std::string& key, long long lo, long long hi) {
+  const nlohmann::json& v = value(key);
+  std::vector<long long> out;
+  if (v.is_null()) return out;
+  if (!v.is_array()) fail(key, "must be a list of whole numbers");
+  for (const nlohmann::json& e : v) {
+    if (!e.is_number_integer() || (e.is_number_unsigned() && e.get<unsigned long long>() > static_cast<unsigned long long>(hi)))
+      fail(key, "must be a list of whole numbers, not with " + clip(e.dump()));
+    const long long x = e.get<long long>();
+    if (x < lo || x > hi) fail(key, "values must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + std::to_string(x));
+    out.push_back(x);
+  }
+  return out;
 }
 
 const nlohmann::json* Params::find(const std::string& key) {
@@ -93,6 +143,11 @@ std::string Params::choice(const std::string& key, const std::string& fallback, 
   std::string all;
   for (const std::string& c : choices) all += (all.empty() ? "" : ", ") + c;
   fail(key, "must be one of " + all + ", not '" + clip(s) + "'");
+}
+
+void Params::allowKeys(const std::vector<std::string>& known) const {
+  for (auto it = values_.begin(); it != values_.end(); ++it)
+    if (std::find(known.begin(), known.end(), it.key()) == known.end()) fail(it.key(), "unknown key (known: " + joinNames(known) + ")");
 }
 
 void Params::finish() const {
