@@ -30,11 +30,24 @@ METRICS = [("ate_rmse", "ATE rmse (m)"), ("last_translation", "Last-pose transla
            ("wall_time", "Computation time (s)")]
 
 
-def save(fig, out, name):
+def save(fig, out, name, made, drawn=True):
+    """Writes the figure as PDF and PNG and adds its name to `made`; only closes it when nothing was drawn."""
+    if not drawn:
+        plt.close(fig)
+        return
     fig.tight_layout()
     for ext in ("pdf", "png"):
         fig.savefig(os.path.join(out, f"{name}.{ext}"), metadata={"CreationDate": None} if ext == "pdf" else None)
     plt.close(fig)
+    made.append(name)
+
+
+def label(ax, xlabel, ylabel, title, legend=True):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    if legend:
+        ax.legend(frameon=False)
 
 
 def first_run(run_dir, d, p):
@@ -86,8 +99,7 @@ def bars(summary, out):
         ax.set_xticklabels(ds, rotation=20, ha="right")
         ax.set_ylabel(title)
         ax.legend(frameon=False)
-        save(fig, out, f"bars_{key}")
-        made.append(f"bars_{key}")
+        save(fig, out, f"bars_{key}", made)
     return made
 
 
@@ -110,17 +122,9 @@ def trajectories(run_dir, summary, out):
             drawn = True
         if drawn:
             a1.set_aspect("equal", adjustable="datalim")
-            a1.set_xlabel("x (m)")
-            a1.set_ylabel("y (m)")
-            a1.set_title(f"{d}: top view after alignment")
-            a1.legend(frameon=False)
-            a2.set_xlabel("time (s)")
-            a2.set_ylabel("translation error (m)")
-            a2.set_title("error over time")
-            save(fig, out, f"trajectory_{d}")
-            made.append(f"trajectory_{d}")
-        else:
-            plt.close(fig)
+            label(a1, "x (m)", "y (m)", f"{d}: top view after alignment")
+            label(a2, "time (s)", "translation error (m)", "error over time", legend=False)
+        save(fig, out, f"trajectory_{d}", made, drawn)
     return made
 
 
@@ -137,15 +141,8 @@ def registration_time(run_dir, summary, out):
                 continue
             ax.plot(range(1, len(reg) + 1), reg, label=p)
             drawn = True
-        if drawn:
-            ax.set_xlabel("registered cameras")
-            ax.set_ylabel("cumulative time (s)")
-            ax.set_title(d)
-            ax.legend(frameon=False)
-            save(fig, out, f"registration_{d}")
-            made.append(f"registration_{d}")
-        else:
-            plt.close(fig)
+        label(ax, "registered cameras", "cumulative time (s)", d, legend=drawn)
+        save(fig, out, f"registration_{d}", made, drawn)
     return made
 
 
@@ -174,8 +171,7 @@ def c2m(run_dir, summary, out):
                 if w["max_distance_m"] <= edges[-1]:
                     ax2.axvline(w["max_distance_m"], color="gray", linestyle=":")
             ax.set_title(f"C2M {d} / {p}")
-            save(fig, out, f"c2m_{d}_{p}")
-            made.append(f"c2m_{d}_{p}")
+            save(fig, out, f"c2m_{d}_{p}", made)
     return made
 
 
@@ -212,8 +208,7 @@ def relative_lengths(run_dir, summary, out):
             ax.plot([], [], "s", color=colors[k % len(colors)], label=p)
         ax.legend(frameon=False)
         ax.set_title(f"Relative error per length: {d}")
-        save(fig, out, f"relative_lengths_{d}")
-        made.append(f"relative_lengths_{d}")
+        save(fig, out, f"relative_lengths_{d}", made)
     return made
 
 
@@ -258,8 +253,7 @@ def sweeps(report, datasets, out):
             ax.set_title(f"Sweep: {base}" + (" (others at their best)" if len(params) > 1 else ""))
             ax.legend(frameon=False)
             name = f"sweep_{base}_{p}"
-            save(fig, out, name)
-            made.append(name)
+            save(fig, out, name, made)
     return made
 
 
@@ -308,8 +302,7 @@ def robustness(report, out):
             axes[0].set_title(f"Robustness: {view['base']}, {a['axis']}")
             axes[0].legend(frameon=False)
             name = f"robustness_{view['base']}_{a['axis']}"
-            save(fig, out, name)
-            made.append(name)
+            save(fig, out, name, made)
     return made
 
 

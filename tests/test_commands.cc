@@ -348,14 +348,21 @@ TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
   const CliRun r = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--pairs", "2"}, d + "/f.log");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("2 pairs (i, i + 1)"), std::string::npos) << r.output;
+  const char* detectors[2] = {"surf (ours)", "sift (opencv)"};
+  // A detector's row of the pairs table: frames, keypoints per image, matches, verified matches.
+  auto row = [](const std::string& out, const std::string& name) {
+    std::vector<double> v;
+    const auto at = out.find(name);
+    if (at == std::string::npos) return v;
+    for (const std::string& f : splitFields(out.substr(at + name.size(), out.find('\n', at) - at - name.size()))) v.push_back(std::stod(f));
+    return v;
+  };
   double v[2][4] = {};
   for (int k = 0; k < 2; ++k) {
-    const std::string name = k == 0 ? "surf (ours)" : "sift (opencv)";
-    const auto at = r.output.find(name);
-    ASSERT_NE(at, std::string::npos) << r.output;
-    const std::vector<std::string> f = splitFields(r.output.substr(at + name.size(), r.output.find('\n', at) - at - name.size()));
+    const std::string name = detectors[k];
+    const std::vector<double> f = row(r.output, name);
     ASSERT_EQ(f.size(), 4u) << r.output;
-    for (int i = 0; i < 4; ++i) v[k][i] = std::stod(f[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 4; ++i) v[k][i] = f[static_cast<std::size_t>(i)];
     EXPECT_GT(v[k][1], 100) << name << ": keypoints per image";
     EXPECT_GT(v[k][3], 10) << name << ": verified matches per pair";
     EXPECT_LE(v[k][3], v[k][2]) << name << ": verified are a subset of the matches";
@@ -403,12 +410,9 @@ TEST(FeaturesCommand, ComparesSurfAndSiftOnPairs) {
   ASSERT_EQ(wide.code, 0) << wide.output;
   EXPECT_NE(wide.output.find("2 pairs (i, i + 2)"), std::string::npos) << wide.output;
   for (int k = 0; k < 2; ++k) {
-    const std::string name = k == 0 ? "surf (ours)" : "sift (opencv)";
-    const auto at = wide.output.find(name);
-    ASSERT_NE(at, std::string::npos) << wide.output;
-    const std::vector<std::string> f = splitFields(wide.output.substr(at + name.size(), wide.output.find('\n', at) - at - name.size()));
+    const std::vector<double> f = row(wide.output, detectors[k]);
     ASSERT_EQ(f.size(), 4u) << wide.output;
-    EXPECT_LT(std::stod(f[3]), v[k][3]) << name << ": verified matches per pair, gap 2 against gap 1\n" << wide.output;
+    EXPECT_LT(f[3], v[k][3]) << detectors[k] << ": verified matches per pair, gap 2 against gap 1\n" << wide.output;
   }
   const CliRun too_wide = bench({"features-compare", "--type", "tum", "--path", d + "/data", "--gap", "4"}, d + "/fw.log");
   EXPECT_NE(too_wide.code, 0);

@@ -14,17 +14,13 @@
 #include "src/sfm/incremental.h"
 #include "src/util/option_table.h"
 #include "src/util/error.h"
+#include "tests/test_paths.h"
 
 namespace bench {
 namespace {
 
 std::string errorOf(const std::string& yaml) {
-  try {
-    parseConfig(yaml, "c.yaml");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return bench::errorOf<Error>([&] { parseConfig(yaml, "c.yaml"); });
 }
 
 const char* kGood = R"(name: t
@@ -42,6 +38,15 @@ evaluation:
   alignment: se3
   rpe: {delta: 1, unit: m, all_pairs: true}
 )";
+
+// kGood with `from` replaced by `to` is refused with an error that holds `want`.
+void expectConfigError(const std::string& from, const std::string& to, const std::string& want) {
+  std::string y = kGood;
+  ASSERT_NE(y.find(from), std::string::npos) << from;
+  y.replace(y.find(from), from.size(), to);
+  const std::string e = errorOf(y);
+  EXPECT_NE(e.find(want), std::string::npos) << to << " -> " << e;
+}
 
 TEST(Config, ParsesAGoodConfig) {
   const RunConfig c = parseConfig(kGood, "c.yaml");
@@ -79,12 +84,9 @@ TEST(Config, EachPipelineIsCheckedOnceAndTheMatrixTakesThatCheck) {
 
 // An external pipeline without its command means nothing: an error naming the key.
 TEST(Config, AnExternalPipelineNeedsItsCommand) {
-  try {
-    checkPipeline("external", Params(nlohmann::json::object(), "pipelines[0].params"));
-    FAIL() << "an external pipeline without a command was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.command: is required: the shell command"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith([&] { checkPipeline("external", Params(nlohmann::json::object(), "pipelines[0].params")); },
+                         "pipelines[0].params.command: is required: the shell command"))
+      << "an external pipeline without a command was accepted";
   EXPECT_NO_THROW(checkPipeline("external", Params(nlohmann::json{{"command", "true"}}, "pipelines[0].params")));
 }
 
@@ -128,36 +130,20 @@ TEST(Config, EveryDescribedOptionIsReadAndRangeErrorsNameTheKey) {
   const std::string sfm =
       "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\npipelines:\n  - name: s\n    type: sfm\n    params:\n      ratio: 0.7\n      octaves: 9\n";
   EXPECT_NE(errorOf(sfm).find("c.yaml:11: pipelines[0].params.octaves: octaves must be between 1 and 8, not 9"), std::string::npos) << errorOf(sfm);
-  std::string y = kGood;
-  y.replace(y.find("frames: 10"), 10, "fps: 0");
-  EXPECT_NE(errorOf(y).find("c.yaml:7: datasets[0].synthetic.fps: fps must be above 0, not 0"), std::string::npos) << errorOf(y);
+  expectConfigError("frames: 10", "fps: 0", "c.yaml:7: datasets[0].synthetic.fps: fps must be above 0, not 0");
 }
 
 TEST(Config, UnknownKeysNameKeyAndLine) {
-  std::string y = kGood;
-  y.replace(y.find("repeats"), 7, "repeets");
-  EXPECT_NE(errorOf(y).find("c.yaml:3: repeets: unknown key"), std::string::npos) << errorOf(y);
-  y = kGood;
-  y.replace(y.find("type: synthetic"), 15, "tpye: synthetic");
-  EXPECT_NE(errorOf(y).find("c.yaml:6: datasets[0].tpye: unknown key"), std::string::npos) << errorOf(y);
-  y = kGood;
-  y.replace(y.find("overlap: 5"), 10, "overlapp: 5");
-  EXPECT_NE(errorOf(y).find("c.yaml:11: pipelines[0].params.overlapp: unknown option"), std::string::npos) << errorOf(y);
+  expectConfigError("repeats", "repeets", "c.yaml:3: repeets: unknown key");
+  expectConfigError("type: synthetic", "tpye: synthetic", "c.yaml:6: datasets[0].tpye: unknown key");
+  expectConfigError("overlap: 5", "overlapp: 5", "c.yaml:11: pipelines[0].params.overlapp: unknown option");
 }
 
 TEST(Config, WrongTypesNameKeyAndLine) {
-  std::string y = kGood;
-  y.replace(y.find("repeats: 2"), 10, "repeats: two");
-  EXPECT_NE(errorOf(y).find("c.yaml:3: repeats: must be a whole number"), std::string::npos) << errorOf(y);
-  y = kGood;
-  y.replace(y.find("overlap: 5"), 10, "overlap: x");
-  EXPECT_NE(errorOf(y).find("pipelines[0].params.overlap: must be a whole number"), std::string::npos) << errorOf(y);
-  y = kGood;
-  y.replace(y.find("alignment: se3"), 14, "alignment: sim4");
-  EXPECT_NE(errorOf(y).find("c.yaml:13: evaluation.alignment"), std::string::npos) << errorOf(y);
-  y = kGood;
-  y.replace(y.find("matching: sequential"), 20, "matching: random");
-  EXPECT_NE(errorOf(y).find("must be one of exhaustive, sequential"), std::string::npos) << errorOf(y);
+  expectConfigError("repeats: 2", "repeats: two", "c.yaml:3: repeats: must be a whole number");
+  expectConfigError("overlap: 5", "overlap: x", "pipelines[0].params.overlap: must be a whole number");
+  expectConfigError("alignment: se3", "alignment: sim4", "c.yaml:13: evaluation.alignment");
+  expectConfigError("matching: sequential", "matching: random", "must be one of exhaustive, sequential");
 }
 
 TEST(Config, MissingPathsAndRequiredKeys) {
@@ -257,6 +243,16 @@ TEST(OptionTableCheck, ValidateNamesTheOptionItsTableRefuses) {
 
 // A dataset entry is read by its table (src/config/dataset_options.cc): every key a row, each
 // error at the key's own line, and `bench params dataset` lists exactly the keys it reads.
+// A text key is text as written (a dataset called 01 is not the number 1), and a key that is
+// missing is named at its block's line.
+TEST(DatasetKeys, TextIsAsWrittenAndAMissingKeyIsAtItsEntrysLine) {
+  std::string y = kGood;
+  y.replace(y.find("name: corridor"), 14, "name: 01");
+  EXPECT_EQ(parseConfig(y, "c.yaml").datasets[0].name, "01");
+  expectConfigError("  - name: corridor\n    type: synthetic\n", "  - type: synthetic\n", "c.yaml:5: datasets[0].name: is required");
+  expectConfigError("type: colmap", "type: external", "c.yaml:11: pipelines[0].params.command: is required");
+}
+
 TEST(DatasetKeys, EachKeyIsARowAndItsErrorsNameItsLine) {
   auto errorWith = [](const std::string& extra) {
     std::string y = kGood;
@@ -289,24 +285,17 @@ TEST(DatasetKeys, EachKeyIsARowAndItsErrorsNameItsLine) {
 // Values that parse but would be truncated, overflow or mean nothing are errors naming
 // file:line:key (integrity #6).
 TEST(Config, OutOfRangeValuesNameFileLineAndKey) {
-  auto expectError = [](const std::string& from, const std::string& to, const std::string& want) {
-    std::string y = kGood;
-    ASSERT_NE(y.find(from), std::string::npos) << from;
-    y.replace(y.find(from), from.size(), to);
-    const std::string e = errorOf(y);
-    EXPECT_NE(e.find(want), std::string::npos) << to << " -> " << e;
-  };
-  expectError("repeats: 2", "repeats: 4294967297", "c.yaml:3: repeats: must be between 1 and 10000");
-  expectError("repeats: 2", "repeats: 2\nseed: -1", "c.yaml:4: seed: must be between 0 and");
-  expectError("repeats: 2", "repeats: 2\ntimeout: .inf", "c.yaml:4: timeout: must be a number, not '.inf'");
-  expectError("repeats: 2", "repeats: 2\ntimeout: 1e999", "c.yaml:4: timeout: must be a number");
-  expectError("repeats: 2", "repeats: 2\ntimeout: nan", "c.yaml:4: timeout: must be a finite number");
-  expectError("repeats: 2", "repeats: 2\nthreads: 100000", "c.yaml:4: threads: must be between 0 and");
-  expectError("output: /tmp/bench-config-test", "output: ''", "c.yaml:2: output: must name a folder");
-  expectError("    synthetic:", "    frames: [0, 1e30]\n    synthetic:", "datasets[0].frames: must be a list of whole numbers");
-  expectError("    synthetic:", "    frames: [0, 3.7]\n    synthetic:", "datasets[0].frames: must be a list of whole numbers");
-  expectError("overlap: 5", "overlap: 4294967297", "pipelines[0].params.overlap: must be between -2147483648 and 2147483647");
-  expectError("alignment: se3", "alignment: se3\n  n_to_align: 3.7", "evaluation.n_to_align: must be a whole number");
+  expectConfigError("repeats: 2", "repeats: 4294967297", "c.yaml:3: repeats: must be between 1 and 10000");
+  expectConfigError("repeats: 2", "repeats: 2\nseed: -1", "c.yaml:4: seed: must be between 0 and");
+  expectConfigError("repeats: 2", "repeats: 2\ntimeout: .inf", "c.yaml:4: timeout: must be a number, not '.inf'");
+  expectConfigError("repeats: 2", "repeats: 2\ntimeout: 1e999", "c.yaml:4: timeout: must be a number");
+  expectConfigError("repeats: 2", "repeats: 2\ntimeout: nan", "c.yaml:4: timeout: must be a finite number");
+  expectConfigError("repeats: 2", "repeats: 2\nthreads: 100000", "c.yaml:4: threads: must be between 0 and");
+  expectConfigError("output: /tmp/bench-config-test", "output: ''", "c.yaml:2: output: must name a folder");
+  expectConfigError("    synthetic:", "    frames: [0, 1e30]\n    synthetic:", "datasets[0].frames: must be a list of whole numbers");
+  expectConfigError("    synthetic:", "    frames: [0, 3.7]\n    synthetic:", "datasets[0].frames: must be a list of whole numbers");
+  expectConfigError("overlap: 5", "overlap: 4294967297", "pipelines[0].params.overlap: must be between -2147483648 and 2147483647");
+  expectConfigError("alignment: se3", "alignment: se3\n  n_to_align: 3.7", "evaluation.n_to_align: must be a whole number");
   // A range error of a pipeline's own check names the option and its line.
   std::string sfm =
       "name: t\ndatasets:\n  - name: x\n    type: tum\n    path: /usr\npipelines:\n  - name: s\n    type: sfm\n"
@@ -315,9 +304,7 @@ TEST(Config, OutOfRangeValuesNameFileLineAndKey) {
 }
 
 TEST(Config, DuplicateKeysAndAliasBombsAreRefused) {
-  std::string y = kGood;
-  y.replace(y.find("repeats: 2"), 10, "repeats: 2\nrepeats: 3");
-  EXPECT_NE(errorOf(y).find("c.yaml:4: key 'repeats' is given twice in one mapping (first at line 3)"), std::string::npos) << errorOf(y);
+  expectConfigError("repeats: 2", "repeats: 2\nrepeats: 3", "c.yaml:4: key 'repeats' is given twice in one mapping (first at line 3)");
   // A "billion laughs": nine levels of nine aliases each.
   std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
   for (int i = 1; i < 9; ++i) {

@@ -1,5 +1,6 @@
 #pragma once
-// A generated synthetic corridor in a fresh scratch folder, loaded like any TUM-layout dataset.
+// A generated synthetic corridor in a fresh scratch folder, loaded like any TUM-layout dataset;
+// a folder read by a loader.
 #include <string>
 
 #include "datasets/dataset.h"
@@ -27,14 +28,24 @@ inline std::string tinyConfig(const std::string& out, const std::string& dataset
          "\npipelines:\n" + pipelines;
 }
 
+// A dataset entry: the folder at `path` in the layout `type`, called `name`.
+inline DatasetSpec folderSpec(const std::string& type, const std::string& path, const std::string& name = "t") {
+  DatasetSpec s;
+  s.name = name;
+  s.type = type;
+  s.path = path;
+  return s;
+}
+
+// The folder at `path` read by the `type` loader.
+inline Dataset loadFolder(const std::string& type, const std::string& path, const std::string& name = "t") {
+  return loadDataset(folderSpec(type, path, name));
+}
+
 inline Dataset generatedCorridor(const std::string& scratch_name, const SyntheticOptions& o) {
   const std::string dir = scratchDir(scratch_name);
   generateSynthetic(dir, o);
-  DatasetSpec s;
-  s.name = "corridor";
-  s.type = "tum";
-  s.path = dir;
-  return loadDataset(s);
+  return loadFolder("tum", dir, "corridor");
 }
 
 }  // namespace bench

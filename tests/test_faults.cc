@@ -54,10 +54,6 @@ std::string config(const std::string& out, const std::string& pipelines, const s
   return tinyConfig(out, dataset_path, pipelines, extra);
 }
 
-std::string writeConfig(const std::string& dir, const std::string& text, const std::string& name = "config.yaml") {
-  return writeText(dir, name, text);
-}
-
 std::string perfect(const std::string& name = "perfect", const std::string& params_extra = "") {
   return "  - name: " + name + "\n    type: external\n    params: {command: 'cp " + gtFile() + " $BENCH_TRAJECTORY" + params_extra + "'}\n";
 }
@@ -428,11 +424,7 @@ TEST(Faults, DepthOfAnotherSizeIsAnErrorNamingTheFile) {
   for (const auto& e : fs::directory_iterator(d + "/data/depth"))
     if (first.empty() || e.path().string() < first) first = e.path().string();
   cv::imwrite(first, cv::Mat(60, 80, CV_16U, cv::Scalar(5000)));
-  DatasetSpec s;
-  s.name = "x";
-  s.type = "tum";
-  s.path = d + "/data";
-  const Dataset data = loadDataset(s);
+  const Dataset data = loadFolder("tum", d + "/data", "x");
   const std::string e = errorOf([&] { loadDepth(data, 0); });
   EXPECT_NE(e.find(first + ": depth image is 80x60 but the colour image is 160x120"), std::string::npos) << e;
   EXPECT_EQ(loadDepth(data, 1).cols, 160);
@@ -446,19 +438,14 @@ TEST(Faults, NumberedFramesAreInTheOrderOfTheirNumbers) {
     cv::imwrite(stem + ".color.png", cv::Mat(48, 64, CV_8UC3, cv::Scalar(i, i, i)));
     std::ofstream(stem + ".pose.txt") << "1 0 0 " << i << "\n0 1 0 0\n0 0 1 0\n0 0 0 1\n";
   }
-  DatasetSpec s;
-  s.name = "x";
-  s.type = "7scenes";
-  s.path = d;
-  const Dataset data = loadDataset(s);
+  const Dataset data = loadFolder("7scenes", d, "x");
   ASSERT_EQ(data.frames.size(), 3u);
   EXPECT_EQ(data.frames[0].id, 1u);
   EXPECT_EQ(data.frames[1].id, 2u);
   EXPECT_EQ(data.frames[2].id, 10u);
   EXPECT_DOUBLE_EQ((*data.frames[2].gt)(0, 3), 10.0);
   std::ofstream(d + "/frame-2.pose.txt") << "0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 1\n";
-  EXPECT_NE(errorOf([&] { loadDataset(s); }).find("frame-2.pose.txt: pose: the 3x3 block is not a rotation"), std::string::npos)
-      << errorOf([&] { loadDataset(s); });
+  EXPECT_TRUE(throwsWith([&] { loadFolder("7scenes", d, "x"); }, "frame-2.pose.txt: pose: the 3x3 block is not a rotation"));
 }
 
 TEST(Faults, PlyThatParsesButMeansNothingIsAnError) {

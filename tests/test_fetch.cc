@@ -190,17 +190,10 @@ TEST(Fetch, FetchVerifyListLoadAndRun) {
   EXPECT_FALSE(fs::exists(kitti + "/../01"));
   EXPECT_FALSE(fs::exists(kitti + "/../../poses/01.txt"));
   // The loaders read what was fetched.
-  DatasetSpec k;
-  k.name = "k";
-  k.type = "kitti";
-  k.path = kitti;
-  const Dataset kd = loadDataset(k);
+  const Dataset kd = loadFolder("kitti", kitti, "k");
   EXPECT_EQ(kd.frames.size(), 6u);
   EXPECT_NEAR((*kd.frames[5].gt)(2, 3), 4.0, 1e-12);
-  DatasetSpec u = k;
-  u.type = "euroc";
-  u.path = e.cache + "/euroc/tiny/mav0";
-  EXPECT_EQ(loadDataset(u).frames.size(), 8u);
+  EXPECT_EQ(loadFolder("euroc", e.cache + "/euroc/tiny/mav0", "k").frames.size(), 8u);
   // A verified file that is then damaged fails verification, naming it.
   const std::string img = e.cache + "/euroc/tiny/mav0/cam0/data.csv";
   std::ofstream(img, std::ios::app) << "garbage\n";
@@ -672,11 +665,7 @@ void sevenScenesFromCorridor(const Dataset& c, const std::string& dir) {
 // RGB-D pipelines.
 TEST(Fetch, NightlyDatasetsThroughAnHttpMirror) {
   const std::string dir = scratchDir("fetch-nightly");
-  DatasetSpec cs;
-  cs.name = "c";
-  cs.type = "tum";
-  cs.path = generatedCorridorFolder("fetch-nightly-corridor", 20, 320, 240);
-  const Dataset c = loadDataset(cs);
+  const Dataset c = loadFolder("tum", generatedCorridorFolder("fetch-nightly-corridor", 20, 320, 240), "c");
   const std::string stage = dir + "/stage";
   for (const char* set : {"fountain-P11", "Herz-Jesus-P8", "entry-P10"})
     strechaFromCorridor(c, stage + "/SfM_quality_evaluation-master/Benchmarking_Camera_Calibration_2008/" + set);

@@ -75,12 +75,7 @@ TEST(Georef, ConfigValidation) {
   EXPECT_DOUBLE_EQ((*c.datasets[0].georef)[3], 10);
   std::string bad = base;
   bad.replace(bad.find("lat: 47.1"), 9, "lat: 147");
-  try {
-    parseConfig(bad, "c.yaml");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("georef.lat must be within"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith([&] { parseConfig(bad, "c.yaml"); }, "georef.lat must be within"));
 }
 
 }  // namespace

@@ -171,12 +171,8 @@ TEST(NoiseGate, FewerThanThreeSessionsLeaveTheFloorToDecide) {
   EXPECT_TRUE(rowOf(r, "steady", "ate_rmse")->regressed);
   EXPECT_TRUE(rowOf(r, "noisy", "ate_rmse")->regressed) << "two nights are no noise model";
   // A folder the database never saw is an error naming the command that records it.
-  try {
-    noiseFromDatabase(*n.db, n.root + "/elsewhere", n.current, HistoryOptions());
-    ADD_FAILURE() << "an unrecorded folder was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bench db import"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith([&] { noiseFromDatabase(*n.db, n.root + "/elsewhere", n.current, HistoryOptions()); }, "bench db import"))
+      << "an unrecorded folder was accepted";
 }
 
 TEST(History, TheStepIsMarkedWhereTheParamsChangedAndSaysWhat) {
@@ -220,12 +216,7 @@ TEST(History, TheStepIsMarkedWhereTheParamsChangedAndSaysWhat) {
   EXPECT_EQ(cellHistories(*db, HistoryOptions()).size(), 2u);
   HistoryOptions bad;
   bad.metric = "ate_rsme";
-  try {
-    cellHistories(*db, bad);
-    ADD_FAILURE() << "an unknown metric was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("ate_rmse"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith([&] { cellHistories(*db, bad); }, "ate_rmse")) << "an unknown metric was accepted";
 }
 
 // The "done when" of #43: a generated 12-commit history opens in headless Chromium with the step

@@ -102,15 +102,6 @@ TEST(ImageFile, Grey16PngDecodesAsOpenCvDoes) {
         }
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ImageFile, DamagedOrOtherFilesAreErrorsNamingTheFile) {
   const std::string d = scratchDir("image-bad");
   int w = 0, h = 0;

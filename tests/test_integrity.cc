@@ -124,21 +124,15 @@ TEST(Integrity, DegenerateEvaluationsAreRefusedNotReported) {
   EvalOptions tight;
   tight.robust.method = RobustMethod::Ransac;
   tight.robust.threshold = 0.001;
-  try {
-    (void)evaluate(gt, scattered, tight);
-    ADD_FAILURE() << "no consensus must not give a result";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ransac found no consensus"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(errorOf<std::invalid_argument>([&] { (void)evaluate(gt, scattered, tight); }).find("ransac found no consensus"), std::string::npos)
+      << "no consensus must not give a result";
   // More frames matched than were asked for cannot be.
   EvalOptions few;
   few.expected_frames = 10;
-  try {
-    (void)evaluate(gt, gt, few);
-    ADD_FAILURE() << "40 frames registered of 10 asked for";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("40 ground-truth frames were matched but only 10 were expected"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(
+      errorOf<std::invalid_argument>([&] { (void)evaluate(gt, gt, few); }).find("40 ground-truth frames were matched but only 10 were expected"),
+      std::string::npos)
+      << "40 frames registered of 10 asked for";
   // A pipeline that writes two poses for each of the first 10 frames: 10 frames registered, not 20.
   Trajectory twice;
   for (int i = 0; i < 10; ++i) {
@@ -179,12 +173,8 @@ TEST(Integrity, LargePolygonsAreLinearAndConcaveOnesRefused) {
   const TriangleMesh circle = readMesh(polygon("circle.obj", 100000, 0));
   EXPECT_EQ(circle.triangles.size(), 99998u);
   EXPECT_NEAR(area(circle), M_PI, 1e-3);
-  try {
-    (void)readMesh(polygon("star.obj", 100000, 0.5));
-    ADD_FAILURE() << "a concave face of 10^5 vertices must be refused";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("has 100000 vertices and is not convex"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith([&] { (void)readMesh(polygon("star.obj", 100000, 0.5)); }, "has 100000 vertices and is not convex"))
+      << "a concave face of 10^5 vertices must be refused";
   // A star of 500 vertices: ear-clipped to the end, its area exactly the star's.
   const TriangleMesh star = readMesh(polygon("star500.obj", 500, 0.5));
   EXPECT_EQ(star.triangles.size(), 498u);

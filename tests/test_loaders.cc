@@ -30,13 +30,7 @@ void text(const std::string& path, const std::string& s) {
   fs::create_directories(fs::path(path).parent_path());
   std::ofstream(path) << s;
 }
-DatasetSpec spec(const std::string& type, const std::string& path) {
-  DatasetSpec s;
-  s.name = "t";
-  s.type = type;
-  s.path = path;
-  return s;
-}
+DatasetSpec spec(const std::string& type, const std::string& path) { return folderSpec(type, path); }
 
 TEST(Loaders, EveryTypeHasALoader) {
   for (const std::string& t : splitFields(knownDatasetTypes(), true)) EXPECT_TRUE(hasDatasetLoader(t)) << t;
@@ -83,24 +77,16 @@ TEST(Loaders, TumAssociatesDepthAndGroundTruth) {
 TEST(Loaders, TumMalformedListNamesLine) {
   const std::string d = scratchDir("tum-bad");
   text(d + "/rgb.txt", "1.0 rgb/a.png\nnot-a-number\n");
-  try {
-    loadDataset(spec("tum", d));
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("rgb.txt:2"), std::string::npos) << e.what();
-  }
+  const std::string e = errorOf([&] { loadDataset(spec("tum", d)); });
+  EXPECT_NE(e.find("rgb.txt:2"), std::string::npos) << e;
 }
 
 TEST(Loaders, MissingImageIsNamed) {
   const std::string d = scratchDir("tum-missing");
   text(d + "/rgb.txt", "1.0 rgb/missing.png\n");
   text(d + "/intrinsics.txt", "500 500 320 240\n");
-  try {
-    loadDataset(spec("tum", d));
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos) << e.what();
-  }
+  const std::string e = errorOf([&] { loadDataset(spec("tum", d)); });
+  EXPECT_NE(e.find("missing.png"), std::string::npos) << e;
 }
 
 TEST(Loaders, StrechaCameraFiles) {

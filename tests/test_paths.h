@@ -69,14 +69,33 @@ inline std::string writeText(const std::string& dir, const std::string& name, co
   return p;
 }
 
-// The message of the bench::Error that f throws, or "" when it throws none.
-inline std::string errorOf(const std::function<void()>& f) {
+// A config written to dir/name; returns its path.
+inline std::string writeConfig(const std::string& dir, const std::string& text, const std::string& name = "config.yaml") {
+  return writeText(dir, name, text);
+}
+
+// The message of the E (a bench::Error by default) that f throws, or "" when it throws none.
+template <class E = Error>
+std::string errorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const Error& e) {
+  } catch (const E& e) {
     return e.what();
   }
   return "";
+}
+
+// Whether f throws an E (a bench::Error by default) whose message holds `part`; on failure the
+// message it threw, or that it threw none.
+template <class E = Error>
+::testing::AssertionResult throwsWith(const std::function<void()>& f, const std::string& part) {
+  try {
+    f();
+  } catch (const E& e) {
+    if (std::string(e.what()).find(part) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "the error '" << e.what() << "' does not say '" << part << "'";
+  }
+  return ::testing::AssertionFailure() << "no error (one saying '" << part << "' was expected)";
 }
 
 }  // namespace bench

@@ -68,13 +68,7 @@ TEST(Perturb, TheDocsListEveryAxisAsTheTableDeclaresIt) {
   }
 }
 
-DatasetSpec corridorSpec(const std::string& dir) {
-  DatasetSpec s;
-  s.name = "c";
-  s.type = "tum";
-  s.path = dir;
-  return s;
-}
+DatasetSpec corridorSpec(const std::string& dir) { return folderSpec("tum", dir, "c"); }
 
 double stddev(const cv::Mat& m) {
   cv::Scalar mean, sd;

@@ -21,6 +21,7 @@
 #include "src/rgbd/rgbd_odometry.h"
 #include "tests/option_errors.h"
 #include "tests/test_data.h"
+#include "tests/test_matches.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -318,13 +319,7 @@ TEST(KeyframeBa, DepthAndReprojectionRecoverPerturbedKeyframes) {
     }
   }
   frames[2].points[7].z() += 0.5;  // a reading off a depth edge
-  std::vector<VerifiedPair> links;
-  for (int a = 0; a < 4; ++a)
-    for (int b = a + 1; b < 4; ++b) {
-      VerifiedPair l{a, b, {}};
-      for (int i = 0; i < 300; ++i) l.matches.emplace_back(i, i);
-      links.push_back(l);
-    }
+  std::vector<VerifiedPair> links = everyPairMatched(4, 300);
   frames[3].features.keypoints[10].x += 40;  // a wrong match: keyframe 3's feature of landmark 10 is elsewhere
   links[1].matches.emplace_back(20, 21);     // landmark 20 of keyframe 0 with 21 of keyframe 2, which also holds 20
   std::vector<Pose> poses = truth;
@@ -444,14 +439,19 @@ std::pair<double, PipelineOutput> runRgbd(const Dataset& d, const nlohmann::json
   return {ate, std::move(out)};
 }
 
+// The corridor of 40 frames with depth noise of `noise` m at 1 m (quadratic in depth).
+Dataset noisyDepthCorridor(const std::string& scratch, double noise) {
+  SyntheticOptions so;
+  so.frames = 40;
+  so.depth_noise = noise;
+  return generatedCorridor(scratch, so);
+}
+
 // Depth as a measurement with its noise model: on the corridor with noisy depth (5 mm at 1 m,
 // quadratic), the keyframe bundle adjustment (reprojection + weighted depth residuals) brings the
 // trajectory well below the pose graph's alone; its counts say what it adjusted.
 TEST(RgbdPipeline, KeyframeBundleAdjustmentMakesNoisyDepthHelp) {
-  SyntheticOptions so;
-  so.frames = 40;
-  so.depth_noise = 0.005;
-  const Dataset d = generatedCorridor("rgbd-corridor-depth-noise", so);
+  const Dataset d = noisyDepthCorridor("rgbd-corridor-depth-noise", 0.005);
   const auto [e_on, on] = runRgbd(d, {{"keyframe_ba", true}, {"depth_sigma", 0.005}}, "rgbd-ba-on");
   const auto [e_off, off] = runRgbd(d, {{"keyframe_ba", false}, {"depth_sigma", 0.005}}, "rgbd-ba-off");
   EXPECT_LT(e_on, 0.7 * e_off) << "ATE with the adjustment " << e_on << " m, without " << e_off << " m";
@@ -468,10 +468,7 @@ TEST(RgbdPipeline, KeyframeBundleAdjustmentMakesNoisyDepthHelp) {
 // and the keypoints' (well under a pixel on rendered images), reports them, and the trajectory is
 // better for it. Without the measurement the reported sigmas are the given ones.
 TEST(RgbdPipeline, KeyframeAdjustmentMeasuresItsNoiseModel) {
-  SyntheticOptions so;
-  so.frames = 40;
-  so.depth_noise = 0.01;
-  const Dataset d = generatedCorridor("rgbd-corridor-depth-noise10", so);
+  const Dataset d = noisyDepthCorridor("rgbd-corridor-depth-noise10", 0.01);
   const auto [e_given, given] = runRgbd(d, {{"ba_estimate_noise", false}, {"depth_sigma", 0.002}}, "rgbd-noise-given");
   const auto [e_est, est] = runRgbd(d, {{"ba_estimate_noise", true}, {"depth_sigma", 0.002}}, "rgbd-noise-estimated");
   EXPECT_DOUBLE_EQ(given.extra["ba_sigmas"][0].get<double>(), 1.0);

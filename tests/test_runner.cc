@@ -43,12 +43,6 @@ std::string config(const std::string& out, const std::string& pipelines, const s
   return tinyConfig(out, tinyDataset(), pipelines, extra);
 }
 
-std::string writeConfig(const std::string& dir, const std::string& text) {
-  const std::string p = dir + "/config.yaml";
-  std::ofstream(p) << text;
-  return p;
-}
-
 TEST(Runner, CrashAndHangAreFailedRunsAndTheMatrixGoesOn) {
   const std::string d = scratchDir("runner-fail");
   const std::string gt = tinyDataset() + "/groundtruth.txt";
@@ -141,11 +135,7 @@ TEST(Runner, ColmapPosesAreItsModelAndSoundOrFlagged) {
                           "    params: {matching: sequential, overlap: 8, max_features: 2048}\n";
   const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt");
   ASSERT_EQ(r.code, 0) << r.output;
-  DatasetSpec spec;
-  spec.name = "castle";
-  spec.type = "castle";
-  spec.path = castle;
-  const Dataset data = loadDataset(spec);
+  const Dataset data = loadFolder("castle", castle, "castle");
   int sound = 0;
   for (int rep = 0; rep < 2; ++rep) {
     const std::string run = d + "/results/t/runs/castle/colmap/rep-" + std::to_string(rep);
@@ -868,12 +858,7 @@ TEST(Runner, IntrinsicsOverrideOnPerImageIntrinsicsIsRefused) {
   s.path = d + "/set";
   EXPECT_TRUE(loadDataset(s).perFrameIntrinsics());
   s.intrinsics = std::array<double, 4>{100, 100, 32, 24};
-  try {
-    loadDataset(s);
-    FAIL() << "the override was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("1 of the 2 images have intrinsics of their own"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith([&] { loadDataset(s); }, "1 of the 2 images have intrinsics of their own")) << "the override was accepted";
 }
 
 }  // namespace

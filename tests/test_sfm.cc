@@ -28,6 +28,7 @@
 #include "src/util/subprocess.h"
 #include "tests/test_cli.h"
 #include "tests/test_data.h"
+#include "tests/test_matches.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -390,13 +391,7 @@ TEST(SfmGeometry, ScaleBandNoiseIsMeasuredAndWeighs) {
       kps[static_cast<std::size_t>(c)].push_back(pix(s.cams[static_cast<std::size_t>(c)], s.points[p]) + noise * Eigen::Vector2d(N(rng), N(rng)));
       scales[static_cast<std::size_t>(c)].push_back(p % 2 ? 6.0f : 1.2f);
     }
-  std::vector<VerifiedPair> pairs;
-  for (int a = 0; a < 6; ++a)
-    for (int b = a + 1; b < 6; ++b) {
-      VerifiedPair vp{a, b, {}};
-      for (int p = 0; p < 600; ++p) vp.matches.emplace_back(p, p);
-      pairs.push_back(vp);
-    }
+  std::vector<VerifiedPair> pairs = everyPairMatched(6, 600);
   auto centreError = [&](const Reconstruction& r) {
     Eigen::Matrix3Xd est(3, 6), truth(3, 6);
     for (int c = 0; c < 6; ++c) {
@@ -591,11 +586,7 @@ TEST(SfmPipeline, ImagesOfDifferentSizes) {
     cam << T(0, 3) << " " << T(1, 3) << " " << T(2, 3) << "\n" << K.width << " " << K.height << "\n";
     writeText(d + "/gt_dense_cameras", std::string(name) + ".camera", cam.str());
   }
-  DatasetSpec spec;
-  spec.name = "sizes";
-  spec.type = "strecha";
-  spec.path = d;
-  const Dataset data = loadDataset(spec);
+  const Dataset data = loadFolder("strecha", d, "sizes");
   ASSERT_TRUE(data.perFrameIntrinsics());
   EXPECT_EQ(data.intrinsics(1).width, 480);
   EXPECT_EQ(loadGray(data, 1).cols, 480);
@@ -733,12 +724,8 @@ TEST(ColmapDatabase, KeypointsInTheHarnessConventionAndVerifiedPairs) {
     const std::vector<std::uint8_t> d(2 * 128, 7);
     t.blobRow("INSERT INTO descriptors VALUES (?, ?, ?, ?)", 1, 2, 128, d.data(), static_cast<int>(d.size()));
   }
-  try {
-    readColmapDatabase(path, true);
-    ADD_FAILURE() << "descriptors of another count were read";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": descriptors of image_id 1: 2 x 128 (1 x 128 expected)"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith<std::exception>([&] { readColmapDatabase(path, true); }, path + ": descriptors of image_id 1: 2 x 128 (1 x 128 expected)"))
+      << "descriptors of another count were read";
   {
     TestDb t(path);
     t.exec("INSERT INTO images VALUES (1, 'a.png', 1);");
@@ -903,18 +890,16 @@ TEST(SfmPipeline, ColmapsMapperOnItsFrontEnd) {
 }
 
 TEST(SfmPipeline, BadParametersAreNamed) {
-  try {
-    createPipeline("sfm", Params(nlohmann::json{{"windoww", 3}}, "pipelines[0].params"));
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("pipelines[0].params.windoww: unknown option"), std::string::npos) << e.what();
-  }
-  try {
-    createPipeline("sfm", Params(nlohmann::json{{"local_ba_iterations", 0}}, "pipelines[0].params"));
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("local_ba_iterations must be at least 1"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(throwsWith<std::exception>(
+      [&] {
+        createPipeline("sfm", Params(nlohmann::json{{"windoww", 3}}, "pipelines[0].params"));
+      },
+      "pipelines[0].params.windoww: unknown option"));
+  EXPECT_TRUE(throwsWith<std::exception>(
+      [&] {
+        createPipeline("sfm", Params(nlohmann::json{{"local_ba_iterations", 0}}, "pipelines[0].params"));
+      },
+      "local_ba_iterations must be at least 1"));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 #include <random>
 #include <set>
 #include <opencv2/features2d.hpp>
@@ -17,6 +18,8 @@
 #include "src/features/matching.h"
 #include "src/features/surf.h"
 #include "src/sfm/two_view.h"
+#include "src/core/two_nearest.h"
+#include "tests/test_data.h"
 #include "tests/test_paths.h"
 
 namespace bench {
@@ -313,11 +316,7 @@ TEST(Matching, GuidedMatchingFindsTheTrueMatchesAlongTheEpipolarLines) {
   so.frames = 16;
   const std::string dir = scratchDir("surf-guided");
   generateSynthetic(dir, so);
-  DatasetSpec spec;
-  spec.name = "ring";
-  spec.type = "tum";
-  spec.path = dir;
-  const Dataset d = loadDataset(spec);
+  const Dataset d = loadFolder("tum", dir, "ring");
   SurfOptions o;
   o.hessian_threshold = 10;
   o.max_keypoints = 4000;
@@ -466,20 +465,11 @@ TEST(Matching, BruteForceMatchesAreTheExactRatioMutualAndGatedMatches) {
         };
         std::vector<std::pair<int, int>> want;
         for (int i = 0; i < a.descriptors.rows; ++i) {
-          int j0 = -1;
-          double d0 = 1e9, d1 = 1e9;
-          for (int j = 0; j < b.descriptors.rows; ++j) {
-            if (!same(i, j)) continue;
-            const double d = dist(i, j);
-            if (d < d0) {
-              d1 = d0;
-              d0 = d;
-              j0 = j;
-            } else if (d < d1) {
-              d1 = d;
-            }
-          }
-          if (j0 < 0 || d1 >= 1e9 || d0 >= o.ratio * d1) continue;
+          bench::TwoNearest two;
+          for (int j = 0; j < b.descriptors.rows; ++j)
+            if (same(i, j)) two.offer(dist(i, j), j);
+          const int j0 = two.index;
+          if (j0 < 0 || two.second == std::numeric_limits<double>::infinity() || two.nearest >= o.ratio * two.second) continue;
           if (mutual) {
             int back = -1;
             double bd = 1e9;

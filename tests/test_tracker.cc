@@ -185,16 +185,21 @@ TEST(ModelAided, ModesSideBySide) {
 
 double ate(const nlohmann::json& m) { return m["eval"]["ape"]["translation_m"]["rmse"].get<double>(); }
 
+// `bench run` on a config t in d (results in d/results) of these datasets and pipelines (YAML
+// list items), evaluated without an alignment: the model gives the frame.
+CliRun runUnaligned(const std::string& d, const std::string& datasets, const std::string& pipelines) {
+  const std::string cfg = writeText(
+      d, "t.yaml", "name: t\noutput: " + d + "/results\ndatasets:\n" + datasets + "pipelines:\n" + pipelines + "evaluation: {alignment: none}\n");
+  return bench({"run", "--quiet", "--jobs", "2", cfg}, d + "/log.txt");
+}
+
 TEST(TrackerPipeline, ThreeModesOnAShortCorridor) {
   const std::string d = scratchDir("tracker-modes");
-  const std::string cfg = writeText(d, "t.yaml",
-                                    "name: t\noutput: " + d + "/results\ndatasets:\n  - {name: corridor, type: synthetic, path: " + d +
-                                        "/data, synthetic: {frames: 120, width: 640, height: 480, seed: 1}}\npipelines:\n"
-                                        "  - {name: model-only, type: tracker, params: {mode: model-only, features: edge+klt+depth}}\n"
-                                        "  - {name: vo-only, type: tracker, params: {mode: vo-only}}\n"
-                                        "  - {name: model+vo, type: tracker, params: {mode: model+vo, features: edge+klt+depth, max_jump: 0.02}}\n"
-                                        "evaluation: {alignment: none}\n");
-  const CliRun r = bench({"run", "--quiet", "--jobs", "2", cfg}, d + "/log.txt");
+  const CliRun r =
+      runUnaligned(d, "  - {name: corridor, type: synthetic, path: " + d + "/data, synthetic: {frames: 120, width: 640, height: 480, seed: 1}}\n",
+                   "  - {name: model-only, type: tracker, params: {mode: model-only, features: edge+klt+depth}}\n"
+                   "  - {name: vo-only, type: tracker, params: {mode: vo-only}}\n"
+                   "  - {name: model+vo, type: tracker, params: {mode: model+vo, features: edge+klt+depth, max_jump: 0.02}}\n");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string runs = d + "/results/t/runs/corridor/";
   const auto mo = metrics(runs + "model-only/rep-0"), vo = metrics(runs + "vo-only/rep-0"), mv = metrics(runs + "model+vo/rep-0");
@@ -227,23 +232,19 @@ TEST(TrackerPipeline, ThreeModesOnAShortCorridor) {
 TEST(TrackerPipeline, CastleSimuAndCube) {
   if (!fs::exists(kVisp + "/mbt-depth/Castle-simu/Images")) GTEST_SKIP() << "visp-images-data is not installed (scripts/install-deps.sh)";
   const std::string d = scratchDir("tracker-castle");
-  const std::string cfg =
-      writeText(d, "t.yaml",
-                "name: t\noutput: " + d + "/results\ndatasets:\n  - {name: castle, type: castle, reference_mesh: " + std::string(BENCH_SOURCE_DIR) +
-                    "/configs/tracker/castle-scene.cao}\n"
-                    "  - {name: cube, type: visp-mbt, path: " +
-                    kVisp +
-                    "/mbt/cube}\npipelines:\n"
-                    "  - {name: model-only, type: tracker, only: [castle], params: {mode: model-only}}\n"
-                    "  - {name: model+vo, type: tracker, only: [castle], params: {mode: model+vo}}\n"
-                    "  - {name: cube, type: tracker, only: [cube], params: {mode: model-only, features: edge+klt, init: points, "
-                    "init_points: cube.init, init_pixels: " +
-                    std::string(BENCH_SOURCE_DIR) +
-                    "/configs/tracker/cube.0.px, xml: cube.xml}}\n"
-                    "  - {name: cube-wrl, type: tracker, only: [cube], params: {mode: model-only, model: cube.wrl, init: pose_file, "
-                    "init_pose_file: cube.0.pos, xml: cube.xml}}\n"
-                    "evaluation: {alignment: none}\n");
-  const CliRun r = bench({"run", "--quiet", "--jobs", "2", cfg}, d + "/log.txt");
+  const CliRun r = runUnaligned(d,
+                                "  - {name: castle, type: castle, reference_mesh: " + std::string(BENCH_SOURCE_DIR) +
+                                    "/configs/tracker/castle-scene.cao}\n"
+                                    "  - {name: cube, type: visp-mbt, path: " +
+                                    kVisp + "/mbt/cube}\n",
+                                "  - {name: model-only, type: tracker, only: [castle], params: {mode: model-only}}\n"
+                                "  - {name: model+vo, type: tracker, only: [castle], params: {mode: model+vo}}\n"
+                                "  - {name: cube, type: tracker, only: [cube], params: {mode: model-only, features: edge+klt, init: points, "
+                                "init_points: cube.init, init_pixels: " +
+                                    std::string(BENCH_SOURCE_DIR) +
+                                    "/configs/tracker/cube.0.px, xml: cube.xml}}\n"
+                                    "  - {name: cube-wrl, type: tracker, only: [cube], params: {mode: model-only, model: cube.wrl, init: pose_file, "
+                                    "init_pose_file: cube.0.pos, xml: cube.xml}}\n");
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* mode : {"model-only", "model+vo"}) {
     const auto m = metrics(d + "/results/t/runs/castle/" + mode + "/rep-0");

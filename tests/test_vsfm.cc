@@ -19,11 +19,7 @@ namespace fs = std::filesystem;
 TEST(Vsfm, StandInExecutableMakesANormalCell) {
   const std::string d = scratchDir("vsfm");
   const std::string data = generatedCorridorFolder("vsfm-data", 12, 320, 240);
-  DatasetSpec s;
-  s.name = "tiny";
-  s.type = "tum";
-  s.path = data;
-  const Dataset ds = loadDataset(s);
+  const Dataset ds = loadFolder("tum", data, "tiny");
   // The reconstruction VisualSFM would return: every frame but the last, in a frame of its own
   // (scaled by 2.5, turned, moved), with a few points.
   Sim3 w;

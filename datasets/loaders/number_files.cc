@@ -1,7 +1,6 @@
 #include "datasets/loaders/number_files.h"
 
 #include <cmath>
-#include <fstream>
 
 #include "src/util/error.h"
 #include "src/util/text.h"
@@ -21,16 +20,9 @@ double xmlNumber(const std::string& xml, const std::string& tag, double fallback
 }
 
 std::vector<double> readNumbers(const std::string& path, std::size_t count) {
-  requireReadableFile(path, "file");
-  std::ifstream in(path);
-  if (!in) throw fileError(path, 0, "cannot open file");
   std::vector<double> v;
-  std::string line;
-  long no = 0;
-  while (std::getline(in, line) && v.size() < count) {
-    ++no;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
+  for (const auto& [no, line] : readLines(path, "file", true, false)) {
+    if (v.size() == count) break;
     for (const std::string& f : splitFields(line, true)) {
       double x;
       if (!parseDouble(f, x)) throw fileError(path, no, "'" + clip(f) + "' is not a number");

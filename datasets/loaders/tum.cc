@@ -4,7 +4,6 @@
 // freiburg1/2/3 sensors. ETH3D's SLAM datasets are in this layout.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include "datasets/loaders/loader_util.h"
 #include "datasets/loaders/registry.h"
@@ -22,16 +21,9 @@ struct Entry {
 };
 
 std::vector<Entry> readList(const std::string& file, const std::string& root) {
-  requireReadableFile(file, "file list");
-  std::ifstream in(file);
-  if (!in) throw fileError(file, 0, "cannot open file list");
   std::vector<Entry> out;
-  std::string line;
-  long no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
+  for (const auto& [no, t] : readLines(file, "file list", false, false)) {
+    if (t[0] == '#') continue;  // a comment after spaces
     const auto f = splitFields(t);
     double s;
     if (f.size() < 2 || !parseDouble(f[0], s)) throw fileError(file, no, "expected 'timestamp filename'");

@@ -1,6 +1,7 @@
 #include "src/sfm/mapper.h"
 
 #include <chrono>
+#include <limits>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -9,6 +10,7 @@
 #include <tuple>
 
 #include "src/core/stats.h"
+#include "src/core/two_nearest.h"
 #include "src/sfm/next_image.h"
 #include "src/sfm/triangulation.h"
 
@@ -463,8 +465,7 @@ void IncrementalMapper::continueTracks() {
       if (pc.z() <= 0) continue;
       const Eigen::Vector2d x = rec_.K.project(pc);
       const std::pair<long, long> at = cellOf(x);
-      double best = 1e9, second = 1e9;
-      int best_k = -1;
+      TwoNearest two;
       for (long cy = at.second - cell; cy <= at.second + cell; ++cy)
         for (long cx = at.first - cell; cx <= at.first + cell; ++cx) {
           const auto it = grid_[img].find({cx, cy});
@@ -473,21 +474,15 @@ void IncrementalMapper::continueTracks() {
             if (used[static_cast<std::size_t>(tracks_.featureId(static_cast<int>(img), k))] ||
                 (kps_[img][static_cast<std::size_t>(k)] - x).norm() >= r)
               continue;
-            double d = 1e9;
+            double d = std::numeric_limits<double>::infinity();
             for (const auto& ob : obs)
               d = std::min(d, cv::norm(desc_[img].row(k), desc_[static_cast<std::size_t>(ob.first)].row(ob.second), cv::NORM_L2));
-            if (d < best) {
-              second = best;
-              best = d;
-              best_k = k;
-            } else if (d < second) {
-              second = d;
-            }
+            two.offer(d, k);
           }
         }
-      if (best_k < 0 || best > o_.continue_max_distance || best > o_.continue_ratio * second) continue;
-      added.push_back({static_cast<int>(img), best_k});
-      used[static_cast<std::size_t>(tracks_.featureId(static_cast<int>(img), best_k))] = 1;
+      if (two.index < 0 || two.nearest > o_.continue_max_distance || two.nearest > o_.continue_ratio * two.second) continue;
+      added.push_back({static_cast<int>(img), two.index});
+      used[static_cast<std::size_t>(tracks_.featureId(static_cast<int>(img), two.index))] = 1;
     }
     for (const auto& ob : added) obs.push_back(ob);
     rec_.continued += static_cast<int>(added.size());
