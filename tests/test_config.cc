@@ -303,6 +303,14 @@ TEST(Config, OutOfRangeValuesNameFileLineAndKey) {
   EXPECT_NE(errorOf(sfm).find("c.yaml:10: pipelines[0].params.local_ba_iterations: "), std::string::npos) << errorOf(sfm);
 }
 
+// Text that is not UTF-8 could be read but never written into a run's JSON: refused at its line
+// (found by fuzz_config: the message of a bad `frames:` value threw while it was written).
+TEST(Config, TextThatIsNotUtf8IsRefusedAtItsLine) {
+  expectConfigError("name: corridor", "name: corridor\xff", "c.yaml:5: 'corridor?' is not UTF-8 text");
+  expectConfigError("frames: 10", "frames: [\xff, 9]", "c.yaml:7: '?' is not UTF-8 text");
+  expectConfigError("repeats: 2", "repeats: 2\nre\xfe: 1", "c.yaml:4: the key 're?' is not UTF-8 text");
+}
+
 TEST(Config, DuplicateKeysAndAliasBombsAreRefused) {
   expectConfigError("repeats: 2", "repeats: 2\nrepeats: 3", "c.yaml:4: key 'repeats' is given twice in one mapping (first at line 3)");
   // A "billion laughs": nine levels of nine aliases each.

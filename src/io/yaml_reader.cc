@@ -101,12 +101,15 @@ void checkYamlDocument(const YAML::Node& root, const std::string& file, std::siz
     if (++visited > max_nodes)
       throw Error(file + ": the config expands to more than " + std::to_string(max_nodes) +
                   " values (YAML aliases repeated within each other?); refusing to read it");
+    // Text that is not UTF-8 could be read but never written (a run's JSON, its identity).
+    if (n.IsScalar() && !isUtf8(n.Scalar())) throw fileError(file, n.Mark().line + 1, "'" + clip(n.Scalar()) + "' is not UTF-8 text");
     if (n.IsMap()) {
       std::map<std::string, int> seen;
       for (const auto& kv : n) {
         const int line = kv.first.Mark().line + 1;
         if (!kv.first.IsScalar()) throw fileError(file, line, "a mapping key must be text, not a list or mapping");
         const std::string k = kv.first.Scalar();
+        if (!isUtf8(k)) throw fileError(file, line, "the key '" + clip(k) + "' is not UTF-8 text");
         const auto [it, fresh] = seen.emplace(k, line);
         if (!fresh)
           throw fileError(file, line, "key '" + clip(k) + "' is given twice in one mapping (first at line " + std::to_string(it->second) + ")");

@@ -329,33 +329,24 @@ class OptionTable {
     return names;
   }
   nlohmann::json json(const T& o, bool omit_defaults) const {
-    T& m = const_cast<T&>(o);  // the getters give references; nothing is written
     const T defaults{};
     nlohmann::json j = nlohmann::json::object();
     for (const Field& f : fields_) {
-      nlohmann::json v;
-      if (f.write)
-        v = f.write(o);
-      else if (!std::holds_alternative<std::monostate>(f.get))
-        std::visit(
-            [&](const auto& get) {
-              if constexpr (!std::is_same_v<std::decay_t<decltype(get)>, std::monostate>) v = get(m);
-            },
-            f.get);
-      else
-        continue;  // a custom row read only (a dataset's source)
-      if (omit_defaults && !f.always_written && v == json1(f, defaults)) continue;
+      if (!f.write && std::holds_alternative<std::monostate>(f.get)) continue;  // a custom row read only (a dataset's source)
+      nlohmann::json v = valueJson(f, o);
+      if (omit_defaults && !f.always_written && v == valueJson(f, defaults)) continue;
       const std::size_t dot = f.key.find('.');
       (dot == std::string::npos ? j[f.key] : j[f.key.substr(0, dot)][f.key.substr(dot + 1)]) = std::move(v);
     }
     return j;
   }
-  static nlohmann::json json1(const Field& f, const T& o) {
+  static nlohmann::json valueJson(const Field& f, const T& o) {
     if (f.write) return f.write(o);
     nlohmann::json v;
     std::visit(
         [&](const auto& get) {
-          if constexpr (!std::is_same_v<std::decay_t<decltype(get)>, std::monostate>) v = get(const_cast<T&>(o));
+          if constexpr (!std::is_same_v<std::decay_t<decltype(get)>, std::monostate>)
+            v = get(const_cast<T&>(o));  // the getters give references; nothing is written
         },
         f.get);
     return v;

@@ -10,6 +10,11 @@
 #include "src/util/text.h"
 
 namespace bench {
+namespace {
+// A value in a message: its JSON, clipped; text that is not UTF-8 (a flag's bytes) shown with
+// replacement characters, never an exception of its own.
+std::string shown(const nlohmann::json& v) { return clip(v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)); }
+}  // namespace
 
 Params::Params(nlohmann::json values, std::string where, std::map<std::string, SourceLine> lines, SourceLine at)
     : values_(values.is_null() ? nlohmann::json::object() : std::move(values)),
@@ -49,8 +54,8 @@ std::vector<double> Params::numbers(const std::string& key) {
   if (v.is_null()) return out;
   if (!v.is_array()) fail(key, "must be a list of numbers");
   for (const nlohmann::json& e : v) {
-    if (!e.is_number()) fail(key, "must be a list of numbers, not with " + clip(e.dump()));
-    if (!std::isfinite(e.get<double>())) fail(key, "must be a list of finite numbers, not with " + clip(e.dump()));
+    if (!e.is_number()) fail(key, "must be a list of numbers, not with " + shown(e));
+    if (!std::isfinite(e.get<double>())) fail(key, "must be a list of finite numbers, not with " + shown(e));
     out.push_back(e.get<double>());
   }
   return out;
@@ -63,7 +68,7 @@ std::vector<long long> Params::integers(const std::string& key, long long lo, lo
   if (!v.is_array()) fail(key, "must be a list of whole numbers");
   for (const nlohmann::json& e : v) {
     if (!e.is_number_integer() || (e.is_number_unsigned() && e.get<unsigned long long>() > static_cast<unsigned long long>(hi)))
-      fail(key, "must be a list of whole numbers, not with " + clip(e.dump()));
+      fail(key, "must be a list of whole numbers, not with " + shown(e));
     const long long x = e.get<long long>();
     if (x < lo || x > hi) fail(key, "values must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", not " + std::to_string(x));
     out.push_back(x);
@@ -130,7 +135,7 @@ std::vector<std::string> Params::texts(const std::string& key, const std::vector
   if (!v->is_array()) fail(key, "must be a list of strings");
   std::vector<std::string> out;
   for (const nlohmann::json& e : *v) {
-    if (!e.is_string()) fail(key, "must be a list of strings, not " + clip(e.dump()));
+    if (!e.is_string()) fail(key, "must be a list of strings, not " + shown(e));
     out.push_back(e.get<std::string>());
   }
   return out;

@@ -136,6 +136,15 @@ std::size_t utf8Length(std::string_view s, std::size_t i) {
   return len;
 }
 
+bool isUtf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t len = utf8Length(s, i);
+    if (len == 0) return false;
+    i += len;
+  }
+  return true;
+}
+
 std::string validText(std::string_view s) {
   std::string out;
   out.reserve(s.size());

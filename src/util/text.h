@@ -31,6 +31,8 @@ std::string clip(const std::string& s, std::size_t max = 200);
 // The length of the well-formed UTF-8 sequence at s[i] (RFC 3629: no overlong forms, no
 // surrogates, at most U+10FFFF), 0 when there is none.
 std::size_t utf8Length(std::string_view s, std::size_t i);
+// Whether every byte of s belongs to such a sequence.
+bool isUtf8(std::string_view s);
 // Text from outside (a program's output, a file name) as valid UTF-8 of the same length in
 // characters: every byte that is not part of a well-formed sequence, and every control byte but
 // a line break or a tab, becomes U+FFFD. The one place such text is made safe to record.
