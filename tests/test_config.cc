@@ -306,9 +306,11 @@ TEST(Config, OutOfRangeValuesNameFileLineAndKey) {
 // Text that is not UTF-8 could be read but never written into a run's JSON: refused at its line
 // (found by fuzz_config: the message of a bad `frames:` value threw while it was written).
 TEST(Config, TextThatIsNotUtf8IsRefusedAtItsLine) {
-  expectConfigError("name: corridor", "name: corridor\xff", "c.yaml:5: 'corridor?' is not UTF-8 text");
-  expectConfigError("frames: 10", "frames: [\xff, 9]", "c.yaml:7: '?' is not UTF-8 text");
-  expectConfigError("repeats: 2", "repeats: 2\nre\xfe: 1", "c.yaml:4: the key 're?' is not UTF-8 text");
+  // A value, a value in a list, a key: each (from, to, the error) on kGood.
+  const char* cases[][3] = {{"name: corridor", "name: corridor\xff", "c.yaml:5: 'corridor?' is not UTF-8 text"},
+                            {"frames: 10", "frames: [\xff, 9]", "c.yaml:7: '?' is not UTF-8 text"},
+                            {"repeats: 2", "repeats: 2\nre\xfe: 1", "c.yaml:4: the key 're?' is not UTF-8 text"}};
+  for (const auto& c : cases) expectConfigError(c[0], c[1], c[2]);
 }
 
 TEST(Config, DuplicateKeysAndAliasBombsAreRefused) {
