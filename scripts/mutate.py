@@ -19,6 +19,9 @@ import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 BUILD = os.environ.get("BENCH_MUTATE_BUILD", os.path.join(ROOT, "build"))
+# A killed mutation is a failed test, whose scratch folders the tests keep for a look
+# (tests/test_paths.h): here every one is expected, so none is kept.
+TEST_ENV = dict(os.environ, BENCH_KEEP_SCRATCH="0")
 
 
 def parse(path):
@@ -70,7 +73,7 @@ def list_problems(blocks):
 def run(cmd, log, timeout):
     with open(log, "w") as f:
         try:
-            return subprocess.run(cmd, cwd=BUILD, stdout=f, stderr=subprocess.STDOUT, timeout=timeout).returncode
+            return subprocess.run(cmd, cwd=BUILD, stdout=f, stderr=subprocess.STDOUT, timeout=timeout, env=TEST_ENV).returncode
         except subprocess.TimeoutExpired:
             return 124
 

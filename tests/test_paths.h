@@ -26,7 +26,8 @@ inline std::string sharedDir() {
 
 // The scratch folders this test process made. They are removed when it ends (a full test run
 // writes gigabytes), except after a failed test, when they are kept for a look and named on
-// stderr, or when BENCH_KEEP_SCRATCH is set. A forked child that exits removes only the folders
+// stderr. BENCH_KEEP_SCRATCH=1 keeps them always, BENCH_KEEP_SCRATCH=0 never (the mutation check,
+// whose tests fail on purpose). A forked child that exits removes only the folders
 // it made itself, never its parent's.
 class ScratchFolders {
  public:
@@ -35,7 +36,8 @@ class ScratchFolders {
   ScratchFolders(const ScratchFolders&) = delete;
   ScratchFolders& operator=(const ScratchFolders&) = delete;
   ~ScratchFolders() {
-    const bool keep = std::getenv("BENCH_KEEP_SCRATCH") != nullptr || ::testing::UnitTest::GetInstance()->Failed();
+    const char* asked = std::getenv("BENCH_KEEP_SCRATCH");
+    const bool keep = asked ? std::string(asked) != "0" : ::testing::UnitTest::GetInstance()->Failed();
     for (const auto& [maker, p] : folders_) {
       if (maker != ::getpid()) continue;
       std::error_code ec;

@@ -75,6 +75,23 @@ TEST(Scratch, AFolderStaysAfterAFailedTestAndWhenAskedTo) {
   }
 }
 
+TEST(Scratch, KeepZeroRemovesItEvenAfterAFailedTest) {
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  inChild([&] {
+    ::setenv("BENCH_KEEP_SCRATCH", "0", 1);
+    scratchDir("scratch-zero");
+    const pid_t me = ::getpid();
+    (void)!::write(fds[1], &me, sizeof me);
+    ADD_FAILURE() << "the child's planned failure (BENCH_KEEP_SCRATCH=0 removes its folder all the same)";
+  });
+  pid_t child = 0;
+  ASSERT_EQ(::read(fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
+  ::close(fds[0]);
+  ::close(fds[1]);
+  EXPECT_FALSE(fs::exists(childScratch("scratch-zero", child)));
+}
+
 TEST(Scratch, AForkedChildLeavesItsParentsFolders) {
   ::unsetenv("BENCH_KEEP_SCRATCH");
   const std::string d = scratchDir("scratch-parent");
