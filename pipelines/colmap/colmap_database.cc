@@ -20,7 +20,7 @@ struct Db {
   sqlite3* db = nullptr;
   std::string path;
   ~Db() { sqlite3_close(db); }
-  [[noreturn]] void fail(const std::string& what) const { throw Error(path + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const { throw fileError(path, 0, what); }
   // An error SQLite reported, with its message.
   [[noreturn]] void failSqlite(const std::string& what) const { fail(what + (db ? std::string(": ") + sqlite3_errmsg(db) : "")); }
 };
@@ -107,7 +107,7 @@ void writeColmapDatabase(const std::string& path, const ColmapDatabaseInput& in)
                   "INSERT INTO two_view_geometries (pair_id, rows, cols, data, config, F, E, H, qvec, tvec) VALUES (?, ?, 2, ?, 2, ?, ?, ?, ?, ?)");
   const std::vector<double> zero(9, 0.0), qvec = {1, 0, 0, 0}, tvec = {0, 0, 0};
   for (const VerifiedPair& p : in.pairs) {
-    if (p.a >= p.b) throw Error(path + ": a pair of images " + std::to_string(p.a) + " and " + std::to_string(p.b) + " out of order");
+    if (p.a >= p.b) throw fileError(path, 0, "a pair of images " + std::to_string(p.a) + " and " + std::to_string(p.b) + " out of order");
     const long long pair_id = kMaxNumImages * (p.a + 1) + (p.b + 1);
     std::vector<std::uint32_t> m;
     for (const auto& [x, y] : p.matches) m.insert(m.end(), {static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)});

@@ -36,7 +36,7 @@ DatasetSpec parseDataset(const YamlReader& r, const RunConfig& cfg) {
   try {
     d.validate();
   } catch (const Error& e) {
-    throw Error(r.where("") + ": " + e.what());
+    throw InputError(r.line(""), "", e.what());
   }
   return d;
 }

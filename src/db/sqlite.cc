@@ -12,15 +12,15 @@ namespace bench {
 
 SqliteDb::SqliteDb(const std::string& path, Mode mode, int busy_timeout_ms) : path_(path), mode_(mode), busy_timeout_ms_(busy_timeout_ms) {
   if (mode == Mode::ReadOnly && !std::filesystem::exists(path))
-    throw Error(path + ": no such results database (bench run or bench db import makes one)");
-  if (std::filesystem::is_directory(path)) throw Error(path + ": is a folder, not a results database");
+    throw fileError(path, 0, "no such results database (bench run or bench db import makes one)");
+  if (std::filesystem::is_directory(path)) throw fileError(path, 0, "is a folder, not a results database");
   const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);
     db_ = nullptr;
-    throw Error(path + ": cannot open the results database: " + msg);
+    throw fileError(path, 0, "cannot open the results database: " + msg);
   }
   sqlite3_extended_result_codes(db_, 1);
   sqlite3_busy_timeout(db_, busy_timeout_ms);

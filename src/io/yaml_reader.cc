@@ -99,8 +99,9 @@ void checkYamlDocument(const YAML::Node& root, const std::string& file, std::siz
     const YAML::Node n = stack.back();
     stack.pop_back();
     if (++visited > max_nodes)
-      throw Error(file + ": the config expands to more than " + std::to_string(max_nodes) +
-                  " values (YAML aliases repeated within each other?); refusing to read it");
+      throw fileError(
+          file, 0,
+          "the config expands to more than " + std::to_string(max_nodes) + " values (YAML aliases repeated within each other?); refusing to read it");
     // Text that is not UTF-8 could be read but never written (a run's JSON, its identity).
     if (n.IsScalar() && !isUtf8(n.Scalar())) throw fileError(file, n.Mark().line + 1, "'" + clip(n.Scalar()) + "' is not UTF-8 text");
     if (n.IsMap()) {

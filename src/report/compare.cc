@@ -28,10 +28,10 @@ std::size_t marked(const nlohmann::json& r, const char* list) {
 nlohmann::json loadSummary(const std::string& path) {
   std::string file = path;
   if (std::filesystem::is_directory(path)) file = (std::filesystem::path(path) / "summary.json").string();
-  if (!std::filesystem::exists(file)) throw Error(file + ": no summary (run bench run or bench summary first)");
+  if (!std::filesystem::exists(file)) throw fileError(file, 0, "no summary (run bench run or bench summary first)");
   try {
     const nlohmann::json j = readJsonFile(file);
-    if (!j.is_object() || !j.contains("rows") || !j["rows"].is_array()) throw Error(file + ": not a summary (no rows)");
+    if (!j.is_object() || !j.contains("rows") || !j["rows"].is_array()) throw fileError(file, 0, "not a summary (no rows)");
     // The shape the gate and the report read, checked once here: a hand-edited or foreign file
     // is an error naming the row, not a library's type error later.
     for (std::size_t i = 0; i < j["rows"].size(); ++i) {
@@ -52,7 +52,7 @@ nlohmann::json loadSummary(const std::string& path) {
     }
     return j;
   } catch (const nlohmann::json::exception& e) {
-    throw Error(file + ": unreadable summary: " + jsonProblem(e));
+    throw fileError(file, 0, "unreadable summary: " + jsonProblem(e));
   }
 }
 
