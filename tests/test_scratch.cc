@@ -29,67 +29,47 @@ int inChild(const std::function<void()>& f) {
   return status;
 }
 
-fs::path childScratch(const std::string& name, pid_t child) {
-  return fs::temp_directory_path() / ("bench-test-" + name + "-" + std::to_string(child));
+// The scratch folder `name` that a child made: the child sets BENCH_KEEP_SCRATCH to `keep` (null:
+// unset), makes the folder and, with `fail`, fails a test of its own before it ends.
+fs::path folderOfAChild(const std::string& name, const char* keep, bool fail) {
+  int fds[2];
+  if (::pipe(fds) != 0) return {};
+  inChild([&] {
+    if (keep)
+      ::setenv("BENCH_KEEP_SCRATCH", keep, 1);
+    else
+      ::unsetenv("BENCH_KEEP_SCRATCH");
+    scratchDir(name);
+    const pid_t me = ::getpid();
+    (void)!::write(fds[1], &me, sizeof me);
+    if (fail) ADD_FAILURE() << "the child's planned failure (it decides whether its scratch folder stays)";
+  });
+  pid_t child = 0;
+  const bool read = ::read(fds[0], &child, sizeof child) == static_cast<ssize_t>(sizeof child);
+  ::close(fds[0]);
+  ::close(fds[1]);
+  return read ? fs::temp_directory_path() / ("bench-test-" + name + "-" + std::to_string(child)) : fs::path();
 }
 
 TEST(Scratch, AFolderIsRemovedWhenItsProcessEnds) {
-  ::unsetenv("BENCH_KEEP_SCRATCH");
-  int fds[2];
-  ASSERT_EQ(::pipe(fds), 0);
-  inChild([&] {
-    const std::string d = scratchDir("scratch-removed");
-    writeText(d, "a.txt", "a");
-    const pid_t me = ::getpid();
-    (void)!::write(fds[1], &me, sizeof me);
-  });
-  pid_t child = 0;
-  ASSERT_EQ(::read(fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
-  ::close(fds[0]);
-  ::close(fds[1]);
-  EXPECT_FALSE(fs::exists(childScratch("scratch-removed", child)));
+  const fs::path p = folderOfAChild("scratch-removed", nullptr, false);
+  ASSERT_FALSE(p.empty());
+  EXPECT_FALSE(fs::exists(p));
 }
 
 TEST(Scratch, AFolderStaysAfterAFailedTestAndWhenAskedTo) {
   for (const bool fail : {true, false}) {
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    inChild([&] {
-      if (fail) {
-        ::unsetenv("BENCH_KEEP_SCRATCH");
-      } else {
-        ::setenv("BENCH_KEEP_SCRATCH", "1", 1);
-      }
-      scratchDir("scratch-kept");
-      const pid_t me = ::getpid();
-      (void)!::write(fds[1], &me, sizeof me);
-      if (fail) ADD_FAILURE() << "the child's planned failure (it keeps its scratch folder)";
-    });
-    pid_t child = 0;
-    ASSERT_EQ(::read(fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
-    ::close(fds[0]);
-    ::close(fds[1]);
-    const fs::path kept = childScratch("scratch-kept", child);
-    EXPECT_TRUE(fs::is_directory(kept)) << (fail ? "after a failure" : "with BENCH_KEEP_SCRATCH");
-    fs::remove_all(kept);
+    const fs::path p = folderOfAChild("scratch-kept", fail ? nullptr : "1", fail);
+    ASSERT_FALSE(p.empty());
+    EXPECT_TRUE(fs::is_directory(p)) << (fail ? "after a failure" : "with BENCH_KEEP_SCRATCH=1");
+    fs::remove_all(p);
   }
 }
 
 TEST(Scratch, KeepZeroRemovesItEvenAfterAFailedTest) {
-  int fds[2];
-  ASSERT_EQ(::pipe(fds), 0);
-  inChild([&] {
-    ::setenv("BENCH_KEEP_SCRATCH", "0", 1);
-    scratchDir("scratch-zero");
-    const pid_t me = ::getpid();
-    (void)!::write(fds[1], &me, sizeof me);
-    ADD_FAILURE() << "the child's planned failure (BENCH_KEEP_SCRATCH=0 removes its folder all the same)";
-  });
-  pid_t child = 0;
-  ASSERT_EQ(::read(fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
-  ::close(fds[0]);
-  ::close(fds[1]);
-  EXPECT_FALSE(fs::exists(childScratch("scratch-zero", child)));
+  const fs::path p = folderOfAChild("scratch-zero", "0", true);
+  ASSERT_FALSE(p.empty());
+  EXPECT_FALSE(fs::exists(p));
 }
 
 TEST(Scratch, AForkedChildLeavesItsParentsFolders) {
