@@ -466,5 +466,45 @@ TEST(IncrementalMapper, RunIsTheStepsInOrder) {
   EXPECT_EQ(via.points.size(), r.points.size());
 }
 
+// The global adjustments' schedule: every global_ba_every images while that is at least the
+// growth the model must have made (growth 1.1: every 5 images up to 50), then each time the
+// model has grown by global_ba_growth (a tenth): 27 adjustments over 300 images instead of 59,
+// the registered counts at which they fall written out; growth 1 (the default) is every 5 images throughout.
+TEST(IncrementalMapper, GlobalAdjustmentsFollowTheModelsGrowth) {
+  auto schedule = [](const IncrementalOptions& o, int images) {
+    std::vector<int> at;
+    int since = 0, last = 2;  // the initial pair is adjusted as it is made
+    for (int registered = 3; registered <= images; ++registered)
+      if (o.globalAdjustmentDue(++since, registered, last)) {
+        at.push_back(registered);
+        since = 0;
+        last = registered;
+      }
+    return at;
+  };
+  IncrementalOptions o;
+  o.global_ba_growth = 1.1;
+  EXPECT_EQ(schedule(o, 300),
+            (std::vector<int>{7, 12, 17, 22, 27, 32, 37, 42, 47, 52, 58, 64, 71, 79, 87, 96, 106, 117, 129, 142, 157, 173, 191, 211, 233, 257, 283}));
+  EXPECT_EQ(schedule(o, 40), (std::vector<int>{7, 12, 17, 22, 27, 32, 37}));  // the rings, Strecha, the courtyard: as growth 1
+  o.global_ba_growth = IncrementalOptions().global_ba_growth;
+  EXPECT_EQ(o.global_ba_growth, 1.0) << "the default (docs/pipelines.md: measured)";
+  const std::vector<int> every5 = schedule(o, 300);
+  ASSERT_EQ(every5.size(), 59u);
+  EXPECT_EQ(every5.back(), 297);
+
+  // The mapper keeps to it: on the arc's six images, after every image with growth 1, none with a
+  // growth no model makes; the initial pair's before and the final refinement's three after either.
+  const ArcScene s(0.0);
+  o.global_ba_every = 1;
+  const Reconstruction each = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  ASSERT_EQ(std::count(each.registered.begin(), each.registered.end(), 1), 6);
+  EXPECT_EQ(each.global_bas, 1 + 4 + 3) << "the initial pair's, one after each of the four images, the final three";
+  o.global_ba_growth = 100;
+  const Reconstruction once = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  ASSERT_EQ(std::count(once.registered.begin(), once.registered.end(), 1), 6);
+  EXPECT_EQ(once.global_bas, 1 + 3) << "the initial pair's and the final three";
+}
+
 }  // namespace
 }  // namespace bench

@@ -18,6 +18,11 @@ const OptionTable<IncrementalOptions>& IncrementalOptions::table() {
                    "triangulator does)")
           .integer("min_pnp_inliers", &M::min_pnp_inliers, 6, kNoMax, "an image is registered with at least this many PnP inliers")
           .integer("global_ba_every", &M::global_ba_every, 1, kNoMax, "images registered between global bundle adjustments")
+          .number("global_ba_growth", &M::global_ba_growth, 1, kInf, false,
+                  "and a global adjustment waits until the model has grown by this factor since the last one (COLMAP's "
+                  "ba_global_images_ratio; 1.1: every global_ba_every images up to 50, then every tenth more, 27 adjustments over 300 "
+                  "images instead of 59): 0.66-0.77x the time on 300 video frames, but less accurate there (docs/pipelines.md); 1: every "
+                  "global_ba_every images")
           .integer("local_ba_neighbours", &M::local_ba_neighbours, 0, kNoMax,
                    "images adjusted with each newly registered one (local bundle adjustment)")
           .integer("local_ba_iterations", &M::local_ba_iterations, 1, kNoMax, "Levenberg-Marquardt iterations of a local adjustment")
@@ -68,5 +73,9 @@ const OptionTable<IncrementalOptions>& IncrementalOptions::table() {
 }
 
 void IncrementalOptions::validate() const { table().check(*this, "sfm: "); }
+
+bool IncrementalOptions::globalAdjustmentDue(int since_last, int registered, int at_last) const {
+  return since_last >= global_ba_every && registered >= global_ba_growth * at_last;
+}
 
 }  // namespace bench

@@ -31,6 +31,7 @@ struct IncrementalOptions {
   int local_ba_neighbours = 8;
   int local_ba_iterations = 50;  // Levenberg-Marquardt iterations of a local adjustment (global ones: 50)
   int global_ba_every = 5;       // images registered between global adjustments
+  double global_ba_growth = 1;   // and the model grown by this factor since the last one (COLMAP's ba_global_images_ratio)
   double huber_px = 1.0;         // bundle adjustment: the Huber loss's scale (quadratic below it)
   bool refine_intrinsics = false;
   bool scale_weighting = false;  // weight observations by 1 / (keypoint scale / 1.2) in adjustment
@@ -59,6 +60,9 @@ struct IncrementalOptions {
   // src/sfm/incremental_options.cc; validate() is its check (OptionError naming the key).
   static const OptionTable<IncrementalOptions>& table();
   void validate() const;
+  // Whether a global adjustment is due: `since_last` images registered since the last one, which
+  // was made at `at_last` registered images; `registered` now (the initial pair included).
+  bool globalAdjustmentDue(int since_last, int registered, int at_last) const;
 };
 
 }  // namespace bench

@@ -64,8 +64,8 @@ Reconstruction IncrementalMapper::run() {
     rec_.mapping_s = now() - t0 - rec_.ba_s;
     return rec_;
   }
-  int since_global = 0;
-  std::set<int> rejected;  // images that failed since the last model change
+  int since_global = 0, at_global = 2;  // images registered since the last global adjustment, and at it (the initial pair's)
+  std::set<int> rejected;               // images that failed since the last model change
   while (true) {
     const int next = nextImage(rejected);
     if (next < 0) break;
@@ -77,9 +77,11 @@ Reconstruction IncrementalMapper::run() {
     rec_.registration_s.push_back(now() - t0);
     triangulateNew(next);
     localAdjust(next);
-    if (++since_global >= o_.global_ba_every) {
+    const int registered = static_cast<int>(rec_.registration_s.size());  // with the initial pair
+    if (o_.globalAdjustmentDue(++since_global, registered, at_global)) {
       globalAdjust();
       since_global = 0;
+      at_global = registered;
     }
   }
   globalAdjust();

@@ -2,7 +2,8 @@
 // The incremental mapper as a class whose steps can be called one by one (tests/test_mapper.cc
 // does): start from an initial pair, choose the next image, register it, triangulate its new
 // tracks, adjust, filter. run() is the schedule reconstructIncremental() follows: after each
-// registration a local adjustment, a global one every global_ba_every images, an image that
+// registration a local adjustment, a global one every global_ba_every images once the model has
+// grown by global_ba_growth since the last (IncrementalOptions::globalAdjustmentDue), an image that
 // failed to register retried after the model next changes, and the final refinement. The
 // model in progress is model(). Numerics only (src/sfm/incremental.h has the options).
 #include <algorithm>
