@@ -61,6 +61,13 @@ TEST(Compare, AForeignSummaryIsAnErrorNamingTheRow) {
   std::ofstream(d + "/summary.json") << s.dump();
   const std::string e = errorOf([&] { loadSummary(d); });
   EXPECT_NE(e.find("summary.json: rows[1]: metric 'ate_rmse' needs numbers mean, std and n"), std::string::npos) << e;
+  // A JSON file that is not a summary at all (a run's metrics.json, a list, rows that are not a
+  // list): the file named, never a library's type error.
+  for (const char* text : {R"({"status": "ok", "eval": {}})", "[1, 2]", R"({"rows": 5})", R"({"rows": {"a": 1}})"}) {
+    std::ofstream(d + "/summary.json") << text;
+    const std::string f = errorOf([&] { loadSummary(d); });
+    EXPECT_NE(f.find("summary.json: not a summary (no rows)"), std::string::npos) << text << ": " << f;
+  }
 }
 
 // #41: the gate sees what a cell lost — a repeat that newly fails (1 of 3) and a registered

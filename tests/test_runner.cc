@@ -133,8 +133,14 @@ TEST(Runner, ColmapPosesAreItsModelAndSoundOrFlagged) {
   const std::string cfg = "name: t\noutput: " + d + "/results\nrepeats: 2\ndatasets:\n  - {name: castle, type: castle, path: " + castle +
                           "}\npipelines:\n  - name: colmap\n    type: colmap\n    threads: 2\n"
                           "    params: {matching: sequential, overlap: 8, max_features: 2048}\n";
-  const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt");
+  // Nothing outside the results: COLMAP's glog writes its own log files into $TMPDIR unless told not to.
+  const std::string tmp = d + "/tmp";
+  fs::create_directories(tmp);
+  const CliRun r = bench({"run", "--quiet", writeConfig(d, cfg)}, d + "/log.txt", {"TMPDIR=" + tmp});
   ASSERT_EQ(r.code, 0) << r.output;
+  for (const auto& e : fs::directory_iterator(tmp)) ADD_FAILURE() << "written outside the results: " << e.path();
+  EXPECT_NE(readFile(d + "/results/t/runs/castle/colmap/rep-0/work/colmap/colmap.log").find("Elapsed time"), std::string::npos)
+      << "COLMAP's log is in the work folder";
   const Dataset data = loadFolder("castle", castle, "castle");
   int sound = 0;
   for (int rep = 0; rep < 2; ++rep) {

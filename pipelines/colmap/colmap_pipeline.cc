@@ -32,6 +32,9 @@ ColmapWorkspace prepareColmapWorkspace(const Dataset& data, const RunContext& ct
   ws.binary = binary;
   ws.work = (fs::path(ctx.work_dir) / "work" / "colmap").string();
   fs::remove_all(ws.work);
+  // COLMAP's glog (and Ceres's, inside it) writes log files of its own, by default into $TMPDIR
+  // or /tmp, outside the results: into the work folder instead, beside colmap.log.
+  ::setenv("GLOG_log_dir", ws.work.c_str(), 1);
   const fs::path images = fs::path(ws.work) / "images";
   ws.images = images.string();
   fs::create_directories(images);
