@@ -170,18 +170,22 @@ TEST(InitialPair, PairsAHomographyExplainsDoNotUseUpTheCandidates) {
 
 TEST(InitialPair, RejectionsSayWhy) {
   InitialPairOptions o;  // 50 inliers, homography at most 0.7 of them
+  o.min_parallax_deg = 0;
   TwoViewResult tv;
-  EXPECT_EQ(initialPairRejection(tv, o), "no essential matrix");
+  EXPECT_EQ(initialPairRejection(tv, 0, o), "no essential matrix");
   tv.ok = true;
   tv.inliers.assign(49, 0);
-  EXPECT_EQ(initialPairRejection(tv, o), "49 inliers (fewer than 50)");
+  EXPECT_EQ(initialPairRejection(tv, 5, o), "49 inliers (fewer than 50)");
   tv.inliers.assign(100, 0);
   tv.homography_inliers = 71;
-  EXPECT_NE(initialPairRejection(tv, o).find("a homography explains 71 of the 100 inliers"), std::string::npos);
+  EXPECT_NE(initialPairRejection(tv, 5, o).find("a homography explains 71 of the 100 inliers"), std::string::npos);
   tv.homography_inliers = 70;
-  EXPECT_EQ(initialPairRejection(tv, o), "");
+  EXPECT_EQ(initialPairRejection(tv, 0.1, o), "");
+  o.min_parallax_deg = 4;
+  EXPECT_EQ(initialPairRejection(tv, 3.99, o), "its inliers' rays meet at a median 3.99 deg (fewer than init_min_parallax_deg, 4)");
+  EXPECT_EQ(initialPairRejection(tv, 4, o), "");
   o.max_homography_ratio = 0.5;
-  EXPECT_NE(initialPairRejection(tv, o), "");
+  EXPECT_NE(initialPairRejection(tv, 4, o), "");
 }
 
 TEST(NextImage, TheOneThatSeesMostTriangulatedTracksAboveTheMinimum) {
@@ -464,6 +468,46 @@ TEST(IncrementalMapper, RunIsTheStepsInOrder) {
   const Reconstruction via = reconstructIncremental(s.kps, s.pairs, s.K, o);
   EXPECT_EQ(via.registered, r.registered);
   EXPECT_EQ(via.points.size(), r.points.size());
+}
+
+// The initial pair asked to have parallax (init_min_parallax_deg, COLMAP's init_min_tri_angle):
+// on the arc (cameras 10 deg apart) the pair with the most matches is two neighbours; asked for
+// 25 deg, the model starts from images 0 and 3 (30 deg apart, the 200 points of A), the nearer
+// pairs refused and not counted against init_candidates, and registers the same six images. Asked
+// for more than any pair has (90 deg), the parallax is halved (45, then 22.5) and a pair with at
+// least that starts the model; with min_angle_deg 0 it is dropped at once, and the model starts
+// from the pair it would without the rule. The pipeline reports the pair and its parallax.
+TEST(IncrementalMapper, TheInitialPairHasTheParallaxAskedFor) {
+  const ArcScene s(0.0);
+  IncrementalOptions o;
+  o.init.min_parallax_deg = 0;
+  const Reconstruction any = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  ASSERT_EQ(any.initial_pair.size(), 2u);
+  EXPECT_LT(any.initial_parallax_deg, 25);
+  o.init.min_parallax_deg = 25;
+  o.init.candidates = 1;
+  const Reconstruction wide = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  EXPECT_EQ(wide.initial_pair, (std::vector<int>{0, 3}));
+  EXPECT_GE(wide.initial_parallax_deg, 25);
+  EXPECT_EQ(wide.parallax_relaxations, 0);
+  EXPECT_EQ(std::count(wide.registered.begin(), wide.registered.end(), 1), 6);
+  o.init.min_parallax_deg = 90;
+  const Reconstruction halved = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  EXPECT_EQ(halved.parallax_relaxations, 2) << "90 -> 45 -> 22.5 deg";
+  EXPECT_EQ(halved.init_relaxations, 0) << "the counts are kept";
+  EXPECT_EQ(halved.initial_pair, (std::vector<int>{0, 3}));
+  EXPECT_EQ(std::count(halved.registered.begin(), halved.registered.end(), 1), 6);
+  o.init.candidates = IncrementalOptions().init.candidates;
+  o.min_angle_deg = 0;
+  o.init.min_parallax_deg = 0;
+  const Reconstruction plain = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  o.init.min_parallax_deg = 90;
+  const Reconstruction dropped = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  EXPECT_EQ(dropped.parallax_relaxations, 1) << "nothing to halve towards: dropped at once";
+  EXPECT_EQ(dropped.initial_pair, plain.initial_pair);
+  std::printf("initial pair: %d-%d at %.1f deg asked for nothing, %d-%d at %.1f deg asked for 25, %d-%d at %.1f asked for 90 (halved)\n",
+              any.initial_pair[0], any.initial_pair[1], any.initial_parallax_deg, wide.initial_pair[0], wide.initial_pair[1],
+              wide.initial_parallax_deg, halved.initial_pair[0], halved.initial_pair[1], halved.initial_parallax_deg);
 }
 
 // The global adjustments' schedule: every global_ba_every images while that is at least the

@@ -28,9 +28,12 @@ struct Reconstruction {
   double mapping_s = 0, ba_s = 0;
   std::vector<double> registration_s;  // seconds since mapping began, as each image was registered
   int global_bas = 0, retriangulated = 0, completed = 0;
-  int init_relaxations = 0;  // times the initial pair's thresholds were halved before a pair started the model
-  int ambiguous_tracks = 0;  // match components that held two features of one image (dropped unless resolve_ambiguous)
-  int resolved_points = 0;   // points made from such components (resolve_ambiguous)
+  std::vector<int> initial_pair;    // the two images that started the model (empty: none did)
+  double initial_parallax_deg = 0;  // the median angle at which its inliers' rays met
+  int parallax_relaxations = 0;     // times no pair had the parallax asked for (init_min_parallax_deg halved, then dropped)
+  int init_relaxations = 0;         // times the initial pair's thresholds were halved before a pair started the model
+  int ambiguous_tracks = 0;         // match components that held two features of one image (dropped unless resolve_ambiguous)
+  int resolved_points = 0;          // points made from such components (resolve_ambiguous)
   // Of the final points: their observations, and the features of their tracks in registered
   // images (what the observations could have been).
   long observations = 0, track_features = 0;

@@ -21,8 +21,8 @@ const OptionTable<IncrementalOptions>& IncrementalOptions::table() {
           .number("global_ba_growth", &M::global_ba_growth, 1, kInf, false,
                   "and a global adjustment waits until the model has grown by this factor since the last one (COLMAP's "
                   "ba_global_images_ratio; 1.1: every global_ba_every images up to 50, then every tenth more, 27 adjustments over 300 "
-                  "images instead of 59): 0.66-0.77x the time on 300 video frames, but less accurate there (docs/pipelines.md); 1: every "
-                  "global_ba_every images")
+                  "images instead of 59): 0.66-0.77x the time on 300 video frames, its accuracy within the seeds' spread (docs/pipelines.md); "
+                  "1: every global_ba_every images")
           .integer("local_ba_neighbours", &M::local_ba_neighbours, 0, kNoMax,
                    "images adjusted with each newly registered one (local bundle adjustment)")
           .integer("local_ba_iterations", &M::local_ba_iterations, 1, kNoMax, "Levenberg-Marquardt iterations of a local adjustment")
@@ -64,6 +64,12 @@ const OptionTable<IncrementalOptions>& IncrementalOptions::table() {
               "baseline)")
           .integer(
               "init_min_points", [](M& m) -> int& { return m.init.min_points; }, 1, kNoMax, "initial pair: points it must triangulate")
+          .number(
+              "init_min_parallax_deg", [](M& m) -> double& { return m.init.min_parallax_deg; }, 0, 90, false,
+              "initial pair: the median angle at which its inliers' rays meet must be at least this (COLMAP's init_min_tri_angle, 16 deg); a "
+              "pair refused for it is not counted against init_candidates; when no pair has it, it is halved while at least min_angle_deg, "
+              "then dropped. 0: none asked; 5 mended two of four 7-Scenes seeds and broke the other two (docs/pipelines.md)",
+              "deg")
           .integer("next_min_correspondences", &M::next_min_correspondences, 1, kNoMax,
                    "an image is tried for registration when it sees at least this many triangulated tracks")
           .integer("pnp_iterations", &M::pnp_iterations, 1, kNoMax, "registration: RANSAC iterations of PnP")

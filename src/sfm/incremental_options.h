@@ -14,6 +14,7 @@ struct InitialPairOptions {
   int min_inliers = 50;               // inliers of the pair's essential matrix, verified again
   double max_homography_ratio = 0.7;  // homography inliers / essential inliers above it: too planar, or too little baseline
   int min_points = 30;                // points the pair must triangulate
+  double min_parallax_deg = 0;        // the median angle at which its inliers' rays meet (COLMAP: init_min_tri_angle, 16 deg)
 };
 
 struct IncrementalOptions {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace bench {
@@ -30,12 +31,11 @@ double medianParallaxDeg(const TwoViewResult& tv, const std::vector<cv::Point2f>
   return angles[angles.size() / 2];
 }
 
-bool lacksBaseline(const TwoViewResult& tv, const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K,
-                   double min_angle_deg) {
-  return (tv.has_pose && !tv.ok) || (tv.ok && medianParallaxDeg(tv, a, b, K) < min_angle_deg);
+bool lacksBaseline(const TwoViewResult& tv, double parallax_deg, double min_angle_deg) {
+  return (tv.has_pose && !tv.ok) || (tv.ok && parallax_deg < min_angle_deg);
 }
 
-std::string initialPairRejection(const TwoViewResult& tv, const InitialPairOptions& o) {
+std::string initialPairRejection(const TwoViewResult& tv, double parallax_deg, const InitialPairOptions& o) {
   if (!tv.ok && tv.has_pose) return "no inlier in front of both cameras within 50 baselines (too little baseline)";
   if (!tv.ok) return "no essential matrix";
   if (static_cast<int>(tv.inliers.size()) < o.min_inliers)
@@ -43,6 +43,12 @@ std::string initialPairRejection(const TwoViewResult& tv, const InitialPairOptio
   if (tv.homography_inliers > o.max_homography_ratio * static_cast<double>(tv.inliers.size()))
     return "a homography explains " + std::to_string(tv.homography_inliers) + " of the " + std::to_string(tv.inliers.size()) +
            " inliers: too planar, or too little baseline";
+  if (parallax_deg < o.min_parallax_deg) {
+    char b[160];
+    std::snprintf(b, sizeof b, "its inliers' rays meet at a median %.2f deg (fewer than init_min_parallax_deg, %g)", parallax_deg,
+                  o.min_parallax_deg);
+    return b;
+  }
   return "";
 }
 

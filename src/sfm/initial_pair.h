@@ -30,12 +30,12 @@ inline bool homographyExplains(int homography_inliers, std::size_t matches, cons
 // rotation. 0 without `ok`.
 double medianParallaxDeg(const TwoViewResult& tv, const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K);
 // Whether a pair lacks baseline: its essential matrix puts (almost) no inlier within 50
-// baselines, or its inliers' rays meet at a median angle below min_angle_deg. The mapper does
-// not count such a pair, refused, against the candidates.
-bool lacksBaseline(const TwoViewResult& tv, const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, const Intrinsics& K,
-                   double min_angle_deg);
+// baselines, or its inliers' rays meet at a median angle (`parallax_deg`, its medianParallaxDeg)
+// below min_angle_deg. The mapper does not count such a pair, refused, against the candidates.
+bool lacksBaseline(const TwoViewResult& tv, double parallax_deg, double min_angle_deg);
 
-// Why a candidate's two-view geometry cannot start the model ("" when it can).
-std::string initialPairRejection(const TwoViewResult& tv, const InitialPairOptions& o);
+// Why a candidate's two-view geometry cannot start the model ("" when it can); `parallax_deg`:
+// its medianParallaxDeg.
+std::string initialPairRejection(const TwoViewResult& tv, double parallax_deg, const InitialPairOptions& o);
 
 }  // namespace bench

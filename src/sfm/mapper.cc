@@ -40,7 +40,8 @@ IncrementalMapper::IncrementalMapper(const std::vector<std::vector<Eigen::Vector
 Reconstruction IncrementalMapper::run() {
   const double t0 = now();
   t_init_ = t0;
-  std::string no_init = initialise();
+  const double parallax = o_.init.min_parallax_deg;
+  std::string no_init = initialiseAtParallax(parallax);
   const std::string first_reason = no_init;
   // As COLMAP's mapper does when no pair can start a model: the pair's thresholds halved, at
   // most kInitRelaxations times and not below kInitFloor (weak texture, small images).
@@ -52,7 +53,7 @@ Reconstruction IncrementalMapper::run() {
     i.min_points = std::max(kInitFloor, i.min_points / 2);
     if (i.min_matches == before.min_matches && i.min_inliers == before.min_inliers && i.min_points == before.min_points) break;
     ++rec_.init_relaxations;
-    no_init = initialise();
+    no_init = initialiseAtParallax(parallax);
   }
   if (!no_init.empty() && rec_.init_relaxations > 0)
     no_init = first_reason + "; nor with its thresholds halved " + std::to_string(rec_.init_relaxations) + " times (" +
@@ -108,6 +109,7 @@ std::string IncrementalMapper::initialise() {
   if (candidates.empty()) return "no image pair has " + std::to_string(o_.init.min_matches) + " verified matches (init_min_matches)";
   std::string first_reason;
   int tried = 0, planar = 0, narrow = 0;
+  const double narrow_deg = std::max(o_.min_angle_deg, o_.init.min_parallax_deg);  // a refused pair below it is not counted
   for (std::size_t c : candidates) {
     if (tried >= o_.init.candidates) break;
     const VerifiedPair& p = pairs_[c];
@@ -128,14 +130,15 @@ std::string IncrementalMapper::initialise() {
     // Why the first candidate (the most matches) failed: what the failure says. A pair refused
     // whose rays meet at less than min_angle_deg (the median of its inliers) lacked baseline, as
     // a video's near frames do: not counted as tried either.
+    const double parallax = medianParallaxDeg(tv, a, b, rec_.K);
     auto refused = [&](const std::string& why) {
       if (first_reason.empty()) first_reason = "images " + std::to_string(p.a) + " and " + std::to_string(p.b) + ": " + why;
-      if (lacksBaseline(tv, a, b, rec_.K, o_.min_angle_deg)) {
+      if (lacksBaseline(tv, parallax, narrow_deg)) {
         --tried;
         ++narrow;
       }
     };
-    const std::string why = initialPairRejection(tv, o_.init);
+    const std::string why = initialPairRejection(tv, parallax, o_.init);
     if (!why.empty()) {
       refused(why);
       continue;
@@ -151,18 +154,32 @@ std::string IncrementalMapper::initialise() {
       resetModel();
       continue;
     }
+    rec_.initial_pair = {p.a, p.b};
+    rec_.initial_parallax_deg = parallax;
     globalAdjust();
     rec_.registration_s = {now() - t_init_, now() - t_init_};  // the initial pair
     return "";
   }
   const std::string skipped = std::to_string(planar) + " pairs skipped: a homography explains more than " +
                               optionNumberText(100 * o_.init.max_homography_ratio) + " % of their matches (too little baseline, or a plane); " +
-                              std::to_string(narrow) + " more refused, their rays meeting at less than min_angle_deg (" +
-                              optionNumberText(o_.min_angle_deg) + " deg), not counted";
+                              std::to_string(narrow) + " more refused, their rays meeting at less than " + optionNumberText(narrow_deg) +
+                              " deg (min_angle_deg, or init_min_parallax_deg if larger), not counted";
   if (first_reason.empty())
     return "of the " + std::to_string(candidates.size()) + " pairs with " + std::to_string(o_.init.min_matches) + " verified matches or more, " +
            skipped;
   return first_reason + " (the first of " + std::to_string(tried) + " pairs tried, most matches first; " + skipped + ")";
+}
+
+std::string IncrementalMapper::initialiseAtParallax(double parallax_deg) {
+  o_.init.min_parallax_deg = parallax_deg;
+  std::string why = initialise();
+  while (!why.empty() && o_.init.min_parallax_deg > 0) {
+    const double half = o_.init.min_parallax_deg / 2;
+    o_.init.min_parallax_deg = o_.min_angle_deg > 0 && half >= o_.min_angle_deg ? half : 0;
+    ++rec_.parallax_relaxations;
+    why = initialise();
+  }
+  return why;
 }
 
 void IncrementalMapper::resetModel() {

@@ -32,6 +32,10 @@ class IncrementalMapper {
   // (src/sfm/initial_pair.h; its thresholds as given, run() relaxes them): "" when it did, else
   // why the candidate with the most matches could not.
   std::string initialise();
+  // initialise() asking `parallax_deg` of the pair, then, while none has it, half of it as long as
+  // that is at least min_angle_deg, then nothing: a pair with parallax is preferred, and a scene
+  // without one (a slow video's nearest frames) starts as it would without the rule.
+  std::string initialiseAtParallax(double parallax_deg);
   // The unregistered image, not in `rejected`, that sees the most triangulated tracks (at least
   // next_min_correspondences); -1 when there is none.
   int nextImage(const std::set<int>& rejected) const;
