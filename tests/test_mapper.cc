@@ -182,7 +182,7 @@ TEST(InitialPair, RejectionsSayWhy) {
   tv.homography_inliers = 70;
   EXPECT_EQ(initialPairRejection(tv, 0.1, o), "");
   o.min_parallax_deg = 4;
-  EXPECT_EQ(initialPairRejection(tv, 3.99, o), "its inliers' rays meet at a median 3.99 deg (fewer than init_min_parallax_deg, 4)");
+  EXPECT_EQ(initialPairRejection(tv, 3.99, o), "its inliers' rays meet at a median 3.99 deg (less than init_min_parallax_deg, 4)");
   EXPECT_EQ(initialPairRejection(tv, 4, o), "");
   o.max_homography_ratio = 0.5;
   EXPECT_NE(initialPairRejection(tv, 4, o), "");

@@ -45,8 +45,7 @@ std::string initialPairRejection(const TwoViewResult& tv, double parallax_deg, c
            " inliers: too planar, or too little baseline";
   if (parallax_deg < o.min_parallax_deg) {
     char b[160];
-    std::snprintf(b, sizeof b, "its inliers' rays meet at a median %.2f deg (fewer than init_min_parallax_deg, %g)", parallax_deg,
-                  o.min_parallax_deg);
+    std::snprintf(b, sizeof b, "its inliers' rays meet at a median %.2f deg (less than init_min_parallax_deg, %g)", parallax_deg, o.min_parallax_deg);
     return b;
   }
   return "";

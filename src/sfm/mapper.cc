@@ -128,8 +128,8 @@ std::string IncrementalMapper::initialise() {
     ++tried;
     const TwoViewResult tv = verifyTwoView(a, b, rec_.K, verify_px, o_.seed, true);
     // Why the first candidate (the most matches) failed: what the failure says. A pair refused
-    // whose rays meet at less than min_angle_deg (the median of its inliers) lacked baseline, as
-    // a video's near frames do: not counted as tried either.
+    // whose rays meet at less than min_angle_deg or init_min_parallax_deg (the median of its
+    // inliers) lacked baseline, as a video's near frames do: not counted as tried either.
     const double parallax = medianParallaxDeg(tv, a, b, rec_.K);
     auto refused = [&](const std::string& why) {
       if (first_reason.empty()) first_reason = "images " + std::to_string(p.a) + " and " + std::to_string(p.b) + ": " + why;
