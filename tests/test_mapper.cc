@@ -287,6 +287,10 @@ TEST(Incremental, TheInitialPairsThresholdsAreRelaxedWhenNoPairMeetsThem) {
                                  "inliers, 15 points): no image pair has 15 verified matches"),
             std::string::npos)
       << none.failure[0];
+  o.init.min_parallax_deg = 5;  // asked of the pair as well: the reason says it was relaxed too
+  const Reconstruction none5 = reconstructIncremental(few, few_pairs, K2, o);
+  EXPECT_EQ(std::count(none5.registered.begin(), none5.registered.end(), 1), 0);
+  EXPECT_NE(none5.failure[0].find("(at each of these, init_min_parallax_deg 5 was halved, then dropped)"), std::string::npos) << none5.failure[0];
 }
 
 // Six cameras on an arc 6 m from the origin (10 deg apart), looking at it, and 400 points in a

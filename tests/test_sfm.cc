@@ -425,10 +425,16 @@ TEST(SfmGeometry, ScaleBandNoiseIsMeasuredAndWeighs) {
 TEST(SfmPipeline, SyntheticCorridorRegistersEveryFrameAccurately) {
   SyntheticOptions so;
   so.frames = 40;
-  const Dataset data = generatedCorridor("sfm-corridor", so);
+  Dataset data = generatedCorridor("sfm-corridor", so);
+  for (auto& f : data.frames) f.id += 100;  // numbered as a frame range from 100 would number them
   const std::string d = data.root;
   const PipelineOutput out = runSfm(data, {{"pairs", "sequential"}, {"window", 6}, {"max_keypoints", 1500}}, d);
   EXPECT_EQ(out.trajectory.size(), 40u);
+  // The pair that started the model: its positions in the run's frames and the dataset's numbers.
+  const nlohmann::json& init = out.extra["initial_pair"];
+  ASSERT_EQ(init["images"].size(), 2u) << out.extra.dump();
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(init["frames"][k].get<int>(), init["images"][k].get<int>() + 100) << init.dump();
+  EXPECT_GT(init["median_parallax_deg"].get<double>(), 0.0);
   EvalOptions eo;
   const EvalResult r = evaluate(data.groundTruth(), out.trajectory, eo);
   // The 40-frame walk is about 1.8 m long: the baseline recovers it to within 1 cm.

@@ -421,9 +421,16 @@ void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& 
   out.extra["track_features"] = rec.track_features;
   out.extra["global_bundle_adjustments"] = rec.global_bas;
   out.extra["retriangulated_tracks"] = rec.retriangulated;
-  if (!rec.initial_pair.empty())
-    out.extra["initial_pair"] = {
-        {"images", rec.initial_pair}, {"median_parallax_deg", rec.initial_parallax_deg}, {"parallax_relaxations", rec.parallax_relaxations}};
+  if (!rec.initial_pair.empty()) {
+    // "images": positions in this run's frames; "frames": the dataset's own frame numbers (a
+    // frame range or a stride makes them differ).
+    std::vector<std::size_t> frames;
+    for (int i : rec.initial_pair) frames.push_back(data.frames[static_cast<std::size_t>(i)].id);
+    out.extra["initial_pair"] = {{"images", rec.initial_pair},
+                                 {"frames", frames},
+                                 {"median_parallax_deg", rec.initial_parallax_deg},
+                                 {"parallax_relaxations", rec.parallax_relaxations}};
+  }
   out.extra["initial_pair_relaxations"] = rec.init_relaxations;
   out.extra["completed_observations"] = rec.completed;
   if (!rec.scale_band_sigma.empty()) out.extra["scale_band_sigma"] = rec.scale_band_sigma;

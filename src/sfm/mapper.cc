@@ -59,6 +59,8 @@ Reconstruction IncrementalMapper::run() {
     no_init = first_reason + "; nor with its thresholds halved " + std::to_string(rec_.init_relaxations) + " times (" +
               std::to_string(o_.init.min_matches) + " matches, " + std::to_string(o_.init.min_inliers) + " inliers, " +
               std::to_string(o_.init.min_points) + " points): " + no_init;
+  if (!no_init.empty() && parallax > 0)
+    no_init += " (at each of these, init_min_parallax_deg " + optionNumberText(parallax) + " was halved, then dropped)";
   if (!no_init.empty()) {
     for (auto& f : rec_.failure)
       if (f.empty()) f = "no initial pair: " + no_init;
