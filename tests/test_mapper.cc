@@ -514,6 +514,42 @@ TEST(IncrementalMapper, TheInitialPairHasTheParallaxAskedFor) {
               wide.initial_parallax_deg, halved.initial_pair[0], halved.initial_pair[1], halved.initial_parallax_deg);
 }
 
+// A model of two images is no model: the arc with an island beside it, two more images (7 and 8)
+// that see 350 points of their own and nothing of the arc's, the pair with the most matches. The
+// model starts from the island, which no other image shares, registers nothing more, and is
+// dropped (model_restarts 1); the next pair starts the arc's model, and its six images register
+// as without the island. With the island's pair the only one (the arc's pairs removed) nothing
+// can start a model after it: every image says so, and why.
+TEST(IncrementalMapper, AModelOfTheInitialPairAloneIsDroppedForTheNextPairs) {
+  ArcScene s(0.5);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-1, 1);
+  s.kps.resize(9);
+  VerifiedPair island{7, 8, {}};
+  for (int k = 0; k < 350; ++k) {  // the arc's best pair (2-3) has 300
+    const Vec3 X(U(rng), U(rng), U(rng));
+    s.kps[7].push_back(s.K.project(s.cams[0].toCamera(X)));
+    s.kps[8].push_back(s.K.project(s.cams[1].toCamera(X)));
+    island.matches.emplace_back(k, k);
+  }
+  std::vector<VerifiedPair> pairs = s.pairs;
+  pairs.push_back(island);
+  IncrementalOptions o;
+  o.min_track_length = 2;
+  const Reconstruction plain = IncrementalMapper(s.kps, s.pairs, s.K, o, {}, {}).run();
+  ASSERT_EQ(std::count(plain.registered.begin(), plain.registered.end(), 1), 6);
+  const Reconstruction r = IncrementalMapper(s.kps, pairs, s.K, o, {}, {}).run();
+  EXPECT_EQ(r.model_restarts, 1);
+  EXPECT_EQ(r.initial_pair, plain.initial_pair);
+  EXPECT_EQ(r.registered, plain.registered);
+  EXPECT_FALSE(r.registered[7] || r.registered[8]);
+  EXPECT_FALSE(r.failure[7].empty());
+  const Reconstruction alone = IncrementalMapper(s.kps, {island}, s.K, o, {}, {}).run();
+  EXPECT_EQ(alone.model_restarts, 1);
+  EXPECT_EQ(std::count(alone.registered.begin(), alone.registered.end(), 1), 0);
+  for (const std::string& f : alone.failure) EXPECT_NE(f.find("after 1 initial pairs whose model registered no third image"), std::string::npos) << f;
+}
+
 // The global adjustments' schedule: every global_ba_every images while that is at least the
 // growth the model must have made (growth 1.1: every 5 images up to 50), then each time the
 // model has grown by global_ba_growth (a tenth): 27 adjustments over 300 images instead of 59,

@@ -287,7 +287,11 @@ TEST(SfmGeometry, TheMappersThresholdsAreItsOptions) {
   EXPECT_NE(registered(few_points).second.find("points triangulated (fewer than 100000)"), std::string::npos) << registered(few_points).second;
   IncrementalOptions no_next = o;
   no_next.next_min_correspondences = 100000;
-  EXPECT_EQ(registered(no_next).first, 2);  // the initial pair only
+  // Every pair's model holds the pair alone, and each is dropped for the next (at most 10; the
+  // four views have 6 pairs): none is left, and the failure says so.
+  EXPECT_EQ(registered(no_next).first, 0);
+  EXPECT_NE(registered(no_next).second.find("after 6 initial pairs whose model registered no third image"), std::string::npos)
+      << registered(no_next).second;
   IncrementalOptions bad = o;
   bad.pnp_confidence = 0;
   EXPECT_THROW(reconstructIncremental(kps, pairs, kK, bad), std::invalid_argument);

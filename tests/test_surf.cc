@@ -3,7 +3,11 @@
 // frame of the synthetic corridor).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <set>
@@ -553,3 +557,67 @@ TEST(Matching, KdTreeMatchesAreThoseOfOneSearchPerFeature) {
   }
   EXPECT_GT(mutual_rejects, 40) << "the decoys must exercise the mutual check";
 }
+
+namespace bench {
+
+// Retrieval (selectPairs' `retrieval`): the extra pairs of a sequence lie beyond the window,
+// `retrieval` per image at most, and join views that see the same part of the scene far more
+// often than pairs drawn at random: on 7-Scenes (every 10th of the 600 frames, a kitchen walked
+// round twice), the same view by the ground truth's poses (optical axes within 15 deg, centres
+// within 0.5 m): 42 % of the retrieval pairs, 17 % of all pairs beyond the window (measured; at
+// 10-30 deg and 0.3-0.5 m it is 2-4.5x the random share throughout).
+TEST(Matching, RetrievalPairsFarFramesThatSeeTheSamePlace) {
+  const std::string dir = sharedDir() + "/datasets/7scenes-redkitchen";
+  if (!std::filesystem::exists(dir + "/frame-000590.color.jpg")) GTEST_SKIP() << "7-Scenes frames 0-599 absent under " << dir;
+  std::vector<SurfFeatures> feats;
+  std::vector<Eigen::Matrix4d> world_from_cam;
+  SurfOptions so;
+  so.max_keypoints = 2000;
+  for (int f = 0; f < 600; f += 10) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/frame-%06d", f);
+    feats.push_back(detectSurf(cv::imread(dir + name + ".color.jpg", cv::IMREAD_GRAYSCALE), so));
+    std::ifstream in(dir + name + ".pose.txt");
+    Eigen::Matrix4d T;
+    for (int k = 0; k < 16; ++k) in >> T(k / 4, k % 4);
+    ASSERT_TRUE(in) << name;
+    world_from_cam.push_back(T);
+  }
+  auto overlap = [&](int i, int j) {
+    const Eigen::Matrix4d &a = world_from_cam[static_cast<std::size_t>(i)], &b = world_from_cam[static_cast<std::size_t>(j)];
+    const double axes = std::acos(std::clamp(a.block<3, 1>(0, 2).dot(b.block<3, 1>(0, 2)), -1.0, 1.0)) * 180 / M_PI;
+    return axes < 15 && (a.block<3, 1>(0, 3) - b.block<3, 1>(0, 3)).norm() < 0.5;
+  };
+  const int n = static_cast<int>(feats.size()), window = 2, retrieval = 3;
+  const auto sequential = selectPairs(feats, PairMode::Sequential, window, 0);
+  const auto with = selectPairs(feats, PairMode::Sequential, window, retrieval);
+  const std::set<std::pair<int, int>> seq(sequential.begin(), sequential.end());
+  int far = 0, far_overlap = 0;  // every pair beyond the window: the rate a random choice would have
+  for (int i = 0; i < n; ++i)
+    for (int j = i + window + 1; j < n; ++j) {
+      ++far;
+      far_overlap += overlap(i, j);
+    }
+  int extra = 0, extra_overlap = 0;
+  std::vector<int> per_image(static_cast<std::size_t>(n), 0);
+  for (const auto& [i, j] : with) {
+    ASSERT_LT(i, j);
+    if (seq.count({i, j})) continue;
+    EXPECT_GT(j - i, window) << i << "-" << j << " is inside the window but not a sequential pair";
+    ++extra;
+    extra_overlap += overlap(i, j);
+    ++per_image[static_cast<std::size_t>(i)];
+    ++per_image[static_cast<std::size_t>(j)];
+  }
+  EXPECT_EQ(seq.size(), static_cast<std::size_t>((n - window) * window + window * (window - 1) / 2));
+  EXPECT_TRUE(std::includes(with.begin(), with.end(), sequential.begin(), sequential.end())) << "retrieval adds pairs, never drops one";
+  EXPECT_GE(extra, n * retrieval / 2) << "pairs chosen from both ends coincide at most once";
+  EXPECT_LE(extra, n * retrieval);
+  for (int i = 0; i < n; ++i) EXPECT_GE(per_image[static_cast<std::size_t>(i)], retrieval) << "image " << i;
+  const double base = static_cast<double>(far_overlap) / far, got = static_cast<double>(extra_overlap) / extra;
+  RecordProperty("overlap_share", std::to_string(got) + " of " + std::to_string(extra) + " against " + std::to_string(base));
+  EXPECT_GT(got, 2 * base) << "retrieval pairs overlapping: " << extra_overlap << " of " << extra << "; all far pairs: " << far_overlap << " of "
+                           << far;
+}
+
+}  // namespace bench

@@ -52,7 +52,10 @@ const OptionTable<SfmOptions>& SfmOptions::table() {
           .choice("pairs", &O::pairs, {"auto", "exhaustive", "sequential"},
                   "image pairs matched: all, or each with its next `window` (auto: exhaustive up to `exhaustive_max` images)")
           .integer("window", &O::window, 1, kNoMax, "sequential: following images each image is matched with")
-          .integer("retrieval", &O::retrieval, 0, kNoMax, "sequential: extra pairs per image chosen by descriptor statistics (loops)")
+          .integer("retrieval", &O::retrieval, 0, kNoMax,
+                   "sequential: extra pairs per image beyond the window, the most similar by a descriptor statistic (loops, and "
+                   "longer baselines across a weakly textured stretch; 5 mends 7-Scenes 0-299's failing seeds but loses 300-599 by 16 % "
+                   "and, with its loops, the synthetic room: docs/pipelines.md)")
           .integer("exhaustive_max", &O::exhaustive_max, 0, kNoMax, "auto: exhaustive matching up to this many images")
           .number("verify_px", &O::verify_px, 0, kInf, true, "MSAC inlier threshold of the essential matrix in verification", "px")
           .integer("min_inliers", &O::min_inliers, 8, kNoMax, "a pair with fewer verified matches is dropped")

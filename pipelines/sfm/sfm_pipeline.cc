@@ -432,6 +432,7 @@ void runPipeline(const SfmOptions& opts, const Dataset& data, const RunContext& 
                                  {"parallax_relaxations", rec.parallax_relaxations}};
   }
   out.extra["initial_pair_relaxations"] = rec.init_relaxations;
+  out.extra["model_restarts"] = rec.model_restarts;
   out.extra["completed_observations"] = rec.completed;
   if (!rec.scale_band_sigma.empty()) out.extra["scale_band_sigma"] = rec.scale_band_sigma;
   out.extra["ambiguous_tracks"] = rec.ambiguous_tracks;

@@ -32,6 +32,7 @@ struct Reconstruction {
   double initial_parallax_deg = 0;  // the median angle at which its inliers' rays met
   int parallax_relaxations = 0;     // times no pair had the parallax asked for (init_min_parallax_deg halved, then dropped)
   int init_relaxations = 0;         // times the initial pair's thresholds were halved before a pair started the model
+  int model_restarts = 0;           // initial pairs dropped because their model registered no third image
   int ambiguous_tracks = 0;         // match components that held two features of one image (dropped unless resolve_ambiguous)
   int resolved_points = 0;          // points made from such components (resolve_ambiguous)
   // Of the final points: their observations, and the features of their tracks in registered

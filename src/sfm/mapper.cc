@@ -31,16 +31,17 @@ IncrementalMapper::IncrementalMapper(const std::vector<std::vector<Eigen::Vector
   rec_.cam_from_world.resize(n);
   rec_.failure.assign(n, "");
   filter_px_ = o.reproj_px;
+  asked_init_ = o.init;
   for (const auto& k : kps) counts_.push_back(static_cast<int>(k.size()));
   tracks_ = buildTracks(counts_, pairs, o.resolve_ambiguous, o.ambiguous_max_per_image, o.min_track_length);
   rec_.ambiguous_tracks = tracks_.ambiguous_components;
   track_points_.assign(tracks_.tracks.size(), {});
 }
 
-Reconstruction IncrementalMapper::run() {
-  const double t0 = now();
-  t_init_ = t0;
-  const double parallax = o_.init.min_parallax_deg;
+std::string IncrementalMapper::start() {
+  o_.init = asked_init_;
+  rec_.init_relaxations = rec_.parallax_relaxations = 0;
+  const double parallax = asked_init_.min_parallax_deg;
   std::string no_init = initialiseAtParallax(parallax);
   const std::string first_reason = no_init;
   // As COLMAP's mapper does when no pair can start a model: the pair's thresholds halved, at
@@ -61,12 +62,12 @@ Reconstruction IncrementalMapper::run() {
               std::to_string(o_.init.min_points) + " points): " + no_init;
   if (!no_init.empty() && parallax > 0)
     no_init += " (at each of these, init_min_parallax_deg " + optionNumberText(parallax) + " was halved, then dropped)";
-  if (!no_init.empty()) {
-    for (auto& f : rec_.failure)
-      if (f.empty()) f = "no initial pair: " + no_init;
-    rec_.mapping_s = now() - t0 - rec_.ba_s;
-    return rec_;
-  }
+  if (!no_init.empty() && !spent_pairs_.empty())
+    no_init += " (after " + std::to_string(spent_pairs_.size()) + " initial pairs whose model registered no third image)";
+  return no_init;
+}
+
+void IncrementalMapper::grow(double t0) {
   int since_global = 0, at_global = 2;  // images registered since the last global adjustment, and at it (the initial pair's)
   std::set<int> rejected;               // images that failed since the last model change
   while (true) {
@@ -86,6 +87,30 @@ Reconstruction IncrementalMapper::run() {
       since_global = 0;
       at_global = registered;
     }
+  }
+}
+
+Reconstruction IncrementalMapper::run() {
+  const double t0 = now();
+  t_init_ = t0;
+  std::string no_init = start();
+  // A model that registers no image beyond its initial pair (the pair's points are in tracks
+  // the other images hardly share) is no model: as COLMAP's mapper does, it is dropped and the
+  // next pair starts one, at most kModelRestarts times.
+  while (no_init.empty()) {
+    grow(t0);
+    const bool alone = rec_.registration_s.size() == 2 && rec_.registered.size() > 2;
+    if (!alone || static_cast<int>(spent_pairs_.size()) == kModelRestarts) break;
+    spent_pairs_.insert(init_index_);
+    resetModel();
+    no_init = start();
+  }
+  rec_.model_restarts = static_cast<int>(spent_pairs_.size());
+  if (!no_init.empty()) {
+    for (auto& f : rec_.failure)
+      if (f.empty() || !spent_pairs_.empty()) f = "no initial pair: " + no_init;
+    rec_.mapping_s = now() - t0 - rec_.ba_s;
+    return rec_;
   }
   globalAdjust();
   // Final refinement: a tighter outlier threshold, then adjust, re-triangulate, adjust.
@@ -114,6 +139,7 @@ std::string IncrementalMapper::initialise() {
   const double narrow_deg = std::max(o_.min_angle_deg, o_.init.min_parallax_deg);  // a refused pair below it is not counted
   for (std::size_t c : candidates) {
     if (tried >= o_.init.candidates) break;
+    if (spent_pairs_.count(c)) continue;  // its model registered nothing more: tried already
     const VerifiedPair& p = pairs_[c];
     std::vector<cv::Point2f> a, b;
     for (const auto& m : p.matches) {
@@ -158,6 +184,7 @@ std::string IncrementalMapper::initialise() {
     }
     rec_.initial_pair = {p.a, p.b};
     rec_.initial_parallax_deg = parallax;
+    init_index_ = c;
     globalAdjust();
     rec_.registration_s = {now() - t_init_, now() - t_init_};  // the initial pair
     return "";
@@ -186,6 +213,9 @@ std::string IncrementalMapper::initialiseAtParallax(double parallax_deg) {
 
 void IncrementalMapper::resetModel() {
   std::fill(rec_.registered.begin(), rec_.registered.end(), 0);
+  rec_.initial_pair.clear();
+  rec_.registration_s.clear();
+  band_sigma_.clear();
   for (auto& tp : track_points_) tp.clear();
   rec_.points.clear();
   rec_.point_obs.clear();

@@ -4,7 +4,8 @@
 // tracks, adjust, filter. run() is the schedule reconstructIncremental() follows: after each
 // registration a local adjustment, a global one every global_ba_every images once the model has
 // grown by global_ba_growth since the last (IncrementalOptions::globalAdjustmentDue), an image that
-// failed to register retried after the model next changes, and the final refinement. The
+// failed to register retried after the model next changes, a model of the initial pair alone dropped
+// for the next pair's, and the final refinement. The
 // model in progress is model(). Numerics only (src/sfm/incremental.h has the options).
 #include <algorithm>
 #include <cmath>
@@ -67,6 +68,12 @@ class IncrementalMapper {
 
  private:
   void resetModel();
+  // The initial pair (initialiseAtParallax, its thresholds relaxed as run() describes) from the
+  // options asked: "" when a pair started the model, else why none could.
+  std::string start();
+  // Registration until no image is left that can be: each followed by triangulation, a local
+  // adjustment and, when due, a global one.
+  void grow(double t0);
   // Whether track t may give a(nother) point: one without a point yet, or an ambiguous one.
   bool needsPoint(int t) const { return tracks_.ambiguous[static_cast<std::size_t>(t)] || track_points_[static_cast<std::size_t>(t)].empty(); }
   // Tries to triangulate one track from its registered observations; returns the point index.
@@ -96,6 +103,7 @@ class IncrementalMapper {
   void compact();
   static constexpr int kInitRelaxations = 2;  // 60 / 50 / 30 -> 30 / 25 / 15 -> 15 / 15 / 15
   static constexpr int kInitFloor = 15;       // matches, inliers and points: fewer hardly determine a pair
+  static constexpr int kModelRestarts = 10;   // initial pairs dropped for a model of two images, at most (each costs its adjustment)
 
   const std::vector<std::vector<Eigen::Vector2d>>& kps_;
   const std::vector<VerifiedPair>& pairs_;
@@ -110,6 +118,9 @@ class IncrementalMapper {
   std::vector<int> point_track_;
   std::vector<std::vector<int>> track_points_;  // per track: its points (at most one unless ambiguous)
   int gauge_ = -1, first_ = 0;
+  InitialPairOptions asked_init_;      // o.init as given: start() relaxes o_.init from it each time
+  std::size_t init_index_ = 0;         // the pair (index into pairs_) that started the model
+  std::set<std::size_t> spent_pairs_;  // initial pairs whose model registered no third image
   double filter_px_ = 0;
   double t_init_ = 0;
 };
